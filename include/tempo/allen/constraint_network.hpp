@@ -1,0 +1,206 @@
+// A qualitative constraint network over any qualitative_algebra: n variables and a relation
+// set for every ordered pair, kept converse-consistent, plus path consistency. The network
+// owns one dense n x n matrix; path consistency allocates only its queue.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tempo/allen/algebra_concepts.hpp"
+#include "tempo/core/error.hpp"
+
+namespace tempo {
+
+template <qualitative_algebra Algebra>
+class constraint_network {
+public:
+    using algebra = Algebra;
+    using relation = typename Algebra::relation;
+    using relation_set = typename Algebra::relation_set;
+
+    constraint_network() = default;
+
+    /// `size` variables, every pair unconstrained (the universe), each variable identical to
+    /// itself.
+    explicit constraint_network(std::size_t size)
+        : size_(size), relations_(size * size, Algebra::universe()) {
+        for (std::size_t variable = 0; variable < size; ++variable) {
+            relations_[variable * size + variable] = relation_set{Algebra::identity()};
+        }
+    }
+
+    [[nodiscard]] std::size_t size() const noexcept { return size_; }
+
+    /// The relations variable i may have to variable j (unchecked indices).
+    [[nodiscard]] relation_set operator()(std::size_t i, std::size_t j) const noexcept {
+        return relations_[i * size_ + j];
+    }
+
+    /// Like operator(), but raises input_error for an index out of range.
+    [[nodiscard]] relation_set at(std::size_t i, std::size_t j) const {
+        check_pair(i, j, "at");
+        return (*this)(i, j);
+    }
+
+    /// Sets the relations of i to j, and of j to i to their converse.
+    void set(std::size_t i, std::size_t j, relation_set relations) {
+        check_pair(i, j, "set");
+        if (i == j) {
+            throw input_error("constraint_network::set: pair (" + std::to_string(i) + ", " +
+                              std::to_string(j) +
+                              ") relates a variable to itself, which is fixed to the identity");
+        }
+        assign(i, j, relations);
+    }
+
+    /// Intersects the relations of i to j with `relations`; true when that removed any.
+    bool constrain(std::size_t i, std::size_t j, relation_set relations) {
+        check_pair(i, j, "constrain");
+        const relation_set narrowed = (*this)(i, j) & relations;
+        if (narrowed == (*this)(i, j)) {
+            return false;
+        }
+        assign(i, j, narrowed);
+        return true;
+    }
+
+    /// True when every pair holds exactly one basic relation (a scenario).
+    [[nodiscard]] bool is_atomic() const noexcept {
+        for (const relation_set relations : relations_) {
+            if (!relations.is_singleton()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    friend bool operator==(const constraint_network&, const constraint_network&) = default;
+
+    /// One row per variable, each cell the relation set of that row's variable to the column's.
+    friend std::ostream& operator<<(std::ostream& out, const constraint_network& network) {
+        for (std::size_t i = 0; i < network.size(); ++i) {
+            for (std::size_t j = 0; j < network.size(); ++j) {
+                out << (j == 0 ? "" : " ") << network(i, j);
+            }
+            out << '\n';
+        }
+        return out;
+    }
+
+private:
+    template <qualitative_algebra>
+    friend class path_consistency_access;
+
+    void assign(std::size_t i, std::size_t j, relation_set relations) noexcept {
+        relations_[i * size_ + j] = relations;
+        relations_[j * size_ + i] = Algebra::converse(relations);
+    }
+
+    void check_pair(std::size_t i, std::size_t j, const char* operation) const {
+        if (i >= size_ || j >= size_) {
+            throw input_error(std::string("constraint_network::") + operation + ": pair (" +
+                              std::to_string(i) + ", " + std::to_string(j) +
+                              ") is out of range for a network of " + std::to_string(size_) +
+                              " variables");
+        }
+    }
+
+    std::size_t size_ = 0;
+    std::vector<relation_set> relations_;
+};
+
+/// What path consistency found.
+struct path_consistency_result {
+    /// False when some pair was left with no possible relation.
+    bool consistent = true;
+    /// The first pair that became empty, when inconsistent.
+    std::optional<std::pair<std::size_t, std::size_t>> empty_pair;
+    /// How many times a pair's relation set was narrowed.
+    std::size_t revisions = 0;
+    /// How many set compositions were computed.
+    std::size_t compositions = 0;
+
+    explicit operator bool() const noexcept { return consistent; }
+};
+
+template <qualitative_algebra Algebra>
+class path_consistency_access {
+public:
+    /// Narrows R(i, k) to R(i, k) ∩ R(i, j) ∘ R(j, k); reports whether it changed.
+    static bool revise(constraint_network<Algebra>& network, std::size_t i, std::size_t j,
+                       std::size_t k) noexcept {
+        const auto current = network(i, k);
+        const auto narrowed = current & Algebra::compose(network(i, j), network(j, k));
+        if (narrowed == current) {
+            return false;
+        }
+        network.assign(i, k, narrowed);
+        return true;
+    }
+};
+
+/// Enforces path consistency in place: afterwards R(i, k) ⊆ R(i, j) ∘ R(j, k) for all i, j, k,
+/// or the result says which pair became empty (the network is then left partly narrowed).
+/// Queue-based: a pair is revisited only through triangles on which one of its edges changed.
+template <qualitative_algebra Algebra>
+path_consistency_result enforce_path_consistency(constraint_network<Algebra>& network) {
+    using access = path_consistency_access<Algebra>;
+    const std::size_t size = network.size();
+    path_consistency_result result;
+
+    std::vector<std::pair<std::size_t, std::size_t>> queue;
+    std::vector<unsigned char> queued(size * size, 0);
+    for (std::size_t i = 0; i < size; ++i) {
+        for (std::size_t j = i + 1; j < size; ++j) {
+            // A universal edge narrows nothing: every relation composed with the universe
+            // is the universe in a jointly exhaustive calculus.
+            if (!network(i, j).is_universe()) {
+                queue.emplace_back(i, j);
+                queued[i * size + j] = 1;
+            }
+        }
+    }
+    const auto enqueue = [&](std::size_t i, std::size_t j) {
+        const std::size_t low = i < j ? i : j;
+        const std::size_t high = i < j ? j : i;
+        if (queued[low * size + high] == 0) {
+            queued[low * size + high] = 1;
+            queue.emplace_back(low, high);
+        }
+    };
+    const auto narrow = [&](std::size_t i, std::size_t j, std::size_t k) {
+        ++result.compositions;
+        if (!access::revise(network, i, j, k)) {
+            return true;
+        }
+        ++result.revisions;
+        if (network(i, k).empty()) {
+            result.consistent = false;
+            result.empty_pair = std::pair{i, k};
+            return false;
+        }
+        enqueue(i, k);
+        return true;
+    };
+
+    while (!queue.empty()) {
+        const auto [i, j] = queue.back();
+        queue.pop_back();
+        queued[i * size + j] = 0;
+        for (std::size_t k = 0; k < size; ++k) {
+            if (k == i || k == j) {
+                continue;
+            }
+            if (!narrow(i, j, k) || !narrow(k, i, j)) {
+                return result;
+            }
+        }
+    }
+    return result;
+}
+
+} // namespace tempo

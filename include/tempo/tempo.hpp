@@ -1,0 +1,18 @@
+// Umbrella header: includes every public header of tempo. It is also the root from which
+// tools/amalgamate generates single_include/tempo/tempo.hpp, so it must list headers only.
+#pragma once
+
+#include "tempo/core/error.hpp"
+#include "tempo/core/format.hpp"
+
+#include "tempo/timing/interval.hpp"
+
+#include "tempo/allen/algebra_concepts.hpp"
+#include "tempo/allen/composition_table.hpp"
+#include "tempo/allen/constraint_network.hpp"
+#include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/point_algebra.hpp"
+#include "tempo/allen/relation.hpp"
+#include "tempo/allen/relation_of.hpp"
+#include "tempo/allen/relation_set.hpp"
+#include "tempo/allen/tabled_algebra.hpp"
