@@ -102,11 +102,16 @@ private:
 
     void check_pair(std::size_t i, std::size_t j, const char* operation) const {
         if (i >= size_ || j >= size_) {
-            throw input_error(std::string("constraint_network::") + operation + ": pair (" +
-                              std::to_string(i) + ", " + std::to_string(j) +
-                              ") is out of range for a network of " + std::to_string(size_) +
-                              " variables");
+            throw_out_of_range(i, j, operation);
         }
+    }
+
+    [[noreturn]] void throw_out_of_range(std::size_t i, std::size_t j,
+                                         const char* operation) const {
+        throw input_error(std::string("constraint_network::") + operation + ": pair (" +
+                          std::to_string(i) + ", " + std::to_string(j) +
+                          ") is out of range for a network of " + std::to_string(size_) +
+                          " variables");
     }
 
     std::size_t size_ = 0;
