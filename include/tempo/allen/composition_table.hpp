@@ -65,29 +65,36 @@ class set_composition {
 public:
     using layout = chunk_layout<Count>;
 
+    // Every table entry is built from the entry with its lowest member removed, so building
+    // costs one OR per entry; compilers' constexpr step limits allow nothing much slower.
     constexpr explicit set_composition(const std::array<Bits, Count * Count>& basic) noexcept
         : basic_(basic) {
         for (std::size_t relation = 0; relation < Count; ++relation) {
             for (std::size_t chunk = 0; chunk < layout::count; ++chunk) {
-                for (std::size_t value = 0; value < (std::size_t{1} << layout::widths[chunk]);
+                const std::size_t base =
+                    relation * layout::total_values + layout::value_offsets[chunk];
+                for (std::size_t value = 1; value < (std::size_t{1} << layout::widths[chunk]);
                      ++value) {
-                    const std::size_t members = value << layout::offsets[chunk];
-                    row_[relation * layout::total_values + layout::value_offsets[chunk] + value] =
-                        union_of(std::size_t{1} << relation, members);
-                    column_[relation * layout::total_values + layout::value_offsets[chunk] +
-                            value] = union_of(members, std::size_t{1} << relation);
+                    const std::size_t lowest = layout::offsets[chunk] + lowest_member(value);
+                    row_[base + value] = static_cast<Bits>(row_[base + without_lowest(value)] |
+                                                           basic_[relation * Count + lowest]);
+                    column_[base + value] =
+                        static_cast<Bits>(column_[base + without_lowest(value)] |
+                                          basic_[lowest * Count + relation]);
                 }
             }
         }
         for (std::size_t left = 0; left < layout::count; ++left) {
             for (std::size_t right = 0; right < layout::count; ++right) {
-                for (std::size_t left_value = 0;
+                for (std::size_t left_value = 1;
                      left_value < (std::size_t{1} << layout::widths[left]); ++left_value) {
+                    const std::size_t lowest = layout::offsets[left] + lowest_member(left_value);
                     for (std::size_t right_value = 0;
                          right_value < (std::size_t{1} << layout::widths[right]); ++right_value) {
-                        pair_[pair_index(left, right, left_value, right_value)] =
-                            union_of(left_value << layout::offsets[left],
-                                     right_value << layout::offsets[right]);
+                        pair_[pair_index(left, right, left_value, right_value)] = static_cast<Bits>(
+                            pair_[pair_index(left, right, without_lowest(left_value), right_value)] |
+                            row_[lowest * layout::total_values + layout::value_offsets[right] +
+                                 right_value]);
                     }
                 }
             }
@@ -155,20 +162,15 @@ private:
                (left_value << layout::widths[right_chunk]) + right_value;
     }
 
-    [[nodiscard]] constexpr Bits union_of(std::size_t left_members,
-                                          std::size_t right_members) const noexcept {
-        Bits result = 0;
-        for (std::size_t left = 0; left < Count; ++left) {
-            if (((left_members >> left) & 1U) == 0) {
-                continue;
-            }
-            for (std::size_t right = 0; right < Count; ++right) {
-                if ((right_members >> right) & 1U) {
-                    result = static_cast<Bits>(result | basic_[left * Count + right]);
-                }
-            }
+    [[nodiscard]] static constexpr std::size_t lowest_member(std::size_t members) noexcept {
+        std::size_t position = 0;
+        while (((members >> position) & 1U) == 0) {
+            ++position;
         }
-        return result;
+        return position;
+    }
+    [[nodiscard]] static constexpr std::size_t without_lowest(std::size_t members) noexcept {
+        return members & (members - 1);
     }
 
     std::array<Bits, Count * Count> basic_{};

@@ -22,21 +22,33 @@ using bits = relation_set::bits_type;
 /// configuration of a, b and c occurs on that grid up to an order-preserving relabelling.
 [[nodiscard]] constexpr std::array<bits, relation_count * relation_count> derive_composition() {
     constexpr int grid = 6;
+    constexpr std::size_t interval_count = grid * (grid - 1) / 2;
+    std::array<int, interval_count> starts{};
+    std::array<int, interval_count> ends{};
+    std::size_t next = 0;
+    for (int start = 0; start < grid; ++start) {
+        for (int end = start + 1; end < grid; ++end) {
+            starts[next] = start;
+            ends[next++] = end;
+        }
+    }
+    // Relations of every pair of grid intervals, computed once: the triple loop below then
+    // only looks them up (compilers bound the work of a constant evaluation).
+    std::array<std::size_t, interval_count * interval_count> between{};
+    for (std::size_t x = 0; x < interval_count; ++x) {
+        for (std::size_t y = 0; y < interval_count; ++y) {
+            between[x * interval_count + y] =
+                index(exact_relation(starts[x], ends[x], starts[y], ends[y]));
+        }
+    }
     std::array<bits, relation_count * relation_count> table{};
-    for (int a0 = 0; a0 < grid; ++a0) {
-        for (int a1 = a0 + 1; a1 < grid; ++a1) {
-            for (int b0 = 0; b0 < grid; ++b0) {
-                for (int b1 = b0 + 1; b1 < grid; ++b1) {
-                    const std::size_t ab = index(exact_relation(a0, a1, b0, b1));
-                    for (int c0 = 0; c0 < grid; ++c0) {
-                        for (int c1 = c0 + 1; c1 < grid; ++c1) {
-                            const std::size_t bc = index(exact_relation(b0, b1, c0, c1));
-                            const std::size_t ac = index(exact_relation(a0, a1, c0, c1));
-                            table[ab * relation_count + bc] =
-                                static_cast<bits>(table[ab * relation_count + bc] | (1U << ac));
-                        }
-                    }
-                }
+    for (std::size_t a = 0; a < interval_count; ++a) {
+        for (std::size_t b = 0; b < interval_count; ++b) {
+            const std::size_t row = between[a * interval_count + b] * relation_count;
+            for (std::size_t c = 0; c < interval_count; ++c) {
+                const std::size_t cell = row + between[b * interval_count + c];
+                table[cell] =
+                    static_cast<bits>(table[cell] | (1U << between[a * interval_count + c]));
             }
         }
     }

@@ -133,14 +133,34 @@ using sign_pattern = std::array<sign, 4>;
     return patterns[index(r)];
 }
 
+namespace detail {
+
+[[nodiscard]] constexpr std::size_t pattern_code(sign_pattern pattern) noexcept {
+    std::size_t code = 0;
+    for (const sign s : pattern) {
+        code = code * 3 + static_cast<std::size_t>(s);
+    }
+    return code;
+}
+
+/// For each of the 81 pattern codes, 1 + the index of its relation, or 0 when unrealisable.
+inline constexpr std::array<std::uint8_t, 81> relation_by_pattern = [] {
+    std::array<std::uint8_t, 81> table{};
+    for (const relation r : all_relations) {
+        table[pattern_code(pattern_of(r))] = static_cast<std::uint8_t>(index(r) + 1);
+    }
+    return table;
+}();
+
+} // namespace detail
+
 /// The relation with sign pattern `pattern`, or empty when no pair of intervals has it.
 [[nodiscard]] constexpr std::optional<relation> relation_with_pattern(sign_pattern pattern) noexcept {
-    for (const relation r : all_relations) {
-        if (pattern_of(r) == pattern) {
-            return r;
-        }
+    const std::uint8_t entry = detail::relation_by_pattern[detail::pattern_code(pattern)];
+    if (entry == 0) {
+        return std::nullopt;
     }
-    return std::nullopt;
+    return static_cast<relation>(entry - 1);
 }
 
 template <class T>

@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.21)  # PROJECT_IS_TOP_LEVEL
+
+project(tempo VERSION 0.1.0 LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Kept in variables because cmake/tempoConfig.cmake.in must ask consumers for the same versions.
+set(TEMPO_EIGEN3_VERSION 3.4)
+set(TEMPO_BOOST_VERSION 1.74)
+set(TEMPO_NLOHMANN_JSON_VERSION 3)
+
+find_package(Eigen3 ${TEMPO_EIGEN3_VERSION} REQUIRED NO_MODULE)
+find_package(Boost ${TEMPO_BOOST_VERSION} REQUIRED)
+find_package(nlohmann_json ${TEMPO_NLOHMANN_JSON_VERSION} REQUIRED)
+
+add_library(tempo INTERFACE)
+add_library(tempo::tempo ALIAS tempo)
+target_compile_features(tempo INTERFACE cxx_std_20)
+target_include_directories(tempo INTERFACE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(tempo INTERFACE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
+
+option(TEMPO_INSTALL "Generate tempo's install rules" ${PROJECT_IS_TOP_LEVEL})
+if(TEMPO_INSTALL)
+    set(tempo_config_dir ${CMAKE_INSTALL_DATADIR}/cmake/tempo)  # header-only: arch independent
+    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    install(TARGETS tempo EXPORT tempoTargets)
+    install(EXPORT tempoTargets NAMESPACE tempo:: DESTINATION ${tempo_config_dir})
+    configure_package_config_file(cmake/tempoConfig.cmake.in
+        ${CMAKE_CURRENT_BINARY_DIR}/tempoConfig.cmake
+        INSTALL_DESTINATION ${tempo_config_dir})
+    write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tempoConfigVersion.cmake
+        COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+    install(FILES
+        ${CMAKE_CURRENT_BINARY_DIR}/tempoConfig.cmake
+        ${CMAKE_CURRENT_BINARY_DIR}/tempoConfigVersion.cmake
+        DESTINATION ${tempo_config_dir})
+endif()
+
+# Everything below is for developing tempo itself; a project that adds tempo with
+# add_subdirectory gets neither these options nor their targets.
+if(NOT PROJECT_IS_TOP_LEVEL)
+    return()
+endif()
+
+# tempo promises standard C++20, so its own programs are built without GNU extensions.
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# A plain `cmake -B dir` would otherwise build tests and benchmarks without optimisation.
+get_property(tempo_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+if(NOT tempo_multi_config AND NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TEMPO_BUILD_TESTS "Build tempo's tests" ON)
+option(TEMPO_BUILD_EXAMPLES "Build tempo's examples" ON)
+option(TEMPO_BUILD_BENCHMARKS "Build tempo's benchmarks" ON)
+option(TEMPO_SINGLE_HEADER "Compile the unit tests against single_include/ instead of include/" OFF)
+option(TEMPO_UNIT_TESTS_ONLY
+    "Of the tests, build only the unit tests (no header, static_assert, freshness or consumer checks)" OFF)
+
+# Warnings are errors for tempo's own programs only; consumers choose their own flags.
+add_library(tempo_warnings INTERFACE)
+target_compile_options(tempo_warnings INTERFACE
+    $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra -Wpedantic -Werror>)
+
+if(TEMPO_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(TEMPO_BUILD_EXAMPLES)
+    add_subdirectory(examples)
+endif()
+if(TEMPO_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+endif()

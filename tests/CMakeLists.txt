@@ -1,0 +1,96 @@
+find_package(doctest REQUIRED)
+include(doctest)  # doctestConfig.cmake puts its module directory on CMAKE_MODULE_PATH
+
+file(GLOB_RECURSE tempo_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+    ${PROJECT_SOURCE_DIR}/include/tempo/*.hpp)
+
+if(TEMPO_SINGLE_HEADER)
+    # Forwarding headers let a test include "tempo/<area>/x.hpp" and still get the amalgamation.
+    set(forward_dir ${CMAKE_CURRENT_BINARY_DIR}/single-forward)
+    foreach(header IN LISTS tempo_headers)
+        if(NOT header STREQUAL "tempo/tempo.hpp")
+            file(CONFIGURE OUTPUT ${forward_dir}/${header} CONTENT "#include <tempo/tempo.hpp>\n")
+        endif()
+    endforeach()
+    add_library(tempo_single INTERFACE)
+    target_compile_features(tempo_single INTERFACE cxx_std_20)
+    target_include_directories(tempo_single INTERFACE ${PROJECT_SOURCE_DIR}/single_include ${forward_dir})
+    target_link_libraries(tempo_single INTERFACE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
+    set(tempo_under_test tempo_single)
+else()
+    set(tempo_under_test tempo::tempo)
+endif()
+
+# DESIGN.md §6: the KIT Bimanual Actions data sits beside the project root when present.
+cmake_path(SET tempo_bimacs_default NORMALIZE ${PROJECT_SOURCE_DIR}/../shared/data/bimacs)
+set(TEMPO_BIMACS_DIR ${tempo_bimacs_default} CACHE PATH "KIT Bimanual Actions data for the tests")
+
+file(GLOB tempo_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit-*.cpp)
+add_executable(tempo_unit_tests main.cpp ${tempo_unit_sources})
+target_link_libraries(tempo_unit_tests PRIVATE ${tempo_under_test} doctest::doctest tempo_warnings)
+target_compile_definitions(tempo_unit_tests PRIVATE TEMPO_BIMACS_DIR="${TEMPO_BIMACS_DIR}")
+doctest_discover_tests(tempo_unit_tests TEST_PREFIX "unit/")
+
+if(TEMPO_UNIT_TESTS_ONLY)
+    return()
+endif()
+
+# Compiling is the test: a failed static_assert breaks the default build.
+file(GLOB tempo_static_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp)
+if(tempo_static_sources)
+    add_library(tempo_static_tests OBJECT ${tempo_static_sources})
+    target_link_libraries(tempo_static_tests PRIVATE ${tempo_under_test} tempo_warnings)
+endif()
+
+# Each header, included twice on its own, must compile warning-free: it includes what it uses
+# and is guarded against double inclusion.
+foreach(header IN LISTS tempo_headers)
+    set(source ${CMAKE_CURRENT_BINARY_DIR}/header-check/${header}.cpp)
+    file(CONFIGURE OUTPUT ${source} CONTENT "#include \"${header}\"\n#include \"${header}\"\n")
+    list(APPEND tempo_header_check_sources ${source})
+endforeach()
+add_library(tempo_header_check OBJECT ${tempo_header_check_sources})
+target_link_libraries(tempo_header_check PRIVATE tempo::tempo tempo_warnings)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME single_header_fresh
+    COMMAND ${Python3_EXECUTABLE} tools/amalgamate --check
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Consumer checks: tiny outside projects under consumer/ configured, built and run with this
+# build's compiler, generator and configuration.
+set(tempo_consumer_prefix ${PROJECT_BINARY_DIR}/consumer-prefix)
+add_test(NAME consumer/install
+    COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${PROJECT_BINARY_DIR} -D PREFIX=${tempo_consumer_prefix}
+            -D CONFIG=$<CONFIG> -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install.cmake)
+set_tests_properties(consumer/install PROPERTIES FIXTURES_SETUP tempo_installed)
+
+foreach(consumer IN ITEMS find_package add_subdirectory single_header)
+    add_test(NAME consumer/${consumer}
+        COMMAND ${CMAKE_COMMAND}
+            -D SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer/${consumer}
+            -D BINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/${consumer}
+            -D GENERATOR=${CMAKE_GENERATOR}
+            -D MAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+            -D CXX_COMPILER=${CMAKE_CXX_COMPILER}
+            -D CONFIG=$<CONFIG>
+            -D PREFIX=${tempo_consumer_prefix}
+            -D TEMPO_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -D TEMPO_VERSION=${PROJECT_VERSION}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+endforeach()
+set_tests_properties(consumer/find_package PROPERTIES FIXTURES_REQUIRED tempo_installed)
+
+# g++ builds everything; clang bounds constant evaluation more tightly, so the compile-time
+# tables and the static suites are also checked with clang when the machine has it.
+find_program(TEMPO_CLANGXX clang++)
+if(TEMPO_CLANGXX)
+    set(clang_umbrella ${CMAKE_CURRENT_BINARY_DIR}/clang-check/umbrella.cpp)
+    file(CONFIGURE OUTPUT ${clang_umbrella} CONTENT "#include \"tempo/tempo.hpp\"\n")
+    set(clang_includes "$<TARGET_PROPERTY:tempo::tempo,INTERFACE_INCLUDE_DIRECTORIES>")
+    add_test(NAME static_clang
+        COMMAND ${TEMPO_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+            "-I$<JOIN:${clang_includes},;-I>"
+            ${clang_umbrella} ${tempo_static_sources}
+        COMMAND_EXPAND_LISTS)
+endif()
