@@ -6,6 +6,8 @@
 #include "tempo/core/format.hpp"
 
 #include "tempo/timing/interval.hpp"
+#include "tempo/timing/region.hpp"
+#include "tempo/timing/timing_space.hpp"
 
 #include "tempo/allen/algebra_concepts.hpp"
 #include "tempo/allen/composition_table.hpp"

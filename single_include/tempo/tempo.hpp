@@ -106,6 +106,584 @@ inline void check_interval(const interval& span, std::string_view what) {
 
 } // namespace tempo
 // end file tempo/timing/interval.hpp
+// begin file tempo/timing/region.hpp
+// Allen relations as regions of the timing space T³. With the first action's midpoint at 0,
+// every endpoint difference is linear in τ³ = (λa, λb, ω), so a relation is a polyhedral cone
+// cut by λ > 0: a volume, a plane or (for `=`) a line. For optimisation the strict
+// inequalities are closed with a margin δ and lengths bounded below by a minimum length.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+#include <Eigen/Core>
+
+// begin file tempo/allen/relation.hpp
+// The 13 basic relations of Allen's interval algebra, numbered as in DESIGN.md so that the
+// converse of index i is 12 - i, with their names and their endpoint semantics (the sign
+// pattern of the four keypoint differences). Pure constexpr data; must never allocate except
+// when formatting an error.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+// begin file tempo/allen/relation_set.hpp
+// A set of basic relations of a qualitative algebra, stored as a bitset: bit i holds the
+// relation with index i. Everything is constexpr and branch-light because relation sets are
+// the currency of the search's inner loop; this header must never allocate.
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+#include <iterator>
+#include <ostream>
+#include <type_traits>
+
+namespace tempo {
+
+namespace detail {
+
+template <std::size_t Count>
+using relation_bits_t = std::conditional_t<
+    (Count <= 8), std::uint8_t,
+    std::conditional_t<(Count <= 16), std::uint16_t,
+                       std::conditional_t<(Count <= 32), std::uint32_t, std::uint64_t>>>;
+
+/// Reverses the lowest `Count` bits of `bits`. Both algebras tempo ships number their
+/// relations so that the converse of index i is Count - 1 - i, which makes the converse of a
+/// set a bit reversal.
+template <std::size_t Count, class Bits>
+[[nodiscard]] constexpr Bits reverse_low_bits(Bits bits) noexcept {
+    std::uint64_t value = bits;
+    value = ((value >> 1) & 0x5555555555555555ULL) | ((value & 0x5555555555555555ULL) << 1);
+    value = ((value >> 2) & 0x3333333333333333ULL) | ((value & 0x3333333333333333ULL) << 2);
+    value = ((value >> 4) & 0x0F0F0F0F0F0F0F0FULL) | ((value & 0x0F0F0F0F0F0F0F0FULL) << 4);
+    value = ((value >> 8) & 0x00FF00FF00FF00FFULL) | ((value & 0x00FF00FF00FF00FFULL) << 8);
+    value = ((value >> 16) & 0x0000FFFF0000FFFFULL) | ((value & 0x0000FFFF0000FFFFULL) << 16);
+    value = (value >> 32) | (value << 32);
+    return static_cast<Bits>(value >> (64 - Count));
+}
+
+} // namespace detail
+
+/// A subset of the `Count` basic relations of type `Relation` (an enum numbered 0..Count-1).
+template <class Relation, std::size_t Count>
+    requires std::is_enum_v<Relation> && (Count >= 1 && Count <= 64)
+class basic_relation_set {
+public:
+    using relation_type = Relation;
+    using bits_type = detail::relation_bits_t<Count>;
+
+    static constexpr std::size_t capacity = Count;
+    static constexpr bits_type all_bits =
+        Count == 64 ? static_cast<bits_type>(~std::uint64_t{0})
+                    : static_cast<bits_type>((std::uint64_t{1} << Count) - 1);
+
+    /// Iterates over the members in increasing index order.
+    class iterator {
+    public:
+        using iterator_category = std::forward_iterator_tag;
+        using value_type = Relation;
+        using difference_type = std::ptrdiff_t;
+        using reference = Relation;
+        using pointer = void;
+
+        constexpr iterator() noexcept = default;
+        constexpr explicit iterator(bits_type remaining) noexcept : remaining_(remaining) {}
+
+        [[nodiscard]] constexpr Relation operator*() const noexcept {
+            return static_cast<Relation>(std::countr_zero(remaining_));
+        }
+        constexpr iterator& operator++() noexcept {
+            remaining_ = static_cast<bits_type>(remaining_ & (remaining_ - 1));
+            return *this;
+        }
+        constexpr iterator operator++(int) noexcept {
+            iterator before = *this;
+            ++*this;
+            return before;
+        }
+        friend constexpr bool operator==(iterator, iterator) noexcept = default;
+
+    private:
+        bits_type remaining_{};
+    };
+
+    constexpr basic_relation_set() noexcept = default;
+
+    constexpr basic_relation_set(std::initializer_list<Relation> members) noexcept {
+        for (const Relation member : members) {
+            insert(member);
+        }
+    }
+
+    /// The set whose members are the set bits of `bits`; bits beyond `Count` are ignored.
+    [[nodiscard]] static constexpr basic_relation_set from_bits(bits_type bits) noexcept {
+        basic_relation_set set;
+        set.bits_ = static_cast<bits_type>(bits & all_bits);
+        return set;
+    }
+    [[nodiscard]] static constexpr basic_relation_set universe() noexcept {
+        return from_bits(all_bits);
+    }
+    [[nodiscard]] static constexpr basic_relation_set empty_set() noexcept { return {}; }
+
+    [[nodiscard]] constexpr bits_type bits() const noexcept { return bits_; }
+    [[nodiscard]] constexpr bool contains(Relation member) const noexcept {
+        return (bits_ >> index_of(member)) & 1U;
+    }
+    [[nodiscard]] constexpr bool empty() const noexcept { return bits_ == 0; }
+    [[nodiscard]] constexpr bool is_universe() const noexcept { return bits_ == all_bits; }
+    [[nodiscard]] constexpr std::size_t size() const noexcept {
+        return static_cast<std::size_t>(std::popcount(bits_));
+    }
+    [[nodiscard]] constexpr bool is_singleton() const noexcept { return std::has_single_bit(bits_); }
+    /// The member with the smallest index; the set must not be empty.
+    [[nodiscard]] constexpr Relation front() const noexcept {
+        return static_cast<Relation>(std::countr_zero(bits_));
+    }
+    [[nodiscard]] constexpr bool is_subset_of(basic_relation_set other) const noexcept {
+        return (bits_ & ~other.bits_) == 0;
+    }
+
+    constexpr basic_relation_set& insert(Relation member) noexcept {
+        bits_ = static_cast<bits_type>(bits_ | bit_of(member));
+        return *this;
+    }
+    constexpr basic_relation_set& erase(Relation member) noexcept {
+        bits_ = static_cast<bits_type>(bits_ & ~bit_of(member));
+        return *this;
+    }
+
+    [[nodiscard]] constexpr iterator begin() const noexcept { return iterator(bits_); }
+    [[nodiscard]] constexpr iterator end() const noexcept { return iterator(0); }
+
+    constexpr basic_relation_set& operator|=(basic_relation_set other) noexcept {
+        bits_ = static_cast<bits_type>(bits_ | other.bits_);
+        return *this;
+    }
+    constexpr basic_relation_set& operator&=(basic_relation_set other) noexcept {
+        bits_ = static_cast<bits_type>(bits_ & other.bits_);
+        return *this;
+    }
+    constexpr basic_relation_set& operator^=(basic_relation_set other) noexcept {
+        bits_ = static_cast<bits_type>(bits_ ^ other.bits_);
+        return *this;
+    }
+    constexpr basic_relation_set& operator-=(basic_relation_set other) noexcept {
+        bits_ = static_cast<bits_type>(bits_ & ~other.bits_);
+        return *this;
+    }
+
+    [[nodiscard]] friend constexpr basic_relation_set operator|(basic_relation_set lhs,
+                                                                basic_relation_set rhs) noexcept {
+        return lhs |= rhs;
+    }
+    [[nodiscard]] friend constexpr basic_relation_set operator&(basic_relation_set lhs,
+                                                                basic_relation_set rhs) noexcept {
+        return lhs &= rhs;
+    }
+    [[nodiscard]] friend constexpr basic_relation_set operator^(basic_relation_set lhs,
+                                                                basic_relation_set rhs) noexcept {
+        return lhs ^= rhs;
+    }
+    [[nodiscard]] friend constexpr basic_relation_set operator-(basic_relation_set lhs,
+                                                                basic_relation_set rhs) noexcept {
+        return lhs -= rhs;
+    }
+    /// The complement within the universe of `Count` relations.
+    [[nodiscard]] friend constexpr basic_relation_set operator~(basic_relation_set set) noexcept {
+        return from_bits(static_cast<bits_type>(~set.bits_));
+    }
+    friend constexpr bool operator==(basic_relation_set, basic_relation_set) noexcept = default;
+
+    /// Streams as "{<, m, o}" using the short names found for Relation by argument-dependent
+    /// lookup of `short_name`.
+    friend std::ostream& operator<<(std::ostream& out, basic_relation_set set) {
+        out << '{';
+        const char* separator = "";
+        for (const Relation member : set) {
+            out << separator << short_name(member);
+            separator = ", ";
+        }
+        return out << '}';
+    }
+
+private:
+    [[nodiscard]] static constexpr unsigned index_of(Relation member) noexcept {
+        return static_cast<unsigned>(member);
+    }
+    [[nodiscard]] static constexpr bits_type bit_of(Relation member) noexcept {
+        return static_cast<bits_type>(bits_type{1} << index_of(member));
+    }
+
+    bits_type bits_{};
+};
+
+} // namespace tempo
+// end file tempo/allen/relation_set.hpp
+
+namespace tempo::allen {
+
+/// How interval a relates to interval b.
+enum class relation : std::uint8_t {
+    before,        ///< `<`  a⁺ < b⁻
+    meets,         ///< `m`  a⁺ = b⁻
+    overlaps,      ///< `o`  a⁻ < b⁻ < a⁺ < b⁺
+    finished_by,   ///< `fi` a⁻ < b⁻, a⁺ = b⁺
+    contains,      ///< `di` a⁻ < b⁻, b⁺ < a⁺
+    started_by,    ///< `si` a⁻ = b⁻, b⁺ < a⁺
+    equals,        ///< `=`  a⁻ = b⁻, a⁺ = b⁺
+    starts,        ///< `s`  a⁻ = b⁻, a⁺ < b⁺
+    during,        ///< `d`  b⁻ < a⁻, a⁺ < b⁺
+    finishes,      ///< `f`  b⁻ < a⁻, a⁺ = b⁺
+    overlapped_by, ///< `oi` b⁻ < a⁻ < b⁺ < a⁺
+    met_by,        ///< `mi` a⁻ = b⁺
+    after,         ///< `>`  b⁺ < a⁻
+};
+
+inline constexpr std::size_t relation_count = 13;
+
+using relation_set = basic_relation_set<relation, relation_count>;
+
+inline constexpr std::array<relation, relation_count> all_relations = {
+    relation::before,   relation::meets,         relation::overlaps, relation::finished_by,
+    relation::contains, relation::started_by,    relation::equals,   relation::starts,
+    relation::during,   relation::finishes,      relation::overlapped_by,
+    relation::met_by,   relation::after,
+};
+
+[[nodiscard]] constexpr std::size_t index(relation r) noexcept {
+    return static_cast<std::size_t>(r);
+}
+
+[[nodiscard]] constexpr relation converse(relation r) noexcept {
+    return static_cast<relation>(relation_count - 1 - index(r));
+}
+
+inline constexpr std::array<std::string_view, relation_count> short_names = {
+    "<", "m", "o", "fi", "di", "si", "=", "s", "d", "f", "oi", "mi", ">"};
+
+inline constexpr std::array<std::string_view, relation_count> long_names = {
+    "before", "meets",  "overlaps", "finished-by", "contains",      "started-by", "equals",
+    "starts", "during", "finishes", "overlapped-by", "met-by",      "after"};
+
+[[nodiscard]] constexpr std::string_view short_name(relation r) noexcept {
+    return short_names[index(r)];
+}
+[[nodiscard]] constexpr std::string_view long_name(relation r) noexcept {
+    return long_names[index(r)];
+}
+
+/// The relation named `name` by its short ("oi") or long ("overlapped-by") name; long names
+/// also accept '_' for '-' ("overlapped_by"). Empty when nothing matches.
+[[nodiscard]] constexpr std::optional<relation> find_relation(std::string_view name) noexcept {
+    for (const relation r : all_relations) {
+        if (name == short_name(r) || name == long_name(r)) {
+            return r;
+        }
+        const std::string_view spelled = long_name(r);
+        if (name.size() == spelled.size()) {
+            bool same = true;
+            for (std::size_t at = 0; at < name.size() && same; ++at) {
+                same = name[at] == spelled[at] || (spelled[at] == '-' && name[at] == '_');
+            }
+            if (same) {
+                return r;
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+/// Like find_relation, but raises input_error naming the unknown text and the valid names.
+[[nodiscard]] inline relation parse_relation(std::string_view name) {
+    if (const std::optional<relation> found = find_relation(name)) {
+        return *found;
+    }
+    std::string known;
+    for (const relation r : all_relations) {
+        known += known.empty() ? "" : ", ";
+        known += short_name(r);
+    }
+    throw input_error("unknown Allen relation \"" + std::string(name) +
+                      "\": expected one of " + known + " or their long names");
+}
+
+inline std::ostream& operator<<(std::ostream& out, relation r) { return out << short_name(r); }
+
+/// Sign of one keypoint difference.
+enum class sign : std::uint8_t { less, equal, greater };
+
+/// The signs of (a⁻ − b⁻, a⁻ − b⁺, a⁺ − b⁻, a⁺ − b⁺) that define a relation.
+using sign_pattern = std::array<sign, 4>;
+
+/// Each relation's defining sign pattern (DESIGN.md §3); 13 of the 81 patterns occur.
+[[nodiscard]] constexpr sign_pattern pattern_of(relation r) noexcept {
+    constexpr sign lt = sign::less;
+    constexpr sign eq = sign::equal;
+    constexpr sign gt = sign::greater;
+    constexpr std::array<sign_pattern, relation_count> patterns = {{
+        {lt, lt, lt, lt}, // <
+        {lt, lt, eq, lt}, // m
+        {lt, lt, gt, lt}, // o
+        {lt, lt, gt, eq}, // fi
+        {lt, lt, gt, gt}, // di
+        {eq, lt, gt, gt}, // si
+        {eq, lt, gt, eq}, // =
+        {eq, lt, gt, lt}, // s
+        {gt, lt, gt, lt}, // d
+        {gt, lt, gt, eq}, // f
+        {gt, lt, gt, gt}, // oi
+        {gt, eq, gt, gt}, // mi
+        {gt, gt, gt, gt}, // >
+    }};
+    return patterns[index(r)];
+}
+
+namespace detail {
+
+[[nodiscard]] constexpr std::size_t pattern_code(sign_pattern pattern) noexcept {
+    std::size_t code = 0;
+    for (const sign s : pattern) {
+        code = code * 3 + static_cast<std::size_t>(s);
+    }
+    return code;
+}
+
+/// For each of the 81 pattern codes, 1 + the index of its relation, or 0 when unrealisable.
+inline constexpr std::array<std::uint8_t, 81> relation_by_pattern = [] {
+    std::array<std::uint8_t, 81> table{};
+    for (const relation r : all_relations) {
+        table[pattern_code(pattern_of(r))] = static_cast<std::uint8_t>(index(r) + 1);
+    }
+    return table;
+}();
+
+} // namespace detail
+
+/// The relation with sign pattern `pattern`, or empty when no pair of intervals has it.
+[[nodiscard]] constexpr std::optional<relation> relation_with_pattern(sign_pattern pattern) noexcept {
+    const std::uint8_t entry = detail::relation_by_pattern[detail::pattern_code(pattern)];
+    if (entry == 0) {
+        return std::nullopt;
+    }
+    return static_cast<relation>(entry - 1);
+}
+
+template <class T>
+[[nodiscard]] constexpr sign sign_of_difference(T left, T right) noexcept {
+    return left < right ? sign::less : (right < left ? sign::greater : sign::equal);
+}
+
+/// The exact relation of [a_start, a_end] to [b_start, b_end]; both must have end > start.
+template <class T>
+[[nodiscard]] constexpr relation exact_relation(T a_start, T a_end, T b_start, T b_end) noexcept {
+    return *relation_with_pattern({sign_of_difference(a_start, b_start),
+                                   sign_of_difference(a_start, b_end),
+                                   sign_of_difference(a_end, b_start),
+                                   sign_of_difference(a_end, b_end)});
+}
+
+} // namespace tempo::allen
+// end file tempo/allen/relation.hpp
+// begin file tempo/timing/timing_space.hpp
+// The timing of a pair of actions in the 4-D space of endpoints (τ⁴) and in the 3-D space
+// T³ = T⁴ / uniform shifts (τ³ = (|a|/√2, |b|/√2, ω)), in which the learned timing models
+// live. The scaling makes Euclidean distance in T³ equal the shift-minimised distance in
+// T⁴. Fixed-size Eigen values only; never allocates.
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+/// (a⁻, a⁺, b⁻, b⁺).
+using timing4 = Eigen::Vector4d;
+
+/// (λa, λb, ω) = (|a|/√2, |b|/√2, midpoint of b − midpoint of a).
+using timing3 = Eigen::Vector3d;
+
+namespace detail {
+inline constexpr double sqrt_half = std::numbers::sqrt2 / 2.0;
+} // namespace detail
+
+[[nodiscard]] inline timing4 to_timing4(const interval& a, const interval& b) noexcept {
+    return {a.start, a.end, b.start, b.end};
+}
+
+[[nodiscard]] inline timing3 to_timing3(const Eigen::Ref<const timing4>& tau) noexcept {
+    return {(tau[1] - tau[0]) * detail::sqrt_half, (tau[3] - tau[2]) * detail::sqrt_half,
+            0.5 * (tau[2] + tau[3]) - 0.5 * (tau[0] + tau[1])};
+}
+
+[[nodiscard]] inline timing3 to_timing3(const interval& a, const interval& b) noexcept {
+    return to_timing3(to_timing4(a, b));
+}
+
+/// The τ⁴ with timing τ³ whose first action's midpoint lies at `anchor` (the shift T³ forgets).
+[[nodiscard]] inline timing4 to_timing4(const Eigen::Ref<const timing3>& tau,
+                                        double anchor = 0.0) noexcept {
+    const double half_a = tau[0] * detail::sqrt_half;
+    const double half_b = tau[1] * detail::sqrt_half;
+    const double b_mid = anchor + tau[2];
+    return {anchor - half_a, anchor + half_a, b_mid - half_b, b_mid + half_b};
+}
+
+/// The two intervals of τ³ with the first action's midpoint at `anchor`.
+struct interval_pair {
+    interval a;
+    interval b;
+};
+[[nodiscard]] inline interval_pair to_intervals(const Eigen::Ref<const timing3>& tau,
+                                                double anchor = 0.0) noexcept {
+    const timing4 ends = to_timing4(tau, anchor);
+    return {{ends[0], ends[1]}, {ends[2], ends[3]}};
+}
+
+/// d(τ₁, τ₂) = ‖τ³₁ − τ³₂‖.
+[[nodiscard]] inline double distance(const Eigen::Ref<const timing3>& first,
+                                     const Eigen::Ref<const timing3>& second) noexcept {
+    return (first - second).norm();
+}
+
+/// min over s of ‖τ⁴₁ − (τ⁴₂ + s·1)‖: the best shift is the mean difference.
+[[nodiscard]] inline double shift_invariant_distance(const Eigen::Ref<const timing4>& first,
+                                                     const Eigen::Ref<const timing4>& second) noexcept {
+    const timing4 difference = first - second;
+    return (difference.array() - difference.mean()).matrix().norm();
+}
+
+} // namespace tempo
+// end file tempo/timing/timing_space.hpp
+
+namespace tempo {
+
+/// The linear description of one relation's region: equalities E τ = e, inequalities
+/// A τ ≤ b. Every inequality comes from a strict comparison (an endpoint order or λ > 0), so
+/// with a zero margin (or minimum length) `contains` tests the open relation, not its closure.
+struct region {
+    using row_matrix = Eigen::Matrix<double, Eigen::Dynamic, 3>;
+
+    allen::relation relation = allen::relation::equals;
+    double margin = 0.0;
+    double min_length = 0.0;
+    row_matrix equality_matrix;
+    Eigen::VectorXd equality_rhs;
+    row_matrix inequality_matrix;
+    Eigen::VectorXd inequality_rhs;
+
+    /// 3 for volumes, 2 for planes, 1 for the line of `=`.
+    [[nodiscard]] int dimension() const noexcept {
+        return 3 - static_cast<int>(equality_matrix.rows());
+    }
+
+    /// Whether τ lies in the region, each row checked to within `tolerance`. A row whose bound
+    /// is zero (margin 0, or minimum length 0) must hold with room to spare: A τ < b − tolerance.
+    [[nodiscard]] bool contains(const Eigen::Ref<const timing3>& tau,
+                                double tolerance = 1e-9) const {
+        if (equality_matrix.rows() > 0 &&
+            ((equality_matrix * tau - equality_rhs).array().abs() > tolerance).any()) {
+            return false;
+        }
+        const Eigen::VectorXd slack = inequality_rhs - inequality_matrix * tau;
+        for (Eigen::Index row = 0; row < slack.size(); ++row) {
+            const bool is_length_row = row >= slack.size() - 2;
+            const bool open = is_length_row ? min_length == 0.0 : margin == 0.0;
+            if (open ? !(slack[row] > tolerance) : !(slack[row] >= -tolerance)) {
+                return false;
+            }
+        }
+        return true;
+    }
+};
+
+namespace detail {
+
+/// Coefficients of the keypoint differences (a⁻−b⁻, a⁻−b⁺, a⁺−b⁻, a⁺−b⁺) in (λa, λb, ω),
+/// from a⁻ = −λa/√2, a⁺ = λa/√2, b⁻ = ω − λb/√2, b⁺ = ω + λb/√2.
+inline const std::array<Eigen::RowVector3d, 4>& keypoint_rows() {
+    static const std::array<Eigen::RowVector3d, 4> rows = {
+        Eigen::RowVector3d(-sqrt_half, sqrt_half, -1.0),
+        Eigen::RowVector3d(-sqrt_half, -sqrt_half, -1.0),
+        Eigen::RowVector3d(sqrt_half, sqrt_half, -1.0),
+        Eigen::RowVector3d(sqrt_half, -sqrt_half, -1.0),
+    };
+    return rows;
+}
+
+inline void check_region_parameter(double value, const char* name, allen::relation r) {
+    if (!std::isfinite(value) || value < 0.0) {
+        throw input_error(std::string("region_of(") + std::string(allen::short_name(r)) + "): " +
+                          name + " = " + format_number(value) +
+                          " is invalid: it must be finite and non-negative");
+    }
+}
+
+} // namespace detail
+
+/// The region of T³ where the first action relates to the second by `r`; strict orders hold
+/// with margin `margin` (x < y becomes x + margin ≤ y) and both lengths are ≥ `min_length`.
+/// Inequality rows 0..3 are the strict keypoint comparisons in keypoint order (only those
+/// the pattern makes strict), the last two the lengths of a and b.
+[[nodiscard]] inline region region_of(allen::relation r, double margin = 0.0,
+                                      double min_length = 0.0) {
+    detail::check_region_parameter(margin, "margin", r);
+    detail::check_region_parameter(min_length, "min_length", r);
+    const allen::sign_pattern pattern = allen::pattern_of(r);
+    region result;
+    result.relation = r;
+    result.margin = margin;
+    result.min_length = min_length;
+
+    std::size_t equalities = 0;
+    for (const allen::sign s : pattern) {
+        equalities += s == allen::sign::equal ? 1 : 0;
+    }
+    result.equality_matrix.resize(static_cast<Eigen::Index>(equalities), 3);
+    result.equality_rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(equalities));
+    const auto inequalities = static_cast<Eigen::Index>(6 - equalities);
+    result.inequality_matrix.resize(inequalities, 3);
+    result.inequality_rhs.resize(inequalities);
+
+    Eigen::Index equality_row = 0;
+    Eigen::Index inequality_row = 0;
+    for (std::size_t at = 0; at < pattern.size(); ++at) {
+        const Eigen::RowVector3d& difference = detail::keypoint_rows()[at];
+        switch (pattern[at]) {
+        case allen::sign::equal:
+            result.equality_matrix.row(equality_row++) = difference;
+            break;
+        case allen::sign::less:
+            result.inequality_matrix.row(inequality_row) = difference;
+            result.inequality_rhs[inequality_row++] = -margin;
+            break;
+        case allen::sign::greater:
+            result.inequality_matrix.row(inequality_row) = -difference;
+            result.inequality_rhs[inequality_row++] = -margin;
+            break;
+        }
+    }
+    // |a| = √2 λa ≥ min_length.
+    result.inequality_matrix.row(inequality_row) = Eigen::RowVector3d(-1.0, 0.0, 0.0);
+    result.inequality_rhs[inequality_row++] = -min_length * detail::sqrt_half;
+    result.inequality_matrix.row(inequality_row) = Eigen::RowVector3d(0.0, -1.0, 0.0);
+    result.inequality_rhs[inequality_row] = -min_length * detail::sqrt_half;
+    return result;
+}
+
+} // namespace tempo
+// end file tempo/timing/region.hpp
 
 // begin file tempo/allen/algebra_concepts.hpp
 // The concepts generic code over qualitative algebras is written against: a relation-set
@@ -568,381 +1146,6 @@ path_consistency_result enforce_path_consistency(constraint_network<Algebra>& ne
 #include <array>
 #include <cstddef>
 
-// begin file tempo/allen/relation.hpp
-// The 13 basic relations of Allen's interval algebra, numbered as in DESIGN.md so that the
-// converse of index i is 12 - i, with their names and their endpoint semantics (the sign
-// pattern of the four keypoint differences). Pure constexpr data; must never allocate except
-// when formatting an error.
-
-#include <array>
-#include <cstddef>
-#include <cstdint>
-#include <optional>
-#include <ostream>
-#include <string>
-#include <string_view>
-
-// begin file tempo/allen/relation_set.hpp
-// A set of basic relations of a qualitative algebra, stored as a bitset: bit i holds the
-// relation with index i. Everything is constexpr and branch-light because relation sets are
-// the currency of the search's inner loop; this header must never allocate.
-
-#include <bit>
-#include <cstddef>
-#include <cstdint>
-#include <initializer_list>
-#include <iterator>
-#include <ostream>
-#include <type_traits>
-
-namespace tempo {
-
-namespace detail {
-
-template <std::size_t Count>
-using relation_bits_t = std::conditional_t<
-    (Count <= 8), std::uint8_t,
-    std::conditional_t<(Count <= 16), std::uint16_t,
-                       std::conditional_t<(Count <= 32), std::uint32_t, std::uint64_t>>>;
-
-/// Reverses the lowest `Count` bits of `bits`. Both algebras tempo ships number their
-/// relations so that the converse of index i is Count - 1 - i, which makes the converse of a
-/// set a bit reversal.
-template <std::size_t Count, class Bits>
-[[nodiscard]] constexpr Bits reverse_low_bits(Bits bits) noexcept {
-    std::uint64_t value = bits;
-    value = ((value >> 1) & 0x5555555555555555ULL) | ((value & 0x5555555555555555ULL) << 1);
-    value = ((value >> 2) & 0x3333333333333333ULL) | ((value & 0x3333333333333333ULL) << 2);
-    value = ((value >> 4) & 0x0F0F0F0F0F0F0F0FULL) | ((value & 0x0F0F0F0F0F0F0F0FULL) << 4);
-    value = ((value >> 8) & 0x00FF00FF00FF00FFULL) | ((value & 0x00FF00FF00FF00FFULL) << 8);
-    value = ((value >> 16) & 0x0000FFFF0000FFFFULL) | ((value & 0x0000FFFF0000FFFFULL) << 16);
-    value = (value >> 32) | (value << 32);
-    return static_cast<Bits>(value >> (64 - Count));
-}
-
-} // namespace detail
-
-/// A subset of the `Count` basic relations of type `Relation` (an enum numbered 0..Count-1).
-template <class Relation, std::size_t Count>
-    requires std::is_enum_v<Relation> && (Count >= 1 && Count <= 64)
-class basic_relation_set {
-public:
-    using relation_type = Relation;
-    using bits_type = detail::relation_bits_t<Count>;
-
-    static constexpr std::size_t capacity = Count;
-    static constexpr bits_type all_bits =
-        Count == 64 ? static_cast<bits_type>(~std::uint64_t{0})
-                    : static_cast<bits_type>((std::uint64_t{1} << Count) - 1);
-
-    /// Iterates over the members in increasing index order.
-    class iterator {
-    public:
-        using iterator_category = std::forward_iterator_tag;
-        using value_type = Relation;
-        using difference_type = std::ptrdiff_t;
-        using reference = Relation;
-        using pointer = void;
-
-        constexpr iterator() noexcept = default;
-        constexpr explicit iterator(bits_type remaining) noexcept : remaining_(remaining) {}
-
-        [[nodiscard]] constexpr Relation operator*() const noexcept {
-            return static_cast<Relation>(std::countr_zero(remaining_));
-        }
-        constexpr iterator& operator++() noexcept {
-            remaining_ = static_cast<bits_type>(remaining_ & (remaining_ - 1));
-            return *this;
-        }
-        constexpr iterator operator++(int) noexcept {
-            iterator before = *this;
-            ++*this;
-            return before;
-        }
-        friend constexpr bool operator==(iterator, iterator) noexcept = default;
-
-    private:
-        bits_type remaining_{};
-    };
-
-    constexpr basic_relation_set() noexcept = default;
-
-    constexpr basic_relation_set(std::initializer_list<Relation> members) noexcept {
-        for (const Relation member : members) {
-            insert(member);
-        }
-    }
-
-    /// The set whose members are the set bits of `bits`; bits beyond `Count` are ignored.
-    [[nodiscard]] static constexpr basic_relation_set from_bits(bits_type bits) noexcept {
-        basic_relation_set set;
-        set.bits_ = static_cast<bits_type>(bits & all_bits);
-        return set;
-    }
-    [[nodiscard]] static constexpr basic_relation_set universe() noexcept {
-        return from_bits(all_bits);
-    }
-    [[nodiscard]] static constexpr basic_relation_set empty_set() noexcept { return {}; }
-
-    [[nodiscard]] constexpr bits_type bits() const noexcept { return bits_; }
-    [[nodiscard]] constexpr bool contains(Relation member) const noexcept {
-        return (bits_ >> index_of(member)) & 1U;
-    }
-    [[nodiscard]] constexpr bool empty() const noexcept { return bits_ == 0; }
-    [[nodiscard]] constexpr bool is_universe() const noexcept { return bits_ == all_bits; }
-    [[nodiscard]] constexpr std::size_t size() const noexcept {
-        return static_cast<std::size_t>(std::popcount(bits_));
-    }
-    [[nodiscard]] constexpr bool is_singleton() const noexcept { return std::has_single_bit(bits_); }
-    /// The member with the smallest index; the set must not be empty.
-    [[nodiscard]] constexpr Relation front() const noexcept {
-        return static_cast<Relation>(std::countr_zero(bits_));
-    }
-    [[nodiscard]] constexpr bool is_subset_of(basic_relation_set other) const noexcept {
-        return (bits_ & ~other.bits_) == 0;
-    }
-
-    constexpr basic_relation_set& insert(Relation member) noexcept {
-        bits_ = static_cast<bits_type>(bits_ | bit_of(member));
-        return *this;
-    }
-    constexpr basic_relation_set& erase(Relation member) noexcept {
-        bits_ = static_cast<bits_type>(bits_ & ~bit_of(member));
-        return *this;
-    }
-
-    [[nodiscard]] constexpr iterator begin() const noexcept { return iterator(bits_); }
-    [[nodiscard]] constexpr iterator end() const noexcept { return iterator(0); }
-
-    constexpr basic_relation_set& operator|=(basic_relation_set other) noexcept {
-        bits_ = static_cast<bits_type>(bits_ | other.bits_);
-        return *this;
-    }
-    constexpr basic_relation_set& operator&=(basic_relation_set other) noexcept {
-        bits_ = static_cast<bits_type>(bits_ & other.bits_);
-        return *this;
-    }
-    constexpr basic_relation_set& operator^=(basic_relation_set other) noexcept {
-        bits_ = static_cast<bits_type>(bits_ ^ other.bits_);
-        return *this;
-    }
-    constexpr basic_relation_set& operator-=(basic_relation_set other) noexcept {
-        bits_ = static_cast<bits_type>(bits_ & ~other.bits_);
-        return *this;
-    }
-
-    [[nodiscard]] friend constexpr basic_relation_set operator|(basic_relation_set lhs,
-                                                                basic_relation_set rhs) noexcept {
-        return lhs |= rhs;
-    }
-    [[nodiscard]] friend constexpr basic_relation_set operator&(basic_relation_set lhs,
-                                                                basic_relation_set rhs) noexcept {
-        return lhs &= rhs;
-    }
-    [[nodiscard]] friend constexpr basic_relation_set operator^(basic_relation_set lhs,
-                                                                basic_relation_set rhs) noexcept {
-        return lhs ^= rhs;
-    }
-    [[nodiscard]] friend constexpr basic_relation_set operator-(basic_relation_set lhs,
-                                                                basic_relation_set rhs) noexcept {
-        return lhs -= rhs;
-    }
-    /// The complement within the universe of `Count` relations.
-    [[nodiscard]] friend constexpr basic_relation_set operator~(basic_relation_set set) noexcept {
-        return from_bits(static_cast<bits_type>(~set.bits_));
-    }
-    friend constexpr bool operator==(basic_relation_set, basic_relation_set) noexcept = default;
-
-    /// Streams as "{<, m, o}" using the short names found for Relation by argument-dependent
-    /// lookup of `short_name`.
-    friend std::ostream& operator<<(std::ostream& out, basic_relation_set set) {
-        out << '{';
-        const char* separator = "";
-        for (const Relation member : set) {
-            out << separator << short_name(member);
-            separator = ", ";
-        }
-        return out << '}';
-    }
-
-private:
-    [[nodiscard]] static constexpr unsigned index_of(Relation member) noexcept {
-        return static_cast<unsigned>(member);
-    }
-    [[nodiscard]] static constexpr bits_type bit_of(Relation member) noexcept {
-        return static_cast<bits_type>(bits_type{1} << index_of(member));
-    }
-
-    bits_type bits_{};
-};
-
-} // namespace tempo
-// end file tempo/allen/relation_set.hpp
-
-namespace tempo::allen {
-
-/// How interval a relates to interval b.
-enum class relation : std::uint8_t {
-    before,        ///< `<`  a⁺ < b⁻
-    meets,         ///< `m`  a⁺ = b⁻
-    overlaps,      ///< `o`  a⁻ < b⁻ < a⁺ < b⁺
-    finished_by,   ///< `fi` a⁻ < b⁻, a⁺ = b⁺
-    contains,      ///< `di` a⁻ < b⁻, b⁺ < a⁺
-    started_by,    ///< `si` a⁻ = b⁻, b⁺ < a⁺
-    equals,        ///< `=`  a⁻ = b⁻, a⁺ = b⁺
-    starts,        ///< `s`  a⁻ = b⁻, a⁺ < b⁺
-    during,        ///< `d`  b⁻ < a⁻, a⁺ < b⁺
-    finishes,      ///< `f`  b⁻ < a⁻, a⁺ = b⁺
-    overlapped_by, ///< `oi` b⁻ < a⁻ < b⁺ < a⁺
-    met_by,        ///< `mi` a⁻ = b⁺
-    after,         ///< `>`  b⁺ < a⁻
-};
-
-inline constexpr std::size_t relation_count = 13;
-
-using relation_set = basic_relation_set<relation, relation_count>;
-
-inline constexpr std::array<relation, relation_count> all_relations = {
-    relation::before,   relation::meets,         relation::overlaps, relation::finished_by,
-    relation::contains, relation::started_by,    relation::equals,   relation::starts,
-    relation::during,   relation::finishes,      relation::overlapped_by,
-    relation::met_by,   relation::after,
-};
-
-[[nodiscard]] constexpr std::size_t index(relation r) noexcept {
-    return static_cast<std::size_t>(r);
-}
-
-[[nodiscard]] constexpr relation converse(relation r) noexcept {
-    return static_cast<relation>(relation_count - 1 - index(r));
-}
-
-inline constexpr std::array<std::string_view, relation_count> short_names = {
-    "<", "m", "o", "fi", "di", "si", "=", "s", "d", "f", "oi", "mi", ">"};
-
-inline constexpr std::array<std::string_view, relation_count> long_names = {
-    "before", "meets",  "overlaps", "finished-by", "contains",      "started-by", "equals",
-    "starts", "during", "finishes", "overlapped-by", "met-by",      "after"};
-
-[[nodiscard]] constexpr std::string_view short_name(relation r) noexcept {
-    return short_names[index(r)];
-}
-[[nodiscard]] constexpr std::string_view long_name(relation r) noexcept {
-    return long_names[index(r)];
-}
-
-/// The relation named `name` by its short ("oi") or long ("overlapped-by") name; long names
-/// also accept '_' for '-' ("overlapped_by"). Empty when nothing matches.
-[[nodiscard]] constexpr std::optional<relation> find_relation(std::string_view name) noexcept {
-    for (const relation r : all_relations) {
-        if (name == short_name(r) || name == long_name(r)) {
-            return r;
-        }
-        const std::string_view spelled = long_name(r);
-        if (name.size() == spelled.size()) {
-            bool same = true;
-            for (std::size_t at = 0; at < name.size() && same; ++at) {
-                same = name[at] == spelled[at] || (spelled[at] == '-' && name[at] == '_');
-            }
-            if (same) {
-                return r;
-            }
-        }
-    }
-    return std::nullopt;
-}
-
-/// Like find_relation, but raises input_error naming the unknown text and the valid names.
-[[nodiscard]] inline relation parse_relation(std::string_view name) {
-    if (const std::optional<relation> found = find_relation(name)) {
-        return *found;
-    }
-    std::string known;
-    for (const relation r : all_relations) {
-        known += known.empty() ? "" : ", ";
-        known += short_name(r);
-    }
-    throw input_error("unknown Allen relation \"" + std::string(name) +
-                      "\": expected one of " + known + " or their long names");
-}
-
-inline std::ostream& operator<<(std::ostream& out, relation r) { return out << short_name(r); }
-
-/// Sign of one keypoint difference.
-enum class sign : std::uint8_t { less, equal, greater };
-
-/// The signs of (a⁻ − b⁻, a⁻ − b⁺, a⁺ − b⁻, a⁺ − b⁺) that define a relation.
-using sign_pattern = std::array<sign, 4>;
-
-/// Each relation's defining sign pattern (DESIGN.md §3); 13 of the 81 patterns occur.
-[[nodiscard]] constexpr sign_pattern pattern_of(relation r) noexcept {
-    constexpr sign lt = sign::less;
-    constexpr sign eq = sign::equal;
-    constexpr sign gt = sign::greater;
-    constexpr std::array<sign_pattern, relation_count> patterns = {{
-        {lt, lt, lt, lt}, // <
-        {lt, lt, eq, lt}, // m
-        {lt, lt, gt, lt}, // o
-        {lt, lt, gt, eq}, // fi
-        {lt, lt, gt, gt}, // di
-        {eq, lt, gt, gt}, // si
-        {eq, lt, gt, eq}, // =
-        {eq, lt, gt, lt}, // s
-        {gt, lt, gt, lt}, // d
-        {gt, lt, gt, eq}, // f
-        {gt, lt, gt, gt}, // oi
-        {gt, eq, gt, gt}, // mi
-        {gt, gt, gt, gt}, // >
-    }};
-    return patterns[index(r)];
-}
-
-namespace detail {
-
-[[nodiscard]] constexpr std::size_t pattern_code(sign_pattern pattern) noexcept {
-    std::size_t code = 0;
-    for (const sign s : pattern) {
-        code = code * 3 + static_cast<std::size_t>(s);
-    }
-    return code;
-}
-
-/// For each of the 81 pattern codes, 1 + the index of its relation, or 0 when unrealisable.
-inline constexpr std::array<std::uint8_t, 81> relation_by_pattern = [] {
-    std::array<std::uint8_t, 81> table{};
-    for (const relation r : all_relations) {
-        table[pattern_code(pattern_of(r))] = static_cast<std::uint8_t>(index(r) + 1);
-    }
-    return table;
-}();
-
-} // namespace detail
-
-/// The relation with sign pattern `pattern`, or empty when no pair of intervals has it.
-[[nodiscard]] constexpr std::optional<relation> relation_with_pattern(sign_pattern pattern) noexcept {
-    const std::uint8_t entry = detail::relation_by_pattern[detail::pattern_code(pattern)];
-    if (entry == 0) {
-        return std::nullopt;
-    }
-    return static_cast<relation>(entry - 1);
-}
-
-template <class T>
-[[nodiscard]] constexpr sign sign_of_difference(T left, T right) noexcept {
-    return left < right ? sign::less : (right < left ? sign::greater : sign::equal);
-}
-
-/// The exact relation of [a_start, a_end] to [b_start, b_end]; both must have end > start.
-template <class T>
-[[nodiscard]] constexpr relation exact_relation(T a_start, T a_end, T b_start, T b_end) noexcept {
-    return *relation_with_pattern({sign_of_difference(a_start, b_start),
-                                   sign_of_difference(a_start, b_end),
-                                   sign_of_difference(a_end, b_start),
-                                   sign_of_difference(a_end, b_end)});
-}
-
-} // namespace tempo::allen
-// end file tempo/allen/relation.hpp
 // begin file tempo/allen/tabled_algebra.hpp
 // A qualitative algebra whose composition is given by a compile-time table of its basic
 // relations: the shared implementation behind interval_algebra and point_algebra. Both
