@@ -18,3 +18,15 @@
 #include "tempo/allen/relation_of.hpp"
 #include "tempo/allen/relation_set.hpp"
 #include "tempo/allen/tabled_algebra.hpp"
+
+#include "tempo/qp/dual_active_set.hpp"
+#include "tempo/qp/givens.hpp"
+#include "tempo/qp/kkt.hpp"
+#include "tempo/qp/problem.hpp"
+#include "tempo/qp/qp_concepts.hpp"
+
+#include "tempo/stats/em.hpp"
+#include "tempo/stats/gaussian.hpp"
+#include "tempo/stats/gaussian_mixture.hpp"
+#include "tempo/stats/most_likely.hpp"
+#include "tempo/stats/stats_concepts.hpp"

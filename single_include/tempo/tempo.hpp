@@ -156,6 +156,21 @@ using relation_bits_t = std::conditional_t<
     std::conditional_t<(Count <= 16), std::uint16_t,
                        std::conditional_t<(Count <= 32), std::uint32_t, std::uint64_t>>>;
 
+/// std::popcount, but without a library call on targets built without the POPCNT
+/// instruction (x86-64's baseline): the search counts domain sizes at every node.
+template <class Bits>
+[[nodiscard]] constexpr std::size_t count_bits(Bits bits) noexcept {
+#if defined(__POPCNT__) || !(defined(__x86_64__) || defined(__i386__))
+    return static_cast<std::size_t>(std::popcount(bits));
+#else
+    std::uint64_t value = bits;
+    value = value - ((value >> 1) & 0x5555555555555555ULL);
+    value = (value & 0x3333333333333333ULL) + ((value >> 2) & 0x3333333333333333ULL);
+    value = (value + (value >> 4)) & 0x0F0F0F0F0F0F0F0FULL;
+    return static_cast<std::size_t>((value * 0x0101010101010101ULL) >> 56);
+#endif
+}
+
 /// Reverses the lowest `Count` bits of `bits`. Both algebras tempo ships number their
 /// relations so that the converse of index i is Count - 1 - i, which makes the converse of a
 /// set a bit reversal.
@@ -242,7 +257,7 @@ public:
     [[nodiscard]] constexpr bool empty() const noexcept { return bits_ == 0; }
     [[nodiscard]] constexpr bool is_universe() const noexcept { return bits_ == all_bits; }
     [[nodiscard]] constexpr std::size_t size() const noexcept {
-        return static_cast<std::size_t>(std::popcount(bits_));
+        return detail::count_bits(bits_);
     }
     [[nodiscard]] constexpr bool is_singleton() const noexcept { return std::has_single_bit(bits_); }
     /// The member with the smallest index; the set must not be empty.
@@ -1179,7 +1194,11 @@ struct tabled_algebra {
         return static_cast<relation>(Count - 1 - index(r));
     }
     [[nodiscard]] static constexpr relation_set converse(relation_set s) noexcept {
-        return relation_set::from_bits(reverse_low_bits<Count>(s.bits()));
+        if constexpr (Count <= converse_table_limit) {
+            return relation_set::from_bits(converse_table[s.bits()]);
+        } else {
+            return relation_set::from_bits(reverse_low_bits<Count>(s.bits()));
+        }
     }
     [[nodiscard]] static constexpr relation_set compose(relation r1, relation r2) noexcept {
         return relation_set::from_bits(Composition.basic(index(r1), index(r2)));
@@ -1196,6 +1215,19 @@ struct tabled_algebra {
     }
 
 private:
+    using bits_type = typename relation_set::bits_type;
+
+    // The converse of a set is on the search's hot path; up to 2^13 sets (16 KiB for Allen)
+    // a table beats reversing bits.
+    static constexpr std::size_t converse_table_limit = 13;
+    static constexpr auto converse_table = [] {
+        std::array<bits_type, (std::size_t{1} << (Count <= converse_table_limit ? Count : 1))> table{};
+        for (std::size_t bits = 0; bits < table.size(); ++bits) {
+            table[bits] = reverse_low_bits<Count>(static_cast<bits_type>(bits));
+        }
+        return table;
+    }();
+
     [[nodiscard]] static constexpr std::size_t index(relation r) noexcept {
         return static_cast<std::size_t>(r);
     }
@@ -1475,6 +1507,2785 @@ namespace tempo::allen {
 
 } // namespace tempo::allen
 // end file tempo/allen/relation_of.hpp
+
+// begin file tempo/qp/dual_active_set.hpp
+// The dual active-set method of Goldfarb and Idnani (1983, "A numerically stable dual method
+// for solving strictly convex quadratic programs", Math. Programming 27) for dense strictly
+// convex QPs. It starts from the unconstrained minimiser -G^-1 g, which is dual feasible,
+// and adds violated constraints one at a time, dropping active ones whose multiplier would
+// turn negative, so every iterate is optimal for the constraints it holds active and the
+// dual objective never decreases. It must never report optimal for a point that violates a
+// constraint beyond its tolerance, and never allocates inside its iteration loop: the
+// workspace is sized once per solve and kept between solves.
+//
+// State, with L the Cholesky factor of G = L L' and N the matrix whose q columns are the
+// normals of the active constraints (written n'x >= b0, so an inequality a'x <= b has
+// normal -a):
+//   J = L^-T Q and the upper-triangular q x q R with  J' N = [R; 0],
+// i.e. Q R is a QR factorisation of L^-1 N. The first q columns J1 of J span the active
+// normals in the metric of G^-1, the others J2 the directions that keep them satisfied.
+// Adding or dropping a constraint updates J and R by Givens rotations on column pairs of J,
+// never by refactorising, which is what makes the method stable (the paper's section 4).
+//
+// Degeneracy needs no special rule: at a vertex where many constraints meet, partial steps of
+// length zero drop constraints whose multipliers are zero, but every full step strictly
+// increases the dual objective, so no active set comes back and the method cannot cycle.
+// What rounding could still do, re-add a constraint that is active only up to rounding, the
+// feasibility tolerance prevents. Linear dependence is measured, not assumed: a new
+// constraint that depends on the active ones (a duplicate, a sum of others, an equality
+// implied by the others) either frees an active constraint by a step of the multipliers
+// alone, or proves the constraints inconsistent when there is none to free (the paper's
+// infeasibility test); a dependent equality that already holds is skipped.
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+// begin file tempo/qp/givens.hpp
+// Givens rotations for the QP solvers' factorisation updates: making one, and applying a
+// chain of them to neighbouring column pairs of a matrix. A chain is applied a few rows at a
+// time with the column being passed along held in registers, so each column is read and
+// written once per chain instead of once per rotation, which halves the memory traffic of
+// the solver's dominant operation. Nothing here allocates.
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <concepts>
+#include <limits>
+
+namespace tempo {
+
+/// The plane rotation (x, y) -> (c x + s y, c y - s x) with c^2 + s^2 = 1.
+template <std::floating_point Scalar>
+struct givens_rotation {
+    Scalar c = 1;
+    Scalar s = 0;
+
+    /// The rotation taking (a, b) to (r, 0) with r = sqrt(a^2 + b^2) >= 0; the identity when
+    /// a = b = 0. std::hypot's care is needed only where a^2 + b^2 overflows or its larger
+    /// term is subnormal; elsewhere the plain square root is as accurate and much cheaper.
+    [[nodiscard]] static givens_rotation zeroing(Scalar a, Scalar b, Scalar& r) noexcept {
+        constexpr Scalar lowest_safe =
+            std::numeric_limits<Scalar>::min() / std::numeric_limits<Scalar>::epsilon();
+        const Scalar square = a * a + b * b;
+        if (square >= lowest_safe && square <= std::numeric_limits<Scalar>::max()) {
+            r = std::sqrt(square);
+        } else if (a == 0 && b == 0) {
+            r = 0;
+            return {};
+        } else {
+            r = std::hypot(a, b);
+        }
+        const Scalar inverse = Scalar(1) / r;
+        return {a * inverse, b * inverse};
+    }
+
+    void apply(Scalar& x, Scalar& y) const noexcept {
+        const Scalar rotated = c * x + s * y;
+        y = c * y - s * x;
+        x = rotated;
+    }
+};
+
+namespace qp_detail {
+
+template <int Rows, class Scalar>
+void chain_upward_rows(Scalar* top, Eigen::Index stride, Eigen::Index first, Eigen::Index last,
+                       const Scalar* cosines, const Scalar* sines) {
+    using block = Eigen::Array<Scalar, Rows, 1>;
+    using column = Eigen::Map<block>;
+    block carried = column(top + last * stride);
+    for (Eigen::Index at = last; at > first; --at) {
+        const block previous = column(top + (at - 1) * stride);
+        const Scalar c = cosines[at];
+        const Scalar s = sines[at];
+        column(top + at * stride) = c * carried - s * previous;
+        carried = c * previous + s * carried;
+    }
+    column(top + first * stride) = carried;
+}
+
+template <int Rows, class Scalar>
+void chain_downward_rows(Scalar* top, Eigen::Index stride, Eigen::Index first, Eigen::Index last,
+                         const Scalar* cosines, const Scalar* sines) {
+    using block = Eigen::Array<Scalar, Rows, 1>;
+    using column = Eigen::Map<block>;
+    block carried = column(top + first * stride);
+    for (Eigen::Index at = first; at < last; ++at) {
+        const block next = column(top + (at + 1) * stride);
+        const Scalar c = cosines[at];
+        const Scalar s = sines[at];
+        column(top + at * stride) = c * carried + s * next;
+        carried = c * next - s * carried;
+    }
+    column(top + last * stride) = carried;
+}
+
+/// Runs `rows_kernel` over all rows of a column-major matrix, eight at a time and then the
+/// remainder, so that the kernels work on fixed-size blocks Eigen vectorises.
+template <class Scalar, class Kernel8, class Kernel4, class Kernel2, class Kernel1>
+void for_row_blocks(Scalar* data, Eigen::Index rows, Kernel8 eight, Kernel4 four, Kernel2 two,
+                    Kernel1 one) {
+    Eigen::Index row = 0;
+    for (; row + 8 <= rows; row += 8) {
+        eight(data + row);
+    }
+    if (row + 4 <= rows) {
+        four(data + row);
+        row += 4;
+    }
+    if (row + 2 <= rows) {
+        two(data + row);
+        row += 2;
+    }
+    if (row < rows) {
+        one(data + row);
+    }
+}
+
+} // namespace qp_detail
+
+/// For at = last, last - 1, ..., first + 1 in this order, applies the rotation (cosines[at],
+/// sines[at]) to the column pair (at - 1, at) of the column-major matrix at `data` (`rows`
+/// rows, columns `stride` apart): column at-1 plays x, column at plays y.
+template <std::floating_point Scalar>
+void rotate_columns_upward(Scalar* data, Eigen::Index rows, Eigen::Index stride, Eigen::Index first,
+                           Eigen::Index last, const Scalar* cosines, const Scalar* sines) {
+    if (last <= first) {
+        return;
+    }
+    qp_detail::for_row_blocks(
+        data, rows,
+        [&](Scalar* top) {
+            qp_detail::chain_upward_rows<8>(top, stride, first, last, cosines, sines);
+        },
+        [&](Scalar* top) {
+            qp_detail::chain_upward_rows<4>(top, stride, first, last, cosines, sines);
+        },
+        [&](Scalar* top) {
+            qp_detail::chain_upward_rows<2>(top, stride, first, last, cosines, sines);
+        },
+        [&](Scalar* top) {
+            qp_detail::chain_upward_rows<1>(top, stride, first, last, cosines, sines);
+        });
+}
+
+/// For at = first, first + 1, ..., last - 1 in this order, applies the rotation (cosines[at],
+/// sines[at]) to the column pair (at, at + 1) of the column-major matrix at `data`: column at
+/// plays x, column at+1 plays y.
+template <std::floating_point Scalar>
+void rotate_columns_downward(Scalar* data, Eigen::Index rows, Eigen::Index stride,
+                             Eigen::Index first, Eigen::Index last, const Scalar* cosines,
+                             const Scalar* sines) {
+    if (last <= first) {
+        return;
+    }
+    qp_detail::for_row_blocks(
+        data, rows,
+        [&](Scalar* top) {
+            qp_detail::chain_downward_rows<8>(top, stride, first, last, cosines, sines);
+        },
+        [&](Scalar* top) {
+            qp_detail::chain_downward_rows<4>(top, stride, first, last, cosines, sines);
+        },
+        [&](Scalar* top) {
+            qp_detail::chain_downward_rows<2>(top, stride, first, last, cosines, sines);
+        },
+        [&](Scalar* top) {
+            qp_detail::chain_downward_rows<1>(top, stride, first, last, cosines, sines);
+        });
+}
+
+} // namespace tempo
+// end file tempo/qp/givens.hpp
+// begin file tempo/qp/problem.hpp
+// The dense convex quadratic program every tempo QP solver takes, its validation, and the
+// result every solver returns:
+//     minimise 1/2 x'Gx + g'x  subject to  A_e x = b_e,  A_i x <= b_i.
+// Plain data: validation is explicit (validate) so that a caller can check a problem before
+// handing it to a solver, and solvers call it themselves. Nothing here solves anything, and
+// numerical outcomes (infeasible, not convex, ...) are statuses, never exceptions.
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+
+namespace tempo {
+
+template <std::floating_point Scalar = double>
+struct qp_problem {
+    using scalar = Scalar;
+    using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+    using vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+    matrix hessian;           ///< G, n x n, symmetric; solvers read its lower triangle
+    vector gradient;          ///< g, n
+    matrix equality_matrix;   ///< A_e, m_e x n (0 x 0 also means "no equalities")
+    vector equality_rhs;      ///< b_e, m_e
+    matrix inequality_matrix; ///< A_i, m_i x n, rows of A_i x <= b_i (0 x 0: none)
+    vector inequality_rhs;    ///< b_i, m_i
+
+    [[nodiscard]] Eigen::Index variables() const noexcept { return hessian.rows(); }
+};
+
+namespace qp_detail {
+
+/// "1 row", "3 rows"; `plural` defaults to the noun with an "s".
+[[nodiscard]] inline std::string count_text(Eigen::Index count, std::string_view noun,
+                                            std::string_view plural = {}) {
+    const std::string many = plural.empty() ? std::string(noun) + "s" : std::string(plural);
+    return std::to_string(count) + " " + (count == 1 ? std::string(noun) : many);
+}
+
+template <class Derived>
+void check_finite(const Eigen::MatrixBase<Derived>& values, std::string_view field) {
+    // x * 0 is 0 exactly for finite x and NaN otherwise, and Eigen vectorises the sum.
+    if (!std::isnan((values.array() * typename Derived::Scalar(0)).sum())) {
+        return;
+    }
+    for (Eigen::Index column = 0; column < values.cols(); ++column) {
+        for (Eigen::Index row = 0; row < values.rows(); ++row) {
+            const typename Derived::Scalar value = values(row, column);
+            if (std::isfinite(value)) {
+                continue;
+            }
+            std::string where = "row " + std::to_string(row);
+            if (values.cols() != 1) {
+                where += ", column " + std::to_string(column);
+            }
+            throw input_error("qp_problem: " + std::string(field) + " has a non-finite entry " +
+                              format_number(static_cast<double>(value)) + " at " + where);
+        }
+    }
+}
+
+/// A constraint block: its matrix must have the problem's n columns (a 0 x 0 matrix stands
+/// for "no constraints", which is what a default-constructed member holds) and its
+/// right-hand side one row per matrix row.
+template <class Scalar>
+void check_constraint_shape(const typename qp_problem<Scalar>::matrix& constraints,
+                            const typename qp_problem<Scalar>::vector& rhs,
+                            std::string_view matrix_field, std::string_view rhs_field,
+                            Eigen::Index variables) {
+    const bool empty_placeholder = constraints.rows() == 0 && constraints.cols() == 0;
+    if (!empty_placeholder && constraints.cols() != variables) {
+        throw input_error("qp_problem: " + std::string(matrix_field) + " has " +
+                          count_text(constraints.cols(), "column") + ", the problem has " +
+                          count_text(variables, "variable") + " (hessian is " +
+                          std::to_string(variables) + " x " + std::to_string(variables) + ")");
+    }
+    if (rhs.rows() != constraints.rows()) {
+        throw input_error("qp_problem: " + std::string(rhs_field) + " has " +
+                          count_text(rhs.rows(), "row") + ", " + std::string(matrix_field) +
+                          " has " + std::to_string(constraints.rows()));
+    }
+}
+
+} // namespace qp_detail
+
+/// Relative asymmetry |G_ij - G_ji| <= sqrt(eps) * max|G| is accepted: a Hessian assembled by
+/// floating-point sums is rarely bit-symmetric, and solvers read only one triangle, so such
+/// differences change the problem by far less than its own rounding.
+template <std::floating_point Scalar>
+[[nodiscard]] Scalar symmetry_tolerance(const qp_problem<Scalar>& problem) {
+    const Scalar scale =
+        problem.hessian.size() == 0 ? Scalar(0) : problem.hessian.cwiseAbs().maxCoeff();
+    return std::sqrt(std::numeric_limits<Scalar>::epsilon()) * scale;
+}
+
+/// Throws input_error naming the field and the numbers at fault unless the problem is well
+/// formed: consistent dimensions, finite entries, a symmetric Hessian. Convexity is not
+/// checked here; it is a numerical outcome each solver reports.
+template <std::floating_point Scalar>
+void validate(const qp_problem<Scalar>& problem) {
+    const Eigen::Index n = problem.hessian.rows();
+    if (problem.hessian.cols() != n) {
+        throw input_error("qp_problem: hessian is " + std::to_string(n) + " x " +
+                          std::to_string(problem.hessian.cols()) + ", it must be square");
+    }
+    if (problem.gradient.rows() != n) {
+        throw input_error("qp_problem: gradient has " +
+                          qp_detail::count_text(problem.gradient.rows(), "row") + ", hessian has " +
+                          std::to_string(n));
+    }
+    qp_detail::check_constraint_shape<Scalar>(problem.equality_matrix, problem.equality_rhs,
+                                              "equality_matrix", "equality_rhs", n);
+    qp_detail::check_constraint_shape<Scalar>(problem.inequality_matrix, problem.inequality_rhs,
+                                              "inequality_matrix", "inequality_rhs", n);
+    qp_detail::check_finite(problem.hessian, "hessian");
+    qp_detail::check_finite(problem.gradient, "gradient");
+    qp_detail::check_finite(problem.equality_matrix, "equality_matrix");
+    qp_detail::check_finite(problem.equality_rhs, "equality_rhs");
+    qp_detail::check_finite(problem.inequality_matrix, "inequality_matrix");
+    qp_detail::check_finite(problem.inequality_rhs, "inequality_rhs");
+
+    const Scalar tolerance = symmetry_tolerance(problem);
+    for (Eigen::Index column = 0; column < n; ++column) {
+        for (Eigen::Index row = column + 1; row < n; ++row) {
+            const Scalar lower = problem.hessian(row, column);
+            const Scalar upper = problem.hessian(column, row);
+            if (std::abs(lower - upper) > tolerance) {
+                throw input_error(
+                    "qp_problem: hessian is not symmetric: entry (" + std::to_string(row) + ", " +
+                    std::to_string(column) + ") = " + format_number(static_cast<double>(lower)) +
+                    " but entry (" + std::to_string(column) + ", " + std::to_string(row) +
+                    ") = " + format_number(static_cast<double>(upper)));
+            }
+        }
+    }
+}
+
+enum class qp_status {
+    optimal,    ///< x satisfies every constraint within the solver's tolerance and is the minimiser
+    infeasible, ///< the constraints admit no point (inconsistent equalities, contradictory
+                ///< inequalities)
+    iteration_limit, ///< stopped after the solver's iteration budget; x is the last iterate
+    not_convex,      ///< G is not (numerically) positive definite; nothing was solved
+};
+
+[[nodiscard]] constexpr std::string_view to_string(qp_status status) noexcept {
+    switch (status) {
+    case qp_status::optimal:
+        return "optimal";
+    case qp_status::infeasible:
+        return "infeasible";
+    case qp_status::iteration_limit:
+        return "iteration_limit";
+    case qp_status::not_convex:
+        return "not_convex";
+    }
+    return "unknown";
+}
+
+inline std::ostream& operator<<(std::ostream& out, qp_status status) {
+    return out << to_string(status);
+}
+
+/// What a solver returns. Sizes always match the problem (n, m_e, m_i), whatever the status,
+/// so kkt_residuals can check any result; only an optimal result is a solution.
+template <std::floating_point Scalar = double>
+struct qp_result {
+    using vector = typename qp_problem<Scalar>::vector;
+
+    qp_status status = qp_status::infeasible;
+    vector x;
+    Scalar objective = 0; ///< 1/2 x'Gx + g'x evaluated at the returned x
+    /// Lagrangian L = 1/2 x'Gx + g'x + lambda_e'(A_e x - b_e) + lambda_i'(A_i x - b_i), so at
+    /// the optimum G x + g + A_e' lambda_e + A_i' lambda_i = 0 and lambda_i >= 0.
+    vector equality_multipliers;
+    vector inequality_multipliers;        ///< zero off the active set
+    std::vector<Eigen::Index> active_set; ///< indices of the active inequalities, ascending
+    std::size_t iterations = 0;
+
+    [[nodiscard]] bool optimal() const noexcept { return status == qp_status::optimal; }
+};
+
+} // namespace tempo
+// end file tempo/qp/problem.hpp
+
+namespace tempo {
+
+template <std::floating_point Scalar = double>
+struct dual_active_set_options {
+    /// Active-set changes (a constraint added or dropped) before giving up with
+    /// iteration_limit; 0 means 10 (n + m_e + m_i) + 10, far more than any run needs.
+    std::size_t max_iterations = 0;
+    /// Largest accepted violation of a constraint row a'x <= b (or = b), measured like
+    /// kkt_report::primal: (a'x - b) / (||a||_2 (1 + ||x||_inf) + |b|). It must sit above the
+    /// rounding noise of a'x - b, or a constraint that is active up to rounding could be
+    /// taken for violated again and again; sqrt(eps) / 100 is 1.5e-10 for double.
+    Scalar feasibility_tolerance = Scalar(0.01) * std::sqrt(std::numeric_limits<Scalar>::epsilon());
+    /// A new constraint's normal n counts as linearly dependent on the active normals when
+    /// its component outside their span is at most this fraction of it, both measured in the
+    /// metric of G^-1 (||J2' n|| <= tolerance ||J' n||). Rounding leaves components of the
+    /// order of eps sqrt(cond G) where there should be none; sqrt(eps) leaves room for that
+    /// up to cond G of about 1e10 and only treats normals closer than 1e-8 (relative) to the
+    /// span as dependent.
+    Scalar dependence_tolerance = std::sqrt(std::numeric_limits<Scalar>::epsilon());
+};
+
+template <std::floating_point Scalar = double>
+class dual_active_set_solver {
+public:
+    using options = dual_active_set_options<Scalar>;
+    using problem_type = qp_problem<Scalar>;
+    using result_type = qp_result<Scalar>;
+    using matrix = typename problem_type::matrix;
+    using vector = typename problem_type::vector;
+
+    dual_active_set_solver() = default;
+
+    /// Throws input_error for a tolerance that is not a finite number in its range.
+    explicit dual_active_set_solver(options settings) : options_(checked(settings)) {}
+
+    [[nodiscard]] const options& settings() const noexcept { return options_; }
+
+    /// Throws input_error for a malformed problem (see validate); every numerical outcome is
+    /// a status. G is read through its lower triangle.
+    [[nodiscard]] result_type solve(const problem_type& problem) {
+        validate(problem);
+        prepare(problem);
+        result_type result;
+        result.x = vector::Zero(n_);
+        result.equality_multipliers = vector::Zero(equalities_);
+        result.inequality_multipliers = vector::Zero(inequalities_);
+        if (!factorize(problem.hessian)) {
+            result.status = qp_status::not_convex;
+            return result;
+        }
+        start(problem.gradient);
+        result.status = run(problem);
+        write_result(problem, result);
+        return result;
+    }
+
+private:
+    enum class outcome { added, skipped, infeasible, iteration_limit };
+
+    /// Active constraints are identified by id: equality i is i, inequality j is m_e + j.
+    [[nodiscard]] bool is_equality(Eigen::Index id) const noexcept { return id < equalities_; }
+
+    static options checked(const options& settings) {
+        if (!(std::isfinite(settings.feasibility_tolerance) &&
+              settings.feasibility_tolerance > 0)) {
+            throw input_error(
+                "dual_active_set_solver: feasibility_tolerance must be a positive finite "
+                "number, got " +
+                format_number(static_cast<double>(settings.feasibility_tolerance)));
+        }
+        if (!(settings.dependence_tolerance >= 0 && settings.dependence_tolerance < 1)) {
+            throw input_error(
+                "dual_active_set_solver: dependence_tolerance must be in [0, 1), got " +
+                format_number(static_cast<double>(settings.dependence_tolerance)));
+        }
+        return settings;
+    }
+
+    // Resizing to the size already held is free in Eigen and std::vector, so a solver that
+    // sees problems of one size allocates only on its first solve.
+    void prepare(const problem_type& problem) {
+        n_ = problem.variables();
+        equalities_ = problem.equality_rhs.rows();
+        inequalities_ = problem.inequality_rhs.rows();
+        factor_.resize(n_, n_);
+        basis_.resize(n_, n_);
+        triangle_.resize(n_, n_);
+        x_.resize(n_);
+        normal_.resize(n_);
+        projected_.resize(n_);
+        scratch_.resize(n_);
+        dual_step_.resize(n_);
+        multipliers_.resize(n_ + 1);
+        slack_.resize(inequalities_);
+        equality_norms_.resize(equalities_);
+        inequality_norms_.resize(inequalities_);
+        if (equalities_ > 0) {
+            equality_norms_.noalias() = problem.equality_matrix.rowwise().norm();
+        }
+        if (inequalities_ > 0) {
+            inequality_norms_.noalias() = problem.inequality_matrix.rowwise().norm();
+        }
+        active_.resize(static_cast<std::size_t>(n_) + 1);
+        cosines_.resize(n_);
+        sines_.resize(n_);
+        inequality_active_.assign(static_cast<std::size_t>(inequalities_), 0);
+        equality_sign_.assign(static_cast<std::size_t>(equalities_), Scalar(1));
+        active_count_ = 0;
+        iterations_ = 0;
+        iteration_limit_ =
+            options_.max_iterations != 0
+                ? options_.max_iterations
+                : 10 * static_cast<std::size_t>(n_ + equalities_ + inequalities_) + 10;
+    }
+
+    /// Diagonal blocks up to this size are factorised and inverted by plain loops; larger
+    /// ones are split in halves so that most of the work is in Eigen's blocked products.
+    static constexpr Eigen::Index direct_block = 16;
+
+    /// Cholesky G = L L' in the lower triangle of factor_. A pivot that falls to a tiny
+    /// fraction of its diagonal entry means G is singular or indefinite up to rounding: the
+    /// smallest eigenvalue of G is at most the smallest pivot, and the test is invariant under
+    /// diagonal scaling of G. The fraction, 100 n eps, is a few times the cancellation error
+    /// of a pivot of a singular G.
+    [[nodiscard]] bool factorize(const matrix& hessian) {
+        factor_ = hessian;
+        const Scalar threshold =
+            Scalar(100) * static_cast<Scalar>(n_) * std::numeric_limits<Scalar>::epsilon();
+        return factorize_block(hessian, 0, n_, threshold);
+    }
+
+    /// Factorises the diagonal block [first, first + size), whose entries already hold the
+    /// Schur complement of the blocks before it: [L11 0; L21 L22] with L21 = G21 L11^-T and
+    /// L22 the factor of G22 - L21 L21'.
+    [[nodiscard]] bool factorize_block(const matrix& hessian, Eigen::Index first, Eigen::Index size,
+                                       Scalar threshold) {
+        if (size <= direct_block) {
+            const Eigen::Index end = first + size;
+            for (Eigen::Index k = first; k < end; ++k) {
+                for (Eigen::Index j = first; j < k; ++j) {
+                    const Scalar weight = factor_(k, j);
+                    for (Eigen::Index i = k; i < end; ++i) {
+                        factor_(i, k) -= factor_(i, j) * weight;
+                    }
+                }
+                const Scalar pivot = factor_(k, k);
+                if (!(pivot > 0 && pivot > threshold * hessian(k, k))) {
+                    return false;
+                }
+                const Scalar root = std::sqrt(pivot);
+                const Scalar inverse = Scalar(1) / root;
+                factor_(k, k) = root;
+                for (Eigen::Index i = k + 1; i < end; ++i) {
+                    factor_(i, k) *= inverse;
+                }
+            }
+            return true;
+        }
+        const Eigen::Index head = size / 2;
+        const Eigen::Index tail = size - head;
+        if (!factorize_block(hessian, first, head, threshold)) {
+            return false;
+        }
+        factor_.block(first, first, head, head)
+            .template triangularView<Eigen::Lower>()
+            .transpose()
+            .template solveInPlace<Eigen::OnTheRight>(
+                factor_.block(first + head, first, tail, head));
+        factor_.block(first + head, first + head, tail, tail)
+            .template selfadjointView<Eigen::Lower>()
+            .rankUpdate(factor_.block(first + head, first, tail, head), Scalar(-1));
+        return factorize_block(hessian, first + head, tail, threshold);
+    }
+
+    /// J = L^-T, the basis for the empty active set, and x = -G^-1 g: the unconstrained
+    /// minimiser, optimal for it.
+    void start(const vector& gradient) {
+        invert_block(0, n_);
+        basis_.template triangularView<Eigen::StrictlyLower>().setZero();
+        scratch_.noalias() = basis_.transpose() * gradient;
+        x_.noalias() = -(basis_ * scratch_);
+    }
+
+    /// The diagonal block [first, first + size) of J = L^-T, an upper-triangular inverse, by
+    /// halves: [J11 J12; 0 J22] with J12 = -J11 L21' J22, so that the bulk of the n^3/3
+    /// operations are two triangular matrix products rather than n triangular solves. R's
+    /// storage holds L21' J22 meanwhile: it is free before the first constraint is added.
+    void invert_block(Eigen::Index first, Eigen::Index size) {
+        if (size <= direct_block) {
+            // Column i of J solves L' J = I: J_i = (e_i - sum over k < i of L_ik J_k) / L_ii.
+            // Once column k is final it is subtracted from every later column, each an
+            // independent update along contiguous columns, which keeps the pipeline full.
+            const Eigen::Index end = first + size;
+            for (Eigen::Index column = first; column < end; ++column) {
+                basis_.col(column).segment(first, size).setZero();
+                basis_(column, column) = Scalar(1);
+            }
+            for (Eigen::Index k = first; k < end; ++k) {
+                const Scalar inverse = Scalar(1) / factor_(k, k);
+                for (Eigen::Index row = first; row <= k; ++row) {
+                    basis_(row, k) *= inverse;
+                }
+                for (Eigen::Index column = k + 1; column < end; ++column) {
+                    const Scalar weight = factor_(column, k);
+                    for (Eigen::Index row = first; row <= k; ++row) {
+                        basis_(row, column) -= weight * basis_(row, k);
+                    }
+                }
+            }
+            return;
+        }
+        const Eigen::Index head = size / 2;
+        const Eigen::Index tail = size - head;
+        invert_block(first, head);
+        invert_block(first + head, tail);
+        triangle_.topLeftCorner(head, tail).noalias() =
+            factor_.block(first + head, first, tail, head).transpose() *
+            basis_.block(first + head, first + head, tail, tail)
+                .template triangularView<Eigen::Upper>();
+        basis_.block(first, first + head, head, tail).setZero();
+        basis_.block(first, first + head, head, tail).noalias() -=
+            basis_.block(first, first, head, head).template triangularView<Eigen::Upper>() *
+            triangle_.topLeftCorner(head, tail);
+    }
+
+    qp_status run(const problem_type& problem) {
+        // Equalities first: they are added once and never dropped, so they stay at the front
+        // of the active set.
+        for (Eigen::Index id = 0; id < equalities_; ++id) {
+            const outcome added = add(problem, id);
+            if (added == outcome::infeasible) {
+                return qp_status::infeasible;
+            }
+            if (added == outcome::iteration_limit) {
+                return qp_status::iteration_limit;
+            }
+        }
+        // Every pass adds a constraint or ends, and each addition counts against the
+        // iteration budget, so this loop is bounded.
+        while (true) {
+            Eigen::Index id = most_violated(problem);
+            if (id < 0) {
+                // The iterate carries the rounding of every step: recompute x from the active
+                // set and check every constraint again before calling it optimal.
+                refresh(problem);
+                id = final_check(problem);
+                if (id == all_satisfied) {
+                    return qp_status::optimal;
+                }
+                if (id == breakdown) {
+                    // The active constraints themselves cannot be met to the tolerance in
+                    // floating point: as good as inconsistent.
+                    return qp_status::infeasible;
+                }
+            }
+            const outcome added = add(problem, id);
+            if (added == outcome::infeasible) {
+                return qp_status::infeasible;
+            }
+            if (added == outcome::iteration_limit) {
+                return qp_status::iteration_limit;
+            }
+        }
+    }
+
+    /// The scale a constraint's residual is divided by (see options::feasibility_tolerance).
+    [[nodiscard]] static Scalar residual_scale(Scalar row_norm, Scalar x_scale, Scalar rhs) {
+        return row_norm * x_scale + std::abs(rhs);
+    }
+
+    [[nodiscard]] Scalar x_scale() const {
+        return Scalar(1) + (n_ == 0 ? Scalar(0) : x_.cwiseAbs().maxCoeff());
+    }
+
+    /// Violations are compared as fractions residual / denominator by cross-multiplying: a
+    /// division per new maximum would put its latency on the search's critical path.
+    struct worst_violation {
+        Scalar residual;
+        Scalar denominator = 1;
+        Eigen::Index id = -1;
+
+        void consider(Scalar candidate_residual, Scalar candidate_denominator,
+                      Eigen::Index candidate) {
+            if (candidate_residual * denominator > residual * candidate_denominator) {
+                residual = candidate_residual;
+                denominator = candidate_denominator;
+                id = candidate;
+            }
+        }
+    };
+
+    /// The inactive inequality with the largest relative violation above the tolerance, or -1.
+    Eigen::Index most_violated(const problem_type& problem) {
+        if (inequalities_ == 0) {
+            return -1;
+        }
+        const Scalar scale = x_scale();
+        worst_violation worst{options_.feasibility_tolerance};
+        slack_.noalias() = problem.inequality_matrix * x_;
+        slack_ -= problem.inequality_rhs;
+        for (Eigen::Index row = 0; row < inequalities_; ++row) {
+            if (!inequality_active_[static_cast<std::size_t>(row)]) {
+                worst.consider(
+                    slack_(row),
+                    residual_scale(inequality_norms_(row), scale, problem.inequality_rhs(row)),
+                    equalities_ + row);
+            }
+        }
+        return worst.id;
+    }
+
+    static constexpr Eigen::Index all_satisfied = -1;
+    static constexpr Eigen::Index breakdown = -2;
+
+    /// The last line of defence before reporting optimal: every constraint, active or not
+    /// (equalities skipped as dependent included), is checked at x, in a way that a NaN
+    /// anywhere fails. Returns the inactive constraint violated most, to be added after all;
+    /// all_satisfied; or breakdown when an active constraint is violated or x or a
+    /// multiplier is not finite.
+    Eigen::Index final_check(const problem_type& problem) {
+        if (!x_.allFinite() || !multipliers_.head(active_count_).allFinite()) {
+            return breakdown;
+        }
+        const Scalar scale = x_scale();
+        const Scalar tolerance = options_.feasibility_tolerance;
+        worst_violation worst{tolerance};
+        bool failed = false;
+        const auto check = [&](Scalar residual, Scalar denominator, Eigen::Index id, bool active) {
+            if (residual <= tolerance * denominator) {
+                return;
+            }
+            if (active || !std::isfinite(residual)) {
+                failed = true;
+                return;
+            }
+            worst.consider(residual, denominator, id);
+        };
+        for (Eigen::Index row = 0; row < equalities_; ++row) {
+            check(std::abs(problem.equality_matrix.row(row).dot(x_) - problem.equality_rhs(row)),
+                  residual_scale(equality_norms_(row), scale, problem.equality_rhs(row)), row,
+                  equality_active(row));
+        }
+        if (inequalities_ > 0) {
+            slack_.noalias() = problem.inequality_matrix * x_;
+            slack_ -= problem.inequality_rhs;
+            for (Eigen::Index row = 0; row < inequalities_; ++row) {
+                check(slack_(row),
+                      residual_scale(inequality_norms_(row), scale, problem.inequality_rhs(row)),
+                      equalities_ + row, inequality_active_[static_cast<std::size_t>(row)] != 0);
+            }
+        }
+        if (failed) {
+            return breakdown;
+        }
+        return worst.id < 0 ? all_satisfied : worst.id;
+    }
+
+    [[nodiscard]] bool equality_active(Eigen::Index id) const {
+        for (Eigen::Index position = 0; position < active_count_; ++position) {
+            if (active_[static_cast<std::size_t>(position)] == id) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /// Loads constraint `id` as n'x >= b0 into normal_ and returns b0. An equality's sign is
+    /// its own to choose; it is set so that the constraint starts violated or satisfied as an
+    /// inequality would be, which lets one step rule serve both kinds.
+    Scalar load(const problem_type& problem, Eigen::Index id) {
+        if (!is_equality(id)) {
+            const Eigen::Index row = id - equalities_;
+            normal_.noalias() = -problem.inequality_matrix.row(row).transpose();
+            return -problem.inequality_rhs(row);
+        }
+        normal_.noalias() = -problem.equality_matrix.row(id).transpose();
+        Scalar rhs = -problem.equality_rhs(id);
+        Scalar& sign = equality_sign_[static_cast<std::size_t>(id)];
+        sign = Scalar(1);
+        if (normal_.dot(x_) - rhs > 0) {
+            normal_ = -normal_;
+            rhs = -rhs;
+            sign = Scalar(-1);
+        }
+        return rhs;
+    }
+
+    /// Goldfarb-Idnani step 2 for one constraint: move the primal iterate along the
+    /// direction that keeps the active constraints satisfied and the multipliers along the
+    /// dual direction, until the new constraint holds (full step: it joins the active set)
+    /// or an active multiplier reaches zero first (partial step: that constraint is dropped
+    /// and the step is taken again from there).
+    outcome add(const problem_type& problem, Eigen::Index id) {
+        const Scalar rhs = load(problem, id);
+        const Scalar row_norm =
+            is_equality(id) ? equality_norms_(id) : inequality_norms_(id - equalities_);
+        const Scalar original_rhs =
+            is_equality(id) ? problem.equality_rhs(id) : problem.inequality_rhs(id - equalities_);
+        const Scalar epsilon = std::numeric_limits<Scalar>::epsilon();
+        multipliers_(active_count_) = 0;
+        // projected_ = J'n is kept up to date through every rotation of J below rather than
+        // recomputed; entries past `reach` are exactly zero.
+        projected_.noalias() = basis_.transpose() * normal_;
+        Eigen::Index reach = n_ - 1;
+        while (true) {
+            const Eigen::Index q = active_count_;
+            const Scalar free_norm =
+                reach < q ? Scalar(0) : projected_.segment(q, reach + 1 - q).norm();
+            const bool dependent =
+                free_norm <= options_.dependence_tolerance * projected_.head(reach + 1).norm();
+            Eigen::Ref<vector> dual = dual_step_.head(q);
+            dual = projected_.head(q);
+            triangle_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(
+                dual);
+
+            // Partial step length: the first active inequality multiplier to reach zero.
+            // Components of the dual direction within rounding of zero are zero; a constraint
+            // the new one does not depend on must not block it.
+            const Scalar negligible = static_cast<Scalar>(q) * epsilon *
+                                      (q == 0 ? Scalar(0) : dual.cwiseAbs().maxCoeff());
+            Scalar partial = std::numeric_limits<Scalar>::infinity();
+            Eigen::Index blocking = -1;
+            for (Eigen::Index position = 0; position < q; ++position) {
+                if (is_equality(active_[static_cast<std::size_t>(position)]) ||
+                    !(dual(position) > negligible)) {
+                    continue;
+                }
+                const Scalar ratio = std::max(multipliers_(position), Scalar(0)) / dual(position);
+                if (ratio < partial) {
+                    partial = ratio;
+                    blocking = position;
+                }
+            }
+
+            const Scalar violation = normal_.dot(x_) - rhs;
+            if (dependent) {
+                if (is_equality(id) &&
+                    -violation <= options_.feasibility_tolerance *
+                                      residual_scale(row_norm, x_scale(), original_rhs)) {
+                    return outcome::skipped;
+                }
+                // No primal direction can satisfy it; only a dual step that frees an active
+                // constraint it depends on can. None: the constraints are inconsistent.
+                if (blocking < 0) {
+                    return outcome::infeasible;
+                }
+                if (iterations_ >= iteration_limit_) {
+                    return outcome::iteration_limit;
+                }
+                multipliers_.head(q).noalias() -= partial * dual;
+                multipliers_(q) += partial;
+                drop(blocking);
+                continue;
+            }
+            if (iterations_ >= iteration_limit_) {
+                return outcome::iteration_limit;
+            }
+            // Rotating J2 so that its first column carries all of J2'n leaves the step
+            // direction z = J2 J2'n as that column times one number: no product with J2.
+            eliminate_below(q, reach);
+            reach = q;
+            const Scalar component = projected_(q);
+            const Scalar full = -violation / (component * component);
+            const Scalar length = std::min(full, partial);
+            x_ += (length * component) * basis_.col(q);
+            multipliers_.head(q).noalias() -= length * dual;
+            multipliers_(q) += length;
+            if (full <= partial) {
+                append(id);
+                return outcome::added;
+            }
+            drop(blocking);
+        }
+    }
+
+    /// Rotates columns q..reach of J, from the bottom up, so that J'n is zero below q. The
+    /// rotation at row k takes (d_k-1, ||d_k..reach||) to (||d_k-1..reach||, 0), so all the
+    /// norms come from one running sum of squares (scaled by the largest entry, which keeps it
+    /// from overflowing) and their square roots and reciprocals do not wait on one another,
+    /// as they would when each rotation is made from the previous one's result.
+    void eliminate_below(Eigen::Index q, Eigen::Index reach) {
+        if (reach <= q) {
+            return;
+        }
+        const Scalar largest = projected_.segment(q, reach + 1 - q).cwiseAbs().maxCoeff();
+        const Scalar inverse_largest = Scalar(1) / largest;
+        // Trailing entries that are zero (or vanish when squared) need no rotation, and
+        // leaving them out keeps every running norm below positive.
+        while (reach > q) {
+            const Scalar scaled = projected_(reach) * inverse_largest;
+            if (scaled * scaled != 0) {
+                break;
+            }
+            projected_(reach) = 0;
+            --reach;
+        }
+        const Eigen::Index count = reach - q;
+        if (count == 0) {
+            return;
+        }
+        Scalar running = 0;
+        for (Eigen::Index row = reach; row >= q; --row) {
+            const Scalar scaled = projected_(row) * inverse_largest;
+            running += scaled * scaled;
+            scratch_(row) = running;
+        }
+        scratch_.segment(q, count + 1) = scratch_.segment(q, count + 1).cwiseSqrt();
+        // The rotation at row k: c = d_k-1 / norm_k-1, s = norm_k / norm_k-1, where the
+        // norm at the bottom row is the signed entry itself.
+        sines_.segment(q + 1, count) = scratch_.segment(q, count).cwiseInverse();
+        cosines_.segment(q + 1, count) = (projected_.segment(q, count) * inverse_largest)
+                                             .cwiseProduct(sines_.segment(q + 1, count));
+        projected_(q) = largest * scratch_(q);
+        scratch_(reach) = projected_(reach) * inverse_largest;
+        sines_.segment(q + 1, count) =
+            scratch_.segment(q + 1, count).cwiseProduct(sines_.segment(q + 1, count));
+        projected_.segment(q + 1, count).setZero();
+        rotate_columns_upward(basis_.data(), n_, n_, q, reach, cosines_.data(), sines_.data());
+    }
+
+    /// The new constraint's column of R is what remains of J'n once it is zero below q.
+    void append(Eigen::Index id) {
+        const Eigen::Index q = active_count_;
+        triangle_.col(q).head(q + 1) = projected_.head(q + 1);
+        active_[static_cast<std::size_t>(q)] = id;
+        if (!is_equality(id)) {
+            inequality_active_[static_cast<std::size_t>(id - equalities_)] = 1;
+        }
+        ++active_count_;
+        ++iterations_;
+    }
+
+    /// Removes the active constraint at `position`: its column leaves R, which leaves R upper
+    /// Hessenberg from there on; rotations of row pairs restore it, and the same rotations of
+    /// J's column pairs keep J'N = [R; 0] (and J'n of the constraint being added, a column
+    /// beside R). The multiplier of that constraint sits just past the active ones and moves
+    /// down with them.
+    void drop(Eigen::Index position) {
+        const Eigen::Index q = active_count_;
+        const Eigen::Index id = active_[static_cast<std::size_t>(position)];
+        if (!is_equality(id)) {
+            inequality_active_[static_cast<std::size_t>(id - equalities_)] = 0;
+        }
+        for (Eigen::Index column = position; column + 1 < q; ++column) {
+            triangle_.col(column).head(column + 2) = triangle_.col(column + 1).head(column + 2);
+        }
+        for (Eigen::Index column = position; column + 1 < q; ++column) {
+            Scalar& diagonal = triangle_(column, column);
+            const givens_rotation<Scalar> rotation =
+                givens_rotation<Scalar>::zeroing(diagonal, triangle_(column + 1, column), diagonal);
+            triangle_(column + 1, column) = 0;
+            for (Eigen::Index right = column + 1; right + 1 < q; ++right) {
+                rotation.apply(triangle_(column, right), triangle_(column + 1, right));
+            }
+            rotation.apply(projected_(column), projected_(column + 1));
+            cosines_(column) = rotation.c;
+            sines_(column) = rotation.s;
+        }
+        rotate_columns_downward(basis_.data(), n_, n_, position, q - 1, cosines_.data(),
+                                sines_.data());
+        for (Eigen::Index at = position; at + 1 < q; ++at) {
+            active_[static_cast<std::size_t>(at)] = active_[static_cast<std::size_t>(at) + 1];
+        }
+        for (Eigen::Index at = position; at < q; ++at) {
+            multipliers_(at) = multipliers_(at + 1);
+        }
+        --active_count_;
+        ++iterations_;
+    }
+
+    /// The right-hand side b0 of the active constraint at `position`, in the sign it was
+    /// added with.
+    [[nodiscard]] Scalar active_rhs(const problem_type& problem, Eigen::Index position) const {
+        const Eigen::Index id = active_[static_cast<std::size_t>(position)];
+        if (is_equality(id)) {
+            return -equality_sign_[static_cast<std::size_t>(id)] * problem.equality_rhs(id);
+        }
+        return -problem.inequality_rhs(id - equalities_);
+    }
+
+    /// x and the multipliers of the equality-constrained problem on the active set, from J
+    /// and R alone: with x = J y the problem becomes min 1/2 y'y + (J'g)'y subject to
+    /// R' y1 = b0, so y1 = R^-T b0, y2 = -J2'g, and G x + g = N u gives R u = y1 + J1'g.
+    void refresh(const problem_type& problem) {
+        const Eigen::Index q = active_count_;
+        const Eigen::Index free = n_ - q;
+        scratch_.noalias() = basis_.transpose() * problem.gradient;
+        Eigen::Ref<vector> constrained = dual_step_.head(q);
+        for (Eigen::Index position = 0; position < q; ++position) {
+            constrained(position) = active_rhs(problem, position);
+        }
+        triangle_.topLeftCorner(q, q)
+            .template triangularView<Eigen::Upper>()
+            .transpose()
+            .solveInPlace(constrained);
+        projected_.head(q) = constrained;
+        projected_.tail(free) = -scratch_.tail(free);
+        x_.noalias() = basis_ * projected_;
+        Eigen::Ref<vector> multipliers = multipliers_.head(q);
+        multipliers = constrained + scratch_.head(q);
+        triangle_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(
+            multipliers);
+        for (Eigen::Index position = 0; position < q; ++position) {
+            if (!is_equality(active_[static_cast<std::size_t>(position)])) {
+                multipliers(position) = std::max(multipliers(position), Scalar(0));
+            }
+        }
+    }
+
+    void write_result(const problem_type& problem, result_type& result) {
+        result.x = x_;
+        result.active_set.reserve(static_cast<std::size_t>(active_count_));
+        for (Eigen::Index position = 0; position < active_count_; ++position) {
+            const Eigen::Index id = active_[static_cast<std::size_t>(position)];
+            if (is_equality(id)) {
+                // n = -sign a, so G x + g = n u reads G x + g + a (sign u) = 0.
+                result.equality_multipliers(id) =
+                    equality_sign_[static_cast<std::size_t>(id)] * multipliers_(position);
+            } else {
+                result.inequality_multipliers(id - equalities_) = multipliers_(position);
+                result.active_set.push_back(id - equalities_);
+            }
+        }
+        std::sort(result.active_set.begin(), result.active_set.end());
+        // x'Gx from the lower triangle: the diagonal once, the strict lower part twice.
+        scratch_.noalias() = problem.hessian.template triangularView<Eigen::StrictlyLower>() * x_;
+        const Scalar curvature = Scalar(2) * x_.dot(scratch_) +
+                                 (problem.hessian.diagonal().array() * x_.array().square()).sum();
+        result.objective = Scalar(0.5) * curvature + problem.gradient.dot(x_);
+        result.iterations = iterations_;
+    }
+
+    options options_{};
+    Eigen::Index n_ = 0;
+    Eigen::Index equalities_ = 0;
+    Eigen::Index inequalities_ = 0;
+    Eigen::Index active_count_ = 0;
+    std::size_t iterations_ = 0;
+    std::size_t iteration_limit_ = 0;
+
+    matrix factor_;   // L, lower triangle
+    matrix basis_;    // J
+    matrix triangle_; // R, upper triangle of its top-left q x q block
+    vector x_;
+    vector normal_;           // n of the constraint being added
+    vector projected_;        // J'n
+    vector scratch_;          // J'g (refresh), running norms (eliminate_below), G x (objective)
+    vector dual_step_;        // R^-1 J1'n: how the active multipliers change per unit step
+    vector multipliers_;      // u of the active constraints, then that of the one being added
+    vector cosines_;          // Givens rotations applied to J: rotation k acts on a column pair
+    vector sines_;            // next to column k
+    vector slack_;            // A_i x - b_i
+    vector equality_norms_;   // ||row||_2 of A_e
+    vector inequality_norms_; // ||row||_2 of A_i
+    std::vector<Eigen::Index> active_;
+    std::vector<unsigned char> inequality_active_;
+    std::vector<Scalar> equality_sign_;
+};
+
+} // namespace tempo
+// end file tempo/qp/dual_active_set.hpp
+// begin file tempo/qp/kkt.hpp
+// Scaled residuals of the Karush-Kuhn-Tucker conditions of a qp_problem at a qp_result, so
+// that any caller can check any solver's answer independently of how it was computed. It
+// only measures: it never changes the result or decides a status.
+//
+// With the Lagrangian L = 1/2 x'Gx + g'x + lambda_e'(A_e x - b_e) + lambda_i'(A_i x - b_i),
+// x and the multipliers solve the problem iff
+//     A_e x = b_e, A_i x <= b_i                    (primal feasibility)
+//     lambda_i >= 0                                (dual feasibility)
+//     lambda_i,j (A_i x - b_i)_j = 0 for every j   (complementarity)
+//     G x + g + A_e' lambda_e + A_i' lambda_i = 0  (stationarity)
+// Each residual is made relative to the size of the terms it compares, so that scaling a
+// constraint row, the objective or the variables' units does not change it (see kkt_report).
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <limits>
+#include <string>
+
+
+namespace tempo {
+
+/// The four scaled residuals; every one is >= 0 and 0 at an exact solution. For a constraint
+/// row a'x <= b (or = b) with residual res = a'x - b:
+///  - primal: the largest violation |res| (equalities) or max(res, 0) (inequalities), each
+///    divided by ||a||_2 (1 + ||x||_inf) + |b|: a distance to the constraint's hyperplane,
+///    relative to the size of x and of the row's offset;
+///  - stationarity: ||G x + g + A_e' lambda_e + A_i' lambda_i||_inf divided by
+///    s = 1 + max(||G x||_inf, ||g||_inf, ||A_e' lambda_e||_inf, ||A_i' lambda_i||_inf);
+///  - dual: the largest max(-lambda_j, 0) ||a_j||_inf / s, a negative multiplier measured
+///    by the size of its term in the stationarity sum;
+///  - complementarity: the largest (|lambda_j| ||a_j||_inf / s) times (|res_j| divided as in
+///    primal), over the inequalities.
+/// A non-finite residual (NaN in the result) is reported as infinity.
+struct kkt_report {
+    double primal = 0;
+    double dual = 0;
+    double complementarity = 0;
+    double stationarity = 0;
+
+    [[nodiscard]] double max() const noexcept {
+        return std::max({primal, dual, complementarity, stationarity});
+    }
+};
+
+namespace qp_detail {
+
+/// NaN must not vanish in a max (std::max keeps its first argument when compared with NaN).
+[[nodiscard]] inline double worst(double current, double term) noexcept {
+    if (std::isnan(term)) {
+        return std::numeric_limits<double>::infinity();
+    }
+    return std::max(current, term);
+}
+
+inline void check_result_size(Eigen::Index actual, Eigen::Index expected, const char* field,
+                              const char* what, const char* what_plural) {
+    if (actual != expected) {
+        throw input_error("kkt_residuals: result." + std::string(field) + " has " +
+                          count_text(actual, "row") + ", the problem has " +
+                          count_text(expected, what, what_plural));
+    }
+}
+
+template <class Vector>
+[[nodiscard]] double inf_norm(const Vector& values) {
+    return values.size() == 0 ? 0.0 : static_cast<double>(values.cwiseAbs().maxCoeff());
+}
+
+/// The residual of one constraint row divided as kkt_report's primal residual describes.
+[[nodiscard]] inline double relative_residual(double residual, double row_norm, double rhs,
+                                              double x_scale) noexcept {
+    const double denominator = row_norm * x_scale + std::abs(rhs);
+    return denominator > 0 ? residual / denominator : 0.0;
+}
+
+} // namespace qp_detail
+
+/// Throws input_error when the problem is malformed (see validate) or the result's sizes do
+/// not match it. G is read through its lower triangle, as the solvers read it.
+template <std::floating_point Scalar>
+[[nodiscard]] kkt_report kkt_residuals(const qp_problem<Scalar>& problem,
+                                       const qp_result<Scalar>& result) {
+    using matrix = typename qp_problem<Scalar>::matrix;
+    using vector = typename qp_problem<Scalar>::vector;
+    validate(problem);
+    const Eigen::Index n = problem.variables();
+    const Eigen::Index equalities = problem.equality_rhs.rows();
+    const Eigen::Index inequalities = problem.inequality_rhs.rows();
+    qp_detail::check_result_size(result.x.rows(), n, "x", "variable", "variables");
+    qp_detail::check_result_size(result.equality_multipliers.rows(), equalities,
+                                 "equality_multipliers", "equality", "equalities");
+    qp_detail::check_result_size(result.inequality_multipliers.rows(), inequalities,
+                                 "inequality_multipliers", "inequality", "inequalities");
+
+    const vector& x = result.x;
+    const vector& lambda_e = result.equality_multipliers;
+    const vector& lambda_i = result.inequality_multipliers;
+
+    // A 0 x 0 placeholder constraint matrix cannot multiply x; its terms are empty anyway.
+    const matrix hessian = problem.hessian.template selfadjointView<Eigen::Lower>();
+    const vector curvature = hessian * x;
+    vector equality_term = vector::Zero(n);
+    vector equality_residual = vector::Zero(equalities);
+    if (equalities > 0) {
+        equality_term.noalias() = problem.equality_matrix.transpose() * lambda_e;
+        equality_residual.noalias() = problem.equality_matrix * x;
+        equality_residual -= problem.equality_rhs;
+    }
+    vector inequality_term = vector::Zero(n);
+    vector inequality_residual = vector::Zero(inequalities);
+    if (inequalities > 0) {
+        inequality_term.noalias() = problem.inequality_matrix.transpose() * lambda_i;
+        inequality_residual.noalias() = problem.inequality_matrix * x;
+        inequality_residual -= problem.inequality_rhs;
+    }
+
+    kkt_report report;
+    const double gradient_scale =
+        1.0 + std::max({qp_detail::inf_norm(curvature), qp_detail::inf_norm(problem.gradient),
+                        qp_detail::inf_norm(equality_term), qp_detail::inf_norm(inequality_term)});
+    const vector stationarity = curvature + problem.gradient + equality_term + inequality_term;
+    report.stationarity = qp_detail::worst(0.0, qp_detail::inf_norm(stationarity) / gradient_scale);
+
+    const double x_scale = 1.0 + qp_detail::inf_norm(x);
+    for (Eigen::Index row = 0; row < equalities; ++row) {
+        const double relative = qp_detail::relative_residual(
+            static_cast<double>(equality_residual(row)),
+            static_cast<double>(problem.equality_matrix.row(row).norm()),
+            static_cast<double>(problem.equality_rhs(row)), x_scale);
+        report.primal = qp_detail::worst(report.primal, std::abs(relative));
+    }
+    for (Eigen::Index row = 0; row < inequalities; ++row) {
+        const double relative = qp_detail::relative_residual(
+            static_cast<double>(inequality_residual(row)),
+            static_cast<double>(problem.inequality_matrix.row(row).norm()),
+            static_cast<double>(problem.inequality_rhs(row)), x_scale);
+        report.primal = qp_detail::worst(report.primal, std::max(relative, 0.0));
+        const double row_size = qp_detail::inf_norm(problem.inequality_matrix.row(row));
+        const double multiplier = static_cast<double>(lambda_i(row));
+        report.dual =
+            qp_detail::worst(report.dual, std::max(-multiplier, 0.0) * row_size / gradient_scale);
+        report.complementarity =
+            qp_detail::worst(report.complementarity,
+                             std::abs(multiplier) * row_size / gradient_scale * std::abs(relative));
+    }
+    return report;
+}
+
+} // namespace tempo
+// end file tempo/qp/kkt.hpp
+// begin file tempo/qp/qp_concepts.hpp
+// The concept generic code over QP solvers (the plan parametrizer, the tests' cross-checks) is
+// written against: anything that takes a qp_problem and returns a qp_result. Models:
+// dual_active_set_solver, and the exhaustive active-set oracle in the unit tests.
+
+#include <concepts>
+
+
+namespace tempo {
+
+/// A solver is stateful (it may keep a workspace between calls), so solve() is non-const.
+template <class Solver, class Scalar = double>
+concept qp_solver = requires(Solver& solver, const qp_problem<Scalar>& problem) {
+    { solver.solve(problem) } -> std::same_as<qp_result<Scalar>>;
+};
+
+} // namespace tempo
+// end file tempo/qp/qp_concepts.hpp
+
+// begin file tempo/stats/em.hpp
+// Fitting Gaussian mixtures to samples by expectation-maximisation (full covariances, a
+// regularised diagonal, k-means++ initialisation, seeded restarts, squared extrapolation to
+// speed EM up where it crawls) and choosing the number of components by BIC. Fitting is
+// deterministic under a seed and works on degenerate data (one sample, fewer samples than
+// components, identical or collinear samples) without NaN and without throwing; only invalid
+// input (no samples, non-finite samples, bad options) throws. Memory is one D x N copy of the
+// samples, one K x N responsibility table, a few rows of N and one partition of N labels per
+// restart, allocated once per call and reused by every restart, iteration and K; an EM
+// iteration never allocates.
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+// begin file tempo/stats/gaussian.hpp
+// A multivariate normal distribution in a fixed dimension D: the component of every mixture
+// tempo fits, and the density whose constrained maximiser is a small QP. It validates once
+// at construction and caches what every evaluation needs (Cholesky factor, precision,
+// log-normaliser), so evaluation never allocates, never throws and never refactors.
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+namespace detail {
+
+/// "[1, 2, 3]": a vector as its coordinates, for error messages.
+template <class Derived>
+std::string format_vector(const Eigen::MatrixBase<Derived>& values) {
+    std::string text = "[";
+    for (Eigen::Index at = 0; at < values.size(); ++at) {
+        text += (at == 0 ? "" : ", ") + format_number(static_cast<double>(values(at)));
+    }
+    return text + "]";
+}
+
+/// "[[1, 0], [0, 1]]": a matrix row by row, for error messages.
+template <class Derived>
+std::string format_matrix(const Eigen::MatrixBase<Derived>& values) {
+    std::string text = "[";
+    for (Eigen::Index row = 0; row < values.rows(); ++row) {
+        text += (row == 0 ? "" : ", ") + format_vector(values.row(row));
+    }
+    return text + "]";
+}
+
+} // namespace detail
+
+template <int D, std::floating_point Scalar = double>
+    requires(D >= 1)
+class gaussian {
+public:
+    static constexpr int dimension = D;
+    using scalar = Scalar;
+    using vector = Eigen::Matrix<Scalar, D, 1>;
+    using matrix = Eigen::Matrix<Scalar, D, D>;
+
+    /// Raises input_error naming the offending values when the mean or the covariance holds a
+    /// non-finite value, when the covariance is not symmetric (relative tolerance 1e-10 on
+    /// each off-diagonal pair; the stored covariance is the exactly symmetric average) or when
+    /// it is not positive definite (its Cholesky factorisation fails).
+    gaussian(const vector& mean, const matrix& covariance) : mean_(mean) {
+        check_finite(mean, covariance);
+        covariance_ = symmetric_part(covariance);
+        cholesky_.compute(covariance_);
+        if (cholesky_.info() != Eigen::Success) {
+            throw input_error("gaussian: covariance " + detail::format_matrix(covariance) +
+                              " is not positive definite (" + failed_pivot(covariance_) + ")");
+        }
+        inverse_factor_ = cholesky_.matrixL().solve(matrix::Identity());
+        // Σ⁻¹ = L⁻ᵀ L⁻¹, symmetric by construction.
+        precision_ = inverse_factor_.transpose() * inverse_factor_;
+        log_determinant_ = Scalar(2) * cholesky_.matrixLLT().diagonal().array().log().sum();
+        log_normalizer_ = -(Scalar(D) * std::log(Scalar(2) * std::numbers::pi_v<Scalar>) +
+                            log_determinant_) /
+                          Scalar(2);
+    }
+
+    [[nodiscard]] const vector& mean() const noexcept { return mean_; }
+    [[nodiscard]] const matrix& covariance() const noexcept { return covariance_; }
+
+    /// The cached factorisation covariance = L Lᵀ.
+    [[nodiscard]] const Eigen::LLT<matrix>& cholesky() const noexcept { return cholesky_; }
+
+    /// The inverse covariance, cached (a QP over this density uses it as its Hessian).
+    [[nodiscard]] const matrix& precision() const noexcept { return precision_; }
+
+    /// L⁻¹ (lower triangular), cached: d²(x) = ‖L⁻¹(x − μ)‖², and the change of variables
+    /// y = L⁻¹(x − μ) turns this density into a standard normal.
+    [[nodiscard]] const matrix& inverse_cholesky_factor() const noexcept {
+        return inverse_factor_;
+    }
+
+    /// log det(covariance), cached.
+    [[nodiscard]] Scalar log_determinant() const noexcept { return log_determinant_; }
+
+    /// −½ (D log 2π + log det covariance): log_density(x) = log_normalizer() − ½ d²(x).
+    [[nodiscard]] Scalar log_normalizer() const noexcept { return log_normalizer_; }
+
+    /// (x − μ)ᵀ Σ⁻¹ (x − μ) as ‖L⁻¹(x − μ)‖²: a sum of squares, so never negative, and better
+    /// conditioned than the quadratic form with the precision matrix.
+    [[nodiscard]] Scalar squared_mahalanobis(const Eigen::Ref<const vector>& x) const {
+        const vector difference = x - mean_;
+        const vector whitened = inverse_factor_ * difference;
+        return whitened.squaredNorm();
+    }
+
+    [[nodiscard]] Scalar log_density(const Eigen::Ref<const vector>& x) const {
+        return log_normalizer_ - squared_mahalanobis(x) / Scalar(2);
+    }
+
+    /// μ + L z with z standard normal; the sequence is deterministic for a seeded generator
+    /// (std::normal_distribution is the standard library's, so it may differ between them).
+    template <class Generator>
+    [[nodiscard]] vector sample(Generator& generator) const {
+        std::normal_distribution<Scalar> standard(Scalar(0), Scalar(1));
+        vector standard_normal;
+        for (int at = 0; at < D; ++at) {
+            standard_normal(at) = standard(generator);
+        }
+        return mean_ + cholesky_.matrixL() * standard_normal;
+    }
+
+private:
+    static void check_finite(const vector& mean, const matrix& covariance) {
+        for (int at = 0; at < D; ++at) {
+            if (!std::isfinite(mean(at))) {
+                throw input_error("gaussian: mean coordinate " + std::to_string(at) + " is " +
+                                  format_number(static_cast<double>(mean(at))) + " (mean " +
+                                  detail::format_vector(mean) + ")");
+            }
+        }
+        for (int row = 0; row < D; ++row) {
+            for (int column = 0; column < D; ++column) {
+                if (!std::isfinite(covariance(row, column))) {
+                    throw input_error(
+                        "gaussian: covariance entry (" + std::to_string(row) + ", " +
+                        std::to_string(column) + ") is " +
+                        format_number(static_cast<double>(covariance(row, column))) +
+                        " (covariance " + detail::format_matrix(covariance) + ")");
+                }
+            }
+        }
+    }
+
+    /// "Cholesky pivot j is p": where the factorisation of a matrix that is not positive
+    /// definite breaks down, so that the message says which leading block is at fault.
+    static std::string failed_pivot(const matrix& covariance) {
+        matrix factor = matrix::Zero();
+        for (int j = 0; j < D; ++j) {
+            Scalar pivot = covariance(j, j);
+            for (int m = 0; m < j; ++m) {
+                pivot -= factor(j, m) * factor(j, m);
+            }
+            if (!(pivot > 0)) {
+                return "Cholesky pivot " + std::to_string(j) + " is " +
+                       format_number(static_cast<double>(pivot));
+            }
+            factor(j, j) = std::sqrt(pivot);
+            for (int i = j + 1; i < D; ++i) {
+                Scalar entry = covariance(i, j);
+                for (int m = 0; m < j; ++m) {
+                    entry -= factor(i, m) * factor(j, m);
+                }
+                factor(i, j) = entry / factor(j, j);
+            }
+        }
+        return "its Cholesky factorisation failed";
+    }
+
+    /// Rounding in a caller's computation (A Aᵀ, a sum of outer products) leaves a covariance
+    /// slightly asymmetric; anything beyond that is a caller's error, not rounding.
+    static matrix symmetric_part(const matrix& covariance) {
+        const Scalar tolerance =
+            std::max(Scalar(1e-10), Scalar(64) * std::numeric_limits<Scalar>::epsilon());
+        for (int row = 0; row < D; ++row) {
+            for (int column = row + 1; column < D; ++column) {
+                const Scalar upper = covariance(row, column);
+                const Scalar lower = covariance(column, row);
+                const Scalar scale =
+                    std::max({std::abs(upper), std::abs(lower),
+                              std::sqrt(std::abs(covariance(row, row) *
+                                                 covariance(column, column)))});
+                if (std::abs(upper - lower) > tolerance * scale) {
+                    throw input_error(
+                        "gaussian: covariance is not symmetric: entry (" + std::to_string(row) +
+                        ", " + std::to_string(column) + ") is " +
+                        format_number(static_cast<double>(upper)) + " but entry (" +
+                        std::to_string(column) + ", " + std::to_string(row) + ") is " +
+                        format_number(static_cast<double>(lower)) + " (covariance " +
+                        detail::format_matrix(covariance) + ")");
+                }
+            }
+        }
+        return (covariance + covariance.transpose()) / Scalar(2);
+    }
+
+    vector mean_;
+    matrix covariance_;
+    Eigen::LLT<matrix> cholesky_;
+    matrix inverse_factor_;
+    matrix precision_;
+    Scalar log_determinant_{};
+    Scalar log_normalizer_{};
+};
+
+} // namespace tempo
+// end file tempo/stats/gaussian.hpp
+// begin file tempo/stats/gaussian_mixture.hpp
+// A finite mixture of Gaussians in a fixed dimension D, the timing model of an action pair:
+// density, posterior responsibilities, likelihood, information criteria and sampling. It
+// validates once at construction; evaluation works in log space (no underflow for points far
+// from every component), never allocates for a single point and never throws.
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <limits>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+template <int D, std::floating_point Scalar = double>
+    requires(D >= 1)
+class gaussian_mixture {
+public:
+    static constexpr int dimension = D;
+    using scalar = Scalar;
+    using component_type = gaussian<D, Scalar>;
+    using vector = typename component_type::vector;
+    using matrix = typename component_type::matrix;
+    /// One sample per column.
+    using samples = Eigen::Matrix<Scalar, D, Eigen::Dynamic>;
+    using component_values = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+    /// Raises input_error when there are no components, when the numbers of weights and
+    /// components differ, when a weight is negative or not finite, or when the weights do not
+    /// sum to 1 within 1e-9. A zero weight is allowed: that component never contributes.
+    gaussian_mixture(std::vector<Scalar> weights, std::vector<component_type> components)
+        : weights_(std::move(weights)), components_(std::move(components)) {
+        check_weights();
+        log_weights_.reserve(weights_.size());
+        for (const Scalar weight : weights_) {
+            log_weights_.push_back(std::log(weight));
+        }
+    }
+
+    [[nodiscard]] std::size_t size() const noexcept { return components_.size(); }
+
+    /// Raises input_error for an index out of range.
+    [[nodiscard]] Scalar weight(std::size_t index) const {
+        check_index(index, "weight");
+        return weights_[index];
+    }
+
+    /// log weight(index), cached; −inf for a zero weight.
+    [[nodiscard]] Scalar log_weight(std::size_t index) const {
+        check_index(index, "log_weight");
+        return log_weights_[index];
+    }
+
+    /// Raises input_error for an index out of range.
+    [[nodiscard]] const component_type& component(std::size_t index) const {
+        check_index(index, "component");
+        return components_[index];
+    }
+
+    [[nodiscard]] const std::vector<Scalar>& weights() const noexcept { return weights_; }
+    [[nodiscard]] const std::vector<component_type>& components() const noexcept {
+        return components_;
+    }
+
+    /// log Σₖ wₖ N(x; μₖ, Σₖ), summed in one pass with a running maximum so that it neither
+    /// underflows nor needs a buffer of the K terms.
+    [[nodiscard]] Scalar log_density(const Eigen::Ref<const vector>& x) const {
+        Scalar largest = -std::numeric_limits<Scalar>::infinity();
+        Scalar scaled_sum = 0;
+        for (std::size_t k = 0; k < components_.size(); ++k) {
+            const Scalar term = log_weights_[k] + components_[k].log_density(x);
+            if (!(term > -std::numeric_limits<Scalar>::infinity())) {
+                continue;
+            }
+            if (term > largest) {
+                scaled_sum = scaled_sum * std::exp(largest - term) + Scalar(1);
+                largest = term;
+            } else {
+                scaled_sum += std::exp(term - largest);
+            }
+        }
+        return scaled_sum > 0 ? largest + std::log(scaled_sum) : largest;
+    }
+
+    /// The log density at x, and each component's posterior probability at x written into
+    /// `responsibilities`, which must hold size() entries: no allocation, for loops that
+    /// need both (a fixed-point ascent on the density). When every term underflows (x
+    /// absurdly far from all components) the responsibilities are the weights.
+    [[nodiscard]] Scalar log_density(const Eigen::Ref<const vector>& x,
+                                     Eigen::Ref<component_values> responsibilities) const {
+        Scalar largest = -std::numeric_limits<Scalar>::infinity();
+        for (std::size_t k = 0; k < components_.size(); ++k) {
+            const Scalar term = log_weights_[k] + components_[k].log_density(x);
+            responsibilities(Eigen::Index(k)) = term;
+            largest = std::max(largest, term);
+        }
+        if (!(largest > -std::numeric_limits<Scalar>::infinity())) {
+            for (std::size_t k = 0; k < components_.size(); ++k) {
+                responsibilities(Eigen::Index(k)) = weights_[k];
+            }
+            return largest;
+        }
+        responsibilities = (responsibilities.array() - largest).exp();
+        const Scalar scaled_sum = responsibilities.sum();
+        responsibilities /= scaled_sum;
+        return largest + std::log(scaled_sum);
+    }
+
+    /// The posterior probability of each component at x; they sum to 1.
+    [[nodiscard]] component_values responsibilities(const Eigen::Ref<const vector>& x) const {
+        component_values values(Eigen::Index(components_.size()));
+        static_cast<void>(log_density(x, values));
+        return values;
+    }
+
+    /// Σ over the columns of log_density.
+    [[nodiscard]] Scalar log_likelihood(const samples& points) const {
+        Scalar total = 0;
+        for (Eigen::Index at = 0; at < points.cols(); ++at) {
+            total += log_density(points.col(at));
+        }
+        return total;
+    }
+
+    /// Free parameters: K − 1 weights, K D mean coordinates, K D(D + 1)/2 covariance entries.
+    [[nodiscard]] std::size_t parameter_count() const noexcept {
+        const std::size_t k = components_.size();
+        const std::size_t d = D;
+        return (k - 1) + k * d + k * d * (d + 1) / 2;
+    }
+
+    /// Bayesian information criterion p ln N − 2 log L (lower is better). Raises input_error
+    /// for no samples.
+    [[nodiscard]] Scalar bic(const samples& points) const {
+        check_not_empty(points, "bic");
+        return Scalar(parameter_count()) * std::log(Scalar(points.cols())) -
+               Scalar(2) * log_likelihood(points);
+    }
+
+    /// Akaike information criterion 2p − 2 log L (lower is better). Raises input_error for no
+    /// samples.
+    [[nodiscard]] Scalar aic(const samples& points) const {
+        check_not_empty(points, "aic");
+        return Scalar(2) * Scalar(parameter_count()) - Scalar(2) * log_likelihood(points);
+    }
+
+    /// `count` independent draws, one per column: a component by weight, then a point of it.
+    template <class Generator>
+    [[nodiscard]] samples sample(Generator& generator, std::size_t count) const {
+        std::discrete_distribution<std::size_t> pick(weights_.begin(), weights_.end());
+        samples drawn(D, Eigen::Index(count));
+        for (Eigen::Index at = 0; at < drawn.cols(); ++at) {
+            drawn.col(at) = components_[pick(generator)].sample(generator);
+        }
+        return drawn;
+    }
+
+private:
+    void check_weights() const {
+        if (components_.empty()) {
+            throw input_error("gaussian_mixture: no components");
+        }
+        if (weights_.size() != components_.size()) {
+            throw input_error("gaussian_mixture: " + std::to_string(weights_.size()) +
+                              " weights but " + std::to_string(components_.size()) +
+                              " components");
+        }
+        Scalar sum = 0;
+        for (std::size_t k = 0; k < weights_.size(); ++k) {
+            if (!std::isfinite(weights_[k]) || weights_[k] < 0) {
+                throw input_error("gaussian_mixture: weight " + std::to_string(k) + " is " +
+                                  format_number(static_cast<double>(weights_[k])) +
+                                  "; weights must be finite and non-negative");
+            }
+            sum += weights_[k];
+        }
+        // Weights a caller computed in Scalar carry rounding of order K epsilon.
+        const Scalar tolerance =
+            std::max(Scalar(1e-9), Scalar(8 * weights_.size()) *
+                                       std::numeric_limits<Scalar>::epsilon());
+        if (!(std::abs(sum - Scalar(1)) <= tolerance)) {
+            std::string listed;
+            for (std::size_t k = 0; k < weights_.size(); ++k) {
+                listed += (k == 0 ? "" : ", ") + format_number(static_cast<double>(weights_[k]));
+            }
+            throw input_error("gaussian_mixture: weights [" + listed + "] sum to " +
+                              format_number(static_cast<double>(sum)) + ", not 1 (tolerance " +
+                              format_number(static_cast<double>(tolerance)) + ")");
+        }
+    }
+
+    void check_index(std::size_t index, const char* what) const {
+        if (index >= components_.size()) {
+            throw input_error("gaussian_mixture::" + std::string(what) + ": index " +
+                              std::to_string(index) + " is out of range (" +
+                              std::to_string(components_.size()) + " components)");
+        }
+    }
+
+    static void check_not_empty(const samples& points, const char* what) {
+        if (points.cols() == 0) {
+            throw input_error("gaussian_mixture::" + std::string(what) +
+                              ": no samples (an information criterion needs at least one)");
+        }
+    }
+
+    std::vector<Scalar> weights_;
+    std::vector<component_type> components_;
+    std::vector<Scalar> log_weights_;
+};
+
+} // namespace tempo
+// end file tempo/stats/gaussian_mixture.hpp
+
+namespace tempo {
+
+struct em_options {
+    /// K, the number of components to fit.
+    std::size_t components = 1;
+    /// Independent k-means++ initialisations (seeded from `seed` and the restart index); the
+    /// fit with the highest log-likelihood is kept. A restart whose k-means partition repeats
+    /// an earlier one's would repeat its EM run exactly, so it is not run again.
+    std::size_t restarts = 4;
+    std::uint64_t seed = 0;
+    /// EM stops when a plain EM step raises the mean log-likelihood per sample by less than
+    /// this.
+    double tolerance = 1e-8;
+    /// With several distinct initialisations, each is first run only until its gain falls
+    /// below this (the "short runs" strategy of Biernacki, Celeux and Govaert 2003), and only
+    /// the most likely is run on to `tolerance`: restarts that would end up at the same or a
+    /// worse optimum stop early. A value at or below `tolerance` runs every restart fully.
+    double screening_tolerance = 1e-3;
+    std::size_t max_iterations = 300;
+    /// Added to every covariance diagonal in every M-step, in squared units of the samples
+    /// (1e-6 s² is a standard deviation floor of 1 ms): it keeps the covariances of one
+    /// sample, identical samples or collinear samples positive definite.
+    double regularization = 1e-6;
+};
+
+template <int D, std::floating_point Scalar = double>
+    requires(D >= 1)
+struct em_result {
+    gaussian_mixture<D, Scalar> mixture;
+    /// Σ over the samples of log mixture.log_density, as computed by the last E-step.
+    Scalar log_likelihood;
+    /// log_likelihood_history.size(), at most em_options::max_iterations.
+    std::size_t iterations;
+    /// False when the iteration limit stopped EM before the tolerance did.
+    bool converged;
+    /// The total log-likelihood of each point the returned restart went through (entry 0:
+    /// its k-means initialisation; then plain EM steps and kept extrapolations); the last is
+    /// log_likelihood. It never decreases: the regularisation makes the M-step a maximiser
+    /// only up to terms of its order, and a step that would lose likelihood ends the run at
+    /// the better point instead (converged = true).
+    std::vector<Scalar> log_likelihood_history;
+    /// Requested components the data could not support: a k-means++ initialisation finds at
+    /// most as many clusters as there are distinct samples, and a component whose total
+    /// responsibility falls below N machine epsilons is dropped (its weight is shared out by
+    /// renormalising). mixture.size() = components − dropped_components.
+    std::size_t dropped_components;
+};
+
+struct model_selection_options {
+    /// K is chosen from 1..max_components.
+    std::size_t max_components = 4;
+    /// Options of every fit; em.components is ignored (each K is fitted in turn).
+    em_options em;
+};
+
+template <int D, std::floating_point Scalar = double>
+    requires(D >= 1)
+struct model_selection_result {
+    /// The fit with the lowest BIC.
+    em_result<D, Scalar> best;
+    /// Its number of components.
+    std::size_t components;
+    /// bic[k − 1] for K = k; +inf when K exceeds the number of distinct samples (not fitted)
+    /// or when the K-component fit had to drop a component (it is then a fit of a smaller K).
+    std::vector<Scalar> bic;
+};
+
+namespace detail {
+
+/// The workspace and the algorithm of one fitting call: the samples as D contiguous rows (so
+/// that every per-component pass over the samples is a contiguous, vectorisable loop), the
+/// K x N table of log-responsibilities turned responsibilities in place, and four small sets
+/// of component parameters that the accelerated EM cycle moves between.
+template <int D, class Scalar>
+class em_engine {
+public:
+    using samples = Eigen::Matrix<Scalar, D, Eigen::Dynamic>;
+    using vector = Eigen::Matrix<Scalar, D, 1>;
+    using matrix = Eigen::Matrix<Scalar, D, D>;
+
+    em_engine(const samples& points, std::size_t max_components)
+        : points_(points),
+          responsibilities_(Eigen::Index(max_components), points.cols()),
+          block_max_(std::min(points.cols(), block_size)),
+          block_sum_(std::min(points.cols(), block_size)),
+          nearest_(points.cols()),
+          distance_(points.cols()),
+          labels_(points.cols()),
+          assignment_(points.cols()),
+          scale_(data_scale(points)) {
+        for (parameters& slot : slots_) {
+            slot.reserve(max_components);
+        }
+        best_.reserve(max_components);
+        centers_.reserve(max_components);
+        center_sums_.reserve(max_components);
+        center_counts_.reserve(max_components);
+    }
+
+    /// The number of distinct samples, counted up to `limit` (exact comparison).
+    [[nodiscard]] std::size_t distinct_samples(std::size_t limit) const {
+        std::vector<Eigen::Index> representatives;
+        for (Eigen::Index at = 0; at < points_.cols() && representatives.size() < limit; ++at) {
+            const bool repeated = std::any_of(
+                representatives.begin(), representatives.end(),
+                [&](Eigen::Index other) { return points_.col(at) == points_.col(other); });
+            if (!repeated) {
+                representatives.push_back(at);
+            }
+        }
+        return representatives.size();
+    }
+
+    /// All restarts' k-means partitions first (repeats dropped), then EM from each: to
+    /// convergence when there is one, else screened to em_options::screening_tolerance with
+    /// only the most likely continued to em_options::tolerance.
+    [[nodiscard]] em_result<D, Scalar> fit(const em_options& options, std::size_t components) {
+        std::vector<std::pair<Eigen::Array<int, 1, Eigen::Dynamic>, std::size_t>> partitions;
+        for (std::size_t restart = 0; restart < options.restarts; ++restart) {
+            std::mt19937_64 generator(restart_seed(options.seed, restart));
+            const std::size_t clusters = k_means(generator, components);
+            if (std::none_of(partitions.begin(), partitions.end(),
+                             [&](const auto& seen) { return (seen.first == labels_).all(); })) {
+                partitions.emplace_back(labels_, clusters);
+            }
+        }
+        const Scalar tolerance = Scalar(options.tolerance) * Scalar(points_.cols());
+        const Scalar screening =
+            Scalar(std::max(options.tolerance, options.screening_tolerance)) *
+            Scalar(points_.cols());
+        const bool screened = partitions.size() > 1 && screening > tolerance;
+        std::optional<restart_outcome> best;
+        for (const auto& [partition, clusters] : partitions) {
+            restart_outcome outcome = start(partition, clusters, options,
+                                            screened ? screening : tolerance);
+            // A fit that kept more of the requested components wins; then the likelihood.
+            if (!best || outcome.fitted->size() > best_.size() ||
+                (outcome.fitted->size() == best_.size() &&
+                 outcome.log_likelihood > best->log_likelihood)) {
+                best_ = *outcome.fitted;
+                best = std::move(outcome);
+            }
+        }
+        if (screened) {
+            if (best->history.size() < options.max_iterations) {
+                resume(*best, best_, options, tolerance);
+                best_ = *best->fitted;
+            } else {
+                // The limit ended the screening run; its convergence was only the screening's.
+                best->converged = false;
+            }
+        }
+        std::vector<Scalar> weights;
+        std::vector<gaussian<D, Scalar>> gaussians;
+        weights.reserve(best_.size());
+        gaussians.reserve(best_.size());
+        for (const component& fitted : best_) {
+            weights.push_back(fitted.weight);
+            gaussians.emplace_back(fitted.mean, fitted.covariance);
+        }
+        const std::size_t iterations = best->history.size();
+        return em_result<D, Scalar>{
+            gaussian_mixture<D, Scalar>(std::move(weights), std::move(gaussians)),
+            best->log_likelihood,
+            iterations,
+            best->converged,
+            std::move(best->history),
+            components - best_.size()};
+    }
+
+private:
+    struct component {
+        Scalar weight;
+        vector mean;
+        matrix covariance;
+        /// L⁻¹ for covariance = L Lᵀ: the squared Mahalanobis distance is ‖L⁻¹(x − μ)‖².
+        matrix inverse_factor;
+        /// log weight − ½ (D log 2π + log det covariance).
+        Scalar log_offset;
+    };
+    using parameters = std::vector<component>;
+
+    struct restart_outcome {
+        const parameters* fitted;
+        Scalar log_likelihood;
+        bool converged;
+        std::vector<Scalar> history;
+    };
+
+    /// The largest per-coordinate variance of all samples, else the largest squared
+    /// coordinate, else 1: the unit of the jitter that rescues a covariance which rounding left
+    /// indefinite (possible only with a regularisation that is 0 or tiny for the data).
+    static Scalar data_scale(const samples& points) {
+        const vector mean = points.rowwise().mean();
+        const Scalar variance =
+            (points.colwise() - mean).rowwise().squaredNorm().maxCoeff() / Scalar(points.cols());
+        if (variance > 0) {
+            return variance;
+        }
+        const Scalar square = points.cwiseAbs2().maxCoeff();
+        return square > 0 ? square : Scalar(1);
+    }
+
+    /// A well-mixed generator seed for each restart (the splitmix64 finaliser), so that
+    /// neighbouring seeds and restarts give unrelated k-means++ draws.
+    static std::uint64_t restart_seed(std::uint64_t seed, std::size_t restart) {
+        std::uint64_t mixed = seed + (std::uint64_t(restart) + 1) * 0x9E3779B97F4A7C15ULL;
+        mixed = (mixed ^ (mixed >> 30)) * 0xBF58476D1CE4E5B9ULL;
+        mixed = (mixed ^ (mixed >> 27)) * 0x94D049BB133111EBULL;
+        return mixed ^ (mixed >> 31);
+    }
+
+    /// A uniform draw in [0, 1) from the top 53 bits: unlike std::uniform_real_distribution it
+    /// is the same under every standard library, so a seed means the same fit everywhere.
+    static double uniform(std::mt19937_64& generator) {
+        return double(generator() >> 11) * 0x1.0p-53;
+    }
+
+    /// k-means++ seeding then Lloyd iterations; leaves in labels_ the partition with clusters
+    /// numbered by first appearance (so equal partitions compare equal, and their EM runs are
+    /// identical) and returns the number of clusters, which is less than `clusters` when the
+    /// samples have fewer distinct values.
+    std::size_t k_means(std::mt19937_64& generator, std::size_t clusters) {
+        const Eigen::Index count = points_.cols();
+        centers_.clear();
+        const Eigen::Index first =
+            std::min(Eigen::Index(uniform(generator) * double(count)), count - 1);
+        centers_.push_back(points_.col(first));
+        squared_distances(centers_.front(), nearest_);
+        while (centers_.size() < clusters) {
+            const double total = double(nearest_.sum());
+            if (!(total > 0)) {
+                break;
+            }
+            // Squared-distance-proportional draw; the last positive sample absorbs rounding.
+            const double target = uniform(generator) * total;
+            double cumulative = 0;
+            Eigen::Index chosen = -1;
+            for (Eigen::Index at = 0; at < count; ++at) {
+                if (nearest_(at) > 0) {
+                    chosen = at;
+                    cumulative += double(nearest_(at));
+                    if (cumulative > target) {
+                        break;
+                    }
+                }
+            }
+            centers_.push_back(points_.col(chosen));
+            squared_distances(centers_.back(), distance_);
+            nearest_ = nearest_.min(distance_);
+        }
+        const std::size_t seeded = centers_.size();
+        center_sums_.assign(seeded, vector::Zero());
+        center_counts_.assign(seeded, 0);
+        for (std::size_t round = 0; round < lloyd_rounds; ++round) {
+            // Nearest centre of every sample, ties to the lower index, one centre at a time
+            // over all samples so that each pass is a vectorised array operation.
+            squared_distances(centers_[0], nearest_);
+            assignment_.setZero();
+            for (std::size_t k = 1; k < seeded; ++k) {
+                squared_distances(centers_[k], distance_);
+                assignment_ = (distance_ < nearest_).select(int(k), assignment_);
+                nearest_ = nearest_.min(distance_);
+            }
+            if (round > 0 && (assignment_ == labels_).all()) {
+                break;
+            }
+            labels_.swap(assignment_);
+            std::fill(center_sums_.begin(), center_sums_.end(), vector::Zero());
+            std::fill(center_counts_.begin(), center_counts_.end(), 0);
+            for (Eigen::Index at = 0; at < count; ++at) {
+                center_sums_[std::size_t(labels_(at))] += points_.col(at);
+                ++center_counts_[std::size_t(labels_(at))];
+            }
+            // An emptied cluster keeps its centre and may win samples back next round.
+            for (std::size_t k = 0; k < seeded; ++k) {
+                if (center_counts_[k] > 0) {
+                    centers_[k] = center_sums_[k] / Scalar(center_counts_[k]);
+                }
+            }
+        }
+        // center_counts_ is free now: it maps old cluster numbers to new ones.
+        constexpr std::size_t unnamed = std::numeric_limits<std::size_t>::max();
+        std::fill(center_counts_.begin(), center_counts_.end(), unnamed);
+        int named = 0;
+        for (Eigen::Index at = 0; at < count; ++at) {
+            std::size_t& renamed = center_counts_[std::size_t(labels_(at))];
+            if (renamed == unnamed) {
+                renamed = std::size_t(named++);
+            }
+            labels_(at) = int(renamed);
+        }
+        return std::size_t(named);
+    }
+
+    /// ‖xₙ − center‖² for every sample n, into `out`, in one loop over the sample rows that the
+    /// compiler vectorises.
+    void squared_distances(const vector& center,
+                           Eigen::Array<Scalar, 1, Eigen::Dynamic>& out) const {
+        const Scalar* rows[D];
+        for (int i = 0; i < D; ++i) {
+            rows[i] = points_.row(i).data();
+        }
+        Scalar* target = out.data();
+        for (Eigen::Index at = 0; at < points_.cols(); ++at) {
+            Scalar sum = 0;
+            for (int i = 0; i < D; ++i) {
+                const Scalar difference = rows[i][at] - center(i);
+                sum += difference * difference;
+            }
+            target[at] = sum;
+        }
+    }
+
+    /// EM from a hard partition (its M-step gives the initial parameters).
+    restart_outcome start(const Eigen::Array<int, 1, Eigen::Dynamic>& partition,
+                          std::size_t clusters, const em_options& options, Scalar tolerance) {
+        restart_outcome outcome{&slots_[0], Scalar(0), false, {}};
+        outcome.history.reserve(options.max_iterations);
+        responsibilities_.topRows(Eigen::Index(clusters)).setZero();
+        for (Eigen::Index at = 0; at < points_.cols(); ++at) {
+            responsibilities_(Eigen::Index(partition(at)), at) = Scalar(1);
+        }
+        maximisation(clusters, Scalar(options.regularization), slots_[0]);
+        outcome.log_likelihood = expectation(slots_[0]);
+        outcome.history.push_back(outcome.log_likelihood);
+        iterate(outcome, options, tolerance);
+        return outcome;
+    }
+
+    /// Continues a screened run from its parameters (its last E-step is repeated to refill
+    /// the table, not recorded again).
+    void resume(restart_outcome& outcome, const parameters& from, const em_options& options,
+                Scalar tolerance) {
+        slots_[0] = from;
+        outcome.fitted = &slots_[0];
+        static_cast<void>(expectation(slots_[0]));
+        iterate(outcome, options, tolerance);
+    }
+
+    /// EM accelerated by squared extrapolation (SQUAREM, Varadhan and Roland 2008) from the
+    /// point outcome.fitted, whose responsibilities are in the table, until a plain EM step
+    /// gains less than `tolerance` (total, not per sample) or the iteration limit: after two
+    /// plain EM steps θ₀ → θ₁ → θ₂, the point θ₀ − 2α r + α² v (r = θ₁ − θ₀,
+    /// v = θ₂ − 2θ₁ + θ₀, α ≤ −1) is tried and kept only when its log-likelihood is at least
+    /// that of θ₁; a plain EM step follows every kept point. Every recorded point is therefore
+    /// at least as likely as the one before it, and convergence is tested on plain EM steps
+    /// only, so the tolerance means what it means for plain EM. Where EM crawls (overlapping
+    /// components, more components than clusters) this needs several times fewer E-steps.
+    void iterate(restart_outcome& outcome, const em_options& options, Scalar tolerance) {
+        const Scalar regularization = Scalar(options.regularization);
+        const auto record = [&](const parameters& evaluated, Scalar log_likelihood) {
+            outcome.fitted = &evaluated;
+            outcome.log_likelihood = log_likelihood;
+            outcome.history.push_back(log_likelihood);
+        };
+        const auto exhausted = [&] { return outcome.history.size() >= options.max_iterations; };
+        // Evaluates `to`, a plain EM step from `from`, and records it unless it lost
+        // likelihood: with the regularisation the M-step is a maximiser only up to a term of
+        // the order of the regularisation, so near convergence a step can lose a little;
+        // then the run ends at `from`, the better point. False when the run ends.
+        const auto evaluate_step = [&](const parameters& from, parameters& to) {
+            const Scalar before = outcome.log_likelihood;
+            const Scalar after = expectation(to);
+            if (after < before) {
+                outcome.fitted = &from;
+                outcome.converged = true;
+                return false;
+            }
+            record(to, after);
+            outcome.converged = after - before < tolerance;
+            return !outcome.converged && !exhausted();
+        };
+        outcome.converged = false;
+        // The roles rotate between the four slots, starting from the one outcome.fitted is in.
+        const std::size_t first = std::size_t(outcome.fitted - slots_.data());
+        parameters* zero = &slots_[first];
+        parameters* one = &slots_[(first + 1) % slots_.size()];
+        parameters* two = &slots_[(first + 2) % slots_.size()];
+        parameters* trial = &slots_[(first + 3) % slots_.size()];
+        Scalar step_limit = 1;
+        while (!exhausted()) {
+            // θ₀ = *zero is the latest point; the table holds its responsibilities.
+            maximisation(zero->size(), regularization, *one);
+            if (!evaluate_step(*zero, *one)) {
+                break;
+            }
+            if (one->size() != zero->size()) {
+                std::swap(zero, one);
+                continue;
+            }
+            const Scalar one_log_likelihood = outcome.log_likelihood;
+            maximisation(one->size(), regularization, *two);
+            const parameters* latest = nullptr;
+            if (two->size() == one->size()) {
+                // The step bound grows 4-fold while steps reach it and shrinks on a rejection.
+                const Scalar step =
+                    extrapolate(*zero, *one, *two, *trial, step_limit, regularization);
+                bool rejected = false;
+                if (step < Scalar(-1)) {
+                    const Scalar trial_log_likelihood = expectation(*trial);
+                    rejected = !(trial_log_likelihood >= one_log_likelihood);
+                    if (!rejected) {
+                        record(*trial, trial_log_likelihood);
+                        latest = trial;
+                    }
+                }
+                if (rejected) {
+                    step_limit = std::max(Scalar(1), step_limit / Scalar(4));
+                } else if (step <= -step_limit) {
+                    step_limit *= Scalar(4);
+                }
+            }
+            if (latest == nullptr) {
+                if (!evaluate_step(*one, *two)) {
+                    break;
+                }
+                if (two->size() != one->size()) {
+                    std::swap(zero, two);
+                    continue;
+                }
+                latest = two;
+            } else if (exhausted()) {
+                break;
+            }
+            // θ₀ is no longer needed: its slot takes the next cycle's start.
+            maximisation(latest->size(), regularization, *zero);
+            if (!evaluate_step(*latest, *zero)) {
+                break;
+            }
+        }
+    }
+
+    /// The squared extrapolation of θ₀, θ₁, θ₂ into `trial` with the step α chosen from the
+    /// norms of r and v (clamped to [−limit, −1]) and moved halfway to −1 until every weight
+    /// stays positive. Every covariance must stay at least `regularization` · I, as every
+    /// M-step's does, so that a kept trial is a point plain EM could have produced. Returns
+    /// α; −1 means "no extrapolation", θ₂ itself.
+    Scalar extrapolate(const parameters& zero, const parameters& one, const parameters& two,
+                       parameters& trial, Scalar limit, Scalar regularization) const {
+        Scalar first_difference = 0;
+        Scalar second_difference = 0;
+        for (std::size_t k = 0; k < zero.size(); ++k) {
+            const component& a = zero[k];
+            const component& b = one[k];
+            const component& c = two[k];
+            first_difference += square(b.weight - a.weight) + (b.mean - a.mean).squaredNorm() +
+                                (b.covariance - a.covariance).squaredNorm();
+            second_difference += square(c.weight - 2 * b.weight + a.weight) +
+                                 (c.mean - 2 * b.mean + a.mean).squaredNorm() +
+                                 (c.covariance - 2 * b.covariance + a.covariance).squaredNorm();
+        }
+        if (!(second_difference > 0)) {
+            return Scalar(-1);
+        }
+        Scalar step = std::clamp(-std::sqrt(first_difference / second_difference), -limit,
+                                 Scalar(-1));
+        trial.resize(zero.size());
+        for (; step < Scalar(-1.01); step = (step - Scalar(1)) / Scalar(2)) {
+            const Scalar along = -2 * step;
+            const Scalar bend = step * step;
+            Scalar total_weight = 0;
+            bool valid = true;
+            for (std::size_t k = 0; k < zero.size() && valid; ++k) {
+                const component& a = zero[k];
+                const component& b = one[k];
+                const component& c = two[k];
+                component& target = trial[k];
+                target.weight = a.weight + along * (b.weight - a.weight) +
+                                bend * (c.weight - 2 * b.weight + a.weight);
+                target.mean = a.mean + along * (b.mean - a.mean) +
+                              bend * (c.mean - 2 * b.mean + a.mean);
+                target.covariance = a.covariance + along * (b.covariance - a.covariance) +
+                                    bend * (c.covariance - 2 * b.covariance + a.covariance);
+                // A covariance extrapolated below the floor (typically a component shrinking
+                // onto a few samples) keeps θ₂'s value; the rest of the step stands.
+                matrix excess = target.covariance;
+                excess.diagonal().array() -= regularization;
+                matrix excess_factor;
+                if (!lower_factor(excess, excess_factor)) {
+                    target.covariance = c.covariance;
+                }
+                valid = target.weight > 0 && factor(target, false);
+                total_weight += target.weight;
+            }
+            if (valid) {
+                finish_weights(trial, total_weight);
+                return step;
+            }
+        }
+        return Scalar(-1);
+    }
+
+    static Scalar square(Scalar value) { return value * value; }
+
+    /// E-step: responsibilities of `evaluated`'s components from their parameters, through a
+    /// log-sum-exp over the components of each sample; returns the total log-likelihood. It
+    /// runs block by block of samples so that its passes over the table stay in cache.
+    Scalar expectation(const parameters& evaluated) {
+        const Eigen::Index rows = Eigen::Index(evaluated.size());
+        Scalar log_likelihood = 0;
+        for (Eigen::Index start = 0; start < points_.cols(); start += block_size) {
+            const Eigen::Index length = std::min(block_size, points_.cols() - start);
+            for (Eigen::Index k = 0; k < rows; ++k) {
+                log_joint(evaluated[std::size_t(k)], start, length, &responsibilities_(k, start));
+            }
+            log_likelihood += normalise(rows, start, length);
+        }
+        return log_likelihood;
+    }
+
+    /// Turns the log-joints of one block into responsibilities; returns the block's
+    /// log-likelihood Σₙ log Σₖ exp(log-joint).
+    Scalar normalise(Eigen::Index rows, Eigen::Index start, Eigen::Index length) {
+        using row_map = Eigen::Map<Eigen::Array<Scalar, 1, Eigen::Dynamic>>;
+        if (rows == 1) {
+            row_map only(&responsibilities_(0, start), length);
+            const Scalar log_likelihood = only.sum();
+            only.setOnes();
+            return log_likelihood;
+        }
+        row_map maxima(block_max_.data(), length);
+        row_map sums(block_sum_.data(), length);
+        maxima = row_map(&responsibilities_(0, start), length);
+        for (Eigen::Index k = 1; k < rows; ++k) {
+            maxima = maxima.max(row_map(&responsibilities_(k, start), length));
+        }
+        // Below e^(min_exponent) a term is 0 against the maximum's 1, and the clamp keeps the
+        // exponential's range reduction valid.
+        for (Eigen::Index k = 0; k < rows; ++k) {
+            row_map values(&responsibilities_(k, start), length);
+            values = (values - maxima).max(Scalar(min_exponent));
+            exponentiate(values.data(), length);
+        }
+        sums = row_map(&responsibilities_(0, start), length);
+        for (Eigen::Index k = 1; k < rows; ++k) {
+            sums += row_map(&responsibilities_(k, start), length);
+        }
+        const Scalar log_likelihood = maxima.sum() + log_of_product(sums, rows);
+        sums = sums.inverse();
+        for (Eigen::Index k = 0; k < rows; ++k) {
+            row_map(&responsibilities_(k, start), length) *= sums;
+        }
+        return log_likelihood;
+    }
+
+    /// e^x in place for x in [min_exponent, 0]. For double it is written out so that the
+    /// compiler vectorises it (at -O3 about twice as fast as Eigen's SSE2 exp, and the
+    /// exponentials are most of an E-step): x = k ln 2 + r with |r| ≤ ½ ln 2 (Cody–Waite
+    /// split of ln 2 so that k ln 2 is exact), e^r by a degree-10 Chebyshev fit on that
+    /// interval (fitted in 40-digit arithmetic; constant term exactly 1, so e^0 = 1; relative
+    /// error below 2.5 ulp), 2^k by writing the exponent bits. Other scalars use Eigen's.
+    static void exponentiate(Scalar* values, Eigen::Index count) {
+        if constexpr (std::is_same_v<Scalar, double>) {
+            constexpr double shifter = 0x1.8p52;
+            constexpr double log2_e = 0x1.71547652b82fep0;
+            constexpr double ln2_high = 0x1.62e42feep-1;
+            constexpr double ln2_low = 0x1.a39ef35793c76p-33;
+            for (Eigen::Index at = 0; at < count; ++at) {
+                const double x = values[at];
+                // Adding 1.5·2⁵² rounds x log₂e to the integer k, held in the low mantissa bits.
+                const double shifted = x * log2_e + shifter;
+                const double k = shifted - shifter;
+                const double r = (x - k * ln2_high) - k * ln2_low;
+                double polynomial = 0x1.28a2c0a7209fbp-22;
+                polynomial = polynomial * r + 0x1.72faf024b693bp-19;
+                polynomial = polynomial * r + 0x1.a019a66a75dd4p-16;
+                polynomial = polynomial * r + 0x1.a01978c6baf81p-13;
+                polynomial = polynomial * r + 0x1.6c16c17f43a58p-10;
+                polynomial = polynomial * r + 0x1.1111112dd67c5p-7;
+                polynomial = polynomial * r + 0x1.55555555520afp-5;
+                polynomial = polynomial * r + 0x1.555555554b757p-3;
+                polynomial = polynomial * r + 0x1.0000000000005p-1;
+                polynomial = polynomial * r + 0x1.000000000001ep+0;
+                polynomial = polynomial * r + 1.0;
+                const std::uint64_t exponent = std::bit_cast<std::uint64_t>(shifted) -
+                                               std::bit_cast<std::uint64_t>(shifter) + 1023;
+                values[at] = polynomial * std::bit_cast<double>(exponent << 52);
+            }
+        } else {
+            Eigen::Map<Eigen::Array<Scalar, Eigen::Dynamic, 1>> all(values, count);
+            all = all.exp();
+        }
+    }
+
+    /// Σ log sₙ for sums sₙ in [1, terms] as the logs of products of chunks small enough not
+    /// to overflow: one logarithm per chunk instead of one per sample.
+    static Scalar log_of_product(const Eigen::Map<Eigen::Array<Scalar, 1, Eigen::Dynamic>>& sums,
+                                 Eigen::Index terms) {
+        const Eigen::Index chunk = std::max<Eigen::Index>(
+            1, Eigen::Index(Scalar(std::numeric_limits<Scalar>::max_exponent - 2) /
+                            std::log2(Scalar(terms))));
+        Scalar total = 0;
+        for (Eigen::Index start = 0; start < sums.size(); start += chunk) {
+            total += std::log(sums.segment(start, std::min(chunk, sums.size() - start)).prod());
+        }
+        return total;
+    }
+
+    /// log(weight · density) of one component at samples [start, start + count), written to
+    /// `out`: one pass over the sample rows with the whitening L⁻¹(x − μ) unrolled over the
+    /// fixed dimension (fixed loop bounds with the triangle as a condition, so that the
+    /// compiler unrolls them and vectorises over the samples).
+    void log_joint(const component& source, Eigen::Index start, Eigen::Index count,
+                   Scalar* out) const {
+        const Scalar* rows[D];
+        Scalar mean[D];
+        Scalar factor[D][D];
+        for (int i = 0; i < D; ++i) {
+            rows[i] = points_.row(i).data() + start;
+            mean[i] = source.mean(i);
+            for (int j = 0; j < D; ++j) {
+                factor[i][j] = source.inverse_factor(i, j);
+            }
+        }
+        const Scalar offset = source.log_offset;
+        for (Eigen::Index at = 0; at < count; ++at) {
+            Scalar centered[D];
+            for (int j = 0; j < D; ++j) {
+                centered[j] = rows[j][at] - mean[j];
+            }
+            Scalar squared = 0;
+            for (int i = 0; i < D; ++i) {
+                Scalar whitened = 0;
+                for (int j = 0; j < D; ++j) {
+                    if (j <= i) {
+                        whitened += factor[i][j] * centered[j];
+                    }
+                }
+                squared += whitened * whitened;
+            }
+            out[at] = offset - squared / Scalar(2);
+        }
+    }
+
+    /// M-step from the responsibilities of `live` components into `out`, in two streaming
+    /// passes over the samples: weights and means, then the scatter about the new means
+    /// (stable for components far from the origin, unlike one pass of raw moments). A
+    /// component whose total responsibility is below N epsilons is dropped: it changes no
+    /// density by more than rounding, and its mean would be 0/0.
+    void maximisation(std::size_t live, Scalar regularization, parameters& out) {
+        out.resize(live);
+        for (component& target : out) {
+            target.weight = 0;
+            target.mean.setZero();
+            target.covariance.setZero();
+        }
+        for (Eigen::Index start = 0; start < points_.cols(); start += block_size) {
+            const Eigen::Index length = std::min(block_size, points_.cols() - start);
+            for (std::size_t k = 0; k < live; ++k) {
+                component& target = out[k];
+                target.weight +=
+                    responsibilities_.row(Eigen::Index(k)).segment(start, length).sum();
+                for (int i = 0; i < D; ++i) {
+                    target.mean(i) +=
+                        (responsibilities_.row(Eigen::Index(k)).segment(start, length) *
+                         points_.row(i).segment(start, length).array())
+                            .sum();
+                }
+            }
+        }
+        const Scalar negligible =
+            Scalar(points_.cols()) * std::numeric_limits<Scalar>::epsilon();
+        for (component& target : out) {
+            if (target.weight > negligible) {
+                target.mean /= target.weight;
+            }
+        }
+        for (Eigen::Index start = 0; start < points_.cols(); start += block_size) {
+            const Eigen::Index length = std::min(block_size, points_.cols() - start);
+            for (std::size_t k = 0; k < live; ++k) {
+                component& target = out[k];
+                if (!(target.weight > negligible)) {
+                    continue;
+                }
+                for (int i = 0; i < D; ++i) {
+                    for (int j = 0; j <= i; ++j) {
+                        target.covariance(i, j) +=
+                            (responsibilities_.row(Eigen::Index(k)).segment(start, length) *
+                             (points_.row(i).segment(start, length).array() - target.mean(i)) *
+                             (points_.row(j).segment(start, length).array() - target.mean(j)))
+                                .sum();
+                    }
+                }
+            }
+        }
+        std::size_t kept = 0;
+        Scalar kept_mass = 0;
+        for (std::size_t k = 0; k < live; ++k) {
+            component& target = out[k];
+            if (!(target.weight > negligible)) {
+                continue;
+            }
+            for (int i = 0; i < D; ++i) {
+                for (int j = 0; j < i; ++j) {
+                    target.covariance(j, i) = target.covariance(i, j);
+                }
+            }
+            target.covariance /= target.weight;
+            target.covariance.diagonal().array() += regularization;
+            if (!factor(target, true)) {
+                continue;
+            }
+            kept_mass += target.weight;
+            if (kept != k) {
+                out[kept] = target;
+            }
+            ++kept;
+        }
+        out.resize(kept);
+        finish_weights(out, kept_mass);
+    }
+
+    /// Divides the weights by their total and adds log weight − ½ D log 2π to each offset.
+    static void finish_weights(parameters& out, Scalar total) {
+        const Scalar half_log_two_pi =
+            Scalar(D) * std::log(Scalar(2) * std::numbers::pi_v<Scalar>) / Scalar(2);
+        for (component& target : out) {
+            target.weight /= total;
+            target.log_offset += std::log(target.weight) - half_log_two_pi;
+        }
+    }
+
+    /// Factors the covariance, sets inverse_factor and log_offset (−½ log det for now). With
+    /// `jitter`, a covariance that rounding left indefinite gets its diagonal raised from √ε
+    /// of its scale, 16-fold per try: after a few tries it is diagonally dominant, so this
+    /// succeeds for any finite covariance. Without, false when it is not positive definite.
+    bool factor(component& target, bool jitter) const {
+        bool factored = cholesky(target);
+        if (jitter && !factored) {
+            Scalar raise = std::sqrt(std::numeric_limits<Scalar>::epsilon()) *
+                           std::max(target.covariance.trace() / Scalar(D),
+                                    scale_ * std::numeric_limits<Scalar>::epsilon());
+            for (int attempt = 0; !factored && attempt < jitter_attempts; ++attempt) {
+                target.covariance.diagonal().array() += raise;
+                raise *= Scalar(16);
+                factored = cholesky(target);
+            }
+        }
+        return factored;
+    }
+
+    /// covariance = L Lᵀ, then L⁻¹ by forward substitution and −log det L, as the log of the
+    /// product of the pivots unless that product leaves the normal range.
+    static bool cholesky(component& target) {
+        matrix factor;
+        if (!lower_factor(target.covariance, factor)) {
+            return false;
+        }
+        matrix& inverse = target.inverse_factor;
+        inverse.setZero();
+        Scalar pivots = 1;
+        for (int i = 0; i < D; ++i) {
+            inverse(i, i) = Scalar(1) / factor(i, i);
+            pivots *= factor(i, i);
+            for (int j = 0; j < i; ++j) {
+                Scalar entry = 0;
+                for (int m = j; m < i; ++m) {
+                    entry -= factor(i, m) * inverse(m, j);
+                }
+                inverse(i, j) = entry * inverse(i, i);
+            }
+        }
+        if (pivots >= std::numeric_limits<Scalar>::min() &&
+            pivots <= std::numeric_limits<Scalar>::max()) {
+            target.log_offset = -std::log(pivots);
+        } else {
+            target.log_offset = -factor.diagonal().array().log().sum();
+        }
+        return std::isfinite(target.log_offset);
+    }
+
+    /// The Cholesky factor of a symmetric matrix written out for the fixed D (Eigen's LLT is
+    /// built for any size and costs several times more for 3 x 3). A pivot must exceed
+    /// 16 D ε times its diagonal entry, more than rounding can make up: a matrix accepted here
+    /// is accepted by any Cholesky implementation (gaussian's, Eigen's LLT) as well.
+    static bool lower_factor(const matrix& symmetric, matrix& factor) {
+        constexpr Scalar relative_floor = Scalar(16 * D) * std::numeric_limits<Scalar>::epsilon();
+        factor.setZero();
+        for (int j = 0; j < D; ++j) {
+            Scalar pivot = symmetric(j, j);
+            for (int m = 0; m < j; ++m) {
+                pivot -= factor(j, m) * factor(j, m);
+            }
+            if (!(pivot > relative_floor * symmetric(j, j))) {
+                return false;
+            }
+            factor(j, j) = std::sqrt(pivot);
+            for (int i = j + 1; i < D; ++i) {
+                Scalar entry = symmetric(i, j);
+                for (int m = 0; m < j; ++m) {
+                    entry -= factor(i, m) * factor(j, m);
+                }
+                factor(i, j) = entry / factor(j, j);
+            }
+        }
+        return true;
+    }
+
+    /// e^-708 is still a normal double, so 2^k in exponentiate stays representable.
+    static constexpr Scalar min_exponent = -708;
+    /// Samples per block of the E- and M-steps: a block of the table and of the samples stays
+    /// in the first-level cache.
+    static constexpr Eigen::Index block_size = 256;
+    /// Lloyd's rounds creep on large samples; EM refines the partition anyway.
+    static constexpr std::size_t lloyd_rounds = 20;
+    /// 16^32 √ε is far beyond what makes a finite covariance diagonally dominant.
+    static constexpr int jitter_attempts = 32;
+
+    Eigen::Matrix<Scalar, D, Eigen::Dynamic, Eigen::RowMajor> points_;
+    Eigen::Array<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> responsibilities_;
+    Eigen::Array<Scalar, 1, Eigen::Dynamic> block_max_;
+    Eigen::Array<Scalar, 1, Eigen::Dynamic> block_sum_;
+    Eigen::Array<Scalar, 1, Eigen::Dynamic> nearest_;
+    Eigen::Array<Scalar, 1, Eigen::Dynamic> distance_;
+    Eigen::Array<int, 1, Eigen::Dynamic> labels_;
+    Eigen::Array<int, 1, Eigen::Dynamic> assignment_;
+    Scalar scale_;
+    std::array<parameters, 4> slots_;
+    parameters best_;
+    std::vector<vector> centers_;
+    std::vector<vector> center_sums_;
+    std::vector<std::size_t> center_counts_;
+};
+
+inline void check_em_options(const em_options& options, const char* caller) {
+    const std::string prefix = std::string(caller) + ": em_options.";
+    if (options.components == 0) {
+        throw input_error(prefix + "components is 0; at least one component is needed");
+    }
+    if (options.restarts == 0) {
+        throw input_error(prefix + "restarts is 0; at least one restart is needed");
+    }
+    if (options.max_iterations == 0) {
+        throw input_error(prefix + "max_iterations is 0; at least one iteration is needed");
+    }
+    if (!std::isfinite(options.tolerance) || options.tolerance < 0) {
+        throw input_error(prefix + "tolerance is " + format_number(options.tolerance) +
+                          "; it must be finite and non-negative");
+    }
+    if (!std::isfinite(options.screening_tolerance) || options.screening_tolerance < 0) {
+        throw input_error(prefix + "screening_tolerance is " +
+                          format_number(options.screening_tolerance) +
+                          "; it must be finite and non-negative");
+    }
+    if (!std::isfinite(options.regularization) || options.regularization < 0) {
+        throw input_error(prefix + "regularization is " + format_number(options.regularization) +
+                          "; it must be finite and non-negative");
+    }
+}
+
+/// Rejects no samples and non-finite coordinates, and coordinates so large that a sum of N of
+/// their squares would overflow (the covariance could not be formed).
+template <int D, class Scalar>
+void check_samples(const Eigen::Matrix<Scalar, D, Eigen::Dynamic>& samples, const char* caller) {
+    if (samples.cols() == 0) {
+        throw input_error(std::string(caller) + ": no samples");
+    }
+    const Scalar largest =
+        std::sqrt(std::numeric_limits<Scalar>::max() / Scalar(4 * samples.cols()));
+    for (Eigen::Index at = 0; at < samples.cols(); ++at) {
+        for (int coordinate = 0; coordinate < D; ++coordinate) {
+            const Scalar value = samples(coordinate, at);
+            if (!std::isfinite(value) || std::abs(value) > largest) {
+                throw input_error(std::string(caller) + ": sample " + std::to_string(at) +
+                                  ", coordinate " + std::to_string(coordinate) + " is " +
+                                  format_number(static_cast<double>(value)) +
+                                  (std::isfinite(value) ? " (too large: its square would overflow)"
+                                                        : ""));
+            }
+        }
+    }
+}
+
+} // namespace detail
+
+/// Fits options.components Gaussians to the samples (one per column) by EM; see em_options
+/// and em_result for what is returned and what degenerate data does. Raises input_error for no
+/// samples, a non-finite coordinate (naming the sample and the coordinate) and bad options.
+template <int D, std::floating_point Scalar>
+    requires(D >= 1)
+[[nodiscard]] em_result<D, Scalar> fit_gaussian_mixture(
+    const Eigen::Matrix<Scalar, D, Eigen::Dynamic>& samples, const em_options& options) {
+    detail::check_em_options(options, "fit_gaussian_mixture");
+    detail::check_samples(samples, "fit_gaussian_mixture");
+    detail::em_engine<D, Scalar> engine(samples, options.components);
+    return engine.fit(options, options.components);
+}
+
+/// Fits K = 1..max_components components and keeps the fit with the lowest BIC (ties go to
+/// the smaller K). K beyond the number of distinct samples is not fitted (its BIC is +inf):
+/// k-means++ could not place that many distinct components. Each K's fit is exactly
+/// fit_gaussian_mixture with em.components = K, and bic[K − 1] = p ln N − 2 log L with that
+/// fit's log_likelihood. Raises input_error like fit_gaussian_mixture, and for
+/// max_components = 0.
+template <int D, std::floating_point Scalar>
+    requires(D >= 1)
+[[nodiscard]] model_selection_result<D, Scalar> select_gaussian_mixture(
+    const Eigen::Matrix<Scalar, D, Eigen::Dynamic>& samples,
+    const model_selection_options& options) {
+    if (options.max_components == 0) {
+        throw input_error(
+            "select_gaussian_mixture: model_selection_options.max_components is 0; at least one "
+            "component is needed");
+    }
+    em_options em = options.em;
+    em.components = 1;
+    detail::check_em_options(em, "select_gaussian_mixture");
+    detail::check_samples(samples, "select_gaussian_mixture");
+    detail::em_engine<D, Scalar> engine(samples, options.max_components);
+    const std::size_t distinct = engine.distinct_samples(options.max_components);
+    const Scalar log_count = std::log(Scalar(samples.cols()));
+    std::vector<Scalar> bic(options.max_components, std::numeric_limits<Scalar>::infinity());
+    std::optional<em_result<D, Scalar>> best;
+    std::size_t best_index = 0;
+    for (std::size_t k = 1; k <= distinct; ++k) {
+        em.components = k;
+        em_result<D, Scalar> fitted = engine.fit(em, k);
+        if (fitted.mixture.size() < k) {
+            continue;
+        }
+        bic[k - 1] = Scalar(fitted.mixture.parameter_count()) * log_count -
+                     Scalar(2) * fitted.log_likelihood;
+        if (!best || bic[k - 1] < bic[best_index]) {
+            best = std::move(fitted);
+            best_index = k - 1;
+        }
+    }
+    return model_selection_result<D, Scalar>{std::move(*best), best_index + 1, std::move(bic)};
+}
+
+} // namespace tempo
+// end file tempo/stats/em.hpp
+// begin file tempo/stats/most_likely.hpp
+// The most likely point of a Gaussian mixture inside a polyhedral region (E x = e, A x ≤ b):
+// how tempo turns a learned timing model and an assigned Allen relation into the most
+// likely timing. Each component's constrained maximiser (a small strictly convex QP in its
+// precision matrix) starts a constrained fixed-point ascent on the whole mixture. Never
+// throws on numerical trouble: the result carries the QP status.
+
+#include <concepts>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+/// A polyhedron given by equalities E x = e and inequalities A x ≤ b (timing `region`s are).
+template <class Region>
+concept linear_region = requires(const Region& region) {
+    { region.equality_matrix.rows() } -> std::convertible_to<Eigen::Index>;
+    { region.equality_matrix.cols() } -> std::convertible_to<Eigen::Index>;
+    { region.equality_rhs.size() } -> std::convertible_to<Eigen::Index>;
+    { region.inequality_matrix.rows() } -> std::convertible_to<Eigen::Index>;
+    { region.inequality_rhs.size() } -> std::convertible_to<Eigen::Index>;
+};
+
+struct most_likely_options {
+    /// Fixed-point steps per start at most.
+    std::size_t max_iterations = 100;
+    /// A start stops when a step raises the log-density by less than this.
+    double tolerance = 1e-12;
+};
+
+template <int D, class Scalar = double>
+struct most_likely_result {
+    using vector = Eigen::Matrix<Scalar, D, 1>;
+
+    /// optimal when a point was found; otherwise why not (infeasible region, ...).
+    qp_status status = qp_status::infeasible;
+    vector point = vector::Zero();
+    Scalar log_density = -std::numeric_limits<Scalar>::infinity();
+    /// The component whose constrained maximiser started the winning ascent.
+    std::size_t component = 0;
+    /// Fixed-point steps summed over all starts.
+    std::size_t iterations = 0;
+
+    [[nodiscard]] bool found() const noexcept { return status == qp_status::optimal; }
+};
+
+/// Maximises the mixture's density over the region.
+///
+/// The fixed-point step is a minorise-maximise step: with responsibilities r_j at the current
+/// point, log p(x) ≥ Σ r_j log(w_j N_j(x) / r_j), with equality at the current point, and
+/// maximising that bound over the region is the QP min Σ r_j ½ (x − μ_j)ᵀ P_j (x − μ_j).
+/// Each step therefore never lowers the density; the best point over all starts is kept.
+template <int D, class Scalar, linear_region Region,
+          qp_solver<Scalar> Solver = dual_active_set_solver<Scalar>>
+[[nodiscard]] most_likely_result<D, Scalar>
+most_likely_in(const gaussian_mixture<D, Scalar>& mixture, const Region& region,
+               const most_likely_options& options = {}, Solver solver = Solver{}) {
+    using vector = Eigen::Matrix<Scalar, D, 1>;
+    using matrix = Eigen::Matrix<Scalar, D, D>;
+
+    const std::size_t components = mixture.size();
+    std::vector<matrix> precisions;
+    std::vector<vector> scaled_means;
+    precisions.reserve(components);
+    scaled_means.reserve(components);
+    for (std::size_t k = 0; k < components; ++k) {
+        precisions.push_back(mixture.component(k).precision());
+        scaled_means.push_back(precisions.back() * mixture.component(k).mean());
+    }
+
+    qp_problem<Scalar> problem;
+    problem.equality_matrix = region.equality_matrix.template cast<Scalar>();
+    problem.equality_rhs = region.equality_rhs.template cast<Scalar>();
+    problem.inequality_matrix = region.inequality_matrix.template cast<Scalar>();
+    problem.inequality_rhs = region.inequality_rhs.template cast<Scalar>();
+
+    // min Σ r_j ½ (x − μ_j)ᵀ P_j (x − μ_j): G = Σ r_j P_j, g = −Σ r_j P_j μ_j.
+    const auto solve_weighted = [&](const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& weights) {
+        matrix hessian = matrix::Zero();
+        vector gradient = vector::Zero();
+        for (std::size_t k = 0; k < components; ++k) {
+            const auto at = static_cast<Eigen::Index>(k);
+            if (weights[at] > Scalar(0)) {
+                hessian.noalias() += weights[at] * precisions[k];
+                gradient.noalias() -= weights[at] * scaled_means[k];
+            }
+        }
+        problem.hessian = hessian;
+        problem.gradient = gradient;
+        return solver.solve(problem);
+    };
+
+    most_likely_result<D, Scalar> best;
+    for (std::size_t start = 0; start < components; ++start) {
+        Eigen::Matrix<Scalar, Eigen::Dynamic, 1> weights =
+            Eigen::Matrix<Scalar, Eigen::Dynamic, 1>::Zero(static_cast<Eigen::Index>(components));
+        weights[static_cast<Eigen::Index>(start)] = Scalar(1);
+        qp_result<Scalar> step = solve_weighted(weights);
+        if (!step.optimal()) {
+            if (!best.found()) {
+                best.status = step.status;
+            }
+            continue;
+        }
+        vector point = step.x;
+        Scalar density = mixture.log_density(point);
+        for (std::size_t iteration = 0; iteration < options.max_iterations; ++iteration) {
+            ++best.iterations;
+            step = solve_weighted(mixture.responsibilities(point));
+            if (!step.optimal()) {
+                break;
+            }
+            const vector next = step.x;
+            const Scalar next_density = mixture.log_density(next);
+            if (!(next_density > density)) {
+                break;
+            }
+            const Scalar gain = next_density - density;
+            point = next;
+            density = next_density;
+            if (gain < static_cast<Scalar>(options.tolerance)) {
+                break;
+            }
+        }
+        if (!best.found() || density > best.log_density) {
+            best.status = qp_status::optimal;
+            best.point = point;
+            best.log_density = density;
+            best.component = start;
+        }
+    }
+    return best;
+}
+
+} // namespace tempo
+// end file tempo/stats/most_likely.hpp
+// begin file tempo/stats/stats_concepts.hpp
+// The concept code that consumes timing densities is written against: a model of points in a
+// fixed dimension D that evaluates its log-density. gaussian and gaussian_mixture model it.
+// Nothing here may depend on how a model is fitted or stored.
+
+#include <concepts>
+
+#include <Eigen/Core>
+
+namespace tempo {
+
+/// A density over D-dimensional points with coordinates of type `Scalar`: it states its
+/// dimension (`Model::dimension`) and evaluates `log_density` at a point. The dimension is a
+/// compile-time constant so that a 3-D model cannot be passed where a 1-D one is expected.
+template <class Model, int D, class Scalar = double>
+concept timing_model =
+    requires {
+        { Model::dimension } -> std::convertible_to<int>;
+    } && (Model::dimension == D) &&
+    requires(const Model& model, const Eigen::Matrix<Scalar, D, 1>& point) {
+        { model.log_density(point) } -> std::convertible_to<Scalar>;
+    };
+
+} // namespace tempo
+// end file tempo/stats/stats_concepts.hpp
 // end file tempo/tempo.hpp
 
 #endif // TEMPO_SINGLE_INCLUDE_TEMPO_HPP

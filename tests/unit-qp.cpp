@@ -1,0 +1,1161 @@
+// Runtime tests of the dense QP part: the dual active-set solver against problems whose
+// optimum is known by construction or in closed form, against an exhaustive active-set
+// enumeration oracle on tiny problems, on infeasible and non-convex input, its iteration
+// limit and workspace reuse; kkt_residuals; the Givens helpers; and every validation path.
+#include <doctest/doctest.h>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tempo/core/error.hpp"
+#include "tempo/qp/dual_active_set.hpp"
+#include "tempo/qp/givens.hpp"
+#include "tempo/qp/kkt.hpp"
+#include "tempo/qp/problem.hpp"
+#include "tempo/qp/qp_concepts.hpp"
+
+namespace {
+
+using matrix = Eigen::MatrixXd;
+using vector = Eigen::VectorXd;
+using problem = tempo::qp_problem<>;
+using result = tempo::qp_result<>;
+using solver = tempo::dual_active_set_solver<>;
+using tempo::qp_status;
+
+constexpr double kkt_tolerance = 1e-9;
+
+std::string message_of(const auto& action) {
+    try {
+        action();
+    } catch (const tempo::input_error& error) {
+        return error.what();
+    }
+    return "no input_error";
+}
+
+matrix gaussian(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& random) {
+    std::normal_distribution<double> normal;
+    matrix values(rows, cols);
+    for (Eigen::Index j = 0; j < cols; ++j) {
+        for (Eigen::Index i = 0; i < rows; ++i) {
+            values(i, j) = normal(random);
+        }
+    }
+    return values;
+}
+
+double uniform(std::mt19937_64& random, double low, double high) {
+    return std::uniform_real_distribution<double>(low, high)(random);
+}
+
+Eigen::Index uniform_index(std::mt19937_64& random, Eigen::Index low, Eigen::Index high) {
+    return std::uniform_int_distribution<Eigen::Index>(low, high)(random);
+}
+
+/// A random orthonormal basis: Gram-Schmidt, applied twice, on a Gaussian matrix. (Eigen's
+/// QR and eigen decompositions set off g++ 12's -Wmaybe-uninitialized inside Eigen.)
+matrix random_orthonormal(Eigen::Index n, std::mt19937_64& random) {
+    matrix basis = gaussian(n, n, random);
+    for (Eigen::Index j = 0; j < n; ++j) {
+        for (int pass = 0; pass < 2; ++pass) {
+            for (Eigen::Index k = 0; k < j; ++k) {
+                basis.col(j) -= basis.col(k).dot(basis.col(j)) * basis.col(k);
+            }
+        }
+        basis.col(j).normalize();
+    }
+    return basis;
+}
+
+/// A symmetric positive definite matrix with eigenvalues spread log-uniformly over
+/// [1, condition] in a random orthonormal basis.
+matrix random_spd(Eigen::Index n, double condition, std::mt19937_64& random) {
+    const matrix basis = random_orthonormal(n, random);
+    vector eigenvalues(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        eigenvalues(i) = std::pow(condition, uniform(random, 0.0, 1.0));
+    }
+    const matrix spd = basis * eigenvalues.asDiagonal() * basis.transpose();
+    return 0.5 * (spd + spd.transpose());
+}
+
+double objective_at(const problem& qp, const vector& x) {
+    return 0.5 * x.dot(qp.hessian * x) + qp.gradient.dot(x);
+}
+
+/// The shape of a problem built around a known optimum x*: `equalities` equality rows and
+/// `active` inequality rows with nonzero multipliers (together linearly independent, so at
+/// most n), `weakly_active` rows active with a zero multiplier, `inactive` rows with slack,
+/// and redundant rows: exact or positively scaled copies, nonnegative combinations of active
+/// rows (active too: a degenerate vertex), and copies of equality rows.
+struct planted_shape {
+    Eigen::Index n = 1;
+    Eigen::Index equalities = 0;
+    Eigen::Index active = 0;
+    Eigen::Index weakly_active = 0;
+    Eigen::Index inactive = 0;
+    Eigen::Index copies = 0;
+    Eigen::Index combinations = 0;
+    Eigen::Index equality_copies = 0;
+    double condition = 100;
+};
+
+struct planted_problem {
+    problem qp;
+    vector optimum;
+};
+
+planted_problem make_planted(const planted_shape& shape, std::mt19937_64& random) {
+    const Eigen::Index n = shape.n;
+    const Eigen::Index independent = shape.equalities + shape.active + shape.weakly_active;
+    REQUIRE(independent <= n);
+    planted_problem planted;
+    problem& qp = planted.qp;
+    qp.hessian = random_spd(n, shape.condition, random);
+    planted.optimum = gaussian(n, 1, random);
+    const vector& optimum = planted.optimum;
+
+    const matrix rows = gaussian(independent, n, random);
+    matrix equality_rows(shape.equalities + shape.equality_copies, n);
+    equality_rows.topRows(shape.equalities) = rows.topRows(shape.equalities);
+    for (Eigen::Index copy = 0; copy < shape.equality_copies; ++copy) {
+        const Eigen::Index source = uniform_index(random, 0, shape.equalities - 1);
+        equality_rows.row(shape.equalities + copy) = uniform(random, -3.0, 3.0) * rows.row(source);
+    }
+    qp.equality_matrix = equality_rows;
+    qp.equality_rhs = qp.equality_matrix * optimum;
+    vector equality_multipliers = vector::Zero(qp.equality_matrix.rows());
+    for (Eigen::Index i = 0; i < shape.equalities; ++i) {
+        equality_multipliers(i) = uniform(random, -2.0, 2.0);
+    }
+
+    std::vector<vector> inequality_rows;
+    std::vector<double> slacks;
+    std::vector<double> multipliers;
+    for (Eigen::Index i = shape.equalities; i < independent; ++i) {
+        inequality_rows.push_back(rows.row(i).transpose());
+        slacks.push_back(0.0);
+        multipliers.push_back(i < shape.equalities + shape.active ? uniform(random, 0.1, 2.0)
+                                                                  : 0.0);
+    }
+    for (Eigen::Index i = 0; i < shape.inactive; ++i) {
+        const vector row = gaussian(n, 1, random);
+        inequality_rows.push_back(row);
+        slacks.push_back(uniform(random, 0.05, 1.0) * row.norm());
+        multipliers.push_back(0.0);
+    }
+    const std::size_t base_rows = inequality_rows.size();
+    for (Eigen::Index copy = 0; copy < shape.copies && base_rows > 0; ++copy) {
+        const auto source = static_cast<std::size_t>(
+            uniform_index(random, 0, static_cast<Eigen::Index>(base_rows) - 1));
+        const double scale = copy % 2 == 0 ? 1.0 : uniform(random, 0.5, 4.0);
+        inequality_rows.push_back(scale * inequality_rows[source]);
+        slacks.push_back(scale * slacks[source]);
+        multipliers.push_back(0.0);
+    }
+    const Eigen::Index tight = shape.active + shape.weakly_active;
+    for (Eigen::Index combination = 0; combination < shape.combinations && tight > 0;
+         ++combination) {
+        vector row = vector::Zero(n);
+        const Eigen::Index terms = uniform_index(random, 1, std::min<Eigen::Index>(tight, 3));
+        for (Eigen::Index term = 0; term < terms; ++term) {
+            row += uniform(random, 0.2, 2.0) *
+                   inequality_rows[static_cast<std::size_t>(uniform_index(random, 0, tight - 1))];
+        }
+        inequality_rows.push_back(row);
+        slacks.push_back(0.0);
+        multipliers.push_back(0.0);
+    }
+
+    std::vector<std::size_t> order(inequality_rows.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::shuffle(order.begin(), order.end(), random);
+    const auto m = static_cast<Eigen::Index>(order.size());
+    qp.inequality_matrix.resize(m, n);
+    qp.inequality_rhs.resize(m);
+    vector inequality_multipliers(m);
+    for (Eigen::Index i = 0; i < m; ++i) {
+        const std::size_t source = order[static_cast<std::size_t>(i)];
+        qp.inequality_matrix.row(i) = inequality_rows[source].transpose();
+        qp.inequality_rhs(i) = inequality_rows[source].dot(optimum) + slacks[source];
+        inequality_multipliers(i) = multipliers[source];
+    }
+    qp.gradient = -qp.hessian * optimum;
+    if (qp.equality_matrix.rows() > 0) {
+        qp.gradient -= qp.equality_matrix.transpose() * equality_multipliers;
+    }
+    if (m > 0) {
+        qp.gradient -= qp.inequality_matrix.transpose() * inequality_multipliers;
+    }
+    return planted;
+}
+
+/// A feasible problem without a planted optimum: a point x0 is chosen first, every
+/// constraint holds at it (a fifth of the inequalities exactly), and the gradient pulls
+/// far away from it so that many constraints become active.
+problem random_feasible(Eigen::Index n, Eigen::Index equalities, Eigen::Index inequalities,
+                        std::mt19937_64& random) {
+    problem qp;
+    qp.hessian = random_spd(n, 1e3, random);
+    qp.gradient = 10.0 * gaussian(n, 1, random);
+    const vector point = gaussian(n, 1, random);
+    qp.equality_matrix = gaussian(equalities, n, random);
+    qp.equality_rhs = qp.equality_matrix * point;
+    qp.inequality_matrix = gaussian(inequalities, n, random);
+    qp.inequality_rhs = qp.inequality_matrix * point;
+    for (Eigen::Index i = 0; i < inequalities; ++i) {
+        if (i % 5 != 0) {
+            qp.inequality_rhs(i) += uniform(random, 0.0, 2.0);
+        }
+    }
+    return qp;
+}
+
+void check_optimal(const problem& qp, const result& answer) {
+    REQUIRE(answer.status == qp_status::optimal);
+    CHECK(answer.optimal());
+    const tempo::kkt_report report = tempo::kkt_residuals(qp, answer);
+    CHECK(report.max() < kkt_tolerance);
+    CHECK(answer.objective == doctest::Approx(objective_at(qp, answer.x)).epsilon(1e-12));
+    for (Eigen::Index i = 0; i < answer.inequality_multipliers.size(); ++i) {
+        const bool active = std::find(answer.active_set.begin(), answer.active_set.end(), i) !=
+                            answer.active_set.end();
+        if (!active) {
+            CHECK(answer.inequality_multipliers(i) == 0.0);
+        }
+        CHECK(answer.inequality_multipliers(i) >= 0.0);
+    }
+    CHECK(std::is_sorted(answer.active_set.begin(), answer.active_set.end()));
+}
+
+void check_planted(const planted_problem& planted, const result& answer) {
+    check_optimal(planted.qp, answer);
+    const double scale = 1.0 + planted.optimum.lpNorm<Eigen::Infinity>();
+    CHECK((answer.x - planted.optimum).lpNorm<Eigen::Infinity>() <= 1e-8 * scale);
+    const double expected = objective_at(planted.qp, planted.optimum);
+    CHECK(std::abs(answer.objective - expected) <= 1e-9 * (1.0 + std::abs(expected)));
+}
+
+/// The second qp_solver model: for tiny problems, every subset of the inequalities is tried
+/// as the active set; each whose rows (with a maximal independent set of the equalities) are
+/// linearly independent gives an equality-constrained problem solved through its KKT system,
+/// kept when its point satisfies every constraint and its multipliers are nonnegative. Some
+/// optimal active set always has independent rows (Caratheodory), so the best kept point is
+/// the optimum, and none kept means infeasible.
+class enumeration_oracle {
+public:
+    result solve(const problem& qp) {
+        tempo::validate(qp);
+        const Eigen::Index n = qp.variables();
+        const Eigen::Index equalities = qp.equality_rhs.rows();
+        const Eigen::Index inequalities = qp.inequality_rhs.rows();
+        REQUIRE(n <= 4);
+        REQUIRE(inequalities <= 6);
+        result answer;
+        answer.x = vector::Zero(n);
+        answer.equality_multipliers = vector::Zero(equalities);
+        answer.inequality_multipliers = vector::Zero(inequalities);
+        // Sylvester's criterion: every leading principal minor positive (relative to size).
+        const double size = n == 0 ? 0.0 : qp.hessian.cwiseAbs().maxCoeff();
+        for (Eigen::Index k = 1; k <= n; ++k) {
+            const double minor =
+                Eigen::FullPivLU<matrix>(qp.hessian.topLeftCorner(k, k)).determinant();
+            if (!(minor > 1e-12 * std::pow(size, static_cast<double>(k)))) {
+                answer.status = qp_status::not_convex;
+                return answer;
+            }
+        }
+        std::vector<Eigen::Index> equality_basis;
+        for (Eigen::Index row = 0; row < equalities; ++row) {
+            std::vector<Eigen::Index> trial = equality_basis;
+            trial.push_back(row);
+            if (independent(qp, trial, {})) {
+                equality_basis = trial;
+            }
+        }
+        answer.status = qp_status::infeasible;
+        double best = std::numeric_limits<double>::infinity();
+        for (unsigned mask = 0; mask < (1u << inequalities); ++mask) {
+            std::vector<Eigen::Index> chosen;
+            for (Eigen::Index row = 0; row < inequalities; ++row) {
+                if ((mask >> row) & 1u) {
+                    chosen.push_back(row);
+                }
+            }
+            ++answer.iterations;
+            if (!independent(qp, equality_basis, chosen)) {
+                continue;
+            }
+            const Eigen::Index k = static_cast<Eigen::Index>(equality_basis.size() + chosen.size());
+            const matrix rows = stacked(qp, equality_basis, chosen);
+            vector rhs(k);
+            for (std::size_t i = 0; i < equality_basis.size(); ++i) {
+                rhs(static_cast<Eigen::Index>(i)) = qp.equality_rhs(equality_basis[i]);
+            }
+            for (std::size_t i = 0; i < chosen.size(); ++i) {
+                rhs(static_cast<Eigen::Index>(equality_basis.size() + i)) =
+                    qp.inequality_rhs(chosen[i]);
+            }
+            matrix kkt = matrix::Zero(n + k, n + k);
+            kkt.topLeftCorner(n, n) = qp.hessian;
+            kkt.topRightCorner(n, k) = rows.transpose();
+            kkt.bottomLeftCorner(k, n) = rows;
+            vector right(n + k);
+            right << -qp.gradient, rhs;
+            const vector solution = Eigen::FullPivLU<matrix>(kkt).solve(right);
+            const vector x = solution.head(n);
+            const vector multipliers = solution.tail(k);
+            if (!feasible(qp, x)) {
+                continue;
+            }
+            const double scale = 1.0 + qp.gradient.lpNorm<Eigen::Infinity>() +
+                                 (qp.hessian * x).lpNorm<Eigen::Infinity>();
+            bool dual_feasible = true;
+            for (std::size_t i = 0; i < chosen.size(); ++i) {
+                dual_feasible = dual_feasible &&
+                                multipliers(static_cast<Eigen::Index>(equality_basis.size() + i)) >=
+                                    -1e-9 * scale;
+            }
+            if (!dual_feasible) {
+                continue;
+            }
+            const double value = objective_at(qp, x);
+            if (value < best) {
+                best = value;
+                answer.status = qp_status::optimal;
+                answer.x = x;
+                answer.objective = value;
+                answer.equality_multipliers.setZero();
+                answer.inequality_multipliers.setZero();
+                for (std::size_t i = 0; i < equality_basis.size(); ++i) {
+                    answer.equality_multipliers(equality_basis[i]) =
+                        multipliers(static_cast<Eigen::Index>(i));
+                }
+                for (std::size_t i = 0; i < chosen.size(); ++i) {
+                    answer.inequality_multipliers(chosen[i]) = std::max(
+                        0.0, multipliers(static_cast<Eigen::Index>(equality_basis.size() + i)));
+                }
+                answer.active_set = chosen;
+            }
+        }
+        return answer;
+    }
+
+private:
+    static matrix stacked(const problem& qp, const std::vector<Eigen::Index>& equality_rows,
+                          const std::vector<Eigen::Index>& inequality_rows) {
+        matrix rows(static_cast<Eigen::Index>(equality_rows.size() + inequality_rows.size()),
+                    qp.variables());
+        Eigen::Index at = 0;
+        for (const Eigen::Index row : equality_rows) {
+            rows.row(at++) = qp.equality_matrix.row(row);
+        }
+        for (const Eigen::Index row : inequality_rows) {
+            rows.row(at++) = qp.inequality_matrix.row(row);
+        }
+        return rows;
+    }
+
+    static bool independent(const problem& qp, const std::vector<Eigen::Index>& equality_rows,
+                            const std::vector<Eigen::Index>& inequality_rows) {
+        const matrix rows = stacked(qp, equality_rows, inequality_rows);
+        if (rows.rows() == 0) {
+            return true;
+        }
+        if (rows.rows() > qp.variables()) {
+            return false;
+        }
+        Eigen::FullPivLU<matrix> lu(rows);
+        lu.setThreshold(1e-10);
+        return lu.rank() == rows.rows();
+    }
+
+    static bool feasible(const problem& qp, const vector& x) {
+        const double x_scale = 1.0 + x.lpNorm<Eigen::Infinity>();
+        for (Eigen::Index row = 0; row < qp.equality_rhs.rows(); ++row) {
+            const double residual = qp.equality_matrix.row(row).dot(x) - qp.equality_rhs(row);
+            if (std::abs(residual) > 1e-9 * (qp.equality_matrix.row(row).norm() * x_scale +
+                                             std::abs(qp.equality_rhs(row)))) {
+                return false;
+            }
+        }
+        for (Eigen::Index row = 0; row < qp.inequality_rhs.rows(); ++row) {
+            const double residual = qp.inequality_matrix.row(row).dot(x) - qp.inequality_rhs(row);
+            if (residual > 1e-9 * (qp.inequality_matrix.row(row).norm() * x_scale +
+                                   std::abs(qp.inequality_rhs(row)))) {
+                return false;
+            }
+        }
+        return true;
+    }
+};
+
+static_assert(tempo::qp_solver<tempo::dual_active_set_solver<>>);
+static_assert(tempo::qp_solver<tempo::dual_active_set_solver<float>, float>);
+static_assert(tempo::qp_solver<enumeration_oracle>);
+static_assert(!tempo::qp_solver<enumeration_oracle, float>);
+
+/// A tiny problem with small integer data, so that duplicate, parallel, dependent and
+/// degenerate constraints (and infeasible sets) are common.
+problem tiny_integer_problem(std::mt19937_64& random) {
+    const Eigen::Index n = uniform_index(random, 1, 4);
+    const Eigen::Index equalities = uniform_index(random, 0, 2);
+    const Eigen::Index inequalities = uniform_index(random, 0, 6);
+    std::uniform_int_distribution<int> entry(-2, 2);
+    problem qp;
+    qp.hessian = random_spd(n, 10.0, random);
+    qp.gradient = 3.0 * gaussian(n, 1, random);
+    qp.equality_matrix.resize(equalities, n);
+    qp.equality_rhs.resize(equalities);
+    qp.inequality_matrix.resize(inequalities, n);
+    qp.inequality_rhs.resize(inequalities);
+    for (Eigen::Index i = 0; i < equalities; ++i) {
+        for (Eigen::Index j = 0; j < n; ++j) {
+            qp.equality_matrix(i, j) = entry(random);
+        }
+        qp.equality_rhs(i) = entry(random);
+    }
+    for (Eigen::Index i = 0; i < inequalities; ++i) {
+        for (Eigen::Index j = 0; j < n; ++j) {
+            qp.inequality_matrix(i, j) = entry(random);
+        }
+        qp.inequality_rhs(i) = entry(random);
+    }
+    return qp;
+}
+
+/// Euclidean projection of `point` onto the probability simplex (sort-based closed form).
+vector simplex_projection(const vector& point) {
+    std::vector<double> sorted(point.data(), point.data() + point.size());
+    std::sort(sorted.begin(), sorted.end(), std::greater<>());
+    double running = 0;
+    double threshold = 0;
+    for (std::size_t k = 0; k < sorted.size(); ++k) {
+        running += sorted[k];
+        const double candidate = (running - 1.0) / static_cast<double>(k + 1);
+        if (sorted[k] - candidate > 0) {
+            threshold = candidate;
+        }
+    }
+    return (point.array() - threshold).cwiseMax(0.0);
+}
+
+} // namespace
+
+TEST_CASE("qp: unconstrained problems return -G^-1 g") {
+    std::mt19937_64 random(11);
+    solver qp_solver;
+    for (const Eigen::Index n : {1, 2, 5, 17, 64, 200}) {
+        problem qp;
+        qp.hessian = random_spd(n, 1e4, random);
+        qp.gradient = gaussian(n, 1, random);
+        const result answer = qp_solver.solve(qp);
+        check_optimal(qp, answer);
+        const vector expected = -Eigen::FullPivLU<matrix>(qp.hessian).solve(qp.gradient);
+        CHECK((answer.x - expected).norm() <= 1e-10 * (1.0 + expected.norm()));
+        CHECK(answer.iterations == 0);
+        CHECK(answer.active_set.empty());
+    }
+}
+
+TEST_CASE("qp: equality-only problems match the KKT system's solution") {
+    std::mt19937_64 random(12);
+    solver qp_solver;
+    for (const Eigen::Index n : {1, 3, 8, 40, 120}) {
+        for (const Eigen::Index equalities : {Eigen::Index{1}, n / 2, n}) {
+            if (equalities == 0) {
+                continue;
+            }
+            problem qp;
+            qp.hessian = random_spd(n, 1e3, random);
+            qp.gradient = gaussian(n, 1, random);
+            qp.equality_matrix = gaussian(equalities, n, random);
+            qp.equality_rhs = gaussian(equalities, 1, random);
+            const result answer = qp_solver.solve(qp);
+            check_optimal(qp, answer);
+            matrix kkt = matrix::Zero(n + equalities, n + equalities);
+            kkt.topLeftCorner(n, n) = qp.hessian;
+            kkt.topRightCorner(n, equalities) = qp.equality_matrix.transpose();
+            kkt.bottomLeftCorner(equalities, n) = qp.equality_matrix;
+            vector right(n + equalities);
+            right << -qp.gradient, qp.equality_rhs;
+            const vector solution = Eigen::FullPivLU<matrix>(kkt).solve(right);
+            CHECK((answer.x - solution.head(n)).norm() <= 1e-8 * (1.0 + solution.norm()));
+            CHECK((answer.equality_multipliers - solution.tail(equalities)).norm() <=
+                  1e-7 * (1.0 + solution.norm()));
+        }
+    }
+}
+
+TEST_CASE("qp: projections onto a box, a halfspace and the simplex have their closed forms") {
+    std::mt19937_64 random(13);
+    solver qp_solver;
+    for (const Eigen::Index n : {1, 2, 6, 30, 150}) {
+        CAPTURE(n);
+        const vector point = 2.0 * gaussian(n, 1, random);
+        problem qp;
+        qp.hessian = matrix::Identity(n, n);
+        qp.gradient = -point;
+
+        problem box = qp;
+        box.inequality_matrix.resize(2 * n, n);
+        box.inequality_matrix << matrix::Identity(n, n), -matrix::Identity(n, n);
+        box.inequality_rhs = vector::Ones(2 * n);
+        const result in_box = qp_solver.solve(box);
+        check_optimal(box, in_box);
+        CHECK((in_box.x - point.cwiseMax(-1.0).cwiseMin(1.0)).lpNorm<Eigen::Infinity>() <= 1e-12);
+        CHECK(static_cast<Eigen::Index>(in_box.active_set.size()) ==
+              (point.array().abs() > 1.0).count());
+
+        problem halfspace = qp;
+        const vector normal = gaussian(n, 1, random);
+        const double offset = normal.dot(point) - 1.0;
+        halfspace.inequality_matrix = normal.transpose();
+        halfspace.inequality_rhs = vector::Constant(1, offset);
+        const result in_halfspace = qp_solver.solve(halfspace);
+        check_optimal(halfspace, in_halfspace);
+        const vector projected =
+            point - (normal.dot(point) - offset) / normal.squaredNorm() * normal;
+        CHECK((in_halfspace.x - projected).lpNorm<Eigen::Infinity>() <=
+              1e-12 * (1.0 + point.norm()));
+        CHECK(in_halfspace.inequality_multipliers(0) ==
+              doctest::Approx(1.0 / normal.squaredNorm()).epsilon(1e-10));
+
+        problem simplex = qp;
+        simplex.equality_matrix = matrix::Ones(1, n);
+        simplex.equality_rhs = vector::Ones(1);
+        simplex.inequality_matrix = -matrix::Identity(n, n);
+        simplex.inequality_rhs = vector::Zero(n);
+        const result in_simplex = qp_solver.solve(simplex);
+        check_optimal(simplex, in_simplex);
+        CHECK((in_simplex.x - simplex_projection(point)).lpNorm<Eigen::Infinity>() <= 1e-12);
+    }
+}
+
+TEST_CASE("qp: random planted problems with every active-set size are solved to 1e-9") {
+    std::mt19937_64 random(14);
+    solver qp_solver;
+    std::size_t solved = 0;
+    for (Eigen::Index n = 1; n <= 12; ++n) {
+        for (Eigen::Index tight = 0; tight <= n; ++tight) {
+            planted_shape shape;
+            shape.n = n;
+            shape.equalities = uniform_index(random, 0, tight);
+            shape.active = tight - shape.equalities;
+            shape.inactive = uniform_index(random, 0, 3 * n);
+            const planted_problem planted = make_planted(shape, random);
+            check_planted(planted, qp_solver.solve(planted.qp));
+            ++solved;
+        }
+    }
+    for (const Eigen::Index n : {25, 60, 100, 200}) {
+        for (const Eigen::Index tight : {Eigen::Index{0}, Eigen::Index{1}, n / 3, n - 1, n}) {
+            planted_shape shape;
+            shape.n = n;
+            shape.equalities = tight / 4;
+            shape.active = tight - shape.equalities;
+            shape.inactive = 2 * n;
+            shape.condition = 1e3;
+            const planted_problem planted = make_planted(shape, random);
+            check_planted(planted, qp_solver.solve(planted.qp));
+            ++solved;
+        }
+    }
+    CHECK(solved == 110);
+}
+
+TEST_CASE("qp: redundant, duplicate and degenerate constraints do not disturb the optimum") {
+    std::mt19937_64 random(15);
+    solver qp_solver;
+    for (int trial = 0; trial < 60; ++trial) {
+        planted_shape shape;
+        shape.n = trial < 50 ? uniform_index(random, 2, 12) : uniform_index(random, 40, 120);
+        shape.equalities = uniform_index(random, 0, shape.n / 3);
+        shape.active = uniform_index(random, 0, shape.n - shape.equalities);
+        shape.weakly_active = uniform_index(
+            random, 0, std::min<Eigen::Index>(3, shape.n - shape.equalities - shape.active));
+        shape.inactive = uniform_index(random, 0, 2 * shape.n);
+        shape.copies = uniform_index(random, 0, shape.n);
+        shape.combinations = uniform_index(random, 0, shape.n);
+        shape.equality_copies = shape.equalities > 0 ? uniform_index(random, 0, 3) : 0;
+        CAPTURE(trial);
+        const planted_problem planted = make_planted(shape, random);
+        check_planted(planted, qp_solver.solve(planted.qp));
+    }
+}
+
+TEST_CASE("qp: a vertex where far more than n constraints meet is solved") {
+    std::mt19937_64 random(16);
+    solver qp_solver;
+    for (const Eigen::Index n : {2, 3, 6, 20}) {
+        planted_shape shape;
+        shape.n = n;
+        shape.active = n;
+        shape.combinations = 4 * n;
+        shape.copies = n;
+        const planted_problem planted = make_planted(shape, random);
+        const result answer = qp_solver.solve(planted.qp);
+        check_planted(planted, answer);
+        // Every one of the 6n rows built tight is still tight at the answer.
+        const vector slack = planted.qp.inequality_rhs - planted.qp.inequality_matrix * answer.x;
+        CHECK((slack.array().abs() <= 1e-9).count() == 6 * n);
+    }
+    // The corner of the square [0, 1]^2 approached from outside along its diagonal, with the
+    // corner's two facets repeated and a third facet x + y <= 2 through the same corner.
+    problem corner;
+    corner.hessian = matrix::Identity(2, 2);
+    corner.gradient = vector::Constant(2, -3.0);
+    corner.inequality_matrix.resize(6, 2);
+    corner.inequality_matrix << 1, 0, 0, 1, 1, 1, 2, 0, 0, 3, 1, 0;
+    corner.inequality_rhs.resize(6);
+    corner.inequality_rhs << 1, 1, 2, 2, 3, 1;
+    const result answer = qp_solver.solve(corner);
+    check_optimal(corner, answer);
+    CHECK((answer.x - vector::Ones(2)).norm() <= 1e-14);
+}
+
+TEST_CASE("qp: random feasible problems from a chosen feasible point are never infeasible") {
+    std::mt19937_64 random(17);
+    solver qp_solver;
+    for (int trial = 0; trial < 80; ++trial) {
+        const Eigen::Index n =
+            trial < 70 ? uniform_index(random, 1, 25) : uniform_index(random, 50, 200);
+        const Eigen::Index equalities = uniform_index(random, 0, n / 2);
+        const Eigen::Index inequalities = uniform_index(random, 0, 4 * n);
+        CAPTURE(trial);
+        const problem qp = random_feasible(n, equalities, inequalities, random);
+        check_optimal(qp, qp_solver.solve(qp));
+    }
+}
+
+TEST_CASE("qp: the solver agrees with exhaustive active-set enumeration on tiny problems") {
+    std::mt19937_64 random(18);
+    solver qp_solver;
+    enumeration_oracle oracle;
+    std::size_t optimal = 0;
+    std::size_t infeasible = 0;
+    for (int trial = 0; trial < 1500; ++trial) {
+        const problem qp = tiny_integer_problem(random);
+        const result expected = oracle.solve(qp);
+        const result answer = qp_solver.solve(qp);
+        CAPTURE(trial);
+        REQUIRE(answer.status == expected.status);
+        if (expected.optimal()) {
+            ++optimal;
+            check_optimal(qp, answer);
+            CHECK(tempo::kkt_residuals(qp, expected).max() < kkt_tolerance);
+            CHECK((answer.x - expected.x).norm() <= 1e-8 * (1.0 + expected.x.norm()));
+            CHECK(std::abs(answer.objective - expected.objective) <=
+                  1e-9 * (1.0 + std::abs(expected.objective)));
+        } else {
+            ++infeasible;
+        }
+    }
+    // Both outcomes must be well represented for the comparison to mean something.
+    CHECK(optimal > 500);
+    CHECK(infeasible > 200);
+}
+
+TEST_CASE("qp: contradictory inequalities are reported infeasible") {
+    solver qp_solver;
+    problem qp;
+    qp.hessian = matrix::Identity(3, 3);
+    qp.gradient = vector::Zero(3);
+
+    SUBCASE("x0 <= 0 and x0 >= 1") {
+        qp.inequality_matrix.resize(2, 3);
+        qp.inequality_matrix << 1, 0, 0, -1, 0, 0;
+        qp.inequality_rhs.resize(2);
+        qp.inequality_rhs << 0, -1;
+    }
+    SUBCASE("x >= 0 componentwise and x0 + x1 + x2 <= -1") {
+        qp.inequality_matrix.resize(4, 3);
+        qp.inequality_matrix << -matrix::Identity(3, 3), matrix::Ones(1, 3);
+        qp.inequality_rhs.resize(4);
+        qp.inequality_rhs << 0, 0, 0, -1;
+    }
+    SUBCASE("a zero row with a negative right-hand side") {
+        qp.inequality_matrix = matrix::Zero(1, 3);
+        qp.inequality_rhs = vector::Constant(1, -1e-3);
+    }
+    SUBCASE("an equality outside an inequality's halfspace") {
+        qp.equality_matrix = matrix::Identity(1, 3);
+        qp.equality_rhs = vector::Constant(1, 2.0);
+        qp.inequality_matrix = matrix::Identity(1, 3);
+        qp.inequality_rhs = vector::Constant(1, 1.0);
+    }
+    const result answer = qp_solver.solve(qp);
+    CHECK(answer.status == qp_status::infeasible);
+    CHECK_FALSE(answer.optimal());
+    CHECK(answer.x.size() == 3);
+    CHECK(answer.inequality_multipliers.size() == qp.inequality_rhs.size());
+}
+
+TEST_CASE("qp: random problems with a Farkas certificate of infeasibility are infeasible") {
+    std::mt19937_64 random(19);
+    solver qp_solver;
+    for (int trial = 0; trial < 60; ++trial) {
+        const Eigen::Index n =
+            trial < 50 ? uniform_index(random, 1, 15) : uniform_index(random, 40, 100);
+        problem qp = random_feasible(n, uniform_index(random, 0, n / 2),
+                                     uniform_index(random, 2, 3 * n), random);
+        // A nonnegative combination of some rows, negated and with a right-hand side one
+        // below the combination's: no x satisfies all of them.
+        const Eigen::Index m = qp.inequality_rhs.rows();
+        vector row = vector::Zero(n);
+        double rhs = 0;
+        const Eigen::Index terms = uniform_index(random, 1, std::min<Eigen::Index>(m, 4));
+        for (Eigen::Index term = 0; term < terms; ++term) {
+            const Eigen::Index source = uniform_index(random, 0, m - 1);
+            const double weight = uniform(random, 0.1, 2.0);
+            row += weight * qp.inequality_matrix.row(source).transpose();
+            rhs += weight * qp.inequality_rhs(source);
+        }
+        qp.inequality_matrix.conservativeResize(m + 1, n);
+        qp.inequality_matrix.row(m) = -row.transpose();
+        qp.inequality_rhs.conservativeResize(m + 1);
+        qp.inequality_rhs(m) = -rhs - 1.0;
+        CAPTURE(trial);
+        CHECK(qp_solver.solve(qp).status == qp_status::infeasible);
+    }
+}
+
+TEST_CASE("qp: inconsistent equalities are infeasible, consistent redundant ones are not") {
+    solver qp_solver;
+    problem qp;
+    qp.hessian = matrix::Identity(2, 2);
+    qp.gradient = vector::Zero(2);
+    qp.equality_matrix.resize(2, 2);
+    qp.equality_matrix << 1, 1, 2, 2;
+    qp.equality_rhs.resize(2);
+
+    qp.equality_rhs << 1, 3;
+    CHECK(qp_solver.solve(qp).status == qp_status::infeasible);
+
+    qp.equality_rhs << 1, 2;
+    const result answer = qp_solver.solve(qp);
+    check_optimal(qp, answer);
+    CHECK((answer.x - vector::Constant(2, 0.5)).norm() <= 1e-15);
+
+    std::mt19937_64 random(20);
+    for (const Eigen::Index n : {3, 10, 60}) {
+        problem random_qp = random_feasible(n, n / 2, n, random);
+        const Eigen::Index m = random_qp.equality_rhs.rows();
+        random_qp.equality_matrix.conservativeResize(m + 2, n);
+        random_qp.equality_rhs.conservativeResize(m + 2);
+        random_qp.equality_matrix.row(m) =
+            random_qp.equality_matrix.row(0) - 2.0 * random_qp.equality_matrix.row(1);
+        random_qp.equality_rhs(m) = random_qp.equality_rhs(0) - 2.0 * random_qp.equality_rhs(1);
+        random_qp.equality_matrix.row(m + 1) = random_qp.equality_matrix.row(1);
+        random_qp.equality_rhs(m + 1) = random_qp.equality_rhs(1);
+        check_optimal(random_qp, qp_solver.solve(random_qp));
+        random_qp.equality_rhs(m) += 1e-3;
+        CHECK(qp_solver.solve(random_qp).status == qp_status::infeasible);
+    }
+
+    // More equalities than variables, in general position: no common point.
+    problem overdetermined;
+    overdetermined.hessian = matrix::Identity(4, 4);
+    overdetermined.gradient = vector::Zero(4);
+    overdetermined.equality_matrix = gaussian(5, 4, random);
+    overdetermined.equality_rhs = gaussian(5, 1, random);
+    CHECK(qp_solver.solve(overdetermined).status == qp_status::infeasible);
+    // A zero equality row is redundant with a zero right-hand side and inconsistent otherwise.
+    overdetermined.equality_matrix = matrix::Zero(1, 4);
+    overdetermined.equality_rhs = vector::Zero(1);
+    CHECK(qp_solver.solve(overdetermined).optimal());
+    overdetermined.equality_rhs(0) = 1.0;
+    CHECK(qp_solver.solve(overdetermined).status == qp_status::infeasible);
+}
+
+TEST_CASE("qp: a Hessian that is not positive definite is reported not_convex") {
+    std::mt19937_64 random(21);
+    solver qp_solver;
+    const auto solve_with = [&](const matrix& hessian) {
+        problem qp;
+        qp.hessian = hessian;
+        qp.gradient = vector::Ones(hessian.rows());
+        qp.inequality_matrix = matrix::Identity(hessian.rows(), hessian.rows());
+        qp.inequality_rhs = vector::Ones(hessian.rows());
+        const result answer = qp_solver.solve(qp);
+        CHECK_FALSE(answer.optimal());
+        CHECK(answer.x.size() == hessian.rows());
+        CHECK(tempo::kkt_residuals(qp, answer).max() >= 0.0);
+        return answer.status;
+    };
+    matrix indefinite = matrix::Identity(2, 2);
+    indefinite(1, 1) = -1;
+    CHECK(solve_with(indefinite) == qp_status::not_convex);
+    CHECK(solve_with(-matrix::Identity(3, 3)) == qp_status::not_convex);
+    CHECK(solve_with(matrix::Zero(4, 4)) == qp_status::not_convex);
+    matrix singular = matrix::Identity(3, 3);
+    singular(2, 2) = 0;
+    CHECK(solve_with(singular) == qp_status::not_convex);
+    for (const Eigen::Index n : {3, 6, 40}) {
+        // Rank n/2 by construction: exact zero pivots are rounded to tiny ones either way.
+        const matrix factor = gaussian(n, n / 2, random);
+        CHECK(solve_with(factor * factor.transpose()) == qp_status::not_convex);
+        // Positive definite except for one direction with eigenvalue -1e-3.
+        const matrix basis = random_orthonormal(n, random);
+        vector eigenvalues = vector::Ones(n);
+        eigenvalues(n - 1) = -1e-3;
+        const matrix nearly = basis * eigenvalues.asDiagonal() * basis.transpose();
+        CHECK(solve_with(0.5 * (nearly + nearly.transpose())) == qp_status::not_convex);
+    }
+    // Badly scaled but positive definite: the pivot test is relative to each diagonal entry.
+    matrix scaled = matrix::Zero(2, 2);
+    scaled(0, 0) = 1e8;
+    scaled(1, 1) = 1e-8;
+    problem qp;
+    qp.hessian = scaled;
+    qp.gradient = vector::Ones(2);
+    check_optimal(qp, qp_solver.solve(qp));
+}
+
+TEST_CASE("qp: the iteration limit is respected and reported") {
+    std::mt19937_64 random(22);
+    planted_shape shape;
+    shape.n = 30;
+    shape.active = 20;
+    shape.inactive = 40;
+    const planted_problem planted = make_planted(shape, random);
+    solver unlimited;
+    const result full = unlimited.solve(planted.qp);
+    check_planted(planted, full);
+    REQUIRE(full.iterations >= 20);
+
+    for (const std::size_t limit : {std::size_t{1}, std::size_t{5}, full.iterations - 1}) {
+        solver::options settings;
+        settings.max_iterations = limit;
+        solver limited(settings);
+        const result stopped = limited.solve(planted.qp);
+        CHECK(stopped.status == qp_status::iteration_limit);
+        CHECK(stopped.iterations == limit);
+        CHECK(stopped.x.size() == shape.n);
+        CHECK(stopped.objective == doctest::Approx(objective_at(planted.qp, stopped.x)));
+    }
+    solver::options exact;
+    exact.max_iterations = full.iterations;
+    solver enough(exact);
+    const result answer = enough.solve(planted.qp);
+    check_planted(planted, answer);
+    CHECK(answer.iterations == full.iterations);
+}
+
+TEST_CASE("qp: a solver reused across problems of different sizes answers like fresh ones") {
+    std::mt19937_64 random(23);
+    std::vector<problem> problems;
+    for (const Eigen::Index n : {5, 40, 3, 40, 120, 1, 5}) {
+        problems.push_back(random_feasible(n, n / 4, 2 * n, random));
+    }
+    problem empty;
+    empty.hessian.resize(0, 0);
+    empty.gradient.resize(0);
+    problems.push_back(empty);
+    problems.push_back(problems[1]);
+    solver reused;
+    for (std::size_t at = 0; at < problems.size(); ++at) {
+        CAPTURE(at);
+        solver fresh;
+        const result expected = fresh.solve(problems[at]);
+        const result answer = reused.solve(problems[at]);
+        CHECK(answer.status == expected.status);
+        CHECK(answer.iterations == expected.iterations);
+        CHECK(answer.active_set == expected.active_set);
+        CHECK(answer.x == expected.x);
+        CHECK(answer.inequality_multipliers == expected.inequality_multipliers);
+        CHECK(answer.equality_multipliers == expected.equality_multipliers);
+        CHECK(answer.objective == expected.objective);
+    }
+}
+
+TEST_CASE("qp: a problem with no variables is solved or found infeasible") {
+    solver qp_solver;
+    problem qp;
+    qp.hessian.resize(0, 0);
+    qp.gradient.resize(0);
+    result answer = qp_solver.solve(qp);
+    CHECK(answer.optimal());
+    CHECK(answer.objective == 0.0);
+    qp.inequality_matrix.resize(2, 0);
+    qp.inequality_rhs.resize(2);
+    qp.inequality_rhs << 1, 0;
+    CHECK(qp_solver.solve(qp).optimal());
+    qp.inequality_rhs << 1, -1;
+    answer = qp_solver.solve(qp);
+    CHECK(answer.status == qp_status::infeasible);
+}
+
+TEST_CASE("qp: the solver works in single and extended precision") {
+    std::mt19937_64 random(24);
+    planted_shape shape;
+    shape.n = 12;
+    shape.equalities = 2;
+    shape.active = 5;
+    shape.inactive = 20;
+    shape.condition = 10;
+    const planted_problem planted = make_planted(shape, random);
+
+    tempo::qp_problem<float> single;
+    single.hessian = planted.qp.hessian.cast<float>();
+    single.hessian = (0.5f * (single.hessian + single.hessian.transpose())).eval();
+    single.gradient = planted.qp.gradient.cast<float>();
+    single.equality_matrix = planted.qp.equality_matrix.cast<float>();
+    single.equality_rhs = planted.qp.equality_rhs.cast<float>();
+    single.inequality_matrix = planted.qp.inequality_matrix.cast<float>();
+    single.inequality_rhs = planted.qp.inequality_rhs.cast<float>();
+    tempo::dual_active_set_solver<float> single_solver;
+    const tempo::qp_result<float> single_answer = single_solver.solve(single);
+    REQUIRE(single_answer.optimal());
+    CHECK(tempo::kkt_residuals(single, single_answer).max() < 1e-4);
+    CHECK((single_answer.x.cast<double>() - planted.optimum).lpNorm<Eigen::Infinity>() < 1e-3);
+
+    tempo::qp_problem<long double> extended;
+    extended.hessian = planted.qp.hessian.cast<long double>();
+    extended.gradient = planted.qp.gradient.cast<long double>();
+    extended.equality_matrix = planted.qp.equality_matrix.cast<long double>();
+    extended.equality_rhs = planted.qp.equality_rhs.cast<long double>();
+    extended.inequality_matrix = planted.qp.inequality_matrix.cast<long double>();
+    extended.inequality_rhs = planted.qp.inequality_rhs.cast<long double>();
+    tempo::dual_active_set_solver<long double> extended_solver;
+    const tempo::qp_result<long double> extended_answer = extended_solver.solve(extended);
+    REQUIRE(extended_answer.optimal());
+    CHECK(tempo::kkt_residuals(extended, extended_answer).max() < 1e-12);
+}
+
+TEST_CASE("qp: ill-conditioned Hessians still give KKT points") {
+    std::mt19937_64 random(25);
+    solver qp_solver;
+    for (const double condition : {1e6, 1e8}) {
+        for (int trial = 0; trial < 6; ++trial) {
+            planted_shape shape;
+            shape.n = uniform_index(random, 5, 60);
+            shape.equalities = uniform_index(random, 0, shape.n / 4);
+            shape.active = uniform_index(random, 0, shape.n - shape.equalities);
+            shape.inactive = 2 * shape.n;
+            shape.combinations = 3;
+            shape.condition = condition;
+            const planted_problem planted = make_planted(shape, random);
+            const result answer = qp_solver.solve(planted.qp);
+            CAPTURE(condition);
+            CAPTURE(trial);
+            check_optimal(planted.qp, answer);
+        }
+    }
+}
+
+TEST_CASE("qp: kkt_residuals measures violations of each condition") {
+    problem qp;
+    qp.hessian = matrix::Identity(2, 2);
+    qp.gradient = vector::Constant(2, -2.0);
+    qp.inequality_matrix = matrix::Identity(2, 2);
+    qp.inequality_rhs = vector::Ones(2);
+    solver qp_solver;
+    const result answer = qp_solver.solve(qp);
+    check_optimal(qp, answer);
+    CHECK((answer.x - vector::Ones(2)).norm() <= 1e-15);
+    CHECK((answer.inequality_multipliers - vector::Ones(2)).norm() <= 1e-15);
+
+    result wrong = answer;
+    wrong.x(0) = 1.5; // violates x0 <= 1
+    tempo::kkt_report report = tempo::kkt_residuals(qp, wrong);
+    // residual 0.5 over ||a|| (1 + ||x||_inf) + |b| = 2.5 + 1
+    CHECK(report.primal == doctest::Approx(0.5 / 3.5).epsilon(1e-12));
+    CHECK(report.max() > 0.1);
+
+    wrong = answer;
+    wrong.inequality_multipliers(1) = -1.0;
+    report = tempo::kkt_residuals(qp, wrong);
+    CHECK(report.dual > 0.1);
+    CHECK(report.stationarity > 0.1);
+
+    wrong = answer;
+    wrong.x(1) = 0.0; // inactive now, yet its multiplier is 1
+    report = tempo::kkt_residuals(qp, wrong);
+    CHECK(report.complementarity > 0.1);
+
+    wrong = answer;
+    wrong.x(0) = std::numeric_limits<double>::quiet_NaN();
+    CHECK(tempo::kkt_residuals(qp, wrong).max() == std::numeric_limits<double>::infinity());
+
+    wrong = answer;
+    wrong.x.resize(3);
+    CHECK(message_of([&] { (void)tempo::kkt_residuals(qp, wrong); }) ==
+          "kkt_residuals: result.x has 3 rows, the problem has 2 variables");
+    wrong = answer;
+    wrong.inequality_multipliers.resize(1);
+    CHECK(message_of([&] { (void)tempo::kkt_residuals(qp, wrong); }) ==
+          "kkt_residuals: result.inequality_multipliers has 1 row, the problem has 2 "
+          "inequalities");
+    wrong = answer;
+    wrong.equality_multipliers.resize(1);
+    CHECK(message_of([&] { (void)tempo::kkt_residuals(qp, wrong); }) ==
+          "kkt_residuals: result.equality_multipliers has 1 row, the problem has 0 equalities");
+}
+
+TEST_CASE("qp: malformed problems raise input_error naming the field and the values") {
+    problem good;
+    good.hessian = matrix::Identity(3, 3);
+    good.gradient = vector::Zero(3);
+    good.equality_matrix = matrix::Ones(1, 3);
+    good.equality_rhs = vector::Ones(1);
+    good.inequality_matrix = matrix::Identity(3, 3);
+    good.inequality_rhs = vector::Ones(3);
+    CHECK_NOTHROW(tempo::validate(good));
+    solver qp_solver;
+    const auto message = [&](const problem& qp) {
+        const std::string validated = message_of([&] { tempo::validate(qp); });
+        CHECK(message_of([&] { (void)qp_solver.solve(qp); }) == validated);
+        return validated;
+    };
+
+    problem bad = good;
+    bad.hessian = matrix::Identity(3, 4);
+    CHECK(message(bad) == "qp_problem: hessian is 3 x 4, it must be square");
+    bad = good;
+    bad.gradient = vector::Zero(2);
+    CHECK(message(bad) == "qp_problem: gradient has 2 rows, hessian has 3");
+    bad = good;
+    bad.equality_matrix = matrix::Ones(1, 2);
+    CHECK(message(bad) ==
+          "qp_problem: equality_matrix has 2 columns, the problem has 3 variables (hessian is "
+          "3 x 3)");
+    bad = good;
+    bad.equality_rhs = vector::Ones(2);
+    CHECK(message(bad) == "qp_problem: equality_rhs has 2 rows, equality_matrix has 1");
+    bad = good;
+    bad.inequality_matrix = matrix::Identity(4, 4);
+    CHECK(message(bad) ==
+          "qp_problem: inequality_matrix has 4 columns, the problem has 3 variables (hessian "
+          "is 3 x 3)");
+    bad = good;
+    bad.inequality_rhs = vector::Ones(4);
+    CHECK(message(bad) == "qp_problem: inequality_rhs has 4 rows, inequality_matrix has 3");
+    bad = good;
+    bad.inequality_matrix.resize(0, 0);
+    bad.inequality_rhs.resize(0);
+    CHECK_NOTHROW(tempo::validate(bad));
+    bad.inequality_rhs = vector::Ones(1);
+    CHECK(message(bad) == "qp_problem: inequality_rhs has 1 row, inequality_matrix has 0");
+
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    bad = good;
+    bad.hessian(2, 1) = nan;
+    CHECK(message(bad) == "qp_problem: hessian has a non-finite entry nan at row 2, column 1");
+    bad = good;
+    bad.gradient(1) = inf;
+    CHECK(message(bad) == "qp_problem: gradient has a non-finite entry inf at row 1");
+    bad = good;
+    bad.equality_matrix(0, 2) = -inf;
+    CHECK(message(bad) ==
+          "qp_problem: equality_matrix has a non-finite entry -inf at row 0, column 2");
+    bad = good;
+    bad.equality_rhs(0) = nan;
+    CHECK(message(bad) == "qp_problem: equality_rhs has a non-finite entry nan at row 0");
+    bad = good;
+    bad.inequality_matrix(1, 0) = inf;
+    CHECK(message(bad) ==
+          "qp_problem: inequality_matrix has a non-finite entry inf at row 1, column 0");
+    bad = good;
+    bad.inequality_rhs(2) = -inf;
+    CHECK(message(bad) == "qp_problem: inequality_rhs has a non-finite entry -inf at row 2");
+
+    bad = good;
+    bad.hessian(0, 2) = 0.25;
+    CHECK(message(bad) ==
+          "qp_problem: hessian is not symmetric: entry (2, 0) = 0 but entry (0, 2) = 0.25");
+    bad.hessian(2, 0) = 0.25 + 1e-12; // within rounding of symmetric: accepted
+    CHECK_NOTHROW(tempo::validate(bad));
+}
+
+TEST_CASE("qp: solver options out of range raise input_error") {
+    solver::options settings;
+    settings.feasibility_tolerance = -1e-9;
+    CHECK(message_of([&] { solver rejected(settings); }) ==
+          "dual_active_set_solver: feasibility_tolerance must be a positive finite number, got "
+          "-1e-09");
+    settings.feasibility_tolerance = std::numeric_limits<double>::quiet_NaN();
+    CHECK(message_of([&] { solver rejected(settings); }) ==
+          "dual_active_set_solver: feasibility_tolerance must be a positive finite number, got "
+          "nan");
+    settings = solver::options{};
+    settings.dependence_tolerance = 1.0;
+    CHECK(message_of([&] { solver rejected(settings); }) ==
+          "dual_active_set_solver: dependence_tolerance must be in [0, 1), got 1");
+    settings = solver::options{};
+    CHECK(solver(settings).settings().feasibility_tolerance == settings.feasibility_tolerance);
+}
+
+TEST_CASE("qp: statuses have names and print them") {
+    CHECK(tempo::to_string(qp_status::optimal) == "optimal");
+    CHECK(tempo::to_string(qp_status::infeasible) == "infeasible");
+    CHECK(tempo::to_string(qp_status::iteration_limit) == "iteration_limit");
+    CHECK(tempo::to_string(qp_status::not_convex) == "not_convex");
+    std::ostringstream out;
+    out << qp_status::not_convex;
+    CHECK(out.str() == "not_convex");
+}
+
+TEST_CASE("qp: Givens rotations zero their second entry and chains match one-by-one rotation") {
+    double r = 0;
+    for (const auto& [a, b] : std::vector<std::pair<double, double>>{
+             {3, 4}, {-3, 4}, {0, 2}, {2, 0}, {0, 0}, {1e-300, 1e-300}, {1e300, -1e300}}) {
+        const auto rotation = tempo::givens_rotation<double>::zeroing(a, b, r);
+        double x = a;
+        double y = b;
+        rotation.apply(x, y);
+        CHECK(std::abs(y) <= 1e-15 * std::max(std::abs(a), std::abs(b)));
+        CHECK(x == doctest::Approx(r));
+        CHECK(r == doctest::Approx(std::hypot(a, b)));
+        CHECK(rotation.c * rotation.c + rotation.s * rotation.s == doctest::Approx(1.0));
+    }
+
+    std::mt19937_64 random(26);
+    for (const Eigen::Index rows : {1, 3, 8, 13, 31}) {
+        const Eigen::Index columns = 9;
+        const matrix original = gaussian(rows, columns, random);
+        vector cosines(columns);
+        vector sines(columns);
+        for (Eigen::Index k = 0; k < columns; ++k) {
+            const double angle = uniform(random, -3.0, 3.0);
+            cosines(k) = std::cos(angle);
+            sines(k) = std::sin(angle);
+        }
+        matrix chained = original;
+        tempo::rotate_columns_upward(chained.data(), rows, rows, 2, 7, cosines.data(),
+                                     sines.data());
+        matrix expected = original;
+        for (Eigen::Index at = 7; at > 2; --at) {
+            const tempo::givens_rotation<double> rotation{cosines(at), sines(at)};
+            for (Eigen::Index row = 0; row < rows; ++row) {
+                rotation.apply(expected(row, at - 1), expected(row, at));
+            }
+        }
+        CHECK((chained - expected).norm() <= 1e-14 * original.norm());
+
+        chained = original;
+        tempo::rotate_columns_downward(chained.data(), rows, rows, 1, 8, cosines.data(),
+                                       sines.data());
+        expected = original;
+        for (Eigen::Index at = 1; at < 8; ++at) {
+            const tempo::givens_rotation<double> rotation{cosines(at), sines(at)};
+            for (Eigen::Index row = 0; row < rows; ++row) {
+                rotation.apply(expected(row, at), expected(row, at + 1));
+            }
+        }
+        CHECK((chained - expected).norm() <= 1e-14 * original.norm());
+    }
+}
