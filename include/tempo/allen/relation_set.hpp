@@ -21,6 +21,21 @@ using relation_bits_t = std::conditional_t<
     std::conditional_t<(Count <= 16), std::uint16_t,
                        std::conditional_t<(Count <= 32), std::uint32_t, std::uint64_t>>>;
 
+/// std::popcount, but without a library call on targets built without the POPCNT
+/// instruction (x86-64's baseline): the search counts domain sizes at every node.
+template <class Bits>
+[[nodiscard]] constexpr std::size_t count_bits(Bits bits) noexcept {
+#if defined(__POPCNT__) || !(defined(__x86_64__) || defined(__i386__))
+    return static_cast<std::size_t>(std::popcount(bits));
+#else
+    std::uint64_t value = bits;
+    value = value - ((value >> 1) & 0x5555555555555555ULL);
+    value = (value & 0x3333333333333333ULL) + ((value >> 2) & 0x3333333333333333ULL);
+    value = (value + (value >> 4)) & 0x0F0F0F0F0F0F0F0FULL;
+    return static_cast<std::size_t>((value * 0x0101010101010101ULL) >> 56);
+#endif
+}
+
 /// Reverses the lowest `Count` bits of `bits`. Both algebras tempo ships number their
 /// relations so that the converse of index i is Count - 1 - i, which makes the converse of a
 /// set a bit reversal.
@@ -107,7 +122,7 @@ public:
     [[nodiscard]] constexpr bool empty() const noexcept { return bits_ == 0; }
     [[nodiscard]] constexpr bool is_universe() const noexcept { return bits_ == all_bits; }
     [[nodiscard]] constexpr std::size_t size() const noexcept {
-        return static_cast<std::size_t>(std::popcount(bits_));
+        return detail::count_bits(bits_);
     }
     [[nodiscard]] constexpr bool is_singleton() const noexcept { return std::has_single_bit(bits_); }
     /// The member with the smallest index; the set must not be empty.

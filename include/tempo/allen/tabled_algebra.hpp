@@ -33,7 +33,11 @@ struct tabled_algebra {
         return static_cast<relation>(Count - 1 - index(r));
     }
     [[nodiscard]] static constexpr relation_set converse(relation_set s) noexcept {
-        return relation_set::from_bits(reverse_low_bits<Count>(s.bits()));
+        if constexpr (Count <= converse_table_limit) {
+            return relation_set::from_bits(converse_table[s.bits()]);
+        } else {
+            return relation_set::from_bits(reverse_low_bits<Count>(s.bits()));
+        }
     }
     [[nodiscard]] static constexpr relation_set compose(relation r1, relation r2) noexcept {
         return relation_set::from_bits(Composition.basic(index(r1), index(r2)));
@@ -50,6 +54,19 @@ struct tabled_algebra {
     }
 
 private:
+    using bits_type = typename relation_set::bits_type;
+
+    // The converse of a set is on the search's hot path; up to 2^13 sets (16 KiB for Allen)
+    // a table beats reversing bits.
+    static constexpr std::size_t converse_table_limit = 13;
+    static constexpr auto converse_table = [] {
+        std::array<bits_type, (std::size_t{1} << (Count <= converse_table_limit ? Count : 1))> table{};
+        for (std::size_t bits = 0; bits < table.size(); ++bits) {
+            table[bits] = reverse_low_bits<Count>(static_cast<bits_type>(bits));
+        }
+        return table;
+    }();
+
     [[nodiscard]] static constexpr std::size_t index(relation r) noexcept {
         return static_cast<std::size_t>(r);
     }
