@@ -23,12 +23,15 @@
 #include "tempo/allen/relation_of.hpp"
 #include "tempo/timing/interval.hpp"
 
+#include "support.hpp"
+
 namespace {
 
 using tempo::interval;
 using tempo::allen::relation;
 using tempo::allen::relation_set;
 namespace allen = tempo::allen;
+using tempo::testing::input_error_message;
 
 interval random_interval(std::mt19937_64& random, double horizon) {
     std::uniform_real_distribution<double> position(0.0, horizon);
@@ -70,14 +73,6 @@ typename Algebra::relation_set compose_by_members(typename Algebra::relation_set
     return result;
 }
 
-std::string message_of(const auto& action) {
-    try {
-        action();
-    } catch (const tempo::input_error& error) {
-        return error.what();
-    }
-    return "no input_error";
-}
 
 } // namespace
 
@@ -94,11 +89,11 @@ TEST_CASE("relation names round-trip and unknown names are reported") {
     CHECK(allen::long_name(relation::finished_by) == "finished-by");
     CHECK_FALSE(allen::find_relation("").has_value());
     CHECK_FALSE(allen::find_relation("during ").has_value());
-    const std::string message = message_of([] { (void)allen::parse_relation("sometimes"); });
+    const std::string message = input_error_message([] { (void)allen::parse_relation("sometimes"); });
     CHECK(message.find("\"sometimes\"") != std::string::npos);
     CHECK(message.find("oi") != std::string::npos);
     CHECK(tempo::point::parse_relation(">") == tempo::point::relation::after);
-    CHECK(message_of([] { (void)tempo::point::parse_relation("o"); }).find("\"o\"") !=
+    CHECK(input_error_message([] { (void)tempo::point::parse_relation("o"); }).find("\"o\"") !=
           std::string::npos);
 }
 
@@ -212,19 +207,19 @@ TEST_CASE("relation_of with a tolerance reads near-equal endpoints as equal") {
 TEST_CASE("relation_of rejects invalid intervals and tolerances, naming the values") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
-    const std::string reversed = message_of([] { (void)allen::relation_of({3, 2}, {0, 1}); });
+    const std::string reversed = input_error_message([] { (void)allen::relation_of({3, 2}, {0, 1}); });
     CHECK(reversed.find("interval a = [3, 2]") != std::string::npos);
     CHECK(reversed.find("greater than its start") != std::string::npos);
-    const std::string empty = message_of([] { (void)allen::relation_of({0, 1}, {1.5, 1.5}); });
+    const std::string empty = input_error_message([] { (void)allen::relation_of({0, 1}, {1.5, 1.5}); });
     CHECK(empty.find("interval b = [1.5, 1.5]") != std::string::npos);
-    const std::string not_a_number = message_of([&] { (void)allen::relation_of({nan, 1}, {0, 1}); });
+    const std::string not_a_number = input_error_message([&] { (void)allen::relation_of({nan, 1}, {0, 1}); });
     CHECK(not_a_number.find("[nan, 1]") != std::string::npos);
     CHECK(not_a_number.find("finite") != std::string::npos);
-    const std::string infinite = message_of([&] { (void)allen::relation_of({0, 1}, {0, inf}); });
+    const std::string infinite = input_error_message([&] { (void)allen::relation_of({0, 1}, {0, inf}); });
     CHECK(infinite.find("[0, inf]") != std::string::npos);
-    const std::string negative = message_of([] { (void)allen::relation_of({0, 1}, {2, 3}, -0.5); });
+    const std::string negative = input_error_message([] { (void)allen::relation_of({0, 1}, {2, 3}, -0.5); });
     CHECK(negative.find("tolerance = -0.5") != std::string::npos);
-    CHECK(message_of([&] { (void)allen::relation_of({0, 1}, {2, 3}, nan); }).find("tolerance = nan") !=
+    CHECK(input_error_message([&] { (void)allen::relation_of({0, 1}, {2, 3}, nan); }).find("tolerance = nan") !=
           std::string::npos);
 }
 
@@ -451,11 +446,11 @@ TEST_CASE("constraint_network rejects bad pairs, naming them") {
     CHECK(network(1, 1) == relation_set{relation::equals});
     CHECK(network(0, 2).is_universe());
     CHECK_FALSE(network.is_atomic());
-    CHECK(message_of([&] { network.set(0, 3, {relation::before}); }).find("(0, 3)") !=
+    CHECK(input_error_message([&] { network.set(0, 3, {relation::before}); }).find("(0, 3)") !=
           std::string::npos);
-    CHECK(message_of([&] { network.set(2, 2, {relation::before}); }).find("itself") !=
+    CHECK(input_error_message([&] { network.set(2, 2, {relation::before}); }).find("itself") !=
           std::string::npos);
-    CHECK(message_of([&] { (void)network.at(5, 0); }).find("3 variables") != std::string::npos);
+    CHECK(input_error_message([&] { (void)network.at(5, 0); }).find("3 variables") != std::string::npos);
     CHECK(network.constrain(0, 1, {relation::before, relation::meets}));
     CHECK_FALSE(network.constrain(0, 1, relation_set::universe()));
     CHECK(network.at(1, 0) == relation_set{relation::after, relation::met_by});

@@ -13,6 +13,8 @@
 #include "tempo/timing/region.hpp"
 #include "tempo/timing/timing_space.hpp"
 
+#include "support.hpp"
+
 namespace {
 
 using tempo::interval;
@@ -158,19 +160,11 @@ TEST_CASE("margins and minimum lengths shrink the region as promised") {
 
 TEST_CASE("region_of rejects bad margins and lengths, naming them") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    const auto message = [](auto action) {
-        try {
-            action();
-        } catch (const tempo::input_error& error) {
-            return std::string(error.what());
-        }
-        return std::string("no input_error");
-    };
-    CHECK(message([] { (void)tempo::region_of(allen::relation::meets, -1.0); })
+    CHECK(tempo::testing::input_error_message([] { (void)tempo::region_of(allen::relation::meets, -1.0); })
               .find("region_of(m): margin = -1") != std::string::npos);
-    CHECK(message([&] { (void)tempo::region_of(allen::relation::during, 0.0, nan); })
+    CHECK(tempo::testing::input_error_message([&] { (void)tempo::region_of(allen::relation::during, 0.0, nan); })
               .find("min_length = nan") != std::string::npos);
-    CHECK(message([] {
+    CHECK(tempo::testing::input_error_message([] {
               (void)tempo::region_of(allen::relation::during, 0.0,
                                      std::numeric_limits<double>::infinity());
           }).find("finite") != std::string::npos);

@@ -30,3 +30,13 @@
 #include "tempo/stats/gaussian_mixture.hpp"
 #include "tempo/stats/most_likely.hpp"
 #include "tempo/stats/stats_concepts.hpp"
+
+#include "tempo/search/assignment.hpp"
+#include "tempo/search/assignment_problem.hpp"
+#include "tempo/search/assignment_search.hpp"
+#include "tempo/search/pair_index.hpp"
+#include "tempo/search/ranked_assignments.hpp"
+#include "tempo/search/reference_dpll.hpp"
+#include "tempo/search/scorers.hpp"
+#include "tempo/search/search_concepts.hpp"
+#include "tempo/search/search_options.hpp"

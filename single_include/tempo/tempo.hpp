@@ -4286,6 +4286,1394 @@ concept timing_model =
 
 } // namespace tempo
 // end file tempo/stats/stats_concepts.hpp
+
+// begin file tempo/search/assignment.hpp
+// Complete assignments as the search reports them: a cheap view while the search runs
+// (valid only during the visitor's call) and an owning result that carries the assignment
+// as a constraint_network of basic relations plus its score.
+
+#include <cstddef>
+#include <span>
+
+// begin file tempo/search/pair_index.hpp
+// Numbering of the unordered pairs {i, j} of n variables, the search's variables. Pair
+// (i, j) with i < j holds the relation of i to j; the numbering is row by row, so pair
+// indices grow with i and then with j. Small and constexpr-friendly; never throws on the
+// unchecked path.
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+class pair_index {
+public:
+    pair_index() = default;
+    explicit pair_index(std::size_t variables) : variables_(variables), ids_(variables * variables) {
+        for (std::size_t i = 0; i < variables; ++i) {
+            for (std::size_t j = i + 1; j < variables; ++j) {
+                ids_[i * variables + j] = ids_[j * variables + i] = ends_.size();
+                ends_.emplace_back(i, j);
+            }
+        }
+    }
+
+    [[nodiscard]] std::size_t variables() const noexcept { return variables_; }
+    [[nodiscard]] std::size_t size() const noexcept { return ends_.size(); }
+
+    /// The pair {i, j}, i ≠ j, in either order (unchecked).
+    [[nodiscard]] std::size_t operator()(std::size_t i, std::size_t j) const noexcept {
+        return ids_[i * variables_ + j];
+    }
+    /// Like operator(), but raises input_error for equal or out-of-range variables.
+    [[nodiscard]] std::size_t at(std::size_t i, std::size_t j) const {
+        if (i >= variables_ || j >= variables_ || i == j) {
+            throw input_error("pair (" + std::to_string(i) + ", " + std::to_string(j) +
+                              ") is not a pair of distinct variables among " +
+                              std::to_string(variables_));
+        }
+        return (*this)(i, j);
+    }
+    /// The variables (i, j), i < j, of pair `pair`.
+    [[nodiscard]] std::pair<std::size_t, std::size_t> endpoints(std::size_t pair) const noexcept {
+        return ends_[pair];
+    }
+
+private:
+    std::size_t variables_ = 0;
+    std::vector<std::size_t> ids_;
+    std::vector<std::pair<std::size_t, std::size_t>> ends_;
+};
+
+} // namespace tempo
+// end file tempo/search/pair_index.hpp
+
+namespace tempo {
+
+/// An owned complete assignment: one basic relation per pair, and its score.
+template <qualitative_algebra Algebra>
+struct scored_assignment {
+    constraint_network<Algebra> network;
+    double score = 0.0;
+
+    [[nodiscard]] typename Algebra::relation relation(std::size_t i, std::size_t j) const {
+        return network.at(i, j).front();
+    }
+    friend bool operator==(const scored_assignment&, const scored_assignment&) = default;
+};
+
+/// A complete assignment seen during the search; copy it with to_result() to keep it.
+template <qualitative_algebra Algebra>
+class assignment_view {
+public:
+    using relation = typename Algebra::relation;
+
+    assignment_view(const pair_index& pairs, std::span<const relation> relations,
+                    double score) noexcept
+        : pairs_(&pairs), relations_(relations), score_(score) {}
+
+    [[nodiscard]] double score() const noexcept { return score_; }
+    [[nodiscard]] std::size_t variables() const noexcept { return pairs_->variables(); }
+    /// The relation of pair `pair`, lower to higher variable.
+    [[nodiscard]] relation of_pair(std::size_t pair) const noexcept { return relations_[pair]; }
+    [[nodiscard]] std::span<const relation> relations() const noexcept { return relations_; }
+    /// The relation of variable i to variable j.
+    [[nodiscard]] relation operator()(std::size_t i, std::size_t j) const noexcept {
+        const relation stored = relations_[(*pairs_)(i, j)];
+        return i < j ? stored : Algebra::converse(stored);
+    }
+
+    [[nodiscard]] constraint_network<Algebra> to_network() const {
+        constraint_network<Algebra> network(pairs_->variables());
+        for (std::size_t pair = 0; pair < relations_.size(); ++pair) {
+            const auto [i, j] = pairs_->endpoints(pair);
+            network.set(i, j, typename Algebra::relation_set{relations_[pair]});
+        }
+        return network;
+    }
+    [[nodiscard]] scored_assignment<Algebra> to_result() const { return {to_network(), score_}; }
+
+private:
+    const pair_index* pairs_;
+    std::span<const relation> relations_;
+    double score_;
+};
+
+} // namespace tempo
+// end file tempo/search/assignment.hpp
+// begin file tempo/search/assignment_problem.hpp
+// What the assignment search works on: n variables (actions), a domain of relations for each
+// unordered pair, and the degree of every (pair, relation). Domains are kept in the pair's
+// orientation (relation of the lower to the higher variable); accessors take either
+// orientation and convert. Validation raises input_error naming the pair and the value.
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+
+namespace tempo {
+
+template <qualitative_algebra Algebra>
+class assignment_problem {
+public:
+    using algebra = Algebra;
+    using relation = typename Algebra::relation;
+    using relation_set = typename Algebra::relation_set;
+
+    assignment_problem() = default;
+
+    /// `variables` variables, every pair free to take any relation.
+    explicit assignment_problem(std::size_t variables)
+        : pairs_(variables), domains_(pairs_.size(), Algebra::universe()) {}
+
+    [[nodiscard]] std::size_t variables() const noexcept { return pairs_.variables(); }
+    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
+
+    /// The relations variable i may have to variable j.
+    [[nodiscard]] relation_set domain(std::size_t i, std::size_t j) const {
+        const relation_set stored = domains_[pairs_.at(i, j)];
+        return i < j ? stored : Algebra::converse(stored);
+    }
+    /// The domain of pair `pair`, oriented from its lower to its higher variable.
+    [[nodiscard]] relation_set pair_domain(std::size_t pair) const noexcept {
+        return domains_[pair];
+    }
+    [[nodiscard]] const std::vector<relation_set>& pair_domains() const noexcept {
+        return domains_;
+    }
+
+    /// Narrows the relations of i to j to those also in `allowed`.
+    void restrict(std::size_t i, std::size_t j, relation_set allowed) {
+        domains_[pairs_.at(i, j)] &= i < j ? allowed : Algebra::converse(allowed);
+    }
+    /// Fixes the relation of i to j (a pre-assignment).
+    void assign(std::size_t i, std::size_t j, relation r) { restrict(i, j, relation_set{r}); }
+
+private:
+    pair_index pairs_;
+    std::vector<relation_set> domains_;
+};
+
+/// The degree in [0, 1] to which each relation holds for each pair, e.g. from the relation
+/// assessment of demonstrations. Unset degrees are 0.
+template <qualitative_algebra Algebra>
+class degree_table {
+public:
+    using relation = typename Algebra::relation;
+
+    degree_table() = default;
+    explicit degree_table(std::size_t variables)
+        : pairs_(variables), degrees_(pairs_.size() * Algebra::relation_count, 0.0) {}
+
+    [[nodiscard]] std::size_t variables() const noexcept { return pairs_.variables(); }
+    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
+
+    /// Sets the degree of "i r j" (equivalently of "j converse(r) i").
+    void set(std::size_t i, std::size_t j, relation r, double degree) {
+        const std::size_t pair = pairs_.at(i, j);
+        if (!std::isfinite(degree) || degree < 0.0 || degree > 1.0) {
+            throw input_error("degree of (" + std::to_string(i) + ", " + std::to_string(j) +
+                              ") = " + format_number(degree) + " is not in [0, 1]");
+        }
+        degrees_[slot(pair, i < j ? r : Algebra::converse(r))] = degree;
+    }
+    [[nodiscard]] double operator()(std::size_t i, std::size_t j, relation r) const {
+        const std::size_t pair = pairs_.at(i, j);
+        return degrees_[slot(pair, i < j ? r : Algebra::converse(r))];
+    }
+    /// The degree of `r` for pair `pair` in its own orientation (unchecked).
+    [[nodiscard]] double of_pair(std::size_t pair, relation r) const noexcept {
+        return degrees_[slot(pair, r)];
+    }
+
+private:
+    [[nodiscard]] static std::size_t slot(std::size_t pair, relation r) noexcept {
+        return pair * Algebra::relation_count + static_cast<std::size_t>(r);
+    }
+
+    pair_index pairs_;
+    std::vector<double> degrees_;
+};
+
+} // namespace tempo
+// end file tempo/search/assignment_problem.hpp
+// begin file tempo/search/assignment_search.hpp
+// The assignment search: every complete, contradiction-free assignment of one basic relation
+// to each pair of variables, found by depth-first search with bitset propagation (after the
+// paper's DPLL, Dreher et al. 2026, §IV). Three front ends share one engine: enumerate all
+// (with a visitor, or counting only), and the k best by branch and bound. The engine's
+// memory is one frame of pair domains per depth, so it grows with the number of pairs, never
+// with the number of solutions.
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <cstring>
+#include <span>
+#include <type_traits>
+#include <vector>
+
+// begin file tempo/search/search_concepts.hpp
+// The two customisation points of the assignment search: how an assignment is scored (an
+// additive relation_scorer, so branch and bound can bound what open pairs may still add) and
+// what a caller sees of the search (a search_visitor with named events, after the visitors
+// of Boost.Graph).
+
+#include <concepts>
+#include <cstddef>
+
+
+namespace tempo {
+
+template <qualitative_algebra Algebra>
+class assignment_view;
+
+/// Scores an assignment as the sum over its pairs of contribution(pair, relation), with the
+/// relation in the pair's own orientation (lower to higher variable).
+template <class Scorer, class Algebra>
+concept relation_scorer =
+    qualitative_algebra<Algebra> &&
+    requires(const Scorer& scorer, std::size_t pair, typename Algebra::relation r) {
+        { scorer.contribution(pair, r) } -> std::convertible_to<double>;
+    };
+
+/// Receives the search's events: a decision (pair := relation at a depth), a propagation
+/// (an open pair's domain narrowed), a conflict (a pair left without relations), a backtrack
+/// (a pair's alternatives exhausted) and each complete assignment found.
+template <class Visitor, class Algebra>
+concept search_visitor =
+    qualitative_algebra<Algebra> &&
+    requires(Visitor& visitor, std::size_t pair, std::size_t depth, typename Algebra::relation r,
+             typename Algebra::relation_set domain, const assignment_view<Algebra>& solution) {
+        visitor.decide(pair, r, depth);
+        visitor.propagate(pair, domain);
+        visitor.conflict(pair);
+        visitor.backtrack(pair);
+        visitor.solution(solution);
+    };
+
+/// A visitor that ignores every event; derive from it and hide the events you want.
+template <qualitative_algebra Algebra>
+struct null_search_visitor {
+    void decide(std::size_t, typename Algebra::relation, std::size_t) noexcept {}
+    void propagate(std::size_t, typename Algebra::relation_set) noexcept {}
+    void conflict(std::size_t) noexcept {}
+    void backtrack(std::size_t) noexcept {}
+    void solution(const assignment_view<Algebra>&) noexcept {}
+};
+
+} // namespace tempo
+// end file tempo/search/search_concepts.hpp
+// begin file tempo/search/search_options.hpp
+// Budgets, progress and the report every search returns. A search stops at a node limit, a
+// time limit or a stop request, and then says so: its results are partial, never silently
+// truncated. Progress is reported at a bounded rate so a command line can draw a bar.
+
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <ostream>
+#include <stop_token>
+#include <string_view>
+
+namespace tempo {
+
+/// How much the search infers after each decision.
+enum class propagation_level {
+    /// Narrow every pair that shares a variable with the decided pair by composition with
+    /// it (forward checking, plus narrowing of open pairs through open pairs).
+    forward_checking,
+    /// Forward checking, then path consistency over all open pairs.
+    path_consistency,
+};
+
+/// Why a search ended.
+enum class search_stop {
+    completed,    ///< the whole space was explored: the results are exact and complete
+    node_limit,   ///< search_options::node_limit was reached
+    time_limit,   ///< search_options::time_limit was reached
+    stop_request, ///< the stop token was triggered
+    memory_limit, ///< ranked enumeration hit its frontier cap (see ranked_assignments)
+};
+
+[[nodiscard]] constexpr std::string_view to_string(search_stop stop) noexcept {
+    switch (stop) {
+    case search_stop::completed: return "completed";
+    case search_stop::node_limit: return "node limit";
+    case search_stop::time_limit: return "time limit";
+    case search_stop::stop_request: return "stop request";
+    case search_stop::memory_limit: return "memory limit";
+    }
+    return "?";
+}
+inline std::ostream& operator<<(std::ostream& out, search_stop stop) { return out << to_string(stop); }
+
+/// A snapshot of a running search.
+struct search_progress {
+    std::size_t nodes = 0;
+    std::size_t solutions = 0;
+    /// The best score found so far (-inf before the first solution, or when not scoring).
+    double best_score = -std::numeric_limits<double>::infinity();
+    /// Open decisions: the depth of the search, or the frontier of ranked enumeration.
+    std::size_t open_frontier = 0;
+    double elapsed_seconds = 0.0;
+};
+
+struct search_options {
+    propagation_level propagation = propagation_level::forward_checking;
+    /// Decisions at most; 0 for no limit.
+    std::size_t node_limit = 0;
+    /// Wall-clock time at most; zero for no limit.
+    std::chrono::duration<double> time_limit{0.0};
+    std::stop_token stop;
+    /// Called with a snapshot at most once per progress_interval (and not at all when empty).
+    std::function<void(const search_progress&)> progress;
+    std::chrono::duration<double> progress_interval{0.1};
+};
+
+/// What a search did.
+struct search_report {
+    search_stop stop = search_stop::completed;
+    std::size_t nodes = 0;
+    std::size_t solutions = 0;
+    std::size_t conflicts = 0;
+
+    /// True when the search explored everything: its results are exact and complete.
+    [[nodiscard]] bool complete() const noexcept { return stop == search_stop::completed; }
+};
+
+namespace detail {
+
+/// Checks budgets cheaply: the clock and the stop token are read every 1024 nodes.
+class search_budget {
+public:
+    explicit search_budget(const search_options& options)
+        : options_(&options), start_(std::chrono::steady_clock::now()), last_report_(start_) {}
+
+    /// Counts a node; returns the reason to stop, if any.
+    [[nodiscard]] bool exhausted(search_progress snapshot, search_stop& why) {
+        ++nodes_;
+        if (options_->node_limit != 0 && nodes_ > options_->node_limit) {
+            why = search_stop::node_limit;
+            return true;
+        }
+        if ((nodes_ & 1023U) != 0) {
+            return false;
+        }
+        return check_slow(snapshot, why);
+    }
+
+    [[nodiscard]] std::size_t nodes() const noexcept { return nodes_; }
+
+    [[nodiscard]] double elapsed() const {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+private:
+    [[nodiscard]] bool check_slow(search_progress snapshot, search_stop& why) {
+        if (options_->stop.stop_requested()) {
+            why = search_stop::stop_request;
+            return true;
+        }
+        const auto now = std::chrono::steady_clock::now();
+        if (options_->time_limit.count() > 0.0 && now - start_ >= options_->time_limit) {
+            why = search_stop::time_limit;
+            return true;
+        }
+        if (options_->progress && now - last_report_ >= options_->progress_interval) {
+            last_report_ = now;
+            snapshot.nodes = nodes_;
+            snapshot.elapsed_seconds = std::chrono::duration<double>(now - start_).count();
+            options_->progress(snapshot);
+        }
+        return false;
+    }
+
+    const search_options* options_;
+    std::chrono::steady_clock::time_point start_;
+    std::chrono::steady_clock::time_point last_report_;
+    std::size_t nodes_ = 0;
+};
+
+} // namespace detail
+
+} // namespace tempo
+// end file tempo/search/search_options.hpp
+
+namespace tempo {
+
+namespace detail {
+
+/// The other two pairs of a triangle through pair (i, j), i < j, with its third variable k,
+/// and where k lies: before i, between i and j, or after j (this fixes their orientation).
+struct triangle {
+    std::uint32_t first;  ///< the pair of i and k
+    std::uint32_t second; ///< the pair of j and k
+    enum class third : std::uint8_t { before, between, after } where;
+};
+
+/// For every pair, the triangles through it.
+inline std::vector<std::vector<triangle>> triangles_of(const pair_index& index) {
+    std::vector<std::vector<triangle>> triangles(index.size());
+    for (std::size_t pair = 0; pair < index.size(); ++pair) {
+        const auto [i, j] = index.endpoints(pair);
+        for (std::size_t k = 0; k < index.variables(); ++k) {
+            if (k == i || k == j) {
+                continue;
+            }
+            const auto where = k < i   ? triangle::third::before
+                               : k < j ? triangle::third::between
+                                       : triangle::third::after;
+            triangles[pair].push_back({static_cast<std::uint32_t>(index(i, k)),
+                                       static_cast<std::uint32_t>(index(j, k)), where});
+        }
+    }
+    return triangles;
+}
+
+/// Narrows the two other pairs of triangle t by the decision pair := choice, each by
+/// composing through the decided pair (orientations fixed by where k lies).
+template <qualitative_algebra Algebra>
+void narrow_triangle(const triangle& t, typename Algebra::relation choice,
+                     typename Algebra::relation reverse, typename Algebra::relation_set& first,
+                     typename Algebra::relation_set& second) noexcept {
+    switch (t.where) {
+    case triangle::third::after: // first: i→k, second: j→k
+        first &= Algebra::compose(choice, second);
+        second &= Algebra::compose(reverse, first);
+        break;
+    case triangle::third::before: // first: k→i, second: k→j
+        first &= Algebra::compose(second, reverse);
+        second &= Algebra::compose(first, choice);
+        break;
+    case triangle::third::between: // first: i→k, second: k→j
+        first &= Algebra::compose(choice, Algebra::converse(second));
+        second &= Algebra::compose(Algebra::converse(first), choice);
+        break;
+    }
+}
+
+
+/// Ties between equal scores are broken by the lexicographically smaller relation sequence
+/// (in pair order), so every front end reports the same order.
+template <class Relation>
+[[nodiscard]] bool ranks_before(double left_score, std::span<const Relation> left,
+                                double right_score, std::span<const Relation> right) noexcept {
+    if (left_score != right_score) {
+        return left_score > right_score;
+    }
+    return std::lexicographical_compare(left.begin(), left.end(), right.begin(), right.end());
+}
+
+/// What the engine needs from a front end; see the three modes below.
+template <class Mode, class Algebra>
+concept search_mode = requires(Mode& mode, std::size_t pair, typename Algebra::relation r,
+                               std::span<const typename Algebra::relation> relations) {
+    { Mode::scored } -> std::convertible_to<bool>;
+    { Mode::count_only } -> std::convertible_to<bool>;
+    { mode.contribution(pair, r) } -> std::convertible_to<double>;
+    { mode.threshold() } -> std::convertible_to<double>;
+    mode.add_solutions(std::size_t{});
+    mode.solution(relations, 0.0);
+};
+
+template <qualitative_algebra Algebra>
+class search_engine {
+public:
+    using relation = typename Algebra::relation;
+    using relation_set = typename Algebra::relation_set;
+
+    explicit search_engine(const assignment_problem<Algebra>& problem)
+        : problem_(&problem), pairs_(problem.pairs().size()),
+          stride_((pairs_ + sets_per_word - 1) / sets_per_word * sets_per_word),
+          words_((pairs_ + 63) / 64), triangles_(triangles_of(problem.pairs())) {
+        domains_.assign((pairs_ + 1) * stride_, relation_set{});
+        open_.assign((pairs_ + 1) * words_, 0);
+        frames_.resize(pairs_ + 1);
+        relations_.resize(pairs_);
+    }
+
+    template <search_mode<Algebra> Mode, search_visitor<Algebra> Visitor>
+    search_report run(Mode& mode, Visitor& visitor, const search_options& options) {
+        search_report report;
+        search_budget budget(options);
+        order_relations(mode);
+        if (pairs_ == 0) {
+            report.solutions = 1;
+            const assignment_view<Algebra> view(problem_->pairs(), relations_, 0.0);
+            mode.solution(std::span<const relation>(relations_), 0.0);
+            if constexpr (!Mode::count_only) {
+                visitor.solution(view);
+            }
+            return report;
+        }
+        std::copy(problem_->pair_domains().begin(), problem_->pair_domains().end(),
+                  domains_.begin());
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            open_[pair / 64] |= std::uint64_t{1} << (pair % 64);
+            if (problem_->pair_domains()[pair].empty()) {
+                visitor.conflict(pair);
+                ++report.conflicts;
+                return finish(report, budget);
+            }
+        }
+        if (options.propagation == propagation_level::path_consistency &&
+            !enforce_path_consistency_at(0)) {
+            ++report.conflicts;
+            return finish(report, budget);
+        }
+        frames_[0] = {select(0), 0, 0.0};
+        std::size_t depth = 0;
+        while (true) {
+            frame& current = frames_[depth];
+            const relation_set domain = domains_[depth * stride_ + current.pair];
+            const std::size_t position = next_candidate<Mode::scored>(current, domain);
+            if (position == Algebra::relation_count) {
+                visitor.backtrack(current.pair);
+                if (depth == 0) {
+                    break;
+                }
+                --depth;
+                continue;
+            }
+            current.next = position + 1;
+            const relation choice =
+                Mode::scored ? order_[current.pair * Algebra::relation_count + position]
+                             : static_cast<relation>(position);
+            const double score =
+                current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
+
+            search_stop why{};
+            if (budget.exhausted({0, report.solutions, mode.best_score(), depth + 1, 0.0}, why)) {
+                report.stop = why;
+                break;
+            }
+            visitor.decide(current.pair, choice, depth);
+            relations_[current.pair] = choice;
+            if (!descend(depth, current.pair, choice, visitor, options)) {
+                ++report.conflicts;
+                continue;
+            }
+            const std::size_t child = depth + 1;
+            if (child == pairs_) {
+                ++report.solutions;
+                report_solution(mode, visitor, score);
+                continue;
+            }
+            if constexpr (Mode::scored) {
+                if (!within_bound<Mode>(child, score, mode.threshold())) {
+                    continue;
+                }
+            }
+            if constexpr (Mode::count_only) {
+                if (child + 2 == pairs_) {
+                    const std::size_t count = count_last_two(child);
+                    report.solutions += count;
+                    mode.add_solutions(count);
+                    continue;
+                }
+            }
+            const std::size_t next_pair = select(child);
+            frames_[child] = {next_pair, 0, score};
+            depth = child;
+        }
+        return finish(report, budget);
+    }
+
+private:
+    struct frame {
+        std::size_t pair = 0;
+        std::size_t next = 0;
+        double score = 0.0;
+    };
+
+    // Frames are padded to whole 8-byte words and copied word by word: a frame is a few
+    // dozen bytes, for which a library memcpy call costs more than the copy.
+    static constexpr std::size_t sets_per_word = 8 / sizeof(relation_set);
+    static_assert(8 % sizeof(relation_set) == 0 && std::is_trivially_copyable_v<relation_set>);
+
+    void copy_frame(const relation_set* from, relation_set* to) const noexcept {
+        for (std::size_t at = 0; at < stride_; at += sets_per_word) {
+            std::uint64_t word;
+            std::memcpy(&word, from + at, sizeof word);
+            std::memcpy(static_cast<void*>(to + at), &word, sizeof word);
+        }
+    }
+
+    /// The position of the next relation to try: in the order of descending contribution
+    /// when scoring, else the next member by index; relation_count when none is left.
+    template <bool Scored>
+    [[nodiscard]] std::size_t next_candidate(const frame& current, relation_set domain) const noexcept {
+        if constexpr (Scored) {
+            std::size_t position = current.next;
+            while (position < Algebra::relation_count &&
+                   !domain.contains(order_[current.pair * Algebra::relation_count + position])) {
+                ++position;
+            }
+            return position;
+        } else {
+            const std::uint64_t remaining =
+                static_cast<std::uint64_t>(domain.bits()) >> current.next << current.next;
+            return remaining == 0 ? Algebra::relation_count
+                                  : static_cast<std::size_t>(std::countr_zero(remaining));
+        }
+    }
+
+    search_report finish(search_report report, const search_budget& budget) const {
+        report.nodes = budget.nodes();
+        return report;
+    }
+
+    template <class Mode>
+    void order_relations(Mode& mode) {
+        order_.resize(pairs_ * Algebra::relation_count);
+        best_.assign(pairs_ * Algebra::relation_count, 0.0);
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            auto first = order_.begin() + static_cast<std::ptrdiff_t>(pair * Algebra::relation_count);
+            std::copy(Algebra::basic_relations().begin(), Algebra::basic_relations().end(), first);
+            if constexpr (Mode::scored) {
+                std::stable_sort(first, first + Algebra::relation_count,
+                                 [&](relation left, relation right) {
+                                     return mode.contribution(pair, left) >
+                                            mode.contribution(pair, right);
+                                 });
+                for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
+                    best_[pair * Algebra::relation_count + at] =
+                        mode.contribution(pair, *(first + static_cast<std::ptrdiff_t>(at)));
+                }
+            }
+        }
+    }
+
+    /// Branch and bound at a frame: false when even the best completion stays below the
+    /// threshold. Otherwise every relation of an open pair that alone would sink the bound
+    /// below it is removed (cost-based filtering), which sharpens the next selection too.
+    template <class Mode>
+    [[nodiscard]] bool within_bound(std::size_t depth, double score, double threshold) {
+        if (threshold == -std::numeric_limits<double>::infinity()) {
+            return true;
+        }
+        const double slack = score + remaining_bound(depth, 0) - threshold;
+        if (slack < 0.0) {
+            return false;
+        }
+        relation_set* domains = &domains_[depth * stride_];
+        const std::uint64_t* open = &open_[depth * words_];
+        for (std::size_t word = 0; word < words_; ++word) {
+            for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
+                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                relation_set& domain = domains[pair];
+                const double* best = &best_[pair * Algebra::relation_count];
+                const relation* order = &order_[pair * Algebra::relation_count];
+                std::size_t first = 0;
+                while (!domain.contains(order[first])) {
+                    ++first;
+                }
+                for (std::size_t at = Algebra::relation_count; at-- > first + 1;) {
+                    if (best[first] - best[at] <= slack) {
+                        break;
+                    }
+                    domain.erase(order[at]);
+                }
+            }
+        }
+        return true;
+    }
+
+    /// The most the open pairs of a frame can still add: each its best remaining relation.
+    [[nodiscard]] double remaining_bound(std::size_t depth, int) const {
+        double bound = 0.0;
+        const std::uint64_t* open = &open_[depth * words_];
+        for (std::size_t word = 0; word < words_; ++word) {
+            for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
+                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const relation_set domain = domains_[depth * stride_ + pair];
+                for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
+                    if (domain.contains(order_[pair * Algebra::relation_count + at])) {
+                        bound += best_[pair * Algebra::relation_count + at];
+                        break;
+                    }
+                }
+            }
+        }
+        return bound;
+    }
+
+    /// The open pair with the smallest domain (the lowest index among equals).
+    [[nodiscard]] std::size_t select(std::size_t depth) const noexcept {
+        const std::uint64_t* open = &open_[depth * words_];
+        const relation_set* domains = &domains_[depth * stride_];
+        std::size_t best = pairs_;
+        std::size_t best_size = Algebra::relation_count + 1;
+        for (std::size_t word = 0; word < words_; ++word) {
+            for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
+                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const std::size_t size = domains[pair].size();
+                if (size < best_size) {
+                    best = pair;
+                    best_size = size;
+                    if (size <= 1) {
+                        return best;
+                    }
+                }
+            }
+        }
+        return best;
+    }
+
+    /// Copies frame `depth` into the next, fixes `pair` to `choice` there and propagates.
+    /// False on a conflict.
+    template <class Visitor>
+    bool descend(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor,
+                 const search_options& options) {
+        relation_set* domains = &domains_[(depth + 1) * stride_];
+        copy_frame(&domains_[depth * stride_], domains);
+        std::uint64_t* open = &open_[(depth + 1) * words_];
+        std::copy_n(&open_[depth * words_], words_, open);
+        open[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
+        domains[pair] = relation_set{choice};
+        const relation reverse = Algebra::converse(choice);
+        for (const triangle& t : triangles_[pair]) {
+            relation_set& first = domains[t.first];
+            relation_set& second = domains[t.second];
+            const relation_set old_first = first;
+            const relation_set old_second = second;
+            narrow_triangle<Algebra>(t, choice, reverse, first, second);
+            if (first.empty() || second.empty()) {
+                visitor.conflict(first.empty() ? t.first : t.second);
+                return false;
+            }
+            if (first != old_first && is_open(open, t.first)) {
+                visitor.propagate(t.first, first);
+            }
+            if (second != old_second && is_open(open, t.second)) {
+                visitor.propagate(t.second, second);
+            }
+        }
+        if (options.propagation == propagation_level::path_consistency) {
+            return enforce_path_consistency_at(depth + 1);
+        }
+        return true;
+    }
+
+    /// The number of completions of a frame with exactly two open pairs p and q. Every
+    /// triangle through p but not q is fully decided apart from p, so forward checking has
+    /// already removed from p's domain what it forbids; likewise for q. Only the triangle
+    /// through both (if they share a variable) couples them.
+    [[nodiscard]] std::size_t count_last_two(std::size_t depth) const noexcept {
+        const std::uint64_t* open = &open_[depth * words_];
+        const relation_set* domains = &domains_[depth * stride_];
+        std::size_t found[2] = {0, 0};
+        std::size_t seen = 0;
+        for (std::size_t word = 0; word < words_ && seen < 2; ++word) {
+            for (std::uint64_t bits = open[word]; bits != 0 && seen < 2; bits &= bits - 1) {
+                found[seen++] = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+            }
+        }
+        const std::size_t p = found[0];
+        const std::size_t q = found[1];
+        for (const triangle& t : triangles_[p]) {
+            if (t.first != q && t.second != q) {
+                continue;
+            }
+            std::size_t count = 0;
+            for (const relation choice : domains[p]) {
+                relation_set first = domains[t.first];
+                relation_set second = domains[t.second];
+                narrow_triangle<Algebra>(t, choice, Algebra::converse(choice), first, second);
+                if (!first.empty() && !second.empty()) {
+                    count += (t.first == q ? first : second).size();
+                }
+            }
+            return count;
+        }
+        return domains[p].size() * domains[q].size();
+    }
+
+    [[nodiscard]] static bool is_open(const std::uint64_t* open, std::size_t pair) noexcept {
+        return (open[pair / 64] >> (pair % 64)) & 1U;
+    }
+
+    bool enforce_path_consistency_at(std::size_t depth) {
+        const pair_index& index = problem_->pairs();
+        constraint_network<Algebra> network(index.variables());
+        relation_set* domains = &domains_[depth * stride_];
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            const auto [i, j] = index.endpoints(pair);
+            network.set(i, j, domains[pair]);
+        }
+        if (!enforce_path_consistency(network).consistent) {
+            return false;
+        }
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            const auto [i, j] = index.endpoints(pair);
+            domains[pair] = network(i, j);
+        }
+        return true;
+    }
+
+    template <class Mode, class Visitor>
+    void report_solution(Mode& mode, Visitor& visitor, double running_score) {
+        // The reported score is summed in pair order, so that it does not depend on the
+        // order in which the search happened to decide the pairs.
+        double score = 0.0;
+        if constexpr (Mode::scored) {
+            for (std::size_t pair = 0; pair < pairs_; ++pair) {
+                score += mode.contribution(pair, relations_[pair]);
+            }
+        }
+        (void)running_score;
+        mode.solution(std::span<const relation>(relations_), score);
+        if constexpr (!Mode::count_only) {
+            visitor.solution(assignment_view<Algebra>(problem_->pairs(), relations_, score));
+        }
+    }
+
+    const assignment_problem<Algebra>* problem_;
+    std::size_t pairs_;
+    std::size_t stride_;
+    std::size_t words_;
+    std::vector<std::vector<triangle>> triangles_;
+    std::vector<relation_set> domains_;
+    std::vector<std::uint64_t> open_;
+    std::vector<frame> frames_;
+    std::vector<relation> relations_;
+    std::vector<relation> order_;
+    std::vector<double> best_;
+};
+
+struct counting_mode {
+    static constexpr bool scored = false;
+    static constexpr bool count_only = true;
+    std::size_t count = 0;
+    [[nodiscard]] double contribution(std::size_t, auto) const noexcept { return 0.0; }
+    [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double best_score() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    void add_solutions(std::size_t solutions) noexcept { count += solutions; }
+    template <class Relations>
+    void solution(const Relations&, double) noexcept { ++count; }
+};
+
+template <class Scorer>
+struct visiting_mode {
+    static constexpr bool scored = true;
+    static constexpr bool count_only = false;
+    const Scorer* scorer;
+    double best = -std::numeric_limits<double>::infinity();
+    [[nodiscard]] double contribution(std::size_t pair, auto r) const { return scorer->contribution(pair, r); }
+    [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double best_score() const noexcept { return best; }
+    void add_solutions(std::size_t) noexcept {}
+    template <class Relations>
+    void solution(const Relations&, double score) noexcept { best = std::max(best, score); }
+};
+
+} // namespace detail
+
+/// Every complete assignment of `problem`, each passed to `visitor.solution` with its score.
+template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer,
+          search_visitor<Algebra> Visitor>
+search_report enumerate_assignments(const assignment_problem<Algebra>& problem,
+                                    const Scorer& scorer, Visitor& visitor,
+                                    const search_options& options = {}) {
+    detail::search_engine<Algebra> engine(problem);
+    detail::visiting_mode<Scorer> mode{&scorer};
+    return engine.run(mode, visitor, options);
+}
+
+/// The number of complete assignments (report.solutions), without materialising any.
+template <qualitative_algebra Algebra>
+search_report count_assignments(const assignment_problem<Algebra>& problem,
+                                const search_options& options = {}) {
+    detail::search_engine<Algebra> engine(problem);
+    detail::counting_mode mode;
+    null_search_visitor<Algebra> visitor;
+    return engine.run(mode, visitor, options);
+}
+
+/// The k best assignments by branch and bound, best first, ties broken by the smaller
+/// relation sequence in pair order. Exact when report.complete().
+template <qualitative_algebra Algebra>
+struct best_assignments_result {
+    std::vector<scored_assignment<Algebra>> assignments;
+    search_report report;
+};
+
+namespace detail {
+
+template <qualitative_algebra Algebra, class Scorer>
+struct best_k_mode {
+    using relation = typename Algebra::relation;
+    static constexpr bool scored = true;
+    static constexpr bool count_only = false;
+
+    const Scorer* scorer;
+    std::size_t k;
+    struct entry {
+        double score;
+        std::vector<relation> relations;
+    };
+    std::vector<entry> kept; // sorted best first
+
+    [[nodiscard]] double contribution(std::size_t pair, relation r) const {
+        return scorer->contribution(pair, r);
+    }
+    /// Subtrees whose bound is below the k-th score cannot enter; the slack keeps subtrees
+    /// that tie with it up to rounding, so ties are decided by the exact order.
+    [[nodiscard]] double threshold() const noexcept {
+        if (kept.size() < k) {
+            return -std::numeric_limits<double>::infinity();
+        }
+        const double kth = kept.back().score;
+        return kth - 1e-9 * (1.0 + std::abs(kth));
+    }
+    [[nodiscard]] double best_score() const noexcept {
+        return kept.empty() ? -std::numeric_limits<double>::infinity() : kept.front().score;
+    }
+    void add_solutions(std::size_t) noexcept {}
+    void solution(std::span<const relation> relations, double score) {
+        if (k == 0) {
+            return;
+        }
+        const auto position = std::find_if(kept.begin(), kept.end(), [&](const entry& other) {
+            return ranks_before<relation>(score, relations, other.score, other.relations);
+        });
+        if (kept.size() == k && position == kept.end()) {
+            return;
+        }
+        kept.insert(position, entry{score, {relations.begin(), relations.end()}});
+        if (kept.size() > k) {
+            kept.pop_back();
+        }
+    }
+};
+
+} // namespace detail
+
+template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+best_assignments_result<Algebra> best_assignments(const assignment_problem<Algebra>& problem,
+                                                  const Scorer& scorer, std::size_t k,
+                                                  const search_options& options = {}) {
+    detail::search_engine<Algebra> engine(problem);
+    detail::best_k_mode<Algebra, Scorer> mode{&scorer, k, {}};
+    null_search_visitor<Algebra> visitor;
+    best_assignments_result<Algebra> result;
+    result.report = engine.run(mode, visitor, options);
+    for (const auto& entry : mode.kept) {
+        result.assignments.push_back(
+            assignment_view<Algebra>(problem.pairs(), entry.relations, entry.score).to_result());
+    }
+    return result;
+}
+
+} // namespace tempo
+// end file tempo/search/assignment_search.hpp
+// begin file tempo/search/ranked_assignments.hpp
+// Ranked enumeration: complete assignments one at a time, in exact descending score order
+// (ties by the smaller relation sequence in pair order), computed lazily by best-first
+// search over partial assignments ordered by an admissible bound. The frontier has a cap;
+// when it overflows, the worst half is dropped and the sequence stays exact only down to the
+// best bound that was dropped, after which it stops and says so (search_stop::memory_limit).
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <set>
+#include <span>
+#include <vector>
+
+
+namespace tempo {
+
+struct ranked_options {
+    search_options search;
+    /// Partial assignments kept at most; beyond it the worst half is dropped.
+    std::size_t max_frontier = 1'000'000;
+};
+
+template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+class ranked_assignments {
+public:
+    using relation = typename Algebra::relation;
+    using relation_set = typename Algebra::relation_set;
+
+    ranked_assignments(const assignment_problem<Algebra>& problem, const Scorer& scorer,
+                       ranked_options options = {})
+        : problem_(&problem), scorer_(&scorer), options_(std::move(options)),
+          budget_(options_.search), triangles_(detail::triangles_of(problem.pairs())),
+          pairs_(problem.pairs().size()) {
+        if (pairs_ == 0) {
+            ready_.insert({0.0, {}});
+            return;
+        }
+        node root;
+        root.domains = problem.pair_domains();
+        root.open.assign((pairs_ + 63) / 64, 0);
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            root.open[pair / 64] |= std::uint64_t{1} << (pair % 64);
+            if (root.domains[pair].empty()) {
+                return;
+            }
+        }
+        root.relations.assign(pairs_, relation{});
+        root.bound = bound_of(root);
+        push(std::move(root));
+    }
+
+    // The budget refers to options_, so the object stays where it was made.
+    ranked_assignments(const ranked_assignments&) = delete;
+    ranked_assignments& operator=(const ranked_assignments&) = delete;
+
+    /// The next assignment in rank order, or nothing when there are no more (or the search
+    /// stopped: see report()).
+    std::optional<scored_assignment<Algebra>> next() {
+        while (!stopped_) {
+            if (!ready_.empty()) {
+                const auto best = ready_.begin();
+                const bool frontier_below =
+                    frontier_.empty() || frontier_.front().bound < best->score - slack(best->score);
+                if (frontier_below) {
+                    if (dropped_bound_ && best->score <= *dropped_bound_ + slack(*dropped_bound_)) {
+                        stop(search_stop::memory_limit);
+                        break;
+                    }
+                    scored_assignment<Algebra> result =
+                        assignment_view<Algebra>(problem_->pairs(), best->relations, best->score)
+                            .to_result();
+                    ready_.erase(best);
+                    ++report_.solutions;
+                    return result;
+                }
+            }
+            if (frontier_.empty()) {
+                break;
+            }
+            expand();
+        }
+        report_.nodes = budget_.nodes();
+        return std::nullopt;
+    }
+
+    /// What the search has done so far; stop is `completed` once next() ran dry.
+    [[nodiscard]] const search_report& report() const noexcept { return report_; }
+    /// When the frontier overflowed: the best bound among what was dropped.
+    [[nodiscard]] std::optional<double> dropped_bound() const noexcept { return dropped_bound_; }
+
+private:
+    struct node {
+        std::vector<relation_set> domains;
+        std::vector<std::uint64_t> open;
+        std::vector<relation> relations;
+        double score = 0.0;
+        double bound = 0.0;
+    };
+    struct complete {
+        double score;
+        std::vector<relation> relations;
+        friend bool operator<(const complete& left, const complete& right) {
+            return detail::ranks_before<relation>(left.score, left.relations, right.score,
+                                                  right.relations);
+        }
+    };
+
+    [[nodiscard]] static double slack(double score) noexcept { return 1e-9 * (1.0 + std::abs(score)); }
+
+    [[nodiscard]] static bool heap_less(const node& left, const node& right) noexcept {
+        return left.bound < right.bound;
+    }
+
+    void push(node child) {
+        frontier_.push_back(std::move(child));
+        std::push_heap(frontier_.begin(), frontier_.end(), heap_less);
+        if (frontier_.size() > options_.max_frontier) {
+            std::sort_heap(frontier_.begin(), frontier_.end(), heap_less);
+            const std::size_t keep = frontier_.size() / 2;
+            const std::size_t dropped_best = frontier_.size() - keep - 1;
+            dropped_bound_ = std::max(dropped_bound_.value_or(-std::numeric_limits<double>::infinity()),
+                                      frontier_[dropped_best].bound);
+            frontier_.erase(frontier_.begin(), frontier_.begin() + static_cast<std::ptrdiff_t>(dropped_best + 1));
+            std::make_heap(frontier_.begin(), frontier_.end(), heap_less);
+        }
+    }
+
+    void stop(search_stop why) {
+        stopped_ = true;
+        report_.stop = why;
+        report_.nodes = budget_.nodes();
+    }
+
+    [[nodiscard]] double best_contribution(std::size_t pair, relation_set domain) const {
+        double best = -std::numeric_limits<double>::infinity();
+        for (const relation r : domain) {
+            best = std::max(best, static_cast<double>(scorer_->contribution(pair, r)));
+        }
+        return best;
+    }
+
+    [[nodiscard]] double bound_of(const node& current) const {
+        double bound = current.score;
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            if (is_open(current, pair)) {
+                bound += best_contribution(pair, current.domains[pair]);
+            }
+        }
+        return bound;
+    }
+
+    [[nodiscard]] static bool is_open(const node& current, std::size_t pair) noexcept {
+        return (current.open[pair / 64] >> (pair % 64)) & 1U;
+    }
+
+    void expand() {
+        search_stop why{};
+        if (budget_.exhausted({0, report_.solutions, -std::numeric_limits<double>::infinity(),
+                               frontier_.size(), 0.0},
+                              why)) {
+            stop(why);
+            return;
+        }
+        std::pop_heap(frontier_.begin(), frontier_.end(), heap_less);
+        node parent = std::move(frontier_.back());
+        frontier_.pop_back();
+
+        std::size_t chosen = pairs_;
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            if (is_open(parent, pair) &&
+                (chosen == pairs_ || parent.domains[pair].size() < parent.domains[chosen].size())) {
+                chosen = pair;
+            }
+        }
+        for (const relation choice : parent.domains[chosen]) {
+            node child = parent;
+            child.open[chosen / 64] &= ~(std::uint64_t{1} << (chosen % 64));
+            child.domains[chosen] = relation_set{choice};
+            child.relations[chosen] = choice;
+            child.score += scorer_->contribution(chosen, choice);
+            if (!propagate(child, chosen, choice)) {
+                ++report_.conflicts;
+                continue;
+            }
+            if (std::all_of(child.open.begin(), child.open.end(),
+                            [](std::uint64_t word) { return word == 0; })) {
+                double score = 0.0;
+                for (std::size_t pair = 0; pair < pairs_; ++pair) {
+                    score += scorer_->contribution(pair, child.relations[pair]);
+                }
+                ready_.insert({score, std::move(child.relations)});
+                continue;
+            }
+            child.bound = bound_of(child);
+            push(std::move(child));
+        }
+    }
+
+    bool propagate(node& child, std::size_t pair, relation choice) const {
+        const relation reverse = Algebra::converse(choice);
+        for (const detail::triangle& t : triangles_[pair]) {
+            detail::narrow_triangle<Algebra>(t, choice, reverse, child.domains[t.first],
+                                             child.domains[t.second]);
+            if (child.domains[t.first].empty() || child.domains[t.second].empty()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    const assignment_problem<Algebra>* problem_;
+    const Scorer* scorer_;
+    ranked_options options_;
+    detail::search_budget budget_;
+    std::vector<std::vector<detail::triangle>> triangles_;
+    std::size_t pairs_;
+    std::vector<node> frontier_;
+    std::set<complete> ready_;
+    std::optional<double> dropped_bound_;
+    search_report report_;
+    bool stopped_ = false;
+};
+
+} // namespace tempo
+// end file tempo/search/ranked_assignments.hpp
+// begin file tempo/search/reference_dpll.hpp
+// The paper's assignment search, literally: Algorithms 1-4 of Dreher et al. (2026) —
+// FindAssignments, AssignNext, IsFeasible, ScoreAssignment — as a plain recursive
+// backtracking over the pairs in a fixed order, checking each candidate against the
+// triangles already decided, then scoring and sorting every assignment. It is the oracle the
+// fast search is tested against and the baseline it is benchmarked against; keep it simple
+// and readable, never optimise it.
+
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+
+namespace tempo::reference {
+
+template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+class dpll {
+public:
+    using relation = typename Algebra::relation;
+
+    dpll(const assignment_problem<Algebra>& problem, const Scorer& scorer)
+        : problem_(problem), scorer_(scorer), assignment_(problem.pairs().size()) {}
+
+    /// Algorithm 1, FindAssignments: all complete assignments, best score first (ties by the
+    /// smaller relation sequence in pair order, as the fast search reports them).
+    std::vector<scored_assignment<Algebra>> find_assignments() {
+        solutions_.clear();
+        assign_next(0);
+        std::sort(solutions_.begin(), solutions_.end(), [](const found& left, const found& right) {
+            if (left.score != right.score) {
+                return left.score > right.score;
+            }
+            return left.relations < right.relations;
+        });
+        std::vector<scored_assignment<Algebra>> result;
+        result.reserve(solutions_.size());
+        for (const found& solution : solutions_) {
+            result.push_back(
+                assignment_view<Algebra>(problem_.pairs(), solution.relations, solution.score)
+                    .to_result());
+        }
+        return result;
+    }
+
+private:
+    struct found {
+        std::vector<relation> relations;
+        double score;
+    };
+
+    /// Algorithm 2, AssignNext: try every relation of the next pair that is feasible.
+    void assign_next(std::size_t pair) {
+        if (pair == assignment_.size()) {
+            std::vector<relation> relations;
+            for (const std::optional<relation>& r : assignment_) {
+                relations.push_back(*r);
+            }
+            solutions_.push_back({relations, score_assignment(relations)});
+            return;
+        }
+        for (const relation r : problem_.pair_domain(pair)) {
+            if (is_feasible(pair, r)) {
+                assignment_[pair] = r;
+                assign_next(pair + 1);
+                assignment_[pair].reset();
+            }
+        }
+    }
+
+    /// Algorithm 3, IsFeasible: a := r against every triangle (a, c, b) whose other two pairs
+    /// are already assigned.
+    [[nodiscard]] bool is_feasible(std::size_t pair, relation r) const {
+        const pair_index& pairs = problem_.pairs();
+        const auto [a, b] = pairs.endpoints(pair);
+        for (std::size_t c = 0; c < pairs.variables(); ++c) {
+            if (c == a || c == b) {
+                continue;
+            }
+            const std::optional<relation> a_to_c = oriented(a, c);
+            const std::optional<relation> c_to_b = oriented(c, b);
+            if (a_to_c && c_to_b && !Algebra::compose(*a_to_c, *c_to_b).contains(r)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /// Algorithm 4, ScoreAssignment, through the scorer (the paper's is paper_scorer).
+    [[nodiscard]] double score_assignment(std::span<const relation> relations) const {
+        double score = 0.0;
+        for (std::size_t pair = 0; pair < relations.size(); ++pair) {
+            score += scorer_.contribution(pair, relations[pair]);
+        }
+        return score;
+    }
+
+    [[nodiscard]] std::optional<relation> oriented(std::size_t from, std::size_t to) const {
+        const std::optional<relation> stored = assignment_[problem_.pairs()(from, to)];
+        if (!stored || from < to) {
+            return stored;
+        }
+        return Algebra::converse(*stored);
+    }
+
+    const assignment_problem<Algebra>& problem_;
+    const Scorer& scorer_;
+    std::vector<std::optional<relation>> assignment_;
+    std::vector<found> solutions_;
+};
+
+/// Convenience: the paper's FindAssignments in one call.
+template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+std::vector<scored_assignment<Algebra>> find_assignments(const assignment_problem<Algebra>& problem,
+                                                         const Scorer& scorer) {
+    return dpll<Algebra, Scorer>(problem, scorer).find_assignments();
+}
+
+} // namespace tempo::reference
+// end file tempo/search/reference_dpll.hpp
+// begin file tempo/search/scorers.hpp
+// The two relation_scorer models: the paper's score (the sum of the assigned relations'
+// degrees, counting only relations other than before and after, which say only that two
+// actions do not interact) and the plain sum of degrees.
+
+#include <cstddef>
+
+
+namespace tempo {
+
+/// Sum of the degrees of all assigned relations.
+template <qualitative_algebra Algebra>
+class degree_sum_scorer {
+public:
+    explicit degree_sum_scorer(const degree_table<Algebra>& degrees) noexcept : degrees_(&degrees) {}
+
+    [[nodiscard]] double contribution(std::size_t pair, typename Algebra::relation r) const noexcept {
+        return degrees_->of_pair(pair, r);
+    }
+
+private:
+    const degree_table<Algebra>* degrees_;
+};
+
+/// The paper's ScoreAssignment: the sum of degrees of assigned relations other than before
+/// and after (Dreher et al. 2026, Algorithm 4).
+template <qualitative_algebra Algebra>
+    requires requires { Algebra::relation::before; Algebra::relation::after; }
+class paper_scorer {
+public:
+    explicit paper_scorer(const degree_table<Algebra>& degrees) noexcept : degrees_(&degrees) {}
+
+    [[nodiscard]] double contribution(std::size_t pair, typename Algebra::relation r) const noexcept {
+        if (r == Algebra::relation::before || r == Algebra::relation::after) {
+            return 0.0;
+        }
+        return degrees_->of_pair(pair, r);
+    }
+
+private:
+    const degree_table<Algebra>* degrees_;
+};
+
+} // namespace tempo
+// end file tempo/search/scorers.hpp
 // end file tempo/tempo.hpp
 
 #endif // TEMPO_SINGLE_INCLUDE_TEMPO_HPP

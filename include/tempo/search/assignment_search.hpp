@@ -1,0 +1,595 @@
+// The assignment search: every complete, contradiction-free assignment of one basic relation
+// to each pair of variables, found by depth-first search with bitset propagation (after the
+// paper's DPLL, Dreher et al. 2026, §IV). Three front ends share one engine: enumerate all
+// (with a visitor, or counting only), and the k best by branch and bound. The engine's
+// memory is one frame of pair domains per depth, so it grows with the number of pairs, never
+// with the number of solutions.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <cstring>
+#include <span>
+#include <type_traits>
+#include <vector>
+
+#include "tempo/allen/algebra_concepts.hpp"
+#include "tempo/allen/constraint_network.hpp"
+#include "tempo/search/assignment.hpp"
+#include "tempo/search/assignment_problem.hpp"
+#include "tempo/search/pair_index.hpp"
+#include "tempo/search/search_concepts.hpp"
+#include "tempo/search/search_options.hpp"
+
+namespace tempo {
+
+namespace detail {
+
+/// The other two pairs of a triangle through pair (i, j), i < j, with its third variable k,
+/// and where k lies: before i, between i and j, or after j (this fixes their orientation).
+struct triangle {
+    std::uint32_t first;  ///< the pair of i and k
+    std::uint32_t second; ///< the pair of j and k
+    enum class third : std::uint8_t { before, between, after } where;
+};
+
+/// For every pair, the triangles through it.
+inline std::vector<std::vector<triangle>> triangles_of(const pair_index& index) {
+    std::vector<std::vector<triangle>> triangles(index.size());
+    for (std::size_t pair = 0; pair < index.size(); ++pair) {
+        const auto [i, j] = index.endpoints(pair);
+        for (std::size_t k = 0; k < index.variables(); ++k) {
+            if (k == i || k == j) {
+                continue;
+            }
+            const auto where = k < i   ? triangle::third::before
+                               : k < j ? triangle::third::between
+                                       : triangle::third::after;
+            triangles[pair].push_back({static_cast<std::uint32_t>(index(i, k)),
+                                       static_cast<std::uint32_t>(index(j, k)), where});
+        }
+    }
+    return triangles;
+}
+
+/// Narrows the two other pairs of triangle t by the decision pair := choice, each by
+/// composing through the decided pair (orientations fixed by where k lies).
+template <qualitative_algebra Algebra>
+void narrow_triangle(const triangle& t, typename Algebra::relation choice,
+                     typename Algebra::relation reverse, typename Algebra::relation_set& first,
+                     typename Algebra::relation_set& second) noexcept {
+    switch (t.where) {
+    case triangle::third::after: // first: i→k, second: j→k
+        first &= Algebra::compose(choice, second);
+        second &= Algebra::compose(reverse, first);
+        break;
+    case triangle::third::before: // first: k→i, second: k→j
+        first &= Algebra::compose(second, reverse);
+        second &= Algebra::compose(first, choice);
+        break;
+    case triangle::third::between: // first: i→k, second: k→j
+        first &= Algebra::compose(choice, Algebra::converse(second));
+        second &= Algebra::compose(Algebra::converse(first), choice);
+        break;
+    }
+}
+
+
+/// Ties between equal scores are broken by the lexicographically smaller relation sequence
+/// (in pair order), so every front end reports the same order.
+template <class Relation>
+[[nodiscard]] bool ranks_before(double left_score, std::span<const Relation> left,
+                                double right_score, std::span<const Relation> right) noexcept {
+    if (left_score != right_score) {
+        return left_score > right_score;
+    }
+    return std::lexicographical_compare(left.begin(), left.end(), right.begin(), right.end());
+}
+
+/// What the engine needs from a front end; see the three modes below.
+template <class Mode, class Algebra>
+concept search_mode = requires(Mode& mode, std::size_t pair, typename Algebra::relation r,
+                               std::span<const typename Algebra::relation> relations) {
+    { Mode::scored } -> std::convertible_to<bool>;
+    { Mode::count_only } -> std::convertible_to<bool>;
+    { mode.contribution(pair, r) } -> std::convertible_to<double>;
+    { mode.threshold() } -> std::convertible_to<double>;
+    mode.add_solutions(std::size_t{});
+    mode.solution(relations, 0.0);
+};
+
+template <qualitative_algebra Algebra>
+class search_engine {
+public:
+    using relation = typename Algebra::relation;
+    using relation_set = typename Algebra::relation_set;
+
+    explicit search_engine(const assignment_problem<Algebra>& problem)
+        : problem_(&problem), pairs_(problem.pairs().size()),
+          stride_((pairs_ + sets_per_word - 1) / sets_per_word * sets_per_word),
+          words_((pairs_ + 63) / 64), triangles_(triangles_of(problem.pairs())) {
+        domains_.assign((pairs_ + 1) * stride_, relation_set{});
+        open_.assign((pairs_ + 1) * words_, 0);
+        frames_.resize(pairs_ + 1);
+        relations_.resize(pairs_);
+    }
+
+    template <search_mode<Algebra> Mode, search_visitor<Algebra> Visitor>
+    search_report run(Mode& mode, Visitor& visitor, const search_options& options) {
+        search_report report;
+        search_budget budget(options);
+        order_relations(mode);
+        if (pairs_ == 0) {
+            report.solutions = 1;
+            const assignment_view<Algebra> view(problem_->pairs(), relations_, 0.0);
+            mode.solution(std::span<const relation>(relations_), 0.0);
+            if constexpr (!Mode::count_only) {
+                visitor.solution(view);
+            }
+            return report;
+        }
+        std::copy(problem_->pair_domains().begin(), problem_->pair_domains().end(),
+                  domains_.begin());
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            open_[pair / 64] |= std::uint64_t{1} << (pair % 64);
+            if (problem_->pair_domains()[pair].empty()) {
+                visitor.conflict(pair);
+                ++report.conflicts;
+                return finish(report, budget);
+            }
+        }
+        if (options.propagation == propagation_level::path_consistency &&
+            !enforce_path_consistency_at(0)) {
+            ++report.conflicts;
+            return finish(report, budget);
+        }
+        frames_[0] = {select(0), 0, 0.0};
+        std::size_t depth = 0;
+        while (true) {
+            frame& current = frames_[depth];
+            const relation_set domain = domains_[depth * stride_ + current.pair];
+            const std::size_t position = next_candidate<Mode::scored>(current, domain);
+            if (position == Algebra::relation_count) {
+                visitor.backtrack(current.pair);
+                if (depth == 0) {
+                    break;
+                }
+                --depth;
+                continue;
+            }
+            current.next = position + 1;
+            const relation choice =
+                Mode::scored ? order_[current.pair * Algebra::relation_count + position]
+                             : static_cast<relation>(position);
+            const double score =
+                current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
+
+            search_stop why{};
+            if (budget.exhausted({0, report.solutions, mode.best_score(), depth + 1, 0.0}, why)) {
+                report.stop = why;
+                break;
+            }
+            visitor.decide(current.pair, choice, depth);
+            relations_[current.pair] = choice;
+            if (!descend(depth, current.pair, choice, visitor, options)) {
+                ++report.conflicts;
+                continue;
+            }
+            const std::size_t child = depth + 1;
+            if (child == pairs_) {
+                ++report.solutions;
+                report_solution(mode, visitor, score);
+                continue;
+            }
+            if constexpr (Mode::scored) {
+                if (!within_bound<Mode>(child, score, mode.threshold())) {
+                    continue;
+                }
+            }
+            if constexpr (Mode::count_only) {
+                if (child + 2 == pairs_) {
+                    const std::size_t count = count_last_two(child);
+                    report.solutions += count;
+                    mode.add_solutions(count);
+                    continue;
+                }
+            }
+            const std::size_t next_pair = select(child);
+            frames_[child] = {next_pair, 0, score};
+            depth = child;
+        }
+        return finish(report, budget);
+    }
+
+private:
+    struct frame {
+        std::size_t pair = 0;
+        std::size_t next = 0;
+        double score = 0.0;
+    };
+
+    // Frames are padded to whole 8-byte words and copied word by word: a frame is a few
+    // dozen bytes, for which a library memcpy call costs more than the copy.
+    static constexpr std::size_t sets_per_word = 8 / sizeof(relation_set);
+    static_assert(8 % sizeof(relation_set) == 0 && std::is_trivially_copyable_v<relation_set>);
+
+    void copy_frame(const relation_set* from, relation_set* to) const noexcept {
+        for (std::size_t at = 0; at < stride_; at += sets_per_word) {
+            std::uint64_t word;
+            std::memcpy(&word, from + at, sizeof word);
+            std::memcpy(static_cast<void*>(to + at), &word, sizeof word);
+        }
+    }
+
+    /// The position of the next relation to try: in the order of descending contribution
+    /// when scoring, else the next member by index; relation_count when none is left.
+    template <bool Scored>
+    [[nodiscard]] std::size_t next_candidate(const frame& current, relation_set domain) const noexcept {
+        if constexpr (Scored) {
+            std::size_t position = current.next;
+            while (position < Algebra::relation_count &&
+                   !domain.contains(order_[current.pair * Algebra::relation_count + position])) {
+                ++position;
+            }
+            return position;
+        } else {
+            const std::uint64_t remaining =
+                static_cast<std::uint64_t>(domain.bits()) >> current.next << current.next;
+            return remaining == 0 ? Algebra::relation_count
+                                  : static_cast<std::size_t>(std::countr_zero(remaining));
+        }
+    }
+
+    search_report finish(search_report report, const search_budget& budget) const {
+        report.nodes = budget.nodes();
+        return report;
+    }
+
+    template <class Mode>
+    void order_relations(Mode& mode) {
+        order_.resize(pairs_ * Algebra::relation_count);
+        best_.assign(pairs_ * Algebra::relation_count, 0.0);
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            auto first = order_.begin() + static_cast<std::ptrdiff_t>(pair * Algebra::relation_count);
+            std::copy(Algebra::basic_relations().begin(), Algebra::basic_relations().end(), first);
+            if constexpr (Mode::scored) {
+                std::stable_sort(first, first + Algebra::relation_count,
+                                 [&](relation left, relation right) {
+                                     return mode.contribution(pair, left) >
+                                            mode.contribution(pair, right);
+                                 });
+                for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
+                    best_[pair * Algebra::relation_count + at] =
+                        mode.contribution(pair, *(first + static_cast<std::ptrdiff_t>(at)));
+                }
+            }
+        }
+    }
+
+    /// Branch and bound at a frame: false when even the best completion stays below the
+    /// threshold. Otherwise every relation of an open pair that alone would sink the bound
+    /// below it is removed (cost-based filtering), which sharpens the next selection too.
+    template <class Mode>
+    [[nodiscard]] bool within_bound(std::size_t depth, double score, double threshold) {
+        if (threshold == -std::numeric_limits<double>::infinity()) {
+            return true;
+        }
+        const double slack = score + remaining_bound(depth, 0) - threshold;
+        if (slack < 0.0) {
+            return false;
+        }
+        relation_set* domains = &domains_[depth * stride_];
+        const std::uint64_t* open = &open_[depth * words_];
+        for (std::size_t word = 0; word < words_; ++word) {
+            for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
+                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                relation_set& domain = domains[pair];
+                const double* best = &best_[pair * Algebra::relation_count];
+                const relation* order = &order_[pair * Algebra::relation_count];
+                std::size_t first = 0;
+                while (!domain.contains(order[first])) {
+                    ++first;
+                }
+                for (std::size_t at = Algebra::relation_count; at-- > first + 1;) {
+                    if (best[first] - best[at] <= slack) {
+                        break;
+                    }
+                    domain.erase(order[at]);
+                }
+            }
+        }
+        return true;
+    }
+
+    /// The most the open pairs of a frame can still add: each its best remaining relation.
+    [[nodiscard]] double remaining_bound(std::size_t depth, int) const {
+        double bound = 0.0;
+        const std::uint64_t* open = &open_[depth * words_];
+        for (std::size_t word = 0; word < words_; ++word) {
+            for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
+                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const relation_set domain = domains_[depth * stride_ + pair];
+                for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
+                    if (domain.contains(order_[pair * Algebra::relation_count + at])) {
+                        bound += best_[pair * Algebra::relation_count + at];
+                        break;
+                    }
+                }
+            }
+        }
+        return bound;
+    }
+
+    /// The open pair with the smallest domain (the lowest index among equals).
+    [[nodiscard]] std::size_t select(std::size_t depth) const noexcept {
+        const std::uint64_t* open = &open_[depth * words_];
+        const relation_set* domains = &domains_[depth * stride_];
+        std::size_t best = pairs_;
+        std::size_t best_size = Algebra::relation_count + 1;
+        for (std::size_t word = 0; word < words_; ++word) {
+            for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
+                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const std::size_t size = domains[pair].size();
+                if (size < best_size) {
+                    best = pair;
+                    best_size = size;
+                    if (size <= 1) {
+                        return best;
+                    }
+                }
+            }
+        }
+        return best;
+    }
+
+    /// Copies frame `depth` into the next, fixes `pair` to `choice` there and propagates.
+    /// False on a conflict.
+    template <class Visitor>
+    bool descend(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor,
+                 const search_options& options) {
+        relation_set* domains = &domains_[(depth + 1) * stride_];
+        copy_frame(&domains_[depth * stride_], domains);
+        std::uint64_t* open = &open_[(depth + 1) * words_];
+        std::copy_n(&open_[depth * words_], words_, open);
+        open[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
+        domains[pair] = relation_set{choice};
+        const relation reverse = Algebra::converse(choice);
+        for (const triangle& t : triangles_[pair]) {
+            relation_set& first = domains[t.first];
+            relation_set& second = domains[t.second];
+            const relation_set old_first = first;
+            const relation_set old_second = second;
+            narrow_triangle<Algebra>(t, choice, reverse, first, second);
+            if (first.empty() || second.empty()) {
+                visitor.conflict(first.empty() ? t.first : t.second);
+                return false;
+            }
+            if (first != old_first && is_open(open, t.first)) {
+                visitor.propagate(t.first, first);
+            }
+            if (second != old_second && is_open(open, t.second)) {
+                visitor.propagate(t.second, second);
+            }
+        }
+        if (options.propagation == propagation_level::path_consistency) {
+            return enforce_path_consistency_at(depth + 1);
+        }
+        return true;
+    }
+
+    /// The number of completions of a frame with exactly two open pairs p and q. Every
+    /// triangle through p but not q is fully decided apart from p, so forward checking has
+    /// already removed from p's domain what it forbids; likewise for q. Only the triangle
+    /// through both (if they share a variable) couples them.
+    [[nodiscard]] std::size_t count_last_two(std::size_t depth) const noexcept {
+        const std::uint64_t* open = &open_[depth * words_];
+        const relation_set* domains = &domains_[depth * stride_];
+        std::size_t found[2] = {0, 0};
+        std::size_t seen = 0;
+        for (std::size_t word = 0; word < words_ && seen < 2; ++word) {
+            for (std::uint64_t bits = open[word]; bits != 0 && seen < 2; bits &= bits - 1) {
+                found[seen++] = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+            }
+        }
+        const std::size_t p = found[0];
+        const std::size_t q = found[1];
+        for (const triangle& t : triangles_[p]) {
+            if (t.first != q && t.second != q) {
+                continue;
+            }
+            std::size_t count = 0;
+            for (const relation choice : domains[p]) {
+                relation_set first = domains[t.first];
+                relation_set second = domains[t.second];
+                narrow_triangle<Algebra>(t, choice, Algebra::converse(choice), first, second);
+                if (!first.empty() && !second.empty()) {
+                    count += (t.first == q ? first : second).size();
+                }
+            }
+            return count;
+        }
+        return domains[p].size() * domains[q].size();
+    }
+
+    [[nodiscard]] static bool is_open(const std::uint64_t* open, std::size_t pair) noexcept {
+        return (open[pair / 64] >> (pair % 64)) & 1U;
+    }
+
+    bool enforce_path_consistency_at(std::size_t depth) {
+        const pair_index& index = problem_->pairs();
+        constraint_network<Algebra> network(index.variables());
+        relation_set* domains = &domains_[depth * stride_];
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            const auto [i, j] = index.endpoints(pair);
+            network.set(i, j, domains[pair]);
+        }
+        if (!enforce_path_consistency(network).consistent) {
+            return false;
+        }
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            const auto [i, j] = index.endpoints(pair);
+            domains[pair] = network(i, j);
+        }
+        return true;
+    }
+
+    template <class Mode, class Visitor>
+    void report_solution(Mode& mode, Visitor& visitor, double running_score) {
+        // The reported score is summed in pair order, so that it does not depend on the
+        // order in which the search happened to decide the pairs.
+        double score = 0.0;
+        if constexpr (Mode::scored) {
+            for (std::size_t pair = 0; pair < pairs_; ++pair) {
+                score += mode.contribution(pair, relations_[pair]);
+            }
+        }
+        (void)running_score;
+        mode.solution(std::span<const relation>(relations_), score);
+        if constexpr (!Mode::count_only) {
+            visitor.solution(assignment_view<Algebra>(problem_->pairs(), relations_, score));
+        }
+    }
+
+    const assignment_problem<Algebra>* problem_;
+    std::size_t pairs_;
+    std::size_t stride_;
+    std::size_t words_;
+    std::vector<std::vector<triangle>> triangles_;
+    std::vector<relation_set> domains_;
+    std::vector<std::uint64_t> open_;
+    std::vector<frame> frames_;
+    std::vector<relation> relations_;
+    std::vector<relation> order_;
+    std::vector<double> best_;
+};
+
+struct counting_mode {
+    static constexpr bool scored = false;
+    static constexpr bool count_only = true;
+    std::size_t count = 0;
+    [[nodiscard]] double contribution(std::size_t, auto) const noexcept { return 0.0; }
+    [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double best_score() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    void add_solutions(std::size_t solutions) noexcept { count += solutions; }
+    template <class Relations>
+    void solution(const Relations&, double) noexcept { ++count; }
+};
+
+template <class Scorer>
+struct visiting_mode {
+    static constexpr bool scored = true;
+    static constexpr bool count_only = false;
+    const Scorer* scorer;
+    double best = -std::numeric_limits<double>::infinity();
+    [[nodiscard]] double contribution(std::size_t pair, auto r) const { return scorer->contribution(pair, r); }
+    [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double best_score() const noexcept { return best; }
+    void add_solutions(std::size_t) noexcept {}
+    template <class Relations>
+    void solution(const Relations&, double score) noexcept { best = std::max(best, score); }
+};
+
+} // namespace detail
+
+/// Every complete assignment of `problem`, each passed to `visitor.solution` with its score.
+template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer,
+          search_visitor<Algebra> Visitor>
+search_report enumerate_assignments(const assignment_problem<Algebra>& problem,
+                                    const Scorer& scorer, Visitor& visitor,
+                                    const search_options& options = {}) {
+    detail::search_engine<Algebra> engine(problem);
+    detail::visiting_mode<Scorer> mode{&scorer};
+    return engine.run(mode, visitor, options);
+}
+
+/// The number of complete assignments (report.solutions), without materialising any.
+template <qualitative_algebra Algebra>
+search_report count_assignments(const assignment_problem<Algebra>& problem,
+                                const search_options& options = {}) {
+    detail::search_engine<Algebra> engine(problem);
+    detail::counting_mode mode;
+    null_search_visitor<Algebra> visitor;
+    return engine.run(mode, visitor, options);
+}
+
+/// The k best assignments by branch and bound, best first, ties broken by the smaller
+/// relation sequence in pair order. Exact when report.complete().
+template <qualitative_algebra Algebra>
+struct best_assignments_result {
+    std::vector<scored_assignment<Algebra>> assignments;
+    search_report report;
+};
+
+namespace detail {
+
+template <qualitative_algebra Algebra, class Scorer>
+struct best_k_mode {
+    using relation = typename Algebra::relation;
+    static constexpr bool scored = true;
+    static constexpr bool count_only = false;
+
+    const Scorer* scorer;
+    std::size_t k;
+    struct entry {
+        double score;
+        std::vector<relation> relations;
+    };
+    std::vector<entry> kept; // sorted best first
+
+    [[nodiscard]] double contribution(std::size_t pair, relation r) const {
+        return scorer->contribution(pair, r);
+    }
+    /// Subtrees whose bound is below the k-th score cannot enter; the slack keeps subtrees
+    /// that tie with it up to rounding, so ties are decided by the exact order.
+    [[nodiscard]] double threshold() const noexcept {
+        if (kept.size() < k) {
+            return -std::numeric_limits<double>::infinity();
+        }
+        const double kth = kept.back().score;
+        return kth - 1e-9 * (1.0 + std::abs(kth));
+    }
+    [[nodiscard]] double best_score() const noexcept {
+        return kept.empty() ? -std::numeric_limits<double>::infinity() : kept.front().score;
+    }
+    void add_solutions(std::size_t) noexcept {}
+    void solution(std::span<const relation> relations, double score) {
+        if (k == 0) {
+            return;
+        }
+        const auto position = std::find_if(kept.begin(), kept.end(), [&](const entry& other) {
+            return ranks_before<relation>(score, relations, other.score, other.relations);
+        });
+        if (kept.size() == k && position == kept.end()) {
+            return;
+        }
+        kept.insert(position, entry{score, {relations.begin(), relations.end()}});
+        if (kept.size() > k) {
+            kept.pop_back();
+        }
+    }
+};
+
+} // namespace detail
+
+template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+best_assignments_result<Algebra> best_assignments(const assignment_problem<Algebra>& problem,
+                                                  const Scorer& scorer, std::size_t k,
+                                                  const search_options& options = {}) {
+    detail::search_engine<Algebra> engine(problem);
+    detail::best_k_mode<Algebra, Scorer> mode{&scorer, k, {}};
+    null_search_visitor<Algebra> visitor;
+    best_assignments_result<Algebra> result;
+    result.report = engine.run(mode, visitor, options);
+    for (const auto& entry : mode.kept) {
+        result.assignments.push_back(
+            assignment_view<Algebra>(problem.pairs(), entry.relations, entry.score).to_result());
+    }
+    return result;
+}
+
+} // namespace tempo

@@ -1,0 +1,51 @@
+// The two customisation points of the assignment search: how an assignment is scored (an
+// additive relation_scorer, so branch and bound can bound what open pairs may still add) and
+// what a caller sees of the search (a search_visitor with named events, after the visitors
+// of Boost.Graph).
+#pragma once
+
+#include <concepts>
+#include <cstddef>
+
+#include "tempo/allen/algebra_concepts.hpp"
+
+namespace tempo {
+
+template <qualitative_algebra Algebra>
+class assignment_view;
+
+/// Scores an assignment as the sum over its pairs of contribution(pair, relation), with the
+/// relation in the pair's own orientation (lower to higher variable).
+template <class Scorer, class Algebra>
+concept relation_scorer =
+    qualitative_algebra<Algebra> &&
+    requires(const Scorer& scorer, std::size_t pair, typename Algebra::relation r) {
+        { scorer.contribution(pair, r) } -> std::convertible_to<double>;
+    };
+
+/// Receives the search's events: a decision (pair := relation at a depth), a propagation
+/// (an open pair's domain narrowed), a conflict (a pair left without relations), a backtrack
+/// (a pair's alternatives exhausted) and each complete assignment found.
+template <class Visitor, class Algebra>
+concept search_visitor =
+    qualitative_algebra<Algebra> &&
+    requires(Visitor& visitor, std::size_t pair, std::size_t depth, typename Algebra::relation r,
+             typename Algebra::relation_set domain, const assignment_view<Algebra>& solution) {
+        visitor.decide(pair, r, depth);
+        visitor.propagate(pair, domain);
+        visitor.conflict(pair);
+        visitor.backtrack(pair);
+        visitor.solution(solution);
+    };
+
+/// A visitor that ignores every event; derive from it and hide the events you want.
+template <qualitative_algebra Algebra>
+struct null_search_visitor {
+    void decide(std::size_t, typename Algebra::relation, std::size_t) noexcept {}
+    void propagate(std::size_t, typename Algebra::relation_set) noexcept {}
+    void conflict(std::size_t) noexcept {}
+    void backtrack(std::size_t) noexcept {}
+    void solution(const assignment_view<Algebra>&) noexcept {}
+};
+
+} // namespace tempo

@@ -1,0 +1,324 @@
+// Tests of the assignment search against published counts (OEIS A055203 for intervals, the
+// ordered Bell numbers for points), against the paper's literal algorithm on random
+// problems, and of its front ends (best k, ranked), budgets and events.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <random>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+#include "tempo/allen/constraint_network.hpp"
+#include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/point_algebra.hpp"
+#include "tempo/search/assignment_search.hpp"
+#include "tempo/search/ranked_assignments.hpp"
+#include "tempo/search/reference_dpll.hpp"
+#include "tempo/search/scorers.hpp"
+
+#include "support.hpp"
+
+namespace {
+
+using tempo::interval_algebra;
+using tempo::allen::relation;
+using tempo::allen::relation_set;
+using problem = tempo::assignment_problem<interval_algebra>;
+using degrees = tempo::degree_table<interval_algebra>;
+
+struct collecting_visitor : tempo::null_search_visitor<interval_algebra> {
+    std::vector<tempo::scored_assignment<interval_algebra>> found;
+    std::size_t decisions = 0;
+    std::size_t conflicts = 0;
+    std::size_t backtracks = 0;
+    std::size_t propagations = 0;
+    void decide(std::size_t, relation, std::size_t) { ++decisions; }
+    void conflict(std::size_t) { ++conflicts; }
+    void backtrack(std::size_t) { ++backtracks; }
+    void propagate(std::size_t, relation_set) { ++propagations; }
+    void solution(const tempo::assignment_view<interval_algebra>& view) {
+        found.push_back(view.to_result());
+    }
+};
+
+bool ranks_before(const tempo::scored_assignment<interval_algebra>& left,
+                  const tempo::scored_assignment<interval_algebra>& right) {
+    if (left.score != right.score) {
+        return left.score > right.score;
+    }
+    const std::size_t n = left.network.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) {
+            if (left.relation(i, j) != right.relation(i, j)) {
+                return left.relation(i, j) < right.relation(i, j);
+            }
+        }
+    }
+    return false;
+}
+
+/// A random problem: random degrees, each pair's domain a random subset (sometimes fixed to
+/// one relation, sometimes the universe), like a subtask after pre-assignment.
+problem random_problem(std::mt19937_64& random, std::size_t n, degrees& table) {
+    problem result(n);
+    table = degrees(n);
+    std::uniform_real_distribution<double> degree(0.0, 1.0);
+    std::uniform_int_distribution<unsigned> bits(1, relation_set::all_bits);
+    std::uniform_int_distribution<int> kind(0, 5);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) {
+            for (const relation r : tempo::allen::all_relations) {
+                // Coarse degrees make equal scores common, which exercises the tie order.
+                table.set(i, j, r, std::round(degree(random) * 4.0) / 4.0);
+            }
+            const int what = kind(random);
+            if (what == 0) {
+                result.assign(i, j, static_cast<relation>(random() % 13));
+            } else if (what <= 3) {
+                result.restrict(i, j, relation_set::from_bits(static_cast<std::uint16_t>(bits(random))));
+            }
+        }
+    }
+    return result;
+}
+
+bool all_triangles_agree(const tempo::constraint_network<interval_algebra>& network) {
+    for (std::size_t i = 0; i < network.size(); ++i) {
+        for (std::size_t j = 0; j < network.size(); ++j) {
+            for (std::size_t k = 0; k < network.size(); ++k) {
+                if (i != j && j != k && i != k &&
+                    !tempo::allen::compose(network(i, j).front(), network(j, k).front())
+                         .contains(network(i, k).front())) {
+                    return false;
+                }
+            }
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+TEST_CASE("counting all scenarios reproduces OEIS A055203 for intervals") {
+    const std::vector<std::size_t> expected = {1, 13, 409, 23917, 2244361};
+    for (std::size_t n = 1; n <= expected.size(); ++n) {
+        const tempo::search_report report = tempo::count_assignments(problem(n));
+        CHECK(report.complete());
+        CHECK(report.solutions == expected[n - 1]);
+    }
+}
+
+TEST_CASE("counting all scenarios of time points gives the ordered Bell numbers") {
+    const std::vector<std::size_t> expected = {1, 3, 13, 75, 541, 4683, 47293};
+    for (std::size_t n = 1; n <= expected.size(); ++n) {
+        CHECK(tempo::count_assignments(tempo::assignment_problem<tempo::point_algebra>(n)).solutions ==
+              expected[n - 1]);
+    }
+}
+
+TEST_CASE("path consistency as propagation counts the same scenarios") {
+    tempo::search_options options;
+    options.propagation = tempo::propagation_level::path_consistency;
+    CHECK(tempo::count_assignments(problem(4), options).solutions == 23917);
+}
+
+TEST_CASE("every enumerated assignment is consistent, and the visitor sees every event") {
+    degrees table(4);
+    const tempo::paper_scorer<interval_algebra> scorer(table);
+    collecting_visitor visitor;
+    const tempo::search_report report = tempo::enumerate_assignments(problem(4), scorer, visitor);
+    CHECK(report.complete());
+    CHECK(visitor.found.size() == 23917);
+    CHECK(report.solutions == visitor.found.size());
+    CHECK(visitor.decisions == report.nodes);
+    CHECK(visitor.propagations > 0);
+    CHECK(visitor.backtracks > 0);
+    for (const auto& found : visitor.found) {
+        CHECK(found.network.is_atomic());
+        CHECK(all_triangles_agree(found.network));
+    }
+    std::vector<tempo::constraint_network<interval_algebra>> networks;
+    for (const auto& found : visitor.found) {
+        networks.push_back(found.network);
+    }
+    const auto by_cells = [](const auto& left, const auto& right) {
+        for (std::size_t i = 0; i < left.size(); ++i) {
+            for (std::size_t j = 0; j < left.size(); ++j) {
+                if (left(i, j) != right(i, j)) {
+                    return left(i, j).bits() < right(i, j).bits();
+                }
+            }
+        }
+        return false;
+    };
+    std::sort(networks.begin(), networks.end(), by_cells);
+    CHECK(std::adjacent_find(networks.begin(), networks.end()) == networks.end());
+}
+
+TEST_CASE("the fast search and the paper's algorithm find the same assignments in the same order") {
+    std::mt19937_64 random(61);
+    std::size_t with_solutions = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        const std::size_t n = 2 + static_cast<std::size_t>(trial % 4);
+        degrees table;
+        const problem task = random_problem(random, n, table);
+        const tempo::paper_scorer<interval_algebra> scorer(table);
+        const auto expected = tempo::reference::find_assignments(task, scorer);
+        collecting_visitor visitor;
+        CHECK(tempo::enumerate_assignments(task, scorer, visitor).complete());
+        std::sort(visitor.found.begin(), visitor.found.end(), ranks_before);
+        REQUIRE(visitor.found.size() == expected.size());
+        for (std::size_t at = 0; at < expected.size(); ++at) {
+            CHECK(visitor.found[at] == expected[at]);
+        }
+        with_solutions += expected.empty() ? 0 : 1;
+    }
+    CHECK(with_solutions > 20);
+}
+
+TEST_CASE("best k is the first k of the sorted enumeration, and ranked enumeration is the whole of it") {
+    std::mt19937_64 random(67);
+    for (int trial = 0; trial < 40; ++trial) {
+        const std::size_t n = 3 + static_cast<std::size_t>(trial % 3);
+        degrees table;
+        const problem task = random_problem(random, n, table);
+        const tempo::degree_sum_scorer<interval_algebra> scorer(table);
+        const auto expected = tempo::reference::find_assignments(task, scorer);
+        for (const std::size_t k : {std::size_t{1}, std::size_t{5}, std::size_t{40}}) {
+            const auto best = tempo::best_assignments(task, scorer, k);
+            CHECK(best.report.complete());
+            REQUIRE(best.assignments.size() == std::min(k, expected.size()));
+            for (std::size_t at = 0; at < best.assignments.size(); ++at) {
+                CHECK(best.assignments[at] == expected[at]);
+            }
+        }
+        tempo::ranked_assignments<interval_algebra, tempo::degree_sum_scorer<interval_algebra>> ranked(task, scorer);
+        std::size_t at = 0;
+        double previous = std::numeric_limits<double>::infinity();
+        while (const auto next = ranked.next()) {
+            REQUIRE(at < expected.size());
+            CHECK(next->score <= previous);
+            previous = next->score;
+            CHECK(*next == expected[at]);
+            ++at;
+        }
+        CHECK(at == expected.size());
+        CHECK(ranked.report().complete());
+    }
+}
+
+TEST_CASE("ranked enumeration with a small frontier stays exact as far as it goes, then says so") {
+    std::mt19937_64 random(71);
+    degrees table;
+    problem task(5);
+    table = degrees(5);
+    std::uniform_real_distribution<double> degree(0.0, 1.0);
+    for (std::size_t i = 0; i < 5; ++i) {
+        for (std::size_t j = i + 1; j < 5; ++j) {
+            for (const relation r : tempo::allen::all_relations) {
+                table.set(i, j, r, degree(random));
+            }
+        }
+    }
+    const tempo::degree_sum_scorer<interval_algebra> scorer(table);
+    const auto expected = tempo::best_assignments(task, scorer, 200).assignments;
+    tempo::ranked_options options;
+    options.max_frontier = 64;
+    tempo::ranked_assignments<interval_algebra, tempo::degree_sum_scorer<interval_algebra>> ranked(task, scorer, options);
+    std::size_t at = 0;
+    while (const auto next = ranked.next()) {
+        REQUIRE(at < expected.size());
+        CHECK(*next == expected[at]);
+        if (++at == expected.size()) {
+            break;
+        }
+    }
+    CHECK(ranked.dropped_bound().has_value());
+    if (at < expected.size()) {
+        CHECK(ranked.report().stop == tempo::search_stop::memory_limit);
+        CHECK(expected[at].score <= *ranked.dropped_bound() + 1e-9);
+    }
+}
+
+TEST_CASE("inconsistent problems have no assignments, and say so") {
+    problem cycle(3);
+    cycle.assign(0, 1, relation::before);
+    cycle.assign(1, 2, relation::before);
+    cycle.assign(2, 0, relation::before);
+    const tempo::search_report report = tempo::count_assignments(cycle);
+    CHECK(report.complete());
+    CHECK(report.solutions == 0);
+    CHECK(report.conflicts > 0);
+
+    problem empty(4);
+    empty.restrict(1, 3, relation_set{});
+    CHECK(tempo::count_assignments(empty).solutions == 0);
+    degrees table(3);
+    const tempo::paper_scorer<interval_algebra> scorer(table);
+    CHECK(tempo::best_assignments(cycle, scorer, 3).assignments.empty());
+    CHECK(tempo::reference::find_assignments(cycle, scorer).empty());
+    tempo::ranked_assignments<interval_algebra, tempo::paper_scorer<interval_algebra>> ranked(empty, scorer);
+    CHECK_FALSE(ranked.next().has_value());
+}
+
+TEST_CASE("budgets stop the search and mark the result partial") {
+    tempo::search_options limited;
+    limited.node_limit = 1000;
+    const tempo::search_report by_nodes = tempo::count_assignments(problem(6), limited);
+    CHECK(by_nodes.stop == tempo::search_stop::node_limit);
+    CHECK_FALSE(by_nodes.complete());
+    CHECK(by_nodes.solutions < 308682013);
+
+    std::stop_source source;
+    tempo::search_options stoppable;
+    stoppable.stop = source.get_token();
+    std::size_t reports = 0;
+    stoppable.progress_interval = std::chrono::duration<double>(0.0);
+    stoppable.progress = [&](const tempo::search_progress& progress) {
+        ++reports;
+        CHECK(progress.nodes > 0);
+        if (reports == 3) {
+            source.request_stop();
+        }
+    };
+    const tempo::search_report by_request = tempo::count_assignments(problem(6), stoppable);
+    CHECK(by_request.stop == tempo::search_stop::stop_request);
+    CHECK(reports == 3);
+
+    tempo::search_options timed;
+    timed.time_limit = std::chrono::duration<double>(1e-4);
+    CHECK(tempo::count_assignments(problem(6), timed).stop == tempo::search_stop::time_limit);
+
+    degrees table(6);
+    const tempo::paper_scorer<interval_algebra> scorer(table);
+    const auto best = tempo::best_assignments(problem(6), scorer, 5, limited);
+    CHECK_FALSE(best.report.complete());
+}
+
+TEST_CASE("scorers: the paper's ignores before and after, the plain sum does not") {
+    degrees table(2);
+    table.set(0, 1, relation::before, 0.9);
+    table.set(1, 0, relation::during, 0.4); // 0 contains 1
+    const tempo::paper_scorer<interval_algebra> paper(table);
+    const tempo::degree_sum_scorer<interval_algebra> plain(table);
+    CHECK(paper.contribution(0, relation::before) == 0.0);
+    CHECK(plain.contribution(0, relation::before) == 0.9);
+    CHECK(paper.contribution(0, relation::contains) == 0.4);
+    CHECK(table(1, 0, relation::during) == 0.4);
+    const auto best = tempo::best_assignments(problem(2), paper, 1);
+    REQUIRE(best.assignments.size() == 1);
+    CHECK(best.assignments[0].relation(0, 1) == relation::contains);
+    CHECK(tempo::best_assignments(problem(2), plain, 1).assignments[0].relation(0, 1) == relation::before);
+}
+
+TEST_CASE("bad pairs and degrees are reported") {
+    problem task(3);
+    CHECK(tempo::testing::input_error_message([&] { task.assign(1, 1, relation::meets); }).find("(1, 1)") != std::string::npos);
+    CHECK(tempo::testing::input_error_message([&] { task.restrict(0, 3, relation_set{}); }).find("among 3") != std::string::npos);
+    degrees table(3);
+    CHECK(tempo::testing::input_error_message([&] { table.set(0, 2, relation::meets, 1.5); }).find("= 1.5 is not in [0, 1]") !=
+          std::string::npos);
+}
