@@ -989,6 +989,13 @@ TEST_CASE("qp: kkt_residuals measures violations of each condition") {
     wrong = answer;
     wrong.x(0) = std::numeric_limits<double>::quiet_NaN();
     CHECK(tempo::kkt_residuals(qp, wrong).max() == std::numeric_limits<double>::infinity());
+    problem unconstrained = qp;
+    unconstrained.inequality_matrix.resize(0, 0);
+    unconstrained.inequality_rhs.resize(0);
+    result unconstrained_wrong = qp_solver.solve(unconstrained);
+    unconstrained_wrong.x(1) = std::numeric_limits<double>::quiet_NaN();
+    CHECK(tempo::kkt_residuals(unconstrained, unconstrained_wrong).stationarity ==
+          std::numeric_limits<double>::infinity());
 
     wrong = answer;
     wrong.x.resize(3);

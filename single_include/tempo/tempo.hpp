@@ -1919,6 +1919,8 @@ struct dual_active_set_options {
     Scalar dependence_tolerance = std::sqrt(std::numeric_limits<Scalar>::epsilon());
 };
 
+/// A qp_solver. One object solves any number of problems in turn and keeps its workspace
+/// between them, so one object must not be used by two threads at once.
 template <std::floating_point Scalar = double>
 class dual_active_set_solver {
 public:
@@ -2140,9 +2142,7 @@ private:
         while (true) {
             Eigen::Index id = most_violated(problem);
             if (id < 0) {
-                // The iterate carries the rounding of every step: recompute x from the active
-                // set and check every constraint again before calling it optimal.
-                refresh(problem);
+                // Check every constraint, active ones included, before calling x optimal.
                 id = final_check(problem);
                 if (id == all_satisfied) {
                     return qp_status::optimal;
@@ -2214,9 +2214,10 @@ private:
 
     /// The last line of defence before reporting optimal: every constraint, active or not
     /// (equalities skipped as dependent included), is checked at x, in a way that a NaN
-    /// anywhere fails. Returns the inactive constraint violated most, to be added after all;
-    /// all_satisfied; or breakdown when an active constraint is violated or x or a
-    /// multiplier is not finite.
+    /// anywhere fails. It runs right after most_violated found nothing at this same x and
+    /// reads the slacks most_violated left in slack_. Returns the inactive constraint violated
+    /// most, to be added after all; all_satisfied; or breakdown when an active constraint is
+    /// violated or x or a multiplier is not finite.
     Eigen::Index final_check(const problem_type& problem) {
         if (!x_.allFinite() || !multipliers_.head(active_count_).allFinite()) {
             return breakdown;
@@ -2240,14 +2241,10 @@ private:
                   residual_scale(equality_norms_(row), scale, problem.equality_rhs(row)), row,
                   equality_active(row));
         }
-        if (inequalities_ > 0) {
-            slack_.noalias() = problem.inequality_matrix * x_;
-            slack_ -= problem.inequality_rhs;
-            for (Eigen::Index row = 0; row < inequalities_; ++row) {
-                check(slack_(row),
-                      residual_scale(inequality_norms_(row), scale, problem.inequality_rhs(row)),
-                      equalities_ + row, inequality_active_[static_cast<std::size_t>(row)] != 0);
-            }
+        for (Eigen::Index row = 0; row < inequalities_; ++row) {
+            check(slack_(row),
+                  residual_scale(inequality_norms_(row), scale, problem.inequality_rhs(row)),
+                  equalities_ + row, inequality_active_[static_cast<std::size_t>(row)] != 0);
         }
         if (failed) {
             return breakdown;
@@ -2468,45 +2465,6 @@ private:
         ++iterations_;
     }
 
-    /// The right-hand side b0 of the active constraint at `position`, in the sign it was
-    /// added with.
-    [[nodiscard]] Scalar active_rhs(const problem_type& problem, Eigen::Index position) const {
-        const Eigen::Index id = active_[static_cast<std::size_t>(position)];
-        if (is_equality(id)) {
-            return -equality_sign_[static_cast<std::size_t>(id)] * problem.equality_rhs(id);
-        }
-        return -problem.inequality_rhs(id - equalities_);
-    }
-
-    /// x and the multipliers of the equality-constrained problem on the active set, from J
-    /// and R alone: with x = J y the problem becomes min 1/2 y'y + (J'g)'y subject to
-    /// R' y1 = b0, so y1 = R^-T b0, y2 = -J2'g, and G x + g = N u gives R u = y1 + J1'g.
-    void refresh(const problem_type& problem) {
-        const Eigen::Index q = active_count_;
-        const Eigen::Index free = n_ - q;
-        scratch_.noalias() = basis_.transpose() * problem.gradient;
-        Eigen::Ref<vector> constrained = dual_step_.head(q);
-        for (Eigen::Index position = 0; position < q; ++position) {
-            constrained(position) = active_rhs(problem, position);
-        }
-        triangle_.topLeftCorner(q, q)
-            .template triangularView<Eigen::Upper>()
-            .transpose()
-            .solveInPlace(constrained);
-        projected_.head(q) = constrained;
-        projected_.tail(free) = -scratch_.tail(free);
-        x_.noalias() = basis_ * projected_;
-        Eigen::Ref<vector> multipliers = multipliers_.head(q);
-        multipliers = constrained + scratch_.head(q);
-        triangle_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(
-            multipliers);
-        for (Eigen::Index position = 0; position < q; ++position) {
-            if (!is_equality(active_[static_cast<std::size_t>(position)])) {
-                multipliers(position) = std::max(multipliers(position), Scalar(0));
-            }
-        }
-    }
-
     void write_result(const problem_type& problem, result_type& result) {
         result.x = x_;
         result.active_set.reserve(static_cast<std::size_t>(active_count_));
@@ -2517,7 +2475,9 @@ private:
                 result.equality_multipliers(id) =
                     equality_sign_[static_cast<std::size_t>(id)] * multipliers_(position);
             } else {
-                result.inequality_multipliers(id - equalities_) = multipliers_(position);
+                // The ratio test keeps these >= 0 up to the rounding of the updates.
+                result.inequality_multipliers(id - equalities_) =
+                    std::max(multipliers_(position), Scalar(0));
                 result.active_set.push_back(id - equalities_);
             }
         }
@@ -2544,7 +2504,7 @@ private:
     vector x_;
     vector normal_;           // n of the constraint being added
     vector projected_;        // J'n
-    vector scratch_;          // J'g (refresh), running norms (eliminate_below), G x (objective)
+    vector scratch_;          // J'g (start), running norms (eliminate_below), G x (objective)
     vector dual_step_;        // R^-1 J1'n: how the active multipliers change per unit step
     vector multipliers_;      // u of the active constraints, then that of the one being added
     vector cosines_;          // Givens rotations applied to J: rotation k acts on a column pair
@@ -2570,8 +2530,9 @@ private:
 //     lambda_i >= 0                                (dual feasibility)
 //     lambda_i,j (A_i x - b_i)_j = 0 for every j   (complementarity)
 //     G x + g + A_e' lambda_e + A_i' lambda_i = 0  (stationarity)
-// Each residual is made relative to the size of the terms it compares, so that scaling a
-// constraint row, the objective or the variables' units does not change it (see kkt_report).
+// Each residual is made relative to the size of the terms it compares (see kkt_report), with
+// a floor of 1 under the sizes of x and of the gradient terms: scaling a constraint row does
+// not change it, and large numbers are not held to an absolute tolerance.
 
 #include <Eigen/Core>
 
@@ -2626,9 +2587,12 @@ inline void check_result_size(Eigen::Index actual, Eigen::Index expected, const 
     }
 }
 
+/// NaN when any entry is NaN, so that the residual built from it reports infinity.
 template <class Vector>
 [[nodiscard]] double inf_norm(const Vector& values) {
-    return values.size() == 0 ? 0.0 : static_cast<double>(values.cwiseAbs().maxCoeff());
+    return values.size() == 0
+               ? 0.0
+               : static_cast<double>(values.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>());
 }
 
 /// The residual of one constraint row divided as kkt_report's primal residual describes.
@@ -2661,9 +2625,9 @@ template <std::floating_point Scalar>
     const vector& lambda_e = result.equality_multipliers;
     const vector& lambda_i = result.inequality_multipliers;
 
-    // A 0 x 0 placeholder constraint matrix cannot multiply x; its terms are empty anyway.
     const matrix hessian = problem.hessian.template selfadjointView<Eigen::Lower>();
     const vector curvature = hessian * x;
+    // A 0 x 0 placeholder constraint matrix cannot multiply x; its terms are empty anyway.
     vector equality_term = vector::Zero(n);
     vector equality_residual = vector::Zero(equalities);
     if (equalities > 0) {

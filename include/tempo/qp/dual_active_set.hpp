@@ -63,6 +63,8 @@ struct dual_active_set_options {
     Scalar dependence_tolerance = std::sqrt(std::numeric_limits<Scalar>::epsilon());
 };
 
+/// A qp_solver. One object solves any number of problems in turn and keeps its workspace
+/// between them, so one object must not be used by two threads at once.
 template <std::floating_point Scalar = double>
 class dual_active_set_solver {
 public:
@@ -284,9 +286,7 @@ private:
         while (true) {
             Eigen::Index id = most_violated(problem);
             if (id < 0) {
-                // The iterate carries the rounding of every step: recompute x from the active
-                // set and check every constraint again before calling it optimal.
-                refresh(problem);
+                // Check every constraint, active ones included, before calling x optimal.
                 id = final_check(problem);
                 if (id == all_satisfied) {
                     return qp_status::optimal;
@@ -358,9 +358,10 @@ private:
 
     /// The last line of defence before reporting optimal: every constraint, active or not
     /// (equalities skipped as dependent included), is checked at x, in a way that a NaN
-    /// anywhere fails. Returns the inactive constraint violated most, to be added after all;
-    /// all_satisfied; or breakdown when an active constraint is violated or x or a
-    /// multiplier is not finite.
+    /// anywhere fails. It runs right after most_violated found nothing at this same x and
+    /// reads the slacks most_violated left in slack_. Returns the inactive constraint violated
+    /// most, to be added after all; all_satisfied; or breakdown when an active constraint is
+    /// violated or x or a multiplier is not finite.
     Eigen::Index final_check(const problem_type& problem) {
         if (!x_.allFinite() || !multipliers_.head(active_count_).allFinite()) {
             return breakdown;
@@ -384,14 +385,10 @@ private:
                   residual_scale(equality_norms_(row), scale, problem.equality_rhs(row)), row,
                   equality_active(row));
         }
-        if (inequalities_ > 0) {
-            slack_.noalias() = problem.inequality_matrix * x_;
-            slack_ -= problem.inequality_rhs;
-            for (Eigen::Index row = 0; row < inequalities_; ++row) {
-                check(slack_(row),
-                      residual_scale(inequality_norms_(row), scale, problem.inequality_rhs(row)),
-                      equalities_ + row, inequality_active_[static_cast<std::size_t>(row)] != 0);
-            }
+        for (Eigen::Index row = 0; row < inequalities_; ++row) {
+            check(slack_(row),
+                  residual_scale(inequality_norms_(row), scale, problem.inequality_rhs(row)),
+                  equalities_ + row, inequality_active_[static_cast<std::size_t>(row)] != 0);
         }
         if (failed) {
             return breakdown;
@@ -612,45 +609,6 @@ private:
         ++iterations_;
     }
 
-    /// The right-hand side b0 of the active constraint at `position`, in the sign it was
-    /// added with.
-    [[nodiscard]] Scalar active_rhs(const problem_type& problem, Eigen::Index position) const {
-        const Eigen::Index id = active_[static_cast<std::size_t>(position)];
-        if (is_equality(id)) {
-            return -equality_sign_[static_cast<std::size_t>(id)] * problem.equality_rhs(id);
-        }
-        return -problem.inequality_rhs(id - equalities_);
-    }
-
-    /// x and the multipliers of the equality-constrained problem on the active set, from J
-    /// and R alone: with x = J y the problem becomes min 1/2 y'y + (J'g)'y subject to
-    /// R' y1 = b0, so y1 = R^-T b0, y2 = -J2'g, and G x + g = N u gives R u = y1 + J1'g.
-    void refresh(const problem_type& problem) {
-        const Eigen::Index q = active_count_;
-        const Eigen::Index free = n_ - q;
-        scratch_.noalias() = basis_.transpose() * problem.gradient;
-        Eigen::Ref<vector> constrained = dual_step_.head(q);
-        for (Eigen::Index position = 0; position < q; ++position) {
-            constrained(position) = active_rhs(problem, position);
-        }
-        triangle_.topLeftCorner(q, q)
-            .template triangularView<Eigen::Upper>()
-            .transpose()
-            .solveInPlace(constrained);
-        projected_.head(q) = constrained;
-        projected_.tail(free) = -scratch_.tail(free);
-        x_.noalias() = basis_ * projected_;
-        Eigen::Ref<vector> multipliers = multipliers_.head(q);
-        multipliers = constrained + scratch_.head(q);
-        triangle_.topLeftCorner(q, q).template triangularView<Eigen::Upper>().solveInPlace(
-            multipliers);
-        for (Eigen::Index position = 0; position < q; ++position) {
-            if (!is_equality(active_[static_cast<std::size_t>(position)])) {
-                multipliers(position) = std::max(multipliers(position), Scalar(0));
-            }
-        }
-    }
-
     void write_result(const problem_type& problem, result_type& result) {
         result.x = x_;
         result.active_set.reserve(static_cast<std::size_t>(active_count_));
@@ -661,7 +619,9 @@ private:
                 result.equality_multipliers(id) =
                     equality_sign_[static_cast<std::size_t>(id)] * multipliers_(position);
             } else {
-                result.inequality_multipliers(id - equalities_) = multipliers_(position);
+                // The ratio test keeps these >= 0 up to the rounding of the updates.
+                result.inequality_multipliers(id - equalities_) =
+                    std::max(multipliers_(position), Scalar(0));
                 result.active_set.push_back(id - equalities_);
             }
         }
@@ -688,7 +648,7 @@ private:
     vector x_;
     vector normal_;           // n of the constraint being added
     vector projected_;        // J'n
-    vector scratch_;          // J'g (refresh), running norms (eliminate_below), G x (objective)
+    vector scratch_;          // J'g (start), running norms (eliminate_below), G x (objective)
     vector dual_step_;        // R^-1 J1'n: how the active multipliers change per unit step
     vector multipliers_;      // u of the active constraints, then that of the one being added
     vector cosines_;          // Givens rotations applied to J: rotation k acts on a column pair

@@ -8,8 +8,9 @@
 //     lambda_i >= 0                                (dual feasibility)
 //     lambda_i,j (A_i x - b_i)_j = 0 for every j   (complementarity)
 //     G x + g + A_e' lambda_e + A_i' lambda_i = 0  (stationarity)
-// Each residual is made relative to the size of the terms it compares, so that scaling a
-// constraint row, the objective or the variables' units does not change it (see kkt_report).
+// Each residual is made relative to the size of the terms it compares (see kkt_report), with
+// a floor of 1 under the sizes of x and of the gradient terms: scaling a constraint row does
+// not change it, and large numbers are not held to an absolute tolerance.
 #pragma once
 
 #include <Eigen/Core>
@@ -67,9 +68,12 @@ inline void check_result_size(Eigen::Index actual, Eigen::Index expected, const 
     }
 }
 
+/// NaN when any entry is NaN, so that the residual built from it reports infinity.
 template <class Vector>
 [[nodiscard]] double inf_norm(const Vector& values) {
-    return values.size() == 0 ? 0.0 : static_cast<double>(values.cwiseAbs().maxCoeff());
+    return values.size() == 0
+               ? 0.0
+               : static_cast<double>(values.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>());
 }
 
 /// The residual of one constraint row divided as kkt_report's primal residual describes.
@@ -102,9 +106,9 @@ template <std::floating_point Scalar>
     const vector& lambda_e = result.equality_multipliers;
     const vector& lambda_i = result.inequality_multipliers;
 
-    // A 0 x 0 placeholder constraint matrix cannot multiply x; its terms are empty anyway.
     const matrix hessian = problem.hessian.template selfadjointView<Eigen::Lower>();
     const vector curvature = hessian * x;
+    // A 0 x 0 placeholder constraint matrix cannot multiply x; its terms are empty anyway.
     vector equality_term = vector::Zero(n);
     vector equality_residual = vector::Zero(equalities);
     if (equalities > 0) {
