@@ -183,7 +183,7 @@ public:
             const std::size_t child = depth + 1;
             if (child == pairs_) {
                 ++report.solutions;
-                report_solution(mode, visitor, score);
+                report_solution(mode, visitor);
                 continue;
             }
             if constexpr (Mode::scored) {
@@ -279,7 +279,7 @@ private:
         if (threshold == -std::numeric_limits<double>::infinity()) {
             return true;
         }
-        const double slack = score + remaining_bound(depth, 0) - threshold;
+        const double slack = score + remaining_bound(depth) - threshold;
         if (slack < 0.0) {
             return false;
         }
@@ -307,7 +307,7 @@ private:
     }
 
     /// The most the open pairs of a frame can still add: each its best remaining relation.
-    [[nodiscard]] double remaining_bound(std::size_t depth, int) const {
+    [[nodiscard]] double remaining_bound(std::size_t depth) const {
         double bound = 0.0;
         const std::uint64_t* open = &open_[depth * words_];
         for (std::size_t word = 0; word < words_; ++word) {
@@ -439,7 +439,7 @@ private:
     }
 
     template <class Mode, class Visitor>
-    void report_solution(Mode& mode, Visitor& visitor, double running_score) {
+    void report_solution(Mode& mode, Visitor& visitor) {
         // The reported score is summed in pair order, so that it does not depend on the
         // order in which the search happened to decide the pairs.
         double score = 0.0;
@@ -448,7 +448,6 @@ private:
                 score += mode.contribution(pair, relations_[pair]);
             }
         }
-        (void)running_score;
         mode.solution(std::span<const relation>(relations_), score);
         if constexpr (!Mode::count_only) {
             visitor.solution(assignment_view<Algebra>(problem_->pairs(), relations_, score));
