@@ -4,11 +4,16 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/relation_of.hpp"
+#include "tempo/search/assignment_list.hpp"
 #include "tempo/search/assignment_search.hpp"
 #include "tempo/search/ranked_assignments.hpp"
 #include "tempo/search/reference_dpll.hpp"
@@ -22,11 +27,15 @@ using tempo::allen::relation_set;
 using problem = tempo::assignment_problem<interval_algebra>;
 using degrees = tempo::degree_table<interval_algebra>;
 
+/// Counts every scenario; the second argument is the propagation level (see search_options).
 void count_scenarios(benchmark::State& state) {
     const problem task(static_cast<std::size_t>(state.range(0)));
+    tempo::search_options options;
+    options.propagation = static_cast<tempo::propagation_level>(state.range(1));
+    state.SetLabel(std::string(tempo::to_string(options.propagation)));
     std::size_t solutions = 0;
     for (auto _ : state) {
-        solutions = tempo::count_assignments(task).solutions;
+        solutions = tempo::count_assignments(task, options).solutions;
         benchmark::DoNotOptimize(solutions);
     }
     state.counters["scenarios"] = static_cast<double>(solutions);
@@ -34,7 +43,13 @@ void count_scenarios(benchmark::State& state) {
         static_cast<double>(solutions) * static_cast<double>(state.iterations()),
         benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
 }
-BENCHMARK(count_scenarios)->Arg(5)->Arg(6)->Unit(benchmark::kMillisecond);
+BENCHMARK(count_scenarios)
+    ->ArgNames({"actions", "propagation"})
+    ->Args({5, static_cast<int>(tempo::propagation_level::forward_checking)})
+    ->Args({5, static_cast<int>(tempo::propagation_level::backward_checking)})
+    ->Args({6, static_cast<int>(tempo::propagation_level::forward_checking)})
+    ->Args({6, static_cast<int>(tempo::propagation_level::backward_checking)})
+    ->Unit(benchmark::kMillisecond);
 
 degrees random_degrees(std::size_t n, std::uint64_t seed) {
     std::mt19937_64 random(seed);
@@ -58,23 +73,17 @@ problem paper_subtask() {
     return task;
 }
 
-struct collecting_visitor : tempo::null_search_visitor<interval_algebra> {
-    std::vector<tempo::scored_assignment<interval_algebra>> found;
-    void solution(const tempo::assignment_view<interval_algebra>& view) { found.push_back(view.to_result()); }
-};
-
 void paper_benchmark_fast(benchmark::State& state) {
     const problem task = paper_subtask();
     const degrees table = random_degrees(5, 3);
     const tempo::paper_scorer<interval_algebra> scorer(table);
+    tempo::search_options options;
+    options.propagation = tempo::propagation_level::backward_checking;
     std::size_t found = 0;
     for (auto _ : state) {
-        collecting_visitor visitor;
-        tempo::enumerate_assignments(task, scorer, visitor);
-        std::sort(visitor.found.begin(), visitor.found.end(),
-                  [](const auto& left, const auto& right) { return left.score > right.score; });
-        found = visitor.found.size();
-        benchmark::DoNotOptimize(visitor.found.data());
+        const tempo::assignment_list<interval_algebra> all = tempo::rank_all_assignments(task, scorer, options);
+        found = all.size();
+        benchmark::DoNotOptimize(all[0].score());
     }
     state.counters["assignments"] = static_cast<double>(found);
 }
@@ -108,23 +117,60 @@ problem bimanual(std::size_t n) {
     return task;
 }
 
+/// Degrees like a relation assessment gives them: the relation of a random bimanual
+/// scenario (each hand's actions in sequence, the hands interleaved) scores high, and each
+/// other relation is confused with it, at a low degree, with probability 0.2.
+degrees assessment_like_degrees(std::size_t n, std::uint64_t seed) {
+    std::mt19937_64 random(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<tempo::interval> spans(n);
+    double clock[2] = {0.0, 0.0};
+    for (std::size_t action = 0; action < n; ++action) {
+        double& now = clock[action % 2];
+        now += unit(random) < 0.5 ? 0.0 : std::round(unit(random) * 4.0);
+        const double length = 1.0 + std::round(unit(random) * 4.0);
+        spans[action] = {now, now + length};
+        now += length;
+    }
+    degrees table(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const relation truth = tempo::allen::relation_of(spans[i], spans[j], 1e-9);
+            table.set(i, j, truth, 0.5 + 0.5 * unit(random));
+            for (const relation r : tempo::allen::all_relations) {
+                if (r != truth && unit(random) < 0.2) {
+                    table.set(i, j, r, 0.5 * unit(random));
+                }
+            }
+        }
+    }
+    return table;
+}
+
+/// Best 10 by branch and bound. Arguments: actions, bimanual restrictions (0/1), degrees
+/// (0 uniform random on every relation: the hard case; 1 like an assessment). Stops after
+/// 10 s; "complete" says whether the search finished.
 void best_ten(benchmark::State& state) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const problem task = state.range(1) != 0 ? bimanual(n) : problem(n);
-    const degrees table = random_degrees(n, 5 + n);
+    const degrees table = state.range(2) != 0 ? assessment_like_degrees(n, 5 + n) : random_degrees(n, 5 + n);
     const tempo::paper_scorer<interval_algebra> scorer(table);
+    tempo::search_options options;
+    options.time_limit = std::chrono::duration<double>(10.0);
     std::size_t nodes = 0;
+    bool complete = false;
     for (auto _ : state) {
-        const auto best = tempo::best_assignments(task, scorer, 10);
+        const auto best = tempo::best_assignments(task, scorer, 10, options);
         nodes = best.report.nodes;
+        complete = best.report.complete();
         benchmark::DoNotOptimize(best.assignments.data());
     }
     state.counters["nodes"] = static_cast<double>(nodes);
+    state.counters["complete"] = complete ? 1.0 : 0.0;
 }
 BENCHMARK(best_ten)
-    ->ArgNames({"actions", "bimanual"})
-    ->Args({8, 0})->Args({10, 0})->Args({12, 0})->Args({16, 0})
-    ->Args({8, 1})->Args({10, 1})->Args({12, 1})->Args({16, 1})
+    ->ArgNames({"actions", "bimanual", "assessed"})
+    ->ArgsProduct({{8, 10, 12, 16}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
 void ranked_first_ten(benchmark::State& state) {

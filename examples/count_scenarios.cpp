@@ -13,11 +13,14 @@ int main() {
     using tempo::interval_algebra;
     using tempo::allen::relation;
 
+    // Without look-ahead each node costs a few table reads: the fastest way to count.
+    tempo::search_options counting;
+    counting.propagation = tempo::propagation_level::backward_checking;
     std::cout << "Consistent scenarios of n intervals (all 13 relations on every pair):\n";
     for (std::size_t n = 1; n <= 6; ++n) {
         const auto start = std::chrono::steady_clock::now();
         const tempo::search_report report =
-            tempo::count_assignments(tempo::assignment_problem<interval_algebra>(n));
+            tempo::count_assignments(tempo::assignment_problem<interval_algebra>(n), counting);
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::cout << "  n = " << n << ": " << std::setw(10) << report.solutions << "  in "

@@ -14,6 +14,7 @@
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/point_algebra.hpp"
+#include "tempo/search/assignment_list.hpp"
 #include "tempo/search/assignment_search.hpp"
 #include "tempo/search/ranked_assignments.hpp"
 #include "tempo/search/reference_dpll.hpp"
@@ -85,6 +86,16 @@ problem random_problem(std::mt19937_64& random, std::size_t n, degrees& table) {
     return result;
 }
 
+constexpr tempo::propagation_level every_level[] = {
+    tempo::propagation_level::forward_checking, tempo::propagation_level::path_consistency,
+    tempo::propagation_level::backward_checking};
+
+tempo::search_options with(tempo::propagation_level level) {
+    tempo::search_options options;
+    options.propagation = level;
+    return options;
+}
+
 bool all_triangles_agree(const tempo::constraint_network<interval_algebra>& network) {
     for (std::size_t i = 0; i < network.size(); ++i) {
         for (std::size_t j = 0; j < network.size(); ++j) {
@@ -102,27 +113,50 @@ bool all_triangles_agree(const tempo::constraint_network<interval_algebra>& netw
 
 } // namespace
 
-TEST_CASE("counting all scenarios reproduces OEIS A055203 for intervals") {
+TEST_CASE("counting all scenarios reproduces OEIS A055203 for intervals, at every propagation level") {
     const std::vector<std::size_t> expected = {1, 13, 409, 23917, 2244361};
-    for (std::size_t n = 1; n <= expected.size(); ++n) {
-        const tempo::search_report report = tempo::count_assignments(problem(n));
-        CHECK(report.complete());
-        CHECK(report.solutions == expected[n - 1]);
+    for (const tempo::propagation_level level : every_level) {
+        CAPTURE(level);
+        // Path consistency after every decision is too slow for n = 5 under the sanitizers.
+        const std::size_t largest = level == tempo::propagation_level::path_consistency ? 4 : 5;
+        for (std::size_t n = 1; n <= largest; ++n) {
+            const tempo::search_report report = tempo::count_assignments(problem(n), with(level));
+            CHECK(report.complete());
+            CHECK(report.solutions == expected[n - 1]);
+        }
     }
 }
 
 TEST_CASE("counting all scenarios of time points gives the ordered Bell numbers") {
     const std::vector<std::size_t> expected = {1, 3, 13, 75, 541, 4683, 47293};
-    for (std::size_t n = 1; n <= expected.size(); ++n) {
-        CHECK(tempo::count_assignments(tempo::assignment_problem<tempo::point_algebra>(n)).solutions ==
-              expected[n - 1]);
+    for (const tempo::propagation_level level : every_level) {
+        CAPTURE(level);
+        for (std::size_t n = 1; n <= expected.size(); ++n) {
+            CHECK(tempo::count_assignments(tempo::assignment_problem<tempo::point_algebra>(n), with(level))
+                      .solutions == expected[n - 1]);
+        }
     }
 }
 
-TEST_CASE("path consistency as propagation counts the same scenarios") {
-    tempo::search_options options;
-    options.propagation = tempo::propagation_level::path_consistency;
-    CHECK(tempo::count_assignments(problem(4), options).solutions == 23917);
+TEST_CASE("backward checking reports decisions, conflicts and backtracks, and only consistent solutions") {
+    // Restricted so that some partial assignments cannot be extended: without look-ahead
+    // the search only finds that out when it reaches (2, 3).
+    problem task(4);
+    task.restrict(2, 3, relation_set{relation::equals, relation::during});
+    degrees table(4);
+    const tempo::paper_scorer<interval_algebra> scorer(table);
+    collecting_visitor visitor;
+    const tempo::search_report report = tempo::enumerate_assignments(
+        task, scorer, visitor, with(tempo::propagation_level::backward_checking));
+    CHECK(report.solutions == tempo::count_assignments(task).solutions);
+    CHECK(visitor.found.size() == report.solutions);
+    CHECK(visitor.decisions == report.nodes);
+    CHECK(visitor.conflicts == report.conflicts);
+    CHECK(report.conflicts > 0);
+    CHECK(visitor.backtracks > 0);
+    for (const auto& found : visitor.found) {
+        CHECK(all_triangles_agree(found.network));
+    }
 }
 
 TEST_CASE("every enumerated assignment is consistent, and the visitor sees every event") {
@@ -167,12 +201,22 @@ TEST_CASE("the fast search and the paper's algorithm find the same assignments i
         const problem task = random_problem(random, n, table);
         const tempo::paper_scorer<interval_algebra> scorer(table);
         const auto expected = tempo::reference::find_assignments(task, scorer);
-        collecting_visitor visitor;
-        CHECK(tempo::enumerate_assignments(task, scorer, visitor).complete());
-        std::sort(visitor.found.begin(), visitor.found.end(), ranks_before);
-        REQUIRE(visitor.found.size() == expected.size());
-        for (std::size_t at = 0; at < expected.size(); ++at) {
-            CHECK(visitor.found[at] == expected[at]);
+        for (const tempo::propagation_level level : every_level) {
+            CAPTURE(level);
+            collecting_visitor visitor;
+            CHECK(tempo::enumerate_assignments(task, scorer, visitor, with(level)).complete());
+            std::sort(visitor.found.begin(), visitor.found.end(), ranks_before);
+            REQUIRE(visitor.found.size() == expected.size());
+            for (std::size_t at = 0; at < expected.size(); ++at) {
+                CHECK(visitor.found[at] == expected[at]);
+            }
+            const tempo::assignment_list<interval_algebra> ranked =
+                tempo::rank_all_assignments(task, scorer, with(level));
+            CHECK(ranked.report().complete());
+            REQUIRE(ranked.size() == expected.size());
+            for (std::size_t at = 0; at < expected.size(); ++at) {
+                CHECK(ranked[at].to_result() == expected[at]);
+            }
         }
         with_solutions += expected.empty() ? 0 : 1;
     }
@@ -187,12 +231,15 @@ TEST_CASE("best k is the first k of the sorted enumeration, and ranked enumerati
         const problem task = random_problem(random, n, table);
         const tempo::degree_sum_scorer<interval_algebra> scorer(table);
         const auto expected = tempo::reference::find_assignments(task, scorer);
-        for (const std::size_t k : {std::size_t{1}, std::size_t{5}, std::size_t{40}}) {
-            const auto best = tempo::best_assignments(task, scorer, k);
-            CHECK(best.report.complete());
-            REQUIRE(best.assignments.size() == std::min(k, expected.size()));
-            for (std::size_t at = 0; at < best.assignments.size(); ++at) {
-                CHECK(best.assignments[at] == expected[at]);
+        for (const tempo::propagation_level level : every_level) {
+            CAPTURE(level);
+            for (const std::size_t k : {std::size_t{1}, std::size_t{5}, std::size_t{40}}) {
+                const auto best = tempo::best_assignments(task, scorer, k, with(level));
+                CHECK(best.report.complete());
+                REQUIRE(best.assignments.size() == std::min(k, expected.size()));
+                for (std::size_t at = 0; at < best.assignments.size(); ++at) {
+                    CHECK(best.assignments[at] == expected[at]);
+                }
             }
         }
         tempo::ranked_assignments<interval_algebra, tempo::degree_sum_scorer<interval_algebra>> ranked(task, scorer);
@@ -207,6 +254,20 @@ TEST_CASE("best k is the first k of the sorted enumeration, and ranked enumerati
         }
         CHECK(at == expected.size());
         CHECK(ranked.report().complete());
+    }
+}
+
+TEST_CASE("best k among assignments that all tie is the first k in ranking order, found at once") {
+    const degrees table(5);
+    const tempo::paper_scorer<interval_algebra> scorer(table);
+    const problem task(5);
+    const auto best = tempo::best_assignments(task, scorer, 7);
+    CHECK(best.report.complete());
+    CHECK(best.report.nodes < 100);
+    const auto all = tempo::rank_all_assignments(task, scorer);
+    REQUIRE(best.assignments.size() == 7);
+    for (std::size_t at = 0; at < 7; ++at) {
+        CHECK(best.assignments[at] == all[at].to_result());
     }
 }
 
@@ -248,14 +309,19 @@ TEST_CASE("inconsistent problems have no assignments, and say so") {
     cycle.assign(0, 1, relation::before);
     cycle.assign(1, 2, relation::before);
     cycle.assign(2, 0, relation::before);
-    const tempo::search_report report = tempo::count_assignments(cycle);
-    CHECK(report.complete());
-    CHECK(report.solutions == 0);
-    CHECK(report.conflicts > 0);
+    for (const tempo::propagation_level level : every_level) {
+        CAPTURE(level);
+        const tempo::search_report report = tempo::count_assignments(cycle, with(level));
+        CHECK(report.complete());
+        CHECK(report.solutions == 0);
+        CHECK(report.conflicts > 0);
+    }
 
     problem empty(4);
     empty.restrict(1, 3, relation_set{});
-    CHECK(tempo::count_assignments(empty).solutions == 0);
+    for (const tempo::propagation_level level : every_level) {
+        CHECK(tempo::count_assignments(empty, with(level)).solutions == 0);
+    }
     degrees table(3);
     const tempo::paper_scorer<interval_algebra> scorer(table);
     CHECK(tempo::best_assignments(cycle, scorer, 3).assignments.empty());
@@ -265,37 +331,45 @@ TEST_CASE("inconsistent problems have no assignments, and say so") {
 }
 
 TEST_CASE("budgets stop the search and mark the result partial") {
-    tempo::search_options limited;
-    limited.node_limit = 1000;
-    const tempo::search_report by_nodes = tempo::count_assignments(problem(6), limited);
-    CHECK(by_nodes.stop == tempo::search_stop::node_limit);
-    CHECK_FALSE(by_nodes.complete());
-    CHECK(by_nodes.solutions < 308682013);
+    for (const tempo::propagation_level level :
+         {tempo::propagation_level::forward_checking, tempo::propagation_level::backward_checking}) {
+        CAPTURE(level);
+        tempo::search_options limited = with(level);
+        limited.node_limit = 1000;
+        const tempo::search_report by_nodes = tempo::count_assignments(problem(6), limited);
+        CHECK(by_nodes.stop == tempo::search_stop::node_limit);
+        CHECK_FALSE(by_nodes.complete());
+        CHECK(by_nodes.solutions < 308682013);
 
-    std::stop_source source;
-    tempo::search_options stoppable;
-    stoppable.stop = source.get_token();
-    std::size_t reports = 0;
-    stoppable.progress_interval = std::chrono::duration<double>(0.0);
-    stoppable.progress = [&](const tempo::search_progress& progress) {
-        ++reports;
-        CHECK(progress.nodes > 0);
-        if (reports == 3) {
-            source.request_stop();
-        }
-    };
-    const tempo::search_report by_request = tempo::count_assignments(problem(6), stoppable);
-    CHECK(by_request.stop == tempo::search_stop::stop_request);
-    CHECK(reports == 3);
+        std::stop_source source;
+        tempo::search_options stoppable = with(level);
+        stoppable.stop = source.get_token();
+        std::size_t reports = 0;
+        stoppable.progress_interval = std::chrono::duration<double>(0.0);
+        stoppable.progress = [&](const tempo::search_progress& progress) {
+            ++reports;
+            CHECK(progress.nodes > 0);
+            if (reports == 3) {
+                source.request_stop();
+            }
+        };
+        const tempo::search_report by_request = tempo::count_assignments(problem(6), stoppable);
+        CHECK(by_request.stop == tempo::search_stop::stop_request);
+        CHECK(reports == 3);
 
-    tempo::search_options timed;
-    timed.time_limit = std::chrono::duration<double>(1e-4);
-    CHECK(tempo::count_assignments(problem(6), timed).stop == tempo::search_stop::time_limit);
+        tempo::search_options timed = with(level);
+        timed.time_limit = std::chrono::duration<double>(1e-4);
+        CHECK(tempo::count_assignments(problem(6), timed).stop == tempo::search_stop::time_limit);
 
-    degrees table(6);
-    const tempo::paper_scorer<interval_algebra> scorer(table);
-    const auto best = tempo::best_assignments(problem(6), scorer, 5, limited);
-    CHECK_FALSE(best.report.complete());
+        // Fewer nodes than pairs: not even one assignment can be completed.
+        tempo::search_options tiny = with(level);
+        tiny.node_limit = 10;
+        degrees table(6);
+        const tempo::paper_scorer<interval_algebra> scorer(table);
+        const auto best = tempo::best_assignments(problem(6), scorer, 5, tiny);
+        CHECK_FALSE(best.report.complete());
+        CHECK(best.assignments.empty());
+    }
 }
 
 TEST_CASE("scorers: the paper's ignores before and after, the plain sum does not") {
@@ -312,6 +386,14 @@ TEST_CASE("scorers: the paper's ignores before and after, the plain sum does not
     REQUIRE(best.assignments.size() == 1);
     CHECK(best.assignments[0].relation(0, 1) == relation::contains);
     CHECK(tempo::best_assignments(problem(2), plain, 1).assignments[0].relation(0, 1) == relation::before);
+}
+
+TEST_CASE("an assignment list refuses relations that do not fill its assignments") {
+    const std::string message = tempo::testing::input_error_message([] {
+        const tempo::assignment_list<interval_algebra> list(tempo::pair_index(3), std::vector<relation>(5),
+                                                            std::vector<double>(2), {});
+    });
+    CHECK(message == "assignment_list: 5 relations do not make 2 assignments of 3 pairs");
 }
 
 TEST_CASE("bad pairs and degrees are reported") {

@@ -32,8 +32,10 @@
 #include "tempo/stats/stats_concepts.hpp"
 
 #include "tempo/search/assignment.hpp"
+#include "tempo/search/assignment_list.hpp"
 #include "tempo/search/assignment_problem.hpp"
 #include "tempo/search/assignment_search.hpp"
+#include "tempo/search/backward_checking.hpp"
 #include "tempo/search/pair_index.hpp"
 #include "tempo/search/ranked_assignments.hpp"
 #include "tempo/search/reference_dpll.hpp"

@@ -22,6 +22,7 @@
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/search/assignment.hpp"
 #include "tempo/search/assignment_problem.hpp"
+#include "tempo/search/backward_checking.hpp"
 #include "tempo/search/pair_index.hpp"
 #include "tempo/search/search_concepts.hpp"
 #include "tempo/search/search_options.hpp"
@@ -99,6 +100,7 @@ concept search_mode = requires(Mode& mode, std::size_t pair, typename Algebra::r
     { Mode::count_only } -> std::convertible_to<bool>;
     { mode.contribution(pair, r) } -> std::convertible_to<double>;
     { mode.threshold() } -> std::convertible_to<double>;
+    { mode.tie_limit() } -> std::convertible_to<std::size_t>;
     mode.add_solutions(std::size_t{});
     mode.solution(relations, 0.0);
 };
@@ -148,14 +150,20 @@ public:
             ++report.conflicts;
             return finish(report, budget);
         }
-        frames_[0] = {select(0), 0, 0.0};
+        flat_depth_ = no_flat_subtree;
+        frames_[0] = {select<Mode>(mode, 0), 0, 0.0};
         std::size_t depth = 0;
         while (true) {
             frame& current = frames_[depth];
             const relation_set domain = domains_[depth * stride_ + current.pair];
-            const std::size_t position = next_candidate<Mode::scored>(current, domain);
+            const bool by_index = !Mode::scored || depth >= flat_depth_;
+            const std::size_t position = by_index ? next_member(current, domain)
+                                                  : next_candidate(current, domain);
             if (position == Algebra::relation_count) {
                 visitor.backtrack(current.pair);
+                if (depth == flat_depth_) {
+                    flat_depth_ = no_flat_subtree;
+                }
                 if (depth == 0) {
                     break;
                 }
@@ -164,13 +172,15 @@ public:
             }
             current.next = position + 1;
             const relation choice =
-                Mode::scored ? order_[current.pair * Algebra::relation_count + position]
-                             : static_cast<relation>(position);
+                by_index ? static_cast<relation>(position)
+                         : order_[current.pair * Algebra::relation_count + position];
             const double score =
                 current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
 
             search_stop why{};
-            if (budget.exhausted({0, report.solutions, mode.best_score(), depth + 1, 0.0}, why)) {
+            if (budget.exhausted(why, [&] {
+                    return search_progress{0, report.solutions, mode.best_score(), depth + 1, 0.0};
+                })) {
                 report.stop = why;
                 break;
             }
@@ -184,6 +194,15 @@ public:
             if (child == pairs_) {
                 ++report.solutions;
                 report_solution(mode, visitor);
+                if (depth >= flat_depth_ && ++flat_solutions_ == mode.tie_limit()) {
+                    // A flat subtree yields its assignments in ranking order, all with one
+                    // score: the rest of it ranks after the ones just found.
+                    if (flat_depth_ == 0) {
+                        break;
+                    }
+                    depth = flat_depth_ - 1;
+                    flat_depth_ = no_flat_subtree;
+                }
                 continue;
             }
             if constexpr (Mode::scored) {
@@ -199,7 +218,7 @@ public:
                     continue;
                 }
             }
-            const std::size_t next_pair = select(child);
+            const std::size_t next_pair = select<Mode>(mode, child);
             frames_[child] = {next_pair, 0, score};
             depth = child;
         }
@@ -226,23 +245,23 @@ private:
         }
     }
 
-    /// The position of the next relation to try: in the order of descending contribution
-    /// when scoring, else the next member by index; relation_count when none is left.
-    template <bool Scored>
+    /// The position in order_ of the next relation to try in descending contribution;
+    /// relation_count when none is left.
     [[nodiscard]] std::size_t next_candidate(const frame& current, relation_set domain) const noexcept {
-        if constexpr (Scored) {
-            std::size_t position = current.next;
-            while (position < Algebra::relation_count &&
-                   !domain.contains(order_[current.pair * Algebra::relation_count + position])) {
-                ++position;
-            }
-            return position;
-        } else {
-            const std::uint64_t remaining =
-                static_cast<std::uint64_t>(domain.bits()) >> current.next << current.next;
-            return remaining == 0 ? Algebra::relation_count
-                                  : static_cast<std::size_t>(std::countr_zero(remaining));
+        std::size_t position = current.next;
+        while (position < Algebra::relation_count &&
+               !domain.contains(order_[current.pair * Algebra::relation_count + position])) {
+            ++position;
         }
+        return position;
+    }
+
+    /// The index of the next member of `domain` to try; relation_count when none is left.
+    [[nodiscard]] static std::size_t next_member(const frame& current, relation_set domain) noexcept {
+        const std::uint64_t remaining =
+            static_cast<std::uint64_t>(domain.bits()) >> current.next << current.next;
+        return remaining == 0 ? Algebra::relation_count
+                              : static_cast<std::size_t>(std::countr_zero(remaining));
     }
 
     search_report finish(search_report report, const search_budget& budget) const {
@@ -325,8 +344,32 @@ private:
         return bound;
     }
 
-    /// The open pair with the smallest domain (the lowest index among equals).
-    [[nodiscard]] std::size_t select(std::size_t depth) const noexcept {
+    /// The next pair to decide at frame `depth`: the open pair with the smallest domain, the
+    /// lowest index among equals. When the mode breaks ties (best k), pairs whose relations
+    /// all contribute the same cannot change the score and wait until no other pair is
+    /// open; then the frame is the root of a flat subtree, searched in ranking order.
+    template <class Mode>
+    [[nodiscard]] std::size_t select(const Mode& mode, std::size_t depth) noexcept {
+        if constexpr (Mode::scored) {
+            if (mode.tie_limit() != 0 && depth < flat_depth_) {
+                const std::size_t chosen = smallest_domain(depth, true);
+                if (chosen != pairs_) {
+                    return chosen;
+                }
+                flat_depth_ = depth;
+                flat_solutions_ = 0;
+            }
+            if (depth >= flat_depth_) {
+                return lowest_open(depth);
+            }
+        }
+        return smallest_domain(depth, false);
+    }
+
+    /// The open pair with the smallest domain (lowest index among equals), optionally only
+    /// among pairs whose remaining relations differ in contribution, but a pair with one
+    /// relation left always first (deciding it propagates for free); pairs_ when none.
+    [[nodiscard]] std::size_t smallest_domain(std::size_t depth, bool scoring_only) const noexcept {
         const std::uint64_t* open = &open_[depth * words_];
         const relation_set* domains = &domains_[depth * stride_];
         std::size_t best = pairs_;
@@ -335,16 +378,41 @@ private:
             for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
                 const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
                 const std::size_t size = domains[pair].size();
-                if (size < best_size) {
+                if (size <= 1) {
+                    return pair;
+                }
+                if (size < best_size && (!scoring_only || !is_flat(pair, domains[pair]))) {
                     best = pair;
                     best_size = size;
-                    if (size <= 1) {
-                        return best;
-                    }
                 }
             }
         }
         return best;
+    }
+
+    [[nodiscard]] std::size_t lowest_open(std::size_t depth) const noexcept {
+        const std::uint64_t* open = &open_[depth * words_];
+        for (std::size_t word = 0; word < words_; ++word) {
+            if (open[word] != 0) {
+                return word * 64 + static_cast<std::size_t>(std::countr_zero(open[word]));
+            }
+        }
+        return pairs_;
+    }
+
+    /// True when every relation left in `domain` contributes the same to the score.
+    [[nodiscard]] bool is_flat(std::size_t pair, relation_set domain) const noexcept {
+        const relation* order = &order_[pair * Algebra::relation_count];
+        const double* best = &best_[pair * Algebra::relation_count];
+        std::size_t first = 0;
+        while (!domain.contains(order[first])) {
+            ++first;
+        }
+        std::size_t last = Algebra::relation_count - 1;
+        while (!domain.contains(order[last])) {
+            --last;
+        }
+        return best[first] == best[last];
     }
 
     /// Copies frame `depth` into the next, fixes `pair` to `choice` there and propagates.
@@ -465,6 +533,11 @@ private:
     std::vector<relation> relations_;
     std::vector<relation> order_;
     std::vector<double> best_;
+    /// The depth of the flat subtree being searched, or no_flat_subtree; and how many
+    /// solutions it has yielded.
+    static constexpr std::size_t no_flat_subtree = std::numeric_limits<std::size_t>::max();
+    std::size_t flat_depth_ = no_flat_subtree;
+    std::size_t flat_solutions_ = 0;
 };
 
 struct counting_mode {
@@ -473,6 +546,7 @@ struct counting_mode {
     std::size_t count = 0;
     [[nodiscard]] double contribution(std::size_t, auto) const noexcept { return 0.0; }
     [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] static constexpr std::size_t tie_limit() noexcept { return 0; }
     [[nodiscard]] double best_score() const noexcept { return -std::numeric_limits<double>::infinity(); }
     void add_solutions(std::size_t solutions) noexcept { count += solutions; }
     template <class Relations>
@@ -487,11 +561,24 @@ struct visiting_mode {
     double best = -std::numeric_limits<double>::infinity();
     [[nodiscard]] double contribution(std::size_t pair, auto r) const { return scorer->contribution(pair, r); }
     [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] static constexpr std::size_t tie_limit() noexcept { return 0; }
     [[nodiscard]] double best_score() const noexcept { return best; }
     void add_solutions(std::size_t) noexcept {}
     template <class Relations>
     void solution(const Relations&, double score) noexcept { best = std::max(best, score); }
 };
+
+/// Runs `mode` on the engine that options.propagation asks for.
+template <qualitative_algebra Algebra, search_mode<Algebra> Mode, search_visitor<Algebra> Visitor>
+search_report run_search(const assignment_problem<Algebra>& problem, Mode& mode, Visitor& visitor,
+                         const search_options& options) {
+    if (options.propagation == propagation_level::backward_checking) {
+        backward_checking_engine<Algebra> engine(problem);
+        return engine.run(mode, visitor, options);
+    }
+    search_engine<Algebra> engine(problem);
+    return engine.run(mode, visitor, options);
+}
 
 } // namespace detail
 
@@ -501,19 +588,17 @@ template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer,
 search_report enumerate_assignments(const assignment_problem<Algebra>& problem,
                                     const Scorer& scorer, Visitor& visitor,
                                     const search_options& options = {}) {
-    detail::search_engine<Algebra> engine(problem);
     detail::visiting_mode<Scorer> mode{&scorer};
-    return engine.run(mode, visitor, options);
+    return detail::run_search(problem, mode, visitor, options);
 }
 
 /// The number of complete assignments (report.solutions), without materialising any.
 template <qualitative_algebra Algebra>
 search_report count_assignments(const assignment_problem<Algebra>& problem,
                                 const search_options& options = {}) {
-    detail::search_engine<Algebra> engine(problem);
     detail::counting_mode mode;
     null_search_visitor<Algebra> visitor;
-    return engine.run(mode, visitor, options);
+    return detail::run_search(problem, mode, visitor, options);
 }
 
 /// The k best assignments by branch and bound, best first, ties broken by the smaller
@@ -552,6 +637,8 @@ struct best_k_mode {
         const double kth = kept.back().score;
         return kth - 1e-9 * (1.0 + std::abs(kth));
     }
+    /// Of assignments that tie, only the k first in ranking order can be kept.
+    [[nodiscard]] std::size_t tie_limit() const noexcept { return k; }
     [[nodiscard]] double best_score() const noexcept {
         return kept.empty() ? -std::numeric_limits<double>::infinity() : kept.front().score;
     }
@@ -579,11 +666,10 @@ template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
 best_assignments_result<Algebra> best_assignments(const assignment_problem<Algebra>& problem,
                                                   const Scorer& scorer, std::size_t k,
                                                   const search_options& options = {}) {
-    detail::search_engine<Algebra> engine(problem);
     detail::best_k_mode<Algebra, Scorer> mode{&scorer, k, {}};
     null_search_visitor<Algebra> visitor;
     best_assignments_result<Algebra> result;
-    result.report = engine.run(mode, visitor, options);
+    result.report = detail::run_search(problem, mode, visitor, options);
     for (const auto& entry : mode.kept) {
         result.assignments.push_back(
             assignment_view<Algebra>(problem.pairs(), entry.relations, entry.score).to_result());

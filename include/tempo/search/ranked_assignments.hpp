@@ -166,9 +166,11 @@ private:
 
     void expand() {
         search_stop why{};
-        if (budget_.exhausted({0, report_.solutions, -std::numeric_limits<double>::infinity(),
-                               frontier_.size(), 0.0},
-                              why)) {
+        if (budget_.exhausted(why, [&] {
+                return search_progress{0, report_.solutions,
+                                       -std::numeric_limits<double>::infinity(),
+                                       frontier_.size(), 0.0};
+            })) {
             stop(why);
             return;
         }

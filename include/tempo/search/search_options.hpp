@@ -20,7 +20,25 @@ enum class propagation_level {
     forward_checking,
     /// Forward checking, then path consistency over all open pairs.
     path_consistency,
+    /// No look-ahead: variables join one at a time (pairs (0,1), (0,2), (1,2), (0,3), ...)
+    /// and a pair's domain is computed only when it is decided, from the triangles whose
+    /// other two pairs are decided. Each node costs a few table reads instead of a frame
+    /// copy and a sweep over the neighbours, which makes it the fastest way to count or
+    /// enumerate dense problems; on tightly restricted problems look-ahead prunes more.
+    backward_checking,
 };
+
+[[nodiscard]] constexpr std::string_view to_string(propagation_level level) noexcept {
+    switch (level) {
+    case propagation_level::forward_checking: return "forward checking";
+    case propagation_level::path_consistency: return "path consistency";
+    case propagation_level::backward_checking: return "backward checking";
+    }
+    return "?";
+}
+inline std::ostream& operator<<(std::ostream& out, propagation_level level) {
+    return out << to_string(level);
+}
 
 /// Why a search ended.
 enum class search_stop {
@@ -85,8 +103,11 @@ public:
     explicit search_budget(const search_options& options)
         : options_(&options), start_(std::chrono::steady_clock::now()), last_report_(start_) {}
 
-    /// Counts a node; returns the reason to stop, if any.
-    [[nodiscard]] bool exhausted(search_progress snapshot, search_stop& why) {
+    /// Counts a node; returns the reason to stop, if any. `snapshot()` makes the progress
+    /// report; it is called only on the rare nodes that check the clock, because building
+    /// a report on every node would cost more than the node itself.
+    template <class Snapshot>
+    [[nodiscard]] bool exhausted(search_stop& why, const Snapshot& snapshot) {
         ++nodes_;
         if (options_->node_limit != 0 && nodes_ > options_->node_limit) {
             why = search_stop::node_limit;
@@ -95,7 +116,7 @@ public:
         if ((nodes_ & 1023U) != 0) {
             return false;
         }
-        return check_slow(snapshot, why);
+        return check_slow(snapshot(), why);
     }
 
     [[nodiscard]] std::size_t nodes() const noexcept { return nodes_; }
