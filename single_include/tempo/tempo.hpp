@@ -4368,6 +4368,22 @@ private:
 
 } // namespace tempo
 // end file tempo/search/assignment.hpp
+// begin file tempo/search/assignment_list.hpp
+// Every assignment of a problem, scored and sorted best first, stored compactly: one byte-
+// sized relation per pair and solution in a single array, so that enumerating and ranking
+// tens of thousands of assignments (the paper's benchmark) costs no allocation per
+// solution. Use it when all assignments are wanted; for the best few, best_assignments or
+// ranked_assignments need far less memory. It never reorders the stored relations, only
+// an index over them.
+
+#include <algorithm>
+#include <cstddef>
+#include <numeric>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
 // begin file tempo/search/assignment_problem.hpp
 // What the assignment search works on: n variables (actions), a domain of relations for each
 // unordered pair, and the degree of every (pair, relation). Domains are kept in the pair's
@@ -4486,6 +4502,25 @@ private:
 #include <type_traits>
 #include <vector>
 
+// begin file tempo/search/backward_checking.hpp
+// The search engine behind propagation_level::backward_checking: chronological backtracking
+// without look-ahead. Variables join one at a time, so pairs are decided in the fixed order
+// (0,1), (0,2), (1,2), (0,3), (1,3), (2,3), ...; when pair (i, j) is reached, every pair
+// (k, i) and (k, j) with k < i is decided, and its domain is the initial domain narrowed by
+// one composition per such k. Every triangle {a < b < c} is checked exactly once, when (b, c)
+// is decided, so a complete assignment is path-consistent, which for atomic networks of the
+// algebras here is global consistency. Nothing is copied per node: the state is one relation
+// per pair and the untried members of each depth's domain. It must never allocate while
+// searching.
+
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
 // begin file tempo/search/search_concepts.hpp
 // The two customisation points of the assignment search: how an assignment is scored (an
 // additive relation_scorer, so branch and bound can bound what open pairs may still add) and
@@ -4559,7 +4594,25 @@ enum class propagation_level {
     forward_checking,
     /// Forward checking, then path consistency over all open pairs.
     path_consistency,
+    /// No look-ahead: variables join one at a time (pairs (0,1), (0,2), (1,2), (0,3), ...)
+    /// and a pair's domain is computed only when it is decided, from the triangles whose
+    /// other two pairs are decided. Each node costs a few table reads instead of a frame
+    /// copy and a sweep over the neighbours, which makes it the fastest way to count or
+    /// enumerate dense problems; on tightly restricted problems look-ahead prunes more.
+    backward_checking,
 };
+
+[[nodiscard]] constexpr std::string_view to_string(propagation_level level) noexcept {
+    switch (level) {
+    case propagation_level::forward_checking: return "forward checking";
+    case propagation_level::path_consistency: return "path consistency";
+    case propagation_level::backward_checking: return "backward checking";
+    }
+    return "?";
+}
+inline std::ostream& operator<<(std::ostream& out, propagation_level level) {
+    return out << to_string(level);
+}
 
 /// Why a search ended.
 enum class search_stop {
@@ -4624,8 +4677,11 @@ public:
     explicit search_budget(const search_options& options)
         : options_(&options), start_(std::chrono::steady_clock::now()), last_report_(start_) {}
 
-    /// Counts a node; returns the reason to stop, if any.
-    [[nodiscard]] bool exhausted(search_progress snapshot, search_stop& why) {
+    /// Counts a node; returns the reason to stop, if any. `snapshot()` makes the progress
+    /// report; it is called only on the rare nodes that check the clock, because building
+    /// a report on every node would cost more than the node itself.
+    template <class Snapshot>
+    [[nodiscard]] bool exhausted(search_stop& why, const Snapshot& snapshot) {
         ++nodes_;
         if (options_->node_limit != 0 && nodes_ > options_->node_limit) {
             why = search_stop::node_limit;
@@ -4634,7 +4690,7 @@ public:
         if ((nodes_ & 1023U) != 0) {
             return false;
         }
-        return check_slow(snapshot, why);
+        return check_slow(snapshot(), why);
     }
 
     [[nodiscard]] std::size_t nodes() const noexcept { return nodes_; }
@@ -4673,6 +4729,214 @@ private:
 
 } // namespace tempo
 // end file tempo/search/search_options.hpp
+
+namespace tempo::detail {
+
+template <qualitative_algebra Algebra>
+class backward_checking_engine {
+public:
+    using relation = typename Algebra::relation;
+    using relation_set = typename Algebra::relation_set;
+
+    explicit backward_checking_engine(const assignment_problem<Algebra>& problem)
+        : problem_(&problem), pairs_(problem.pairs().size()),
+          variables_(problem.pairs().variables()) {
+        const pair_index& index = problem.pairs();
+        for (std::size_t j = 1; j < variables_; ++j) {
+            for (std::size_t i = 0; i < j; ++i) {
+                steps_.push_back({static_cast<std::uint32_t>(index(i, j)),
+                                  static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+                initial_.push_back(problem.pair_domain(index(i, j)));
+            }
+        }
+        untried_.resize(pairs_ + 1);
+        next_.resize(pairs_ + 1);
+        scores_.resize(pairs_ + 1);
+        decided_.resize(variables_ * variables_);
+        relations_.resize(pairs_);
+    }
+
+    template <class Mode, search_visitor<Algebra> Visitor>
+    search_report run(Mode& mode, Visitor& visitor, const search_options& options) {
+        search_report report;
+        search_budget budget(options);
+        if constexpr (Mode::scored) {
+            prepare_scores(mode);
+        }
+        if (pairs_ == 0) {
+            report.solutions = 1;
+            report_solution(mode, visitor);
+            return finish(report, budget);
+        }
+        std::size_t depth = 0;
+        untried_[0] = domain_at(0);
+        next_[0] = 0;
+        scores_[0] = 0.0;
+        if (untried_[0].empty()) {
+            visitor.conflict(steps_[0].pair);
+            ++report.conflicts;
+            return finish(report, budget);
+        }
+        while (true) {
+            const std::size_t pair = steps_[depth].pair;
+            relation choice{};
+            if (!take_next<Mode::scored>(depth, choice)) {
+                visitor.backtrack(pair);
+                if (depth == 0) {
+                    break;
+                }
+                --depth;
+                continue;
+            }
+            const double score = scores_[depth] + (Mode::scored ? mode.contribution(pair, choice) : 0.0);
+            if constexpr (Mode::scored) {
+                // Candidates come in descending contribution: once one cannot reach the
+                // threshold, none of its successors can.
+                if (score + bound_after_[depth + 1] < mode.threshold()) {
+                    untried_[depth] = relation_set{};
+                    continue;
+                }
+            }
+            search_stop why{};
+            if (budget.exhausted(why, [&] {
+                    return search_progress{0, report.solutions, mode.best_score(), depth + 1, 0.0};
+                })) {
+                report.stop = why;
+                break;
+            }
+            visitor.decide(pair, choice, depth);
+            decided_[steps_[depth].i * variables_ + steps_[depth].j] = choice;
+            const std::size_t child = depth + 1;
+            if (child == pairs_) {
+                ++report.solutions;
+                report_solution(mode, visitor);
+                continue;
+            }
+            const relation_set domain = domain_at(child);
+            if (domain.empty()) {
+                visitor.conflict(steps_[child].pair);
+                ++report.conflicts;
+                continue;
+            }
+            if constexpr (Mode::count_only) {
+                if (child + 1 == pairs_) {
+                    report.solutions += domain.size();
+                    mode.add_solutions(domain.size());
+                    continue;
+                }
+            }
+            untried_[child] = domain;
+            if constexpr (Mode::scored) {
+                next_[child] = 0;
+                scores_[child] = score;
+            }
+            depth = child;
+        }
+        return finish(report, budget);
+    }
+
+private:
+    struct step {
+        std::uint32_t pair;
+        std::uint32_t i; ///< the pair's lower variable
+        std::uint32_t j; ///< the pair's higher variable
+    };
+
+    /// The initial domain of the pair at `depth`, narrowed through every k < i by the
+    /// decided pairs (k, i) and (k, j): column i and column j of the decided matrix.
+    [[nodiscard]] relation_set domain_at(std::size_t depth) const noexcept {
+        relation_set domain = initial_[depth];
+        const step& at = steps_[depth];
+        const relation* to_i = decided_.data() + at.i;
+        const relation* to_j = decided_.data() + at.j;
+        for (std::size_t k = 0; k < at.i; ++k, to_i += variables_, to_j += variables_) {
+            domain &= Algebra::compose(Algebra::converse(*to_i), *to_j);
+        }
+        return domain;
+    }
+
+    /// Removes the next relation to try at `depth` from its untried set: the one of highest
+    /// contribution when scoring, else the lowest index. False when none is left.
+    template <bool Scored>
+    bool take_next(std::size_t depth, relation& choice) noexcept {
+        relation_set& untried = untried_[depth];
+        if (untried.empty()) {
+            return false;
+        }
+        if constexpr (Scored) {
+            const relation* order = &ranked_[steps_[depth].pair * Algebra::relation_count];
+            std::size_t& next = next_[depth];
+            while (!untried.contains(order[next])) {
+                ++next;
+            }
+            choice = order[next];
+        } else {
+            choice = static_cast<relation>(std::countr_zero(static_cast<std::uint64_t>(untried.bits())));
+        }
+        untried.erase(choice);
+        return true;
+    }
+
+    template <class Mode>
+    void prepare_scores(Mode& mode) {
+        ranked_.resize(pairs_ * Algebra::relation_count);
+        bound_after_.assign(pairs_ + 1, 0.0);
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            relation* first = &ranked_[pair * Algebra::relation_count];
+            std::copy(Algebra::basic_relations().begin(), Algebra::basic_relations().end(), first);
+            std::stable_sort(first, first + Algebra::relation_count, [&](relation left, relation right) {
+                return mode.contribution(pair, left) > mode.contribution(pair, right);
+            });
+        }
+        for (std::size_t depth = pairs_; depth-- > 0;) {
+            const std::size_t pair = steps_[depth].pair;
+            double best = -std::numeric_limits<double>::infinity();
+            for (const relation r : problem_->pair_domain(pair)) {
+                best = std::max(best, static_cast<double>(mode.contribution(pair, r)));
+            }
+            bound_after_[depth] = bound_after_[depth + 1] + best;
+        }
+    }
+
+    template <class Mode, class Visitor>
+    void report_solution(Mode& mode, Visitor& visitor) {
+        for (const step& at : steps_) {
+            relations_[at.pair] = decided_[at.i * variables_ + at.j];
+        }
+        // Summed in pair order, like search_engine, so both engines report equal scores.
+        double score = 0.0;
+        if constexpr (Mode::scored) {
+            for (std::size_t pair = 0; pair < pairs_; ++pair) {
+                score += mode.contribution(pair, relations_[pair]);
+            }
+        }
+        mode.solution(std::span<const relation>(relations_), score);
+        if constexpr (!Mode::count_only) {
+            visitor.solution(assignment_view<Algebra>(problem_->pairs(), relations_, score));
+        }
+    }
+
+    static search_report finish(search_report report, const search_budget& budget) {
+        report.nodes = budget.nodes();
+        return report;
+    }
+
+    const assignment_problem<Algebra>* problem_;
+    std::size_t pairs_;
+    std::size_t variables_;
+    std::vector<step> steps_;                     ///< the pair decided at each depth
+    std::vector<relation_set> initial_;           ///< per depth: its pair's initial domain
+    std::vector<relation_set> untried_;           ///< per depth
+    std::vector<std::size_t> next_;               ///< per depth: position in ranked_ (scored)
+    std::vector<double> scores_;                  ///< per depth: score of the decided pairs
+    std::vector<relation> decided_;               ///< (i, j), i < j, at i * variables + j
+    std::vector<relation> relations_;             ///< per pair, gathered for each solution
+    std::vector<relation> ranked_;                ///< per pair: relations by contribution
+    std::vector<double> bound_after_;             ///< per depth: most the pairs from it on add
+};
+
+} // namespace tempo::detail
+// end file tempo/search/backward_checking.hpp
 
 namespace tempo {
 
@@ -4747,6 +5011,7 @@ concept search_mode = requires(Mode& mode, std::size_t pair, typename Algebra::r
     { Mode::count_only } -> std::convertible_to<bool>;
     { mode.contribution(pair, r) } -> std::convertible_to<double>;
     { mode.threshold() } -> std::convertible_to<double>;
+    { mode.tie_limit() } -> std::convertible_to<std::size_t>;
     mode.add_solutions(std::size_t{});
     mode.solution(relations, 0.0);
 };
@@ -4796,14 +5061,20 @@ public:
             ++report.conflicts;
             return finish(report, budget);
         }
-        frames_[0] = {select(0), 0, 0.0};
+        flat_depth_ = no_flat_subtree;
+        frames_[0] = {select<Mode>(mode, 0), 0, 0.0};
         std::size_t depth = 0;
         while (true) {
             frame& current = frames_[depth];
             const relation_set domain = domains_[depth * stride_ + current.pair];
-            const std::size_t position = next_candidate<Mode::scored>(current, domain);
+            const bool by_index = !Mode::scored || depth >= flat_depth_;
+            const std::size_t position = by_index ? next_member(current, domain)
+                                                  : next_candidate(current, domain);
             if (position == Algebra::relation_count) {
                 visitor.backtrack(current.pair);
+                if (depth == flat_depth_) {
+                    flat_depth_ = no_flat_subtree;
+                }
                 if (depth == 0) {
                     break;
                 }
@@ -4812,13 +5083,15 @@ public:
             }
             current.next = position + 1;
             const relation choice =
-                Mode::scored ? order_[current.pair * Algebra::relation_count + position]
-                             : static_cast<relation>(position);
+                by_index ? static_cast<relation>(position)
+                         : order_[current.pair * Algebra::relation_count + position];
             const double score =
                 current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
 
             search_stop why{};
-            if (budget.exhausted({0, report.solutions, mode.best_score(), depth + 1, 0.0}, why)) {
+            if (budget.exhausted(why, [&] {
+                    return search_progress{0, report.solutions, mode.best_score(), depth + 1, 0.0};
+                })) {
                 report.stop = why;
                 break;
             }
@@ -4832,6 +5105,15 @@ public:
             if (child == pairs_) {
                 ++report.solutions;
                 report_solution(mode, visitor);
+                if (depth >= flat_depth_ && ++flat_solutions_ == mode.tie_limit()) {
+                    // A flat subtree yields its assignments in ranking order, all with one
+                    // score: the rest of it ranks after the ones just found.
+                    if (flat_depth_ == 0) {
+                        break;
+                    }
+                    depth = flat_depth_ - 1;
+                    flat_depth_ = no_flat_subtree;
+                }
                 continue;
             }
             if constexpr (Mode::scored) {
@@ -4847,7 +5129,7 @@ public:
                     continue;
                 }
             }
-            const std::size_t next_pair = select(child);
+            const std::size_t next_pair = select<Mode>(mode, child);
             frames_[child] = {next_pair, 0, score};
             depth = child;
         }
@@ -4874,23 +5156,23 @@ private:
         }
     }
 
-    /// The position of the next relation to try: in the order of descending contribution
-    /// when scoring, else the next member by index; relation_count when none is left.
-    template <bool Scored>
+    /// The position in order_ of the next relation to try in descending contribution;
+    /// relation_count when none is left.
     [[nodiscard]] std::size_t next_candidate(const frame& current, relation_set domain) const noexcept {
-        if constexpr (Scored) {
-            std::size_t position = current.next;
-            while (position < Algebra::relation_count &&
-                   !domain.contains(order_[current.pair * Algebra::relation_count + position])) {
-                ++position;
-            }
-            return position;
-        } else {
-            const std::uint64_t remaining =
-                static_cast<std::uint64_t>(domain.bits()) >> current.next << current.next;
-            return remaining == 0 ? Algebra::relation_count
-                                  : static_cast<std::size_t>(std::countr_zero(remaining));
+        std::size_t position = current.next;
+        while (position < Algebra::relation_count &&
+               !domain.contains(order_[current.pair * Algebra::relation_count + position])) {
+            ++position;
         }
+        return position;
+    }
+
+    /// The index of the next member of `domain` to try; relation_count when none is left.
+    [[nodiscard]] static std::size_t next_member(const frame& current, relation_set domain) noexcept {
+        const std::uint64_t remaining =
+            static_cast<std::uint64_t>(domain.bits()) >> current.next << current.next;
+        return remaining == 0 ? Algebra::relation_count
+                              : static_cast<std::size_t>(std::countr_zero(remaining));
     }
 
     search_report finish(search_report report, const search_budget& budget) const {
@@ -4973,8 +5255,32 @@ private:
         return bound;
     }
 
-    /// The open pair with the smallest domain (the lowest index among equals).
-    [[nodiscard]] std::size_t select(std::size_t depth) const noexcept {
+    /// The next pair to decide at frame `depth`: the open pair with the smallest domain, the
+    /// lowest index among equals. When the mode breaks ties (best k), pairs whose relations
+    /// all contribute the same cannot change the score and wait until no other pair is
+    /// open; then the frame is the root of a flat subtree, searched in ranking order.
+    template <class Mode>
+    [[nodiscard]] std::size_t select(const Mode& mode, std::size_t depth) noexcept {
+        if constexpr (Mode::scored) {
+            if (mode.tie_limit() != 0 && depth < flat_depth_) {
+                const std::size_t chosen = smallest_domain(depth, true);
+                if (chosen != pairs_) {
+                    return chosen;
+                }
+                flat_depth_ = depth;
+                flat_solutions_ = 0;
+            }
+            if (depth >= flat_depth_) {
+                return lowest_open(depth);
+            }
+        }
+        return smallest_domain(depth, false);
+    }
+
+    /// The open pair with the smallest domain (lowest index among equals), optionally only
+    /// among pairs whose remaining relations differ in contribution, but a pair with one
+    /// relation left always first (deciding it propagates for free); pairs_ when none.
+    [[nodiscard]] std::size_t smallest_domain(std::size_t depth, bool scoring_only) const noexcept {
         const std::uint64_t* open = &open_[depth * words_];
         const relation_set* domains = &domains_[depth * stride_];
         std::size_t best = pairs_;
@@ -4983,16 +5289,41 @@ private:
             for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
                 const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
                 const std::size_t size = domains[pair].size();
-                if (size < best_size) {
+                if (size <= 1) {
+                    return pair;
+                }
+                if (size < best_size && (!scoring_only || !is_flat(pair, domains[pair]))) {
                     best = pair;
                     best_size = size;
-                    if (size <= 1) {
-                        return best;
-                    }
                 }
             }
         }
         return best;
+    }
+
+    [[nodiscard]] std::size_t lowest_open(std::size_t depth) const noexcept {
+        const std::uint64_t* open = &open_[depth * words_];
+        for (std::size_t word = 0; word < words_; ++word) {
+            if (open[word] != 0) {
+                return word * 64 + static_cast<std::size_t>(std::countr_zero(open[word]));
+            }
+        }
+        return pairs_;
+    }
+
+    /// True when every relation left in `domain` contributes the same to the score.
+    [[nodiscard]] bool is_flat(std::size_t pair, relation_set domain) const noexcept {
+        const relation* order = &order_[pair * Algebra::relation_count];
+        const double* best = &best_[pair * Algebra::relation_count];
+        std::size_t first = 0;
+        while (!domain.contains(order[first])) {
+            ++first;
+        }
+        std::size_t last = Algebra::relation_count - 1;
+        while (!domain.contains(order[last])) {
+            --last;
+        }
+        return best[first] == best[last];
     }
 
     /// Copies frame `depth` into the next, fixes `pair` to `choice` there and propagates.
@@ -5113,6 +5444,11 @@ private:
     std::vector<relation> relations_;
     std::vector<relation> order_;
     std::vector<double> best_;
+    /// The depth of the flat subtree being searched, or no_flat_subtree; and how many
+    /// solutions it has yielded.
+    static constexpr std::size_t no_flat_subtree = std::numeric_limits<std::size_t>::max();
+    std::size_t flat_depth_ = no_flat_subtree;
+    std::size_t flat_solutions_ = 0;
 };
 
 struct counting_mode {
@@ -5121,6 +5457,7 @@ struct counting_mode {
     std::size_t count = 0;
     [[nodiscard]] double contribution(std::size_t, auto) const noexcept { return 0.0; }
     [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] static constexpr std::size_t tie_limit() noexcept { return 0; }
     [[nodiscard]] double best_score() const noexcept { return -std::numeric_limits<double>::infinity(); }
     void add_solutions(std::size_t solutions) noexcept { count += solutions; }
     template <class Relations>
@@ -5135,11 +5472,24 @@ struct visiting_mode {
     double best = -std::numeric_limits<double>::infinity();
     [[nodiscard]] double contribution(std::size_t pair, auto r) const { return scorer->contribution(pair, r); }
     [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] static constexpr std::size_t tie_limit() noexcept { return 0; }
     [[nodiscard]] double best_score() const noexcept { return best; }
     void add_solutions(std::size_t) noexcept {}
     template <class Relations>
     void solution(const Relations&, double score) noexcept { best = std::max(best, score); }
 };
+
+/// Runs `mode` on the engine that options.propagation asks for.
+template <qualitative_algebra Algebra, search_mode<Algebra> Mode, search_visitor<Algebra> Visitor>
+search_report run_search(const assignment_problem<Algebra>& problem, Mode& mode, Visitor& visitor,
+                         const search_options& options) {
+    if (options.propagation == propagation_level::backward_checking) {
+        backward_checking_engine<Algebra> engine(problem);
+        return engine.run(mode, visitor, options);
+    }
+    search_engine<Algebra> engine(problem);
+    return engine.run(mode, visitor, options);
+}
 
 } // namespace detail
 
@@ -5149,19 +5499,17 @@ template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer,
 search_report enumerate_assignments(const assignment_problem<Algebra>& problem,
                                     const Scorer& scorer, Visitor& visitor,
                                     const search_options& options = {}) {
-    detail::search_engine<Algebra> engine(problem);
     detail::visiting_mode<Scorer> mode{&scorer};
-    return engine.run(mode, visitor, options);
+    return detail::run_search(problem, mode, visitor, options);
 }
 
 /// The number of complete assignments (report.solutions), without materialising any.
 template <qualitative_algebra Algebra>
 search_report count_assignments(const assignment_problem<Algebra>& problem,
                                 const search_options& options = {}) {
-    detail::search_engine<Algebra> engine(problem);
     detail::counting_mode mode;
     null_search_visitor<Algebra> visitor;
-    return engine.run(mode, visitor, options);
+    return detail::run_search(problem, mode, visitor, options);
 }
 
 /// The k best assignments by branch and bound, best first, ties broken by the smaller
@@ -5200,6 +5548,8 @@ struct best_k_mode {
         const double kth = kept.back().score;
         return kth - 1e-9 * (1.0 + std::abs(kth));
     }
+    /// Of assignments that tie, only the k first in ranking order can be kept.
+    [[nodiscard]] std::size_t tie_limit() const noexcept { return k; }
     [[nodiscard]] double best_score() const noexcept {
         return kept.empty() ? -std::numeric_limits<double>::infinity() : kept.front().score;
     }
@@ -5227,11 +5577,10 @@ template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
 best_assignments_result<Algebra> best_assignments(const assignment_problem<Algebra>& problem,
                                                   const Scorer& scorer, std::size_t k,
                                                   const search_options& options = {}) {
-    detail::search_engine<Algebra> engine(problem);
     detail::best_k_mode<Algebra, Scorer> mode{&scorer, k, {}};
     null_search_visitor<Algebra> visitor;
     best_assignments_result<Algebra> result;
-    result.report = engine.run(mode, visitor, options);
+    result.report = detail::run_search(problem, mode, visitor, options);
     for (const auto& entry : mode.kept) {
         result.assignments.push_back(
             assignment_view<Algebra>(problem.pairs(), entry.relations, entry.score).to_result());
@@ -5241,6 +5590,77 @@ best_assignments_result<Algebra> best_assignments(const assignment_problem<Algeb
 
 } // namespace tempo
 // end file tempo/search/assignment_search.hpp
+
+namespace tempo {
+
+template <qualitative_algebra Algebra>
+class assignment_list {
+public:
+    using relation = typename Algebra::relation;
+
+    assignment_list() = default;
+    /// Ranks `scores.size()` assignments over `pairs`, the relations of the s-th stored at
+    /// relations[s * pairs.size() ...], as reported by `report`.
+    assignment_list(pair_index pairs, std::vector<relation> relations, std::vector<double> scores,
+                    search_report report)
+        : pairs_(std::move(pairs)), relations_(std::move(relations)), scores_(std::move(scores)),
+          report_(report) {
+        if (relations_.size() != scores_.size() * pairs_.size()) {
+            throw input_error("assignment_list: " + std::to_string(relations_.size()) +
+                              " relations do not make " + std::to_string(scores_.size()) +
+                              " assignments of " + std::to_string(pairs_.size()) + " pairs");
+        }
+        ranking_.resize(scores_.size());
+        std::iota(ranking_.begin(), ranking_.end(), std::size_t{0});
+        std::sort(ranking_.begin(), ranking_.end(), [&](std::size_t left, std::size_t right) {
+            return detail::ranks_before<relation>(scores_[left], relations_of(left),
+                                                   scores_[right], relations_of(right));
+        });
+    }
+
+    [[nodiscard]] std::size_t size() const noexcept { return ranking_.size(); }
+    [[nodiscard]] bool empty() const noexcept { return ranking_.empty(); }
+    /// The assignment of rank `rank` (0 is the best); valid while the list lives.
+    [[nodiscard]] assignment_view<Algebra> operator[](std::size_t rank) const noexcept {
+        const std::size_t stored = ranking_[rank];
+        return {pairs_, relations_of(stored), scores_[stored]};
+    }
+    /// What the enumeration did; the list is complete exactly when report().complete().
+    [[nodiscard]] const search_report& report() const noexcept { return report_; }
+
+private:
+    [[nodiscard]] std::span<const relation> relations_of(std::size_t stored) const noexcept {
+        return {relations_.data() + stored * pairs_.size(), pairs_.size()};
+    }
+
+    pair_index pairs_;
+    std::vector<relation> relations_;
+    std::vector<double> scores_;
+    std::vector<std::size_t> ranking_;
+    search_report report_;
+};
+
+/// Every complete assignment of `problem`, best first (ties by the smaller relation
+/// sequence in pair order, as every front end orders them). The enumeration uses
+/// options.propagation; backward checking is usually fastest for this.
+template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+assignment_list<Algebra> rank_all_assignments(const assignment_problem<Algebra>& problem,
+                                              const Scorer& scorer,
+                                              const search_options& options = {}) {
+    struct collector : null_search_visitor<Algebra> {
+        std::vector<typename Algebra::relation> relations;
+        std::vector<double> scores;
+        void solution(const assignment_view<Algebra>& view) {
+            relations.insert(relations.end(), view.relations().begin(), view.relations().end());
+            scores.push_back(view.score());
+        }
+    } found;
+    const search_report report = enumerate_assignments(problem, scorer, found, options);
+    return {problem.pairs(), std::move(found.relations), std::move(found.scores), report};
+}
+
+} // namespace tempo
+// end file tempo/search/assignment_list.hpp
 // begin file tempo/search/ranked_assignments.hpp
 // Ranked enumeration: complete assignments one at a time, in exact descending score order
 // (ties by the smaller relation sequence in pair order), computed lazily by best-first
@@ -5403,9 +5823,11 @@ private:
 
     void expand() {
         search_stop why{};
-        if (budget_.exhausted({0, report_.solutions, -std::numeric_limits<double>::infinity(),
-                               frontier_.size(), 0.0},
-                              why)) {
+        if (budget_.exhausted(why, [&] {
+                return search_progress{0, report_.solutions,
+                                       -std::numeric_limits<double>::infinity(),
+                                       frontier_.size(), 0.0};
+            })) {
             stop(why);
             return;
         }
