@@ -119,8 +119,8 @@ problem bimanual(std::size_t n) {
 
 /// Degrees like a relation assessment gives them: the relation of a random bimanual
 /// scenario (each hand's actions in sequence, the hands interleaved) scores high, and each
-/// other relation is confused with it, at a low degree, with probability 0.2.
-degrees assessment_like_degrees(std::size_t n, std::uint64_t seed) {
+/// other relation is confused with it, at a low degree, with probability `confusion`.
+degrees assessment_like_degrees(std::size_t n, double confusion, std::uint64_t seed) {
     std::mt19937_64 random(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::vector<tempo::interval> spans(n);
@@ -138,7 +138,7 @@ degrees assessment_like_degrees(std::size_t n, std::uint64_t seed) {
             const relation truth = tempo::allen::relation_of(spans[i], spans[j], 1e-9);
             table.set(i, j, truth, 0.5 + 0.5 * unit(random));
             for (const relation r : tempo::allen::all_relations) {
-                if (r != truth && unit(random) < 0.2) {
+                if (r != truth && unit(random) < confusion) {
                     table.set(i, j, r, 0.5 * unit(random));
                 }
             }
@@ -147,13 +147,14 @@ degrees assessment_like_degrees(std::size_t n, std::uint64_t seed) {
     return table;
 }
 
-/// Best 10 by branch and bound. Arguments: actions, bimanual restrictions (0/1), degrees
-/// (0 uniform random on every relation: the hard case; 1 like an assessment). Stops after
-/// 10 s; "complete" says whether the search finished.
+/// Best 10 by branch and bound. Arguments: actions, bimanual restrictions (0/1), degrees:
+/// 0 uniform random on every relation (the hard case), else like an assessment with that
+/// percentage of confusions. Stops after 10 s; "complete" says whether the search finished.
 void best_ten(benchmark::State& state) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const problem task = state.range(1) != 0 ? bimanual(n) : problem(n);
-    const degrees table = state.range(2) != 0 ? assessment_like_degrees(n, 5 + n) : random_degrees(n, 5 + n);
+    const double confusion = static_cast<double>(state.range(2)) / 100.0;
+    const degrees table = confusion > 0.0 ? assessment_like_degrees(n, confusion, 5 + n) : random_degrees(n, 5 + n);
     const tempo::paper_scorer<interval_algebra> scorer(table);
     tempo::search_options options;
     options.time_limit = std::chrono::duration<double>(10.0);
@@ -169,8 +170,8 @@ void best_ten(benchmark::State& state) {
     state.counters["complete"] = complete ? 1.0 : 0.0;
 }
 BENCHMARK(best_ten)
-    ->ArgNames({"actions", "bimanual", "assessed"})
-    ->ArgsProduct({{8, 10, 12, 16}, {0, 1}, {0, 1}})
+    ->ArgNames({"actions", "bimanual", "confusion"})
+    ->ArgsProduct({{8, 10, 12, 16}, {0, 1}, {0, 5, 20}})
     ->Unit(benchmark::kMillisecond);
 
 void ranked_first_ten(benchmark::State& state) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <random>
 #include <stop_token>
@@ -14,6 +15,7 @@
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/point_algebra.hpp"
+#include "tempo/allen/relation_of.hpp"
 #include "tempo/search/assignment_list.hpp"
 #include "tempo/search/assignment_search.hpp"
 #include "tempo/search/ranked_assignments.hpp"
@@ -403,4 +405,98 @@ TEST_CASE("bad pairs and degrees are reported") {
     degrees table(3);
     CHECK(tempo::testing::input_error_message([&] { table.set(0, 2, relation::meets, 1.5); }).find("= 1.5 is not in [0, 1]") !=
           std::string::npos);
+}
+
+namespace {
+
+/// A problem like a bimanual subtask of n actions: a random scenario (each hand's actions
+/// in sequence, the hands interleaved) whose relations are always allowed, same-hand pairs
+/// (same parity) only <, m, mi, >, a share `narrowed` of the other pairs narrowed to a
+/// random handful, the rest free. Degrees are either coarse (many ties) or like a relation assessment (the
+/// scenario's relation high, a few others confused low), the case the triangle bound is
+/// made for.
+problem bimanual_like_problem(std::mt19937_64& random, std::size_t n, double narrowed, bool coarse,
+                              degrees& table) {
+    const relation_set sequential{relation::before, relation::meets, relation::met_by, relation::after};
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<tempo::interval> spans(n);
+    double clock[2] = {0.0, 0.0};
+    for (std::size_t a = 0; a < n; ++a) {
+        double& hand = clock[a % 2];
+        hand += unit(random) < 0.5 ? 0.0 : std::round(unit(random) * 4.0);
+        const double length = 1.0 + std::round(unit(random) * 4.0);
+        spans[a] = {hand, hand + length};
+        hand += length;
+    }
+    problem result(n);
+    table = degrees(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const relation truth = tempo::allen::relation_of(spans[i], spans[j], 1e-9);
+            for (const relation r : tempo::allen::all_relations) {
+                if (coarse) {
+                    table.set(i, j, r, std::round(unit(random) * 2.0) / 2.0);
+                } else if (r == truth) {
+                    table.set(i, j, r, 0.5 + 0.5 * unit(random));
+                } else if (unit(random) < 0.25) {
+                    table.set(i, j, r, 0.5 * unit(random));
+                }
+            }
+            if (i % 2 == j % 2) {
+                result.restrict(i, j, sequential);
+            } else if (unit(random) < narrowed) {
+                relation_set few{truth};
+                for (const relation r : tempo::allen::all_relations) {
+                    if (unit(random) < 0.2) {
+                        few.insert(r);
+                    }
+                }
+                result.restrict(i, j, few);
+            }
+        }
+    }
+    return result;
+}
+
+} // namespace
+
+TEST_CASE("search: best k is the head of the full ranking on bimanual-like problems of 6 and 7 actions") {
+    std::mt19937_64 random(73);
+    tempo::search_options enumerate;
+    enumerate.propagation = tempo::propagation_level::backward_checking;
+    std::size_t compared = 0;
+    for (int trial = 0; trial < 24; ++trial) {
+        CAPTURE(trial);
+        const std::size_t n = 6 + static_cast<std::size_t>(trial % 2);
+        degrees table;
+        const problem task = bimanual_like_problem(random, n, 0.5, trial % 4 < 2, table);
+        const tempo::paper_scorer<interval_algebra> scorer(table);
+        const tempo::assignment_list<interval_algebra> all = tempo::rank_all_assignments(task, scorer, enumerate);
+        REQUIRE(all.report().complete());
+        for (const tempo::propagation_level level :
+             {tempo::propagation_level::forward_checking, tempo::propagation_level::path_consistency}) {
+            for (const std::size_t k : {std::size_t{1}, std::size_t{4}, std::size_t{25}}) {
+                CAPTURE(k);
+                const auto best = tempo::best_assignments(task, scorer, k, with(level));
+                CHECK(best.report.complete());
+                REQUIRE(best.assignments.size() == std::min(k, all.size()));
+                for (std::size_t at = 0; at < best.assignments.size(); ++at) {
+                    CHECK(best.assignments[at] == all[at].to_result());
+                }
+            }
+        }
+        compared += all.size() > 25 ? 1 : 0;
+    }
+    CHECK(compared > 12);
+}
+
+TEST_CASE("search: the triangle bound prunes most of a bimanual-like search") {
+    // With only the per-pair bound this search took 16498 nodes; the triangle bound, 134.
+    std::mt19937_64 random(79);
+    degrees table;
+    const problem task = bimanual_like_problem(random, 8, 0.0, false, table);
+    const tempo::paper_scorer<interval_algebra> scorer(table);
+    const auto best = tempo::best_assignments(task, scorer, 10);
+    CHECK(best.report.complete());
+    CHECK(best.report.nodes < 1000);
 }

@@ -1,9 +1,10 @@
 // The assignment search: every complete, contradiction-free assignment of one basic relation
 // to each pair of variables, found by depth-first search with bitset propagation (after the
 // paper's DPLL, Dreher et al. 2026, §IV). Three front ends share one engine: enumerate all
-// (with a visitor, or counting only), and the k best by branch and bound. The engine's
-// memory is one frame of pair domains per depth, so it grows with the number of pairs, never
-// with the number of solutions.
+// (with a visitor, or counting only), and the k best by branch and bound (bounded by the
+// triangle bound of triangle_bound.hpp). The engine's memory is one frame of pair domains
+// per depth, plus for best k one table of triangle values per depth: it grows with the
+// number of pairs and triangles, never with the number of solutions.
 #pragma once
 
 #include <algorithm>
@@ -26,6 +27,7 @@
 #include "tempo/search/pair_index.hpp"
 #include "tempo/search/search_concepts.hpp"
 #include "tempo/search/search_options.hpp"
+#include "tempo/search/triangle_bound.hpp"
 
 namespace tempo {
 
@@ -79,7 +81,6 @@ void narrow_triangle(const triangle& t, typename Algebra::relation choice,
         break;
     }
 }
-
 
 /// Ties between equal scores are broken by the lexicographically smaller relation sequence
 /// (in pair order), so every front end reports the same order.
@@ -150,8 +151,12 @@ public:
             ++report.conflicts;
             return finish(report, budget);
         }
+        if (!prepare_bound(mode)) {
+            ++report.conflicts;
+            return finish(report, budget);
+        }
         flat_depth_ = no_flat_subtree;
-        frames_[0] = {select<Mode>(mode, 0), 0, 0.0};
+        frames_[0] = make_frame(0, select<Mode>(mode, 0), 0.0);
         std::size_t depth = 0;
         while (true) {
             frame& current = frames_[depth];
@@ -173,7 +178,7 @@ public:
             current.next = position + 1;
             const relation choice =
                 by_index ? static_cast<relation>(position)
-                         : order_[current.pair * Algebra::relation_count + position];
+                         : current.order[position];
             const double score =
                 current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
 
@@ -219,7 +224,7 @@ public:
                 }
             }
             const std::size_t next_pair = select<Mode>(mode, child);
-            frames_[child] = {next_pair, 0, score};
+            frames_[child] = make_frame(child, next_pair, score);
             depth = child;
         }
         return finish(report, budget);
@@ -230,7 +235,25 @@ private:
         std::size_t pair = 0;
         std::size_t next = 0;
         double score = 0.0;
+        /// The order in which the pair's relations are tried when scoring.
+        std::array<relation, Algebra::relation_count> order{};
     };
+
+    /// A new frame for `pair` at `depth`: relations in descending contribution, or, where the
+    /// triangle bound has just measured each relation's loss (frames that re-diffused), least loss
+    /// first: the relation with the best bound is the likeliest to lead to a good
+    /// assignment, and finding good ones early raises the threshold early.
+    frame make_frame(std::size_t depth, std::size_t pair, double score) const {
+        frame made{pair, 0, score, {}};
+        const relation* order = &order_[pair * Algebra::relation_count];
+        std::copy_n(order, Algebra::relation_count, made.order.begin());
+        if (bound_.has_losses(depth)) {
+            std::stable_sort(made.order.begin(), made.order.end(), [&](relation left, relation right) {
+                return bound_.loss(pair, left) < bound_.loss(pair, right);
+            });
+        }
+        return made;
+    }
 
     // Frames are padded to whole 8-byte words and copied word by word: a frame is a few
     // dozen bytes, for which a library memcpy call costs more than the copy.
@@ -250,7 +273,7 @@ private:
     [[nodiscard]] std::size_t next_candidate(const frame& current, relation_set domain) const noexcept {
         std::size_t position = current.next;
         while (position < Algebra::relation_count &&
-               !domain.contains(order_[current.pair * Algebra::relation_count + position])) {
+               !domain.contains(current.order[position])) {
             ++position;
         }
         return position;
@@ -290,11 +313,39 @@ private:
         }
     }
 
+    /// Only best k has a threshold to prune with, so only it pays for the triangle bound.
+    /// False when the root frame already has a triangle without a consistent triple.
+    template <class Mode>
+    [[nodiscard]] bool prepare_bound(const Mode& mode) {
+        bound_ = triangle_bound<Algebra>{};
+        if constexpr (Mode::scored) {
+            if (mode.tie_limit() != 0) {
+                bound_.prepare(
+                    problem_->pairs(),
+                    [&](std::size_t pair, relation r) { return mode.contribution(pair, r); },
+                    pairs_ + 1);
+                return !bound_.active() ||
+                       bound_.evaluate(0, domains_.data(), mode.threshold()) !=
+                           triangle_bound<Algebra>::infeasible;
+            }
+        }
+        return true;
+    }
+
     /// Branch and bound at a frame: false when even the best completion stays below the
-    /// threshold. Otherwise every relation of an open pair that alone would sink the bound
-    /// below it is removed (cost-based filtering), which sharpens the next selection too.
+    /// threshold, by the triangle bound or by the per-pair one. Otherwise every relation of
+    /// an open pair that alone would sink the per-pair bound below it is removed (cost-based
+    /// filtering), which sharpens the next selection too. The triangle bound is kept up to
+    /// date at every frame, also before there is a threshold, because each frame's is
+    /// derived from its parent's.
     template <class Mode>
     [[nodiscard]] bool within_bound(std::size_t depth, double score, double threshold) {
+        if (bound_.active()) {
+            const double bound = bound_.evaluate(depth, &domains_[depth * stride_], threshold);
+            if (bound == triangle_bound<Algebra>::infeasible || bound < threshold) {
+                return false;
+            }
+        }
         if (threshold == -std::numeric_limits<double>::infinity()) {
             return true;
         }
@@ -538,6 +589,7 @@ private:
     static constexpr std::size_t no_flat_subtree = std::numeric_limits<std::size_t>::max();
     std::size_t flat_depth_ = no_flat_subtree;
     std::size_t flat_solutions_ = 0;
+    triangle_bound<Algebra> bound_;
 };
 
 struct counting_mode {

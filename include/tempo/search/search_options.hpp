@@ -97,7 +97,9 @@ struct search_report {
 
 namespace detail {
 
-/// Checks budgets cheaply: the clock and the stop token are read every 1024 nodes.
+/// Checks budgets cheaply: the clock and the stop token are read once per stride of nodes,
+/// and the stride adapts so that the checks come about once a millisecond whether a node
+/// costs nanoseconds (counting) or milliseconds (best k with the triangle bound).
 class search_budget {
 public:
     explicit search_budget(const search_options& options)
@@ -113,7 +115,7 @@ public:
             why = search_stop::node_limit;
             return true;
         }
-        if ((nodes_ & 1023U) != 0) {
+        if (--countdown_ != 0) {
             return false;
         }
         return check_slow(snapshot(), why);
@@ -132,6 +134,14 @@ private:
             return true;
         }
         const auto now = std::chrono::steady_clock::now();
+        const auto since_check = now - last_check_;
+        last_check_ = now;
+        if (since_check < std::chrono::microseconds(500) && stride_ < max_stride) {
+            stride_ *= 2;
+        } else if (since_check > std::chrono::milliseconds(2) && stride_ > 1) {
+            stride_ /= 2;
+        }
+        countdown_ = stride_;
         if (options_->time_limit.count() > 0.0 && now - start_ >= options_->time_limit) {
             why = search_stop::time_limit;
             return true;
@@ -148,6 +158,10 @@ private:
     const search_options* options_;
     std::chrono::steady_clock::time_point start_;
     std::chrono::steady_clock::time_point last_report_;
+    std::chrono::steady_clock::time_point last_check_ = start_;
+    static constexpr std::size_t max_stride = 4096;
+    std::size_t stride_ = 1;
+    std::size_t countdown_ = 1;
     std::size_t nodes_ = 0;
 };
 
