@@ -1,0 +1,291 @@
+// Seeded synthetic demonstrations of a synthetic_task: each picks a task mode by weight and
+// realises every relation of that mode exactly, with action lengths that follow their
+// distributions as closely as the relations allow. The same model, count, seed and options
+// always give the same demonstrations; no standard-library distribution is used, so they do
+// not depend on the standard library (only on the last bits of log and cos). This header
+// must never return a demonstration that breaks its mode's relations.
+//
+// How a demonstration is made. A mode's atomic network fixes the order of all 2n endpoints
+// (endpoint_order: equal endpoints share a rank, ranks are strictly ordered). The unknowns are
+// the m - 1 gaps between consecutive ranks; every gap is at least a margin (the slack
+// minimum), so ranks are strictly increasing, and endpoints of one rank are one number, so
+// equal endpoints are bit-identical: relation_of(a, b, tolerance) returns the mode's relation
+// for every tolerance below the margin, 0 included. Within that polyhedron the gaps are the
+// solution of a small strictly convex QP (the library's dual active-set solver):
+//     minimise  sum_i (length_i - L_i)^2 / s_i^2  +  kappa w sum_k (gap_k - G_k)^2
+//     subject to gap_k >= margin, length_i >= the minimum of action i's duration,
+// where length_i is the sum of the gaps action i spans, L_i a length drawn from the action's
+// truncated normal (s_i its deviation, at least 0.01 s), G_k a gap drawn from the slack
+// distribution, w the smallest length weight min_i 1 / s_i^2 and kappa = 1e-3. Gaps no action
+// spans (idle time) take their drawn value. Gaps inside actions are split by the kappa term,
+// which is there to make the QP strictly convex: it moves a length by at most about kappa
+// times its distance from the drawn gap, so an action whose length the relations leave free
+// keeps its drawn length up to that. Where relations tie lengths together (=, s, d, ...) or a
+// draw cannot be realised (a "during" action drawn longer than its container), the precision
+// weights 1 / s_i^2 decide which action yields. The demonstration is then shifted so that its
+// first event is at a drawn start offset.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tempo/core/error.hpp"
+#include "tempo/core/format.hpp"
+#include "tempo/qp/dual_active_set.hpp"
+#include "tempo/qp/problem.hpp"
+#include "tempo/synth/task_model.hpp"
+#include "tempo/task/demonstration.hpp"
+
+namespace tempo {
+
+struct generation_options {
+    /// When set, every time is a whole number of frames (k / frames_per_second), as in
+    /// recorded data. The margin between distinct event times is then raised to at least 2.5
+    /// frames, so the mode's relations still hold exactly, and also with a tolerance of one
+    /// frame; lengths may then differ from the QP's by up to one frame.
+    std::optional<double> frames_per_second;
+};
+
+/// Demonstrations with the index (into model.modes()) of the mode each one realises.
+struct labelled_demonstrations {
+    task_demonstrations demonstrations;
+    std::vector<std::size_t> modes;
+};
+
+namespace synth_detail {
+
+/// SplitMix64's finaliser: turns (seed, demonstration index) into independent engine seeds,
+/// so demonstration d is the same whatever the count.
+[[nodiscard]] constexpr std::uint64_t mix(std::uint64_t value) noexcept {
+    value += 0x9E3779B97F4A7C15ULL;
+    value = (value ^ (value >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    value = (value ^ (value >> 27)) * 0x94D049BB133111EBULL;
+    return value ^ (value >> 31);
+}
+
+/// Uniform on [0, 1) from the top 53 bits.
+[[nodiscard]] inline double uniform(std::mt19937_64& engine) {
+    return static_cast<double>(engine() >> 11) * 0x1.0p-53;
+}
+
+/// Box-Muller; the standard library's normal_distribution differs between implementations.
+[[nodiscard]] inline double standard_normal(std::mt19937_64& engine) {
+    const double radius = std::sqrt(-2.0 * std::log(1.0 - uniform(engine)));
+    const double angle = 2.0 * 3.14159265358979323846 * uniform(engine);
+    return radius * std::cos(angle);
+}
+
+/// Rejection keeps the shape of the normal above the minimum; the model guarantees
+/// minimum <= mean, so each draw is accepted with probability at least one half.
+[[nodiscard]] inline double sample(const truncated_normal& distribution,
+                                   std::mt19937_64& engine) {
+    for (;;) {
+        const double value =
+            distribution.mean + distribution.standard_deviation * standard_normal(engine);
+        if (value >= distribution.minimum) {
+            return value;
+        }
+    }
+}
+
+[[nodiscard]] inline std::size_t pick_mode(const synthetic_task& model, std::mt19937_64& engine) {
+    double total = 0.0;
+    for (const task_mode& mode : model.modes()) {
+        total += mode.weight;
+    }
+    double remaining = uniform(engine) * total;
+    for (std::size_t mode = 0; mode + 1 < model.modes().size(); ++mode) {
+        remaining -= model.modes()[mode].weight;
+        if (remaining < 0.0) {
+            return mode;
+        }
+    }
+    return model.modes().size() - 1;
+}
+
+/// Per mode: which gaps each action spans (row i, column k is 1 when action i covers the gap
+/// between ranks k and k + 1).
+[[nodiscard]] inline Eigen::MatrixXd span_matrix(const endpoint_order& order) {
+    const Eigen::Index actions = static_cast<Eigen::Index>(order.start_rank.size());
+    const Eigen::Index gaps = static_cast<Eigen::Index>(order.distinct_times) - 1;
+    Eigen::MatrixXd spans = Eigen::MatrixXd::Zero(actions, gaps);
+    for (Eigen::Index i = 0; i < actions; ++i) {
+        const std::size_t at = static_cast<std::size_t>(i);
+        for (std::size_t k = order.start_rank[at]; k < order.end_rank[at]; ++k) {
+            spans(i, static_cast<Eigen::Index>(k)) = 1.0;
+        }
+    }
+    return spans;
+}
+
+class demonstration_builder {
+public:
+    demonstration_builder(const synthetic_task& model, const generation_options& options)
+        : model_(model), frames_per_second_(options.frames_per_second) {
+        margin_ = model.timing().slack.minimum;
+        if (frames_per_second_) {
+            margin_ = std::max(margin_, 2.5 / *frames_per_second_);
+        }
+        for (std::size_t mode = 0; mode < model.modes().size(); ++mode) {
+            spans_.push_back(span_matrix(model.order(mode)));
+        }
+        double smallest_weight = std::numeric_limits<double>::infinity();
+        for (const synthetic_action& act : model.actions()) {
+            smallest_weight = std::min(smallest_weight, length_weight(act.duration));
+        }
+        gap_weight_ = kappa * smallest_weight;
+    }
+
+    /// Demonstration `index` of the sequence that `seed` starts, and the mode it realises.
+    [[nodiscard]] std::pair<demonstration, std::size_t> build(std::uint64_t seed,
+                                                              std::size_t index) {
+        std::mt19937_64 engine(mix(seed ^ mix(static_cast<std::uint64_t>(index))));
+        const std::size_t mode = pick_mode(model_, engine);
+        const std::vector<double> rank_times = sample_rank_times(mode, engine);
+        const endpoint_order& order = model_.order(mode);
+
+        demonstration demo;
+        demo.name = model_.name() + "/synthetic_" + std::to_string(index);
+        std::vector<std::size_t> by_start(model_.actions().size());
+        for (std::size_t i = 0; i < by_start.size(); ++i) {
+            by_start[i] = i;
+        }
+        std::sort(by_start.begin(), by_start.end(), [&](std::size_t a, std::size_t b) {
+            return order.start_rank[a] < order.start_rank[b];
+        });
+        for (const std::size_t i : by_start) {
+            const synthetic_action& act = model_.actions()[i];
+            demo.of(act.performer)
+                .push_back({act.what, {rank_times[order.start_rank[i]],
+                                       rank_times[order.end_rank[i]]}});
+        }
+        return {std::move(demo), mode};
+    }
+
+private:
+    static constexpr double kappa = 1e-3;
+    static constexpr double smallest_deviation = 0.01;
+
+    [[nodiscard]] static double length_weight(const truncated_normal& duration) {
+        const double deviation = std::max(duration.standard_deviation, smallest_deviation);
+        return 1.0 / (deviation * deviation);
+    }
+
+    [[nodiscard]] std::vector<double> sample_rank_times(std::size_t mode,
+                                                        std::mt19937_64& engine) {
+        const std::vector<synthetic_action>& actions = model_.actions();
+        const Eigen::MatrixXd& spans = spans_[mode];
+        const Eigen::Index action_count = spans.rows();
+        const Eigen::Index gap_count = spans.cols();
+
+        Eigen::VectorXd target_lengths(action_count);
+        Eigen::VectorXd length_weights(action_count);
+        for (Eigen::Index i = 0; i < action_count; ++i) {
+            const truncated_normal& duration = actions[static_cast<std::size_t>(i)].duration;
+            target_lengths(i) = sample(duration, engine);
+            length_weights(i) = length_weight(duration);
+        }
+        const truncated_normal& slack = model_.timing().slack;
+        Eigen::VectorXd target_gaps(gap_count);
+        for (Eigen::Index k = 0; k < gap_count; ++k) {
+            target_gaps(k) = sample(slack, engine);
+        }
+        const double start = sample(model_.timing().start_offset, engine);
+
+        qp_problem<double> problem;
+        problem.hessian = spans.transpose() * length_weights.asDiagonal() * spans;
+        problem.hessian.diagonal().array() += gap_weight_;
+        problem.gradient = -(spans.transpose() * length_weights.cwiseProduct(target_lengths) +
+                             gap_weight_ * target_gaps);
+        problem.inequality_matrix.resize(gap_count + action_count, gap_count);
+        problem.inequality_matrix.topRows(gap_count) =
+            -Eigen::MatrixXd::Identity(gap_count, gap_count);
+        problem.inequality_matrix.bottomRows(action_count) = -spans;
+        problem.inequality_rhs.resize(gap_count + action_count);
+        problem.inequality_rhs.head(gap_count).setConstant(-margin_);
+        for (Eigen::Index i = 0; i < action_count; ++i) {
+            problem.inequality_rhs(gap_count + i) =
+                -actions[static_cast<std::size_t>(i)].duration.minimum;
+        }
+        const qp_result<double> result = solver_.solve(problem);
+        if (!result.optimal()) {
+            throw error("generate_demonstrations: synthetic task \"" + model_.name() +
+                        "\", mode \"" + model_.modes()[mode].name + "\": the timing QP ended " +
+                        std::string(to_string(result.status)));
+        }
+
+        std::vector<double> times(static_cast<std::size_t>(gap_count) + 1);
+        times[0] = start;
+        for (Eigen::Index k = 0; k < gap_count; ++k) {
+            // The solver meets the margin up to its feasibility tolerance; exactness needs it
+            // met to the last bit.
+            const std::size_t at = static_cast<std::size_t>(k);
+            times[at + 1] = times[at] + std::max(result.x(k), margin_);
+        }
+        if (frames_per_second_) {
+            for (double& time : times) {
+                time = std::round(time * *frames_per_second_) / *frames_per_second_;
+            }
+        }
+        return times;
+    }
+
+    const synthetic_task& model_;
+    std::optional<double> frames_per_second_;
+    double margin_ = 0.0;
+    double gap_weight_ = 0.0;
+    std::vector<Eigen::MatrixXd> spans_;
+    dual_active_set_solver<double> solver_;
+};
+
+inline void check_generation(std::size_t count, const generation_options& options) {
+    if (count == 0) {
+        throw input_error("generate_demonstrations: count = 0; ask for at least one "
+                          "demonstration");
+    }
+    if (options.frames_per_second &&
+        !(std::isfinite(*options.frames_per_second) && *options.frames_per_second > 0.0)) {
+        throw input_error("generate_demonstrations: frames_per_second = " +
+                          format_number(*options.frames_per_second) +
+                          " must be positive and finite");
+    }
+}
+
+} // namespace synth_detail
+
+/// `count` demonstrations of `model` and the mode each realises. Demonstration d depends only
+/// on (model, seed, d, options), so a longer run extends a shorter one. Raises input_error for
+/// count 0 or a frame rate that is not positive and finite.
+[[nodiscard]] inline labelled_demonstrations generate_labelled_demonstrations(
+    const synthetic_task& model, std::size_t count, std::uint64_t seed,
+    const generation_options& options = {}) {
+    synth_detail::check_generation(count, options);
+    synth_detail::demonstration_builder builder(model, options);
+    labelled_demonstrations generated;
+    generated.demonstrations.name = model.name();
+    for (std::size_t index = 0; index < count; ++index) {
+        std::pair<demonstration, std::size_t> made = builder.build(seed, index);
+        generated.demonstrations.demonstrations.push_back(std::move(made.first));
+        generated.modes.push_back(made.second);
+    }
+    return generated;
+}
+
+/// generate_labelled_demonstrations without the modes.
+[[nodiscard]] inline task_demonstrations generate_demonstrations(
+    const synthetic_task& model, std::size_t count, std::uint64_t seed,
+    const generation_options& options = {}) {
+    return generate_labelled_demonstrations(model, count, seed, options).demonstrations;
+}
+
+} // namespace tempo
