@@ -66,6 +66,13 @@ add_library(tempo_warnings INTERFACE)
 target_compile_options(tempo_warnings INTERFACE
     $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra -Wpedantic -Werror>)
 
+# DESIGN.md §6: the KIT Bimanual Actions data sits beside the project root when present; the
+# tests, the benchmarks and the examples' default paths read it from there.
+cmake_path(SET tempo_bimacs_default NORMALIZE ${PROJECT_SOURCE_DIR}/../shared/data/bimacs)
+set(TEMPO_BIMACS_DIR ${tempo_bimacs_default} CACHE PATH "KIT Bimanual Actions data")
+add_library(tempo_bimacs_data INTERFACE)
+target_compile_definitions(tempo_bimacs_data INTERFACE TEMPO_BIMACS_DIR="${TEMPO_BIMACS_DIR}")
+
 if(TEMPO_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)

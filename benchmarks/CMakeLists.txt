@@ -11,5 +11,5 @@ foreach(source IN LISTS tempo_benchmark_sources)
     cmake_path(GET source STEM stem)
     add_executable(bench_${stem} ${source})
     target_link_libraries(bench_${stem} PRIVATE
-        tempo::tempo benchmark::benchmark benchmark::benchmark_main tempo_warnings)
+        tempo::tempo benchmark::benchmark benchmark::benchmark_main tempo_warnings tempo_bimacs_data)
 endforeach()

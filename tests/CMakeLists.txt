@@ -21,14 +21,9 @@ else()
     set(tempo_under_test tempo::tempo)
 endif()
 
-# DESIGN.md §6: the KIT Bimanual Actions data sits beside the project root when present.
-cmake_path(SET tempo_bimacs_default NORMALIZE ${PROJECT_SOURCE_DIR}/../shared/data/bimacs)
-set(TEMPO_BIMACS_DIR ${tempo_bimacs_default} CACHE PATH "KIT Bimanual Actions data for the tests")
-
 file(GLOB tempo_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit-*.cpp)
 add_executable(tempo_unit_tests main.cpp ${tempo_unit_sources})
-target_link_libraries(tempo_unit_tests PRIVATE ${tempo_under_test} doctest::doctest tempo_warnings)
-target_compile_definitions(tempo_unit_tests PRIVATE TEMPO_BIMACS_DIR="${TEMPO_BIMACS_DIR}")
+target_link_libraries(tempo_unit_tests PRIVATE ${tempo_under_test} doctest::doctest tempo_warnings tempo_bimacs_data)
 doctest_discover_tests(tempo_unit_tests TEST_PREFIX "unit/")
 
 if(TEMPO_UNIT_TESTS_ONLY)

@@ -42,3 +42,21 @@
 #include "tempo/search/scorers.hpp"
 #include "tempo/search/search_concepts.hpp"
 #include "tempo/search/search_options.hpp"
+#include "tempo/search/triangle_bound.hpp"
+
+#include "tempo/task/action_set.hpp"
+#include "tempo/task/demonstration.hpp"
+#include "tempo/task/pair_statistics.hpp"
+#include "tempo/task/relation_assessment.hpp"
+#include "tempo/task/subtasks.hpp"
+#include "tempo/task/task_model.hpp"
+#include "tempo/task/timing_models.hpp"
+
+#include "tempo/io/bimacs.hpp"
+#include "tempo/io/demonstration_json.hpp"
+#include "tempo/io/model_json.hpp"
+
+#include "tempo/synth/cereal_task.hpp"
+#include "tempo/synth/generator.hpp"
+#include "tempo/synth/random_task.hpp"
+#include "tempo/synth/task_model.hpp"

@@ -4486,9 +4486,10 @@ private:
 // The assignment search: every complete, contradiction-free assignment of one basic relation
 // to each pair of variables, found by depth-first search with bitset propagation (after the
 // paper's DPLL, Dreher et al. 2026, §IV). Three front ends share one engine: enumerate all
-// (with a visitor, or counting only), and the k best by branch and bound. The engine's
-// memory is one frame of pair domains per depth, so it grows with the number of pairs, never
-// with the number of solutions.
+// (with a visitor, or counting only), and the k best by branch and bound (bounded by the
+// triangle bound of triangle_bound.hpp). The engine's memory is one frame of pair domains
+// per depth, plus for best k one table of triangle values per depth: it grows with the
+// number of pairs and triangles, never with the number of solutions.
 
 #include <algorithm>
 #include <array>
@@ -4671,7 +4672,9 @@ struct search_report {
 
 namespace detail {
 
-/// Checks budgets cheaply: the clock and the stop token are read every 1024 nodes.
+/// Checks budgets cheaply: the clock and the stop token are read once per stride of nodes,
+/// and the stride adapts so that the checks come about once a millisecond whether a node
+/// costs nanoseconds (counting) or milliseconds (best k with the triangle bound).
 class search_budget {
 public:
     explicit search_budget(const search_options& options)
@@ -4687,7 +4690,7 @@ public:
             why = search_stop::node_limit;
             return true;
         }
-        if ((nodes_ & 1023U) != 0) {
+        if (--countdown_ != 0) {
             return false;
         }
         return check_slow(snapshot(), why);
@@ -4706,6 +4709,14 @@ private:
             return true;
         }
         const auto now = std::chrono::steady_clock::now();
+        const auto since_check = now - last_check_;
+        last_check_ = now;
+        if (since_check < std::chrono::microseconds(500) && stride_ < max_stride) {
+            stride_ *= 2;
+        } else if (since_check > std::chrono::milliseconds(2) && stride_ > 1) {
+            stride_ /= 2;
+        }
+        countdown_ = stride_;
         if (options_->time_limit.count() > 0.0 && now - start_ >= options_->time_limit) {
             why = search_stop::time_limit;
             return true;
@@ -4722,6 +4733,10 @@ private:
     const search_options* options_;
     std::chrono::steady_clock::time_point start_;
     std::chrono::steady_clock::time_point last_report_;
+    std::chrono::steady_clock::time_point last_check_ = start_;
+    static constexpr std::size_t max_stride = 4096;
+    std::size_t stride_ = 1;
+    std::size_t countdown_ = 1;
     std::size_t nodes_ = 0;
 };
 
@@ -4937,6 +4952,378 @@ private:
 
 } // namespace tempo::detail
 // end file tempo/search/backward_checking.hpp
+// begin file tempo/search/triangle_bound.hpp
+// The triangle bound of best-k branch and bound (see triangle_bound below): an upper bound
+// on the score of any completion of a partial assignment, from the best consistent choice in
+// every triangle of pairs under weights tuned by max-sum diffusion. It only bounds and
+// filters; it never decides or reports anything, and it must stay admissible for any
+// weights: the search's exactness depends on that.
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+
+namespace tempo::detail {
+
+/// An upper bound on the best score of any completion, much tighter than "each open pair
+/// its best relation": the pairs' contributions are spread over the triangles {i < j < k}
+/// as weights (each pair's weights over its triangles sum to its contribution, relation by
+/// relation), and the bound is the sum over all triangles of the best consistent
+/// (r_ij, r_jk, r_ik ∈ compose(r_ij, r_jk)) weight within the current domains. Any
+/// complete assignment is consistent in every triangle, so its score, which is the sum of
+/// its weights, is at most the bound, whatever the weights. The per-pair bound misses that
+/// relations that score well seldom compose (degrees from a relation assessment are like
+/// that: every pair has a few confusions, but they rarely fit one scenario).
+///
+/// The weights are chosen to make the bound small by max-sum diffusion, which moves weight
+/// between the triangles of a pair until they agree on each relation's best completion (a
+/// coordinate descent on the dual of the triangle LP relaxation; it never raises the
+/// bound). Each frame first recomputes, with its parent's weights, only the triangles of
+/// pairs whose domains changed; when that already prunes, it stops there. Otherwise it
+/// re-diffuses from its parent's weights for its own domains, recomputes every triangle,
+/// removes every relation whose best completion through all its triangles falls below
+/// the threshold, and records each relation's loss, which orders the next decision.
+/// Re-diffusing at every frame costs far more per node than the per-pair bound, but on
+/// assessment-like degrees it cuts the nodes by orders of magnitude. Memory is (pairs + 1)
+/// · triangles values plus one weight table per frame up to a cap; the bound switches
+/// itself off on very large problems (about 35 variables), which fall back on the per-pair
+/// bound.
+template <qualitative_algebra Algebra>
+class triangle_bound {
+public:
+    using relation = typename Algebra::relation;
+    using relation_set = typename Algebra::relation_set;
+    static constexpr double infeasible = -std::numeric_limits<double>::infinity();
+
+    /// Builds the triangles of `index` and their weights from `contribution(pair, r)`, for
+    /// `frames` frames (one per depth).
+    template <class Contribution>
+    void prepare(const pair_index& index, const Contribution& contribution, std::size_t frames) {
+        const std::size_t n = index.variables();
+        pairs_ = index.size();
+        const std::size_t count = n < 3 ? 0 : n * (n - 1) * (n - 2) / 6;
+        active_ = count > 0 && count * frames <= max_stored_values &&
+                  2 * count * sizeof(weight_table) / sizeof(double) <= max_stored_weights;
+        if (!active_) {
+            return;
+        }
+        triangles_.clear();
+        triangles_.reserve(count);
+        for (std::size_t k = 2; k < n; ++k) {
+            for (std::size_t j = 1; j < k; ++j) {
+                for (std::size_t i = 0; i < j; ++i) {
+                    triangles_.push_back({static_cast<std::uint32_t>(index(i, j)),
+                                          static_cast<std::uint32_t>(index(j, k)),
+                                          static_cast<std::uint32_t>(index(i, k))});
+                }
+            }
+        }
+        of_pair_.assign(pairs_, {});
+        for (std::size_t at = 0; at < count; ++at) {
+            for (std::uint8_t side = 0; side < 3; ++side) {
+                of_pair_[triangles_[at][side]].push_back({static_cast<std::uint32_t>(at), side});
+            }
+        }
+        deepest_table_ = std::min(frames - 1, max_stored_weights / (count * sizeof(weight_table) / sizeof(double)) - 1);
+        weights_.assign((deepest_table_ + 1) * count, {});
+        const double share = 1.0 / static_cast<double>(n - 2);
+        for (std::size_t at = 0; at < count; ++at) {
+            for (std::size_t side = 0; side < 3; ++side) {
+                for (const relation r : Algebra::basic_relations()) {
+                    weights_[at][side][index_of(r)] = contribution(triangles_[at][side], r) * share;
+                }
+            }
+        }
+        contributions_.assign(pairs_, {});
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            for (const relation r : Algebra::basic_relations()) {
+                contributions_[pair][index_of(r)] = contribution(pair, r);
+            }
+        }
+        values_.assign(frames * count, 0.0);
+        totals_.assign(frames, 0.0);
+        seen_.assign(frames * pairs_, relation_set{});
+        touched_.assign(count, 0);
+        stamp_ = 0;
+        drops_.assign(pairs_, {});
+
+    }
+
+    [[nodiscard]] bool active() const noexcept { return active_; }
+
+    /// True when the last evaluation was of frame `depth` and measured every relation's
+    /// loss: how much the bound would drop at most by fixing it (see evaluate_all).
+    [[nodiscard]] bool has_losses(std::size_t depth) const noexcept {
+        return active_ && losses_depth_ == depth;
+    }
+    [[nodiscard]] double loss(std::size_t pair, relation r) const noexcept {
+        return drops_[pair][index_of(r)];
+    }
+
+    /// The bound at frame `depth` (the parent frame depth - 1 must be evaluated already);
+    /// `infeasible` when some triangle has no consistent triple left. May remove relations
+    /// from `domains` that cannot reach `threshold`; these are not yet reflected in the
+    /// bound returned.
+    double evaluate(std::size_t depth, relation_set* domains, double threshold) {
+        losses_depth_ = no_losses;
+        const std::size_t count = triangles_.size();
+        if (depth == 0) {
+            diffuse(weights_.data(), domains, root_rounds);
+            return evaluate_all(0, domains, threshold);
+        }
+        // The parent's weights first: when they already prune, diffusing is not needed.
+        const double inherited = evaluate_changed(depth, domains);
+        if (inherited == infeasible || inherited < threshold || depth > deepest_table_) {
+            return inherited;
+        }
+        std::copy_n(&weights_[(depth - 1) * count], count, &weights_[depth * count]);
+        diffuse(&weights_[depth * count], domains, frame_rounds);
+        return evaluate_all(depth, domains, threshold);
+    }
+
+private:
+    using weight_row = std::array<double, Algebra::relation_count>;
+    using weight_table = std::array<weight_row, 3>;
+    /// The pairs (i, j), (j, k), (i, k) of i < j < k: r_ik must be in compose(r_ij, r_jk).
+    using triangle_pairs = std::array<std::uint32_t, 3>;
+    struct membership {
+        std::uint32_t triangle;
+        std::uint8_t side;
+    };
+
+    // Triangle values of 2^22 doubles (32 MiB) at most.
+    static constexpr std::size_t max_stored_values = std::size_t{1} << 22;
+    // Diffusion rounds: many at the root, where the weights start from an even split; a
+    // couple at every other frame, which starts from its parent's weights (measured: one
+    // round prunes less, four cost more than they save).
+    static constexpr int root_rounds = 30;
+    static constexpr int frame_rounds = 2;
+    // Weight tables of 2^21 doubles (16 MiB) at most: frames deeper than that many tables
+    // keep the deepest table's weights (by then most pairs are decided).
+    static constexpr std::size_t max_stored_weights = std::size_t{1} << 21;
+
+    [[nodiscard]] static std::size_t index_of(relation r) noexcept { return static_cast<std::size_t>(r); }
+
+    [[nodiscard]] const weight_table* weights_at(std::size_t depth) const noexcept {
+        return &weights_[std::min(depth, deepest_table_) * triangles_.size()];
+    }
+
+    /// Every triangle from scratch, with each relation's loss: how far below the triangle's
+    /// best its best triple through that relation is. A relation whose losses over its
+    /// triangles exceed the slack cannot be in a completion that reaches the threshold.
+    double evaluate_all(std::size_t depth, relation_set* domains, double threshold) {
+        const std::size_t count = triangles_.size();
+        const weight_table* weights = weights_at(depth);
+        double* values = &values_[depth * count];
+        for (weight_row& row : drops_) {
+            row.fill(0.0);
+        }
+        double total = 0.0;
+        weight_table marginals;
+        for (std::size_t at = 0; at < count; ++at) {
+            values[at] = max_marginals(triangles_[at], weights[at], domains, marginals);
+            if (values[at] == infeasible) {
+                return infeasible;
+            }
+            total += values[at];
+            for (std::size_t side = 0; side < 3; ++side) {
+                weight_row& drop = drops_[triangles_[at][side]];
+                for (const relation r : domains[triangles_[at][side]]) {
+                    drop[index_of(r)] += values[at] - marginals[side][index_of(r)];
+                }
+            }
+        }
+        std::copy_n(domains, pairs_, &seen_[depth * pairs_]);
+        totals_[depth] = total;
+        losses_depth_ = depth;
+        if (threshold == infeasible || total < threshold) {
+            return total;
+        }
+        const double slack = total - threshold;
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            relation_set& domain = domains[pair];
+            for (const relation r : domain) {
+                if (drops_[pair][index_of(r)] > slack) {
+                    domain.erase(r);
+                }
+            }
+            if (domain.empty()) {
+                return infeasible;
+            }
+        }
+        return total;
+    }
+
+    /// The triangles of every pair whose domain differs from the parent frame's, the rest
+    /// taken from the parent, with the parent's weights.
+    double evaluate_changed(std::size_t depth, const relation_set* domains) {
+        const std::size_t count = triangles_.size();
+        const weight_table* weights = weights_at(depth - 1);
+        double* values = &values_[depth * count];
+        std::copy_n(&values_[(depth - 1) * count], count, values);
+        const relation_set* before = &seen_[(depth - 1) * pairs_];
+        double total = totals_[depth - 1];
+        if (++stamp_ == 0) {
+            std::fill(touched_.begin(), touched_.end(), 0);
+            stamp_ = 1;
+        }
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            if (domains[pair] == before[pair]) {
+                continue;
+            }
+            for (const membership& m : of_pair_[pair]) {
+                if (touched_[m.triangle] == stamp_) {
+                    continue;
+                }
+                touched_[m.triangle] = stamp_;
+                const double updated = value(triangles_[m.triangle], weights[m.triangle], domains);
+                if (updated == infeasible) {
+                    return infeasible;
+                }
+                total += updated - values[m.triangle];
+                values[m.triangle] = updated;
+            }
+        }
+        std::copy_n(domains, pairs_, &seen_[depth * pairs_]);
+        totals_[depth] = total;
+        return total;
+    }
+
+    /// The best total weight of a consistent triple within `domains`; a choice is skipped
+    /// as soon as even the best weights on the remaining sides cannot beat the best so far.
+    [[nodiscard]] static double value(const triangle_pairs& t, const weight_table& weights,
+                                      const relation_set* domains) noexcept {
+        const relation_set second = domains[t[1]];
+        const relation_set third = domains[t[2]];
+        const double top_second = best_weight(weights[1], second);
+        const double top_third = best_weight(weights[2], third);
+        double best = infeasible;
+        for (const relation a : domains[t[0]]) {
+            const double with_a = weights[0][index_of(a)];
+            if (with_a + top_second + top_third <= best) {
+                continue;
+            }
+            for (const relation b : second) {
+                const double with_b = with_a + weights[1][index_of(b)];
+                if (with_b + top_third <= best) {
+                    continue;
+                }
+                const relation_set allowed = Algebra::compose(a, b) & third;
+                if (!allowed.empty()) {
+                    best = std::max(best, with_b + best_weight(weights[2], allowed));
+                }
+            }
+        }
+        return best;
+    }
+
+    [[nodiscard]] static double best_weight(const weight_row& weights, relation_set set) noexcept {
+        double best = infeasible;
+        for (const relation r : set) {
+            best = std::max(best, weights[index_of(r)]);
+        }
+        return best;
+    }
+
+    /// The triangle's value, and for each side and relation the best total weight of a
+    /// consistent triple with that relation on that side (infeasible when there is none).
+    static double max_marginals(const triangle_pairs& t, const weight_table& weights,
+                                const relation_set* domains, weight_table& marginals) noexcept {
+        for (weight_row& row : marginals) {
+            row.fill(infeasible);
+        }
+        double best = infeasible;
+        for (const relation a : domains[t[0]]) {
+            for (const relation b : domains[t[1]]) {
+                const double with_b = weights[0][index_of(a)] + weights[1][index_of(b)];
+                for (const relation c : Algebra::compose(a, b) & domains[t[2]]) {
+                    const double total = with_b + weights[2][index_of(c)];
+                    double& on_a = marginals[0][index_of(a)];
+                    double& on_b = marginals[1][index_of(b)];
+                    double& on_c = marginals[2][index_of(c)];
+                    on_a = std::max(on_a, total);
+                    on_b = std::max(on_b, total);
+                    on_c = std::max(on_c, total);
+                    best = std::max(best, total);
+                }
+            }
+        }
+        return best;
+    }
+
+    /// Max-sum diffusion: pair by pair, shift each relation's weight among the pair's
+    /// triangles so that their best completions through it become equal. A relation that
+    /// some triangle cannot complete keeps its weights (no completion uses it anyway).
+    /// Afterwards each pair's weights are re-summed to its contributions, so that rounding
+    /// in the shifts cannot accumulate and make the bound inadmissible.
+    void diffuse(weight_table* weights, const relation_set* domains, int rounds) {
+        for (int round = 0; round < rounds; ++round) {
+            for (std::size_t pair = 0; pair < pairs_; ++pair) {
+                const std::vector<membership>& through = of_pair_[pair];
+                marginals_.resize(through.size());
+                for (std::size_t at = 0; at < through.size(); ++at) {
+                    const std::uint32_t t = through[at].triangle;
+                    max_marginals(triangles_[t], weights[t], domains, marginals_[at]);
+                }
+                for (const relation r : domains[pair]) {
+                    double sum = 0.0;
+                    bool completes = true;
+                    for (std::size_t at = 0; at < through.size(); ++at) {
+                        const double m = marginals_[at][through[at].side][index_of(r)];
+                        completes = completes && m != infeasible;
+                        sum += m;
+                    }
+                    if (!completes) {
+                        continue;
+                    }
+                    const double mean = sum / static_cast<double>(through.size());
+                    for (std::size_t at = 0; at < through.size(); ++at) {
+                        weights[through[at].triangle][through[at].side][index_of(r)] +=
+                            mean - marginals_[at][through[at].side][index_of(r)];
+                    }
+                }
+            }
+        }
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            const std::vector<membership>& through = of_pair_[pair];
+            for (const relation r : Algebra::basic_relations()) {
+                double sum = 0.0;
+                for (const membership& m : through) {
+                    sum += weights[m.triangle][m.side][index_of(r)];
+                }
+                const membership& last = through.back();
+                weights[last.triangle][last.side][index_of(r)] +=
+                    contributions_[pair][index_of(r)] - sum;
+            }
+        }
+    }
+
+    bool active_ = false;
+    std::size_t pairs_ = 0;
+    std::size_t deepest_table_ = 0;
+    std::vector<triangle_pairs> triangles_;
+    std::vector<std::vector<membership>> of_pair_;
+    /// One table per triangle for each depth up to deepest_table_; deeper frames share the last.
+    std::vector<weight_table> weights_;
+    std::vector<weight_row> contributions_;
+    std::vector<double> values_;
+    std::vector<double> totals_;
+    std::vector<relation_set> seen_;
+    std::vector<std::uint32_t> touched_;
+    std::uint32_t stamp_ = 0;
+    std::vector<weight_row> drops_;
+    static constexpr std::size_t no_losses = std::numeric_limits<std::size_t>::max();
+    std::size_t losses_depth_ = no_losses;
+    std::vector<weight_table> marginals_;
+
+};
+
+} // namespace tempo::detail
+// end file tempo/search/triangle_bound.hpp
 
 namespace tempo {
 
@@ -4990,7 +5377,6 @@ void narrow_triangle(const triangle& t, typename Algebra::relation choice,
         break;
     }
 }
-
 
 /// Ties between equal scores are broken by the lexicographically smaller relation sequence
 /// (in pair order), so every front end reports the same order.
@@ -5061,8 +5447,12 @@ public:
             ++report.conflicts;
             return finish(report, budget);
         }
+        if (!prepare_bound(mode)) {
+            ++report.conflicts;
+            return finish(report, budget);
+        }
         flat_depth_ = no_flat_subtree;
-        frames_[0] = {select<Mode>(mode, 0), 0, 0.0};
+        frames_[0] = make_frame(0, select<Mode>(mode, 0), 0.0);
         std::size_t depth = 0;
         while (true) {
             frame& current = frames_[depth];
@@ -5084,7 +5474,7 @@ public:
             current.next = position + 1;
             const relation choice =
                 by_index ? static_cast<relation>(position)
-                         : order_[current.pair * Algebra::relation_count + position];
+                         : current.order[position];
             const double score =
                 current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
 
@@ -5130,7 +5520,7 @@ public:
                 }
             }
             const std::size_t next_pair = select<Mode>(mode, child);
-            frames_[child] = {next_pair, 0, score};
+            frames_[child] = make_frame(child, next_pair, score);
             depth = child;
         }
         return finish(report, budget);
@@ -5141,7 +5531,25 @@ private:
         std::size_t pair = 0;
         std::size_t next = 0;
         double score = 0.0;
+        /// The order in which the pair's relations are tried when scoring.
+        std::array<relation, Algebra::relation_count> order{};
     };
+
+    /// A new frame for `pair` at `depth`: relations in descending contribution, or, where the
+    /// triangle bound has just measured each relation's loss (frames that re-diffused), least loss
+    /// first: the relation with the best bound is the likeliest to lead to a good
+    /// assignment, and finding good ones early raises the threshold early.
+    frame make_frame(std::size_t depth, std::size_t pair, double score) const {
+        frame made{pair, 0, score, {}};
+        const relation* order = &order_[pair * Algebra::relation_count];
+        std::copy_n(order, Algebra::relation_count, made.order.begin());
+        if (bound_.has_losses(depth)) {
+            std::stable_sort(made.order.begin(), made.order.end(), [&](relation left, relation right) {
+                return bound_.loss(pair, left) < bound_.loss(pair, right);
+            });
+        }
+        return made;
+    }
 
     // Frames are padded to whole 8-byte words and copied word by word: a frame is a few
     // dozen bytes, for which a library memcpy call costs more than the copy.
@@ -5161,7 +5569,7 @@ private:
     [[nodiscard]] std::size_t next_candidate(const frame& current, relation_set domain) const noexcept {
         std::size_t position = current.next;
         while (position < Algebra::relation_count &&
-               !domain.contains(order_[current.pair * Algebra::relation_count + position])) {
+               !domain.contains(current.order[position])) {
             ++position;
         }
         return position;
@@ -5201,11 +5609,39 @@ private:
         }
     }
 
+    /// Only best k has a threshold to prune with, so only it pays for the triangle bound.
+    /// False when the root frame already has a triangle without a consistent triple.
+    template <class Mode>
+    [[nodiscard]] bool prepare_bound(const Mode& mode) {
+        bound_ = triangle_bound<Algebra>{};
+        if constexpr (Mode::scored) {
+            if (mode.tie_limit() != 0) {
+                bound_.prepare(
+                    problem_->pairs(),
+                    [&](std::size_t pair, relation r) { return mode.contribution(pair, r); },
+                    pairs_ + 1);
+                return !bound_.active() ||
+                       bound_.evaluate(0, domains_.data(), mode.threshold()) !=
+                           triangle_bound<Algebra>::infeasible;
+            }
+        }
+        return true;
+    }
+
     /// Branch and bound at a frame: false when even the best completion stays below the
-    /// threshold. Otherwise every relation of an open pair that alone would sink the bound
-    /// below it is removed (cost-based filtering), which sharpens the next selection too.
+    /// threshold, by the triangle bound or by the per-pair one. Otherwise every relation of
+    /// an open pair that alone would sink the per-pair bound below it is removed (cost-based
+    /// filtering), which sharpens the next selection too. The triangle bound is kept up to
+    /// date at every frame, also before there is a threshold, because each frame's is
+    /// derived from its parent's.
     template <class Mode>
     [[nodiscard]] bool within_bound(std::size_t depth, double score, double threshold) {
+        if (bound_.active()) {
+            const double bound = bound_.evaluate(depth, &domains_[depth * stride_], threshold);
+            if (bound == triangle_bound<Algebra>::infeasible || bound < threshold) {
+                return false;
+            }
+        }
         if (threshold == -std::numeric_limits<double>::infinity()) {
             return true;
         }
@@ -5449,6 +5885,7 @@ private:
     static constexpr std::size_t no_flat_subtree = std::numeric_limits<std::size_t>::max();
     std::size_t flat_depth_ = no_flat_subtree;
     std::size_t flat_solutions_ = 0;
+    triangle_bound<Algebra> bound_;
 };
 
 struct counting_mode {
@@ -6059,6 +6496,4440 @@ private:
 
 } // namespace tempo
 // end file tempo/search/scorers.hpp
+
+// begin file tempo/task/action_set.hpp
+// Action identity across demonstrations (DESIGN.md §3): which action of one demonstration is
+// "the same" action as which action of another. The identity is a policy (a key from hand,
+// action and occurrence); action_set applies it to a task, keeps the actions that enough
+// demonstrations contain, reports the ones it leaves out, and records when each kept action
+// happened in each demonstration. It must never drop an action without reporting it, nor
+// depend on anything but the demonstrations' order and content (no hashing, no addresses).
+
+#include <algorithm>
+#include <cmath>
+#include <compare>
+#include <concepts>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+// begin file tempo/task/demonstration.hpp
+// The data a task is learned from: actions (verb, object), the hands that perform them, and
+// demonstrations, each two sequences of timed actions (left and right hand). Values are
+// plain; validate() checks a demonstration and raises input_error naming the demonstration,
+// the hand, the action index and the values. Nothing here may read files or guess repairs.
+
+#include <compare>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+
+namespace tempo {
+
+enum class hand : std::uint8_t { left, right };
+
+inline constexpr hand both_hands[] = {hand::left, hand::right};
+
+[[nodiscard]] constexpr std::string_view to_string(hand h) noexcept {
+    return h == hand::left ? "left" : "right";
+}
+
+/// "left" or "right"; anything else raises input_error naming `where` and the text.
+[[nodiscard]] inline hand parse_hand(std::string_view text, std::string_view where = "hand") {
+    if (text == "left") {
+        return hand::left;
+    }
+    if (text == "right") {
+        return hand::right;
+    }
+    throw input_error(std::string(where) + ": unknown hand \"" + std::string(text) +
+                      "\" (expected \"left\" or \"right\")");
+}
+
+/// What is done, to what: ("cut", "banana"). An empty object means none is named.
+struct action {
+    std::string verb;
+    std::string object;
+
+    [[nodiscard]] std::string label() const {
+        return object.empty() ? verb : verb + " " + object;
+    }
+    friend auto operator<=>(const action&, const action&) = default;
+};
+
+struct timed_action {
+    action what;
+    interval time;
+
+    friend bool operator==(const timed_action&, const timed_action&) = default;
+};
+
+/// One recording of the task: what each hand did, in time order, in seconds.
+struct demonstration {
+    std::string name; ///< where it came from, e.g. a file or "subject_1/task_5/take_0"
+    std::vector<timed_action> left;
+    std::vector<timed_action> right;
+
+    [[nodiscard]] const std::vector<timed_action>& of(hand h) const noexcept {
+        return h == hand::left ? left : right;
+    }
+    [[nodiscard]] std::vector<timed_action>& of(hand h) noexcept {
+        return h == hand::left ? left : right;
+    }
+    [[nodiscard]] std::size_t size() const noexcept { return left.size() + right.size(); }
+
+    friend bool operator==(const demonstration&, const demonstration&) = default;
+};
+
+/// A named set of demonstrations of one task.
+struct task_demonstrations {
+    std::string name;
+    std::vector<demonstration> demonstrations;
+};
+
+namespace detail {
+
+inline std::string action_location(const demonstration& demo, hand h, std::size_t index) {
+    return "demonstration \"" + demo.name + "\", " + std::string(to_string(h)) +
+           " hand, action " + std::to_string(index);
+}
+
+} // namespace detail
+
+/// Throws input_error unless every action has a verb and a valid interval and the actions of
+/// each hand are in time order without overlapping (end of one ≤ start of the next).
+inline void validate(const demonstration& demo) {
+    for (const hand h : both_hands) {
+        const std::vector<timed_action>& actions = demo.of(h);
+        for (std::size_t index = 0; index < actions.size(); ++index) {
+            const std::string where = detail::action_location(demo, h, index);
+            if (actions[index].what.verb.empty()) {
+                throw input_error(where + ": the verb is empty");
+            }
+            check_interval(actions[index].time, where + " (" + actions[index].what.label() + ")");
+            if (index > 0 && actions[index].time.start < actions[index - 1].time.end) {
+                throw input_error(where + " (" + actions[index].what.label() + ") starts at " +
+                                  format_number(actions[index].time.start) +
+                                  " before the previous action of the same hand ends at " +
+                                  format_number(actions[index - 1].time.end));
+            }
+        }
+    }
+}
+
+/// validate() for each demonstration; an empty set is an error too (nothing to learn from).
+inline void validate(const task_demonstrations& task) {
+    if (task.demonstrations.empty()) {
+        throw input_error("task \"" + task.name + "\" has no demonstrations");
+    }
+    for (const demonstration& demo : task.demonstrations) {
+        validate(demo);
+    }
+}
+
+} // namespace tempo
+// end file tempo/task/demonstration.hpp
+
+namespace tempo {
+
+/// The key an identity policy gives an action.
+template <class Identity>
+using action_key_t = std::remove_cvref_t<
+    std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
+
+/// An identity policy: `identity(performer, what, occurrence)` is the key under which an
+/// action is matched across demonstrations. Keys are ordered (they index a std::map), so the
+/// result never depends on hashing. The occurrence passed is counted by action_set: the number
+/// of earlier actions of the same demonstration whose key at occurrence 0 equals this action's
+/// key at occurrence 0, so a policy that ignores the hand counts occurrences across both hands.
+template <class Identity>
+concept action_identity =
+    std::copy_constructible<Identity> &&
+    std::invocable<const Identity&, hand, const action&, std::size_t> &&
+    std::totally_ordered<action_key_t<Identity>> && std::copyable<action_key_t<Identity>>;
+
+/// (hand, verb, object, occurrence): the default identity of DESIGN.md §3.
+struct hand_action_key {
+    hand performer = hand::left;
+    std::string verb;
+    std::string object;
+    std::size_t occurrence = 0;
+
+    friend auto operator<=>(const hand_action_key&, const hand_action_key&) = default;
+};
+
+/// The default policy: the same verb on the same object by the same hand, counted per hand.
+struct per_hand_identity {
+    [[nodiscard]] hand_action_key operator()(hand performer, const action& what,
+                                             std::size_t occurrence) const {
+        return {performer, what.verb, what.object, occurrence};
+    }
+};
+
+/// (verb, object, occurrence): an action either hand may perform.
+struct action_key {
+    std::string verb;
+    std::string object;
+    std::size_t occurrence = 0;
+
+    friend auto operator<=>(const action_key&, const action_key&) = default;
+};
+
+/// Ignores the hand: "the second cut of the banana" is one action whichever hand does it, and
+/// occurrences count over both hands in time order.
+struct either_hand_identity {
+    [[nodiscard]] action_key operator()(hand, const action& what, std::size_t occurrence) const {
+        return {what.verb, what.object, occurrence};
+    }
+};
+
+/// Where one kept action is in one demonstration.
+struct action_occurrence {
+    hand performer = hand::left;
+    /// Its index in the performer's sequence of that demonstration.
+    std::size_t position = 0;
+    interval time;
+};
+
+/// For each demonstration and each kept action, the action's occurrence, if the demonstration
+/// contains it. Dense (demonstrations × actions): a task has tens of each, and every pair
+/// statistic scans columns of it.
+class occurrence_table {
+public:
+    occurrence_table() = default;
+    occurrence_table(std::size_t demonstrations, std::size_t actions)
+        : demonstrations_(demonstrations), actions_(actions), cells_(demonstrations * actions) {}
+
+    [[nodiscard]] std::size_t demonstrations() const noexcept { return demonstrations_; }
+    [[nodiscard]] std::size_t actions() const noexcept { return actions_; }
+
+    /// Unchecked: demonstration < demonstrations(), action < actions().
+    [[nodiscard]] const std::optional<action_occurrence>& operator()(
+        std::size_t demonstration, std::size_t action) const noexcept {
+        return cells_[demonstration * actions_ + action];
+    }
+
+    /// Like operator(), but raises input_error for indices out of range.
+    [[nodiscard]] const std::optional<action_occurrence>& at(std::size_t demonstration,
+                                                             std::size_t action) const {
+        if (demonstration >= demonstrations_ || action >= actions_) {
+            throw input_error("occurrence_table: (demonstration " +
+                              std::to_string(demonstration) + ", action " +
+                              std::to_string(action) + ") is out of range (" +
+                              std::to_string(demonstrations_) + " demonstrations, " +
+                              std::to_string(actions_) + " actions)");
+        }
+        return (*this)(demonstration, action);
+    }
+
+    /// Records where `action` is in `demonstration` (unchecked, as operator()).
+    void set(std::size_t demonstration, std::size_t action, const action_occurrence& where) {
+        cells_[demonstration * actions_ + action] = where;
+    }
+
+private:
+    std::size_t demonstrations_ = 0;
+    std::size_t actions_ = 0;
+    std::vector<std::optional<action_occurrence>> cells_;
+};
+
+/// One identified action: its key and how it first appeared.
+template <class Key>
+struct identified_action {
+    Key key;
+    /// The hand, action and occurrence of its first appearance; under a policy that ignores
+    /// the hand (or the object) later appearances may differ.
+    hand performer = hand::left;
+    action what;
+    std::size_t occurrence = 0;
+    /// How many demonstrations contain it.
+    std::size_t demonstrations = 0;
+    /// True when every appearance is performed by `performer`.
+    bool one_hand = true;
+
+    /// "left: grasp bowl", with " #2" for the third occurrence (occurrences count from 0).
+    [[nodiscard]] std::string label() const {
+        std::string text = std::string(to_string(performer)) + ": " + what.label();
+        if (occurrence > 0) {
+            text += " #" + std::to_string(occurrence);
+        }
+        return text;
+    }
+};
+
+inline constexpr double default_kept_share = 0.5;
+
+namespace detail {
+
+inline void check_kept_share(double share, const std::string& name) {
+    if (!(share > 0.0 && share <= 1.0)) {
+        throw input_error(name + " = " + format_number(share) +
+                          " is invalid: it must be in (0, 1] (the share of demonstrations an "
+                          "action must appear in to be kept)");
+    }
+}
+
+/// The actions of a demonstration in time order across both hands: by start, then left hand
+/// first, then by position (within one hand starts strictly increase, so this is each hand's
+/// own order).
+struct timed_position {
+    double start;
+    hand performer;
+    std::size_t position;
+};
+
+inline std::vector<timed_position> time_order(const demonstration& demo) {
+    std::vector<timed_position> order;
+    order.reserve(demo.size());
+    for (const hand performer : both_hands) {
+        const std::vector<timed_action>& actions = demo.of(performer);
+        for (std::size_t position = 0; position < actions.size(); ++position) {
+            order.push_back({actions[position].time.start, performer, position});
+        }
+    }
+    std::stable_sort(order.begin(), order.end(), [](const timed_position& x,
+                                                    const timed_position& y) {
+        return x.start < y.start || (x.start == y.start && x.performer < y.performer);
+    });
+    return order;
+}
+
+} // namespace detail
+
+/// The actions of a task identified across its demonstrations by `Identity`, with the index
+/// order every later stage uses: by first appearance (the first demonstration that contains
+/// the action, then its start time, then left hand first). The order therefore follows the
+/// task as demonstrated, and does not change when a policy renames keys.
+///
+/// An action is kept when at least kept_share of the demonstrations contain it (compared with
+/// a relative slack of 1e-9 so that a share of 0.1 of 30 demonstrations means 3); the others
+/// are listed in left_out(), in the same order, with their counts.
+template <action_identity Identity = per_hand_identity>
+class action_set {
+public:
+    using key_type = action_key_t<Identity>;
+    using entry = identified_action<key_type>;
+
+    action_set() = default;
+
+    /// Validates the task (tempo::validate) and kept_share ∈ (0, 1]; raises input_error when
+    /// the policy gives two actions of one demonstration the same key (a policy must keep the
+    /// occurrence in its key), naming the demonstration and both actions.
+    explicit action_set(const task_demonstrations& task, double kept_share = default_kept_share,
+                        Identity identity = {})
+        : kept_share_(kept_share) {
+        detail::check_kept_share(kept_share, "action_set: kept_share");
+        validate(task);
+        demonstrations_ = task.demonstrations.size();
+        required_ = required_count(kept_share, demonstrations_);
+        identify(task, identity);
+    }
+
+    [[nodiscard]] std::size_t size() const noexcept { return kept_.size(); }
+    [[nodiscard]] const std::vector<entry>& actions() const noexcept { return kept_; }
+    /// Raises input_error for an index out of range.
+    [[nodiscard]] const entry& operator[](std::size_t index) const {
+        if (index >= kept_.size()) {
+            throw input_error("action_set: action " + std::to_string(index) +
+                              " is out of range (" + std::to_string(kept_.size()) +
+                              " kept actions)");
+        }
+        return kept_[index];
+    }
+
+    /// The actions seen in fewer than required_demonstrations() demonstrations.
+    [[nodiscard]] const std::vector<entry>& left_out() const noexcept { return left_out_; }
+
+    /// The index of the kept action with this key, if any.
+    [[nodiscard]] std::optional<std::size_t> find(const key_type& key) const {
+        const auto found = kept_index_.find(key);
+        if (found == kept_index_.end()) {
+            return std::nullopt;
+        }
+        return found->second;
+    }
+
+    [[nodiscard]] const occurrence_table& occurrences() const noexcept { return occurrences_; }
+    [[nodiscard]] std::size_t demonstrations() const noexcept { return demonstrations_; }
+    [[nodiscard]] double kept_share() const noexcept { return kept_share_; }
+    /// The least number of demonstrations a kept action appears in.
+    [[nodiscard]] std::size_t required_demonstrations() const noexcept { return required_; }
+
+private:
+    static std::size_t required_count(double share, std::size_t demonstrations) {
+        const double needed = share * double(demonstrations) * (1.0 - 1e-9);
+        return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(needed)));
+    }
+
+    struct appearance {
+        std::size_t demonstration;
+        hand performer;
+        std::size_t position;
+    };
+
+    void identify(const task_demonstrations& task, const Identity& identity) {
+        // Every identified action in first-appearance order, with all its appearances.
+        std::vector<entry> found;
+        std::vector<std::vector<appearance>> appearances;
+        std::map<key_type, std::size_t> index_of;
+        for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
+            const demonstration& demo = task.demonstrations[d];
+            std::map<key_type, std::size_t> seen_count;
+            std::map<key_type, std::pair<hand, std::size_t>> seen_here;
+            for (const detail::timed_position& at : detail::time_order(demo)) {
+                const action& what = demo.of(at.performer)[at.position].what;
+                std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
+                key_type key = identity(at.performer, what, occurrence);
+                const auto [earlier, fresh] = seen_here.try_emplace(key, at.performer, at.position);
+                if (!fresh) {
+                    throw input_error(
+                        detail::action_location(demo, at.performer, at.position) + " (" +
+                        what.label() + ") has the same identity key as " +
+                        std::string(to_string(earlier->second.first)) + " hand, action " +
+                        std::to_string(earlier->second.second) +
+                        ": the identity policy must distinguish occurrences");
+                }
+                const auto [slot, added] = index_of.try_emplace(std::move(key), found.size());
+                if (added) {
+                    found.push_back({slot->first, at.performer, what, occurrence, 0, true});
+                    appearances.emplace_back();
+                }
+                entry& identified = found[slot->second];
+                ++identified.demonstrations;
+                identified.one_hand = identified.one_hand && identified.performer == at.performer;
+                appearances[slot->second].push_back({d, at.performer, at.position});
+                ++occurrence;
+            }
+        }
+        std::vector<std::size_t> kept_from;
+        for (std::size_t index = 0; index < found.size(); ++index) {
+            if (found[index].demonstrations >= required_) {
+                kept_index_.emplace(found[index].key, kept_.size());
+                kept_from.push_back(index);
+                kept_.push_back(std::move(found[index]));
+            } else {
+                left_out_.push_back(std::move(found[index]));
+            }
+        }
+        occurrences_ = occurrence_table(demonstrations_, kept_.size());
+        for (std::size_t kept = 0; kept < kept_from.size(); ++kept) {
+            for (const appearance& seen : appearances[kept_from[kept]]) {
+                const demonstration& demo = task.demonstrations[seen.demonstration];
+                occurrences_.set(seen.demonstration, kept,
+                                 {seen.performer, seen.position,
+                                  demo.of(seen.performer)[seen.position].time});
+            }
+        }
+    }
+
+    std::vector<entry> kept_;
+    std::vector<entry> left_out_;
+    std::map<key_type, std::size_t> kept_index_;
+    occurrence_table occurrences_;
+    std::size_t demonstrations_ = 0;
+    std::size_t required_ = 1;
+    double kept_share_ = default_kept_share;
+};
+
+} // namespace tempo
+// end file tempo/task/action_set.hpp
+// begin file tempo/task/pair_statistics.hpp
+// What the demonstrations say about each pair of kept actions (DESIGN.md §1, §4): for every
+// demonstration containing both, the four keypoint differences, the timing τ³ and the crisp
+// Allen relation at tolerance ε. Both relation assessments and the timing models are
+// computed from this alone. Pairs never observed together are listed, never given made-up
+// samples; nothing here fits a model or draws a random number.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+/// One frame at 30 fps, the frame rate of the KIT Bimanual Actions recordings: endpoints this
+/// close are one endpoint measured twice.
+inline constexpr double default_tolerance = 1.0 / 30.0;
+
+/// The four keypoint differences of a to b, in the order of allen::sign_pattern:
+/// (a⁻ − b⁻, a⁻ − b⁺, a⁺ − b⁻, a⁺ − b⁺).
+inline constexpr std::size_t keypoint_count = 4;
+[[nodiscard]] constexpr std::array<double, keypoint_count> keypoint_differences(
+    const interval& a, const interval& b) noexcept {
+    return {a.start - b.start, a.start - b.end, a.end - b.start, a.end - b.end};
+}
+
+/// The samples of one pair of kept actions (first < second, "a" and "b"), one per
+/// demonstration that contains both, in demonstration order: column n of every matrix and
+/// entry n of every vector belong to demonstrations[n].
+struct observed_pair {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    std::vector<std::size_t> demonstrations;
+    /// differences[k](n): keypoint difference k (see keypoint_differences) in demonstration n.
+    std::array<Eigen::RowVectorXd, keypoint_count> differences;
+    /// τ³ of (a, b), one column per demonstration.
+    Eigen::Matrix3Xd timings;
+    /// relation_of(a, b, tolerance) in each demonstration.
+    std::vector<allen::relation> relations;
+    /// In how many of them both actions are performed by the same hand.
+    std::size_t same_hand = 0;
+
+    [[nodiscard]] std::size_t size() const noexcept { return demonstrations.size(); }
+};
+
+namespace detail {
+
+inline void check_tolerance(double tolerance, const std::string& name) {
+    if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {
+        throw input_error(name + " = " + format_number(tolerance) +
+                          " is invalid: it must be finite and non-negative (seconds within "
+                          "which two endpoints count as equal)");
+    }
+}
+
+/// The splitmix64 finaliser of seed + stream and index: every fit gets its own well-mixed
+/// seed that depends on what is fitted, not on the order in which fits are run.
+[[nodiscard]] constexpr std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream,
+                                                   std::uint64_t index) noexcept {
+    std::uint64_t mixed = seed + stream * 0xD1B54A32D192ED03ULL +
+                          (index + 1) * 0x9E3779B97F4A7C15ULL;
+    mixed = (mixed ^ (mixed >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    mixed = (mixed ^ (mixed >> 27)) * 0x94D049BB133111EBULL;
+    return mixed ^ (mixed >> 31);
+}
+
+} // namespace detail
+
+/// The samples of every pair of kept actions observed together in at least one
+/// demonstration, in pair_index order, and the list of pairs that never were.
+class pair_statistics {
+public:
+    pair_statistics() = default;
+
+    /// Raises input_error for a tolerance that is negative or not finite.
+    explicit pair_statistics(const occurrence_table& occurrences,
+                             double tolerance = default_tolerance)
+        : pairs_(occurrences.actions()), position_(pairs_.size(), unobserved_position),
+          tolerance_(tolerance) {
+        detail::check_tolerance(tolerance, "pair_statistics: tolerance");
+        collect(occurrences);
+    }
+
+    [[nodiscard]] std::size_t actions() const noexcept { return pairs_.variables(); }
+    /// All pairs of kept actions, observed or not.
+    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
+    [[nodiscard]] double tolerance() const noexcept { return tolerance_; }
+
+    /// The observed pairs, in increasing pair_index order.
+    [[nodiscard]] const std::vector<observed_pair>& observed() const noexcept {
+        return observed_;
+    }
+    /// The pairs (first < second) no demonstration contains both actions of.
+    [[nodiscard]] const std::vector<std::pair<std::size_t, std::size_t>>& unobserved()
+        const noexcept {
+        return unobserved_;
+    }
+
+    /// The samples of {i, j} (stored from the lower to the higher index), or nullptr when the
+    /// pair was never observed; input_error for i = j or an index out of range.
+    [[nodiscard]] const observed_pair* find(std::size_t i, std::size_t j) const {
+        const std::size_t position = position_[pairs_.at(i, j)];
+        return position == unobserved_position ? nullptr : &observed_[position];
+    }
+    /// The position in observed() of pair `pair` (a pair_index id), or unobserved_position.
+    [[nodiscard]] std::size_t observed_position(std::size_t pair) const noexcept {
+        return position_[pair];
+    }
+
+    static constexpr std::size_t unobserved_position = static_cast<std::size_t>(-1);
+
+private:
+    void collect(const occurrence_table& occurrences) {
+        const std::size_t demos = occurrences.demonstrations();
+        // Counted first, so that every pair's samples are allocated once at their final size.
+        std::vector<std::size_t> together(pairs_.size(), 0);
+        for (std::size_t d = 0; d < demos; ++d) {
+            for (std::size_t pair = 0; pair < pairs_.size(); ++pair) {
+                const auto [i, j] = pairs_.endpoints(pair);
+                together[pair] += occurrences(d, i) && occurrences(d, j) ? 1 : 0;
+            }
+        }
+        for (std::size_t pair = 0; pair < pairs_.size(); ++pair) {
+            const auto [i, j] = pairs_.endpoints(pair);
+            if (together[pair] == 0) {
+                unobserved_.emplace_back(i, j);
+                continue;
+            }
+            position_[pair] = observed_.size();
+            observed_.push_back(sample(occurrences, i, j, together[pair]));
+        }
+    }
+
+    [[nodiscard]] observed_pair sample(const occurrence_table& occurrences, std::size_t i,
+                                       std::size_t j, std::size_t count) const {
+        observed_pair samples;
+        samples.first = i;
+        samples.second = j;
+        samples.demonstrations.reserve(count);
+        samples.relations.reserve(count);
+        for (Eigen::RowVectorXd& row : samples.differences) {
+            row.resize(Eigen::Index(count));
+        }
+        samples.timings.resize(3, Eigen::Index(count));
+        Eigen::Index column = 0;
+        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+            const std::optional<action_occurrence>& a = occurrences(d, i);
+            const std::optional<action_occurrence>& b = occurrences(d, j);
+            if (!a || !b) {
+                continue;
+            }
+            const std::array<double, keypoint_count> differences =
+                keypoint_differences(a->time, b->time);
+            for (std::size_t k = 0; k < keypoint_count; ++k) {
+                samples.differences[k](column) = differences[k];
+            }
+            samples.timings.col(column) = to_timing3(a->time, b->time);
+            samples.relations.push_back(allen::relation_of(a->time, b->time, tolerance_));
+            samples.demonstrations.push_back(d);
+            samples.same_hand += a->performer == b->performer ? 1 : 0;
+            ++column;
+        }
+        return samples;
+    }
+
+    pair_index pairs_;
+    std::vector<std::size_t> position_;
+    std::vector<observed_pair> observed_;
+    std::vector<std::pair<std::size_t, std::size_t>> unobserved_;
+    double tolerance_ = default_tolerance;
+};
+
+} // namespace tempo
+// end file tempo/task/pair_statistics.hpp
+// begin file tempo/task/relation_assessment.hpp
+// Relation assessment (DESIGN.md §4): the degree in [0, 1] to which each of the 13 Allen
+// relations holds for each pair of kept actions, from the pair's samples. Two assessors, both
+// producing a degree_table over the kept actions, in which pairs never observed together
+// have every degree 0 (pair_statistics::unobserved() lists them):
+//
+// Fuzzy (after Dreher & Asfour 2024; this reconstruction is ours, the paper's exact formulas
+// are not public). For each of the four keypoint differences x_k of a to b, a univariate
+// Gaussian mixture p_k is fitted to its samples (K = 1..max_components by BIC, seeded EM).
+// Every component's variance is at least variance_floor: EM adds it to each variance in
+// every M-step, so a difference that is exactly 0 in every demonstration (an exact meet) is
+// a narrow Gaussian instead of a spike, and a few samples never look more certain than
+// frame-quantised endpoints are. With tolerance ε the difference is "<", "=", ">" to the
+// degrees
+//     μ_k(<) = P_k(x < −ε),  μ_k(=) = P_k(−ε ≤ x ≤ ε),  μ_k(>) = P_k(x > ε),
+// which sum to 1; per component they are normal CDF values, ½ erfc(·). Relation r, with
+// sign pattern (s_0, s_1, s_2, s_3) (allen::pattern_of), gets the degree
+//     μ(r) = T(μ_0(s_0), μ_1(s_1), μ_2(s_2), μ_3(s_3))
+// for a t-norm T (minimum by default: r is as true as its least certain endpoint order;
+// product: the endpoint orders are treated as independent events). Degrees of different
+// relations need not sum to 1. With ε = 0 every "=" degree is 0 (a continuous mixture puts
+// no mass on a point), so the relations with an equality (m, fi, si, =, s, f, mi) need ε > 0.
+//
+// Crisp share. μ(r) is the share of the demonstrations containing both actions in which
+// relation_of(a, b, ε) = r: the degrees of an observed pair sum to 1.
+//
+// Nothing here may depend on the order in which pairs are assessed: each fit's seed is
+// derived from the pair's index and the keypoint.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+/// A t-norm combining two degrees in [0, 1]: commutative, associative, monotone, with 1 as
+/// identity (the laws are the caller's promise; the tests check them for the two models).
+template <class Norm>
+concept t_norm = std::default_initializable<Norm> && std::copy_constructible<Norm> &&
+                 requires(const Norm& norm, double x, double y) {
+                     { norm(x, y) } -> std::convertible_to<double>;
+                 };
+
+/// The Gödel t-norm, the largest t-norm: a conjunction is as true as its weakest part.
+struct minimum_t_norm {
+    [[nodiscard]] constexpr double operator()(double x, double y) const noexcept {
+        return std::min(x, y);
+    }
+};
+
+/// The product t-norm: the parts are treated as independent events. Never above minimum.
+struct product_t_norm {
+    [[nodiscard]] constexpr double operator()(double x, double y) const noexcept {
+        return x * y;
+    }
+};
+
+/// The degrees that a keypoint difference is below −ε, within [−ε, ε], above ε.
+struct sign_degrees {
+    double less = 0.0;
+    double equal = 0.0;
+    double greater = 0.0;
+
+    [[nodiscard]] constexpr double of(allen::sign s) const noexcept {
+        return s == allen::sign::less ? less : (s == allen::sign::equal ? equal : greater);
+    }
+};
+
+/// The mass of `mixture` below −tolerance, inside [−tolerance, tolerance] and above
+/// tolerance, in closed form (the normal CDF of each component through std::erfc, which keeps
+/// the far tails accurate). `tolerance` must be ≥ 0 (unchecked).
+[[nodiscard]] inline sign_degrees sign_degrees_of(const gaussian_mixture<1>& mixture,
+                                                  double tolerance) noexcept {
+    sign_degrees degrees;
+    for (std::size_t k = 0; k < mixture.size(); ++k) {
+        const gaussian<1>& component = mixture.components()[k];
+        const double mean = component.mean()(0);
+        const double scale = std::sqrt(2.0 * component.covariance()(0, 0));
+        const double below = 0.5 * std::erfc((mean + tolerance) / scale);
+        const double above = 0.5 * std::erfc((tolerance - mean) / scale);
+        const double weight = mixture.weights()[k];
+        degrees.less += weight * below;
+        degrees.greater += weight * above;
+        degrees.equal += weight * std::max(0.0, 1.0 - below - above);
+    }
+    degrees.less = std::min(degrees.less, 1.0);
+    degrees.equal = std::min(degrees.equal, 1.0);
+    degrees.greater = std::min(degrees.greater, 1.0);
+    return degrees;
+}
+
+/// μ(r) = T over r's sign pattern, for all 13 relations (indexed by allen::index).
+template <t_norm Norm = minimum_t_norm>
+[[nodiscard]] constexpr std::array<double, allen::relation_count> relation_degrees(
+    const std::array<sign_degrees, keypoint_count>& keypoints, const Norm& norm = {}) {
+    std::array<double, allen::relation_count> degrees{};
+    for (const allen::relation r : allen::all_relations) {
+        const allen::sign_pattern pattern = allen::pattern_of(r);
+        double degree = keypoints[0].of(pattern[0]);
+        for (std::size_t k = 1; k < keypoint_count; ++k) {
+            degree = norm(degree, keypoints[k].of(pattern[k]));
+        }
+        degrees[allen::index(r)] = degree;
+    }
+    return degrees;
+}
+
+/// The variance floor: one half frame at 30 fps, squared. It puts 95% of an exactly
+/// repeated 0 difference inside the default tolerance of one frame, where a floor of a full
+/// frame squared (≈ 1.1e-3 s²) would cap that "=" degree at 68% and let `<` and `>` compete
+/// with exact meets.
+inline constexpr double default_variance_floor = (0.5 / 30.0) * (0.5 / 30.0);
+
+/// EM's stopping gain per sample for learning. Overlapping components make EM crawl, and at
+/// the fitting default of 1e-8 a task's thousands of small fits spend most of their
+/// iterations on gains no degree or timing can show; 1e-6 takes about a fifth fewer, and
+/// changes degrees far less than restarts reaching other local optima do.
+inline constexpr double default_em_convergence = 1e-6;
+
+struct fuzzy_assessment_options {
+    /// K of each keypoint mixture is chosen from 1..max_components by BIC.
+    std::size_t max_components = 3;
+    /// In s², added to every component variance (see the header comment).
+    double variance_floor = default_variance_floor;
+    /// k-means++ initialisations per K (em_options::restarts).
+    std::size_t restarts = 2;
+    /// EM stops when a step gains less log-likelihood per sample than this
+    /// (em_options::tolerance); see default_em_convergence.
+    double convergence = default_em_convergence;
+    std::uint64_t seed = 0;
+};
+
+/// The fitted mixture of one keypoint difference and its sign degrees at the tolerance.
+struct keypoint_model {
+    gaussian_mixture<1> mixture;
+    sign_degrees signs;
+};
+
+struct fuzzy_relation_assessment {
+    degree_table<interval_algebra> degrees;
+    /// keypoint_count per observed pair, in pair_statistics::observed() order; see keypoint().
+    std::vector<keypoint_model> keypoints;
+
+    /// The model of keypoint difference k of the observed pair at `position`.
+    [[nodiscard]] const keypoint_model& keypoint(std::size_t position, std::size_t k) const {
+        if (k >= keypoint_count || position * keypoint_count + k >= keypoints.size()) {
+            throw input_error("fuzzy_relation_assessment: keypoint " + std::to_string(k) +
+                              " of observed pair " + std::to_string(position) +
+                              " is out of range (" +
+                              std::to_string(keypoints.size() / keypoint_count) +
+                              " observed pairs, " + std::to_string(keypoint_count) +
+                              " keypoints each)");
+        }
+        return keypoints[position * keypoint_count + k];
+    }
+};
+
+namespace detail {
+
+inline void check_convergence(double convergence, const std::string& name) {
+    if (!(convergence >= 0.0) || !std::isfinite(convergence)) {
+        throw input_error(name + " = " + format_number(convergence) +
+                          " is invalid: it must be finite and non-negative (log-likelihood "
+                          "gain per sample)");
+    }
+}
+
+inline void check_fuzzy_options(const fuzzy_assessment_options& options,
+                                const std::string& prefix) {
+    if (options.max_components == 0) {
+        throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
+                                   "needed");
+    }
+    if (options.restarts == 0) {
+        throw input_error(prefix + "restarts = 0 is invalid: at least one initialisation is "
+                                   "needed");
+    }
+    if (!(options.variance_floor > 0.0) || !std::isfinite(options.variance_floor)) {
+        throw input_error(prefix + "variance_floor = " + format_number(options.variance_floor) +
+                          " is invalid: it must be finite and positive (s²)");
+    }
+    check_convergence(options.convergence, prefix + "convergence");
+}
+
+/// Distinguishes the seeds of keypoint fits from those of the timing models.
+inline constexpr std::uint64_t keypoint_seed_stream = 1;
+
+} // namespace detail
+
+/// The fuzzy assessment of every observed pair (see the header comment), at the tolerance
+/// the samples were taken with. Raises input_error naming the option for max_components = 0,
+/// restarts = 0, a variance floor that is not finite and positive, or a negative convergence.
+template <t_norm Norm = minimum_t_norm>
+[[nodiscard]] fuzzy_relation_assessment assess_relations_fuzzy(
+    const pair_statistics& statistics, const fuzzy_assessment_options& options = {},
+    const Norm& norm = {}) {
+    detail::check_fuzzy_options(options, "assess_relations_fuzzy: fuzzy_assessment_options.");
+    fuzzy_relation_assessment assessment{degree_table<interval_algebra>(statistics.actions()),
+                                         {}};
+    assessment.keypoints.reserve(statistics.observed().size() * keypoint_count);
+    model_selection_options selection;
+    selection.max_components = options.max_components;
+    selection.em.restarts = options.restarts;
+    selection.em.regularization = options.variance_floor;
+    selection.em.tolerance = options.convergence;
+    for (const observed_pair& samples : statistics.observed()) {
+        const std::size_t pair = statistics.pairs()(samples.first, samples.second);
+        std::array<sign_degrees, keypoint_count> signs;
+        for (std::size_t k = 0; k < keypoint_count; ++k) {
+            selection.em.seed = detail::derived_seed(options.seed, detail::keypoint_seed_stream,
+                                                     pair * keypoint_count + k);
+            model_selection_result<1> fitted =
+                select_gaussian_mixture<1, double>(samples.differences[k], selection);
+            signs[k] = sign_degrees_of(fitted.best.mixture, statistics.tolerance());
+            assessment.keypoints.push_back({std::move(fitted.best.mixture), signs[k]});
+        }
+        const std::array<double, allen::relation_count> degrees = relation_degrees(signs, norm);
+        for (const allen::relation r : allen::all_relations) {
+            assessment.degrees.set(samples.first, samples.second, r, degrees[allen::index(r)]);
+        }
+    }
+    return assessment;
+}
+
+/// The crisp share of every observed pair: the share of its demonstrations in which each
+/// relation holds at the samples' tolerance.
+[[nodiscard]] inline degree_table<interval_algebra> assess_relations_crisp(
+    const pair_statistics& statistics) {
+    degree_table<interval_algebra> degrees(statistics.actions());
+    for (const observed_pair& samples : statistics.observed()) {
+        std::array<std::size_t, allen::relation_count> counts{};
+        for (const allen::relation r : samples.relations) {
+            ++counts[allen::index(r)];
+        }
+        for (const allen::relation r : allen::all_relations) {
+            degrees.set(samples.first, samples.second, r,
+                        double(counts[allen::index(r)]) / double(samples.size()));
+        }
+    }
+    return degrees;
+}
+
+} // namespace tempo
+// end file tempo/task/relation_assessment.hpp
+// begin file tempo/task/subtasks.hpp
+// Pre-assignment and subtasks (DESIGN.md §4). From the crisp relations observed for each
+// action pair, fixes the near-certain `<`, `m`, `mi`, `>`, restricts same-hand pairs to the
+// relations of non-overlapping intervals, checks the result with path consistency, and splits
+// the task into subtasks between which only strict precedence holds, in a deterministic order,
+// each with its own assignment problem. It knows nothing about how pair statistics are
+// computed: its input is the list of relations observed per pair. It must never repair or
+// drop bad data (same-hand overlaps, contradictory pre-assignments, precedence cycles): it
+// reports them, and its require_* conveniences raise input_error naming the actions.
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/connected_components.hpp>
+
+
+namespace tempo {
+
+/// The relations of two intervals that do not overlap: the only ones two actions of one hand
+/// can have, and the only ones pre-assignment fixes (they say the actions do not interact
+/// beyond their order).
+inline constexpr allen::relation_set non_overlapping_relations{
+    allen::relation::before, allen::relation::meets, allen::relation::met_by,
+    allen::relation::after};
+
+/// An action pair (first < second) and a relation of first to second.
+struct action_pair_relation {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    allen::relation relation = allen::relation::before;
+
+    friend bool operator==(const action_pair_relation&, const action_pair_relation&) = default;
+};
+
+namespace detail {
+
+inline std::string numbered_action(const std::vector<std::string>& names, std::size_t action) {
+    return action < names.size() ? names[action] : "action " + std::to_string(action);
+}
+
+inline std::string pair_relation_text(const std::vector<std::string>& names, std::size_t first,
+                                      allen::relation r, std::size_t second) {
+    return numbered_action(names, first) + " " + std::string(allen::short_name(r)) + " " +
+           numbered_action(names, second);
+}
+
+inline void check_action_names(const std::vector<std::string>& names, std::size_t actions,
+                               const char* where) {
+    if (!names.empty() && names.size() != actions) {
+        throw input_error(std::string(where) + ": " + std::to_string(names.size()) +
+                          " action names for " + std::to_string(actions) +
+                          " actions (give one per action, or none)");
+    }
+}
+
+} // namespace detail
+
+/// What the demonstrations say about each action pair: for every unordered pair, the crisp
+/// relation it had in each demonstration that contains both actions (none when never
+/// observed together). Relations are stored from the lower to the higher action index.
+class pair_observations {
+public:
+    pair_observations() = default;
+
+    /// One hand per action; `labels` (e.g. "cut banana") is empty or holds one per action.
+    explicit pair_observations(std::vector<hand> hands, std::vector<std::string> labels = {})
+        : hands_(std::move(hands)), labels_(std::move(labels)), pairs_(hands_.size()),
+          observed_(pairs_.size()) {
+        if (!labels_.empty() && labels_.size() != hands_.size()) {
+            throw input_error("pair_observations: " + std::to_string(labels_.size()) +
+                              " labels for " + std::to_string(hands_.size()) +
+                              " actions (give one per action, or none)");
+        }
+    }
+
+    [[nodiscard]] std::size_t actions() const noexcept { return hands_.size(); }
+    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
+
+    [[nodiscard]] hand hand_of(std::size_t action) const {
+        check_action(action);
+        return hands_[action];
+    }
+
+    /// How messages name an action: `action 3 "cut banana" (left hand)`.
+    [[nodiscard]] std::string describe(std::size_t action) const {
+        check_action(action);
+        std::string text = "action " + std::to_string(action);
+        if (!labels_.empty()) {
+            text += " \"" + labels_[action] + "\"";
+        }
+        return text + " (" + std::string(to_string(hands_[action])) + " hand)";
+    }
+
+    /// Records that, in one demonstration, action i had relation r to action j.
+    void observe(std::size_t i, std::size_t j, allen::relation r) {
+        const std::size_t pair = pairs_.at(i, j);
+        observed_[pair].push_back(i < j ? r : allen::converse(r));
+    }
+
+    /// The relations observed for pair `pair`, from its lower to its higher action.
+    [[nodiscard]] const std::vector<allen::relation>& observed(std::size_t pair) const {
+        if (pair >= observed_.size()) {
+            throw input_error("pair_observations: pair " + std::to_string(pair) +
+                              " is out of range for " + std::to_string(actions()) + " actions");
+        }
+        return observed_[pair];
+    }
+
+    /// The relations observed of action i to action j.
+    [[nodiscard]] std::vector<allen::relation> observed(std::size_t i, std::size_t j) const {
+        std::vector<allen::relation> relations = observed_[pairs_.at(i, j)];
+        if (i > j) {
+            std::transform(relations.begin(), relations.end(), relations.begin(),
+                           [](allen::relation r) { return allen::converse(r); });
+        }
+        return relations;
+    }
+
+private:
+    void check_action(std::size_t action) const {
+        if (action >= hands_.size()) {
+            throw input_error("pair_observations: action " + std::to_string(action) +
+                              " is out of range for " + std::to_string(hands_.size()) +
+                              " actions");
+        }
+    }
+
+    std::vector<hand> hands_;
+    std::vector<std::string> labels_;
+    pair_index pairs_;
+    std::vector<std::vector<allen::relation>> observed_;
+};
+
+struct pre_assignment_options {
+    /// θ: a relation of `<`, `m`, `mi`, `>` is pre-assigned when it holds in at least this
+    /// share of the demonstrations containing both actions. Must be in (0.5, 1], so that at
+    /// most one relation can qualify.
+    double share = 0.95;
+    /// Narrow every domain by path consistency when the pre-assignments are consistent. This
+    /// is a departure from the literal DESIGN: it turns precedences implied by others (a < b,
+    /// b < c give a < c even when a < c was seen in fewer than θ of the demonstrations) into
+    /// strict precedence, so subtasks split where the data says they must, and it guarantees
+    /// that the subtask order has no cycle (see find_subtasks). `false` keeps the literal
+    /// domains.
+    bool propagate = true;
+};
+
+/// A pre-assigned pair: `relation` held in `holding` of the `observed` demonstrations
+/// containing both actions.
+struct pre_assigned_pair {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    allen::relation relation = allen::relation::before;
+    std::size_t holding = 0;
+    std::size_t observed = 0;
+
+    [[nodiscard]] double share() const noexcept {
+        return static_cast<double>(holding) / static_cast<double>(observed);
+    }
+    friend bool operator==(const pre_assigned_pair&, const pre_assigned_pair&) = default;
+};
+
+/// Bad data: two actions of one hand observed `count` times (of `observed`) with a relation
+/// of overlapping intervals. Their domain stays restricted to the non-overlapping relations.
+struct same_hand_violation {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    allen::relation relation = allen::relation::overlaps;
+    std::size_t count = 0;
+    std::size_t observed = 0;
+};
+
+/// Pre-assignments that path consistency rejects together (with the same-hand restrictions):
+/// a minimal set, each one needed for the contradiction. `emptied` is the pair left with no
+/// possible relation when only these are applied.
+struct pre_assignment_contradiction {
+    std::vector<pre_assigned_pair> pre_assignments;
+    std::pair<std::size_t, std::size_t> emptied{0, 0};
+};
+
+struct pre_assignment_result {
+    /// The actions with their domains: same-hand pairs restricted, pre-assigned pairs fixed,
+    /// and, when `propagated`, every domain narrowed by path consistency.
+    assignment_problem<interval_algebra> problem;
+    /// How messages name each action.
+    std::vector<std::string> action_names;
+    /// In pair order.
+    std::vector<pre_assigned_pair> pre_assigned;
+    /// Pairs not pre-assigned that path consistency narrowed to one relation (only when
+    /// propagated).
+    std::vector<action_pair_relation> implied;
+    /// Pairs never observed together: their domain is left open (the hand restriction
+    /// applies), so they join the same subtask.
+    std::vector<std::pair<std::size_t, std::size_t>> unobserved;
+    std::vector<same_hand_violation> same_hand_violations;
+    /// Disjoint minimal sets of contradicting pre-assignments; dropping one pre-assignment of
+    /// each leaves a path-consistent problem. When not empty, `problem` is not propagated.
+    std::vector<pre_assignment_contradiction> contradictions;
+    bool propagated = false;
+
+    /// True when the data showed no same-hand overlap and the pre-assignments agree.
+    [[nodiscard]] bool ok() const noexcept {
+        return same_hand_violations.empty() && contradictions.empty();
+    }
+
+    /// What is wrong (empty when ok()), one line per problem, naming actions and relations.
+    [[nodiscard]] std::string problems() const {
+        std::string text;
+        for (const same_hand_violation& violation : same_hand_violations) {
+            text += detail::pair_relation_text(action_names, violation.first, violation.relation,
+                                               violation.second) +
+                    " (" + std::string(allen::long_name(violation.relation)) + ") in " +
+                    std::to_string(violation.count) + " of " +
+                    std::to_string(violation.observed) +
+                    " demonstrations, impossible for two actions of one hand\n";
+        }
+        for (const pre_assignment_contradiction& contradiction : contradictions) {
+            text += "contradictory pre-assignments:";
+            const char* separator = " ";
+            for (const pre_assigned_pair& pair : contradiction.pre_assignments) {
+                text += separator + describe(pair);
+                separator = "; ";
+            }
+            text += " (together they leave no relation for " + name(contradiction.emptied.first) +
+                    " and " + name(contradiction.emptied.second) + ")\n";
+        }
+        return text;
+    }
+
+    /// Everything pre-assignment did, one line per item.
+    [[nodiscard]] std::string summary() const {
+        std::string text = "pre-assigned " + std::to_string(pre_assigned.size()) + " of " +
+                           std::to_string(problem.pairs().size()) + " pairs\n";
+        for (const pre_assigned_pair& pair : pre_assigned) {
+            text += "  " + describe(pair) + "\n";
+        }
+        for (const action_pair_relation& pair : implied) {
+            text += "  implied by path consistency: " +
+                    detail::pair_relation_text(action_names, pair.first, pair.relation,
+                                               pair.second) +
+                    "\n";
+        }
+        for (const auto& [first, second] : unobserved) {
+            text += "  never observed together (domain left open): " + name(first) + " and " +
+                    name(second) + "\n";
+        }
+        return text + problems();
+    }
+
+    /// Raises input_error listing problems() unless ok().
+    void require_ok() const {
+        if (!ok()) {
+            throw input_error("pre-assignment: " + problems());
+        }
+    }
+
+    [[nodiscard]] std::string describe(const pre_assigned_pair& pair) const {
+        return detail::pair_relation_text(action_names, pair.first, pair.relation, pair.second) +
+               " in " + std::to_string(pair.holding) + " of " + std::to_string(pair.observed) +
+               " demonstrations (share " + format_number(pair.share()) + ")";
+    }
+
+private:
+    [[nodiscard]] std::string name(std::size_t action) const {
+        return detail::numbered_action(action_names, action);
+    }
+};
+
+namespace detail {
+
+inline constraint_network<interval_algebra>
+network_with(const assignment_problem<interval_algebra>& background,
+             const std::vector<pre_assigned_pair>& candidates,
+             const std::vector<std::size_t>& chosen) {
+    const std::size_t n = background.variables();
+    constraint_network<interval_algebra> network(n);
+    for (std::size_t pair = 0; pair < background.pairs().size(); ++pair) {
+        const auto [i, j] = background.pairs().endpoints(pair);
+        network.set(i, j, background.pair_domain(pair));
+    }
+    for (const std::size_t index : chosen) {
+        const pre_assigned_pair& pair = candidates[index];
+        network.constrain(pair.first, pair.second, allen::relation_set{pair.relation});
+    }
+    return network;
+}
+
+/// Deletion-based minimal sets: shrink the still-contradicting pre-assignments to a minimal
+/// core, record it, remove it, repeat until the rest is path-consistent. Path consistency is
+/// sound but not complete for these domains, so a contradiction found is real; one it misses
+/// is left to the assignment search (which then finds no assignment).
+inline std::vector<pre_assignment_contradiction>
+find_contradictions(const assignment_problem<interval_algebra>& background,
+                    const std::vector<pre_assigned_pair>& pre_assigned) {
+    const auto consistent = [&](const std::vector<std::size_t>& chosen) {
+        constraint_network<interval_algebra> network = network_with(background, pre_assigned, chosen);
+        return enforce_path_consistency(network);
+    };
+    std::vector<pre_assignment_contradiction> found;
+    std::vector<std::size_t> remaining(pre_assigned.size());
+    for (std::size_t index = 0; index < remaining.size(); ++index) {
+        remaining[index] = index;
+    }
+    while (!consistent(remaining).consistent) {
+        std::vector<std::size_t> core = remaining;
+        // From the back, so the core keeps the earliest pairs that still contradict.
+        for (auto candidate_at = remaining.rbegin(); candidate_at != remaining.rend();
+             ++candidate_at) {
+            const std::size_t candidate = *candidate_at;
+            std::vector<std::size_t> without;
+            for (const std::size_t kept : core) {
+                if (kept != candidate) {
+                    without.push_back(kept);
+                }
+            }
+            if (!consistent(without).consistent) {
+                core = std::move(without);
+            }
+        }
+        pre_assignment_contradiction contradiction;
+        contradiction.emptied = *consistent(core).empty_pair;
+        for (const std::size_t index : core) {
+            contradiction.pre_assignments.push_back(pre_assigned[index]);
+        }
+        found.push_back(std::move(contradiction));
+        if (core.empty()) {
+            break; // the restrictions alone contradict each other; nothing more to peel off
+        }
+        std::erase_if(remaining, [&](std::size_t index) {
+            return std::find(core.begin(), core.end(), index) != core.end();
+        });
+    }
+    return found;
+}
+
+} // namespace detail
+
+/// Builds the assignment problem of all actions from what was observed: same-hand pairs
+/// restricted to `<`, `m`, `mi`, `>`; a pair pre-assigned one of those when it held in at
+/// least options.share of the demonstrations containing both; then path consistency, which
+/// reports contradictions among the pre-assignments or (options.propagate) narrows all
+/// domains. Raises input_error only for bad options.
+[[nodiscard]] inline pre_assignment_result pre_assign(const pair_observations& observations,
+                                                      const pre_assignment_options& options = {}) {
+    if (!(options.share > 0.5 && options.share <= 1.0)) {
+        throw input_error("pre_assignment_options::share = " + format_number(options.share) +
+                          " is not in (0.5, 1]");
+    }
+    const std::size_t n = observations.actions();
+    pre_assignment_result result;
+    result.problem = assignment_problem<interval_algebra>(n);
+    for (std::size_t action = 0; action < n; ++action) {
+        result.action_names.push_back(observations.describe(action));
+    }
+    for (std::size_t pair = 0; pair < result.problem.pairs().size(); ++pair) {
+        const auto [i, j] = result.problem.pairs().endpoints(pair);
+        const bool same_hand = observations.hand_of(i) == observations.hand_of(j);
+        if (same_hand) {
+            result.problem.restrict(i, j, non_overlapping_relations);
+        }
+        const std::vector<allen::relation>& seen = observations.observed(pair);
+        if (seen.empty()) {
+            result.unobserved.emplace_back(i, j);
+            continue;
+        }
+        std::array<std::size_t, allen::relation_count> counts{};
+        for (const allen::relation r : seen) {
+            ++counts[allen::index(r)];
+        }
+        for (const allen::relation r : allen::all_relations) {
+            const std::size_t count = counts[allen::index(r)];
+            if (count == 0) {
+                continue;
+            }
+            if (same_hand && !non_overlapping_relations.contains(r)) {
+                result.same_hand_violations.push_back({i, j, r, count, seen.size()});
+            }
+            const pre_assigned_pair candidate{i, j, r, count, seen.size()};
+            if (non_overlapping_relations.contains(r) && candidate.share() >= options.share) {
+                result.pre_assigned.push_back(candidate);
+            }
+        }
+    }
+    const assignment_problem<interval_algebra> background = result.problem;
+    std::vector<std::size_t> all(result.pre_assigned.size());
+    for (std::size_t index = 0; index < all.size(); ++index) {
+        all[index] = index;
+        const pre_assigned_pair& pair = result.pre_assigned[index];
+        result.problem.assign(pair.first, pair.second, pair.relation);
+    }
+    constraint_network<interval_algebra> network =
+        detail::network_with(background, result.pre_assigned, all);
+    if (!enforce_path_consistency(network).consistent) {
+        result.contradictions = detail::find_contradictions(background, result.pre_assigned);
+        return result;
+    }
+    if (!options.propagate) {
+        return result;
+    }
+    for (std::size_t pair = 0; pair < result.problem.pairs().size(); ++pair) {
+        const auto [i, j] = result.problem.pairs().endpoints(pair);
+        const bool was_single = result.problem.pair_domain(pair).is_singleton();
+        result.problem.restrict(i, j, network(i, j));
+        const allen::relation_set narrowed = result.problem.pair_domain(pair);
+        if (!was_single && narrowed.is_singleton()) {
+            result.implied.push_back({i, j, narrowed.front()});
+        }
+    }
+    result.propagated = true;
+    return result;
+}
+
+/// A part of the task that can be planned on its own. Local variable k of `problem` is
+/// global action actions[k].
+struct subtask {
+    /// Global action indices, ascending.
+    std::vector<std::size_t> actions;
+    /// The domains of the global problem among these actions.
+    assignment_problem<interval_algebra> problem;
+
+    [[nodiscard]] std::size_t global_action(std::size_t local) const {
+        if (local >= actions.size()) {
+            throw input_error("subtask: local action " + std::to_string(local) +
+                              " is out of range for a subtask of " +
+                              std::to_string(actions.size()) + " actions");
+        }
+        return actions[local];
+    }
+    /// The local index of global action `global`, or empty when it is not in this subtask.
+    [[nodiscard]] std::optional<std::size_t> local_action(std::size_t global) const {
+        const auto found = std::lower_bound(actions.begin(), actions.end(), global);
+        if (found == actions.end() || *found != global) {
+            return std::nullopt;
+        }
+        return static_cast<std::size_t>(found - actions.begin());
+    }
+    /// The degrees of a table over all actions, renumbered to this subtask's local indices.
+    [[nodiscard]] degree_table<interval_algebra>
+    local_degrees(const degree_table<interval_algebra>& global) const {
+        degree_table<interval_algebra> local(actions.size());
+        for (std::size_t a = 0; a < actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < actions.size(); ++b) {
+                for (const allen::relation r : allen::all_relations) {
+                    local.set(a, b, r, global(actions[a], actions[b], r));
+                }
+            }
+        }
+        return local;
+    }
+};
+
+/// Subtask `earlier` strictly precedes subtask `later`: every listed action pair (an action of
+/// `earlier`, an action of `later`) has the domain {<}.
+struct subtask_precedence {
+    std::size_t earlier = 0;
+    std::size_t later = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> action_pairs;
+};
+
+/// Subtasks that precede each other in a circle: subtasks[k] precedes subtasks[k + 1] (and
+/// the last the first) because of the action pair witnesses[k] = (earlier, later action).
+struct precedence_cycle {
+    std::vector<std::size_t> subtasks;
+    std::vector<std::pair<std::size_t, std::size_t>> witnesses;
+};
+
+struct subtask_decomposition {
+    /// In execution order when ordered(); otherwise the ones that could be ordered first, then
+    /// the rest by their smallest action.
+    std::vector<subtask> subtasks;
+    /// For each global action, the position of its subtask.
+    std::vector<std::size_t> subtask_of;
+    /// The precedences between subtasks, by (earlier, later).
+    std::vector<subtask_precedence> precedences;
+    std::optional<precedence_cycle> cycle;
+    std::vector<std::string> action_names;
+
+    [[nodiscard]] bool ordered() const noexcept { return !cycle.has_value(); }
+
+    /// "{action 0, action 2}".
+    [[nodiscard]] std::string describe_subtask(std::size_t position) const {
+        std::string text = "{";
+        const char* separator = "";
+        for (const std::size_t action : subtasks.at(position).actions) {
+            text += separator + detail::numbered_action(action_names, action);
+            separator = ", ";
+        }
+        return text + "}";
+    }
+
+    /// The cycle, naming the subtasks' actions and the pairs that order them (empty when
+    /// ordered()).
+    [[nodiscard]] std::string describe_cycle() const {
+        if (!cycle) {
+            return {};
+        }
+        std::string text = "the precedences between subtasks form a cycle:";
+        const std::size_t length = cycle->subtasks.size();
+        for (std::size_t step = 0; step < length; ++step) {
+            const auto [earlier, later] = cycle->witnesses[step];
+            text += (step == 0 ? " " : "; ") + describe_subtask(cycle->subtasks[step]) +
+                    " precedes " + describe_subtask(cycle->subtasks[(step + 1) % length]) +
+                    " because " +
+                    detail::pair_relation_text(action_names, earlier, allen::relation::before,
+                                               later);
+        }
+        return text;
+    }
+
+    [[nodiscard]] std::string summary() const {
+        std::string text = std::to_string(subtasks.size()) + " subtasks\n";
+        for (std::size_t position = 0; position < subtasks.size(); ++position) {
+            text += "  " + std::to_string(position) + ": " + describe_subtask(position) + "\n";
+        }
+        for (const subtask_precedence& precedence : precedences) {
+            text += "  subtask " + std::to_string(precedence.earlier) + " before subtask " +
+                    std::to_string(precedence.later) + " (" +
+                    std::to_string(precedence.action_pairs.size()) + " action pairs)\n";
+        }
+        return cycle ? text + describe_cycle() + "\n" : text;
+    }
+
+    /// Raises input_error naming the cycle unless ordered().
+    void require_ordered() const {
+        if (!ordered()) {
+            throw input_error("find_subtasks: " + describe_cycle());
+        }
+    }
+};
+
+/// Splits `problem` into subtasks: the connected components of the graph whose edges are the
+/// pairs whose domain is not exactly {<} or {>} (so pairs that may meet join), ordered by a
+/// topological sort of the precedences between components. Every two components have a
+/// precedence pair between them (any other pair would have joined them), so the order, when
+/// there is one, is unique and needs no tie-breaking. A cycle is reported, not broken. When the
+/// domains are path-consistent (pre_assign's default) there is none: an action adjacent to x
+/// cannot come before y when x < y without path consistency forcing it after x, so all of a
+/// component precedes all of another, and a cycle of such would compose to a contradiction.
+/// `action_names` (one per action, or none) are used in messages. Raises input_error for an
+/// empty domain or a wrong number of names.
+[[nodiscard]] inline subtask_decomposition
+find_subtasks(const assignment_problem<interval_algebra>& problem,
+              std::vector<std::string> action_names = {}) {
+    const std::size_t n = problem.variables();
+    detail::check_action_names(action_names, n, "find_subtasks");
+    const allen::relation_set before{allen::relation::before};
+    const allen::relation_set after{allen::relation::after};
+
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> joined(n);
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        const auto [i, j] = problem.pairs().endpoints(pair);
+        const allen::relation_set domain = problem.pair_domain(pair);
+        if (domain.empty()) {
+            throw input_error("find_subtasks: the pair " +
+                              detail::numbered_action(action_names, i) + " and " +
+                              detail::numbered_action(action_names, j) +
+                              " has no possible relation");
+        }
+        if (domain != before && domain != after) {
+            boost::add_edge(i, j, joined);
+        }
+    }
+    std::vector<std::size_t> component(n);
+    const std::size_t components =
+        n == 0 ? 0 : static_cast<std::size_t>(boost::connected_components(joined, component.data()));
+
+    // Renumber components by their smallest action, so that the listing of unordered subtasks
+    // and the cycle reported do not depend on Boost's numbering.
+    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> label_of(components, unnumbered);
+    std::size_t next_label = 0;
+    for (std::size_t action = 0; action < n; ++action) {
+        if (label_of[component[action]] == unnumbered) {
+            label_of[component[action]] = next_label++;
+        }
+        component[action] = label_of[component[action]];
+    }
+
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>
+        edges;
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        const auto [i, j] = problem.pairs().endpoints(pair);
+        if (component[i] == component[j]) {
+            continue;
+        }
+        const bool i_first = problem.pair_domain(pair) == before;
+        const std::size_t earlier = i_first ? i : j;
+        const std::size_t later = i_first ? j : i;
+        edges[{component[earlier], component[later]}].emplace_back(earlier, later);
+    }
+
+    std::vector<std::size_t> in_degree(components, 0);
+    std::vector<std::vector<std::size_t>> successors(components);
+    std::vector<std::vector<std::size_t>> predecessors(components);
+    for (const auto& [ends, pairs] : edges) {
+        ++in_degree[ends.second];
+        successors[ends.first].push_back(ends.second);
+        predecessors[ends.second].push_back(ends.first);
+    }
+    // Kahn's algorithm; at most one component is ready at a time, as any two are ordered.
+    std::vector<std::size_t> ready;
+    for (std::size_t label = 0; label < components; ++label) {
+        if (in_degree[label] == 0) {
+            ready.push_back(label);
+        }
+    }
+    std::vector<std::size_t> order;
+    std::vector<bool> placed(components, false);
+    while (!ready.empty()) {
+        const std::size_t label = ready.back();
+        ready.pop_back();
+        order.push_back(label);
+        placed[label] = true;
+        for (const std::size_t successor : successors[label]) {
+            if (--in_degree[successor] == 0) {
+                ready.push_back(successor);
+            }
+        }
+    }
+
+    std::optional<std::vector<std::size_t>> cycle_labels;
+    if (order.size() < components) {
+        // Every unplaced component has an unplaced predecessor, so walking back through the
+        // smallest ones must revisit a component: the walk's loop, reversed, is a cycle.
+        std::size_t at = 0;
+        while (placed[at]) {
+            ++at;
+        }
+        std::vector<std::size_t> walk;
+        std::vector<std::size_t> step_of(components, unnumbered);
+        while (step_of[at] == unnumbered) {
+            step_of[at] = walk.size();
+            walk.push_back(at);
+            at = *std::find_if(predecessors[at].begin(), predecessors[at].end(),
+                               [&](std::size_t label) { return !placed[label]; });
+        }
+        std::vector<std::size_t> loop(walk.begin() + static_cast<std::ptrdiff_t>(step_of[at]),
+                                      walk.end());
+        std::reverse(loop.begin(), loop.end());
+        std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+        cycle_labels = std::move(loop);
+        for (std::size_t label = 0; label < components; ++label) {
+            if (!placed[label]) {
+                order.push_back(label);
+            }
+        }
+    }
+
+    std::vector<std::size_t> position_of(components);
+    for (std::size_t position = 0; position < components; ++position) {
+        position_of[order[position]] = position;
+    }
+    subtask_decomposition result;
+    result.subtasks.resize(components);
+    result.subtask_of.resize(n);
+    for (std::size_t action = 0; action < n; ++action) {
+        result.subtask_of[action] = position_of[component[action]];
+        result.subtasks[result.subtask_of[action]].actions.push_back(action);
+    }
+    for (subtask& part : result.subtasks) {
+        part.problem = assignment_problem<interval_algebra>(part.actions.size());
+        for (std::size_t a = 0; a < part.actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < part.actions.size(); ++b) {
+                part.problem.restrict(a, b, problem.domain(part.actions[a], part.actions[b]));
+            }
+        }
+    }
+    for (const auto& [ends, pairs] : edges) {
+        result.precedences.push_back({position_of[ends.first], position_of[ends.second], pairs});
+    }
+    std::sort(result.precedences.begin(), result.precedences.end(),
+              [](const subtask_precedence& left, const subtask_precedence& right) {
+                  return std::pair{left.earlier, left.later} < std::pair{right.earlier, right.later};
+              });
+    if (cycle_labels) {
+        precedence_cycle cycle;
+        for (std::size_t step = 0; step < cycle_labels->size(); ++step) {
+            const std::size_t from = (*cycle_labels)[step];
+            const std::size_t to = (*cycle_labels)[(step + 1) % cycle_labels->size()];
+            cycle.subtasks.push_back(position_of[from]);
+            cycle.witnesses.push_back(edges.at({from, to}).front());
+        }
+        result.cycle = std::move(cycle);
+    }
+    result.action_names = std::move(action_names);
+    return result;
+}
+
+/// find_subtasks on the problem pre-assignment built, naming actions as it does.
+[[nodiscard]] inline subtask_decomposition find_subtasks(const pre_assignment_result& pre) {
+    return find_subtasks(pre.problem, pre.action_names);
+}
+
+/// find_subtasks, raising input_error when the subtasks have no order.
+[[nodiscard]] inline subtask_decomposition
+find_ordered_subtasks(const assignment_problem<interval_algebra>& problem,
+                      std::vector<std::string> action_names = {}) {
+    subtask_decomposition result = find_subtasks(problem, std::move(action_names));
+    result.require_ordered();
+    return result;
+}
+
+/// Subtasks ready for planning: raises input_error when the data showed a same-hand overlap,
+/// the pre-assignments contradict each other, or the subtasks have no order.
+[[nodiscard]] inline subtask_decomposition find_ordered_subtasks(const pre_assignment_result& pre) {
+    pre.require_ok();
+    return find_ordered_subtasks(pre.problem, pre.action_names);
+}
+
+} // namespace tempo
+// end file tempo/task/subtasks.hpp
+// begin file tempo/task/task_model.hpp
+// The task model: everything the search and the planner need, learned from demonstrations in
+// one call. It joins the learning steps (action identity, pair statistics, relation degrees,
+// timing models) with pre-assignment and the split into subtasks, and keeps every step's
+// result so each can be inspected. It must never hide what a step reported: a task whose
+// data contradicts itself is returned with the report, and ordered_subtasks() is the place
+// that refuses it.
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+// begin file tempo/task/timing_models.hpp
+// The subsymbolic half of learning (DESIGN.md §4 "Timing models"): for every pair of kept
+// actions observed together a full-covariance 3-D Gaussian mixture over its timings τ³, and
+// for every kept action a 1-D mixture over its lengths. Also learn(), which runs the whole
+// learning stage (identity, pair statistics, both relation assessments, timing models) and
+// bundles its results in task_statistics. Fitting is seeded per pair and per action, so the
+// result never depends on the order of the fits; a pair with one sample or identical samples
+// gets a regularised single Gaussian, never an error.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+/// The timing model of one pair (first < second): a mixture over τ³ of (first, second).
+struct pair_timing_model {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    gaussian_mixture<3> mixture;
+};
+
+/// The timing models of a task's kept actions: one per observed pair, one duration model per
+/// action.
+class timing_models {
+public:
+    timing_models() = default;
+
+    /// Raises input_error when a pair is not first < second < actions, when a pair repeats, or
+    /// when there is not exactly one duration model per action.
+    timing_models(std::size_t actions, std::vector<pair_timing_model> pairs,
+                  std::vector<gaussian_mixture<1>> durations)
+        : index_(actions), position_(index_.size(), no_model), pairs_(std::move(pairs)),
+          durations_(std::move(durations)) {
+        if (durations_.size() != actions) {
+            throw input_error("timing_models: " + std::to_string(durations_.size()) +
+                              " duration models for " + std::to_string(actions) +
+                              " actions (one per action is needed)");
+        }
+        for (std::size_t at = 0; at < pairs_.size(); ++at) {
+            const pair_timing_model& model = pairs_[at];
+            if (!(model.first < model.second && model.second < actions)) {
+                throw input_error("timing_models: pair model " + std::to_string(at) +
+                                  " is for actions (" + std::to_string(model.first) + ", " +
+                                  std::to_string(model.second) +
+                                  "), which is not a pair first < second < " +
+                                  std::to_string(actions));
+            }
+            std::size_t& position = position_[index_(model.first, model.second)];
+            if (position != no_model) {
+                throw input_error("timing_models: pair model " + std::to_string(at) +
+                                  " repeats the pair (" + std::to_string(model.first) + ", " +
+                                  std::to_string(model.second) + ") of pair model " +
+                                  std::to_string(position));
+            }
+            position = at;
+        }
+    }
+
+    [[nodiscard]] std::size_t actions() const noexcept { return durations_.size(); }
+    [[nodiscard]] const std::vector<pair_timing_model>& pairs() const noexcept { return pairs_; }
+    [[nodiscard]] const std::vector<gaussian_mixture<1>>& durations() const noexcept {
+        return durations_;
+    }
+
+    /// The model of {i, j}, oriented from the lower to the higher index (for i > j the τ³ of
+    /// (i, j) is (λ_b, λ_a, −ω) of the stored one), or nullptr when the pair has none;
+    /// input_error for i = j or an index out of range.
+    [[nodiscard]] const pair_timing_model* find(std::size_t i, std::size_t j) const {
+        const std::size_t position = position_[index_.at(i, j)];
+        return position == no_model ? nullptr : &pairs_[position];
+    }
+
+    /// The duration model of action `action`; input_error when out of range.
+    [[nodiscard]] const gaussian_mixture<1>& duration(std::size_t action) const {
+        if (action >= durations_.size()) {
+            throw input_error("timing_models: action " + std::to_string(action) +
+                              " is out of range (" + std::to_string(durations_.size()) +
+                              " actions)");
+        }
+        return durations_[action];
+    }
+
+private:
+    static constexpr std::size_t no_model = static_cast<std::size_t>(-1);
+
+    pair_index index_;
+    std::vector<std::size_t> position_;
+    std::vector<pair_timing_model> pairs_;
+    std::vector<gaussian_mixture<1>> durations_;
+};
+
+struct timing_model_options {
+    /// K is chosen from 1..max_components by BIC.
+    std::size_t max_components = 3;
+    /// In s², added to every covariance diagonal in every M-step (a standard deviation floor
+    /// of 10 ms): a pair seen once, or always with the same timing, gets a proper Gaussian.
+    double regularization = 1e-4;
+    /// k-means++ initialisations per K (em_options::restarts).
+    std::size_t restarts = 2;
+    /// EM's stopping gain per sample (em_options::tolerance); see default_em_convergence.
+    double convergence = default_em_convergence;
+    std::uint64_t seed = 0;
+};
+
+namespace detail {
+
+inline void check_timing_options(const timing_model_options& options,
+                                 const std::string& prefix) {
+    if (options.max_components == 0) {
+        throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
+                                   "needed");
+    }
+    if (options.restarts == 0) {
+        throw input_error(prefix + "restarts = 0 is invalid: at least one initialisation is "
+                                   "needed");
+    }
+    if (!(options.regularization > 0.0) || !std::isfinite(options.regularization)) {
+        throw input_error(prefix + "regularization = " + format_number(options.regularization) +
+                          " is invalid: it must be finite and positive (s²)");
+    }
+    check_convergence(options.convergence, prefix + "convergence");
+}
+
+inline constexpr std::uint64_t timing_seed_stream = 2;
+inline constexpr std::uint64_t duration_seed_stream = 3;
+
+} // namespace detail
+
+/// Fits the timing model of every observed pair and the duration model of every kept action
+/// (over its lengths in the demonstrations containing it; every kept action appears in at
+/// least one). Raises input_error naming the option for max_components = 0, restarts = 0, a
+/// regularisation that is not finite and positive or a negative convergence, and when
+/// `occurrences` and `statistics` disagree on the number of actions.
+[[nodiscard]] inline timing_models fit_timing_models(const occurrence_table& occurrences,
+                                                     const pair_statistics& statistics,
+                                                     const timing_model_options& options = {}) {
+    detail::check_timing_options(options, "fit_timing_models: timing_model_options.");
+    if (occurrences.actions() != statistics.actions()) {
+        throw input_error("fit_timing_models: the occurrence table has " +
+                          std::to_string(occurrences.actions()) +
+                          " actions but the pair statistics have " +
+                          std::to_string(statistics.actions()));
+    }
+    model_selection_options selection;
+    selection.max_components = options.max_components;
+    selection.em.restarts = options.restarts;
+    selection.em.regularization = options.regularization;
+    selection.em.tolerance = options.convergence;
+
+    std::vector<pair_timing_model> pairs;
+    pairs.reserve(statistics.observed().size());
+    for (const observed_pair& samples : statistics.observed()) {
+        selection.em.seed = detail::derived_seed(options.seed, detail::timing_seed_stream,
+                                                 statistics.pairs()(samples.first, samples.second));
+        model_selection_result<3> fitted = select_gaussian_mixture<3, double>(samples.timings,
+                                                                              selection);
+        pairs.push_back({samples.first, samples.second, std::move(fitted.best.mixture)});
+    }
+
+    std::vector<gaussian_mixture<1>> durations;
+    durations.reserve(occurrences.actions());
+    Eigen::RowVectorXd lengths(Eigen::Index(occurrences.demonstrations()));
+    for (std::size_t action = 0; action < occurrences.actions(); ++action) {
+        Eigen::Index count = 0;
+        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+            if (const std::optional<action_occurrence>& seen = occurrences(d, action)) {
+                lengths(count++) = seen->time.length();
+            }
+        }
+        if (count == 0) {
+            throw input_error("fit_timing_models: action " + std::to_string(action) +
+                              " appears in no demonstration, so it has no duration model");
+        }
+        selection.em.seed = detail::derived_seed(options.seed, detail::duration_seed_stream,
+                                                 action);
+        const Eigen::RowVectorXd observed = lengths.head(count);
+        model_selection_result<1> fitted = select_gaussian_mixture<1, double>(observed, selection);
+        durations.push_back(std::move(fitted.best.mixture));
+    }
+    return timing_models(occurrences.actions(), std::move(pairs), std::move(durations));
+}
+
+/// Which degree table task_statistics::degrees() returns.
+enum class relation_assessor : std::uint8_t { fuzzy, crisp_share };
+
+enum class t_norm_choice : std::uint8_t { minimum, product };
+
+/// Every knob of learn(), with the defaults of DESIGN.md.
+struct learning_options {
+    /// An action is kept when at least this share of the demonstrations contain it; in (0, 1].
+    double kept_share = default_kept_share;
+    /// Seconds within which two endpoints count as equal (crisp relations, fuzzy "=").
+    double tolerance = default_tolerance;
+    /// K_max of every mixture: keypoint differences, timings and durations.
+    std::size_t max_components = 3;
+    /// Added to every keypoint-difference variance (s²); see relation_assessment.hpp.
+    double variance_floor = default_variance_floor;
+    /// Added to the covariance diagonal of timing and duration models (s²).
+    double timing_regularization = 1e-4;
+    /// k-means++ initialisations of every EM fit, per K. Two, not more: a task has thousands of
+    /// small fits, restarts cost time (KIT-sized synthetic task, -O3: 115, 139, 175 ms for 1,
+    /// 2, 4 restarts), and on such data the BIC choice of K moved in under 1% of the keypoint
+    /// fits between one restart and two.
+    std::size_t restarts = 2;
+    /// EM's stopping gain per sample of every fit; see default_em_convergence.
+    double convergence = default_em_convergence;
+    std::uint64_t seed = 0;
+    t_norm_choice t_norm = t_norm_choice::minimum;
+    relation_assessor assessor = relation_assessor::fuzzy;
+};
+
+/// Raises input_error naming the field ("learning_options.kept_share = 1.5 ...") for every
+/// option out of its range.
+inline void validate(const learning_options& options) {
+    const std::string prefix = "learning_options.";
+    detail::check_kept_share(options.kept_share, prefix + "kept_share");
+    detail::check_tolerance(options.tolerance, prefix + "tolerance");
+    if (options.max_components == 0) {
+        throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
+                                   "needed");
+    }
+    if (options.restarts == 0) {
+        throw input_error(prefix + "restarts = 0 is invalid: at least one initialisation is "
+                                   "needed");
+    }
+    if (!(options.variance_floor > 0.0) || !std::isfinite(options.variance_floor)) {
+        throw input_error(prefix + "variance_floor = " + format_number(options.variance_floor) +
+                          " is invalid: it must be finite and positive (s²)");
+    }
+    if (!(options.timing_regularization > 0.0) || !std::isfinite(options.timing_regularization)) {
+        throw input_error(prefix + "timing_regularization = " +
+                          format_number(options.timing_regularization) +
+                          " is invalid: it must be finite and positive (s²)");
+    }
+    detail::check_convergence(options.convergence, prefix + "convergence");
+}
+
+/// Everything learned from a task's demonstrations. Indices of actions are those of
+/// `actions`; pairs never observed together (pairs.unobserved()) have all degrees 0 and no
+/// timing model.
+template <action_identity Identity = per_hand_identity>
+struct task_statistics {
+    learning_options options;
+    action_set<Identity> actions;
+    pair_statistics pairs;
+    fuzzy_relation_assessment fuzzy;
+    degree_table<interval_algebra> crisp;
+    timing_models timings;
+
+    /// The degree table options.assessor selects.
+    [[nodiscard]] const degree_table<interval_algebra>& degrees() const noexcept {
+        return options.assessor == relation_assessor::fuzzy ? fuzzy.degrees : crisp;
+    }
+};
+
+/// Learns a task: validates the options and the demonstrations (validate), identifies
+/// the actions with `identity`, collects the pair statistics, assesses the relations both
+/// ways and fits the timing models. Same input and seed, same result.
+template <action_identity Identity = per_hand_identity>
+[[nodiscard]] task_statistics<Identity> learn(const task_demonstrations& task,
+                                              const learning_options& options = {},
+                                              const Identity& identity = {}) {
+    validate(options);
+    task_statistics<Identity> learned;
+    learned.options = options;
+    learned.actions = action_set<Identity>(task, options.kept_share, identity);
+    learned.pairs = pair_statistics(learned.actions.occurrences(), options.tolerance);
+    const fuzzy_assessment_options fuzzy{options.max_components, options.variance_floor,
+                                         options.restarts, options.convergence, options.seed};
+    learned.fuzzy = options.t_norm == t_norm_choice::minimum
+                        ? assess_relations_fuzzy(learned.pairs, fuzzy, minimum_t_norm{})
+                        : assess_relations_fuzzy(learned.pairs, fuzzy, product_t_norm{});
+    learned.crisp = assess_relations_crisp(learned.pairs);
+    learned.timings = fit_timing_models(
+        learned.actions.occurrences(), learned.pairs,
+        {options.max_components, options.timing_regularization, options.restarts,
+         options.convergence, options.seed});
+    return learned;
+}
+
+} // namespace tempo
+// end file tempo/task/timing_models.hpp
+
+namespace tempo {
+
+struct task_model_options {
+    learning_options learning;
+    pre_assignment_options pre_assignment;
+};
+
+template <action_identity Identity = per_hand_identity>
+struct task_model {
+    std::string name;
+    task_statistics<Identity> statistics;
+    pre_assignment_result pre_assignment;
+    subtask_decomposition subtasks;
+
+    [[nodiscard]] std::size_t actions() const noexcept { return statistics.actions.size(); }
+    /// "left: hold bowl", in action index order.
+    [[nodiscard]] std::vector<std::string> action_labels() const {
+        std::vector<std::string> labels;
+        for (const auto& entry : statistics.actions.actions()) {
+            labels.push_back(entry.label());
+        }
+        return labels;
+    }
+    /// The subtasks in execution order; input_error naming the actions involved when the
+    /// data showed a same-hand overlap, contradictory pre-assignments or a precedence cycle.
+    [[nodiscard]] const subtask_decomposition& ordered_subtasks() const {
+        pre_assignment.require_ok();
+        subtasks.require_ordered();
+        return subtasks;
+    }
+};
+
+/// The crisp relations of every observed pair, in the form pre-assignment reads.
+template <action_identity Identity>
+[[nodiscard]] pair_observations observations_of(const task_statistics<Identity>& statistics) {
+    std::vector<hand> hands;
+    std::vector<std::string> labels;
+    for (const auto& entry : statistics.actions.actions()) {
+        hands.push_back(entry.performer);
+        // pair_observations names the hand itself.
+        labels.push_back(entry.occurrence == 0 ? entry.what.label()
+                                               : entry.what.label() + " #" + std::to_string(entry.occurrence));
+    }
+    pair_observations observations(std::move(hands), std::move(labels));
+    for (const observed_pair& pair : statistics.pairs.observed()) {
+        for (const allen::relation r : pair.relations) {
+            observations.observe(pair.first, pair.second, r);
+        }
+    }
+    return observations;
+}
+
+/// Learns the task model of `task` (see learn(), pre_assign() and find_subtasks()).
+template <action_identity Identity = per_hand_identity>
+[[nodiscard]] task_model<Identity> learn_task_model(const task_demonstrations& task,
+                                                    const task_model_options& options = {},
+                                                    const Identity& identity = {}) {
+    task_model<Identity> model;
+    model.name = task.name;
+    model.statistics = learn(task, options.learning, identity);
+    model.pre_assignment = pre_assign(observations_of(model.statistics), options.pre_assignment);
+    model.subtasks = find_subtasks(model.pre_assignment);
+    return model;
+}
+
+} // namespace tempo
+// end file tempo/task/task_model.hpp
+
+// begin file tempo/io/bimacs.hpp
+// Loaders for the KIT Bimanual Actions Dataset (Bimacs; Dreher, Wächter, Asfour, RA-L 2020):
+// the official per-take action ground truth (and its object-extended Elaine9010 variant), the
+// segments.csv and manifest.csv tables derived from it, and the id tables of actions, object
+// classes and tasks. Frames become seconds with the recording's frame rate (end frames are
+// exclusive). Idle (action 0) and unlabelled (null) segments are not actions: they are left
+// out of demonstrations by definition, and the raw segment functions still return them.
+// Nothing here may repair data: every malformed value is an input_error naming the file and
+// where in it (JSON pointer, or line and column).
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+// begin file tempo/io/demonstration_json.hpp
+// The JSON file format for demonstrations ("tempo.demonstrations", version 1), read and written
+// with nlohmann-json. Reading checks every field and raises input_error naming the source (the
+// file) and the JSON pointer of the bad field; writing refuses anything it could not read back.
+// Nothing here may guess a repair, drop a field it does not know, or write a partial file.
+//
+// Format, version 1 (one UTF-8 JSON object):
+//
+//   {"format": "tempo.demonstrations", "version": 1, "task": "prepare cereals",
+//    "demonstrations": [
+//      {"name": "take 0",
+//       "left":  [{"verb": "hold", "object": "bowl",    "start": 0.5, "end": 4.0}],
+//       "right": [{"verb": "pour", "object": "cereals", "start": 1.0, "end": 2.5},
+//                 {"verb": "place",                     "start": 2.5, "end": 3.0}]}]}
+//
+// - "format" (string) and "version" (integer): optional on reading; when present they must be
+//   "tempo.demonstrations" and 1 (any other version is an error). Always written.
+// - "task" (string, required): the task's name. "demonstrations" (array, required, may be
+//   empty): each an object with "name" (string), "left" and "right" (arrays of actions), all
+//   required.
+// - An action: "verb" (non-empty string, required), "object" (string, optional, "" when absent
+//   and omitted on writing when empty), "start" and "end" (numbers, seconds, required) with
+//   0 <= start < end and both finite. Within one hand actions are in time order and do not
+//   overlap (end of one <= start of the next), as validate() in task/demonstration.hpp checks.
+// - A member not listed here is an error (a misspelt "object" must not vanish silently).
+// - Numbers are written in their shortest form that reads back exactly, so write -> read
+//   returns equal demonstrations.
+//
+// Error messages read "<source>: <JSON pointer>: <what is wrong>", e.g.
+//   cereals.json: /demonstrations/2/left/0/end: expected a number, got string "4s"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+
+namespace tempo {
+
+inline constexpr std::string_view demonstrations_format_name = "tempo.demonstrations";
+inline constexpr int demonstrations_format_version = 1;
+
+namespace detail {
+
+/// "source: " or nothing, so that messages about in-memory JSON stay readable.
+inline std::string source_prefix(std::string_view source) {
+    return source.empty() ? std::string() : std::string(source) + ": ";
+}
+
+/// A JSON pointer for messages; the root pointer "" is spelled out.
+inline std::string pointer_text(const std::string& pointer) {
+    return pointer.empty() ? std::string("top level") : pointer;
+}
+
+[[noreturn]] inline void throw_json_error(std::string_view source, const std::string& pointer,
+                                          const std::string& what) {
+    throw input_error(source_prefix(source) + pointer_text(pointer) + ": " + what);
+}
+
+/// nlohmann's message without its "[json.exception.parse_error.101] " tag.
+inline std::string without_json_exception_tag(const char* message) {
+    const std::string_view text(message);
+    const std::size_t tag_end =
+        text.starts_with("[json.exception.") ? text.find("] ") : std::string_view::npos;
+    return std::string(tag_end == std::string_view::npos ? text : text.substr(tag_end + 2));
+}
+
+/// The type of a JSON value and, for scalars, the value itself: "string \"4s\"", "null".
+inline std::string describe_json_value(const nlohmann::json& value) {
+    std::string description = value.type_name();
+    if (value.is_primitive() && !value.is_null()) {
+        std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        constexpr std::size_t longest = 40;
+        if (text.size() > longest) {
+            text = text.substr(0, longest) + "...";
+        }
+        description += " " + text;
+    }
+    return description;
+}
+
+/// Parses JSON text; a syntax error becomes an input_error naming the source and the byte.
+inline nlohmann::json parse_json_text(std::string_view text, std::string_view source) {
+    try {
+        return nlohmann::json::parse(text.begin(), text.end());
+    } catch (const nlohmann::json::parse_error& failure) {
+        throw input_error(source_prefix(source) + "invalid JSON at byte " +
+                          std::to_string(failure.byte) + ": " +
+                          without_json_exception_tag(failure.what()));
+    } catch (const nlohmann::json::exception& failure) {
+        throw input_error(source_prefix(source) +
+                          "invalid JSON: " + without_json_exception_tag(failure.what()));
+    }
+}
+
+/// The whole content of a regular file; anything that keeps it from being read is an
+/// input_error naming the path.
+inline std::string read_text_file(const std::filesystem::path& file) {
+    std::error_code status;
+    const std::filesystem::file_status kind = std::filesystem::status(file, status);
+    if (kind.type() == std::filesystem::file_type::not_found) {
+        throw input_error(file.string() + ": the file does not exist");
+    }
+    if (status) {
+        throw input_error(file.string() + ": cannot be inspected: " + status.message());
+    }
+    if (kind.type() != std::filesystem::file_type::regular) {
+        throw input_error(file.string() + ": is not a regular file");
+    }
+    std::ifstream stream(file, std::ios::binary);
+    if (!stream) {
+        throw input_error(file.string() + ": cannot be opened for reading");
+    }
+    // One read of the announced size, then whatever a growing file still holds.
+    const std::uintmax_t announced = std::filesystem::file_size(file, status);
+    std::string text(status ? 0 : static_cast<std::size_t>(announced), '\0');
+    std::size_t filled = 0;
+    while (stream) {
+        if (filled == text.size()) {
+            text.resize(std::max<std::size_t>(4096, 2 * text.size()));
+        }
+        stream.read(text.data() + filled, static_cast<std::streamsize>(text.size() - filled));
+        filled += static_cast<std::size_t>(stream.gcount());
+    }
+    if (stream.bad()) {
+        throw input_error(file.string() + ": could not be read completely");
+    }
+    text.resize(filled);
+    return text;
+}
+
+/// Reads the fields of one JSON document, naming the source and pointer of every failure.
+class demonstration_json_reader {
+public:
+    explicit demonstration_json_reader(std::string_view source) : source_(source) {}
+
+    [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+        throw_json_error(source_, pointer, what);
+    }
+
+    void expect_object(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_object()) {
+            fail(pointer, "expected an object, got " + describe_json_value(value));
+        }
+    }
+
+    void expect_only_members(const nlohmann::json& object, const std::string& pointer,
+                             std::initializer_list<std::string_view> known) const {
+        for (const auto& [key, value] : object.items()) {
+            bool listed = false;
+            for (const std::string_view name : known) {
+                listed = listed || key == name;
+            }
+            if (!listed) {
+                fail(pointer, "unknown member \"" + key + "\"");
+            }
+        }
+    }
+
+    const nlohmann::json& member(const nlohmann::json& object, const std::string& pointer,
+                                 const char* key) const {
+        const nlohmann::json::const_iterator found = object.find(key);
+        if (found == object.end()) {
+            fail(pointer, std::string("missing member \"") + key + "\"");
+        }
+        return *found;
+    }
+
+    std::string string_value(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_string()) {
+            fail(pointer, "expected a string, got " + describe_json_value(value));
+        }
+        return value.get<std::string>();
+    }
+
+    const nlohmann::json& array_value(const nlohmann::json& value,
+                                      const std::string& pointer) const {
+        if (!value.is_array()) {
+            fail(pointer, "expected an array, got " + describe_json_value(value));
+        }
+        return value;
+    }
+
+    double time_value(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_number()) {
+            fail(pointer, "expected a number, got " + describe_json_value(value));
+        }
+        const double seconds = value.get<double>();
+        if (!std::isfinite(seconds)) {
+            fail(pointer, "the time " + format_number(seconds) + " is not finite");
+        }
+        if (seconds < 0) {
+            fail(pointer, "the time " + format_number(seconds) + " is negative (times are >= 0)");
+        }
+        return seconds;
+    }
+
+    void check_header(const nlohmann::json& document) const {
+        if (const auto format = document.find("format"); format != document.end()) {
+            const std::string name = string_value(*format, "/format");
+            if (name != demonstrations_format_name) {
+                fail("/format", "unknown format \"" + name + "\" (expected \"" +
+                                    std::string(demonstrations_format_name) + "\")");
+            }
+        }
+        if (const auto version = document.find("version"); version != document.end()) {
+            if (!version->is_number_integer()) {
+                fail("/version", "expected an integer, got " + describe_json_value(*version));
+            }
+            if (version->get<long long>() != demonstrations_format_version) {
+                fail("/version", "unsupported version " + version->dump() +
+                                     " (this reader knows version " +
+                                     std::to_string(demonstrations_format_version) + ")");
+            }
+        }
+    }
+
+    timed_action action_value(const nlohmann::json& value, const std::string& pointer) const {
+        expect_object(value, pointer);
+        expect_only_members(value, pointer, {"verb", "object", "start", "end"});
+        timed_action result;
+        result.what.verb = string_value(member(value, pointer, "verb"), pointer + "/verb");
+        if (result.what.verb.empty()) {
+            fail(pointer + "/verb", "the verb is empty");
+        }
+        if (const auto object = value.find("object"); object != value.end()) {
+            result.what.object = string_value(*object, pointer + "/object");
+        }
+        result.time.start = time_value(member(value, pointer, "start"), pointer + "/start");
+        result.time.end = time_value(member(value, pointer, "end"), pointer + "/end");
+        if (!(result.time.end > result.time.start)) {
+            fail(pointer + "/end", "the end " + format_number(result.time.end) +
+                                       " is not after the start " +
+                                       format_number(result.time.start));
+        }
+        return result;
+    }
+
+    demonstration demonstration_value(const nlohmann::json& value,
+                                      const std::string& pointer) const {
+        expect_object(value, pointer);
+        expect_only_members(value, pointer, {"name", "left", "right"});
+        demonstration result;
+        result.name = string_value(member(value, pointer, "name"), pointer + "/name");
+        for (const hand h : both_hands) {
+            const std::string hand_pointer = pointer + "/" + std::string(to_string(h));
+            const nlohmann::json& actions = array_value(
+                member(value, pointer, h == hand::left ? "left" : "right"), hand_pointer);
+            std::vector<timed_action>& sequence = result.of(h);
+            sequence.reserve(actions.size());
+            for (std::size_t index = 0; index < actions.size(); ++index) {
+                sequence.push_back(
+                    action_value(actions[index], hand_pointer + "/" + std::to_string(index)));
+            }
+        }
+        try {
+            validate(result);
+        } catch (const input_error& failure) {
+            fail(pointer, failure.what());
+        }
+        return result;
+    }
+
+private:
+    std::string_view source_;
+};
+
+/// Throws input_error naming `pointer` unless `text` can be written as JSON (valid UTF-8).
+inline void check_writable_string(const std::string& text, const std::string& pointer) {
+    try {
+        static_cast<void>(nlohmann::json(text).dump());
+    } catch (const nlohmann::json::exception&) {
+        throw_json_error("", pointer, "the text is not valid UTF-8");
+    }
+}
+
+/// The checks reading makes, applied before writing, so that nothing is written that cannot
+/// be read back.
+inline void check_writable(const task_demonstrations& task) {
+    check_writable_string(task.name, "/task");
+    for (std::size_t index = 0; index < task.demonstrations.size(); ++index) {
+        const demonstration& demo = task.demonstrations[index];
+        const std::string pointer = "/demonstrations/" + std::to_string(index);
+        check_writable_string(demo.name, pointer + "/name");
+        for (const hand h : both_hands) {
+            const std::vector<timed_action>& actions = demo.of(h);
+            for (std::size_t position = 0; position < actions.size(); ++position) {
+                const std::string action_pointer =
+                    pointer + "/" + std::string(to_string(h)) + "/" + std::to_string(position);
+                check_writable_string(actions[position].what.verb, action_pointer + "/verb");
+                check_writable_string(actions[position].what.object, action_pointer + "/object");
+                if (actions[position].time.start < 0) {
+                    throw_json_error("", action_pointer + "/start",
+                                     "the time " + format_number(actions[position].time.start) +
+                                         " is negative (times are >= 0)");
+                }
+            }
+        }
+        try {
+            validate(demo);
+        } catch (const input_error& failure) {
+            throw_json_error("", pointer, failure.what());
+        }
+    }
+}
+
+inline nlohmann::json action_to_json(const timed_action& action) {
+    nlohmann::json result = nlohmann::json::object();
+    result["verb"] = action.what.verb;
+    if (!action.what.object.empty()) {
+        result["object"] = action.what.object;
+    }
+    result["start"] = action.time.start;
+    result["end"] = action.time.end;
+    return result;
+}
+
+/// One action on one line, members in the documented order (nlohmann sorts keys).
+inline std::string action_line(const timed_action& action) {
+    std::string line = "{\"verb\": " + nlohmann::json(action.what.verb).dump();
+    if (!action.what.object.empty()) {
+        line += ", \"object\": " + nlohmann::json(action.what.object).dump();
+    }
+    line += ", \"start\": " + nlohmann::json(action.time.start).dump();
+    line += ", \"end\": " + nlohmann::json(action.time.end).dump() + "}";
+    return line;
+}
+
+} // namespace detail
+
+/// The document of `task` in the format above. Throws input_error (naming the JSON pointer)
+/// for what reading would reject: invalid intervals, negative times, overlaps, bad UTF-8.
+[[nodiscard]] inline nlohmann::json to_json(const task_demonstrations& task) {
+    detail::check_writable(task);
+    nlohmann::json demonstrations = nlohmann::json::array();
+    for (const demonstration& demo : task.demonstrations) {
+        nlohmann::json entry = nlohmann::json::object();
+        entry["name"] = demo.name;
+        for (const hand h : both_hands) {
+            nlohmann::json actions = nlohmann::json::array();
+            for (const timed_action& action : demo.of(h)) {
+                actions.push_back(detail::action_to_json(action));
+            }
+            entry[std::string(to_string(h))] = std::move(actions);
+        }
+        demonstrations.push_back(std::move(entry));
+    }
+    nlohmann::json document = nlohmann::json::object();
+    document["format"] = demonstrations_format_name;
+    document["version"] = demonstrations_format_version;
+    document["task"] = task.name;
+    document["demonstrations"] = std::move(demonstrations);
+    return document;
+}
+
+/// The demonstrations in `document`; every error names `source` and the JSON pointer.
+[[nodiscard]] inline task_demonstrations demonstrations_from_json(const nlohmann::json& document,
+                                                                  std::string_view source) {
+    const detail::demonstration_json_reader reader(source);
+    reader.expect_object(document, "");
+    reader.expect_only_members(document, "", {"format", "version", "task", "demonstrations"});
+    reader.check_header(document);
+    task_demonstrations result;
+    result.name = reader.string_value(reader.member(document, "", "task"), "/task");
+    const nlohmann::json& entries =
+        reader.array_value(reader.member(document, "", "demonstrations"), "/demonstrations");
+    result.demonstrations.reserve(entries.size());
+    for (std::size_t index = 0; index < entries.size(); ++index) {
+        result.demonstrations.push_back(
+            reader.demonstration_value(entries[index], "/demonstrations/" + std::to_string(index)));
+    }
+    return result;
+}
+
+/// demonstrations_from_json of JSON text; a syntax error names `source` and the byte.
+[[nodiscard]] inline task_demonstrations parse_demonstrations(std::string_view text,
+                                                              std::string_view source) {
+    return demonstrations_from_json(detail::parse_json_text(text, source), source);
+}
+
+/// The text write_demonstrations writes: the format above, one action per line.
+[[nodiscard]] inline std::string dump_demonstrations(const task_demonstrations& task) {
+    detail::check_writable(task);
+    std::string text = "{\n  \"format\": " + nlohmann::json(demonstrations_format_name).dump() +
+                       ",\n  \"version\": " + std::to_string(demonstrations_format_version) +
+                       ",\n  \"task\": " + nlohmann::json(task.name).dump() +
+                       ",\n  \"demonstrations\": [";
+    for (std::size_t index = 0; index < task.demonstrations.size(); ++index) {
+        const demonstration& demo = task.demonstrations[index];
+        text += index == 0 ? "\n" : ",\n";
+        text += "    {\"name\": " + nlohmann::json(demo.name).dump();
+        for (const hand h : both_hands) {
+            const std::vector<timed_action>& actions = demo.of(h);
+            text += ",\n     \"" + std::string(to_string(h)) + "\": [";
+            for (std::size_t position = 0; position < actions.size(); ++position) {
+                text += position == 0 ? "\n       " : ",\n       ";
+                text += detail::action_line(actions[position]);
+            }
+            text += actions.empty() ? "]" : "\n     ]";
+        }
+        text += "}";
+    }
+    text += task.demonstrations.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    return text;
+}
+
+/// Reads a demonstrations file; every error names the path.
+[[nodiscard]] inline task_demonstrations read_demonstrations(const std::filesystem::path& file) {
+    return parse_demonstrations(detail::read_text_file(file), file.string());
+}
+
+/// Writes `task` to `file` (replacing it). The text goes to a temporary file beside it that
+/// is then renamed, so a failure never leaves a partial file; failures name the path.
+inline void write_demonstrations(const std::filesystem::path& file,
+                                 const task_demonstrations& task) {
+    std::string text;
+    try {
+        text = dump_demonstrations(task);
+    } catch (const input_error& failure) {
+        throw input_error(file.string() + ": cannot write: " + failure.what());
+    }
+    std::filesystem::path temporary = file;
+    temporary += ".tmp";
+    {
+        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+        if (!stream) {
+            throw input_error(file.string() + ": cannot be opened for writing");
+        }
+        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+        stream.close();
+        if (!stream) {
+            std::error_code ignored;
+            std::filesystem::remove(temporary, ignored);
+            throw input_error(file.string() + ": could not be written completely");
+        }
+    }
+    std::error_code status;
+    std::filesystem::rename(temporary, file, status);
+    if (status) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw input_error(file.string() + ": cannot be replaced: " + status.message());
+    }
+}
+
+} // namespace tempo
+// end file tempo/io/demonstration_json.hpp
+
+namespace tempo {
+
+/// Action names by id (the 14 Bimacs action classes).
+inline constexpr std::array<std::string_view, 14> bimacs_action_names{
+    "idle", "approach", "retreat", "lift", "place", "hold",  "pour",
+    "cut",  "hammer",   "saw",     "stir", "screw", "drink", "wipe"};
+
+inline constexpr int bimacs_idle_action = 0;
+
+/// Object class names by id, spelt as the dataset's class_name strings (also the spelling of
+/// segments.csv), e.g. "cuttingboard" for the manual's "cutting board".
+inline constexpr std::array<std::string_view, 16> bimacs_object_class_names{
+    "bowl",   "knife",     "screwdriver", "cuttingboard", "whisk",  "hammer",
+    "bottle", "cup",       "banana",      "cereals",      "sponge", "woodenwedge",
+    "saw",    "harddrive", "LeftHand",    "RightHand"};
+
+/// Task names; task number t (1..9) is at index t - 1. They are also the folder names.
+inline constexpr std::array<std::string_view, 9> bimacs_task_names{
+    "task_1_k_cooking",         "task_2_k_cooking_with_bowls",
+    "task_3_k_pouring",         "task_4_k_wiping",
+    "task_5_k_cereals",         "task_6_w_hard_drive",
+    "task_7_w_free_hard_drive", "task_8_w_hammering",
+    "task_9_w_sawing"};
+
+[[nodiscard]] inline std::string_view bimacs_action_name(int id) {
+    if (id < 0 || id >= static_cast<int>(bimacs_action_names.size())) {
+        throw input_error("unknown Bimacs action id " + std::to_string(id) + " (expected 0..13)");
+    }
+    return bimacs_action_names[static_cast<std::size_t>(id)];
+}
+
+[[nodiscard]] inline std::string_view bimacs_object_class_name(int id) {
+    if (id < 0 || id >= static_cast<int>(bimacs_object_class_names.size())) {
+        throw input_error("unknown Bimacs object class id " + std::to_string(id) +
+                          " (expected 0..15)");
+    }
+    return bimacs_object_class_names[static_cast<std::size_t>(id)];
+}
+
+[[nodiscard]] inline std::string_view bimacs_task_name(int task) {
+    if (task < 1 || task > static_cast<int>(bimacs_task_names.size())) {
+        throw input_error("unknown Bimacs task number " + std::to_string(task) +
+                          " (expected 1..9)");
+    }
+    return bimacs_task_names[static_cast<std::size_t>(task - 1)];
+}
+
+/// One labelled stretch of one hand, frames [start_frame, end_frame).
+struct bimacs_segment {
+    int start_frame{};
+    int end_frame{};
+    std::optional<int> action_id;       ///< none: unlabelled (null in the ground truth)
+    std::optional<int> object_class_id; ///< Elaine9010 variant only
+    std::string instance;               ///< Elaine9010 variant only, e.g. "whisk_1"
+
+    /// Idle and unlabelled segments are not actions.
+    [[nodiscard]] bool is_action() const noexcept {
+        return action_id.has_value() && *action_id != bimacs_idle_action;
+    }
+    friend bool operator==(const bimacs_segment&, const bimacs_segment&) = default;
+};
+
+/// The raw segments of one take, idle and null ones included.
+struct bimacs_take_segments {
+    std::vector<bimacs_segment> left;
+    std::vector<bimacs_segment> right;
+
+    [[nodiscard]] const std::vector<bimacs_segment>& of(hand h) const noexcept {
+        return h == hand::left ? left : right;
+    }
+    [[nodiscard]] std::vector<bimacs_segment>& of(hand h) noexcept {
+        return h == hand::left ? left : right;
+    }
+};
+
+namespace detail {
+
+inline constexpr const char* bimacs_hand_key(hand h) noexcept {
+    return h == hand::left ? "left_hand" : "right_hand";
+}
+
+inline void check_frames_per_second(double frames_per_second, std::string_view source) {
+    if (!std::isfinite(frames_per_second) || !(frames_per_second > 0)) {
+        throw input_error(source_prefix(source) + "frames_per_second = " +
+                          format_number(frames_per_second) + " is not a positive finite number");
+    }
+}
+
+/// An integer JSON value in [low, high], or an input_error at `pointer` describing `what`.
+inline int bimacs_json_integer(const nlohmann::json& value, std::string_view source,
+                               const std::string& pointer, const char* what, long long low,
+                               long long high) {
+    bool in_range = false;
+    if (value.is_number_unsigned()) {
+        const unsigned long long number = value.get<unsigned long long>();
+        in_range = number <= static_cast<unsigned long long>(high) &&
+                   (low <= 0 || number >= static_cast<unsigned long long>(low));
+    } else if (value.is_number_integer()) {
+        const long long number = value.get<long long>();
+        in_range = number >= low && number <= high;
+    }
+    if (!in_range) {
+        throw_json_error(source, pointer,
+                         std::string("expected ") + what + ", got " + describe_json_value(value));
+    }
+    return static_cast<int>(value.get<long long>());
+}
+
+inline constexpr long long bimacs_largest_frame = std::numeric_limits<int>::max();
+
+/// Fills the label of `segment` from an official label (id or null) or an Elaine9010 one
+/// ([action_id, object_class_id, "instance"]).
+inline void read_bimacs_label(const nlohmann::json& label, std::string_view source,
+                              const std::string& pointer, bimacs_segment& segment) {
+    constexpr long long last_action = static_cast<long long>(bimacs_action_names.size()) - 1;
+    constexpr long long last_object = static_cast<long long>(bimacs_object_class_names.size()) - 1;
+    const char* const action_expected = "an action id (0..13) or null";
+    if (label.is_null()) {
+        return;
+    }
+    if (!label.is_array()) {
+        segment.action_id =
+            bimacs_json_integer(label, source, pointer, action_expected, 0, last_action);
+        return;
+    }
+    if (label.size() != 3) {
+        throw_json_error(source, pointer,
+                         "expected a label [action_id, object_class_id, instance], got " +
+                             std::to_string(label.size()) + " elements");
+    }
+    if (!label[0].is_null()) {
+        segment.action_id =
+            bimacs_json_integer(label[0], source, pointer + "/0", action_expected, 0, last_action);
+    }
+    if (!label[1].is_null()) {
+        segment.object_class_id = bimacs_json_integer(
+            label[1], source, pointer + "/1", "an object class id (0..15) or null", 0, last_object);
+    }
+    if (!label[2].is_null()) {
+        if (!label[2].is_string()) {
+            throw_json_error(source, pointer + "/2",
+                             "expected an instance name or null, got " +
+                                 describe_json_value(label[2]));
+        }
+        segment.instance = label[2].get<std::string>();
+    }
+}
+
+inline std::vector<bimacs_segment> bimacs_hand_segments(const nlohmann::json& take,
+                                                        std::string_view source, hand h) {
+    const std::string pointer = std::string("/") + bimacs_hand_key(h);
+    const nlohmann::json::const_iterator found = take.find(bimacs_hand_key(h));
+    if (found == take.end()) {
+        throw_json_error(source, "", std::string("missing member \"") + bimacs_hand_key(h) + "\"");
+    }
+    const nlohmann::json& list = *found;
+    if (!list.is_array()) {
+        throw_json_error(source, pointer, "expected an array, got " + describe_json_value(list));
+    }
+    if (list.size() % 2 == 0 && !list.empty()) {
+        throw_json_error(source, pointer,
+                         "has even length " + std::to_string(list.size()) +
+                             " (expected key frames alternating with labels, ending with a "
+                             "key frame)");
+    }
+    std::vector<bimacs_segment> segments;
+    segments.reserve(list.size() / 2);
+    const char* const frame_expected = "a key frame (an integer >= 0)";
+    int previous = list.empty() ? 0
+                                : bimacs_json_integer(list[0], source, pointer + "/0",
+                                                      frame_expected, 0, bimacs_largest_frame);
+    for (std::size_t index = 1; index + 1 < list.size(); index += 2) {
+        bimacs_segment segment;
+        segment.start_frame = previous;
+        read_bimacs_label(list[index], source, pointer + "/" + std::to_string(index), segment);
+        const std::string frame_pointer = pointer + "/" + std::to_string(index + 1);
+        segment.end_frame = bimacs_json_integer(list[index + 1], source, frame_pointer,
+                                                frame_expected, 0, bimacs_largest_frame);
+        if (segment.end_frame <= segment.start_frame) {
+            throw_json_error(source, frame_pointer,
+                             "key frame " + std::to_string(segment.end_frame) +
+                                 " is not greater than the previous key frame " +
+                                 std::to_string(segment.start_frame));
+        }
+        previous = segment.end_frame;
+        segments.push_back(std::move(segment));
+    }
+    return segments;
+}
+
+inline timed_action bimacs_timed_action(int action_id, std::string object, int start_frame,
+                                        int end_frame, double frames_per_second) {
+    return {
+        {std::string(bimacs_action_names[static_cast<std::size_t>(action_id)]), std::move(object)},
+        {start_frame / frames_per_second, end_frame / frames_per_second}};
+}
+
+inline void validate_loaded(const demonstration& demo, std::string_view source) {
+    try {
+        validate(demo);
+    } catch (const input_error& failure) {
+        throw input_error(source_prefix(source) + failure.what());
+    }
+}
+
+inline demonstration bimacs_demonstration(const bimacs_take_segments& take, std::string name,
+                                          std::string_view source, double frames_per_second) {
+    check_frames_per_second(frames_per_second, source);
+    demonstration result;
+    result.name = std::move(name);
+    for (const hand h : both_hands) {
+        for (const bimacs_segment& segment : take.of(h)) {
+            if (segment.is_action()) {
+                result.of(h).push_back(bimacs_timed_action(
+                    *segment.action_id,
+                    segment.object_class_id
+                        ? std::string(bimacs_object_class_names[static_cast<std::size_t>(
+                              *segment.object_class_id)])
+                        : std::string(),
+                    segment.start_frame, segment.end_frame, frames_per_second));
+            }
+        }
+    }
+    validate_loaded(result, source);
+    return result;
+}
+
+/// The number in "<prefix><digits><suffix>", or none when `name` is not of that shape.
+inline std::optional<int> numbered_name(std::string_view name, std::string_view prefix,
+                                        std::string_view suffix) {
+    if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) ||
+        !name.ends_with(suffix)) {
+        return std::nullopt;
+    }
+    const std::string_view digits =
+        name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    int number = 0;
+    const std::from_chars_result parsed =
+        std::from_chars(digits.data(), digits.data() + digits.size(), number);
+    if (parsed.ec != std::errc{} || parsed.ptr != digits.data() + digits.size() ||
+        digits.front() == '-' || digits.front() == '+') {
+        return std::nullopt;
+    }
+    return number;
+}
+
+inline void require_directory(const std::filesystem::path& folder, std::string_view role) {
+    std::error_code status;
+    if (!std::filesystem::is_directory(folder, status)) {
+        throw input_error(
+            folder.string() + ": " + std::string(role) +
+            (std::filesystem::exists(folder, status) ? " is not a folder" : " does not exist"));
+    }
+}
+
+struct numbered_listing {
+    std::vector<std::pair<int, std::filesystem::path>> numbered; ///< sorted by number
+    std::vector<std::filesystem::path> others;
+};
+
+/// The entries of `folder` named prefix<n>suffix (folders or regular files, as asked), and the
+/// others; two entries with the same number are an error.
+inline numbered_listing numbered_entries(const std::filesystem::path& folder,
+                                         std::string_view prefix, std::string_view suffix,
+                                         bool directories) {
+    numbered_listing listing;
+    std::vector<std::pair<int, std::filesystem::path>>& entries = listing.numbered;
+    std::error_code status;
+    std::filesystem::directory_iterator iterator(folder, status);
+    if (status) {
+        throw input_error(folder.string() + ": cannot list the folder: " + status.message());
+    }
+    for (; iterator != std::filesystem::directory_iterator(); iterator.increment(status)) {
+        const std::filesystem::path& entry = iterator->path();
+        const std::string name = entry.filename().string();
+        const std::optional<int> number = numbered_name(name, prefix, suffix);
+        const bool right_kind =
+            directories ? iterator->is_directory(status) : iterator->is_regular_file(status);
+        if (number && right_kind) {
+            entries.emplace_back(*number, entry);
+        } else {
+            listing.others.push_back(entry);
+        }
+    }
+    if (status) {
+        throw input_error(folder.string() + ": cannot list the folder: " + status.message());
+    }
+    std::sort(entries.begin(), entries.end());
+    for (std::size_t index = 1; index < entries.size(); ++index) {
+        if (entries[index].first == entries[index - 1].first) {
+            throw input_error(entries[index].second.string() + ": has the same number as " +
+                              entries[index - 1].second.string());
+        }
+    }
+    return listing;
+}
+
+inline std::string bimacs_take_name(int subject, int task, int take) {
+    return "subject_" + std::to_string(subject) + "/task_" + std::to_string(task) + "/take_" +
+           std::to_string(take);
+}
+
+} // namespace detail
+
+/// The raw segments of a per-take ground-truth document ({"right_hand": [...],
+/// "left_hand": [...]}, official or Elaine9010 labels). An empty or truncated hand is taken as
+/// it is. Errors name `source` and the JSON pointer (hand and index in its array).
+[[nodiscard]] inline bimacs_take_segments bimacs_segments_of(const nlohmann::json& take,
+                                                             std::string_view source = {}) {
+    if (!take.is_object()) {
+        detail::throw_json_error(source, "",
+                                 "expected an object, got " + detail::describe_json_value(take));
+    }
+    for (const auto& [key, value] : take.items()) {
+        if (key != "right_hand" && key != "left_hand") {
+            detail::throw_json_error(source, "", "unknown member \"" + key + "\"");
+        }
+    }
+    bimacs_take_segments result;
+    result.right = detail::bimacs_hand_segments(take, source, hand::right);
+    result.left = detail::bimacs_hand_segments(take, source, hand::left);
+    return result;
+}
+
+/// The demonstration of one take: its actions (idle and null left out), verb = action name,
+/// object = object class name in the Elaine9010 variant and empty in the official one.
+/// Errors name `name` as the source.
+[[nodiscard]] inline demonstration bimacs_take_from_json(const nlohmann::json& take,
+                                                         std::string_view name,
+                                                         double frames_per_second = 30.0) {
+    return detail::bimacs_demonstration(bimacs_segments_of(take, name), std::string(name), name,
+                                        frames_per_second);
+}
+
+/// bimacs_take_from_json of a file; errors name the file.
+[[nodiscard]] inline demonstration read_bimacs_take(const std::filesystem::path& file,
+                                                    std::string_view name,
+                                                    double frames_per_second = 30.0) {
+    const std::string source = file.string();
+    const nlohmann::json document = detail::parse_json_text(detail::read_text_file(file), source);
+    return detail::bimacs_demonstration(bimacs_segments_of(document, source), std::string(name),
+                                        source, frames_per_second);
+}
+
+/// Every take of `task` under `root`, the folder holding subject_S/<task name>/take_K.json
+/// (e.g. .../reconstructed_ground_truth), ordered by subject then take (numerically) and named
+/// "subject_S/task_T/take_K". Every subject_S folder must hold the task's folder, which may
+/// hold only take_K.json files (hidden files aside); entries of the root not named subject_S
+/// are not subjects and are passed over. One frame rate is used for all takes.
+[[nodiscard]] inline task_demonstrations load_bimacs_ground_truth(const std::filesystem::path& root,
+                                                                  int task,
+                                                                  double frames_per_second = 30.0) {
+    const std::string_view task_name = bimacs_task_name(task);
+    detail::check_frames_per_second(frames_per_second, root.string());
+    detail::require_directory(root, "the Bimacs ground-truth folder");
+    const std::vector<std::pair<int, std::filesystem::path>> subjects =
+        detail::numbered_entries(root, "subject_", "", true).numbered;
+    if (subjects.empty()) {
+        throw input_error(root.string() + ": holds no subject_<number> folders");
+    }
+    task_demonstrations result;
+    result.name = std::string(task_name);
+    for (const auto& [subject, subject_folder] : subjects) {
+        const std::filesystem::path task_folder = subject_folder / task_name;
+        detail::require_directory(task_folder, "the task folder");
+        const detail::numbered_listing takes =
+            detail::numbered_entries(task_folder, "take_", ".json", false);
+        for (const std::filesystem::path& entry : takes.others) {
+            if (!entry.filename().string().starts_with(".")) {
+                throw input_error(entry.string() + ": unexpected entry (a task folder holds "
+                                                   "only take_<number>.json files)");
+            }
+        }
+        if (takes.numbered.empty()) {
+            throw input_error(task_folder.string() + ": holds no take_<number>.json files");
+        }
+        for (const auto& [take, file] : takes.numbered) {
+            result.demonstrations.push_back(read_bimacs_take(
+                file, detail::bimacs_take_name(subject, task, take), frames_per_second));
+        }
+    }
+    return result;
+}
+
+/// Which object column of segments.csv names a segment's object.
+enum class bimacs_object_source { curated, heuristic };
+
+/// One row of segments.csv, checked: ids in range and agreeing with the names beside them.
+struct bimacs_segment_row {
+    std::size_t line{}; ///< 1-based line in the file
+    int subject{};
+    int task{};
+    int take{};
+    std::string task_name;
+    hand which{};
+    int start_frame{};
+    int end_frame{};              ///< exclusive
+    std::optional<int> action_id; ///< none: unlabelled (-1, "null")
+    std::string object_heuristic; ///< "" none; several joined with '+'
+    int object_heuristic_id{};    ///< -1 none, -2 several, otherwise the class id
+    std::string object_curated;
+    int object_curated_id{};
+    std::string source;
+
+    [[nodiscard]] bool is_action() const noexcept {
+        return action_id.has_value() && *action_id != bimacs_idle_action;
+    }
+};
+
+/// One row of manifest.csv: what is known about one take.
+struct bimacs_manifest_row {
+    std::size_t line{};
+    int subject{};
+    int task{};
+    int take{};
+    std::string task_name;
+    int n_frames{};
+    int right_segments{};
+    bool right_complete{};
+    int left_segments_known{};
+    bool left_complete{};
+    int left_known_until_frame{};
+};
+
+namespace detail {
+
+/// A comma-separated table without quoting (the Bimacs tables have none; a quote is refused
+/// rather than misread). Columns are found by header name, so their order may differ.
+class bimacs_csv_table {
+public:
+    bimacs_csv_table(const std::filesystem::path& file, std::vector<std::string_view> columns)
+        : source_(file.string()), text_(read_text_file(file)), columns_(std::move(columns)) {
+        if (std::string_view(text_).starts_with("\xEF\xBB\xBF")) {
+            position_ = 3;
+        }
+        std::vector<std::string_view> header;
+        if (!next_line(header)) {
+            throw input_error(source_ + ": the file is empty (expected a header line)");
+        }
+        header_size_ = header.size();
+        for (const std::string_view column : columns_) {
+            const auto found = std::find(header.begin(), header.end(), column);
+            if (found == header.end()) {
+                throw input_error(source_ + ":1: missing column \"" + std::string(column) + "\"");
+            }
+            indices_.push_back(static_cast<std::size_t>(found - header.begin()));
+        }
+    }
+
+    // Not copyable: the current row's fields are views into text_.
+    bimacs_csv_table(const bimacs_csv_table&) = delete;
+    bimacs_csv_table& operator=(const bimacs_csv_table&) = delete;
+
+    /// Moves to the next non-empty row; false at the end of the file.
+    bool next_row() {
+        while (next_line(fields_)) {
+            if (fields_.size() == 1 && fields_[0].empty()) {
+                continue;
+            }
+            if (fields_.size() != header_size_) {
+                throw input_error(location() + ": has " + std::to_string(fields_.size()) +
+                                  " fields, the header has " + std::to_string(header_size_));
+            }
+            return true;
+        }
+        return false;
+    }
+
+    [[nodiscard]] std::size_t line() const noexcept { return line_; }
+
+    [[nodiscard]] std::string_view field(std::size_t column) const {
+        return fields_[indices_[column]];
+    }
+
+    [[noreturn]] void fail(std::size_t column, const std::string& what) const {
+        throw input_error(location() + ": column " + std::string(columns_[column]) + ": " + what);
+    }
+
+    [[nodiscard]] int integer(std::size_t column, int low, int high) const {
+        const std::string_view text = field(column);
+        int value = 0;
+        const std::from_chars_result parsed =
+            std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || parsed.ec != std::errc{} || parsed.ptr != text.data() + text.size()) {
+            fail(column, "expected an integer, got \"" + std::string(text) + "\"");
+        }
+        if (value < low || value > high) {
+            fail(column, std::to_string(value) + " is out of range (expected " +
+                             std::to_string(low) + ".." + std::to_string(high) + ")");
+        }
+        return value;
+    }
+
+    [[nodiscard]] bool flag(std::size_t column) const {
+        const std::string_view text = field(column);
+        if (text != "0" && text != "1") {
+            fail(column, "expected 0 or 1, got \"" + std::string(text) + "\"");
+        }
+        return text == "1";
+    }
+
+private:
+    std::string location() const { return source_ + ":" + std::to_string(line_); }
+
+    bool next_line(std::vector<std::string_view>& fields) {
+        if (position_ >= text_.size()) {
+            return false;
+        }
+        ++line_;
+        const std::string_view text(text_);
+        std::size_t end = text.find('\n', position_);
+        if (end == std::string_view::npos) {
+            end = text.size();
+        }
+        std::string_view line = text.substr(position_, end - position_);
+        position_ = end + 1;
+        if (line.ends_with('\r')) {
+            line.remove_suffix(1);
+        }
+        if (line.find('"') != std::string_view::npos) {
+            throw input_error(location() + ": quoted fields are not supported");
+        }
+        fields.clear();
+        std::size_t start = 0;
+        while (true) {
+            const std::size_t comma = line.find(',', start);
+            if (comma == std::string_view::npos) {
+                fields.push_back(line.substr(start));
+                return true;
+            }
+            fields.push_back(line.substr(start, comma - start));
+            start = comma + 1;
+        }
+    }
+
+    std::string source_;
+    std::string text_;
+    std::vector<std::string_view> columns_;
+    std::vector<std::size_t> indices_;
+    std::size_t header_size_{};
+    std::vector<std::string_view> fields_;
+    std::size_t position_{};
+    std::size_t line_{};
+};
+
+/// The task number of a row, checked against its task_name column.
+inline int bimacs_row_task(const bimacs_csv_table& table, std::size_t task_column,
+                           std::size_t name_column) {
+    const int task = table.integer(task_column, 1, static_cast<int>(bimacs_task_names.size()));
+    const std::string_view expected = bimacs_task_name(task);
+    if (table.field(name_column) != expected) {
+        table.fail(name_column, "\"" + std::string(table.field(name_column)) +
+                                    "\" does not match task " + std::to_string(task) + " (" +
+                                    std::string(expected) + ")");
+    }
+    return task;
+}
+
+/// An object column and its id column must agree: -1 no object, -2 several joined with '+',
+/// otherwise the class id of the named object.
+inline int bimacs_row_object_id(const bimacs_csv_table& table, std::size_t name_column,
+                                std::size_t id_column) {
+    const int id =
+        table.integer(id_column, -2, static_cast<int>(bimacs_object_class_names.size()) - 1);
+    const std::string_view name = table.field(name_column);
+    bool agrees = false;
+    if (id == -1) {
+        agrees = name.empty();
+    } else if (id == -2) {
+        agrees = name.find('+') != std::string_view::npos;
+    } else {
+        agrees = name == bimacs_object_class_names[static_cast<std::size_t>(id)];
+    }
+    if (!agrees) {
+        table.fail(id_column, std::to_string(id) + " does not agree with the object \"" +
+                                  std::string(name) +
+                                  "\" (-1: no object, -2: several joined with '+', otherwise "
+                                  "its class id)");
+    }
+    return id;
+}
+
+/// Calls `visit(row)` for every row of segments.csv, reusing one row object so that loading
+/// one task does not hold the rows of all tasks.
+template <class Visitor>
+void for_each_bimacs_segment_row(const std::filesystem::path& segments_csv, Visitor&& visit) {
+    enum column : std::size_t {
+        subject,
+        task,
+        take,
+        task_name,
+        hand_column,
+        start_frame,
+        end_frame,
+        action_id,
+        action_name,
+        object_heuristic,
+        object_heuristic_id,
+        object_curated,
+        object_curated_id,
+        source
+    };
+    bimacs_csv_table table(segments_csv, {"subject", "task", "take", "task_name", "hand",
+                                          "start_frame", "end_frame", "action_id", "action",
+                                          "object_heuristic", "object_heuristic_id",
+                                          "object_curated", "object_curated_id", "source"});
+    constexpr int largest = std::numeric_limits<int>::max();
+    bimacs_segment_row row;
+    while (table.next_row()) {
+        row.line = table.line();
+        row.subject = table.integer(subject, 0, largest);
+        row.task = bimacs_row_task(table, task, task_name);
+        row.task_name = table.field(task_name);
+        row.take = table.integer(take, 0, largest);
+        const std::string_view hand_text = table.field(hand_column);
+        if (hand_text != "right_hand" && hand_text != "left_hand") {
+            table.fail(hand_column, "unknown hand \"" + std::string(hand_text) +
+                                        "\" (expected right_hand or left_hand)");
+        }
+        row.which = hand_text == "left_hand" ? hand::left : hand::right;
+        row.start_frame = table.integer(start_frame, 0, largest);
+        row.end_frame = table.integer(end_frame, 0, largest);
+        if (row.end_frame <= row.start_frame) {
+            table.fail(end_frame, std::to_string(row.end_frame) +
+                                      " is not greater than start_frame " +
+                                      std::to_string(row.start_frame));
+        }
+        const int id =
+            table.integer(action_id, -1, static_cast<int>(bimacs_action_names.size()) - 1);
+        const std::string_view expected_name = id < 0 ? "null" : bimacs_action_name(id);
+        if (table.field(action_name) != expected_name) {
+            table.fail(action_name, "\"" + std::string(table.field(action_name)) +
+                                        "\" does not match action_id " + std::to_string(id) + " (" +
+                                        std::string(expected_name) + ")");
+        }
+        row.action_id = id >= 0 ? std::optional<int>(id) : std::nullopt;
+        row.object_heuristic_id =
+            bimacs_row_object_id(table, object_heuristic, object_heuristic_id);
+        row.object_heuristic = table.field(object_heuristic);
+        row.object_curated_id = bimacs_row_object_id(table, object_curated, object_curated_id);
+        row.object_curated = table.field(object_curated);
+        row.source = table.field(source);
+        visit(std::as_const(row));
+    }
+}
+
+} // namespace detail
+
+/// Every row of segments.csv (columns subject, task, take, task_name, hand, start_frame,
+/// end_frame, action_id, action, object_heuristic, object_heuristic_id, object_curated,
+/// object_curated_id, source), in file order. Bad rows raise input_error "file:line: column
+/// name: ...".
+[[nodiscard]] inline std::vector<bimacs_segment_row>
+read_bimacs_segment_rows(const std::filesystem::path& segments_csv) {
+    std::vector<bimacs_segment_row> rows;
+    detail::for_each_bimacs_segment_row(
+        segments_csv, [&rows](const bimacs_segment_row& row) { rows.push_back(row); });
+    return rows;
+}
+
+/// The demonstrations of `task` in segments.csv, ordered by subject then take and named
+/// "subject_S/task_T/take_K" (as load_bimacs_ground_truth names them). The object is the text
+/// of the chosen object column ("" none, several joined with '+'). Within one take and hand,
+/// rows must come in time order without overlapping; a row that breaks this, and a task with
+/// no rows, raise input_error naming the file (and line and column).
+[[nodiscard]] inline task_demonstrations
+load_bimacs_segments(const std::filesystem::path& segments_csv, int task,
+                     double frames_per_second = 30.0,
+                     bimacs_object_source objects = bimacs_object_source::curated) {
+    const std::string_view task_name = bimacs_task_name(task);
+    const std::string source = segments_csv.string();
+    detail::check_frames_per_second(frames_per_second, source);
+    struct take_in_progress {
+        demonstration demo;
+        std::array<std::optional<int>, 2> last_end_frame; ///< per hand, of its latest row
+    };
+    std::map<std::pair<int, int>, take_in_progress> takes;
+    detail::for_each_bimacs_segment_row(segments_csv, [&](const bimacs_segment_row& row) {
+        if (row.task != task) {
+            return;
+        }
+        take_in_progress& take = takes[{row.subject, row.take}];
+        const std::size_t side = row.which == hand::left ? 0 : 1;
+        const std::optional<int> previous_end = take.last_end_frame[side];
+        if (previous_end && row.start_frame < *previous_end) {
+            throw input_error(source + ":" + std::to_string(row.line) + ": column start_frame: " +
+                              std::to_string(row.start_frame) + " is before the end frame " +
+                              std::to_string(*previous_end) + " of the previous " +
+                              std::string(to_string(row.which)) + "-hand segment of " +
+                              detail::bimacs_take_name(row.subject, row.task, row.take));
+        }
+        take.last_end_frame[side] = row.end_frame;
+        if (row.is_action()) {
+            take.demo.of(row.which).push_back(detail::bimacs_timed_action(
+                *row.action_id,
+                objects == bimacs_object_source::curated ? row.object_curated
+                                                         : row.object_heuristic,
+                row.start_frame, row.end_frame, frames_per_second));
+        }
+    });
+    if (takes.empty()) {
+        throw input_error(source + ": holds no segments of task " + std::to_string(task) + " (" +
+                          std::string(task_name) + ")");
+    }
+    task_demonstrations result;
+    result.name = std::string(task_name);
+    result.demonstrations.reserve(takes.size());
+    for (auto& [key, take] : takes) {
+        take.demo.name = detail::bimacs_take_name(key.first, task, key.second);
+        detail::validate_loaded(take.demo, source);
+        result.demonstrations.push_back(std::move(take.demo));
+    }
+    return result;
+}
+
+/// Every row of manifest.csv (columns subject, task, take, task_name, n_frames,
+/// right_segments, right_complete, left_segments_known, left_complete,
+/// left_known_until_frame), in file order; bad rows raise input_error "file:line: column ...".
+[[nodiscard]] inline std::vector<bimacs_manifest_row>
+read_bimacs_manifest(const std::filesystem::path& manifest_csv) {
+    enum column : std::size_t {
+        subject,
+        task,
+        take,
+        task_name,
+        n_frames,
+        right_segments,
+        right_complete,
+        left_segments_known,
+        left_complete,
+        left_known_until_frame
+    };
+    detail::bimacs_csv_table table(manifest_csv,
+                                   {"subject", "task", "take", "task_name", "n_frames",
+                                    "right_segments", "right_complete", "left_segments_known",
+                                    "left_complete", "left_known_until_frame"});
+    constexpr int largest = std::numeric_limits<int>::max();
+    std::vector<bimacs_manifest_row> rows;
+    while (table.next_row()) {
+        bimacs_manifest_row row;
+        row.line = table.line();
+        row.subject = table.integer(subject, 0, largest);
+        row.task = detail::bimacs_row_task(table, task, task_name);
+        row.task_name = std::string(table.field(task_name));
+        row.take = table.integer(take, 0, largest);
+        row.n_frames = table.integer(n_frames, 1, largest);
+        row.right_segments = table.integer(right_segments, 0, largest);
+        row.right_complete = table.flag(right_complete);
+        row.left_segments_known = table.integer(left_segments_known, 0, largest);
+        row.left_complete = table.flag(left_complete);
+        row.left_known_until_frame = table.integer(left_known_until_frame, 0, row.n_frames);
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+} // namespace tempo
+// end file tempo/io/bimacs.hpp
+// begin file tempo/io/model_json.hpp
+// JSON for what learning produces: Gaussian mixtures, the timing models of a task (one 3-D
+// mixture per observed pair, one 1-D duration mixture per action) and degree tables of Allen
+// relations. Numbers are written in their shortest form that reads back exactly, so
+// write -> read returns equal models. Reading checks every field and raises input_error
+// "<source>: <JSON pointer>: <what is wrong>"; nothing here may repair a model or accept a
+// member it does not know.
+//
+// Formats (version 1):
+//
+//   mixture (embedded, no header):
+//     {"dimension": 3, "weights": [0.4, 0.6],
+//      "means": [[1, 2, 0.5], [1.2, 2, 0.7]],
+//      "covariances": [[[0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.2]], [...]]}
+//     one mean (D numbers) and one covariance (D rows of D numbers, symmetric positive
+//     definite) per weight; the weights are non-negative and sum to 1.
+//
+//   {"format": "tempo.timing_models", "version": 1, "actions": 3,
+//    "pairs": [{"first": 0, "second": 2, "mixture": <mixture, D = 3>}, ...],
+//    "durations": [<mixture, D = 1>, ...]}
+//     pairs: first < second < actions, each pair at most once; durations: one per action.
+//
+//   {"format": "tempo.degree_table", "version": 1, "variables": 3,
+//    "relations": ["<", "m", "o", "fi", "di", "si", "=", "s", "d", "f", "oi", "mi", ">"],
+//    "pairs": [{"first": 0, "second": 1, "degrees": [13 numbers in [0, 1]]}, ...]}
+//     "relations" states the order of "degrees" and must be exactly the list above; every
+//     pair first < second < variables is listed exactly once, in any order (a table with a
+//     missing pair is an error, not a pair of zeros: a truncated file must not read as one).
+//
+// "format" and "version" are optional on reading; when present they must match.
+
+#include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+
+namespace tempo {
+
+inline constexpr std::string_view timing_models_format_name = "tempo.timing_models";
+inline constexpr std::string_view degree_table_format_name = "tempo.degree_table";
+inline constexpr int model_format_version = 1;
+
+namespace detail {
+
+/// Reads the fields of one model document, naming the source and pointer of every failure.
+class model_json_reader {
+public:
+    explicit model_json_reader(std::string_view source) : source_(source) {}
+
+    [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+        throw_json_error(source_, pointer, what);
+    }
+
+    void expect_object(const nlohmann::json& value, const std::string& pointer,
+                       std::initializer_list<std::string_view> known) const {
+        if (!value.is_object()) {
+            fail(pointer, "expected an object, got " + describe_json_value(value));
+        }
+        for (const auto& [key, member] : value.items()) {
+            bool listed = false;
+            for (const std::string_view name : known) {
+                listed = listed || key == name;
+            }
+            if (!listed) {
+                fail(pointer, "unknown member \"" + key + "\"");
+            }
+        }
+    }
+
+    const nlohmann::json& member(const nlohmann::json& object, const std::string& pointer,
+                                 const char* key) const {
+        const nlohmann::json::const_iterator found = object.find(key);
+        if (found == object.end()) {
+            fail(pointer, std::string("missing member \"") + key + "\"");
+        }
+        return *found;
+    }
+
+    /// An array, of exactly `expected` entries unless `expected` is npos.
+    const nlohmann::json& array(const nlohmann::json& value, const std::string& pointer,
+                                std::size_t expected = npos) const {
+        if (!value.is_array()) {
+            fail(pointer, "expected an array, got " + describe_json_value(value));
+        }
+        if (expected != npos && value.size() != expected) {
+            fail(pointer, "expected " + std::to_string(expected) + " entries, got " +
+                              std::to_string(value.size()));
+        }
+        return value;
+    }
+
+    double number(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_number()) {
+            fail(pointer, "expected a number, got " + describe_json_value(value));
+        }
+        const double result = value.get<double>();
+        if (!std::isfinite(result)) {
+            fail(pointer, "the number " + format_number(result) + " is not finite");
+        }
+        return result;
+    }
+
+    std::size_t count(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_number_unsigned() &&
+            !(value.is_number_integer() && value.get<long long>() >= 0)) {
+            fail(pointer, "expected a non-negative integer, got " + describe_json_value(value));
+        }
+        return value.get<std::size_t>();
+    }
+
+    void check_header(const nlohmann::json& document, std::string_view format) const {
+        if (const auto name = document.find("format"); name != document.end()) {
+            if (!name->is_string() || name->get<std::string>() != format) {
+                fail("/format", "expected \"" + std::string(format) + "\", got " +
+                                    describe_json_value(*name));
+            }
+        }
+        if (const auto version = document.find("version"); version != document.end()) {
+            if (!version->is_number_integer()) {
+                fail("/version", "expected an integer, got " + describe_json_value(*version));
+            }
+            if (version->get<long long>() != model_format_version) {
+                fail("/version", "unsupported version " + version->dump() +
+                                     " (this reader knows version " +
+                                     std::to_string(model_format_version) + ")");
+            }
+        }
+    }
+
+    template <int D>
+    gaussian_mixture<D> mixture(const nlohmann::json& value, const std::string& pointer) const {
+        expect_object(value, pointer, {"dimension", "weights", "means", "covariances"});
+        const std::size_t dimension = count(member(value, pointer, "dimension"),
+                                            pointer + "/dimension");
+        if (dimension != std::size_t(D)) {
+            fail(pointer + "/dimension", "expected " + std::to_string(D) + ", got " +
+                                             std::to_string(dimension));
+        }
+        const nlohmann::json& weights_json =
+            array(member(value, pointer, "weights"), pointer + "/weights");
+        if (weights_json.empty()) {
+            fail(pointer + "/weights", "a mixture needs at least one component");
+        }
+        const std::size_t components = weights_json.size();
+        const nlohmann::json& means_json =
+            array(member(value, pointer, "means"), pointer + "/means", components);
+        const nlohmann::json& covariances_json =
+            array(member(value, pointer, "covariances"), pointer + "/covariances", components);
+        std::vector<double> weights;
+        std::vector<gaussian<D>> gaussians;
+        weights.reserve(components);
+        gaussians.reserve(components);
+        for (std::size_t k = 0; k < components; ++k) {
+            const std::string index = "/" + std::to_string(k);
+            weights.push_back(number(weights_json[k], pointer + "/weights" + index));
+            const std::string mean_pointer = pointer + "/means" + index;
+            const nlohmann::json& mean_json = array(means_json[k], mean_pointer, D);
+            Eigen::Matrix<double, D, 1> mean;
+            for (int i = 0; i < D; ++i) {
+                mean(i) = number(mean_json[std::size_t(i)], mean_pointer + "/" + std::to_string(i));
+            }
+            const std::string covariance_pointer = pointer + "/covariances" + index;
+            const nlohmann::json& rows = array(covariances_json[k], covariance_pointer, D);
+            Eigen::Matrix<double, D, D> covariance;
+            for (int i = 0; i < D; ++i) {
+                const std::string row_pointer = covariance_pointer + "/" + std::to_string(i);
+                const nlohmann::json& row = array(rows[std::size_t(i)], row_pointer, D);
+                for (int j = 0; j < D; ++j) {
+                    covariance(i, j) =
+                        number(row[std::size_t(j)], row_pointer + "/" + std::to_string(j));
+                }
+            }
+            try {
+                gaussians.emplace_back(mean, covariance);
+            } catch (const input_error& failure) {
+                fail(covariance_pointer, failure.what());
+            }
+        }
+        try {
+            return gaussian_mixture<D>(std::move(weights), std::move(gaussians));
+        } catch (const input_error& failure) {
+            fail(pointer + "/weights", failure.what());
+        }
+    }
+
+    /// "first" and "second" of a pair entry, checked first < second < variables.
+    std::pair<std::size_t, std::size_t> pair_ends(const nlohmann::json& entry,
+                                                  const std::string& pointer,
+                                                  std::size_t variables,
+                                                  const char* what) const {
+        const std::size_t first = count(member(entry, pointer, "first"), pointer + "/first");
+        const std::size_t second = count(member(entry, pointer, "second"), pointer + "/second");
+        if (!(first < second)) {
+            fail(pointer, "first = " + std::to_string(first) + " must be less than second = " +
+                              std::to_string(second));
+        }
+        if (second >= variables) {
+            fail(pointer + "/second", std::to_string(second) + " is out of range (" +
+                                          std::to_string(variables) + " " + what + ")");
+        }
+        return {first, second};
+    }
+
+private:
+    static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+
+    std::string_view source_;
+};
+
+} // namespace detail
+
+/// The mixture in the format above.
+template <int D>
+[[nodiscard]] nlohmann::json to_json(const gaussian_mixture<D>& mixture) {
+    nlohmann::json weights = nlohmann::json::array();
+    nlohmann::json means = nlohmann::json::array();
+    nlohmann::json covariances = nlohmann::json::array();
+    for (std::size_t k = 0; k < mixture.size(); ++k) {
+        const gaussian<D>& component = mixture.components()[k];
+        weights.push_back(mixture.weights()[k]);
+        nlohmann::json mean = nlohmann::json::array();
+        nlohmann::json covariance = nlohmann::json::array();
+        for (int i = 0; i < D; ++i) {
+            mean.push_back(component.mean()(i));
+            nlohmann::json row = nlohmann::json::array();
+            for (int j = 0; j < D; ++j) {
+                row.push_back(component.covariance()(i, j));
+            }
+            covariance.push_back(std::move(row));
+        }
+        means.push_back(std::move(mean));
+        covariances.push_back(std::move(covariance));
+    }
+    nlohmann::json document = nlohmann::json::object();
+    document["dimension"] = D;
+    document["weights"] = std::move(weights);
+    document["means"] = std::move(means);
+    document["covariances"] = std::move(covariances);
+    return document;
+}
+
+/// The mixture at `pointer` of a document from `source` (both only name errors).
+template <int D>
+[[nodiscard]] gaussian_mixture<D> mixture_from_json(const nlohmann::json& value,
+                                                    std::string_view source = "",
+                                                    const std::string& pointer = "") {
+    return detail::model_json_reader(source).mixture<D>(value, pointer);
+}
+
+[[nodiscard]] inline nlohmann::json to_json(const timing_models& models) {
+    nlohmann::json pairs = nlohmann::json::array();
+    for (const pair_timing_model& model : models.pairs()) {
+        nlohmann::json entry = nlohmann::json::object();
+        entry["first"] = model.first;
+        entry["second"] = model.second;
+        entry["mixture"] = to_json(model.mixture);
+        pairs.push_back(std::move(entry));
+    }
+    nlohmann::json durations = nlohmann::json::array();
+    for (const gaussian_mixture<1>& duration : models.durations()) {
+        durations.push_back(to_json(duration));
+    }
+    nlohmann::json document = nlohmann::json::object();
+    document["format"] = timing_models_format_name;
+    document["version"] = model_format_version;
+    document["actions"] = models.actions();
+    document["pairs"] = std::move(pairs);
+    document["durations"] = std::move(durations);
+    return document;
+}
+
+[[nodiscard]] inline timing_models timing_models_from_json(const nlohmann::json& document,
+                                                           std::string_view source = "") {
+    const detail::model_json_reader reader(source);
+    reader.expect_object(document, "", {"format", "version", "actions", "pairs", "durations"});
+    reader.check_header(document, timing_models_format_name);
+    const std::size_t actions = reader.count(reader.member(document, "", "actions"), "/actions");
+    const nlohmann::json& durations_json =
+        reader.array(reader.member(document, "", "durations"), "/durations", actions);
+    const nlohmann::json& pairs_json = reader.array(reader.member(document, "", "pairs"), "/pairs");
+    std::vector<pair_timing_model> pairs;
+    pairs.reserve(pairs_json.size());
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> seen_at;
+    for (std::size_t at = 0; at < pairs_json.size(); ++at) {
+        const std::string pointer = "/pairs/" + std::to_string(at);
+        reader.expect_object(pairs_json[at], pointer, {"first", "second", "mixture"});
+        const auto [first, second] = reader.pair_ends(pairs_json[at], pointer, actions, "actions");
+        const auto [seen, fresh] = seen_at.try_emplace({first, second}, at);
+        if (!fresh) {
+            reader.fail(pointer, "repeats the pair (" + std::to_string(first) + ", " +
+                                     std::to_string(second) + ") of /pairs/" +
+                                     std::to_string(seen->second));
+        }
+        pairs.push_back({first, second,
+                         reader.mixture<3>(reader.member(pairs_json[at], pointer, "mixture"),
+                                           pointer + "/mixture")});
+    }
+    std::vector<gaussian_mixture<1>> durations;
+    durations.reserve(actions);
+    for (std::size_t action = 0; action < actions; ++action) {
+        durations.push_back(reader.mixture<1>(durations_json[action],
+                                              "/durations/" + std::to_string(action)));
+    }
+    return timing_models(actions, std::move(pairs), std::move(durations));
+}
+
+[[nodiscard]] inline nlohmann::json to_json(const degree_table<interval_algebra>& table) {
+    nlohmann::json relations = nlohmann::json::array();
+    for (const allen::relation r : allen::all_relations) {
+        relations.push_back(allen::short_name(r));
+    }
+    nlohmann::json pairs = nlohmann::json::array();
+    for (std::size_t pair = 0; pair < table.pairs().size(); ++pair) {
+        const auto [first, second] = table.pairs().endpoints(pair);
+        nlohmann::json degrees = nlohmann::json::array();
+        for (const allen::relation r : allen::all_relations) {
+            degrees.push_back(table.of_pair(pair, r));
+        }
+        nlohmann::json entry = nlohmann::json::object();
+        entry["first"] = first;
+        entry["second"] = second;
+        entry["degrees"] = std::move(degrees);
+        pairs.push_back(std::move(entry));
+    }
+    nlohmann::json document = nlohmann::json::object();
+    document["format"] = degree_table_format_name;
+    document["version"] = model_format_version;
+    document["variables"] = table.variables();
+    document["relations"] = std::move(relations);
+    document["pairs"] = std::move(pairs);
+    return document;
+}
+
+[[nodiscard]] inline degree_table<interval_algebra> degree_table_from_json(
+    const nlohmann::json& document, std::string_view source = "") {
+    const detail::model_json_reader reader(source);
+    reader.expect_object(document, "", {"format", "version", "variables", "relations", "pairs"});
+    reader.check_header(document, degree_table_format_name);
+    const std::size_t variables =
+        reader.count(reader.member(document, "", "variables"), "/variables");
+    const nlohmann::json& relations = reader.array(reader.member(document, "", "relations"),
+                                                   "/relations", allen::relation_count);
+    for (const allen::relation r : allen::all_relations) {
+        const nlohmann::json& name = relations[allen::index(r)];
+        if (!name.is_string() || name.get<std::string>() != allen::short_name(r)) {
+            reader.fail("/relations/" + std::to_string(allen::index(r)),
+                        "expected \"" + std::string(allen::short_name(r)) + "\", got " +
+                            detail::describe_json_value(name) +
+                            " (relations are listed in the order of allen::relation)");
+        }
+    }
+    const nlohmann::json& pairs = reader.array(reader.member(document, "", "pairs"), "/pairs");
+    // Checked before the table is allocated, so that a wrong count cannot allocate n² slots.
+    const bool complete = variables <= 2 * pairs.size() + 1 &&
+                          variables * (variables - (variables > 0 ? 1 : 0)) / 2 == pairs.size();
+    if (!complete) {
+        reader.fail("/pairs", std::to_string(pairs.size()) + " pairs listed, but " +
+                                  std::to_string(variables) +
+                                  " variables need every pair first < second exactly once");
+    }
+    degree_table<interval_algebra> table(variables);
+    std::vector<bool> seen(table.pairs().size(), false);
+    for (std::size_t at = 0; at < pairs.size(); ++at) {
+        const std::string pointer = "/pairs/" + std::to_string(at);
+        reader.expect_object(pairs[at], pointer, {"first", "second", "degrees"});
+        const auto [first, second] = reader.pair_ends(pairs[at], pointer, variables, "variables");
+        const std::size_t pair = table.pairs()(first, second);
+        if (seen[pair]) {
+            reader.fail(pointer, "repeats the pair (" + std::to_string(first) + ", " +
+                                     std::to_string(second) + ")");
+        }
+        seen[pair] = true;
+        const nlohmann::json& degrees = reader.array(reader.member(pairs[at], pointer, "degrees"),
+                                                     pointer + "/degrees", allen::relation_count);
+        for (const allen::relation r : allen::all_relations) {
+            const std::string degree_pointer =
+                pointer + "/degrees/" + std::to_string(allen::index(r));
+            const double degree = reader.number(degrees[allen::index(r)], degree_pointer);
+            if (!(degree >= 0.0 && degree <= 1.0)) {
+                reader.fail(degree_pointer, "the degree " + format_number(degree) + " of \"" +
+                                                std::string(allen::short_name(r)) +
+                                                "\" is not in [0, 1]");
+            }
+            table.set(first, second, r, degree);
+        }
+    }
+    return table;
+}
+
+/// timing_models_from_json of JSON text; a syntax error names `source` and the byte.
+[[nodiscard]] inline timing_models parse_timing_models(std::string_view text,
+                                                       std::string_view source = "") {
+    return timing_models_from_json(detail::parse_json_text(text, source), source);
+}
+
+/// degree_table_from_json of JSON text; a syntax error names `source` and the byte.
+[[nodiscard]] inline degree_table<interval_algebra> parse_degree_table(
+    std::string_view text, std::string_view source = "") {
+    return degree_table_from_json(detail::parse_json_text(text, source), source);
+}
+
+} // namespace tempo
+// end file tempo/io/model_json.hpp
+
+// begin file tempo/synth/cereal_task.hpp
+// A built-in ground truth modelled on "prepare cereals" (task 5 of the KIT Bimanual Actions
+// dataset): the demo's embedded default and the ground truth of learning tests. It must stay
+// small, plausible and stable: tests learn it back and compare against what is written here.
+//
+// Actions (index: hand, verb object; duration mean / deviation / minimum in seconds):
+//    0 left  approach bowl     0.8 / 0.15 / 0.3
+//    1 left  hold bowl         7.2 / 0.6  / 3.0   steadies the bowl while the right hand pours
+//    2 left  approach banana   0.8 / 0.15 / 0.3
+//    3 left  hold banana       3.6 / 0.5  / 1.5   keeps the banana still for the knife
+//    4 right lift cereals      1.0 / 0.2  / 0.4
+//    5 right pour cereals      2.0 / 0.4  / 0.8
+//    6 right place cereals     0.8 / 0.15 / 0.3
+//    7 right lift milk         0.8 / 0.15 / 0.3
+//    8 right pour milk         1.6 / 0.3  / 0.6
+//    9 right place milk        1.0 / 0.2  / 0.4
+//   10 right lift knife        0.8 / 0.15 / 0.3
+//   11 right cut banana        2.8 / 0.5  / 1.0   slices the banana over the bowl
+// Slack between events: 0.4 / 0.15 / 0.1; start offset 0.5 / 0.25 / 0.
+//
+// Two subtasks in every mode: "fill the bowl" {0, 1, 4, 5, 6, 7, 8, 9} is strictly before
+// "slice the banana" {2, 3, 10, 11} (every pair across them is <).
+//
+// Task modes, each given by a prototype timeline (seconds) from which its relations are read:
+//   mode 0 "cereals first" (weight 0.5)
+//     left   approach bowl [0.0, 0.8]  hold bowl [0.8, 8.0]
+//            approach banana [9.0, 9.8]  hold banana [9.8, 13.4]
+//     right  lift cereals [0.4, 1.4]  pour cereals [1.4, 3.4]  place cereals [3.4, 4.2]
+//            lift milk [5.2, 6.0]  pour milk [6.0, 7.6]  place milk [7.6, 8.6]
+//            lift knife [9.4, 10.2]  cut banana [10.2, 13.0]
+//   mode 1 "bowl grasped as the pour starts" (weight 0.3): as mode 0, but approach bowl
+//     [0.6, 1.4] and hold bowl [1.4, 8.0]: the hold starts with the pour
+//     (0 f 4, 0 m 5, 4 m 1, 1 si 5 instead of 0 o 4, 0 < 5, 4 o 1, 1 di 5)
+//   mode 2 "milk first" (weight 0.2): the right hand pours the milk first
+//     right  lift milk [0.4, 1.2]  pour milk [1.2, 2.8]  place milk [2.8, 3.8]
+//            lift cereals [4.6, 5.6]  pour cereals [5.6, 7.6]  place cereals [7.6, 8.4]
+//     (so 0 o 7, 7 o 1, 1 o 6, 1 di 9, and the cereal actions after the milk actions)
+// The same in every mode: the meets of consecutive actions within one hand (0 m 1, 2 m 3,
+// 4 m 5 m 6, 7 m 8 m 9, 10 m 11), hold bowl contains both pours (1 di 8; 1 di 5 except in
+// mode 1), and the whole banana subtask: 2 o 10, 10 o 3, 3 di 11, 2 < 11.
+
+#include <array>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+// begin file tempo/synth/task_model.hpp
+// The ground truth a synthetic task is generated from: its actions (who does what, and how
+// long it takes), its task modes (alternative ways to do the task, each a weight and one
+// Allen relation for every pair of actions), and the distributions of the idle time between
+// events. A synthetic_task is validated when it is built, so a generator can rely on it;
+// this header only describes and checks a model and must never draw a random number.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+/// A normal distribution in seconds whose samples below `minimum` are redrawn.
+struct truncated_normal {
+    double mean = 1.0;
+    double standard_deviation = 0.0;
+    double minimum = 0.0;
+
+    friend bool operator==(const truncated_normal&, const truncated_normal&) = default;
+};
+
+/// One action of the ground truth: what is done, by which hand, and how long it lasts.
+struct synthetic_action {
+    action what;
+    hand performer = hand::left;
+    truncated_normal duration;
+
+    [[nodiscard]] std::string label() const {
+        return std::string(to_string(performer)) + " hand: " + what.label();
+    }
+};
+
+/// One way of doing the task: how often it is chosen (relative to the other modes' weights)
+/// and the one basic relation each action has to every other (indices as in the task's
+/// action list).
+struct task_mode {
+    std::string name;
+    double weight = 1.0;
+    constraint_network<interval_algebra> relations;
+};
+
+/// The time between consecutive distinct event times that no action's length fixes (idle
+/// time of both hands, the margin of strict orderings), and the time of the first event.
+struct synthetic_timing {
+    truncated_normal slack{0.4, 0.2, 0.1};
+    truncated_normal start_offset{0.5, 0.2, 0.0};
+};
+
+/// The order an atomic, consistent network fixes on the 2n endpoints: equal endpoints share a
+/// rank, and rank r's time is before rank r + 1's. Ranks run 0 .. distinct_times - 1.
+struct endpoint_order {
+    std::vector<std::size_t> start_rank; ///< per action
+    std::vector<std::size_t> end_rank;   ///< per action, always above its start_rank
+    std::size_t distinct_times = 0;
+};
+
+namespace synth_detail {
+
+/// How endpoint `p` (2 i for action i's start, 2 i + 1 for its end) compares with endpoint
+/// `q` under the atomic network.
+[[nodiscard]] inline allen::sign compare_endpoints(
+    const constraint_network<interval_algebra>& network, std::size_t p, std::size_t q) {
+    const std::size_t first = p / 2;
+    const std::size_t second = q / 2;
+    if (first == second) {
+        return allen::sign_of_difference(p % 2, q % 2);
+    }
+    const allen::sign_pattern pattern = allen::pattern_of(network(first, second).front());
+    return pattern[2 * (p % 2) + (q % 2)];
+}
+
+} // namespace synth_detail
+
+/// The endpoint order of an atomic network. Raises input_error when some pair does not hold
+/// exactly one relation, or when the relations cannot all hold at once (then no order fits).
+[[nodiscard]] inline endpoint_order order_endpoints(
+    const constraint_network<interval_algebra>& network) {
+    const std::size_t size = network.size();
+    for (std::size_t i = 0; i < size; ++i) {
+        for (std::size_t j = i + 1; j < size; ++j) {
+            if (!network(i, j).is_singleton()) {
+                throw input_error("order_endpoints: pair (" + std::to_string(i) + ", " +
+                                  std::to_string(j) + ") does not hold exactly one relation");
+            }
+        }
+    }
+    const std::size_t endpoints = 2 * size;
+    // An endpoint's class is named by the lowest endpoint equal to it; its rank is the number
+    // of classes strictly before it, which for a total preorder numbers the classes 0, 1, ...
+    std::vector<std::size_t> class_of(endpoints);
+    for (std::size_t p = 0; p < endpoints; ++p) {
+        class_of[p] = p;
+        for (std::size_t q = 0; q < p; ++q) {
+            if (synth_detail::compare_endpoints(network, q, p) == allen::sign::equal) {
+                class_of[p] = class_of[q];
+                break;
+            }
+        }
+    }
+    std::vector<std::size_t> rank(endpoints, 0);
+    std::vector<unsigned char> counted(endpoints);
+    for (std::size_t p = 0; p < endpoints; ++p) {
+        counted.assign(endpoints, 0);
+        for (std::size_t q = 0; q < endpoints; ++q) {
+            if (synth_detail::compare_endpoints(network, q, p) == allen::sign::less &&
+                counted[class_of[q]] == 0) {
+                counted[class_of[q]] = 1;
+                ++rank[p];
+            }
+        }
+    }
+    endpoint_order order;
+    for (std::size_t p = 0; p < endpoints; ++p) {
+        for (std::size_t q = 0; q < endpoints; ++q) {
+            if (synth_detail::compare_endpoints(network, p, q) !=
+                allen::sign_of_difference(rank[p], rank[q])) {
+                throw input_error("order_endpoints: the relations cannot all hold at once: no "
+                                  "order of the endpoints of actions " +
+                                  std::to_string(p / 2) + " and " + std::to_string(q / 2) +
+                                  " fits every pair");
+            }
+        }
+        order.distinct_times = std::max(order.distinct_times, rank[p] + 1);
+    }
+    for (std::size_t i = 0; i < size; ++i) {
+        order.start_rank.push_back(rank[2 * i]);
+        order.end_rank.push_back(rank[2 * i + 1]);
+    }
+    return order;
+}
+
+/// The network of exact relations among the intervals of a prototype timeline: the easy way
+/// to write a task mode down (sketch one demonstration, read its relations off).
+[[nodiscard]] inline constraint_network<interval_algebra> relations_of(
+    std::span<const interval> timeline) {
+    for (std::size_t i = 0; i < timeline.size(); ++i) {
+        check_interval(timeline[i], "relations_of: interval " + std::to_string(i));
+    }
+    constraint_network<interval_algebra> network(timeline.size());
+    for (std::size_t i = 0; i < timeline.size(); ++i) {
+        for (std::size_t j = i + 1; j < timeline.size(); ++j) {
+            network.set(i, j,
+                        allen::relation_set{allen::exact_relation(
+                            timeline[i].start, timeline[i].end, timeline[j].start,
+                            timeline[j].end)});
+        }
+    }
+    return network;
+}
+
+/// A validated ground-truth task. Construction raises input_error naming the task, the mode,
+/// the action or the pair and the value at fault when: there are no actions or no modes; an
+/// action has no verb or repeats another's (hand, verb, object) (identity across
+/// demonstrations would then depend on order); a distribution is not finite, a duration or
+/// slack mean or minimum is not positive, a minimum exceeds its mean, a deviation is negative;
+/// a mode has no name or another mode's name, a weight that is not positive and finite, a
+/// network of the wrong size, a pair without exactly one relation, two actions of one hand
+/// that overlap (anything but <, m, mi, >), or a triangle of relations that cannot hold
+/// together (not path-consistent, which for one relation per pair means not realisable).
+class synthetic_task {
+public:
+    synthetic_task(std::string name, std::vector<synthetic_action> actions,
+                   std::vector<task_mode> modes, synthetic_timing timing = {})
+        : name_(std::move(name)), actions_(std::move(actions)), modes_(std::move(modes)),
+          timing_(timing) {
+        check_actions();
+        check_distribution(timing_.slack, "slack", true);
+        check_distribution(timing_.start_offset, "start_offset", false);
+        if (modes_.empty()) {
+            throw input_error(task_text() + " has no task modes");
+        }
+        for (std::size_t mode = 0; mode < modes_.size(); ++mode) {
+            check_mode(mode);
+            orders_.push_back(order_endpoints(modes_[mode].relations));
+        }
+    }
+
+    [[nodiscard]] const std::string& name() const noexcept { return name_; }
+    [[nodiscard]] const std::vector<synthetic_action>& actions() const noexcept {
+        return actions_;
+    }
+    [[nodiscard]] const std::vector<task_mode>& modes() const noexcept { return modes_; }
+    [[nodiscard]] const synthetic_timing& timing() const noexcept { return timing_; }
+    /// The endpoint order of mode `mode` (unchecked index).
+    [[nodiscard]] const endpoint_order& order(std::size_t mode) const noexcept {
+        return orders_[mode];
+    }
+    /// The relation of action i to action j in mode `mode` (unchecked indices).
+    [[nodiscard]] allen::relation relation(std::size_t mode, std::size_t i,
+                                           std::size_t j) const noexcept {
+        return modes_[mode].relations(i, j).front();
+    }
+
+private:
+    [[nodiscard]] std::string task_text() const { return "synthetic task \"" + name_ + "\""; }
+
+    [[nodiscard]] std::string action_text(std::size_t i) const {
+        return "action " + std::to_string(i) + " (" + actions_[i].label() + ")";
+    }
+
+    [[nodiscard]] std::string mode_text(std::size_t mode) const {
+        return task_text() + ", mode " + std::to_string(mode) + " \"" + modes_[mode].name + "\"";
+    }
+
+    [[nodiscard]] std::string pair_text(std::size_t i, std::size_t j) const {
+        return "pair (" + action_text(i) + ", " + action_text(j) + ")";
+    }
+
+    void check_actions() const {
+        if (actions_.empty()) {
+            throw input_error(task_text() + " has no actions");
+        }
+        for (std::size_t i = 0; i < actions_.size(); ++i) {
+            const synthetic_action& current = actions_[i];
+            if (current.what.verb.empty()) {
+                throw input_error(task_text() + ", " + action_text(i) + ": the verb is empty");
+            }
+            for (std::size_t earlier = 0; earlier < i; ++earlier) {
+                if (actions_[earlier].performer == current.performer &&
+                    actions_[earlier].what == current.what) {
+                    throw input_error(task_text() + ": " + action_text(i) + " repeats " +
+                                      action_text(earlier) +
+                                      "; give repeated actions distinct objects or verbs");
+                }
+            }
+            check_distribution(current.duration, action_text(i) + " duration", true);
+        }
+    }
+
+    /// Every field finite, deviation >= 0, minimum <= mean; `positive`: mean and minimum > 0
+    /// (lengths and strict gaps), otherwise minimum >= 0 (a start time).
+    void check_distribution(const truncated_normal& distribution, const std::string& field,
+                            bool positive) const {
+        const std::string where = task_text() + ", " + field;
+        const auto complain = [&](const char* member, double value, const char* requirement) {
+            throw input_error(where + ": " + member + " = " + format_number(value) + " " +
+                              requirement);
+        };
+        if (!std::isfinite(distribution.mean)) {
+            complain("mean", distribution.mean, "must be finite");
+        }
+        if (!std::isfinite(distribution.standard_deviation) ||
+            distribution.standard_deviation < 0.0) {
+            complain("standard_deviation", distribution.standard_deviation,
+                     "must be finite and non-negative");
+        }
+        if (!std::isfinite(distribution.minimum)) {
+            complain("minimum", distribution.minimum, "must be finite");
+        }
+        if (positive && !(distribution.mean > 0.0)) {
+            complain("mean", distribution.mean, "must be positive");
+        }
+        if (positive && !(distribution.minimum > 0.0)) {
+            complain("minimum", distribution.minimum, "must be positive");
+        }
+        if (!positive && distribution.minimum < 0.0) {
+            complain("minimum", distribution.minimum, "must be non-negative");
+        }
+        if (distribution.minimum > distribution.mean) {
+            throw input_error(where + ": minimum = " + format_number(distribution.minimum) +
+                              " exceeds mean = " + format_number(distribution.mean) +
+                              " (samples below the minimum are redrawn, so it must not "
+                              "exceed the mean)");
+        }
+    }
+
+    void check_mode(std::size_t mode) const {
+        const task_mode& current = modes_[mode];
+        if (current.name.empty()) {
+            throw input_error(mode_text(mode) + ": the mode has no name");
+        }
+        for (std::size_t earlier = 0; earlier < mode; ++earlier) {
+            if (modes_[earlier].name == current.name) {
+                throw input_error(mode_text(mode) + ": mode " + std::to_string(earlier) +
+                                  " has the same name");
+            }
+        }
+        if (!std::isfinite(current.weight) || !(current.weight > 0.0)) {
+            throw input_error(mode_text(mode) + ": weight = " + format_number(current.weight) +
+                              " must be positive and finite");
+        }
+        const constraint_network<interval_algebra>& network = current.relations;
+        const std::size_t size = actions_.size();
+        if (network.size() != size) {
+            throw input_error(mode_text(mode) + ": its network has " +
+                              std::to_string(network.size()) + " variables, the task has " +
+                              std::to_string(size) + " actions");
+        }
+        for (std::size_t i = 0; i < size; ++i) {
+            for (std::size_t j = i + 1; j < size; ++j) {
+                if (!network(i, j).is_singleton()) {
+                    std::ostringstream relations;
+                    relations << network(i, j);
+                    throw input_error(mode_text(mode) + ": " + pair_text(i, j) + " has relations " +
+                                      relations.str() +
+                                      "; a task mode needs exactly one relation per pair");
+                }
+            }
+        }
+        constexpr allen::relation_set hand_relations{
+            allen::relation::before, allen::relation::meets, allen::relation::met_by,
+            allen::relation::after};
+        for (std::size_t i = 0; i < size; ++i) {
+            for (std::size_t j = i + 1; j < size; ++j) {
+                const allen::relation r = network(i, j).front();
+                if (actions_[i].performer == actions_[j].performer && !hand_relations.contains(r)) {
+                    throw input_error(mode_text(mode) + ": " + pair_text(i, j) + " has relation " +
+                                      std::string(allen::short_name(r)) + ", but both are " +
+                                      std::string(to_string(actions_[i].performer)) +
+                                      "-hand actions, which cannot overlap (allowed: <, m, mi, >)");
+                }
+            }
+        }
+        for (std::size_t i = 0; i < size; ++i) {
+            for (std::size_t k = i + 1; k < size; ++k) {
+                for (std::size_t j = 0; j < size; ++j) {
+                    if (j == i || j == k) {
+                        continue;
+                    }
+                    const allen::relation first = network(i, j).front();
+                    const allen::relation second = network(j, k).front();
+                    const allen::relation_set possible = allen::compose(first, second);
+                    const allen::relation r = network(i, k).front();
+                    if (!possible.contains(r)) {
+                        std::ostringstream allowed;
+                        allowed << possible;
+                        throw input_error(
+                            mode_text(mode) + ": " + pair_text(i, k) + " has relation " +
+                            std::string(allen::short_name(r)) +
+                            ", which is not path-consistent: action " + std::to_string(i) + " " +
+                            std::string(allen::short_name(first)) + " action " +
+                            std::to_string(j) + " and action " + std::to_string(j) + " " +
+                            std::string(allen::short_name(second)) + " action " +
+                            std::to_string(k) + " allow only " + allowed.str());
+                    }
+                }
+            }
+        }
+    }
+
+    std::string name_;
+    std::vector<synthetic_action> actions_;
+    std::vector<task_mode> modes_;
+    synthetic_timing timing_;
+    std::vector<endpoint_order> orders_;
+};
+
+} // namespace tempo
+// end file tempo/synth/task_model.hpp
+
+namespace tempo {
+
+[[nodiscard]] inline synthetic_task cereal_task() {
+    const std::vector<synthetic_action> actions = {
+        {{"approach", "bowl"}, hand::left, {0.6, 0.1, 0.3}},
+        {{"hold", "bowl"}, hand::left, {7.4, 0.7, 3.0}},
+        {{"approach", "banana"}, hand::left, {0.8, 0.15, 0.3}},
+        {{"hold", "banana"}, hand::left, {4.2, 0.6, 2.0}},
+        {{"lift", "cereals"}, hand::right, {1.2, 0.15, 0.5}},
+        {{"pour", "cereals"}, hand::right, {2.0, 0.4, 0.8}},
+        {{"place", "cereals"}, hand::right, {0.8, 0.15, 0.3}},
+        {{"lift", "milk"}, hand::right, {0.8, 0.15, 0.3}},
+        {{"pour", "milk"}, hand::right, {1.6, 0.3, 0.6}},
+        {{"place", "milk"}, hand::right, {1.0, 0.2, 0.4}},
+        {{"lift", "knife"}, hand::right, {0.8, 0.15, 0.3}},
+        {{"cut", "banana"}, hand::right, {2.8, 0.3, 1.2}},
+    };
+    // The banana subtask is the same in every mode.
+    const interval approach_banana{9.0, 9.8};
+    const interval hold_banana{9.8, 14.0};
+    const interval lift_knife{9.4, 10.2};
+    const interval cut_banana{10.2, 13.0};
+
+    const std::array<interval, 12> cereals_first = {{
+        {0.0, 0.6}, {0.6, 8.0}, approach_banana, hold_banana,
+        {0.3, 1.5}, {1.5, 3.5}, {3.5, 4.3},
+        {5.3, 6.1}, {6.1, 7.7}, {7.7, 8.7},
+        lift_knife, cut_banana,
+    }};
+    std::array<interval, 12> grasp_with_pour = cereals_first;
+    grasp_with_pour[0] = {0.9, 1.5};
+    grasp_with_pour[1] = {1.5, 8.0};
+    const std::array<interval, 12> milk_first = {{
+        {0.0, 0.6}, {0.6, 8.0}, approach_banana, hold_banana,
+        {4.3, 5.5}, {5.5, 7.5}, {7.5, 8.3},
+        {0.3, 1.1}, {1.1, 2.7}, {2.7, 3.7},
+        lift_knife, cut_banana,
+    }};
+
+    std::vector<task_mode> modes = {
+        {"cereals first", 0.5, relations_of(cereals_first)},
+        {"bowl grasped as the pour starts", 0.3, relations_of(grasp_with_pour)},
+        {"milk first", 0.2, relations_of(milk_first)},
+    };
+    return synthetic_task("prepare cereals", actions, std::move(modes),
+                          synthetic_timing{{0.4, 0.15, 0.1}, {0.5, 0.25, 0.0}});
+}
+
+} // namespace tempo
+// end file tempo/synth/cereal_task.hpp
+// begin file tempo/synth/generator.hpp
+// Seeded synthetic demonstrations of a synthetic_task: each picks a task mode by weight and
+// realises every relation of that mode exactly, with action lengths that follow their
+// distributions as closely as the relations allow. The same model, count, seed and options
+// always give the same demonstrations; no standard-library distribution is used, so they do
+// not depend on the standard library (only on the last bits of log and cos). This header
+// must never return a demonstration that breaks its mode's relations.
+//
+// How a demonstration is made. A mode's atomic network fixes the order of all 2n endpoints
+// (endpoint_order: equal endpoints share a rank, ranks are strictly ordered). The unknowns are
+// the m - 1 gaps between consecutive ranks; every gap is at least a margin (the slack
+// minimum), so ranks are strictly increasing, and endpoints of one rank are one number, so
+// equal endpoints are bit-identical: relation_of(a, b, tolerance) returns the mode's relation
+// for every tolerance below the margin, 0 included. Within that polyhedron the gaps are the
+// solution of a small strictly convex QP (the library's dual active-set solver):
+//     minimise  sum_i (length_i - L_i)^2 / s_i^2  +  kappa w sum_k (gap_k - G_k)^2
+//     subject to gap_k >= margin, length_i >= the minimum of action i's duration,
+// where length_i is the sum of the gaps action i spans, L_i a length drawn from the action's
+// truncated normal (s_i its deviation, at least 0.01 s), G_k a gap drawn from the slack
+// distribution, w the smallest length weight min_i 1 / s_i^2 and kappa = 1e-3. Gaps no action
+// spans (idle time) take their drawn value. Gaps inside actions are split by the kappa term,
+// which is there to make the QP strictly convex: it moves a length by at most about kappa
+// times its distance from the drawn gap, so an action whose length the relations leave free
+// keeps its drawn length up to that. Where relations tie lengths together (=, s, d, ...) or a
+// draw cannot be realised (a "during" action drawn longer than its container), the precision
+// weights 1 / s_i^2 decide which action yields. The demonstration is then shifted so that its
+// first event is at a drawn start offset.
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+struct generation_options {
+    /// When set, every time is a whole number of frames (k / frames_per_second), as in
+    /// recorded data. The margin between distinct event times is then raised to at least 2.5
+    /// frames, so the mode's relations still hold exactly, and also with a tolerance of one
+    /// frame; lengths may then differ from the QP's by up to one frame.
+    std::optional<double> frames_per_second;
+};
+
+/// Demonstrations with the index (into model.modes()) of the mode each one realises.
+struct labelled_demonstrations {
+    task_demonstrations demonstrations;
+    std::vector<std::size_t> modes;
+};
+
+namespace synth_detail {
+
+/// SplitMix64's finaliser: turns (seed, demonstration index) into independent engine seeds,
+/// so demonstration d is the same whatever the count.
+[[nodiscard]] constexpr std::uint64_t mix(std::uint64_t value) noexcept {
+    value += 0x9E3779B97F4A7C15ULL;
+    value = (value ^ (value >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    value = (value ^ (value >> 27)) * 0x94D049BB133111EBULL;
+    return value ^ (value >> 31);
+}
+
+/// Uniform on [0, 1) from the top 53 bits.
+[[nodiscard]] inline double uniform(std::mt19937_64& engine) {
+    return static_cast<double>(engine() >> 11) * 0x1.0p-53;
+}
+
+/// Box-Muller; the standard library's normal_distribution differs between implementations.
+[[nodiscard]] inline double standard_normal(std::mt19937_64& engine) {
+    const double radius = std::sqrt(-2.0 * std::log(1.0 - uniform(engine)));
+    const double angle = 2.0 * 3.14159265358979323846 * uniform(engine);
+    return radius * std::cos(angle);
+}
+
+/// Rejection keeps the shape of the normal above the minimum; the model guarantees
+/// minimum <= mean, so each draw is accepted with probability at least one half.
+[[nodiscard]] inline double sample(const truncated_normal& distribution,
+                                   std::mt19937_64& engine) {
+    for (;;) {
+        const double value =
+            distribution.mean + distribution.standard_deviation * standard_normal(engine);
+        if (value >= distribution.minimum) {
+            return value;
+        }
+    }
+}
+
+[[nodiscard]] inline std::size_t pick_mode(const synthetic_task& model, std::mt19937_64& engine) {
+    double total = 0.0;
+    for (const task_mode& mode : model.modes()) {
+        total += mode.weight;
+    }
+    double remaining = uniform(engine) * total;
+    for (std::size_t mode = 0; mode + 1 < model.modes().size(); ++mode) {
+        remaining -= model.modes()[mode].weight;
+        if (remaining < 0.0) {
+            return mode;
+        }
+    }
+    return model.modes().size() - 1;
+}
+
+/// Per mode: which gaps each action spans (row i, column k is 1 when action i covers the gap
+/// between ranks k and k + 1).
+[[nodiscard]] inline Eigen::MatrixXd span_matrix(const endpoint_order& order) {
+    const Eigen::Index actions = static_cast<Eigen::Index>(order.start_rank.size());
+    const Eigen::Index gaps = static_cast<Eigen::Index>(order.distinct_times) - 1;
+    Eigen::MatrixXd spans = Eigen::MatrixXd::Zero(actions, gaps);
+    for (Eigen::Index i = 0; i < actions; ++i) {
+        const std::size_t at = static_cast<std::size_t>(i);
+        for (std::size_t k = order.start_rank[at]; k < order.end_rank[at]; ++k) {
+            spans(i, static_cast<Eigen::Index>(k)) = 1.0;
+        }
+    }
+    return spans;
+}
+
+class demonstration_builder {
+public:
+    demonstration_builder(const synthetic_task& model, const generation_options& options)
+        : model_(model), frames_per_second_(options.frames_per_second) {
+        margin_ = model.timing().slack.minimum;
+        if (frames_per_second_) {
+            margin_ = std::max(margin_, 2.5 / *frames_per_second_);
+        }
+        for (std::size_t mode = 0; mode < model.modes().size(); ++mode) {
+            spans_.push_back(span_matrix(model.order(mode)));
+        }
+        double smallest_weight = std::numeric_limits<double>::infinity();
+        for (const synthetic_action& act : model.actions()) {
+            smallest_weight = std::min(smallest_weight, length_weight(act.duration));
+        }
+        gap_weight_ = kappa * smallest_weight;
+    }
+
+    /// Demonstration `index` of the sequence that `seed` starts, and the mode it realises.
+    [[nodiscard]] std::pair<demonstration, std::size_t> build(std::uint64_t seed,
+                                                              std::size_t index) {
+        std::mt19937_64 engine(mix(seed ^ mix(static_cast<std::uint64_t>(index))));
+        const std::size_t mode = pick_mode(model_, engine);
+        const std::vector<double> rank_times = sample_rank_times(mode, engine);
+        const endpoint_order& order = model_.order(mode);
+
+        demonstration demo;
+        demo.name = model_.name() + "/synthetic_" + std::to_string(index);
+        std::vector<std::size_t> by_start(model_.actions().size());
+        for (std::size_t i = 0; i < by_start.size(); ++i) {
+            by_start[i] = i;
+        }
+        std::sort(by_start.begin(), by_start.end(), [&](std::size_t a, std::size_t b) {
+            return order.start_rank[a] < order.start_rank[b];
+        });
+        for (const std::size_t i : by_start) {
+            const synthetic_action& act = model_.actions()[i];
+            demo.of(act.performer)
+                .push_back({act.what, {rank_times[order.start_rank[i]],
+                                       rank_times[order.end_rank[i]]}});
+        }
+        return {std::move(demo), mode};
+    }
+
+private:
+    static constexpr double kappa = 1e-3;
+    static constexpr double smallest_deviation = 0.01;
+
+    [[nodiscard]] static double length_weight(const truncated_normal& duration) {
+        const double deviation = std::max(duration.standard_deviation, smallest_deviation);
+        return 1.0 / (deviation * deviation);
+    }
+
+    [[nodiscard]] std::vector<double> sample_rank_times(std::size_t mode,
+                                                        std::mt19937_64& engine) {
+        const std::vector<synthetic_action>& actions = model_.actions();
+        const Eigen::MatrixXd& spans = spans_[mode];
+        const Eigen::Index action_count = spans.rows();
+        const Eigen::Index gap_count = spans.cols();
+
+        Eigen::VectorXd target_lengths(action_count);
+        Eigen::VectorXd length_weights(action_count);
+        for (Eigen::Index i = 0; i < action_count; ++i) {
+            const truncated_normal& duration = actions[static_cast<std::size_t>(i)].duration;
+            target_lengths(i) = sample(duration, engine);
+            length_weights(i) = length_weight(duration);
+        }
+        const truncated_normal& slack = model_.timing().slack;
+        Eigen::VectorXd target_gaps(gap_count);
+        for (Eigen::Index k = 0; k < gap_count; ++k) {
+            target_gaps(k) = sample(slack, engine);
+        }
+        const double start = sample(model_.timing().start_offset, engine);
+
+        qp_problem<double> problem;
+        problem.hessian = spans.transpose() * length_weights.asDiagonal() * spans;
+        problem.hessian.diagonal().array() += gap_weight_;
+        problem.gradient = -(spans.transpose() * length_weights.cwiseProduct(target_lengths) +
+                             gap_weight_ * target_gaps);
+        problem.inequality_matrix.resize(gap_count + action_count, gap_count);
+        problem.inequality_matrix.topRows(gap_count) =
+            -Eigen::MatrixXd::Identity(gap_count, gap_count);
+        problem.inequality_matrix.bottomRows(action_count) = -spans;
+        problem.inequality_rhs.resize(gap_count + action_count);
+        problem.inequality_rhs.head(gap_count).setConstant(-margin_);
+        for (Eigen::Index i = 0; i < action_count; ++i) {
+            problem.inequality_rhs(gap_count + i) =
+                -actions[static_cast<std::size_t>(i)].duration.minimum;
+        }
+        const qp_result<double> result = solver_.solve(problem);
+        if (!result.optimal()) {
+            throw error("generate_demonstrations: synthetic task \"" + model_.name() +
+                        "\", mode \"" + model_.modes()[mode].name + "\": the timing QP ended " +
+                        std::string(to_string(result.status)));
+        }
+
+        std::vector<double> times(static_cast<std::size_t>(gap_count) + 1);
+        times[0] = start;
+        for (Eigen::Index k = 0; k < gap_count; ++k) {
+            // The solver meets the margin up to its feasibility tolerance; exactness needs it
+            // met to the last bit.
+            const std::size_t at = static_cast<std::size_t>(k);
+            times[at + 1] = times[at] + std::max(result.x(k), margin_);
+        }
+        if (frames_per_second_) {
+            for (double& time : times) {
+                time = std::round(time * *frames_per_second_) / *frames_per_second_;
+            }
+        }
+        return times;
+    }
+
+    const synthetic_task& model_;
+    std::optional<double> frames_per_second_;
+    double margin_ = 0.0;
+    double gap_weight_ = 0.0;
+    std::vector<Eigen::MatrixXd> spans_;
+    dual_active_set_solver<double> solver_;
+};
+
+inline void check_generation(std::size_t count, const generation_options& options) {
+    if (count == 0) {
+        throw input_error("generate_demonstrations: count = 0; ask for at least one "
+                          "demonstration");
+    }
+    if (options.frames_per_second &&
+        !(std::isfinite(*options.frames_per_second) && *options.frames_per_second > 0.0)) {
+        throw input_error("generate_demonstrations: frames_per_second = " +
+                          format_number(*options.frames_per_second) +
+                          " must be positive and finite");
+    }
+}
+
+} // namespace synth_detail
+
+/// `count` demonstrations of `model` and the mode each realises. Demonstration d depends only
+/// on (model, seed, d, options), so a longer run extends a shorter one. Raises input_error for
+/// count 0 or a frame rate that is not positive and finite.
+[[nodiscard]] inline labelled_demonstrations generate_labelled_demonstrations(
+    const synthetic_task& model, std::size_t count, std::uint64_t seed,
+    const generation_options& options = {}) {
+    synth_detail::check_generation(count, options);
+    synth_detail::demonstration_builder builder(model, options);
+    labelled_demonstrations generated;
+    generated.demonstrations.name = model.name();
+    for (std::size_t index = 0; index < count; ++index) {
+        std::pair<demonstration, std::size_t> made = builder.build(seed, index);
+        generated.demonstrations.demonstrations.push_back(std::move(made.first));
+        generated.modes.push_back(made.second);
+    }
+    return generated;
+}
+
+/// generate_labelled_demonstrations without the modes.
+[[nodiscard]] inline task_demonstrations generate_demonstrations(
+    const synthetic_task& model, std::size_t count, std::uint64_t seed,
+    const generation_options& options = {}) {
+    return generate_labelled_demonstrations(model, count, seed, options).demonstrations;
+}
+
+} // namespace tempo
+// end file tempo/synth/generator.hpp
+// begin file tempo/synth/random_task.hpp
+// Random bimanual ground-truth tasks of any size, for benchmarks and scaling tests: each hand
+// performs its share of the actions in sequence, and every task mode is a random timeline of
+// them (so every mode is consistent by construction), with consecutive actions of a hand
+// sometimes meeting and sometimes apart. Same size and seed, same task. It builds models
+// only; generating demonstrations from them is generator.hpp's job.
+
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+struct random_task_options {
+    std::size_t actions = 10;
+    std::size_t modes = 2;
+    /// The chance that an action of a hand starts right as the hand's previous one ends.
+    double meets_share = 0.4;
+};
+
+/// A random task; actions alternate between the hands (action a is the left hand's when a
+/// is even), so each hand has about half of them.
+[[nodiscard]] inline synthetic_task random_bimanual_task(const random_task_options& options,
+                                                         std::uint64_t seed) {
+    if (options.actions == 0 || options.modes == 0) {
+        throw input_error("random_task_options: actions = " + std::to_string(options.actions) +
+                          " and modes = " + std::to_string(options.modes) +
+                          " must both be positive");
+    }
+    if (!(options.meets_share >= 0.0 && options.meets_share <= 1.0)) {
+        throw input_error("random_task_options: meets_share = " +
+                          format_number(options.meets_share) + " is not in [0, 1]");
+    }
+    static constexpr const char* verbs[] = {"approach", "lift", "hold", "pour", "cut", "place", "stir", "wipe"};
+    std::mt19937_64 random(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<synthetic_action> actions;
+    for (std::size_t a = 0; a < options.actions; ++a) {
+        const double mean = 0.5 + 2.5 * unit(random);
+        actions.push_back({{verbs[a % std::size(verbs)], "object_" + std::to_string(a)},
+                           a % 2 == 0 ? hand::left : hand::right,
+                           {mean, 0.1 * mean, 0.3 * mean}});
+    }
+    std::vector<task_mode> modes;
+    for (std::size_t mode = 0; mode < options.modes; ++mode) {
+        std::vector<interval> timeline(options.actions);
+        // Whole tenths of a second keep equal endpoints exactly equal.
+        double clock[2] = {std::round(10.0 * unit(random)) / 10.0, std::round(10.0 * unit(random)) / 10.0};
+        for (std::size_t a = 0; a < options.actions; ++a) {
+            double& now = clock[a % 2];
+            if (a >= 2 && unit(random) >= options.meets_share) {
+                now += std::round(1.0 + 20.0 * unit(random)) / 10.0;
+            }
+            const double length = std::round(10.0 * actions[a].duration.mean) / 10.0 + 0.1;
+            timeline[a] = {now, now + length};
+            now = timeline[a].end;
+        }
+        modes.push_back({"mode " + std::to_string(mode), 1.0, relations_of(timeline)});
+    }
+    return synthetic_task("random task of " + std::to_string(options.actions) + " actions",
+                          std::move(actions), std::move(modes));
+}
+
+} // namespace tempo
+// end file tempo/synth/random_task.hpp
 // end file tempo/tempo.hpp
 
 #endif // TEMPO_SINGLE_INCLUDE_TEMPO_HPP
