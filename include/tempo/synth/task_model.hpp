@@ -5,7 +5,6 @@
 // this header only describes and checks a model and must never draw a random number.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -19,6 +18,7 @@
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/plan/symbolic_planner.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/timing/interval.hpp"
 
@@ -68,25 +68,10 @@ struct endpoint_order {
     std::size_t distinct_times = 0;
 };
 
-namespace synth_detail {
-
-/// How endpoint `p` (2 i for action i's start, 2 i + 1 for its end) compares with endpoint
-/// `q` under the atomic network.
-[[nodiscard]] inline allen::sign compare_endpoints(
-    const constraint_network<interval_algebra>& network, std::size_t p, std::size_t q) {
-    const std::size_t first = p / 2;
-    const std::size_t second = q / 2;
-    if (first == second) {
-        return allen::sign_of_difference(p % 2, q % 2);
-    }
-    const allen::sign_pattern pattern = allen::pattern_of(network(first, second).front());
-    return pattern[2 * (p % 2) + (q % 2)];
-}
-
-} // namespace synth_detail
-
-/// The endpoint order of an atomic network. Raises input_error when some pair does not hold
-/// exactly one relation, or when the relations cannot all hold at once (then no order fits).
+/// The endpoint order of an atomic network: the symbolic planner's endpoint classes, whose
+/// layers are ranks because an atomic network orders every two classes. Raises input_error
+/// when some pair does not hold exactly one relation, or when the relations cannot all hold
+/// at once (then no order fits; the message names the pairs).
 [[nodiscard]] inline endpoint_order order_endpoints(
     const constraint_network<interval_algebra>& network) {
     const std::size_t size = network.size();
@@ -98,47 +83,12 @@ namespace synth_detail {
             }
         }
     }
-    const std::size_t endpoints = 2 * size;
-    // An endpoint's class is named by the lowest endpoint equal to it; its rank is the number
-    // of classes strictly before it, which for a total preorder numbers the classes 0, 1, ...
-    std::vector<std::size_t> class_of(endpoints);
-    for (std::size_t p = 0; p < endpoints; ++p) {
-        class_of[p] = p;
-        for (std::size_t q = 0; q < p; ++q) {
-            if (synth_detail::compare_endpoints(network, q, p) == allen::sign::equal) {
-                class_of[p] = class_of[q];
-                break;
-            }
-        }
-    }
-    std::vector<std::size_t> rank(endpoints, 0);
-    std::vector<unsigned char> counted(endpoints);
-    for (std::size_t p = 0; p < endpoints; ++p) {
-        counted.assign(endpoints, 0);
-        for (std::size_t q = 0; q < endpoints; ++q) {
-            if (synth_detail::compare_endpoints(network, q, p) == allen::sign::less &&
-                counted[class_of[q]] == 0) {
-                counted[class_of[q]] = 1;
-                ++rank[p];
-            }
-        }
-    }
+    const endpoint_classes classes = order_endpoint_classes(network, "order_endpoints");
     endpoint_order order;
-    for (std::size_t p = 0; p < endpoints; ++p) {
-        for (std::size_t q = 0; q < endpoints; ++q) {
-            if (synth_detail::compare_endpoints(network, p, q) !=
-                allen::sign_of_difference(rank[p], rank[q])) {
-                throw input_error("order_endpoints: the relations cannot all hold at once: no "
-                                  "order of the endpoints of actions " +
-                                  std::to_string(p / 2) + " and " + std::to_string(q / 2) +
-                                  " fits every pair");
-            }
-        }
-        order.distinct_times = std::max(order.distinct_times, rank[p] + 1);
-    }
+    order.distinct_times = classes.count;
     for (std::size_t i = 0; i < size; ++i) {
-        order.start_rank.push_back(rank[2 * i]);
-        order.end_rank.push_back(rank[2 * i + 1]);
+        order.start_rank.push_back(classes.layer[classes.start_class[i]]);
+        order.end_rank.push_back(classes.layer[classes.end_class[i]]);
     }
     return order;
 }
