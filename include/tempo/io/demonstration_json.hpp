@@ -29,16 +29,12 @@
 //   cereals.json: /demonstrations/2/left/0/end: expected a number, got string "4s"
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -46,6 +42,7 @@
 
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/io/json_support.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/timing/interval.hpp"
 
@@ -55,93 +52,6 @@ inline constexpr std::string_view demonstrations_format_name = "tempo.demonstrat
 inline constexpr int demonstrations_format_version = 1;
 
 namespace detail {
-
-/// "source: " or nothing, so that messages about in-memory JSON stay readable.
-inline std::string source_prefix(std::string_view source) {
-    return source.empty() ? std::string() : std::string(source) + ": ";
-}
-
-/// A JSON pointer for messages; the root pointer "" is spelled out.
-inline std::string pointer_text(const std::string& pointer) {
-    return pointer.empty() ? std::string("top level") : pointer;
-}
-
-[[noreturn]] inline void throw_json_error(std::string_view source, const std::string& pointer,
-                                          const std::string& what) {
-    throw input_error(source_prefix(source) + pointer_text(pointer) + ": " + what);
-}
-
-/// nlohmann's message without its "[json.exception.parse_error.101] " tag.
-inline std::string without_json_exception_tag(const char* message) {
-    const std::string_view text(message);
-    const std::size_t tag_end =
-        text.starts_with("[json.exception.") ? text.find("] ") : std::string_view::npos;
-    return std::string(tag_end == std::string_view::npos ? text : text.substr(tag_end + 2));
-}
-
-/// The type of a JSON value and, for scalars, the value itself: "string \"4s\"", "null".
-inline std::string describe_json_value(const nlohmann::json& value) {
-    std::string description = value.type_name();
-    if (value.is_primitive() && !value.is_null()) {
-        std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-        constexpr std::size_t longest = 40;
-        if (text.size() > longest) {
-            text = text.substr(0, longest) + "...";
-        }
-        description += " " + text;
-    }
-    return description;
-}
-
-/// Parses JSON text; a syntax error becomes an input_error naming the source and the byte.
-inline nlohmann::json parse_json_text(std::string_view text, std::string_view source) {
-    try {
-        return nlohmann::json::parse(text.begin(), text.end());
-    } catch (const nlohmann::json::parse_error& failure) {
-        throw input_error(source_prefix(source) + "invalid JSON at byte " +
-                          std::to_string(failure.byte) + ": " +
-                          without_json_exception_tag(failure.what()));
-    } catch (const nlohmann::json::exception& failure) {
-        throw input_error(source_prefix(source) +
-                          "invalid JSON: " + without_json_exception_tag(failure.what()));
-    }
-}
-
-/// The whole content of a regular file; anything that keeps it from being read is an
-/// input_error naming the path.
-inline std::string read_text_file(const std::filesystem::path& file) {
-    std::error_code status;
-    const std::filesystem::file_status kind = std::filesystem::status(file, status);
-    if (kind.type() == std::filesystem::file_type::not_found) {
-        throw input_error(file.string() + ": the file does not exist");
-    }
-    if (status) {
-        throw input_error(file.string() + ": cannot be inspected: " + status.message());
-    }
-    if (kind.type() != std::filesystem::file_type::regular) {
-        throw input_error(file.string() + ": is not a regular file");
-    }
-    std::ifstream stream(file, std::ios::binary);
-    if (!stream) {
-        throw input_error(file.string() + ": cannot be opened for reading");
-    }
-    // One read of the announced size, then whatever a growing file still holds.
-    const std::uintmax_t announced = std::filesystem::file_size(file, status);
-    std::string text(status ? 0 : static_cast<std::size_t>(announced), '\0');
-    std::size_t filled = 0;
-    while (stream) {
-        if (filled == text.size()) {
-            text.resize(std::max<std::size_t>(4096, 2 * text.size()));
-        }
-        stream.read(text.data() + filled, static_cast<std::streamsize>(text.size() - filled));
-        filled += static_cast<std::size_t>(stream.gcount());
-    }
-    if (stream.bad()) {
-        throw input_error(file.string() + ": could not be read completely");
-    }
-    text.resize(filled);
-    return text;
-}
 
 /// Reads the fields of one JSON document, naming the source and pointer of every failure.
 class demonstration_json_reader {
@@ -278,15 +188,6 @@ public:
 private:
     std::string_view source_;
 };
-
-/// Throws input_error naming `pointer` unless `text` can be written as JSON (valid UTF-8).
-inline void check_writable_string(const std::string& text, const std::string& pointer) {
-    try {
-        static_cast<void>(nlohmann::json(text).dump());
-    } catch (const nlohmann::json::exception&) {
-        throw_json_error("", pointer, "the text is not valid UTF-8");
-    }
-}
 
 /// The checks reading makes, applied before writing, so that nothing is written that cannot
 /// be read back.
@@ -433,28 +334,7 @@ inline void write_demonstrations(const std::filesystem::path& file,
     } catch (const input_error& failure) {
         throw input_error(file.string() + ": cannot write: " + failure.what());
     }
-    std::filesystem::path temporary = file;
-    temporary += ".tmp";
-    {
-        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-        if (!stream) {
-            throw input_error(file.string() + ": cannot be opened for writing");
-        }
-        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-        stream.close();
-        if (!stream) {
-            std::error_code ignored;
-            std::filesystem::remove(temporary, ignored);
-            throw input_error(file.string() + ": could not be written completely");
-        }
-    }
-    std::error_code status;
-    std::filesystem::rename(temporary, file, status);
-    if (status) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw input_error(file.string() + ": cannot be replaced: " + status.message());
-    }
+    detail::write_text_file(file, text);
 }
 
 } // namespace tempo

@@ -46,7 +46,7 @@
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
-#include "tempo/io/demonstration_json.hpp"
+#include "tempo/io/json_support.hpp"
 #include "tempo/search/assignment_problem.hpp"
 #include "tempo/stats/gaussian.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"

@@ -1,0 +1,262 @@
+// What every JSON format of tempo shares: messages "<source>: <JSON pointer>: <what is wrong>",
+// parsing text with syntax errors named by byte, reading a whole file, writing one without
+// ever leaving a partial file behind, and a checked reader of typed fields. It knows no format
+// of its own and must never repair a value or accept one it was not asked for.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "tempo/core/error.hpp"
+#include "tempo/core/format.hpp"
+
+namespace tempo::detail {
+
+/// "source: " or nothing, so that messages about in-memory JSON stay readable.
+inline std::string source_prefix(std::string_view source) {
+    return source.empty() ? std::string() : std::string(source) + ": ";
+}
+
+/// A JSON pointer for messages; the root pointer "" is spelled out.
+inline std::string pointer_text(const std::string& pointer) {
+    return pointer.empty() ? std::string("top level") : pointer;
+}
+
+[[noreturn]] inline void throw_json_error(std::string_view source, const std::string& pointer,
+                                          const std::string& what) {
+    throw input_error(source_prefix(source) + pointer_text(pointer) + ": " + what);
+}
+
+/// nlohmann's message without its "[json.exception.parse_error.101] " tag.
+inline std::string without_json_exception_tag(const char* message) {
+    const std::string_view text(message);
+    const std::size_t tag_end =
+        text.starts_with("[json.exception.") ? text.find("] ") : std::string_view::npos;
+    return std::string(tag_end == std::string_view::npos ? text : text.substr(tag_end + 2));
+}
+
+/// The type of a JSON value and, for scalars, the value itself: "string \"4s\"", "null".
+inline std::string describe_json_value(const nlohmann::json& value) {
+    std::string description = value.type_name();
+    if (value.is_primitive() && !value.is_null()) {
+        std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        constexpr std::size_t longest = 40;
+        if (text.size() > longest) {
+            text = text.substr(0, longest) + "...";
+        }
+        description += " " + text;
+    }
+    return description;
+}
+
+/// Parses JSON text; a syntax error becomes an input_error naming the source and the byte.
+inline nlohmann::json parse_json_text(std::string_view text, std::string_view source) {
+    try {
+        return nlohmann::json::parse(text.begin(), text.end());
+    } catch (const nlohmann::json::parse_error& failure) {
+        throw input_error(source_prefix(source) + "invalid JSON at byte " +
+                          std::to_string(failure.byte) + ": " +
+                          without_json_exception_tag(failure.what()));
+    } catch (const nlohmann::json::exception& failure) {
+        throw input_error(source_prefix(source) +
+                          "invalid JSON: " + without_json_exception_tag(failure.what()));
+    }
+}
+
+/// The whole content of a regular file; anything that keeps it from being read is an
+/// input_error naming the path.
+inline std::string read_text_file(const std::filesystem::path& file) {
+    std::error_code status;
+    const std::filesystem::file_status kind = std::filesystem::status(file, status);
+    if (kind.type() == std::filesystem::file_type::not_found) {
+        throw input_error(file.string() + ": the file does not exist");
+    }
+    if (status) {
+        throw input_error(file.string() + ": cannot be inspected: " + status.message());
+    }
+    if (kind.type() != std::filesystem::file_type::regular) {
+        throw input_error(file.string() + ": is not a regular file");
+    }
+    std::ifstream stream(file, std::ios::binary);
+    if (!stream) {
+        throw input_error(file.string() + ": cannot be opened for reading");
+    }
+    // One read of the announced size, then whatever a growing file still holds.
+    const std::uintmax_t announced = std::filesystem::file_size(file, status);
+    std::string text(status ? 0 : static_cast<std::size_t>(announced), '\0');
+    std::size_t filled = 0;
+    while (stream) {
+        if (filled == text.size()) {
+            text.resize(std::max<std::size_t>(4096, 2 * text.size()));
+        }
+        stream.read(text.data() + filled, static_cast<std::streamsize>(text.size() - filled));
+        filled += static_cast<std::size_t>(stream.gcount());
+    }
+    if (stream.bad()) {
+        throw input_error(file.string() + ": could not be read completely");
+    }
+    text.resize(filled);
+    return text;
+}
+
+/// Writes `text` to `file` (replacing it). The text goes to a temporary file beside it that
+/// is then renamed, so a failure never leaves a partial file; failures name the path.
+inline void write_text_file(const std::filesystem::path& file, const std::string& text) {
+    std::filesystem::path temporary = file;
+    temporary += ".tmp";
+    {
+        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+        if (!stream) {
+            throw input_error(file.string() + ": cannot be opened for writing");
+        }
+        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+        stream.close();
+        if (!stream) {
+            std::error_code ignored;
+            std::filesystem::remove(temporary, ignored);
+            throw input_error(file.string() + ": could not be written completely");
+        }
+    }
+    std::error_code status;
+    std::filesystem::rename(temporary, file, status);
+    if (status) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw input_error(file.string() + ": cannot be replaced: " + status.message());
+    }
+}
+
+/// Throws input_error naming `pointer` unless `text` can be written as JSON (valid UTF-8).
+inline void check_writable_string(const std::string& text, const std::string& pointer) {
+    try {
+        static_cast<void>(nlohmann::json(text).dump());
+    } catch (const nlohmann::json::exception&) {
+        throw_json_error("", pointer, "the text is not valid UTF-8");
+    }
+}
+
+/// Checked access to the typed fields of one document: every failure names the source and
+/// the JSON pointer of the field.
+class json_reader {
+public:
+    explicit json_reader(std::string_view source) : source_(source) {}
+
+    [[nodiscard]] std::string_view source() const noexcept { return source_; }
+
+    [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+        throw_json_error(source_, pointer, what);
+    }
+
+    void expect_object(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_object()) {
+            fail(pointer, "expected an object, got " + describe_json_value(value));
+        }
+    }
+
+    /// Every member of `object` is among `known` (a misspelt member must not vanish).
+    void expect_only_members(const nlohmann::json& object, const std::string& pointer,
+                             std::initializer_list<std::string_view> known) const {
+        for (const auto& [key, member_value] : object.items()) {
+            if (std::find(known.begin(), known.end(), key) == known.end()) {
+                fail(pointer, "unknown member \"" + key + "\"");
+            }
+        }
+    }
+
+    /// An object whose members are all among `known`.
+    void expect_object(const nlohmann::json& value, const std::string& pointer,
+                       std::initializer_list<std::string_view> known) const {
+        expect_object(value, pointer);
+        expect_only_members(value, pointer, known);
+    }
+
+    const nlohmann::json& member(const nlohmann::json& object, const std::string& pointer,
+                                 const char* key) const {
+        const nlohmann::json::const_iterator found = object.find(key);
+        if (found == object.end()) {
+            fail(pointer, std::string("missing member \"") + key + "\"");
+        }
+        return *found;
+    }
+
+    /// An array, of exactly `expected` entries unless `expected` is any_size.
+    const nlohmann::json& array(const nlohmann::json& value, const std::string& pointer,
+                                std::size_t expected = any_size) const {
+        if (!value.is_array()) {
+            fail(pointer, "expected an array, got " + describe_json_value(value));
+        }
+        if (expected != any_size && value.size() != expected) {
+            fail(pointer, "expected " + std::to_string(expected) + " entries, got " +
+                              std::to_string(value.size()));
+        }
+        return value;
+    }
+
+    std::string text(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_string()) {
+            fail(pointer, "expected a string, got " + describe_json_value(value));
+        }
+        return value.get<std::string>();
+    }
+
+    /// A finite number.
+    double number(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_number()) {
+            fail(pointer, "expected a number, got " + describe_json_value(value));
+        }
+        const double result = value.get<double>();
+        if (!std::isfinite(result)) {
+            fail(pointer, "the number " + format_number(result) + " is not finite");
+        }
+        return result;
+    }
+
+    /// A non-negative integer (1.0 is a number, not an index).
+    std::size_t index(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_number_unsigned() &&
+            !(value.is_number_integer() && value.get<long long>() >= 0)) {
+            fail(pointer, "expected a non-negative integer, got " + describe_json_value(value));
+        }
+        return value.get<std::size_t>();
+    }
+
+    /// "format" and "version" are optional; when present they must be `format` and `version`.
+    void check_header(const nlohmann::json& document, std::string_view format,
+                      int version) const {
+        if (const auto name = document.find("format"); name != document.end()) {
+            const std::string stated = text(*name, "/format");
+            if (stated != format) {
+                fail("/format", "unknown format \"" + stated + "\" (expected \"" +
+                                    std::string(format) + "\")");
+            }
+        }
+        if (const auto stated = document.find("version"); stated != document.end()) {
+            if (!stated->is_number_integer()) {
+                fail("/version", "expected an integer, got " + describe_json_value(*stated));
+            }
+            if (stated->get<long long>() != version) {
+                fail("/version", "unsupported version " + stated->dump() +
+                                     " (this reader knows version " + std::to_string(version) +
+                                     ")");
+            }
+        }
+    }
+
+    static constexpr std::size_t any_size = std::numeric_limits<std::size_t>::max();
+
+private:
+    std::string_view source_;
+};
+
+} // namespace tempo::detail
