@@ -54,9 +54,19 @@
 
 #include "tempo/io/bimacs.hpp"
 #include "tempo/io/demonstration_json.hpp"
+#include "tempo/io/json_support.hpp"
 #include "tempo/io/model_json.hpp"
+#include "tempo/io/plan_json.hpp"
+#include "tempo/io/svg.hpp"
 
 #include "tempo/synth/cereal_task.hpp"
 #include "tempo/synth/generator.hpp"
 #include "tempo/synth/random_task.hpp"
 #include "tempo/synth/task_model.hpp"
+
+#include "tempo/plan/evaluation.hpp"
+#include "tempo/plan/experiments.hpp"
+#include "tempo/plan/parametrizer.hpp"
+#include "tempo/plan/pipeline.hpp"
+#include "tempo/plan/plan.hpp"
+#include "tempo/plan/symbolic_planner.hpp"

@@ -8522,6 +8522,23 @@ template <action_identity Identity = per_hand_identity>
 // Error messages read "<source>: <JSON pointer>: <what is wrong>", e.g.
 //   cereals.json: /demonstrations/2/left/0/end: expected a number, got string "4s"
 
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+// begin file tempo/io/json_support.hpp
+// What every JSON format of tempo shares: messages "<source>: <JSON pointer>: <what is wrong>",
+// parsing text with syntax errors named by byte, reading a whole file, writing one without
+// ever leaving a partial file behind, and a checked reader of typed fields. It knows no format
+// of its own and must never repair a value or accept one it was not asked for.
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -8529,21 +8546,15 @@ template <action_identity Identity = per_hand_identity>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <system_error>
-#include <utility>
-#include <vector>
 
 #include <nlohmann/json.hpp>
 
 
-namespace tempo {
-
-inline constexpr std::string_view demonstrations_format_name = "tempo.demonstrations";
-inline constexpr int demonstrations_format_version = 1;
-
-namespace detail {
+namespace tempo::detail {
 
 /// "source: " or nothing, so that messages about in-memory JSON stay readable.
 inline std::string source_prefix(std::string_view source) {
@@ -8631,6 +8642,165 @@ inline std::string read_text_file(const std::filesystem::path& file) {
     text.resize(filled);
     return text;
 }
+
+/// Writes `text` to `file` (replacing it). The text goes to a temporary file beside it that
+/// is then renamed, so a failure never leaves a partial file; failures name the path.
+inline void write_text_file(const std::filesystem::path& file, const std::string& text) {
+    std::filesystem::path temporary = file;
+    temporary += ".tmp";
+    {
+        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+        if (!stream) {
+            throw input_error(file.string() + ": cannot be opened for writing");
+        }
+        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+        stream.close();
+        if (!stream) {
+            std::error_code ignored;
+            std::filesystem::remove(temporary, ignored);
+            throw input_error(file.string() + ": could not be written completely");
+        }
+    }
+    std::error_code status;
+    std::filesystem::rename(temporary, file, status);
+    if (status) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw input_error(file.string() + ": cannot be replaced: " + status.message());
+    }
+}
+
+/// Throws input_error naming `pointer` unless `text` can be written as JSON (valid UTF-8).
+inline void check_writable_string(const std::string& text, const std::string& pointer) {
+    try {
+        static_cast<void>(nlohmann::json(text).dump());
+    } catch (const nlohmann::json::exception&) {
+        throw_json_error("", pointer, "the text is not valid UTF-8");
+    }
+}
+
+/// Checked access to the typed fields of one document: every failure names the source and
+/// the JSON pointer of the field.
+class json_reader {
+public:
+    explicit json_reader(std::string_view source) : source_(source) {}
+
+    [[nodiscard]] std::string_view source() const noexcept { return source_; }
+
+    [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+        throw_json_error(source_, pointer, what);
+    }
+
+    void expect_object(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_object()) {
+            fail(pointer, "expected an object, got " + describe_json_value(value));
+        }
+    }
+
+    /// Every member of `object` is among `known` (a misspelt member must not vanish).
+    void expect_only_members(const nlohmann::json& object, const std::string& pointer,
+                             std::initializer_list<std::string_view> known) const {
+        for (const auto& [key, member_value] : object.items()) {
+            if (std::find(known.begin(), known.end(), key) == known.end()) {
+                fail(pointer, "unknown member \"" + key + "\"");
+            }
+        }
+    }
+
+    /// An object whose members are all among `known`.
+    void expect_object(const nlohmann::json& value, const std::string& pointer,
+                       std::initializer_list<std::string_view> known) const {
+        expect_object(value, pointer);
+        expect_only_members(value, pointer, known);
+    }
+
+    const nlohmann::json& member(const nlohmann::json& object, const std::string& pointer,
+                                 const char* key) const {
+        const nlohmann::json::const_iterator found = object.find(key);
+        if (found == object.end()) {
+            fail(pointer, std::string("missing member \"") + key + "\"");
+        }
+        return *found;
+    }
+
+    /// An array, of exactly `expected` entries unless `expected` is any_size.
+    const nlohmann::json& array(const nlohmann::json& value, const std::string& pointer,
+                                std::size_t expected = any_size) const {
+        if (!value.is_array()) {
+            fail(pointer, "expected an array, got " + describe_json_value(value));
+        }
+        if (expected != any_size && value.size() != expected) {
+            fail(pointer, "expected " + std::to_string(expected) + " entries, got " +
+                              std::to_string(value.size()));
+        }
+        return value;
+    }
+
+    std::string text(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_string()) {
+            fail(pointer, "expected a string, got " + describe_json_value(value));
+        }
+        return value.get<std::string>();
+    }
+
+    /// A finite number.
+    double number(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_number()) {
+            fail(pointer, "expected a number, got " + describe_json_value(value));
+        }
+        const double result = value.get<double>();
+        if (!std::isfinite(result)) {
+            fail(pointer, "the number " + format_number(result) + " is not finite");
+        }
+        return result;
+    }
+
+    /// A non-negative integer (1.0 is a number, not an index).
+    std::size_t index(const nlohmann::json& value, const std::string& pointer) const {
+        if (!value.is_number_unsigned() &&
+            !(value.is_number_integer() && value.get<long long>() >= 0)) {
+            fail(pointer, "expected a non-negative integer, got " + describe_json_value(value));
+        }
+        return value.get<std::size_t>();
+    }
+
+    /// "format" and "version" are optional; when present they must be `format` and `version`.
+    void check_header(const nlohmann::json& document, std::string_view format,
+                      int version) const {
+        if (const auto name = document.find("format"); name != document.end()) {
+            const std::string stated = text(*name, "/format");
+            if (stated != format) {
+                fail("/format", "unknown format \"" + stated + "\" (expected \"" +
+                                    std::string(format) + "\")");
+            }
+        }
+        if (const auto stated = document.find("version"); stated != document.end()) {
+            if (!stated->is_number_integer()) {
+                fail("/version", "expected an integer, got " + describe_json_value(*stated));
+            }
+            if (stated->get<long long>() != version) {
+                fail("/version", "unsupported version " + stated->dump() +
+                                     " (this reader knows version " + std::to_string(version) +
+                                     ")");
+            }
+        }
+    }
+
+    static constexpr std::size_t any_size = std::numeric_limits<std::size_t>::max();
+
+private:
+    std::string_view source_;
+};
+
+} // namespace tempo::detail
+// end file tempo/io/json_support.hpp
+
+namespace tempo {
+
+inline constexpr std::string_view demonstrations_format_name = "tempo.demonstrations";
+inline constexpr int demonstrations_format_version = 1;
+
+namespace detail {
 
 /// Reads the fields of one JSON document, naming the source and pointer of every failure.
 class demonstration_json_reader {
@@ -8767,15 +8937,6 @@ public:
 private:
     std::string_view source_;
 };
-
-/// Throws input_error naming `pointer` unless `text` can be written as JSON (valid UTF-8).
-inline void check_writable_string(const std::string& text, const std::string& pointer) {
-    try {
-        static_cast<void>(nlohmann::json(text).dump());
-    } catch (const nlohmann::json::exception&) {
-        throw_json_error("", pointer, "the text is not valid UTF-8");
-    }
-}
 
 /// The checks reading makes, applied before writing, so that nothing is written that cannot
 /// be read back.
@@ -8922,28 +9083,7 @@ inline void write_demonstrations(const std::filesystem::path& file,
     } catch (const input_error& failure) {
         throw input_error(file.string() + ": cannot write: " + failure.what());
     }
-    std::filesystem::path temporary = file;
-    temporary += ".tmp";
-    {
-        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-        if (!stream) {
-            throw input_error(file.string() + ": cannot be opened for writing");
-        }
-        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-        stream.close();
-        if (!stream) {
-            std::error_code ignored;
-            std::filesystem::remove(temporary, ignored);
-            throw input_error(file.string() + ": could not be written completely");
-        }
-    }
-    std::error_code status;
-    std::filesystem::rename(temporary, file, status);
-    if (status) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw input_error(file.string() + ": cannot be replaced: " + status.message());
-    }
+    detail::write_text_file(file, text);
 }
 
 } // namespace tempo
@@ -10119,6 +10259,1918 @@ template <int D>
 
 } // namespace tempo
 // end file tempo/io/model_json.hpp
+// begin file tempo/io/plan_json.hpp
+// The JSON file formats for temporally parametrized plans ("tempo.plan", version 1) and for
+// ranked task assignments ("tempo.assignments", version 1), read and written with
+// nlohmann-json. Reading checks every field, and that the document means what it says (a
+// plan's times realise its relations, an assignment's relations agree on every triangle);
+// it raises input_error "<source>: <JSON pointer>: <what is wrong>". Writing refuses anything
+// it could not read back. Nothing here may guess a repair, drop a member it does not know,
+// or write a partial file.
+//
+// Plan, version 1 (one UTF-8 JSON object):
+//
+//   {"format": "tempo.plan", "version": 1, "task": "prepare cereals",
+//    "subtasks": [{"score": 3.2}, {"score": 0.5}],
+//    "actions": [
+//      {"action": 0, "label": "left: hold bowl", "verb": "hold", "object": "bowl",
+//       "hand": "left", "subtask": 0, "start": 0.0, "end": 4.1},
+//      {"action": 1, "label": "right: pour cereals", "verb": "pour", "object": "cereals",
+//       "hand": "right", "subtask": 0, "start": 1.0, "end": 4.1},
+//      {"action": 2, "label": "left: place bowl", "verb": "place", "object": "bowl",
+//       "hand": "left", "subtask": 1, "start": 5.1, "end": 6.0}],
+//    "relations": [[0, 1, "fi"], [0, 2, "<"], [1, 2, "<"]]}
+//
+// - "format" (string) and "version" (integer): optional on reading; when present they must be
+//   "tempo.plan" and 1. Always written.
+// - "task" (string): the task's name. "subtasks": one object {"score": number} per subtask,
+//   in execution order (the score of that subtask's assignment).
+// - "actions": entry a has "action": a (every index 0..n-1 once, in order); "label" (string,
+//   free text); "verb" (non-empty string); "object" (string, optional, "" when absent and
+//   omitted on writing when empty); "hand" ("left" or "right"); "subtask" (index into
+//   "subtasks"); "start" < "end" (finite numbers, seconds). Two actions of the same hand do
+//   not overlap: their relation is <, m, mi or >.
+// - "relations": [i, j, name] for every pair of actions i < j exactly once, in any order; the
+//   name is a short Allen relation name ("<", "m", "o", "fi", "di", "si", "=", "s", "d", "f",
+//   "oi", "mi", ">"; long names such as "overlapped-by" are accepted on reading). The times
+//   must realise it: relation_of(time i, time j, plan_time_tolerance) is the stated relation.
+//   Actions of different subtasks are related by precedence: the one of the earlier subtask
+//   is "<" or "m" the other.
+// - A member not listed here is an error. Numbers are written in their shortest form that
+//   reads back exactly, so write -> read returns an equal plan.
+//
+// Ranked assignments, version 1:
+//
+//   {"format": "tempo.assignments", "version": 1,
+//    "actions": ["left: hold bowl", "right: pour cereals", "left: place bowl"],
+//    "assignments": [
+//      {"rank": 0, "score": 3.2, "relations": [[0, 1, "fi"], [0, 2, "m"], [1, 2, "m"]]},
+//      {"rank": 1, "score": 2.9, "relations": [[0, 1, "di"], [0, 2, "<"], [1, 2, "<"]]}]}
+//
+// - "actions": the label of each action (strings); their count n is the number of variables.
+// - "assignments": best first; "rank" is the position in the list; "score" (finite number)
+//   never increases from one rank to the next; "relations" as in a plan (every pair i < j
+//   exactly once), and they must be consistent: path consistency of the atomic network must
+//   not empty any pair (for atomic interval networks this is also global consistency).
+//
+// Error messages read "<source>: <JSON pointer>: <what is wrong>", e.g.
+//   plan.json: /relations/1: the times give actions 0 (left: hold bowl) = [0, 4.1] and
+//   2 (left: place bowl) = [4.1, 6] the relation "m" (meets), not the stated "<" (before)
+
+#include <algorithm>
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+// begin file tempo/plan/plan.hpp
+// A temporally parametrized plan: what each hand does and when (start and end in seconds),
+// which subtask each action belongs to, and the assignment of Allen relations it realises.
+// It is the value the planner produces and the evaluation, JSON and SVG consume; it must
+// never compute anything beyond reading itself.
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+
+namespace tempo {
+
+struct planned_action {
+    std::size_t action = 0;  ///< index in the task model's action set
+    std::string label;       ///< e.g. "left: hold bowl"
+    tempo::action what;
+    hand performer = hand::left;
+    std::size_t subtask = 0; ///< position of its subtask in execution order
+    interval time;
+};
+
+struct plan {
+    /// Indexed by action: actions[a].action == a.
+    std::vector<planned_action> actions;
+    /// The relation of every pair of actions the plan realises (atomic; pairs in different
+    /// subtasks are related by the subtask order).
+    constraint_network<interval_algebra> relations;
+    /// The score of each subtask's assignment, in subtask order.
+    std::vector<double> scores;
+
+    /// The actions of one hand, in time order (indices into `actions`).
+    [[nodiscard]] std::vector<std::size_t> sequence(hand h) const {
+        std::vector<std::size_t> chosen;
+        for (const planned_action& a : actions) {
+            if (a.performer == h) {
+                chosen.push_back(a.action);
+            }
+        }
+        std::sort(chosen.begin(), chosen.end(), [&](std::size_t left, std::size_t right) {
+            return actions[left].time.start < actions[right].time.start;
+        });
+        return chosen;
+    }
+    /// The times of every action, by action index.
+    [[nodiscard]] std::vector<interval> intervals() const {
+        std::vector<interval> times;
+        for (const planned_action& a : actions) {
+            times.push_back(a.time);
+        }
+        return times;
+    }
+    [[nodiscard]] double start() const noexcept {
+        double first = actions.empty() ? 0.0 : actions.front().time.start;
+        for (const planned_action& a : actions) {
+            first = std::min(first, a.time.start);
+        }
+        return first;
+    }
+    [[nodiscard]] double end() const noexcept {
+        double last = actions.empty() ? 0.0 : actions.front().time.end;
+        for (const planned_action& a : actions) {
+            last = std::max(last, a.time.end);
+        }
+        return last;
+    }
+};
+
+} // namespace tempo
+// end file tempo/plan/plan.hpp
+
+namespace tempo {
+
+inline constexpr std::string_view plan_format_name = "tempo.plan";
+inline constexpr int plan_format_version = 1;
+inline constexpr std::string_view assignments_format_name = "tempo.assignments";
+inline constexpr int assignments_format_version = 1;
+
+/// Endpoints of a plan closer than this (seconds) count as equal when its times are checked
+/// against its relations: the parametrizer's QP meets a constraint only to rounding.
+inline constexpr double plan_time_tolerance = 1e-6;
+
+namespace detail {
+
+inline std::string quoted_relation(allen::relation r) {
+    return "\"" + std::string(allen::short_name(r)) + "\" (" + std::string(allen::long_name(r)) +
+           ")";
+}
+
+inline std::string relation_set_text(allen::relation_set relations) {
+    std::string text = "{";
+    for (const allen::relation r : relations) {
+        text += text.size() == 1 ? "" : ", ";
+        text += allen::short_name(r);
+    }
+    return text + "}";
+}
+
+inline std::string pair_text(std::size_t first, std::size_t second) {
+    return "(" + std::to_string(first) + ", " + std::to_string(second) + ")";
+}
+
+/// The relations of a document: the atomic network and, per pair (i < j, at i * n + j), the
+/// position of its entry in the array, so that later checks can point at the entry.
+struct relation_entries {
+    constraint_network<interval_algebra> network;
+    std::vector<std::size_t> entry_of_pair;
+
+    [[nodiscard]] std::size_t entry(std::size_t first, std::size_t second) const noexcept {
+        return entry_of_pair[first * network.size() + second];
+    }
+};
+
+/// Reads [i, j, name] entries, every pair i < j < variables exactly once. Entries are read
+/// before the network is allocated, so a short list cannot make a huge network.
+inline relation_entries read_relation_entries(const json_reader& reader,
+                                              const nlohmann::json& value,
+                                              const std::string& pointer,
+                                              std::size_t variables) {
+    const nlohmann::json& entries = reader.array(value, pointer);
+    // (first, second, position, relation), sorted by pair then position below.
+    std::vector<std::tuple<std::size_t, std::size_t, std::size_t, allen::relation>> listed;
+    listed.reserve(entries.size());
+    for (std::size_t at = 0; at < entries.size(); ++at) {
+        const std::string entry_pointer = pointer + "/" + std::to_string(at);
+        const nlohmann::json& entry = reader.array(entries[at], entry_pointer, 3);
+        const std::size_t first = reader.index(entry[0], entry_pointer + "/0");
+        const std::size_t second = reader.index(entry[1], entry_pointer + "/1");
+        for (const auto& [end, end_pointer] :
+             {std::pair{first, entry_pointer + "/0"}, std::pair{second, entry_pointer + "/1"}}) {
+            if (end >= variables) {
+                reader.fail(end_pointer, "action " + std::to_string(end) +
+                                             " is out of range (there are " +
+                                             std::to_string(variables) + " actions)");
+            }
+        }
+        if (!(first < second)) {
+            reader.fail(entry_pointer, "the pair " + pair_text(first, second) +
+                                           " must name the lower action first (each pair "
+                                           "i < j is listed once)");
+        }
+        const std::string name = reader.text(entry[2], entry_pointer + "/2");
+        try {
+            listed.emplace_back(first, second, at, allen::parse_relation(name));
+        } catch (const input_error& failure) {
+            reader.fail(entry_pointer + "/2", failure.what());
+        }
+    }
+    std::sort(listed.begin(), listed.end());
+    for (std::size_t k = 1; k < listed.size(); ++k) {
+        const auto& [first, second, at, r] = listed[k];
+        if (std::get<0>(listed[k - 1]) == first && std::get<1>(listed[k - 1]) == second) {
+            reader.fail(pointer + "/" + std::to_string(at),
+                        "repeats the pair " + pair_text(first, second) + " of " + pointer + "/" +
+                            std::to_string(std::get<2>(listed[k - 1])));
+        }
+    }
+    // Distinct valid pairs: the list is complete exactly when it has them all, and otherwise
+    // the first pair that differs from the row-by-row sequence is the first one missing.
+    if (listed.size() != variables * (variables - (variables > 0 ? 1 : 0)) / 2) {
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < variables; ++i) {
+            for (std::size_t j = i + 1; j < variables; ++j, ++k) {
+                if (k == listed.size() || std::get<0>(listed[k]) != i ||
+                    std::get<1>(listed[k]) != j) {
+                    reader.fail(pointer, "the pair " + pair_text(i, j) +
+                                             " is missing (every pair of actions i < j is "
+                                             "listed once)");
+                }
+            }
+        }
+    }
+    relation_entries result{constraint_network<interval_algebra>(variables),
+                            std::vector<std::size_t>(variables * variables, 0)};
+    for (const auto& [first, second, at, r] : listed) {
+        result.network.set(first, second, allen::relation_set{r});
+        result.entry_of_pair[first * variables + second] = at;
+    }
+    return result;
+}
+
+/// Throws input_error naming `pointer` unless the network has `variables` variables and one
+/// relation per pair: what the format cannot state must not reach the document.
+inline void check_atomic(const constraint_network<interval_algebra>& network,
+                         std::size_t variables, const std::string& pointer, const char* holder) {
+    if (network.size() != variables) {
+        throw_json_error("", pointer, "the relation network has " +
+                                          std::to_string(network.size()) +
+                                          " variables, but there are " +
+                                          std::to_string(variables) + " actions");
+    }
+    for (std::size_t i = 0; i < variables; ++i) {
+        for (std::size_t j = i + 1; j < variables; ++j) {
+            if (!network(i, j).is_singleton()) {
+                throw_json_error("", pointer, "the pair " + pair_text(i, j) + " holds " +
+                                                  relation_set_text(network(i, j)) + "; " +
+                                                  holder + " states exactly one relation");
+            }
+        }
+    }
+}
+
+inline nlohmann::json relations_to_json(const constraint_network<interval_algebra>& network) {
+    nlohmann::json relations = nlohmann::json::array();
+    for (std::size_t i = 0; i < network.size(); ++i) {
+        for (std::size_t j = i + 1; j < network.size(); ++j) {
+            relations.push_back(nlohmann::json::array(
+                {i, j, std::string(allen::short_name(network(i, j).front()))}));
+        }
+    }
+    return relations;
+}
+
+/// The relations as text, one line per lower action indented by `indent` plus two spaces,
+/// the closing bracket by `indent`.
+inline std::string relations_text(const constraint_network<interval_algebra>& network,
+                                  const std::string& indent) {
+    if (network.size() < 2) {
+        return "[]";
+    }
+    std::string text = "[";
+    for (std::size_t i = 0; i + 1 < network.size(); ++i) {
+        text += (i == 0 ? "\n" : ",\n") + indent + "  ";
+        for (std::size_t j = i + 1; j < network.size(); ++j) {
+            text += j == i + 1 ? "[" : ", [";
+            text += std::to_string(i) + ", " + std::to_string(j) + ", " +
+                    nlohmann::json(allen::short_name(network(i, j).front())).dump() + "]";
+        }
+    }
+    return text + "\n" + indent + "]";
+}
+
+inline std::string plan_action_name(const planned_action& entry) {
+    return std::to_string(entry.action) + " (" + entry.label + ") = [" +
+           format_number(entry.time.start) + ", " + format_number(entry.time.end) + "]";
+}
+
+inline planned_action read_planned_action(const json_reader& reader, const nlohmann::json& value,
+                                          const std::string& pointer, std::size_t position,
+                                          std::size_t subtasks) {
+    reader.expect_object(value, pointer, {"action", "label", "verb", "object", "hand", "subtask",
+                                          "start", "end"});
+    planned_action result;
+    result.action = reader.index(reader.member(value, pointer, "action"), pointer + "/action");
+    if (result.action != position) {
+        reader.fail(pointer + "/action", "expected " + std::to_string(position) + ", got " +
+                                             std::to_string(result.action) +
+                                             " (actions are listed by index, each once)");
+    }
+    result.label = reader.text(reader.member(value, pointer, "label"), pointer + "/label");
+    result.what.verb = reader.text(reader.member(value, pointer, "verb"), pointer + "/verb");
+    if (result.what.verb.empty()) {
+        reader.fail(pointer + "/verb", "the verb is empty");
+    }
+    if (const auto object = value.find("object"); object != value.end()) {
+        result.what.object = reader.text(*object, pointer + "/object");
+    }
+    const std::string hand_pointer = pointer + "/hand";
+    const std::string hand_name = reader.text(reader.member(value, pointer, "hand"), hand_pointer);
+    try {
+        result.performer = parse_hand(hand_name, hand_pointer);
+    } catch (const input_error& failure) {
+        throw input_error(source_prefix(reader.source()) + failure.what());
+    }
+    result.subtask = reader.index(reader.member(value, pointer, "subtask"), pointer + "/subtask");
+    if (result.subtask >= subtasks) {
+        reader.fail(pointer + "/subtask", "subtask " + std::to_string(result.subtask) +
+                                              " is out of range (there are " +
+                                              std::to_string(subtasks) + " subtasks)");
+    }
+    result.time.start = reader.number(reader.member(value, pointer, "start"), pointer + "/start");
+    result.time.end = reader.number(reader.member(value, pointer, "end"), pointer + "/end");
+    if (!(result.time.end > result.time.start)) {
+        reader.fail(pointer + "/end", "the end " + format_number(result.time.end) +
+                                          " is not after the start " +
+                                          format_number(result.time.start));
+    }
+    return result;
+}
+
+/// Same-hand actions must not overlap (within the tolerance); the later one is named.
+inline void check_hands_apart(const json_reader& reader,
+                              const std::vector<planned_action>& actions) {
+    for (std::size_t j = 0; j < actions.size(); ++j) {
+        for (std::size_t i = 0; i < j; ++i) {
+            if (actions[i].performer != actions[j].performer) {
+                continue;
+            }
+            const allen::relation between =
+                allen::relation_of(actions[i].time, actions[j].time, plan_time_tolerance);
+            if (between != allen::relation::before && between != allen::relation::meets &&
+                between != allen::relation::met_by && between != allen::relation::after) {
+                reader.fail("/actions/" + std::to_string(j),
+                            "action " + plan_action_name(actions[j]) + " overlaps action " +
+                                plan_action_name(actions[i]) + " of the same hand (" +
+                                std::string(to_string(actions[j].performer)) + "): " +
+                                std::to_string(i) + " " + quoted_relation(between) + " " +
+                                std::to_string(j));
+            }
+        }
+    }
+}
+
+/// The stated relations against the times, and precedence between subtasks.
+inline void check_plan_relations(const json_reader& reader, const plan& result,
+                                 const relation_entries& relations) {
+    const std::size_t count = result.actions.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        for (std::size_t j = i + 1; j < count; ++j) {
+            const planned_action& first = result.actions[i];
+            const planned_action& second = result.actions[j];
+            const allen::relation stated = relations.network(i, j).front();
+            const std::string entry_pointer =
+                "/relations/" + std::to_string(relations.entry(i, j));
+            const allen::relation realised =
+                allen::relation_of(first.time, second.time, plan_time_tolerance);
+            if (realised != stated) {
+                reader.fail(entry_pointer, "the times give actions " + plan_action_name(first) +
+                                               " and " + plan_action_name(second) +
+                                               " the relation " + quoted_relation(realised) +
+                                               ", not the stated " + quoted_relation(stated));
+            }
+            const bool first_earlier = first.subtask < second.subtask;
+            const allen::relation earlier_to_later =
+                first_earlier ? stated : allen::converse(stated);
+            if (first.subtask != second.subtask && earlier_to_later != allen::relation::before &&
+                earlier_to_later != allen::relation::meets) {
+                reader.fail(entry_pointer,
+                            "actions " + std::to_string(i) + " (subtask " +
+                                std::to_string(first.subtask) + ") and " + std::to_string(j) +
+                                " (subtask " + std::to_string(second.subtask) +
+                                ") belong to different subtasks, so the action of the earlier "
+                                "subtask must be before or meet the other, but the relation "
+                                "is " + quoted_relation(stated));
+            }
+        }
+    }
+}
+
+/// Throws unless path consistency leaves every pair of the atomic network its relation;
+/// names the entry of the first pair it empties and a triangle that shows why.
+inline void check_assignment_consistent(const json_reader& reader,
+                                        const relation_entries& relations,
+                                        const std::string& pointer,
+                                        const std::vector<std::string>& labels) {
+    constraint_network<interval_algebra> propagated = relations.network;
+    const path_consistency_result outcome = enforce_path_consistency(propagated);
+    if (outcome.consistent) {
+        return;
+    }
+    const auto [x, z] = *outcome.empty_pair;
+    const std::size_t low = std::min(x, z);
+    const std::size_t high = std::max(x, z);
+    const auto named = [&](std::size_t action) {
+        return std::to_string(action) + " (" + labels[action] + ")";
+    };
+    const constraint_network<interval_algebra>& network = relations.network;
+    const allen::relation stated = network(low, high).front();
+    std::string witness;
+    for (std::size_t y = 0; y < network.size() && witness.empty(); ++y) {
+        if (y == low || y == high) {
+            continue;
+        }
+        const allen::relation_set allowed = allen::compose(network(low, y), network(y, high));
+        if (!allowed.contains(stated)) {
+            witness = ": with action " + named(y) + ", " + std::to_string(low) + " " +
+                      quoted_relation(network(low, y).front()) + " " + std::to_string(y) +
+                      " and " + std::to_string(y) + " " +
+                      quoted_relation(network(y, high).front()) + " " + std::to_string(high) +
+                      " allow only " + relation_set_text(allowed);
+        }
+    }
+    reader.fail(pointer + "/" + std::to_string(relations.entry(low, high)),
+                "the relations are inconsistent: path consistency leaves no relation for "
+                "actions " + named(low) + " and " + named(high) + ", stated " +
+                    quoted_relation(stated) + witness);
+}
+
+} // namespace detail
+
+/// The plan read from `document`; `task_name`, when given, receives the task's name. Every
+/// error names `source` and the JSON pointer.
+[[nodiscard]] inline plan plan_from_json(const nlohmann::json& document, std::string_view source,
+                                         std::string* task_name = nullptr) {
+    const detail::json_reader reader(source);
+    // The header first: a document of another format is named as such, not by its members.
+    reader.expect_object(document, "");
+    reader.check_header(document, plan_format_name, plan_format_version);
+    reader.expect_only_members(document, "",
+                               {"format", "version", "task", "subtasks", "actions", "relations"});
+    std::string name = reader.text(reader.member(document, "", "task"), "/task");
+    plan result;
+    const nlohmann::json& subtasks =
+        reader.array(reader.member(document, "", "subtasks"), "/subtasks");
+    result.scores.reserve(subtasks.size());
+    for (std::size_t at = 0; at < subtasks.size(); ++at) {
+        const std::string pointer = "/subtasks/" + std::to_string(at);
+        reader.expect_object(subtasks[at], pointer, {"score"});
+        result.scores.push_back(
+            reader.number(reader.member(subtasks[at], pointer, "score"), pointer + "/score"));
+    }
+    const nlohmann::json& actions =
+        reader.array(reader.member(document, "", "actions"), "/actions");
+    result.actions.reserve(actions.size());
+    for (std::size_t at = 0; at < actions.size(); ++at) {
+        result.actions.push_back(detail::read_planned_action(
+            reader, actions[at], "/actions/" + std::to_string(at), at, subtasks.size()));
+    }
+    detail::check_hands_apart(reader, result.actions);
+    detail::relation_entries relations = detail::read_relation_entries(
+        reader, reader.member(document, "", "relations"), "/relations", actions.size());
+    detail::check_plan_relations(reader, result, relations);
+    result.relations = std::move(relations.network);
+    if (task_name != nullptr) {
+        *task_name = std::move(name);
+    }
+    return result;
+}
+
+/// The document of `shown` in the format above. Throws input_error (naming the JSON pointer)
+/// for what reading would reject.
+[[nodiscard]] inline nlohmann::json to_json(const plan& shown, std::string_view task_name) {
+    detail::check_atomic(shown.relations, shown.actions.size(), "/relations", "a plan");
+    const std::string task(task_name);
+    detail::check_writable_string(task, "/task");
+    nlohmann::json subtasks = nlohmann::json::array();
+    for (const double score : shown.scores) {
+        nlohmann::json subtask = nlohmann::json::object();
+        subtask["score"] = score;
+        subtasks.push_back(std::move(subtask));
+    }
+    nlohmann::json actions = nlohmann::json::array();
+    for (std::size_t at = 0; at < shown.actions.size(); ++at) {
+        const planned_action& entry = shown.actions[at];
+        const std::string pointer = "/actions/" + std::to_string(at);
+        detail::check_writable_string(entry.label, pointer + "/label");
+        detail::check_writable_string(entry.what.verb, pointer + "/verb");
+        detail::check_writable_string(entry.what.object, pointer + "/object");
+        nlohmann::json action = nlohmann::json::object();
+        action["action"] = entry.action;
+        action["label"] = entry.label;
+        action["verb"] = entry.what.verb;
+        if (!entry.what.object.empty()) {
+            action["object"] = entry.what.object;
+        }
+        action["hand"] = to_string(entry.performer);
+        action["subtask"] = entry.subtask;
+        action["start"] = entry.time.start;
+        action["end"] = entry.time.end;
+        actions.push_back(std::move(action));
+    }
+    nlohmann::json document = nlohmann::json::object();
+    document["format"] = plan_format_name;
+    document["version"] = plan_format_version;
+    document["task"] = task;
+    document["subtasks"] = std::move(subtasks);
+    document["actions"] = std::move(actions);
+    document["relations"] = detail::relations_to_json(shown.relations);
+    static_cast<void>(plan_from_json(document, ""));
+    return document;
+}
+
+/// plan_from_json of JSON text; a syntax error names `source` and the byte.
+[[nodiscard]] inline plan parse_plan(std::string_view text, std::string_view source,
+                                     std::string* task_name = nullptr) {
+    return plan_from_json(detail::parse_json_text(text, source), source, task_name);
+}
+
+/// The text write_plan writes: the format above, one action per line and one line of
+/// relations per lower action.
+[[nodiscard]] inline std::string dump_plan(const plan& shown, std::string_view task_name) {
+    static_cast<void>(to_json(shown, task_name));
+    std::string text = "{\n  \"format\": " + nlohmann::json(plan_format_name).dump() +
+                       ",\n  \"version\": " + std::to_string(plan_format_version) +
+                       ",\n  \"task\": " + nlohmann::json(std::string(task_name)).dump() +
+                       ",\n  \"subtasks\": [";
+    for (std::size_t at = 0; at < shown.scores.size(); ++at) {
+        text += at == 0 ? "" : ", ";
+        text += "{\"score\": " + nlohmann::json(shown.scores[at]).dump() + "}";
+    }
+    text += "],\n  \"actions\": [";
+    for (std::size_t at = 0; at < shown.actions.size(); ++at) {
+        const planned_action& entry = shown.actions[at];
+        text += at == 0 ? "\n    " : ",\n    ";
+        text += "{\"action\": " + std::to_string(entry.action) +
+                ", \"label\": " + nlohmann::json(entry.label).dump() +
+                ", \"verb\": " + nlohmann::json(entry.what.verb).dump();
+        if (!entry.what.object.empty()) {
+            text += ", \"object\": " + nlohmann::json(entry.what.object).dump();
+        }
+        text += ", \"hand\": " + nlohmann::json(to_string(entry.performer)).dump() +
+                ", \"subtask\": " + std::to_string(entry.subtask) +
+                ", \"start\": " + nlohmann::json(entry.time.start).dump() +
+                ", \"end\": " + nlohmann::json(entry.time.end).dump() + "}";
+    }
+    text += shown.actions.empty() ? "]" : "\n  ]";
+    text += ",\n  \"relations\": " + detail::relations_text(shown.relations, "  ") + "\n}\n";
+    return text;
+}
+
+/// Reads a plan file; every error names the path.
+[[nodiscard]] inline plan read_plan(const std::filesystem::path& file,
+                                    std::string* task_name = nullptr) {
+    return parse_plan(detail::read_text_file(file), file.string(), task_name);
+}
+
+/// Writes `shown` to `file` (replacing it) through a temporary file beside it, so a failure
+/// never leaves a partial file; failures name the path.
+inline void write_plan(const std::filesystem::path& file, const plan& shown,
+                       std::string_view task_name) {
+    std::string text;
+    try {
+        text = dump_plan(shown, task_name);
+    } catch (const input_error& failure) {
+        throw input_error(file.string() + ": cannot write: " + failure.what());
+    }
+    detail::write_text_file(file, text);
+}
+
+/// The ranked assignments read from `document`; `action_labels`, when given, receives the
+/// labels. Every error names `source` and the JSON pointer.
+[[nodiscard]] inline std::vector<scored_assignment<interval_algebra>> assignments_from_json(
+    const nlohmann::json& document, std::string_view source,
+    std::vector<std::string>* action_labels = nullptr) {
+    const detail::json_reader reader(source);
+    reader.expect_object(document, "");
+    reader.check_header(document, assignments_format_name, assignments_format_version);
+    reader.expect_only_members(document, "", {"format", "version", "actions", "assignments"});
+    const nlohmann::json& labels_json =
+        reader.array(reader.member(document, "", "actions"), "/actions");
+    std::vector<std::string> labels;
+    labels.reserve(labels_json.size());
+    for (std::size_t at = 0; at < labels_json.size(); ++at) {
+        labels.push_back(reader.text(labels_json[at], "/actions/" + std::to_string(at)));
+    }
+    const nlohmann::json& entries =
+        reader.array(reader.member(document, "", "assignments"), "/assignments");
+    std::vector<scored_assignment<interval_algebra>> result;
+    result.reserve(entries.size());
+    for (std::size_t at = 0; at < entries.size(); ++at) {
+        const std::string pointer = "/assignments/" + std::to_string(at);
+        const nlohmann::json& entry = entries[at];
+        reader.expect_object(entry, pointer, {"rank", "score", "relations"});
+        const std::size_t rank =
+            reader.index(reader.member(entry, pointer, "rank"), pointer + "/rank");
+        if (rank != at) {
+            reader.fail(pointer + "/rank", "expected " + std::to_string(at) + ", got " +
+                                               std::to_string(rank) +
+                                               " (the rank is the position in the list)");
+        }
+        const double score =
+            reader.number(reader.member(entry, pointer, "score"), pointer + "/score");
+        if (at > 0 && score > result.back().score) {
+            reader.fail(pointer + "/score", "the score " + format_number(score) +
+                                                " is higher than the score " +
+                                                format_number(result.back().score) +
+                                                " of rank " + std::to_string(at - 1) +
+                                                " (assignments are listed best first)");
+        }
+        const std::string relations_pointer = pointer + "/relations";
+        detail::relation_entries relations = detail::read_relation_entries(
+            reader, reader.member(entry, pointer, "relations"), relations_pointer, labels.size());
+        detail::check_assignment_consistent(reader, relations, relations_pointer, labels);
+        result.push_back({std::move(relations.network), score});
+    }
+    if (action_labels != nullptr) {
+        *action_labels = std::move(labels);
+    }
+    return result;
+}
+
+/// The document of `assignments` over actions labelled `action_labels`, in the format above.
+/// Throws input_error (naming the JSON pointer) for what reading would reject: networks of
+/// another size, pairs without exactly one relation, inconsistent networks, scores that are
+/// not finite or not best first.
+[[nodiscard]] inline nlohmann::json assignments_to_json(
+    const std::vector<scored_assignment<interval_algebra>>& assignments,
+    const std::vector<std::string>& action_labels) {
+    nlohmann::json labels = nlohmann::json::array();
+    for (std::size_t at = 0; at < action_labels.size(); ++at) {
+        detail::check_writable_string(action_labels[at], "/actions/" + std::to_string(at));
+        labels.push_back(action_labels[at]);
+    }
+    nlohmann::json entries = nlohmann::json::array();
+    for (std::size_t at = 0; at < assignments.size(); ++at) {
+        const scored_assignment<interval_algebra>& assignment = assignments[at];
+        detail::check_atomic(assignment.network, action_labels.size(),
+                             "/assignments/" + std::to_string(at) + "/relations",
+                             "an assignment");
+        nlohmann::json entry = nlohmann::json::object();
+        entry["rank"] = at;
+        entry["score"] = assignment.score;
+        entry["relations"] = detail::relations_to_json(assignment.network);
+        entries.push_back(std::move(entry));
+    }
+    nlohmann::json document = nlohmann::json::object();
+    document["format"] = assignments_format_name;
+    document["version"] = assignments_format_version;
+    document["actions"] = std::move(labels);
+    document["assignments"] = std::move(entries);
+    static_cast<void>(assignments_from_json(document, ""));
+    return document;
+}
+
+/// assignments_from_json of JSON text; a syntax error names `source` and the byte.
+[[nodiscard]] inline std::vector<scored_assignment<interval_algebra>> parse_assignments(
+    std::string_view text, std::string_view source,
+    std::vector<std::string>* action_labels = nullptr) {
+    return assignments_from_json(detail::parse_json_text(text, source), source, action_labels);
+}
+
+/// The text write_assignments writes: one line per assignment header, one line of relations
+/// per lower action.
+[[nodiscard]] inline std::string dump_assignments(
+    const std::vector<scored_assignment<interval_algebra>>& assignments,
+    const std::vector<std::string>& action_labels) {
+    static_cast<void>(assignments_to_json(assignments, action_labels));
+    std::string text = "{\n  \"format\": " + nlohmann::json(assignments_format_name).dump() +
+                       ",\n  \"version\": " + std::to_string(assignments_format_version) +
+                       ",\n  \"actions\": [";
+    for (std::size_t at = 0; at < action_labels.size(); ++at) {
+        text += (at == 0 ? "" : ", ") + nlohmann::json(action_labels[at]).dump();
+    }
+    text += "],\n  \"assignments\": [";
+    for (std::size_t at = 0; at < assignments.size(); ++at) {
+        text += at == 0 ? "\n    " : ",\n    ";
+        text += "{\"rank\": " + std::to_string(at) +
+                ", \"score\": " + nlohmann::json(assignments[at].score).dump() +
+                ", \"relations\": " + detail::relations_text(assignments[at].network, "    ") +
+                "}";
+    }
+    text += assignments.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    return text;
+}
+
+/// Reads an assignments file; every error names the path.
+[[nodiscard]] inline std::vector<scored_assignment<interval_algebra>> read_assignments(
+    const std::filesystem::path& file, std::vector<std::string>* action_labels = nullptr) {
+    return parse_assignments(detail::read_text_file(file), file.string(), action_labels);
+}
+
+/// Writes the assignments to `file` (replacing it) through a temporary file beside it, so a
+/// failure never leaves a partial file; failures name the path.
+inline void write_assignments(const std::filesystem::path& file,
+                              const std::vector<scored_assignment<interval_algebra>>& assignments,
+                              const std::vector<std::string>& action_labels) {
+    std::string text;
+    try {
+        text = dump_assignments(assignments, action_labels);
+    } catch (const input_error& failure) {
+        throw input_error(file.string() + ": cannot write: " + failure.what());
+    }
+    detail::write_text_file(file, text);
+}
+
+} // namespace tempo
+// end file tempo/io/plan_json.hpp
+// begin file tempo/io/svg.hpp
+// Pictures as standalone SVG text: a Gantt chart of a plan (one lane per hand, optionally the
+// demonstrations beneath it) and a line chart with spread bands (learning curves). The output
+// is a complete document (xmlns, viewBox, white background, no scripts, no external fonts or
+// images) and is byte-for-byte deterministic: numbers are printed with std::to_chars at a fixed
+// precision, never through a locale. Every piece of text is XML-escaped. Nothing here may read
+// or write files, measure real fonts, or draw a value it has not checked to be finite.
+//
+// Text widths are estimated (per code point, for a sans-serif face at a given size), so that
+// labels can be placed without a font engine: the estimates lean wide so that a label judged
+// to fit does fit in the common faces (DejaVu Sans, Helvetica, Arial).
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+struct gantt_options {
+    std::string title;
+    /// Per demonstration, per plan action index: that action's interval in the demonstration,
+    /// already aligned to the plan's time frame by the caller; nullopt where it does not occur.
+    std::vector<std::vector<std::optional<interval>>> demonstrations;
+    /// Optional, one per demonstration: shown in the tooltips of its bars.
+    std::vector<std::string> demonstration_names;
+    /// Legend names by subtask position; a missing or empty entry reads "subtask N" (1-based).
+    std::vector<std::string> subtask_names;
+    double width = 960;
+    std::string time_label = "time [s]";
+};
+
+struct line_series {
+    std::string name;
+    std::vector<double> x, y;
+    /// Both empty, or one value per point each: the shaded spread band (what it spans, e.g.
+    /// min–max or the quartiles, is the caller's choice and belongs in band_label).
+    std::vector<double> low, high;
+    /// Legend text of the band; when empty the band has no legend entry of its own.
+    std::string band_label;
+};
+
+struct line_chart {
+    std::string title, x_label, y_label;
+    /// Points are joined in the order given.
+    std::vector<line_series> series;
+    double width = 720;
+    double height = 440;
+};
+
+namespace detail::svg {
+
+struct code_point {
+    std::size_t offset = 0;
+    std::size_t length = 0;
+    char32_t value = 0;
+    bool valid = false; ///< false for bytes that are not UTF-8 or not allowed in XML 1.0
+};
+
+/// Decodes UTF-8; each malformed byte becomes one invalid code point of length 1, so that
+/// text from anywhere can be shown (as U+FFFD) instead of producing a broken document.
+inline std::vector<code_point> decode_utf8(std::string_view text) {
+    std::vector<code_point> points;
+    std::size_t at = 0;
+    while (at < text.size()) {
+        const auto lead = static_cast<unsigned char>(text[at]);
+        code_point point{at, 1, lead, false};
+        if (lead < 0x80) {
+            point.valid = lead >= 0x20 || lead == '\t' || lead == '\n' || lead == '\r';
+            points.push_back(point);
+            ++at;
+            continue;
+        }
+        std::size_t length = 0;
+        char32_t value = 0;
+        char32_t smallest = 0;
+        if ((lead & 0xE0U) == 0xC0U) {
+            length = 2;
+            value = lead & 0x1FU;
+            smallest = 0x80;
+        } else if ((lead & 0xF0U) == 0xE0U) {
+            length = 3;
+            value = lead & 0x0FU;
+            smallest = 0x800;
+        } else if ((lead & 0xF8U) == 0xF0U) {
+            length = 4;
+            value = lead & 0x07U;
+            smallest = 0x10000;
+        }
+        bool well_formed = length > 0 && at + length <= text.size();
+        for (std::size_t next = 1; well_formed && next < length; ++next) {
+            const auto continuation = static_cast<unsigned char>(text[at + next]);
+            well_formed = (continuation & 0xC0U) == 0x80U;
+            value = (value << 6U) | (continuation & 0x3FU);
+        }
+        well_formed = well_formed && value >= smallest && value <= 0x10FFFF &&
+                      !(value >= 0xD800 && value <= 0xDFFF) && value != 0xFFFE && value != 0xFFFF;
+        if (well_formed) {
+            point.length = length;
+            point.value = value;
+            point.valid = true;
+        }
+        points.push_back(point);
+        at += point.length;
+    }
+    return points;
+}
+
+inline constexpr std::string_view replacement_character = "\xEF\xBF\xBD";
+inline constexpr std::string_view ellipsis = "\xE2\x80\xA6";
+
+} // namespace detail::svg
+
+/// `text` made safe for XML character data and attribute values: & < > " ' become entities;
+/// bytes that are not UTF-8, and characters XML 1.0 forbids (controls other than tab, line
+/// feed and carriage return), become U+FFFD so that they stay visible. Other Unicode passes.
+[[nodiscard]] inline std::string escape_xml(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const detail::svg::code_point& point : detail::svg::decode_utf8(text)) {
+        if (!point.valid) {
+            out += detail::svg::replacement_character;
+            continue;
+        }
+        switch (point.value) {
+        case U'&': out += "&amp;"; break;
+        case U'<': out += "&lt;"; break;
+        case U'>': out += "&gt;"; break;
+        case U'"': out += "&quot;"; break;
+        case U'\'': out += "&apos;"; break;
+        default: out.append(text.substr(point.offset, point.length));
+        }
+    }
+    return out;
+}
+
+namespace detail::svg {
+
+/// Advances of printable ASCII (space to tilde) in DejaVu Sans, in em: the widest of the common
+/// sans-serif faces, so estimates made with it are safe for Helvetica and Arial too.
+inline constexpr std::array<double, 95> ascii_advances = {
+    0.318, 0.401, 0.460, 0.838, 0.636, 0.950, 0.780, 0.275, 0.390, 0.390, 0.500, 0.838,
+    0.318, 0.361, 0.318, 0.337, 0.636, 0.636, 0.636, 0.636, 0.636, 0.636, 0.636, 0.636,
+    0.636, 0.636, 0.337, 0.337, 0.838, 0.838, 0.838, 0.531, 1.000, 0.684, 0.686, 0.698,
+    0.770, 0.632, 0.575, 0.775, 0.752, 0.295, 0.295, 0.656, 0.557, 0.863, 0.748, 0.787,
+    0.603, 0.787, 0.695, 0.635, 0.611, 0.732, 0.684, 0.989, 0.685, 0.611, 0.685, 0.390,
+    0.337, 0.390, 0.838, 0.500, 0.500, 0.613, 0.635, 0.550, 0.635, 0.615, 0.352, 0.635,
+    0.634, 0.278, 0.278, 0.579, 0.278, 0.974, 0.634, 0.612, 0.635, 0.635, 0.411, 0.521,
+    0.392, 0.634, 0.592, 0.818, 0.592, 0.592, 0.525, 0.636, 0.337, 0.636, 0.838};
+
+/// Estimated advance of one code point in em, with a small margin for rendering differences.
+inline double advance_in_em(char32_t value) {
+    constexpr double margin = 1.04;
+    if (value >= 0x20 && value <= 0x7E) {
+        return margin * ascii_advances[value - 0x20];
+    }
+    if (value >= 0x2E80 && value <= 0xFFDC) {
+        return 1.0; // CJK, Hangul, full-width forms
+    }
+    return margin * 0.7;
+}
+
+inline double text_width(std::string_view text, double font_size) {
+    double width = 0;
+    for (const code_point& point : decode_utf8(text)) {
+        width += advance_in_em(point.valid ? point.value : 0xFFFD);
+    }
+    return width * font_size;
+}
+
+/// The longest prefix of `text` (whole code points) that, followed by an ellipsis, fits in
+/// `available` pixels; empty when not even one code point does.
+inline std::string abbreviate(std::string_view text, double font_size, double available) {
+    double width = text_width(ellipsis, font_size);
+    std::size_t end = 0;
+    for (const code_point& point : decode_utf8(text)) {
+        width += advance_in_em(point.valid ? point.value : 0xFFFD) * font_size;
+        if (width > available) {
+            break;
+        }
+        end = point.offset + point.length;
+    }
+    if (end == 0) {
+        return {};
+    }
+    std::string shortened(text.substr(0, end));
+    while (!shortened.empty() && shortened.back() == ' ') {
+        shortened.pop_back();
+    }
+    return shortened + std::string(ellipsis);
+}
+
+/// Fixed-point text with at most `decimals` digits after the point, trailing zeros dropped.
+inline std::string number(double value, int decimals = 2) {
+    char buffer[64];
+    const std::to_chars_result written =
+        std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+    std::string text = written.ec == std::errc{} ? std::string(buffer, written.ptr) : "0";
+    if (text.find('.') != std::string::npos) {
+        while (text.back() == '0') {
+            text.pop_back();
+        }
+        if (text.back() == '.') {
+            text.pop_back();
+        }
+    }
+    if (text == "-0") {
+        text = "0";
+    }
+    return text;
+}
+
+/// Fixed-point text with exactly `decimals` digits (tick labels and times line up).
+inline std::string fixed(double value, int decimals) {
+    char buffer[64];
+    const std::to_chars_result written =
+        std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+    std::string text = written.ec == std::errc{} ? std::string(buffer, written.ptr) : "0";
+    if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) {
+        text.erase(0, 1);
+    }
+    return text;
+}
+
+/// A tick label: fixed() with a typographic minus sign.
+inline std::string tick_text(double value, int decimals) {
+    std::string text = fixed(value, decimals);
+    if (text.front() == '-') {
+        text.replace(0, 1, "\xE2\x88\x92");
+    }
+    return text;
+}
+
+struct tick_scale {
+    std::vector<double> ticks;
+    double step = 1;
+    int decimals = 0;
+};
+
+inline tick_scale make_ticks(double low, double high, std::size_t target_count,
+                             std::string_view where) {
+    if (!std::isfinite(low) || !std::isfinite(high) || !std::isfinite(high - low)) {
+        throw input_error(std::string(where) + ": the range [" + format_number(low) + ", " +
+                          format_number(high) + "] must be finite");
+    }
+    if (low > high) {
+        throw input_error(std::string(where) + ": the range [" + format_number(low) + ", " +
+                          format_number(high) + "] is reversed");
+    }
+    if (low == high) {
+        const double pad = low == 0 ? 1.0 : std::abs(low) * 0.1;
+        low -= pad;
+        high += pad;
+    }
+    const double target = static_cast<double>(std::max<std::size_t>(target_count, 1));
+    const double magnitude = std::pow(10.0, std::floor(std::log10((high - low) / target)));
+    // The tolerance keeps 0.6 / 0.2 = 2.9999999999999996 from adding a tick below the data.
+    const auto first_tick = [&](double step) { return std::floor(low / step + 1e-9); };
+    const auto last_tick = [&](double step) { return std::ceil(high / step - 1e-9); };
+    // The nice step whose tick intervals are closest in number to the target (ties: fewer).
+    // Judging the count after rounding the ends out, rather than the raw step, keeps an axis
+    // over [0, 11] at 0–12 in steps of 2 instead of 0–15 in steps of 5.
+    tick_scale scale;
+    double best_miss = std::numeric_limits<double>::infinity();
+    for (const double decade : {10.0, 1.0, 0.1}) {
+        for (const double mantissa : {5.0, 2.0, 1.0}) {
+            const double step = mantissa * decade * magnitude;
+            const double miss = std::abs(last_tick(step) - first_tick(step) - target);
+            if (miss < best_miss) {
+                best_miss = miss;
+                scale.step = step;
+            }
+        }
+    }
+    const double first = first_tick(scale.step);
+    const double last = std::max(last_tick(scale.step), first + 1);
+    for (double k = first; k <= last + 0.5; k += 1) {
+        scale.ticks.push_back(k * scale.step);
+    }
+    scale.decimals = std::max(0, -static_cast<int>(std::floor(std::log10(scale.step) + 1e-9)));
+    return scale;
+}
+
+/// The Okabe–Ito palette without black, ordered so that neighbours contrast most.
+inline constexpr std::array<std::string_view, 7> palette = {
+    "#0072B2", "#E69F00", "#009E73", "#D55E00", "#56B4E9", "#CC79A7", "#F0E442"};
+
+inline std::string_view colour(std::size_t index) {
+    return palette[index % palette.size()];
+}
+
+inline double relative_luminance(std::string_view hex) {
+    double luminance = 0;
+    const std::array<double, 3> weights = {0.2126, 0.7152, 0.0722};
+    for (std::size_t channel = 0; channel < 3; ++channel) {
+        unsigned value = 0;
+        std::from_chars(hex.data() + 1 + 2 * channel, hex.data() + 3 + 2 * channel, value, 16);
+        const double srgb = value / 255.0;
+        const double linear =
+            srgb <= 0.04045 ? srgb / 12.92 : std::pow((srgb + 0.055) / 1.055, 2.4);
+        luminance += weights[channel] * linear;
+    }
+    return luminance;
+}
+
+inline constexpr std::string_view ink = "#1a1a1a";
+inline constexpr std::string_view muted_ink = "#555555";
+inline constexpr std::string_view grid_colour = "#e3e3e3";
+
+/// White or near-black, whichever contrasts more with the fill (WCAG contrast ratio).
+inline std::string_view text_colour_on(std::string_view fill) {
+    const double background = relative_luminance(fill) + 0.05;
+    const double with_white = 1.05 / background;
+    const double with_ink = background / (relative_luminance(ink) + 0.05);
+    return with_white >= with_ink ? std::string_view("#ffffff") : ink;
+}
+
+/// One attribute, ` name="value"`, with the value escaped or printed at fixed precision.
+inline std::string attribute(std::string_view name, std::string_view value) {
+    return " " + std::string(name) + "=\"" + escape_xml(value) + "\"";
+}
+inline std::string attribute(std::string_view name, double value) {
+    return " " + std::string(name) + "=\"" + number(value) + "\"";
+}
+
+inline void check_size(double value, double smallest, std::string_view where) {
+    if (!std::isfinite(value) || value < smallest) {
+        throw input_error(std::string(where) + " = " + format_number(value) +
+                          " is too small or not finite (at least " + format_number(smallest) + ")");
+    }
+}
+
+inline constexpr std::string_view font_family =
+    "'DejaVu Sans', Helvetica, Arial, 'Liberation Sans', sans-serif";
+
+inline std::string open_document(double width, double height, std::string_view title) {
+    std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    out += "<svg xmlns=\"http://www.w3.org/2000/svg\"" + attribute("width", width) +
+           attribute("height", height) + " viewBox=\"0 0 " + number(width) + " " + number(height) +
+           "\" font-family=\"" + std::string(font_family) + "\" role=\"img\">\n";
+    out += "<title>" + std::string(title) + "</title>\n";
+    out += "<rect class=\"background\" x=\"0\" y=\"0\"" + attribute("width", width) +
+           attribute("height", height) + " fill=\"#ffffff\"/>\n";
+    return out;
+}
+
+inline std::string text_element(std::string_view css_class, double x, double y,
+                                std::string_view escaped_text, std::string_view anchor,
+                                double font_size, std::string_view fill,
+                                std::string_view extra = {}) {
+    return "<text" + attribute("class", css_class) + attribute("x", x) + attribute("y", y) +
+           attribute("text-anchor", anchor) + attribute("font-size", font_size) +
+           attribute("fill", fill) + std::string(extra) + ">" + std::string(escaped_text) +
+           "</text>\n";
+}
+
+/// The baseline that centres a line of text of this size on `middle`.
+inline double centred_baseline(double middle, double font_size) {
+    return middle + 0.35 * font_size;
+}
+
+} // namespace detail::svg
+
+/// Axis ticks on 1–2–5 steps (times a power of ten) spanning [low, high]: increasing, equally
+/// spaced multiples of the step, the first ≤ low and the last ≥ high (to within rounding of
+/// the step), with the step whose number of intervals is closest to `target_count` (ties go
+/// to fewer). A single value gets a range padded around it. A range that is not finite or
+/// reversed raises input_error.
+[[nodiscard]] inline std::vector<double> nice_ticks(double low, double high,
+                                                    std::size_t target_count) {
+    return detail::svg::make_ticks(low, high, target_count, "nice_ticks").ticks;
+}
+
+namespace detail::svg {
+
+struct gantt_label {
+    enum class placement { inside, above, hidden } where = placement::hidden;
+    std::string text;    ///< what is shown (the whole label, or abbreviated)
+    std::size_t row = 0; ///< for labels above the bar: 0 is nearest to the bar
+    double centre = 0;
+    double font_size = 12;
+    /// For labels above the nearest row: a line down to the bar makes clear whose label it is;
+    /// drawn only where it crosses no label of the nearer rows.
+    bool leader = false;
+};
+
+inline constexpr double gantt_font_size = 12;
+inline constexpr double gantt_small_font_size = 10.5;
+inline constexpr double gantt_bar_height = 26;
+inline constexpr double gantt_label_row_height = 16;
+inline constexpr std::size_t gantt_label_rows = 2;
+
+/// Places the labels of one lane's bars, in time order: inside when the whole label fits (at
+/// the normal size, else a little smaller), else above the bar in the first row where it
+/// collides with nothing, else abbreviated inside, else only in the tooltip.
+inline std::vector<gantt_label>
+place_lane_labels(const std::vector<std::string>& labels,
+                  const std::vector<std::pair<double, double>>& bars, double plot_left,
+                  double plot_right) {
+    constexpr double padding = 5;
+    constexpr double gap = 8;
+    std::vector<gantt_label> placed(labels.size());
+    std::array<std::vector<std::pair<double, double>>, gantt_label_rows> taken;
+    for (std::size_t index = 0; index < labels.size(); ++index) {
+        const double left = bars[index].first;
+        const double right = bars[index].second;
+        const double width = text_width(labels[index], gantt_font_size);
+        gantt_label& label = placed[index];
+        label.centre = 0.5 * (left + right);
+        if (width + 2 * padding <= right - left) {
+            label.where = gantt_label::placement::inside;
+            label.text = labels[index];
+            continue;
+        }
+        if (text_width(labels[index], gantt_small_font_size) + padding <= right - left) {
+            label.where = gantt_label::placement::inside;
+            label.text = labels[index];
+            label.font_size = gantt_small_font_size;
+            continue;
+        }
+        const double start =
+            std::max(plot_left, std::min(label.centre - 0.5 * width, plot_right - width));
+        const std::pair<double, double> extent{start, start + width};
+        for (std::size_t row = 0; row < gantt_label_rows; ++row) {
+            const bool collides =
+                std::any_of(taken[row].begin(), taken[row].end(), [&](const auto& other) {
+                    return extent.first < other.second + gap && other.first < extent.second + gap;
+                });
+            if (!collides) {
+                taken[row].push_back(extent);
+                label.where = gantt_label::placement::above;
+                label.text = labels[index];
+                label.row = row;
+                label.centre = 0.5 * (extent.first + extent.second);
+                break;
+            }
+        }
+        if (label.where == gantt_label::placement::hidden) {
+            label.text = abbreviate(labels[index], gantt_small_font_size, right - left - padding);
+            if (!label.text.empty()) {
+                label.where = gantt_label::placement::inside;
+                label.font_size = gantt_small_font_size;
+            }
+        }
+    }
+    for (std::size_t index = 0; index < placed.size(); ++index) {
+        gantt_label& label = placed[index];
+        if (label.where != gantt_label::placement::above || label.row == 0) {
+            continue;
+        }
+        const double bar_centre = 0.5 * (bars[index].first + bars[index].second);
+        label.leader = true;
+        for (std::size_t row = 0; row < label.row; ++row) {
+            label.leader =
+                label.leader &&
+                std::none_of(taken[row].begin(), taken[row].end(), [&](const auto& other) {
+                    return other.first - 3 < bar_centre && bar_centre < other.second + 3;
+                });
+        }
+    }
+    return placed;
+}
+
+struct gantt_legend_entry {
+    std::string text;
+    std::string_view fill;
+    bool faint = false; ///< drawn as thin stripes, like the demonstrations' bars
+};
+
+/// The legend in rows from `left`, wrapped before `right`; moves `cursor` below it.
+inline std::string gantt_legend(const std::vector<gantt_legend_entry>& legend, double left,
+                                double right, double& cursor) {
+    if (legend.empty()) {
+        return {};
+    }
+    constexpr double font_size = 12;
+    std::string out = "<g class=\"legend\">\n";
+    cursor += 8;
+    double x = left;
+    for (const gantt_legend_entry& entry : legend) {
+        const double item_width = 18 + text_width(entry.text, font_size) + 22;
+        if (x > left && x + item_width > right) {
+            x = left;
+            cursor += 20;
+        }
+        out += "<g class=\"legend-item\">\n";
+        if (entry.faint) {
+            for (int stripe = 0; stripe < 3; ++stripe) {
+                out += "<rect" + attribute("x", x + (stripe == 1 ? 1.5 : 0)) +
+                       attribute("y", cursor + 1 + 4.0 * stripe) + attribute("width", 11.5) +
+                       attribute("height", 2.5) + attribute("fill", entry.fill) +
+                       " fill-opacity=\"0.45\"/>\n";
+            }
+        } else {
+            out += "<rect" + attribute("x", x) + attribute("y", cursor) + attribute("width", 13) +
+                   attribute("height", 13) + attribute("rx", 3) + attribute("fill", entry.fill) +
+                   "/>\n";
+        }
+        out += text_element("legend-label", x + 18, centred_baseline(cursor + 6.5, font_size),
+                            escape_xml(entry.text), "start", font_size, ink);
+        out += "</g>\n";
+        x += item_width;
+    }
+    cursor += 13;
+    return out + "</g>\n";
+}
+
+/// One action: a group with its tooltip, its bar and its label (inside, or above with an
+/// optional leader line).
+inline std::string gantt_action(const planned_action& shown_action, const gantt_label& label,
+                                const std::string& tooltip, std::string_view fill, double left,
+                                double right, double bar_top) {
+    const double bar_width = right - left;
+    std::string out = "<g class=\"action\"" +
+                      attribute("data-action", std::to_string(shown_action.action)) +
+                      attribute("data-hand", to_string(shown_action.performer)) + ">\n";
+    out += "<title>" + escape_xml(tooltip) + "</title>\n";
+    out += "<rect class=\"bar\"" + attribute("x", left) + attribute("y", bar_top) +
+           attribute("width", bar_width) + attribute("height", gantt_bar_height) +
+           attribute("rx", std::min(4.0, 0.5 * bar_width)) + attribute("fill", fill) +
+           " stroke=\"#ffffff\" stroke-width=\"1\"/>\n";
+    if (label.where == gantt_label::placement::inside) {
+        out +=
+            text_element("label", left + 0.5 * bar_width,
+                         centred_baseline(bar_top + 0.5 * gantt_bar_height, label.font_size),
+                         escape_xml(label.text), "middle", label.font_size, text_colour_on(fill));
+    } else if (label.where == gantt_label::placement::above) {
+        const double baseline =
+            bar_top - 5 - gantt_label_row_height * static_cast<double>(label.row);
+        if (label.leader) {
+            const double bar_centre = left + 0.5 * bar_width;
+            out += "<line class=\"leader\"" + attribute("x1", bar_centre) +
+                   attribute("y1", bar_top - 1) + attribute("x2", bar_centre) +
+                   attribute("y2", baseline + 3) + attribute("stroke", muted_ink) +
+                   " stroke-width=\"0.75\"/>\n";
+        }
+        out += text_element("label", label.centre, baseline, escape_xml(label.text), "middle",
+                            label.font_size, ink);
+    }
+    return out + "</g>\n";
+}
+
+inline std::string seconds_span(const interval& time) {
+    return fixed(time.start, 2) + "\xE2\x80\x93" + fixed(time.end, 2) + " s (" +
+           fixed(time.length(), 2) + " s)";
+}
+
+inline std::string subtask_name(const gantt_options& options, std::size_t subtask) {
+    if (subtask < options.subtask_names.size() && !options.subtask_names[subtask].empty()) {
+        return options.subtask_names[subtask];
+    }
+    return "subtask " + std::to_string(subtask + 1);
+}
+
+inline std::string bar_label(const planned_action& shown) {
+    const std::string label = shown.what.label();
+    return label.empty() ? shown.label : label;
+}
+
+inline std::string action_location(const plan& shown, std::size_t index) {
+    return "plan action " + std::to_string(index) + " (" +
+           std::string(to_string(shown.actions[index].performer)) + ": " +
+           bar_label(shown.actions[index]) + ")";
+}
+
+inline void check_gantt_input(const plan& shown, const gantt_options& options) {
+    check_size(options.width, 320, "gantt_svg: gantt_options.width");
+    for (std::size_t index = 0; index < shown.actions.size(); ++index) {
+        if (shown.actions[index].action != index) {
+            throw input_error("gantt_svg: plan action at position " + std::to_string(index) +
+                              " has index " + std::to_string(shown.actions[index].action) +
+                              " (plan.actions[a].action must be a)");
+        }
+        check_interval(shown.actions[index].time,
+                       "gantt_svg: " + action_location(shown, index) + " time");
+    }
+    if (!options.demonstration_names.empty() &&
+        options.demonstration_names.size() != options.demonstrations.size()) {
+        throw input_error("gantt_svg: gantt_options.demonstration_names has " +
+                          std::to_string(options.demonstration_names.size()) + " names for " +
+                          std::to_string(options.demonstrations.size()) + " demonstrations");
+    }
+    for (std::size_t demo = 0; demo < options.demonstrations.size(); ++demo) {
+        const std::vector<std::optional<interval>>& times = options.demonstrations[demo];
+        if (times.size() != shown.actions.size()) {
+            throw input_error("gantt_svg: gantt_options.demonstrations[" + std::to_string(demo) +
+                              "] has " + std::to_string(times.size()) + " entries, the plan has " +
+                              std::to_string(shown.actions.size()) + " actions");
+        }
+        for (std::size_t index = 0; index < times.size(); ++index) {
+            if (times[index]) {
+                check_interval(*times[index], "gantt_svg: gantt_options.demonstrations[" +
+                                                  std::to_string(demo) + "], " +
+                                                  action_location(shown, index));
+            }
+        }
+    }
+}
+
+} // namespace detail::svg
+
+/// A Gantt chart of the plan: one lane per hand (left above right), each action a rounded bar
+/// coloured by subtask and labelled "verb object" (inside when it fits, else above, else
+/// abbreviated; the tooltip always holds the whole label and the times), a time axis in
+/// seconds, a legend of the subtasks and, when given, every demonstration's actions as thin
+/// translucent bars beneath the plan's bars in the same lane. An empty plan gives empty lanes
+/// with a note. Raises input_error naming the action or demonstration for times that are not
+/// finite or not intervals, and for demonstrations that do not have one entry per action.
+/// Elements carry classes for tools and tests: lane, lane-label, action (a group holding the
+/// bar, its label and its title), bar, label, demonstration-bar, legend-item, tick, note.
+[[nodiscard]] inline std::string gantt_svg(const plan& shown, const gantt_options& options = {}) {
+    namespace svg = detail::svg;
+    using svg::attribute;
+    using svg::number;
+    svg::check_gantt_input(shown, options);
+
+    const double width = options.width;
+    const std::array<std::string, 2> lane_names = {"left hand", "right hand"};
+    constexpr double lane_font_size = 13;
+    double lane_label_width = 0;
+    for (const std::string& name : lane_names) {
+        lane_label_width = std::max(lane_label_width, svg::text_width(name, lane_font_size));
+    }
+    const double plot_left = std::ceil(16 + lane_label_width + 14);
+    const double plot_right = width - 28;
+    const double plot_width = plot_right - plot_left;
+
+    double first = 0;
+    double last = 0;
+    bool any_time = false;
+    const auto include = [&](const interval& time) {
+        first = any_time ? std::min(first, time.start) : time.start;
+        last = any_time ? std::max(last, time.end) : time.end;
+        any_time = true;
+    };
+    for (const planned_action& shown_action : shown.actions) {
+        include(shown_action.time);
+    }
+    for (const std::vector<std::optional<interval>>& times : options.demonstrations) {
+        for (const std::optional<interval>& time : times) {
+            if (time) {
+                include(*time);
+            }
+        }
+    }
+    // The axis spans exactly the times shown (from 0 at the latest): extending it to the
+    // next nice tick can waste a third of a narrow chart. Ticks are those inside the span.
+    const double axis_first = std::min(0.0, first);
+    const double axis_last = any_time ? last : 1.0;
+    svg::tick_scale scale =
+        svg::make_ticks(axis_first, axis_last,
+                        static_cast<std::size_t>(std::max(2.0, plot_width / 75)), "gantt_svg");
+    const double tick_tolerance = 1e-9 * scale.step;
+    std::erase_if(scale.ticks, [&](double tick) {
+        return tick < axis_first - tick_tolerance || tick > axis_last + tick_tolerance;
+    });
+    const auto x_of = [&](double time) {
+        return plot_left + (time - axis_first) / (axis_last - axis_first) * plot_width;
+    };
+
+    // Labels first: how many rows above the bars each lane needs decides the layout.
+    std::array<std::vector<std::size_t>, 2> lane_actions;
+    std::array<std::vector<svg::gantt_label>, 2> lane_labels;
+    std::array<std::size_t, 2> rows_used = {0, 0};
+    for (std::size_t lane = 0; lane < 2; ++lane) {
+        lane_actions[lane] = shown.sequence(both_hands[lane]);
+        std::vector<std::string> labels;
+        std::vector<std::pair<double, double>> bars;
+        for (const std::size_t index : lane_actions[lane]) {
+            labels.push_back(svg::bar_label(shown.actions[index]));
+            bars.emplace_back(x_of(shown.actions[index].time.start),
+                              x_of(shown.actions[index].time.end));
+        }
+        lane_labels[lane] = svg::place_lane_labels(labels, bars, plot_left, plot_right);
+        for (const svg::gantt_label& label : lane_labels[lane]) {
+            if (label.where == svg::gantt_label::placement::above) {
+                rows_used[lane] = std::max(rows_used[lane], label.row + 1);
+            }
+        }
+    }
+
+    std::vector<std::size_t> subtasks;
+    for (const planned_action& shown_action : shown.actions) {
+        subtasks.push_back(shown_action.subtask);
+    }
+    std::sort(subtasks.begin(), subtasks.end());
+    subtasks.erase(std::unique(subtasks.begin(), subtasks.end()), subtasks.end());
+    const auto colour_of = [&](std::size_t subtask) {
+        return svg::colour(static_cast<std::size_t>(
+            std::lower_bound(subtasks.begin(), subtasks.end(), subtask) - subtasks.begin()));
+    };
+
+    std::string body;
+    double cursor = 14;
+    if (!options.title.empty()) {
+        body += svg::text_element("title", plot_left, cursor + 18, escape_xml(options.title),
+                                  "start", 18, svg::ink, " font-weight=\"bold\"");
+        cursor += 30;
+    }
+
+    std::vector<svg::gantt_legend_entry> legend;
+    for (std::size_t position = 0; position < subtasks.size(); ++position) {
+        legend.push_back({svg::subtask_name(options, subtasks[position]), svg::colour(position)});
+    }
+    if (!options.demonstrations.empty()) {
+        legend.push_back(
+            {std::to_string(options.demonstrations.size()) +
+                 (options.demonstrations.size() == 1 ? " demonstration" : " demonstrations"),
+             svg::muted_ink, true});
+    }
+    body += svg::gantt_legend(legend, plot_left, plot_right, cursor);
+    cursor += 14;
+
+    const std::size_t demo_count = options.demonstrations.size();
+    const double strip_height =
+        demo_count == 0 ? 0 : std::clamp(4.0 * static_cast<double>(demo_count), 8.0, 40.0);
+    const double demo_pitch = demo_count == 0 ? 0 : strip_height / static_cast<double>(demo_count);
+    const double demo_bar_height = std::max(1.0, std::min(3.0, 0.75 * demo_pitch));
+    // Many demonstrations overlap: fainter bars keep the stack a density, not a solid block.
+    const double demo_opacity = 0.45 * std::min(1.0, demo_pitch / demo_bar_height);
+
+    struct lane_layout {
+        double top = 0, bar_top = 0, strip_top = 0, bottom = 0;
+    };
+    std::array<lane_layout, 2> lanes;
+    for (std::size_t lane = 0; lane < 2; ++lane) {
+        lanes[lane].top = cursor;
+        lanes[lane].bar_top =
+            cursor + 10 + svg::gantt_label_row_height * static_cast<double>(rows_used[lane]);
+        lanes[lane].strip_top = lanes[lane].bar_top + svg::gantt_bar_height + 5;
+        lanes[lane].bottom = lanes[lane].bar_top + svg::gantt_bar_height +
+                             (demo_count == 0 ? 10 : 5 + strip_height + 8);
+        cursor = lanes[lane].bottom + 6;
+    }
+    const double axis_y = lanes[1].bottom + 4;
+    const double height = axis_y + (shown.actions.empty() ? 16 : 52);
+
+    for (std::size_t lane = 0; lane < 2; ++lane) {
+        const lane_layout& layout = lanes[lane];
+        body += "<g class=\"lane\"" + attribute("data-hand", to_string(both_hands[lane])) + ">\n";
+        body += "<rect class=\"lane-background\"" + attribute("x", plot_left) +
+                attribute("y", layout.top) + attribute("width", plot_width) +
+                attribute("height", layout.bottom - layout.top) + " fill=\"#f6f6f6\"/>\n";
+        body += svg::text_element(
+            "lane-label", plot_left - 12,
+            svg::centred_baseline(layout.bar_top + 0.5 * svg::gantt_bar_height, lane_font_size),
+            escape_xml(lane_names[lane]), "end", lane_font_size, svg::ink, " font-weight=\"bold\"");
+        if (demo_count > 0) {
+            body +=
+                svg::text_element("lane-sublabel", plot_left - 12,
+                                  svg::centred_baseline(layout.strip_top + 0.5 * strip_height, 10),
+                                  "demonstrations", "end", 10, svg::muted_ink);
+        }
+        body += "</g>\n";
+    }
+
+    if (!shown.actions.empty()) {
+        body += "<g class=\"grid\">\n";
+        for (const double tick : scale.ticks) {
+            body += "<line" + attribute("x1", x_of(tick)) + attribute("y1", lanes[0].top) +
+                    attribute("x2", x_of(tick)) + attribute("y2", axis_y) +
+                    attribute("stroke", svg::grid_colour) + " stroke-width=\"1\"/>\n";
+        }
+        body += "</g>\n";
+    }
+
+    if (demo_count > 0) {
+        body += "<g class=\"demonstrations\">\n";
+        for (std::size_t demo = 0; demo < demo_count; ++demo) {
+            const std::string name = options.demonstration_names.empty()
+                                         ? "demonstration " + std::to_string(demo + 1)
+                                         : options.demonstration_names[demo];
+            for (std::size_t index = 0; index < shown.actions.size(); ++index) {
+                const std::optional<interval>& time = options.demonstrations[demo][index];
+                if (!time) {
+                    continue;
+                }
+                const planned_action& shown_action = shown.actions[index];
+                const lane_layout& layout = lanes[shown_action.performer == hand::left ? 0 : 1];
+                const double y = layout.strip_top + demo_pitch * static_cast<double>(demo) +
+                                 0.5 * (demo_pitch - demo_bar_height);
+                body += "<rect class=\"demonstration-bar\"" + attribute("x", x_of(time->start)) +
+                        attribute("y", y) +
+                        attribute("width", x_of(time->end) - x_of(time->start)) +
+                        attribute("height", demo_bar_height) +
+                        attribute("fill", colour_of(shown_action.subtask)) +
+                        attribute("fill-opacity", demo_opacity) + "><title>" +
+                        escape_xml(name + ": " + svg::bar_label(shown_action) + ", " +
+                                   svg::seconds_span(*time)) +
+                        "</title></rect>\n";
+            }
+        }
+        body += "</g>\n";
+    }
+
+    for (std::size_t lane = 0; lane < 2; ++lane) {
+        for (std::size_t position = 0; position < lane_actions[lane].size(); ++position) {
+            const planned_action& shown_action = shown.actions[lane_actions[lane][position]];
+            const std::string tooltip =
+                (shown_action.label.empty() ? std::string(to_string(shown_action.performer)) +
+                                                  ": " + shown_action.what.label()
+                                            : shown_action.label) +
+                "\n" + svg::seconds_span(shown_action.time) + "\n" +
+                svg::subtask_name(options, shown_action.subtask);
+            body += svg::gantt_action(
+                shown_action, lane_labels[lane][position], tooltip, colour_of(shown_action.subtask),
+                x_of(shown_action.time.start), x_of(shown_action.time.end), lanes[lane].bar_top);
+        }
+    }
+
+    if (shown.actions.empty()) {
+        body += svg::text_element("note", plot_left + 0.5 * plot_width,
+                                  svg::centred_baseline(0.5 * (lanes[0].top + lanes[0].bottom), 13),
+                                  "the plan has no actions", "middle", 13, svg::muted_ink,
+                                  " font-style=\"italic\"");
+    } else {
+        body += "<g class=\"axis\">\n";
+        body += "<line" + attribute("x1", plot_left) + attribute("y1", axis_y) +
+                attribute("x2", plot_right) + attribute("y2", axis_y) +
+                attribute("stroke", svg::muted_ink) + " stroke-width=\"1\"/>\n";
+        for (const double tick : scale.ticks) {
+            body += "<g class=\"tick\"" +
+                    attribute("data-value", svg::fixed(tick, scale.decimals)) + ">\n";
+            body += "<line" + attribute("x1", x_of(tick)) + attribute("y1", axis_y) +
+                    attribute("x2", x_of(tick)) + attribute("y2", axis_y + 5) +
+                    attribute("stroke", svg::muted_ink) + " stroke-width=\"1\"/>\n";
+            body += svg::text_element("tick-label", x_of(tick), axis_y + 18,
+                                      svg::tick_text(tick, scale.decimals), "middle", 11,
+                                      svg::muted_ink);
+            body += "</g>\n";
+        }
+        body += svg::text_element("axis-label", plot_left + 0.5 * plot_width, axis_y + 40,
+                                  escape_xml(options.time_label), "middle", 12, svg::ink);
+        body += "</g>\n";
+    }
+
+    const std::string document_title = options.title.empty() ? std::string("plan") : options.title;
+    return svg::open_document(width, std::ceil(height), escape_xml(document_title)) + body +
+           "</svg>\n";
+}
+
+namespace detail::svg {
+
+inline void check_line_chart_input(const line_chart& chart) {
+    check_size(chart.width, 240, "line_chart_svg: line_chart.width");
+    check_size(chart.height, 160, "line_chart_svg: line_chart.height");
+    for (std::size_t index = 0; index < chart.series.size(); ++index) {
+        const line_series& series = chart.series[index];
+        const std::string where =
+            "line_chart_svg: series " + std::to_string(index) + " (\"" + series.name + "\")";
+        if (series.y.size() != series.x.size()) {
+            throw input_error(where + " has " + std::to_string(series.x.size()) + " x values and " +
+                              std::to_string(series.y.size()) + " y values");
+        }
+        const bool banded = !series.low.empty() || !series.high.empty();
+        if (banded &&
+            (series.low.size() != series.x.size() || series.high.size() != series.x.size())) {
+            throw input_error(where + " has " + std::to_string(series.x.size()) + " points but " +
+                              std::to_string(series.low.size()) + " low and " +
+                              std::to_string(series.high.size()) +
+                              " high values (both empty, or one per point)");
+        }
+        const auto check_finite = [&](const std::vector<double>& values, std::string_view field) {
+            for (std::size_t point = 0; point < values.size(); ++point) {
+                if (!std::isfinite(values[point])) {
+                    throw input_error(where + ": " + std::string(field) + "[" +
+                                      std::to_string(point) +
+                                      "] = " + format_number(values[point]) + " is not finite");
+                }
+            }
+        };
+        check_finite(series.x, "x");
+        check_finite(series.y, "y");
+        check_finite(series.low, "low");
+        check_finite(series.high, "high");
+        for (std::size_t point = 0; point < series.low.size(); ++point) {
+            if (series.low[point] > series.high[point]) {
+                throw input_error(where + ": low[" + std::to_string(point) +
+                                  "] = " + format_number(series.low[point]) + " is above high[" +
+                                  std::to_string(point) +
+                                  "] = " + format_number(series.high[point]));
+            }
+        }
+    }
+}
+
+inline std::string series_name(const line_series& series, std::size_t index) {
+    return series.name.empty() ? "series " + std::to_string(index + 1) : series.name;
+}
+
+/// A filled marker of one of five shapes, so that series differ by more than colour; `inside`
+/// is the element's content (a tooltip) or empty.
+inline std::string marker(std::size_t shape, double x, double y, double radius,
+                          std::string_view fill, std::string_view inside = {}) {
+    const std::string style =
+        " class=\"marker\"" + attribute("fill", fill) + " stroke=\"#ffffff\" stroke-width=\"1\"";
+    std::string tag = "path";
+    std::string geometry;
+    const auto path = [](std::initializer_list<std::pair<double, double>> corners) {
+        std::string d;
+        for (const std::pair<double, double>& corner : corners) {
+            d += (d.empty() ? "M" : "L") + number(corner.first) + " " + number(corner.second);
+        }
+        return " d=\"" + d + "Z\"";
+    };
+    switch (shape % 5) {
+    case 0:
+        tag = "circle";
+        geometry = attribute("cx", x) + attribute("cy", y) + attribute("r", radius);
+        break;
+    case 1:
+        tag = "rect";
+        geometry = attribute("x", x - 0.9 * radius) + attribute("y", y - 0.9 * radius) +
+                   attribute("width", 1.8 * radius) + attribute("height", 1.8 * radius);
+        break;
+    case 2:
+        geometry = path({{x, y - 1.2 * radius},
+                         {x + 1.1 * radius, y + 0.8 * radius},
+                         {x - 1.1 * radius, y + 0.8 * radius}});
+        break;
+    case 3:
+        geometry = path({{x, y - 1.25 * radius},
+                         {x + 1.25 * radius, y},
+                         {x, y + 1.25 * radius},
+                         {x - 1.25 * radius, y}});
+        break;
+    default:
+        geometry = path({{x, y + 1.2 * radius},
+                         {x + 1.1 * radius, y - 0.8 * radius},
+                         {x - 1.1 * radius, y - 0.8 * radius}});
+        break;
+    }
+    if (inside.empty()) {
+        return "<" + tag + geometry + style + "/>\n";
+    }
+    return "<" + tag + geometry + style + ">" + std::string(inside) + "</" + tag + ">\n";
+}
+
+} // namespace detail::svg
+
+/// A line chart: axes with 1–2–5 ticks and light grid lines, per series a shaded band from
+/// low to high (when given), a line with markers of its own colour and shape, and a legend at
+/// the right (one entry per series, one more per band with a band_label). Without any point it
+/// is a frame with a note. Raises input_error naming the series, field and index for values
+/// that are not finite, mismatched sizes, or low above high.
+/// Classes: series (a group per series), band, line, marker, legend-item, x-tick, y-tick, note.
+[[nodiscard]] inline std::string line_chart_svg(const line_chart& chart) {
+    namespace svg = detail::svg;
+    using svg::attribute;
+    using svg::number;
+    svg::check_line_chart_input(chart);
+
+    double x_low = 0, x_high = 0, y_low = 0, y_high = 0;
+    bool any_point = false;
+    for (const line_series& series : chart.series) {
+        for (std::size_t point = 0; point < series.x.size(); ++point) {
+            double bottom = series.y[point];
+            double top = series.y[point];
+            if (!series.low.empty()) {
+                bottom = std::min(bottom, series.low[point]);
+                top = std::max(top, series.high[point]);
+            }
+            x_low = any_point ? std::min(x_low, series.x[point]) : series.x[point];
+            x_high = any_point ? std::max(x_high, series.x[point]) : series.x[point];
+            y_low = any_point ? std::min(y_low, bottom) : bottom;
+            y_high = any_point ? std::max(y_high, top) : top;
+            any_point = true;
+        }
+    }
+
+    constexpr double font_size = 12;
+    constexpr double tick_font_size = 11;
+    const double width = chart.width;
+
+    // Legend entries decide the right margin; very long names are abbreviated (whole in the
+    // entry's tooltip) so that the plot keeps most of the width.
+    struct legend_entry {
+        std::string text, full;
+        std::size_t series = 0;
+        bool band = false;
+    };
+    std::vector<legend_entry> legend;
+    const double legend_text_limit = 0.34 * width;
+    double legend_text_width = 0;
+    for (std::size_t index = 0; index < chart.series.size(); ++index) {
+        const line_series& series = chart.series[index];
+        const std::string name = svg::series_name(series, index);
+        legend.push_back({name, name, index, false});
+        if (!series.low.empty() && !series.band_label.empty()) {
+            legend.push_back({series.band_label, series.band_label, index, true});
+        }
+    }
+    for (legend_entry& entry : legend) {
+        if (svg::text_width(entry.text, font_size) > legend_text_limit) {
+            entry.text = svg::abbreviate(entry.text, font_size, legend_text_limit);
+        }
+        legend_text_width = std::max(legend_text_width, svg::text_width(entry.text, font_size));
+    }
+
+    const double plot_top = chart.title.empty() ? 20 : 52;
+    // A legend taller than the plot makes the picture taller rather than being cut off.
+    const double height =
+        std::max(chart.height, plot_top + 4 + 20 * static_cast<double>(legend.size()) + 8);
+    const double plot_bottom = height - (chart.x_label.empty() ? 36 : 56);
+    const double plot_right = width - 20 - (legend.empty() ? 0 : legend_text_width + 44);
+    const double plot_height = plot_bottom - plot_top;
+
+    const svg::tick_scale y_scale = svg::make_ticks(
+        any_point ? y_low : 0, any_point ? y_high : 1,
+        static_cast<std::size_t>(std::max(2.0, plot_height / 55)), "line_chart_svg");
+    double y_label_width = 0;
+    for (const double tick : y_scale.ticks) {
+        y_label_width = std::max(
+            y_label_width, svg::text_width(svg::tick_text(tick, y_scale.decimals), tick_font_size));
+    }
+    const double plot_left = std::ceil(14 + (chart.y_label.empty() ? 0 : 22) + y_label_width + 8);
+    const double plot_width = plot_right - plot_left;
+    const svg::tick_scale x_scale =
+        svg::make_ticks(any_point ? x_low : 0, any_point ? x_high : 1,
+                        static_cast<std::size_t>(std::max(2.0, plot_width / 90)), "line_chart_svg");
+
+    const double x_first = std::min(x_scale.ticks.front(), x_low);
+    const double x_last = std::max(x_scale.ticks.back(), x_high);
+    const double y_first = std::min(y_scale.ticks.front(), y_low);
+    const double y_last = std::max(y_scale.ticks.back(), y_high);
+    const auto x_of = [&](double x) {
+        return plot_left + (x - x_first) / (x_last - x_first) * plot_width;
+    };
+    const auto y_of = [&](double y) {
+        return plot_bottom - (y - y_first) / (y_last - y_first) * plot_height;
+    };
+
+    std::string body;
+    if (!chart.title.empty()) {
+        body += svg::text_element("title", plot_left, 30, escape_xml(chart.title), "start", 18,
+                                  svg::ink, " font-weight=\"bold\"");
+    }
+
+    if (any_point) {
+        body += "<g class=\"grid\">\n";
+        for (const double tick : y_scale.ticks) {
+            body += "<line" + attribute("x1", plot_left) + attribute("y1", y_of(tick)) +
+                    attribute("x2", plot_right) + attribute("y2", y_of(tick)) +
+                    attribute("stroke", svg::grid_colour) + " stroke-width=\"1\"/>\n";
+        }
+        for (const double tick : x_scale.ticks) {
+            body += "<line" + attribute("x1", x_of(tick)) + attribute("y1", plot_top) +
+                    attribute("x2", x_of(tick)) + attribute("y2", plot_bottom) +
+                    attribute("stroke", svg::grid_colour) + " stroke-width=\"1\"/>\n";
+        }
+        body += "</g>\n";
+
+        body += "<g class=\"axis\">\n";
+        for (const double tick : x_scale.ticks) {
+            const std::string text = svg::fixed(tick, x_scale.decimals);
+            body += "<g class=\"x-tick\"" + attribute("data-value", text) + ">\n";
+            body += "<line" + attribute("x1", x_of(tick)) + attribute("y1", plot_bottom) +
+                    attribute("x2", x_of(tick)) + attribute("y2", plot_bottom + 5) +
+                    attribute("stroke", svg::muted_ink) + " stroke-width=\"1\"/>\n";
+            body += svg::text_element("tick-label", x_of(tick), plot_bottom + 18,
+                                      svg::tick_text(tick, x_scale.decimals), "middle",
+                                      tick_font_size, svg::muted_ink);
+            body += "</g>\n";
+        }
+        for (const double tick : y_scale.ticks) {
+            const std::string text = svg::fixed(tick, y_scale.decimals);
+            body += "<g class=\"y-tick\"" + attribute("data-value", text) + ">\n";
+            body += "<line" + attribute("x1", plot_left - 5) + attribute("y1", y_of(tick)) +
+                    attribute("x2", plot_left) + attribute("y2", y_of(tick)) +
+                    attribute("stroke", svg::muted_ink) + " stroke-width=\"1\"/>\n";
+            body += svg::text_element(
+                "tick-label", plot_left - 8, svg::centred_baseline(y_of(tick), tick_font_size),
+                svg::tick_text(tick, y_scale.decimals), "end", tick_font_size, svg::muted_ink);
+            body += "</g>\n";
+        }
+        body += "</g>\n";
+    }
+    body += "<path class=\"frame\" d=\"M" + number(plot_left) + " " + number(plot_top) + "V" +
+            number(plot_bottom) + "H" + number(plot_right) + "\" fill=\"none\"" +
+            attribute("stroke", svg::muted_ink) + " stroke-width=\"1\"/>\n";
+    if (!chart.x_label.empty()) {
+        body += svg::text_element("axis-label", plot_left + 0.5 * plot_width, plot_bottom + 40,
+                                  escape_xml(chart.x_label), "middle", font_size, svg::ink);
+    }
+    if (!chart.y_label.empty()) {
+        const double x = 14 + 0.5 * font_size;
+        const double y = plot_top + 0.5 * plot_height;
+        body += svg::text_element("axis-label", x, y, escape_xml(chart.y_label), "middle",
+                                  font_size, svg::ink,
+                                  " transform=\"rotate(-90 " + number(x) + " " + number(y) + ")\"");
+    }
+
+    for (std::size_t index = 0; index < chart.series.size(); ++index) {
+        const line_series& series = chart.series[index];
+        if (series.x.empty()) {
+            continue;
+        }
+        const std::string_view colour = svg::colour(index);
+        body += "<g class=\"series\"" + attribute("data-series", std::to_string(index)) + ">\n";
+        if (!series.low.empty()) {
+            std::string outline;
+            for (std::size_t point = 0; point < series.x.size(); ++point) {
+                outline += (point == 0 ? "M" : "L") + number(x_of(series.x[point])) + " " +
+                           number(y_of(series.high[point]));
+            }
+            for (std::size_t point = series.x.size(); point-- > 0;) {
+                outline +=
+                    "L" + number(x_of(series.x[point])) + " " + number(y_of(series.low[point]));
+            }
+            body += "<path class=\"band\"" + attribute("d", outline + "Z") +
+                    attribute("fill", colour) + " fill-opacity=\"0.18\" stroke=\"none\"/>\n";
+        }
+        std::string line;
+        for (std::size_t point = 0; point < series.x.size(); ++point) {
+            line += (point == 0 ? "M" : "L") + number(x_of(series.x[point])) + " " +
+                    number(y_of(series.y[point]));
+        }
+        body += "<path class=\"line\"" + attribute("d", line) + " fill=\"none\"" +
+                attribute("stroke", colour) +
+                " stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+        const double spacing = plot_width / static_cast<double>(series.x.size());
+        const double radius = std::clamp(spacing / 3, 1.5, 3.5);
+        for (std::size_t point = 0; point < series.x.size(); ++point) {
+            std::string tooltip = svg::series_name(series, index) +
+                                  ": x = " + svg::number(series.x[point], 4) +
+                                  ", y = " + svg::number(series.y[point], 4);
+            if (!series.low.empty()) {
+                tooltip += " (" + svg::number(series.low[point], 4) + " to " +
+                           svg::number(series.high[point], 4) + ")";
+            }
+            body += svg::marker(index, x_of(series.x[point]), y_of(series.y[point]), radius, colour,
+                                "<title>" + escape_xml(tooltip) + "</title>");
+        }
+        body += "</g>\n";
+    }
+
+    if (!legend.empty()) {
+        body += "<g class=\"legend\">\n";
+        double y = plot_top + 4;
+        const double x = plot_right + 20;
+        for (const legend_entry& entry : legend) {
+            const std::string_view colour = svg::colour(entry.series);
+            body += "<g class=\"legend-item\">\n<title>" + escape_xml(entry.full) + "</title>\n";
+            if (entry.band) {
+                body += "<rect" + attribute("x", x) + attribute("y", y + 2) +
+                        attribute("width", 24) + attribute("height", 10) +
+                        attribute("fill", colour) + " fill-opacity=\"0.18\"/>\n";
+            } else {
+                body += "<line" + attribute("x1", x) + attribute("y1", y + 7) +
+                        attribute("x2", x + 24) + attribute("y2", y + 7) +
+                        attribute("stroke", colour) + " stroke-width=\"2\"/>\n";
+                body += svg::marker(entry.series, x + 12, y + 7, 3.5, colour);
+            }
+            body +=
+                svg::text_element("legend-label", x + 32, svg::centred_baseline(y + 7, font_size),
+                                  escape_xml(entry.text), "start", font_size, svg::ink);
+            body += "</g>\n";
+            y += 20;
+        }
+        body += "</g>\n";
+    }
+
+    if (!any_point) {
+        body +=
+            svg::text_element("note", plot_left + 0.5 * plot_width,
+                              svg::centred_baseline(plot_top + 0.5 * plot_height, 13), "no data",
+                              "middle", 13, svg::muted_ink, " font-style=\"italic\"");
+    }
+
+    const std::string document_title = chart.title.empty() ? std::string("chart") : chart.title;
+    return svg::open_document(width, height, escape_xml(document_title)) + body + "</svg>\n";
+}
+
+} // namespace tempo
+// end file tempo/io/svg.hpp
 
 // begin file tempo/synth/cereal_task.hpp
 // A built-in ground truth modelled on "prepare cereals" (task 5 of the KIT Bimanual Actions
@@ -10173,7 +12225,6 @@ template <int D>
 // events. A synthetic_task is validated when it is built, so a generator can rely on it;
 // this header only describes and checks a model and must never draw a random number.
 
-#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -10182,6 +12233,403 @@ template <int D>
 #include <utility>
 #include <vector>
 
+// begin file tempo/plan/symbolic_planner.hpp
+// The symbolic planner: from a complete assignment (one basic Allen relation per pair) the
+// order of all 2n endpoints, and from it integer timings that realise every relation exactly.
+// Equal endpoints are merged (union-find), the strict orderings between the merged classes
+// form a DAG (Boost.Graph) that is sorted topologically and layered: each class sits one
+// layer above the latest class before it. It only orders and numbers; it must never pick a
+// duration or call a solver (that is the parametrizer's job).
+//
+// An atomic network compares every two endpoints (each pair's relation is one sign pattern of
+// its four keypoint differences, and every action starts before it ends), so for consistent
+// input the classes are totally ordered: the DAG is a tournament, its transitive reduction a
+// chain, and the layer of a class is its rank. The general DAG machinery is kept because it
+// costs nothing at these sizes and states the construction directly.
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/exception.hpp>
+#include <boost/graph/topological_sort.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+/// The endpoint classes of an atomic network. Classes are numbered in time order (by layer,
+/// then by their first endpoint), so class 0 is the earliest.
+struct endpoint_classes {
+    std::vector<std::size_t> start_class; ///< per action
+    std::vector<std::size_t> end_class;   ///< per action
+    std::size_t count = 0;                ///< number of classes (distinct times)
+    /// (earlier class, later class): the transitive reduction of the strict orderings,
+    /// sorted. Every strict ordering of two endpoints follows from a path of these.
+    std::vector<std::pair<std::size_t, std::size_t>> strict_order;
+    /// Per class: 0 when no class is before it, else 1 + the largest layer before it, which
+    /// is the length of the longest chain of strict orderings ending at it.
+    std::vector<std::size_t> layer;
+};
+
+namespace plan_detail {
+
+/// Endpoint 2 i is action i's start, 2 i + 1 its end.
+[[nodiscard]] inline std::string endpoint_name(std::size_t endpoint) {
+    return std::string(endpoint % 2 == 0 ? "start" : "end") + " of action " +
+           std::to_string(endpoint / 2);
+}
+
+/// One comparison the network fixes: `earlier` before (or equal to) `later`, because of the
+/// relation of pair (first, second), or, when first == second, because an action starts
+/// before it ends.
+struct endpoint_link {
+    std::size_t earlier;
+    std::size_t later;
+    std::size_t first;
+    std::size_t second;
+};
+
+class endpoint_union_find {
+public:
+    explicit endpoint_union_find(std::size_t size) : parent_(size) {
+        std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+    }
+    [[nodiscard]] std::size_t root(std::size_t item) {
+        while (parent_[item] != item) {
+            parent_[item] = parent_[parent_[item]];
+            item = parent_[item];
+        }
+        return item;
+    }
+    void join(std::size_t left, std::size_t right) {
+        const std::size_t a = root(left);
+        const std::size_t b = root(right);
+        // The lower root wins, so that the result does not depend on the order of joins.
+        parent_[std::max(a, b)] = std::min(a, b);
+    }
+
+private:
+    std::vector<std::size_t> parent_;
+};
+
+/// Everything order_endpoint_classes derives before sorting, kept for explaining a cycle.
+struct endpoint_graph {
+    std::vector<endpoint_link> strict;
+    std::vector<endpoint_link> equal;
+    std::vector<std::size_t> class_of; ///< per endpoint, provisional class
+    std::size_t count = 0;
+};
+
+[[nodiscard]] inline std::string link_text(const constraint_network<interval_algebra>& network,
+                                           const endpoint_link& link) {
+    if (link.first == link.second) {
+        return "action " + std::to_string(link.first) + " starts before it ends";
+    }
+    return "action " + std::to_string(link.first) + " " +
+           std::string(allen::short_name(network(link.first, link.second).front())) + " action " +
+           std::to_string(link.second);
+}
+
+/// Equality links joining endpoint `from` to endpoint `to` of the same class (breadth first,
+/// so the explanation uses as few pairs as it can).
+[[nodiscard]] inline std::vector<std::size_t> equality_path(const endpoint_graph& graph,
+                                                            std::size_t from, std::size_t to) {
+    const std::size_t endpoints = graph.class_of.size();
+    constexpr std::size_t unseen = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> via(endpoints, unseen);
+    std::vector<std::size_t> queue{from};
+    std::vector<unsigned char> seen(endpoints, 0);
+    seen[from] = 1;
+    for (std::size_t head = 0; head < queue.size() && seen[to] == 0; ++head) {
+        const std::size_t at = queue[head];
+        for (std::size_t link = 0; link < graph.equal.size(); ++link) {
+            const endpoint_link& edge = graph.equal[link];
+            const std::size_t other = edge.earlier == at ? edge.later
+                                      : edge.later == at ? edge.earlier
+                                                         : unseen;
+            if (other != unseen && seen[other] == 0) {
+                seen[other] = 1;
+                via[other] = link;
+                queue.push_back(other);
+            }
+        }
+    }
+    std::vector<std::size_t> path;
+    for (std::size_t at = to; at != from;) {
+        const endpoint_link& edge = graph.equal[via[at]];
+        path.push_back(via[at]);
+        at = edge.earlier == at ? edge.later : edge.earlier;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+}
+
+/// The input_error for a cycle of provisional classes (each entry a strict link whose later
+/// endpoint's class holds the next link's earlier endpoint, the last leading back to the
+/// first): the pairs whose relations force an endpoint before itself, in the order they do.
+[[noreturn]] inline void throw_cycle(const constraint_network<interval_algebra>& network,
+                                     const endpoint_graph& graph,
+                                     const std::vector<std::size_t>& cycle,
+                                     std::string_view caller) {
+    std::vector<std::string> reasons;
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    const auto note = [&](const endpoint_link& link) {
+        std::string text = link_text(network, link);
+        if (std::find(reasons.begin(), reasons.end(), text) == reasons.end()) {
+            reasons.push_back(std::move(text));
+        }
+        const std::pair<std::size_t, std::size_t> pair{link.first, link.second};
+        if (link.first != link.second &&
+            std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) {
+            pairs.push_back(pair);
+        }
+    };
+    for (std::size_t at = 0; at < cycle.size(); ++at) {
+        const endpoint_link& link = graph.strict[cycle[at]];
+        note(link);
+        const endpoint_link& next = graph.strict[cycle[(at + 1) % cycle.size()]];
+        for (const std::size_t equality : equality_path(graph, link.later, next.earlier)) {
+            note(graph.equal[equality]);
+        }
+    }
+    std::string joined;
+    for (std::size_t at = 0; at < reasons.size(); ++at) {
+        joined += (at == 0 ? "" : at + 1 == reasons.size() ? " and " : ", ") + reasons[at];
+    }
+    std::string pair_list;
+    for (std::size_t at = 0; at < pairs.size(); ++at) {
+        pair_list += (at == 0 ? "(" : ", (") + std::to_string(pairs[at].first) + ", " +
+                     std::to_string(pairs[at].second) + ")";
+    }
+    throw input_error(std::string(caller) + ": the relations cannot all hold at once: " + joined +
+                      " would put the " + endpoint_name(graph.strict[cycle.front()].earlier) +
+                      " before itself (pairs " + pair_list + ")");
+}
+
+/// A cycle of the provisional class graph (which topological sorting found to exist), as the
+/// strict links along it; depth first, iteratively.
+[[nodiscard]] inline std::vector<std::size_t> find_cycle(
+    const endpoint_graph& graph, const std::vector<std::vector<std::size_t>>& out_links) {
+    enum colour : unsigned char { white, grey, black };
+    std::vector<unsigned char> state(graph.count, white);
+    std::vector<std::size_t> entered_by(graph.count, 0);
+    for (std::size_t root = 0; root < graph.count; ++root) {
+        if (state[root] != white) {
+            continue;
+        }
+        // (class, next outgoing link to try)
+        std::vector<std::pair<std::size_t, std::size_t>> stack{{root, 0}};
+        state[root] = grey;
+        while (!stack.empty()) {
+            auto& [node, next] = stack.back();
+            if (next == out_links[node].size()) {
+                state[node] = black;
+                stack.pop_back();
+                continue;
+            }
+            const std::size_t link = out_links[node][next++];
+            const std::size_t target = graph.class_of[graph.strict[link].later];
+            if (state[target] == grey) {
+                std::vector<std::size_t> cycle{link};
+                for (std::size_t at = node; at != target;) {
+                    const std::size_t back = entered_by[at];
+                    cycle.push_back(back);
+                    at = graph.class_of[graph.strict[back].earlier];
+                }
+                std::reverse(cycle.begin(), cycle.end());
+                return cycle;
+            }
+            if (state[target] == white) {
+                state[target] = grey;
+                entered_by[target] = link;
+                stack.emplace_back(target, 0);
+            }
+        }
+    }
+    return {};
+}
+
+} // namespace plan_detail
+
+/// The endpoint classes of a complete assignment. Raises input_error naming the pair and its
+/// relations when a pair does not hold exactly one relation, and naming the pairs whose
+/// relations force an endpoint before itself when the relations are contradictory; `caller`
+/// heads those messages (pass your own function's name when you check input through this).
+[[nodiscard]] inline endpoint_classes order_endpoint_classes(
+    const constraint_network<interval_algebra>& network,
+    std::string_view caller = "order_endpoint_classes") {
+    using plan_detail::endpoint_graph;
+    using plan_detail::endpoint_union_find;
+    const std::size_t size = network.size();
+    for (std::size_t i = 0; i < size; ++i) {
+        for (std::size_t j = i + 1; j < size; ++j) {
+            const allen::relation_set relations = network(i, j);
+            if (!relations.is_singleton()) {
+                std::ostringstream listed;
+                listed << relations;
+                throw input_error(std::string(caller) + ": pair (" + std::to_string(i) + ", " +
+                                  std::to_string(j) + ") holds " +
+                                  (relations.empty() ? std::string("no relation")
+                                                     : std::to_string(relations.size()) +
+                                                           " relations " + listed.str()) +
+                                  "; a complete assignment has exactly one relation per pair");
+            }
+        }
+    }
+
+    const std::size_t endpoints = 2 * size;
+    endpoint_graph graph;
+    endpoint_union_find classes(endpoints);
+    // Each pair gives its four keypoint comparisons, each action its own start-end order.
+    graph.strict.reserve(size + 2 * size * (size > 0 ? size - 1 : 0));
+    for (std::size_t i = 0; i < size; ++i) {
+        graph.strict.push_back({2 * i, 2 * i + 1, i, i});
+    }
+    for (std::size_t i = 0; i < size; ++i) {
+        for (std::size_t j = i + 1; j < size; ++j) {
+            const allen::sign_pattern pattern = allen::pattern_of(network(i, j).front());
+            for (std::size_t at = 0; at < pattern.size(); ++at) {
+                // Keypoint differences in order a⁻−b⁻, a⁻−b⁺, a⁺−b⁻, a⁺−b⁺.
+                const std::size_t p = 2 * i + at / 2;
+                const std::size_t q = 2 * j + at % 2;
+                switch (pattern[at]) {
+                case allen::sign::less:
+                    graph.strict.push_back({p, q, i, j});
+                    break;
+                case allen::sign::greater:
+                    graph.strict.push_back({q, p, i, j});
+                    break;
+                case allen::sign::equal:
+                    graph.equal.push_back({p, q, i, j});
+                    classes.join(p, q);
+                    break;
+                }
+            }
+        }
+    }
+
+    // Provisional class numbers by first endpoint.
+    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> number_of_root(endpoints, unnumbered);
+    graph.class_of.resize(endpoints);
+    for (std::size_t p = 0; p < endpoints; ++p) {
+        std::size_t& number = number_of_root[classes.root(p)];
+        if (number == unnumbered) {
+            number = graph.count++;
+        }
+        graph.class_of[p] = number;
+    }
+
+    using digraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+    digraph dag(graph.count);
+    std::vector<std::vector<std::size_t>> out_links(graph.count);
+    std::vector<unsigned char> linked(graph.count * graph.count, 0);
+    for (std::size_t link = 0; link < graph.strict.size(); ++link) {
+        const std::size_t from = graph.class_of[graph.strict[link].earlier];
+        const std::size_t to = graph.class_of[graph.strict[link].later];
+        if (from == to) {
+            plan_detail::throw_cycle(network, graph, {link}, caller);
+        }
+        if (linked[from * graph.count + to] == 0) {
+            linked[from * graph.count + to] = 1;
+            out_links[from].push_back(link);
+            boost::add_edge(from, to, dag);
+        }
+    }
+
+    std::vector<std::size_t> reverse_order;
+    reverse_order.reserve(graph.count);
+    try {
+        boost::topological_sort(dag, std::back_inserter(reverse_order));
+    } catch (const boost::not_a_dag&) {
+        plan_detail::throw_cycle(network, graph, plan_detail::find_cycle(graph, out_links), caller);
+    }
+
+    std::vector<std::size_t> provisional_layer(graph.count, 0);
+    for (auto at = reverse_order.rbegin(); at != reverse_order.rend(); ++at) {
+        for (const std::size_t link : out_links[*at]) {
+            std::size_t& later = provisional_layer[graph.class_of[graph.strict[link].later]];
+            later = std::max(later, provisional_layer[*at] + 1);
+        }
+    }
+
+    // Final numbers: by layer, then by provisional number. Layers grow along every edge, so
+    // this is a topological order too.
+    std::vector<std::size_t> by_time(graph.count);
+    std::iota(by_time.begin(), by_time.end(), std::size_t{0});
+    std::sort(by_time.begin(), by_time.end(), [&](std::size_t left, std::size_t right) {
+        return std::pair{provisional_layer[left], left} <
+               std::pair{provisional_layer[right], right};
+    });
+    std::vector<std::size_t> final_number(graph.count);
+    endpoint_classes result;
+    result.count = graph.count;
+    result.layer.resize(graph.count);
+    for (std::size_t at = 0; at < graph.count; ++at) {
+        final_number[by_time[at]] = at;
+        result.layer[at] = provisional_layer[by_time[at]];
+    }
+    for (std::size_t i = 0; i < size; ++i) {
+        result.start_class.push_back(final_number[graph.class_of[2 * i]]);
+        result.end_class.push_back(final_number[graph.class_of[2 * i + 1]]);
+    }
+
+    // Transitive reduction, latest class first: an edge u -> v is implied exactly when v is
+    // reachable from another successor of u, and every such successor is numbered below v,
+    // so scanning u's successors in increasing order finds v already covered.
+    const std::size_t words = (graph.count + 63) / 64;
+    std::vector<std::uint64_t> reach(graph.count * words, 0);
+    std::vector<std::vector<std::size_t>> successors(graph.count);
+    for (std::size_t from = 0; from < graph.count; ++from) {
+        for (const std::size_t link : out_links[from]) {
+            successors[final_number[from]].push_back(
+                final_number[graph.class_of[graph.strict[link].later]]);
+        }
+    }
+    for (std::size_t u = graph.count; u-- > 0;) {
+        std::sort(successors[u].begin(), successors[u].end());
+        std::uint64_t* covered = reach.data() + u * words;
+        for (const std::size_t v : successors[u]) {
+            if (((covered[v / 64] >> (v % 64)) & 1U) == 0) {
+                result.strict_order.emplace_back(u, v);
+                const std::uint64_t* from_v = reach.data() + v * words;
+                for (std::size_t word = 0; word < words; ++word) {
+                    covered[word] |= from_v[word];
+                }
+                covered[v / 64] |= std::uint64_t{1} << (v % 64);
+            }
+        }
+    }
+    std::sort(result.strict_order.begin(), result.strict_order.end());
+    return result;
+}
+
+/// Integer timings (as doubles) of a complete assignment: every endpoint at its class's
+/// layer, so the first endpoint is at 0, consecutive distinct times differ by 1 and every
+/// assigned relation holds exactly. Raises input_error like order_endpoint_classes.
+[[nodiscard]] inline std::vector<interval> symbolic_timings(
+    const constraint_network<interval_algebra>& network,
+    std::string_view caller = "symbolic_timings") {
+    const endpoint_classes classes = order_endpoint_classes(network, caller);
+    std::vector<interval> timings;
+    timings.reserve(network.size());
+    for (std::size_t i = 0; i < network.size(); ++i) {
+        timings.push_back({static_cast<double>(classes.layer[classes.start_class[i]]),
+                           static_cast<double>(classes.layer[classes.end_class[i]])});
+    }
+    return timings;
+}
+
+} // namespace tempo
+// end file tempo/plan/symbolic_planner.hpp
 
 namespace tempo {
 
@@ -10229,25 +12677,10 @@ struct endpoint_order {
     std::size_t distinct_times = 0;
 };
 
-namespace synth_detail {
-
-/// How endpoint `p` (2 i for action i's start, 2 i + 1 for its end) compares with endpoint
-/// `q` under the atomic network.
-[[nodiscard]] inline allen::sign compare_endpoints(
-    const constraint_network<interval_algebra>& network, std::size_t p, std::size_t q) {
-    const std::size_t first = p / 2;
-    const std::size_t second = q / 2;
-    if (first == second) {
-        return allen::sign_of_difference(p % 2, q % 2);
-    }
-    const allen::sign_pattern pattern = allen::pattern_of(network(first, second).front());
-    return pattern[2 * (p % 2) + (q % 2)];
-}
-
-} // namespace synth_detail
-
-/// The endpoint order of an atomic network. Raises input_error when some pair does not hold
-/// exactly one relation, or when the relations cannot all hold at once (then no order fits).
+/// The endpoint order of an atomic network: the symbolic planner's endpoint classes, whose
+/// layers are ranks because an atomic network orders every two classes. Raises input_error
+/// when some pair does not hold exactly one relation, or when the relations cannot all hold
+/// at once (then no order fits; the message names the pairs).
 [[nodiscard]] inline endpoint_order order_endpoints(
     const constraint_network<interval_algebra>& network) {
     const std::size_t size = network.size();
@@ -10259,47 +12692,12 @@ namespace synth_detail {
             }
         }
     }
-    const std::size_t endpoints = 2 * size;
-    // An endpoint's class is named by the lowest endpoint equal to it; its rank is the number
-    // of classes strictly before it, which for a total preorder numbers the classes 0, 1, ...
-    std::vector<std::size_t> class_of(endpoints);
-    for (std::size_t p = 0; p < endpoints; ++p) {
-        class_of[p] = p;
-        for (std::size_t q = 0; q < p; ++q) {
-            if (synth_detail::compare_endpoints(network, q, p) == allen::sign::equal) {
-                class_of[p] = class_of[q];
-                break;
-            }
-        }
-    }
-    std::vector<std::size_t> rank(endpoints, 0);
-    std::vector<unsigned char> counted(endpoints);
-    for (std::size_t p = 0; p < endpoints; ++p) {
-        counted.assign(endpoints, 0);
-        for (std::size_t q = 0; q < endpoints; ++q) {
-            if (synth_detail::compare_endpoints(network, q, p) == allen::sign::less &&
-                counted[class_of[q]] == 0) {
-                counted[class_of[q]] = 1;
-                ++rank[p];
-            }
-        }
-    }
+    const endpoint_classes classes = order_endpoint_classes(network, "order_endpoints");
     endpoint_order order;
-    for (std::size_t p = 0; p < endpoints; ++p) {
-        for (std::size_t q = 0; q < endpoints; ++q) {
-            if (synth_detail::compare_endpoints(network, p, q) !=
-                allen::sign_of_difference(rank[p], rank[q])) {
-                throw input_error("order_endpoints: the relations cannot all hold at once: no "
-                                  "order of the endpoints of actions " +
-                                  std::to_string(p / 2) + " and " + std::to_string(q / 2) +
-                                  " fits every pair");
-            }
-        }
-        order.distinct_times = std::max(order.distinct_times, rank[p] + 1);
-    }
+    order.distinct_times = classes.count;
     for (std::size_t i = 0; i < size; ++i) {
-        order.start_rank.push_back(rank[2 * i]);
-        order.end_rank.push_back(rank[2 * i + 1]);
+        order.start_rank.push_back(classes.layer[classes.start_class[i]]);
+        order.end_rank.push_back(classes.layer[classes.end_class[i]]);
     }
     return order;
 }
@@ -10930,6 +13328,2123 @@ struct random_task_options {
 
 } // namespace tempo
 // end file tempo/synth/random_task.hpp
+
+// begin file tempo/plan/evaluation.hpp
+// Evaluation of plans against demonstrations (DESIGN.md §3 "Plan distance"): the
+// shift-minimised distance between two timelines over their common actions, the most
+// characteristic demonstration (medoid), the paper's learning-curve experiment and a
+// leave-one-group-out experiment, with CSV output. Plans enter only as timelines made by a
+// caller-supplied planner, so this header must never depend on how plans are learned or made,
+// and must never let the thread count or the platform's standard library change a result.
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <random>
+#include <span>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+/// When each action happens, indexed by action (the task's action set); std::nullopt when the
+/// action is absent. A plan and every demonstration of a task give timelines of one size.
+using timeline = std::vector<std::optional<interval>>;
+
+/// The plan's timeline: every action present. input_error when the plan is not indexed by
+/// action (actions[a].action != a), naming the position.
+[[nodiscard]] inline timeline timeline_of(const plan& planned) {
+    timeline times;
+    times.reserve(planned.actions.size());
+    for (std::size_t a = 0; a < planned.actions.size(); ++a) {
+        if (planned.actions[a].action != a) {
+            throw input_error("timeline_of: plan action " + std::to_string(a) + " (" +
+                              planned.actions[a].label + ") says it is action " +
+                              std::to_string(planned.actions[a].action) +
+                              ": a plan must be indexed by action");
+        }
+        times.emplace_back(planned.actions[a].time);
+    }
+    return times;
+}
+
+/// One demonstration's row of the occurrence table; input_error when it is out of range.
+[[nodiscard]] inline timeline timeline_of(const occurrence_table& table,
+                                          std::size_t demonstration) {
+    if (demonstration >= table.demonstrations()) {
+        throw input_error("timeline_of: demonstration " + std::to_string(demonstration) +
+                          " is out of range (" + std::to_string(table.demonstrations()) +
+                          " demonstrations)");
+    }
+    timeline times(table.actions());
+    for (std::size_t a = 0; a < table.actions(); ++a) {
+        if (const std::optional<action_occurrence>& seen = table(demonstration, a)) {
+            times[a] = seen->time;
+        }
+    }
+    return times;
+}
+
+/// Every demonstration's timeline, in the table's order.
+[[nodiscard]] inline std::vector<timeline> timelines_of(const occurrence_table& table) {
+    std::vector<timeline> all;
+    all.reserve(table.demonstrations());
+    for (std::size_t d = 0; d < table.demonstrations(); ++d) {
+        all.push_back(timeline_of(table, d));
+    }
+    return all;
+}
+
+/// d(P, Q) = min over s of ‖q − (p + s·1)‖, p and q the stacked starts and ends of the actions
+/// both timelines contain. With no common action the distance is undefined: distance and shift
+/// are NaN and common_actions is 0; every function below skips such pairs and counts them.
+struct timeline_distance {
+    double distance = std::numeric_limits<double>::quiet_NaN();
+    std::size_t common_actions = 0;
+    /// The minimising s = mean(q − p): what P must be shifted by to lie best on Q.
+    double shift = std::numeric_limits<double>::quiet_NaN();
+
+    /// The per-endpoint root mean square, distance / √(2·common_actions): comparable across
+    /// tasks with different numbers of actions. The experiments below report the plain
+    /// distance (DESIGN.md's, which the paper's comparison uses); this is for the reader.
+    [[nodiscard]] double rms() const noexcept {
+        return common_actions == 0 ? std::numeric_limits<double>::quiet_NaN()
+                                   : distance / std::sqrt(2.0 * double(common_actions));
+    }
+};
+
+namespace detail {
+
+/// input_error naming `what` and the action unless every present interval is valid and the
+/// timeline has `actions` entries.
+inline void check_timeline(const timeline& times, std::size_t actions, std::string_view what) {
+    if (times.size() != actions) {
+        throw input_error(std::string(what) + " has " + std::to_string(times.size()) +
+                          " actions, expected " + std::to_string(actions));
+    }
+    for (std::size_t a = 0; a < times.size(); ++a) {
+        if (times[a]) {
+            check_interval(*times[a], std::string(what) + ", action " + std::to_string(a));
+        }
+    }
+}
+
+/// The demonstrations must be non-empty, of one size, and hold valid intervals.
+inline void check_demonstrations(const std::vector<timeline>& demonstrations,
+                                 std::string_view caller) {
+    if (demonstrations.empty()) {
+        throw input_error(std::string(caller) + ": no demonstrations were given");
+    }
+    for (std::size_t d = 0; d < demonstrations.size(); ++d) {
+        check_timeline(demonstrations[d], demonstrations.front().size(),
+                       std::string(caller) + ": demonstration " + std::to_string(d));
+    }
+}
+
+/// The distance of two checked timelines of one size. Two passes (mean, then squared
+/// deviations) keep the result accurate when the timelines lie far from the origin.
+inline timeline_distance distance_unchecked(const timeline& p, const timeline& q) noexcept {
+    timeline_distance result;
+    double sum = 0.0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        if (p[a] && q[a]) {
+            ++result.common_actions;
+            sum += (q[a]->start - p[a]->start) + (q[a]->end - p[a]->end);
+        }
+    }
+    if (result.common_actions == 0) {
+        return result;
+    }
+    result.shift = sum / (2.0 * double(result.common_actions));
+    double squares = 0.0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        if (p[a] && q[a]) {
+            const double at_start = q[a]->start - p[a]->start - result.shift;
+            const double at_end = q[a]->end - p[a]->end - result.shift;
+            squares += at_start * at_start + at_end * at_end;
+        }
+    }
+    result.distance = std::sqrt(squares);
+    return result;
+}
+
+/// The medoid ranking: fewest others it shares no action with, then least total distance to
+/// the others, then lowest demonstration index.
+struct medoid_candidate {
+    std::size_t index = 0;
+    std::size_t incomparable = 0;
+    double total = 0.0;
+
+    [[nodiscard]] bool better_than(const medoid_candidate& other) const noexcept {
+        if (incomparable != other.incomparable) {
+            return incomparable < other.incomparable;
+        }
+        if (total != other.total) {
+            return total < other.total;
+        }
+        return index < other.index;
+    }
+};
+
+inline void check_among(std::span<const std::size_t> among, std::size_t demonstrations,
+                        std::string_view caller) {
+    if (among.empty()) {
+        throw input_error(std::string(caller) + ": `among` is empty (no demonstrations to use)");
+    }
+    std::vector<bool> seen(demonstrations, false);
+    for (std::size_t position = 0; position < among.size(); ++position) {
+        const std::size_t d = among[position];
+        if (d >= demonstrations) {
+            throw input_error(std::string(caller) + ": entry " + std::to_string(position) +
+                              " names demonstration " + std::to_string(d) +
+                              ", out of range (" + std::to_string(demonstrations) +
+                              " demonstrations)");
+        }
+        if (seen[d]) {
+            throw input_error(std::string(caller) + ": entry " + std::to_string(position) +
+                              " repeats demonstration " + std::to_string(d));
+        }
+        seen[d] = true;
+    }
+}
+
+/// SplitMix64's finaliser: spreads (seed, repetition) over the whole seed space so that
+/// neighbouring repetitions get unrelated generators.
+[[nodiscard]] constexpr std::uint64_t mix_seed(std::uint64_t value) noexcept {
+    value += 0x9e3779b97f4a7c15ULL;
+    value = (value ^ (value >> 30U)) * 0xbf58476d1ce4e5b9ULL;
+    value = (value ^ (value >> 27U)) * 0x94d049bb133111ebULL;
+    return value ^ (value >> 31U);
+}
+
+/// Uniform in [0, bound) by rejection. std::uniform_int_distribution and std::shuffle are
+/// not specified exactly, so they would make results depend on the standard library.
+[[nodiscard]] inline std::size_t uniform_below(std::mt19937_64& random, std::uint64_t bound) {
+    const std::uint64_t rejected_below = (0 - bound) % bound; // 2^64 mod bound
+    for (;;) {
+        const std::uint64_t drawn = random();
+        if (drawn >= rejected_below) {
+            return static_cast<std::size_t>(drawn % bound);
+        }
+    }
+}
+
+/// 0, …, n − 1 in the order of repetition `repetition` of an experiment seeded with `seed`.
+[[nodiscard]] inline std::vector<std::size_t> shuffled_indices(std::size_t n, std::uint64_t seed,
+                                                               std::size_t repetition) {
+    std::mt19937_64 random(mix_seed(seed ^ mix_seed(std::uint64_t(repetition))));
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    for (std::size_t i = n; i > 1; --i) {
+        std::swap(order[i - 1], order[uniform_below(random, i)]);
+    }
+    return order;
+}
+
+} // namespace detail
+
+/// The distance of DESIGN.md §3 between two timelines of one size. input_error when their
+/// sizes differ or a present interval is invalid (naming which timeline and action).
+[[nodiscard]] inline timeline_distance distance(const timeline& p, const timeline& q) {
+    detail::check_timeline(p, p.size(), "distance: first timeline");
+    detail::check_timeline(q, p.size(), "distance: second timeline");
+    return detail::distance_unchecked(p, q);
+}
+
+/// The mean distance of one timeline to several; demonstrations sharing no action with it are
+/// counted in `incomparable` and left out of the mean (NaN when all are).
+struct mean_distance_result {
+    double mean = std::numeric_limits<double>::quiet_NaN();
+    std::size_t compared = 0;
+    std::size_t incomparable = 0;
+};
+
+namespace detail {
+
+inline mean_distance_result mean_distance_unchecked(const timeline& p,
+                                                    const std::vector<timeline>& demonstrations,
+                                                    std::span<const std::size_t> among) {
+    mean_distance_result result;
+    double sum = 0.0;
+    for (const std::size_t d : among) {
+        const timeline_distance between = distance_unchecked(p, demonstrations[d]);
+        if (between.common_actions == 0) {
+            ++result.incomparable;
+        } else {
+            ++result.compared;
+            sum += between.distance;
+        }
+    }
+    if (result.compared > 0) {
+        result.mean = sum / double(result.compared);
+    }
+    return result;
+}
+
+} // namespace detail
+
+/// The mean distance of `p` to the demonstrations listed in `among` (each at most once).
+/// input_error for an empty or bad `among`, or timelines of differing sizes or bad intervals.
+[[nodiscard]] inline mean_distance_result mean_distance(const timeline& p,
+                                                        const std::vector<timeline>& demonstrations,
+                                                        std::span<const std::size_t> among) {
+    detail::check_among(among, demonstrations.size(), "mean_distance");
+    detail::check_timeline(p, p.size(), "mean_distance: timeline");
+    for (const std::size_t d : among) {
+        detail::check_timeline(demonstrations[d], p.size(),
+                               "mean_distance: demonstration " + std::to_string(d));
+    }
+    return detail::mean_distance_unchecked(p, demonstrations, among);
+}
+
+/// The mean distance of `p` to every demonstration.
+[[nodiscard]] inline mean_distance_result mean_distance(
+    const timeline& p, const std::vector<timeline>& demonstrations) {
+    std::vector<std::size_t> all(demonstrations.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    return mean_distance(p, demonstrations, all);
+}
+
+/// The most characteristic demonstration of those listed in `among` (DESIGN.md §3): the one
+/// with the least total distance to the others in `among`. Pairs sharing no action have no
+/// distance, so a candidate is first ranked by how many of the others it shares no action with
+/// (fewer is better; otherwise a demonstration sharing nothing would win with total 0); ties
+/// go to the lowest demonstration index. input_error when `among` is empty, names a
+/// demonstration out of range or twice, or a listed timeline is bad.
+[[nodiscard]] inline std::size_t most_characteristic(const std::vector<timeline>& demonstrations,
+                                                     std::span<const std::size_t> among) {
+    detail::check_among(among, demonstrations.size(), "most_characteristic");
+    const std::size_t actions = demonstrations[among.front()].size();
+    for (const std::size_t d : among) {
+        detail::check_timeline(demonstrations[d], actions,
+                               "most_characteristic: demonstration " + std::to_string(d));
+    }
+    std::optional<detail::medoid_candidate> best;
+    for (const std::size_t candidate : among) {
+        detail::medoid_candidate scored{candidate, 0, 0.0};
+        for (const std::size_t other : among) {
+            if (other == candidate) {
+                continue;
+            }
+            const timeline_distance between =
+                detail::distance_unchecked(demonstrations[candidate], demonstrations[other]);
+            if (between.common_actions == 0) {
+                ++scored.incomparable;
+            } else {
+                scored.total += between.distance;
+            }
+        }
+        if (!best || scored.better_than(*best)) {
+            best = scored;
+        }
+    }
+    return best->index;
+}
+
+/// A planner for the experiments: given the indices of the training demonstrations, the
+/// timeline of the plan learned from them. It is called through a const reference and, in
+/// learning_curve, from several threads at once, so it must be safe to call concurrently
+/// (a pure function of its argument is; the pipeline's planner is).
+template <class Planner>
+concept timeline_planner =
+    std::invocable<const Planner&, std::span<const std::size_t>> &&
+    std::convertible_to<std::invoke_result_t<const Planner&, std::span<const std::size_t>>,
+                        timeline>;
+
+struct learning_curve_options {
+    std::size_t repetitions = 50;
+    std::uint64_t seed = 0;
+    /// Worker threads; 0 = std::thread::hardware_concurrency(). Results never depend on it.
+    std::size_t threads = 0;
+    /// The smallest training set size k (at least 1).
+    std::size_t min_demonstrations = 1;
+    /// The largest k; 0 = all demonstrations.
+    std::size_t max_demonstrations = 0;
+};
+
+/// One training set: the first k demonstrations of repetition `repetition`'s order.
+/// Mean distances are to all N demonstrations (the training ones included; the baseline's
+/// distance to itself, 0, included), leaving out and counting those sharing no action.
+struct learning_curve_row {
+    std::size_t repetition = 0;
+    std::size_t k = 0;
+    double plan_mean_distance = std::numeric_limits<double>::quiet_NaN();
+    double baseline_mean_distance = std::numeric_limits<double>::quiet_NaN();
+    /// The most characteristic of the k training demonstrations (an index into all N).
+    std::size_t baseline_index = 0;
+    std::size_t plan_incomparable = 0;
+    std::size_t baseline_incomparable = 0;
+};
+
+/// The distribution of one quantity over the repetitions of one k. Quartiles interpolate
+/// linearly between order statistics (position (n − 1)·p, as numpy's default). NaN values
+/// (nothing comparable) are left out and counted in `undefined`; all fields are NaN when
+/// nothing is left.
+struct distance_summary {
+    std::size_t count = 0;
+    std::size_t undefined = 0;
+    double mean = std::numeric_limits<double>::quiet_NaN();
+    double min = std::numeric_limits<double>::quiet_NaN();
+    double lower_quartile = std::numeric_limits<double>::quiet_NaN();
+    double median = std::numeric_limits<double>::quiet_NaN();
+    double upper_quartile = std::numeric_limits<double>::quiet_NaN();
+    double max = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct learning_curve_point {
+    std::size_t k = 0;
+    distance_summary plan;
+    distance_summary baseline;
+};
+
+/// "Better" compares the means over repetitions of one k, strictly. The mean ratio is the mean
+/// over k of plan mean / baseline mean, over the k where both are finite and the baseline's is
+/// positive (ratio_points of them; NaN when none).
+struct learning_curve_summary {
+    std::size_t points = 0;
+    std::size_t plan_better = 0;
+    double plan_better_share = std::numeric_limits<double>::quiet_NaN();
+    std::size_t points_from_3 = 0; ///< points with k ≥ 3
+    std::size_t plan_better_from_3 = 0;
+    double plan_better_share_from_3 = std::numeric_limits<double>::quiet_NaN();
+    double mean_ratio = std::numeric_limits<double>::quiet_NaN();
+    std::size_t ratio_points = 0;
+};
+
+struct learning_curve_result {
+    /// By repetition, then k.
+    std::vector<learning_curve_row> rows;
+    /// By k.
+    std::vector<learning_curve_point> points;
+    learning_curve_summary summary;
+    /// Each repetition's order of the demonstrations: row (r, k) trained on orders[r][0, k).
+    std::vector<std::vector<std::size_t>> orders;
+};
+
+namespace detail {
+
+inline double quantile_of_sorted(const std::vector<double>& sorted, double probability) {
+    const double position = probability * double(sorted.size() - 1);
+    const std::size_t below = static_cast<std::size_t>(std::floor(position));
+    if (below + 1 >= sorted.size()) {
+        return sorted.back();
+    }
+    const double fraction = position - double(below);
+    return sorted[below] + fraction * (sorted[below + 1] - sorted[below]);
+}
+
+inline distance_summary summarise(const std::vector<double>& values) {
+    distance_summary summary;
+    std::vector<double> defined;
+    for (const double value : values) {
+        if (std::isnan(value)) {
+            ++summary.undefined;
+        } else {
+            defined.push_back(value);
+        }
+    }
+    summary.count = defined.size();
+    if (defined.empty()) {
+        return summary;
+    }
+    summary.mean = std::accumulate(defined.begin(), defined.end(), 0.0) / double(defined.size());
+    std::sort(defined.begin(), defined.end());
+    summary.min = defined.front();
+    summary.lower_quartile = quantile_of_sorted(defined, 0.25);
+    summary.median = quantile_of_sorted(defined, 0.5);
+    summary.upper_quartile = quantile_of_sorted(defined, 0.75);
+    summary.max = defined.back();
+    return summary;
+}
+
+/// Distances between all demonstrations (NaN where they share no action), and each one's
+/// mean distance to all of them: computed once, read by every repetition.
+struct demonstration_distances {
+    std::size_t n = 0;
+    std::vector<double> between;
+    std::vector<mean_distance_result> to_all;
+
+    explicit demonstration_distances(const std::vector<timeline>& demonstrations)
+        : n(demonstrations.size()), between(n * n), to_all(n) {
+        for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t j = i; j < n; ++j) {
+                const timeline_distance d =
+                    distance_unchecked(demonstrations[i], demonstrations[j]);
+                between[i * n + j] = between[j * n + i] = d.distance;
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            double sum = 0.0;
+            for (std::size_t j = 0; j < n; ++j) {
+                const double d = between[i * n + j];
+                if (std::isnan(d)) {
+                    ++to_all[i].incomparable;
+                } else {
+                    ++to_all[i].compared;
+                    sum += d;
+                }
+            }
+            if (to_all[i].compared > 0) {
+                to_all[i].mean = sum / double(to_all[i].compared);
+            }
+        }
+    }
+    [[nodiscard]] double operator()(std::size_t i, std::size_t j) const noexcept {
+        return between[i * n + j];
+    }
+};
+
+inline std::size_t worker_count(std::size_t requested, std::size_t tasks) {
+    std::size_t workers = requested;
+    if (workers == 0) {
+        workers = std::max<std::size_t>(1, std::thread::hardware_concurrency());
+    }
+    return std::max<std::size_t>(1, std::min(workers, tasks));
+}
+
+/// Runs task(0), …, task(count − 1) on `workers` threads. Tasks are claimed in increasing
+/// order and none is claimed after one fails, so every task below the lowest failing one has
+/// run: rethrowing that one's exception is the same whatever the thread count.
+template <class Task>
+void run_in_parallel(std::size_t count, std::size_t workers, const Task& task) {
+    std::vector<std::exception_ptr> failures(count);
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    const auto work = [&] {
+        for (;;) {
+            if (failed.load()) {
+                return;
+            }
+            const std::size_t index = next.fetch_add(1);
+            if (index >= count) {
+                return;
+            }
+            try {
+                task(index);
+            } catch (...) {
+                failures[index] = std::current_exception();
+                failed.store(true);
+            }
+        }
+    };
+    if (workers <= 1) {
+        work();
+    } else {
+        std::vector<std::thread> threads;
+        threads.reserve(workers);
+        for (std::size_t w = 0; w < workers; ++w) {
+            threads.emplace_back(work);
+        }
+        for (std::thread& thread : threads) {
+            thread.join();
+        }
+    }
+    for (const std::exception_ptr& failure : failures) {
+        if (failure) {
+            std::rethrow_exception(failure);
+        }
+    }
+}
+
+inline std::string csv_field(std::string_view text) {
+    if (text.find_first_of(",\"\n\r") == std::string_view::npos) {
+        return std::string(text);
+    }
+    std::string quoted = "\"";
+    for (const char c : text) {
+        if (c == '"') {
+            quoted += '"';
+        }
+        quoted += c;
+    }
+    return quoted + "\"";
+}
+
+inline void append_summary_fields(std::string& line, const distance_summary& summary) {
+    for (const double value : {summary.mean, summary.min, summary.lower_quartile, summary.median,
+                               summary.upper_quartile, summary.max}) {
+        line += ',' + format_number(value);
+    }
+    line += ',' + std::to_string(summary.count) + ',' + std::to_string(summary.undefined);
+}
+
+} // namespace detail
+
+/// The paper's learning-curve experiment. For each repetition r (its own generator, from seed
+/// and r only): shuffle the demonstrations; for k = min..max: train the planner on the first
+/// k, and record the plan's mean distance to all N demonstrations beside that of the most
+/// characteristic of the k (the baseline). Repetitions run on options.threads workers; the
+/// planner is called concurrently (see timeline_planner). Results are identical for every
+/// thread count. input_error for no demonstrations, bad timelines, repetitions = 0,
+/// min_demonstrations = 0 or k beyond N, and for a plan timeline of the wrong size or with
+/// a bad interval (naming the repetition and k); an exception the planner throws is passed on
+/// (the one of the lowest repetition that failed).
+template <class Planner>
+    requires timeline_planner<std::remove_cvref_t<Planner>>
+[[nodiscard]] learning_curve_result learning_curve(const std::vector<timeline>& demonstrations,
+                                                   Planner&& planner,
+                                                   const learning_curve_options& options = {}) {
+    detail::check_demonstrations(demonstrations, "learning_curve");
+    const std::size_t n = demonstrations.size();
+    const std::size_t actions = demonstrations.front().size();
+    if (options.repetitions == 0) {
+        throw input_error("learning_curve: repetitions = 0: there is nothing to run");
+    }
+    const std::size_t largest = options.max_demonstrations == 0 ? n : options.max_demonstrations;
+    if (options.min_demonstrations == 0) {
+        throw input_error("learning_curve: min_demonstrations = 0: a plan needs at least one "
+                          "training demonstration");
+    }
+    if (largest > n) {
+        throw input_error("learning_curve: max_demonstrations = " + std::to_string(largest) +
+                          " is beyond the " + std::to_string(n) + " demonstrations");
+    }
+    if (options.min_demonstrations > largest) {
+        throw input_error("learning_curve: min_demonstrations = " +
+                          std::to_string(options.min_demonstrations) + " is beyond " +
+                          (options.max_demonstrations == 0
+                               ? "the " + std::to_string(n) + " demonstrations"
+                               : "max_demonstrations = " + std::to_string(largest)));
+    }
+    const detail::demonstration_distances distances(demonstrations);
+    std::vector<std::size_t> all(n);
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    const std::size_t sizes = largest - options.min_demonstrations + 1;
+
+    learning_curve_result result;
+    result.rows.resize(options.repetitions * sizes);
+    result.orders.resize(options.repetitions);
+    const auto& call = std::as_const(planner);
+    detail::run_in_parallel(
+        options.repetitions, detail::worker_count(options.threads, options.repetitions),
+        [&](std::size_t repetition) {
+            std::vector<std::size_t> order = detail::shuffled_indices(n, options.seed, repetition);
+            // Totals over the training set grow one demonstration at a time, in training
+            // order, so they equal most_characteristic's sums exactly.
+            std::vector<detail::medoid_candidate> candidates;
+            candidates.reserve(largest);
+            for (std::size_t k = 1; k <= largest; ++k) {
+                detail::medoid_candidate added{order[k - 1], 0, 0.0};
+                for (detail::medoid_candidate& earlier : candidates) {
+                    const double d = distances(earlier.index, added.index);
+                    if (std::isnan(d)) {
+                        ++earlier.incomparable;
+                        ++added.incomparable;
+                    } else {
+                        earlier.total += d;
+                        added.total += d;
+                    }
+                }
+                candidates.push_back(added);
+                if (k < options.min_demonstrations) {
+                    continue;
+                }
+                const std::span<const std::size_t> training(order.data(), k);
+                const timeline planned = std::invoke(call, training);
+                detail::check_timeline(planned, actions,
+                                       "learning_curve: the plan of repetition " +
+                                           std::to_string(repetition) + ", k = " +
+                                           std::to_string(k));
+                const mean_distance_result to_plan =
+                    detail::mean_distance_unchecked(planned, demonstrations, all);
+                detail::medoid_candidate best = candidates.front();
+                for (const detail::medoid_candidate& candidate : candidates) {
+                    if (candidate.better_than(best)) {
+                        best = candidate;
+                    }
+                }
+                const mean_distance_result& to_baseline = distances.to_all[best.index];
+                result.rows[repetition * sizes + (k - options.min_demonstrations)] = {
+                    repetition,           k,
+                    to_plan.mean,         to_baseline.mean,
+                    best.index,           to_plan.incomparable,
+                    to_baseline.incomparable};
+            }
+            result.orders[repetition] = std::move(order);
+        });
+
+    learning_curve_summary& summary = result.summary;
+    double ratio_sum = 0.0;
+    for (std::size_t size = 0; size < sizes; ++size) {
+        std::vector<double> plan_values;
+        std::vector<double> baseline_values;
+        for (std::size_t repetition = 0; repetition < options.repetitions; ++repetition) {
+            const learning_curve_row& row = result.rows[repetition * sizes + size];
+            plan_values.push_back(row.plan_mean_distance);
+            baseline_values.push_back(row.baseline_mean_distance);
+        }
+        learning_curve_point point{options.min_demonstrations + size,
+                                   detail::summarise(plan_values),
+                                   detail::summarise(baseline_values)};
+        const bool better = point.plan.mean < point.baseline.mean;
+        ++summary.points;
+        summary.plan_better += better ? 1 : 0;
+        if (point.k >= 3) {
+            ++summary.points_from_3;
+            summary.plan_better_from_3 += better ? 1 : 0;
+        }
+        if (std::isfinite(point.plan.mean) && std::isfinite(point.baseline.mean) &&
+            point.baseline.mean > 0.0) {
+            ++summary.ratio_points;
+            ratio_sum += point.plan.mean / point.baseline.mean;
+        }
+        result.points.push_back(point);
+    }
+    summary.plan_better_share = double(summary.plan_better) / double(summary.points);
+    if (summary.points_from_3 > 0) {
+        summary.plan_better_share_from_3 =
+            double(summary.plan_better_from_3) / double(summary.points_from_3);
+    }
+    if (summary.ratio_points > 0) {
+        summary.mean_ratio = ratio_sum / double(summary.ratio_points);
+    }
+    return result;
+}
+
+/// One row per (repetition, k), after the header
+/// repetition,k,plan_mean_distance,baseline_mean_distance,baseline_index,plan_incomparable,
+/// baseline_incomparable; numbers in shortest round-trip form ("nan" when undefined).
+[[nodiscard]] inline std::string to_csv(const learning_curve_result& result) {
+    std::string text = "repetition,k,plan_mean_distance,baseline_mean_distance,baseline_index,"
+                       "plan_incomparable,baseline_incomparable\n";
+    for (const learning_curve_row& row : result.rows) {
+        text += std::to_string(row.repetition) + ',' + std::to_string(row.k) + ',' +
+                format_number(row.plan_mean_distance) + ',' +
+                format_number(row.baseline_mean_distance) + ',' +
+                std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
+                ',' + std::to_string(row.baseline_incomparable) + '\n';
+    }
+    return text;
+}
+
+/// One row per k: k, then for plan_ and baseline_ each of mean, min, q1, median, q3, max,
+/// count, undefined.
+[[nodiscard]] inline std::string to_aggregate_csv(const learning_curve_result& result) {
+    std::string text = "k";
+    for (const std::string_view who : {"plan", "baseline"}) {
+        for (const std::string_view field :
+             {"mean", "min", "q1", "median", "q3", "max", "count", "undefined"}) {
+            text += ',' + std::string(who) + '_' + std::string(field);
+        }
+    }
+    text += '\n';
+    for (const learning_curve_point& point : result.points) {
+        std::string line = std::to_string(point.k);
+        detail::append_summary_fields(line, point.plan);
+        detail::append_summary_fields(line, point.baseline);
+        text += line + '\n';
+    }
+    return text;
+}
+
+/// One held-out group: the plan trained on all other demonstrations, and the most
+/// characteristic of those (the baseline), each by its mean distance to the group's
+/// demonstrations (those sharing no action left out and counted).
+struct group_out_row {
+    std::string group;
+    std::size_t training = 0;
+    std::size_t tested = 0;
+    double plan_mean_distance = std::numeric_limits<double>::quiet_NaN();
+    double baseline_mean_distance = std::numeric_limits<double>::quiet_NaN();
+    std::size_t baseline_index = 0;
+    std::size_t plan_incomparable = 0;
+    std::size_t baseline_incomparable = 0;
+};
+
+/// "Closer" is strict; the mean ratio is over the groups where both means are finite and the
+/// baseline's is positive (ratio_groups of them; NaN when none).
+struct group_out_summary {
+    std::size_t groups = 0;
+    std::size_t plan_closer = 0;
+    double plan_closer_share = std::numeric_limits<double>::quiet_NaN();
+    double mean_ratio = std::numeric_limits<double>::quiet_NaN();
+    std::size_t ratio_groups = 0;
+};
+
+struct group_out_result {
+    /// In the order the groups first appear.
+    std::vector<group_out_row> rows;
+    group_out_summary summary;
+};
+
+/// Leave-one-group-out: for each group (e.g. the subject of each demonstration), plan from the
+/// demonstrations of all other groups (in index order) and compare with the held-out ones.
+/// The planner is called once per group, in order, on this thread. input_error for no
+/// demonstrations, bad timelines, `groups` not one per demonstration, fewer than two groups,
+/// and a plan timeline of the wrong size or with a bad interval (naming the group).
+template <class Planner>
+    requires timeline_planner<std::remove_cvref_t<Planner>>
+[[nodiscard]] group_out_result leave_one_group_out(const std::vector<timeline>& demonstrations,
+                                                   const std::vector<std::string>& groups,
+                                                   Planner&& planner) {
+    detail::check_demonstrations(demonstrations, "leave_one_group_out");
+    if (groups.size() != demonstrations.size()) {
+        throw input_error("leave_one_group_out: " + std::to_string(groups.size()) +
+                          " groups were given for " + std::to_string(demonstrations.size()) +
+                          " demonstrations (one per demonstration is needed)");
+    }
+    std::vector<std::string> names;
+    std::map<std::string, std::size_t> number_of;
+    for (const std::string& group : groups) {
+        if (number_of.try_emplace(group, names.size()).second) {
+            names.push_back(group);
+        }
+    }
+    if (names.size() < 2) {
+        throw input_error("leave_one_group_out: every demonstration is in group \"" +
+                          names.front() + "\": holding it out leaves nothing to train on");
+    }
+    const auto& call = std::as_const(planner);
+    group_out_result result;
+    group_out_summary& summary = result.summary;
+    double ratio_sum = 0.0;
+    for (std::size_t g = 0; g < names.size(); ++g) {
+        std::vector<std::size_t> training;
+        std::vector<std::size_t> tested;
+        for (std::size_t d = 0; d < demonstrations.size(); ++d) {
+            (number_of.at(groups[d]) == g ? tested : training).push_back(d);
+        }
+        const timeline planned = std::invoke(call, std::span<const std::size_t>(training));
+        detail::check_timeline(planned, demonstrations.front().size(),
+                               "leave_one_group_out: the plan without group \"" + names[g] +
+                                   "\"");
+        const mean_distance_result to_plan =
+            detail::mean_distance_unchecked(planned, demonstrations, tested);
+        const std::size_t baseline = most_characteristic(demonstrations, training);
+        const mean_distance_result to_baseline =
+            detail::mean_distance_unchecked(demonstrations[baseline], demonstrations, tested);
+        result.rows.push_back({names[g], training.size(), tested.size(), to_plan.mean,
+                               to_baseline.mean, baseline, to_plan.incomparable,
+                               to_baseline.incomparable});
+        ++summary.groups;
+        summary.plan_closer += to_plan.mean < to_baseline.mean ? 1 : 0;
+        if (std::isfinite(to_plan.mean) && std::isfinite(to_baseline.mean) &&
+            to_baseline.mean > 0.0) {
+            ++summary.ratio_groups;
+            ratio_sum += to_plan.mean / to_baseline.mean;
+        }
+    }
+    summary.plan_closer_share = double(summary.plan_closer) / double(summary.groups);
+    if (summary.ratio_groups > 0) {
+        summary.mean_ratio = ratio_sum / double(summary.ratio_groups);
+    }
+    return result;
+}
+
+/// One row per group after the header group,training,tested,plan_mean_distance,
+/// baseline_mean_distance,baseline_index,plan_incomparable,baseline_incomparable (group names
+/// quoted as RFC 4180 asks when they hold commas, quotes or line breaks).
+[[nodiscard]] inline std::string to_csv(const group_out_result& result) {
+    std::string text = "group,training,tested,plan_mean_distance,baseline_mean_distance,"
+                       "baseline_index,plan_incomparable,baseline_incomparable\n";
+    for (const group_out_row& row : result.rows) {
+        text += detail::csv_field(row.group) + ',' + std::to_string(row.training) + ',' +
+                std::to_string(row.tested) + ',' + format_number(row.plan_mean_distance) + ',' +
+                format_number(row.baseline_mean_distance) + ',' +
+                std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
+                ',' + std::to_string(row.baseline_incomparable) + '\n';
+    }
+    return text;
+}
+
+/// The "subject_<digits>" component of a demonstration name such as
+/// "subject_3/task_5/take_0" (the KIT loaders' naming); input_error naming the name when no
+/// '/'-separated component has that form.
+[[nodiscard]] inline std::string subject_of(std::string_view demonstration_name) {
+    constexpr std::string_view prefix = "subject_";
+    std::size_t begin = 0;
+    while (begin <= demonstration_name.size()) {
+        std::size_t end = demonstration_name.find('/', begin);
+        if (end == std::string_view::npos) {
+            end = demonstration_name.size();
+        }
+        const std::string_view component = demonstration_name.substr(begin, end - begin);
+        if (component.size() > prefix.size() && component.starts_with(prefix) &&
+            std::all_of(component.begin() + std::ptrdiff_t(prefix.size()), component.end(),
+                        [](char c) { return c >= '0' && c <= '9'; })) {
+            return std::string(component);
+        }
+        begin = end + 1;
+    }
+    throw input_error("subject_of: demonstration name \"" + std::string(demonstration_name) +
+                      "\" has no component subject_<number> (as in \"subject_3/task_5/take_0\")");
+}
+
+} // namespace tempo
+// end file tempo/plan/evaluation.hpp
+// begin file tempo/plan/experiments.hpp
+// The paper's evaluation on a learned task (Dreher et al. 2026, §V): per subtask, the
+// learning curve (plans learned from the first k of shuffled demonstrations against the most
+// characteristic of those k) and leave-one-subject-out. The assignment of each subtask stays
+// the one planned from all demonstrations, as in the paper, so that only the learned timings
+// change with k. It only composes the pipeline and the evaluation; it must never change the
+// model it evaluates.
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+// begin file tempo/plan/pipeline.hpp
+// The whole pipeline (DESIGN.md §1): demonstrations → task model → ranked assignments per
+// subtask → most likely timing of every pair given its assigned relation → QP
+// parametrization → a plan, with the subtasks laid out in their order. Every step is a
+// function of its own, so a caller can stop, inspect or replace any of them; run_pipeline
+// chains them with the defaults. It must never return a plan that violates its assignment:
+// a failed step raises tempo::error naming the subtask and what failed.
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <cstddef>
+#include <numeric>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+// begin file tempo/plan/parametrizer.hpp
+// The plan parametrizer: the times of a complete assignment's endpoints that stay closest to
+// the learned timings, as one strictly convex QP over the merged endpoint classes
+// (DESIGN.md §4 "Plan parametrization"). Hard constraints realise the assignment (strict
+// orders with a margin, minimum lengths, a fixed shift); soft terms pull every targeted pair
+// towards its most likely timing in T³ and every targeted action towards its most likely
+// duration. Bad input raises input_error; a solve that fails is a status with a diagnosis,
+// never an exception and never a success.
+//
+// Why the QP has the rows it has:
+//  - Equal endpoints share one unknown, so equalities of the assignment hold exactly and cost
+//    no constraint rows.
+//  - The classes of an atomic network are totally ordered (symbolic_planner.hpp), so the
+//    strict orders needed are the chain of consecutive classes: x_p + δ ≤ x_q for each edge
+//    of the transitive reduction implies every other strict order with margin at least δ.
+//  - A length row x_s + min_length ≤ x_e is added unless the chain already forces it
+//    (δ times the number of chain steps from the start class to the end class ≥ min_length).
+//  - Two actions of one hand must be related by <, m, mi or >; then their non-overlap is
+//    one of the orders above (or an equality of classes) and needs no row of its own.
+//  - Every soft term is invariant under a uniform shift, so the shift is fixed by the
+//    equality x_0 = 0 on the earliest class. The Hessian also gets a term ρ x_0², which is 0
+//    on every feasible point (so it changes neither the optimum nor the objective) but makes
+//    the Hessian positive definite in the shift direction, as the dual active-set method
+//    needs.
+//  - When the targets leave some relative placement free (pairs without targets, actions
+//    without any), the Hessian is still singular; only then a prior
+//    prior_weight Σ_c (x_c − s·layer_c)² pulls every class towards the symbolic timings
+//    scaled to the targets' typical length. It is left out whenever the targets alone make
+//    the QP strictly convex, so fully targeted plans are not biased by it at all.
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+struct parametrization_options {
+    double margin = 0.05;         ///< δ ≥ 0, seconds: a strict order x < y becomes x + δ ≤ y
+    double min_length = 0.1;      ///< > 0, seconds: every action lasts at least this long
+    double timing_weight = 1.0;   ///< ≥ 0: multiplies every pair's weight
+    double duration_weight = 1.0; ///< ≥ 0: multiplies every action's duration weight
+    /// ≥ 0, per s²: the weight of the prior towards the scaled symbolic timings, used only when
+    /// the targets leave some relative placement free. 0 turns it off; such a QP is then
+    /// reported not_convex.
+    double prior_weight = 1e-6;
+};
+
+/// What the plan should look like, per action and per pair (pairs numbered as pair_index(n):
+/// pair (i, j), i < j, holds the timing of i to j). Empty optional vectors mean "none given".
+struct parametrization_targets {
+    std::vector<hand> hands;         ///< per action (required)
+    std::vector<std::string> labels; ///< per action, for messages; or empty
+    /// τ*_ij = (|a|/√2, |b|/√2, ω) of action i to action j, per pair; or empty.
+    std::vector<std::optional<timing3>> pair_timings;
+    std::vector<double> pair_weights;             ///< per pair (≥ 0); empty: all 1
+    std::vector<std::optional<double>> durations; ///< per action (> 0 seconds); or empty
+    std::vector<double> duration_weights;         ///< per action (≥ 0); empty: all 1
+};
+
+/// What one row of the parametrization QP stands for.
+struct parametrization_constraint {
+    enum class kind : std::uint8_t {
+        shift,  ///< class `first` (the earliest) at time 0
+        order,  ///< class `first` at least the margin before class `second`
+        length, ///< action `first` at least the minimum length long
+    };
+    kind what = kind::shift;
+    std::size_t first = 0;
+    std::size_t second = 0;
+};
+
+/// The parametrization QP over the endpoint classes: the unknown x_c is the time of class c.
+/// objective(x) is the full soft objective (plus the prior when used) at a feasible x.
+struct parametrization_qp {
+    qp_problem<double> problem;
+    endpoint_classes classes;
+    std::vector<parametrization_constraint> equality_rows;   ///< one per equality row
+    std::vector<parametrization_constraint> inequality_rows; ///< one per inequality row
+    double objective_offset = 0.0; ///< the soft objective minus 1/2 x'Gx + g'x on feasible x
+    bool prior_used = false;
+    double prior_scale = 0.0; ///< seconds per layer of the prior's target
+    /// False when the targets leave a relative placement free and the prior is off: G is
+    /// then singular and the problem is not handed to a solver.
+    bool strictly_convex = true;
+
+    /// The action intervals that class times x give.
+    [[nodiscard]] std::vector<interval> times(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+        std::vector<interval> result;
+        result.reserve(classes.start_class.size());
+        for (std::size_t a = 0; a < classes.start_class.size(); ++a) {
+            result.push_back({x(static_cast<Eigen::Index>(classes.start_class[a])),
+                              x(static_cast<Eigen::Index>(classes.end_class[a]))});
+        }
+        return result;
+    }
+
+    [[nodiscard]] double objective(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+        const Eigen::VectorXd curvature = problem.hessian * x;
+        return 0.5 * x.dot(curvature) + problem.gradient.dot(x) + objective_offset;
+    }
+};
+
+/// The outcome of parametrize. Only when ok() are `times` a plan: then they realise the
+/// assignment (strict orders with the margin, lengths at least the minimum) up to the
+/// solver's tolerance, with the earliest endpoint at 0.
+struct parametrization_result {
+    qp_status status = qp_status::infeasible;
+    std::vector<interval> times; ///< per action; empty when nothing was solved (not_convex)
+    double objective = 0.0;      ///< parametrization_qp::objective at the returned times
+    kkt_report kkt;              ///< of the solver's result; zero when nothing was solved
+    bool prior_used = false;
+    std::size_t solver_iterations = 0;
+    std::string diagnosis; ///< on failure: what went wrong and which constraints or actions
+
+    [[nodiscard]] bool ok() const noexcept { return status == qp_status::optimal; }
+};
+
+namespace plan_detail {
+
+inline constexpr std::string_view parametrization_caller = "plan parametrization";
+
+[[nodiscard]] inline std::string action_text(const parametrization_targets& targets,
+                                             std::size_t a) {
+    std::string text = "action " + std::to_string(a);
+    if (!targets.labels.empty()) {
+        text += " (" + targets.labels[a] + ")";
+    }
+    return text;
+}
+
+[[noreturn]] inline void throw_parametrization_error(const std::string& message) {
+    throw input_error(std::string(parametrization_caller) + ": " + message);
+}
+
+inline void check_option(double value, const char* name, bool positive) {
+    if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {
+        throw_parametrization_error(
+            std::string("options.") + name + " = " + format_number(value) +
+            (positive ? " must be positive and finite" : " must be finite and non-negative"));
+    }
+}
+
+template <class Entries>
+void check_size(const Entries& entries, const char* field, std::size_t expected,
+                const std::string& expected_text, bool may_be_empty) {
+    if (entries.size() == expected || (may_be_empty && entries.empty())) {
+        return;
+    }
+    throw_parametrization_error(std::string("targets.") + field + " has " +
+                                std::to_string(entries.size()) + " entries, " + expected_text +
+                                (may_be_empty ? " (or leave it empty)" : ""));
+}
+
+/// `field` names the weight; it is called only to write the message.
+template <class Field>
+void check_weight(double weight, const Field& field) {
+    if (!std::isfinite(weight) || weight < 0.0) {
+        throw_parametrization_error(field() + " = " + format_number(weight) +
+                                    " must be finite and non-negative");
+    }
+}
+
+inline void check_inputs(std::size_t actions, const parametrization_targets& targets,
+                         const parametrization_options& options) {
+    check_option(options.margin, "margin", false);
+    check_option(options.min_length, "min_length", true);
+    check_option(options.timing_weight, "timing_weight", false);
+    check_option(options.duration_weight, "duration_weight", false);
+    check_option(options.prior_weight, "prior_weight", false);
+
+    const std::string action_count = "the network has " + std::to_string(actions) + " actions";
+    check_size(targets.hands, "hands", actions, action_count, false);
+    check_size(targets.labels, "labels", actions, action_count, true);
+    const pair_index pairs(actions);
+    const std::string pair_count = "the network's " + std::to_string(actions) + " actions have " +
+                                   std::to_string(pairs.size()) + " pairs";
+    check_size(targets.pair_timings, "pair_timings", pairs.size(), pair_count, true);
+    check_size(targets.pair_weights, "pair_weights", pairs.size(), pair_count, true);
+    check_size(targets.durations, "durations", actions, action_count, true);
+    check_size(targets.duration_weights, "duration_weights", actions, action_count, true);
+
+    for (std::size_t a = 0; a < actions; ++a) {
+        if (targets.hands[a] != hand::left && targets.hands[a] != hand::right) {
+            throw_parametrization_error("targets.hands[" + std::to_string(a) + "] (" +
+                                        action_text(targets, a) + ") is not a hand (value " +
+                                        std::to_string(static_cast<int>(targets.hands[a])) + ")");
+        }
+    }
+    const auto pair_text = [&](std::size_t pair) {
+        const auto [i, j] = pairs.endpoints(pair);
+        return "[" + std::to_string(pair) + "] (" + action_text(targets, i) + " to " +
+               action_text(targets, j) + ")";
+    };
+    for (std::size_t pair = 0; pair < targets.pair_weights.size(); ++pair) {
+        check_weight(targets.pair_weights[pair],
+                     [&] { return "targets.pair_weights" + pair_text(pair); });
+    }
+    for (std::size_t pair = 0; pair < targets.pair_timings.size(); ++pair) {
+        const std::optional<timing3>& target = targets.pair_timings[pair];
+        if (target && !(target->allFinite() && (*target)(0) > 0.0 && (*target)(1) > 0.0)) {
+            throw_parametrization_error(
+                "targets.pair_timings" + pair_text(pair) + " = (" + format_number((*target)(0)) +
+                ", " + format_number((*target)(1)) + ", " + format_number((*target)(2)) +
+                ") is invalid: every entry must be finite and the lengths |a|/√2, |b|/√2 "
+                "positive");
+        }
+    }
+    for (std::size_t a = 0; a < targets.durations.size(); ++a) {
+        const std::optional<double>& duration = targets.durations[a];
+        if (duration && !(std::isfinite(*duration) && *duration > 0.0)) {
+            throw_parametrization_error(
+                "targets.durations[" + std::to_string(a) + "] (" + action_text(targets, a) +
+                ") = " + format_number(*duration) + " must be positive and finite");
+        }
+    }
+    for (std::size_t a = 0; a < targets.duration_weights.size(); ++a) {
+        check_weight(targets.duration_weights[a], [&] {
+            return "targets.duration_weights[" + std::to_string(a) + "] (" +
+                   action_text(targets, a) + ")";
+        });
+    }
+}
+
+inline void check_hands(const constraint_network<interval_algebra>& relations,
+                        const parametrization_targets& targets) {
+    constexpr allen::relation_set apart{allen::relation::before, allen::relation::meets,
+                                        allen::relation::met_by, allen::relation::after};
+    for (std::size_t i = 0; i < relations.size(); ++i) {
+        for (std::size_t j = i + 1; j < relations.size(); ++j) {
+            const allen::relation r = relations(i, j).front();
+            if (targets.hands[i] == targets.hands[j] && !apart.contains(r)) {
+                throw_parametrization_error(
+                    action_text(targets, i) + " and " + action_text(targets, j) + " are both " +
+                    std::string(to_string(targets.hands[i])) + "-hand actions but " +
+                    std::to_string(i) + " " + std::string(allen::short_name(r)) + " " +
+                    std::to_string(j) +
+                    " makes them overlap; one hand's actions must be related "
+                    "by <, m, mi or >");
+            }
+        }
+    }
+}
+
+/// A linear function of the class times with at most four terms (merged endpoints may repeat
+/// a class; the outer product below sums such repeats correctly).
+struct linear_form {
+    std::array<std::pair<std::size_t, double>, 4> terms{};
+    std::size_t size = 0;
+    void add(std::size_t variable, double coefficient) { terms[size++] = {variable, coefficient}; }
+};
+
+/// Adds weight (f(x) − target)² to 1/2 x'Gx + g'x + offset.
+inline void add_square(qp_problem<double>& problem, double& offset, const linear_form& form,
+                       double target, double weight) {
+    for (std::size_t k = 0; k < form.size; ++k) {
+        const auto [row, coefficient] = form.terms[k];
+        for (std::size_t l = 0; l < form.size; ++l) {
+            const auto [column, other] = form.terms[l];
+            problem.hessian(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(column)) +=
+                2.0 * weight * coefficient * other;
+        }
+        problem.gradient(static_cast<Eigen::Index>(row)) -= 2.0 * weight * coefficient * target;
+    }
+    offset += weight * target * target;
+}
+
+/// Whether G is positive definite with every Cholesky pivot above 1e-10 of its diagonal entry,
+/// far above the dual active-set solver's own threshold, so a G that passes here is one it
+/// accepts, and a G that fails is singular for practical purposes.
+[[nodiscard]] inline bool clearly_positive_definite(Eigen::MatrixXd factor) {
+    const Eigen::Index n = factor.rows();
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const double diagonal = factor(k, k);
+        for (Eigen::Index j = 0; j < k; ++j) {
+            factor(k, k) -= factor(k, j) * factor(k, j);
+        }
+        const double pivot = factor(k, k);
+        if (!(pivot > 1e-10 * diagonal)) {
+            return false;
+        }
+        const double root = std::sqrt(pivot);
+        factor(k, k) = root;
+        for (Eigen::Index i = k + 1; i < n; ++i) {
+            for (Eigen::Index j = 0; j < k; ++j) {
+                factor(i, k) -= factor(i, j) * factor(k, j);
+            }
+            factor(i, k) /= root;
+        }
+    }
+    return true;
+}
+
+/// The number of chain steps on the longest path of reduced strict orders from class `from`
+/// to class `to` (0 when there is none). Classes are numbered topologically and the edges
+/// are sorted, so one pass in edge order relaxes each class after all its predecessors.
+[[nodiscard]] inline std::size_t longest_steps(const endpoint_classes& classes, std::size_t from,
+                                               std::size_t to) {
+    constexpr std::size_t unreached = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> steps(classes.count, unreached);
+    steps[from] = 0;
+    for (const auto& [earlier, later] : classes.strict_order) {
+        if (earlier >= from && later <= to && steps[earlier] != unreached &&
+            (steps[later] == unreached || steps[later] < steps[earlier] + 1)) {
+            steps[later] = steps[earlier] + 1;
+        }
+    }
+    return steps[to] == unreached ? 0 : steps[to];
+}
+
+[[nodiscard]] inline std::string class_text(const endpoint_classes& classes,
+                                            const parametrization_targets& targets, std::size_t c) {
+    std::string text;
+    for (std::size_t a = 0; a < classes.start_class.size(); ++a) {
+        for (const bool is_end : {false, true}) {
+            if ((is_end ? classes.end_class[a] : classes.start_class[a]) == c) {
+                text += (text.empty() ? "" : " = ") + std::string(is_end ? "end" : "start") +
+                        " of " + action_text(targets, a);
+            }
+        }
+    }
+    return text;
+}
+
+[[nodiscard]] inline std::string constraint_text(const parametrization_qp& qp,
+                                                 const parametrization_targets& targets,
+                                                 const parametrization_options& options,
+                                                 const parametrization_constraint& row) {
+    switch (row.what) {
+    case parametrization_constraint::kind::shift:
+        return "shift: " + class_text(qp.classes, targets, row.first) + " at time 0";
+    case parametrization_constraint::kind::order:
+        return "order: " + class_text(qp.classes, targets, row.first) + " at least " +
+               format_number(options.margin) + " s before " +
+               class_text(qp.classes, targets, row.second);
+    case parametrization_constraint::kind::length:
+        return "length: " + action_text(targets, row.first) + " at least " +
+               format_number(options.min_length) + " s long";
+    }
+    return "unknown constraint";
+}
+
+/// Which actions the targets leave free: those with no target at all, and the groups that
+/// no pair target links.
+[[nodiscard]] inline std::string unpinned_text(const parametrization_targets& targets,
+                                               const parametrization_options& options) {
+    const std::size_t actions = targets.hands.size();
+    const pair_index pairs(actions);
+    endpoint_union_find groups(actions);
+    std::vector<unsigned char> targeted(actions, 0);
+    for (std::size_t pair = 0; pair < targets.pair_timings.size(); ++pair) {
+        const double weight = options.timing_weight *
+                              (targets.pair_weights.empty() ? 1.0 : targets.pair_weights[pair]);
+        if (targets.pair_timings[pair] && weight > 0.0) {
+            const auto [i, j] = pairs.endpoints(pair);
+            groups.join(i, j);
+            targeted[i] = targeted[j] = 1;
+        }
+    }
+    for (std::size_t a = 0; a < targets.durations.size(); ++a) {
+        const double weight =
+            options.duration_weight *
+            (targets.duration_weights.empty() ? 1.0 : targets.duration_weights[a]);
+        if (targets.durations[a] && weight > 0.0) {
+            targeted[a] = 1;
+        }
+    }
+    std::string text;
+    for (std::size_t a = 0; a < actions; ++a) {
+        if (targeted[a] == 0) {
+            text += (text.empty() ? "" : ", ") + action_text(targets, a);
+        }
+    }
+    if (!text.empty()) {
+        text = "no target (of positive weight) involves " + text;
+    }
+    std::vector<std::vector<std::size_t>> members(actions);
+    for (std::size_t a = 0; a < actions; ++a) {
+        members[groups.root(a)].push_back(a);
+    }
+    std::string group_list;
+    std::size_t group_count = 0;
+    for (const std::vector<std::size_t>& group : members) {
+        if (group.empty()) {
+            continue;
+        }
+        ++group_count;
+        group_list += group_list.empty() ? "{" : ", {";
+        for (std::size_t at = 0; at < group.size(); ++at) {
+            group_list += (at == 0 ? "" : ", ") + std::to_string(group[at]);
+        }
+        group_list += "}";
+    }
+    if (group_count > 1) {
+        text += (text.empty() ? "" : "; ") +
+                std::string("pair targets link the actions only within the groups ") + group_list;
+    }
+    return text.empty() ? "the targets do not fix every endpoint relative to the others" : text;
+}
+
+} // namespace plan_detail
+
+/// The parametrization QP of a complete assignment (see the top of this header for its rows
+/// and terms). Raises input_error naming the field and index for malformed targets or options,
+/// the pair for a non-atomic or contradictory network, and the actions for two actions of one
+/// hand that overlap.
+[[nodiscard]] inline parametrization_qp build_parametrization_qp(
+    const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
+    const parametrization_options& options = {}) {
+    const std::size_t actions = relations.size();
+    plan_detail::check_inputs(actions, targets, options);
+    parametrization_qp qp;
+    qp.classes = order_endpoint_classes(relations, plan_detail::parametrization_caller);
+    plan_detail::check_hands(relations, targets);
+
+    const endpoint_classes& classes = qp.classes;
+    const auto count = static_cast<Eigen::Index>(classes.count);
+    qp_problem<double>& problem = qp.problem;
+    problem.hessian = Eigen::MatrixXd::Zero(count, count);
+    problem.gradient = Eigen::VectorXd::Zero(count);
+
+    constexpr double sqrt_half = std::numbers::sqrt2 / 2.0;
+    const pair_index pairs(actions);
+    double target_lengths = 0.0;
+    std::size_t target_length_count = 0;
+    for (std::size_t pair = 0; pair < targets.pair_timings.size(); ++pair) {
+        const std::optional<timing3>& target = targets.pair_timings[pair];
+        if (!target) {
+            continue;
+        }
+        target_lengths += std::numbers::sqrt2 * ((*target)(0) + (*target)(1));
+        target_length_count += 2;
+        const double weight = options.timing_weight *
+                              (targets.pair_weights.empty() ? 1.0 : targets.pair_weights[pair]);
+        if (weight == 0.0) {
+            continue;
+        }
+        const auto [i, j] = pairs.endpoints(pair);
+        plan_detail::linear_form first_length;
+        first_length.add(classes.end_class[i], sqrt_half);
+        first_length.add(classes.start_class[i], -sqrt_half);
+        plan_detail::linear_form second_length;
+        second_length.add(classes.end_class[j], sqrt_half);
+        second_length.add(classes.start_class[j], -sqrt_half);
+        plan_detail::linear_form offset;
+        offset.add(classes.start_class[j], 0.5);
+        offset.add(classes.end_class[j], 0.5);
+        offset.add(classes.start_class[i], -0.5);
+        offset.add(classes.end_class[i], -0.5);
+        plan_detail::add_square(problem, qp.objective_offset, first_length, (*target)(0), weight);
+        plan_detail::add_square(problem, qp.objective_offset, second_length, (*target)(1), weight);
+        plan_detail::add_square(problem, qp.objective_offset, offset, (*target)(2), weight);
+    }
+    for (std::size_t a = 0; a < targets.durations.size(); ++a) {
+        const std::optional<double>& duration = targets.durations[a];
+        if (!duration) {
+            continue;
+        }
+        target_lengths += *duration;
+        ++target_length_count;
+        const double weight =
+            options.duration_weight *
+            (targets.duration_weights.empty() ? 1.0 : targets.duration_weights[a]);
+        if (weight == 0.0) {
+            continue;
+        }
+        plan_detail::linear_form length;
+        length.add(classes.end_class[a], 1.0);
+        length.add(classes.start_class[a], -1.0);
+        plan_detail::add_square(problem, qp.objective_offset, length, *duration, weight);
+    }
+
+    // ρ: the mean curvature of the soft terms, so that it is neither negligible nor dominant.
+    double shift_curvature = count == 0 ? 1.0 : problem.hessian.diagonal().mean();
+    if (!(shift_curvature > 0.0)) {
+        shift_curvature = 1.0;
+    }
+    if (count > 0) {
+        problem.hessian(0, 0) += shift_curvature;
+    }
+    if (!plan_detail::clearly_positive_definite(problem.hessian)) {
+        if (options.prior_weight > 0.0) {
+            double span_sum = 0.0;
+            double smallest_span = std::numeric_limits<double>::infinity();
+            for (std::size_t a = 0; a < actions; ++a) {
+                const auto span = static_cast<double>(classes.layer[classes.end_class[a]] -
+                                                      classes.layer[classes.start_class[a]]);
+                span_sum += span;
+                smallest_span = std::min(smallest_span, span);
+            }
+            const double typical_length =
+                target_length_count == 0
+                    ? 1.0
+                    : target_lengths / static_cast<double>(target_length_count);
+            // Large enough that the prior's target itself meets every hard constraint.
+            qp.prior_scale = std::max({typical_length * static_cast<double>(actions) / span_sum,
+                                       options.margin, options.min_length / smallest_span});
+            for (Eigen::Index c = 0; c < count; ++c) {
+                const double anchor =
+                    qp.prior_scale *
+                    static_cast<double>(classes.layer[static_cast<std::size_t>(c)]);
+                problem.hessian(c, c) += 2.0 * options.prior_weight;
+                problem.gradient(c) -= 2.0 * options.prior_weight * anchor;
+                qp.objective_offset += options.prior_weight * anchor * anchor;
+            }
+            qp.prior_used = true;
+        } else {
+            qp.strictly_convex = false;
+        }
+    }
+
+    if (count > 0) {
+        problem.equality_matrix = Eigen::MatrixXd::Zero(1, count);
+        problem.equality_matrix(0, 0) = 1.0;
+        problem.equality_rhs = Eigen::VectorXd::Zero(1);
+        qp.equality_rows.push_back({parametrization_constraint::kind::shift, 0, 0});
+    }
+    for (const auto& [earlier, later] : classes.strict_order) {
+        qp.inequality_rows.push_back({parametrization_constraint::kind::order, earlier, later});
+    }
+    for (std::size_t a = 0; a < actions; ++a) {
+        const std::size_t steps =
+            plan_detail::longest_steps(classes, classes.start_class[a], classes.end_class[a]);
+        if (static_cast<double>(steps) * options.margin < options.min_length) {
+            qp.inequality_rows.push_back({parametrization_constraint::kind::length, a, 0});
+        }
+    }
+    const auto rows = static_cast<Eigen::Index>(qp.inequality_rows.size());
+    problem.inequality_matrix = Eigen::MatrixXd::Zero(rows, count);
+    problem.inequality_rhs = Eigen::VectorXd::Zero(rows);
+    for (Eigen::Index row = 0; row < rows; ++row) {
+        const parametrization_constraint& constraint =
+            qp.inequality_rows[static_cast<std::size_t>(row)];
+        const bool is_order = constraint.what == parametrization_constraint::kind::order;
+        const auto earlier = static_cast<Eigen::Index>(
+            is_order ? constraint.first : classes.start_class[constraint.first]);
+        const auto later = static_cast<Eigen::Index>(
+            is_order ? constraint.second : classes.end_class[constraint.first]);
+        problem.inequality_matrix(row, earlier) = 1.0;
+        problem.inequality_matrix(row, later) = -1.0;
+        problem.inequality_rhs(row) = is_order ? -options.margin : -options.min_length;
+    }
+    return qp;
+}
+
+/// Parametrizes a complete assignment: builds its QP (build_parametrization_qp, which raises
+/// input_error for bad input) and solves it with `solver` (an lvalue is used in place, so its
+/// workspace is reused; by default a fresh dual_active_set_solver). A failed solve is a
+/// status with a diagnosis naming the constraints or actions involved.
+template <class Solver = dual_active_set_solver<double>>
+requires qp_solver<std::remove_cvref_t<Solver>>
+[[nodiscard]] parametrization_result parametrize(
+    const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
+    const parametrization_options& options = {}, Solver&& solver = Solver{}) {
+    const parametrization_qp qp = build_parametrization_qp(relations, targets, options);
+    parametrization_result result;
+    result.prior_used = qp.prior_used;
+    if (!qp.strictly_convex) {
+        result.status = qp_status::not_convex;
+        result.diagnosis =
+            "the QP is not strictly convex: " + plan_detail::unpinned_text(targets, options) +
+            "; give those targets, or a positive options.prior_weight";
+        return result;
+    }
+    const qp_result<double> solved = solver.solve(qp.problem);
+    result.status = solved.status;
+    result.solver_iterations = solved.iterations;
+    // First, because it checks that the result's sizes match the problem.
+    result.kkt = kkt_residuals(qp.problem, solved);
+    result.times = qp.times(solved.x);
+    result.objective = qp.objective(solved.x);
+    if (result.ok()) {
+        return result;
+    }
+
+    std::ostringstream diagnosis;
+    diagnosis << "the QP solver stopped with status " << solved.status << " after "
+              << solved.iterations << " active-set changes";
+    if (solved.status == qp_status::not_convex) {
+        diagnosis << " (" << plan_detail::unpinned_text(targets, options) << ")";
+    }
+    std::string active;
+    for (std::size_t row = 0; row < qp.equality_rows.size(); ++row) {
+        active +=
+            "\n  " + plan_detail::constraint_text(qp, targets, options, qp.equality_rows[row]);
+    }
+    for (const Eigen::Index row : solved.active_set) {
+        active += "\n  " +
+                  plan_detail::constraint_text(qp, targets, options,
+                                               qp.inequality_rows[static_cast<std::size_t>(row)]);
+    }
+    diagnosis << "; constraints active at the returned point:"
+              << (active.empty() ? " none" : active);
+    std::string violated;
+    if (qp.problem.inequality_rhs.size() > 0) {
+        const Eigen::VectorXd residual =
+            qp.problem.inequality_matrix * solved.x - qp.problem.inequality_rhs;
+        for (Eigen::Index row = 0; row < residual.size(); ++row) {
+            if (!(residual(row) <= 1e-9 * (1.0 + std::abs(qp.problem.inequality_rhs(row))))) {
+                violated +=
+                    "\n  " +
+                    plan_detail::constraint_text(
+                        qp, targets, options, qp.inequality_rows[static_cast<std::size_t>(row)]) +
+                    " (violated by " + format_number(residual(row)) + " s)";
+            }
+        }
+    }
+    diagnosis << "; constraints violated there:" << (violated.empty() ? " none" : violated);
+    result.diagnosis = diagnosis.str();
+    return result;
+}
+
+} // namespace tempo
+// end file tempo/plan/parametrizer.hpp
+
+namespace tempo {
+
+struct pipeline_options {
+    task_model_options model;
+    /// The search considers, per pair, the relations observed in some demonstration and those
+    /// of degree at least min_degree (0 keeps every relation the hands and the pre-assignment
+    /// allow). When that leaves a subtask without a consistent assignment, its domains are
+    /// widened to everything allowed, and the result says so.
+    double min_degree = 0.05;
+    /// How many assignments per subtask are ranked (the plan uses `choice`).
+    std::size_t assignments = 5;
+    /// Per subtask (in execution order), the rank of the assignment to plan with; missing
+    /// entries mean 0, the best.
+    std::vector<std::size_t> choice;
+    /// Budgets of each subtask's search. Large subtasks cannot always be searched to the end:
+    /// by default each gets half a second and the best assignments found by then are used
+    /// (ranked_subtask::report says whether the ranking is proven).
+    search_options search = [] {
+        search_options defaults;
+        defaults.time_limit = std::chrono::duration<double>(0.5);
+        return defaults;
+    }();
+    parametrization_options parametrization;
+    most_likely_options most_likely;
+    /// Seconds between the end of one subtask and the start of the next (positive).
+    double subtask_gap = 1.0;
+    /// The timing targets come from the demonstrations whose share of pairs agreeing with the
+    /// assignment is within this of the best share (see plan_subtask).
+    double mode_slack = 0.05;
+};
+
+/// The ranked assignments of one subtask, over its local action indices.
+struct ranked_subtask {
+    std::vector<scored_assignment<interval_algebra>> assignments;
+    search_report report;
+    /// True when the domains restricted by min_degree had no consistent assignment.
+    bool widened = false;
+};
+
+/// The timing models the planner reads, per pair of the model's actions (pair_index order)
+/// and per action; empty where nothing was learned (a pair never seen together).
+struct planning_timings {
+    std::vector<std::optional<gaussian_mixture<3>>> pairs;
+    std::vector<std::optional<gaussian_mixture<1>>> durations;
+    /// Per pair, in how many of the demonstrations learned from each relation held (with
+    /// the model's tolerance): how much evidence a target in that relation's region has.
+    std::vector<std::array<std::size_t, allen::relation_count>> relation_counts;
+    /// The demonstrations they were learned from (indices into the model's task).
+    std::vector<std::size_t> demonstrations;
+};
+
+/// Where a subtask's plan comes from: its assignment (local indices) and its times.
+struct subtask_plan {
+    constraint_network<interval_algebra> relations;
+    std::vector<interval> times; ///< local action order, the first endpoint at 0
+    parametrization_result parametrization;
+};
+
+struct pipeline_result {
+    task_model<> model;
+    std::vector<ranked_subtask> ranked;
+    std::vector<subtask_plan> subtasks;
+    plan result;
+};
+
+namespace detail {
+
+inline void check_pipeline_options(const pipeline_options& options) {
+    if (!(options.min_degree >= 0.0 && options.min_degree <= 1.0)) {
+        throw input_error("pipeline_options.min_degree = " + format_number(options.min_degree) +
+                          " is not in [0, 1]");
+    }
+    if (options.assignments == 0) {
+        throw input_error("pipeline_options.assignments = 0: at least one assignment per "
+                          "subtask is needed to plan");
+    }
+    if (!(options.subtask_gap > 0.0) || !std::isfinite(options.subtask_gap)) {
+        throw input_error("pipeline_options.subtask_gap = " + format_number(options.subtask_gap) +
+                          " is invalid: it must be finite and positive (seconds; subtasks are in "
+                          "strict precedence)");
+    }
+}
+
+/// The most likely duration at least `minimum` under a 1-D mixture: from every component's
+/// mean (clipped) the minorise-maximise ascent of most_likely_in, whose QP step in one
+/// dimension is the responsibility-weighted precision mean, clipped to the bound.
+struct duration_target {
+    double duration;
+    double precision; ///< of the component most responsible for it (1/s²)
+};
+
+[[nodiscard]] inline duration_target most_likely_duration(const gaussian_mixture<1>& mixture, double minimum,
+                                                          const most_likely_options& options) {
+    const auto density = [&](double x) { return mixture.log_density(Eigen::Matrix<double, 1, 1>(x)); };
+    double best = std::max(minimum, mixture.component(0).mean()(0));
+    double best_density = density(best);
+    std::vector<double> responsibilities;
+    for (std::size_t start = 0; start < mixture.size(); ++start) {
+        double x = std::max(minimum, mixture.component(start).mean()(0));
+        double current = density(x);
+        for (std::size_t step = 0; step < options.max_iterations; ++step) {
+            double weight = 0.0;
+            double weighted_mean = 0.0;
+            for (std::size_t k = 0; k < mixture.size(); ++k) {
+                const auto& component = mixture.component(k);
+                const double r = std::exp(std::log(mixture.weights()[k]) +
+                                          component.log_density(Eigen::Matrix<double, 1, 1>(x)) - current);
+                const double precision = 1.0 / component.covariance()(0, 0);
+                weight += r * precision;
+                weighted_mean += r * precision * component.mean()(0);
+            }
+            const double next = std::max(minimum, weighted_mean / weight);
+            const double next_density = density(next);
+            if (!(next_density > current)) {
+                break;
+            }
+            const double gain = next_density - current;
+            x = next;
+            current = next_density;
+            if (gain < options.tolerance) {
+                break;
+            }
+        }
+        if (current > best_density) {
+            best = x;
+            best_density = current;
+        }
+    }
+    std::size_t responsible = 0;
+    double most = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < mixture.size(); ++k) {
+        const double share = std::log(mixture.weights()[k]) +
+                             mixture.component(k).log_density(Eigen::Matrix<double, 1, 1>(best));
+        if (share > most) {
+            most = share;
+            responsible = k;
+        }
+    }
+    return {best, 1.0 / mixture.component(responsible).covariance()(0, 0)};
+}
+
+/// The demonstrations (of `learned_from`) that agree best with the assignment `relations`
+/// of subtask `part`: those whose share of the subtask's pairs holding the assigned relation
+/// is within `slack` of the best share. They are the task mode the assignment describes.
+[[nodiscard]] inline std::vector<std::size_t> agreeing_demonstrations(
+    const occurrence_table& occurrences, const std::vector<std::size_t>& actions,
+    const constraint_network<interval_algebra>& relations, std::span<const std::size_t> learned_from,
+    double tolerance, double slack) {
+    std::vector<double> shares;
+    double best = 0.0;
+    for (const std::size_t d : learned_from) {
+        std::size_t together = 0;
+        std::size_t agreeing = 0;
+        for (std::size_t a = 0; a < actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < actions.size(); ++b) {
+                const auto& first = occurrences(d, actions[a]);
+                const auto& second = occurrences(d, actions[b]);
+                if (first && second) {
+                    ++together;
+                    agreeing += allen::relation_of(first->time, second->time, tolerance) == relations(a, b).front() ? 1 : 0;
+                }
+            }
+        }
+        shares.push_back(together == 0 ? 0.0 : static_cast<double>(agreeing) / static_cast<double>(together));
+        best = std::max(best, shares.back());
+    }
+    std::vector<std::size_t> chosen;
+    for (std::size_t at = 0; at < shares.size(); ++at) {
+        if (shares[at] >= best - slack) {
+            chosen.push_back(learned_from[at]);
+        }
+    }
+    return chosen;
+}
+
+/// `mixture` with its weights replaced by the mean responsibilities of `samples` (one per
+/// column): the mixture of the components those samples came from. Unchanged without
+/// samples.
+template <int D>
+[[nodiscard]] gaussian_mixture<D> conditioned_on(const gaussian_mixture<D>& mixture,
+                                                 const Eigen::Matrix<double, D, Eigen::Dynamic>& samples) {
+    if (samples.cols() == 0) {
+        return mixture;
+    }
+    Eigen::VectorXd responsibilities(Eigen::Index(mixture.size()));
+    Eigen::VectorXd total = Eigen::VectorXd::Zero(Eigen::Index(mixture.size()));
+    for (Eigen::Index column = 0; column < samples.cols(); ++column) {
+        const Eigen::Matrix<double, D, 1> sample = samples.col(column);
+        (void)mixture.log_density(sample, responsibilities);
+        total += responsibilities;
+    }
+    std::vector<double> weights;
+    std::vector<typename gaussian_mixture<D>::component_type> components;
+    for (std::size_t k = 0; k < mixture.size(); ++k) {
+        // Components no agreeing sample comes from drop out; keep a trace so that weights stay
+        // positive, as a mixture requires.
+        weights.push_back(std::max(total(Eigen::Index(k)) / static_cast<double>(samples.cols()), 1e-12));
+        components.push_back(mixture.component(k));
+    }
+    const double sum = std::accumulate(weights.begin(), weights.end(), 0.0);
+    for (double& weight : weights) {
+        weight /= sum;
+    }
+    return gaussian_mixture<D>(std::move(weights), std::move(components));
+}
+
+inline std::string subtask_name(const task_model<>& model, std::size_t position) {
+    return "subtask " + std::to_string(position) + " " + model.subtasks.describe_subtask(position);
+}
+
+} // namespace detail
+
+/// The timing models of `model` as the planner reads them.
+[[nodiscard]] inline planning_timings timings_of(const task_model<>& model) {
+    planning_timings timings;
+    const pair_index& pairs = model.statistics.pairs.pairs();
+    timings.pairs.resize(pairs.size());
+    for (const pair_timing_model& fitted : model.statistics.timings.pairs()) {
+        timings.pairs[pairs(fitted.first, fitted.second)] = fitted.mixture;
+    }
+    timings.relation_counts.resize(pairs.size());
+    timings.demonstrations.resize(model.statistics.actions.demonstrations());
+    std::iota(timings.demonstrations.begin(), timings.demonstrations.end(), std::size_t{0});
+    for (const observed_pair& samples : model.statistics.pairs.observed()) {
+        for (const allen::relation r : samples.relations) {
+            ++timings.relation_counts[pairs(samples.first, samples.second)][static_cast<std::size_t>(r)];
+        }
+    }
+    for (const gaussian_mixture<1>& duration : model.statistics.timings.durations()) {
+        timings.durations.emplace_back(duration);
+    }
+    return timings;
+}
+
+/// Timing models learned from some of the demonstrations only (indices into the task the
+/// model was learned from), for the pairs within subtask `subtask` (all subtasks when
+/// empty): what the learning-curve evaluation plans from. Same options and seeds as the
+/// model's own.
+[[nodiscard]] inline planning_timings fit_timings(const task_model<>& model,
+                                                  std::span<const std::size_t> demonstrations,
+                                                  std::optional<std::size_t> subtask = std::nullopt) {
+    const occurrence_table& all = model.statistics.actions.occurrences();
+    const learning_options& learning = model.statistics.options;
+    for (const std::size_t d : demonstrations) {
+        if (d >= all.demonstrations()) {
+            throw input_error("fit_timings: demonstration " + std::to_string(d) + " is out of range (" +
+                              std::to_string(all.demonstrations()) + " demonstrations)");
+        }
+    }
+    std::vector<std::size_t> actions;
+    if (subtask) {
+        actions = model.subtasks.subtasks.at(*subtask).actions;
+    } else {
+        actions.resize(model.actions());
+        std::iota(actions.begin(), actions.end(), std::size_t{0});
+    }
+    model_selection_options selection;
+    selection.max_components = learning.max_components;
+    selection.em.restarts = learning.restarts;
+    selection.em.regularization = learning.timing_regularization;
+    selection.em.tolerance = learning.convergence;
+
+    planning_timings timings;
+    const pair_index& pairs = model.statistics.pairs.pairs();
+    timings.pairs.resize(pairs.size());
+    timings.durations.resize(model.actions());
+    timings.relation_counts.resize(pairs.size());
+    timings.demonstrations.assign(demonstrations.begin(), demonstrations.end());
+    const double tolerance = model.statistics.pairs.tolerance();
+    Eigen::Matrix3Xd samples(3, Eigen::Index(demonstrations.size()));
+    Eigen::RowVectorXd lengths(Eigen::Index(demonstrations.size()));
+    for (std::size_t first = 0; first < actions.size(); ++first) {
+        const std::size_t a = actions[first];
+        Eigen::Index count = 0;
+        for (const std::size_t d : demonstrations) {
+            if (const auto& seen = all(d, a)) {
+                lengths(count++) = seen->time.length();
+            }
+        }
+        if (count > 0) {
+            selection.em.seed = detail::derived_seed(learning.seed, detail::duration_seed_stream, a);
+            const Eigen::RowVectorXd observed = lengths.head(count);
+            timings.durations[a] = select_gaussian_mixture<1, double>(observed, selection).best.mixture;
+        }
+        for (std::size_t second = first + 1; second < actions.size(); ++second) {
+            const std::size_t b = actions[second];
+            count = 0;
+            for (const std::size_t d : demonstrations) {
+                const auto& seen_a = all(d, a);
+                const auto& seen_b = all(d, b);
+                if (seen_a && seen_b) {
+                    samples.col(count++) = to_timing3(seen_a->time, seen_b->time);
+                    const allen::relation held = allen::relation_of(seen_a->time, seen_b->time, tolerance);
+                    ++timings.relation_counts[pairs(a, b)][static_cast<std::size_t>(held)];
+                }
+            }
+            if (count > 0) {
+                selection.em.seed = detail::derived_seed(learning.seed, detail::timing_seed_stream, pairs(a, b));
+                const Eigen::Matrix3Xd observed = samples.leftCols(count);
+                timings.pairs[pairs(a, b)] = select_gaussian_mixture<3, double>(observed, selection).best.mixture;
+            }
+        }
+    }
+    return timings;
+}
+
+/// The search problem of subtask `position`, with domains restricted by options.min_degree
+/// (or not, when `widen`), and its degree table.
+[[nodiscard]] inline std::pair<assignment_problem<interval_algebra>, degree_table<interval_algebra>>
+subtask_search_problem(const task_model<>& model, std::size_t position, const pipeline_options& options,
+                       bool widen) {
+    const subtask& part = model.subtasks.subtasks.at(position);
+    assignment_problem<interval_algebra> problem = part.problem;
+    degree_table<interval_algebra> degrees = part.local_degrees(model.statistics.degrees());
+    if (!widen && options.min_degree > 0.0) {
+        const degree_table<interval_algebra> seen = part.local_degrees(model.statistics.crisp);
+        for (std::size_t i = 0; i < part.actions.size(); ++i) {
+            for (std::size_t j = i + 1; j < part.actions.size(); ++j) {
+                allen::relation_set kept;
+                for (const allen::relation r : allen::all_relations) {
+                    if (seen(i, j, r) > 0.0 || degrees(i, j, r) >= options.min_degree) {
+                        kept.insert(r);
+                    }
+                }
+                // A pair never observed together keeps what it was allowed.
+                if (!kept.empty()) {
+                    problem.restrict(i, j, kept);
+                }
+            }
+        }
+    }
+    return {std::move(problem), std::move(degrees)};
+}
+
+/// The best options.assignments assignments of subtask `position` under the paper's scorer.
+[[nodiscard]] inline ranked_subtask rank_subtask(const task_model<>& model, std::size_t position,
+                                                 const pipeline_options& options = {}) {
+    detail::check_pipeline_options(options);
+    ranked_subtask ranked;
+    for (const bool widen : {false, true}) {
+        const auto [problem, degrees] = subtask_search_problem(model, position, options, widen);
+        const paper_scorer<interval_algebra> scorer(degrees);
+        best_assignments_result<interval_algebra> best =
+            best_assignments(problem, scorer, options.assignments, options.search);
+        ranked.assignments = std::move(best.assignments);
+        ranked.report = best.report;
+        ranked.widened = widen;
+        if (!ranked.assignments.empty() || options.min_degree == 0.0) {
+            break;
+        }
+    }
+    if (ranked.assignments.empty()) {
+        throw error(detail::subtask_name(model, position) + ": no consistent assignment found (" +
+                    std::string(to_string(ranked.report.stop)) + " after " +
+                    std::to_string(ranked.report.nodes) + " nodes)");
+    }
+    return ranked;
+}
+
+/// Plans subtask `position` with the assignment `relations` (local indices): the most likely
+/// timing of every pair given its relation and of every action's duration, then the QP.
+[[nodiscard]] inline subtask_plan plan_subtask(const task_model<>& model, std::size_t position,
+                                               const constraint_network<interval_algebra>& relations,
+                                               const planning_timings& timings,
+                                               const pipeline_options& options = {}) {
+    const subtask& part = model.subtasks.subtasks.at(position);
+    const std::size_t n = part.actions.size();
+    if (relations.size() != n) {
+        throw input_error(detail::subtask_name(model, position) + ": the assignment has " +
+                          std::to_string(relations.size()) + " actions, the subtask " + std::to_string(n));
+    }
+    const pair_index& global = model.statistics.pairs.pairs();
+    const pair_index local(n);
+    const parametrization_options& shape = options.parametrization;
+    // Pair and duration models mix every task mode; the plan realises one. Each target comes
+    // from the mixture re-weighted to the demonstrations of that mode (those agreeing best
+    // with the assignment), so that the targets of different pairs describe the same way of
+    // doing the task and do not pull the plan between modes.
+    const occurrence_table& occurrences = model.statistics.actions.occurrences();
+    const std::vector<std::size_t> agreeing =
+        detail::agreeing_demonstrations(occurrences, part.actions, relations, timings.demonstrations,
+                                        model.statistics.pairs.tolerance(), options.mode_slack);
+    parametrization_targets targets;
+    targets.pair_timings.resize(local.size());
+    targets.pair_weights.assign(local.size(), 0.0);
+    targets.durations.resize(n);
+    targets.duration_weights.assign(n, 0.0);
+    for (std::size_t a = 0; a < n; ++a) {
+        const auto& entry = model.statistics.actions[part.actions[a]];
+        targets.hands.push_back(entry.performer);
+        targets.labels.push_back(entry.label());
+        if (const auto& duration = timings.durations[part.actions[a]]) {
+            Eigen::Matrix<double, 1, Eigen::Dynamic> lengths(1, Eigen::Index(agreeing.size()));
+            Eigen::Index count = 0;
+            for (const std::size_t d : agreeing) {
+                if (const auto& seen = occurrences(d, part.actions[a])) {
+                    lengths(0, count++) = seen->time.length();
+                }
+            }
+            const Eigen::Matrix<double, 1, Eigen::Dynamic> present = lengths.leftCols(count);
+            const detail::duration_target target = detail::most_likely_duration(
+                detail::conditioned_on<1>(*duration, present), shape.min_length, options.most_likely);
+            targets.durations[a] = target.duration;
+            targets.duration_weights[a] = target.precision;
+        }
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = a + 1; b < n; ++b) {
+            const auto& mixture = timings.pairs[global(part.actions[a], part.actions[b])];
+            if (!mixture) {
+                continue;
+            }
+            const allen::relation assigned = relations(a, b).front();
+            const region where = region_of(assigned, shape.margin, shape.min_length);
+            Eigen::Matrix3Xd samples(3, Eigen::Index(agreeing.size()));
+            Eigen::Index count = 0;
+            for (const std::size_t d : agreeing) {
+                const auto& first = occurrences(d, part.actions[a]);
+                const auto& second = occurrences(d, part.actions[b]);
+                if (first && second) {
+                    samples.col(count++) = to_timing3(first->time, second->time);
+                }
+            }
+            const Eigen::Matrix3Xd present = samples.leftCols(count);
+            const gaussian_mixture<3> conditioned = detail::conditioned_on<3>(*mixture, present);
+            const auto best = most_likely_in(conditioned, where, options.most_likely);
+            if (!best.found()) {
+                continue;
+            }
+            // Weighted like a likelihood: by the precision of the component the target comes
+            // from, and by the share of demonstrations in which the assigned relation held.
+            // A target forced onto the border of a region the pair was seldom seen in says
+            // little about the timing, and must not pull the plan's durations with it.
+            const std::size_t pair = global(part.actions[a], part.actions[b]);
+            const auto& counts = timings.relation_counts[pair];
+            std::size_t together = 0;
+            for (const std::size_t count : counts) {
+                together += count;
+            }
+            const double share = together == 0 ? 0.0
+                                                : static_cast<double>(counts[static_cast<std::size_t>(assigned)]) /
+                                                      static_cast<double>(together);
+            const double precision = 3.0 / conditioned.component(best.component).covariance().trace();
+            targets.pair_timings[local(a, b)] = best.point;
+            targets.pair_weights[local(a, b)] = share * precision;
+        }
+    }
+    subtask_plan planned;
+    planned.relations = relations;
+    planned.parametrization = parametrize(relations, targets, shape);
+    if (!planned.parametrization.ok()) {
+        throw error(detail::subtask_name(model, position) + ": the plan parametrization failed (" +
+                    std::string(to_string(planned.parametrization.status)) + "): " +
+                    planned.parametrization.diagnosis);
+    }
+    planned.times = planned.parametrization.times;
+    // The QP fixes the first endpoint at 0 up to rounding; make it exact so that plans
+    // start at 0.0, not at -1e-17.
+    double first = std::numeric_limits<double>::infinity();
+    for (const interval& span : planned.times) {
+        first = std::min(first, span.start);
+    }
+    for (interval& span : planned.times) {
+        span = {span.start - first, span.end - first};
+    }
+    return planned;
+}
+
+/// Lays the subtasks' plans out in their order, options.subtask_gap apart.
+[[nodiscard]] inline plan assemble_plan(const task_model<>& model, const std::vector<subtask_plan>& subtasks,
+                                        const std::vector<double>& scores, const pipeline_options& options = {}) {
+    const subtask_decomposition& order = model.subtasks;
+    plan result;
+    result.actions.resize(model.actions());
+    result.relations = constraint_network<interval_algebra>(model.actions());
+    result.scores = scores;
+    double clock = 0.0;
+    for (std::size_t position = 0; position < subtasks.size(); ++position) {
+        const std::vector<std::size_t>& members = order.subtasks.at(position).actions;
+        double end = clock;
+        for (std::size_t a = 0; a < members.size(); ++a) {
+            const auto& entry = model.statistics.actions[members[a]];
+            const interval local = subtasks[position].times.at(a);
+            result.actions[members[a]] = {members[a], entry.label(), entry.what, entry.performer, position,
+                                          {clock + local.start, clock + local.end}};
+            end = std::max(end, clock + local.end);
+            for (std::size_t b = a + 1; b < members.size(); ++b) {
+                result.relations.set(members[a], members[b], allen::relation_set{subtasks[position].relations(a, b).front()});
+            }
+        }
+        for (std::size_t earlier = 0; earlier < position; ++earlier) {
+            for (const std::size_t a : order.subtasks[earlier].actions) {
+                for (const std::size_t b : members) {
+                    result.relations.set(a, b, allen::relation_set{allen::relation::before});
+                }
+            }
+        }
+        clock = end + options.subtask_gap;
+    }
+    return result;
+}
+
+/// Demonstrations to plan, every step with `options`.
+[[nodiscard]] inline pipeline_result run_pipeline(const task_demonstrations& demonstrations,
+                                                  const pipeline_options& options = {}) {
+    detail::check_pipeline_options(options);
+    pipeline_result result;
+    result.model = learn_task_model(demonstrations, options.model);
+    const subtask_decomposition& order = result.model.ordered_subtasks();
+    const planning_timings timings = timings_of(result.model);
+    std::vector<double> scores;
+    for (std::size_t position = 0; position < order.subtasks.size(); ++position) {
+        result.ranked.push_back(rank_subtask(result.model, position, options));
+        const ranked_subtask& ranked = result.ranked.back();
+        const std::size_t wanted = position < options.choice.size() ? options.choice[position] : 0;
+        if (wanted >= ranked.assignments.size()) {
+            throw input_error("pipeline_options.choice[" + std::to_string(position) + "] = " +
+                              std::to_string(wanted) + ", but " + detail::subtask_name(result.model, position) +
+                              " has " + std::to_string(ranked.assignments.size()) + " ranked assignments");
+        }
+        const scored_assignment<interval_algebra>& chosen = ranked.assignments[wanted];
+        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings, options));
+        scores.push_back(chosen.score);
+    }
+    result.result = assemble_plan(result.model, result.subtasks, scores, options);
+    return result;
+}
+
+} // namespace tempo
+// end file tempo/plan/pipeline.hpp
+
+namespace tempo {
+
+/// Every demonstration's timeline over the model's actions, with only subtask `position`'s
+/// actions present.
+[[nodiscard]] inline std::vector<timeline> subtask_timelines(const task_model<>& model, std::size_t position) {
+    std::vector<timeline> timelines = timelines_of(model.statistics.actions.occurrences());
+    std::vector<bool> member(model.actions(), false);
+    for (const std::size_t a : model.subtasks.subtasks.at(position).actions) {
+        member[a] = true;
+    }
+    for (timeline& times : timelines) {
+        for (std::size_t a = 0; a < times.size(); ++a) {
+            if (!member[a]) {
+                times[a].reset();
+            }
+        }
+    }
+    return timelines;
+}
+
+/// The planner of subtask `position` as the evaluation calls it: timings learned from the
+/// given demonstrations only, the pipeline's assignment, a timeline over all actions.
+struct subtask_planner {
+    const pipeline_result* planned;
+    std::size_t position;
+    pipeline_options options;
+
+    [[nodiscard]] timeline operator()(std::span<const std::size_t> training) const {
+        const task_model<>& model = planned->model;
+        const planning_timings timings = fit_timings(model, training, position);
+        const subtask_plan part = plan_subtask(model, position, planned->subtasks.at(position).relations, timings, options);
+        timeline times(model.actions());
+        const std::vector<std::size_t>& members = model.subtasks.subtasks[position].actions;
+        for (std::size_t a = 0; a < members.size(); ++a) {
+            times[members[a]] = part.times[a];
+        }
+        return times;
+    }
+};
+
+[[nodiscard]] inline learning_curve_result subtask_learning_curve(const pipeline_result& planned,
+                                                                  std::size_t position,
+                                                                  const learning_curve_options& curve = {},
+                                                                  const pipeline_options& options = {}) {
+    return learning_curve(subtask_timelines(planned.model, position), subtask_planner{&planned, position, options},
+                          curve);
+}
+
+/// Leave-one-subject-out for demonstrations named "subject_S/..." (the KIT loaders' names).
+[[nodiscard]] inline group_out_result subtask_leave_one_subject_out(const pipeline_result& planned,
+                                                                    std::size_t position,
+                                                                    const std::vector<std::string>& demonstration_names,
+                                                                    const pipeline_options& options = {}) {
+    std::vector<std::string> subjects;
+    for (const std::string& name : demonstration_names) {
+        subjects.push_back(subject_of(name));
+    }
+    return leave_one_group_out(subtask_timelines(planned.model, position), subjects,
+                               subtask_planner{&planned, position, options});
+}
+
+} // namespace tempo
+// end file tempo/plan/experiments.hpp
 // end file tempo/tempo.hpp
 
 #endif // TEMPO_SINGLE_INCLUDE_TEMPO_HPP

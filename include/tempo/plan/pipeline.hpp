@@ -1,0 +1,568 @@
+// The whole pipeline (DESIGN.md §1): demonstrations → task model → ranked assignments per
+// subtask → most likely timing of every pair given its assigned relation → QP
+// parametrization → a plan, with the subtasks laid out in their order. Every step is a
+// function of its own, so a caller can stop, inspect or replace any of them; run_pipeline
+// chains them with the defaults. It must never return a plan that violates its assignment:
+// a failed step raises tempo::error naming the subtask and what failed.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <cstddef>
+#include <numeric>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tempo/allen/constraint_network.hpp"
+#include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/relation_of.hpp"
+#include "tempo/core/error.hpp"
+#include "tempo/plan/parametrizer.hpp"
+#include "tempo/plan/plan.hpp"
+#include "tempo/search/assignment.hpp"
+#include "tempo/search/assignment_search.hpp"
+#include "tempo/search/scorers.hpp"
+#include "tempo/stats/em.hpp"
+#include "tempo/stats/gaussian_mixture.hpp"
+#include "tempo/stats/most_likely.hpp"
+#include "tempo/task/task_model.hpp"
+#include "tempo/timing/region.hpp"
+#include "tempo/timing/timing_space.hpp"
+
+namespace tempo {
+
+struct pipeline_options {
+    task_model_options model;
+    /// The search considers, per pair, the relations observed in some demonstration and those
+    /// of degree at least min_degree (0 keeps every relation the hands and the pre-assignment
+    /// allow). When that leaves a subtask without a consistent assignment, its domains are
+    /// widened to everything allowed, and the result says so.
+    double min_degree = 0.05;
+    /// How many assignments per subtask are ranked (the plan uses `choice`).
+    std::size_t assignments = 5;
+    /// Per subtask (in execution order), the rank of the assignment to plan with; missing
+    /// entries mean 0, the best.
+    std::vector<std::size_t> choice;
+    /// Budgets of each subtask's search. Large subtasks cannot always be searched to the end:
+    /// by default each gets half a second and the best assignments found by then are used
+    /// (ranked_subtask::report says whether the ranking is proven).
+    search_options search = [] {
+        search_options defaults;
+        defaults.time_limit = std::chrono::duration<double>(0.5);
+        return defaults;
+    }();
+    parametrization_options parametrization;
+    most_likely_options most_likely;
+    /// Seconds between the end of one subtask and the start of the next (positive).
+    double subtask_gap = 1.0;
+    /// The timing targets come from the demonstrations whose share of pairs agreeing with the
+    /// assignment is within this of the best share (see plan_subtask).
+    double mode_slack = 0.05;
+};
+
+/// The ranked assignments of one subtask, over its local action indices.
+struct ranked_subtask {
+    std::vector<scored_assignment<interval_algebra>> assignments;
+    search_report report;
+    /// True when the domains restricted by min_degree had no consistent assignment.
+    bool widened = false;
+};
+
+/// The timing models the planner reads, per pair of the model's actions (pair_index order)
+/// and per action; empty where nothing was learned (a pair never seen together).
+struct planning_timings {
+    std::vector<std::optional<gaussian_mixture<3>>> pairs;
+    std::vector<std::optional<gaussian_mixture<1>>> durations;
+    /// Per pair, in how many of the demonstrations learned from each relation held (with
+    /// the model's tolerance): how much evidence a target in that relation's region has.
+    std::vector<std::array<std::size_t, allen::relation_count>> relation_counts;
+    /// The demonstrations they were learned from (indices into the model's task).
+    std::vector<std::size_t> demonstrations;
+};
+
+/// Where a subtask's plan comes from: its assignment (local indices) and its times.
+struct subtask_plan {
+    constraint_network<interval_algebra> relations;
+    std::vector<interval> times; ///< local action order, the first endpoint at 0
+    parametrization_result parametrization;
+};
+
+struct pipeline_result {
+    task_model<> model;
+    std::vector<ranked_subtask> ranked;
+    std::vector<subtask_plan> subtasks;
+    plan result;
+};
+
+namespace detail {
+
+inline void check_pipeline_options(const pipeline_options& options) {
+    if (!(options.min_degree >= 0.0 && options.min_degree <= 1.0)) {
+        throw input_error("pipeline_options.min_degree = " + format_number(options.min_degree) +
+                          " is not in [0, 1]");
+    }
+    if (options.assignments == 0) {
+        throw input_error("pipeline_options.assignments = 0: at least one assignment per "
+                          "subtask is needed to plan");
+    }
+    if (!(options.subtask_gap > 0.0) || !std::isfinite(options.subtask_gap)) {
+        throw input_error("pipeline_options.subtask_gap = " + format_number(options.subtask_gap) +
+                          " is invalid: it must be finite and positive (seconds; subtasks are in "
+                          "strict precedence)");
+    }
+}
+
+/// The most likely duration at least `minimum` under a 1-D mixture: from every component's
+/// mean (clipped) the minorise-maximise ascent of most_likely_in, whose QP step in one
+/// dimension is the responsibility-weighted precision mean, clipped to the bound.
+struct duration_target {
+    double duration;
+    double precision; ///< of the component most responsible for it (1/s²)
+};
+
+[[nodiscard]] inline duration_target most_likely_duration(const gaussian_mixture<1>& mixture, double minimum,
+                                                          const most_likely_options& options) {
+    const auto density = [&](double x) { return mixture.log_density(Eigen::Matrix<double, 1, 1>(x)); };
+    double best = std::max(minimum, mixture.component(0).mean()(0));
+    double best_density = density(best);
+    std::vector<double> responsibilities;
+    for (std::size_t start = 0; start < mixture.size(); ++start) {
+        double x = std::max(minimum, mixture.component(start).mean()(0));
+        double current = density(x);
+        for (std::size_t step = 0; step < options.max_iterations; ++step) {
+            double weight = 0.0;
+            double weighted_mean = 0.0;
+            for (std::size_t k = 0; k < mixture.size(); ++k) {
+                const auto& component = mixture.component(k);
+                const double r = std::exp(std::log(mixture.weights()[k]) +
+                                          component.log_density(Eigen::Matrix<double, 1, 1>(x)) - current);
+                const double precision = 1.0 / component.covariance()(0, 0);
+                weight += r * precision;
+                weighted_mean += r * precision * component.mean()(0);
+            }
+            const double next = std::max(minimum, weighted_mean / weight);
+            const double next_density = density(next);
+            if (!(next_density > current)) {
+                break;
+            }
+            const double gain = next_density - current;
+            x = next;
+            current = next_density;
+            if (gain < options.tolerance) {
+                break;
+            }
+        }
+        if (current > best_density) {
+            best = x;
+            best_density = current;
+        }
+    }
+    std::size_t responsible = 0;
+    double most = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < mixture.size(); ++k) {
+        const double share = std::log(mixture.weights()[k]) +
+                             mixture.component(k).log_density(Eigen::Matrix<double, 1, 1>(best));
+        if (share > most) {
+            most = share;
+            responsible = k;
+        }
+    }
+    return {best, 1.0 / mixture.component(responsible).covariance()(0, 0)};
+}
+
+/// The demonstrations (of `learned_from`) that agree best with the assignment `relations`
+/// of subtask `part`: those whose share of the subtask's pairs holding the assigned relation
+/// is within `slack` of the best share. They are the task mode the assignment describes.
+[[nodiscard]] inline std::vector<std::size_t> agreeing_demonstrations(
+    const occurrence_table& occurrences, const std::vector<std::size_t>& actions,
+    const constraint_network<interval_algebra>& relations, std::span<const std::size_t> learned_from,
+    double tolerance, double slack) {
+    std::vector<double> shares;
+    double best = 0.0;
+    for (const std::size_t d : learned_from) {
+        std::size_t together = 0;
+        std::size_t agreeing = 0;
+        for (std::size_t a = 0; a < actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < actions.size(); ++b) {
+                const auto& first = occurrences(d, actions[a]);
+                const auto& second = occurrences(d, actions[b]);
+                if (first && second) {
+                    ++together;
+                    agreeing += allen::relation_of(first->time, second->time, tolerance) == relations(a, b).front() ? 1 : 0;
+                }
+            }
+        }
+        shares.push_back(together == 0 ? 0.0 : static_cast<double>(agreeing) / static_cast<double>(together));
+        best = std::max(best, shares.back());
+    }
+    std::vector<std::size_t> chosen;
+    for (std::size_t at = 0; at < shares.size(); ++at) {
+        if (shares[at] >= best - slack) {
+            chosen.push_back(learned_from[at]);
+        }
+    }
+    return chosen;
+}
+
+/// `mixture` with its weights replaced by the mean responsibilities of `samples` (one per
+/// column): the mixture of the components those samples came from. Unchanged without
+/// samples.
+template <int D>
+[[nodiscard]] gaussian_mixture<D> conditioned_on(const gaussian_mixture<D>& mixture,
+                                                 const Eigen::Matrix<double, D, Eigen::Dynamic>& samples) {
+    if (samples.cols() == 0) {
+        return mixture;
+    }
+    Eigen::VectorXd responsibilities(Eigen::Index(mixture.size()));
+    Eigen::VectorXd total = Eigen::VectorXd::Zero(Eigen::Index(mixture.size()));
+    for (Eigen::Index column = 0; column < samples.cols(); ++column) {
+        const Eigen::Matrix<double, D, 1> sample = samples.col(column);
+        (void)mixture.log_density(sample, responsibilities);
+        total += responsibilities;
+    }
+    std::vector<double> weights;
+    std::vector<typename gaussian_mixture<D>::component_type> components;
+    for (std::size_t k = 0; k < mixture.size(); ++k) {
+        // Components no agreeing sample comes from drop out; keep a trace so that weights stay
+        // positive, as a mixture requires.
+        weights.push_back(std::max(total(Eigen::Index(k)) / static_cast<double>(samples.cols()), 1e-12));
+        components.push_back(mixture.component(k));
+    }
+    const double sum = std::accumulate(weights.begin(), weights.end(), 0.0);
+    for (double& weight : weights) {
+        weight /= sum;
+    }
+    return gaussian_mixture<D>(std::move(weights), std::move(components));
+}
+
+inline std::string subtask_name(const task_model<>& model, std::size_t position) {
+    return "subtask " + std::to_string(position) + " " + model.subtasks.describe_subtask(position);
+}
+
+} // namespace detail
+
+/// The timing models of `model` as the planner reads them.
+[[nodiscard]] inline planning_timings timings_of(const task_model<>& model) {
+    planning_timings timings;
+    const pair_index& pairs = model.statistics.pairs.pairs();
+    timings.pairs.resize(pairs.size());
+    for (const pair_timing_model& fitted : model.statistics.timings.pairs()) {
+        timings.pairs[pairs(fitted.first, fitted.second)] = fitted.mixture;
+    }
+    timings.relation_counts.resize(pairs.size());
+    timings.demonstrations.resize(model.statistics.actions.demonstrations());
+    std::iota(timings.demonstrations.begin(), timings.demonstrations.end(), std::size_t{0});
+    for (const observed_pair& samples : model.statistics.pairs.observed()) {
+        for (const allen::relation r : samples.relations) {
+            ++timings.relation_counts[pairs(samples.first, samples.second)][static_cast<std::size_t>(r)];
+        }
+    }
+    for (const gaussian_mixture<1>& duration : model.statistics.timings.durations()) {
+        timings.durations.emplace_back(duration);
+    }
+    return timings;
+}
+
+/// Timing models learned from some of the demonstrations only (indices into the task the
+/// model was learned from), for the pairs within subtask `subtask` (all subtasks when
+/// empty): what the learning-curve evaluation plans from. Same options and seeds as the
+/// model's own.
+[[nodiscard]] inline planning_timings fit_timings(const task_model<>& model,
+                                                  std::span<const std::size_t> demonstrations,
+                                                  std::optional<std::size_t> subtask = std::nullopt) {
+    const occurrence_table& all = model.statistics.actions.occurrences();
+    const learning_options& learning = model.statistics.options;
+    for (const std::size_t d : demonstrations) {
+        if (d >= all.demonstrations()) {
+            throw input_error("fit_timings: demonstration " + std::to_string(d) + " is out of range (" +
+                              std::to_string(all.demonstrations()) + " demonstrations)");
+        }
+    }
+    std::vector<std::size_t> actions;
+    if (subtask) {
+        actions = model.subtasks.subtasks.at(*subtask).actions;
+    } else {
+        actions.resize(model.actions());
+        std::iota(actions.begin(), actions.end(), std::size_t{0});
+    }
+    model_selection_options selection;
+    selection.max_components = learning.max_components;
+    selection.em.restarts = learning.restarts;
+    selection.em.regularization = learning.timing_regularization;
+    selection.em.tolerance = learning.convergence;
+
+    planning_timings timings;
+    const pair_index& pairs = model.statistics.pairs.pairs();
+    timings.pairs.resize(pairs.size());
+    timings.durations.resize(model.actions());
+    timings.relation_counts.resize(pairs.size());
+    timings.demonstrations.assign(demonstrations.begin(), demonstrations.end());
+    const double tolerance = model.statistics.pairs.tolerance();
+    Eigen::Matrix3Xd samples(3, Eigen::Index(demonstrations.size()));
+    Eigen::RowVectorXd lengths(Eigen::Index(demonstrations.size()));
+    for (std::size_t first = 0; first < actions.size(); ++first) {
+        const std::size_t a = actions[first];
+        Eigen::Index count = 0;
+        for (const std::size_t d : demonstrations) {
+            if (const auto& seen = all(d, a)) {
+                lengths(count++) = seen->time.length();
+            }
+        }
+        if (count > 0) {
+            selection.em.seed = detail::derived_seed(learning.seed, detail::duration_seed_stream, a);
+            const Eigen::RowVectorXd observed = lengths.head(count);
+            timings.durations[a] = select_gaussian_mixture<1, double>(observed, selection).best.mixture;
+        }
+        for (std::size_t second = first + 1; second < actions.size(); ++second) {
+            const std::size_t b = actions[second];
+            count = 0;
+            for (const std::size_t d : demonstrations) {
+                const auto& seen_a = all(d, a);
+                const auto& seen_b = all(d, b);
+                if (seen_a && seen_b) {
+                    samples.col(count++) = to_timing3(seen_a->time, seen_b->time);
+                    const allen::relation held = allen::relation_of(seen_a->time, seen_b->time, tolerance);
+                    ++timings.relation_counts[pairs(a, b)][static_cast<std::size_t>(held)];
+                }
+            }
+            if (count > 0) {
+                selection.em.seed = detail::derived_seed(learning.seed, detail::timing_seed_stream, pairs(a, b));
+                const Eigen::Matrix3Xd observed = samples.leftCols(count);
+                timings.pairs[pairs(a, b)] = select_gaussian_mixture<3, double>(observed, selection).best.mixture;
+            }
+        }
+    }
+    return timings;
+}
+
+/// The search problem of subtask `position`, with domains restricted by options.min_degree
+/// (or not, when `widen`), and its degree table.
+[[nodiscard]] inline std::pair<assignment_problem<interval_algebra>, degree_table<interval_algebra>>
+subtask_search_problem(const task_model<>& model, std::size_t position, const pipeline_options& options,
+                       bool widen) {
+    const subtask& part = model.subtasks.subtasks.at(position);
+    assignment_problem<interval_algebra> problem = part.problem;
+    degree_table<interval_algebra> degrees = part.local_degrees(model.statistics.degrees());
+    if (!widen && options.min_degree > 0.0) {
+        const degree_table<interval_algebra> seen = part.local_degrees(model.statistics.crisp);
+        for (std::size_t i = 0; i < part.actions.size(); ++i) {
+            for (std::size_t j = i + 1; j < part.actions.size(); ++j) {
+                allen::relation_set kept;
+                for (const allen::relation r : allen::all_relations) {
+                    if (seen(i, j, r) > 0.0 || degrees(i, j, r) >= options.min_degree) {
+                        kept.insert(r);
+                    }
+                }
+                // A pair never observed together keeps what it was allowed.
+                if (!kept.empty()) {
+                    problem.restrict(i, j, kept);
+                }
+            }
+        }
+    }
+    return {std::move(problem), std::move(degrees)};
+}
+
+/// The best options.assignments assignments of subtask `position` under the paper's scorer.
+[[nodiscard]] inline ranked_subtask rank_subtask(const task_model<>& model, std::size_t position,
+                                                 const pipeline_options& options = {}) {
+    detail::check_pipeline_options(options);
+    ranked_subtask ranked;
+    for (const bool widen : {false, true}) {
+        const auto [problem, degrees] = subtask_search_problem(model, position, options, widen);
+        const paper_scorer<interval_algebra> scorer(degrees);
+        best_assignments_result<interval_algebra> best =
+            best_assignments(problem, scorer, options.assignments, options.search);
+        ranked.assignments = std::move(best.assignments);
+        ranked.report = best.report;
+        ranked.widened = widen;
+        if (!ranked.assignments.empty() || options.min_degree == 0.0) {
+            break;
+        }
+    }
+    if (ranked.assignments.empty()) {
+        throw error(detail::subtask_name(model, position) + ": no consistent assignment found (" +
+                    std::string(to_string(ranked.report.stop)) + " after " +
+                    std::to_string(ranked.report.nodes) + " nodes)");
+    }
+    return ranked;
+}
+
+/// Plans subtask `position` with the assignment `relations` (local indices): the most likely
+/// timing of every pair given its relation and of every action's duration, then the QP.
+[[nodiscard]] inline subtask_plan plan_subtask(const task_model<>& model, std::size_t position,
+                                               const constraint_network<interval_algebra>& relations,
+                                               const planning_timings& timings,
+                                               const pipeline_options& options = {}) {
+    const subtask& part = model.subtasks.subtasks.at(position);
+    const std::size_t n = part.actions.size();
+    if (relations.size() != n) {
+        throw input_error(detail::subtask_name(model, position) + ": the assignment has " +
+                          std::to_string(relations.size()) + " actions, the subtask " + std::to_string(n));
+    }
+    const pair_index& global = model.statistics.pairs.pairs();
+    const pair_index local(n);
+    const parametrization_options& shape = options.parametrization;
+    // Pair and duration models mix every task mode; the plan realises one. Each target comes
+    // from the mixture re-weighted to the demonstrations of that mode (those agreeing best
+    // with the assignment), so that the targets of different pairs describe the same way of
+    // doing the task and do not pull the plan between modes.
+    const occurrence_table& occurrences = model.statistics.actions.occurrences();
+    const std::vector<std::size_t> agreeing =
+        detail::agreeing_demonstrations(occurrences, part.actions, relations, timings.demonstrations,
+                                        model.statistics.pairs.tolerance(), options.mode_slack);
+    parametrization_targets targets;
+    targets.pair_timings.resize(local.size());
+    targets.pair_weights.assign(local.size(), 0.0);
+    targets.durations.resize(n);
+    targets.duration_weights.assign(n, 0.0);
+    for (std::size_t a = 0; a < n; ++a) {
+        const auto& entry = model.statistics.actions[part.actions[a]];
+        targets.hands.push_back(entry.performer);
+        targets.labels.push_back(entry.label());
+        if (const auto& duration = timings.durations[part.actions[a]]) {
+            Eigen::Matrix<double, 1, Eigen::Dynamic> lengths(1, Eigen::Index(agreeing.size()));
+            Eigen::Index count = 0;
+            for (const std::size_t d : agreeing) {
+                if (const auto& seen = occurrences(d, part.actions[a])) {
+                    lengths(0, count++) = seen->time.length();
+                }
+            }
+            const Eigen::Matrix<double, 1, Eigen::Dynamic> present = lengths.leftCols(count);
+            const detail::duration_target target = detail::most_likely_duration(
+                detail::conditioned_on<1>(*duration, present), shape.min_length, options.most_likely);
+            targets.durations[a] = target.duration;
+            targets.duration_weights[a] = target.precision;
+        }
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = a + 1; b < n; ++b) {
+            const auto& mixture = timings.pairs[global(part.actions[a], part.actions[b])];
+            if (!mixture) {
+                continue;
+            }
+            const allen::relation assigned = relations(a, b).front();
+            const region where = region_of(assigned, shape.margin, shape.min_length);
+            Eigen::Matrix3Xd samples(3, Eigen::Index(agreeing.size()));
+            Eigen::Index count = 0;
+            for (const std::size_t d : agreeing) {
+                const auto& first = occurrences(d, part.actions[a]);
+                const auto& second = occurrences(d, part.actions[b]);
+                if (first && second) {
+                    samples.col(count++) = to_timing3(first->time, second->time);
+                }
+            }
+            const Eigen::Matrix3Xd present = samples.leftCols(count);
+            const gaussian_mixture<3> conditioned = detail::conditioned_on<3>(*mixture, present);
+            const auto best = most_likely_in(conditioned, where, options.most_likely);
+            if (!best.found()) {
+                continue;
+            }
+            // Weighted like a likelihood: by the precision of the component the target comes
+            // from, and by the share of demonstrations in which the assigned relation held.
+            // A target forced onto the border of a region the pair was seldom seen in says
+            // little about the timing, and must not pull the plan's durations with it.
+            const std::size_t pair = global(part.actions[a], part.actions[b]);
+            const auto& counts = timings.relation_counts[pair];
+            std::size_t together = 0;
+            for (const std::size_t count : counts) {
+                together += count;
+            }
+            const double share = together == 0 ? 0.0
+                                                : static_cast<double>(counts[static_cast<std::size_t>(assigned)]) /
+                                                      static_cast<double>(together);
+            const double precision = 3.0 / conditioned.component(best.component).covariance().trace();
+            targets.pair_timings[local(a, b)] = best.point;
+            targets.pair_weights[local(a, b)] = share * precision;
+        }
+    }
+    subtask_plan planned;
+    planned.relations = relations;
+    planned.parametrization = parametrize(relations, targets, shape);
+    if (!planned.parametrization.ok()) {
+        throw error(detail::subtask_name(model, position) + ": the plan parametrization failed (" +
+                    std::string(to_string(planned.parametrization.status)) + "): " +
+                    planned.parametrization.diagnosis);
+    }
+    planned.times = planned.parametrization.times;
+    // The QP fixes the first endpoint at 0 up to rounding; make it exact so that plans
+    // start at 0.0, not at -1e-17.
+    double first = std::numeric_limits<double>::infinity();
+    for (const interval& span : planned.times) {
+        first = std::min(first, span.start);
+    }
+    for (interval& span : planned.times) {
+        span = {span.start - first, span.end - first};
+    }
+    return planned;
+}
+
+/// Lays the subtasks' plans out in their order, options.subtask_gap apart.
+[[nodiscard]] inline plan assemble_plan(const task_model<>& model, const std::vector<subtask_plan>& subtasks,
+                                        const std::vector<double>& scores, const pipeline_options& options = {}) {
+    const subtask_decomposition& order = model.subtasks;
+    plan result;
+    result.actions.resize(model.actions());
+    result.relations = constraint_network<interval_algebra>(model.actions());
+    result.scores = scores;
+    double clock = 0.0;
+    for (std::size_t position = 0; position < subtasks.size(); ++position) {
+        const std::vector<std::size_t>& members = order.subtasks.at(position).actions;
+        double end = clock;
+        for (std::size_t a = 0; a < members.size(); ++a) {
+            const auto& entry = model.statistics.actions[members[a]];
+            const interval local = subtasks[position].times.at(a);
+            result.actions[members[a]] = {members[a], entry.label(), entry.what, entry.performer, position,
+                                          {clock + local.start, clock + local.end}};
+            end = std::max(end, clock + local.end);
+            for (std::size_t b = a + 1; b < members.size(); ++b) {
+                result.relations.set(members[a], members[b], allen::relation_set{subtasks[position].relations(a, b).front()});
+            }
+        }
+        for (std::size_t earlier = 0; earlier < position; ++earlier) {
+            for (const std::size_t a : order.subtasks[earlier].actions) {
+                for (const std::size_t b : members) {
+                    result.relations.set(a, b, allen::relation_set{allen::relation::before});
+                }
+            }
+        }
+        clock = end + options.subtask_gap;
+    }
+    return result;
+}
+
+/// Demonstrations to plan, every step with `options`.
+[[nodiscard]] inline pipeline_result run_pipeline(const task_demonstrations& demonstrations,
+                                                  const pipeline_options& options = {}) {
+    detail::check_pipeline_options(options);
+    pipeline_result result;
+    result.model = learn_task_model(demonstrations, options.model);
+    const subtask_decomposition& order = result.model.ordered_subtasks();
+    const planning_timings timings = timings_of(result.model);
+    std::vector<double> scores;
+    for (std::size_t position = 0; position < order.subtasks.size(); ++position) {
+        result.ranked.push_back(rank_subtask(result.model, position, options));
+        const ranked_subtask& ranked = result.ranked.back();
+        const std::size_t wanted = position < options.choice.size() ? options.choice[position] : 0;
+        if (wanted >= ranked.assignments.size()) {
+            throw input_error("pipeline_options.choice[" + std::to_string(position) + "] = " +
+                              std::to_string(wanted) + ", but " + detail::subtask_name(result.model, position) +
+                              " has " + std::to_string(ranked.assignments.size()) + " ranked assignments");
+        }
+        const scored_assignment<interval_algebra>& chosen = ranked.assignments[wanted];
+        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings, options));
+        scores.push_back(chosen.score);
+    }
+    result.result = assemble_plan(result.model, result.subtasks, scores, options);
+    return result;
+}
+
+} // namespace tempo
