@@ -73,12 +73,13 @@ set(TEMPO_BIMACS_DIR ${tempo_bimacs_default} CACHE PATH "KIT Bimanual Actions da
 add_library(tempo_bimacs_data INTERFACE)
 target_compile_definitions(tempo_bimacs_data INTERFACE TEMPO_BIMACS_DIR="${TEMPO_BIMACS_DIR}")
 
+# Examples first: the tests run the command line when it is built.
+if(TEMPO_BUILD_EXAMPLES)
+    add_subdirectory(examples)
+endif()
 if(TEMPO_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
-endif()
-if(TEMPO_BUILD_EXAMPLES)
-    add_subdirectory(examples)
 endif()
 if(TEMPO_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)

@@ -174,10 +174,13 @@ BENCHMARK(best_ten)
     ->ArgsProduct({{8, 10, 12, 16}, {0, 1}, {0, 5, 20}})
     ->Unit(benchmark::kMillisecond);
 
+/// The first 10 of the lazy ranked enumeration (best first, exact), bimanual restrictions,
+/// degrees like an assessment with 5 % confusions. It has no triangle bound: on uniform
+/// random degrees it is far slower than best_ten; 10 actions take over a minute even here.
 void ranked_first_ten(benchmark::State& state) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const problem task = bimanual(n);
-    const degrees table = random_degrees(n, 5 + n);
+    const degrees table = assessment_like_degrees(n, 0.05, 5 + n);
     const tempo::paper_scorer<interval_algebra> scorer(table);
     for (auto _ : state) {
         tempo::ranked_assignments<interval_algebra, tempo::paper_scorer<interval_algebra>> ranked(task, scorer);
@@ -186,6 +189,6 @@ void ranked_first_ten(benchmark::State& state) {
         benchmark::DoNotOptimize(ranked.report().nodes);
     }
 }
-BENCHMARK(ranked_first_ten)->Arg(8)->Arg(12)->Unit(benchmark::kMillisecond);
+BENCHMARK(ranked_first_ten)->Arg(8)->Unit(benchmark::kMillisecond);
 
 } // namespace
