@@ -8803,56 +8803,9 @@ inline constexpr int demonstrations_format_version = 1;
 namespace detail {
 
 /// Reads the fields of one JSON document, naming the source and pointer of every failure.
-class demonstration_json_reader {
+class demonstration_json_reader : public json_reader {
 public:
-    explicit demonstration_json_reader(std::string_view source) : source_(source) {}
-
-    [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
-        throw_json_error(source_, pointer, what);
-    }
-
-    void expect_object(const nlohmann::json& value, const std::string& pointer) const {
-        if (!value.is_object()) {
-            fail(pointer, "expected an object, got " + describe_json_value(value));
-        }
-    }
-
-    void expect_only_members(const nlohmann::json& object, const std::string& pointer,
-                             std::initializer_list<std::string_view> known) const {
-        for (const auto& [key, value] : object.items()) {
-            bool listed = false;
-            for (const std::string_view name : known) {
-                listed = listed || key == name;
-            }
-            if (!listed) {
-                fail(pointer, "unknown member \"" + key + "\"");
-            }
-        }
-    }
-
-    const nlohmann::json& member(const nlohmann::json& object, const std::string& pointer,
-                                 const char* key) const {
-        const nlohmann::json::const_iterator found = object.find(key);
-        if (found == object.end()) {
-            fail(pointer, std::string("missing member \"") + key + "\"");
-        }
-        return *found;
-    }
-
-    std::string string_value(const nlohmann::json& value, const std::string& pointer) const {
-        if (!value.is_string()) {
-            fail(pointer, "expected a string, got " + describe_json_value(value));
-        }
-        return value.get<std::string>();
-    }
-
-    const nlohmann::json& array_value(const nlohmann::json& value,
-                                      const std::string& pointer) const {
-        if (!value.is_array()) {
-            fail(pointer, "expected an array, got " + describe_json_value(value));
-        }
-        return value;
-    }
+    using json_reader::json_reader;
 
     double time_value(const nlohmann::json& value, const std::string& pointer) const {
         if (!value.is_number()) {
@@ -8868,36 +8821,16 @@ public:
         return seconds;
     }
 
-    void check_header(const nlohmann::json& document) const {
-        if (const auto format = document.find("format"); format != document.end()) {
-            const std::string name = string_value(*format, "/format");
-            if (name != demonstrations_format_name) {
-                fail("/format", "unknown format \"" + name + "\" (expected \"" +
-                                    std::string(demonstrations_format_name) + "\")");
-            }
-        }
-        if (const auto version = document.find("version"); version != document.end()) {
-            if (!version->is_number_integer()) {
-                fail("/version", "expected an integer, got " + describe_json_value(*version));
-            }
-            if (version->get<long long>() != demonstrations_format_version) {
-                fail("/version", "unsupported version " + version->dump() +
-                                     " (this reader knows version " +
-                                     std::to_string(demonstrations_format_version) + ")");
-            }
-        }
-    }
-
     timed_action action_value(const nlohmann::json& value, const std::string& pointer) const {
         expect_object(value, pointer);
         expect_only_members(value, pointer, {"verb", "object", "start", "end"});
         timed_action result;
-        result.what.verb = string_value(member(value, pointer, "verb"), pointer + "/verb");
+        result.what.verb = text(member(value, pointer, "verb"), pointer + "/verb");
         if (result.what.verb.empty()) {
             fail(pointer + "/verb", "the verb is empty");
         }
         if (const auto object = value.find("object"); object != value.end()) {
-            result.what.object = string_value(*object, pointer + "/object");
+            result.what.object = text(*object, pointer + "/object");
         }
         result.time.start = time_value(member(value, pointer, "start"), pointer + "/start");
         result.time.end = time_value(member(value, pointer, "end"), pointer + "/end");
@@ -8914,10 +8847,10 @@ public:
         expect_object(value, pointer);
         expect_only_members(value, pointer, {"name", "left", "right"});
         demonstration result;
-        result.name = string_value(member(value, pointer, "name"), pointer + "/name");
+        result.name = text(member(value, pointer, "name"), pointer + "/name");
         for (const hand h : both_hands) {
             const std::string hand_pointer = pointer + "/" + std::string(to_string(h));
-            const nlohmann::json& actions = array_value(
+            const nlohmann::json& actions = array(
                 member(value, pointer, h == hand::left ? "left" : "right"), hand_pointer);
             std::vector<timed_action>& sequence = result.of(h);
             sequence.reserve(actions.size());
@@ -8933,9 +8866,6 @@ public:
         }
         return result;
     }
-
-private:
-    std::string_view source_;
 };
 
 /// The checks reading makes, applied before writing, so that nothing is written that cannot
@@ -9023,11 +8953,11 @@ inline std::string action_line(const timed_action& action) {
     const detail::demonstration_json_reader reader(source);
     reader.expect_object(document, "");
     reader.expect_only_members(document, "", {"format", "version", "task", "demonstrations"});
-    reader.check_header(document);
+    reader.check_header(document, demonstrations_format_name, demonstrations_format_version);
     task_demonstrations result;
-    result.name = reader.string_value(reader.member(document, "", "task"), "/task");
+    result.name = reader.text(reader.member(document, "", "task"), "/task");
     const nlohmann::json& entries =
-        reader.array_value(reader.member(document, "", "demonstrations"), "/demonstrations");
+        reader.array(reader.member(document, "", "demonstrations"), "/demonstrations");
     result.demonstrations.reserve(entries.size());
     for (std::size_t index = 0; index < entries.size(); ++index) {
         result.demonstrations.push_back(
@@ -9901,72 +9831,12 @@ inline constexpr int model_format_version = 1;
 namespace detail {
 
 /// Reads the fields of one model document, naming the source and pointer of every failure.
-class model_json_reader {
+class model_json_reader : public json_reader {
 public:
-    explicit model_json_reader(std::string_view source) : source_(source) {}
+    using json_reader::json_reader;
 
-    [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
-        throw_json_error(source_, pointer, what);
-    }
-
-    void expect_object(const nlohmann::json& value, const std::string& pointer,
-                       std::initializer_list<std::string_view> known) const {
-        if (!value.is_object()) {
-            fail(pointer, "expected an object, got " + describe_json_value(value));
-        }
-        for (const auto& [key, member] : value.items()) {
-            bool listed = false;
-            for (const std::string_view name : known) {
-                listed = listed || key == name;
-            }
-            if (!listed) {
-                fail(pointer, "unknown member \"" + key + "\"");
-            }
-        }
-    }
-
-    const nlohmann::json& member(const nlohmann::json& object, const std::string& pointer,
-                                 const char* key) const {
-        const nlohmann::json::const_iterator found = object.find(key);
-        if (found == object.end()) {
-            fail(pointer, std::string("missing member \"") + key + "\"");
-        }
-        return *found;
-    }
-
-    /// An array, of exactly `expected` entries unless `expected` is npos.
-    const nlohmann::json& array(const nlohmann::json& value, const std::string& pointer,
-                                std::size_t expected = npos) const {
-        if (!value.is_array()) {
-            fail(pointer, "expected an array, got " + describe_json_value(value));
-        }
-        if (expected != npos && value.size() != expected) {
-            fail(pointer, "expected " + std::to_string(expected) + " entries, got " +
-                              std::to_string(value.size()));
-        }
-        return value;
-    }
-
-    double number(const nlohmann::json& value, const std::string& pointer) const {
-        if (!value.is_number()) {
-            fail(pointer, "expected a number, got " + describe_json_value(value));
-        }
-        const double result = value.get<double>();
-        if (!std::isfinite(result)) {
-            fail(pointer, "the number " + format_number(result) + " is not finite");
-        }
-        return result;
-    }
-
-    std::size_t count(const nlohmann::json& value, const std::string& pointer) const {
-        if (!value.is_number_unsigned() &&
-            !(value.is_number_integer() && value.get<long long>() >= 0)) {
-            fail(pointer, "expected a non-negative integer, got " + describe_json_value(value));
-        }
-        return value.get<std::size_t>();
-    }
-
-    void check_header(const nlohmann::json& document, std::string_view format) const {
+    /// Like json_reader::check_header, with this format's own wording for a wrong name.
+    void check_model_header(const nlohmann::json& document, std::string_view format) const {
         if (const auto name = document.find("format"); name != document.end()) {
             if (!name->is_string() || name->get<std::string>() != format) {
                 fail("/format", "expected \"" + std::string(format) + "\", got " +
@@ -9988,7 +9858,7 @@ public:
     template <int D>
     gaussian_mixture<D> mixture(const nlohmann::json& value, const std::string& pointer) const {
         expect_object(value, pointer, {"dimension", "weights", "means", "covariances"});
-        const std::size_t dimension = count(member(value, pointer, "dimension"),
+        const std::size_t dimension = index(member(value, pointer, "dimension"),
                                             pointer + "/dimension");
         if (dimension != std::size_t(D)) {
             fail(pointer + "/dimension", "expected " + std::to_string(D) + ", got " +
@@ -10046,8 +9916,8 @@ public:
                                                   const std::string& pointer,
                                                   std::size_t variables,
                                                   const char* what) const {
-        const std::size_t first = count(member(entry, pointer, "first"), pointer + "/first");
-        const std::size_t second = count(member(entry, pointer, "second"), pointer + "/second");
+        const std::size_t first = index(member(entry, pointer, "first"), pointer + "/first");
+        const std::size_t second = index(member(entry, pointer, "second"), pointer + "/second");
         if (!(first < second)) {
             fail(pointer, "first = " + std::to_string(first) + " must be less than second = " +
                               std::to_string(second));
@@ -10059,10 +9929,6 @@ public:
         return {first, second};
     }
 
-private:
-    static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
-
-    std::string_view source_;
 };
 
 } // namespace detail
@@ -10131,8 +9997,8 @@ template <int D>
                                                            std::string_view source = "") {
     const detail::model_json_reader reader(source);
     reader.expect_object(document, "", {"format", "version", "actions", "pairs", "durations"});
-    reader.check_header(document, timing_models_format_name);
-    const std::size_t actions = reader.count(reader.member(document, "", "actions"), "/actions");
+    reader.check_model_header(document, timing_models_format_name);
+    const std::size_t actions = reader.index(reader.member(document, "", "actions"), "/actions");
     const nlohmann::json& durations_json =
         reader.array(reader.member(document, "", "durations"), "/durations", actions);
     const nlohmann::json& pairs_json = reader.array(reader.member(document, "", "pairs"), "/pairs");
@@ -10193,9 +10059,9 @@ template <int D>
     const nlohmann::json& document, std::string_view source = "") {
     const detail::model_json_reader reader(source);
     reader.expect_object(document, "", {"format", "version", "variables", "relations", "pairs"});
-    reader.check_header(document, degree_table_format_name);
+    reader.check_model_header(document, degree_table_format_name);
     const std::size_t variables =
-        reader.count(reader.member(document, "", "variables"), "/variables");
+        reader.index(reader.member(document, "", "variables"), "/variables");
     const nlohmann::json& relations = reader.array(reader.member(document, "", "relations"),
                                                    "/relations", allen::relation_count);
     for (const allen::relation r : allen::all_relations) {

@@ -54,56 +54,9 @@ inline constexpr int demonstrations_format_version = 1;
 namespace detail {
 
 /// Reads the fields of one JSON document, naming the source and pointer of every failure.
-class demonstration_json_reader {
+class demonstration_json_reader : public json_reader {
 public:
-    explicit demonstration_json_reader(std::string_view source) : source_(source) {}
-
-    [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
-        throw_json_error(source_, pointer, what);
-    }
-
-    void expect_object(const nlohmann::json& value, const std::string& pointer) const {
-        if (!value.is_object()) {
-            fail(pointer, "expected an object, got " + describe_json_value(value));
-        }
-    }
-
-    void expect_only_members(const nlohmann::json& object, const std::string& pointer,
-                             std::initializer_list<std::string_view> known) const {
-        for (const auto& [key, value] : object.items()) {
-            bool listed = false;
-            for (const std::string_view name : known) {
-                listed = listed || key == name;
-            }
-            if (!listed) {
-                fail(pointer, "unknown member \"" + key + "\"");
-            }
-        }
-    }
-
-    const nlohmann::json& member(const nlohmann::json& object, const std::string& pointer,
-                                 const char* key) const {
-        const nlohmann::json::const_iterator found = object.find(key);
-        if (found == object.end()) {
-            fail(pointer, std::string("missing member \"") + key + "\"");
-        }
-        return *found;
-    }
-
-    std::string string_value(const nlohmann::json& value, const std::string& pointer) const {
-        if (!value.is_string()) {
-            fail(pointer, "expected a string, got " + describe_json_value(value));
-        }
-        return value.get<std::string>();
-    }
-
-    const nlohmann::json& array_value(const nlohmann::json& value,
-                                      const std::string& pointer) const {
-        if (!value.is_array()) {
-            fail(pointer, "expected an array, got " + describe_json_value(value));
-        }
-        return value;
-    }
+    using json_reader::json_reader;
 
     double time_value(const nlohmann::json& value, const std::string& pointer) const {
         if (!value.is_number()) {
@@ -119,36 +72,16 @@ public:
         return seconds;
     }
 
-    void check_header(const nlohmann::json& document) const {
-        if (const auto format = document.find("format"); format != document.end()) {
-            const std::string name = string_value(*format, "/format");
-            if (name != demonstrations_format_name) {
-                fail("/format", "unknown format \"" + name + "\" (expected \"" +
-                                    std::string(demonstrations_format_name) + "\")");
-            }
-        }
-        if (const auto version = document.find("version"); version != document.end()) {
-            if (!version->is_number_integer()) {
-                fail("/version", "expected an integer, got " + describe_json_value(*version));
-            }
-            if (version->get<long long>() != demonstrations_format_version) {
-                fail("/version", "unsupported version " + version->dump() +
-                                     " (this reader knows version " +
-                                     std::to_string(demonstrations_format_version) + ")");
-            }
-        }
-    }
-
     timed_action action_value(const nlohmann::json& value, const std::string& pointer) const {
         expect_object(value, pointer);
         expect_only_members(value, pointer, {"verb", "object", "start", "end"});
         timed_action result;
-        result.what.verb = string_value(member(value, pointer, "verb"), pointer + "/verb");
+        result.what.verb = text(member(value, pointer, "verb"), pointer + "/verb");
         if (result.what.verb.empty()) {
             fail(pointer + "/verb", "the verb is empty");
         }
         if (const auto object = value.find("object"); object != value.end()) {
-            result.what.object = string_value(*object, pointer + "/object");
+            result.what.object = text(*object, pointer + "/object");
         }
         result.time.start = time_value(member(value, pointer, "start"), pointer + "/start");
         result.time.end = time_value(member(value, pointer, "end"), pointer + "/end");
@@ -165,10 +98,10 @@ public:
         expect_object(value, pointer);
         expect_only_members(value, pointer, {"name", "left", "right"});
         demonstration result;
-        result.name = string_value(member(value, pointer, "name"), pointer + "/name");
+        result.name = text(member(value, pointer, "name"), pointer + "/name");
         for (const hand h : both_hands) {
             const std::string hand_pointer = pointer + "/" + std::string(to_string(h));
-            const nlohmann::json& actions = array_value(
+            const nlohmann::json& actions = array(
                 member(value, pointer, h == hand::left ? "left" : "right"), hand_pointer);
             std::vector<timed_action>& sequence = result.of(h);
             sequence.reserve(actions.size());
@@ -184,9 +117,6 @@ public:
         }
         return result;
     }
-
-private:
-    std::string_view source_;
 };
 
 /// The checks reading makes, applied before writing, so that nothing is written that cannot
@@ -274,11 +204,11 @@ inline std::string action_line(const timed_action& action) {
     const detail::demonstration_json_reader reader(source);
     reader.expect_object(document, "");
     reader.expect_only_members(document, "", {"format", "version", "task", "demonstrations"});
-    reader.check_header(document);
+    reader.check_header(document, demonstrations_format_name, demonstrations_format_version);
     task_demonstrations result;
-    result.name = reader.string_value(reader.member(document, "", "task"), "/task");
+    result.name = reader.text(reader.member(document, "", "task"), "/task");
     const nlohmann::json& entries =
-        reader.array_value(reader.member(document, "", "demonstrations"), "/demonstrations");
+        reader.array(reader.member(document, "", "demonstrations"), "/demonstrations");
     result.demonstrations.reserve(entries.size());
     for (std::size_t index = 0; index < entries.size(); ++index) {
         result.demonstrations.push_back(

@@ -61,72 +61,12 @@ inline constexpr int model_format_version = 1;
 namespace detail {
 
 /// Reads the fields of one model document, naming the source and pointer of every failure.
-class model_json_reader {
+class model_json_reader : public json_reader {
 public:
-    explicit model_json_reader(std::string_view source) : source_(source) {}
+    using json_reader::json_reader;
 
-    [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
-        throw_json_error(source_, pointer, what);
-    }
-
-    void expect_object(const nlohmann::json& value, const std::string& pointer,
-                       std::initializer_list<std::string_view> known) const {
-        if (!value.is_object()) {
-            fail(pointer, "expected an object, got " + describe_json_value(value));
-        }
-        for (const auto& [key, member] : value.items()) {
-            bool listed = false;
-            for (const std::string_view name : known) {
-                listed = listed || key == name;
-            }
-            if (!listed) {
-                fail(pointer, "unknown member \"" + key + "\"");
-            }
-        }
-    }
-
-    const nlohmann::json& member(const nlohmann::json& object, const std::string& pointer,
-                                 const char* key) const {
-        const nlohmann::json::const_iterator found = object.find(key);
-        if (found == object.end()) {
-            fail(pointer, std::string("missing member \"") + key + "\"");
-        }
-        return *found;
-    }
-
-    /// An array, of exactly `expected` entries unless `expected` is npos.
-    const nlohmann::json& array(const nlohmann::json& value, const std::string& pointer,
-                                std::size_t expected = npos) const {
-        if (!value.is_array()) {
-            fail(pointer, "expected an array, got " + describe_json_value(value));
-        }
-        if (expected != npos && value.size() != expected) {
-            fail(pointer, "expected " + std::to_string(expected) + " entries, got " +
-                              std::to_string(value.size()));
-        }
-        return value;
-    }
-
-    double number(const nlohmann::json& value, const std::string& pointer) const {
-        if (!value.is_number()) {
-            fail(pointer, "expected a number, got " + describe_json_value(value));
-        }
-        const double result = value.get<double>();
-        if (!std::isfinite(result)) {
-            fail(pointer, "the number " + format_number(result) + " is not finite");
-        }
-        return result;
-    }
-
-    std::size_t count(const nlohmann::json& value, const std::string& pointer) const {
-        if (!value.is_number_unsigned() &&
-            !(value.is_number_integer() && value.get<long long>() >= 0)) {
-            fail(pointer, "expected a non-negative integer, got " + describe_json_value(value));
-        }
-        return value.get<std::size_t>();
-    }
-
-    void check_header(const nlohmann::json& document, std::string_view format) const {
+    /// Like json_reader::check_header, with this format's own wording for a wrong name.
+    void check_model_header(const nlohmann::json& document, std::string_view format) const {
         if (const auto name = document.find("format"); name != document.end()) {
             if (!name->is_string() || name->get<std::string>() != format) {
                 fail("/format", "expected \"" + std::string(format) + "\", got " +
@@ -148,7 +88,7 @@ public:
     template <int D>
     gaussian_mixture<D> mixture(const nlohmann::json& value, const std::string& pointer) const {
         expect_object(value, pointer, {"dimension", "weights", "means", "covariances"});
-        const std::size_t dimension = count(member(value, pointer, "dimension"),
+        const std::size_t dimension = index(member(value, pointer, "dimension"),
                                             pointer + "/dimension");
         if (dimension != std::size_t(D)) {
             fail(pointer + "/dimension", "expected " + std::to_string(D) + ", got " +
@@ -206,8 +146,8 @@ public:
                                                   const std::string& pointer,
                                                   std::size_t variables,
                                                   const char* what) const {
-        const std::size_t first = count(member(entry, pointer, "first"), pointer + "/first");
-        const std::size_t second = count(member(entry, pointer, "second"), pointer + "/second");
+        const std::size_t first = index(member(entry, pointer, "first"), pointer + "/first");
+        const std::size_t second = index(member(entry, pointer, "second"), pointer + "/second");
         if (!(first < second)) {
             fail(pointer, "first = " + std::to_string(first) + " must be less than second = " +
                               std::to_string(second));
@@ -219,10 +159,6 @@ public:
         return {first, second};
     }
 
-private:
-    static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
-
-    std::string_view source_;
 };
 
 } // namespace detail
@@ -291,8 +227,8 @@ template <int D>
                                                            std::string_view source = "") {
     const detail::model_json_reader reader(source);
     reader.expect_object(document, "", {"format", "version", "actions", "pairs", "durations"});
-    reader.check_header(document, timing_models_format_name);
-    const std::size_t actions = reader.count(reader.member(document, "", "actions"), "/actions");
+    reader.check_model_header(document, timing_models_format_name);
+    const std::size_t actions = reader.index(reader.member(document, "", "actions"), "/actions");
     const nlohmann::json& durations_json =
         reader.array(reader.member(document, "", "durations"), "/durations", actions);
     const nlohmann::json& pairs_json = reader.array(reader.member(document, "", "pairs"), "/pairs");
@@ -353,9 +289,9 @@ template <int D>
     const nlohmann::json& document, std::string_view source = "") {
     const detail::model_json_reader reader(source);
     reader.expect_object(document, "", {"format", "version", "variables", "relations", "pairs"});
-    reader.check_header(document, degree_table_format_name);
+    reader.check_model_header(document, degree_table_format_name);
     const std::size_t variables =
-        reader.count(reader.member(document, "", "variables"), "/variables");
+        reader.index(reader.member(document, "", "variables"), "/variables");
     const nlohmann::json& relations = reader.array(reader.member(document, "", "relations"),
                                                    "/relations", allen::relation_count);
     for (const allen::relation r : allen::all_relations) {
