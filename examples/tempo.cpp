@@ -43,6 +43,8 @@ struct input_options {
     std::uint64_t seed = 1;
     double time_limit = 0.5;
     double min_degree = 0.05;
+    std::string score = "degree_sum";
+    std::string objective = "consensus";
 };
 
 tempo::task_demonstrations load(const input_options& input) {
@@ -69,6 +71,9 @@ tempo::pipeline_options pipeline_options_of(const input_options& input) {
     tempo::pipeline_options options;
     options.model.learning.seed = input.seed;
     options.min_degree = input.min_degree;
+    options.score = input.score == "paper" ? tempo::assignment_score::paper : tempo::assignment_score::degree_sum;
+    options.objective = input.objective == "pair_models" ? tempo::timing_objective::pair_models
+                                                         : tempo::timing_objective::consensus;
     options.search.time_limit = std::chrono::duration<double>(input.time_limit);
     if (stderr_is_terminal()) {
         options.search.progress = [](const tempo::search_progress& progress) {
@@ -291,6 +296,19 @@ void add_input_options(CLI::App& command, input_options& input) {
     command.add_option("--min-degree", input.min_degree,
                        "per pair, search only relations seen in a demonstration or of at least this degree "
                        "(0: every relation)")
+        ->capture_default_str();
+    command
+        .add_option("--score", input.score,
+                    "how assignments are ranked: degree_sum (every assigned relation's degree) or paper (the "
+                    "paper's score: < and > count nothing)")
+        ->check(CLI::IsMember({"degree_sum", "paper"}))
+        ->capture_default_str();
+    command
+        .add_option("--objective", input.objective,
+                    "what the plan's timing stays close to: consensus (the demonstrations, least mean distance) "
+                    "or pair_models (the paper's: each pair's most likely timing and each action's most likely "
+                    "duration)")
+        ->check(CLI::IsMember({"consensus", "pair_models"}))
         ->capture_default_str();
 }
 

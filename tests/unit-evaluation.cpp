@@ -105,14 +105,30 @@ std::pair<double, double> brute_force_distance(const timeline& p, const timeline
 
 /// The medoid rule written out plainly: fewest incomparable others, then least total
 /// distance, then lowest index.
+std::size_t present_actions(const timeline& times) {
+    std::size_t present = 0;
+    for (const std::optional<interval>& span : times) {
+        present += span ? 1 : 0;
+    }
+    return present;
+}
+
+/// DESIGN.md's medoid among the demonstrations performing the most actions.
 std::size_t brute_force_medoid(const std::vector<timeline>& demonstrations,
                                const std::vector<std::size_t>& among) {
     std::vector<std::size_t> sorted = among;
     std::sort(sorted.begin(), sorted.end());
+    std::size_t most_present = 0;
+    for (const std::size_t candidate : sorted) {
+        most_present = std::max(most_present, present_actions(demonstrations[candidate]));
+    }
     std::size_t best = sorted.front();
     std::size_t best_incomparable = std::numeric_limits<std::size_t>::max();
     double best_total = std::numeric_limits<double>::infinity();
     for (const std::size_t candidate : sorted) {
+        if (present_actions(demonstrations[candidate]) < most_present) {
+            continue;
+        }
         std::size_t incomparable = 0;
         double total = 0.0;
         for (const std::size_t other : among) {
@@ -400,6 +416,15 @@ TEST_CASE("evaluation: most_characteristic is the brute-force medoid") {
         timeline{interval{0.0, 2.0}, std::nullopt}, timeline{interval{0.0, 4.0}, std::nullopt}};
     const std::vector<std::size_t> everyone{0, 1, 2, 3};
     CHECK(tempo::most_characteristic(with_loner, everyone) == 2);
+    // A demonstration leaving an action out is not the baseline while a complete one exists,
+    // although, with fewer endpoints to be far on, its total is smaller.
+    const std::vector<timeline> one_partial{
+        timeline{interval{0.0, 1.0}, std::nullopt},
+        timeline{interval{0.0, 1.0}, interval{5.0, 6.0}},
+        timeline{interval{0.0, 1.5}, interval{7.0, 8.0}},
+        timeline{interval{0.0, 1.0}, interval{9.0, 10.0}}};
+    const std::vector<std::size_t> all_four{0, 1, 2, 3};
+    CHECK(tempo::most_characteristic(one_partial, all_four) == 2);
 }
 
 TEST_CASE("evaluation: learning-curve rows agree with recomputed distances and medoids") {

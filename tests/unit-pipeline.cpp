@@ -3,14 +3,21 @@
 // back from JSON, and bad options are named.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "tempo/allen/relation_of.hpp"
+#include "tempo/io/bimacs.hpp"
 #include "tempo/io/plan_json.hpp"
+#include "tempo/plan/evaluation.hpp"
+#include "tempo/plan/experiments.hpp"
 #include "tempo/plan/pipeline.hpp"
 #include "tempo/synth/cereal_task.hpp"
 #include "tempo/synth/generator.hpp"
+#include "tempo/synth/random_task.hpp"
 
 #include "support.hpp"
 
@@ -22,15 +29,12 @@ const tempo::task_demonstrations& cereal_demonstrations() {
     return demonstrations;
 }
 
-} // namespace
-
-TEST_CASE("pipeline: the plan of the built-in task realises its assignment and keeps the hands apart") {
-    const tempo::pipeline_options options;
-    const tempo::pipeline_result result = tempo::run_pipeline(cereal_demonstrations(), options);
+/// Every pair of the plan holds its assigned relation, every action its minimum length, and
+/// no hand overlaps itself.
+void check_plan_realises(const tempo::pipeline_result& result, const tempo::pipeline_options& options) {
     const tempo::plan& planned = result.result;
     REQUIRE(planned.actions.size() == result.model.actions());
     REQUIRE(result.subtasks.size() == result.model.subtasks.subtasks.size());
-    CHECK(result.subtasks.size() >= 2);
     const double tolerance = options.parametrization.margin / 2.0;
     for (std::size_t a = 0; a < planned.actions.size(); ++a) {
         CHECK(planned.actions[a].action == a);
@@ -48,6 +52,16 @@ TEST_CASE("pipeline: the plan of the built-in task realises its assignment and k
             CHECK(planned.actions[sequence[at - 1]].time.end <= planned.actions[sequence[at]].time.start + 1e-9);
         }
     }
+}
+
+} // namespace
+
+TEST_CASE("pipeline: the plan of the built-in task realises its assignment and keeps the hands apart") {
+    const tempo::pipeline_options options;
+    const tempo::pipeline_result result = tempo::run_pipeline(cereal_demonstrations(), options);
+    check_plan_realises(result, options);
+    CHECK(result.subtasks.size() >= 2);
+    const tempo::plan& planned = result.result;
     // Subtask s + 1 starts subtask_gap after the end of subtask s.
     for (std::size_t s = 0; s + 1 < result.subtasks.size(); ++s) {
         double end = 0.0;
@@ -90,4 +104,94 @@ TEST_CASE("pipeline: bad options are named") {
     options.choice = {99};
     CHECK(tempo::testing::input_error_message([&] { (void)tempo::run_pipeline(cereal_demonstrations(), options); })
               .find("pipeline_options.choice[0] = 99") == 0);
+}
+
+namespace {
+
+/// `task` with every spread removed: its one demonstration is the model's mean timing.
+tempo::synthetic_task without_spread(const tempo::synthetic_task& task) {
+    std::vector<tempo::synthetic_action> actions = task.actions();
+    for (tempo::synthetic_action& action : actions) {
+        action.duration.standard_deviation = 0.0;
+    }
+    tempo::synthetic_timing timing = task.timing();
+    timing.slack.standard_deviation = 0.0;
+    timing.start_offset.standard_deviation = 0.0;
+    return tempo::synthetic_task(task.name(), std::move(actions), task.modes(), timing);
+}
+
+} // namespace
+
+TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close to the model's mean timing") {
+    // One mode; spreads small enough that truncation at the minima changes no mean (durations
+    // 10 % of the mean, 7 deviations above the minimum; gaps 0.5 ± 0.1 s above 0.1 s), so the
+    // mean timing is the demonstration of the spread-free model.
+    tempo::random_task_options shape;
+    shape.actions = 8;
+    shape.modes = 1;
+    const tempo::synthetic_task random = tempo::random_bimanual_task(shape, 3);
+    const tempo::synthetic_task task(random.name(), random.actions(), random.modes(),
+                                     tempo::synthetic_timing{{0.5, 0.1, 0.1}, {0.5, 0.1, 0.0}});
+    const tempo::task_demonstrations mean = tempo::generate_demonstrations(without_spread(task), 1, 1);
+    const tempo::task_demonstrations demonstrations = tempo::generate_demonstrations(task, 200, 11);
+    for (const tempo::timing_objective objective : {tempo::timing_objective::consensus, tempo::timing_objective::pair_models}) {
+        CAPTURE(tempo::to_string(objective));
+        tempo::pipeline_options options;
+        options.objective = objective;
+        const tempo::pipeline_result result = tempo::run_pipeline(demonstrations, options);
+        check_plan_realises(result, options);
+        const tempo::task_model<> expected = tempo::learn_task_model(mean);
+        REQUIRE(expected.actions() == result.model.actions());
+        // Both models number the actions in the task's order (one hand's, then the other's,
+        // by first appearance); compare by label to be independent of it.
+        tempo::timeline truth(result.model.actions());
+        for (std::size_t a = 0; a < expected.actions(); ++a) {
+            for (std::size_t b = 0; b < result.model.actions(); ++b) {
+                if (result.model.statistics.actions[b].label() == expected.statistics.actions[a].label()) {
+                    truth[b] = expected.statistics.actions.occurrences()(0, a)->time;
+                }
+            }
+        }
+        const tempo::timeline_distance off = tempo::distance(tempo::timeline_of(result.result), truth);
+        REQUIRE(off.common_actions == result.model.actions());
+        // The stated bound: 0.15 s root mean square per endpoint. The mean of 200
+        // demonstrations has about 0.02 s of sampling error per endpoint, and the geometric
+        // median (consensus) or the mixtures' modes (pair_models) of symmetric spreads
+        // estimate the same point.
+        MESSAGE("rms per endpoint " << off.rms() << " s");
+        CHECK(off.rms() < 0.15);
+    }
+}
+
+TEST_CASE("pipeline: on KIT tasks 5 and 6 plans realise their assignments and beat the most characteristic demonstration") {
+    const std::filesystem::path segments =
+        std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta" / "segments.csv";
+    if (!std::filesystem::is_regular_file(segments)) {
+        MESSAGE("skipped: the KIT Bimanual Actions data is not at " << segments.string());
+        return;
+    }
+#if defined(__SANITIZE_ADDRESS__)
+    const std::size_t repetitions = 2;
+#else
+    const std::size_t repetitions = 10;
+#endif
+    for (const int task : {5, 6}) {
+        CAPTURE(task);
+        const tempo::task_demonstrations demonstrations = tempo::load_bimacs_segments(segments, task);
+        const tempo::pipeline_options options;
+        const tempo::pipeline_result result = tempo::run_pipeline(demonstrations, options);
+        check_plan_realises(result, options);
+        for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
+            CAPTURE(s);
+            tempo::learning_curve_options curve;
+            curve.repetitions = repetitions;
+            curve.seed = 1;
+            const tempo::learning_curve_result learned = tempo::subtask_learning_curve(result, s, curve, options);
+            MESSAGE("task " << task << ", subtask " << s << ": plan closer for "
+                            << learned.summary.plan_better_from_3 << " of " << learned.summary.points_from_3
+                            << " k >= 3, mean ratio " << learned.summary.mean_ratio);
+            CHECK(learned.summary.plan_better_share_from_3 >= 0.9);
+            CHECK(learned.summary.mean_ratio < 1.0);
+        }
+    }
 }

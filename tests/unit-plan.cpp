@@ -25,6 +25,7 @@
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation_of.hpp"
+#include "tempo/plan/evaluation.hpp"
 #include "tempo/plan/parametrizer.hpp"
 #include "tempo/plan/symbolic_planner.hpp"
 #include "tempo/qp/dual_active_set.hpp"
@@ -255,6 +256,17 @@ tempo::parametrization_targets random_targets(const std::vector<interval>& scena
                           : std::nullopt);
         targets.duration_weights.push_back(weight(random));
     }
+    // Up to three whole demonstrations, each performing a random part of the actions.
+    const std::size_t shown = std::uniform_int_distribution<std::size_t>(0, 3)(random);
+    for (std::size_t d = 0; d < shown; ++d) {
+        const std::vector<interval> other = stretched(scenario, 2.0, 0.05, random);
+        tempo::demonstration_target demonstration;
+        for (const interval& span : other) {
+            demonstration.times.push_back(given(random) ? std::optional<interval>(span) : std::nullopt);
+        }
+        demonstration.weight = weight(random);
+        targets.demonstrations.push_back(std::move(demonstration));
+    }
     return targets;
 }
 
@@ -290,6 +302,13 @@ double objective_of(const std::vector<interval>& times,
                 options.duration_weight *
                 (targets.duration_weights.empty() ? 1.0 : targets.duration_weights[a]);
             total += weight * std::pow(times[a].length() - *duration, 2);
+        }
+    }
+    for (const tempo::demonstration_target& shown : targets.demonstrations) {
+        const tempo::timeline_distance between =
+            tempo::distance(tempo::timeline(times.begin(), times.end()), shown.times);
+        if (between.common_actions > 0) {
+            total += options.demonstration_weight * shown.weight * between.distance * between.distance;
         }
     }
     if (qp.prior_used) {
@@ -640,6 +659,54 @@ TEST_CASE("plan: targets taken from a feasible plan give that plan back up to th
     CHECK(with_prior > 50);
 }
 
+TEST_CASE("plan: demonstration targets alone give the weighted mean of aligned demonstrations") {
+    // Feasible plans of one assignment form a convex set closed under shifts, so the weighted
+    // mean of the demonstrations, each centred, is feasible, and it minimises
+    // Σ w_D d(x, D)²: the QP must return it, starting at 0.
+    std::mt19937_64 random(21);
+    std::uniform_real_distribution<double> weight(0.2, 3.0);
+    const tempo::parametrization_options options;
+    for (int round = 0; round < 100; ++round) {
+        const std::size_t count = std::uniform_int_distribution<std::size_t>(1, 9)(random);
+        const std::vector<hand> hands = random_hands(count, random);
+        const std::vector<interval> scenario = random_scenario(hands, random);
+        const network relations = tempo::relations_of(scenario);
+        tempo::parametrization_targets targets = targets_for(hands);
+        std::vector<double> starts(count, 0.0);
+        std::vector<double> ends(count, 0.0);
+        double weights = 0.0;
+        const std::size_t shown = std::uniform_int_distribution<std::size_t>(1, 4)(random);
+        for (std::size_t d = 0; d < shown; ++d) {
+            const std::vector<interval> plan = stretched(scenario, 10.0 * double(d), options.min_length, random);
+            tempo::demonstration_target demonstration{{plan.begin(), plan.end()}, weight(random)};
+            double centre = 0.0;
+            for (const interval& span : plan) {
+                centre += (span.start + span.end) / (2.0 * double(count));
+            }
+            for (std::size_t a = 0; a < count; ++a) {
+                starts[a] += demonstration.weight * (plan[a].start - centre);
+                ends[a] += demonstration.weight * (plan[a].end - centre);
+            }
+            weights += demonstration.weight;
+            targets.demonstrations.push_back(std::move(demonstration));
+        }
+        std::vector<interval> expected;
+        double first = std::numeric_limits<double>::infinity();
+        for (std::size_t a = 0; a < count; ++a) {
+            expected.push_back({starts[a] / weights, ends[a] / weights});
+            first = std::min(first, expected.back().start);
+        }
+        const tempo::parametrization_result result = tempo::parametrize(relations, targets, options);
+        REQUIRE(result.ok());
+        CHECK_FALSE(result.prior_used);
+        CHECK(result.kkt.max() < 1e-9);
+        for (std::size_t a = 0; a < count; ++a) {
+            CHECK(std::abs(result.times[a].start - (expected[a].start - first)) < 1e-8);
+            CHECK(std::abs(result.times[a].end - (expected[a].end - first)) < 1e-8);
+        }
+    }
+}
+
 TEST_CASE("plan: parametrization optima match hand-derived closed forms") {
     const double root_half = std::numbers::sqrt2 / 2;
     const std::vector<hand> two_hands = {hand::left, hand::right};
@@ -930,6 +997,19 @@ TEST_CASE("plan: bad parametrization input raises input_error naming the field")
     bad.duration_weights = {1.0, std::numeric_limits<double>::quiet_NaN()};
     CHECK(message(bad) == "plan parametrization: targets.duration_weights[1] (action 1 (right: "
                           "cut)) = nan must be finite and non-negative");
+    bad = good;
+    bad.labels = {"left: hold", "right: cut"};
+    bad.demonstrations = {{{interval{0.0, 1.0}}, 1.0}};
+    CHECK(message(bad) == "plan parametrization: targets.demonstrations[0].times has 1 entries, the "
+                          "network has 2 actions");
+    bad.demonstrations = {{{interval{0.0, 1.0}, interval{2.0, 1.5}}, 1.0}};
+    CHECK(message(bad) == "plan parametrization: targets.demonstrations[0].times[1] (action 1 (right: "
+                          "cut)) = [2, 1.5] is invalid: its ends must be finite and its end after its start");
+    bad.demonstrations = {{{interval{0.0, 1.0}, std::nullopt}, -0.5}};
+    CHECK(message(bad) == "plan parametrization: targets.demonstrations[0].weight = -0.5 must be "
+                          "finite and non-negative");
+    CHECK(with_option(&tempo::parametrization_options::demonstration_weight, -1.0) ==
+          "plan parametrization: options.demonstration_weight = -1 must be finite and non-negative");
     bad = good;
     bad.hands[1] = static_cast<hand>(7);
     CHECK(message(bad) ==

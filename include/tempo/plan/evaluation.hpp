@@ -156,14 +156,21 @@ inline timeline_distance distance_unchecked(const timeline& p, const timeline& q
     return result;
 }
 
-/// The medoid ranking: fewest others it shares no action with, then least total distance to
-/// the others, then lowest demonstration index.
+/// The medoid ranking: most actions performed, then fewest others it shares no action with,
+/// then least total distance to the others, then lowest demonstration index. Coverage comes
+/// first because the baseline stands for executing that demonstration as the plan: one that
+/// left out half of the task's actions would otherwise win by having fewer endpoints to be
+/// far on (on KIT task 6, a 6-of-22-action take was the plain medoid of all 60).
 struct medoid_candidate {
     std::size_t index = 0;
+    std::size_t present = 0;
     std::size_t incomparable = 0;
     double total = 0.0;
 
     [[nodiscard]] bool better_than(const medoid_candidate& other) const noexcept {
+        if (present != other.present) {
+            return present > other.present;
+        }
         if (incomparable != other.incomparable) {
             return incomparable < other.incomparable;
         }
@@ -173,6 +180,11 @@ struct medoid_candidate {
         return index < other.index;
     }
 };
+
+inline std::size_t present_actions(const timeline& times) noexcept {
+    return static_cast<std::size_t>(std::count_if(times.begin(), times.end(),
+                                                  [](const std::optional<interval>& span) { return span.has_value(); }));
+}
 
 inline void check_among(std::span<const std::size_t> among, std::size_t demonstrations,
                         std::string_view caller) {
@@ -294,10 +306,12 @@ inline mean_distance_result mean_distance_unchecked(const timeline& p,
 }
 
 /// The most characteristic demonstration of those listed in `among` (DESIGN.md §3): the one
-/// with the least total distance to the others in `among`. Pairs sharing no action have no
-/// distance, so a candidate is first ranked by how many of the others it shares no action with
-/// (fewer is better; otherwise a demonstration sharing nothing would win with total 0); ties
-/// go to the lowest demonstration index. input_error when `among` is empty, names a
+/// with the least total distance to the others in `among`, among those performing the most
+/// actions (when every demonstration performs all of them, as in the paper's data, this is
+/// DESIGN.md's medoid; see medoid_candidate for why coverage comes first). Pairs sharing no
+/// action have no distance, so a candidate is next ranked by how many of the others it shares
+/// no action with (fewer is better; otherwise a demonstration sharing nothing would win with
+/// total 0); ties go to the lowest demonstration index. input_error when `among` is empty, names a
 /// demonstration out of range or twice, or a listed timeline is bad.
 [[nodiscard]] inline std::size_t most_characteristic(const std::vector<timeline>& demonstrations,
                                                      std::span<const std::size_t> among) {
@@ -309,7 +323,7 @@ inline mean_distance_result mean_distance_unchecked(const timeline& p,
     }
     std::optional<detail::medoid_candidate> best;
     for (const std::size_t candidate : among) {
-        detail::medoid_candidate scored{candidate, 0, 0.0};
+        detail::medoid_candidate scored{candidate, detail::present_actions(demonstrations[candidate]), 0, 0.0};
         for (const std::size_t other : among) {
             if (other == candidate) {
                 continue;
@@ -612,7 +626,7 @@ template <class Planner>
             std::vector<detail::medoid_candidate> candidates;
             candidates.reserve(largest);
             for (std::size_t k = 1; k <= largest; ++k) {
-                detail::medoid_candidate added{order[k - 1], 0, 0.0};
+                detail::medoid_candidate added{order[k - 1], detail::present_actions(demonstrations[order[k - 1]]), 0, 0.0};
                 for (detail::medoid_candidate& earlier : candidates) {
                     const double d = distances(earlier.index, added.index);
                     if (std::isnan(d)) {

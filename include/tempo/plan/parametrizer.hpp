@@ -2,8 +2,9 @@
 // the learned timings, as one strictly convex QP over the merged endpoint classes
 // (DESIGN.md §4 "Plan parametrization"). Hard constraints realise the assignment (strict
 // orders with a margin, minimum lengths, a fixed shift); soft terms pull every targeted pair
-// towards its most likely timing in T³ and every targeted action towards its most likely
-// duration. Bad input raises input_error; a solve that fails is a status with a diagnosis,
+// towards its most likely timing in T³, every targeted action towards its most likely
+// duration, and (optionally) the plan towards whole demonstrations: their plan distance of
+// DESIGN.md §3, squared and weighted. Bad input raises input_error; a solve that fails is a status with a diagnosis,
 // never an exception and never a success.
 //
 // Why the QP has the rows it has:
@@ -41,6 +42,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -67,6 +69,7 @@ struct parametrization_options {
     double min_length = 0.1;      ///< > 0, seconds: every action lasts at least this long
     double timing_weight = 1.0;   ///< ≥ 0: multiplies every pair's weight
     double duration_weight = 1.0; ///< ≥ 0: multiplies every action's duration weight
+    double demonstration_weight = 1.0; ///< ≥ 0: multiplies every demonstration's weight
     /// ≥ 0, per s²: the weight of the prior towards the scaled symbolic timings, used only when
     /// the targets leave some relative placement free. 0 turns it off; such a QP is then
     /// reported not_convex.
@@ -75,6 +78,14 @@ struct parametrization_options {
 
 /// What the plan should look like, per action and per pair (pairs numbered as pair_index(n):
 /// pair (i, j), i < j, holds the timing of i to j). Empty optional vectors mean "none given".
+/// One demonstration the plan should stay close to as a whole: per action its interval, or
+/// nothing where it does not perform that action. Its term is weight · d(x, D)², the
+/// shift-minimised plan distance of DESIGN.md §3 over the actions it performs.
+struct demonstration_target {
+    std::vector<std::optional<interval>> times;
+    double weight = 1.0; ///< ≥ 0
+};
+
 struct parametrization_targets {
     std::vector<hand> hands;         ///< per action (required)
     std::vector<std::string> labels; ///< per action, for messages; or empty
@@ -83,6 +94,9 @@ struct parametrization_targets {
     std::vector<double> pair_weights;             ///< per pair (≥ 0); empty: all 1
     std::vector<std::optional<double>> durations; ///< per action (> 0 seconds); or empty
     std::vector<double> duration_weights;         ///< per action (≥ 0); empty: all 1
+    /// Whole demonstrations (each of `actions` entries); their weights are multiplied by
+    /// parametrization_options::demonstration_weight.
+    std::vector<demonstration_target> demonstrations;
 };
 
 /// What one row of the parametrization QP stands for.
@@ -169,12 +183,12 @@ inline void check_option(double value, const char* name, bool positive) {
 }
 
 template <class Entries>
-void check_size(const Entries& entries, const char* field, std::size_t expected,
+void check_size(const Entries& entries, std::string_view field, std::size_t expected,
                 const std::string& expected_text, bool may_be_empty) {
     if (entries.size() == expected || (may_be_empty && entries.empty())) {
         return;
     }
-    throw_parametrization_error(std::string("targets.") + field + " has " +
+    throw_parametrization_error("targets." + std::string(field) + " has " +
                                 std::to_string(entries.size()) + " entries, " + expected_text +
                                 (may_be_empty ? " (or leave it empty)" : ""));
 }
@@ -194,6 +208,7 @@ inline void check_inputs(std::size_t actions, const parametrization_targets& tar
     check_option(options.min_length, "min_length", true);
     check_option(options.timing_weight, "timing_weight", false);
     check_option(options.duration_weight, "duration_weight", false);
+    check_option(options.demonstration_weight, "demonstration_weight", false);
     check_option(options.prior_weight, "prior_weight", false);
 
     const std::string action_count = "the network has " + std::to_string(actions) + " actions";
@@ -246,6 +261,20 @@ inline void check_inputs(std::size_t actions, const parametrization_targets& tar
             return "targets.duration_weights[" + std::to_string(a) + "] (" +
                    action_text(targets, a) + ")";
         });
+    }
+    for (std::size_t d = 0; d < targets.demonstrations.size(); ++d) {
+        const demonstration_target& shown = targets.demonstrations[d];
+        const std::string name = "demonstrations[" + std::to_string(d) + "]";
+        check_size(shown.times, name + ".times", actions, action_count, false);
+        check_weight(shown.weight, [&] { return "targets." + name + ".weight"; });
+        for (std::size_t a = 0; a < actions; ++a) {
+            if (shown.times[a] && !is_valid(*shown.times[a])) {
+                throw_parametrization_error("targets." + name + ".times[" + std::to_string(a) + "] (" +
+                                            action_text(targets, a) + ") = [" + format_number(shown.times[a]->start) +
+                                            ", " + format_number(shown.times[a]->end) +
+                                            "] is invalid: its ends must be finite and its end after its start");
+            }
+        }
     }
 }
 
@@ -392,6 +421,22 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
             targeted[a] = 1;
         }
     }
+    for (const demonstration_target& shown : targets.demonstrations) {
+        if (options.demonstration_weight * shown.weight == 0.0) {
+            continue;
+        }
+        std::optional<std::size_t> first;
+        for (std::size_t a = 0; a < actions; ++a) {
+            if (shown.times[a]) {
+                targeted[a] = 1;
+                if (first) {
+                    groups.join(*first, a);
+                } else {
+                    first = a;
+                }
+            }
+        }
+    }
     std::string text;
     for (std::size_t a = 0; a < actions; ++a) {
         if (targeted[a] == 0) {
@@ -495,6 +540,40 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
         length.add(classes.end_class[a], 1.0);
         length.add(classes.start_class[a], -1.0);
         plan_detail::add_square(problem, qp.objective_offset, length, *duration, weight);
+    }
+
+    // w · min_s ‖S x − q − s·1‖² = w · ‖C (S x − q)‖², S picking the endpoints D performs
+    // and C = I − 11ᵀ/m centring them: the Hessian gains 2w SᵀCS, the gradient −2w SᵀCq.
+    std::vector<std::pair<std::size_t, double>> endpoints;
+    for (const demonstration_target& shown : targets.demonstrations) {
+        const double weight = options.demonstration_weight * shown.weight;
+        endpoints.clear();
+        for (std::size_t a = 0; a < actions; ++a) {
+            if (shown.times[a]) {
+                endpoints.emplace_back(classes.start_class[a], shown.times[a]->start);
+                endpoints.emplace_back(classes.end_class[a], shown.times[a]->end);
+                target_lengths += shown.times[a]->length();
+                ++target_length_count;
+            }
+        }
+        if (weight == 0.0 || endpoints.empty()) {
+            continue;
+        }
+        const double m = static_cast<double>(endpoints.size());
+        double mean = 0.0;
+        for (const auto& endpoint : endpoints) {
+            mean += endpoint.second;
+        }
+        mean /= m;
+        for (const auto& [row, value] : endpoints) {
+            const auto r = static_cast<Eigen::Index>(row);
+            for (const auto& endpoint : endpoints) {
+                problem.hessian(r, static_cast<Eigen::Index>(endpoint.first)) -= 2.0 * weight / m;
+            }
+            problem.hessian(r, r) += 2.0 * weight;
+            problem.gradient(r) -= 2.0 * weight * (value - mean);
+            qp.objective_offset += weight * (value - mean) * (value - mean);
+        }
     }
 
     // ρ: the mean curvature of the soft terms, so that it is neither negligible nor dominant.

@@ -1,6 +1,6 @@
 // The whole pipeline (DESIGN.md §1): demonstrations → task model → ranked assignments per
-// subtask → most likely timing of every pair given its assigned relation → QP
-// parametrization → a plan, with the subtasks laid out in their order. Every step is a
+// subtask → timing targets under the assigned relations → QP parametrization → a plan, with
+// the subtasks laid out in their order. Every step is a
 // function of its own, so a caller can stop, inspect or replace any of them; run_pipeline
 // chains them with the defaults. It must never return a plan that violates its assignment:
 // a failed step raises tempo::error naming the subtask and what failed.
@@ -12,10 +12,12 @@
 #include <cmath>
 #include <limits>
 #include <cstddef>
+#include <cstdint>
 #include <numeric>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -39,6 +41,42 @@
 
 namespace tempo {
 
+/// What the parametrization QP pulls the plan towards; the assignment always holds exactly.
+enum class timing_objective : std::uint8_t {
+    /// The demonstrations themselves: the plan minimising the mean plan distance (DESIGN.md §3)
+    /// to the demonstrations learned from, found by iteratively reweighted QPs (each
+    /// demonstration weighted 1/d(plan, D), Weiszfeld's scheme for the geometric median).
+    /// It plans for the measure the evaluation uses, is robust to demonstrations of other task
+    /// modes and copes with actions that only some demonstrations perform; on KIT task 6 it is
+    /// what makes plans beat the most characteristic demonstration (see the README).
+    consensus,
+    /// The paper's objective: per pair, the most likely τ³ of its mixture (re-weighted to the
+    /// demonstrations of the assignment's task mode) inside the assigned relation's region,
+    /// and per action the most likely duration, all weighted alike.
+    pair_models,
+};
+
+[[nodiscard]] constexpr std::string_view to_string(timing_objective objective) noexcept {
+    return objective == timing_objective::consensus ? "consensus" : "pair_models";
+}
+
+/// How the search ranks a subtask's assignments.
+enum class assignment_score : std::uint8_t {
+    /// The sum of the assigned relations' degrees, < and > included: the assignment the
+    /// demonstrations support best. The default, because the paper's score gives a pair
+    /// seen as < in 60 % and o in 40 % of the demonstrations 0.4 for o and nothing for <, so
+    /// its best assignment realises minority relations wherever they are consistent (KIT task
+    /// 5: plans closer than the most characteristic demonstration at 43 % of the learning
+    /// curve's points with it, 100 % with this one).
+    degree_sum,
+    /// The paper's ScoreAssignment (Dreher et al. 2026, Algorithm 4): < and > count nothing.
+    paper,
+};
+
+[[nodiscard]] constexpr std::string_view to_string(assignment_score score) noexcept {
+    return score == assignment_score::degree_sum ? "degree_sum" : "paper";
+}
+
 struct pipeline_options {
     task_model_options model;
     /// The search considers, per pair, the relations observed in some demonstration and those
@@ -46,6 +84,7 @@ struct pipeline_options {
     /// allow). When that leaves a subtask without a consistent assignment, its domains are
     /// widened to everything allowed, and the result says so.
     double min_degree = 0.05;
+    assignment_score score = assignment_score::degree_sum;
     /// How many assignments per subtask are ranked (the plan uses `choice`).
     std::size_t assignments = 5;
     /// Per subtask (in execution order), the rank of the assignment to plan with; missing
@@ -63,8 +102,12 @@ struct pipeline_options {
     most_likely_options most_likely;
     /// Seconds between the end of one subtask and the start of the next (positive).
     double subtask_gap = 1.0;
-    /// The timing targets come from the demonstrations whose share of pairs agreeing with the
-    /// assignment is within this of the best share (see plan_subtask).
+    timing_objective objective = timing_objective::consensus;
+    /// consensus: reweighting rounds after the first (unweighted) solve; 0 is the plain
+    /// least-squares consensus. Rounds stop early once no weight changes by 0.1 %.
+    std::size_t consensus_rounds = 20;
+    /// pair_models: the targets come from the demonstrations whose share of pairs agreeing
+    /// with the assignment is within this of the best share (see plan_subtask).
     double mode_slack = 0.05;
 };
 
@@ -123,17 +166,11 @@ inline void check_pipeline_options(const pipeline_options& options) {
 /// The most likely duration at least `minimum` under a 1-D mixture: from every component's
 /// mean (clipped) the minorise-maximise ascent of most_likely_in, whose QP step in one
 /// dimension is the responsibility-weighted precision mean, clipped to the bound.
-struct duration_target {
-    double duration;
-    double precision; ///< of the component most responsible for it (1/s²)
-};
-
-[[nodiscard]] inline duration_target most_likely_duration(const gaussian_mixture<1>& mixture, double minimum,
-                                                          const most_likely_options& options) {
+[[nodiscard]] inline double most_likely_duration(const gaussian_mixture<1>& mixture, double minimum,
+                                                 const most_likely_options& options) {
     const auto density = [&](double x) { return mixture.log_density(Eigen::Matrix<double, 1, 1>(x)); };
     double best = std::max(minimum, mixture.component(0).mean()(0));
     double best_density = density(best);
-    std::vector<double> responsibilities;
     for (std::size_t start = 0; start < mixture.size(); ++start) {
         double x = std::max(minimum, mixture.component(start).mean()(0));
         double current = density(x);
@@ -165,17 +202,7 @@ struct duration_target {
             best_density = current;
         }
     }
-    std::size_t responsible = 0;
-    double most = -std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < mixture.size(); ++k) {
-        const double share = std::log(mixture.weights()[k]) +
-                             mixture.component(k).log_density(Eigen::Matrix<double, 1, 1>(best));
-        if (share > most) {
-            most = share;
-            responsible = k;
-        }
-    }
-    return {best, 1.0 / mixture.component(responsible).covariance()(0, 0)};
+    return best;
 }
 
 /// The demonstrations (of `learned_from`) that agree best with the assignment `relations`
@@ -371,16 +398,18 @@ subtask_search_problem(const task_model<>& model, std::size_t position, const pi
     return {std::move(problem), std::move(degrees)};
 }
 
-/// The best options.assignments assignments of subtask `position` under the paper's scorer.
+/// The best options.assignments assignments of subtask `position` under options.score.
 [[nodiscard]] inline ranked_subtask rank_subtask(const task_model<>& model, std::size_t position,
                                                  const pipeline_options& options = {}) {
     detail::check_pipeline_options(options);
     ranked_subtask ranked;
     for (const bool widen : {false, true}) {
         const auto [problem, degrees] = subtask_search_problem(model, position, options, widen);
-        const paper_scorer<interval_algebra> scorer(degrees);
         best_assignments_result<interval_algebra> best =
-            best_assignments(problem, scorer, options.assignments, options.search);
+            options.score == assignment_score::paper
+                ? best_assignments(problem, paper_scorer<interval_algebra>(degrees), options.assignments, options.search)
+                : best_assignments(problem, degree_sum_scorer<interval_algebra>(degrees), options.assignments,
+                                   options.search);
         ranked.assignments = std::move(best.assignments);
         ranked.report = best.report;
         ranked.widened = widen;
@@ -396,38 +425,28 @@ subtask_search_problem(const task_model<>& model, std::size_t position, const pi
     return ranked;
 }
 
-/// Plans subtask `position` with the assignment `relations` (local indices): the most likely
-/// timing of every pair given its relation and of every action's duration, then the QP.
-[[nodiscard]] inline subtask_plan plan_subtask(const task_model<>& model, std::size_t position,
-                                               const constraint_network<interval_algebra>& relations,
-                                               const planning_timings& timings,
-                                               const pipeline_options& options = {}) {
-    const subtask& part = model.subtasks.subtasks.at(position);
+namespace detail {
+
+/// The paper's targets (timing_objective::pair_models). Pair and duration models mix every
+/// task mode; the plan realises one. Each target comes from the mixture re-weighted to the
+/// demonstrations of that mode (those agreeing best with the assignment), so that the targets
+/// of different pairs describe the same way of doing the task and do not pull the plan
+/// between modes.
+inline void add_pair_model_targets(const task_model<>& model, const subtask& part,
+                                   const constraint_network<interval_algebra>& relations,
+                                   const planning_timings& timings, const pipeline_options& options,
+                                   parametrization_targets& targets) {
     const std::size_t n = part.actions.size();
-    if (relations.size() != n) {
-        throw input_error(detail::subtask_name(model, position) + ": the assignment has " +
-                          std::to_string(relations.size()) + " actions, the subtask " + std::to_string(n));
-    }
     const pair_index& global = model.statistics.pairs.pairs();
     const pair_index local(n);
     const parametrization_options& shape = options.parametrization;
-    // Pair and duration models mix every task mode; the plan realises one. Each target comes
-    // from the mixture re-weighted to the demonstrations of that mode (those agreeing best
-    // with the assignment), so that the targets of different pairs describe the same way of
-    // doing the task and do not pull the plan between modes.
     const occurrence_table& occurrences = model.statistics.actions.occurrences();
     const std::vector<std::size_t> agreeing =
-        detail::agreeing_demonstrations(occurrences, part.actions, relations, timings.demonstrations,
-                                        model.statistics.pairs.tolerance(), options.mode_slack);
-    parametrization_targets targets;
+        agreeing_demonstrations(occurrences, part.actions, relations, timings.demonstrations,
+                                model.statistics.pairs.tolerance(), options.mode_slack);
     targets.pair_timings.resize(local.size());
-    targets.pair_weights.assign(local.size(), 0.0);
     targets.durations.resize(n);
-    targets.duration_weights.assign(n, 0.0);
     for (std::size_t a = 0; a < n; ++a) {
-        const auto& entry = model.statistics.actions[part.actions[a]];
-        targets.hands.push_back(entry.performer);
-        targets.labels.push_back(entry.label());
         if (const auto& duration = timings.durations[part.actions[a]]) {
             Eigen::Matrix<double, 1, Eigen::Dynamic> lengths(1, Eigen::Index(agreeing.size()));
             Eigen::Index count = 0;
@@ -437,10 +456,8 @@ subtask_search_problem(const task_model<>& model, std::size_t position, const pi
                 }
             }
             const Eigen::Matrix<double, 1, Eigen::Dynamic> present = lengths.leftCols(count);
-            const detail::duration_target target = detail::most_likely_duration(
-                detail::conditioned_on<1>(*duration, present), shape.min_length, options.most_likely);
-            targets.durations[a] = target.duration;
-            targets.duration_weights[a] = target.precision;
+            targets.durations[a] =
+                most_likely_duration(conditioned_on<1>(*duration, present), shape.min_length, options.most_likely);
         }
     }
     for (std::size_t a = 0; a < n; ++a) {
@@ -449,8 +466,7 @@ subtask_search_problem(const task_model<>& model, std::size_t position, const pi
             if (!mixture) {
                 continue;
             }
-            const allen::relation assigned = relations(a, b).front();
-            const region where = region_of(assigned, shape.margin, shape.min_length);
+            const region where = region_of(relations(a, b).front(), shape.margin, shape.min_length);
             Eigen::Matrix3Xd samples(3, Eigen::Index(agreeing.size()));
             Eigen::Index count = 0;
             for (const std::size_t d : agreeing) {
@@ -461,36 +477,105 @@ subtask_search_problem(const task_model<>& model, std::size_t position, const pi
                 }
             }
             const Eigen::Matrix3Xd present = samples.leftCols(count);
-            const gaussian_mixture<3> conditioned = detail::conditioned_on<3>(*mixture, present);
-            const auto best = most_likely_in(conditioned, where, options.most_likely);
-            if (!best.found()) {
-                continue;
+            const auto best = most_likely_in(conditioned_on<3>(*mixture, present), where, options.most_likely);
+            if (best.found()) {
+                targets.pair_timings[local(a, b)] = best.point;
             }
-            // Weighted like a likelihood: by the precision of the component the target comes
-            // from, and by the share of demonstrations in which the assigned relation held.
-            // A target forced onto the border of a region the pair was seldom seen in says
-            // little about the timing, and must not pull the plan's durations with it.
-            const std::size_t pair = global(part.actions[a], part.actions[b]);
-            const auto& counts = timings.relation_counts[pair];
-            std::size_t together = 0;
-            for (const std::size_t count : counts) {
-                together += count;
-            }
-            const double share = together == 0 ? 0.0
-                                                : static_cast<double>(counts[static_cast<std::size_t>(assigned)]) /
-                                                      static_cast<double>(together);
-            const double precision = 3.0 / conditioned.component(best.component).covariance().trace();
-            targets.pair_timings[local(a, b)] = best.point;
-            targets.pair_weights[local(a, b)] = share * precision;
         }
     }
+}
+
+/// d(x, D) of a parametrized subtask to one demonstration target, NaN when D performs none
+/// of its actions.
+[[nodiscard]] inline double target_distance(const std::vector<interval>& times, const demonstration_target& shown) {
+    double difference = 0.0;
+    std::size_t endpoints = 0;
+    for (std::size_t a = 0; a < times.size(); ++a) {
+        if (shown.times[a]) {
+            difference += shown.times[a]->start - times[a].start + shown.times[a]->end - times[a].end;
+            endpoints += 2;
+        }
+    }
+    if (endpoints == 0) {
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+    const double shift = difference / static_cast<double>(endpoints);
+    double squares = 0.0;
+    for (std::size_t a = 0; a < times.size(); ++a) {
+        if (shown.times[a]) {
+            const double start = shown.times[a]->start - times[a].start - shift;
+            const double end = shown.times[a]->end - times[a].end - shift;
+            squares += start * start + end * end;
+        }
+    }
+    return std::sqrt(squares);
+}
+
+/// Weiszfeld's floor: a demonstration the plan (nearly) passes through would get an unbounded
+/// weight; 50 ms is below the spread of any human timing and keeps the QP well scaled.
+inline constexpr double consensus_distance_floor = 0.05;
+
+} // namespace detail
+
+/// Plans subtask `position` with the assignment `relations` (local indices): the timing
+/// targets of options.objective, then the QP.
+[[nodiscard]] inline subtask_plan plan_subtask(const task_model<>& model, std::size_t position,
+                                               const constraint_network<interval_algebra>& relations,
+                                               const planning_timings& timings,
+                                               const pipeline_options& options = {}) {
+    const subtask& part = model.subtasks.subtasks.at(position);
+    const std::size_t n = part.actions.size();
+    if (relations.size() != n) {
+        throw input_error(detail::subtask_name(model, position) + ": the assignment has " +
+                          std::to_string(relations.size()) + " actions, the subtask " + std::to_string(n));
+    }
+    const parametrization_options& shape = options.parametrization;
+    parametrization_targets targets;
+    for (std::size_t a = 0; a < n; ++a) {
+        const auto& entry = model.statistics.actions[part.actions[a]];
+        targets.hands.push_back(entry.performer);
+        targets.labels.push_back(entry.label());
+    }
+    const occurrence_table& occurrences = model.statistics.actions.occurrences();
+    if (options.objective == timing_objective::pair_models) {
+        detail::add_pair_model_targets(model, part, relations, timings, options, targets);
+    } else {
+        for (const std::size_t d : timings.demonstrations) {
+            demonstration_target shown;
+            for (const std::size_t action : part.actions) {
+                const auto& seen = occurrences(d, action);
+                shown.times.push_back(seen ? std::optional<interval>(seen->time) : std::nullopt);
+            }
+            targets.demonstrations.push_back(std::move(shown));
+        }
+    }
+    const auto failed = [&](const parametrization_result& result) {
+        return error(detail::subtask_name(model, position) + ": the plan parametrization failed (" +
+                     std::string(to_string(result.status)) + "): " + result.diagnosis);
+    };
     subtask_plan planned;
     planned.relations = relations;
     planned.parametrization = parametrize(relations, targets, shape);
     if (!planned.parametrization.ok()) {
-        throw error(detail::subtask_name(model, position) + ": the plan parametrization failed (" +
-                    std::string(to_string(planned.parametrization.status)) + "): " +
-                    planned.parametrization.diagnosis);
+        throw failed(planned.parametrization);
+    }
+    const std::size_t rounds = options.objective == timing_objective::consensus ? options.consensus_rounds : 0;
+    for (std::size_t round = 0; round < rounds; ++round) {
+        bool changed = false;
+        for (demonstration_target& shown : targets.demonstrations) {
+            const double distance = detail::target_distance(planned.parametrization.times, shown);
+            const double weight =
+                std::isnan(distance) ? 0.0 : 1.0 / std::max(distance, detail::consensus_distance_floor);
+            changed = changed || std::abs(weight - shown.weight) > 1e-3 * shown.weight;
+            shown.weight = weight;
+        }
+        if (!changed) {
+            break;
+        }
+        planned.parametrization = parametrize(relations, targets, shape);
+        if (!planned.parametrization.ok()) {
+            throw failed(planned.parametrization);
+        }
     }
     planned.times = planned.parametrization.times;
     // The QP fixes the first endpoint at 0 up to rounding; make it exact so that plans
