@@ -181,7 +181,7 @@ int plan_command(const input_options& input, const std::string& json, const std:
     return 0;
 }
 
-int assignments_command(const input_options& input, std::size_t subtask, std::size_t top) {
+int assignments_command(const input_options& input, std::size_t subtask, std::size_t top, const std::string& json) {
     tempo::pipeline_options options = pipeline_options_of(input);
     options.assignments = top;
     const tempo::task_demonstrations demonstrations = load(input);
@@ -203,6 +203,14 @@ int assignments_command(const input_options& input, std::size_t subtask, std::si
         std::cout << "\n  #" << rank + 1 << "  score " << std::fixed << std::setprecision(3)
                   << ranked.assignments[rank].score << '\n'
                   << relation_list(model, subtask, ranked.assignments[rank]);
+    }
+    if (!json.empty()) {
+        std::vector<std::string> labels;
+        for (const std::size_t a : order.subtasks[subtask].actions) {
+            labels.push_back(model.statistics.actions[a].label());
+        }
+        tempo::write_assignments(json, ranked.assignments, labels);
+        std::cout << "wrote " << json << '\n';
     }
     return 0;
 }
@@ -334,6 +342,9 @@ int main(int argc, char** argv) {
     add_input_options(*assignments, input);
     assignments->add_option("--subtask", subtask, "the subtask, in execution order")->capture_default_str();
     assignments->add_option("--top", top, "how many assignments")->capture_default_str()->check(CLI::PositiveNumber);
+    std::string assignments_json;
+    assignments->add_option("--json", assignments_json,
+                            "write the ranked assignments as JSON (tempo.assignments) to this file");
 
     std::size_t repetitions = 50;
     std::string csv;
@@ -361,7 +372,7 @@ int main(int argc, char** argv) {
             return plan_command(input, json, svg, choice);
         }
         if (assignments->parsed()) {
-            return assignments_command(input, subtask, top);
+            return assignments_command(input, subtask, top, assignments_json);
         }
         return evaluate_command(input, repetitions, csv, curve_svg, by_subject);
     } catch (const tempo::input_error& failure) {

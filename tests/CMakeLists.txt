@@ -101,6 +101,10 @@ if(TARGET tempo_cli)
     tempo_cli_test(plan 0 "Plan \\(seconds\\)" plan --synthetic 20 --svg ${CMAKE_CURRENT_BINARY_DIR}/cli-plan.svg
                    --json ${CMAKE_CURRENT_BINARY_DIR}/cli-plan.json)
     tempo_cli_test(assignments 0 "#2  score" assignments --synthetic 20 --top 2)
+    tempo_cli_test(assignments_json 0 "wrote .*cli-assignments.json" assignments --synthetic 20 --top 2
+                   --json ${CMAKE_CURRENT_BINARY_DIR}/cli-assignments.json)
+    tempo_cli_test(paper_method 0 "Plan \\(seconds\\)" plan --synthetic 20 --score paper --objective pair_models)
+    tempo_cli_test(unknown_score 2 "--score: bogus not in" plan --score bogus)
     tempo_cli_test(evaluate 0 "plan closer than the most characteristic demonstration" evaluate --synthetic 10
                    --repetitions 2)
     tempo_cli_test(help 0 "assignments" --help)

@@ -44,7 +44,14 @@ struct subtask_planner {
 
     [[nodiscard]] timeline operator()(std::span<const std::size_t> training) const {
         const task_model<>& model = planned->model;
-        const planning_timings timings = fit_timings(model, training, position);
+        // The consensus objective reads the demonstrations only; fitting mixtures for it would
+        // be most of the experiment's time.
+        planning_timings timings;
+        if (options.objective == timing_objective::consensus) {
+            timings.demonstrations.assign(training.begin(), training.end());
+        } else {
+            timings = fit_timings(model, training, position);
+        }
         const subtask_plan part = plan_subtask(model, position, planned->subtasks.at(position).relations, timings, options);
         timeline times(model.actions());
         const std::vector<std::size_t>& members = model.subtasks.subtasks[position].actions;

@@ -7,7 +7,6 @@
 #pragma once
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -119,15 +118,13 @@ struct ranked_subtask {
     bool widened = false;
 };
 
-/// The timing models the planner reads, per pair of the model's actions (pair_index order)
-/// and per action; empty where nothing was learned (a pair never seen together).
+/// What the planner learns from: the demonstrations (indices into the model's task) and, for
+/// timing_objective::pair_models, the timing models learned from them, per pair of the
+/// model's actions (pair_index order) and per action; empty where nothing was learned (a pair
+/// never seen together). The consensus objective reads only `demonstrations`.
 struct planning_timings {
     std::vector<std::optional<gaussian_mixture<3>>> pairs;
     std::vector<std::optional<gaussian_mixture<1>>> durations;
-    /// Per pair, in how many of the demonstrations learned from each relation held (with
-    /// the model's tolerance): how much evidence a target in that relation's region has.
-    std::vector<std::array<std::size_t, allen::relation_count>> relation_counts;
-    /// The demonstrations they were learned from (indices into the model's task).
     std::vector<std::size_t> demonstrations;
 };
 
@@ -284,14 +281,8 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
     for (const pair_timing_model& fitted : model.statistics.timings.pairs()) {
         timings.pairs[pairs(fitted.first, fitted.second)] = fitted.mixture;
     }
-    timings.relation_counts.resize(pairs.size());
     timings.demonstrations.resize(model.statistics.actions.demonstrations());
     std::iota(timings.demonstrations.begin(), timings.demonstrations.end(), std::size_t{0});
-    for (const observed_pair& samples : model.statistics.pairs.observed()) {
-        for (const allen::relation r : samples.relations) {
-            ++timings.relation_counts[pairs(samples.first, samples.second)][static_cast<std::size_t>(r)];
-        }
-    }
     for (const gaussian_mixture<1>& duration : model.statistics.timings.durations()) {
         timings.durations.emplace_back(duration);
     }
@@ -330,9 +321,7 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
     const pair_index& pairs = model.statistics.pairs.pairs();
     timings.pairs.resize(pairs.size());
     timings.durations.resize(model.actions());
-    timings.relation_counts.resize(pairs.size());
     timings.demonstrations.assign(demonstrations.begin(), demonstrations.end());
-    const double tolerance = model.statistics.pairs.tolerance();
     Eigen::Matrix3Xd samples(3, Eigen::Index(demonstrations.size()));
     Eigen::RowVectorXd lengths(Eigen::Index(demonstrations.size()));
     for (std::size_t first = 0; first < actions.size(); ++first) {
@@ -356,8 +345,6 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
                 const auto& seen_b = all(d, b);
                 if (seen_a && seen_b) {
                     samples.col(count++) = to_timing3(seen_a->time, seen_b->time);
-                    const allen::relation held = allen::relation_of(seen_a->time, seen_b->time, tolerance);
-                    ++timings.relation_counts[pairs(a, b)][static_cast<std::size_t>(held)];
                 }
             }
             if (count > 0) {
