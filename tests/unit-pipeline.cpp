@@ -175,23 +175,31 @@ TEST_CASE("pipeline: on KIT tasks 5 and 6 plans realise their assignments and be
 #else
     const std::size_t repetitions = 10;
 #endif
+    const std::filesystem::path ground_truth = segments.parent_path() / "reconstructed_ground_truth";
     for (const int task : {5, 6}) {
-        CAPTURE(task);
-        const tempo::task_demonstrations demonstrations = tempo::load_bimacs_segments(segments, task);
-        const tempo::pipeline_options options;
-        const tempo::pipeline_result result = tempo::run_pipeline(demonstrations, options);
-        check_plan_realises(result, options);
-        for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
-            CAPTURE(s);
-            tempo::learning_curve_options curve;
-            curve.repetitions = repetitions;
-            curve.seed = 1;
-            const tempo::learning_curve_result learned = tempo::subtask_learning_curve(result, s, curve, options);
-            MESSAGE("task " << task << ", subtask " << s << ": plan closer for "
-                            << learned.summary.plan_better_from_3 << " of " << learned.summary.points_from_3
-                            << " k >= 3, mean ratio " << learned.summary.mean_ratio);
-            CHECK(learned.summary.plan_better_share_from_3 >= 0.9);
-            CHECK(learned.summary.mean_ratio < 1.0);
+        for (const bool from_segments : {true, false}) {
+            CAPTURE(task);
+            CAPTURE(from_segments);
+            const tempo::task_demonstrations demonstrations =
+                from_segments ? tempo::load_bimacs_segments(segments, task)
+                              : tempo::load_bimacs_ground_truth(ground_truth, task);
+            const tempo::pipeline_options options;
+            const tempo::pipeline_result result = tempo::run_pipeline(demonstrations, options);
+            check_plan_realises(result, options);
+            for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
+                CAPTURE(s);
+                tempo::learning_curve_options curve;
+                curve.repetitions = repetitions;
+                curve.seed = 1;
+                const tempo::learning_curve_result learned =
+                    tempo::subtask_learning_curve(result, s, curve, options);
+                MESSAGE("task " << task << (from_segments ? " (segments.csv)" : " (ground truth)")
+                                << ", subtask " << s << ": plan closer for " << learned.summary.plan_better_from_3
+                                << " of " << learned.summary.points_from_3 << " k >= 3, mean ratio "
+                                << learned.summary.mean_ratio);
+                CHECK(learned.summary.plan_better_share_from_3 >= 0.9);
+                CHECK(learned.summary.mean_ratio < 1.0);
+            }
         }
     }
 }
