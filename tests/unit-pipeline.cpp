@@ -3,6 +3,7 @@
 // back from JSON, and bad options are named.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -160,6 +161,40 @@ TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close 
         // estimate the same point.
         MESSAGE("rms per endpoint " << off.rms() << " s");
         CHECK(off.rms() < 0.15);
+    }
+}
+
+TEST_CASE("pipeline: consensus rounds never increase the mean distance, which ends below every demonstration's") {
+    // Each round minimises a majoriser of Σ_D d(x, D) over the feasible plans (Weiszfeld's
+    // scheme as majorise-minimise), so the mean distance to the demonstrations cannot grow
+    // from one round to the next.
+    const std::vector<std::size_t> rounds{0, 1, 2, 5, 20};
+    std::vector<std::vector<double>> by_subtask;
+    std::vector<std::vector<double>> demonstration_means;
+    for (const std::size_t count : rounds) {
+        tempo::pipeline_options options;
+        options.consensus_rounds = count;
+        const tempo::pipeline_result result = tempo::run_pipeline(cereal_demonstrations(), options);
+        by_subtask.resize(result.subtasks.size());
+        demonstration_means.resize(result.subtasks.size());
+        for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
+            const std::vector<tempo::timeline> shown = tempo::subtask_timelines(result.model, s);
+            by_subtask[s].push_back(tempo::mean_distance(tempo::timeline_of(result.result), shown).mean);
+            if (demonstration_means[s].empty()) {
+                for (const tempo::timeline& one : shown) {
+                    demonstration_means[s].push_back(tempo::mean_distance(one, shown).mean);
+                }
+            }
+        }
+    }
+    for (std::size_t s = 0; s < by_subtask.size(); ++s) {
+        CAPTURE(s);
+        for (std::size_t at = 1; at < rounds.size(); ++at) {
+            CAPTURE(rounds[at]);
+            CHECK(by_subtask[s][at] <= by_subtask[s][at - 1] * (1.0 + 1e-9));
+        }
+        CHECK(by_subtask[s].back() < by_subtask[s].front());
+        CHECK(by_subtask[s].back() < *std::min_element(demonstration_means[s].begin(), demonstration_means[s].end()));
     }
 }
 
