@@ -14838,8 +14838,8 @@ enum class assignment_score : std::uint8_t {
     /// demonstrations support best. The default, because the paper's score gives a pair
     /// seen as < in 60 % and o in 40 % of the demonstrations 0.4 for o and nothing for <, so
     /// its best assignment realises minority relations wherever they are consistent (KIT task
-    /// 5: plans closer than the most characteristic demonstration at 43 % of the learning
-    /// curve's points with it, 100 % with this one).
+    /// 5, consensus objective: plans closer than the most characteristic demonstration at 74 %
+    /// of the learning curve's points with it, 100 % with this one).
     degree_sum,
     /// The paper's ScoreAssignment (Dreher et al. 2026, Algorithm 4): < and > count nothing.
     paper,
