@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -107,6 +108,24 @@ TEST_CASE("pipeline: bad options are named") {
               .find("pipeline_options.choice[0] = 99") == 0);
 }
 
+TEST_CASE("pipeline: a search stopped before its first assignment says which limit to raise") {
+    tempo::pipeline_options options;
+    options.search.node_limit = 1;
+    std::string message = "no error";
+    try {
+        (void)tempo::run_pipeline(cereal_demonstrations(), options);
+    } catch (const tempo::input_error&) {
+        message = "input_error";
+    } catch (const tempo::error& failure) {
+        message = failure.what();
+    }
+    CAPTURE(message);
+    CHECK(message.find("subtask 0 {") == 0);
+    CHECK(message.find(": no consistent assignment found (node limit after ") != std::string::npos);
+    CHECK(message.find(" nodes); the search stopped before finding one: raise pipeline_options.search's limits "
+                       "(tempo --time-limit)") != std::string::npos);
+}
+
 namespace {
 
 /// `task` with every spread removed: its one demonstration is the model's mean timing.
@@ -205,10 +224,13 @@ TEST_CASE("pipeline: on KIT tasks 5 and 6 plans realise their assignments and be
         MESSAGE("skipped: the KIT Bimanual Actions data is not at " << segments.string());
         return;
     }
-#if defined(__SANITIZE_ADDRESS__)
-    const std::size_t repetitions = 2;
-#else
+    // Ten repetitions: the share is of means over repetitions, which two would leave noisy.
     const std::size_t repetitions = 10;
+    // The result is what is tested, not the speed: sanitizers slow the search down tenfold,
+    // and half a second would not always reach the first assignment of 32 actions.
+    tempo::pipeline_options options;
+#if defined(__SANITIZE_ADDRESS__)
+    options.search.time_limit = std::chrono::duration<double>(60.0);
 #endif
     const std::filesystem::path ground_truth = segments.parent_path() / "reconstructed_ground_truth";
     for (const int task : {5, 6}) {
@@ -218,7 +240,6 @@ TEST_CASE("pipeline: on KIT tasks 5 and 6 plans realise their assignments and be
             const tempo::task_demonstrations demonstrations =
                 from_segments ? tempo::load_bimacs_segments(segments, task)
                               : tempo::load_bimacs_ground_truth(ground_truth, task);
-            const tempo::pipeline_options options;
             const tempo::pipeline_result result = tempo::run_pipeline(demonstrations, options);
             check_plan_realises(result, options);
             for (std::size_t s = 0; s < result.subtasks.size(); ++s) {

@@ -15178,9 +15178,13 @@ subtask_search_problem(const task_model<>& model, std::size_t position, const pi
         }
     }
     if (ranked.assignments.empty()) {
+        const bool budget = ranked.report.stop == search_stop::time_limit || ranked.report.stop == search_stop::node_limit;
         throw error(detail::subtask_name(model, position) + ": no consistent assignment found (" +
                     std::string(to_string(ranked.report.stop)) + " after " +
-                    std::to_string(ranked.report.nodes) + " nodes)");
+                    std::to_string(ranked.report.nodes) + " nodes)" +
+                    (budget ? "; the search stopped before finding one: raise pipeline_options.search's limits "
+                              "(tempo --time-limit)"
+                            : ""));
     }
     return ranked;
 }
