@@ -108,6 +108,29 @@ TEST_CASE("pipeline: bad options are named") {
               .find("pipeline_options.choice[0] = 99") == 0);
 }
 
+TEST_CASE("pipeline: plan_subtask names timings that do not fit the model") {
+    const tempo::pipeline_options options;
+    const tempo::pipeline_result result = tempo::run_pipeline(cereal_demonstrations(), options);
+    const auto& relations = result.subtasks.front().relations;
+    tempo::planning_timings timings;
+    timings.demonstrations = {0, 40};
+    const std::string beyond = tempo::testing::input_error_message(
+        [&] { (void)tempo::plan_subtask(result.model, 0, relations, timings, options); });
+    CHECK(beyond.find("subtask 0 {") == 0);
+    CHECK(beyond.find(": planning_timings names demonstration 40, out of range (40 demonstrations)") !=
+          std::string::npos);
+    timings.demonstrations = {0, 1};
+    tempo::pipeline_options paper = options;
+    paper.objective = tempo::timing_objective::pair_models;
+    const std::string no_models = tempo::testing::input_error_message(
+        [&] { (void)tempo::plan_subtask(result.model, 0, relations, timings, paper); });
+    CHECK(no_models.find(": the pair_models objective needs timing models for all 66 pairs and 12 actions; "
+                         "planning_timings has 0 and 0 (see fit_timings and timings_of)") != std::string::npos);
+    // Consensus needs only the demonstrations.
+    const tempo::subtask_plan planned = tempo::plan_subtask(result.model, 0, relations, timings, options);
+    CHECK(planned.times.size() == relations.size());
+}
+
 TEST_CASE("pipeline: a search stopped before its first assignment says which limit to raise") {
     tempo::pipeline_options options;
     options.search.node_limit = 1;

@@ -14083,9 +14083,8 @@ template <class Planner>
 // begin file tempo/plan/pipeline.hpp
 // The whole pipeline (DESIGN.md §1): demonstrations → task model → ranked assignments per
 // subtask → timing targets under the assigned relations → QP parametrization → a plan, with
-// the subtasks laid out in their order. Every step is a
-// function of its own, so a caller can stop, inspect or replace any of them; run_pipeline
-// chains them with the defaults. It must never return a plan that violates its assignment:
+// the subtasks laid out in their order. Every step is a function of its own, so a caller
+// can stop, inspect or replace any of them; run_pipeline chains them with the defaults. It must never return a plan that violates its assignment:
 // a failed step raises tempo::error naming the subtask and what failed.
 
 #include <algorithm>
@@ -14110,9 +14109,9 @@ template <class Planner>
 // (DESIGN.md §4 "Plan parametrization"). Hard constraints realise the assignment (strict
 // orders with a margin, minimum lengths, a fixed shift); soft terms pull every targeted pair
 // towards its most likely timing in T³, every targeted action towards its most likely
-// duration, and (optionally) the plan towards whole demonstrations: their plan distance of
-// DESIGN.md §3, squared and weighted. Bad input raises input_error; a solve that fails is a status with a diagnosis,
-// never an exception and never a success.
+// duration, and the plan towards every given demonstration (its plan distance of DESIGN.md
+// §3, squared and weighted). Bad input raises input_error; a solve that fails is a status
+// with a diagnosis, never an exception and never a success.
 //
 // Why the QP has the rows it has:
 //  - Equal endpoints share one unknown, so equalities of the assignment hold exactly and cost
@@ -14168,8 +14167,6 @@ struct parametrization_options {
     double prior_weight = 1e-6;
 };
 
-/// What the plan should look like, per action and per pair (pairs numbered as pair_index(n):
-/// pair (i, j), i < j, holds the timing of i to j). Empty optional vectors mean "none given".
 /// One demonstration the plan should stay close to as a whole: per action its interval, or
 /// nothing where it does not perform that action. Its term is weight · d(x, D)², the
 /// shift-minimised plan distance of DESIGN.md §3 over the actions it performs.
@@ -14178,6 +14175,8 @@ struct demonstration_target {
     double weight = 1.0; ///< ≥ 0
 };
 
+/// What the plan should look like, per action and per pair (pairs numbered as pair_index(n):
+/// pair (i, j), i < j, holds the timing of i to j). Empty optional vectors mean "none given".
 struct parametrization_targets {
     std::vector<hand> hands;         ///< per action (required)
     std::vector<std::string> labels; ///< per action, for messages; or empty
@@ -15301,7 +15300,22 @@ inline constexpr double consensus_distance_floor = 0.05;
         targets.labels.push_back(entry.label());
     }
     const occurrence_table& occurrences = model.statistics.actions.occurrences();
+    for (const std::size_t d : timings.demonstrations) {
+        if (d >= occurrences.demonstrations()) {
+            throw input_error(detail::subtask_name(model, position) + ": planning_timings names demonstration " +
+                              std::to_string(d) + ", out of range (" +
+                              std::to_string(occurrences.demonstrations()) + " demonstrations)");
+        }
+    }
     if (options.objective == timing_objective::pair_models) {
+        if (timings.pairs.size() != model.statistics.pairs.pairs().size() ||
+            timings.durations.size() != model.actions()) {
+            throw input_error(detail::subtask_name(model, position) + ": the pair_models objective needs timing "
+                              "models for all " + std::to_string(model.statistics.pairs.pairs().size()) +
+                              " pairs and " + std::to_string(model.actions()) + " actions; planning_timings has " +
+                              std::to_string(timings.pairs.size()) + " and " +
+                              std::to_string(timings.durations.size()) + " (see fit_timings and timings_of)");
+        }
         detail::add_pair_model_targets(model, part, relations, timings, options, targets);
     } else {
         for (const std::size_t d : timings.demonstrations) {

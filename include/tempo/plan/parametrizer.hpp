@@ -3,9 +3,9 @@
 // (DESIGN.md §4 "Plan parametrization"). Hard constraints realise the assignment (strict
 // orders with a margin, minimum lengths, a fixed shift); soft terms pull every targeted pair
 // towards its most likely timing in T³, every targeted action towards its most likely
-// duration, and (optionally) the plan towards whole demonstrations: their plan distance of
-// DESIGN.md §3, squared and weighted. Bad input raises input_error; a solve that fails is a status with a diagnosis,
-// never an exception and never a success.
+// duration, and the plan towards every given demonstration (its plan distance of DESIGN.md
+// §3, squared and weighted). Bad input raises input_error; a solve that fails is a status
+// with a diagnosis, never an exception and never a success.
 //
 // Why the QP has the rows it has:
 //  - Equal endpoints share one unknown, so equalities of the assignment hold exactly and cost
@@ -76,8 +76,6 @@ struct parametrization_options {
     double prior_weight = 1e-6;
 };
 
-/// What the plan should look like, per action and per pair (pairs numbered as pair_index(n):
-/// pair (i, j), i < j, holds the timing of i to j). Empty optional vectors mean "none given".
 /// One demonstration the plan should stay close to as a whole: per action its interval, or
 /// nothing where it does not perform that action. Its term is weight · d(x, D)², the
 /// shift-minimised plan distance of DESIGN.md §3 over the actions it performs.
@@ -86,6 +84,8 @@ struct demonstration_target {
     double weight = 1.0; ///< ≥ 0
 };
 
+/// What the plan should look like, per action and per pair (pairs numbered as pair_index(n):
+/// pair (i, j), i < j, holds the timing of i to j). Empty optional vectors mean "none given".
 struct parametrization_targets {
     std::vector<hand> hands;         ///< per action (required)
     std::vector<std::string> labels; ///< per action, for messages; or empty

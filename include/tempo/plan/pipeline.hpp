@@ -1,8 +1,7 @@
 // The whole pipeline (DESIGN.md §1): demonstrations → task model → ranked assignments per
 // subtask → timing targets under the assigned relations → QP parametrization → a plan, with
-// the subtasks laid out in their order. Every step is a
-// function of its own, so a caller can stop, inspect or replace any of them; run_pipeline
-// chains them with the defaults. It must never return a plan that violates its assignment:
+// the subtasks laid out in their order. Every step is a function of its own, so a caller
+// can stop, inspect or replace any of them; run_pipeline chains them with the defaults. It must never return a plan that violates its assignment:
 // a failed step raises tempo::error naming the subtask and what failed.
 #pragma once
 
@@ -528,7 +527,22 @@ inline constexpr double consensus_distance_floor = 0.05;
         targets.labels.push_back(entry.label());
     }
     const occurrence_table& occurrences = model.statistics.actions.occurrences();
+    for (const std::size_t d : timings.demonstrations) {
+        if (d >= occurrences.demonstrations()) {
+            throw input_error(detail::subtask_name(model, position) + ": planning_timings names demonstration " +
+                              std::to_string(d) + ", out of range (" +
+                              std::to_string(occurrences.demonstrations()) + " demonstrations)");
+        }
+    }
     if (options.objective == timing_objective::pair_models) {
+        if (timings.pairs.size() != model.statistics.pairs.pairs().size() ||
+            timings.durations.size() != model.actions()) {
+            throw input_error(detail::subtask_name(model, position) + ": the pair_models objective needs timing "
+                              "models for all " + std::to_string(model.statistics.pairs.pairs().size()) +
+                              " pairs and " + std::to_string(model.actions()) + " actions; planning_timings has " +
+                              std::to_string(timings.pairs.size()) + " and " +
+                              std::to_string(timings.durations.size()) + " (see fit_timings and timings_of)");
+        }
         detail::add_pair_model_targets(model, part, relations, timings, options, targets);
     } else {
         for (const std::size_t d : timings.demonstrations) {
