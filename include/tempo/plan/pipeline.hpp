@@ -25,6 +25,7 @@
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation_of.hpp"
 #include "tempo/core/error.hpp"
+#include "tempo/plan/evaluation.hpp"
 #include "tempo/plan/parametrizer.hpp"
 #include "tempo/plan/plan.hpp"
 #include "tempo/search/assignment.hpp"
@@ -475,32 +476,6 @@ inline void add_pair_model_targets(const task_model<>& model, const subtask& par
     }
 }
 
-/// d(x, D) of a parametrized subtask to one demonstration target, NaN when D performs none
-/// of its actions.
-[[nodiscard]] inline double target_distance(const std::vector<interval>& times, const demonstration_target& shown) {
-    double difference = 0.0;
-    std::size_t endpoints = 0;
-    for (std::size_t a = 0; a < times.size(); ++a) {
-        if (shown.times[a]) {
-            difference += shown.times[a]->start - times[a].start + shown.times[a]->end - times[a].end;
-            endpoints += 2;
-        }
-    }
-    if (endpoints == 0) {
-        return std::numeric_limits<double>::quiet_NaN();
-    }
-    const double shift = difference / static_cast<double>(endpoints);
-    double squares = 0.0;
-    for (std::size_t a = 0; a < times.size(); ++a) {
-        if (shown.times[a]) {
-            const double start = shown.times[a]->start - times[a].start - shift;
-            const double end = shown.times[a]->end - times[a].end - shift;
-            squares += start * start + end * end;
-        }
-    }
-    return std::sqrt(squares);
-}
-
 /// Weiszfeld's floor: a demonstration the plan (nearly) passes through would get an unbounded
 /// weight; 50 ms is below the spread of any human timing and keeps the QP well scaled.
 inline constexpr double consensus_distance_floor = 0.05;
@@ -567,8 +542,9 @@ inline constexpr double consensus_distance_floor = 0.05;
     const std::size_t rounds = options.objective == timing_objective::consensus ? options.consensus_rounds : 0;
     for (std::size_t round = 0; round < rounds; ++round) {
         bool changed = false;
+        const timeline current(planned.parametrization.times.begin(), planned.parametrization.times.end());
         for (demonstration_target& shown : targets.demonstrations) {
-            const double distance = detail::target_distance(planned.parametrization.times, shown);
+            const double distance = detail::distance_unchecked(current, shown.times).distance;
             const double weight =
                 std::isnan(distance) ? 0.0 : 1.0 / std::max(distance, detail::consensus_distance_floor);
             changed = changed || std::abs(weight - shown.weight) > 1e-3 * shown.weight;
