@@ -23,7 +23,12 @@
 #include "tempo/allen/relation_of.hpp"
 #include "tempo/timing/interval.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+#include "support/random_intervals.hpp"
+
+namespace tempo_tests::allen {
+
+TEST_SUITE_BEGIN("allen");
 
 namespace {
 
@@ -32,6 +37,7 @@ using tempo::allen::relation;
 using tempo::allen::relation_set;
 namespace allen = tempo::allen;
 using tempo::testing::input_error_message;
+using tempo::testing::random_grid_interval;
 
 interval random_interval(std::mt19937_64& random, double horizon) {
     std::uniform_real_distribution<double> position(0.0, horizon);
@@ -41,18 +47,6 @@ interval random_interval(std::mt19937_64& random, double horizon) {
         second = position(random);
     }
     return first < second ? interval{first, second} : interval{second, first};
-}
-
-/// Integer endpoints on a small grid make equal endpoints (meets, starts, ...) common.
-interval random_grid_interval(std::mt19937_64& random, int grid) {
-    std::uniform_int_distribution<int> position(0, grid - 1);
-    const int first = position(random);
-    int second = position(random);
-    while (second == first) {
-        second = position(random);
-    }
-    return first < second ? interval{double(first), double(second)}
-                          : interval{double(second), double(first)};
 }
 
 template <class Set>
@@ -455,3 +449,7 @@ TEST_CASE("constraint_network rejects bad pairs, naming them") {
     CHECK_FALSE(network.constrain(0, 1, relation_set::universe()));
     CHECK(network.at(1, 0) == relation_set{relation::after, relation::met_by});
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::allen

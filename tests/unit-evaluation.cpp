@@ -28,17 +28,19 @@
 #include "tempo/task/action_set.hpp"
 #include "tempo/timing/interval.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+#include "support/text.hpp"
+
+namespace tempo_tests::evaluation {
+
+TEST_SUITE_BEGIN("evaluation");
 
 namespace {
 
 using tempo::interval;
 using tempo::timeline;
+using tempo::testing::contains;
 using tempo::testing::input_error_message;
-
-bool contains(const std::string& text, std::string_view part) {
-    return text.find(part) != std::string::npos;
-}
 
 /// NaN-aware exact equality: results must be reproduced bit for bit.
 bool same(double x, double y) { return (std::isnan(x) && std::isnan(y)) || x == y; }
@@ -829,3 +831,7 @@ TEST_CASE("evaluation: bad inputs raise input_error naming what is wrong") {
                    }),
                    "the plan without group \"a\" has 1 actions, expected 3"));
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::evaluation

@@ -24,48 +24,21 @@
 #include "tempo/io/demonstration_json.hpp"
 #include "tempo/task/demonstration.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+#include "support/files.hpp"
+#include "support/text.hpp"
+
+namespace tempo_tests::io {
+
+TEST_SUITE_BEGIN("io");
 
 namespace {
 
 namespace fs = std::filesystem;
+using tempo::testing::contains;
 using tempo::testing::input_error_message;
-
-bool contains(const std::string& text, std::string_view part) {
-    return text.find(part) != std::string::npos;
-}
-
-/// A fresh folder under the system's temporary folder, removed again at the end of the test.
-class scratch_folder {
-public:
-    scratch_folder() {
-        const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-        path_ = fs::temp_directory_path() /
-                ("tempo-unit-io-" + std::to_string(stamp) + "-" + std::to_string(counter()++));
-        fs::create_directories(path_);
-    }
-    scratch_folder(const scratch_folder&) = delete;
-    scratch_folder& operator=(const scratch_folder&) = delete;
-    ~scratch_folder() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    [[nodiscard]] const fs::path& path() const noexcept { return path_; }
-
-private:
-    static int& counter() {
-        static int next = 0;
-        return next;
-    }
-    fs::path path_;
-};
-
-void write_file(const fs::path& file, std::string_view text) {
-    fs::create_directories(file.parent_path());
-    std::ofstream stream(file, std::ios::binary | std::ios::trunc);
-    stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-    REQUIRE(stream.good());
-}
+using tempo::testing::scratch_folder;
+using tempo::testing::write_file;
 
 tempo::timed_action act(std::string verb, std::string object, double start, double end) {
     return {{std::move(verb), std::move(object)}, {start, end}};
@@ -984,3 +957,7 @@ TEST_CASE(
                          ": /right_hand/4: key frame 96 is not greater than the previous key "
                          "frame 112");
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::io

@@ -22,7 +22,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "support.hpp"
+#include "support/errors.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/allen/relation_of.hpp"
 #include "tempo/core/error.hpp"
@@ -36,6 +36,10 @@
 #include "tempo/task/relation_assessment.hpp"
 #include "tempo/task/timing_models.hpp"
 #include "tempo/timing/timing_space.hpp"
+
+namespace tempo_tests::learning {
+
+TEST_SUITE_BEGIN("learning");
 
 namespace {
 
@@ -917,3 +921,7 @@ TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 give degrees in [0, 1] deter
         }
     }
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::learning

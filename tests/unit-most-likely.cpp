@@ -19,6 +19,10 @@
 #include "tempo/timing/region.hpp"
 #include "tempo/timing/timing_space.hpp"
 
+namespace tempo_tests::most_likely {
+
+TEST_SUITE_BEGIN("most-likely");
+
 namespace {
 
 using tempo::timing3;
@@ -192,3 +196,7 @@ TEST_CASE("most_likely_in finds the point of the line for `=`") {
     CHECK(found.point[1] == doctest::Approx(1.5));
     CHECK(std::abs(found.point[2]) < 1e-12);
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::most_likely

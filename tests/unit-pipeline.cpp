@@ -21,7 +21,11 @@
 #include "tempo/synth/generator.hpp"
 #include "tempo/synth/random_task.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+
+namespace tempo_tests::pipeline {
+
+TEST_SUITE_BEGIN("pipeline");
 
 namespace {
 
@@ -282,3 +286,7 @@ TEST_CASE("pipeline: on KIT tasks 5 and 6 plans realise their assignments and be
         }
     }
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::pipeline

@@ -7,12 +7,10 @@
 #include <doctest/doctest.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <random>
@@ -32,51 +30,25 @@
 #include "tempo/plan/plan.hpp"
 #include "tempo/search/assignment.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+#include "support/files.hpp"
+#include "support/text.hpp"
+
+namespace tempo_tests::plan_json {
+
+TEST_SUITE_BEGIN("plan-json");
 
 namespace {
 
 namespace fs = std::filesystem;
 using tempo::allen::relation;
+using tempo::testing::contains;
 using tempo::testing::input_error_message;
+using tempo::testing::scratch_folder;
+using tempo::testing::write_file;
 using json = nlohmann::json;
 using network = tempo::constraint_network<tempo::interval_algebra>;
 using assignment = tempo::scored_assignment<tempo::interval_algebra>;
-
-bool contains(const std::string& text, std::string_view part) {
-    return text.find(part) != std::string::npos;
-}
-
-/// A fresh folder under the system's temporary folder, removed again at the end of the test.
-class scratch_folder {
-public:
-    scratch_folder() {
-        const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-        path_ = fs::temp_directory_path() / ("tempo-unit-plan-json-" + std::to_string(stamp) +
-                                             "-" + std::to_string(counter()++));
-        fs::create_directories(path_);
-    }
-    scratch_folder(const scratch_folder&) = delete;
-    scratch_folder& operator=(const scratch_folder&) = delete;
-    ~scratch_folder() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    [[nodiscard]] const fs::path& path() const noexcept { return path_; }
-
-private:
-    static int& counter() {
-        static int next = 0;
-        return next;
-    }
-    fs::path path_;
-};
-
-void write_file(const fs::path& file, std::string_view text) {
-    std::ofstream stream(file, std::ios::binary | std::ios::trunc);
-    stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-    REQUIRE(stream.good());
-}
 
 struct action_spec {
     tempo::hand performer;
@@ -894,3 +866,7 @@ TEST_CASE("plan json: writing assignments refuses what could not be read back") 
               .starts_with(file.string() + ": cannot write: /assignments/1/relations/"));
     CHECK_FALSE(fs::exists(file));
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::plan_json

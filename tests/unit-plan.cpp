@@ -21,7 +21,8 @@
 #include <utility>
 #include <vector>
 
-#include "support.hpp"
+#include "support/errors.hpp"
+#include "support/text.hpp"
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation_of.hpp"
@@ -37,6 +38,10 @@
 #include "tempo/task/demonstration.hpp"
 #include "tempo/timing/timing_space.hpp"
 
+namespace tempo_tests::plan {
+
+TEST_SUITE_BEGIN("plan");
+
 namespace {
 
 using tempo::hand;
@@ -44,12 +49,9 @@ using tempo::interval;
 using tempo::interval_algebra;
 using tempo::allen::relation;
 using tempo::allen::relation_set;
+using tempo::testing::contains;
 using tempo::testing::input_error_message;
 using network = tempo::constraint_network<interval_algebra>;
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
 
 std::vector<hand> random_hands(std::size_t count, std::mt19937_64& random) {
     std::vector<hand> hands(count);
@@ -1039,3 +1041,7 @@ TEST_CASE("plan: bad parametrization input raises input_error naming the field")
                    }),
                    "plan parametrization: the relations cannot all hold at once: "));
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::plan

@@ -18,12 +18,17 @@
 #include <string>
 #include <vector>
 
-#include "tempo/core/error.hpp"
 #include "tempo/qp/dual_active_set.hpp"
 #include "tempo/qp/givens.hpp"
 #include "tempo/qp/kkt.hpp"
 #include "tempo/qp/problem.hpp"
 #include "tempo/qp/qp_concepts.hpp"
+
+#include "support/errors.hpp"
+
+namespace tempo_tests::qp {
+
+TEST_SUITE_BEGIN("qp");
 
 namespace {
 
@@ -33,17 +38,9 @@ using problem = tempo::qp_problem<>;
 using result = tempo::qp_result<>;
 using solver = tempo::dual_active_set_solver<>;
 using tempo::qp_status;
+using tempo::testing::input_error_message;
 
 constexpr double kkt_tolerance = 1e-9;
-
-std::string message_of(const auto& action) {
-    try {
-        action();
-    } catch (const tempo::input_error& error) {
-        return error.what();
-    }
-    return "no input_error";
-}
 
 matrix gaussian(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& random) {
     std::normal_distribution<double> normal;
@@ -999,16 +996,16 @@ TEST_CASE("qp: kkt_residuals measures violations of each condition") {
 
     wrong = answer;
     wrong.x.resize(3);
-    CHECK(message_of([&] { (void)tempo::kkt_residuals(qp, wrong); }) ==
+    CHECK(input_error_message([&] { (void)tempo::kkt_residuals(qp, wrong); }) ==
           "kkt_residuals: result.x has 3 rows, the problem has 2 variables");
     wrong = answer;
     wrong.inequality_multipliers.resize(1);
-    CHECK(message_of([&] { (void)tempo::kkt_residuals(qp, wrong); }) ==
+    CHECK(input_error_message([&] { (void)tempo::kkt_residuals(qp, wrong); }) ==
           "kkt_residuals: result.inequality_multipliers has 1 row, the problem has 2 "
           "inequalities");
     wrong = answer;
     wrong.equality_multipliers.resize(1);
-    CHECK(message_of([&] { (void)tempo::kkt_residuals(qp, wrong); }) ==
+    CHECK(input_error_message([&] { (void)tempo::kkt_residuals(qp, wrong); }) ==
           "kkt_residuals: result.equality_multipliers has 1 row, the problem has 0 equalities");
 }
 
@@ -1023,8 +1020,8 @@ TEST_CASE("qp: malformed problems raise input_error naming the field and the val
     CHECK_NOTHROW(tempo::validate(good));
     solver qp_solver;
     const auto message = [&](const problem& qp) {
-        const std::string validated = message_of([&] { tempo::validate(qp); });
-        CHECK(message_of([&] { (void)qp_solver.solve(qp); }) == validated);
+        const std::string validated = input_error_message([&] { tempo::validate(qp); });
+        CHECK(input_error_message([&] { (void)qp_solver.solve(qp); }) == validated);
         return validated;
     };
 
@@ -1091,16 +1088,16 @@ TEST_CASE("qp: malformed problems raise input_error naming the field and the val
 TEST_CASE("qp: solver options out of range raise input_error") {
     solver::options settings;
     settings.feasibility_tolerance = -1e-9;
-    CHECK(message_of([&] { solver rejected(settings); }) ==
+    CHECK(input_error_message([&] { solver rejected(settings); }) ==
           "dual_active_set_solver: feasibility_tolerance must be a positive finite number, got "
           "-1e-09");
     settings.feasibility_tolerance = std::numeric_limits<double>::quiet_NaN();
-    CHECK(message_of([&] { solver rejected(settings); }) ==
+    CHECK(input_error_message([&] { solver rejected(settings); }) ==
           "dual_active_set_solver: feasibility_tolerance must be a positive finite number, got "
           "nan");
     settings = solver::options{};
     settings.dependence_tolerance = 1.0;
-    CHECK(message_of([&] { solver rejected(settings); }) ==
+    CHECK(input_error_message([&] { solver rejected(settings); }) ==
           "dual_active_set_solver: dependence_tolerance must be in [0, 1), got 1");
     settings = solver::options{};
     CHECK(solver(settings).settings().feasibility_tolerance == settings.feasibility_tolerance);
@@ -1166,3 +1163,7 @@ TEST_CASE("qp: Givens rotations zero their second entry and chains match one-by-
         CHECK((chained - expected).norm() <= 1e-14 * original.norm());
     }
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::qp

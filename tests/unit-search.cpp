@@ -22,7 +22,11 @@
 #include "tempo/search/reference_dpll.hpp"
 #include "tempo/search/scorers.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+
+namespace tempo_tests::search {
+
+TEST_SUITE_BEGIN("search");
 
 namespace {
 
@@ -500,3 +504,7 @@ TEST_CASE("search: the triangle bound prunes most of a bimanual-like search") {
     CHECK(best.report.complete());
     CHECK(best.report.nodes < 1000);
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::search

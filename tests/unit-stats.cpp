@@ -19,13 +19,41 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
-#include "tempo/core/error.hpp"
 #include "tempo/stats/em.hpp"
 #include "tempo/stats/gaussian.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"
 #include "tempo/stats/stats_concepts.hpp"
 
+#include "support/errors.hpp"
+#include "support/text.hpp"
+
+// doctest names a type through a specialisation in namespace doctest, written at global scope,
+// so the dimension tags come before the rest of the file.
+namespace tempo_tests::stats {
 namespace {
+
+/// Dimension tags for TEST_CASE_TEMPLATE.
+struct one_dimension {
+    static constexpr int value = 1;
+};
+struct three_dimensions {
+    static constexpr int value = 3;
+};
+
+} // namespace
+} // namespace tempo_tests::stats
+
+TYPE_TO_STRING_AS("1-D", tempo_tests::stats::one_dimension);
+TYPE_TO_STRING_AS("3-D", tempo_tests::stats::three_dimensions);
+
+namespace tempo_tests::stats {
+
+TEST_SUITE_BEGIN("stats");
+
+namespace {
+
+using tempo::testing::contains;
+using tempo::testing::input_error_message;
 
 template <int D>
 using vector_t = Eigen::Matrix<double, D, 1>;
@@ -42,34 +70,6 @@ static_assert(tempo::timing_model<tempo::gaussian<2, float>, 2, float>);
 static_assert(!tempo::timing_model<tempo::gaussian<3>, 1>);
 static_assert(!tempo::timing_model<tempo::gaussian_mixture<1>, 3>);
 static_assert(!tempo::timing_model<int, 1>);
-
-/// Dimension tags for TEST_CASE_TEMPLATE.
-struct one_dimension {
-    static constexpr int value = 1;
-};
-struct three_dimensions {
-    static constexpr int value = 3;
-};
-
-} // namespace
-
-TYPE_TO_STRING_AS("1-D", one_dimension);
-TYPE_TO_STRING_AS("3-D", three_dimensions);
-
-namespace {
-
-std::string message_of(const auto& action) {
-    try {
-        action();
-    } catch (const tempo::input_error& error) {
-        return error.what();
-    }
-    return "no input_error";
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
 
 /// The textbook normal log-density through the determinant and the inverse (Eigen's
 /// cofactor formulas for these sizes), independent of the Cholesky path under test.
@@ -268,29 +268,30 @@ TEST_CASE_TEMPLATE("gaussian samples converge to its mean and covariance", Dimen
 TEST_CASE("gaussian rejects non-finite, asymmetric and indefinite parameters with the values") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
-    const std::string bad_mean = message_of([&] {
+    const std::string bad_mean = input_error_message([&] {
         (void)tempo::gaussian<3>(vector_t<3>(0, nan, 1), matrix_t<3>::Identity());
     });
     CHECK(contains(bad_mean, "mean coordinate 1 is nan"));
     matrix_t<3> infinite = matrix_t<3>::Identity();
     infinite(0, 2) = inf;
     const std::string bad_entry =
-        message_of([&] { (void)tempo::gaussian<3>(vector_t<3>::Zero(), infinite); });
+        input_error_message([&] { (void)tempo::gaussian<3>(vector_t<3>::Zero(), infinite); });
     CHECK(contains(bad_entry, "entry (0, 2) is inf"));
     matrix_t<2> asymmetric;
     asymmetric << 1, 0.5, 0.7, 1;
-    const std::string bad_symmetry = message_of(
+    const std::string bad_symmetry = input_error_message(
         [&] { (void)tempo::gaussian<2>(Eigen::Vector2d::Zero(), asymmetric); });
     CHECK(contains(bad_symmetry, "not symmetric"));
     CHECK(contains(bad_symmetry, "entry (0, 1) is 0.5 but entry (1, 0) is 0.7"));
     matrix_t<2> indefinite;
     indefinite << 1, 2, 2, 1;
-    const std::string bad_definite = message_of(
+    const std::string bad_definite = input_error_message(
         [&] { (void)tempo::gaussian<2>(Eigen::Vector2d::Zero(), indefinite); });
     CHECK(contains(bad_definite, "[[1, 2], [2, 1]] is not positive definite"));
     CHECK(contains(bad_definite, "Cholesky pivot 1 is -3"));
-    CHECK(contains(message_of([] { (void)tempo::gaussian<1>(vector_t<1>(0), matrix_t<1>(0)); }),
-                   "not positive definite (Cholesky pivot 0 is 0)"));
+    CHECK(contains(
+        input_error_message([] { (void)tempo::gaussian<1>(vector_t<1>(0), matrix_t<1>(0)); }),
+        "not positive definite (Cholesky pivot 0 is 0)"));
     // Rounding-level asymmetry is accepted and removed.
     matrix_t<2> nearly = matrix_t<2>::Identity();
     nearly(0, 1) = 0.3;
@@ -350,25 +351,28 @@ TEST_CASE("gaussian_mixture responsibilities sum to one and follow the weighted 
 TEST_CASE("gaussian_mixture rejects bad weights and indices with the values") {
     const tempo::gaussian<1> unit(vector_t<1>(0), matrix_t<1>(1));
     using mixture = tempo::gaussian_mixture<1>;
-    CHECK(contains(message_of([&] { (void)mixture({}, {}); }), "no components"));
-    CHECK(contains(message_of([&] { (void)mixture({0.5, 0.5}, {unit, unit, unit}); }),
+    CHECK(contains(input_error_message([&] { (void)mixture({}, {}); }), "no components"));
+    CHECK(contains(input_error_message([&] { (void)mixture({0.5, 0.5}, {unit, unit, unit}); }),
                    "2 weights but 3 components"));
-    CHECK(contains(message_of([&] { (void)mixture({1.25, -0.25}, {unit, unit}); }),
+    CHECK(contains(input_error_message([&] { (void)mixture({1.25, -0.25}, {unit, unit}); }),
                    "weight 1 is -0.25"));
-    CHECK(contains(
-        message_of([&] { (void)mixture({std::numeric_limits<double>::quiet_NaN(), 1}, {unit, unit}); }),
-        "weight 0 is nan"));
-    const std::string sum = message_of([&] { (void)mixture({0.5, 0.4}, {unit, unit}); });
+    CHECK(contains(input_error_message([&] {
+                       (void)mixture({std::numeric_limits<double>::quiet_NaN(), 1}, {unit, unit});
+                   }),
+                   "weight 0 is nan"));
+    const std::string sum = input_error_message([&] { (void)mixture({0.5, 0.4}, {unit, unit}); });
     CHECK(contains(sum, "[0.5, 0.4] sum to 0.9"));
     CHECK(contains(sum, "not 1"));
     const mixture valid({0.0, 1.0}, {unit, unit});
     CHECK(valid.log_weight(0) == -std::numeric_limits<double>::infinity());
     CHECK(valid.log_density(vector_t<1>(0)) == doctest::Approx(unit.log_density(vector_t<1>(0))));
-    CHECK(contains(message_of([&] { (void)valid.weight(2); }), "index 2 is out of range (2"));
-    CHECK(contains(message_of([&] { (void)valid.component(5); }), "index 5 is out of range"));
+    CHECK(contains(input_error_message([&] { (void)valid.weight(2); }),
+                   "index 2 is out of range (2"));
+    CHECK(contains(input_error_message([&] { (void)valid.component(5); }),
+                   "index 5 is out of range"));
     const samples_t<1> none(1, 0);
-    CHECK(contains(message_of([&] { (void)valid.bic(none); }), "no samples"));
-    CHECK(contains(message_of([&] { (void)valid.aic(none); }), "no samples"));
+    CHECK(contains(input_error_message([&] { (void)valid.bic(none); }), "no samples"));
+    CHECK(contains(input_error_message([&] { (void)valid.aic(none); }), "no samples"));
 }
 
 TEST_CASE("parameter_count, BIC and AIC follow their formulas") {
@@ -691,32 +695,34 @@ TEST_CASE("EM and model selection reject invalid input with the values") {
     const double inf = std::numeric_limits<double>::infinity();
     const tempo::em_options defaults;
     const samples_t<3> none(3, 0);
-    CHECK(contains(message_of([&] { (void)tempo::fit_gaussian_mixture(none, defaults); }),
+    CHECK(contains(input_error_message([&] { (void)tempo::fit_gaussian_mixture(none, defaults); }),
                    "fit_gaussian_mixture: no samples"));
-    CHECK(contains(message_of([&] {
+    CHECK(contains(input_error_message([&] {
                        (void)tempo::select_gaussian_mixture(none, tempo::model_selection_options{});
                    }),
                    "select_gaussian_mixture: no samples"));
     samples_t<3> samples = draw(separated_model<3>(1, 100), 10, 101);
     samples(2, 4) = nan;
-    CHECK(contains(message_of([&] { (void)tempo::fit_gaussian_mixture(samples, defaults); }),
-                   "sample 4, coordinate 2 is nan"));
+    CHECK(contains(
+        input_error_message([&] { (void)tempo::fit_gaussian_mixture(samples, defaults); }),
+        "sample 4, coordinate 2 is nan"));
     samples(2, 4) = 0;
     samples(0, 7) = -inf;
-    CHECK(contains(message_of([&] {
+    CHECK(contains(input_error_message([&] {
                        (void)tempo::select_gaussian_mixture(samples, tempo::model_selection_options{});
                    }),
                    "sample 7, coordinate 0 is -inf"));
     samples(0, 7) = 1e300;
-    CHECK(contains(message_of([&] { (void)tempo::fit_gaussian_mixture(samples, defaults); }),
-                   "sample 7, coordinate 0 is 1e+300 (too large"));
+    CHECK(contains(
+        input_error_message([&] { (void)tempo::fit_gaussian_mixture(samples, defaults); }),
+        "sample 7, coordinate 0 is 1e+300 (too large"));
     samples(0, 7) = 0;
 
     const auto rejected = [&](auto change, const std::string& expected) {
         tempo::em_options options;
         change(options);
         const std::string message =
-            message_of([&] { (void)tempo::fit_gaussian_mixture(samples, options); });
+            input_error_message([&] { (void)tempo::fit_gaussian_mixture(samples, options); });
         CAPTURE(message);
         CHECK(contains(message, expected));
     };
@@ -734,10 +740,16 @@ TEST_CASE("EM and model selection reject invalid input with the values") {
 
     tempo::model_selection_options selection;
     selection.max_components = 0;
-    CHECK(contains(message_of([&] { (void)tempo::select_gaussian_mixture(samples, selection); }),
-                   "max_components is 0"));
+    CHECK(contains(
+        input_error_message([&] { (void)tempo::select_gaussian_mixture(samples, selection); }),
+        "max_components is 0"));
     selection.max_components = 2;
     selection.em.regularization = -1;
-    CHECK(contains(message_of([&] { (void)tempo::select_gaussian_mixture(samples, selection); }),
-                   "select_gaussian_mixture: em_options.regularization is -1"));
+    CHECK(contains(
+        input_error_message([&] { (void)tempo::select_gaussian_mixture(samples, selection); }),
+        "select_gaussian_mixture: em_options.regularization is -1"));
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::stats

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <numeric>
 #include <random>
 #include <string>
 #include <utility>
@@ -20,7 +19,12 @@
 #include "tempo/search/assignment_search.hpp"
 #include "tempo/task/subtasks.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+#include "support/union_find.hpp"
+
+namespace tempo_tests::subtasks {
+
+TEST_SUITE_BEGIN("subtasks");
 
 namespace {
 
@@ -28,6 +32,7 @@ using tempo::hand;
 using tempo::interval_algebra;
 using tempo::allen::relation;
 using tempo::allen::relation_set;
+using tempo::testing::union_find;
 using problem = tempo::assignment_problem<interval_algebra>;
 
 const relation_set before_only{relation::before};
@@ -41,20 +46,6 @@ void observe_times(tempo::pair_observations& observations, std::size_t i, std::s
 }
 
 bool is_strict(relation_set domain) { return domain == before_only || domain == after_only; }
-
-struct union_find {
-    std::vector<std::size_t> parent;
-    explicit union_find(std::size_t n) : parent(n) {
-        std::iota(parent.begin(), parent.end(), std::size_t{0});
-    }
-    std::size_t root(std::size_t x) {
-        while (parent[x] != x) {
-            x = parent[x] = parent[parent[x]];
-        }
-        return x;
-    }
-    void join(std::size_t a, std::size_t b) { parent[root(a)] = root(b); }
-};
 
 bool path_consistent(const problem& domains) {
     tempo::constraint_network<interval_algebra> network(domains.variables());
@@ -117,7 +108,7 @@ void check_decomposition(const problem& domains, const tempo::subtask_decomposit
     CHECK(listed == n);
     for (std::size_t a = 0; a < n; ++a) {
         for (std::size_t b = 0; b < n; ++b) {
-            CHECK((components.root(a) == components.root(b)) ==
+            CHECK((components.find(a) == components.find(b)) ==
                   (result.subtask_of[a] == result.subtask_of[b]));
         }
     }
@@ -629,3 +620,7 @@ TEST_CASE("subtasks: bad options and inputs raise input_error naming them") {
               .find("local action 2 is out of range") != std::string::npos);
     CHECK(tempo::find_subtasks(problem(0)).subtasks.empty());
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::subtasks

@@ -25,7 +25,11 @@
 #include "tempo/io/svg.hpp"
 #include "tempo/plan/plan.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+
+namespace tempo_tests::svg {
+
+TEST_SUITE_BEGIN("svg");
 
 namespace {
 
@@ -749,3 +753,7 @@ TEST_CASE("svg: line chart rejects bad values and sizes naming the series") {
     CHECK(input_error_message([&] { (void)tempo::line_chart_svg(chart); }) ==
           "line_chart_svg: line_chart.height = inf is too small or not finite (at least 160)");
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::svg

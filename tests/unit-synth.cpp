@@ -11,7 +11,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <numeric>
 #include <random>
 #include <set>
 #include <string>
@@ -27,7 +26,13 @@
 #include "tempo/task/demonstration.hpp"
 #include "tempo/timing/interval.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+#include "support/text.hpp"
+#include "support/union_find.hpp"
+
+namespace tempo_tests::synth {
+
+TEST_SUITE_BEGIN("synth");
 
 namespace {
 
@@ -37,12 +42,10 @@ using tempo::synthetic_action;
 using tempo::synthetic_task;
 using tempo::task_mode;
 using tempo::allen::relation;
+using tempo::testing::contains;
 using tempo::testing::input_error_message;
+using tempo::testing::union_find;
 using network = tempo::constraint_network<tempo::interval_algebra>;
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
 
 /// The interval of every model action in `demo`, in model order; each must occur once.
 std::vector<interval> intervals_of(const synthetic_task& model,
@@ -202,20 +205,6 @@ std::vector<bool> free_lengths(const std::vector<interval>& intervals) {
     }
     return free;
 }
-
-struct union_find {
-    std::vector<std::size_t> parent;
-    explicit union_find(std::size_t size) : parent(size) {
-        std::iota(parent.begin(), parent.end(), std::size_t{0});
-    }
-    std::size_t find(std::size_t x) {
-        while (parent[x] != x) {
-            x = parent[x] = parent[parent[x]];
-        }
-        return x;
-    }
-    void join(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
-};
 
 } // namespace
 
@@ -634,3 +623,7 @@ TEST_CASE("synth: the cereal task is a ground truth with several modes and subta
     CHECK(runs.name == "prepare cereals");
     CHECK_NOTHROW(tempo::validate(runs));
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::synth

@@ -18,7 +18,11 @@
 #include "tempo/synth/generator.hpp"
 #include "tempo/task/task_model.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+
+namespace tempo_tests::task_model {
+
+TEST_SUITE_BEGIN("task-model");
 
 namespace {
 
@@ -214,3 +218,7 @@ TEST_CASE("task model: every KIT task (1-6) learns, with degrees in [0, 1] and a
         }
     }
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::task_model

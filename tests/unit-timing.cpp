@@ -13,7 +13,12 @@
 #include "tempo/timing/region.hpp"
 #include "tempo/timing/timing_space.hpp"
 
-#include "support.hpp"
+#include "support/errors.hpp"
+#include "support/random_intervals.hpp"
+
+namespace tempo_tests::timing {
+
+TEST_SUITE_BEGIN("timing");
 
 namespace {
 
@@ -21,23 +26,13 @@ using tempo::interval;
 using tempo::timing3;
 using tempo::timing4;
 namespace allen = tempo::allen;
+using tempo::testing::random_grid_interval;
 
 interval random_interval(std::mt19937_64& random, double horizon) {
     std::uniform_real_distribution<double> position(-horizon, horizon);
     const double first = position(random);
     const double length = std::uniform_real_distribution<double>(0.01, horizon)(random);
     return {first, first + length};
-}
-
-interval random_grid_interval(std::mt19937_64& random, int grid) {
-    std::uniform_int_distribution<int> position(0, grid - 1);
-    const int first = position(random);
-    int second = position(random);
-    while (second == first) {
-        second = position(random);
-    }
-    return first < second ? interval{double(first), double(second)}
-                          : interval{double(second), double(first)};
 }
 
 /// min over s of ‖τ⁴₁ − (τ⁴₂ + s·1)‖ by golden-section search, independent of the closed form.
@@ -169,3 +164,7 @@ TEST_CASE("region_of rejects bad margins and lengths, naming them") {
                                      std::numeric_limits<double>::infinity());
           }).find("finite") != std::string::npos);
 }
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::timing

@@ -1,4 +1,4 @@
-// Helpers shared by the unit tests.
+// Catching the input_error an action raises, so that a test can check its message.
 #pragma once
 
 #include <string>
