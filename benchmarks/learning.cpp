@@ -55,6 +55,7 @@ void learn_synthetic_task(benchmark::State& state) {
     }
     report(state, model, demonstrations);
 }
-BENCHMARK(learn_synthetic_task)->ArgName("actions")->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+// 30 actions: KIT task 5's size.
+BENCHMARK(learn_synthetic_task)->ArgName("actions")->Arg(10)->Arg(20)->Arg(30)->Arg(40)->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -4,7 +4,6 @@
 // data, agreement of the per-take JSON, segments.csv and manifest.csv).
 #include <doctest/doctest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -906,28 +905,6 @@ TEST_CASE("io bimacs data: per-take JSON, segments.csv and manifest.csv agree on
         }
     }
     CHECK(takes == 360);
-}
-
-TEST_CASE("io bimacs data: loading one task is fast") {
-    if (!bimacs_data_present()) {
-        return;
-    }
-    const fs::path kit = bimacs_dir / "kit_bimacs_marusta";
-    const auto start = std::chrono::steady_clock::now();
-    const tempo::task_demonstrations json_task =
-        tempo::load_bimacs_ground_truth(kit / "reconstructed_ground_truth", 5);
-    const auto middle = std::chrono::steady_clock::now();
-    const tempo::task_demonstrations csv_task =
-        tempo::load_bimacs_segments(kit / "segments.csv", 5);
-    const auto end = std::chrono::steady_clock::now();
-    const double json_ms = std::chrono::duration<double, std::milli>(middle - start).count();
-    const double csv_ms = std::chrono::duration<double, std::milli>(end - middle).count();
-    MESSAGE("task 5 (60 takes): per-take JSON " << json_ms << " ms, segments.csv " << csv_ms
-                                                << " ms");
-    CHECK(json_task.demonstrations.size() == csv_task.demonstrations.size());
-    // Generous bounds: a few ms is typical; this only catches something pathological.
-    CHECK(json_ms < 1000.0);
-    CHECK(csv_ms < 1000.0);
 }
 
 TEST_CASE(

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -675,17 +674,14 @@ TEST_CASE("learning: results are deterministic under a seed") {
     require_same_degrees(alone.degrees, first.fuzzy.degrees);
 }
 
-TEST_CASE("learning: a task of KIT task 5's size") {
+// How long this takes is benchmarks/learning.cpp's learn_synthetic_task, not a test's business.
+TEST_CASE("learning: a task of KIT task 5's size learns every pair of its 30 actions") {
     const tempo::task_demonstrations task = synthetic_task(60, 15, 7);
-    const auto start = std::chrono::steady_clock::now();
     const auto learned = tempo::learn(task);
-    const double milliseconds =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     CHECK(learned.actions.size() == 30);
     CHECK(learned.pairs.observed().size() == 435);
     CHECK(learned.timings.pairs().size() == 435);
     check_degree_invariants(learned);
-    MESSAGE("learned 60 demonstrations, 30 actions, 435 pairs in " << milliseconds << " ms");
 }
 
 TEST_CASE("learning: bad options and inputs name what is wrong") {
@@ -903,11 +899,7 @@ TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 give degrees in [0, 1] deter
             CAPTURE(source);
             tempo::learning_options options;
             options.seed = 5;
-            const auto start = std::chrono::steady_clock::now();
             const auto learned = tempo::learn(task, options);
-            const double milliseconds =
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                    .count();
             CHECK(learned.actions.size() > 1);
             check_degree_invariants(learned);
             require_same_learning(learned, tempo::learn(task, options));
@@ -917,7 +909,7 @@ TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 give degrees in [0, 1] deter
                                 << learned.actions.left_out().size() << " left out), "
                                 << learned.pairs.observed().size() << " observed pairs, "
                                 << learned.pairs.unobserved().size()
-                                << " never together, learned in " << milliseconds << " ms");
+                                << " never together");
         }
     }
 }
