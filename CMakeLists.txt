@@ -60,6 +60,13 @@ option(TEMPO_BUILD_BENCHMARKS "Build tempo's benchmarks" ON)
 option(TEMPO_SINGLE_HEADER "Compile the unit tests against single_include/ instead of include/" OFF)
 option(TEMPO_UNIT_TESTS_ONLY
     "Of the tests, build only the unit tests (no header, static_assert, freshness or consumer checks)" OFF)
+# Randomized property tests draw this many times fewer random instances (never fewer properties,
+# never a weaker oracle): the sanitizer build runs each instance many times slower.
+set(TEMPO_TEST_REPETITION_DIVISOR 1 CACHE STRING
+    "Divide the repetition counts of the randomized unit tests by this (1: full counts)")
+if(NOT TEMPO_TEST_REPETITION_DIVISOR MATCHES "^[1-9][0-9]*$")
+    message(FATAL_ERROR "TEMPO_TEST_REPETITION_DIVISOR must be a positive integer, not '${TEMPO_TEST_REPETITION_DIVISOR}'")
+endif()
 
 # Warnings are errors for tempo's own programs only; consumers choose their own flags.
 add_library(tempo_warnings INTERFACE)

@@ -895,7 +895,10 @@ TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 give degrees in [0, 1] deter
             {"ground truth", tempo::load_bimacs_ground_truth(ground_truth, task_number)},
             {"segments.csv", tempo::load_bimacs_segments(segments, task_number)},
         }};
-        for (const auto& [source, task] : sources) {
+        for (const auto& named : sources) {
+            // Not a structured binding: clang 14 cannot capture one in CAPTURE's lambda.
+            const std::string& source = named.first;
+            const tempo::task_demonstrations& task = named.second;
             CAPTURE(source);
             tempo::learning_options options;
             options.seed = 5;

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -68,33 +69,38 @@ struct grid_best {
 constexpr double fine_step = 0.003;
 
 grid_best grid_search(const mixture3& mixture, const tempo::region& area, double coarse) {
-    // A basis of the null space of the equalities (at most two rows in T³), by cross products.
-    Eigen::MatrixXd basis = Eigen::MatrixXd::Identity(3, 3);
+    // A basis of the null space of the equalities (at most two rows in T³), by cross products;
+    // its first `dims` columns are used. Fixed-size vectors throughout: the sweeps visit
+    // millions of points, and a heap allocation per point made this oracle the slowest test
+    // under AddressSanitizer.
+    Eigen::Matrix3d basis = Eigen::Matrix3d::Identity();
+    Eigen::Index dims = 3;
     if (area.equality_matrix.rows() == 1) {
         const Eigen::Vector3d normal = area.equality_matrix.row(0).transpose().normalized();
         const Eigen::Vector3d helper =
             std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
         const Eigen::Vector3d first = normal.cross(helper).normalized();
-        basis.resize(3, 2);
         basis.col(0) = first;
         basis.col(1) = normal.cross(first);
+        dims = 2;
     } else if (area.equality_matrix.rows() == 2) {
-        basis = Eigen::Vector3d(area.equality_matrix.row(0).transpose().cross(
-                                    area.equality_matrix.row(1).transpose()))
-                    .normalized();
+        basis.col(0) = Eigen::Vector3d(area.equality_matrix.row(0).transpose().cross(
+                                           area.equality_matrix.row(1).transpose()))
+                           .normalized();
+        dims = 1;
     }
-    const auto dims = basis.cols();
     const auto feasible = [&](const timing3& x) {
         return ((area.inequality_matrix * x - area.inequality_rhs).array() <= 1e-12).all();
     };
     grid_best best;
-    const auto sweep = [&](const Eigen::VectorXd& centre, double half_width, double step) {
+    // `centre` holds coordinates in the basis; those past `dims` stay 0.
+    const auto sweep = [&](const Eigen::Vector3d& centre, double half_width, double step) {
         const int steps = static_cast<int>(std::ceil(2.0 * half_width / step));
-        Eigen::VectorXi counter = Eigen::VectorXi::Zero(dims);
+        std::array<int, 3> counter{};
         while (true) {
-            Eigen::VectorXd t = centre;
+            Eigen::Vector3d t = centre;
             for (Eigen::Index d = 0; d < dims; ++d) {
-                t[d] += -half_width + step * counter[d];
+                t[d] += -half_width + step * counter[static_cast<std::size_t>(d)];
             }
             const timing3 x = basis * t;
             if (feasible(x)) {
@@ -104,8 +110,8 @@ grid_best grid_search(const mixture3& mixture, const tempo::region& area, double
                 }
             }
             Eigen::Index d = 0;
-            while (d < dims && ++counter[d] > steps) {
-                counter[d] = 0;
+            while (d < dims && ++counter[static_cast<std::size_t>(d)] > steps) {
+                counter[static_cast<std::size_t>(d)] = 0;
                 ++d;
             }
             if (d == dims) {
@@ -113,10 +119,12 @@ grid_best grid_search(const mixture3& mixture, const tempo::region& area, double
             }
         }
     };
-    sweep(Eigen::VectorXd::Zero(dims), 8.0, coarse);
+    sweep(Eigen::Vector3d::Zero(), 8.0, coarse);
     for (const double step : {0.02, fine_step}) {
         if (std::isfinite(best.log_density)) {
-            sweep(basis.transpose() * best.point, 12.0 * step, step);
+            Eigen::Vector3d centre = basis.transpose() * best.point;
+            centre.tail(3 - dims).setZero();
+            sweep(centre, 12.0 * step, step);
         }
     }
     return best;

@@ -253,12 +253,12 @@ TEST_CASE("pipeline: on KIT tasks 5 and 6 plans realise their assignments and be
     }
     // Ten repetitions: the share is of means over repetitions, which two would leave noisy.
     const std::size_t repetitions = 10;
-    // The result is what is tested, not the speed: sanitizers slow the search down tenfold,
-    // and half a second would not always reach the first assignment of 32 actions.
+    // The result is what is tested, not the speed: sanitizers slow the search down tenfold, a
+    // busy machine (CI builds the sanitizer stage beside this one) as much, and half a second
+    // would not always reach the first assignment of 32 actions. These searches end proven
+    // long before a minute, so the limit changes no result.
     tempo::pipeline_options options;
-#if defined(__SANITIZE_ADDRESS__)
     options.search.time_limit = std::chrono::duration<double>(60.0);
-#endif
     const std::filesystem::path ground_truth = segments.parent_path() / "reconstructed_ground_truth";
     for (const int task : {5, 6}) {
         for (const bool from_segments : {true, false}) {

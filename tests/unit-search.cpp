@@ -23,6 +23,7 @@
 #include "tempo/search/scorers.hpp"
 
 #include "support/errors.hpp"
+#include "support/repetitions.hpp"
 
 namespace tempo_tests::search {
 
@@ -201,8 +202,10 @@ TEST_CASE("every enumerated assignment is consistent, and the visitor sees every
 TEST_CASE("the fast search and the paper's algorithm find the same assignments in the same order") {
     std::mt19937_64 random(61);
     std::size_t with_solutions = 0;
-    for (int trial = 0; trial < 60; ++trial) {
-        const std::size_t n = 2 + static_cast<std::size_t>(trial % 4);
+    // Sizes 2 to 5 in turn; size 5 reaches 2.2 million networks in the paper's algorithm.
+    const std::size_t trials = tempo::testing::repetitions(60, 8);
+    for (std::size_t trial = 0; trial < trials; ++trial) {
+        const std::size_t n = 2 + trial % 4;
         degrees table;
         const problem task = random_problem(random, n, table);
         const tempo::paper_scorer<interval_algebra> scorer(table);
@@ -226,13 +229,14 @@ TEST_CASE("the fast search and the paper's algorithm find the same assignments i
         }
         with_solutions += expected.empty() ? 0 : 1;
     }
-    CHECK(with_solutions > 20);
+    CHECK(with_solutions > trials / 3);
 }
 
 TEST_CASE("best k is the first k of the sorted enumeration, and ranked enumeration is the whole of it") {
     std::mt19937_64 random(67);
-    for (int trial = 0; trial < 40; ++trial) {
-        const std::size_t n = 3 + static_cast<std::size_t>(trial % 3);
+    const std::size_t trials = tempo::testing::repetitions(40, 6);
+    for (std::size_t trial = 0; trial < trials; ++trial) {
+        const std::size_t n = 3 + trial % 3;
         degrees table;
         const problem task = random_problem(random, n, table);
         const tempo::degree_sum_scorer<interval_algebra> scorer(table);
@@ -469,9 +473,11 @@ TEST_CASE("search: best k is the head of the full ranking on bimanual-like probl
     tempo::search_options enumerate;
     enumerate.propagation = tempo::propagation_level::backward_checking;
     std::size_t compared = 0;
-    for (int trial = 0; trial < 24; ++trial) {
+    // Sizes 6 and 7, coarse and fine degrees: four kinds of problem in turn.
+    const std::size_t trials = tempo::testing::repetitions(24, 8);
+    for (std::size_t trial = 0; trial < trials; ++trial) {
         CAPTURE(trial);
-        const std::size_t n = 6 + static_cast<std::size_t>(trial % 2);
+        const std::size_t n = 6 + trial % 2;
         degrees table;
         const problem task = bimanual_like_problem(random, n, 0.5, trial % 4 < 2, table);
         const tempo::paper_scorer<interval_algebra> scorer(table);
@@ -491,7 +497,7 @@ TEST_CASE("search: best k is the head of the full ranking on bimanual-like probl
         }
         compared += all.size() > 25 ? 1 : 0;
     }
-    CHECK(compared > 12);
+    CHECK(compared > trials / 2);
 }
 
 TEST_CASE("search: the triangle bound prunes most of a bimanual-like search") {
