@@ -409,12 +409,19 @@ private:
     /// its own to choose; it is set so that the constraint starts violated or satisfied as an
     /// inequality would be, which lets one step rule serve both kinds.
     Scalar load(const problem_type& problem, Eigen::Index id) {
+        // Without variables a row has no entries, and Eigen would find it by offsetting the
+        // matrix's null data pointer: undefined behaviour (clang's UBSan reports it).
+        const bool has_variables = normal_.size() > 0;
         if (!is_equality(id)) {
             const Eigen::Index row = id - equalities_;
-            normal_.noalias() = -problem.inequality_matrix.row(row).transpose();
+            if (has_variables) {
+                normal_.noalias() = -problem.inequality_matrix.row(row).transpose();
+            }
             return -problem.inequality_rhs(row);
         }
-        normal_.noalias() = -problem.equality_matrix.row(id).transpose();
+        if (has_variables) {
+            normal_.noalias() = -problem.equality_matrix.row(id).transpose();
+        }
         Scalar rhs = -problem.equality_rhs(id);
         Scalar& sign = equality_sign_[static_cast<std::size_t>(id)];
         sign = Scalar(1);
