@@ -70,9 +70,9 @@ constexpr double fine_step = 0.003;
 
 grid_best grid_search(const mixture3& mixture, const tempo::region& area, double coarse) {
     // A basis of the null space of the equalities (at most two rows in T³), by cross products;
-    // its first `dims` columns are used. Fixed-size vectors throughout: the sweeps visit
-    // millions of points, and a heap allocation per point made this oracle the slowest test
-    // under AddressSanitizer.
+    // its first `dims` columns are used. No allocation inside the sweeps: they visit millions of
+    // points, and a heap allocation per point made this oracle the slowest test under
+    // AddressSanitizer.
     Eigen::Matrix3d basis = Eigen::Matrix3d::Identity();
     Eigen::Index dims = 3;
     if (area.equality_matrix.rows() == 1) {
@@ -89,8 +89,14 @@ grid_best grid_search(const mixture3& mixture, const tempo::region& area, double
                            .normalized();
         dims = 1;
     }
+    // Row by row: the product as a whole would allocate its result at every grid point.
     const auto feasible = [&](const timing3& x) {
-        return ((area.inequality_matrix * x - area.inequality_rhs).array() <= 1e-12).all();
+        for (Eigen::Index row = 0; row < area.inequality_matrix.rows(); ++row) {
+            if (area.inequality_matrix.row(row).dot(x) - area.inequality_rhs[row] > 1e-12) {
+                return false;
+            }
+        }
+        return true;
     };
     grid_best best;
     // `centre` holds coordinates in the basis; those past `dims` stay 0.
