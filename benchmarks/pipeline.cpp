@@ -46,10 +46,10 @@ std::optional<tempo::task_demonstrations> load_kit_task(benchmark::State& state)
 
 /// The pipeline's result, or nothing after skipping the benchmark: a plan without subtasks is
 /// a failure too, since it would time nothing.
-std::optional<tempo::pipeline_result> plan_or_skip(benchmark::State& state,
+std::optional<tempo::pipeline_result<>> plan_or_skip(benchmark::State& state,
                                                    const tempo::task_demonstrations& demonstrations) {
     try {
-        tempo::pipeline_result result = tempo::run_pipeline(demonstrations, tempo::pipeline_options{});
+        tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, tempo::pipeline_options{});
         if (result.subtasks.empty()) {
             state.SkipWithError(("run_pipeline planned no subtask for " + demonstrations.name).c_str());
             return std::nullopt;
@@ -62,7 +62,7 @@ std::optional<tempo::pipeline_result> plan_or_skip(benchmark::State& state,
 }
 
 /// size_counter names what the task size is counted in: demonstrations or pairs.
-void report(benchmark::State& state, const tempo::pipeline_result& result, const std::string& size_counter,
+void report(benchmark::State& state, const tempo::pipeline_result<>& result, const std::string& size_counter,
             std::size_t value) {
     state.counters[size_counter] = static_cast<double>(value);
     state.counters["actions"] = static_cast<double>(result.model.actions());
@@ -79,7 +79,7 @@ void pipeline_kit(benchmark::State& state) {
     if (!demonstrations) {
         return;
     }
-    std::optional<tempo::pipeline_result> result;
+    std::optional<tempo::pipeline_result<>> result;
     for (auto _ : state) {
         result = plan_or_skip(state, *demonstrations);
         if (!result) {
@@ -95,7 +95,7 @@ BENCHMARK(pipeline_kit)->Arg(5)->Arg(6)->Iterations(5)->Unit(benchmark::kMillise
 
 void pipeline_kit_from_file(benchmark::State& state) {
     std::optional<tempo::task_demonstrations> demonstrations;
-    std::optional<tempo::pipeline_result> result;
+    std::optional<tempo::pipeline_result<>> result;
     for (auto _ : state) {
         demonstrations = load_kit_task(state);
         result = demonstrations ? plan_or_skip(state, *demonstrations) : std::nullopt;
@@ -115,7 +115,7 @@ void pipeline_synthetic(benchmark::State& state) {
     options.actions = static_cast<std::size_t>(state.range(0));
     const tempo::task_demonstrations demonstrations =
         tempo::generate_demonstrations(tempo::random_bimanual_task(options, 17), 60, 23);
-    std::optional<tempo::pipeline_result> result;
+    std::optional<tempo::pipeline_result<>> result;
     for (auto _ : state) {
         result = plan_or_skip(state, demonstrations);
         if (!result) {
@@ -131,7 +131,7 @@ BENCHMARK(pipeline_synthetic)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMilli
 
 void learning_curve_kit(benchmark::State& state) {
     const std::optional<tempo::task_demonstrations> demonstrations = load_kit_task(state);
-    const std::optional<tempo::pipeline_result> result =
+    const std::optional<tempo::pipeline_result<>> result =
         demonstrations ? plan_or_skip(state, *demonstrations) : std::nullopt;
     if (!result) {
         return;

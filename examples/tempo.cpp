@@ -110,7 +110,7 @@ std::string relation_list(const tempo::task_model<>& model, std::size_t position
     return text.str();
 }
 
-void print_plan(const tempo::pipeline_result& result) {
+void print_plan(const tempo::pipeline_result<>& result) {
     const tempo::task_model<>& model = result.model;
     std::cout << "Task \"" << model.name << "\": " << model.actions() << " actions in "
               << model.subtasks.subtasks.size() << " subtask(s)\n";
@@ -136,7 +136,7 @@ void print_plan(const tempo::pipeline_result& result) {
 }
 
 /// Each demonstration's timeline shifted onto the plan, for drawing beneath it.
-std::vector<tempo::timeline> aligned_demonstrations(const tempo::pipeline_result& result) {
+std::vector<tempo::timeline> aligned_demonstrations(const tempo::pipeline_result<>& result) {
     const tempo::timeline planned = tempo::timeline_of(result.result);
     std::vector<tempo::timeline> aligned;
     for (tempo::timeline times : tempo::timelines_of(result.model.statistics.actions.occurrences())) {
@@ -159,7 +159,7 @@ int plan_command(const input_options& input, const std::string& json, const std:
     tempo::pipeline_options options = pipeline_options_of(input);
     options.choice = choice;
     const tempo::task_demonstrations demonstrations = load(input);
-    const tempo::pipeline_result result = tempo::run_pipeline(demonstrations, options);
+    const tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, options);
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }
@@ -219,7 +219,7 @@ int evaluate_command(const input_options& input, std::size_t repetitions, const 
                      const std::string& svg, bool by_subject) {
     const tempo::pipeline_options options = pipeline_options_of(input);
     const tempo::task_demonstrations demonstrations = load(input);
-    const tempo::pipeline_result result = tempo::run_pipeline(demonstrations, options);
+    const tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, options);
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }

@@ -37,7 +37,8 @@ const tempo::task_demonstrations& cereal_demonstrations() {
 
 /// Every pair of the plan holds its assigned relation, every action its minimum length, and
 /// no hand overlaps itself.
-void check_plan_realises(const tempo::pipeline_result& result, const tempo::pipeline_options& options) {
+template <class Identity>
+void check_plan_realises(const tempo::pipeline_result<Identity>& result, const tempo::pipeline_options& options) {
     const tempo::plan& planned = result.result;
     REQUIRE(planned.actions.size() == result.model.actions());
     REQUIRE(result.subtasks.size() == result.model.subtasks.subtasks.size());
@@ -64,7 +65,7 @@ void check_plan_realises(const tempo::pipeline_result& result, const tempo::pipe
 
 TEST_CASE("pipeline: the plan of the built-in task realises its assignment and keeps the hands apart") {
     const tempo::pipeline_options options;
-    const tempo::pipeline_result result = tempo::run_pipeline(cereal_demonstrations(), options);
+    const tempo::pipeline_result<> result = tempo::run_pipeline(cereal_demonstrations(), options);
     check_plan_realises(result, options);
     CHECK(result.subtasks.size() >= 2);
     const tempo::plan& planned = result.result;
@@ -86,11 +87,24 @@ TEST_CASE("pipeline: the plan of the built-in task realises its assignment and k
     CHECK(again.intervals() == planned.intervals());
 }
 
+TEST_CASE("pipeline: any action identity policy is planned end to end") {
+    const tempo::pipeline_options options;
+    const tempo::pipeline_result<tempo::either_hand_identity> result =
+        tempo::run_pipeline(cereal_demonstrations(), options, tempo::either_hand_identity{});
+    check_plan_realises(result, options);
+    const tempo::task_model<tempo::either_hand_identity> model =
+        tempo::learn_task_model(cereal_demonstrations(), options.model, tempo::either_hand_identity{});
+    CHECK(result.model.actions() == model.actions());
+    for (std::size_t a = 0; a < model.actions(); ++a) {
+        CHECK(result.result.actions[a].label == model.statistics.actions[a].label());
+    }
+}
+
 TEST_CASE("pipeline: every ranked assignment of a subtask can be planned, and the choice is honoured") {
     tempo::pipeline_options options;
     options.assignments = 3;
     options.choice = {1};
-    const tempo::pipeline_result result = tempo::run_pipeline(cereal_demonstrations(), options);
+    const tempo::pipeline_result<> result = tempo::run_pipeline(cereal_demonstrations(), options);
     REQUIRE(result.ranked.front().assignments.size() >= 2);
     CHECK(result.subtasks.front().relations == result.ranked.front().assignments[1].network);
     CHECK(result.result.scores.front() == result.ranked.front().assignments[1].score);
@@ -114,7 +128,7 @@ TEST_CASE("pipeline: bad options are named") {
 
 TEST_CASE("pipeline: plan_subtask names timings that do not fit the model") {
     const tempo::pipeline_options options;
-    const tempo::pipeline_result result = tempo::run_pipeline(cereal_demonstrations(), options);
+    const tempo::pipeline_result<> result = tempo::run_pipeline(cereal_demonstrations(), options);
     const auto& relations = result.subtasks.front().relations;
     tempo::planning_timings timings;
     timings.demonstrations = {0, 40};
@@ -185,7 +199,7 @@ TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close 
         CAPTURE(tempo::to_string(objective));
         tempo::pipeline_options options;
         options.objective = objective;
-        const tempo::pipeline_result result = tempo::run_pipeline(demonstrations, options);
+        const tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, options);
         check_plan_realises(result, options);
         const tempo::task_model<> expected = tempo::learn_task_model(mean);
         REQUIRE(expected.actions() == result.model.actions());
@@ -220,7 +234,7 @@ TEST_CASE("pipeline: consensus rounds never increase the mean distance, which en
     for (const std::size_t count : rounds) {
         tempo::pipeline_options options;
         options.consensus_rounds = count;
-        const tempo::pipeline_result result = tempo::run_pipeline(cereal_demonstrations(), options);
+        const tempo::pipeline_result<> result = tempo::run_pipeline(cereal_demonstrations(), options);
         by_subtask.resize(result.subtasks.size());
         demonstration_means.resize(result.subtasks.size());
         for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
@@ -244,7 +258,12 @@ TEST_CASE("pipeline: consensus rounds never increase the mean distance, which en
     }
 }
 
-TEST_CASE("pipeline: on KIT tasks 5 and 6 plans realise their assignments and beat the most characteristic demonstration") {
+namespace {
+
+/// On KIT task `task` (from segments.csv or the reconstructed ground truth): the plan realises
+/// its assignment, and per subtask the learning curve's plans are closer than the most
+/// characteristic demonstration at 90 % of the points from k = 3 on, and on average.
+void check_kit_task_plans(int task, bool from_segments) {
     const std::filesystem::path segments =
         std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta" / "segments.csv";
     if (!std::filesystem::is_regular_file(segments)) {
@@ -259,32 +278,42 @@ TEST_CASE("pipeline: on KIT tasks 5 and 6 plans realise their assignments and be
     // long before a minute, so the limit changes no result.
     tempo::pipeline_options options;
     options.search.time_limit = std::chrono::duration<double>(60.0);
-    const std::filesystem::path ground_truth = segments.parent_path() / "reconstructed_ground_truth";
-    for (const int task : {5, 6}) {
-        for (const bool from_segments : {true, false}) {
-            CAPTURE(task);
-            CAPTURE(from_segments);
-            const tempo::task_demonstrations demonstrations =
-                from_segments ? tempo::load_bimacs_segments(segments, task)
-                              : tempo::load_bimacs_ground_truth(ground_truth, task);
-            const tempo::pipeline_result result = tempo::run_pipeline(demonstrations, options);
-            check_plan_realises(result, options);
-            for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
-                CAPTURE(s);
-                tempo::learning_curve_options curve;
-                curve.repetitions = repetitions;
-                curve.seed = 1;
-                const tempo::learning_curve_result learned =
-                    tempo::subtask_learning_curve(result, s, curve, options);
-                MESSAGE("task " << task << (from_segments ? " (segments.csv)" : " (ground truth)")
-                                << ", subtask " << s << ": plan closer for " << learned.summary.plan_better_from_3
-                                << " of " << learned.summary.points_from_3 << " k >= 3, mean ratio "
-                                << learned.summary.mean_ratio);
-                CHECK(learned.summary.plan_better_share_from_3 >= 0.9);
-                CHECK(learned.summary.mean_ratio < 1.0);
-            }
-        }
+    const tempo::task_demonstrations demonstrations =
+        from_segments ? tempo::load_bimacs_segments(segments, task)
+                      : tempo::load_bimacs_ground_truth(segments.parent_path() / "reconstructed_ground_truth", task);
+    const tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, options);
+    check_plan_realises(result, options);
+    for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
+        CAPTURE(s);
+        tempo::learning_curve_options curve;
+        curve.repetitions = repetitions;
+        curve.seed = 1;
+        const tempo::learning_curve_result learned = tempo::subtask_learning_curve(result, s, curve, options);
+        MESSAGE("task " << task << (from_segments ? " (segments.csv)" : " (ground truth)") << ", subtask " << s
+                        << ": plan closer for " << learned.summary.plan_better_from_3 << " of "
+                        << learned.summary.points_from_3 << " k >= 3, mean ratio " << learned.summary.mean_ratio);
+        CHECK(learned.summary.plan_better_share_from_3 >= 0.9);
+        CHECK(learned.summary.mean_ratio < 1.0);
     }
+}
+
+} // namespace
+
+// One test case per task and source, so that a parallel test run spreads them over its cores.
+TEST_CASE("pipeline: on KIT task 5 (segments.csv) plans realise their assignments and beat the most characteristic demonstration") {
+    check_kit_task_plans(5, true);
+}
+
+TEST_CASE("pipeline: on KIT task 5 (ground truth) plans realise their assignments and beat the most characteristic demonstration") {
+    check_kit_task_plans(5, false);
+}
+
+TEST_CASE("pipeline: on KIT task 6 (segments.csv) plans realise their assignments and beat the most characteristic demonstration") {
+    check_kit_task_plans(6, true);
+}
+
+TEST_CASE("pipeline: on KIT task 6 (ground truth) plans realise their assignments and beat the most characteristic demonstration") {
+    check_kit_task_plans(6, false);
 }
 
 TEST_SUITE_END();

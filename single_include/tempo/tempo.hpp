@@ -8122,6 +8122,7 @@ find_ordered_subtasks(const assignment_problem<interval_algebra>& problem,
 // gets a regularised single Gaussian, never an error.
 
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -8248,14 +8249,37 @@ inline constexpr std::uint64_t duration_seed_stream = 3;
 
 } // namespace detail
 
+/// How a timing model (3-D, samples τ³ per column) or a duration model (1-D, lengths) is
+/// estimated from its samples under the EM settings of the call. A policy, so that a caller
+/// can fix K or plug in another estimator without touching the learning code.
+template <class Estimator>
+concept mixture_estimator = requires(const Estimator& estimate, const Eigen::Matrix3Xd& timings,
+                                     const Eigen::RowVectorXd& lengths,
+                                     const model_selection_options& options) {
+    { estimate(timings, options) } -> std::same_as<gaussian_mixture<3>>;
+    { estimate(lengths, options) } -> std::same_as<gaussian_mixture<1>>;
+};
+
+/// The paper's estimator: of the EM fits with 1..max_components components, the one with
+/// the lowest BIC (select_gaussian_mixture).
+struct bic_mixture_estimator {
+    template <int D>
+    [[nodiscard]] gaussian_mixture<D> operator()(const Eigen::Matrix<double, D, Eigen::Dynamic>& samples,
+                                                 const model_selection_options& options) const {
+        return select_gaussian_mixture<D, double>(samples, options).best.mixture;
+    }
+};
+
 /// Fits the timing model of every observed pair and the duration model of every kept action
 /// (over its lengths in the demonstrations containing it; every kept action appears in at
-/// least one). Raises input_error naming the option for max_components = 0, restarts = 0, a
-/// regularisation that is not finite and positive or a negative convergence, and when
-/// `occurrences` and `statistics` disagree on the number of actions.
-[[nodiscard]] inline timing_models fit_timing_models(const occurrence_table& occurrences,
-                                                     const pair_statistics& statistics,
-                                                     const timing_model_options& options = {}) {
+/// least one) with `estimate`. Raises input_error naming the option for max_components = 0,
+/// restarts = 0, a regularisation that is not finite and positive or a negative convergence,
+/// and when `occurrences` and `statistics` disagree on the number of actions.
+template <mixture_estimator Estimator = bic_mixture_estimator>
+[[nodiscard]] timing_models fit_timing_models(const occurrence_table& occurrences,
+                                              const pair_statistics& statistics,
+                                              const timing_model_options& options = {},
+                                              const Estimator& estimate = {}) {
     detail::check_timing_options(options, "fit_timing_models: timing_model_options.");
     if (occurrences.actions() != statistics.actions()) {
         throw input_error("fit_timing_models: the occurrence table has " +
@@ -8274,9 +8298,7 @@ inline constexpr std::uint64_t duration_seed_stream = 3;
     for (const observed_pair& samples : statistics.observed()) {
         selection.em.seed = detail::derived_seed(options.seed, detail::timing_seed_stream,
                                                  statistics.pairs()(samples.first, samples.second));
-        model_selection_result<3> fitted = select_gaussian_mixture<3, double>(samples.timings,
-                                                                              selection);
-        pairs.push_back({samples.first, samples.second, std::move(fitted.best.mixture)});
+        pairs.push_back({samples.first, samples.second, estimate(samples.timings, selection)});
     }
 
     std::vector<gaussian_mixture<1>> durations;
@@ -8296,8 +8318,7 @@ inline constexpr std::uint64_t duration_seed_stream = 3;
         selection.em.seed = detail::derived_seed(options.seed, detail::duration_seed_stream,
                                                  action);
         const Eigen::RowVectorXd observed = lengths.head(count);
-        model_selection_result<1> fitted = select_gaussian_mixture<1, double>(observed, selection);
-        durations.push_back(std::move(fitted.best.mixture));
+        durations.push_back(estimate(observed, selection));
     }
     return timing_models(occurrences.actions(), std::move(pairs), std::move(durations));
 }
@@ -12968,6 +12989,7 @@ namespace synth_detail {
     return spans;
 }
 
+template <qp_solver Solver>
 class demonstration_builder {
 public:
     demonstration_builder(const synthetic_task& model, const generation_options& options)
@@ -13085,7 +13107,7 @@ private:
     double margin_ = 0.0;
     double gap_weight_ = 0.0;
     std::vector<Eigen::MatrixXd> spans_;
-    dual_active_set_solver<double> solver_;
+    Solver solver_;
 };
 
 inline void check_generation(std::size_t count, const generation_options& options) {
@@ -13105,12 +13127,13 @@ inline void check_generation(std::size_t count, const generation_options& option
 
 /// `count` demonstrations of `model` and the mode each realises. Demonstration d depends only
 /// on (model, seed, d, options), so a longer run extends a shorter one. Raises input_error for
-/// count 0 or a frame rate that is not positive and finite.
-[[nodiscard]] inline labelled_demonstrations generate_labelled_demonstrations(
+/// count 0 or a frame rate that is not positive and finite. `Solver` solves the gap QPs.
+template <qp_solver Solver = dual_active_set_solver<double>>
+[[nodiscard]] labelled_demonstrations generate_labelled_demonstrations(
     const synthetic_task& model, std::size_t count, std::uint64_t seed,
     const generation_options& options = {}) {
     synth_detail::check_generation(count, options);
-    synth_detail::demonstration_builder builder(model, options);
+    synth_detail::demonstration_builder<Solver> builder(model, options);
     labelled_demonstrations generated;
     generated.demonstrations.name = model.name();
     for (std::size_t index = 0; index < count; ++index) {
@@ -13122,10 +13145,11 @@ inline void check_generation(std::size_t count, const generation_options& option
 }
 
 /// generate_labelled_demonstrations without the modes.
-[[nodiscard]] inline task_demonstrations generate_demonstrations(
+template <qp_solver Solver = dual_active_set_solver<double>>
+[[nodiscard]] task_demonstrations generate_demonstrations(
     const synthetic_task& model, std::size_t count, std::uint64_t seed,
     const generation_options& options = {}) {
-    return generate_labelled_demonstrations(model, count, seed, options).demonstrations;
+    return generate_labelled_demonstrations<Solver>(model, count, seed, options).demonstrations;
 }
 
 } // namespace tempo
@@ -14914,8 +14938,11 @@ struct subtask_plan {
     parametrization_result parametrization;
 };
 
+/// Everything run_pipeline produced, for a caller to inspect: the model learned with the
+/// identity policy `Identity`, each subtask's ranking and plan, and the plan itself.
+template <action_identity Identity = per_hand_identity>
 struct pipeline_result {
-    task_model<> model;
+    task_model<Identity> model;
     std::vector<ranked_subtask> ranked;
     std::vector<subtask_plan> subtasks;
     plan result;
@@ -15046,14 +15073,16 @@ template <int D>
     return gaussian_mixture<D>(std::move(weights), std::move(components));
 }
 
-inline std::string subtask_name(const task_model<>& model, std::size_t position) {
+template <action_identity Identity>
+std::string subtask_name(const task_model<Identity>& model, std::size_t position) {
     return "subtask " + std::to_string(position) + " " + model.subtasks.describe_subtask(position);
 }
 
 } // namespace detail
 
 /// The timing models of `model` as the planner reads them.
-[[nodiscard]] inline planning_timings timings_of(const task_model<>& model) {
+template <action_identity Identity>
+[[nodiscard]] planning_timings timings_of(const task_model<Identity>& model) {
     planning_timings timings;
     const pair_index& pairs = model.statistics.pairs.pairs();
     timings.pairs.resize(pairs.size());
@@ -15072,7 +15101,8 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
 /// model was learned from), for the pairs within subtask `subtask` (all subtasks when
 /// empty): what the learning-curve evaluation plans from. Same options and seeds as the
 /// model's own.
-[[nodiscard]] inline planning_timings fit_timings(const task_model<>& model,
+template <action_identity Identity>
+[[nodiscard]] planning_timings fit_timings(const task_model<Identity>& model,
                                                   std::span<const std::size_t> demonstrations,
                                                   std::optional<std::size_t> subtask = std::nullopt) {
     const occurrence_table& all = model.statistics.actions.occurrences();
@@ -15114,7 +15144,7 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
         if (count > 0) {
             selection.em.seed = detail::derived_seed(learning.seed, detail::duration_seed_stream, a);
             const Eigen::RowVectorXd observed = lengths.head(count);
-            timings.durations[a] = select_gaussian_mixture<1, double>(observed, selection).best.mixture;
+            timings.durations[a] = bic_mixture_estimator{}(observed, selection);
         }
         for (std::size_t second = first + 1; second < actions.size(); ++second) {
             const std::size_t b = actions[second];
@@ -15129,7 +15159,7 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
             if (count > 0) {
                 selection.em.seed = detail::derived_seed(learning.seed, detail::timing_seed_stream, pairs(a, b));
                 const Eigen::Matrix3Xd observed = samples.leftCols(count);
-                timings.pairs[pairs(a, b)] = select_gaussian_mixture<3, double>(observed, selection).best.mixture;
+                timings.pairs[pairs(a, b)] = bic_mixture_estimator{}(observed, selection);
             }
         }
     }
@@ -15138,8 +15168,9 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
 
 /// The search problem of subtask `position`, with domains restricted by options.min_degree
 /// (or not, when `widen`), and its degree table.
-[[nodiscard]] inline std::pair<assignment_problem<interval_algebra>, degree_table<interval_algebra>>
-subtask_search_problem(const task_model<>& model, std::size_t position, const pipeline_options& options,
+template <action_identity Identity>
+[[nodiscard]] std::pair<assignment_problem<interval_algebra>, degree_table<interval_algebra>>
+subtask_search_problem(const task_model<Identity>& model, std::size_t position, const pipeline_options& options,
                        bool widen) {
     const subtask& part = model.subtasks.subtasks.at(position);
     assignment_problem<interval_algebra> problem = part.problem;
@@ -15165,7 +15196,8 @@ subtask_search_problem(const task_model<>& model, std::size_t position, const pi
 }
 
 /// The best options.assignments assignments of subtask `position` under options.score.
-[[nodiscard]] inline ranked_subtask rank_subtask(const task_model<>& model, std::size_t position,
+template <action_identity Identity>
+[[nodiscard]] ranked_subtask rank_subtask(const task_model<Identity>& model, std::size_t position,
                                                  const pipeline_options& options = {}) {
     detail::check_pipeline_options(options);
     ranked_subtask ranked;
@@ -15202,7 +15234,8 @@ namespace detail {
 /// demonstrations of that mode (those agreeing best with the assignment), so that the targets
 /// of different pairs describe the same way of doing the task and do not pull the plan
 /// between modes.
-inline void add_pair_model_targets(const task_model<>& model, const subtask& part,
+template <action_identity Identity>
+void add_pair_model_targets(const task_model<Identity>& model, const subtask& part,
                                    const constraint_network<interval_algebra>& relations,
                                    const planning_timings& timings, const pipeline_options& options,
                                    parametrization_targets& targets) {
@@ -15263,7 +15296,8 @@ inline constexpr double consensus_distance_floor = 0.05;
 
 /// Plans subtask `position` with the assignment `relations` (local indices): the timing
 /// targets of options.objective, then the QP.
-[[nodiscard]] inline subtask_plan plan_subtask(const task_model<>& model, std::size_t position,
+template <action_identity Identity>
+[[nodiscard]] subtask_plan plan_subtask(const task_model<Identity>& model, std::size_t position,
                                                const constraint_network<interval_algebra>& relations,
                                                const planning_timings& timings,
                                                const pipeline_options& options = {}) {
@@ -15351,7 +15385,8 @@ inline constexpr double consensus_distance_floor = 0.05;
 }
 
 /// Lays the subtasks' plans out in their order, options.subtask_gap apart.
-[[nodiscard]] inline plan assemble_plan(const task_model<>& model, const std::vector<subtask_plan>& subtasks,
+template <action_identity Identity>
+[[nodiscard]] plan assemble_plan(const task_model<Identity>& model, const std::vector<subtask_plan>& subtasks,
                                         const std::vector<double>& scores, const pipeline_options& options = {}) {
     const subtask_decomposition& order = model.subtasks;
     plan result;
@@ -15384,12 +15419,14 @@ inline constexpr double consensus_distance_floor = 0.05;
     return result;
 }
 
-/// Demonstrations to plan, every step with `options`.
-[[nodiscard]] inline pipeline_result run_pipeline(const task_demonstrations& demonstrations,
-                                                  const pipeline_options& options = {}) {
+/// Demonstrations to plan, every step with `options`, the actions identified by `identity`.
+template <action_identity Identity = per_hand_identity>
+[[nodiscard]] pipeline_result<Identity> run_pipeline(const task_demonstrations& demonstrations,
+                                                     const pipeline_options& options = {},
+                                                     const Identity& identity = {}) {
     detail::check_pipeline_options(options);
-    pipeline_result result;
-    result.model = learn_task_model(demonstrations, options.model);
+    pipeline_result<Identity> result;
+    result.model = learn_task_model(demonstrations, options.model, identity);
     const subtask_decomposition& order = result.model.ordered_subtasks();
     const planning_timings timings = timings_of(result.model);
     std::vector<double> scores;
@@ -15417,7 +15454,8 @@ namespace tempo {
 
 /// Every demonstration's timeline over the model's actions, with only subtask `position`'s
 /// actions present.
-[[nodiscard]] inline std::vector<timeline> subtask_timelines(const task_model<>& model, std::size_t position) {
+template <action_identity Identity>
+[[nodiscard]] std::vector<timeline> subtask_timelines(const task_model<Identity>& model, std::size_t position) {
     std::vector<timeline> timelines = timelines_of(model.statistics.actions.occurrences());
     std::vector<bool> member(model.actions(), false);
     for (const std::size_t a : model.subtasks.subtasks.at(position).actions) {
@@ -15435,13 +15473,14 @@ namespace tempo {
 
 /// The planner of subtask `position` as the evaluation calls it: timings learned from the
 /// given demonstrations only, the pipeline's assignment, a timeline over all actions.
+template <action_identity Identity>
 struct subtask_planner {
-    const pipeline_result* planned;
+    const pipeline_result<Identity>* planned;
     std::size_t position;
     pipeline_options options;
 
     [[nodiscard]] timeline operator()(std::span<const std::size_t> training) const {
-        const task_model<>& model = planned->model;
+        const task_model<Identity>& model = planned->model;
         // The consensus objective reads the demonstrations only; fitting mixtures for it would
         // be most of the experiment's time.
         planning_timings timings;
@@ -15460,16 +15499,18 @@ struct subtask_planner {
     }
 };
 
-[[nodiscard]] inline learning_curve_result subtask_learning_curve(const pipeline_result& planned,
+template <action_identity Identity>
+[[nodiscard]] learning_curve_result subtask_learning_curve(const pipeline_result<Identity>& planned,
                                                                   std::size_t position,
                                                                   const learning_curve_options& curve = {},
                                                                   const pipeline_options& options = {}) {
-    return learning_curve(subtask_timelines(planned.model, position), subtask_planner{&planned, position, options},
+    return learning_curve(subtask_timelines(planned.model, position), subtask_planner<Identity>{&planned, position, options},
                           curve);
 }
 
 /// Leave-one-subject-out for demonstrations named "subject_S/..." (the KIT loaders' names).
-[[nodiscard]] inline group_out_result subtask_leave_one_subject_out(const pipeline_result& planned,
+template <action_identity Identity>
+[[nodiscard]] group_out_result subtask_leave_one_subject_out(const pipeline_result<Identity>& planned,
                                                                     std::size_t position,
                                                                     const std::vector<std::string>& demonstration_names,
                                                                     const pipeline_options& options = {}) {
@@ -15478,7 +15519,7 @@ struct subtask_planner {
         subjects.push_back(subject_of(name));
     }
     return leave_one_group_out(subtask_timelines(planned.model, position), subjects,
-                               subtask_planner{&planned, position, options});
+                               subtask_planner<Identity>{&planned, position, options});
 }
 
 } // namespace tempo

@@ -41,6 +41,7 @@
 #include "tempo/task/action_set.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/task/relation_assessment.hpp"
+#include "tempo/task/timing_models.hpp"
 #include "tempo/timing/interval.hpp"
 #include "tempo/timing/region.hpp"
 
@@ -758,6 +759,55 @@ static_assert(!tempo::t_norm<unary_t_norm>);
 static_assert(!tempo::t_norm<t_norm_returning_nothing>);
 
 // ============================================================================================
+// tempo/task/timing_models.hpp
+// ============================================================================================
+
+// --- mixture_estimator<Estimator> -----------------------------------------------------------
+// Promises a call on a const estimator with a timing sample matrix (3 × n) or a length sample
+// row (1 × n) and the EM settings, giving a mixture of that dimension. That it is
+// deterministic for a seed is a promise no concept can check; the unit tests check it for the
+// library's estimator.
+struct minimal_mixture_estimator {
+    tempo::gaussian_mixture<3> operator()(const Eigen::Matrix3Xd& timings,
+                                          const tempo::model_selection_options& options) const;
+    tempo::gaussian_mixture<1> operator()(const Eigen::RowVectorXd& lengths,
+                                          const tempo::model_selection_options& options) const;
+};
+static_assert(tempo::mixture_estimator<minimal_mixture_estimator>);
+
+static_assert(tempo::mixture_estimator<tempo::bic_mixture_estimator>);
+
+struct estimator_of_timings_only { // durations need a 1-D model too
+    tempo::gaussian_mixture<3> operator()(const Eigen::Matrix3Xd& timings,
+                                          const tempo::model_selection_options& options) const;
+};
+struct estimator_of_lengths_only {
+    tempo::gaussian_mixture<1> operator()(const Eigen::RowVectorXd& lengths,
+                                          const tempo::model_selection_options& options) const;
+};
+struct estimator_with_mutable_call { // called through a const reference
+    tempo::gaussian_mixture<3> operator()(const Eigen::Matrix3Xd& timings,
+                                          const tempo::model_selection_options& options);
+    tempo::gaussian_mixture<1> operator()(const Eigen::RowVectorXd& lengths,
+                                          const tempo::model_selection_options& options);
+};
+struct estimator_without_options { // the seed and the bounds on K come with the call
+    tempo::gaussian_mixture<3> operator()(const Eigen::Matrix3Xd& timings) const;
+    tempo::gaussian_mixture<1> operator()(const Eigen::RowVectorXd& lengths) const;
+};
+struct estimator_of_one_gaussian { // a timing model is a mixture, whatever its K
+    tempo::gaussian<3> operator()(const Eigen::Matrix3Xd& timings,
+                                  const tempo::model_selection_options& options) const;
+    tempo::gaussian<1> operator()(const Eigen::RowVectorXd& lengths,
+                                  const tempo::model_selection_options& options) const;
+};
+static_assert(!tempo::mixture_estimator<estimator_of_timings_only>);
+static_assert(!tempo::mixture_estimator<estimator_of_lengths_only>);
+static_assert(!tempo::mixture_estimator<estimator_with_mutable_call>);
+static_assert(!tempo::mixture_estimator<estimator_without_options>);
+static_assert(!tempo::mixture_estimator<estimator_of_one_gaussian>);
+
+// ============================================================================================
 // tempo/plan/evaluation.hpp
 // ============================================================================================
 
@@ -771,7 +821,7 @@ struct minimal_planner {
 static_assert(tempo::timeline_planner<minimal_planner>);
 
 // The library's own model, plan/experiments.hpp's subtask_planner, is not asserted here: that
-// header would triple this file's compile time, and subtask_learning_curve passes it where the
+// header adds half to this file's compile time, and subtask_learning_curve passes it where the
 // concept is required, so compiling unit-pipeline.cpp already proves it.
 
 // A plain function is a planner.

@@ -19,7 +19,8 @@ namespace tempo {
 
 /// Every demonstration's timeline over the model's actions, with only subtask `position`'s
 /// actions present.
-[[nodiscard]] inline std::vector<timeline> subtask_timelines(const task_model<>& model, std::size_t position) {
+template <action_identity Identity>
+[[nodiscard]] std::vector<timeline> subtask_timelines(const task_model<Identity>& model, std::size_t position) {
     std::vector<timeline> timelines = timelines_of(model.statistics.actions.occurrences());
     std::vector<bool> member(model.actions(), false);
     for (const std::size_t a : model.subtasks.subtasks.at(position).actions) {
@@ -37,13 +38,14 @@ namespace tempo {
 
 /// The planner of subtask `position` as the evaluation calls it: timings learned from the
 /// given demonstrations only, the pipeline's assignment, a timeline over all actions.
+template <action_identity Identity>
 struct subtask_planner {
-    const pipeline_result* planned;
+    const pipeline_result<Identity>* planned;
     std::size_t position;
     pipeline_options options;
 
     [[nodiscard]] timeline operator()(std::span<const std::size_t> training) const {
-        const task_model<>& model = planned->model;
+        const task_model<Identity>& model = planned->model;
         // The consensus objective reads the demonstrations only; fitting mixtures for it would
         // be most of the experiment's time.
         planning_timings timings;
@@ -62,16 +64,18 @@ struct subtask_planner {
     }
 };
 
-[[nodiscard]] inline learning_curve_result subtask_learning_curve(const pipeline_result& planned,
+template <action_identity Identity>
+[[nodiscard]] learning_curve_result subtask_learning_curve(const pipeline_result<Identity>& planned,
                                                                   std::size_t position,
                                                                   const learning_curve_options& curve = {},
                                                                   const pipeline_options& options = {}) {
-    return learning_curve(subtask_timelines(planned.model, position), subtask_planner{&planned, position, options},
+    return learning_curve(subtask_timelines(planned.model, position), subtask_planner<Identity>{&planned, position, options},
                           curve);
 }
 
 /// Leave-one-subject-out for demonstrations named "subject_S/..." (the KIT loaders' names).
-[[nodiscard]] inline group_out_result subtask_leave_one_subject_out(const pipeline_result& planned,
+template <action_identity Identity>
+[[nodiscard]] group_out_result subtask_leave_one_subject_out(const pipeline_result<Identity>& planned,
                                                                     std::size_t position,
                                                                     const std::vector<std::string>& demonstration_names,
                                                                     const pipeline_options& options = {}) {
@@ -80,7 +84,7 @@ struct subtask_planner {
         subjects.push_back(subject_of(name));
     }
     return leave_one_group_out(subtask_timelines(planned.model, position), subjects,
-                               subtask_planner{&planned, position, options});
+                               subtask_planner<Identity>{&planned, position, options});
 }
 
 } // namespace tempo

@@ -135,8 +135,11 @@ struct subtask_plan {
     parametrization_result parametrization;
 };
 
+/// Everything run_pipeline produced, for a caller to inspect: the model learned with the
+/// identity policy `Identity`, each subtask's ranking and plan, and the plan itself.
+template <action_identity Identity = per_hand_identity>
 struct pipeline_result {
-    task_model<> model;
+    task_model<Identity> model;
     std::vector<ranked_subtask> ranked;
     std::vector<subtask_plan> subtasks;
     plan result;
@@ -267,14 +270,16 @@ template <int D>
     return gaussian_mixture<D>(std::move(weights), std::move(components));
 }
 
-inline std::string subtask_name(const task_model<>& model, std::size_t position) {
+template <action_identity Identity>
+std::string subtask_name(const task_model<Identity>& model, std::size_t position) {
     return "subtask " + std::to_string(position) + " " + model.subtasks.describe_subtask(position);
 }
 
 } // namespace detail
 
 /// The timing models of `model` as the planner reads them.
-[[nodiscard]] inline planning_timings timings_of(const task_model<>& model) {
+template <action_identity Identity>
+[[nodiscard]] planning_timings timings_of(const task_model<Identity>& model) {
     planning_timings timings;
     const pair_index& pairs = model.statistics.pairs.pairs();
     timings.pairs.resize(pairs.size());
@@ -293,7 +298,8 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
 /// model was learned from), for the pairs within subtask `subtask` (all subtasks when
 /// empty): what the learning-curve evaluation plans from. Same options and seeds as the
 /// model's own.
-[[nodiscard]] inline planning_timings fit_timings(const task_model<>& model,
+template <action_identity Identity>
+[[nodiscard]] planning_timings fit_timings(const task_model<Identity>& model,
                                                   std::span<const std::size_t> demonstrations,
                                                   std::optional<std::size_t> subtask = std::nullopt) {
     const occurrence_table& all = model.statistics.actions.occurrences();
@@ -335,7 +341,7 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
         if (count > 0) {
             selection.em.seed = detail::derived_seed(learning.seed, detail::duration_seed_stream, a);
             const Eigen::RowVectorXd observed = lengths.head(count);
-            timings.durations[a] = select_gaussian_mixture<1, double>(observed, selection).best.mixture;
+            timings.durations[a] = bic_mixture_estimator{}(observed, selection);
         }
         for (std::size_t second = first + 1; second < actions.size(); ++second) {
             const std::size_t b = actions[second];
@@ -350,7 +356,7 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
             if (count > 0) {
                 selection.em.seed = detail::derived_seed(learning.seed, detail::timing_seed_stream, pairs(a, b));
                 const Eigen::Matrix3Xd observed = samples.leftCols(count);
-                timings.pairs[pairs(a, b)] = select_gaussian_mixture<3, double>(observed, selection).best.mixture;
+                timings.pairs[pairs(a, b)] = bic_mixture_estimator{}(observed, selection);
             }
         }
     }
@@ -359,8 +365,9 @@ inline std::string subtask_name(const task_model<>& model, std::size_t position)
 
 /// The search problem of subtask `position`, with domains restricted by options.min_degree
 /// (or not, when `widen`), and its degree table.
-[[nodiscard]] inline std::pair<assignment_problem<interval_algebra>, degree_table<interval_algebra>>
-subtask_search_problem(const task_model<>& model, std::size_t position, const pipeline_options& options,
+template <action_identity Identity>
+[[nodiscard]] std::pair<assignment_problem<interval_algebra>, degree_table<interval_algebra>>
+subtask_search_problem(const task_model<Identity>& model, std::size_t position, const pipeline_options& options,
                        bool widen) {
     const subtask& part = model.subtasks.subtasks.at(position);
     assignment_problem<interval_algebra> problem = part.problem;
@@ -386,7 +393,8 @@ subtask_search_problem(const task_model<>& model, std::size_t position, const pi
 }
 
 /// The best options.assignments assignments of subtask `position` under options.score.
-[[nodiscard]] inline ranked_subtask rank_subtask(const task_model<>& model, std::size_t position,
+template <action_identity Identity>
+[[nodiscard]] ranked_subtask rank_subtask(const task_model<Identity>& model, std::size_t position,
                                                  const pipeline_options& options = {}) {
     detail::check_pipeline_options(options);
     ranked_subtask ranked;
@@ -423,7 +431,8 @@ namespace detail {
 /// demonstrations of that mode (those agreeing best with the assignment), so that the targets
 /// of different pairs describe the same way of doing the task and do not pull the plan
 /// between modes.
-inline void add_pair_model_targets(const task_model<>& model, const subtask& part,
+template <action_identity Identity>
+void add_pair_model_targets(const task_model<Identity>& model, const subtask& part,
                                    const constraint_network<interval_algebra>& relations,
                                    const planning_timings& timings, const pipeline_options& options,
                                    parametrization_targets& targets) {
@@ -484,7 +493,8 @@ inline constexpr double consensus_distance_floor = 0.05;
 
 /// Plans subtask `position` with the assignment `relations` (local indices): the timing
 /// targets of options.objective, then the QP.
-[[nodiscard]] inline subtask_plan plan_subtask(const task_model<>& model, std::size_t position,
+template <action_identity Identity>
+[[nodiscard]] subtask_plan plan_subtask(const task_model<Identity>& model, std::size_t position,
                                                const constraint_network<interval_algebra>& relations,
                                                const planning_timings& timings,
                                                const pipeline_options& options = {}) {
@@ -572,7 +582,8 @@ inline constexpr double consensus_distance_floor = 0.05;
 }
 
 /// Lays the subtasks' plans out in their order, options.subtask_gap apart.
-[[nodiscard]] inline plan assemble_plan(const task_model<>& model, const std::vector<subtask_plan>& subtasks,
+template <action_identity Identity>
+[[nodiscard]] plan assemble_plan(const task_model<Identity>& model, const std::vector<subtask_plan>& subtasks,
                                         const std::vector<double>& scores, const pipeline_options& options = {}) {
     const subtask_decomposition& order = model.subtasks;
     plan result;
@@ -605,12 +616,14 @@ inline constexpr double consensus_distance_floor = 0.05;
     return result;
 }
 
-/// Demonstrations to plan, every step with `options`.
-[[nodiscard]] inline pipeline_result run_pipeline(const task_demonstrations& demonstrations,
-                                                  const pipeline_options& options = {}) {
+/// Demonstrations to plan, every step with `options`, the actions identified by `identity`.
+template <action_identity Identity = per_hand_identity>
+[[nodiscard]] pipeline_result<Identity> run_pipeline(const task_demonstrations& demonstrations,
+                                                     const pipeline_options& options = {},
+                                                     const Identity& identity = {}) {
     detail::check_pipeline_options(options);
-    pipeline_result result;
-    result.model = learn_task_model(demonstrations, options.model);
+    pipeline_result<Identity> result;
+    result.model = learn_task_model(demonstrations, options.model, identity);
     const subtask_decomposition& order = result.model.ordered_subtasks();
     const planning_timings timings = timings_of(result.model);
     std::vector<double> scores;

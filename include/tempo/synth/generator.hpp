@@ -43,6 +43,7 @@
 #include "tempo/core/format.hpp"
 #include "tempo/qp/dual_active_set.hpp"
 #include "tempo/qp/problem.hpp"
+#include "tempo/qp/qp_concepts.hpp"
 #include "tempo/synth/task_model.hpp"
 #include "tempo/task/demonstration.hpp"
 
@@ -128,6 +129,7 @@ namespace synth_detail {
     return spans;
 }
 
+template <qp_solver Solver>
 class demonstration_builder {
 public:
     demonstration_builder(const synthetic_task& model, const generation_options& options)
@@ -245,7 +247,7 @@ private:
     double margin_ = 0.0;
     double gap_weight_ = 0.0;
     std::vector<Eigen::MatrixXd> spans_;
-    dual_active_set_solver<double> solver_;
+    Solver solver_;
 };
 
 inline void check_generation(std::size_t count, const generation_options& options) {
@@ -265,12 +267,13 @@ inline void check_generation(std::size_t count, const generation_options& option
 
 /// `count` demonstrations of `model` and the mode each realises. Demonstration d depends only
 /// on (model, seed, d, options), so a longer run extends a shorter one. Raises input_error for
-/// count 0 or a frame rate that is not positive and finite.
-[[nodiscard]] inline labelled_demonstrations generate_labelled_demonstrations(
+/// count 0 or a frame rate that is not positive and finite. `Solver` solves the gap QPs.
+template <qp_solver Solver = dual_active_set_solver<double>>
+[[nodiscard]] labelled_demonstrations generate_labelled_demonstrations(
     const synthetic_task& model, std::size_t count, std::uint64_t seed,
     const generation_options& options = {}) {
     synth_detail::check_generation(count, options);
-    synth_detail::demonstration_builder builder(model, options);
+    synth_detail::demonstration_builder<Solver> builder(model, options);
     labelled_demonstrations generated;
     generated.demonstrations.name = model.name();
     for (std::size_t index = 0; index < count; ++index) {
@@ -282,10 +285,11 @@ inline void check_generation(std::size_t count, const generation_options& option
 }
 
 /// generate_labelled_demonstrations without the modes.
-[[nodiscard]] inline task_demonstrations generate_demonstrations(
+template <qp_solver Solver = dual_active_set_solver<double>>
+[[nodiscard]] task_demonstrations generate_demonstrations(
     const synthetic_task& model, std::size_t count, std::uint64_t seed,
     const generation_options& options = {}) {
-    return generate_labelled_demonstrations(model, count, seed, options).demonstrations;
+    return generate_labelled_demonstrations<Solver>(model, count, seed, options).demonstrations;
 }
 
 } // namespace tempo

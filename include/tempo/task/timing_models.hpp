@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -145,14 +146,37 @@ inline constexpr std::uint64_t duration_seed_stream = 3;
 
 } // namespace detail
 
+/// How a timing model (3-D, samples τ³ per column) or a duration model (1-D, lengths) is
+/// estimated from its samples under the EM settings of the call. A policy, so that a caller
+/// can fix K or plug in another estimator without touching the learning code.
+template <class Estimator>
+concept mixture_estimator = requires(const Estimator& estimate, const Eigen::Matrix3Xd& timings,
+                                     const Eigen::RowVectorXd& lengths,
+                                     const model_selection_options& options) {
+    { estimate(timings, options) } -> std::same_as<gaussian_mixture<3>>;
+    { estimate(lengths, options) } -> std::same_as<gaussian_mixture<1>>;
+};
+
+/// The paper's estimator: of the EM fits with 1..max_components components, the one with
+/// the lowest BIC (select_gaussian_mixture).
+struct bic_mixture_estimator {
+    template <int D>
+    [[nodiscard]] gaussian_mixture<D> operator()(const Eigen::Matrix<double, D, Eigen::Dynamic>& samples,
+                                                 const model_selection_options& options) const {
+        return select_gaussian_mixture<D, double>(samples, options).best.mixture;
+    }
+};
+
 /// Fits the timing model of every observed pair and the duration model of every kept action
 /// (over its lengths in the demonstrations containing it; every kept action appears in at
-/// least one). Raises input_error naming the option for max_components = 0, restarts = 0, a
-/// regularisation that is not finite and positive or a negative convergence, and when
-/// `occurrences` and `statistics` disagree on the number of actions.
-[[nodiscard]] inline timing_models fit_timing_models(const occurrence_table& occurrences,
-                                                     const pair_statistics& statistics,
-                                                     const timing_model_options& options = {}) {
+/// least one) with `estimate`. Raises input_error naming the option for max_components = 0,
+/// restarts = 0, a regularisation that is not finite and positive or a negative convergence,
+/// and when `occurrences` and `statistics` disagree on the number of actions.
+template <mixture_estimator Estimator = bic_mixture_estimator>
+[[nodiscard]] timing_models fit_timing_models(const occurrence_table& occurrences,
+                                              const pair_statistics& statistics,
+                                              const timing_model_options& options = {},
+                                              const Estimator& estimate = {}) {
     detail::check_timing_options(options, "fit_timing_models: timing_model_options.");
     if (occurrences.actions() != statistics.actions()) {
         throw input_error("fit_timing_models: the occurrence table has " +
@@ -171,9 +195,7 @@ inline constexpr std::uint64_t duration_seed_stream = 3;
     for (const observed_pair& samples : statistics.observed()) {
         selection.em.seed = detail::derived_seed(options.seed, detail::timing_seed_stream,
                                                  statistics.pairs()(samples.first, samples.second));
-        model_selection_result<3> fitted = select_gaussian_mixture<3, double>(samples.timings,
-                                                                              selection);
-        pairs.push_back({samples.first, samples.second, std::move(fitted.best.mixture)});
+        pairs.push_back({samples.first, samples.second, estimate(samples.timings, selection)});
     }
 
     std::vector<gaussian_mixture<1>> durations;
@@ -193,8 +215,7 @@ inline constexpr std::uint64_t duration_seed_stream = 3;
         selection.em.seed = detail::derived_seed(options.seed, detail::duration_seed_stream,
                                                  action);
         const Eigen::RowVectorXd observed = lengths.head(count);
-        model_selection_result<1> fitted = select_gaussian_mixture<1, double>(observed, selection);
-        durations.push_back(std::move(fitted.best.mixture));
+        durations.push_back(estimate(observed, selection));
     }
     return timing_models(occurrences.actions(), std::move(pairs), std::move(durations));
 }
