@@ -880,7 +880,10 @@ TEST_CASE("learning: malformed model JSON names the source and the pointer") {
     names(degree_error(edited(degrees, "/variables", 1000000000)), "/pairs: 6 pairs listed");
 }
 
-TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 give degrees in [0, 1] deterministically") {
+namespace {
+
+/// Every KIT task from one source learns degrees in [0, 1], the same twice under a seed.
+void check_kit_learning(bool from_segments) {
     const std::filesystem::path root = std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta";
     const std::filesystem::path ground_truth = root / "reconstructed_ground_truth";
     const std::filesystem::path segments = root / "segments.csv";
@@ -888,33 +891,36 @@ TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 give degrees in [0, 1] deter
         MESSAGE("skipped: the KIT Bimanual Actions data is not under " << root.string());
         return;
     }
+    const std::string source = from_segments ? "segments.csv" : "ground truth";
     for (int task_number = 1; task_number <= 6; ++task_number) {
         CAPTURE(task_number);
-        // The official ground truth names no objects; segments.csv adds the curated ones.
-        const std::array<std::pair<std::string, tempo::task_demonstrations>, 2> sources = {{
-            {"ground truth", tempo::load_bimacs_ground_truth(ground_truth, task_number)},
-            {"segments.csv", tempo::load_bimacs_segments(segments, task_number)},
-        }};
-        for (const auto& named : sources) {
-            // Not a structured binding: clang 14 cannot capture one in CAPTURE's lambda.
-            const std::string& source = named.first;
-            const tempo::task_demonstrations& task = named.second;
-            CAPTURE(source);
-            tempo::learning_options options;
-            options.seed = 5;
-            const auto learned = tempo::learn(task, options);
-            CHECK(learned.actions.size() > 1);
-            check_degree_invariants(learned);
-            require_same_learning(learned, tempo::learn(task, options));
-            MESSAGE("KIT task " << task_number << " (" << source << "): "
-                                << task.demonstrations.size() << " demonstrations, "
-                                << learned.actions.size() << " kept actions ("
-                                << learned.actions.left_out().size() << " left out), "
-                                << learned.pairs.observed().size() << " observed pairs, "
-                                << learned.pairs.unobserved().size()
-                                << " never together");
-        }
+        const tempo::task_demonstrations task = from_segments
+                                                    ? tempo::load_bimacs_segments(segments, task_number)
+                                                    : tempo::load_bimacs_ground_truth(ground_truth, task_number);
+        tempo::learning_options options;
+        options.seed = 5;
+        const auto learned = tempo::learn(task, options);
+        CHECK(learned.actions.size() > 1);
+        check_degree_invariants(learned);
+        require_same_learning(learned, tempo::learn(task, options));
+        MESSAGE("KIT task " << task_number << " (" << source << "): " << task.demonstrations.size()
+                            << " demonstrations, " << learned.actions.size() << " kept actions ("
+                            << learned.actions.left_out().size() << " left out), "
+                            << learned.pairs.observed().size() << " observed pairs, "
+                            << learned.pairs.unobserved().size() << " never together");
     }
+}
+
+} // namespace
+
+// One test case per source, so that a parallel test run spreads them over its cores. The
+// official ground truth names no objects; segments.csv adds the curated ones.
+TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 (ground truth) give degrees in [0, 1] deterministically") {
+    check_kit_learning(false);
+}
+
+TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 (segments.csv) give degrees in [0, 1] deterministically") {
+    check_kit_learning(true);
 }
 
 TEST_SUITE_END();

@@ -20,6 +20,8 @@
 #include "tempo/timing/region.hpp"
 #include "tempo/timing/timing_space.hpp"
 
+#include "support/repetitions.hpp"
+
 namespace tempo_tests::most_likely {
 
 TEST_SUITE_BEGIN("most-likely");
@@ -140,8 +142,10 @@ grid_best grid_search(const mixture3& mixture, const tempo::region& area, double
 
 TEST_CASE("most_likely_in agrees with a grid search on every relation's region") {
     std::mt19937_64 random(53);
+    // Every relation with mixtures of 1, 2 and 3 components, however few the trials.
+    const std::size_t trials = tempo::testing::repetitions(4, 3);
     std::size_t cases = 0;
-    for (int trial = 0; trial < 4; ++trial) {
+    for (std::size_t trial = 0; trial < trials; ++trial) {
         const mixture3 mixture = random_timing_mixture(random, 1 + trial % 3);
         for (const allen::relation r : allen::all_relations) {
             const tempo::region area = tempo::region_of(r, 0.05, 0.1);
@@ -167,7 +171,7 @@ TEST_CASE("most_likely_in agrees with a grid search on every relation's region")
             ++cases;
         }
     }
-    CHECK(cases == 52);
+    CHECK(cases == 13 * trials);
 }
 
 TEST_CASE("most_likely_in returns the unconstrained mode when it lies inside the region") {

@@ -16,6 +16,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "tempo/qp/dual_active_set.hpp"
@@ -404,6 +405,29 @@ static_assert(tempo::qp_solver<tempo::dual_active_set_solver<float>, float>);
 static_assert(tempo::qp_solver<enumeration_oracle>);
 static_assert(!tempo::qp_solver<enumeration_oracle, float>);
 
+/// The largest problems each qp_solver model of the conformance suite is given: the oracle
+/// tries every subset of the inequalities.
+template <class Solver>
+struct solver_reach {
+    static constexpr Eigen::Index variables = 200;
+    static constexpr Eigen::Index inequalities = 400;
+};
+template <>
+struct solver_reach<enumeration_oracle> {
+    static constexpr Eigen::Index variables = 4;
+    static constexpr Eigen::Index inequalities = 6;
+};
+
+} // namespace
+} // namespace tempo_tests::qp
+
+// doctest names a type through a specialisation in namespace doctest, written at global scope.
+TYPE_TO_STRING_AS("dual active set", tempo::dual_active_set_solver<double>);
+TYPE_TO_STRING_AS("enumeration oracle", tempo_tests::qp::enumeration_oracle);
+
+namespace tempo_tests::qp {
+namespace {
+
 /// A tiny problem with small integer data, so that duplicate, parallel, dependent and
 /// degenerate constraints (and infeasible sets) are common.
 problem tiny_integer_problem(std::mt19937_64& random) {
@@ -451,10 +475,16 @@ vector simplex_projection(const vector& point) {
 
 } // namespace
 
-TEST_CASE("qp: unconstrained problems return -G^-1 g") {
+// The conformance suite: what the qp_solver concept promises, checked for each model on the
+// problems within its reach.
+
+TEST_CASE_TEMPLATE("qp conformance: unconstrained problems return -G^-1 g", Solver, solver, enumeration_oracle) {
     std::mt19937_64 random(11);
-    solver qp_solver;
-    for (const Eigen::Index n : {1, 2, 5, 17, 64, 200}) {
+    Solver qp_solver;
+    for (const Eigen::Index n : {1, 2, 3, 4, 5, 17, 64, 200}) {
+        if (n > solver_reach<Solver>::variables) {
+            continue;
+        }
         problem qp;
         qp.hessian = random_spd(n, 1e4, random);
         qp.gradient = gaussian(n, 1, random);
@@ -462,15 +492,21 @@ TEST_CASE("qp: unconstrained problems return -G^-1 g") {
         check_optimal(qp, answer);
         const vector expected = -Eigen::FullPivLU<matrix>(qp.hessian).solve(qp.gradient);
         CHECK((answer.x - expected).norm() <= 1e-10 * (1.0 + expected.norm()));
-        CHECK(answer.iterations == 0);
         CHECK(answer.active_set.empty());
+        if constexpr (std::is_same_v<Solver, solver>) {
+            CHECK(answer.iterations == 0); // the unconstrained minimiser is the dual start
+        }
     }
 }
 
-TEST_CASE("qp: equality-only problems match the KKT system's solution") {
+TEST_CASE_TEMPLATE("qp conformance: equality-only problems match the KKT system's solution", Solver, solver,
+                   enumeration_oracle) {
     std::mt19937_64 random(12);
-    solver qp_solver;
-    for (const Eigen::Index n : {1, 3, 8, 40, 120}) {
+    Solver qp_solver;
+    for (const Eigen::Index n : {1, 3, 4, 8, 40, 120}) {
+        if (n > solver_reach<Solver>::variables) {
+            continue;
+        }
         for (const Eigen::Index equalities : {Eigen::Index{1}, n / 2, n}) {
             if (equalities == 0) {
                 continue;
@@ -496,10 +532,14 @@ TEST_CASE("qp: equality-only problems match the KKT system's solution") {
     }
 }
 
-TEST_CASE("qp: projections onto a box, a halfspace and the simplex have their closed forms") {
+TEST_CASE_TEMPLATE("qp conformance: projections onto a box, a halfspace and the simplex have their closed forms",
+                   Solver, solver, enumeration_oracle) {
     std::mt19937_64 random(13);
-    solver qp_solver;
-    for (const Eigen::Index n : {1, 2, 6, 30, 150}) {
+    Solver qp_solver;
+    for (const Eigen::Index n : {1, 2, 3, 6, 30, 150}) {
+        if (n > solver_reach<Solver>::variables || 2 * n > solver_reach<Solver>::inequalities) {
+            continue;
+        }
         CAPTURE(n);
         const vector point = 2.0 * gaussian(n, 1, random);
         problem qp;
@@ -513,8 +553,11 @@ TEST_CASE("qp: projections onto a box, a halfspace and the simplex have their cl
         const result in_box = qp_solver.solve(box);
         check_optimal(box, in_box);
         CHECK((in_box.x - point.cwiseMax(-1.0).cwiseMin(1.0)).lpNorm<Eigen::Infinity>() <= 1e-12);
-        CHECK(static_cast<Eigen::Index>(in_box.active_set.size()) ==
-              (point.array().abs() > 1.0).count());
+        if constexpr (std::is_same_v<Solver, solver>) {
+            // The oracle may report a superset of equal objective up to rounding.
+            CHECK(static_cast<Eigen::Index>(in_box.active_set.size()) ==
+                  (point.array().abs() > 1.0).count());
+        }
 
         problem halfspace = qp;
         const vector normal = gaussian(n, 1, random);
@@ -665,8 +708,9 @@ TEST_CASE("qp: the solver agrees with exhaustive active-set enumeration on tiny 
     CHECK(infeasible > 200);
 }
 
-TEST_CASE("qp: contradictory inequalities are reported infeasible") {
-    solver qp_solver;
+TEST_CASE_TEMPLATE("qp conformance: contradictory inequalities are reported infeasible", Solver, solver,
+                   enumeration_oracle) {
+    Solver qp_solver;
     problem qp;
     qp.hessian = matrix::Identity(3, 3);
     qp.gradient = vector::Zero(3);

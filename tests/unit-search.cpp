@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -25,6 +26,10 @@
 #include "support/errors.hpp"
 #include "support/repetitions.hpp"
 
+// doctest names a type through a specialisation in namespace doctest, written at global scope.
+TYPE_TO_STRING_AS("intervals", tempo::interval_algebra);
+TYPE_TO_STRING_AS("points", tempo::point_algebra);
+
 namespace tempo_tests::search {
 
 TEST_SUITE_BEGIN("search");
@@ -37,23 +42,22 @@ using tempo::allen::relation_set;
 using problem = tempo::assignment_problem<interval_algebra>;
 using degrees = tempo::degree_table<interval_algebra>;
 
-struct collecting_visitor : tempo::null_search_visitor<interval_algebra> {
-    std::vector<tempo::scored_assignment<interval_algebra>> found;
+template <class Algebra = interval_algebra>
+struct collecting_visitor : tempo::null_search_visitor<Algebra> {
+    std::vector<tempo::scored_assignment<Algebra>> found;
     std::size_t decisions = 0;
     std::size_t conflicts = 0;
     std::size_t backtracks = 0;
     std::size_t propagations = 0;
-    void decide(std::size_t, relation, std::size_t) { ++decisions; }
+    void decide(std::size_t, typename Algebra::relation, std::size_t) { ++decisions; }
     void conflict(std::size_t) { ++conflicts; }
     void backtrack(std::size_t) { ++backtracks; }
-    void propagate(std::size_t, relation_set) { ++propagations; }
-    void solution(const tempo::assignment_view<interval_algebra>& view) {
-        found.push_back(view.to_result());
-    }
+    void propagate(std::size_t, typename Algebra::relation_set) { ++propagations; }
+    void solution(const tempo::assignment_view<Algebra>& view) { found.push_back(view.to_result()); }
 };
 
-bool ranks_before(const tempo::scored_assignment<interval_algebra>& left,
-                  const tempo::scored_assignment<interval_algebra>& right) {
+template <class Algebra>
+bool ranks_before(const tempo::scored_assignment<Algebra>& left, const tempo::scored_assignment<Algebra>& right) {
     if (left.score != right.score) {
         return left.score > right.score;
     }
@@ -70,23 +74,26 @@ bool ranks_before(const tempo::scored_assignment<interval_algebra>& left,
 
 /// A random problem: random degrees, each pair's domain a random subset (sometimes fixed to
 /// one relation, sometimes the universe), like a subtask after pre-assignment.
-problem random_problem(std::mt19937_64& random, std::size_t n, degrees& table) {
-    problem result(n);
-    table = degrees(n);
+template <class Algebra>
+tempo::assignment_problem<Algebra> random_problem(std::mt19937_64& random, std::size_t n,
+                                                  tempo::degree_table<Algebra>& table) {
+    using set = typename Algebra::relation_set;
+    tempo::assignment_problem<Algebra> result(n);
+    table = tempo::degree_table<Algebra>(n);
     std::uniform_real_distribution<double> degree(0.0, 1.0);
-    std::uniform_int_distribution<unsigned> bits(1, relation_set::all_bits);
+    std::uniform_int_distribution<unsigned> bits(1, set::all_bits);
     std::uniform_int_distribution<int> kind(0, 5);
     for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = i + 1; j < n; ++j) {
-            for (const relation r : tempo::allen::all_relations) {
+            for (const auto r : Algebra::basic_relations()) {
                 // Coarse degrees make equal scores common, which exercises the tie order.
                 table.set(i, j, r, std::round(degree(random) * 4.0) / 4.0);
             }
             const int what = kind(random);
             if (what == 0) {
-                result.assign(i, j, static_cast<relation>(random() % 13));
+                result.assign(i, j, static_cast<typename Algebra::relation>(random() % Algebra::relation_count));
             } else if (what <= 3) {
-                result.restrict(i, j, relation_set::from_bits(static_cast<std::uint16_t>(bits(random))));
+                result.restrict(i, j, set::from_bits(static_cast<typename set::bits_type>(bits(random))));
             }
         }
     }
@@ -103,12 +110,13 @@ tempo::search_options with(tempo::propagation_level level) {
     return options;
 }
 
-bool all_triangles_agree(const tempo::constraint_network<interval_algebra>& network) {
+template <class Algebra>
+bool all_triangles_agree(const tempo::constraint_network<Algebra>& network) {
     for (std::size_t i = 0; i < network.size(); ++i) {
         for (std::size_t j = 0; j < network.size(); ++j) {
             for (std::size_t k = 0; k < network.size(); ++k) {
                 if (i != j && j != k && i != k &&
-                    !tempo::allen::compose(network(i, j).front(), network(j, k).front())
+                    !Algebra::compose(network(i, j).front(), network(j, k).front())
                          .contains(network(i, k).front())) {
                     return false;
                 }
@@ -118,29 +126,50 @@ bool all_triangles_agree(const tempo::constraint_network<interval_algebra>& netw
     return true;
 }
 
+/// The published counts the conformance suite checks an algebra's search against: the
+/// scenarios (consistent atomic networks) of n unconstrained variables, n = 1, 2, ..., and how
+/// far each propagation level is asked to count in a test's time.
+template <class Algebra>
+struct published_counts;
+
+/// OEIS A055203: the scenarios of n intervals.
+template <>
+struct published_counts<interval_algebra> {
+    static constexpr std::array<std::size_t, 5> scenarios = {1, 13, 409, 23917, 2244361};
+    /// Path consistency after every decision is too slow for n = 5 under the sanitizers.
+    static constexpr std::size_t path_consistency_largest = 4;
+    /// Random problems of 2 to this many variables; 5 reaches 2.2 million networks in the
+    /// paper's algorithm.
+    static constexpr std::size_t random_largest = 5;
+};
+
+/// OEIS A000670, the ordered Bell numbers: the weak orders of n time points.
+template <>
+struct published_counts<tempo::point_algebra> {
+    static constexpr std::array<std::size_t, 7> scenarios = {1, 3, 13, 75, 541, 4683, 47293};
+    static constexpr std::size_t path_consistency_largest = 7;
+    static constexpr std::size_t random_largest = 5;
+};
+
 } // namespace
 
-TEST_CASE("counting all scenarios reproduces OEIS A055203 for intervals, at every propagation level") {
-    const std::vector<std::size_t> expected = {1, 13, 409, 23917, 2244361};
-    for (const tempo::propagation_level level : every_level) {
-        CAPTURE(level);
-        // Path consistency after every decision is too slow for n = 5 under the sanitizers.
-        const std::size_t largest = level == tempo::propagation_level::path_consistency ? 4 : 5;
-        for (std::size_t n = 1; n <= largest; ++n) {
-            const tempo::search_report report = tempo::count_assignments(problem(n), with(level));
-            CHECK(report.complete());
-            CHECK(report.solutions == expected[n - 1]);
-        }
-    }
-}
+// The conformance suite: the search's properties for every algebra, at every propagation
+// level. An algebra joins it with its published_counts.
 
-TEST_CASE("counting all scenarios of time points gives the ordered Bell numbers") {
-    const std::vector<std::size_t> expected = {1, 3, 13, 75, 541, 4683, 47293};
+TEST_CASE_TEMPLATE("search conformance: counting unconstrained networks gives the published scenario counts, at every propagation level",
+                   Algebra, interval_algebra, tempo::point_algebra) {
+    using counts = published_counts<Algebra>;
     for (const tempo::propagation_level level : every_level) {
         CAPTURE(level);
-        for (std::size_t n = 1; n <= expected.size(); ++n) {
-            CHECK(tempo::count_assignments(tempo::assignment_problem<tempo::point_algebra>(n), with(level))
-                      .solutions == expected[n - 1]);
+        const std::size_t largest = level == tempo::propagation_level::path_consistency
+                                        ? counts::path_consistency_largest
+                                        : counts::scenarios.size();
+        for (std::size_t n = 1; n <= largest; ++n) {
+            CAPTURE(n);
+            const tempo::search_report report =
+                tempo::count_assignments(tempo::assignment_problem<Algebra>(n), with(level));
+            CHECK(report.complete());
+            CHECK(report.solutions == counts::scenarios[n - 1]);
         }
     }
 }
@@ -152,7 +181,7 @@ TEST_CASE("backward checking reports decisions, conflicts and backtracks, and on
     task.restrict(2, 3, relation_set{relation::equals, relation::during});
     degrees table(4);
     const tempo::paper_scorer<interval_algebra> scorer(table);
-    collecting_visitor visitor;
+    collecting_visitor<> visitor;
     const tempo::search_report report = tempo::enumerate_assignments(
         task, scorer, visitor, with(tempo::propagation_level::backward_checking));
     CHECK(report.solutions == tempo::count_assignments(task).solutions);
@@ -166,61 +195,70 @@ TEST_CASE("backward checking reports decisions, conflicts and backtracks, and on
     }
 }
 
-TEST_CASE("every enumerated assignment is consistent, and the visitor sees every event") {
-    degrees table(4);
-    const tempo::paper_scorer<interval_algebra> scorer(table);
-    collecting_visitor visitor;
-    const tempo::search_report report = tempo::enumerate_assignments(problem(4), scorer, visitor);
-    CHECK(report.complete());
-    CHECK(visitor.found.size() == 23917);
-    CHECK(report.solutions == visitor.found.size());
-    CHECK(visitor.decisions == report.nodes);
-    CHECK(visitor.propagations > 0);
-    CHECK(visitor.backtracks > 0);
-    for (const auto& found : visitor.found) {
-        CHECK(found.network.is_atomic());
-        CHECK(all_triangles_agree(found.network));
-    }
-    std::vector<tempo::constraint_network<interval_algebra>> networks;
-    for (const auto& found : visitor.found) {
-        networks.push_back(found.network);
-    }
-    const auto by_cells = [](const auto& left, const auto& right) {
-        for (std::size_t i = 0; i < left.size(); ++i) {
-            for (std::size_t j = 0; j < left.size(); ++j) {
-                if (left(i, j) != right(i, j)) {
-                    return left(i, j).bits() < right(i, j).bits();
+TEST_CASE_TEMPLATE("search conformance: every enumerated assignment is consistent and found once, and the visitor sees every event",
+                   Algebra, interval_algebra, tempo::point_algebra) {
+    const std::size_t n = 4;
+    const tempo::degree_table<Algebra> table(n);
+    const tempo::paper_scorer<Algebra> scorer(table);
+    for (const tempo::propagation_level level : every_level) {
+        CAPTURE(level);
+        collecting_visitor<Algebra> visitor;
+        const tempo::search_report report =
+            tempo::enumerate_assignments(tempo::assignment_problem<Algebra>(n), scorer, visitor, with(level));
+        CHECK(report.complete());
+        CHECK(visitor.found.size() == published_counts<Algebra>::scenarios[n - 1]);
+        CHECK(report.solutions == visitor.found.size());
+        CHECK(visitor.decisions == report.nodes);
+        CHECK(visitor.backtracks > 0);
+        if (level != tempo::propagation_level::backward_checking) {
+            CHECK(visitor.propagations > 0);
+        }
+        for (const auto& found : visitor.found) {
+            CHECK(found.network.is_atomic());
+            CHECK(all_triangles_agree(found.network));
+        }
+        std::vector<tempo::constraint_network<Algebra>> networks;
+        for (const auto& found : visitor.found) {
+            networks.push_back(found.network);
+        }
+        const auto by_cells = [](const auto& left, const auto& right) {
+            for (std::size_t i = 0; i < left.size(); ++i) {
+                for (std::size_t j = 0; j < left.size(); ++j) {
+                    if (left(i, j) != right(i, j)) {
+                        return left(i, j).bits() < right(i, j).bits();
+                    }
                 }
             }
-        }
-        return false;
-    };
-    std::sort(networks.begin(), networks.end(), by_cells);
-    CHECK(std::adjacent_find(networks.begin(), networks.end()) == networks.end());
+            return false;
+        };
+        std::sort(networks.begin(), networks.end(), by_cells);
+        CHECK(std::adjacent_find(networks.begin(), networks.end()) == networks.end());
+    }
 }
 
-TEST_CASE("the fast search and the paper's algorithm find the same assignments in the same order") {
+TEST_CASE_TEMPLATE("search conformance: the fast search and the paper's algorithm find the same assignments in the same order",
+                   Algebra, interval_algebra, tempo::point_algebra) {
     std::mt19937_64 random(61);
     std::size_t with_solutions = 0;
-    // Sizes 2 to 5 in turn; size 5 reaches 2.2 million networks in the paper's algorithm.
-    const std::size_t trials = tempo::testing::repetitions(60, 8);
+    // Sizes 2 to random_largest in turn.
+    const std::size_t sizes = published_counts<Algebra>::random_largest - 1;
+    const std::size_t trials = tempo::testing::repetitions(15 * sizes, 2 * sizes);
     for (std::size_t trial = 0; trial < trials; ++trial) {
-        const std::size_t n = 2 + trial % 4;
-        degrees table;
-        const problem task = random_problem(random, n, table);
-        const tempo::paper_scorer<interval_algebra> scorer(table);
+        const std::size_t n = 2 + trial % sizes;
+        tempo::degree_table<Algebra> table;
+        const tempo::assignment_problem<Algebra> task = random_problem(random, n, table);
+        const tempo::paper_scorer<Algebra> scorer(table);
         const auto expected = tempo::reference::find_assignments(task, scorer);
         for (const tempo::propagation_level level : every_level) {
             CAPTURE(level);
-            collecting_visitor visitor;
+            collecting_visitor<Algebra> visitor;
             CHECK(tempo::enumerate_assignments(task, scorer, visitor, with(level)).complete());
-            std::sort(visitor.found.begin(), visitor.found.end(), ranks_before);
+            std::sort(visitor.found.begin(), visitor.found.end(), ranks_before<Algebra>);
             REQUIRE(visitor.found.size() == expected.size());
             for (std::size_t at = 0; at < expected.size(); ++at) {
                 CHECK(visitor.found[at] == expected[at]);
             }
-            const tempo::assignment_list<interval_algebra> ranked =
-                tempo::rank_all_assignments(task, scorer, with(level));
+            const tempo::assignment_list<Algebra> ranked = tempo::rank_all_assignments(task, scorer, with(level));
             CHECK(ranked.report().complete());
             REQUIRE(ranked.size() == expected.size());
             for (std::size_t at = 0; at < expected.size(); ++at) {
@@ -232,14 +270,15 @@ TEST_CASE("the fast search and the paper's algorithm find the same assignments i
     CHECK(with_solutions > trials / 3);
 }
 
-TEST_CASE("best k is the first k of the sorted enumeration, and ranked enumeration is the whole of it") {
+TEST_CASE_TEMPLATE("search conformance: best k is the first k of the sorted enumeration, and ranked enumeration is the whole of it",
+                   Algebra, interval_algebra, tempo::point_algebra) {
     std::mt19937_64 random(67);
     const std::size_t trials = tempo::testing::repetitions(40, 6);
     for (std::size_t trial = 0; trial < trials; ++trial) {
         const std::size_t n = 3 + trial % 3;
-        degrees table;
-        const problem task = random_problem(random, n, table);
-        const tempo::degree_sum_scorer<interval_algebra> scorer(table);
+        tempo::degree_table<Algebra> table;
+        const tempo::assignment_problem<Algebra> task = random_problem(random, n, table);
+        const tempo::degree_sum_scorer<Algebra> scorer(table);
         const auto expected = tempo::reference::find_assignments(task, scorer);
         for (const tempo::propagation_level level : every_level) {
             CAPTURE(level);
@@ -252,7 +291,7 @@ TEST_CASE("best k is the first k of the sorted enumeration, and ranked enumerati
                 }
             }
         }
-        tempo::ranked_assignments<interval_algebra, tempo::degree_sum_scorer<interval_algebra>> ranked(task, scorer);
+        tempo::ranked_assignments<Algebra, tempo::degree_sum_scorer<Algebra>> ranked(task, scorer);
         std::size_t at = 0;
         double previous = std::numeric_limits<double>::infinity();
         while (const auto next = ranked.next()) {
@@ -314,29 +353,31 @@ TEST_CASE("ranked enumeration with a small frontier stays exact as far as it goe
     }
 }
 
-TEST_CASE("inconsistent problems have no assignments, and say so") {
-    problem cycle(3);
-    cycle.assign(0, 1, relation::before);
-    cycle.assign(1, 2, relation::before);
-    cycle.assign(2, 0, relation::before);
+TEST_CASE_TEMPLATE("search conformance: inconsistent problems have no assignments, and say so", Algebra,
+                   interval_algebra, tempo::point_algebra) {
+    using relation_of_algebra = typename Algebra::relation;
+    tempo::assignment_problem<Algebra> cycle(3);
+    cycle.assign(0, 1, relation_of_algebra::before);
+    cycle.assign(1, 2, relation_of_algebra::before);
+    cycle.assign(2, 0, relation_of_algebra::before);
+    tempo::assignment_problem<Algebra> empty(4);
+    empty.restrict(1, 3, typename Algebra::relation_set{});
+    const tempo::degree_table<Algebra> cycle_degrees(3);
+    const tempo::degree_table<Algebra> empty_degrees(4);
+    const tempo::paper_scorer<Algebra> cycle_scorer(cycle_degrees);
+    const tempo::paper_scorer<Algebra> empty_scorer(empty_degrees);
     for (const tempo::propagation_level level : every_level) {
         CAPTURE(level);
         const tempo::search_report report = tempo::count_assignments(cycle, with(level));
         CHECK(report.complete());
         CHECK(report.solutions == 0);
         CHECK(report.conflicts > 0);
-    }
-
-    problem empty(4);
-    empty.restrict(1, 3, relation_set{});
-    for (const tempo::propagation_level level : every_level) {
         CHECK(tempo::count_assignments(empty, with(level)).solutions == 0);
+        CHECK(tempo::best_assignments(cycle, cycle_scorer, 3, with(level)).assignments.empty());
+        CHECK(tempo::rank_all_assignments(empty, empty_scorer, with(level)).size() == 0);
     }
-    degrees table(3);
-    const tempo::paper_scorer<interval_algebra> scorer(table);
-    CHECK(tempo::best_assignments(cycle, scorer, 3).assignments.empty());
-    CHECK(tempo::reference::find_assignments(cycle, scorer).empty());
-    tempo::ranked_assignments<interval_algebra, tempo::paper_scorer<interval_algebra>> ranked(empty, scorer);
+    CHECK(tempo::reference::find_assignments(cycle, cycle_scorer).empty());
+    tempo::ranked_assignments<Algebra, tempo::paper_scorer<Algebra>> ranked(empty, empty_scorer);
     CHECK_FALSE(ranked.next().has_value());
 }
 
