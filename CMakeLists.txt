@@ -80,13 +80,17 @@ set(TEMPO_BIMACS_DIR ${tempo_bimacs_default} CACHE PATH "KIT Bimanual Actions da
 add_library(tempo_bimacs_data INTERFACE)
 target_compile_definitions(tempo_bimacs_data INTERFACE TEMPO_BIMACS_DIR="${TEMPO_BIMACS_DIR}")
 
-# Examples first: the tests run the command line when it is built.
-if(TEMPO_BUILD_EXAMPLES)
-    add_subdirectory(examples)
-endif()
+# Tests before examples: Ninja starts ready jobs in the order the targets are defined, and the
+# unit tests' few large translation units are what a build waits for.
 if(TEMPO_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+if(TEMPO_BUILD_EXAMPLES)
+    add_subdirectory(examples)
+    if(TEMPO_BUILD_TESTS AND NOT TEMPO_UNIT_TESTS_ONLY AND TARGET tempo_cli)
+        add_subdirectory(tests/cli)
+    endif()
 endif()
 if(TEMPO_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)

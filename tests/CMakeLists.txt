@@ -31,15 +31,16 @@ doctest_discover_tests(tempo_unit_tests TEST_PREFIX "unit/")
 
 # Compiling the unit tests is most of the time a check takes: every file parses Eigen, Boost and
 # nlohmann and instantiates (and optimises) the same GMM, QP and search code. A unity build
-# compiles the files of areas that share that code as one translation unit each; the groups are
-# balanced so that the two cores of a CI machine stay busy. Each unit file keeps its helpers in
-# a namespace of its own, so that the files cannot see each other's. Off for the edit loop when
-# one file is changed again and again.
+# compiles the files of areas that share that code as one translation unit each. Learning and
+# planning share the most (the learning stage, the pipeline), so they are one group; the others
+# share little, and one group bigger than a quarter of the work would make the two stages'
+# four jobs on two cores wait for it. Each unit file keeps its helpers in a namespace of its
+# own, so that the files cannot see each other's. Off for the edit loop when one file is
+# changed again and again.
 option(TEMPO_UNITY_TESTS "Compile the unit tests as a few unity translation units" ON)
 if(TEMPO_UNITY_TESTS)
     set(tempo_unity_groups
-        "learning: unit-learning unit-task-model unit-subtasks unit-synth"
-        "planning: unit-pipeline unit-evaluation"
+        "learning: unit-learning unit-task-model unit-subtasks unit-synth unit-pipeline unit-evaluation"
         "numerics: unit-qp unit-stats unit-most-likely unit-plan"
         "io: unit-io unit-plan-json unit-svg"
         "algebra: unit-allen unit-search unit-timing")
@@ -62,6 +63,15 @@ if(TEMPO_UNITY_TESTS)
     endforeach()
     set_source_files_properties(main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
     set_target_properties(tempo_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+endif()
+
+# What every unit file parses first (doctest, Eigen, the whole library behind the umbrella),
+# parsed once per build instead of once per unity group. main.cpp configures doctest before
+# including it, so it keeps its own parse.
+option(TEMPO_PRECOMPILED_TEST_HEADERS "Precompile the headers every unit test includes" ON)
+if(TEMPO_PRECOMPILED_TEST_HEADERS)
+    target_precompile_headers(tempo_unit_tests PRIVATE <doctest/doctest.h> <Eigen/Core> <tempo/tempo.hpp>)
+    set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
 if(TEMPO_UNIT_TESTS_ONLY)
@@ -148,31 +158,4 @@ if(TEMPO_CLANGXX)
             "-I$<JOIN:${clang_includes},;-I>"
             ${clang_umbrella} ${tempo_static_sources}
         COMMAND_EXPAND_LISTS)
-endif()
-
-# The command line, when it is built: each subcommand on the built-in task, and bad input
-# with the exit status and message a user sees.
-if(TARGET tempo_cli)
-    function(tempo_cli_test name exit match)
-        add_test(NAME cli/${name}
-            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tempo_cli>;${ARGN}" -DEXIT=${exit}
-                    "-DMATCH=${match}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
-    endfunction()
-    tempo_cli_test(plan 0 "Plan \\(seconds\\)" plan --synthetic 20 --svg ${CMAKE_CURRENT_BINARY_DIR}/cli-plan.svg
-                   --json ${CMAKE_CURRENT_BINARY_DIR}/cli-plan.json)
-    tempo_cli_test(assignments 0 "#2  score" assignments --synthetic 20 --top 2)
-    tempo_cli_test(assignments_json 0 "wrote .*cli-assignments.json" assignments --synthetic 20 --top 2
-                   --json ${CMAKE_CURRENT_BINARY_DIR}/cli-assignments.json)
-    tempo_cli_test(paper_method 0 "Plan \\(seconds\\)" plan --synthetic 20 --score paper --objective pair_models)
-    tempo_cli_test(unknown_score 2 "--score: bogus not in" plan --score bogus)
-    tempo_cli_test(evaluate 0 "plan closer than the most characteristic demonstration" evaluate --synthetic 10
-                   --repetitions 2)
-    tempo_cli_test(help 0 "assignments" --help)
-    tempo_cli_test(missing_file 2 "tempo: /nonexistent/demonstrations.json: the file does not exist"
-                   plan /nonexistent/demonstrations.json)
-    tempo_cli_test(malformed_json 2 "malformed.json: invalid JSON at byte"
-                   plan ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed.json)
-    tempo_cli_test(unknown_task 2 "unknown Bimacs task number 42" plan --bimacs /nonexistent --task 42)
-    tempo_cli_test(unknown_option 2 "--bogus" plan --bogus)
-    tempo_cli_test(no_subcommand 2 "subcommand" )
 endif()

@@ -1,0 +1,24 @@
+# The command line (examples/tempo.cpp): each subcommand on the built-in task, and bad input
+# with the exit status and message a user sees.
+function(tempo_cli_test name exit match)
+    add_test(NAME cli/${name}
+        COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tempo_cli>;${ARGN}" -DEXIT=${exit}
+                "-DMATCH=${match}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+endfunction()
+tempo_cli_test(plan 0 "Plan \\(seconds\\)" plan --synthetic 20 --svg ${CMAKE_CURRENT_BINARY_DIR}/cli-plan.svg
+               --json ${CMAKE_CURRENT_BINARY_DIR}/cli-plan.json)
+tempo_cli_test(assignments 0 "#2  score" assignments --synthetic 20 --top 2)
+tempo_cli_test(assignments_json 0 "wrote .*cli-assignments.json" assignments --synthetic 20 --top 2
+               --json ${CMAKE_CURRENT_BINARY_DIR}/cli-assignments.json)
+tempo_cli_test(paper_method 0 "Plan \\(seconds\\)" plan --synthetic 20 --score paper --objective pair_models)
+tempo_cli_test(unknown_score 2 "--score: bogus not in" plan --score bogus)
+tempo_cli_test(evaluate 0 "plan closer than the most characteristic demonstration" evaluate --synthetic 10
+               --repetitions 2)
+tempo_cli_test(help 0 "assignments" --help)
+tempo_cli_test(missing_file 2 "tempo: /nonexistent/demonstrations.json: the file does not exist"
+               plan /nonexistent/demonstrations.json)
+tempo_cli_test(malformed_json 2 "malformed.json: invalid JSON at byte"
+               plan ${CMAKE_CURRENT_SOURCE_DIR}/malformed.json)
+tempo_cli_test(unknown_task 2 "unknown Bimacs task number 42" plan --bimacs /nonexistent --task 42)
+tempo_cli_test(unknown_option 2 "--bogus" plan --bogus)
+tempo_cli_test(no_subcommand 2 "subcommand" )
