@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/errors.hpp"
+#include "support/repetitions.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/allen/relation_of.hpp"
 #include "tempo/core/error.hpp"
@@ -882,7 +883,9 @@ TEST_CASE("learning: malformed model JSON names the source and the pointer") {
 
 namespace {
 
-/// Every KIT task from one source learns degrees in [0, 1], the same twice under a seed.
+/// Every KIT task from one source learns degrees in [0, 1], the same twice under a seed. The
+/// second learning repeats the determinism property (tested on its own above), so a build with
+/// fewer repetitions checks it on the last tasks only.
 void check_kit_learning(bool from_segments) {
     const std::filesystem::path root = std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta";
     const std::filesystem::path ground_truth = root / "reconstructed_ground_truth";
@@ -902,7 +905,9 @@ void check_kit_learning(bool from_segments) {
         const auto learned = tempo::learn(task, options);
         CHECK(learned.actions.size() > 1);
         check_degree_invariants(learned);
-        require_same_learning(learned, tempo::learn(task, options));
+        if (task_number > 6 - static_cast<int>(tempo::testing::repetitions(6))) {
+            require_same_learning(learned, tempo::learn(task, options));
+        }
         MESSAGE("KIT task " << task_number << " (" << source << "): " << task.demonstrations.size()
                             << " demonstrations, " << learned.actions.size() << " kept actions ("
                             << learned.actions.left_out().size() << " left out), "

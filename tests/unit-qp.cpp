@@ -26,6 +26,7 @@
 #include "tempo/qp/qp_concepts.hpp"
 
 #include "support/errors.hpp"
+#include "support/planted_qp.hpp"
 
 namespace tempo_tests::qp {
 
@@ -39,165 +40,20 @@ using problem = tempo::qp_problem<>;
 using result = tempo::qp_result<>;
 using solver = tempo::dual_active_set_solver<>;
 using tempo::qp_status;
+using tempo::testing::gaussian_matrix;
 using tempo::testing::input_error_message;
+using tempo::testing::make_planted;
+using tempo::testing::planted_problem;
+using tempo::testing::planted_shape;
+using tempo::testing::random_orthonormal;
+using tempo::testing::random_spd;
+using tempo::testing::uniform;
+using tempo::testing::uniform_index;
 
 constexpr double kkt_tolerance = 1e-9;
 
-matrix gaussian(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& random) {
-    std::normal_distribution<double> normal;
-    matrix values(rows, cols);
-    for (Eigen::Index j = 0; j < cols; ++j) {
-        for (Eigen::Index i = 0; i < rows; ++i) {
-            values(i, j) = normal(random);
-        }
-    }
-    return values;
-}
-
-double uniform(std::mt19937_64& random, double low, double high) {
-    return std::uniform_real_distribution<double>(low, high)(random);
-}
-
-Eigen::Index uniform_index(std::mt19937_64& random, Eigen::Index low, Eigen::Index high) {
-    return std::uniform_int_distribution<Eigen::Index>(low, high)(random);
-}
-
-/// A random orthonormal basis: Gram-Schmidt, applied twice, on a Gaussian matrix. (Eigen's
-/// QR and eigen decompositions set off g++ 12's -Wmaybe-uninitialized inside Eigen.)
-matrix random_orthonormal(Eigen::Index n, std::mt19937_64& random) {
-    matrix basis = gaussian(n, n, random);
-    for (Eigen::Index j = 0; j < n; ++j) {
-        for (int pass = 0; pass < 2; ++pass) {
-            for (Eigen::Index k = 0; k < j; ++k) {
-                basis.col(j) -= basis.col(k).dot(basis.col(j)) * basis.col(k);
-            }
-        }
-        basis.col(j).normalize();
-    }
-    return basis;
-}
-
-/// A symmetric positive definite matrix with eigenvalues spread log-uniformly over
-/// [1, condition] in a random orthonormal basis.
-matrix random_spd(Eigen::Index n, double condition, std::mt19937_64& random) {
-    const matrix basis = random_orthonormal(n, random);
-    vector eigenvalues(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        eigenvalues(i) = std::pow(condition, uniform(random, 0.0, 1.0));
-    }
-    const matrix spd = basis * eigenvalues.asDiagonal() * basis.transpose();
-    return 0.5 * (spd + spd.transpose());
-}
-
 double objective_at(const problem& qp, const vector& x) {
     return 0.5 * x.dot(qp.hessian * x) + qp.gradient.dot(x);
-}
-
-/// The shape of a problem built around a known optimum x*: `equalities` equality rows and
-/// `active` inequality rows with nonzero multipliers (together linearly independent, so at
-/// most n), `weakly_active` rows active with a zero multiplier, `inactive` rows with slack,
-/// and redundant rows: exact or positively scaled copies, nonnegative combinations of active
-/// rows (active too: a degenerate vertex), and copies of equality rows.
-struct planted_shape {
-    Eigen::Index n = 1;
-    Eigen::Index equalities = 0;
-    Eigen::Index active = 0;
-    Eigen::Index weakly_active = 0;
-    Eigen::Index inactive = 0;
-    Eigen::Index copies = 0;
-    Eigen::Index combinations = 0;
-    Eigen::Index equality_copies = 0;
-    double condition = 100;
-};
-
-struct planted_problem {
-    problem qp;
-    vector optimum;
-};
-
-planted_problem make_planted(const planted_shape& shape, std::mt19937_64& random) {
-    const Eigen::Index n = shape.n;
-    const Eigen::Index independent = shape.equalities + shape.active + shape.weakly_active;
-    REQUIRE(independent <= n);
-    planted_problem planted;
-    problem& qp = planted.qp;
-    qp.hessian = random_spd(n, shape.condition, random);
-    planted.optimum = gaussian(n, 1, random);
-    const vector& optimum = planted.optimum;
-
-    const matrix rows = gaussian(independent, n, random);
-    matrix equality_rows(shape.equalities + shape.equality_copies, n);
-    equality_rows.topRows(shape.equalities) = rows.topRows(shape.equalities);
-    for (Eigen::Index copy = 0; copy < shape.equality_copies; ++copy) {
-        const Eigen::Index source = uniform_index(random, 0, shape.equalities - 1);
-        equality_rows.row(shape.equalities + copy) = uniform(random, -3.0, 3.0) * rows.row(source);
-    }
-    qp.equality_matrix = equality_rows;
-    qp.equality_rhs = qp.equality_matrix * optimum;
-    vector equality_multipliers = vector::Zero(qp.equality_matrix.rows());
-    for (Eigen::Index i = 0; i < shape.equalities; ++i) {
-        equality_multipliers(i) = uniform(random, -2.0, 2.0);
-    }
-
-    std::vector<vector> inequality_rows;
-    std::vector<double> slacks;
-    std::vector<double> multipliers;
-    for (Eigen::Index i = shape.equalities; i < independent; ++i) {
-        inequality_rows.push_back(rows.row(i).transpose());
-        slacks.push_back(0.0);
-        multipliers.push_back(i < shape.equalities + shape.active ? uniform(random, 0.1, 2.0)
-                                                                  : 0.0);
-    }
-    for (Eigen::Index i = 0; i < shape.inactive; ++i) {
-        const vector row = gaussian(n, 1, random);
-        inequality_rows.push_back(row);
-        slacks.push_back(uniform(random, 0.05, 1.0) * row.norm());
-        multipliers.push_back(0.0);
-    }
-    const std::size_t base_rows = inequality_rows.size();
-    for (Eigen::Index copy = 0; copy < shape.copies && base_rows > 0; ++copy) {
-        const auto source = static_cast<std::size_t>(
-            uniform_index(random, 0, static_cast<Eigen::Index>(base_rows) - 1));
-        const double scale = copy % 2 == 0 ? 1.0 : uniform(random, 0.5, 4.0);
-        inequality_rows.push_back(scale * inequality_rows[source]);
-        slacks.push_back(scale * slacks[source]);
-        multipliers.push_back(0.0);
-    }
-    const Eigen::Index tight = shape.active + shape.weakly_active;
-    for (Eigen::Index combination = 0; combination < shape.combinations && tight > 0;
-         ++combination) {
-        vector row = vector::Zero(n);
-        const Eigen::Index terms = uniform_index(random, 1, std::min<Eigen::Index>(tight, 3));
-        for (Eigen::Index term = 0; term < terms; ++term) {
-            row += uniform(random, 0.2, 2.0) *
-                   inequality_rows[static_cast<std::size_t>(uniform_index(random, 0, tight - 1))];
-        }
-        inequality_rows.push_back(row);
-        slacks.push_back(0.0);
-        multipliers.push_back(0.0);
-    }
-
-    std::vector<std::size_t> order(inequality_rows.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::shuffle(order.begin(), order.end(), random);
-    const auto m = static_cast<Eigen::Index>(order.size());
-    qp.inequality_matrix.resize(m, n);
-    qp.inequality_rhs.resize(m);
-    vector inequality_multipliers(m);
-    for (Eigen::Index i = 0; i < m; ++i) {
-        const std::size_t source = order[static_cast<std::size_t>(i)];
-        qp.inequality_matrix.row(i) = inequality_rows[source].transpose();
-        qp.inequality_rhs(i) = inequality_rows[source].dot(optimum) + slacks[source];
-        inequality_multipliers(i) = multipliers[source];
-    }
-    qp.gradient = -qp.hessian * optimum;
-    if (qp.equality_matrix.rows() > 0) {
-        qp.gradient -= qp.equality_matrix.transpose() * equality_multipliers;
-    }
-    if (m > 0) {
-        qp.gradient -= qp.inequality_matrix.transpose() * inequality_multipliers;
-    }
-    return planted;
 }
 
 /// A feasible problem without a planted optimum: a point x0 is chosen first, every
@@ -207,11 +63,11 @@ problem random_feasible(Eigen::Index n, Eigen::Index equalities, Eigen::Index in
                         std::mt19937_64& random) {
     problem qp;
     qp.hessian = random_spd(n, 1e3, random);
-    qp.gradient = 10.0 * gaussian(n, 1, random);
-    const vector point = gaussian(n, 1, random);
-    qp.equality_matrix = gaussian(equalities, n, random);
+    qp.gradient = 10.0 * gaussian_matrix(n, 1, random);
+    const vector point = gaussian_matrix(n, 1, random);
+    qp.equality_matrix = gaussian_matrix(equalities, n, random);
     qp.equality_rhs = qp.equality_matrix * point;
-    qp.inequality_matrix = gaussian(inequalities, n, random);
+    qp.inequality_matrix = gaussian_matrix(inequalities, n, random);
     qp.inequality_rhs = qp.inequality_matrix * point;
     for (Eigen::Index i = 0; i < inequalities; ++i) {
         if (i % 5 != 0) {
@@ -437,7 +293,7 @@ problem tiny_integer_problem(std::mt19937_64& random) {
     std::uniform_int_distribution<int> entry(-2, 2);
     problem qp;
     qp.hessian = random_spd(n, 10.0, random);
-    qp.gradient = 3.0 * gaussian(n, 1, random);
+    qp.gradient = 3.0 * gaussian_matrix(n, 1, random);
     qp.equality_matrix.resize(equalities, n);
     qp.equality_rhs.resize(equalities);
     qp.inequality_matrix.resize(inequalities, n);
@@ -487,7 +343,7 @@ TEST_CASE_TEMPLATE("qp conformance: unconstrained problems return -G^-1 g", Solv
         }
         problem qp;
         qp.hessian = random_spd(n, 1e4, random);
-        qp.gradient = gaussian(n, 1, random);
+        qp.gradient = gaussian_matrix(n, 1, random);
         const result answer = qp_solver.solve(qp);
         check_optimal(qp, answer);
         const vector expected = -Eigen::FullPivLU<matrix>(qp.hessian).solve(qp.gradient);
@@ -513,9 +369,9 @@ TEST_CASE_TEMPLATE("qp conformance: equality-only problems match the KKT system'
             }
             problem qp;
             qp.hessian = random_spd(n, 1e3, random);
-            qp.gradient = gaussian(n, 1, random);
-            qp.equality_matrix = gaussian(equalities, n, random);
-            qp.equality_rhs = gaussian(equalities, 1, random);
+            qp.gradient = gaussian_matrix(n, 1, random);
+            qp.equality_matrix = gaussian_matrix(equalities, n, random);
+            qp.equality_rhs = gaussian_matrix(equalities, 1, random);
             const result answer = qp_solver.solve(qp);
             check_optimal(qp, answer);
             matrix kkt = matrix::Zero(n + equalities, n + equalities);
@@ -541,7 +397,7 @@ TEST_CASE_TEMPLATE("qp conformance: projections onto a box, a halfspace and the 
             continue;
         }
         CAPTURE(n);
-        const vector point = 2.0 * gaussian(n, 1, random);
+        const vector point = 2.0 * gaussian_matrix(n, 1, random);
         problem qp;
         qp.hessian = matrix::Identity(n, n);
         qp.gradient = -point;
@@ -560,7 +416,7 @@ TEST_CASE_TEMPLATE("qp conformance: projections onto a box, a halfspace and the 
         }
 
         problem halfspace = qp;
-        const vector normal = gaussian(n, 1, random);
+        const vector normal = gaussian_matrix(n, 1, random);
         const double offset = normal.dot(point) - 1.0;
         halfspace.inequality_matrix = normal.transpose();
         halfspace.inequality_rhs = vector::Constant(1, offset);
@@ -810,8 +666,8 @@ TEST_CASE("qp: inconsistent equalities are infeasible, consistent redundant ones
     problem overdetermined;
     overdetermined.hessian = matrix::Identity(4, 4);
     overdetermined.gradient = vector::Zero(4);
-    overdetermined.equality_matrix = gaussian(5, 4, random);
-    overdetermined.equality_rhs = gaussian(5, 1, random);
+    overdetermined.equality_matrix = gaussian_matrix(5, 4, random);
+    overdetermined.equality_rhs = gaussian_matrix(5, 1, random);
     CHECK(qp_solver.solve(overdetermined).status == qp_status::infeasible);
     // A zero equality row is redundant with a zero right-hand side and inconsistent otherwise.
     overdetermined.equality_matrix = matrix::Zero(1, 4);
@@ -846,7 +702,7 @@ TEST_CASE("qp: a Hessian that is not positive definite is reported not_convex") 
     CHECK(solve_with(singular) == qp_status::not_convex);
     for (const Eigen::Index n : {3, 6, 40}) {
         // Rank n/2 by construction: exact zero pivots are rounded to tiny ones either way.
-        const matrix factor = gaussian(n, n / 2, random);
+        const matrix factor = gaussian_matrix(n, n / 2, random);
         CHECK(solve_with(factor * factor.transpose()) == qp_status::not_convex);
         // Positive definite except for one direction with eigenvalue -1e-3.
         const matrix basis = random_orthonormal(n, random);
@@ -937,43 +793,6 @@ TEST_CASE("qp: a problem with no variables is solved or found infeasible") {
     qp.inequality_rhs << 1, -1;
     answer = qp_solver.solve(qp);
     CHECK(answer.status == qp_status::infeasible);
-}
-
-TEST_CASE("qp: the solver works in single and extended precision") {
-    std::mt19937_64 random(24);
-    planted_shape shape;
-    shape.n = 12;
-    shape.equalities = 2;
-    shape.active = 5;
-    shape.inactive = 20;
-    shape.condition = 10;
-    const planted_problem planted = make_planted(shape, random);
-
-    tempo::qp_problem<float> single;
-    single.hessian = planted.qp.hessian.cast<float>();
-    single.hessian = (0.5f * (single.hessian + single.hessian.transpose())).eval();
-    single.gradient = planted.qp.gradient.cast<float>();
-    single.equality_matrix = planted.qp.equality_matrix.cast<float>();
-    single.equality_rhs = planted.qp.equality_rhs.cast<float>();
-    single.inequality_matrix = planted.qp.inequality_matrix.cast<float>();
-    single.inequality_rhs = planted.qp.inequality_rhs.cast<float>();
-    tempo::dual_active_set_solver<float> single_solver;
-    const tempo::qp_result<float> single_answer = single_solver.solve(single);
-    REQUIRE(single_answer.optimal());
-    CHECK(tempo::kkt_residuals(single, single_answer).max() < 1e-4);
-    CHECK((single_answer.x.cast<double>() - planted.optimum).lpNorm<Eigen::Infinity>() < 1e-3);
-
-    tempo::qp_problem<long double> extended;
-    extended.hessian = planted.qp.hessian.cast<long double>();
-    extended.gradient = planted.qp.gradient.cast<long double>();
-    extended.equality_matrix = planted.qp.equality_matrix.cast<long double>();
-    extended.equality_rhs = planted.qp.equality_rhs.cast<long double>();
-    extended.inequality_matrix = planted.qp.inequality_matrix.cast<long double>();
-    extended.inequality_rhs = planted.qp.inequality_rhs.cast<long double>();
-    tempo::dual_active_set_solver<long double> extended_solver;
-    const tempo::qp_result<long double> extended_answer = extended_solver.solve(extended);
-    REQUIRE(extended_answer.optimal());
-    CHECK(tempo::kkt_residuals(extended, extended_answer).max() < 1e-12);
 }
 
 TEST_CASE("qp: ill-conditioned Hessians still give KKT points") {
@@ -1174,7 +993,7 @@ TEST_CASE("qp: Givens rotations zero their second entry and chains match one-by-
     std::mt19937_64 random(26);
     for (const Eigen::Index rows : {1, 3, 8, 13, 31}) {
         const Eigen::Index columns = 9;
-        const matrix original = gaussian(rows, columns, random);
+        const matrix original = gaussian_matrix(rows, columns, random);
         vector cosines(columns);
         vector sines(columns);
         for (Eigen::Index k = 0; k < columns; ++k) {
