@@ -96,6 +96,28 @@ if(TEMPO_UNOPTIMISED_LIGHT_TESTS)
         COMPILE_OPTIONS -O0 SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
+# Each header, included twice on its own, must compile warning-free: it includes what it uses
+# and is guarded against double inclusion. On in every full build; scripts/test runs the checks
+# in its sanitizer stage instead of the release stage (the release preset turns them off), where
+# clang parses a header a sixth faster than g++ and which would otherwise finish first.
+if(TEMPO_UNIT_TESTS_ONLY)
+    set(tempo_header_checks_default OFF)
+else()
+    set(tempo_header_checks_default ON)
+endif()
+option(TEMPO_HEADER_CHECKS "Compile every header on its own" ${tempo_header_checks_default})
+if(TEMPO_HEADER_CHECKS)
+    foreach(header IN LISTS tempo_headers)
+        set(source ${CMAKE_CURRENT_BINARY_DIR}/header-check/${header}.cpp)
+        file(CONFIGURE OUTPUT ${source} CONTENT "#include \"${header}\"\n#include \"${header}\"\n")
+        list(APPEND tempo_header_check_sources ${source})
+    endforeach()
+    add_library(tempo_header_check OBJECT ${tempo_header_check_sources})
+    target_link_libraries(tempo_header_check PRIVATE tempo::tempo tempo_warnings)
+    # What is checked is the front end's verdict; nothing is emitted, so nothing is worth optimising.
+    target_compile_options(tempo_header_check PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>)
+endif()
+
 if(TEMPO_UNIT_TESTS_ONLY)
     return()
 endif()
@@ -106,18 +128,6 @@ if(tempo_static_sources)
     add_library(tempo_static_tests OBJECT ${tempo_static_sources})
     target_link_libraries(tempo_static_tests PRIVATE ${tempo_under_test} tempo_warnings)
 endif()
-
-# Each header, included twice on its own, must compile warning-free: it includes what it uses
-# and is guarded against double inclusion.
-foreach(header IN LISTS tempo_headers)
-    set(source ${CMAKE_CURRENT_BINARY_DIR}/header-check/${header}.cpp)
-    file(CONFIGURE OUTPUT ${source} CONTENT "#include \"${header}\"\n#include \"${header}\"\n")
-    list(APPEND tempo_header_check_sources ${source})
-endforeach()
-add_library(tempo_header_check OBJECT ${tempo_header_check_sources})
-target_link_libraries(tempo_header_check PRIVATE tempo::tempo tempo_warnings)
-# What is checked is the front end's verdict; nothing is emitted, so nothing is worth optimising.
-target_compile_options(tempo_header_check PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME single_header_fresh
