@@ -311,8 +311,8 @@ std::vector<std::pair<std::size_t, std::size_t>> most_ambiguous(const tempo::tas
     return chosen;
 }
 
-void show_pair(const tempo::task_model<>& model, std::size_t i, std::size_t j) {
-    const std::vector<std::string> labels = model.action_labels();
+void show_pair(const tempo::task_model<>& model, const std::vector<std::string>& labels, std::size_t i,
+               std::size_t j) {
     std::cout << "\n(" << i << ") " << labels.at(i) << "  vs  (" << j << ") " << labels.at(j) << '\n';
     const tempo::observed_pair* samples = model.statistics.pairs.find(i, j);
     if (samples == nullptr) {
@@ -382,7 +382,7 @@ int inspect_command(const input_options& input, const std::vector<std::size_t>& 
     }
     std::cout << '\n' << model.subtasks.summary();
     for (const auto& [i, j] : pairs) {
-        show_pair(model, i, j);
+        show_pair(model, labels, i, j);
     }
     return 0;
 }

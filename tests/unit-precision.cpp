@@ -21,6 +21,19 @@ using tempo::testing::make_planted;
 using tempo::testing::planted_problem;
 using tempo::testing::planted_shape;
 
+/// `problem` in another scalar type, entry by entry (a symmetric Hessian stays symmetric).
+template <class Scalar>
+tempo::qp_problem<Scalar> converted(const tempo::qp_problem<>& problem) {
+    tempo::qp_problem<Scalar> result;
+    result.hessian = problem.hessian.cast<Scalar>();
+    result.gradient = problem.gradient.cast<Scalar>();
+    result.equality_matrix = problem.equality_matrix.cast<Scalar>();
+    result.equality_rhs = problem.equality_rhs.cast<Scalar>();
+    result.inequality_matrix = problem.inequality_matrix.cast<Scalar>();
+    result.inequality_rhs = problem.inequality_rhs.cast<Scalar>();
+    return result;
+}
+
 TEST_CASE("qp: the solver works in single and extended precision") {
     std::mt19937_64 random(24);
     planted_shape shape;
@@ -31,27 +44,14 @@ TEST_CASE("qp: the solver works in single and extended precision") {
     shape.condition = 10;
     const planted_problem planted = make_planted(shape, random);
 
-    tempo::qp_problem<float> single;
-    single.hessian = planted.qp.hessian.cast<float>();
-    single.hessian = (0.5f * (single.hessian + single.hessian.transpose())).eval();
-    single.gradient = planted.qp.gradient.cast<float>();
-    single.equality_matrix = planted.qp.equality_matrix.cast<float>();
-    single.equality_rhs = planted.qp.equality_rhs.cast<float>();
-    single.inequality_matrix = planted.qp.inequality_matrix.cast<float>();
-    single.inequality_rhs = planted.qp.inequality_rhs.cast<float>();
+    const tempo::qp_problem<float> single = converted<float>(planted.qp);
     tempo::dual_active_set_solver<float> single_solver;
     const tempo::qp_result<float> single_answer = single_solver.solve(single);
     REQUIRE(single_answer.optimal());
     CHECK(tempo::kkt_residuals(single, single_answer).max() < 1e-4);
     CHECK((single_answer.x.cast<double>() - planted.optimum).lpNorm<Eigen::Infinity>() < 1e-3);
 
-    tempo::qp_problem<long double> extended;
-    extended.hessian = planted.qp.hessian.cast<long double>();
-    extended.gradient = planted.qp.gradient.cast<long double>();
-    extended.equality_matrix = planted.qp.equality_matrix.cast<long double>();
-    extended.equality_rhs = planted.qp.equality_rhs.cast<long double>();
-    extended.inequality_matrix = planted.qp.inequality_matrix.cast<long double>();
-    extended.inequality_rhs = planted.qp.inequality_rhs.cast<long double>();
+    const tempo::qp_problem<long double> extended = converted<long double>(planted.qp);
     tempo::dual_active_set_solver<long double> extended_solver;
     const tempo::qp_result<long double> extended_answer = extended_solver.solve(extended);
     REQUIRE(extended_answer.optimal());
