@@ -596,6 +596,48 @@ TEST_CASE("evaluation: the planner's exceptions reach the caller, the same for a
     CHECK(messages[2] == messages[0]);
 }
 
+TEST_CASE("evaluation: a learning curve with a step holds the full curve's rows at those k") {
+    const std::vector<timeline> demonstrations = noisy_demonstrations(17, 11, 4, 0.3, 0.1);
+    const mean_planner planner{&demonstrations};
+    tempo::learning_curve_options options;
+    options.repetitions = 4;
+    options.seed = 3;
+    options.min_demonstrations = 2;
+    const tempo::learning_curve_result full = tempo::learning_curve(demonstrations, planner, options);
+    const std::size_t full_sizes = demonstrations.size() - 1;
+    REQUIRE(full.rows.size() == options.repetitions * full_sizes);
+    for (const std::size_t step : {std::size_t{2}, std::size_t{3}, std::size_t{10}, std::size_t{20}}) {
+        CAPTURE(step);
+        options.demonstrations_step = step;
+        const tempo::learning_curve_result coarse = tempo::learning_curve(demonstrations, planner, options);
+        // k = 2, 2 + step, ... up to 11, inclusive.
+        const std::size_t sizes = (demonstrations.size() - 2) / step + 1;
+        REQUIRE(coarse.points.size() == sizes);
+        REQUIRE(coarse.rows.size() == options.repetitions * sizes);
+        CHECK(coarse.orders == full.orders);
+        for (std::size_t r = 0; r < options.repetitions; ++r) {
+            for (std::size_t s = 0; s < sizes; ++s) {
+                const tempo::learning_curve_row& row = coarse.rows[r * sizes + s];
+                const tempo::learning_curve_row& same_k = full.rows[r * full_sizes + s * step];
+                CHECK(row.k == 2 + s * step);
+                CHECK(row.k == same_k.k);
+                CHECK(row.repetition == same_k.repetition);
+                CHECK(same(row.plan_mean_distance, same_k.plan_mean_distance));
+                CHECK(same(row.baseline_mean_distance, same_k.baseline_mean_distance));
+                CHECK(row.baseline_index == same_k.baseline_index);
+            }
+        }
+        for (std::size_t s = 0; s < sizes; ++s) {
+            CHECK(coarse.points[s].k == full.points[s * step].k);
+            CHECK(same(coarse.points[s].plan.mean, full.points[s * step].plan.mean));
+            CHECK(same(coarse.points[s].baseline.median, full.points[s * step].baseline.median));
+        }
+    }
+    options.demonstrations_step = 0;
+    CHECK(contains(input_error_message([&] { (void)tempo::learning_curve(demonstrations, planner, options); }),
+                   "learning_curve: demonstrations_step = 0"));
+}
+
 TEST_CASE("evaluation: learning-curve CSVs read back exactly") {
     const std::vector<timeline> demonstrations = noisy_demonstrations(25, 6, 4, 0.3, 0.0);
     // At k = 2 the plan holds no action at all: its distance is undefined and must show as such.

@@ -22,6 +22,7 @@
 #include "tempo/synth/random_task.hpp"
 
 #include "support/errors.hpp"
+#include "support/repetitions.hpp"
 
 namespace tempo_tests::pipeline {
 
@@ -288,6 +289,7 @@ void check_kit_task_plans(int task, bool from_segments) {
         tempo::learning_curve_options curve;
         curve.repetitions = repetitions;
         curve.seed = 1;
+        curve.demonstrations_step = tempo::testing::learning_curve_step;
         const tempo::learning_curve_result learned = tempo::subtask_learning_curve(result, s, curve, options);
         MESSAGE("task " << task << (from_segments ? " (segments.csv)" : " (ground truth)") << ", subtask " << s
                         << ": plan closer for " << learned.summary.plan_better_from_3 << " of "

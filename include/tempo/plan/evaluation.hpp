@@ -362,6 +362,10 @@ struct learning_curve_options {
     std::size_t min_demonstrations = 1;
     /// The largest k; 0 = all demonstrations.
     std::size_t max_demonstrations = 0;
+    /// The distance between consecutive k (at least 1): k = min, min + step, … up to the
+    /// largest. A coarser curve costs a step-th of the planning and samples the same curve:
+    /// its rows are the full curve's rows at those k, repetition by repetition.
+    std::size_t demonstrations_step = 1;
 };
 
 /// One training set: the first k demonstrations of repetition `repetition`'s order.
@@ -578,7 +582,7 @@ inline void append_summary_fields(std::string& line, const distance_summary& sum
 /// characteristic of the k (the baseline). Repetitions run on options.threads workers; the
 /// planner is called concurrently (see timeline_planner). Results are identical for every
 /// thread count. input_error for no demonstrations, bad timelines, repetitions = 0,
-/// min_demonstrations = 0 or k beyond N, and for a plan timeline of the wrong size or with
+/// min_demonstrations = 0, demonstrations_step = 0 or k beyond N, and for a plan timeline of the wrong size or with
 /// a bad interval (naming the repetition and k); an exception the planner throws is passed on
 /// (the one of the lowest repetition that failed).
 template <class Planner>
@@ -608,10 +612,14 @@ template <class Planner>
                                ? "the " + std::to_string(n) + " demonstrations"
                                : "max_demonstrations = " + std::to_string(largest)));
     }
+    if (options.demonstrations_step == 0) {
+        throw input_error("learning_curve: demonstrations_step = 0: k would never grow");
+    }
     const detail::demonstration_distances distances(demonstrations);
     std::vector<std::size_t> all(n);
     std::iota(all.begin(), all.end(), std::size_t{0});
-    const std::size_t sizes = largest - options.min_demonstrations + 1;
+    const std::size_t step = options.demonstrations_step;
+    const std::size_t sizes = (largest - options.min_demonstrations) / step + 1;
 
     learning_curve_result result;
     result.rows.resize(options.repetitions * sizes);
@@ -638,7 +646,8 @@ template <class Planner>
                     }
                 }
                 candidates.push_back(added);
-                if (k < options.min_demonstrations) {
+                // The training totals above grow at every k; only the sampled k are planned.
+                if (k < options.min_demonstrations || (k - options.min_demonstrations) % step != 0) {
                     continue;
                 }
                 const std::span<const std::size_t> training(order.data(), k);
@@ -656,7 +665,7 @@ template <class Planner>
                     }
                 }
                 const mean_distance_result& to_baseline = distances.to_all[best.index];
-                result.rows[repetition * sizes + (k - options.min_demonstrations)] = {
+                result.rows[repetition * sizes + (k - options.min_demonstrations) / step] = {
                     repetition,           k,
                     to_plan.mean,         to_baseline.mean,
                     best.index,           to_plan.incomparable,
@@ -675,7 +684,7 @@ template <class Planner>
             plan_values.push_back(row.plan_mean_distance);
             baseline_values.push_back(row.baseline_mean_distance);
         }
-        learning_curve_point point{options.min_demonstrations + size,
+        learning_curve_point point{options.min_demonstrations + size * step,
                                    detail::summarise(plan_values),
                                    detail::summarise(baseline_values)};
         const bool better = point.plan.mean < point.baseline.mean;
