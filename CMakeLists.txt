@@ -59,7 +59,7 @@ option(TEMPO_BUILD_EXAMPLES "Build tempo's examples" ON)
 option(TEMPO_BUILD_BENCHMARKS "Build tempo's benchmarks" ON)
 option(TEMPO_SINGLE_HEADER "Compile the unit tests against single_include/ instead of include/" OFF)
 option(TEMPO_UNIT_TESTS_ONLY
-    "Of the tests, build only the unit tests (no header, static_assert, freshness or consumer checks)" OFF)
+    "Of the tests, build only the unit and static_assert tests (no header, freshness or consumer checks)" OFF)
 # Randomized property tests draw this many times fewer random instances (never fewer properties,
 # never a weaker oracle): the sanitizer build runs each instance many times slower.
 set(TEMPO_TEST_REPETITION_DIVISOR 1 CACHE STRING

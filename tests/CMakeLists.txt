@@ -118,15 +118,16 @@ if(TEMPO_HEADER_CHECKS)
     target_compile_options(tempo_header_check PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>)
 endif()
 
-if(TEMPO_UNIT_TESTS_ONLY)
-    return()
-endif()
-
-# Compiling is the test: a failed static_assert breaks the default build.
+# Compiling is the test: a failed static_assert breaks the build. Part of every test build,
+# so that each compiler a build uses checks them (the sanitizer build: clang).
 file(GLOB tempo_static_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp)
 if(tempo_static_sources)
     add_library(tempo_static_tests OBJECT ${tempo_static_sources})
     target_link_libraries(tempo_static_tests PRIVATE ${tempo_under_test} tempo_warnings)
+endif()
+
+if(TEMPO_UNIT_TESTS_ONLY)
+    return()
 endif()
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -178,10 +179,13 @@ foreach(consumer IN ITEMS find_package add_subdirectory single_header)
 endforeach()
 set_tests_properties(consumer/find_package PROPERTIES FIXTURES_REQUIRED tempo_installed)
 
-# g++ builds everything; clang bounds constant evaluation more tightly, so the compile-time
-# tables and the static suites are also checked with clang when the machine has it.
+# clang bounds constant evaluation more tightly than g++, so a build by another compiler also
+# checks the umbrella and the static suites with clang when the machine has it. scripts/test
+# turns this off in its release stage: its sanitizer stage compiles both with clang already
+# (the umbrella as the header check of tempo/tempo.hpp).
+option(TEMPO_CLANG_STATIC_CHECK "Also compile the umbrella and the static suites with clang" ON)
 find_program(TEMPO_CLANGXX clang++)
-if(TEMPO_CLANGXX)
+if(TEMPO_CLANGXX AND TEMPO_CLANG_STATIC_CHECK AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     set(clang_umbrella ${CMAKE_CURRENT_BINARY_DIR}/clang-check/umbrella.cpp)
     file(CONFIGURE OUTPUT ${clang_umbrella} CONTENT "#include \"tempo/tempo.hpp\"\n")
     set(clang_includes "$<TARGET_PROPERTY:tempo::tempo,INTERFACE_INCLUDE_DIRECTORIES>")
