@@ -80,7 +80,20 @@ target_include_directories(tempo_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tempo_unit_tests PRIVATE ${tempo_under_test} doctest::doctest tempo_warnings tempo_bimacs_data)
 target_compile_definitions(tempo_unit_tests PRIVATE
     TEMPO_TEST_REPETITION_DIVISOR=${TEMPO_TEST_REPETITION_DIVISOR})
-doctest_discover_tests(tempo_unit_tests TEST_PREFIX "unit/")
+# One ctest test per test case, or per doctest suite (see unit_suites.cmake for when that is
+# the better choice).
+option(TEMPO_TESTS_PER_SUITE "Register one ctest test per doctest suite instead of per test case" OFF)
+if(TEMPO_TESTS_PER_SUITE)
+    set(tempo_unit_suites_file ${CMAKE_CURRENT_BINARY_DIR}/tempo_unit_suites.cmake)
+    file(GENERATE OUTPUT ${tempo_unit_suites_file} CONTENT
+"set(TEMPO_UNIT_TEST_EXECUTABLE [==[$<TARGET_FILE:tempo_unit_tests>]==])
+set(TEMPO_UNIT_TEST_DIRECTORY [==[${CMAKE_CURRENT_BINARY_DIR}]==])
+include([==[${CMAKE_CURRENT_SOURCE_DIR}/unit_suites.cmake]==])
+")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${tempo_unit_suites_file})
+else()
+    doctest_discover_tests(tempo_unit_tests TEST_PREFIX "unit/")
+endif()
 
 # What every unit file parses first (doctest, Eigen, the whole library behind the umbrella),
 # parsed once per build instead of once per group. main.cpp configures doctest before including
