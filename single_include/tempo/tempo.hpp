@@ -13805,9 +13805,9 @@ inline void append_summary_fields(std::string& line, const distance_summary& sum
 /// characteristic of the k (the baseline). Repetitions run on options.threads workers; the
 /// planner is called concurrently (see timeline_planner). Results are identical for every
 /// thread count. input_error for no demonstrations, bad timelines, repetitions = 0,
-/// min_demonstrations = 0, demonstrations_step = 0 or k beyond N, and for a plan timeline of the wrong size or with
-/// a bad interval (naming the repetition and k); an exception the planner throws is passed on
-/// (the one of the lowest repetition that failed).
+/// min_demonstrations = 0, demonstrations_step = 0 or k beyond N, and for a plan timeline of
+/// the wrong size or with a bad interval (naming the repetition and k); an exception the
+/// planner throws is passed on (the one of the lowest repetition that failed).
 template <class Planner>
     requires timeline_planner<std::remove_cvref_t<Planner>>
 [[nodiscard]] learning_curve_result learning_curve(const std::vector<timeline>& demonstrations,
