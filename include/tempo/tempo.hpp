@@ -4,6 +4,8 @@
 
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/core/parallel.hpp"
+#include "tempo/core/random.hpp"
 
 #include "tempo/timing/interval.hpp"
 #include "tempo/timing/region.hpp"

@@ -60,6 +60,164 @@ inline std::string format_number(double value) {
 
 } // namespace tempo
 // end file tempo/core/format.hpp
+// begin file tempo/core/parallel.hpp
+// Running independent tasks on several threads without letting the thread count change a
+// result: each task writes only its own output, and a failure is reported the same way
+// whatever the number of threads.
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace tempo {
+
+/// The threads to run `tasks` tasks on: `requested`, or with 0 the hardware's threads, never
+/// more than there are tasks and at least one.
+[[nodiscard]] inline std::size_t worker_count(std::size_t requested, std::size_t tasks) {
+    std::size_t workers = requested;
+    if (workers == 0) {
+        workers = std::max<std::size_t>(1, std::thread::hardware_concurrency());
+    }
+    return std::max<std::size_t>(1, std::min(workers, tasks));
+}
+
+/// Runs task(0), …, task(count − 1) on `workers` threads (on this one when workers <= 1).
+/// Tasks are claimed in increasing order and none is claimed after one fails, so every task
+/// below the lowest failing one has run: rethrowing that one's exception is the same whatever
+/// the thread count.
+template <class Task>
+void run_in_parallel(std::size_t count, std::size_t workers, const Task& task) {
+    std::vector<std::exception_ptr> failures(count);
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    const auto work = [&] {
+        for (;;) {
+            if (failed.load()) {
+                return;
+            }
+            const std::size_t index = next.fetch_add(1);
+            if (index >= count) {
+                return;
+            }
+            try {
+                task(index);
+            } catch (...) {
+                failures[index] = std::current_exception();
+                failed.store(true);
+            }
+        }
+    };
+    if (workers <= 1) {
+        work();
+    } else {
+        std::vector<std::thread> threads;
+        threads.reserve(workers);
+        for (std::size_t w = 0; w < workers; ++w) {
+            threads.emplace_back(work);
+        }
+        for (std::thread& thread : threads) {
+            thread.join();
+        }
+    }
+    for (const std::exception_ptr& failure : failures) {
+        if (failure) {
+            std::rethrow_exception(failure);
+        }
+    }
+}
+
+} // namespace tempo
+// end file tempo/core/parallel.hpp
+// begin file tempo/core/random.hpp
+// The one source of randomness of tempo, so that DESIGN.md's determinism rule ("every random
+// choice takes a seed; same input, same output") holds on every standard library: the engine
+// is std::mt19937_64, whose output sequence the standard fixes, and every draw is written here
+// because the standard's distributions (uniform_real_distribution, normal_distribution,
+// shuffle, ...) are not specified exactly and differ between implementations.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <random>
+#include <span>
+#include <utility>
+
+namespace tempo {
+
+/// The engine behind every random choice.
+using random_engine = std::mt19937_64;
+
+/// SplitMix64's output for the state before `state` (Steele, Lea & Flood, "Fast splittable
+/// pseudorandom number generators", OOPSLA 2014; the constants of Vigna's reference
+/// implementation): the state advanced by the golden gamma, then finalised. Its bits are
+/// well mixed, so neighbouring inputs (seeds 1, 2, 3; repetition 0, 1, 2) give unrelated
+/// engine seeds. From state 0 it yields SplitMix64's published sequence 0xE220A8397B1DCDAF,
+/// 0x6E789E6AA1B965F4, 0x06C45D188009454F, ...
+[[nodiscard]] constexpr std::uint64_t splitmix64(std::uint64_t state) noexcept {
+    std::uint64_t mixed = state + 0x9E3779B97F4A7C15ULL;
+    mixed = (mixed ^ (mixed >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+    mixed = (mixed ^ (mixed >> 27U)) * 0x94D049BB133111EBULL;
+    return mixed ^ (mixed >> 31U);
+}
+
+/// The seed of item `index` (a demonstration, a repetition) of a sequence seeded with `seed`:
+/// item d is the same whatever the number of items.
+[[nodiscard]] constexpr std::uint64_t item_seed(std::uint64_t seed, std::uint64_t index) noexcept {
+    return splitmix64(seed ^ splitmix64(index));
+}
+
+/// The seed of entry `index` of stream `stream` (one kind of fit: a pair's timing, an action's
+/// duration, an EM restart) under `seed`: the seed depends on what is drawn for, not on the
+/// order in which the draws are made. Streams are spread by an odd 64-bit constant.
+///
+/// Two derivations exist, this one and item_seed, because tempo's published results (the
+/// fits, the experiments, the built-in demonstrations) were made with them; either mixes as
+/// well as the other, and merging them would change every one of those results.
+[[nodiscard]] constexpr std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream,
+                                                   std::uint64_t index) noexcept {
+    return splitmix64(seed + stream * 0xD1B54A32D192ED03ULL + index * 0x9E3779B97F4A7C15ULL);
+}
+
+/// Uniform on [0, 1) from the top 53 bits of one draw: every double it yields is a multiple
+/// of 2^-53, so none rounds up to 1.
+[[nodiscard]] inline double uniform_unit(random_engine& engine) {
+    return static_cast<double>(engine() >> 11U) * 0x1.0p-53;
+}
+
+/// Uniform on {0, ..., bound - 1} by rejection of the 2^64 mod bound lowest draws, which
+/// would otherwise favour small values; bound must be positive.
+[[nodiscard]] inline std::uint64_t uniform_below(random_engine& engine, std::uint64_t bound) {
+    const std::uint64_t rejected_below = (0 - bound) % bound;
+    for (;;) {
+        const std::uint64_t drawn = engine();
+        if (drawn >= rejected_below) {
+            return drawn % bound;
+        }
+    }
+}
+
+/// A standard normal draw by Box–Muller (the cosine branch); 1 - u keeps the logarithm's
+/// argument in (0, 1].
+[[nodiscard]] inline double standard_normal(random_engine& engine) {
+    const double radius = std::sqrt(-2.0 * std::log(1.0 - uniform_unit(engine)));
+    const double angle = 2.0 * 3.14159265358979323846 * uniform_unit(engine);
+    return radius * std::cos(angle);
+}
+
+/// Fisher–Yates: every order of `items` is equally likely.
+template <class T>
+void shuffle(std::span<T> items, random_engine& engine) {
+    for (std::size_t i = items.size(); i > 1; --i) {
+        using std::swap;
+        swap(items[i - 1], items[uniform_below(engine, i)]);
+    }
+}
+
+} // namespace tempo
+// end file tempo/core/random.hpp
 
 // begin file tempo/timing/interval.hpp
 // A closed time interval [start, end] in seconds, the unit every other part of tempo builds
@@ -2724,7 +2882,6 @@ concept qp_solver = requires(Solver& solver, const qp_problem<Scalar>& problem) 
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <random>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -3278,7 +3435,7 @@ public:
     [[nodiscard]] em_result<D, Scalar> fit(const em_options& options, std::size_t components) {
         std::vector<std::pair<Eigen::Array<int, 1, Eigen::Dynamic>, std::size_t>> partitions;
         for (std::size_t restart = 0; restart < options.restarts; ++restart) {
-            std::mt19937_64 generator(restart_seed(options.seed, restart));
+            random_engine generator(derived_seed(options.seed, 0, restart));
             const std::size_t clusters = k_means(generator, components);
             if (std::none_of(partitions.begin(), partitions.end(),
                              [&](const auto& seen) { return (seen.first == labels_).all(); })) {
@@ -3362,30 +3519,15 @@ private:
         return square > 0 ? square : Scalar(1);
     }
 
-    /// A well-mixed generator seed for each restart (the splitmix64 finaliser), so that
-    /// neighbouring seeds and restarts give unrelated k-means++ draws.
-    static std::uint64_t restart_seed(std::uint64_t seed, std::size_t restart) {
-        std::uint64_t mixed = seed + (std::uint64_t(restart) + 1) * 0x9E3779B97F4A7C15ULL;
-        mixed = (mixed ^ (mixed >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        mixed = (mixed ^ (mixed >> 27)) * 0x94D049BB133111EBULL;
-        return mixed ^ (mixed >> 31);
-    }
-
-    /// A uniform draw in [0, 1) from the top 53 bits: unlike std::uniform_real_distribution it
-    /// is the same under every standard library, so a seed means the same fit everywhere.
-    static double uniform(std::mt19937_64& generator) {
-        return double(generator() >> 11) * 0x1.0p-53;
-    }
-
     /// k-means++ seeding then Lloyd iterations; leaves in labels_ the partition with clusters
     /// numbered by first appearance (so equal partitions compare equal, and their EM runs are
     /// identical) and returns the number of clusters, which is less than `clusters` when the
     /// samples have fewer distinct values.
-    std::size_t k_means(std::mt19937_64& generator, std::size_t clusters) {
+    std::size_t k_means(random_engine& generator, std::size_t clusters) {
         const Eigen::Index count = points_.cols();
         centers_.clear();
         const Eigen::Index first =
-            std::min(Eigen::Index(uniform(generator) * double(count)), count - 1);
+            std::min(Eigen::Index(uniform_unit(generator) * double(count)), count - 1);
         centers_.push_back(points_.col(first));
         squared_distances(centers_.front(), nearest_);
         while (centers_.size() < clusters) {
@@ -3394,7 +3536,7 @@ private:
                 break;
             }
             // Squared-distance-proportional draw; the last positive sample absorbs rounding.
-            const double target = uniform(generator) * total;
+            const double target = uniform_unit(generator) * total;
             double cumulative = 0;
             Eigen::Index chosen = -1;
             for (Eigen::Index at = 0; at < count; ++at) {
@@ -7009,17 +7151,6 @@ inline void check_tolerance(double tolerance, const std::string& name) {
     }
 }
 
-/// The splitmix64 finaliser of seed + stream and index: every fit gets its own well-mixed
-/// seed that depends on what is fitted, not on the order in which fits are run.
-[[nodiscard]] constexpr std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream,
-                                                   std::uint64_t index) noexcept {
-    std::uint64_t mixed = seed + stream * 0xD1B54A32D192ED03ULL +
-                          (index + 1) * 0x9E3779B97F4A7C15ULL;
-    mixed = (mixed ^ (mixed >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    mixed = (mixed ^ (mixed >> 27)) * 0x94D049BB133111EBULL;
-    return mixed ^ (mixed >> 31);
-}
-
 } // namespace detail
 
 /// The samples of every pair of kept actions observed together in at least one
@@ -7346,7 +7477,7 @@ template <t_norm Norm = minimum_t_norm>
         const std::size_t pair = statistics.pairs()(samples.first, samples.second);
         std::array<sign_degrees, keypoint_count> signs;
         for (std::size_t k = 0; k < keypoint_count; ++k) {
-            selection.em.seed = detail::derived_seed(options.seed, detail::keypoint_seed_stream,
+            selection.em.seed = derived_seed(options.seed, detail::keypoint_seed_stream,
                                                      pair * keypoint_count + k);
             model_selection_result<1> fitted =
                 select_gaussian_mixture<1, double>(samples.differences[k], selection);
@@ -8296,7 +8427,7 @@ template <mixture_estimator Estimator = bic_mixture_estimator>
     std::vector<pair_timing_model> pairs;
     pairs.reserve(statistics.observed().size());
     for (const observed_pair& samples : statistics.observed()) {
-        selection.em.seed = detail::derived_seed(options.seed, detail::timing_seed_stream,
+        selection.em.seed = derived_seed(options.seed, detail::timing_seed_stream,
                                                  statistics.pairs()(samples.first, samples.second));
         pairs.push_back({samples.first, samples.second, estimate(samples.timings, selection)});
     }
@@ -8315,7 +8446,7 @@ template <mixture_estimator Estimator = bic_mixture_estimator>
             throw input_error("fit_timing_models: action " + std::to_string(action) +
                               " appears in no demonstration, so it has no duration model");
         }
-        selection.em.seed = detail::derived_seed(options.seed, detail::duration_seed_stream,
+        selection.em.seed = derived_seed(options.seed, detail::duration_seed_stream,
                                                  action);
         const Eigen::RowVectorXd observed = lengths.head(count);
         durations.push_back(estimate(observed, selection));
@@ -12901,7 +13032,6 @@ namespace tempo {
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12925,31 +13055,10 @@ struct labelled_demonstrations {
 
 namespace synth_detail {
 
-/// SplitMix64's finaliser: turns (seed, demonstration index) into independent engine seeds,
-/// so demonstration d is the same whatever the count.
-[[nodiscard]] constexpr std::uint64_t mix(std::uint64_t value) noexcept {
-    value += 0x9E3779B97F4A7C15ULL;
-    value = (value ^ (value >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    value = (value ^ (value >> 27)) * 0x94D049BB133111EBULL;
-    return value ^ (value >> 31);
-}
-
-/// Uniform on [0, 1) from the top 53 bits.
-[[nodiscard]] inline double uniform(std::mt19937_64& engine) {
-    return static_cast<double>(engine() >> 11) * 0x1.0p-53;
-}
-
-/// Box-Muller; the standard library's normal_distribution differs between implementations.
-[[nodiscard]] inline double standard_normal(std::mt19937_64& engine) {
-    const double radius = std::sqrt(-2.0 * std::log(1.0 - uniform(engine)));
-    const double angle = 2.0 * 3.14159265358979323846 * uniform(engine);
-    return radius * std::cos(angle);
-}
-
 /// Rejection keeps the shape of the normal above the minimum; the model guarantees
 /// minimum <= mean, so each draw is accepted with probability at least one half.
 [[nodiscard]] inline double sample(const truncated_normal& distribution,
-                                   std::mt19937_64& engine) {
+                                   random_engine& engine) {
     for (;;) {
         const double value =
             distribution.mean + distribution.standard_deviation * standard_normal(engine);
@@ -12959,12 +13068,12 @@ namespace synth_detail {
     }
 }
 
-[[nodiscard]] inline std::size_t pick_mode(const synthetic_task& model, std::mt19937_64& engine) {
+[[nodiscard]] inline std::size_t pick_mode(const synthetic_task& model, random_engine& engine) {
     double total = 0.0;
     for (const task_mode& mode : model.modes()) {
         total += mode.weight;
     }
-    double remaining = uniform(engine) * total;
+    double remaining = uniform_unit(engine) * total;
     for (std::size_t mode = 0; mode + 1 < model.modes().size(); ++mode) {
         remaining -= model.modes()[mode].weight;
         if (remaining < 0.0) {
@@ -13011,7 +13120,7 @@ public:
     /// Demonstration `index` of the sequence that `seed` starts, and the mode it realises.
     [[nodiscard]] std::pair<demonstration, std::size_t> build(std::uint64_t seed,
                                                               std::size_t index) {
-        std::mt19937_64 engine(mix(seed ^ mix(static_cast<std::uint64_t>(index))));
+        random_engine engine(item_seed(seed, index));
         const std::size_t mode = pick_mode(model_, engine);
         const std::vector<double> rank_times = sample_rank_times(mode, engine);
         const endpoint_order& order = model_.order(mode);
@@ -13044,7 +13153,7 @@ private:
     }
 
     [[nodiscard]] std::vector<double> sample_rank_times(std::size_t mode,
-                                                        std::mt19937_64& engine) {
+                                                        random_engine& engine) {
         const std::vector<synthetic_action>& actions = model_.actions();
         const Eigen::MatrixXd& spans = spans_[mode];
         const Eigen::Index action_count = spans.rows();
@@ -13165,7 +13274,6 @@ template <qp_solver Solver = dual_active_set_solver<double>>
 #include <cstddef>
 #include <iterator>
 #include <cstdint>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13194,11 +13302,10 @@ struct random_task_options {
                           format_number(options.meets_share) + " is not in [0, 1]");
     }
     static constexpr const char* verbs[] = {"approach", "lift", "hold", "pour", "cut", "place", "stir", "wipe"};
-    std::mt19937_64 random(seed);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    random_engine random(seed);
     std::vector<synthetic_action> actions;
     for (std::size_t a = 0; a < options.actions; ++a) {
-        const double mean = 0.5 + 2.5 * unit(random);
+        const double mean = 0.5 + 2.5 * uniform_unit(random);
         actions.push_back({{verbs[a % std::size(verbs)], "object_" + std::to_string(a)},
                            a % 2 == 0 ? hand::left : hand::right,
                            {mean, 0.1 * mean, 0.3 * mean}});
@@ -13207,11 +13314,11 @@ struct random_task_options {
     for (std::size_t mode = 0; mode < options.modes; ++mode) {
         std::vector<interval> timeline(options.actions);
         // Whole tenths of a second keep equal endpoints exactly equal.
-        double clock[2] = {std::round(10.0 * unit(random)) / 10.0, std::round(10.0 * unit(random)) / 10.0};
+        double clock[2] = {std::round(10.0 * uniform_unit(random)) / 10.0, std::round(10.0 * uniform_unit(random)) / 10.0};
         for (std::size_t a = 0; a < options.actions; ++a) {
             double& now = clock[a % 2];
-            if (a >= 2 && unit(random) >= options.meets_share) {
-                now += std::round(1.0 + 20.0 * unit(random)) / 10.0;
+            if (a >= 2 && uniform_unit(random) >= options.meets_share) {
+                now += std::round(1.0 + 20.0 * uniform_unit(random)) / 10.0;
             }
             const double length = std::round(10.0 * actions[a].duration.mean) / 10.0 + 0.1;
             timeline[a] = {now, now + length};
@@ -13235,22 +13342,18 @@ struct random_task_options {
 // and must never let the thread count or the platform's standard library change a result.
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
-#include <random>
 #include <span>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -13431,36 +13534,13 @@ inline void check_among(std::span<const std::size_t> among, std::size_t demonstr
     }
 }
 
-/// SplitMix64's finaliser: spreads (seed, repetition) over the whole seed space so that
-/// neighbouring repetitions get unrelated generators.
-[[nodiscard]] constexpr std::uint64_t mix_seed(std::uint64_t value) noexcept {
-    value += 0x9e3779b97f4a7c15ULL;
-    value = (value ^ (value >> 30U)) * 0xbf58476d1ce4e5b9ULL;
-    value = (value ^ (value >> 27U)) * 0x94d049bb133111ebULL;
-    return value ^ (value >> 31U);
-}
-
-/// Uniform in [0, bound) by rejection. std::uniform_int_distribution and std::shuffle are
-/// not specified exactly, so they would make results depend on the standard library.
-[[nodiscard]] inline std::size_t uniform_below(std::mt19937_64& random, std::uint64_t bound) {
-    const std::uint64_t rejected_below = (0 - bound) % bound; // 2^64 mod bound
-    for (;;) {
-        const std::uint64_t drawn = random();
-        if (drawn >= rejected_below) {
-            return static_cast<std::size_t>(drawn % bound);
-        }
-    }
-}
-
 /// 0, …, n − 1 in the order of repetition `repetition` of an experiment seeded with `seed`.
 [[nodiscard]] inline std::vector<std::size_t> shuffled_indices(std::size_t n, std::uint64_t seed,
                                                                std::size_t repetition) {
-    std::mt19937_64 random(mix_seed(seed ^ mix_seed(std::uint64_t(repetition))));
+    random_engine engine(item_seed(seed, repetition));
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t{0});
-    for (std::size_t i = n; i > 1; --i) {
-        std::swap(order[i - 1], order[uniform_below(random, i)]);
-    }
+    shuffle(std::span<std::size_t>(order), engine);
     return order;
 }
 
@@ -13723,58 +13803,6 @@ struct demonstration_distances {
     }
 };
 
-inline std::size_t worker_count(std::size_t requested, std::size_t tasks) {
-    std::size_t workers = requested;
-    if (workers == 0) {
-        workers = std::max<std::size_t>(1, std::thread::hardware_concurrency());
-    }
-    return std::max<std::size_t>(1, std::min(workers, tasks));
-}
-
-/// Runs task(0), …, task(count − 1) on `workers` threads. Tasks are claimed in increasing
-/// order and none is claimed after one fails, so every task below the lowest failing one has
-/// run: rethrowing that one's exception is the same whatever the thread count.
-template <class Task>
-void run_in_parallel(std::size_t count, std::size_t workers, const Task& task) {
-    std::vector<std::exception_ptr> failures(count);
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
-    const auto work = [&] {
-        for (;;) {
-            if (failed.load()) {
-                return;
-            }
-            const std::size_t index = next.fetch_add(1);
-            if (index >= count) {
-                return;
-            }
-            try {
-                task(index);
-            } catch (...) {
-                failures[index] = std::current_exception();
-                failed.store(true);
-            }
-        }
-    };
-    if (workers <= 1) {
-        work();
-    } else {
-        std::vector<std::thread> threads;
-        threads.reserve(workers);
-        for (std::size_t w = 0; w < workers; ++w) {
-            threads.emplace_back(work);
-        }
-        for (std::thread& thread : threads) {
-            thread.join();
-        }
-    }
-    for (const std::exception_ptr& failure : failures) {
-        if (failure) {
-            std::rethrow_exception(failure);
-        }
-    }
-}
-
 inline std::string csv_field(std::string_view text) {
     if (text.find_first_of(",\"\n\r") == std::string_view::npos) {
         return std::string(text);
@@ -13848,8 +13876,8 @@ template <class Planner>
     result.rows.resize(options.repetitions * sizes);
     result.orders.resize(options.repetitions);
     const auto& call = std::as_const(planner);
-    detail::run_in_parallel(
-        options.repetitions, detail::worker_count(options.threads, options.repetitions),
+    run_in_parallel(
+        options.repetitions, worker_count(options.threads, options.repetitions),
         [&](std::size_t repetition) {
             std::vector<std::size_t> order = detail::shuffled_indices(n, options.seed, repetition);
             // Totals over the training set grow one demonstration at a time, in training
@@ -15151,7 +15179,7 @@ template <action_identity Identity>
             }
         }
         if (count > 0) {
-            selection.em.seed = detail::derived_seed(learning.seed, detail::duration_seed_stream, a);
+            selection.em.seed = derived_seed(learning.seed, detail::duration_seed_stream, a);
             const Eigen::RowVectorXd observed = lengths.head(count);
             timings.durations[a] = bic_mixture_estimator{}(observed, selection);
         }
@@ -15166,7 +15194,7 @@ template <action_identity Identity>
                 }
             }
             if (count > 0) {
-                selection.em.seed = detail::derived_seed(learning.seed, detail::timing_seed_stream, pairs(a, b));
+                selection.em.seed = derived_seed(learning.seed, detail::timing_seed_stream, pairs(a, b));
                 const Eigen::Matrix3Xd observed = samples.leftCols(count);
                 timings.pairs[pairs(a, b)] = bic_mixture_estimator{}(observed, selection);
             }

@@ -7,28 +7,26 @@
 #pragma once
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
-#include <random>
 #include <span>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/core/parallel.hpp"
+#include "tempo/core/random.hpp"
 #include "tempo/plan/plan.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/timing/interval.hpp"
@@ -208,36 +206,13 @@ inline void check_among(std::span<const std::size_t> among, std::size_t demonstr
     }
 }
 
-/// SplitMix64's finaliser: spreads (seed, repetition) over the whole seed space so that
-/// neighbouring repetitions get unrelated generators.
-[[nodiscard]] constexpr std::uint64_t mix_seed(std::uint64_t value) noexcept {
-    value += 0x9e3779b97f4a7c15ULL;
-    value = (value ^ (value >> 30U)) * 0xbf58476d1ce4e5b9ULL;
-    value = (value ^ (value >> 27U)) * 0x94d049bb133111ebULL;
-    return value ^ (value >> 31U);
-}
-
-/// Uniform in [0, bound) by rejection. std::uniform_int_distribution and std::shuffle are
-/// not specified exactly, so they would make results depend on the standard library.
-[[nodiscard]] inline std::size_t uniform_below(std::mt19937_64& random, std::uint64_t bound) {
-    const std::uint64_t rejected_below = (0 - bound) % bound; // 2^64 mod bound
-    for (;;) {
-        const std::uint64_t drawn = random();
-        if (drawn >= rejected_below) {
-            return static_cast<std::size_t>(drawn % bound);
-        }
-    }
-}
-
 /// 0, …, n − 1 in the order of repetition `repetition` of an experiment seeded with `seed`.
 [[nodiscard]] inline std::vector<std::size_t> shuffled_indices(std::size_t n, std::uint64_t seed,
                                                                std::size_t repetition) {
-    std::mt19937_64 random(mix_seed(seed ^ mix_seed(std::uint64_t(repetition))));
+    random_engine engine(item_seed(seed, repetition));
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t{0});
-    for (std::size_t i = n; i > 1; --i) {
-        std::swap(order[i - 1], order[uniform_below(random, i)]);
-    }
+    shuffle(std::span<std::size_t>(order), engine);
     return order;
 }
 
@@ -500,58 +475,6 @@ struct demonstration_distances {
     }
 };
 
-inline std::size_t worker_count(std::size_t requested, std::size_t tasks) {
-    std::size_t workers = requested;
-    if (workers == 0) {
-        workers = std::max<std::size_t>(1, std::thread::hardware_concurrency());
-    }
-    return std::max<std::size_t>(1, std::min(workers, tasks));
-}
-
-/// Runs task(0), …, task(count − 1) on `workers` threads. Tasks are claimed in increasing
-/// order and none is claimed after one fails, so every task below the lowest failing one has
-/// run: rethrowing that one's exception is the same whatever the thread count.
-template <class Task>
-void run_in_parallel(std::size_t count, std::size_t workers, const Task& task) {
-    std::vector<std::exception_ptr> failures(count);
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
-    const auto work = [&] {
-        for (;;) {
-            if (failed.load()) {
-                return;
-            }
-            const std::size_t index = next.fetch_add(1);
-            if (index >= count) {
-                return;
-            }
-            try {
-                task(index);
-            } catch (...) {
-                failures[index] = std::current_exception();
-                failed.store(true);
-            }
-        }
-    };
-    if (workers <= 1) {
-        work();
-    } else {
-        std::vector<std::thread> threads;
-        threads.reserve(workers);
-        for (std::size_t w = 0; w < workers; ++w) {
-            threads.emplace_back(work);
-        }
-        for (std::thread& thread : threads) {
-            thread.join();
-        }
-    }
-    for (const std::exception_ptr& failure : failures) {
-        if (failure) {
-            std::rethrow_exception(failure);
-        }
-    }
-}
-
 inline std::string csv_field(std::string_view text) {
     if (text.find_first_of(",\"\n\r") == std::string_view::npos) {
         return std::string(text);
@@ -625,8 +548,8 @@ template <class Planner>
     result.rows.resize(options.repetitions * sizes);
     result.orders.resize(options.repetitions);
     const auto& call = std::as_const(planner);
-    detail::run_in_parallel(
-        options.repetitions, detail::worker_count(options.threads, options.repetitions),
+    run_in_parallel(
+        options.repetitions, worker_count(options.threads, options.repetitions),
         [&](std::size_t repetition) {
             std::vector<std::size_t> order = detail::shuffled_indices(n, options.seed, repetition);
             // Totals over the training set grow one demonstration at a time, in training

@@ -25,6 +25,7 @@
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation_of.hpp"
 #include "tempo/core/error.hpp"
+#include "tempo/core/random.hpp"
 #include "tempo/plan/evaluation.hpp"
 #include "tempo/plan/parametrizer.hpp"
 #include "tempo/plan/plan.hpp"
@@ -339,7 +340,7 @@ template <action_identity Identity>
             }
         }
         if (count > 0) {
-            selection.em.seed = detail::derived_seed(learning.seed, detail::duration_seed_stream, a);
+            selection.em.seed = derived_seed(learning.seed, detail::duration_seed_stream, a);
             const Eigen::RowVectorXd observed = lengths.head(count);
             timings.durations[a] = bic_mixture_estimator{}(observed, selection);
         }
@@ -354,7 +355,7 @@ template <action_identity Identity>
                 }
             }
             if (count > 0) {
-                selection.em.seed = detail::derived_seed(learning.seed, detail::timing_seed_stream, pairs(a, b));
+                selection.em.seed = derived_seed(learning.seed, detail::timing_seed_stream, pairs(a, b));
                 const Eigen::Matrix3Xd observed = samples.leftCols(count);
                 timings.pairs[pairs(a, b)] = bic_mixture_estimator{}(observed, selection);
             }

@@ -19,7 +19,6 @@
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <random>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -30,6 +29,7 @@
 
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/core/random.hpp"
 #include "tempo/stats/gaussian.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"
 
@@ -152,7 +152,7 @@ public:
     [[nodiscard]] em_result<D, Scalar> fit(const em_options& options, std::size_t components) {
         std::vector<std::pair<Eigen::Array<int, 1, Eigen::Dynamic>, std::size_t>> partitions;
         for (std::size_t restart = 0; restart < options.restarts; ++restart) {
-            std::mt19937_64 generator(restart_seed(options.seed, restart));
+            random_engine generator(derived_seed(options.seed, 0, restart));
             const std::size_t clusters = k_means(generator, components);
             if (std::none_of(partitions.begin(), partitions.end(),
                              [&](const auto& seen) { return (seen.first == labels_).all(); })) {
@@ -236,30 +236,15 @@ private:
         return square > 0 ? square : Scalar(1);
     }
 
-    /// A well-mixed generator seed for each restart (the splitmix64 finaliser), so that
-    /// neighbouring seeds and restarts give unrelated k-means++ draws.
-    static std::uint64_t restart_seed(std::uint64_t seed, std::size_t restart) {
-        std::uint64_t mixed = seed + (std::uint64_t(restart) + 1) * 0x9E3779B97F4A7C15ULL;
-        mixed = (mixed ^ (mixed >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        mixed = (mixed ^ (mixed >> 27)) * 0x94D049BB133111EBULL;
-        return mixed ^ (mixed >> 31);
-    }
-
-    /// A uniform draw in [0, 1) from the top 53 bits: unlike std::uniform_real_distribution it
-    /// is the same under every standard library, so a seed means the same fit everywhere.
-    static double uniform(std::mt19937_64& generator) {
-        return double(generator() >> 11) * 0x1.0p-53;
-    }
-
     /// k-means++ seeding then Lloyd iterations; leaves in labels_ the partition with clusters
     /// numbered by first appearance (so equal partitions compare equal, and their EM runs are
     /// identical) and returns the number of clusters, which is less than `clusters` when the
     /// samples have fewer distinct values.
-    std::size_t k_means(std::mt19937_64& generator, std::size_t clusters) {
+    std::size_t k_means(random_engine& generator, std::size_t clusters) {
         const Eigen::Index count = points_.cols();
         centers_.clear();
         const Eigen::Index first =
-            std::min(Eigen::Index(uniform(generator) * double(count)), count - 1);
+            std::min(Eigen::Index(uniform_unit(generator) * double(count)), count - 1);
         centers_.push_back(points_.col(first));
         squared_distances(centers_.front(), nearest_);
         while (centers_.size() < clusters) {
@@ -268,7 +253,7 @@ private:
                 break;
             }
             // Squared-distance-proportional draw; the last positive sample absorbs rounding.
-            const double target = uniform(generator) * total;
+            const double target = uniform_unit(generator) * total;
             double cumulative = 0;
             Eigen::Index chosen = -1;
             for (Eigen::Index at = 0; at < count; ++at) {

@@ -34,13 +34,13 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/core/random.hpp"
 #include "tempo/qp/dual_active_set.hpp"
 #include "tempo/qp/problem.hpp"
 #include "tempo/qp/qp_concepts.hpp"
@@ -65,31 +65,10 @@ struct labelled_demonstrations {
 
 namespace synth_detail {
 
-/// SplitMix64's finaliser: turns (seed, demonstration index) into independent engine seeds,
-/// so demonstration d is the same whatever the count.
-[[nodiscard]] constexpr std::uint64_t mix(std::uint64_t value) noexcept {
-    value += 0x9E3779B97F4A7C15ULL;
-    value = (value ^ (value >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    value = (value ^ (value >> 27)) * 0x94D049BB133111EBULL;
-    return value ^ (value >> 31);
-}
-
-/// Uniform on [0, 1) from the top 53 bits.
-[[nodiscard]] inline double uniform(std::mt19937_64& engine) {
-    return static_cast<double>(engine() >> 11) * 0x1.0p-53;
-}
-
-/// Box-Muller; the standard library's normal_distribution differs between implementations.
-[[nodiscard]] inline double standard_normal(std::mt19937_64& engine) {
-    const double radius = std::sqrt(-2.0 * std::log(1.0 - uniform(engine)));
-    const double angle = 2.0 * 3.14159265358979323846 * uniform(engine);
-    return radius * std::cos(angle);
-}
-
 /// Rejection keeps the shape of the normal above the minimum; the model guarantees
 /// minimum <= mean, so each draw is accepted with probability at least one half.
 [[nodiscard]] inline double sample(const truncated_normal& distribution,
-                                   std::mt19937_64& engine) {
+                                   random_engine& engine) {
     for (;;) {
         const double value =
             distribution.mean + distribution.standard_deviation * standard_normal(engine);
@@ -99,12 +78,12 @@ namespace synth_detail {
     }
 }
 
-[[nodiscard]] inline std::size_t pick_mode(const synthetic_task& model, std::mt19937_64& engine) {
+[[nodiscard]] inline std::size_t pick_mode(const synthetic_task& model, random_engine& engine) {
     double total = 0.0;
     for (const task_mode& mode : model.modes()) {
         total += mode.weight;
     }
-    double remaining = uniform(engine) * total;
+    double remaining = uniform_unit(engine) * total;
     for (std::size_t mode = 0; mode + 1 < model.modes().size(); ++mode) {
         remaining -= model.modes()[mode].weight;
         if (remaining < 0.0) {
@@ -151,7 +130,7 @@ public:
     /// Demonstration `index` of the sequence that `seed` starts, and the mode it realises.
     [[nodiscard]] std::pair<demonstration, std::size_t> build(std::uint64_t seed,
                                                               std::size_t index) {
-        std::mt19937_64 engine(mix(seed ^ mix(static_cast<std::uint64_t>(index))));
+        random_engine engine(item_seed(seed, index));
         const std::size_t mode = pick_mode(model_, engine);
         const std::vector<double> rank_times = sample_rank_times(mode, engine);
         const endpoint_order& order = model_.order(mode);
@@ -184,7 +163,7 @@ private:
     }
 
     [[nodiscard]] std::vector<double> sample_rank_times(std::size_t mode,
-                                                        std::mt19937_64& engine) {
+                                                        random_engine& engine) {
         const std::vector<synthetic_action>& actions = model_.actions();
         const Eigen::MatrixXd& spans = spans_[mode];
         const Eigen::Index action_count = spans.rows();

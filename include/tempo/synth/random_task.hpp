@@ -9,13 +9,13 @@
 #include <cstddef>
 #include <iterator>
 #include <cstdint>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/core/random.hpp"
 #include "tempo/synth/task_model.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/timing/interval.hpp"
@@ -43,11 +43,10 @@ struct random_task_options {
                           format_number(options.meets_share) + " is not in [0, 1]");
     }
     static constexpr const char* verbs[] = {"approach", "lift", "hold", "pour", "cut", "place", "stir", "wipe"};
-    std::mt19937_64 random(seed);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    random_engine random(seed);
     std::vector<synthetic_action> actions;
     for (std::size_t a = 0; a < options.actions; ++a) {
-        const double mean = 0.5 + 2.5 * unit(random);
+        const double mean = 0.5 + 2.5 * uniform_unit(random);
         actions.push_back({{verbs[a % std::size(verbs)], "object_" + std::to_string(a)},
                            a % 2 == 0 ? hand::left : hand::right,
                            {mean, 0.1 * mean, 0.3 * mean}});
@@ -56,11 +55,11 @@ struct random_task_options {
     for (std::size_t mode = 0; mode < options.modes; ++mode) {
         std::vector<interval> timeline(options.actions);
         // Whole tenths of a second keep equal endpoints exactly equal.
-        double clock[2] = {std::round(10.0 * unit(random)) / 10.0, std::round(10.0 * unit(random)) / 10.0};
+        double clock[2] = {std::round(10.0 * uniform_unit(random)) / 10.0, std::round(10.0 * uniform_unit(random)) / 10.0};
         for (std::size_t a = 0; a < options.actions; ++a) {
             double& now = clock[a % 2];
-            if (a >= 2 && unit(random) >= options.meets_share) {
-                now += std::round(1.0 + 20.0 * unit(random)) / 10.0;
+            if (a >= 2 && uniform_unit(random) >= options.meets_share) {
+                now += std::round(1.0 + 20.0 * uniform_unit(random)) / 10.0;
             }
             const double length = std::round(10.0 * actions[a].duration.mean) / 10.0 + 0.1;
             timeline[a] = {now, now + length};

@@ -20,6 +20,7 @@
 #include "tempo/allen/relation_of.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/core/random.hpp"
 #include "tempo/search/pair_index.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/timing/interval.hpp"
@@ -66,17 +67,6 @@ inline void check_tolerance(double tolerance, const std::string& name) {
                           " is invalid: it must be finite and non-negative (seconds within "
                           "which two endpoints count as equal)");
     }
-}
-
-/// The splitmix64 finaliser of seed + stream and index: every fit gets its own well-mixed
-/// seed that depends on what is fitted, not on the order in which fits are run.
-[[nodiscard]] constexpr std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream,
-                                                   std::uint64_t index) noexcept {
-    std::uint64_t mixed = seed + stream * 0xD1B54A32D192ED03ULL +
-                          (index + 1) * 0x9E3779B97F4A7C15ULL;
-    mixed = (mixed ^ (mixed >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    mixed = (mixed ^ (mixed >> 27)) * 0x94D049BB133111EBULL;
-    return mixed ^ (mixed >> 31);
 }
 
 } // namespace detail

@@ -43,6 +43,7 @@
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/core/random.hpp"
 #include "tempo/search/assignment_problem.hpp"
 #include "tempo/stats/em.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"
@@ -224,7 +225,7 @@ template <t_norm Norm = minimum_t_norm>
         const std::size_t pair = statistics.pairs()(samples.first, samples.second);
         std::array<sign_degrees, keypoint_count> signs;
         for (std::size_t k = 0; k < keypoint_count; ++k) {
-            selection.em.seed = detail::derived_seed(options.seed, detail::keypoint_seed_stream,
+            selection.em.seed = derived_seed(options.seed, detail::keypoint_seed_stream,
                                                      pair * keypoint_count + k);
             model_selection_result<1> fitted =
                 select_gaussian_mixture<1, double>(samples.differences[k], selection);

@@ -21,6 +21,7 @@
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/core/random.hpp"
 #include "tempo/search/assignment_problem.hpp"
 #include "tempo/search/pair_index.hpp"
 #include "tempo/stats/em.hpp"
@@ -193,7 +194,7 @@ template <mixture_estimator Estimator = bic_mixture_estimator>
     std::vector<pair_timing_model> pairs;
     pairs.reserve(statistics.observed().size());
     for (const observed_pair& samples : statistics.observed()) {
-        selection.em.seed = detail::derived_seed(options.seed, detail::timing_seed_stream,
+        selection.em.seed = derived_seed(options.seed, detail::timing_seed_stream,
                                                  statistics.pairs()(samples.first, samples.second));
         pairs.push_back({samples.first, samples.second, estimate(samples.timings, selection)});
     }
@@ -212,7 +213,7 @@ template <mixture_estimator Estimator = bic_mixture_estimator>
             throw input_error("fit_timing_models: action " + std::to_string(action) +
                               " appears in no demonstration, so it has no duration model");
         }
-        selection.em.seed = detail::derived_seed(options.seed, detail::duration_seed_stream,
+        selection.em.seed = derived_seed(options.seed, detail::duration_seed_stream,
                                                  action);
         const Eigen::RowVectorXd observed = lengths.head(count);
         durations.push_back(estimate(observed, selection));
