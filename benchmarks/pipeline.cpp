@@ -19,9 +19,10 @@
 #include <optional>
 #include <string>
 
+#include "tempo/eval/learning_curve.hpp"
 #include "tempo/io/bimacs.hpp"
-#include "tempo/plan/experiments.hpp"
-#include "tempo/plan/pipeline.hpp"
+#include "tempo/pipeline/experiments.hpp"
+#include "tempo/pipeline/pipeline.hpp"
 #include "tempo/synth/generator.hpp"
 #include "tempo/synth/random_task.hpp"
 

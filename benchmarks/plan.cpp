@@ -17,10 +17,10 @@
 
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/pair_index.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/plan/parametrizer.hpp"
 #include "tempo/qp/dual_active_set.hpp"
-#include "tempo/search/pair_index.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/timing/interval.hpp"
 #include "tempo/timing/timing_space.hpp"

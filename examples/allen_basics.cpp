@@ -8,8 +8,8 @@
 
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
-#include "tempo/allen/relation_of.hpp"
 #include "tempo/timing/interval.hpp"
+#include "tempo/timing/relation_of.hpp"
 
 int main() {
     using tempo::allen::relation;

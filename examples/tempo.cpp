@@ -28,12 +28,16 @@
 
 #include <unistd.h>
 
+#include "tempo/eval/distance.hpp"
+#include "tempo/eval/learning_curve.hpp"
+#include "tempo/eval/timeline.hpp"
 #include "tempo/io/bimacs.hpp"
+#include "tempo/io/csv.hpp"
 #include "tempo/io/demonstration_json.hpp"
 #include "tempo/io/plan_json.hpp"
 #include "tempo/io/svg.hpp"
-#include "tempo/plan/experiments.hpp"
-#include "tempo/plan/pipeline.hpp"
+#include "tempo/pipeline/experiments.hpp"
+#include "tempo/pipeline/pipeline.hpp"
 #include "tempo/synth/cereal_task.hpp"
 #include "tempo/synth/generator.hpp"
 #include "tempo/task/task_model.hpp"
@@ -122,7 +126,7 @@ void print_plan(const tempo::pipeline_result<>& result) {
     for (std::size_t s = 0; s < result.ranked.size(); ++s) {
         const tempo::ranked_subtask& ranked = result.ranked[s];
         std::cout << "\nSubtask " << s << " " << model.subtasks.describe_subtask(s) << "\n  assignment score "
-                  << std::fixed << std::setprecision(3) << result.result.scores[s]
+                  << std::fixed << std::setprecision(3) << result.plan.scores[s]
                   << (ranked.report.complete() ? " (proven best)" : " (best found; search stopped: " +
                                                                         std::string(tempo::to_string(ranked.report.stop)) + ")")
                   << (ranked.widened ? ", domains widened" : "") << "; relations other than < and >:\n"
@@ -131,8 +135,8 @@ void print_plan(const tempo::pipeline_result<>& result) {
     std::cout << "\nPlan (seconds):\n  " << std::left << std::setw(6) << "hand" << std::right << std::setw(8) << "start"
               << std::setw(8) << "end" << "  action (subtask)\n";
     for (const tempo::hand h : tempo::both_hands) {
-        for (const std::size_t a : result.result.sequence(h)) {
-            const tempo::planned_action& step = result.result.actions[a];
+        for (const std::size_t a : result.plan.sequence(h)) {
+            const tempo::planned_action& step = result.plan.actions[a];
             std::cout << "  " << std::left << std::setw(6) << tempo::to_string(h) << std::right << std::fixed
                       << std::setprecision(2) << std::setw(8) << step.time.start << std::setw(8) << step.time.end
                       << "  " << step.what.label() << " (" << step.subtask << ")\n";
@@ -142,7 +146,7 @@ void print_plan(const tempo::pipeline_result<>& result) {
 
 /// Each demonstration's timeline shifted onto the plan, for drawing beneath it.
 std::vector<tempo::timeline> aligned_demonstrations(const tempo::pipeline_result<>& result) {
-    const tempo::timeline planned = tempo::timeline_of(result.result);
+    const tempo::timeline planned = tempo::timeline_of(result.plan);
     std::vector<tempo::timeline> aligned;
     for (tempo::timeline times : tempo::timelines_of(result.model.statistics.actions.occurrences())) {
         const tempo::timeline_distance fit = tempo::distance(planned, times);
@@ -170,7 +174,7 @@ int plan_command(const input_options& input, const std::string& json, const std:
     }
     print_plan(result);
     if (!json.empty()) {
-        tempo::write_plan(json, result.result, result.model.name);
+        tempo::write_plan(json, result.plan, result.model.name);
         std::cout << "\nwrote " << json << '\n';
     }
     if (!svg.empty()) {
@@ -180,7 +184,7 @@ int plan_command(const input_options& input, const std::string& json, const std:
         for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
             picture.subtask_names.push_back("subtask " + std::to_string(s));
         }
-        write_text(svg, tempo::gantt_svg(result.result, picture));
+        write_text(svg, tempo::gantt_svg(result.plan, picture));
         std::cout << "wrote " << svg << '\n';
     }
     return 0;

@@ -147,6 +147,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME single_header_fresh
     COMMAND ${Python3_EXECUTABLE} tools/amalgamate --check
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME floors
+    COMMAND ${Python3_EXECUTABLE} tools/check_floors
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The amalgamation is the same program as include/: a translation unit that includes the
 # umbrella is preprocessed against each edition (the "objects" are preprocessed text) and the

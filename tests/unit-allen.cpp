@@ -20,8 +20,8 @@
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/point_algebra.hpp"
 #include "tempo/allen/relation.hpp"
-#include "tempo/allen/relation_of.hpp"
 #include "tempo/timing/interval.hpp"
+#include "tempo/timing/relation_of.hpp"
 
 #include "support/errors.hpp"
 #include "support/random_intervals.hpp"

@@ -23,7 +23,12 @@
 #include <string_view>
 #include <vector>
 
-#include "tempo/plan/evaluation.hpp"
+#include "tempo/eval/distance.hpp"
+#include "tempo/eval/group_out.hpp"
+#include "tempo/eval/learning_curve.hpp"
+#include "tempo/eval/medoid.hpp"
+#include "tempo/eval/timeline.hpp"
+#include "tempo/io/csv.hpp"
 #include "tempo/plan/plan.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/timing/interval.hpp"

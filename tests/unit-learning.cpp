@@ -24,7 +24,6 @@
 #include "support/errors.hpp"
 #include "support/repetitions.hpp"
 #include "tempo/allen/relation.hpp"
-#include "tempo/allen/relation_of.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/io/bimacs.hpp"
 #include "tempo/io/model_json.hpp"
@@ -34,7 +33,9 @@
 #include "tempo/task/demonstration.hpp"
 #include "tempo/task/pair_statistics.hpp"
 #include "tempo/task/relation_assessment.hpp"
+#include "tempo/task/learning.hpp"
 #include "tempo/task/timing_models.hpp"
+#include "tempo/timing/relation_of.hpp"
 #include "tempo/timing/timing_space.hpp"
 
 namespace tempo_tests::learning {

@@ -1,5 +1,7 @@
 // Tests of most_likely_in: the most likely point of a 3-D Gaussian mixture inside each Allen
-// relation's region of T³, checked against a brute-force grid search over the region.
+// relation's region of T³, checked against a brute-force grid search over the region; and of
+// its 1-D case most_likely_at_least (a duration's most likely length above the shortest
+// allowed), against closed forms and a grid.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -213,6 +216,64 @@ TEST_CASE("most_likely_in finds the point of the line for `=`") {
     CHECK(found.point[0] == doctest::Approx(1.5));
     CHECK(found.point[1] == doctest::Approx(1.5));
     CHECK(std::abs(found.point[2]) < 1e-12);
+}
+
+TEST_CASE("most_likely_at_least: one Gaussian's answer is its mean, or the bound above it") {
+    const tempo::gaussian_mixture<1> single({1.0}, {tempo::gaussian<1>(Eigen::Matrix<double, 1, 1>(1.5),
+                                                                       Eigen::Matrix<double, 1, 1>(0.04))});
+    CHECK(tempo::most_likely_at_least(single, 0.1, {}) == 1.5);
+    CHECK(tempo::most_likely_at_least(single, 1.5, {}) == 1.5);
+    CHECK(tempo::most_likely_at_least(single, 2.0, {}) == 2.0);
+}
+
+TEST_CASE("most_likely_at_least: the most likely value above a bound of random 1-D mixtures, "
+          "against a grid") {
+    std::mt19937_64 random(67);
+    std::uniform_real_distribution<double> mean(0.2, 3.0);
+    std::uniform_real_distribution<double> spread(0.05, 0.8);
+    std::uniform_real_distribution<double> weight(0.2, 1.0);
+    const std::size_t instances = tempo::testing::repetitions(200);
+    for (std::size_t instance = 0; instance < instances; ++instance) {
+        CAPTURE(instance);
+        const std::size_t count = 1 + instance % 3;
+        std::vector<double> weights;
+        std::vector<tempo::gaussian<1>> parts;
+        double highest_mean = 0.0;
+        double widest = 0.0;
+        for (std::size_t k = 0; k < count; ++k) {
+            const double m = mean(random);
+            const double sd = spread(random);
+            parts.emplace_back(Eigen::Matrix<double, 1, 1>(m), Eigen::Matrix<double, 1, 1>(sd * sd));
+            weights.push_back(weight(random));
+            highest_mean = std::max(highest_mean, m);
+            widest = std::max(widest, sd);
+        }
+        const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
+        for (double& w : weights) {
+            w /= total;
+        }
+        const tempo::gaussian_mixture<1> mixture(weights, parts);
+        const auto log_density = [&](double x) {
+            return mixture.log_density(Eigen::Matrix<double, 1, 1>(x));
+        };
+        for (const double minimum : {0.1, 0.5 * highest_mean, highest_mean + 0.01}) {
+            CAPTURE(minimum);
+            const double found = tempo::most_likely_at_least(mixture, minimum, {});
+            CHECK(found >= minimum);
+            if (minimum > highest_mean) {
+                // Above every mean each component's density falls, so the mixture's does too.
+                CHECK(found == minimum);
+                continue;
+            }
+            double grid_best = -std::numeric_limits<double>::infinity();
+            const double upper = highest_mean + 6.0 * widest;
+            constexpr int steps = 20000;
+            for (int step = 0; step <= steps; ++step) {
+                grid_best = std::max(grid_best, log_density(minimum + (upper - minimum) * step / steps));
+            }
+            CHECK(log_density(found) >= grid_best - 1e-6);
+        }
+    }
 }
 
 TEST_SUITE_END();

@@ -11,15 +11,17 @@
 #include <string>
 #include <vector>
 
-#include "tempo/allen/relation_of.hpp"
+#include "tempo/eval/distance.hpp"
+#include "tempo/eval/learning_curve.hpp"
+#include "tempo/eval/timeline.hpp"
 #include "tempo/io/bimacs.hpp"
 #include "tempo/io/plan_json.hpp"
-#include "tempo/plan/evaluation.hpp"
-#include "tempo/plan/experiments.hpp"
-#include "tempo/plan/pipeline.hpp"
+#include "tempo/pipeline/experiments.hpp"
+#include "tempo/pipeline/pipeline.hpp"
 #include "tempo/synth/cereal_task.hpp"
 #include "tempo/synth/generator.hpp"
 #include "tempo/synth/random_task.hpp"
+#include "tempo/timing/relation_of.hpp"
 
 #include "support/errors.hpp"
 #include "support/repetitions.hpp"
@@ -40,7 +42,7 @@ const tempo::task_demonstrations& cereal_demonstrations() {
 /// no hand overlaps itself.
 template <class Identity>
 void check_plan_realises(const tempo::pipeline_result<Identity>& result, const tempo::pipeline_options& options) {
-    const tempo::plan& planned = result.result;
+    const tempo::plan& planned = result.plan;
     REQUIRE(planned.actions.size() == result.model.actions());
     REQUIRE(result.subtasks.size() == result.model.subtasks.subtasks.size());
     const double tolerance = options.parametrization.margin / 2.0;
@@ -69,7 +71,7 @@ TEST_CASE("pipeline: the plan of the built-in task realises its assignment and k
     const tempo::pipeline_result<> result = tempo::run_pipeline(cereal_demonstrations(), options);
     check_plan_realises(result, options);
     CHECK(result.subtasks.size() >= 2);
-    const tempo::plan& planned = result.result;
+    const tempo::plan& planned = result.plan;
     // Subtask s + 1 starts subtask_gap after the end of subtask s.
     for (std::size_t s = 0; s + 1 < result.subtasks.size(); ++s) {
         double end = 0.0;
@@ -97,7 +99,7 @@ TEST_CASE("pipeline: any action identity policy is planned end to end") {
         tempo::learn_task_model(cereal_demonstrations(), options.model, tempo::either_hand_identity{});
     CHECK(result.model.actions() == model.actions());
     for (std::size_t a = 0; a < model.actions(); ++a) {
-        CHECK(result.result.actions[a].label == model.statistics.actions[a].label());
+        CHECK(result.plan.actions[a].label == model.statistics.actions[a].label());
     }
 }
 
@@ -108,7 +110,7 @@ TEST_CASE("pipeline: every ranked assignment of a subtask can be planned, and th
     const tempo::pipeline_result<> result = tempo::run_pipeline(cereal_demonstrations(), options);
     REQUIRE(result.ranked.front().assignments.size() >= 2);
     CHECK(result.subtasks.front().relations == result.ranked.front().assignments[1].network);
-    CHECK(result.result.scores.front() == result.ranked.front().assignments[1].score);
+    CHECK(result.plan.scores.front() == result.ranked.front().assignments[1].score);
     CHECK(result.ranked.front().assignments[0].score >= result.ranked.front().assignments[1].score);
 }
 
@@ -214,7 +216,7 @@ TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close 
                 }
             }
         }
-        const tempo::timeline_distance off = tempo::distance(tempo::timeline_of(result.result), truth);
+        const tempo::timeline_distance off = tempo::distance(tempo::timeline_of(result.plan), truth);
         REQUIRE(off.common_actions == result.model.actions());
         // The stated bound: 0.15 s root mean square per endpoint. The mean of 200
         // demonstrations has about 0.02 s of sampling error per endpoint, and the geometric
@@ -240,7 +242,7 @@ TEST_CASE("pipeline: consensus rounds never increase the mean distance, which en
         demonstration_means.resize(result.subtasks.size());
         for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
             const std::vector<tempo::timeline> shown = tempo::subtask_timelines(result.model, s);
-            by_subtask[s].push_back(tempo::mean_distance(tempo::timeline_of(result.result), shown).mean);
+            by_subtask[s].push_back(tempo::mean_distance(tempo::timeline_of(result.plan), shown).mean);
             if (demonstration_means[s].empty()) {
                 for (const tempo::timeline& one : shown) {
                     demonstration_means[s].push_back(tempo::mean_distance(one, shown).mean);

@@ -25,10 +25,10 @@
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation.hpp"
-#include "tempo/allen/relation_of.hpp"
 #include "tempo/io/plan_json.hpp"
 #include "tempo/plan/plan.hpp"
 #include "tempo/search/assignment.hpp"
+#include "tempo/timing/relation_of.hpp"
 
 #include "support/errors.hpp"
 #include "support/files.hpp"

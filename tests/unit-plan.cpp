@@ -25,8 +25,8 @@
 #include "support/text.hpp"
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
-#include "tempo/allen/relation_of.hpp"
-#include "tempo/plan/evaluation.hpp"
+#include "tempo/eval/distance.hpp"
+#include "tempo/eval/timeline.hpp"
 #include "tempo/plan/parametrizer.hpp"
 #include "tempo/plan/symbolic_planner.hpp"
 #include "tempo/qp/dual_active_set.hpp"
@@ -36,6 +36,7 @@
 #include "tempo/search/scorers.hpp"
 #include "tempo/synth/task_model.hpp"
 #include "tempo/task/demonstration.hpp"
+#include "tempo/timing/relation_of.hpp"
 #include "tempo/timing/timing_space.hpp"
 
 namespace tempo_tests::plan {

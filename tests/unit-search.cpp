@@ -16,12 +16,12 @@
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/point_algebra.hpp"
-#include "tempo/allen/relation_of.hpp"
 #include "tempo/search/assignment_list.hpp"
 #include "tempo/search/assignment_search.hpp"
 #include "tempo/search/ranked_assignments.hpp"
 #include "tempo/search/reference_dpll.hpp"
 #include "tempo/search/scorers.hpp"
+#include "tempo/timing/relation_of.hpp"
 
 #include "support/errors.hpp"
 #include "support/repetitions.hpp"

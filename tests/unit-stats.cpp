@@ -348,6 +348,38 @@ TEST_CASE("gaussian_mixture responsibilities sum to one and follow the weighted 
     CHECK(mixture.responsibilities(vector_t<1>(60.0))(0) == 1.0);
 }
 
+TEST_CASE("conditioned_on re-weights a mixture to the mean responsibilities of its samples") {
+    const tempo::gaussian_mixture<1> mixture(
+        {0.5, 0.5}, {tempo::gaussian<1>(vector_t<1>(0.0), matrix_t<1>(0.25)),
+                     tempo::gaussian<1>(vector_t<1>(3.0), matrix_t<1>(0.25))});
+    CHECK(tempo::conditioned_on<1>(mixture, Eigen::Matrix<double, 1, Eigen::Dynamic>(1, 0)).weights() ==
+          mixture.weights());
+
+    Eigen::Matrix<double, 1, Eigen::Dynamic> samples(1, 3);
+    samples << 0.1, 1.4, 2.9;
+    const tempo::gaussian_mixture<1> conditioned = tempo::conditioned_on<1>(mixture, samples);
+    REQUIRE(conditioned.size() == 2);
+    Eigen::VectorXd expected = Eigen::VectorXd::Zero(2);
+    for (Eigen::Index column = 0; column < samples.cols(); ++column) {
+        expected += mixture.responsibilities(vector_t<1>(samples(0, column)));
+    }
+    expected /= 3.0;
+    CHECK(conditioned.weights()[0] == doctest::Approx(expected(0)).epsilon(1e-14));
+    CHECK(conditioned.weights()[1] == doctest::Approx(expected(1)).epsilon(1e-14));
+    for (std::size_t k = 0; k < 2; ++k) {
+        CHECK(conditioned.component(k).mean() == mixture.component(k).mean());
+        CHECK(conditioned.component(k).covariance() == mixture.component(k).covariance());
+    }
+
+    // Samples all from the first component leave the second a trace weight, never zero.
+    Eigen::Matrix<double, 1, Eigen::Dynamic> near_first(1, 2);
+    near_first << -0.1, 0.05;
+    const tempo::gaussian_mixture<1> first = tempo::conditioned_on<1>(mixture, near_first);
+    CHECK(first.weights()[0] > 0.999999);
+    CHECK(first.weights()[1] > 0.0);
+    CHECK(first.weights()[0] + first.weights()[1] == doctest::Approx(1.0).epsilon(1e-15));
+}
+
 TEST_CASE("gaussian_mixture rejects bad weights and indices with the values") {
     const tempo::gaussian<1> unit(vector_t<1>(0), matrix_t<1>(1));
     using mixture = tempo::gaussian_mixture<1>;

@@ -19,12 +19,12 @@
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation.hpp"
-#include "tempo/allen/relation_of.hpp"
 #include "tempo/synth/cereal_task.hpp"
 #include "tempo/synth/generator.hpp"
 #include "tempo/synth/task_model.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/timing/interval.hpp"
+#include "tempo/timing/relation_of.hpp"
 
 #include "support/errors.hpp"
 #include "support/text.hpp"

@@ -8,9 +8,9 @@
 #include <string>
 
 #include "tempo/allen/relation.hpp"
-#include "tempo/allen/relation_of.hpp"
 #include "tempo/timing/interval.hpp"
 #include "tempo/timing/region.hpp"
+#include "tempo/timing/relation_of.hpp"
 #include "tempo/timing/timing_space.hpp"
 
 #include "support/errors.hpp"

@@ -1,5 +1,6 @@
-// Umbrella header: includes every public header of tempo. It is also the root from which
-// tools/amalgamate generates single_include/tempo/tempo.hpp, so it must list headers only.
+// Umbrella header: includes every public header of tempo, floor by floor (README.md, "Floors").
+// It is also the root from which tools/amalgamate generates single_include/tempo/tempo.hpp, so it
+// must list headers only.
 #pragma once
 
 #include "tempo/core/error.hpp"
@@ -7,19 +8,22 @@
 #include "tempo/core/parallel.hpp"
 #include "tempo/core/random.hpp"
 
-#include "tempo/timing/interval.hpp"
-#include "tempo/timing/region.hpp"
-#include "tempo/timing/timing_space.hpp"
-
 #include "tempo/allen/algebra_concepts.hpp"
+#include "tempo/allen/assignment_problem.hpp"
 #include "tempo/allen/composition_table.hpp"
 #include "tempo/allen/constraint_network.hpp"
+#include "tempo/allen/endpoint_classes.hpp"
 #include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/pair_index.hpp"
 #include "tempo/allen/point_algebra.hpp"
 #include "tempo/allen/relation.hpp"
-#include "tempo/allen/relation_of.hpp"
 #include "tempo/allen/relation_set.hpp"
 #include "tempo/allen/tabled_algebra.hpp"
+
+#include "tempo/timing/interval.hpp"
+#include "tempo/timing/region.hpp"
+#include "tempo/timing/relation_of.hpp"
+#include "tempo/timing/timing_space.hpp"
 
 #include "tempo/qp/dual_active_set.hpp"
 #include "tempo/qp/givens.hpp"
@@ -33,12 +37,19 @@
 #include "tempo/stats/most_likely.hpp"
 #include "tempo/stats/stats_concepts.hpp"
 
+#include "tempo/task/action_set.hpp"
+#include "tempo/task/demonstration.hpp"
+#include "tempo/task/learning.hpp"
+#include "tempo/task/pair_statistics.hpp"
+#include "tempo/task/relation_assessment.hpp"
+#include "tempo/task/subtasks.hpp"
+#include "tempo/task/task_model.hpp"
+#include "tempo/task/timing_models.hpp"
+
 #include "tempo/search/assignment.hpp"
 #include "tempo/search/assignment_list.hpp"
-#include "tempo/search/assignment_problem.hpp"
 #include "tempo/search/assignment_search.hpp"
 #include "tempo/search/backward_checking.hpp"
-#include "tempo/search/pair_index.hpp"
 #include "tempo/search/ranked_assignments.hpp"
 #include "tempo/search/reference_dpll.hpp"
 #include "tempo/search/scorers.hpp"
@@ -46,29 +57,34 @@
 #include "tempo/search/search_options.hpp"
 #include "tempo/search/triangle_bound.hpp"
 
-#include "tempo/task/action_set.hpp"
-#include "tempo/task/demonstration.hpp"
-#include "tempo/task/pair_statistics.hpp"
-#include "tempo/task/relation_assessment.hpp"
-#include "tempo/task/subtasks.hpp"
-#include "tempo/task/task_model.hpp"
-#include "tempo/task/timing_models.hpp"
-
-#include "tempo/io/bimacs.hpp"
-#include "tempo/io/demonstration_json.hpp"
-#include "tempo/io/json_support.hpp"
-#include "tempo/io/model_json.hpp"
-#include "tempo/io/plan_json.hpp"
-#include "tempo/io/svg.hpp"
-
 #include "tempo/synth/cereal_task.hpp"
 #include "tempo/synth/generator.hpp"
 #include "tempo/synth/random_task.hpp"
 #include "tempo/synth/task_model.hpp"
 
-#include "tempo/plan/evaluation.hpp"
-#include "tempo/plan/experiments.hpp"
 #include "tempo/plan/parametrizer.hpp"
-#include "tempo/plan/pipeline.hpp"
 #include "tempo/plan/plan.hpp"
 #include "tempo/plan/symbolic_planner.hpp"
+
+#include "tempo/eval/distance.hpp"
+#include "tempo/eval/group_out.hpp"
+#include "tempo/eval/learning_curve.hpp"
+#include "tempo/eval/medoid.hpp"
+#include "tempo/eval/timeline.hpp"
+
+#include "tempo/pipeline/consensus.hpp"
+#include "tempo/pipeline/experiments.hpp"
+#include "tempo/pipeline/options.hpp"
+#include "tempo/pipeline/pipeline.hpp"
+#include "tempo/pipeline/planning.hpp"
+#include "tempo/pipeline/ranking.hpp"
+#include "tempo/pipeline/targets.hpp"
+#include "tempo/pipeline/timings.hpp"
+
+#include "tempo/io/bimacs.hpp"
+#include "tempo/io/csv.hpp"
+#include "tempo/io/demonstration_json.hpp"
+#include "tempo/io/json_support.hpp"
+#include "tempo/io/model_json.hpp"
+#include "tempo/io/plan_json.hpp"
+#include "tempo/io/svg.hpp"

@@ -6,8 +6,9 @@
 #define TEMPO_SINGLE_INCLUDE_TEMPO_HPP
 
 // begin file tempo/tempo.hpp
-// Umbrella header: includes every public header of tempo. It is also the root from which
-// tools/amalgamate generates single_include/tempo/tempo.hpp, so it must list headers only.
+// Umbrella header: includes every public header of tempo, floor by floor (README.md, "Floors").
+// It is also the root from which tools/amalgamate generates single_include/tempo/tempo.hpp, so it
+// must list headers only.
 
 // begin file tempo/core/error.hpp
 // The exceptions tempo throws. Bad input (files, demonstrations, intervals, names) raises
@@ -219,645 +220,6 @@ void shuffle(std::span<T> items, random_engine& engine) {
 } // namespace tempo
 // end file tempo/core/random.hpp
 
-// begin file tempo/timing/interval.hpp
-// A closed time interval [start, end] in seconds, the unit every other part of tempo builds
-// on. It is a plain value: validation is explicit (check_interval) so that loaders can name
-// the demonstration and action that hold a bad interval.
-
-#include <cmath>
-#include <string>
-#include <string_view>
-
-
-namespace tempo {
-
-struct interval {
-    double start{};
-    double end{};
-
-    [[nodiscard]] constexpr double length() const noexcept { return end - start; }
-    [[nodiscard]] constexpr double midpoint() const noexcept { return 0.5 * (start + end); }
-
-    friend constexpr bool operator==(const interval&, const interval&) = default;
-};
-
-/// True when both ends are finite and end > start.
-[[nodiscard]] inline bool is_valid(const interval& span) noexcept {
-    return std::isfinite(span.start) && std::isfinite(span.end) && span.end > span.start;
-}
-
-/// Throws input_error naming `what` (e.g. "interval a", "demonstration 3, left hand, action 2")
-/// and the offending values unless the interval is valid.
-inline void check_interval(const interval& span, std::string_view what) {
-    if (is_valid(span)) {
-        return;
-    }
-    std::string reason;
-    if (!std::isfinite(span.start) || !std::isfinite(span.end)) {
-        reason = "its ends must be finite";
-    } else {
-        reason = "its end must be greater than its start";
-    }
-    throw input_error(std::string(what) + " = [" + format_number(span.start) + ", " +
-                      format_number(span.end) + "] is not a valid interval: " + reason);
-}
-
-} // namespace tempo
-// end file tempo/timing/interval.hpp
-// begin file tempo/timing/region.hpp
-// Allen relations as regions of the timing space T³. With the first action's midpoint at 0,
-// every endpoint difference is linear in τ³ = (λa, λb, ω), so a relation is a polyhedral cone
-// cut by λ > 0: a volume, a plane or (for `=`) a line. For optimisation the strict
-// inequalities are closed with a margin δ and lengths bounded below by a minimum length.
-
-#include <array>
-#include <cmath>
-#include <cstddef>
-#include <string>
-
-#include <Eigen/Core>
-
-// begin file tempo/allen/relation.hpp
-// The 13 basic relations of Allen's interval algebra, numbered as in DESIGN.md so that the
-// converse of index i is 12 - i, with their names and their endpoint semantics (the sign
-// pattern of the four keypoint differences). Pure constexpr data; must never allocate except
-// when formatting an error.
-
-#include <array>
-#include <cstddef>
-#include <cstdint>
-#include <optional>
-#include <ostream>
-#include <string>
-#include <string_view>
-
-// begin file tempo/allen/relation_set.hpp
-// A set of basic relations of a qualitative algebra, stored as a bitset: bit i holds the
-// relation with index i. Everything is constexpr and branch-light because relation sets are
-// the currency of the search's inner loop; this header must never allocate.
-
-#include <bit>
-#include <cstddef>
-#include <cstdint>
-#include <initializer_list>
-#include <iterator>
-#include <ostream>
-#include <type_traits>
-
-namespace tempo {
-
-namespace detail {
-
-template <std::size_t Count>
-using relation_bits_t = std::conditional_t<
-    (Count <= 8), std::uint8_t,
-    std::conditional_t<(Count <= 16), std::uint16_t,
-                       std::conditional_t<(Count <= 32), std::uint32_t, std::uint64_t>>>;
-
-/// std::popcount, but without a library call on targets built without the POPCNT
-/// instruction (x86-64's baseline): the search counts domain sizes at every node.
-template <class Bits>
-[[nodiscard]] constexpr std::size_t count_bits(Bits bits) noexcept {
-#if defined(__POPCNT__) || !(defined(__x86_64__) || defined(__i386__))
-    return static_cast<std::size_t>(std::popcount(bits));
-#else
-    std::uint64_t value = bits;
-    value = value - ((value >> 1) & 0x5555555555555555ULL);
-    value = (value & 0x3333333333333333ULL) + ((value >> 2) & 0x3333333333333333ULL);
-    value = (value + (value >> 4)) & 0x0F0F0F0F0F0F0F0FULL;
-    return static_cast<std::size_t>((value * 0x0101010101010101ULL) >> 56);
-#endif
-}
-
-/// Reverses the lowest `Count` bits of `bits`. Both algebras tempo ships number their
-/// relations so that the converse of index i is Count - 1 - i, which makes the converse of a
-/// set a bit reversal.
-template <std::size_t Count, class Bits>
-[[nodiscard]] constexpr Bits reverse_low_bits(Bits bits) noexcept {
-    std::uint64_t value = bits;
-    value = ((value >> 1) & 0x5555555555555555ULL) | ((value & 0x5555555555555555ULL) << 1);
-    value = ((value >> 2) & 0x3333333333333333ULL) | ((value & 0x3333333333333333ULL) << 2);
-    value = ((value >> 4) & 0x0F0F0F0F0F0F0F0FULL) | ((value & 0x0F0F0F0F0F0F0F0FULL) << 4);
-    value = ((value >> 8) & 0x00FF00FF00FF00FFULL) | ((value & 0x00FF00FF00FF00FFULL) << 8);
-    value = ((value >> 16) & 0x0000FFFF0000FFFFULL) | ((value & 0x0000FFFF0000FFFFULL) << 16);
-    value = (value >> 32) | (value << 32);
-    return static_cast<Bits>(value >> (64 - Count));
-}
-
-} // namespace detail
-
-/// A subset of the `Count` basic relations of type `Relation` (an enum numbered 0..Count-1).
-template <class Relation, std::size_t Count>
-    requires std::is_enum_v<Relation> && (Count >= 1 && Count <= 64)
-class basic_relation_set {
-public:
-    using relation_type = Relation;
-    using bits_type = detail::relation_bits_t<Count>;
-
-    static constexpr std::size_t capacity = Count;
-    static constexpr bits_type all_bits =
-        Count == 64 ? static_cast<bits_type>(~std::uint64_t{0})
-                    : static_cast<bits_type>((std::uint64_t{1} << Count) - 1);
-
-    /// Iterates over the members in increasing index order.
-    class iterator {
-    public:
-        using iterator_category = std::forward_iterator_tag;
-        using value_type = Relation;
-        using difference_type = std::ptrdiff_t;
-        using reference = Relation;
-        using pointer = void;
-
-        constexpr iterator() noexcept = default;
-        constexpr explicit iterator(bits_type remaining) noexcept : remaining_(remaining) {}
-
-        [[nodiscard]] constexpr Relation operator*() const noexcept {
-            return static_cast<Relation>(std::countr_zero(remaining_));
-        }
-        constexpr iterator& operator++() noexcept {
-            remaining_ = static_cast<bits_type>(remaining_ & (remaining_ - 1));
-            return *this;
-        }
-        constexpr iterator operator++(int) noexcept {
-            iterator before = *this;
-            ++*this;
-            return before;
-        }
-        friend constexpr bool operator==(iterator, iterator) noexcept = default;
-
-    private:
-        bits_type remaining_{};
-    };
-
-    constexpr basic_relation_set() noexcept = default;
-
-    constexpr basic_relation_set(std::initializer_list<Relation> members) noexcept {
-        for (const Relation member : members) {
-            insert(member);
-        }
-    }
-
-    /// The set whose members are the set bits of `bits`; bits beyond `Count` are ignored.
-    [[nodiscard]] static constexpr basic_relation_set from_bits(bits_type bits) noexcept {
-        basic_relation_set set;
-        set.bits_ = static_cast<bits_type>(bits & all_bits);
-        return set;
-    }
-    [[nodiscard]] static constexpr basic_relation_set universe() noexcept {
-        return from_bits(all_bits);
-    }
-    [[nodiscard]] static constexpr basic_relation_set empty_set() noexcept { return {}; }
-
-    [[nodiscard]] constexpr bits_type bits() const noexcept { return bits_; }
-    [[nodiscard]] constexpr bool contains(Relation member) const noexcept {
-        return (bits_ >> index_of(member)) & 1U;
-    }
-    [[nodiscard]] constexpr bool empty() const noexcept { return bits_ == 0; }
-    [[nodiscard]] constexpr bool is_universe() const noexcept { return bits_ == all_bits; }
-    [[nodiscard]] constexpr std::size_t size() const noexcept {
-        return detail::count_bits(bits_);
-    }
-    [[nodiscard]] constexpr bool is_singleton() const noexcept { return std::has_single_bit(bits_); }
-    /// The member with the smallest index; the set must not be empty.
-    [[nodiscard]] constexpr Relation front() const noexcept {
-        return static_cast<Relation>(std::countr_zero(bits_));
-    }
-    [[nodiscard]] constexpr bool is_subset_of(basic_relation_set other) const noexcept {
-        return (bits_ & ~other.bits_) == 0;
-    }
-
-    constexpr basic_relation_set& insert(Relation member) noexcept {
-        bits_ = static_cast<bits_type>(bits_ | bit_of(member));
-        return *this;
-    }
-    constexpr basic_relation_set& erase(Relation member) noexcept {
-        bits_ = static_cast<bits_type>(bits_ & ~bit_of(member));
-        return *this;
-    }
-
-    [[nodiscard]] constexpr iterator begin() const noexcept { return iterator(bits_); }
-    [[nodiscard]] constexpr iterator end() const noexcept { return iterator(0); }
-
-    constexpr basic_relation_set& operator|=(basic_relation_set other) noexcept {
-        bits_ = static_cast<bits_type>(bits_ | other.bits_);
-        return *this;
-    }
-    constexpr basic_relation_set& operator&=(basic_relation_set other) noexcept {
-        bits_ = static_cast<bits_type>(bits_ & other.bits_);
-        return *this;
-    }
-    constexpr basic_relation_set& operator^=(basic_relation_set other) noexcept {
-        bits_ = static_cast<bits_type>(bits_ ^ other.bits_);
-        return *this;
-    }
-    constexpr basic_relation_set& operator-=(basic_relation_set other) noexcept {
-        bits_ = static_cast<bits_type>(bits_ & ~other.bits_);
-        return *this;
-    }
-
-    [[nodiscard]] friend constexpr basic_relation_set operator|(basic_relation_set lhs,
-                                                                basic_relation_set rhs) noexcept {
-        return lhs |= rhs;
-    }
-    [[nodiscard]] friend constexpr basic_relation_set operator&(basic_relation_set lhs,
-                                                                basic_relation_set rhs) noexcept {
-        return lhs &= rhs;
-    }
-    [[nodiscard]] friend constexpr basic_relation_set operator^(basic_relation_set lhs,
-                                                                basic_relation_set rhs) noexcept {
-        return lhs ^= rhs;
-    }
-    [[nodiscard]] friend constexpr basic_relation_set operator-(basic_relation_set lhs,
-                                                                basic_relation_set rhs) noexcept {
-        return lhs -= rhs;
-    }
-    /// The complement within the universe of `Count` relations.
-    [[nodiscard]] friend constexpr basic_relation_set operator~(basic_relation_set set) noexcept {
-        return from_bits(static_cast<bits_type>(~set.bits_));
-    }
-    friend constexpr bool operator==(basic_relation_set, basic_relation_set) noexcept = default;
-
-    /// Streams as "{<, m, o}" using the short names found for Relation by argument-dependent
-    /// lookup of `short_name`.
-    friend std::ostream& operator<<(std::ostream& out, basic_relation_set set) {
-        out << '{';
-        const char* separator = "";
-        for (const Relation member : set) {
-            out << separator << short_name(member);
-            separator = ", ";
-        }
-        return out << '}';
-    }
-
-private:
-    [[nodiscard]] static constexpr unsigned index_of(Relation member) noexcept {
-        return static_cast<unsigned>(member);
-    }
-    [[nodiscard]] static constexpr bits_type bit_of(Relation member) noexcept {
-        return static_cast<bits_type>(bits_type{1} << index_of(member));
-    }
-
-    bits_type bits_{};
-};
-
-} // namespace tempo
-// end file tempo/allen/relation_set.hpp
-
-namespace tempo::allen {
-
-/// How interval a relates to interval b.
-enum class relation : std::uint8_t {
-    before,        ///< `<`  a⁺ < b⁻
-    meets,         ///< `m`  a⁺ = b⁻
-    overlaps,      ///< `o`  a⁻ < b⁻ < a⁺ < b⁺
-    finished_by,   ///< `fi` a⁻ < b⁻, a⁺ = b⁺
-    contains,      ///< `di` a⁻ < b⁻, b⁺ < a⁺
-    started_by,    ///< `si` a⁻ = b⁻, b⁺ < a⁺
-    equals,        ///< `=`  a⁻ = b⁻, a⁺ = b⁺
-    starts,        ///< `s`  a⁻ = b⁻, a⁺ < b⁺
-    during,        ///< `d`  b⁻ < a⁻, a⁺ < b⁺
-    finishes,      ///< `f`  b⁻ < a⁻, a⁺ = b⁺
-    overlapped_by, ///< `oi` b⁻ < a⁻ < b⁺ < a⁺
-    met_by,        ///< `mi` a⁻ = b⁺
-    after,         ///< `>`  b⁺ < a⁻
-};
-
-inline constexpr std::size_t relation_count = 13;
-
-using relation_set = basic_relation_set<relation, relation_count>;
-
-inline constexpr std::array<relation, relation_count> all_relations = {
-    relation::before,   relation::meets,         relation::overlaps, relation::finished_by,
-    relation::contains, relation::started_by,    relation::equals,   relation::starts,
-    relation::during,   relation::finishes,      relation::overlapped_by,
-    relation::met_by,   relation::after,
-};
-
-[[nodiscard]] constexpr std::size_t index(relation r) noexcept {
-    return static_cast<std::size_t>(r);
-}
-
-[[nodiscard]] constexpr relation converse(relation r) noexcept {
-    return static_cast<relation>(relation_count - 1 - index(r));
-}
-
-inline constexpr std::array<std::string_view, relation_count> short_names = {
-    "<", "m", "o", "fi", "di", "si", "=", "s", "d", "f", "oi", "mi", ">"};
-
-inline constexpr std::array<std::string_view, relation_count> long_names = {
-    "before", "meets",  "overlaps", "finished-by", "contains",      "started-by", "equals",
-    "starts", "during", "finishes", "overlapped-by", "met-by",      "after"};
-
-[[nodiscard]] constexpr std::string_view short_name(relation r) noexcept {
-    return short_names[index(r)];
-}
-[[nodiscard]] constexpr std::string_view long_name(relation r) noexcept {
-    return long_names[index(r)];
-}
-
-/// The relation named `name` by its short ("oi") or long ("overlapped-by") name; long names
-/// also accept '_' for '-' ("overlapped_by"). Empty when nothing matches.
-[[nodiscard]] constexpr std::optional<relation> find_relation(std::string_view name) noexcept {
-    for (const relation r : all_relations) {
-        if (name == short_name(r) || name == long_name(r)) {
-            return r;
-        }
-        const std::string_view spelled = long_name(r);
-        if (name.size() == spelled.size()) {
-            bool same = true;
-            for (std::size_t at = 0; at < name.size() && same; ++at) {
-                same = name[at] == spelled[at] || (spelled[at] == '-' && name[at] == '_');
-            }
-            if (same) {
-                return r;
-            }
-        }
-    }
-    return std::nullopt;
-}
-
-/// Like find_relation, but raises input_error naming the unknown text and the valid names.
-[[nodiscard]] inline relation parse_relation(std::string_view name) {
-    if (const std::optional<relation> found = find_relation(name)) {
-        return *found;
-    }
-    std::string known;
-    for (const relation r : all_relations) {
-        known += known.empty() ? "" : ", ";
-        known += short_name(r);
-    }
-    throw input_error("unknown Allen relation \"" + std::string(name) +
-                      "\": expected one of " + known + " or their long names");
-}
-
-inline std::ostream& operator<<(std::ostream& out, relation r) { return out << short_name(r); }
-
-/// Sign of one keypoint difference.
-enum class sign : std::uint8_t { less, equal, greater };
-
-/// The signs of (a⁻ − b⁻, a⁻ − b⁺, a⁺ − b⁻, a⁺ − b⁺) that define a relation.
-using sign_pattern = std::array<sign, 4>;
-
-/// Each relation's defining sign pattern (DESIGN.md §3); 13 of the 81 patterns occur.
-[[nodiscard]] constexpr sign_pattern pattern_of(relation r) noexcept {
-    constexpr sign lt = sign::less;
-    constexpr sign eq = sign::equal;
-    constexpr sign gt = sign::greater;
-    constexpr std::array<sign_pattern, relation_count> patterns = {{
-        {lt, lt, lt, lt}, // <
-        {lt, lt, eq, lt}, // m
-        {lt, lt, gt, lt}, // o
-        {lt, lt, gt, eq}, // fi
-        {lt, lt, gt, gt}, // di
-        {eq, lt, gt, gt}, // si
-        {eq, lt, gt, eq}, // =
-        {eq, lt, gt, lt}, // s
-        {gt, lt, gt, lt}, // d
-        {gt, lt, gt, eq}, // f
-        {gt, lt, gt, gt}, // oi
-        {gt, eq, gt, gt}, // mi
-        {gt, gt, gt, gt}, // >
-    }};
-    return patterns[index(r)];
-}
-
-namespace detail {
-
-[[nodiscard]] constexpr std::size_t pattern_code(sign_pattern pattern) noexcept {
-    std::size_t code = 0;
-    for (const sign s : pattern) {
-        code = code * 3 + static_cast<std::size_t>(s);
-    }
-    return code;
-}
-
-/// For each of the 81 pattern codes, 1 + the index of its relation, or 0 when unrealisable.
-inline constexpr std::array<std::uint8_t, 81> relation_by_pattern = [] {
-    std::array<std::uint8_t, 81> table{};
-    for (const relation r : all_relations) {
-        table[pattern_code(pattern_of(r))] = static_cast<std::uint8_t>(index(r) + 1);
-    }
-    return table;
-}();
-
-} // namespace detail
-
-/// The relation with sign pattern `pattern`, or empty when no pair of intervals has it.
-[[nodiscard]] constexpr std::optional<relation> relation_with_pattern(sign_pattern pattern) noexcept {
-    const std::uint8_t entry = detail::relation_by_pattern[detail::pattern_code(pattern)];
-    if (entry == 0) {
-        return std::nullopt;
-    }
-    return static_cast<relation>(entry - 1);
-}
-
-template <class T>
-[[nodiscard]] constexpr sign sign_of_difference(T left, T right) noexcept {
-    return left < right ? sign::less : (right < left ? sign::greater : sign::equal);
-}
-
-/// The exact relation of [a_start, a_end] to [b_start, b_end]; both must have end > start.
-template <class T>
-[[nodiscard]] constexpr relation exact_relation(T a_start, T a_end, T b_start, T b_end) noexcept {
-    return *relation_with_pattern({sign_of_difference(a_start, b_start),
-                                   sign_of_difference(a_start, b_end),
-                                   sign_of_difference(a_end, b_start),
-                                   sign_of_difference(a_end, b_end)});
-}
-
-} // namespace tempo::allen
-// end file tempo/allen/relation.hpp
-// begin file tempo/timing/timing_space.hpp
-// The timing of a pair of actions in the 4-D space of endpoints (τ⁴) and in the 3-D space
-// T³ = T⁴ / uniform shifts (τ³ = (|a|/√2, |b|/√2, ω)), in which the learned timing models
-// live. The scaling makes Euclidean distance in T³ equal the shift-minimised distance in
-// T⁴. Fixed-size Eigen values only; never allocates.
-
-#include <cmath>
-#include <numbers>
-
-#include <Eigen/Core>
-
-
-namespace tempo {
-
-/// (a⁻, a⁺, b⁻, b⁺).
-using timing4 = Eigen::Vector4d;
-
-/// (λa, λb, ω) = (|a|/√2, |b|/√2, midpoint of b − midpoint of a).
-using timing3 = Eigen::Vector3d;
-
-namespace detail {
-inline constexpr double sqrt_half = std::numbers::sqrt2 / 2.0;
-} // namespace detail
-
-[[nodiscard]] inline timing4 to_timing4(const interval& a, const interval& b) noexcept {
-    return {a.start, a.end, b.start, b.end};
-}
-
-[[nodiscard]] inline timing3 to_timing3(const Eigen::Ref<const timing4>& tau) noexcept {
-    return {(tau[1] - tau[0]) * detail::sqrt_half, (tau[3] - tau[2]) * detail::sqrt_half,
-            0.5 * (tau[2] + tau[3]) - 0.5 * (tau[0] + tau[1])};
-}
-
-[[nodiscard]] inline timing3 to_timing3(const interval& a, const interval& b) noexcept {
-    return to_timing3(to_timing4(a, b));
-}
-
-/// The τ⁴ with timing τ³ whose first action's midpoint lies at `anchor` (the shift T³ forgets).
-[[nodiscard]] inline timing4 to_timing4(const Eigen::Ref<const timing3>& tau,
-                                        double anchor = 0.0) noexcept {
-    const double half_a = tau[0] * detail::sqrt_half;
-    const double half_b = tau[1] * detail::sqrt_half;
-    const double b_mid = anchor + tau[2];
-    return {anchor - half_a, anchor + half_a, b_mid - half_b, b_mid + half_b};
-}
-
-/// The two intervals of τ³ with the first action's midpoint at `anchor`.
-struct interval_pair {
-    interval a;
-    interval b;
-};
-[[nodiscard]] inline interval_pair to_intervals(const Eigen::Ref<const timing3>& tau,
-                                                double anchor = 0.0) noexcept {
-    const timing4 ends = to_timing4(tau, anchor);
-    return {{ends[0], ends[1]}, {ends[2], ends[3]}};
-}
-
-/// d(τ₁, τ₂) = ‖τ³₁ − τ³₂‖.
-[[nodiscard]] inline double distance(const Eigen::Ref<const timing3>& first,
-                                     const Eigen::Ref<const timing3>& second) noexcept {
-    return (first - second).norm();
-}
-
-/// min over s of ‖τ⁴₁ − (τ⁴₂ + s·1)‖: the best shift is the mean difference.
-[[nodiscard]] inline double shift_invariant_distance(const Eigen::Ref<const timing4>& first,
-                                                     const Eigen::Ref<const timing4>& second) noexcept {
-    const timing4 difference = first - second;
-    return (difference.array() - difference.mean()).matrix().norm();
-}
-
-} // namespace tempo
-// end file tempo/timing/timing_space.hpp
-
-namespace tempo {
-
-/// The linear description of one relation's region: equalities E τ = e, inequalities
-/// A τ ≤ b. Every inequality comes from a strict comparison (an endpoint order or λ > 0), so
-/// with a zero margin (or minimum length) `contains` tests the open relation, not its closure.
-struct region {
-    using row_matrix = Eigen::Matrix<double, Eigen::Dynamic, 3>;
-
-    allen::relation relation = allen::relation::equals;
-    double margin = 0.0;
-    double min_length = 0.0;
-    row_matrix equality_matrix;
-    Eigen::VectorXd equality_rhs;
-    row_matrix inequality_matrix;
-    Eigen::VectorXd inequality_rhs;
-
-    /// 3 for volumes, 2 for planes, 1 for the line of `=`.
-    [[nodiscard]] int dimension() const noexcept {
-        return 3 - static_cast<int>(equality_matrix.rows());
-    }
-
-    /// Whether τ lies in the region, each row checked to within `tolerance`. A row whose bound
-    /// is zero (margin 0, or minimum length 0) must hold with room to spare: A τ < b − tolerance.
-    [[nodiscard]] bool contains(const Eigen::Ref<const timing3>& tau,
-                                double tolerance = 1e-9) const {
-        if (equality_matrix.rows() > 0 &&
-            ((equality_matrix * tau - equality_rhs).array().abs() > tolerance).any()) {
-            return false;
-        }
-        const Eigen::VectorXd slack = inequality_rhs - inequality_matrix * tau;
-        for (Eigen::Index row = 0; row < slack.size(); ++row) {
-            const bool is_length_row = row >= slack.size() - 2;
-            const bool open = is_length_row ? min_length == 0.0 : margin == 0.0;
-            if (open ? !(slack[row] > tolerance) : !(slack[row] >= -tolerance)) {
-                return false;
-            }
-        }
-        return true;
-    }
-};
-
-namespace detail {
-
-/// Coefficients of the keypoint differences (a⁻−b⁻, a⁻−b⁺, a⁺−b⁻, a⁺−b⁺) in (λa, λb, ω),
-/// from a⁻ = −λa/√2, a⁺ = λa/√2, b⁻ = ω − λb/√2, b⁺ = ω + λb/√2.
-inline const std::array<Eigen::RowVector3d, 4>& keypoint_rows() {
-    static const std::array<Eigen::RowVector3d, 4> rows = {
-        Eigen::RowVector3d(-sqrt_half, sqrt_half, -1.0),
-        Eigen::RowVector3d(-sqrt_half, -sqrt_half, -1.0),
-        Eigen::RowVector3d(sqrt_half, sqrt_half, -1.0),
-        Eigen::RowVector3d(sqrt_half, -sqrt_half, -1.0),
-    };
-    return rows;
-}
-
-inline void check_region_parameter(double value, const char* name, allen::relation r) {
-    if (!std::isfinite(value) || value < 0.0) {
-        throw input_error(std::string("region_of(") + std::string(allen::short_name(r)) + "): " +
-                          name + " = " + format_number(value) +
-                          " is invalid: it must be finite and non-negative");
-    }
-}
-
-} // namespace detail
-
-/// The region of T³ where the first action relates to the second by `r`; strict orders hold
-/// with margin `margin` (x < y becomes x + margin ≤ y) and both lengths are ≥ `min_length`.
-/// Inequality rows 0..3 are the strict keypoint comparisons in keypoint order (only those
-/// the pattern makes strict), the last two the lengths of a and b.
-[[nodiscard]] inline region region_of(allen::relation r, double margin = 0.0,
-                                      double min_length = 0.0) {
-    detail::check_region_parameter(margin, "margin", r);
-    detail::check_region_parameter(min_length, "min_length", r);
-    const allen::sign_pattern pattern = allen::pattern_of(r);
-    region result;
-    result.relation = r;
-    result.margin = margin;
-    result.min_length = min_length;
-
-    std::size_t equalities = 0;
-    for (const allen::sign s : pattern) {
-        equalities += s == allen::sign::equal ? 1 : 0;
-    }
-    result.equality_matrix.resize(static_cast<Eigen::Index>(equalities), 3);
-    result.equality_rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(equalities));
-    const auto inequalities = static_cast<Eigen::Index>(6 - equalities);
-    result.inequality_matrix.resize(inequalities, 3);
-    result.inequality_rhs.resize(inequalities);
-
-    Eigen::Index equality_row = 0;
-    Eigen::Index inequality_row = 0;
-    for (std::size_t at = 0; at < pattern.size(); ++at) {
-        const Eigen::RowVector3d& difference = detail::keypoint_rows()[at];
-        switch (pattern[at]) {
-        case allen::sign::equal:
-            result.equality_matrix.row(equality_row++) = difference;
-            break;
-        case allen::sign::less:
-            result.inequality_matrix.row(inequality_row) = difference;
-            result.inequality_rhs[inequality_row++] = -margin;
-            break;
-        case allen::sign::greater:
-            result.inequality_matrix.row(inequality_row) = -difference;
-            result.inequality_rhs[inequality_row++] = -margin;
-            break;
-        }
-    }
-    // |a| = √2 λa ≥ min_length.
-    result.inequality_matrix.row(inequality_row) = Eigen::RowVector3d(-1.0, 0.0, 0.0);
-    result.inequality_rhs[inequality_row++] = -min_length * detail::sqrt_half;
-    result.inequality_matrix.row(inequality_row) = Eigen::RowVector3d(0.0, -1.0, 0.0);
-    result.inequality_rhs[inequality_row] = -min_length * detail::sqrt_half;
-    return result;
-}
-
-} // namespace tempo
-// end file tempo/timing/region.hpp
-
 // begin file tempo/allen/algebra_concepts.hpp
 // The concepts generic code over qualitative algebras is written against: a relation-set
 // type (a small value type with set operations) and an algebra (basic relations, identity,
@@ -918,6 +280,159 @@ concept qualitative_algebra =
 
 } // namespace tempo
 // end file tempo/allen/algebra_concepts.hpp
+// begin file tempo/allen/assignment_problem.hpp
+// What the assignment search works on: n variables (actions), a domain of relations for each
+// unordered pair, and the degree of every (pair, relation). Domains are kept in the pair's
+// orientation (relation of the lower to the higher variable); accessors take either
+// orientation and convert. Validation raises input_error naming the pair and the value.
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+// begin file tempo/allen/pair_index.hpp
+// Numbering of the unordered pairs {i, j} of n variables, the search's variables. Pair
+// (i, j) with i < j holds the relation of i to j; the numbering is row by row, so pair
+// indices grow with i and then with j. Small and constexpr-friendly; never throws on the
+// unchecked path.
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+class pair_index {
+public:
+    pair_index() = default;
+    explicit pair_index(std::size_t variables) : variables_(variables), ids_(variables * variables) {
+        for (std::size_t i = 0; i < variables; ++i) {
+            for (std::size_t j = i + 1; j < variables; ++j) {
+                ids_[i * variables + j] = ids_[j * variables + i] = ends_.size();
+                ends_.emplace_back(i, j);
+            }
+        }
+    }
+
+    [[nodiscard]] std::size_t variables() const noexcept { return variables_; }
+    [[nodiscard]] std::size_t size() const noexcept { return ends_.size(); }
+
+    /// The pair {i, j}, i ≠ j, in either order (unchecked).
+    [[nodiscard]] std::size_t operator()(std::size_t i, std::size_t j) const noexcept {
+        return ids_[i * variables_ + j];
+    }
+    /// Like operator(), but raises input_error for equal or out-of-range variables.
+    [[nodiscard]] std::size_t at(std::size_t i, std::size_t j) const {
+        if (i >= variables_ || j >= variables_ || i == j) {
+            throw input_error("pair (" + std::to_string(i) + ", " + std::to_string(j) +
+                              ") is not a pair of distinct variables among " +
+                              std::to_string(variables_));
+        }
+        return (*this)(i, j);
+    }
+    /// The variables (i, j), i < j, of pair `pair`.
+    [[nodiscard]] std::pair<std::size_t, std::size_t> endpoints(std::size_t pair) const noexcept {
+        return ends_[pair];
+    }
+
+private:
+    std::size_t variables_ = 0;
+    std::vector<std::size_t> ids_;
+    std::vector<std::pair<std::size_t, std::size_t>> ends_;
+};
+
+} // namespace tempo
+// end file tempo/allen/pair_index.hpp
+
+namespace tempo {
+
+template <qualitative_algebra Algebra>
+class assignment_problem {
+public:
+    using algebra = Algebra;
+    using relation = typename Algebra::relation;
+    using relation_set = typename Algebra::relation_set;
+
+    assignment_problem() = default;
+
+    /// `variables` variables, every pair free to take any relation.
+    explicit assignment_problem(std::size_t variables)
+        : pairs_(variables), domains_(pairs_.size(), Algebra::universe()) {}
+
+    [[nodiscard]] std::size_t variables() const noexcept { return pairs_.variables(); }
+    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
+
+    /// The relations variable i may have to variable j.
+    [[nodiscard]] relation_set domain(std::size_t i, std::size_t j) const {
+        const relation_set stored = domains_[pairs_.at(i, j)];
+        return i < j ? stored : Algebra::converse(stored);
+    }
+    /// The domain of pair `pair`, oriented from its lower to its higher variable.
+    [[nodiscard]] relation_set pair_domain(std::size_t pair) const noexcept {
+        return domains_[pair];
+    }
+    [[nodiscard]] const std::vector<relation_set>& pair_domains() const noexcept {
+        return domains_;
+    }
+
+    /// Narrows the relations of i to j to those also in `allowed`.
+    void restrict(std::size_t i, std::size_t j, relation_set allowed) {
+        domains_[pairs_.at(i, j)] &= i < j ? allowed : Algebra::converse(allowed);
+    }
+    /// Fixes the relation of i to j (a pre-assignment).
+    void assign(std::size_t i, std::size_t j, relation r) { restrict(i, j, relation_set{r}); }
+
+private:
+    pair_index pairs_;
+    std::vector<relation_set> domains_;
+};
+
+/// The degree in [0, 1] to which each relation holds for each pair, e.g. from the relation
+/// assessment of demonstrations. Unset degrees are 0.
+template <qualitative_algebra Algebra>
+class degree_table {
+public:
+    using relation = typename Algebra::relation;
+
+    degree_table() = default;
+    explicit degree_table(std::size_t variables)
+        : pairs_(variables), degrees_(pairs_.size() * Algebra::relation_count, 0.0) {}
+
+    [[nodiscard]] std::size_t variables() const noexcept { return pairs_.variables(); }
+    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
+
+    /// Sets the degree of "i r j" (equivalently of "j converse(r) i").
+    void set(std::size_t i, std::size_t j, relation r, double degree) {
+        const std::size_t pair = pairs_.at(i, j);
+        if (!std::isfinite(degree) || degree < 0.0 || degree > 1.0) {
+            throw input_error("degree of (" + std::to_string(i) + ", " + std::to_string(j) +
+                              ") = " + format_number(degree) + " is not in [0, 1]");
+        }
+        degrees_[slot(pair, i < j ? r : Algebra::converse(r))] = degree;
+    }
+    [[nodiscard]] double operator()(std::size_t i, std::size_t j, relation r) const {
+        const std::size_t pair = pairs_.at(i, j);
+        return degrees_[slot(pair, i < j ? r : Algebra::converse(r))];
+    }
+    /// The degree of `r` for pair `pair` in its own orientation (unchecked).
+    [[nodiscard]] double of_pair(std::size_t pair, relation r) const noexcept {
+        return degrees_[slot(pair, r)];
+    }
+
+private:
+    [[nodiscard]] static std::size_t slot(std::size_t pair, relation r) noexcept {
+        return pair * Algebra::relation_count + static_cast<std::size_t>(r);
+    }
+
+    pair_index pairs_;
+    std::vector<double> degrees_;
+};
+
+} // namespace tempo
+// end file tempo/allen/assignment_problem.hpp
 // begin file tempo/allen/composition_table.hpp
 // Turns a 13x13 (or any N x N) composition table of basic relations into constant-time
 // composition of relation *sets*. A set is cut into a few chunks of at most five bits; for
@@ -1311,6 +826,35 @@ path_consistency_result enforce_path_consistency(constraint_network<Algebra>& ne
 
 } // namespace tempo
 // end file tempo/allen/constraint_network.hpp
+// begin file tempo/allen/endpoint_classes.hpp
+// The endpoint order of a complete assignment (one basic Allen relation per pair): the 2n
+// endpoints merged into classes of equal times (union-find), the strict orderings between the
+// classes as a DAG (Boost.Graph) that is sorted topologically and layered: each class sits
+// one layer above the latest class before it. Contradictory relations are reported as the
+// pairs that force an endpoint before itself. It only orders; it never picks a time (the
+// symbolic planner numbers the layers, the parametrizer picks durations).
+//
+// An atomic network compares every two endpoints (each pair's relation is one sign pattern of
+// its four keypoint differences, and every action starts before it ends), so for consistent
+// input the classes are totally ordered: the DAG is a tournament, its transitive reduction a
+// chain, and the layer of a class is its rank. The general DAG machinery is kept because it
+// costs nothing at these sizes and states the construction directly.
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/exception.hpp>
+#include <boost/graph/topological_sort.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
 // begin file tempo/allen/interval_algebra.hpp
 // Allen's interval algebra: the composition table derived at compile time from the endpoint
 // semantics of the 13 relations, composition of relation sets in constant time, and the
@@ -1319,6 +863,396 @@ path_consistency_result enforce_path_consistency(constraint_network<Algebra>& ne
 #include <array>
 #include <cstddef>
 
+// begin file tempo/allen/relation.hpp
+// The 13 basic relations of Allen's interval algebra, numbered as in DESIGN.md so that the
+// converse of index i is 12 - i, with their names and their endpoint semantics (the sign
+// pattern of the four keypoint differences). Pure constexpr data; must never allocate except
+// when formatting an error.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+// begin file tempo/allen/relation_set.hpp
+// A set of basic relations of a qualitative algebra, stored as a bitset: bit i holds the
+// relation with index i. Everything is constexpr and branch-light because relation sets are
+// the currency of the search's inner loop; this header must never allocate.
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+#include <iterator>
+#include <ostream>
+#include <type_traits>
+
+namespace tempo {
+
+namespace detail {
+
+template <std::size_t Count>
+using relation_bits_t = std::conditional_t<
+    (Count <= 8), std::uint8_t,
+    std::conditional_t<(Count <= 16), std::uint16_t,
+                       std::conditional_t<(Count <= 32), std::uint32_t, std::uint64_t>>>;
+
+/// std::popcount, but without a library call on targets built without the POPCNT
+/// instruction (x86-64's baseline): the search counts domain sizes at every node.
+template <class Bits>
+[[nodiscard]] constexpr std::size_t count_bits(Bits bits) noexcept {
+#if defined(__POPCNT__) || !(defined(__x86_64__) || defined(__i386__))
+    return static_cast<std::size_t>(std::popcount(bits));
+#else
+    std::uint64_t value = bits;
+    value = value - ((value >> 1) & 0x5555555555555555ULL);
+    value = (value & 0x3333333333333333ULL) + ((value >> 2) & 0x3333333333333333ULL);
+    value = (value + (value >> 4)) & 0x0F0F0F0F0F0F0F0FULL;
+    return static_cast<std::size_t>((value * 0x0101010101010101ULL) >> 56);
+#endif
+}
+
+/// Reverses the lowest `Count` bits of `bits`. Both algebras tempo ships number their
+/// relations so that the converse of index i is Count - 1 - i, which makes the converse of a
+/// set a bit reversal.
+template <std::size_t Count, class Bits>
+[[nodiscard]] constexpr Bits reverse_low_bits(Bits bits) noexcept {
+    std::uint64_t value = bits;
+    value = ((value >> 1) & 0x5555555555555555ULL) | ((value & 0x5555555555555555ULL) << 1);
+    value = ((value >> 2) & 0x3333333333333333ULL) | ((value & 0x3333333333333333ULL) << 2);
+    value = ((value >> 4) & 0x0F0F0F0F0F0F0F0FULL) | ((value & 0x0F0F0F0F0F0F0F0FULL) << 4);
+    value = ((value >> 8) & 0x00FF00FF00FF00FFULL) | ((value & 0x00FF00FF00FF00FFULL) << 8);
+    value = ((value >> 16) & 0x0000FFFF0000FFFFULL) | ((value & 0x0000FFFF0000FFFFULL) << 16);
+    value = (value >> 32) | (value << 32);
+    return static_cast<Bits>(value >> (64 - Count));
+}
+
+} // namespace detail
+
+/// A subset of the `Count` basic relations of type `Relation` (an enum numbered 0..Count-1).
+template <class Relation, std::size_t Count>
+    requires std::is_enum_v<Relation> && (Count >= 1 && Count <= 64)
+class basic_relation_set {
+public:
+    using relation_type = Relation;
+    using bits_type = detail::relation_bits_t<Count>;
+
+    static constexpr std::size_t capacity = Count;
+    static constexpr bits_type all_bits =
+        Count == 64 ? static_cast<bits_type>(~std::uint64_t{0})
+                    : static_cast<bits_type>((std::uint64_t{1} << Count) - 1);
+
+    /// Iterates over the members in increasing index order.
+    class iterator {
+    public:
+        using iterator_category = std::forward_iterator_tag;
+        using value_type = Relation;
+        using difference_type = std::ptrdiff_t;
+        using reference = Relation;
+        using pointer = void;
+
+        constexpr iterator() noexcept = default;
+        constexpr explicit iterator(bits_type remaining) noexcept : remaining_(remaining) {}
+
+        [[nodiscard]] constexpr Relation operator*() const noexcept {
+            return static_cast<Relation>(std::countr_zero(remaining_));
+        }
+        constexpr iterator& operator++() noexcept {
+            remaining_ = static_cast<bits_type>(remaining_ & (remaining_ - 1));
+            return *this;
+        }
+        constexpr iterator operator++(int) noexcept {
+            iterator before = *this;
+            ++*this;
+            return before;
+        }
+        friend constexpr bool operator==(iterator, iterator) noexcept = default;
+
+    private:
+        bits_type remaining_{};
+    };
+
+    constexpr basic_relation_set() noexcept = default;
+
+    constexpr basic_relation_set(std::initializer_list<Relation> members) noexcept {
+        for (const Relation member : members) {
+            insert(member);
+        }
+    }
+
+    /// The set whose members are the set bits of `bits`; bits beyond `Count` are ignored.
+    [[nodiscard]] static constexpr basic_relation_set from_bits(bits_type bits) noexcept {
+        basic_relation_set set;
+        set.bits_ = static_cast<bits_type>(bits & all_bits);
+        return set;
+    }
+    [[nodiscard]] static constexpr basic_relation_set universe() noexcept {
+        return from_bits(all_bits);
+    }
+    [[nodiscard]] static constexpr basic_relation_set empty_set() noexcept { return {}; }
+
+    [[nodiscard]] constexpr bits_type bits() const noexcept { return bits_; }
+    [[nodiscard]] constexpr bool contains(Relation member) const noexcept {
+        return (bits_ >> index_of(member)) & 1U;
+    }
+    [[nodiscard]] constexpr bool empty() const noexcept { return bits_ == 0; }
+    [[nodiscard]] constexpr bool is_universe() const noexcept { return bits_ == all_bits; }
+    [[nodiscard]] constexpr std::size_t size() const noexcept {
+        return detail::count_bits(bits_);
+    }
+    [[nodiscard]] constexpr bool is_singleton() const noexcept { return std::has_single_bit(bits_); }
+    /// The member with the smallest index; the set must not be empty.
+    [[nodiscard]] constexpr Relation front() const noexcept {
+        return static_cast<Relation>(std::countr_zero(bits_));
+    }
+    [[nodiscard]] constexpr bool is_subset_of(basic_relation_set other) const noexcept {
+        return (bits_ & ~other.bits_) == 0;
+    }
+
+    constexpr basic_relation_set& insert(Relation member) noexcept {
+        bits_ = static_cast<bits_type>(bits_ | bit_of(member));
+        return *this;
+    }
+    constexpr basic_relation_set& erase(Relation member) noexcept {
+        bits_ = static_cast<bits_type>(bits_ & ~bit_of(member));
+        return *this;
+    }
+
+    [[nodiscard]] constexpr iterator begin() const noexcept { return iterator(bits_); }
+    [[nodiscard]] constexpr iterator end() const noexcept { return iterator(0); }
+
+    constexpr basic_relation_set& operator|=(basic_relation_set other) noexcept {
+        bits_ = static_cast<bits_type>(bits_ | other.bits_);
+        return *this;
+    }
+    constexpr basic_relation_set& operator&=(basic_relation_set other) noexcept {
+        bits_ = static_cast<bits_type>(bits_ & other.bits_);
+        return *this;
+    }
+    constexpr basic_relation_set& operator^=(basic_relation_set other) noexcept {
+        bits_ = static_cast<bits_type>(bits_ ^ other.bits_);
+        return *this;
+    }
+    constexpr basic_relation_set& operator-=(basic_relation_set other) noexcept {
+        bits_ = static_cast<bits_type>(bits_ & ~other.bits_);
+        return *this;
+    }
+
+    [[nodiscard]] friend constexpr basic_relation_set operator|(basic_relation_set lhs,
+                                                                basic_relation_set rhs) noexcept {
+        return lhs |= rhs;
+    }
+    [[nodiscard]] friend constexpr basic_relation_set operator&(basic_relation_set lhs,
+                                                                basic_relation_set rhs) noexcept {
+        return lhs &= rhs;
+    }
+    [[nodiscard]] friend constexpr basic_relation_set operator^(basic_relation_set lhs,
+                                                                basic_relation_set rhs) noexcept {
+        return lhs ^= rhs;
+    }
+    [[nodiscard]] friend constexpr basic_relation_set operator-(basic_relation_set lhs,
+                                                                basic_relation_set rhs) noexcept {
+        return lhs -= rhs;
+    }
+    /// The complement within the universe of `Count` relations.
+    [[nodiscard]] friend constexpr basic_relation_set operator~(basic_relation_set set) noexcept {
+        return from_bits(static_cast<bits_type>(~set.bits_));
+    }
+    friend constexpr bool operator==(basic_relation_set, basic_relation_set) noexcept = default;
+
+    /// Streams as "{<, m, o}" using the short names found for Relation by argument-dependent
+    /// lookup of `short_name`.
+    friend std::ostream& operator<<(std::ostream& out, basic_relation_set set) {
+        out << '{';
+        const char* separator = "";
+        for (const Relation member : set) {
+            out << separator << short_name(member);
+            separator = ", ";
+        }
+        return out << '}';
+    }
+
+private:
+    [[nodiscard]] static constexpr unsigned index_of(Relation member) noexcept {
+        return static_cast<unsigned>(member);
+    }
+    [[nodiscard]] static constexpr bits_type bit_of(Relation member) noexcept {
+        return static_cast<bits_type>(bits_type{1} << index_of(member));
+    }
+
+    bits_type bits_{};
+};
+
+} // namespace tempo
+// end file tempo/allen/relation_set.hpp
+
+namespace tempo::allen {
+
+/// How interval a relates to interval b.
+enum class relation : std::uint8_t {
+    before,        ///< `<`  a⁺ < b⁻
+    meets,         ///< `m`  a⁺ = b⁻
+    overlaps,      ///< `o`  a⁻ < b⁻ < a⁺ < b⁺
+    finished_by,   ///< `fi` a⁻ < b⁻, a⁺ = b⁺
+    contains,      ///< `di` a⁻ < b⁻, b⁺ < a⁺
+    started_by,    ///< `si` a⁻ = b⁻, b⁺ < a⁺
+    equals,        ///< `=`  a⁻ = b⁻, a⁺ = b⁺
+    starts,        ///< `s`  a⁻ = b⁻, a⁺ < b⁺
+    during,        ///< `d`  b⁻ < a⁻, a⁺ < b⁺
+    finishes,      ///< `f`  b⁻ < a⁻, a⁺ = b⁺
+    overlapped_by, ///< `oi` b⁻ < a⁻ < b⁺ < a⁺
+    met_by,        ///< `mi` a⁻ = b⁺
+    after,         ///< `>`  b⁺ < a⁻
+};
+
+inline constexpr std::size_t relation_count = 13;
+
+using relation_set = basic_relation_set<relation, relation_count>;
+
+inline constexpr std::array<relation, relation_count> all_relations = {
+    relation::before,   relation::meets,         relation::overlaps, relation::finished_by,
+    relation::contains, relation::started_by,    relation::equals,   relation::starts,
+    relation::during,   relation::finishes,      relation::overlapped_by,
+    relation::met_by,   relation::after,
+};
+
+[[nodiscard]] constexpr std::size_t index(relation r) noexcept {
+    return static_cast<std::size_t>(r);
+}
+
+[[nodiscard]] constexpr relation converse(relation r) noexcept {
+    return static_cast<relation>(relation_count - 1 - index(r));
+}
+
+inline constexpr std::array<std::string_view, relation_count> short_names = {
+    "<", "m", "o", "fi", "di", "si", "=", "s", "d", "f", "oi", "mi", ">"};
+
+inline constexpr std::array<std::string_view, relation_count> long_names = {
+    "before", "meets",  "overlaps", "finished-by", "contains",      "started-by", "equals",
+    "starts", "during", "finishes", "overlapped-by", "met-by",      "after"};
+
+[[nodiscard]] constexpr std::string_view short_name(relation r) noexcept {
+    return short_names[index(r)];
+}
+[[nodiscard]] constexpr std::string_view long_name(relation r) noexcept {
+    return long_names[index(r)];
+}
+
+/// The relation named `name` by its short ("oi") or long ("overlapped-by") name; long names
+/// also accept '_' for '-' ("overlapped_by"). Empty when nothing matches.
+[[nodiscard]] constexpr std::optional<relation> find_relation(std::string_view name) noexcept {
+    for (const relation r : all_relations) {
+        if (name == short_name(r) || name == long_name(r)) {
+            return r;
+        }
+        const std::string_view spelled = long_name(r);
+        if (name.size() == spelled.size()) {
+            bool same = true;
+            for (std::size_t at = 0; at < name.size() && same; ++at) {
+                same = name[at] == spelled[at] || (spelled[at] == '-' && name[at] == '_');
+            }
+            if (same) {
+                return r;
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+/// Like find_relation, but raises input_error naming the unknown text and the valid names.
+[[nodiscard]] inline relation parse_relation(std::string_view name) {
+    if (const std::optional<relation> found = find_relation(name)) {
+        return *found;
+    }
+    std::string known;
+    for (const relation r : all_relations) {
+        known += known.empty() ? "" : ", ";
+        known += short_name(r);
+    }
+    throw input_error("unknown Allen relation \"" + std::string(name) +
+                      "\": expected one of " + known + " or their long names");
+}
+
+inline std::ostream& operator<<(std::ostream& out, relation r) { return out << short_name(r); }
+
+/// Sign of one keypoint difference.
+enum class sign : std::uint8_t { less, equal, greater };
+
+/// The signs of (a⁻ − b⁻, a⁻ − b⁺, a⁺ − b⁻, a⁺ − b⁺) that define a relation.
+using sign_pattern = std::array<sign, 4>;
+
+/// Each relation's defining sign pattern (DESIGN.md §3); 13 of the 81 patterns occur.
+[[nodiscard]] constexpr sign_pattern pattern_of(relation r) noexcept {
+    constexpr sign lt = sign::less;
+    constexpr sign eq = sign::equal;
+    constexpr sign gt = sign::greater;
+    constexpr std::array<sign_pattern, relation_count> patterns = {{
+        {lt, lt, lt, lt}, // <
+        {lt, lt, eq, lt}, // m
+        {lt, lt, gt, lt}, // o
+        {lt, lt, gt, eq}, // fi
+        {lt, lt, gt, gt}, // di
+        {eq, lt, gt, gt}, // si
+        {eq, lt, gt, eq}, // =
+        {eq, lt, gt, lt}, // s
+        {gt, lt, gt, lt}, // d
+        {gt, lt, gt, eq}, // f
+        {gt, lt, gt, gt}, // oi
+        {gt, eq, gt, gt}, // mi
+        {gt, gt, gt, gt}, // >
+    }};
+    return patterns[index(r)];
+}
+
+namespace detail {
+
+[[nodiscard]] constexpr std::size_t pattern_code(sign_pattern pattern) noexcept {
+    std::size_t code = 0;
+    for (const sign s : pattern) {
+        code = code * 3 + static_cast<std::size_t>(s);
+    }
+    return code;
+}
+
+/// For each of the 81 pattern codes, 1 + the index of its relation, or 0 when unrealisable.
+inline constexpr std::array<std::uint8_t, 81> relation_by_pattern = [] {
+    std::array<std::uint8_t, 81> table{};
+    for (const relation r : all_relations) {
+        table[pattern_code(pattern_of(r))] = static_cast<std::uint8_t>(index(r) + 1);
+    }
+    return table;
+}();
+
+} // namespace detail
+
+/// The relation with sign pattern `pattern`, or empty when no pair of intervals has it.
+[[nodiscard]] constexpr std::optional<relation> relation_with_pattern(sign_pattern pattern) noexcept {
+    const std::uint8_t entry = detail::relation_by_pattern[detail::pattern_code(pattern)];
+    if (entry == 0) {
+        return std::nullopt;
+    }
+    return static_cast<relation>(entry - 1);
+}
+
+template <class T>
+[[nodiscard]] constexpr sign sign_of_difference(T left, T right) noexcept {
+    return left < right ? sign::less : (right < left ? sign::greater : sign::equal);
+}
+
+/// The exact relation of [a_start, a_end] to [b_start, b_end]; both must have end > start.
+template <class T>
+[[nodiscard]] constexpr relation exact_relation(T a_start, T a_end, T b_start, T b_end) noexcept {
+    return *relation_with_pattern({sign_of_difference(a_start, b_start),
+                                   sign_of_difference(a_start, b_end),
+                                   sign_of_difference(a_end, b_start),
+                                   sign_of_difference(a_end, b_end)});
+}
+
+} // namespace tempo::allen
+// end file tempo/allen/relation.hpp
 // begin file tempo/allen/tabled_algebra.hpp
 // A qualitative algebra whose composition is given by a compile-time table of its basic
 // relations: the shared implementation behind interval_algebra and point_algebra. Both
@@ -1472,6 +1406,358 @@ using interval_algebra = allen::algebra;
 
 } // namespace tempo
 // end file tempo/allen/interval_algebra.hpp
+
+namespace tempo {
+
+/// The endpoint classes of an atomic network. Classes are numbered in time order (by layer,
+/// then by their first endpoint), so class 0 is the earliest.
+struct endpoint_classes {
+    std::vector<std::size_t> start_class; ///< per action
+    std::vector<std::size_t> end_class;   ///< per action
+    std::size_t count = 0;                ///< number of classes (distinct times)
+    /// (earlier class, later class): the transitive reduction of the strict orderings,
+    /// sorted. Every strict ordering of two endpoints follows from a path of these.
+    std::vector<std::pair<std::size_t, std::size_t>> strict_order;
+    /// Per class: 0 when no class is before it, else 1 + the largest layer before it, which
+    /// is the length of the longest chain of strict orderings ending at it.
+    std::vector<std::size_t> layer;
+};
+
+namespace detail {
+
+/// Endpoint 2 i is action i's start, 2 i + 1 its end.
+[[nodiscard]] inline std::string endpoint_name(std::size_t endpoint) {
+    return std::string(endpoint % 2 == 0 ? "start" : "end") + " of action " +
+           std::to_string(endpoint / 2);
+}
+
+/// One comparison the network fixes: `earlier` before (or equal to) `later`, because of the
+/// relation of pair (first, second), or, when first == second, because an action starts
+/// before it ends.
+struct endpoint_link {
+    std::size_t earlier;
+    std::size_t later;
+    std::size_t first;
+    std::size_t second;
+};
+
+class endpoint_union_find {
+public:
+    explicit endpoint_union_find(std::size_t size) : parent_(size) {
+        std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+    }
+    [[nodiscard]] std::size_t root(std::size_t item) {
+        while (parent_[item] != item) {
+            parent_[item] = parent_[parent_[item]];
+            item = parent_[item];
+        }
+        return item;
+    }
+    void join(std::size_t left, std::size_t right) {
+        const std::size_t a = root(left);
+        const std::size_t b = root(right);
+        // The lower root wins, so that the result does not depend on the order of joins.
+        parent_[std::max(a, b)] = std::min(a, b);
+    }
+
+private:
+    std::vector<std::size_t> parent_;
+};
+
+/// Everything order_endpoint_classes derives before sorting, kept for explaining a cycle.
+struct endpoint_graph {
+    std::vector<endpoint_link> strict;
+    std::vector<endpoint_link> equal;
+    std::vector<std::size_t> class_of; ///< per endpoint, provisional class
+    std::size_t count = 0;
+};
+
+[[nodiscard]] inline std::string link_text(const constraint_network<interval_algebra>& network,
+                                           const endpoint_link& link) {
+    if (link.first == link.second) {
+        return "action " + std::to_string(link.first) + " starts before it ends";
+    }
+    return "action " + std::to_string(link.first) + " " +
+           std::string(allen::short_name(network(link.first, link.second).front())) + " action " +
+           std::to_string(link.second);
+}
+
+/// Equality links joining endpoint `from` to endpoint `to` of the same class (breadth first,
+/// so the explanation uses as few pairs as it can).
+[[nodiscard]] inline std::vector<std::size_t> equality_path(const endpoint_graph& graph,
+                                                            std::size_t from, std::size_t to) {
+    const std::size_t endpoints = graph.class_of.size();
+    constexpr std::size_t unseen = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> via(endpoints, unseen);
+    std::vector<std::size_t> queue{from};
+    std::vector<unsigned char> seen(endpoints, 0);
+    seen[from] = 1;
+    for (std::size_t head = 0; head < queue.size() && seen[to] == 0; ++head) {
+        const std::size_t at = queue[head];
+        for (std::size_t link = 0; link < graph.equal.size(); ++link) {
+            const endpoint_link& edge = graph.equal[link];
+            const std::size_t other = edge.earlier == at ? edge.later
+                                      : edge.later == at ? edge.earlier
+                                                         : unseen;
+            if (other != unseen && seen[other] == 0) {
+                seen[other] = 1;
+                via[other] = link;
+                queue.push_back(other);
+            }
+        }
+    }
+    std::vector<std::size_t> path;
+    for (std::size_t at = to; at != from;) {
+        const endpoint_link& edge = graph.equal[via[at]];
+        path.push_back(via[at]);
+        at = edge.earlier == at ? edge.later : edge.earlier;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+}
+
+/// The input_error for a cycle of provisional classes (each entry a strict link whose later
+/// endpoint's class holds the next link's earlier endpoint, the last leading back to the
+/// first): the pairs whose relations force an endpoint before itself, in the order they do.
+[[noreturn]] inline void throw_cycle(const constraint_network<interval_algebra>& network,
+                                     const endpoint_graph& graph,
+                                     const std::vector<std::size_t>& cycle,
+                                     std::string_view caller) {
+    std::vector<std::string> reasons;
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    const auto note = [&](const endpoint_link& link) {
+        std::string text = link_text(network, link);
+        if (std::find(reasons.begin(), reasons.end(), text) == reasons.end()) {
+            reasons.push_back(std::move(text));
+        }
+        const std::pair<std::size_t, std::size_t> pair{link.first, link.second};
+        if (link.first != link.second &&
+            std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) {
+            pairs.push_back(pair);
+        }
+    };
+    for (std::size_t at = 0; at < cycle.size(); ++at) {
+        const endpoint_link& link = graph.strict[cycle[at]];
+        note(link);
+        const endpoint_link& next = graph.strict[cycle[(at + 1) % cycle.size()]];
+        for (const std::size_t equality : equality_path(graph, link.later, next.earlier)) {
+            note(graph.equal[equality]);
+        }
+    }
+    std::string joined;
+    for (std::size_t at = 0; at < reasons.size(); ++at) {
+        joined += (at == 0 ? "" : at + 1 == reasons.size() ? " and " : ", ") + reasons[at];
+    }
+    std::string pair_list;
+    for (std::size_t at = 0; at < pairs.size(); ++at) {
+        pair_list += (at == 0 ? "(" : ", (") + std::to_string(pairs[at].first) + ", " +
+                     std::to_string(pairs[at].second) + ")";
+    }
+    throw input_error(std::string(caller) + ": the relations cannot all hold at once: " + joined +
+                      " would put the " + endpoint_name(graph.strict[cycle.front()].earlier) +
+                      " before itself (pairs " + pair_list + ")");
+}
+
+/// A cycle of the provisional class graph (which topological sorting found to exist), as the
+/// strict links along it; depth first, iteratively.
+[[nodiscard]] inline std::vector<std::size_t> find_cycle(
+    const endpoint_graph& graph, const std::vector<std::vector<std::size_t>>& out_links) {
+    enum colour : unsigned char { white, grey, black };
+    std::vector<unsigned char> state(graph.count, white);
+    std::vector<std::size_t> entered_by(graph.count, 0);
+    for (std::size_t root = 0; root < graph.count; ++root) {
+        if (state[root] != white) {
+            continue;
+        }
+        // (class, next outgoing link to try)
+        std::vector<std::pair<std::size_t, std::size_t>> stack{{root, 0}};
+        state[root] = grey;
+        while (!stack.empty()) {
+            auto& [node, next] = stack.back();
+            if (next == out_links[node].size()) {
+                state[node] = black;
+                stack.pop_back();
+                continue;
+            }
+            const std::size_t link = out_links[node][next++];
+            const std::size_t target = graph.class_of[graph.strict[link].later];
+            if (state[target] == grey) {
+                std::vector<std::size_t> cycle{link};
+                for (std::size_t at = node; at != target;) {
+                    const std::size_t back = entered_by[at];
+                    cycle.push_back(back);
+                    at = graph.class_of[graph.strict[back].earlier];
+                }
+                std::reverse(cycle.begin(), cycle.end());
+                return cycle;
+            }
+            if (state[target] == white) {
+                state[target] = grey;
+                entered_by[target] = link;
+                stack.emplace_back(target, 0);
+            }
+        }
+    }
+    return {};
+}
+
+} // namespace detail
+
+/// The endpoint classes of a complete assignment. Raises input_error naming the pair and its
+/// relations when a pair does not hold exactly one relation, and naming the pairs whose
+/// relations force an endpoint before itself when the relations are contradictory; `caller`
+/// heads those messages (pass your own function's name when you check input through this).
+[[nodiscard]] inline endpoint_classes order_endpoint_classes(
+    const constraint_network<interval_algebra>& network,
+    std::string_view caller = "order_endpoint_classes") {
+    using detail::endpoint_graph;
+    using detail::endpoint_union_find;
+    const std::size_t size = network.size();
+    for (std::size_t i = 0; i < size; ++i) {
+        for (std::size_t j = i + 1; j < size; ++j) {
+            const allen::relation_set relations = network(i, j);
+            if (!relations.is_singleton()) {
+                std::ostringstream listed;
+                listed << relations;
+                throw input_error(std::string(caller) + ": pair (" + std::to_string(i) + ", " +
+                                  std::to_string(j) + ") holds " +
+                                  (relations.empty() ? std::string("no relation")
+                                                     : std::to_string(relations.size()) +
+                                                           " relations " + listed.str()) +
+                                  "; a complete assignment has exactly one relation per pair");
+            }
+        }
+    }
+
+    const std::size_t endpoints = 2 * size;
+    endpoint_graph graph;
+    endpoint_union_find classes(endpoints);
+    // Each pair gives its four keypoint comparisons, each action its own start-end order.
+    graph.strict.reserve(size + 2 * size * (size > 0 ? size - 1 : 0));
+    for (std::size_t i = 0; i < size; ++i) {
+        graph.strict.push_back({2 * i, 2 * i + 1, i, i});
+    }
+    for (std::size_t i = 0; i < size; ++i) {
+        for (std::size_t j = i + 1; j < size; ++j) {
+            const allen::sign_pattern pattern = allen::pattern_of(network(i, j).front());
+            for (std::size_t at = 0; at < pattern.size(); ++at) {
+                // Keypoint differences in order a⁻−b⁻, a⁻−b⁺, a⁺−b⁻, a⁺−b⁺.
+                const std::size_t p = 2 * i + at / 2;
+                const std::size_t q = 2 * j + at % 2;
+                switch (pattern[at]) {
+                case allen::sign::less:
+                    graph.strict.push_back({p, q, i, j});
+                    break;
+                case allen::sign::greater:
+                    graph.strict.push_back({q, p, i, j});
+                    break;
+                case allen::sign::equal:
+                    graph.equal.push_back({p, q, i, j});
+                    classes.join(p, q);
+                    break;
+                }
+            }
+        }
+    }
+
+    // Provisional class numbers by first endpoint.
+    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> number_of_root(endpoints, unnumbered);
+    graph.class_of.resize(endpoints);
+    for (std::size_t p = 0; p < endpoints; ++p) {
+        std::size_t& number = number_of_root[classes.root(p)];
+        if (number == unnumbered) {
+            number = graph.count++;
+        }
+        graph.class_of[p] = number;
+    }
+
+    using digraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+    digraph dag(graph.count);
+    std::vector<std::vector<std::size_t>> out_links(graph.count);
+    std::vector<unsigned char> linked(graph.count * graph.count, 0);
+    for (std::size_t link = 0; link < graph.strict.size(); ++link) {
+        const std::size_t from = graph.class_of[graph.strict[link].earlier];
+        const std::size_t to = graph.class_of[graph.strict[link].later];
+        if (from == to) {
+            detail::throw_cycle(network, graph, {link}, caller);
+        }
+        if (linked[from * graph.count + to] == 0) {
+            linked[from * graph.count + to] = 1;
+            out_links[from].push_back(link);
+            boost::add_edge(from, to, dag);
+        }
+    }
+
+    std::vector<std::size_t> reverse_order;
+    reverse_order.reserve(graph.count);
+    try {
+        boost::topological_sort(dag, std::back_inserter(reverse_order));
+    } catch (const boost::not_a_dag&) {
+        detail::throw_cycle(network, graph, detail::find_cycle(graph, out_links), caller);
+    }
+
+    std::vector<std::size_t> provisional_layer(graph.count, 0);
+    for (auto at = reverse_order.rbegin(); at != reverse_order.rend(); ++at) {
+        for (const std::size_t link : out_links[*at]) {
+            std::size_t& later = provisional_layer[graph.class_of[graph.strict[link].later]];
+            later = std::max(later, provisional_layer[*at] + 1);
+        }
+    }
+
+    // Final numbers: by layer, then by provisional number. Layers grow along every edge, so
+    // this is a topological order too.
+    std::vector<std::size_t> by_time(graph.count);
+    std::iota(by_time.begin(), by_time.end(), std::size_t{0});
+    std::sort(by_time.begin(), by_time.end(), [&](std::size_t left, std::size_t right) {
+        return std::pair{provisional_layer[left], left} <
+               std::pair{provisional_layer[right], right};
+    });
+    std::vector<std::size_t> final_number(graph.count);
+    endpoint_classes result;
+    result.count = graph.count;
+    result.layer.resize(graph.count);
+    for (std::size_t at = 0; at < graph.count; ++at) {
+        final_number[by_time[at]] = at;
+        result.layer[at] = provisional_layer[by_time[at]];
+    }
+    for (std::size_t i = 0; i < size; ++i) {
+        result.start_class.push_back(final_number[graph.class_of[2 * i]]);
+        result.end_class.push_back(final_number[graph.class_of[2 * i + 1]]);
+    }
+
+    // Transitive reduction, latest class first: an edge u -> v is implied exactly when v is
+    // reachable from another successor of u, and every such successor is numbered below v,
+    // so scanning u's successors in increasing order finds v already covered.
+    const std::size_t words = (graph.count + 63) / 64;
+    std::vector<std::uint64_t> reach(graph.count * words, 0);
+    std::vector<std::vector<std::size_t>> successors(graph.count);
+    for (std::size_t from = 0; from < graph.count; ++from) {
+        for (const std::size_t link : out_links[from]) {
+            successors[final_number[from]].push_back(
+                final_number[graph.class_of[graph.strict[link].later]]);
+        }
+    }
+    for (std::size_t u = graph.count; u-- > 0;) {
+        std::sort(successors[u].begin(), successors[u].end());
+        std::uint64_t* covered = reach.data() + u * words;
+        for (const std::size_t v : successors[u]) {
+            if (((covered[v / 64] >> (v % 64)) & 1U) == 0) {
+                result.strict_order.emplace_back(u, v);
+                const std::uint64_t* from_v = reach.data() + v * words;
+                for (std::size_t word = 0; word < words; ++word) {
+                    covered[word] |= from_v[word];
+                }
+                covered[v / 64] |= std::uint64_t{1} << (v % 64);
+            }
+        }
+    }
+    std::sort(result.strict_order.begin(), result.strict_order.end());
+    return result;
+}
+
+} // namespace tempo
+// end file tempo/allen/endpoint_classes.hpp
 // begin file tempo/allen/point_algebra.hpp
 // The point algebra (<, =, >) on time points: the second model of qualitative_algebra, with
 // its composition table derived at compile time from the order of integers, as Allen's is.
@@ -1593,7 +1879,256 @@ using point_algebra = point::algebra;
 
 } // namespace tempo
 // end file tempo/allen/point_algebra.hpp
-// begin file tempo/allen/relation_of.hpp
+
+// begin file tempo/timing/interval.hpp
+// A closed time interval [start, end] in seconds, the unit every other part of tempo builds
+// on. It is a plain value: validation is explicit (check_interval) so that loaders can name
+// the demonstration and action that hold a bad interval.
+
+#include <cmath>
+#include <string>
+#include <string_view>
+
+
+namespace tempo {
+
+struct interval {
+    double start{};
+    double end{};
+
+    [[nodiscard]] constexpr double length() const noexcept { return end - start; }
+    [[nodiscard]] constexpr double midpoint() const noexcept { return 0.5 * (start + end); }
+
+    friend constexpr bool operator==(const interval&, const interval&) = default;
+};
+
+/// True when both ends are finite and end > start.
+[[nodiscard]] inline bool is_valid(const interval& span) noexcept {
+    return std::isfinite(span.start) && std::isfinite(span.end) && span.end > span.start;
+}
+
+/// Throws input_error naming `what` (e.g. "interval a", "demonstration 3, left hand, action 2")
+/// and the offending values unless the interval is valid.
+inline void check_interval(const interval& span, std::string_view what) {
+    if (is_valid(span)) {
+        return;
+    }
+    std::string reason;
+    if (!std::isfinite(span.start) || !std::isfinite(span.end)) {
+        reason = "its ends must be finite";
+    } else {
+        reason = "its end must be greater than its start";
+    }
+    throw input_error(std::string(what) + " = [" + format_number(span.start) + ", " +
+                      format_number(span.end) + "] is not a valid interval: " + reason);
+}
+
+} // namespace tempo
+// end file tempo/timing/interval.hpp
+// begin file tempo/timing/region.hpp
+// Allen relations as regions of the timing space T³. With the first action's midpoint at 0,
+// every endpoint difference is linear in τ³ = (λa, λb, ω), so a relation is a polyhedral cone
+// cut by λ > 0: a volume, a plane or (for `=`) a line. For optimisation the strict
+// inequalities are closed with a margin δ and lengths bounded below by a minimum length.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+#include <Eigen/Core>
+
+// begin file tempo/timing/timing_space.hpp
+// The timing of a pair of actions in the 4-D space of endpoints (τ⁴) and in the 3-D space
+// T³ = T⁴ / uniform shifts (τ³ = (|a|/√2, |b|/√2, ω)), in which the learned timing models
+// live. The scaling makes Euclidean distance in T³ equal the shift-minimised distance in
+// T⁴. Fixed-size Eigen values only; never allocates.
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+/// (a⁻, a⁺, b⁻, b⁺).
+using timing4 = Eigen::Vector4d;
+
+/// (λa, λb, ω) = (|a|/√2, |b|/√2, midpoint of b − midpoint of a).
+using timing3 = Eigen::Vector3d;
+
+namespace detail {
+inline constexpr double sqrt_half = std::numbers::sqrt2 / 2.0;
+} // namespace detail
+
+[[nodiscard]] inline timing4 to_timing4(const interval& a, const interval& b) noexcept {
+    return {a.start, a.end, b.start, b.end};
+}
+
+[[nodiscard]] inline timing3 to_timing3(const Eigen::Ref<const timing4>& tau) noexcept {
+    return {(tau[1] - tau[0]) * detail::sqrt_half, (tau[3] - tau[2]) * detail::sqrt_half,
+            0.5 * (tau[2] + tau[3]) - 0.5 * (tau[0] + tau[1])};
+}
+
+[[nodiscard]] inline timing3 to_timing3(const interval& a, const interval& b) noexcept {
+    return to_timing3(to_timing4(a, b));
+}
+
+/// The τ⁴ with timing τ³ whose first action's midpoint lies at `anchor` (the shift T³ forgets).
+[[nodiscard]] inline timing4 to_timing4(const Eigen::Ref<const timing3>& tau,
+                                        double anchor = 0.0) noexcept {
+    const double half_a = tau[0] * detail::sqrt_half;
+    const double half_b = tau[1] * detail::sqrt_half;
+    const double b_mid = anchor + tau[2];
+    return {anchor - half_a, anchor + half_a, b_mid - half_b, b_mid + half_b};
+}
+
+/// The two intervals of τ³ with the first action's midpoint at `anchor`.
+struct interval_pair {
+    interval a;
+    interval b;
+};
+[[nodiscard]] inline interval_pair to_intervals(const Eigen::Ref<const timing3>& tau,
+                                                double anchor = 0.0) noexcept {
+    const timing4 ends = to_timing4(tau, anchor);
+    return {{ends[0], ends[1]}, {ends[2], ends[3]}};
+}
+
+/// d(τ₁, τ₂) = ‖τ³₁ − τ³₂‖.
+[[nodiscard]] inline double distance(const Eigen::Ref<const timing3>& first,
+                                     const Eigen::Ref<const timing3>& second) noexcept {
+    return (first - second).norm();
+}
+
+/// min over s of ‖τ⁴₁ − (τ⁴₂ + s·1)‖: the best shift is the mean difference.
+[[nodiscard]] inline double shift_invariant_distance(const Eigen::Ref<const timing4>& first,
+                                                     const Eigen::Ref<const timing4>& second) noexcept {
+    const timing4 difference = first - second;
+    return (difference.array() - difference.mean()).matrix().norm();
+}
+
+} // namespace tempo
+// end file tempo/timing/timing_space.hpp
+
+namespace tempo {
+
+/// The linear description of one relation's region: equalities E τ = e, inequalities
+/// A τ ≤ b. Every inequality comes from a strict comparison (an endpoint order or λ > 0), so
+/// with a zero margin (or minimum length) `contains` tests the open relation, not its closure.
+struct region {
+    using row_matrix = Eigen::Matrix<double, Eigen::Dynamic, 3>;
+
+    allen::relation relation = allen::relation::equals;
+    double margin = 0.0;
+    double min_length = 0.0;
+    row_matrix equality_matrix;
+    Eigen::VectorXd equality_rhs;
+    row_matrix inequality_matrix;
+    Eigen::VectorXd inequality_rhs;
+
+    /// 3 for volumes, 2 for planes, 1 for the line of `=`.
+    [[nodiscard]] int dimension() const noexcept {
+        return 3 - static_cast<int>(equality_matrix.rows());
+    }
+
+    /// Whether τ lies in the region, each row checked to within `tolerance`. A row whose bound
+    /// is zero (margin 0, or minimum length 0) must hold with room to spare: A τ < b − tolerance.
+    [[nodiscard]] bool contains(const Eigen::Ref<const timing3>& tau,
+                                double tolerance = 1e-9) const {
+        if (equality_matrix.rows() > 0 &&
+            ((equality_matrix * tau - equality_rhs).array().abs() > tolerance).any()) {
+            return false;
+        }
+        const Eigen::VectorXd slack = inequality_rhs - inequality_matrix * tau;
+        for (Eigen::Index row = 0; row < slack.size(); ++row) {
+            const bool is_length_row = row >= slack.size() - 2;
+            const bool open = is_length_row ? min_length == 0.0 : margin == 0.0;
+            if (open ? !(slack[row] > tolerance) : !(slack[row] >= -tolerance)) {
+                return false;
+            }
+        }
+        return true;
+    }
+};
+
+namespace detail {
+
+/// Coefficients of the keypoint differences (a⁻−b⁻, a⁻−b⁺, a⁺−b⁻, a⁺−b⁺) in (λa, λb, ω),
+/// from a⁻ = −λa/√2, a⁺ = λa/√2, b⁻ = ω − λb/√2, b⁺ = ω + λb/√2.
+inline const std::array<Eigen::RowVector3d, 4>& keypoint_rows() {
+    static const std::array<Eigen::RowVector3d, 4> rows = {
+        Eigen::RowVector3d(-sqrt_half, sqrt_half, -1.0),
+        Eigen::RowVector3d(-sqrt_half, -sqrt_half, -1.0),
+        Eigen::RowVector3d(sqrt_half, sqrt_half, -1.0),
+        Eigen::RowVector3d(sqrt_half, -sqrt_half, -1.0),
+    };
+    return rows;
+}
+
+inline void check_region_parameter(double value, const char* name, allen::relation r) {
+    if (!std::isfinite(value) || value < 0.0) {
+        throw input_error(std::string("region_of(") + std::string(allen::short_name(r)) + "): " +
+                          name + " = " + format_number(value) +
+                          " is invalid: it must be finite and non-negative");
+    }
+}
+
+} // namespace detail
+
+/// The region of T³ where the first action relates to the second by `r`; strict orders hold
+/// with margin `margin` (x < y becomes x + margin ≤ y) and both lengths are ≥ `min_length`.
+/// Inequality rows 0..3 are the strict keypoint comparisons in keypoint order (only those
+/// the pattern makes strict), the last two the lengths of a and b.
+[[nodiscard]] inline region region_of(allen::relation r, double margin = 0.0,
+                                      double min_length = 0.0) {
+    detail::check_region_parameter(margin, "margin", r);
+    detail::check_region_parameter(min_length, "min_length", r);
+    const allen::sign_pattern pattern = allen::pattern_of(r);
+    region result;
+    result.relation = r;
+    result.margin = margin;
+    result.min_length = min_length;
+
+    std::size_t equalities = 0;
+    for (const allen::sign s : pattern) {
+        equalities += s == allen::sign::equal ? 1 : 0;
+    }
+    result.equality_matrix.resize(static_cast<Eigen::Index>(equalities), 3);
+    result.equality_rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(equalities));
+    const auto inequalities = static_cast<Eigen::Index>(6 - equalities);
+    result.inequality_matrix.resize(inequalities, 3);
+    result.inequality_rhs.resize(inequalities);
+
+    Eigen::Index equality_row = 0;
+    Eigen::Index inequality_row = 0;
+    for (std::size_t at = 0; at < pattern.size(); ++at) {
+        const Eigen::RowVector3d& difference = detail::keypoint_rows()[at];
+        switch (pattern[at]) {
+        case allen::sign::equal:
+            result.equality_matrix.row(equality_row++) = difference;
+            break;
+        case allen::sign::less:
+            result.inequality_matrix.row(inequality_row) = difference;
+            result.inequality_rhs[inequality_row++] = -margin;
+            break;
+        case allen::sign::greater:
+            result.inequality_matrix.row(inequality_row) = -difference;
+            result.inequality_rhs[inequality_row++] = -margin;
+            break;
+        }
+    }
+    // |a| = √2 λa ≥ min_length.
+    result.inequality_matrix.row(inequality_row) = Eigen::RowVector3d(-1.0, 0.0, 0.0);
+    result.inequality_rhs[inequality_row++] = -min_length * detail::sqrt_half;
+    result.inequality_matrix.row(inequality_row) = Eigen::RowVector3d(0.0, -1.0, 0.0);
+    result.inequality_rhs[inequality_row] = -min_length * detail::sqrt_half;
+    return result;
+}
+
+} // namespace tempo
+// end file tempo/timing/region.hpp
+// begin file tempo/timing/relation_of.hpp
 // The Allen relation between two measured intervals, with a tolerance for frame-quantised
 // data. Validates its input (input_error names the values); never returns a relation the
 // intervals cannot have at tolerance zero on the differences that are clearly non-zero.
@@ -1664,7 +2199,7 @@ namespace tempo::allen {
 }
 
 } // namespace tempo::allen
-// end file tempo/allen/relation_of.hpp
+// end file tempo/timing/relation_of.hpp
 
 // begin file tempo/qp/dual_active_set.hpp
 // The dual active-set method of Goldfarb and Idnani (1983, "A numerically stable dual method
@@ -1752,7 +2287,7 @@ struct givens_rotation {
     }
 };
 
-namespace qp_detail {
+namespace detail {
 
 template <int Rows, class Scalar>
 void chain_upward_rows(Scalar* top, Eigen::Index stride, Eigen::Index first, Eigen::Index last,
@@ -1808,7 +2343,7 @@ void for_row_blocks(Scalar* data, Eigen::Index rows, Kernel8 eight, Kernel4 four
     }
 }
 
-} // namespace qp_detail
+} // namespace detail
 
 /// For at = last, last - 1, ..., first + 1 in this order, applies the rotation (cosines[at],
 /// sines[at]) to the column pair (at - 1, at) of the column-major matrix at `data` (`rows`
@@ -1819,19 +2354,19 @@ void rotate_columns_upward(Scalar* data, Eigen::Index rows, Eigen::Index stride,
     if (last <= first) {
         return;
     }
-    qp_detail::for_row_blocks(
+    detail::for_row_blocks(
         data, rows,
         [&](Scalar* top) {
-            qp_detail::chain_upward_rows<8>(top, stride, first, last, cosines, sines);
+            detail::chain_upward_rows<8>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_upward_rows<4>(top, stride, first, last, cosines, sines);
+            detail::chain_upward_rows<4>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_upward_rows<2>(top, stride, first, last, cosines, sines);
+            detail::chain_upward_rows<2>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_upward_rows<1>(top, stride, first, last, cosines, sines);
+            detail::chain_upward_rows<1>(top, stride, first, last, cosines, sines);
         });
 }
 
@@ -1845,19 +2380,19 @@ void rotate_columns_downward(Scalar* data, Eigen::Index rows, Eigen::Index strid
     if (last <= first) {
         return;
     }
-    qp_detail::for_row_blocks(
+    detail::for_row_blocks(
         data, rows,
         [&](Scalar* top) {
-            qp_detail::chain_downward_rows<8>(top, stride, first, last, cosines, sines);
+            detail::chain_downward_rows<8>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_downward_rows<4>(top, stride, first, last, cosines, sines);
+            detail::chain_downward_rows<4>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_downward_rows<2>(top, stride, first, last, cosines, sines);
+            detail::chain_downward_rows<2>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_downward_rows<1>(top, stride, first, last, cosines, sines);
+            detail::chain_downward_rows<1>(top, stride, first, last, cosines, sines);
         });
 }
 
@@ -1901,7 +2436,7 @@ struct qp_problem {
     [[nodiscard]] Eigen::Index variables() const noexcept { return hessian.rows(); }
 };
 
-namespace qp_detail {
+namespace detail {
 
 /// "1 row", "3 rows"; `plural` defaults to the noun with an "s".
 [[nodiscard]] inline std::string count_text(Eigen::Index count, std::string_view noun,
@@ -1954,7 +2489,7 @@ void check_constraint_shape(const typename qp_problem<Scalar>::matrix& constrain
     }
 }
 
-} // namespace qp_detail
+} // namespace detail
 
 /// Relative asymmetry |G_ij - G_ji| <= sqrt(eps) * max|G| is accepted: a Hessian assembled by
 /// floating-point sums is rarely bit-symmetric, and solvers read only one triangle, so such
@@ -1978,19 +2513,19 @@ void validate(const qp_problem<Scalar>& problem) {
     }
     if (problem.gradient.rows() != n) {
         throw input_error("qp_problem: gradient has " +
-                          qp_detail::count_text(problem.gradient.rows(), "row") + ", hessian has " +
+                          detail::count_text(problem.gradient.rows(), "row") + ", hessian has " +
                           std::to_string(n));
     }
-    qp_detail::check_constraint_shape<Scalar>(problem.equality_matrix, problem.equality_rhs,
+    detail::check_constraint_shape<Scalar>(problem.equality_matrix, problem.equality_rhs,
                                               "equality_matrix", "equality_rhs", n);
-    qp_detail::check_constraint_shape<Scalar>(problem.inequality_matrix, problem.inequality_rhs,
+    detail::check_constraint_shape<Scalar>(problem.inequality_matrix, problem.inequality_rhs,
                                               "inequality_matrix", "inequality_rhs", n);
-    qp_detail::check_finite(problem.hessian, "hessian");
-    qp_detail::check_finite(problem.gradient, "gradient");
-    qp_detail::check_finite(problem.equality_matrix, "equality_matrix");
-    qp_detail::check_finite(problem.equality_rhs, "equality_rhs");
-    qp_detail::check_finite(problem.inequality_matrix, "inequality_matrix");
-    qp_detail::check_finite(problem.inequality_rhs, "inequality_rhs");
+    detail::check_finite(problem.hessian, "hessian");
+    detail::check_finite(problem.gradient, "gradient");
+    detail::check_finite(problem.equality_matrix, "equality_matrix");
+    detail::check_finite(problem.equality_rhs, "equality_rhs");
+    detail::check_finite(problem.inequality_matrix, "inequality_matrix");
+    detail::check_finite(problem.inequality_rhs, "inequality_rhs");
 
     const Scalar tolerance = symmetry_tolerance(problem);
     for (Eigen::Index column = 0; column < n; ++column) {
@@ -2733,7 +3268,7 @@ struct kkt_report {
     }
 };
 
-namespace qp_detail {
+namespace detail {
 
 /// NaN must not vanish in a max (std::max keeps its first argument when compared with NaN).
 [[nodiscard]] inline double worst(double current, double term) noexcept {
@@ -2767,7 +3302,7 @@ template <class Vector>
     return denominator > 0 ? residual / denominator : 0.0;
 }
 
-} // namespace qp_detail
+} // namespace detail
 
 /// Throws input_error when the problem is malformed (see validate) or the result's sizes do
 /// not match it. G is read through its lower triangle, as the solvers read it.
@@ -2780,10 +3315,10 @@ template <std::floating_point Scalar>
     const Eigen::Index n = problem.variables();
     const Eigen::Index equalities = problem.equality_rhs.rows();
     const Eigen::Index inequalities = problem.inequality_rhs.rows();
-    qp_detail::check_result_size(result.x.rows(), n, "x", "variable", "variables");
-    qp_detail::check_result_size(result.equality_multipliers.rows(), equalities,
+    detail::check_result_size(result.x.rows(), n, "x", "variable", "variables");
+    detail::check_result_size(result.equality_multipliers.rows(), equalities,
                                  "equality_multipliers", "equality", "equalities");
-    qp_detail::check_result_size(result.inequality_multipliers.rows(), inequalities,
+    detail::check_result_size(result.inequality_multipliers.rows(), inequalities,
                                  "inequality_multipliers", "inequality", "inequalities");
 
     const vector& x = result.x;
@@ -2810,31 +3345,31 @@ template <std::floating_point Scalar>
 
     kkt_report report;
     const double gradient_scale =
-        1.0 + std::max({qp_detail::inf_norm(curvature), qp_detail::inf_norm(problem.gradient),
-                        qp_detail::inf_norm(equality_term), qp_detail::inf_norm(inequality_term)});
+        1.0 + std::max({detail::inf_norm(curvature), detail::inf_norm(problem.gradient),
+                        detail::inf_norm(equality_term), detail::inf_norm(inequality_term)});
     const vector stationarity = curvature + problem.gradient + equality_term + inequality_term;
-    report.stationarity = qp_detail::worst(0.0, qp_detail::inf_norm(stationarity) / gradient_scale);
+    report.stationarity = detail::worst(0.0, detail::inf_norm(stationarity) / gradient_scale);
 
-    const double x_scale = 1.0 + qp_detail::inf_norm(x);
+    const double x_scale = 1.0 + detail::inf_norm(x);
     for (Eigen::Index row = 0; row < equalities; ++row) {
-        const double relative = qp_detail::relative_residual(
+        const double relative = detail::relative_residual(
             static_cast<double>(equality_residual(row)),
             static_cast<double>(problem.equality_matrix.row(row).norm()),
             static_cast<double>(problem.equality_rhs(row)), x_scale);
-        report.primal = qp_detail::worst(report.primal, std::abs(relative));
+        report.primal = detail::worst(report.primal, std::abs(relative));
     }
     for (Eigen::Index row = 0; row < inequalities; ++row) {
-        const double relative = qp_detail::relative_residual(
+        const double relative = detail::relative_residual(
             static_cast<double>(inequality_residual(row)),
             static_cast<double>(problem.inequality_matrix.row(row).norm()),
             static_cast<double>(problem.inequality_rhs(row)), x_scale);
-        report.primal = qp_detail::worst(report.primal, std::max(relative, 0.0));
-        const double row_size = qp_detail::inf_norm(problem.inequality_matrix.row(row));
+        report.primal = detail::worst(report.primal, std::max(relative, 0.0));
+        const double row_size = detail::inf_norm(problem.inequality_matrix.row(row));
         const double multiplier = static_cast<double>(lambda_i(row));
         report.dual =
-            qp_detail::worst(report.dual, std::max(-multiplier, 0.0) * row_size / gradient_scale);
+            detail::worst(report.dual, std::max(-multiplier, 0.0) * row_size / gradient_scale);
         report.complementarity =
-            qp_detail::worst(report.complementarity,
+            detail::worst(report.complementarity,
                              std::abs(multiplier) * row_size / gradient_scale * std::abs(relative));
     }
     return report;
@@ -3106,6 +3641,7 @@ private:
 #include <concepts>
 #include <cstddef>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <string>
 #include <utility>
@@ -3312,6 +3848,37 @@ private:
     std::vector<component_type> components_;
     std::vector<Scalar> log_weights_;
 };
+
+/// `mixture` with its weights replaced by the mean responsibilities of `samples` (one per
+/// column): the mixture of the components those samples came from. Unchanged without
+/// samples.
+template <int D>
+[[nodiscard]] gaussian_mixture<D> conditioned_on(const gaussian_mixture<D>& mixture,
+                                                 const Eigen::Matrix<double, D, Eigen::Dynamic>& samples) {
+    if (samples.cols() == 0) {
+        return mixture;
+    }
+    Eigen::VectorXd responsibilities(Eigen::Index(mixture.size()));
+    Eigen::VectorXd total = Eigen::VectorXd::Zero(Eigen::Index(mixture.size()));
+    for (Eigen::Index column = 0; column < samples.cols(); ++column) {
+        const Eigen::Matrix<double, D, 1> sample = samples.col(column);
+        (void)mixture.log_density(sample, responsibilities);
+        total += responsibilities;
+    }
+    std::vector<double> weights;
+    std::vector<typename gaussian_mixture<D>::component_type> components;
+    for (std::size_t k = 0; k < mixture.size(); ++k) {
+        // Components no agreeing sample comes from drop out; keep a trace so that weights stay
+        // positive, as a mixture requires.
+        weights.push_back(std::max(total(Eigen::Index(k)) / static_cast<double>(samples.cols()), 1e-12));
+        components.push_back(mixture.component(k));
+    }
+    const double sum = std::accumulate(weights.begin(), weights.end(), 0.0);
+    for (double& weight : weights) {
+        weight /= sum;
+    }
+    return gaussian_mixture<D>(std::move(weights), std::move(components));
+}
 
 } // namespace tempo
 // end file tempo/stats/gaussian_mixture.hpp
@@ -4241,6 +4808,8 @@ template <int D, std::floating_point Scalar>
 // precision matrix) starts a constrained fixed-point ascent on the whole mixture. Never
 // throws on numerical trouble: the result carries the QP status.
 
+#include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <limits>
@@ -4372,6 +4941,49 @@ most_likely_in(const gaussian_mixture<D, Scalar>& mixture, const Region& region,
     return best;
 }
 
+/// The most likely value at least `minimum` under a 1-D mixture (a duration's most likely
+/// length above the shortest allowed): from every component's
+/// mean (clipped) the minorise-maximise ascent of most_likely_in, whose QP step in one
+/// dimension is the responsibility-weighted precision mean, clipped to the bound.
+[[nodiscard]] inline double most_likely_at_least(const gaussian_mixture<1>& mixture, double minimum,
+                                                 const most_likely_options& options) {
+    const auto density = [&](double x) { return mixture.log_density(Eigen::Matrix<double, 1, 1>(x)); };
+    double best = std::max(minimum, mixture.component(0).mean()(0));
+    double best_density = density(best);
+    for (std::size_t start = 0; start < mixture.size(); ++start) {
+        double x = std::max(minimum, mixture.component(start).mean()(0));
+        double current = density(x);
+        for (std::size_t step = 0; step < options.max_iterations; ++step) {
+            double weight = 0.0;
+            double weighted_mean = 0.0;
+            for (std::size_t k = 0; k < mixture.size(); ++k) {
+                const auto& component = mixture.component(k);
+                const double r = std::exp(std::log(mixture.weights()[k]) +
+                                          component.log_density(Eigen::Matrix<double, 1, 1>(x)) - current);
+                const double precision = 1.0 / component.covariance()(0, 0);
+                weight += r * precision;
+                weighted_mean += r * precision * component.mean()(0);
+            }
+            const double next = std::max(minimum, weighted_mean / weight);
+            const double next_density = density(next);
+            if (!(next_density > current)) {
+                break;
+            }
+            const double gain = next_density - current;
+            x = next;
+            current = next_density;
+            if (gain < options.tolerance) {
+                break;
+            }
+        }
+        if (current > best_density) {
+            best = x;
+            best_density = current;
+        }
+    }
+    return best;
+}
+
 } // namespace tempo
 // end file tempo/stats/most_likely.hpp
 // begin file tempo/stats/stats_concepts.hpp
@@ -4400,19 +5012,1996 @@ concept timing_model =
 } // namespace tempo
 // end file tempo/stats/stats_concepts.hpp
 
-// begin file tempo/search/assignment.hpp
-// Complete assignments as the search reports them: a cheap view while the search runs
-// (valid only during the visitor's call) and an owning result that carries the assignment
-// as a constraint_network of basic relations plus its score.
+// begin file tempo/task/action_set.hpp
+// Action identity across demonstrations (DESIGN.md §3): which action of one demonstration is
+// "the same" action as which action of another. The identity is a policy (a key from hand,
+// action and occurrence); action_set applies it to a task, keeps the actions that enough
+// demonstrations contain, reports the ones it leaves out, and records when each kept action
+// happened in each demonstration. It must never drop an action without reporting it, nor
+// depend on anything but the demonstrations' order and content (no hashing, no addresses).
 
+#include <algorithm>
+#include <cmath>
+#include <compare>
+#include <concepts>
 #include <cstddef>
-#include <span>
+#include <map>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
-// begin file tempo/search/pair_index.hpp
-// Numbering of the unordered pairs {i, j} of n variables, the search's variables. Pair
-// (i, j) with i < j holds the relation of i to j; the numbering is row by row, so pair
-// indices grow with i and then with j. Small and constexpr-friendly; never throws on the
-// unchecked path.
+// begin file tempo/task/demonstration.hpp
+// The data a task is learned from: actions (verb, object), the hands that perform them, and
+// demonstrations, each two sequences of timed actions (left and right hand). Values are
+// plain; validate() checks a demonstration and raises input_error naming the demonstration,
+// the hand, the action index and the values. Nothing here may read files or guess repairs.
+
+#include <compare>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+
+namespace tempo {
+
+enum class hand : std::uint8_t { left, right };
+
+inline constexpr hand both_hands[] = {hand::left, hand::right};
+
+[[nodiscard]] constexpr std::string_view to_string(hand h) noexcept {
+    return h == hand::left ? "left" : "right";
+}
+
+/// "left" or "right"; anything else raises input_error naming `where` and the text.
+[[nodiscard]] inline hand parse_hand(std::string_view text, std::string_view where = "hand") {
+    if (text == "left") {
+        return hand::left;
+    }
+    if (text == "right") {
+        return hand::right;
+    }
+    throw input_error(std::string(where) + ": unknown hand \"" + std::string(text) +
+                      "\" (expected \"left\" or \"right\")");
+}
+
+/// What is done, to what: ("cut", "banana"). An empty object means none is named.
+struct action {
+    std::string verb;
+    std::string object;
+
+    [[nodiscard]] std::string label() const {
+        return object.empty() ? verb : verb + " " + object;
+    }
+    friend auto operator<=>(const action&, const action&) = default;
+};
+
+struct timed_action {
+    action what;
+    interval time;
+
+    friend bool operator==(const timed_action&, const timed_action&) = default;
+};
+
+/// One recording of the task: what each hand did, in time order, in seconds.
+struct demonstration {
+    std::string name; ///< where it came from, e.g. a file or "subject_1/task_5/take_0"
+    std::vector<timed_action> left;
+    std::vector<timed_action> right;
+
+    [[nodiscard]] const std::vector<timed_action>& of(hand h) const noexcept {
+        return h == hand::left ? left : right;
+    }
+    [[nodiscard]] std::vector<timed_action>& of(hand h) noexcept {
+        return h == hand::left ? left : right;
+    }
+    [[nodiscard]] std::size_t size() const noexcept { return left.size() + right.size(); }
+
+    friend bool operator==(const demonstration&, const demonstration&) = default;
+};
+
+/// A named set of demonstrations of one task.
+struct task_demonstrations {
+    std::string name;
+    std::vector<demonstration> demonstrations;
+};
+
+namespace detail {
+
+inline std::string action_location(const demonstration& demo, hand h, std::size_t index) {
+    return "demonstration \"" + demo.name + "\", " + std::string(to_string(h)) +
+           " hand, action " + std::to_string(index);
+}
+
+} // namespace detail
+
+/// Throws input_error unless every action has a verb and a valid interval and the actions of
+/// each hand are in time order without overlapping (end of one ≤ start of the next).
+inline void validate(const demonstration& demo) {
+    for (const hand h : both_hands) {
+        const std::vector<timed_action>& actions = demo.of(h);
+        for (std::size_t index = 0; index < actions.size(); ++index) {
+            const std::string where = detail::action_location(demo, h, index);
+            if (actions[index].what.verb.empty()) {
+                throw input_error(where + ": the verb is empty");
+            }
+            check_interval(actions[index].time, where + " (" + actions[index].what.label() + ")");
+            if (index > 0 && actions[index].time.start < actions[index - 1].time.end) {
+                throw input_error(where + " (" + actions[index].what.label() + ") starts at " +
+                                  format_number(actions[index].time.start) +
+                                  " before the previous action of the same hand ends at " +
+                                  format_number(actions[index - 1].time.end));
+            }
+        }
+    }
+}
+
+/// validate() for each demonstration; an empty set is an error too (nothing to learn from).
+inline void validate(const task_demonstrations& task) {
+    if (task.demonstrations.empty()) {
+        throw input_error("task \"" + task.name + "\" has no demonstrations");
+    }
+    for (const demonstration& demo : task.demonstrations) {
+        validate(demo);
+    }
+}
+
+} // namespace tempo
+// end file tempo/task/demonstration.hpp
+
+namespace tempo {
+
+/// The key an identity policy gives an action.
+template <class Identity>
+using action_key_t = std::remove_cvref_t<
+    std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
+
+/// An identity policy: `identity(performer, what, occurrence)` is the key under which an
+/// action is matched across demonstrations. Keys are ordered (they index a std::map), so the
+/// result never depends on hashing. The occurrence passed is counted by action_set: the number
+/// of earlier actions of the same demonstration whose key at occurrence 0 equals this action's
+/// key at occurrence 0, so a policy that ignores the hand counts occurrences across both hands.
+template <class Identity>
+concept action_identity =
+    std::copy_constructible<Identity> &&
+    std::invocable<const Identity&, hand, const action&, std::size_t> &&
+    std::totally_ordered<action_key_t<Identity>> && std::copyable<action_key_t<Identity>>;
+
+/// (hand, verb, object, occurrence): the default identity of DESIGN.md §3.
+struct hand_action_key {
+    hand performer = hand::left;
+    std::string verb;
+    std::string object;
+    std::size_t occurrence = 0;
+
+    friend auto operator<=>(const hand_action_key&, const hand_action_key&) = default;
+};
+
+/// The default policy: the same verb on the same object by the same hand, counted per hand.
+struct per_hand_identity {
+    [[nodiscard]] hand_action_key operator()(hand performer, const action& what,
+                                             std::size_t occurrence) const {
+        return {performer, what.verb, what.object, occurrence};
+    }
+};
+
+/// (verb, object, occurrence): an action either hand may perform.
+struct action_key {
+    std::string verb;
+    std::string object;
+    std::size_t occurrence = 0;
+
+    friend auto operator<=>(const action_key&, const action_key&) = default;
+};
+
+/// Ignores the hand: "the second cut of the banana" is one action whichever hand does it, and
+/// occurrences count over both hands in time order.
+struct either_hand_identity {
+    [[nodiscard]] action_key operator()(hand, const action& what, std::size_t occurrence) const {
+        return {what.verb, what.object, occurrence};
+    }
+};
+
+/// Where one kept action is in one demonstration.
+struct action_occurrence {
+    hand performer = hand::left;
+    /// Its index in the performer's sequence of that demonstration.
+    std::size_t position = 0;
+    interval time;
+};
+
+/// For each demonstration and each kept action, the action's occurrence, if the demonstration
+/// contains it. Dense (demonstrations × actions): a task has tens of each, and every pair
+/// statistic scans columns of it.
+class occurrence_table {
+public:
+    occurrence_table() = default;
+    occurrence_table(std::size_t demonstrations, std::size_t actions)
+        : demonstrations_(demonstrations), actions_(actions), cells_(demonstrations * actions) {}
+
+    [[nodiscard]] std::size_t demonstrations() const noexcept { return demonstrations_; }
+    [[nodiscard]] std::size_t actions() const noexcept { return actions_; }
+
+    /// Unchecked: demonstration < demonstrations(), action < actions().
+    [[nodiscard]] const std::optional<action_occurrence>& operator()(
+        std::size_t demonstration, std::size_t action) const noexcept {
+        return cells_[demonstration * actions_ + action];
+    }
+
+    /// Like operator(), but raises input_error for indices out of range.
+    [[nodiscard]] const std::optional<action_occurrence>& at(std::size_t demonstration,
+                                                             std::size_t action) const {
+        if (demonstration >= demonstrations_ || action >= actions_) {
+            throw input_error("occurrence_table: (demonstration " +
+                              std::to_string(demonstration) + ", action " +
+                              std::to_string(action) + ") is out of range (" +
+                              std::to_string(demonstrations_) + " demonstrations, " +
+                              std::to_string(actions_) + " actions)");
+        }
+        return (*this)(demonstration, action);
+    }
+
+    /// Records where `action` is in `demonstration` (unchecked, as operator()).
+    void set(std::size_t demonstration, std::size_t action, const action_occurrence& where) {
+        cells_[demonstration * actions_ + action] = where;
+    }
+
+private:
+    std::size_t demonstrations_ = 0;
+    std::size_t actions_ = 0;
+    std::vector<std::optional<action_occurrence>> cells_;
+};
+
+/// One identified action: its key and how it first appeared.
+template <class Key>
+struct identified_action {
+    Key key;
+    /// The hand, action and occurrence of its first appearance; under a policy that ignores
+    /// the hand (or the object) later appearances may differ.
+    hand performer = hand::left;
+    action what;
+    std::size_t occurrence = 0;
+    /// How many demonstrations contain it.
+    std::size_t demonstrations = 0;
+    /// True when every appearance is performed by `performer`.
+    bool one_hand = true;
+
+    /// "left: grasp bowl", with " #2" for the third occurrence (occurrences count from 0).
+    [[nodiscard]] std::string label() const {
+        std::string text = std::string(to_string(performer)) + ": " + what.label();
+        if (occurrence > 0) {
+            text += " #" + std::to_string(occurrence);
+        }
+        return text;
+    }
+};
+
+inline constexpr double default_kept_share = 0.5;
+
+namespace detail {
+
+inline void check_kept_share(double share, const std::string& name) {
+    if (!(share > 0.0 && share <= 1.0)) {
+        throw input_error(name + " = " + format_number(share) +
+                          " is invalid: it must be in (0, 1] (the share of demonstrations an "
+                          "action must appear in to be kept)");
+    }
+}
+
+/// The actions of a demonstration in time order across both hands: by start, then left hand
+/// first, then by position (within one hand starts strictly increase, so this is each hand's
+/// own order).
+struct timed_position {
+    double start;
+    hand performer;
+    std::size_t position;
+};
+
+inline std::vector<timed_position> time_order(const demonstration& demo) {
+    std::vector<timed_position> order;
+    order.reserve(demo.size());
+    for (const hand performer : both_hands) {
+        const std::vector<timed_action>& actions = demo.of(performer);
+        for (std::size_t position = 0; position < actions.size(); ++position) {
+            order.push_back({actions[position].time.start, performer, position});
+        }
+    }
+    std::stable_sort(order.begin(), order.end(), [](const timed_position& x,
+                                                    const timed_position& y) {
+        return x.start < y.start || (x.start == y.start && x.performer < y.performer);
+    });
+    return order;
+}
+
+} // namespace detail
+
+/// The actions of a task identified across its demonstrations by `Identity`, with the index
+/// order every later stage uses: by first appearance (the first demonstration that contains
+/// the action, then its start time, then left hand first). The order therefore follows the
+/// task as demonstrated, and does not change when a policy renames keys.
+///
+/// An action is kept when at least kept_share of the demonstrations contain it (compared with
+/// a relative slack of 1e-9 so that a share of 0.1 of 30 demonstrations means 3); the others
+/// are listed in left_out(), in the same order, with their counts.
+template <action_identity Identity = per_hand_identity>
+class action_set {
+public:
+    using key_type = action_key_t<Identity>;
+    using entry = identified_action<key_type>;
+
+    action_set() = default;
+
+    /// Validates the task (tempo::validate) and kept_share ∈ (0, 1]; raises input_error when
+    /// the policy gives two actions of one demonstration the same key (a policy must keep the
+    /// occurrence in its key), naming the demonstration and both actions.
+    explicit action_set(const task_demonstrations& task, double kept_share = default_kept_share,
+                        Identity identity = {})
+        : kept_share_(kept_share) {
+        detail::check_kept_share(kept_share, "action_set: kept_share");
+        validate(task);
+        demonstrations_ = task.demonstrations.size();
+        required_ = required_count(kept_share, demonstrations_);
+        identify(task, identity);
+    }
+
+    [[nodiscard]] std::size_t size() const noexcept { return kept_.size(); }
+    [[nodiscard]] const std::vector<entry>& actions() const noexcept { return kept_; }
+    /// Raises input_error for an index out of range.
+    [[nodiscard]] const entry& operator[](std::size_t index) const {
+        if (index >= kept_.size()) {
+            throw input_error("action_set: action " + std::to_string(index) +
+                              " is out of range (" + std::to_string(kept_.size()) +
+                              " kept actions)");
+        }
+        return kept_[index];
+    }
+
+    /// The actions seen in fewer than required_demonstrations() demonstrations.
+    [[nodiscard]] const std::vector<entry>& left_out() const noexcept { return left_out_; }
+
+    /// The index of the kept action with this key, if any.
+    [[nodiscard]] std::optional<std::size_t> find(const key_type& key) const {
+        const auto found = kept_index_.find(key);
+        if (found == kept_index_.end()) {
+            return std::nullopt;
+        }
+        return found->second;
+    }
+
+    [[nodiscard]] const occurrence_table& occurrences() const noexcept { return occurrences_; }
+    [[nodiscard]] std::size_t demonstrations() const noexcept { return demonstrations_; }
+    [[nodiscard]] double kept_share() const noexcept { return kept_share_; }
+    /// The least number of demonstrations a kept action appears in.
+    [[nodiscard]] std::size_t required_demonstrations() const noexcept { return required_; }
+
+private:
+    static std::size_t required_count(double share, std::size_t demonstrations) {
+        const double needed = share * double(demonstrations) * (1.0 - 1e-9);
+        return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(needed)));
+    }
+
+    struct appearance {
+        std::size_t demonstration;
+        hand performer;
+        std::size_t position;
+    };
+
+    void identify(const task_demonstrations& task, const Identity& identity) {
+        // Every identified action in first-appearance order, with all its appearances.
+        std::vector<entry> found;
+        std::vector<std::vector<appearance>> appearances;
+        std::map<key_type, std::size_t> index_of;
+        for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
+            const demonstration& demo = task.demonstrations[d];
+            std::map<key_type, std::size_t> seen_count;
+            std::map<key_type, std::pair<hand, std::size_t>> seen_here;
+            for (const detail::timed_position& at : detail::time_order(demo)) {
+                const action& what = demo.of(at.performer)[at.position].what;
+                std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
+                key_type key = identity(at.performer, what, occurrence);
+                const auto [earlier, fresh] = seen_here.try_emplace(key, at.performer, at.position);
+                if (!fresh) {
+                    throw input_error(
+                        detail::action_location(demo, at.performer, at.position) + " (" +
+                        what.label() + ") has the same identity key as " +
+                        std::string(to_string(earlier->second.first)) + " hand, action " +
+                        std::to_string(earlier->second.second) +
+                        ": the identity policy must distinguish occurrences");
+                }
+                const auto [slot, added] = index_of.try_emplace(std::move(key), found.size());
+                if (added) {
+                    found.push_back({slot->first, at.performer, what, occurrence, 0, true});
+                    appearances.emplace_back();
+                }
+                entry& identified = found[slot->second];
+                ++identified.demonstrations;
+                identified.one_hand = identified.one_hand && identified.performer == at.performer;
+                appearances[slot->second].push_back({d, at.performer, at.position});
+                ++occurrence;
+            }
+        }
+        std::vector<std::size_t> kept_from;
+        for (std::size_t index = 0; index < found.size(); ++index) {
+            if (found[index].demonstrations >= required_) {
+                kept_index_.emplace(found[index].key, kept_.size());
+                kept_from.push_back(index);
+                kept_.push_back(std::move(found[index]));
+            } else {
+                left_out_.push_back(std::move(found[index]));
+            }
+        }
+        occurrences_ = occurrence_table(demonstrations_, kept_.size());
+        for (std::size_t kept = 0; kept < kept_from.size(); ++kept) {
+            for (const appearance& seen : appearances[kept_from[kept]]) {
+                const demonstration& demo = task.demonstrations[seen.demonstration];
+                occurrences_.set(seen.demonstration, kept,
+                                 {seen.performer, seen.position,
+                                  demo.of(seen.performer)[seen.position].time});
+            }
+        }
+    }
+
+    std::vector<entry> kept_;
+    std::vector<entry> left_out_;
+    std::map<key_type, std::size_t> kept_index_;
+    occurrence_table occurrences_;
+    std::size_t demonstrations_ = 0;
+    std::size_t required_ = 1;
+    double kept_share_ = default_kept_share;
+};
+
+} // namespace tempo
+// end file tempo/task/action_set.hpp
+// begin file tempo/task/learning.hpp
+// The learning stage (DESIGN.md §4): learn() identifies the kept actions, collects the pair
+// statistics, assesses every pair's relations both ways (fuzzy degrees and crisp shares) and
+// fits the timing models, and bundles the results in task_statistics. learning_options holds
+// every knob with DESIGN's defaults; the settings of each part are derived from it in one
+// place (fuzzy_options, timing_options). Same input and seed, same result.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+// begin file tempo/task/pair_statistics.hpp
+// What the demonstrations say about each pair of kept actions (DESIGN.md §1, §4): for every
+// demonstration containing both, the four keypoint differences, the timing τ³ and the crisp
+// Allen relation at tolerance ε. Both relation assessments and the timing models are
+// computed from this alone. Pairs never observed together are listed, never given made-up
+// samples; nothing here fits a model or draws a random number.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+/// One frame at 30 fps, the frame rate of the KIT Bimanual Actions recordings: endpoints this
+/// close are one endpoint measured twice.
+inline constexpr double default_tolerance = 1.0 / 30.0;
+
+/// The four keypoint differences of a to b, in the order of allen::sign_pattern:
+/// (a⁻ − b⁻, a⁻ − b⁺, a⁺ − b⁻, a⁺ − b⁺).
+inline constexpr std::size_t keypoint_count = 4;
+[[nodiscard]] constexpr std::array<double, keypoint_count> keypoint_differences(
+    const interval& a, const interval& b) noexcept {
+    return {a.start - b.start, a.start - b.end, a.end - b.start, a.end - b.end};
+}
+
+/// The samples of one pair of kept actions (first < second, "a" and "b"), one per
+/// demonstration that contains both, in demonstration order: column n of every matrix and
+/// entry n of every vector belong to demonstrations[n].
+struct observed_pair {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    std::vector<std::size_t> demonstrations;
+    /// differences[k](n): keypoint difference k (see keypoint_differences) in demonstration n.
+    std::array<Eigen::RowVectorXd, keypoint_count> differences;
+    /// τ³ of (a, b), one column per demonstration.
+    Eigen::Matrix3Xd timings;
+    /// relation_of(a, b, tolerance) in each demonstration.
+    std::vector<allen::relation> relations;
+    /// In how many of them both actions are performed by the same hand.
+    std::size_t same_hand = 0;
+
+    [[nodiscard]] std::size_t size() const noexcept { return demonstrations.size(); }
+};
+
+namespace detail {
+
+inline void check_tolerance(double tolerance, const std::string& name) {
+    if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {
+        throw input_error(name + " = " + format_number(tolerance) +
+                          " is invalid: it must be finite and non-negative (seconds within "
+                          "which two endpoints count as equal)");
+    }
+}
+
+} // namespace detail
+
+/// The samples of every pair of kept actions observed together in at least one
+/// demonstration, in pair_index order, and the list of pairs that never were.
+class pair_statistics {
+public:
+    pair_statistics() = default;
+
+    /// Raises input_error for a tolerance that is negative or not finite.
+    explicit pair_statistics(const occurrence_table& occurrences,
+                             double tolerance = default_tolerance)
+        : pairs_(occurrences.actions()), position_(pairs_.size(), unobserved_position),
+          tolerance_(tolerance) {
+        detail::check_tolerance(tolerance, "pair_statistics: tolerance");
+        collect(occurrences);
+    }
+
+    [[nodiscard]] std::size_t actions() const noexcept { return pairs_.variables(); }
+    /// All pairs of kept actions, observed or not.
+    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
+    [[nodiscard]] double tolerance() const noexcept { return tolerance_; }
+
+    /// The observed pairs, in increasing pair_index order.
+    [[nodiscard]] const std::vector<observed_pair>& observed() const noexcept {
+        return observed_;
+    }
+    /// The pairs (first < second) no demonstration contains both actions of.
+    [[nodiscard]] const std::vector<std::pair<std::size_t, std::size_t>>& unobserved()
+        const noexcept {
+        return unobserved_;
+    }
+
+    /// The samples of {i, j} (stored from the lower to the higher index), or nullptr when the
+    /// pair was never observed; input_error for i = j or an index out of range.
+    [[nodiscard]] const observed_pair* find(std::size_t i, std::size_t j) const {
+        const std::size_t position = position_[pairs_.at(i, j)];
+        return position == unobserved_position ? nullptr : &observed_[position];
+    }
+    /// The position in observed() of pair `pair` (a pair_index id), or unobserved_position.
+    [[nodiscard]] std::size_t observed_position(std::size_t pair) const noexcept {
+        return position_[pair];
+    }
+
+    static constexpr std::size_t unobserved_position = static_cast<std::size_t>(-1);
+
+private:
+    void collect(const occurrence_table& occurrences) {
+        const std::size_t demos = occurrences.demonstrations();
+        // Counted first, so that every pair's samples are allocated once at their final size.
+        std::vector<std::size_t> together(pairs_.size(), 0);
+        for (std::size_t d = 0; d < demos; ++d) {
+            for (std::size_t pair = 0; pair < pairs_.size(); ++pair) {
+                const auto [i, j] = pairs_.endpoints(pair);
+                together[pair] += occurrences(d, i) && occurrences(d, j) ? 1 : 0;
+            }
+        }
+        for (std::size_t pair = 0; pair < pairs_.size(); ++pair) {
+            const auto [i, j] = pairs_.endpoints(pair);
+            if (together[pair] == 0) {
+                unobserved_.emplace_back(i, j);
+                continue;
+            }
+            position_[pair] = observed_.size();
+            observed_.push_back(sample(occurrences, i, j, together[pair]));
+        }
+    }
+
+    [[nodiscard]] observed_pair sample(const occurrence_table& occurrences, std::size_t i,
+                                       std::size_t j, std::size_t count) const {
+        observed_pair samples;
+        samples.first = i;
+        samples.second = j;
+        samples.demonstrations.reserve(count);
+        samples.relations.reserve(count);
+        for (Eigen::RowVectorXd& row : samples.differences) {
+            row.resize(Eigen::Index(count));
+        }
+        samples.timings.resize(3, Eigen::Index(count));
+        Eigen::Index column = 0;
+        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+            const std::optional<action_occurrence>& a = occurrences(d, i);
+            const std::optional<action_occurrence>& b = occurrences(d, j);
+            if (!a || !b) {
+                continue;
+            }
+            const std::array<double, keypoint_count> differences =
+                keypoint_differences(a->time, b->time);
+            for (std::size_t k = 0; k < keypoint_count; ++k) {
+                samples.differences[k](column) = differences[k];
+            }
+            samples.timings.col(column) = to_timing3(a->time, b->time);
+            samples.relations.push_back(allen::relation_of(a->time, b->time, tolerance_));
+            samples.demonstrations.push_back(d);
+            samples.same_hand += a->performer == b->performer ? 1 : 0;
+            ++column;
+        }
+        return samples;
+    }
+
+    pair_index pairs_;
+    std::vector<std::size_t> position_;
+    std::vector<observed_pair> observed_;
+    std::vector<std::pair<std::size_t, std::size_t>> unobserved_;
+    double tolerance_ = default_tolerance;
+};
+
+} // namespace tempo
+// end file tempo/task/pair_statistics.hpp
+// begin file tempo/task/relation_assessment.hpp
+// Relation assessment (DESIGN.md §4): the degree in [0, 1] to which each of the 13 Allen
+// relations holds for each pair of kept actions, from the pair's samples. Two assessors, both
+// producing a degree_table over the kept actions, in which pairs never observed together
+// have every degree 0 (pair_statistics::unobserved() lists them):
+//
+// Fuzzy (after Dreher & Asfour 2024; this reconstruction is ours, the paper's exact formulas
+// are not public). For each of the four keypoint differences x_k of a to b, a univariate
+// Gaussian mixture p_k is fitted to its samples (K = 1..max_components by BIC, seeded EM).
+// Every component's variance is at least variance_floor: EM adds it to each variance in
+// every M-step, so a difference that is exactly 0 in every demonstration (an exact meet) is
+// a narrow Gaussian instead of a spike, and a few samples never look more certain than
+// frame-quantised endpoints are. With tolerance ε the difference is "<", "=", ">" to the
+// degrees
+//     μ_k(<) = P_k(x < −ε),  μ_k(=) = P_k(−ε ≤ x ≤ ε),  μ_k(>) = P_k(x > ε),
+// which sum to 1; per component they are normal CDF values, ½ erfc(·). Relation r, with
+// sign pattern (s_0, s_1, s_2, s_3) (allen::pattern_of), gets the degree
+//     μ(r) = T(μ_0(s_0), μ_1(s_1), μ_2(s_2), μ_3(s_3))
+// for a t-norm T (minimum by default: r is as true as its least certain endpoint order;
+// product: the endpoint orders are treated as independent events). Degrees of different
+// relations need not sum to 1. With ε = 0 every "=" degree is 0 (a continuous mixture puts
+// no mass on a point), so the relations with an equality (m, fi, si, =, s, f, mi) need ε > 0.
+//
+// Crisp share. μ(r) is the share of the demonstrations containing both actions in which
+// relation_of(a, b, ε) = r: the degrees of an observed pair sum to 1.
+//
+// Nothing here may depend on the order in which pairs are assessed: each fit's seed is
+// derived from the pair's index and the keypoint.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+/// A t-norm combining two degrees in [0, 1]: commutative, associative, monotone, with 1 as
+/// identity (the laws are the caller's promise; the tests check them for the two models).
+template <class Norm>
+concept t_norm = std::default_initializable<Norm> && std::copy_constructible<Norm> &&
+                 requires(const Norm& norm, double x, double y) {
+                     { norm(x, y) } -> std::convertible_to<double>;
+                 };
+
+/// The Gödel t-norm, the largest t-norm: a conjunction is as true as its weakest part.
+struct minimum_t_norm {
+    [[nodiscard]] constexpr double operator()(double x, double y) const noexcept {
+        return std::min(x, y);
+    }
+};
+
+/// The product t-norm: the parts are treated as independent events. Never above minimum.
+struct product_t_norm {
+    [[nodiscard]] constexpr double operator()(double x, double y) const noexcept {
+        return x * y;
+    }
+};
+
+/// The degrees that a keypoint difference is below −ε, within [−ε, ε], above ε.
+struct sign_degrees {
+    double less = 0.0;
+    double equal = 0.0;
+    double greater = 0.0;
+
+    [[nodiscard]] constexpr double of(allen::sign s) const noexcept {
+        return s == allen::sign::less ? less : (s == allen::sign::equal ? equal : greater);
+    }
+};
+
+/// The mass of `mixture` below −tolerance, inside [−tolerance, tolerance] and above
+/// tolerance, in closed form (the normal CDF of each component through std::erfc, which keeps
+/// the far tails accurate). `tolerance` must be ≥ 0 (unchecked).
+[[nodiscard]] inline sign_degrees sign_degrees_of(const gaussian_mixture<1>& mixture,
+                                                  double tolerance) noexcept {
+    sign_degrees degrees;
+    for (std::size_t k = 0; k < mixture.size(); ++k) {
+        const gaussian<1>& component = mixture.components()[k];
+        const double mean = component.mean()(0);
+        const double scale = std::sqrt(2.0 * component.covariance()(0, 0));
+        const double below = 0.5 * std::erfc((mean + tolerance) / scale);
+        const double above = 0.5 * std::erfc((tolerance - mean) / scale);
+        const double weight = mixture.weights()[k];
+        degrees.less += weight * below;
+        degrees.greater += weight * above;
+        degrees.equal += weight * std::max(0.0, 1.0 - below - above);
+    }
+    degrees.less = std::min(degrees.less, 1.0);
+    degrees.equal = std::min(degrees.equal, 1.0);
+    degrees.greater = std::min(degrees.greater, 1.0);
+    return degrees;
+}
+
+/// μ(r) = T over r's sign pattern, for all 13 relations (indexed by allen::index).
+template <t_norm Norm = minimum_t_norm>
+[[nodiscard]] constexpr std::array<double, allen::relation_count> relation_degrees(
+    const std::array<sign_degrees, keypoint_count>& keypoints, const Norm& norm = {}) {
+    std::array<double, allen::relation_count> degrees{};
+    for (const allen::relation r : allen::all_relations) {
+        const allen::sign_pattern pattern = allen::pattern_of(r);
+        double degree = keypoints[0].of(pattern[0]);
+        for (std::size_t k = 1; k < keypoint_count; ++k) {
+            degree = norm(degree, keypoints[k].of(pattern[k]));
+        }
+        degrees[allen::index(r)] = degree;
+    }
+    return degrees;
+}
+
+/// The variance floor: one half frame at 30 fps, squared. It puts 95% of an exactly
+/// repeated 0 difference inside the default tolerance of one frame, where a floor of a full
+/// frame squared (≈ 1.1e-3 s²) would cap that "=" degree at 68% and let `<` and `>` compete
+/// with exact meets.
+inline constexpr double default_variance_floor = (0.5 / 30.0) * (0.5 / 30.0);
+
+/// EM's stopping gain per sample for learning. Overlapping components make EM crawl, and at
+/// the fitting default of 1e-8 a task's thousands of small fits spend most of their
+/// iterations on gains no degree or timing can show; 1e-6 takes about a fifth fewer, and
+/// changes degrees far less than restarts reaching other local optima do.
+inline constexpr double default_em_convergence = 1e-6;
+
+struct fuzzy_assessment_options {
+    /// K of each keypoint mixture is chosen from 1..max_components by BIC.
+    std::size_t max_components = 3;
+    /// In s², added to every component variance (see the header comment).
+    double variance_floor = default_variance_floor;
+    /// k-means++ initialisations per K (em_options::restarts).
+    std::size_t restarts = 2;
+    /// EM stops when a step gains less log-likelihood per sample than this
+    /// (em_options::tolerance); see default_em_convergence.
+    double convergence = default_em_convergence;
+    std::uint64_t seed = 0;
+
+    /// The EM settings of every keypoint fit (each fit sets its own seed).
+    [[nodiscard]] model_selection_options selection() const {
+        model_selection_options settings;
+        settings.max_components = max_components;
+        settings.em.restarts = restarts;
+        settings.em.regularization = variance_floor;
+        settings.em.tolerance = convergence;
+        return settings;
+    }
+};
+
+/// The fitted mixture of one keypoint difference and its sign degrees at the tolerance.
+struct keypoint_model {
+    gaussian_mixture<1> mixture;
+    sign_degrees signs;
+};
+
+struct fuzzy_relation_assessment {
+    degree_table<interval_algebra> degrees;
+    /// keypoint_count per observed pair, in pair_statistics::observed() order; see keypoint().
+    std::vector<keypoint_model> keypoints;
+
+    /// The model of keypoint difference k of the observed pair at `position`.
+    [[nodiscard]] const keypoint_model& keypoint(std::size_t position, std::size_t k) const {
+        if (k >= keypoint_count || position * keypoint_count + k >= keypoints.size()) {
+            throw input_error("fuzzy_relation_assessment: keypoint " + std::to_string(k) +
+                              " of observed pair " + std::to_string(position) +
+                              " is out of range (" +
+                              std::to_string(keypoints.size() / keypoint_count) +
+                              " observed pairs, " + std::to_string(keypoint_count) +
+                              " keypoints each)");
+        }
+        return keypoints[position * keypoint_count + k];
+    }
+};
+
+namespace detail {
+
+inline void check_convergence(double convergence, const std::string& name) {
+    if (!(convergence >= 0.0) || !std::isfinite(convergence)) {
+        throw input_error(name + " = " + format_number(convergence) +
+                          " is invalid: it must be finite and non-negative (log-likelihood "
+                          "gain per sample)");
+    }
+}
+
+inline void check_fuzzy_options(const fuzzy_assessment_options& options,
+                                const std::string& prefix) {
+    if (options.max_components == 0) {
+        throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
+                                   "needed");
+    }
+    if (options.restarts == 0) {
+        throw input_error(prefix + "restarts = 0 is invalid: at least one initialisation is "
+                                   "needed");
+    }
+    if (!(options.variance_floor > 0.0) || !std::isfinite(options.variance_floor)) {
+        throw input_error(prefix + "variance_floor = " + format_number(options.variance_floor) +
+                          " is invalid: it must be finite and positive (s²)");
+    }
+    check_convergence(options.convergence, prefix + "convergence");
+}
+
+/// Distinguishes the seeds of keypoint fits from those of the timing models.
+inline constexpr std::uint64_t keypoint_seed_stream = 1;
+
+} // namespace detail
+
+/// The fuzzy assessment of every observed pair (see the header comment), at the tolerance
+/// the samples were taken with. Raises input_error naming the option for max_components = 0,
+/// restarts = 0, a variance floor that is not finite and positive, or a negative convergence.
+template <t_norm Norm = minimum_t_norm>
+[[nodiscard]] fuzzy_relation_assessment assess_relations_fuzzy(
+    const pair_statistics& statistics, const fuzzy_assessment_options& options = {},
+    const Norm& norm = {}) {
+    detail::check_fuzzy_options(options, "assess_relations_fuzzy: fuzzy_assessment_options.");
+    fuzzy_relation_assessment assessment{degree_table<interval_algebra>(statistics.actions()),
+                                         {}};
+    assessment.keypoints.reserve(statistics.observed().size() * keypoint_count);
+    model_selection_options selection = options.selection();
+    for (const observed_pair& samples : statistics.observed()) {
+        const std::size_t pair = statistics.pairs()(samples.first, samples.second);
+        std::array<sign_degrees, keypoint_count> signs;
+        for (std::size_t k = 0; k < keypoint_count; ++k) {
+            selection.em.seed = derived_seed(options.seed, detail::keypoint_seed_stream,
+                                                     pair * keypoint_count + k);
+            model_selection_result<1> fitted =
+                select_gaussian_mixture<1, double>(samples.differences[k], selection);
+            signs[k] = sign_degrees_of(fitted.best.mixture, statistics.tolerance());
+            assessment.keypoints.push_back({std::move(fitted.best.mixture), signs[k]});
+        }
+        const std::array<double, allen::relation_count> degrees = relation_degrees(signs, norm);
+        for (const allen::relation r : allen::all_relations) {
+            assessment.degrees.set(samples.first, samples.second, r, degrees[allen::index(r)]);
+        }
+    }
+    return assessment;
+}
+
+/// The crisp share of every observed pair: the share of its demonstrations in which each
+/// relation holds at the samples' tolerance.
+[[nodiscard]] inline degree_table<interval_algebra> assess_relations_crisp(
+    const pair_statistics& statistics) {
+    degree_table<interval_algebra> degrees(statistics.actions());
+    for (const observed_pair& samples : statistics.observed()) {
+        std::array<std::size_t, allen::relation_count> counts{};
+        for (const allen::relation r : samples.relations) {
+            ++counts[allen::index(r)];
+        }
+        for (const allen::relation r : allen::all_relations) {
+            degrees.set(samples.first, samples.second, r,
+                        double(counts[allen::index(r)]) / double(samples.size()));
+        }
+    }
+    return degrees;
+}
+
+} // namespace tempo
+// end file tempo/task/relation_assessment.hpp
+// begin file tempo/task/timing_models.hpp
+// The subsymbolic half of learning (DESIGN.md §4 "Timing models"): for every pair of kept
+// actions observed together a full-covariance 3-D Gaussian mixture over its timings τ³, and
+// for every kept action a 1-D mixture over its lengths, from all demonstrations or from some
+// (the learning curve's training sets). Fitting is seeded per pair and per action, so the
+// result never depends on the order of the fits; a pair with one sample or identical samples
+// gets a regularised single Gaussian, never an error.
+
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <numeric>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+/// The timing model of one pair (first < second): a mixture over τ³ of (first, second).
+struct pair_timing_model {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    gaussian_mixture<3> mixture;
+};
+
+/// The timing models of a task's kept actions: one per observed pair, one duration model per
+/// action.
+class timing_models {
+public:
+    timing_models() = default;
+
+    /// Raises input_error when a pair is not first < second < actions, when a pair repeats, or
+    /// when there is not exactly one duration model per action.
+    timing_models(std::size_t actions, std::vector<pair_timing_model> pairs,
+                  std::vector<gaussian_mixture<1>> durations)
+        : index_(actions), position_(index_.size(), no_model), pairs_(std::move(pairs)),
+          durations_(std::move(durations)) {
+        if (durations_.size() != actions) {
+            throw input_error("timing_models: " + std::to_string(durations_.size()) +
+                              " duration models for " + std::to_string(actions) +
+                              " actions (one per action is needed)");
+        }
+        for (std::size_t at = 0; at < pairs_.size(); ++at) {
+            const pair_timing_model& model = pairs_[at];
+            if (!(model.first < model.second && model.second < actions)) {
+                throw input_error("timing_models: pair model " + std::to_string(at) +
+                                  " is for actions (" + std::to_string(model.first) + ", " +
+                                  std::to_string(model.second) +
+                                  "), which is not a pair first < second < " +
+                                  std::to_string(actions));
+            }
+            std::size_t& position = position_[index_(model.first, model.second)];
+            if (position != no_model) {
+                throw input_error("timing_models: pair model " + std::to_string(at) +
+                                  " repeats the pair (" + std::to_string(model.first) + ", " +
+                                  std::to_string(model.second) + ") of pair model " +
+                                  std::to_string(position));
+            }
+            position = at;
+        }
+    }
+
+    [[nodiscard]] std::size_t actions() const noexcept { return durations_.size(); }
+    [[nodiscard]] const std::vector<pair_timing_model>& pairs() const noexcept { return pairs_; }
+    [[nodiscard]] const std::vector<gaussian_mixture<1>>& durations() const noexcept {
+        return durations_;
+    }
+
+    /// The model of {i, j}, oriented from the lower to the higher index (for i > j the τ³ of
+    /// (i, j) is (λ_b, λ_a, −ω) of the stored one), or nullptr when the pair has none;
+    /// input_error for i = j or an index out of range.
+    [[nodiscard]] const pair_timing_model* find(std::size_t i, std::size_t j) const {
+        const std::size_t position = position_[index_.at(i, j)];
+        return position == no_model ? nullptr : &pairs_[position];
+    }
+
+    /// The duration model of action `action`; input_error when out of range.
+    [[nodiscard]] const gaussian_mixture<1>& duration(std::size_t action) const {
+        if (action >= durations_.size()) {
+            throw input_error("timing_models: action " + std::to_string(action) +
+                              " is out of range (" + std::to_string(durations_.size()) +
+                              " actions)");
+        }
+        return durations_[action];
+    }
+
+private:
+    static constexpr std::size_t no_model = static_cast<std::size_t>(-1);
+
+    pair_index index_;
+    std::vector<std::size_t> position_;
+    std::vector<pair_timing_model> pairs_;
+    std::vector<gaussian_mixture<1>> durations_;
+};
+
+struct timing_model_options {
+    /// K is chosen from 1..max_components by BIC.
+    std::size_t max_components = 3;
+    /// In s², added to every covariance diagonal in every M-step (a standard deviation floor
+    /// of 10 ms): a pair seen once, or always with the same timing, gets a proper Gaussian.
+    double regularization = 1e-4;
+    /// k-means++ initialisations per K (em_options::restarts).
+    std::size_t restarts = 2;
+    /// EM's stopping gain per sample (em_options::tolerance); see default_em_convergence.
+    double convergence = default_em_convergence;
+    std::uint64_t seed = 0;
+
+    /// The EM settings of every fit (each fit sets its own seed).
+    [[nodiscard]] model_selection_options selection() const {
+        model_selection_options settings;
+        settings.max_components = max_components;
+        settings.em.restarts = restarts;
+        settings.em.regularization = regularization;
+        settings.em.tolerance = convergence;
+        return settings;
+    }
+};
+
+namespace detail {
+
+inline void check_timing_options(const timing_model_options& options,
+                                 const std::string& prefix) {
+    if (options.max_components == 0) {
+        throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
+                                   "needed");
+    }
+    if (options.restarts == 0) {
+        throw input_error(prefix + "restarts = 0 is invalid: at least one initialisation is "
+                                   "needed");
+    }
+    if (!(options.regularization > 0.0) || !std::isfinite(options.regularization)) {
+        throw input_error(prefix + "regularization = " + format_number(options.regularization) +
+                          " is invalid: it must be finite and positive (s²)");
+    }
+    check_convergence(options.convergence, prefix + "convergence");
+}
+
+inline constexpr std::uint64_t timing_seed_stream = 2;
+inline constexpr std::uint64_t duration_seed_stream = 3;
+
+} // namespace detail
+
+/// How a timing model (3-D, samples τ³ per column) or a duration model (1-D, lengths) is
+/// estimated from its samples under the EM settings of the call. A policy, so that a caller
+/// can fix K or plug in another estimator without touching the learning code.
+template <class Estimator>
+concept mixture_estimator = requires(const Estimator& estimate, const Eigen::Matrix3Xd& timings,
+                                     const Eigen::RowVectorXd& lengths,
+                                     const model_selection_options& options) {
+    { estimate(timings, options) } -> std::same_as<gaussian_mixture<3>>;
+    { estimate(lengths, options) } -> std::same_as<gaussian_mixture<1>>;
+};
+
+/// The paper's estimator: of the EM fits with 1..max_components components, the one with
+/// the lowest BIC (select_gaussian_mixture).
+struct bic_mixture_estimator {
+    template <int D>
+    [[nodiscard]] gaussian_mixture<D> operator()(const Eigen::Matrix<double, D, Eigen::Dynamic>& samples,
+                                                 const model_selection_options& options) const {
+        return select_gaussian_mixture<D, double>(samples, options).best.mixture;
+    }
+};
+
+/// The duration model of `action` fitted with `estimate` to its lengths in the listed
+/// demonstrations (in their order), or nothing when none of them performs it. The seed is
+/// the action's own, so a model depends only on its samples.
+template <mixture_estimator Estimator = bic_mixture_estimator>
+[[nodiscard]] std::optional<gaussian_mixture<1>> fit_duration_model(
+    const occurrence_table& occurrences, std::size_t action,
+    std::span<const std::size_t> demonstrations, const timing_model_options& options,
+    const Estimator& estimate = {}) {
+    Eigen::RowVectorXd lengths(Eigen::Index(demonstrations.size()));
+    Eigen::Index count = 0;
+    for (const std::size_t d : demonstrations) {
+        if (const std::optional<action_occurrence>& seen = occurrences(d, action)) {
+            lengths(count++) = seen->time.length();
+        }
+    }
+    if (count == 0) {
+        return std::nullopt;
+    }
+    model_selection_options selection = options.selection();
+    selection.em.seed = derived_seed(options.seed, detail::duration_seed_stream, action);
+    const Eigen::RowVectorXd observed = lengths.head(count);
+    return estimate(observed, selection);
+}
+
+/// The timing model of the pair (first, second), first < second, fitted with `estimate` to
+/// its τ³ in the listed demonstrations that perform both (in their order), or nothing when
+/// none does. The seed is the pair's own (its index in `pairs`).
+template <mixture_estimator Estimator = bic_mixture_estimator>
+[[nodiscard]] std::optional<gaussian_mixture<3>> fit_pair_timing_model(
+    const occurrence_table& occurrences, const pair_index& pairs, std::size_t first,
+    std::size_t second, std::span<const std::size_t> demonstrations,
+    const timing_model_options& options, const Estimator& estimate = {}) {
+    Eigen::Matrix3Xd samples(3, Eigen::Index(demonstrations.size()));
+    Eigen::Index count = 0;
+    for (const std::size_t d : demonstrations) {
+        const std::optional<action_occurrence>& a = occurrences(d, first);
+        const std::optional<action_occurrence>& b = occurrences(d, second);
+        if (a && b) {
+            samples.col(count++) = to_timing3(a->time, b->time);
+        }
+    }
+    if (count == 0) {
+        return std::nullopt;
+    }
+    model_selection_options selection = options.selection();
+    selection.em.seed = derived_seed(options.seed, detail::timing_seed_stream, pairs(first, second));
+    const Eigen::Matrix3Xd observed = samples.leftCols(count);
+    return estimate(observed, selection);
+}
+
+/// Fits the timing model of every observed pair and the duration model of every kept action
+/// (over its lengths in the demonstrations containing it; every kept action appears in at
+/// least one) with `estimate`. Raises input_error naming the option for max_components = 0,
+/// restarts = 0, a regularisation that is not finite and positive or a negative convergence,
+/// and when `occurrences` and `statistics` disagree on the number of actions.
+template <mixture_estimator Estimator = bic_mixture_estimator>
+[[nodiscard]] timing_models fit_timing_models(const occurrence_table& occurrences,
+                                              const pair_statistics& statistics,
+                                              const timing_model_options& options = {},
+                                              const Estimator& estimate = {}) {
+    detail::check_timing_options(options, "fit_timing_models: timing_model_options.");
+    if (occurrences.actions() != statistics.actions()) {
+        throw input_error("fit_timing_models: the occurrence table has " +
+                          std::to_string(occurrences.actions()) +
+                          " actions but the pair statistics have " +
+                          std::to_string(statistics.actions()));
+    }
+    std::vector<std::size_t> all(occurrences.demonstrations());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+
+    std::vector<pair_timing_model> pairs;
+    pairs.reserve(statistics.observed().size());
+    for (const observed_pair& samples : statistics.observed()) {
+        pairs.push_back({samples.first, samples.second,
+                         *fit_pair_timing_model(occurrences, statistics.pairs(), samples.first,
+                                                samples.second, all, options, estimate)});
+    }
+
+    std::vector<gaussian_mixture<1>> durations;
+    durations.reserve(occurrences.actions());
+    for (std::size_t action = 0; action < occurrences.actions(); ++action) {
+        std::optional<gaussian_mixture<1>> duration =
+            fit_duration_model(occurrences, action, all, options, estimate);
+        if (!duration) {
+            throw input_error("fit_timing_models: action " + std::to_string(action) +
+                              " appears in no demonstration, so it has no duration model");
+        }
+        durations.push_back(std::move(*duration));
+    }
+    return timing_models(occurrences.actions(), std::move(pairs), std::move(durations));
+}
+
+} // namespace tempo
+// end file tempo/task/timing_models.hpp
+
+namespace tempo {
+
+/// Which degree table task_statistics::degrees() returns.
+enum class relation_assessor : std::uint8_t { fuzzy, crisp_share };
+
+enum class t_norm_choice : std::uint8_t { minimum, product };
+
+/// Every knob of learn(), with the defaults of DESIGN.md.
+struct learning_options {
+    /// An action is kept when at least this share of the demonstrations contain it; in (0, 1].
+    double kept_share = default_kept_share;
+    /// Seconds within which two endpoints count as equal (crisp relations, fuzzy "=").
+    double tolerance = default_tolerance;
+    /// K_max of every mixture: keypoint differences, timings and durations.
+    std::size_t max_components = 3;
+    /// Added to every keypoint-difference variance (s²); see relation_assessment.hpp.
+    double variance_floor = default_variance_floor;
+    /// Added to the covariance diagonal of timing and duration models (s²).
+    double timing_regularization = 1e-4;
+    /// k-means++ initialisations of every EM fit, per K. Two, not more: a task has thousands of
+    /// small fits, restarts cost time (KIT-sized synthetic task, -O3: 115, 139, 175 ms for 1,
+    /// 2, 4 restarts), and on such data the BIC choice of K moved in under 1% of the keypoint
+    /// fits between one restart and two.
+    std::size_t restarts = 2;
+    /// EM's stopping gain per sample of every fit; see default_em_convergence.
+    double convergence = default_em_convergence;
+    std::uint64_t seed = 0;
+    t_norm_choice t_norm = t_norm_choice::minimum;
+    relation_assessor assessor = relation_assessor::fuzzy;
+};
+
+/// Raises input_error naming the field ("learning_options.kept_share = 1.5 ...") for every
+/// option out of its range.
+inline void validate(const learning_options& options) {
+    const std::string prefix = "learning_options.";
+    detail::check_kept_share(options.kept_share, prefix + "kept_share");
+    detail::check_tolerance(options.tolerance, prefix + "tolerance");
+    if (options.max_components == 0) {
+        throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
+                                   "needed");
+    }
+    if (options.restarts == 0) {
+        throw input_error(prefix + "restarts = 0 is invalid: at least one initialisation is "
+                                   "needed");
+    }
+    if (!(options.variance_floor > 0.0) || !std::isfinite(options.variance_floor)) {
+        throw input_error(prefix + "variance_floor = " + format_number(options.variance_floor) +
+                          " is invalid: it must be finite and positive (s²)");
+    }
+    if (!(options.timing_regularization > 0.0) || !std::isfinite(options.timing_regularization)) {
+        throw input_error(prefix + "timing_regularization = " +
+                          format_number(options.timing_regularization) +
+                          " is invalid: it must be finite and positive (s²)");
+    }
+    detail::check_convergence(options.convergence, prefix + "convergence");
+}
+
+/// The settings of the fuzzy relation assessment within `options`.
+[[nodiscard]] inline fuzzy_assessment_options fuzzy_options(const learning_options& options) {
+    return {.max_components = options.max_components,
+            .variance_floor = options.variance_floor,
+            .restarts = options.restarts,
+            .convergence = options.convergence,
+            .seed = options.seed};
+}
+
+/// The settings of the timing and duration models within `options`.
+[[nodiscard]] inline timing_model_options timing_options(const learning_options& options) {
+    return {.max_components = options.max_components,
+            .regularization = options.timing_regularization,
+            .restarts = options.restarts,
+            .convergence = options.convergence,
+            .seed = options.seed};
+}
+
+/// Everything learned from a task's demonstrations. Indices of actions are those of
+/// `actions`; pairs never observed together (pairs.unobserved()) have all degrees 0 and no
+/// timing model.
+template <action_identity Identity = per_hand_identity>
+struct task_statistics {
+    learning_options options;
+    action_set<Identity> actions;
+    pair_statistics pairs;
+    fuzzy_relation_assessment fuzzy;
+    degree_table<interval_algebra> crisp;
+    timing_models timings;
+
+    /// The degree table options.assessor selects.
+    [[nodiscard]] const degree_table<interval_algebra>& degrees() const noexcept {
+        return options.assessor == relation_assessor::fuzzy ? fuzzy.degrees : crisp;
+    }
+};
+
+/// Learns a task: validates the options and the demonstrations (validate), identifies
+/// the actions with `identity`, collects the pair statistics, assesses the relations both
+/// ways and fits the timing models. Same input and seed, same result.
+template <action_identity Identity = per_hand_identity>
+[[nodiscard]] task_statistics<Identity> learn(const task_demonstrations& task,
+                                              const learning_options& options = {},
+                                              const Identity& identity = {}) {
+    validate(options);
+    task_statistics<Identity> learned;
+    learned.options = options;
+    learned.actions = action_set<Identity>(task, options.kept_share, identity);
+    learned.pairs = pair_statistics(learned.actions.occurrences(), options.tolerance);
+    const fuzzy_assessment_options fuzzy = fuzzy_options(options);
+    learned.fuzzy = options.t_norm == t_norm_choice::minimum
+                        ? assess_relations_fuzzy(learned.pairs, fuzzy, minimum_t_norm{})
+                        : assess_relations_fuzzy(learned.pairs, fuzzy, product_t_norm{});
+    learned.crisp = assess_relations_crisp(learned.pairs);
+    learned.timings =
+        fit_timing_models(learned.actions.occurrences(), learned.pairs, timing_options(options));
+    return learned;
+}
+
+} // namespace tempo
+// end file tempo/task/learning.hpp
+// begin file tempo/task/subtasks.hpp
+// Pre-assignment and subtasks (DESIGN.md §4). From the crisp relations observed for each
+// action pair, fixes the near-certain `<`, `m`, `mi`, `>`, restricts same-hand pairs to the
+// relations of non-overlapping intervals, checks the result with path consistency, and splits
+// the task into subtasks between which only strict precedence holds, in a deterministic order,
+// each with its own assignment problem. It knows nothing about how pair statistics are
+// computed: its input is the list of relations observed per pair. It must never repair or
+// drop bad data (same-hand overlaps, contradictory pre-assignments, precedence cycles): it
+// reports them, and its require_* conveniences raise input_error naming the actions.
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/connected_components.hpp>
+
+
+namespace tempo {
+
+/// The relations of two intervals that do not overlap: the only ones two actions of one hand
+/// can have, and the only ones pre-assignment fixes (they say the actions do not interact
+/// beyond their order).
+inline constexpr allen::relation_set non_overlapping_relations{
+    allen::relation::before, allen::relation::meets, allen::relation::met_by,
+    allen::relation::after};
+
+/// An action pair (first < second) and a relation of first to second.
+struct action_pair_relation {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    allen::relation relation = allen::relation::before;
+
+    friend bool operator==(const action_pair_relation&, const action_pair_relation&) = default;
+};
+
+namespace detail {
+
+inline std::string numbered_action(const std::vector<std::string>& names, std::size_t action) {
+    return action < names.size() ? names[action] : "action " + std::to_string(action);
+}
+
+inline std::string pair_relation_text(const std::vector<std::string>& names, std::size_t first,
+                                      allen::relation r, std::size_t second) {
+    return numbered_action(names, first) + " " + std::string(allen::short_name(r)) + " " +
+           numbered_action(names, second);
+}
+
+inline void check_action_names(const std::vector<std::string>& names, std::size_t actions,
+                               const char* where) {
+    if (!names.empty() && names.size() != actions) {
+        throw input_error(std::string(where) + ": " + std::to_string(names.size()) +
+                          " action names for " + std::to_string(actions) +
+                          " actions (give one per action, or none)");
+    }
+}
+
+} // namespace detail
+
+/// What the demonstrations say about each action pair: for every unordered pair, the crisp
+/// relation it had in each demonstration that contains both actions (none when never
+/// observed together). Relations are stored from the lower to the higher action index.
+class pair_observations {
+public:
+    pair_observations() = default;
+
+    /// One hand per action; `labels` (e.g. "cut banana") is empty or holds one per action.
+    explicit pair_observations(std::vector<hand> hands, std::vector<std::string> labels = {})
+        : hands_(std::move(hands)), labels_(std::move(labels)), pairs_(hands_.size()),
+          observed_(pairs_.size()) {
+        if (!labels_.empty() && labels_.size() != hands_.size()) {
+            throw input_error("pair_observations: " + std::to_string(labels_.size()) +
+                              " labels for " + std::to_string(hands_.size()) +
+                              " actions (give one per action, or none)");
+        }
+    }
+
+    [[nodiscard]] std::size_t actions() const noexcept { return hands_.size(); }
+    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
+
+    [[nodiscard]] hand hand_of(std::size_t action) const {
+        check_action(action);
+        return hands_[action];
+    }
+
+    /// How messages name an action: `action 3 "cut banana" (left hand)`.
+    [[nodiscard]] std::string describe(std::size_t action) const {
+        check_action(action);
+        std::string text = "action " + std::to_string(action);
+        if (!labels_.empty()) {
+            text += " \"" + labels_[action] + "\"";
+        }
+        return text + " (" + std::string(to_string(hands_[action])) + " hand)";
+    }
+
+    /// Records that, in one demonstration, action i had relation r to action j.
+    void observe(std::size_t i, std::size_t j, allen::relation r) {
+        const std::size_t pair = pairs_.at(i, j);
+        observed_[pair].push_back(i < j ? r : allen::converse(r));
+    }
+
+    /// The relations observed for pair `pair`, from its lower to its higher action.
+    [[nodiscard]] const std::vector<allen::relation>& observed(std::size_t pair) const {
+        if (pair >= observed_.size()) {
+            throw input_error("pair_observations: pair " + std::to_string(pair) +
+                              " is out of range for " + std::to_string(actions()) + " actions");
+        }
+        return observed_[pair];
+    }
+
+    /// The relations observed of action i to action j.
+    [[nodiscard]] std::vector<allen::relation> observed(std::size_t i, std::size_t j) const {
+        std::vector<allen::relation> relations = observed_[pairs_.at(i, j)];
+        if (i > j) {
+            std::transform(relations.begin(), relations.end(), relations.begin(),
+                           [](allen::relation r) { return allen::converse(r); });
+        }
+        return relations;
+    }
+
+private:
+    void check_action(std::size_t action) const {
+        if (action >= hands_.size()) {
+            throw input_error("pair_observations: action " + std::to_string(action) +
+                              " is out of range for " + std::to_string(hands_.size()) +
+                              " actions");
+        }
+    }
+
+    std::vector<hand> hands_;
+    std::vector<std::string> labels_;
+    pair_index pairs_;
+    std::vector<std::vector<allen::relation>> observed_;
+};
+
+struct pre_assignment_options {
+    /// θ: a relation of `<`, `m`, `mi`, `>` is pre-assigned when it holds in at least this
+    /// share of the demonstrations containing both actions. Must be in (0.5, 1], so that at
+    /// most one relation can qualify.
+    double share = 0.95;
+    /// Narrow every domain by path consistency when the pre-assignments are consistent. This
+    /// is a departure from the literal DESIGN: it turns precedences implied by others (a < b,
+    /// b < c give a < c even when a < c was seen in fewer than θ of the demonstrations) into
+    /// strict precedence, so subtasks split where the data says they must, and it guarantees
+    /// that the subtask order has no cycle (see find_subtasks). `false` keeps the literal
+    /// domains.
+    bool propagate = true;
+};
+
+/// A pre-assigned pair: `relation` held in `holding` of the `observed` demonstrations
+/// containing both actions.
+struct pre_assigned_pair {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    allen::relation relation = allen::relation::before;
+    std::size_t holding = 0;
+    std::size_t observed = 0;
+
+    [[nodiscard]] double share() const noexcept {
+        return static_cast<double>(holding) / static_cast<double>(observed);
+    }
+    friend bool operator==(const pre_assigned_pair&, const pre_assigned_pair&) = default;
+};
+
+/// Bad data: two actions of one hand observed `count` times (of `observed`) with a relation
+/// of overlapping intervals. Their domain stays restricted to the non-overlapping relations.
+struct same_hand_violation {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    allen::relation relation = allen::relation::overlaps;
+    std::size_t count = 0;
+    std::size_t observed = 0;
+};
+
+/// Pre-assignments that path consistency rejects together (with the same-hand restrictions):
+/// a minimal set, each one needed for the contradiction. `emptied` is the pair left with no
+/// possible relation when only these are applied.
+struct pre_assignment_contradiction {
+    std::vector<pre_assigned_pair> pre_assignments;
+    std::pair<std::size_t, std::size_t> emptied{0, 0};
+};
+
+struct pre_assignment_result {
+    /// The actions with their domains: same-hand pairs restricted, pre-assigned pairs fixed,
+    /// and, when `propagated`, every domain narrowed by path consistency.
+    assignment_problem<interval_algebra> problem;
+    /// How messages name each action.
+    std::vector<std::string> action_names;
+    /// In pair order.
+    std::vector<pre_assigned_pair> pre_assigned;
+    /// Pairs not pre-assigned that path consistency narrowed to one relation (only when
+    /// propagated).
+    std::vector<action_pair_relation> implied;
+    /// Pairs never observed together: their domain is left open (the hand restriction
+    /// applies), so they join the same subtask.
+    std::vector<std::pair<std::size_t, std::size_t>> unobserved;
+    std::vector<same_hand_violation> same_hand_violations;
+    /// Disjoint minimal sets of contradicting pre-assignments; dropping one pre-assignment of
+    /// each leaves a path-consistent problem. When not empty, `problem` is not propagated.
+    std::vector<pre_assignment_contradiction> contradictions;
+    bool propagated = false;
+
+    /// True when the data showed no same-hand overlap and the pre-assignments agree.
+    [[nodiscard]] bool ok() const noexcept {
+        return same_hand_violations.empty() && contradictions.empty();
+    }
+
+    /// What is wrong (empty when ok()), one line per problem, naming actions and relations.
+    [[nodiscard]] std::string problems() const {
+        std::string text;
+        for (const same_hand_violation& violation : same_hand_violations) {
+            text += detail::pair_relation_text(action_names, violation.first, violation.relation,
+                                               violation.second) +
+                    " (" + std::string(allen::long_name(violation.relation)) + ") in " +
+                    std::to_string(violation.count) + " of " +
+                    std::to_string(violation.observed) +
+                    " demonstrations, impossible for two actions of one hand\n";
+        }
+        for (const pre_assignment_contradiction& contradiction : contradictions) {
+            text += "contradictory pre-assignments:";
+            const char* separator = " ";
+            for (const pre_assigned_pair& pair : contradiction.pre_assignments) {
+                text += separator + describe(pair);
+                separator = "; ";
+            }
+            text += " (together they leave no relation for " + name(contradiction.emptied.first) +
+                    " and " + name(contradiction.emptied.second) + ")\n";
+        }
+        return text;
+    }
+
+    /// Everything pre-assignment did, one line per item.
+    [[nodiscard]] std::string summary() const {
+        std::string text = "pre-assigned " + std::to_string(pre_assigned.size()) + " of " +
+                           std::to_string(problem.pairs().size()) + " pairs\n";
+        for (const pre_assigned_pair& pair : pre_assigned) {
+            text += "  " + describe(pair) + "\n";
+        }
+        for (const action_pair_relation& pair : implied) {
+            text += "  implied by path consistency: " +
+                    detail::pair_relation_text(action_names, pair.first, pair.relation,
+                                               pair.second) +
+                    "\n";
+        }
+        for (const auto& [first, second] : unobserved) {
+            text += "  never observed together (domain left open): " + name(first) + " and " +
+                    name(second) + "\n";
+        }
+        return text + problems();
+    }
+
+    /// Raises input_error listing problems() unless ok().
+    void require_ok() const {
+        if (!ok()) {
+            throw input_error("pre-assignment: " + problems());
+        }
+    }
+
+    [[nodiscard]] std::string describe(const pre_assigned_pair& pair) const {
+        return detail::pair_relation_text(action_names, pair.first, pair.relation, pair.second) +
+               " in " + std::to_string(pair.holding) + " of " + std::to_string(pair.observed) +
+               " demonstrations (share " + format_number(pair.share()) + ")";
+    }
+
+private:
+    [[nodiscard]] std::string name(std::size_t action) const {
+        return detail::numbered_action(action_names, action);
+    }
+};
+
+namespace detail {
+
+inline constraint_network<interval_algebra>
+network_with(const assignment_problem<interval_algebra>& background,
+             const std::vector<pre_assigned_pair>& candidates,
+             const std::vector<std::size_t>& chosen) {
+    const std::size_t n = background.variables();
+    constraint_network<interval_algebra> network(n);
+    for (std::size_t pair = 0; pair < background.pairs().size(); ++pair) {
+        const auto [i, j] = background.pairs().endpoints(pair);
+        network.set(i, j, background.pair_domain(pair));
+    }
+    for (const std::size_t index : chosen) {
+        const pre_assigned_pair& pair = candidates[index];
+        network.constrain(pair.first, pair.second, allen::relation_set{pair.relation});
+    }
+    return network;
+}
+
+/// Deletion-based minimal sets: shrink the still-contradicting pre-assignments to a minimal
+/// core, record it, remove it, repeat until the rest is path-consistent. Path consistency is
+/// sound but not complete for these domains, so a contradiction found is real; one it misses
+/// is left to the assignment search (which then finds no assignment).
+inline std::vector<pre_assignment_contradiction>
+find_contradictions(const assignment_problem<interval_algebra>& background,
+                    const std::vector<pre_assigned_pair>& pre_assigned) {
+    const auto consistent = [&](const std::vector<std::size_t>& chosen) {
+        constraint_network<interval_algebra> network = network_with(background, pre_assigned, chosen);
+        return enforce_path_consistency(network);
+    };
+    std::vector<pre_assignment_contradiction> found;
+    std::vector<std::size_t> remaining(pre_assigned.size());
+    for (std::size_t index = 0; index < remaining.size(); ++index) {
+        remaining[index] = index;
+    }
+    while (!consistent(remaining).consistent) {
+        std::vector<std::size_t> core = remaining;
+        // From the back, so the core keeps the earliest pairs that still contradict.
+        for (auto candidate_at = remaining.rbegin(); candidate_at != remaining.rend();
+             ++candidate_at) {
+            const std::size_t candidate = *candidate_at;
+            std::vector<std::size_t> without;
+            for (const std::size_t kept : core) {
+                if (kept != candidate) {
+                    without.push_back(kept);
+                }
+            }
+            if (!consistent(without).consistent) {
+                core = std::move(without);
+            }
+        }
+        pre_assignment_contradiction contradiction;
+        contradiction.emptied = *consistent(core).empty_pair;
+        for (const std::size_t index : core) {
+            contradiction.pre_assignments.push_back(pre_assigned[index]);
+        }
+        found.push_back(std::move(contradiction));
+        if (core.empty()) {
+            break; // the restrictions alone contradict each other; nothing more to peel off
+        }
+        std::erase_if(remaining, [&](std::size_t index) {
+            return std::find(core.begin(), core.end(), index) != core.end();
+        });
+    }
+    return found;
+}
+
+} // namespace detail
+
+/// Builds the assignment problem of all actions from what was observed: same-hand pairs
+/// restricted to `<`, `m`, `mi`, `>`; a pair pre-assigned one of those when it held in at
+/// least options.share of the demonstrations containing both; then path consistency, which
+/// reports contradictions among the pre-assignments or (options.propagate) narrows all
+/// domains. Raises input_error only for bad options.
+[[nodiscard]] inline pre_assignment_result pre_assign(const pair_observations& observations,
+                                                      const pre_assignment_options& options = {}) {
+    if (!(options.share > 0.5 && options.share <= 1.0)) {
+        throw input_error("pre_assignment_options::share = " + format_number(options.share) +
+                          " is not in (0.5, 1]");
+    }
+    const std::size_t n = observations.actions();
+    pre_assignment_result result;
+    result.problem = assignment_problem<interval_algebra>(n);
+    for (std::size_t action = 0; action < n; ++action) {
+        result.action_names.push_back(observations.describe(action));
+    }
+    for (std::size_t pair = 0; pair < result.problem.pairs().size(); ++pair) {
+        const auto [i, j] = result.problem.pairs().endpoints(pair);
+        const bool same_hand = observations.hand_of(i) == observations.hand_of(j);
+        if (same_hand) {
+            result.problem.restrict(i, j, non_overlapping_relations);
+        }
+        const std::vector<allen::relation>& seen = observations.observed(pair);
+        if (seen.empty()) {
+            result.unobserved.emplace_back(i, j);
+            continue;
+        }
+        std::array<std::size_t, allen::relation_count> counts{};
+        for (const allen::relation r : seen) {
+            ++counts[allen::index(r)];
+        }
+        for (const allen::relation r : allen::all_relations) {
+            const std::size_t count = counts[allen::index(r)];
+            if (count == 0) {
+                continue;
+            }
+            if (same_hand && !non_overlapping_relations.contains(r)) {
+                result.same_hand_violations.push_back({i, j, r, count, seen.size()});
+            }
+            const pre_assigned_pair candidate{i, j, r, count, seen.size()};
+            if (non_overlapping_relations.contains(r) && candidate.share() >= options.share) {
+                result.pre_assigned.push_back(candidate);
+            }
+        }
+    }
+    const assignment_problem<interval_algebra> background = result.problem;
+    std::vector<std::size_t> all(result.pre_assigned.size());
+    for (std::size_t index = 0; index < all.size(); ++index) {
+        all[index] = index;
+        const pre_assigned_pair& pair = result.pre_assigned[index];
+        result.problem.assign(pair.first, pair.second, pair.relation);
+    }
+    constraint_network<interval_algebra> network =
+        detail::network_with(background, result.pre_assigned, all);
+    if (!enforce_path_consistency(network).consistent) {
+        result.contradictions = detail::find_contradictions(background, result.pre_assigned);
+        return result;
+    }
+    if (!options.propagate) {
+        return result;
+    }
+    for (std::size_t pair = 0; pair < result.problem.pairs().size(); ++pair) {
+        const auto [i, j] = result.problem.pairs().endpoints(pair);
+        const bool was_single = result.problem.pair_domain(pair).is_singleton();
+        result.problem.restrict(i, j, network(i, j));
+        const allen::relation_set narrowed = result.problem.pair_domain(pair);
+        if (!was_single && narrowed.is_singleton()) {
+            result.implied.push_back({i, j, narrowed.front()});
+        }
+    }
+    result.propagated = true;
+    return result;
+}
+
+/// A part of the task that can be planned on its own. Local variable k of `problem` is
+/// global action actions[k].
+struct subtask {
+    /// Global action indices, ascending.
+    std::vector<std::size_t> actions;
+    /// The domains of the global problem among these actions.
+    assignment_problem<interval_algebra> problem;
+
+    [[nodiscard]] std::size_t global_action(std::size_t local) const {
+        if (local >= actions.size()) {
+            throw input_error("subtask: local action " + std::to_string(local) +
+                              " is out of range for a subtask of " +
+                              std::to_string(actions.size()) + " actions");
+        }
+        return actions[local];
+    }
+    /// The local index of global action `global`, or empty when it is not in this subtask.
+    [[nodiscard]] std::optional<std::size_t> local_action(std::size_t global) const {
+        const auto found = std::lower_bound(actions.begin(), actions.end(), global);
+        if (found == actions.end() || *found != global) {
+            return std::nullopt;
+        }
+        return static_cast<std::size_t>(found - actions.begin());
+    }
+    /// The degrees of a table over all actions, renumbered to this subtask's local indices.
+    [[nodiscard]] degree_table<interval_algebra>
+    local_degrees(const degree_table<interval_algebra>& global) const {
+        degree_table<interval_algebra> local(actions.size());
+        for (std::size_t a = 0; a < actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < actions.size(); ++b) {
+                for (const allen::relation r : allen::all_relations) {
+                    local.set(a, b, r, global(actions[a], actions[b], r));
+                }
+            }
+        }
+        return local;
+    }
+};
+
+/// Subtask `earlier` strictly precedes subtask `later`: every listed action pair (an action of
+/// `earlier`, an action of `later`) has the domain {<}.
+struct subtask_precedence {
+    std::size_t earlier = 0;
+    std::size_t later = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> action_pairs;
+};
+
+/// Subtasks that precede each other in a circle: subtasks[k] precedes subtasks[k + 1] (and
+/// the last the first) because of the action pair witnesses[k] = (earlier, later action).
+struct precedence_cycle {
+    std::vector<std::size_t> subtasks;
+    std::vector<std::pair<std::size_t, std::size_t>> witnesses;
+};
+
+struct subtask_decomposition {
+    /// In execution order when ordered(); otherwise the ones that could be ordered first, then
+    /// the rest by their smallest action.
+    std::vector<subtask> subtasks;
+    /// For each global action, the position of its subtask.
+    std::vector<std::size_t> subtask_of;
+    /// The precedences between subtasks, by (earlier, later).
+    std::vector<subtask_precedence> precedences;
+    std::optional<precedence_cycle> cycle;
+    std::vector<std::string> action_names;
+
+    [[nodiscard]] bool ordered() const noexcept { return !cycle.has_value(); }
+
+    /// "{action 0, action 2}".
+    [[nodiscard]] std::string describe_subtask(std::size_t position) const {
+        std::string text = "{";
+        const char* separator = "";
+        for (const std::size_t action : subtasks.at(position).actions) {
+            text += separator + detail::numbered_action(action_names, action);
+            separator = ", ";
+        }
+        return text + "}";
+    }
+
+    /// The cycle, naming the subtasks' actions and the pairs that order them (empty when
+    /// ordered()).
+    [[nodiscard]] std::string describe_cycle() const {
+        if (!cycle) {
+            return {};
+        }
+        std::string text = "the precedences between subtasks form a cycle:";
+        const std::size_t length = cycle->subtasks.size();
+        for (std::size_t step = 0; step < length; ++step) {
+            const auto [earlier, later] = cycle->witnesses[step];
+            text += (step == 0 ? " " : "; ") + describe_subtask(cycle->subtasks[step]) +
+                    " precedes " + describe_subtask(cycle->subtasks[(step + 1) % length]) +
+                    " because " +
+                    detail::pair_relation_text(action_names, earlier, allen::relation::before,
+                                               later);
+        }
+        return text;
+    }
+
+    [[nodiscard]] std::string summary() const {
+        std::string text = std::to_string(subtasks.size()) + " subtasks\n";
+        for (std::size_t position = 0; position < subtasks.size(); ++position) {
+            text += "  " + std::to_string(position) + ": " + describe_subtask(position) + "\n";
+        }
+        for (const subtask_precedence& precedence : precedences) {
+            text += "  subtask " + std::to_string(precedence.earlier) + " before subtask " +
+                    std::to_string(precedence.later) + " (" +
+                    std::to_string(precedence.action_pairs.size()) + " action pairs)\n";
+        }
+        return cycle ? text + describe_cycle() + "\n" : text;
+    }
+
+    /// Raises input_error naming the cycle unless ordered().
+    void require_ordered() const {
+        if (!ordered()) {
+            throw input_error("find_subtasks: " + describe_cycle());
+        }
+    }
+};
+
+/// Splits `problem` into subtasks: the connected components of the graph whose edges are the
+/// pairs whose domain is not exactly {<} or {>} (so pairs that may meet join), ordered by a
+/// topological sort of the precedences between components. Every two components have a
+/// precedence pair between them (any other pair would have joined them), so the order, when
+/// there is one, is unique and needs no tie-breaking. A cycle is reported, not broken. When the
+/// domains are path-consistent (pre_assign's default) there is none: an action adjacent to x
+/// cannot come before y when x < y without path consistency forcing it after x, so all of a
+/// component precedes all of another, and a cycle of such would compose to a contradiction.
+/// `action_names` (one per action, or none) are used in messages. Raises input_error for an
+/// empty domain or a wrong number of names.
+[[nodiscard]] inline subtask_decomposition
+find_subtasks(const assignment_problem<interval_algebra>& problem,
+              std::vector<std::string> action_names = {}) {
+    const std::size_t n = problem.variables();
+    detail::check_action_names(action_names, n, "find_subtasks");
+    const allen::relation_set before{allen::relation::before};
+    const allen::relation_set after{allen::relation::after};
+
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> joined(n);
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        const auto [i, j] = problem.pairs().endpoints(pair);
+        const allen::relation_set domain = problem.pair_domain(pair);
+        if (domain.empty()) {
+            throw input_error("find_subtasks: the pair " +
+                              detail::numbered_action(action_names, i) + " and " +
+                              detail::numbered_action(action_names, j) +
+                              " has no possible relation");
+        }
+        if (domain != before && domain != after) {
+            boost::add_edge(i, j, joined);
+        }
+    }
+    std::vector<std::size_t> component(n);
+    const std::size_t components =
+        n == 0 ? 0 : static_cast<std::size_t>(boost::connected_components(joined, component.data()));
+
+    // Renumber components by their smallest action, so that the listing of unordered subtasks
+    // and the cycle reported do not depend on Boost's numbering.
+    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> label_of(components, unnumbered);
+    std::size_t next_label = 0;
+    for (std::size_t action = 0; action < n; ++action) {
+        if (label_of[component[action]] == unnumbered) {
+            label_of[component[action]] = next_label++;
+        }
+        component[action] = label_of[component[action]];
+    }
+
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>
+        edges;
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        const auto [i, j] = problem.pairs().endpoints(pair);
+        if (component[i] == component[j]) {
+            continue;
+        }
+        const bool i_first = problem.pair_domain(pair) == before;
+        const std::size_t earlier = i_first ? i : j;
+        const std::size_t later = i_first ? j : i;
+        edges[{component[earlier], component[later]}].emplace_back(earlier, later);
+    }
+
+    std::vector<std::size_t> in_degree(components, 0);
+    std::vector<std::vector<std::size_t>> successors(components);
+    std::vector<std::vector<std::size_t>> predecessors(components);
+    for (const auto& [ends, pairs] : edges) {
+        ++in_degree[ends.second];
+        successors[ends.first].push_back(ends.second);
+        predecessors[ends.second].push_back(ends.first);
+    }
+    // Kahn's algorithm; at most one component is ready at a time, as any two are ordered.
+    std::vector<std::size_t> ready;
+    for (std::size_t label = 0; label < components; ++label) {
+        if (in_degree[label] == 0) {
+            ready.push_back(label);
+        }
+    }
+    std::vector<std::size_t> order;
+    std::vector<bool> placed(components, false);
+    while (!ready.empty()) {
+        const std::size_t label = ready.back();
+        ready.pop_back();
+        order.push_back(label);
+        placed[label] = true;
+        for (const std::size_t successor : successors[label]) {
+            if (--in_degree[successor] == 0) {
+                ready.push_back(successor);
+            }
+        }
+    }
+
+    std::optional<std::vector<std::size_t>> cycle_labels;
+    if (order.size() < components) {
+        // Every unplaced component has an unplaced predecessor, so walking back through the
+        // smallest ones must revisit a component: the walk's loop, reversed, is a cycle.
+        std::size_t at = 0;
+        while (placed[at]) {
+            ++at;
+        }
+        std::vector<std::size_t> walk;
+        std::vector<std::size_t> step_of(components, unnumbered);
+        while (step_of[at] == unnumbered) {
+            step_of[at] = walk.size();
+            walk.push_back(at);
+            at = *std::find_if(predecessors[at].begin(), predecessors[at].end(),
+                               [&](std::size_t label) { return !placed[label]; });
+        }
+        std::vector<std::size_t> loop(walk.begin() + static_cast<std::ptrdiff_t>(step_of[at]),
+                                      walk.end());
+        std::reverse(loop.begin(), loop.end());
+        std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+        cycle_labels = std::move(loop);
+        for (std::size_t label = 0; label < components; ++label) {
+            if (!placed[label]) {
+                order.push_back(label);
+            }
+        }
+    }
+
+    std::vector<std::size_t> position_of(components);
+    for (std::size_t position = 0; position < components; ++position) {
+        position_of[order[position]] = position;
+    }
+    subtask_decomposition result;
+    result.subtasks.resize(components);
+    result.subtask_of.resize(n);
+    for (std::size_t action = 0; action < n; ++action) {
+        result.subtask_of[action] = position_of[component[action]];
+        result.subtasks[result.subtask_of[action]].actions.push_back(action);
+    }
+    for (subtask& part : result.subtasks) {
+        part.problem = assignment_problem<interval_algebra>(part.actions.size());
+        for (std::size_t a = 0; a < part.actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < part.actions.size(); ++b) {
+                part.problem.restrict(a, b, problem.domain(part.actions[a], part.actions[b]));
+            }
+        }
+    }
+    for (const auto& [ends, pairs] : edges) {
+        result.precedences.push_back({position_of[ends.first], position_of[ends.second], pairs});
+    }
+    std::sort(result.precedences.begin(), result.precedences.end(),
+              [](const subtask_precedence& left, const subtask_precedence& right) {
+                  return std::pair{left.earlier, left.later} < std::pair{right.earlier, right.later};
+              });
+    if (cycle_labels) {
+        precedence_cycle cycle;
+        for (std::size_t step = 0; step < cycle_labels->size(); ++step) {
+            const std::size_t from = (*cycle_labels)[step];
+            const std::size_t to = (*cycle_labels)[(step + 1) % cycle_labels->size()];
+            cycle.subtasks.push_back(position_of[from]);
+            cycle.witnesses.push_back(edges.at({from, to}).front());
+        }
+        result.cycle = std::move(cycle);
+    }
+    result.action_names = std::move(action_names);
+    return result;
+}
+
+/// find_subtasks on the problem pre-assignment built, naming actions as it does.
+[[nodiscard]] inline subtask_decomposition find_subtasks(const pre_assignment_result& pre) {
+    return find_subtasks(pre.problem, pre.action_names);
+}
+
+/// find_subtasks, raising input_error when the subtasks have no order.
+[[nodiscard]] inline subtask_decomposition
+find_ordered_subtasks(const assignment_problem<interval_algebra>& problem,
+                      std::vector<std::string> action_names = {}) {
+    subtask_decomposition result = find_subtasks(problem, std::move(action_names));
+    result.require_ordered();
+    return result;
+}
+
+/// Subtasks ready for planning: raises input_error when the data showed a same-hand overlap,
+/// the pre-assignments contradict each other, or the subtasks have no order.
+[[nodiscard]] inline subtask_decomposition find_ordered_subtasks(const pre_assignment_result& pre) {
+    pre.require_ok();
+    return find_ordered_subtasks(pre.problem, pre.action_names);
+}
+
+} // namespace tempo
+// end file tempo/task/subtasks.hpp
+// begin file tempo/task/task_model.hpp
+// The task model: everything the search and the planner need, learned from demonstrations in
+// one call. It joins the learning steps (action identity, pair statistics, relation degrees,
+// timing models) with pre-assignment and the split into subtasks, and keeps every step's
+// result so each can be inspected. It must never hide what a step reported: a task whose
+// data contradicts itself is returned with the report, and ordered_subtasks() is the place
+// that refuses it.
 
 #include <cstddef>
 #include <string>
@@ -4422,47 +7011,80 @@ concept timing_model =
 
 namespace tempo {
 
-class pair_index {
-public:
-    pair_index() = default;
-    explicit pair_index(std::size_t variables) : variables_(variables), ids_(variables * variables) {
-        for (std::size_t i = 0; i < variables; ++i) {
-            for (std::size_t j = i + 1; j < variables; ++j) {
-                ids_[i * variables + j] = ids_[j * variables + i] = ends_.size();
-                ends_.emplace_back(i, j);
-            }
-        }
-    }
-
-    [[nodiscard]] std::size_t variables() const noexcept { return variables_; }
-    [[nodiscard]] std::size_t size() const noexcept { return ends_.size(); }
-
-    /// The pair {i, j}, i ≠ j, in either order (unchecked).
-    [[nodiscard]] std::size_t operator()(std::size_t i, std::size_t j) const noexcept {
-        return ids_[i * variables_ + j];
-    }
-    /// Like operator(), but raises input_error for equal or out-of-range variables.
-    [[nodiscard]] std::size_t at(std::size_t i, std::size_t j) const {
-        if (i >= variables_ || j >= variables_ || i == j) {
-            throw input_error("pair (" + std::to_string(i) + ", " + std::to_string(j) +
-                              ") is not a pair of distinct variables among " +
-                              std::to_string(variables_));
-        }
-        return (*this)(i, j);
-    }
-    /// The variables (i, j), i < j, of pair `pair`.
-    [[nodiscard]] std::pair<std::size_t, std::size_t> endpoints(std::size_t pair) const noexcept {
-        return ends_[pair];
-    }
-
-private:
-    std::size_t variables_ = 0;
-    std::vector<std::size_t> ids_;
-    std::vector<std::pair<std::size_t, std::size_t>> ends_;
+struct task_model_options {
+    learning_options learning;
+    pre_assignment_options pre_assignment;
 };
 
+template <action_identity Identity = per_hand_identity>
+struct task_model {
+    std::string name;
+    task_statistics<Identity> statistics;
+    pre_assignment_result pre_assignment;
+    subtask_decomposition subtasks;
+
+    [[nodiscard]] std::size_t actions() const noexcept { return statistics.actions.size(); }
+    /// "left: hold bowl", in action index order.
+    [[nodiscard]] std::vector<std::string> action_labels() const {
+        std::vector<std::string> labels;
+        for (const auto& entry : statistics.actions.actions()) {
+            labels.push_back(entry.label());
+        }
+        return labels;
+    }
+    /// The subtasks in execution order; input_error naming the actions involved when the
+    /// data showed a same-hand overlap, contradictory pre-assignments or a precedence cycle.
+    [[nodiscard]] const subtask_decomposition& ordered_subtasks() const {
+        pre_assignment.require_ok();
+        subtasks.require_ordered();
+        return subtasks;
+    }
+};
+
+/// The crisp relations of every observed pair, in the form pre-assignment reads.
+template <action_identity Identity>
+[[nodiscard]] pair_observations observations_of(const task_statistics<Identity>& statistics) {
+    std::vector<hand> hands;
+    std::vector<std::string> labels;
+    for (const auto& entry : statistics.actions.actions()) {
+        hands.push_back(entry.performer);
+        // pair_observations names the hand itself.
+        labels.push_back(entry.occurrence == 0 ? entry.what.label()
+                                               : entry.what.label() + " #" + std::to_string(entry.occurrence));
+    }
+    pair_observations observations(std::move(hands), std::move(labels));
+    for (const observed_pair& pair : statistics.pairs.observed()) {
+        for (const allen::relation r : pair.relations) {
+            observations.observe(pair.first, pair.second, r);
+        }
+    }
+    return observations;
+}
+
+/// Learns the task model of `task` (see learn(), pre_assign() and find_subtasks()).
+template <action_identity Identity = per_hand_identity>
+[[nodiscard]] task_model<Identity> learn_task_model(const task_demonstrations& task,
+                                                    const task_model_options& options = {},
+                                                    const Identity& identity = {}) {
+    task_model<Identity> model;
+    model.name = task.name;
+    model.statistics = learn(task, options.learning, identity);
+    model.pre_assignment = pre_assign(observations_of(model.statistics), options.pre_assignment);
+    model.subtasks = find_subtasks(model.pre_assignment);
+    return model;
+}
+
 } // namespace tempo
-// end file tempo/search/pair_index.hpp
+// end file tempo/task/task_model.hpp
+
+// begin file tempo/search/assignment.hpp
+// Complete assignments as the search reports them: a cheap view while the search runs
+// (valid only during the visitor's call) and an owning result that carries the assignment
+// as a constraint_network of basic relations plus its score.
+
+#include <cstddef>
+#include <span>
+
 
 namespace tempo {
 
@@ -4533,104 +7155,6 @@ private:
 #include <utility>
 #include <vector>
 
-// begin file tempo/search/assignment_problem.hpp
-// What the assignment search works on: n variables (actions), a domain of relations for each
-// unordered pair, and the degree of every (pair, relation). Domains are kept in the pair's
-// orientation (relation of the lower to the higher variable); accessors take either
-// orientation and convert. Validation raises input_error naming the pair and the value.
-
-#include <cmath>
-#include <cstddef>
-#include <string>
-#include <vector>
-
-
-namespace tempo {
-
-template <qualitative_algebra Algebra>
-class assignment_problem {
-public:
-    using algebra = Algebra;
-    using relation = typename Algebra::relation;
-    using relation_set = typename Algebra::relation_set;
-
-    assignment_problem() = default;
-
-    /// `variables` variables, every pair free to take any relation.
-    explicit assignment_problem(std::size_t variables)
-        : pairs_(variables), domains_(pairs_.size(), Algebra::universe()) {}
-
-    [[nodiscard]] std::size_t variables() const noexcept { return pairs_.variables(); }
-    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
-
-    /// The relations variable i may have to variable j.
-    [[nodiscard]] relation_set domain(std::size_t i, std::size_t j) const {
-        const relation_set stored = domains_[pairs_.at(i, j)];
-        return i < j ? stored : Algebra::converse(stored);
-    }
-    /// The domain of pair `pair`, oriented from its lower to its higher variable.
-    [[nodiscard]] relation_set pair_domain(std::size_t pair) const noexcept {
-        return domains_[pair];
-    }
-    [[nodiscard]] const std::vector<relation_set>& pair_domains() const noexcept {
-        return domains_;
-    }
-
-    /// Narrows the relations of i to j to those also in `allowed`.
-    void restrict(std::size_t i, std::size_t j, relation_set allowed) {
-        domains_[pairs_.at(i, j)] &= i < j ? allowed : Algebra::converse(allowed);
-    }
-    /// Fixes the relation of i to j (a pre-assignment).
-    void assign(std::size_t i, std::size_t j, relation r) { restrict(i, j, relation_set{r}); }
-
-private:
-    pair_index pairs_;
-    std::vector<relation_set> domains_;
-};
-
-/// The degree in [0, 1] to which each relation holds for each pair, e.g. from the relation
-/// assessment of demonstrations. Unset degrees are 0.
-template <qualitative_algebra Algebra>
-class degree_table {
-public:
-    using relation = typename Algebra::relation;
-
-    degree_table() = default;
-    explicit degree_table(std::size_t variables)
-        : pairs_(variables), degrees_(pairs_.size() * Algebra::relation_count, 0.0) {}
-
-    [[nodiscard]] std::size_t variables() const noexcept { return pairs_.variables(); }
-    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
-
-    /// Sets the degree of "i r j" (equivalently of "j converse(r) i").
-    void set(std::size_t i, std::size_t j, relation r, double degree) {
-        const std::size_t pair = pairs_.at(i, j);
-        if (!std::isfinite(degree) || degree < 0.0 || degree > 1.0) {
-            throw input_error("degree of (" + std::to_string(i) + ", " + std::to_string(j) +
-                              ") = " + format_number(degree) + " is not in [0, 1]");
-        }
-        degrees_[slot(pair, i < j ? r : Algebra::converse(r))] = degree;
-    }
-    [[nodiscard]] double operator()(std::size_t i, std::size_t j, relation r) const {
-        const std::size_t pair = pairs_.at(i, j);
-        return degrees_[slot(pair, i < j ? r : Algebra::converse(r))];
-    }
-    /// The degree of `r` for pair `pair` in its own orientation (unchecked).
-    [[nodiscard]] double of_pair(std::size_t pair, relation r) const noexcept {
-        return degrees_[slot(pair, r)];
-    }
-
-private:
-    [[nodiscard]] static std::size_t slot(std::size_t pair, relation r) noexcept {
-        return pair * Algebra::relation_count + static_cast<std::size_t>(r);
-    }
-
-    pair_index pairs_;
-    std::vector<double> degrees_;
-};
-
-} // namespace tempo
-// end file tempo/search/assignment_problem.hpp
 // begin file tempo/search/assignment_search.hpp
 // The assignment search: every complete, contradiction-free assignment of one basic relation
 // to each pair of variables, found by depth-first search with bitset propagation (after the
@@ -6646,33 +9170,2428 @@ private:
 } // namespace tempo
 // end file tempo/search/scorers.hpp
 
-// begin file tempo/task/action_set.hpp
-// Action identity across demonstrations (DESIGN.md §3): which action of one demonstration is
-// "the same" action as which action of another. The identity is a policy (a key from hand,
-// action and occurrence); action_set applies it to a task, keeps the actions that enough
-// demonstrations contain, reports the ones it leaves out, and records when each kept action
-// happened in each demonstration. It must never drop an action without reporting it, nor
-// depend on anything but the demonstrations' order and content (no hashing, no addresses).
+// begin file tempo/synth/cereal_task.hpp
+// A built-in ground truth modelled on "prepare cereals" (task 5 of the KIT Bimanual Actions
+// dataset): the demo's embedded default and the ground truth of learning tests. It must stay
+// small, plausible and stable: tests learn it back and compare against what is written here.
+//
+// Actions (index: hand, verb object; duration mean / deviation / minimum in seconds):
+//    0 left  approach bowl     0.8 / 0.15 / 0.3
+//    1 left  hold bowl         7.2 / 0.6  / 3.0   steadies the bowl while the right hand pours
+//    2 left  approach banana   0.8 / 0.15 / 0.3
+//    3 left  hold banana       3.6 / 0.5  / 1.5   keeps the banana still for the knife
+//    4 right lift cereals      1.0 / 0.2  / 0.4
+//    5 right pour cereals      2.0 / 0.4  / 0.8
+//    6 right place cereals     0.8 / 0.15 / 0.3
+//    7 right lift milk         0.8 / 0.15 / 0.3
+//    8 right pour milk         1.6 / 0.3  / 0.6
+//    9 right place milk        1.0 / 0.2  / 0.4
+//   10 right lift knife        0.8 / 0.15 / 0.3
+//   11 right cut banana        2.8 / 0.5  / 1.0   slices the banana over the bowl
+// Slack between events: 0.4 / 0.15 / 0.1; start offset 0.5 / 0.25 / 0.
+//
+// Two subtasks in every mode: "fill the bowl" {0, 1, 4, 5, 6, 7, 8, 9} is strictly before
+// "slice the banana" {2, 3, 10, 11} (every pair across them is <).
+//
+// Task modes, each given by a prototype timeline (seconds) from which its relations are read:
+//   mode 0 "cereals first" (weight 0.5)
+//     left   approach bowl [0.0, 0.8]  hold bowl [0.8, 8.0]
+//            approach banana [9.0, 9.8]  hold banana [9.8, 13.4]
+//     right  lift cereals [0.4, 1.4]  pour cereals [1.4, 3.4]  place cereals [3.4, 4.2]
+//            lift milk [5.2, 6.0]  pour milk [6.0, 7.6]  place milk [7.6, 8.6]
+//            lift knife [9.4, 10.2]  cut banana [10.2, 13.0]
+//   mode 1 "bowl grasped as the pour starts" (weight 0.3): as mode 0, but approach bowl
+//     [0.6, 1.4] and hold bowl [1.4, 8.0]: the hold starts with the pour
+//     (0 f 4, 0 m 5, 4 m 1, 1 si 5 instead of 0 o 4, 0 < 5, 4 o 1, 1 di 5)
+//   mode 2 "milk first" (weight 0.2): the right hand pours the milk first
+//     right  lift milk [0.4, 1.2]  pour milk [1.2, 2.8]  place milk [2.8, 3.8]
+//            lift cereals [4.6, 5.6]  pour cereals [5.6, 7.6]  place cereals [7.6, 8.4]
+//     (so 0 o 7, 7 o 1, 1 o 6, 1 di 9, and the cereal actions after the milk actions)
+// The same in every mode: the meets of consecutive actions within one hand (0 m 1, 2 m 3,
+// 4 m 5 m 6, 7 m 8 m 9, 10 m 11), hold bowl contains both pours (1 di 8; 1 di 5 except in
+// mode 1), and the whole banana subtask: 2 o 10, 10 o 3, 3 di 11, 2 < 11.
+
+#include <array>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+// begin file tempo/synth/task_model.hpp
+// The ground truth a synthetic task is generated from: its actions (who does what, and how
+// long it takes), its task modes (alternative ways to do the task, each a weight and one
+// Allen relation for every pair of actions), and the distributions of the idle time between
+// events. A synthetic_task is validated when it is built, so a generator can rely on it;
+// this header only describes and checks a model and must never draw a random number.
+
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+/// A normal distribution in seconds whose samples below `minimum` are redrawn.
+struct truncated_normal {
+    double mean = 1.0;
+    double standard_deviation = 0.0;
+    double minimum = 0.0;
+
+    friend bool operator==(const truncated_normal&, const truncated_normal&) = default;
+};
+
+/// One action of the ground truth: what is done, by which hand, and how long it lasts.
+struct synthetic_action {
+    action what;
+    hand performer = hand::left;
+    truncated_normal duration;
+
+    [[nodiscard]] std::string label() const {
+        return std::string(to_string(performer)) + " hand: " + what.label();
+    }
+};
+
+/// One way of doing the task: how often it is chosen (relative to the other modes' weights)
+/// and the one basic relation each action has to every other (indices as in the task's
+/// action list).
+struct task_mode {
+    std::string name;
+    double weight = 1.0;
+    constraint_network<interval_algebra> relations;
+};
+
+/// The time between consecutive distinct event times that no action's length fixes (idle
+/// time of both hands, the margin of strict orderings), and the time of the first event.
+struct synthetic_timing {
+    truncated_normal slack{0.4, 0.2, 0.1};
+    truncated_normal start_offset{0.5, 0.2, 0.0};
+};
+
+/// The order an atomic, consistent network fixes on the 2n endpoints: equal endpoints share a
+/// rank, and rank r's time is before rank r + 1's. Ranks run 0 .. distinct_times - 1.
+struct endpoint_order {
+    std::vector<std::size_t> start_rank; ///< per action
+    std::vector<std::size_t> end_rank;   ///< per action, always above its start_rank
+    std::size_t distinct_times = 0;
+};
+
+/// The endpoint order of an atomic network: the symbolic planner's endpoint classes, whose
+/// layers are ranks because an atomic network orders every two classes. Raises input_error
+/// when some pair does not hold exactly one relation, or when the relations cannot all hold
+/// at once (then no order fits; the message names the pairs).
+[[nodiscard]] inline endpoint_order order_endpoints(
+    const constraint_network<interval_algebra>& network) {
+    const std::size_t size = network.size();
+    for (std::size_t i = 0; i < size; ++i) {
+        for (std::size_t j = i + 1; j < size; ++j) {
+            if (!network(i, j).is_singleton()) {
+                throw input_error("order_endpoints: pair (" + std::to_string(i) + ", " +
+                                  std::to_string(j) + ") does not hold exactly one relation");
+            }
+        }
+    }
+    const endpoint_classes classes = order_endpoint_classes(network, "order_endpoints");
+    endpoint_order order;
+    order.distinct_times = classes.count;
+    for (std::size_t i = 0; i < size; ++i) {
+        order.start_rank.push_back(classes.layer[classes.start_class[i]]);
+        order.end_rank.push_back(classes.layer[classes.end_class[i]]);
+    }
+    return order;
+}
+
+/// The network of exact relations among the intervals of a prototype timeline: the easy way
+/// to write a task mode down (sketch one demonstration, read its relations off).
+[[nodiscard]] inline constraint_network<interval_algebra> relations_of(
+    std::span<const interval> timeline) {
+    for (std::size_t i = 0; i < timeline.size(); ++i) {
+        check_interval(timeline[i], "relations_of: interval " + std::to_string(i));
+    }
+    constraint_network<interval_algebra> network(timeline.size());
+    for (std::size_t i = 0; i < timeline.size(); ++i) {
+        for (std::size_t j = i + 1; j < timeline.size(); ++j) {
+            network.set(i, j,
+                        allen::relation_set{allen::exact_relation(
+                            timeline[i].start, timeline[i].end, timeline[j].start,
+                            timeline[j].end)});
+        }
+    }
+    return network;
+}
+
+/// A validated ground-truth task. Construction raises input_error naming the task, the mode,
+/// the action or the pair and the value at fault when: there are no actions or no modes; an
+/// action has no verb or repeats another's (hand, verb, object) (identity across
+/// demonstrations would then depend on order); a distribution is not finite, a duration or
+/// slack mean or minimum is not positive, a minimum exceeds its mean, a deviation is negative;
+/// a mode has no name or another mode's name, a weight that is not positive and finite, a
+/// network of the wrong size, a pair without exactly one relation, two actions of one hand
+/// that overlap (anything but <, m, mi, >), or a triangle of relations that cannot hold
+/// together (not path-consistent, which for one relation per pair means not realisable).
+class synthetic_task {
+public:
+    synthetic_task(std::string name, std::vector<synthetic_action> actions,
+                   std::vector<task_mode> modes, synthetic_timing timing = {})
+        : name_(std::move(name)), actions_(std::move(actions)), modes_(std::move(modes)),
+          timing_(timing) {
+        check_actions();
+        check_distribution(timing_.slack, "slack", true);
+        check_distribution(timing_.start_offset, "start_offset", false);
+        if (modes_.empty()) {
+            throw input_error(task_text() + " has no task modes");
+        }
+        for (std::size_t mode = 0; mode < modes_.size(); ++mode) {
+            check_mode(mode);
+            orders_.push_back(order_endpoints(modes_[mode].relations));
+        }
+    }
+
+    [[nodiscard]] const std::string& name() const noexcept { return name_; }
+    [[nodiscard]] const std::vector<synthetic_action>& actions() const noexcept {
+        return actions_;
+    }
+    [[nodiscard]] const std::vector<task_mode>& modes() const noexcept { return modes_; }
+    [[nodiscard]] const synthetic_timing& timing() const noexcept { return timing_; }
+    /// The endpoint order of mode `mode` (unchecked index).
+    [[nodiscard]] const endpoint_order& order(std::size_t mode) const noexcept {
+        return orders_[mode];
+    }
+    /// The relation of action i to action j in mode `mode` (unchecked indices).
+    [[nodiscard]] allen::relation relation(std::size_t mode, std::size_t i,
+                                           std::size_t j) const noexcept {
+        return modes_[mode].relations(i, j).front();
+    }
+
+private:
+    [[nodiscard]] std::string task_text() const { return "synthetic task \"" + name_ + "\""; }
+
+    [[nodiscard]] std::string action_text(std::size_t i) const {
+        return "action " + std::to_string(i) + " (" + actions_[i].label() + ")";
+    }
+
+    [[nodiscard]] std::string mode_text(std::size_t mode) const {
+        return task_text() + ", mode " + std::to_string(mode) + " \"" + modes_[mode].name + "\"";
+    }
+
+    [[nodiscard]] std::string pair_text(std::size_t i, std::size_t j) const {
+        return "pair (" + action_text(i) + ", " + action_text(j) + ")";
+    }
+
+    void check_actions() const {
+        if (actions_.empty()) {
+            throw input_error(task_text() + " has no actions");
+        }
+        for (std::size_t i = 0; i < actions_.size(); ++i) {
+            const synthetic_action& current = actions_[i];
+            if (current.what.verb.empty()) {
+                throw input_error(task_text() + ", " + action_text(i) + ": the verb is empty");
+            }
+            for (std::size_t earlier = 0; earlier < i; ++earlier) {
+                if (actions_[earlier].performer == current.performer &&
+                    actions_[earlier].what == current.what) {
+                    throw input_error(task_text() + ": " + action_text(i) + " repeats " +
+                                      action_text(earlier) +
+                                      "; give repeated actions distinct objects or verbs");
+                }
+            }
+            check_distribution(current.duration, action_text(i) + " duration", true);
+        }
+    }
+
+    /// Every field finite, deviation >= 0, minimum <= mean; `positive`: mean and minimum > 0
+    /// (lengths and strict gaps), otherwise minimum >= 0 (a start time).
+    void check_distribution(const truncated_normal& distribution, const std::string& field,
+                            bool positive) const {
+        const std::string where = task_text() + ", " + field;
+        const auto complain = [&](const char* member, double value, const char* requirement) {
+            throw input_error(where + ": " + member + " = " + format_number(value) + " " +
+                              requirement);
+        };
+        if (!std::isfinite(distribution.mean)) {
+            complain("mean", distribution.mean, "must be finite");
+        }
+        if (!std::isfinite(distribution.standard_deviation) ||
+            distribution.standard_deviation < 0.0) {
+            complain("standard_deviation", distribution.standard_deviation,
+                     "must be finite and non-negative");
+        }
+        if (!std::isfinite(distribution.minimum)) {
+            complain("minimum", distribution.minimum, "must be finite");
+        }
+        if (positive && !(distribution.mean > 0.0)) {
+            complain("mean", distribution.mean, "must be positive");
+        }
+        if (positive && !(distribution.minimum > 0.0)) {
+            complain("minimum", distribution.minimum, "must be positive");
+        }
+        if (!positive && distribution.minimum < 0.0) {
+            complain("minimum", distribution.minimum, "must be non-negative");
+        }
+        if (distribution.minimum > distribution.mean) {
+            throw input_error(where + ": minimum = " + format_number(distribution.minimum) +
+                              " exceeds mean = " + format_number(distribution.mean) +
+                              " (samples below the minimum are redrawn, so it must not "
+                              "exceed the mean)");
+        }
+    }
+
+    void check_mode(std::size_t mode) const {
+        const task_mode& current = modes_[mode];
+        if (current.name.empty()) {
+            throw input_error(mode_text(mode) + ": the mode has no name");
+        }
+        for (std::size_t earlier = 0; earlier < mode; ++earlier) {
+            if (modes_[earlier].name == current.name) {
+                throw input_error(mode_text(mode) + ": mode " + std::to_string(earlier) +
+                                  " has the same name");
+            }
+        }
+        if (!std::isfinite(current.weight) || !(current.weight > 0.0)) {
+            throw input_error(mode_text(mode) + ": weight = " + format_number(current.weight) +
+                              " must be positive and finite");
+        }
+        const constraint_network<interval_algebra>& network = current.relations;
+        const std::size_t size = actions_.size();
+        if (network.size() != size) {
+            throw input_error(mode_text(mode) + ": its network has " +
+                              std::to_string(network.size()) + " variables, the task has " +
+                              std::to_string(size) + " actions");
+        }
+        for (std::size_t i = 0; i < size; ++i) {
+            for (std::size_t j = i + 1; j < size; ++j) {
+                if (!network(i, j).is_singleton()) {
+                    std::ostringstream relations;
+                    relations << network(i, j);
+                    throw input_error(mode_text(mode) + ": " + pair_text(i, j) + " has relations " +
+                                      relations.str() +
+                                      "; a task mode needs exactly one relation per pair");
+                }
+            }
+        }
+        constexpr allen::relation_set hand_relations{
+            allen::relation::before, allen::relation::meets, allen::relation::met_by,
+            allen::relation::after};
+        for (std::size_t i = 0; i < size; ++i) {
+            for (std::size_t j = i + 1; j < size; ++j) {
+                const allen::relation r = network(i, j).front();
+                if (actions_[i].performer == actions_[j].performer && !hand_relations.contains(r)) {
+                    throw input_error(mode_text(mode) + ": " + pair_text(i, j) + " has relation " +
+                                      std::string(allen::short_name(r)) + ", but both are " +
+                                      std::string(to_string(actions_[i].performer)) +
+                                      "-hand actions, which cannot overlap (allowed: <, m, mi, >)");
+                }
+            }
+        }
+        for (std::size_t i = 0; i < size; ++i) {
+            for (std::size_t k = i + 1; k < size; ++k) {
+                for (std::size_t j = 0; j < size; ++j) {
+                    if (j == i || j == k) {
+                        continue;
+                    }
+                    const allen::relation first = network(i, j).front();
+                    const allen::relation second = network(j, k).front();
+                    const allen::relation_set possible = allen::compose(first, second);
+                    const allen::relation r = network(i, k).front();
+                    if (!possible.contains(r)) {
+                        std::ostringstream allowed;
+                        allowed << possible;
+                        throw input_error(
+                            mode_text(mode) + ": " + pair_text(i, k) + " has relation " +
+                            std::string(allen::short_name(r)) +
+                            ", which is not path-consistent: action " + std::to_string(i) + " " +
+                            std::string(allen::short_name(first)) + " action " +
+                            std::to_string(j) + " and action " + std::to_string(j) + " " +
+                            std::string(allen::short_name(second)) + " action " +
+                            std::to_string(k) + " allow only " + allowed.str());
+                    }
+                }
+            }
+        }
+    }
+
+    std::string name_;
+    std::vector<synthetic_action> actions_;
+    std::vector<task_mode> modes_;
+    synthetic_timing timing_;
+    std::vector<endpoint_order> orders_;
+};
+
+} // namespace tempo
+// end file tempo/synth/task_model.hpp
+
+namespace tempo {
+
+[[nodiscard]] inline synthetic_task cereal_task() {
+    const std::vector<synthetic_action> actions = {
+        {{"approach", "bowl"}, hand::left, {0.6, 0.1, 0.3}},
+        {{"hold", "bowl"}, hand::left, {7.4, 0.7, 3.0}},
+        {{"approach", "banana"}, hand::left, {0.8, 0.15, 0.3}},
+        {{"hold", "banana"}, hand::left, {4.2, 0.6, 2.0}},
+        {{"lift", "cereals"}, hand::right, {1.2, 0.15, 0.5}},
+        {{"pour", "cereals"}, hand::right, {2.0, 0.4, 0.8}},
+        {{"place", "cereals"}, hand::right, {0.8, 0.15, 0.3}},
+        {{"lift", "milk"}, hand::right, {0.8, 0.15, 0.3}},
+        {{"pour", "milk"}, hand::right, {1.6, 0.3, 0.6}},
+        {{"place", "milk"}, hand::right, {1.0, 0.2, 0.4}},
+        {{"lift", "knife"}, hand::right, {0.8, 0.15, 0.3}},
+        {{"cut", "banana"}, hand::right, {2.8, 0.3, 1.2}},
+    };
+    // The banana subtask is the same in every mode.
+    const interval approach_banana{9.0, 9.8};
+    const interval hold_banana{9.8, 14.0};
+    const interval lift_knife{9.4, 10.2};
+    const interval cut_banana{10.2, 13.0};
+
+    const std::array<interval, 12> cereals_first = {{
+        {0.0, 0.6}, {0.6, 8.0}, approach_banana, hold_banana,
+        {0.3, 1.5}, {1.5, 3.5}, {3.5, 4.3},
+        {5.3, 6.1}, {6.1, 7.7}, {7.7, 8.7},
+        lift_knife, cut_banana,
+    }};
+    std::array<interval, 12> grasp_with_pour = cereals_first;
+    grasp_with_pour[0] = {0.9, 1.5};
+    grasp_with_pour[1] = {1.5, 8.0};
+    const std::array<interval, 12> milk_first = {{
+        {0.0, 0.6}, {0.6, 8.0}, approach_banana, hold_banana,
+        {4.3, 5.5}, {5.5, 7.5}, {7.5, 8.3},
+        {0.3, 1.1}, {1.1, 2.7}, {2.7, 3.7},
+        lift_knife, cut_banana,
+    }};
+
+    std::vector<task_mode> modes = {
+        {"cereals first", 0.5, relations_of(cereals_first)},
+        {"bowl grasped as the pour starts", 0.3, relations_of(grasp_with_pour)},
+        {"milk first", 0.2, relations_of(milk_first)},
+    };
+    return synthetic_task("prepare cereals", actions, std::move(modes),
+                          synthetic_timing{{0.4, 0.15, 0.1}, {0.5, 0.25, 0.0}});
+}
+
+} // namespace tempo
+// end file tempo/synth/cereal_task.hpp
+// begin file tempo/synth/generator.hpp
+// Seeded synthetic demonstrations of a synthetic_task: each picks a task mode by weight and
+// realises every relation of that mode exactly, with action lengths that follow their
+// distributions as closely as the relations allow. The same model, count, seed and options
+// always give the same demonstrations; no standard-library distribution is used, so they do
+// not depend on the standard library (only on the last bits of log and cos). This header
+// must never return a demonstration that breaks its mode's relations.
+//
+// How a demonstration is made. A mode's atomic network fixes the order of all 2n endpoints
+// (endpoint_order: equal endpoints share a rank, ranks are strictly ordered). The unknowns are
+// the m - 1 gaps between consecutive ranks; every gap is at least a margin (the slack
+// minimum), so ranks are strictly increasing, and endpoints of one rank are one number, so
+// equal endpoints are bit-identical: relation_of(a, b, tolerance) returns the mode's relation
+// for every tolerance below the margin, 0 included. Within that polyhedron the gaps are the
+// solution of a small strictly convex QP (the library's dual active-set solver):
+//     minimise  sum_i (length_i - L_i)^2 / s_i^2  +  kappa w sum_k (gap_k - G_k)^2
+//     subject to gap_k >= margin, length_i >= the minimum of action i's duration,
+// where length_i is the sum of the gaps action i spans, L_i a length drawn from the action's
+// truncated normal (s_i its deviation, at least 0.01 s), G_k a gap drawn from the slack
+// distribution, w the smallest length weight min_i 1 / s_i^2 and kappa = 1e-3. Gaps no action
+// spans (idle time) take their drawn value. Gaps inside actions are split by the kappa term,
+// which is there to make the QP strictly convex: it moves a length by at most about kappa
+// times its distance from the drawn gap, so an action whose length the relations leave free
+// keeps its drawn length up to that. Where relations tie lengths together (=, s, d, ...) or a
+// draw cannot be realised (a "during" action drawn longer than its container), the precision
+// weights 1 / s_i^2 decide which action yields. The demonstration is then shifted so that its
+// first event is at a drawn start offset.
+
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
-#include <compare>
-#include <concepts>
 #include <cstddef>
-#include <map>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+struct generation_options {
+    /// When set, every time is a whole number of frames (k / frames_per_second), as in
+    /// recorded data. The margin between distinct event times is then raised to at least 2.5
+    /// frames, so the mode's relations still hold exactly, and also with a tolerance of one
+    /// frame; lengths may then differ from the QP's by up to one frame.
+    std::optional<double> frames_per_second;
+};
+
+/// Demonstrations with the index (into model.modes()) of the mode each one realises.
+struct labelled_demonstrations {
+    task_demonstrations demonstrations;
+    std::vector<std::size_t> modes;
+};
+
+namespace detail {
+
+/// Rejection keeps the shape of the normal above the minimum; the model guarantees
+/// minimum <= mean, so each draw is accepted with probability at least one half.
+[[nodiscard]] inline double sample(const truncated_normal& distribution,
+                                   random_engine& engine) {
+    for (;;) {
+        const double value =
+            distribution.mean + distribution.standard_deviation * standard_normal(engine);
+        if (value >= distribution.minimum) {
+            return value;
+        }
+    }
+}
+
+[[nodiscard]] inline std::size_t pick_mode(const synthetic_task& model, random_engine& engine) {
+    double total = 0.0;
+    for (const task_mode& mode : model.modes()) {
+        total += mode.weight;
+    }
+    double remaining = uniform_unit(engine) * total;
+    for (std::size_t mode = 0; mode + 1 < model.modes().size(); ++mode) {
+        remaining -= model.modes()[mode].weight;
+        if (remaining < 0.0) {
+            return mode;
+        }
+    }
+    return model.modes().size() - 1;
+}
+
+/// Per mode: which gaps each action spans (row i, column k is 1 when action i covers the gap
+/// between ranks k and k + 1).
+[[nodiscard]] inline Eigen::MatrixXd span_matrix(const endpoint_order& order) {
+    const Eigen::Index actions = static_cast<Eigen::Index>(order.start_rank.size());
+    const Eigen::Index gaps = static_cast<Eigen::Index>(order.distinct_times) - 1;
+    Eigen::MatrixXd spans = Eigen::MatrixXd::Zero(actions, gaps);
+    for (Eigen::Index i = 0; i < actions; ++i) {
+        const std::size_t at = static_cast<std::size_t>(i);
+        for (std::size_t k = order.start_rank[at]; k < order.end_rank[at]; ++k) {
+            spans(i, static_cast<Eigen::Index>(k)) = 1.0;
+        }
+    }
+    return spans;
+}
+
+template <qp_solver Solver>
+class demonstration_builder {
+public:
+    demonstration_builder(const synthetic_task& model, const generation_options& options)
+        : model_(model), frames_per_second_(options.frames_per_second) {
+        margin_ = model.timing().slack.minimum;
+        if (frames_per_second_) {
+            margin_ = std::max(margin_, 2.5 / *frames_per_second_);
+        }
+        for (std::size_t mode = 0; mode < model.modes().size(); ++mode) {
+            spans_.push_back(span_matrix(model.order(mode)));
+        }
+        double smallest_weight = std::numeric_limits<double>::infinity();
+        for (const synthetic_action& act : model.actions()) {
+            smallest_weight = std::min(smallest_weight, length_weight(act.duration));
+        }
+        gap_weight_ = kappa * smallest_weight;
+    }
+
+    /// Demonstration `index` of the sequence that `seed` starts, and the mode it realises.
+    [[nodiscard]] std::pair<demonstration, std::size_t> build(std::uint64_t seed,
+                                                              std::size_t index) {
+        random_engine engine(item_seed(seed, index));
+        const std::size_t mode = pick_mode(model_, engine);
+        const std::vector<double> rank_times = sample_rank_times(mode, engine);
+        const endpoint_order& order = model_.order(mode);
+
+        demonstration demo;
+        demo.name = model_.name() + "/synthetic_" + std::to_string(index);
+        std::vector<std::size_t> by_start(model_.actions().size());
+        for (std::size_t i = 0; i < by_start.size(); ++i) {
+            by_start[i] = i;
+        }
+        std::sort(by_start.begin(), by_start.end(), [&](std::size_t a, std::size_t b) {
+            return order.start_rank[a] < order.start_rank[b];
+        });
+        for (const std::size_t i : by_start) {
+            const synthetic_action& act = model_.actions()[i];
+            demo.of(act.performer)
+                .push_back({act.what, {rank_times[order.start_rank[i]],
+                                       rank_times[order.end_rank[i]]}});
+        }
+        return {std::move(demo), mode};
+    }
+
+private:
+    static constexpr double kappa = 1e-3;
+    static constexpr double smallest_deviation = 0.01;
+
+    [[nodiscard]] static double length_weight(const truncated_normal& duration) {
+        const double deviation = std::max(duration.standard_deviation, smallest_deviation);
+        return 1.0 / (deviation * deviation);
+    }
+
+    [[nodiscard]] std::vector<double> sample_rank_times(std::size_t mode,
+                                                        random_engine& engine) {
+        const std::vector<synthetic_action>& actions = model_.actions();
+        const Eigen::MatrixXd& spans = spans_[mode];
+        const Eigen::Index action_count = spans.rows();
+        const Eigen::Index gap_count = spans.cols();
+
+        Eigen::VectorXd target_lengths(action_count);
+        Eigen::VectorXd length_weights(action_count);
+        for (Eigen::Index i = 0; i < action_count; ++i) {
+            const truncated_normal& duration = actions[static_cast<std::size_t>(i)].duration;
+            target_lengths(i) = sample(duration, engine);
+            length_weights(i) = length_weight(duration);
+        }
+        const truncated_normal& slack = model_.timing().slack;
+        Eigen::VectorXd target_gaps(gap_count);
+        for (Eigen::Index k = 0; k < gap_count; ++k) {
+            target_gaps(k) = sample(slack, engine);
+        }
+        const double start = sample(model_.timing().start_offset, engine);
+
+        qp_problem<double> problem;
+        problem.hessian = spans.transpose() * length_weights.asDiagonal() * spans;
+        problem.hessian.diagonal().array() += gap_weight_;
+        problem.gradient = -(spans.transpose() * length_weights.cwiseProduct(target_lengths) +
+                             gap_weight_ * target_gaps);
+        problem.inequality_matrix.resize(gap_count + action_count, gap_count);
+        problem.inequality_matrix.topRows(gap_count) =
+            -Eigen::MatrixXd::Identity(gap_count, gap_count);
+        problem.inequality_matrix.bottomRows(action_count) = -spans;
+        problem.inequality_rhs.resize(gap_count + action_count);
+        problem.inequality_rhs.head(gap_count).setConstant(-margin_);
+        for (Eigen::Index i = 0; i < action_count; ++i) {
+            problem.inequality_rhs(gap_count + i) =
+                -actions[static_cast<std::size_t>(i)].duration.minimum;
+        }
+        const qp_result<double> result = solver_.solve(problem);
+        if (!result.optimal()) {
+            throw error("generate_demonstrations: synthetic task \"" + model_.name() +
+                        "\", mode \"" + model_.modes()[mode].name + "\": the timing QP ended " +
+                        std::string(to_string(result.status)));
+        }
+
+        std::vector<double> times(static_cast<std::size_t>(gap_count) + 1);
+        times[0] = start;
+        for (Eigen::Index k = 0; k < gap_count; ++k) {
+            // The solver meets the margin up to its feasibility tolerance; exactness needs it
+            // met to the last bit.
+            const std::size_t at = static_cast<std::size_t>(k);
+            times[at + 1] = times[at] + std::max(result.x(k), margin_);
+        }
+        if (frames_per_second_) {
+            for (double& time : times) {
+                time = std::round(time * *frames_per_second_) / *frames_per_second_;
+            }
+        }
+        return times;
+    }
+
+    const synthetic_task& model_;
+    std::optional<double> frames_per_second_;
+    double margin_ = 0.0;
+    double gap_weight_ = 0.0;
+    std::vector<Eigen::MatrixXd> spans_;
+    Solver solver_;
+};
+
+inline void check_generation(std::size_t count, const generation_options& options) {
+    if (count == 0) {
+        throw input_error("generate_demonstrations: count = 0; ask for at least one "
+                          "demonstration");
+    }
+    if (options.frames_per_second &&
+        !(std::isfinite(*options.frames_per_second) && *options.frames_per_second > 0.0)) {
+        throw input_error("generate_demonstrations: frames_per_second = " +
+                          format_number(*options.frames_per_second) +
+                          " must be positive and finite");
+    }
+}
+
+} // namespace detail
+
+/// `count` demonstrations of `model` and the mode each realises. Demonstration d depends only
+/// on (model, seed, d, options), so a longer run extends a shorter one. Raises input_error for
+/// count 0 or a frame rate that is not positive and finite. `Solver` solves the gap QPs.
+template <qp_solver Solver = dual_active_set_solver<double>>
+[[nodiscard]] labelled_demonstrations generate_labelled_demonstrations(
+    const synthetic_task& model, std::size_t count, std::uint64_t seed,
+    const generation_options& options = {}) {
+    detail::check_generation(count, options);
+    detail::demonstration_builder<Solver> builder(model, options);
+    labelled_demonstrations generated;
+    generated.demonstrations.name = model.name();
+    for (std::size_t index = 0; index < count; ++index) {
+        std::pair<demonstration, std::size_t> made = builder.build(seed, index);
+        generated.demonstrations.demonstrations.push_back(std::move(made.first));
+        generated.modes.push_back(made.second);
+    }
+    return generated;
+}
+
+/// generate_labelled_demonstrations without the modes.
+template <qp_solver Solver = dual_active_set_solver<double>>
+[[nodiscard]] task_demonstrations generate_demonstrations(
+    const synthetic_task& model, std::size_t count, std::uint64_t seed,
+    const generation_options& options = {}) {
+    return generate_labelled_demonstrations<Solver>(model, count, seed, options).demonstrations;
+}
+
+} // namespace tempo
+// end file tempo/synth/generator.hpp
+// begin file tempo/synth/random_task.hpp
+// Random bimanual ground-truth tasks of any size, for benchmarks and scaling tests: each hand
+// performs its share of the actions in sequence, and every task mode is a random timeline of
+// them (so every mode is consistent by construction), with consecutive actions of a hand
+// sometimes meeting and sometimes apart. Same size and seed, same task. It builds models
+// only; generating demonstrations from them is generator.hpp's job.
+
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+struct random_task_options {
+    std::size_t actions = 10;
+    std::size_t modes = 2;
+    /// The chance that an action of a hand starts right as the hand's previous one ends.
+    double meets_share = 0.4;
+};
+
+/// A random task; actions alternate between the hands (action a is the left hand's when a
+/// is even), so each hand has about half of them.
+[[nodiscard]] inline synthetic_task random_bimanual_task(const random_task_options& options,
+                                                         std::uint64_t seed) {
+    if (options.actions == 0 || options.modes == 0) {
+        throw input_error("random_task_options: actions = " + std::to_string(options.actions) +
+                          " and modes = " + std::to_string(options.modes) +
+                          " must both be positive");
+    }
+    if (!(options.meets_share >= 0.0 && options.meets_share <= 1.0)) {
+        throw input_error("random_task_options: meets_share = " +
+                          format_number(options.meets_share) + " is not in [0, 1]");
+    }
+    static constexpr const char* verbs[] = {"approach", "lift", "hold", "pour", "cut", "place", "stir", "wipe"};
+    random_engine random(seed);
+    std::vector<synthetic_action> actions;
+    for (std::size_t a = 0; a < options.actions; ++a) {
+        const double mean = 0.5 + 2.5 * uniform_unit(random);
+        actions.push_back({{verbs[a % std::size(verbs)], "object_" + std::to_string(a)},
+                           a % 2 == 0 ? hand::left : hand::right,
+                           {mean, 0.1 * mean, 0.3 * mean}});
+    }
+    std::vector<task_mode> modes;
+    for (std::size_t mode = 0; mode < options.modes; ++mode) {
+        std::vector<interval> timeline(options.actions);
+        // Whole tenths of a second keep equal endpoints exactly equal.
+        double clock[2] = {std::round(10.0 * uniform_unit(random)) / 10.0, std::round(10.0 * uniform_unit(random)) / 10.0};
+        for (std::size_t a = 0; a < options.actions; ++a) {
+            double& now = clock[a % 2];
+            if (a >= 2 && uniform_unit(random) >= options.meets_share) {
+                now += std::round(1.0 + 20.0 * uniform_unit(random)) / 10.0;
+            }
+            const double length = std::round(10.0 * actions[a].duration.mean) / 10.0 + 0.1;
+            timeline[a] = {now, now + length};
+            now = timeline[a].end;
+        }
+        modes.push_back({"mode " + std::to_string(mode), 1.0, relations_of(timeline)});
+    }
+    return synthetic_task("random task of " + std::to_string(options.actions) + " actions",
+                          std::move(actions), std::move(modes));
+}
+
+} // namespace tempo
+// end file tempo/synth/random_task.hpp
+
+// begin file tempo/plan/parametrizer.hpp
+// The plan parametrizer: the times of a complete assignment's endpoints that stay closest to
+// the learned timings, as one strictly convex QP over the merged endpoint classes
+// (DESIGN.md §4 "Plan parametrization"). Hard constraints realise the assignment (strict
+// orders with a margin, minimum lengths, a fixed shift); soft terms pull every targeted pair
+// towards its most likely timing in T³, every targeted action towards its most likely
+// duration, and the plan towards every given demonstration (its plan distance of DESIGN.md
+// §3, squared and weighted). Bad input raises input_error; a solve that fails is a status
+// with a diagnosis, never an exception and never a success.
+//
+// Why the QP has the rows it has:
+//  - Equal endpoints share one unknown, so equalities of the assignment hold exactly and cost
+//    no constraint rows.
+//  - The classes of an atomic network are totally ordered (symbolic_planner.hpp), so the
+//    strict orders needed are the chain of consecutive classes: x_p + δ ≤ x_q for each edge
+//    of the transitive reduction implies every other strict order with margin at least δ.
+//  - A length row x_s + min_length ≤ x_e is added unless the chain already forces it
+//    (δ times the number of chain steps from the start class to the end class ≥ min_length).
+//  - Two actions of one hand must be related by <, m, mi or >; then their non-overlap is
+//    one of the orders above (or an equality of classes) and needs no row of its own.
+//  - Every soft term is invariant under a uniform shift, so the shift is fixed by the
+//    equality x_0 = 0 on the earliest class. The Hessian also gets a term ρ x_0², which is 0
+//    on every feasible point (so it changes neither the optimum nor the objective) but makes
+//    the Hessian positive definite in the shift direction, as the dual active-set method
+//    needs.
+//  - When the targets leave some relative placement free (pairs without targets, actions
+//    without any), the Hessian is still singular; only then a prior
+//    prior_weight Σ_c (x_c − s·layer_c)² pulls every class towards the symbolic timings
+//    scaled to the targets' typical length. It is left out whenever the targets alone make
+//    the QP strictly convex, so fully targeted plans are not biased by it at all.
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
-// begin file tempo/task/demonstration.hpp
-// The data a task is learned from: actions (verb, object), the hands that perform them, and
-// demonstrations, each two sequences of timed actions (left and right hand). Values are
-// plain; validate() checks a demonstration and raises input_error naming the demonstration,
-// the hand, the action index and the values. Nothing here may read files or guess repairs.
+// begin file tempo/plan/symbolic_planner.hpp
+// The symbolic planner: from a complete assignment (one basic Allen relation per pair)
+// integer timings that realise every relation exactly, each endpoint at the layer of its
+// class in the endpoint order (allen/endpoint_classes.hpp). It only numbers; it must never
+// pick a duration or call a solver (that is the parametrizer's job).
 
-#include <compare>
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+
+namespace tempo {
+
+/// Integer timings (as doubles) of a complete assignment: every endpoint at its class's
+/// layer, so the first endpoint is at 0, consecutive distinct times differ by 1 and every
+/// assigned relation holds exactly. Raises input_error like order_endpoint_classes.
+[[nodiscard]] inline std::vector<interval> symbolic_timings(
+    const constraint_network<interval_algebra>& network,
+    std::string_view caller = "symbolic_timings") {
+    const endpoint_classes classes = order_endpoint_classes(network, caller);
+    std::vector<interval> timings;
+    timings.reserve(network.size());
+    for (std::size_t i = 0; i < network.size(); ++i) {
+        timings.push_back({static_cast<double>(classes.layer[classes.start_class[i]]),
+                           static_cast<double>(classes.layer[classes.end_class[i]])});
+    }
+    return timings;
+}
+
+} // namespace tempo
+// end file tempo/plan/symbolic_planner.hpp
+
+namespace tempo {
+
+struct parametrization_options {
+    double margin = 0.05;         ///< δ ≥ 0, seconds: a strict order x < y becomes x + δ ≤ y
+    double min_length = 0.1;      ///< > 0, seconds: every action lasts at least this long
+    double timing_weight = 1.0;   ///< ≥ 0: multiplies every pair's weight
+    double duration_weight = 1.0; ///< ≥ 0: multiplies every action's duration weight
+    double demonstration_weight = 1.0; ///< ≥ 0: multiplies every demonstration's weight
+    /// ≥ 0, per s²: the weight of the prior towards the scaled symbolic timings, used only when
+    /// the targets leave some relative placement free. 0 turns it off; such a QP is then
+    /// reported not_convex.
+    double prior_weight = 1e-6;
+};
+
+/// One demonstration the plan should stay close to as a whole: per action its interval, or
+/// nothing where it does not perform that action. Its term is weight · d(x, D)², the
+/// shift-minimised plan distance of DESIGN.md §3 over the actions it performs.
+struct demonstration_target {
+    std::vector<std::optional<interval>> times;
+    double weight = 1.0; ///< ≥ 0
+};
+
+/// What the plan should look like, per action and per pair (pairs numbered as pair_index(n):
+/// pair (i, j), i < j, holds the timing of i to j). Empty optional vectors mean "none given".
+struct parametrization_targets {
+    std::vector<hand> hands;         ///< per action (required)
+    std::vector<std::string> labels; ///< per action, for messages; or empty
+    /// τ*_ij = (|a|/√2, |b|/√2, ω) of action i to action j, per pair; or empty.
+    std::vector<std::optional<timing3>> pair_timings;
+    std::vector<double> pair_weights;             ///< per pair (≥ 0); empty: all 1
+    std::vector<std::optional<double>> durations; ///< per action (> 0 seconds); or empty
+    std::vector<double> duration_weights;         ///< per action (≥ 0); empty: all 1
+    /// Whole demonstrations (each of `actions` entries); their weights are multiplied by
+    /// parametrization_options::demonstration_weight.
+    std::vector<demonstration_target> demonstrations;
+};
+
+/// What one row of the parametrization QP stands for.
+struct parametrization_constraint {
+    enum class kind : std::uint8_t {
+        shift,  ///< class `first` (the earliest) at time 0
+        order,  ///< class `first` at least the margin before class `second`
+        length, ///< action `first` at least the minimum length long
+    };
+    kind what = kind::shift;
+    std::size_t first = 0;
+    std::size_t second = 0;
+};
+
+/// The parametrization QP over the endpoint classes: the unknown x_c is the time of class c.
+/// objective(x) is the full soft objective (plus the prior when used) at a feasible x.
+struct parametrization_qp {
+    qp_problem<double> problem;
+    endpoint_classes classes;
+    std::vector<parametrization_constraint> equality_rows;   ///< one per equality row
+    std::vector<parametrization_constraint> inequality_rows; ///< one per inequality row
+    double objective_offset = 0.0; ///< the soft objective minus 1/2 x'Gx + g'x on feasible x
+    bool prior_used = false;
+    double prior_scale = 0.0; ///< seconds per layer of the prior's target
+    /// False when the targets leave a relative placement free and the prior is off: G is
+    /// then singular and the problem is not handed to a solver.
+    bool strictly_convex = true;
+
+    /// The action intervals that class times x give.
+    [[nodiscard]] std::vector<interval> times(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+        std::vector<interval> result;
+        result.reserve(classes.start_class.size());
+        for (std::size_t a = 0; a < classes.start_class.size(); ++a) {
+            result.push_back({x(static_cast<Eigen::Index>(classes.start_class[a])),
+                              x(static_cast<Eigen::Index>(classes.end_class[a]))});
+        }
+        return result;
+    }
+
+    [[nodiscard]] double objective(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+        const Eigen::VectorXd curvature = problem.hessian * x;
+        return 0.5 * x.dot(curvature) + problem.gradient.dot(x) + objective_offset;
+    }
+};
+
+/// The outcome of parametrize. Only when ok() are `times` a plan: then they realise the
+/// assignment (strict orders with the margin, lengths at least the minimum) up to the
+/// solver's tolerance, with the earliest endpoint at 0.
+struct parametrization_result {
+    qp_status status = qp_status::infeasible;
+    std::vector<interval> times; ///< per action; empty when nothing was solved (not_convex)
+    double objective = 0.0;      ///< parametrization_qp::objective at the returned times
+    kkt_report kkt;              ///< of the solver's result; zero when nothing was solved
+    bool prior_used = false;
+    std::size_t solver_iterations = 0;
+    std::string diagnosis; ///< on failure: what went wrong and which constraints or actions
+
+    [[nodiscard]] bool ok() const noexcept { return status == qp_status::optimal; }
+};
+
+namespace detail {
+
+inline constexpr std::string_view parametrization_caller = "plan parametrization";
+
+[[nodiscard]] inline std::string action_text(const parametrization_targets& targets,
+                                             std::size_t a) {
+    std::string text = "action " + std::to_string(a);
+    if (!targets.labels.empty()) {
+        text += " (" + targets.labels[a] + ")";
+    }
+    return text;
+}
+
+[[noreturn]] inline void throw_parametrization_error(const std::string& message) {
+    throw input_error(std::string(parametrization_caller) + ": " + message);
+}
+
+inline void check_option(double value, const char* name, bool positive) {
+    if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {
+        throw_parametrization_error(
+            std::string("options.") + name + " = " + format_number(value) +
+            (positive ? " must be positive and finite" : " must be finite and non-negative"));
+    }
+}
+
+template <class Entries>
+void check_size(const Entries& entries, std::string_view field, std::size_t expected,
+                const std::string& expected_text, bool may_be_empty) {
+    if (entries.size() == expected || (may_be_empty && entries.empty())) {
+        return;
+    }
+    throw_parametrization_error("targets." + std::string(field) + " has " +
+                                std::to_string(entries.size()) + " entries, " + expected_text +
+                                (may_be_empty ? " (or leave it empty)" : ""));
+}
+
+/// `field` names the weight; it is called only to write the message.
+template <class Field>
+void check_weight(double weight, const Field& field) {
+    if (!std::isfinite(weight) || weight < 0.0) {
+        throw_parametrization_error(field() + " = " + format_number(weight) +
+                                    " must be finite and non-negative");
+    }
+}
+
+inline void check_inputs(std::size_t actions, const parametrization_targets& targets,
+                         const parametrization_options& options) {
+    check_option(options.margin, "margin", false);
+    check_option(options.min_length, "min_length", true);
+    check_option(options.timing_weight, "timing_weight", false);
+    check_option(options.duration_weight, "duration_weight", false);
+    check_option(options.demonstration_weight, "demonstration_weight", false);
+    check_option(options.prior_weight, "prior_weight", false);
+
+    const std::string action_count = "the network has " + std::to_string(actions) + " actions";
+    check_size(targets.hands, "hands", actions, action_count, false);
+    check_size(targets.labels, "labels", actions, action_count, true);
+    const pair_index pairs(actions);
+    const std::string pair_count = "the network's " + std::to_string(actions) + " actions have " +
+                                   std::to_string(pairs.size()) + " pairs";
+    check_size(targets.pair_timings, "pair_timings", pairs.size(), pair_count, true);
+    check_size(targets.pair_weights, "pair_weights", pairs.size(), pair_count, true);
+    check_size(targets.durations, "durations", actions, action_count, true);
+    check_size(targets.duration_weights, "duration_weights", actions, action_count, true);
+
+    for (std::size_t a = 0; a < actions; ++a) {
+        if (targets.hands[a] != hand::left && targets.hands[a] != hand::right) {
+            throw_parametrization_error("targets.hands[" + std::to_string(a) + "] (" +
+                                        action_text(targets, a) + ") is not a hand (value " +
+                                        std::to_string(static_cast<int>(targets.hands[a])) + ")");
+        }
+    }
+    const auto pair_text = [&](std::size_t pair) {
+        const auto [i, j] = pairs.endpoints(pair);
+        return "[" + std::to_string(pair) + "] (" + action_text(targets, i) + " to " +
+               action_text(targets, j) + ")";
+    };
+    for (std::size_t pair = 0; pair < targets.pair_weights.size(); ++pair) {
+        check_weight(targets.pair_weights[pair],
+                     [&] { return "targets.pair_weights" + pair_text(pair); });
+    }
+    for (std::size_t pair = 0; pair < targets.pair_timings.size(); ++pair) {
+        const std::optional<timing3>& target = targets.pair_timings[pair];
+        if (target && !(target->allFinite() && (*target)(0) > 0.0 && (*target)(1) > 0.0)) {
+            throw_parametrization_error(
+                "targets.pair_timings" + pair_text(pair) + " = (" + format_number((*target)(0)) +
+                ", " + format_number((*target)(1)) + ", " + format_number((*target)(2)) +
+                ") is invalid: every entry must be finite and the lengths |a|/√2, |b|/√2 "
+                "positive");
+        }
+    }
+    for (std::size_t a = 0; a < targets.durations.size(); ++a) {
+        const std::optional<double>& duration = targets.durations[a];
+        if (duration && !(std::isfinite(*duration) && *duration > 0.0)) {
+            throw_parametrization_error(
+                "targets.durations[" + std::to_string(a) + "] (" + action_text(targets, a) +
+                ") = " + format_number(*duration) + " must be positive and finite");
+        }
+    }
+    for (std::size_t a = 0; a < targets.duration_weights.size(); ++a) {
+        check_weight(targets.duration_weights[a], [&] {
+            return "targets.duration_weights[" + std::to_string(a) + "] (" +
+                   action_text(targets, a) + ")";
+        });
+    }
+    for (std::size_t d = 0; d < targets.demonstrations.size(); ++d) {
+        const demonstration_target& shown = targets.demonstrations[d];
+        const std::string name = "demonstrations[" + std::to_string(d) + "]";
+        check_size(shown.times, name + ".times", actions, action_count, false);
+        check_weight(shown.weight, [&] { return "targets." + name + ".weight"; });
+        for (std::size_t a = 0; a < actions; ++a) {
+            if (shown.times[a] && !is_valid(*shown.times[a])) {
+                throw_parametrization_error("targets." + name + ".times[" + std::to_string(a) + "] (" +
+                                            action_text(targets, a) + ") = [" + format_number(shown.times[a]->start) +
+                                            ", " + format_number(shown.times[a]->end) +
+                                            "] is invalid: its ends must be finite and its end after its start");
+            }
+        }
+    }
+}
+
+inline void check_hands(const constraint_network<interval_algebra>& relations,
+                        const parametrization_targets& targets) {
+    constexpr allen::relation_set apart{allen::relation::before, allen::relation::meets,
+                                        allen::relation::met_by, allen::relation::after};
+    for (std::size_t i = 0; i < relations.size(); ++i) {
+        for (std::size_t j = i + 1; j < relations.size(); ++j) {
+            const allen::relation r = relations(i, j).front();
+            if (targets.hands[i] == targets.hands[j] && !apart.contains(r)) {
+                throw_parametrization_error(
+                    action_text(targets, i) + " and " + action_text(targets, j) + " are both " +
+                    std::string(to_string(targets.hands[i])) + "-hand actions but " +
+                    std::to_string(i) + " " + std::string(allen::short_name(r)) + " " +
+                    std::to_string(j) +
+                    " makes them overlap; one hand's actions must be related "
+                    "by <, m, mi or >");
+            }
+        }
+    }
+}
+
+/// A linear function of the class times with at most four terms (merged endpoints may repeat
+/// a class; the outer product below sums such repeats correctly).
+struct linear_form {
+    std::array<std::pair<std::size_t, double>, 4> terms{};
+    std::size_t size = 0;
+    void add(std::size_t variable, double coefficient) { terms[size++] = {variable, coefficient}; }
+};
+
+/// Adds weight (f(x) − target)² to 1/2 x'Gx + g'x + offset.
+inline void add_square(qp_problem<double>& problem, double& offset, const linear_form& form,
+                       double target, double weight) {
+    for (std::size_t k = 0; k < form.size; ++k) {
+        const auto [row, coefficient] = form.terms[k];
+        for (std::size_t l = 0; l < form.size; ++l) {
+            const auto [column, other] = form.terms[l];
+            problem.hessian(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(column)) +=
+                2.0 * weight * coefficient * other;
+        }
+        problem.gradient(static_cast<Eigen::Index>(row)) -= 2.0 * weight * coefficient * target;
+    }
+    offset += weight * target * target;
+}
+
+/// Whether G is positive definite with every Cholesky pivot above 1e-10 of its diagonal entry,
+/// far above the dual active-set solver's own threshold, so a G that passes here is one it
+/// accepts, and a G that fails is singular for practical purposes.
+[[nodiscard]] inline bool clearly_positive_definite(Eigen::MatrixXd factor) {
+    const Eigen::Index n = factor.rows();
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const double diagonal = factor(k, k);
+        for (Eigen::Index j = 0; j < k; ++j) {
+            factor(k, k) -= factor(k, j) * factor(k, j);
+        }
+        const double pivot = factor(k, k);
+        if (!(pivot > 1e-10 * diagonal)) {
+            return false;
+        }
+        const double root = std::sqrt(pivot);
+        factor(k, k) = root;
+        for (Eigen::Index i = k + 1; i < n; ++i) {
+            for (Eigen::Index j = 0; j < k; ++j) {
+                factor(i, k) -= factor(i, j) * factor(k, j);
+            }
+            factor(i, k) /= root;
+        }
+    }
+    return true;
+}
+
+/// The number of chain steps on the longest path of reduced strict orders from class `from`
+/// to class `to` (0 when there is none). Classes are numbered topologically and the edges
+/// are sorted, so one pass in edge order relaxes each class after all its predecessors.
+[[nodiscard]] inline std::size_t longest_steps(const endpoint_classes& classes, std::size_t from,
+                                               std::size_t to) {
+    constexpr std::size_t unreached = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> steps(classes.count, unreached);
+    steps[from] = 0;
+    for (const auto& [earlier, later] : classes.strict_order) {
+        if (earlier >= from && later <= to && steps[earlier] != unreached &&
+            (steps[later] == unreached || steps[later] < steps[earlier] + 1)) {
+            steps[later] = steps[earlier] + 1;
+        }
+    }
+    return steps[to] == unreached ? 0 : steps[to];
+}
+
+[[nodiscard]] inline std::string class_text(const endpoint_classes& classes,
+                                            const parametrization_targets& targets, std::size_t c) {
+    std::string text;
+    for (std::size_t a = 0; a < classes.start_class.size(); ++a) {
+        for (const bool is_end : {false, true}) {
+            if ((is_end ? classes.end_class[a] : classes.start_class[a]) == c) {
+                text += (text.empty() ? "" : " = ") + std::string(is_end ? "end" : "start") +
+                        " of " + action_text(targets, a);
+            }
+        }
+    }
+    return text;
+}
+
+[[nodiscard]] inline std::string constraint_text(const parametrization_qp& qp,
+                                                 const parametrization_targets& targets,
+                                                 const parametrization_options& options,
+                                                 const parametrization_constraint& row) {
+    switch (row.what) {
+    case parametrization_constraint::kind::shift:
+        return "shift: " + class_text(qp.classes, targets, row.first) + " at time 0";
+    case parametrization_constraint::kind::order:
+        return "order: " + class_text(qp.classes, targets, row.first) + " at least " +
+               format_number(options.margin) + " s before " +
+               class_text(qp.classes, targets, row.second);
+    case parametrization_constraint::kind::length:
+        return "length: " + action_text(targets, row.first) + " at least " +
+               format_number(options.min_length) + " s long";
+    }
+    return "unknown constraint";
+}
+
+/// Which actions the targets leave free: those with no target at all, and the groups that
+/// no pair target links.
+[[nodiscard]] inline std::string unpinned_text(const parametrization_targets& targets,
+                                               const parametrization_options& options) {
+    const std::size_t actions = targets.hands.size();
+    const pair_index pairs(actions);
+    endpoint_union_find groups(actions);
+    std::vector<unsigned char> targeted(actions, 0);
+    for (std::size_t pair = 0; pair < targets.pair_timings.size(); ++pair) {
+        const double weight = options.timing_weight *
+                              (targets.pair_weights.empty() ? 1.0 : targets.pair_weights[pair]);
+        if (targets.pair_timings[pair] && weight > 0.0) {
+            const auto [i, j] = pairs.endpoints(pair);
+            groups.join(i, j);
+            targeted[i] = targeted[j] = 1;
+        }
+    }
+    for (std::size_t a = 0; a < targets.durations.size(); ++a) {
+        const double weight =
+            options.duration_weight *
+            (targets.duration_weights.empty() ? 1.0 : targets.duration_weights[a]);
+        if (targets.durations[a] && weight > 0.0) {
+            targeted[a] = 1;
+        }
+    }
+    for (const demonstration_target& shown : targets.demonstrations) {
+        if (options.demonstration_weight * shown.weight == 0.0) {
+            continue;
+        }
+        std::optional<std::size_t> first;
+        for (std::size_t a = 0; a < actions; ++a) {
+            if (shown.times[a]) {
+                targeted[a] = 1;
+                if (first) {
+                    groups.join(*first, a);
+                } else {
+                    first = a;
+                }
+            }
+        }
+    }
+    std::string text;
+    for (std::size_t a = 0; a < actions; ++a) {
+        if (targeted[a] == 0) {
+            text += (text.empty() ? "" : ", ") + action_text(targets, a);
+        }
+    }
+    if (!text.empty()) {
+        text = "no target (of positive weight) involves " + text;
+    }
+    std::vector<std::vector<std::size_t>> members(actions);
+    for (std::size_t a = 0; a < actions; ++a) {
+        members[groups.root(a)].push_back(a);
+    }
+    std::string group_list;
+    std::size_t group_count = 0;
+    for (const std::vector<std::size_t>& group : members) {
+        if (group.empty()) {
+            continue;
+        }
+        ++group_count;
+        group_list += group_list.empty() ? "{" : ", {";
+        for (std::size_t at = 0; at < group.size(); ++at) {
+            group_list += (at == 0 ? "" : ", ") + std::to_string(group[at]);
+        }
+        group_list += "}";
+    }
+    if (group_count > 1) {
+        text += (text.empty() ? "" : "; ") +
+                std::string("pair targets link the actions only within the groups ") + group_list;
+    }
+    return text.empty() ? "the targets do not fix every endpoint relative to the others" : text;
+}
+
+} // namespace detail
+
+/// The parametrization QP of a complete assignment (see the top of this header for its rows
+/// and terms). Raises input_error naming the field and index for malformed targets or options,
+/// the pair for a non-atomic or contradictory network, and the actions for two actions of one
+/// hand that overlap.
+[[nodiscard]] inline parametrization_qp build_parametrization_qp(
+    const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
+    const parametrization_options& options = {}) {
+    const std::size_t actions = relations.size();
+    detail::check_inputs(actions, targets, options);
+    parametrization_qp qp;
+    qp.classes = order_endpoint_classes(relations, detail::parametrization_caller);
+    detail::check_hands(relations, targets);
+
+    const endpoint_classes& classes = qp.classes;
+    const auto count = static_cast<Eigen::Index>(classes.count);
+    qp_problem<double>& problem = qp.problem;
+    problem.hessian = Eigen::MatrixXd::Zero(count, count);
+    problem.gradient = Eigen::VectorXd::Zero(count);
+
+    constexpr double sqrt_half = std::numbers::sqrt2 / 2.0;
+    const pair_index pairs(actions);
+    double target_lengths = 0.0;
+    std::size_t target_length_count = 0;
+    for (std::size_t pair = 0; pair < targets.pair_timings.size(); ++pair) {
+        const std::optional<timing3>& target = targets.pair_timings[pair];
+        if (!target) {
+            continue;
+        }
+        target_lengths += std::numbers::sqrt2 * ((*target)(0) + (*target)(1));
+        target_length_count += 2;
+        const double weight = options.timing_weight *
+                              (targets.pair_weights.empty() ? 1.0 : targets.pair_weights[pair]);
+        if (weight == 0.0) {
+            continue;
+        }
+        const auto [i, j] = pairs.endpoints(pair);
+        detail::linear_form first_length;
+        first_length.add(classes.end_class[i], sqrt_half);
+        first_length.add(classes.start_class[i], -sqrt_half);
+        detail::linear_form second_length;
+        second_length.add(classes.end_class[j], sqrt_half);
+        second_length.add(classes.start_class[j], -sqrt_half);
+        detail::linear_form offset;
+        offset.add(classes.start_class[j], 0.5);
+        offset.add(classes.end_class[j], 0.5);
+        offset.add(classes.start_class[i], -0.5);
+        offset.add(classes.end_class[i], -0.5);
+        detail::add_square(problem, qp.objective_offset, first_length, (*target)(0), weight);
+        detail::add_square(problem, qp.objective_offset, second_length, (*target)(1), weight);
+        detail::add_square(problem, qp.objective_offset, offset, (*target)(2), weight);
+    }
+    for (std::size_t a = 0; a < targets.durations.size(); ++a) {
+        const std::optional<double>& duration = targets.durations[a];
+        if (!duration) {
+            continue;
+        }
+        target_lengths += *duration;
+        ++target_length_count;
+        const double weight =
+            options.duration_weight *
+            (targets.duration_weights.empty() ? 1.0 : targets.duration_weights[a]);
+        if (weight == 0.0) {
+            continue;
+        }
+        detail::linear_form length;
+        length.add(classes.end_class[a], 1.0);
+        length.add(classes.start_class[a], -1.0);
+        detail::add_square(problem, qp.objective_offset, length, *duration, weight);
+    }
+
+    // w · min_s ‖S x − q − s·1‖² = w · ‖C (S x − q)‖², S picking the endpoints D performs
+    // and C = I − 11ᵀ/m centring them: the Hessian gains 2w SᵀCS, the gradient −2w SᵀCq.
+    std::vector<std::pair<std::size_t, double>> endpoints;
+    for (const demonstration_target& shown : targets.demonstrations) {
+        const double weight = options.demonstration_weight * shown.weight;
+        endpoints.clear();
+        for (std::size_t a = 0; a < actions; ++a) {
+            if (shown.times[a]) {
+                endpoints.emplace_back(classes.start_class[a], shown.times[a]->start);
+                endpoints.emplace_back(classes.end_class[a], shown.times[a]->end);
+                target_lengths += shown.times[a]->length();
+                ++target_length_count;
+            }
+        }
+        if (weight == 0.0 || endpoints.empty()) {
+            continue;
+        }
+        const double m = static_cast<double>(endpoints.size());
+        double mean = 0.0;
+        for (const auto& endpoint : endpoints) {
+            mean += endpoint.second;
+        }
+        mean /= m;
+        for (const auto& [row, value] : endpoints) {
+            const auto r = static_cast<Eigen::Index>(row);
+            for (const auto& endpoint : endpoints) {
+                problem.hessian(r, static_cast<Eigen::Index>(endpoint.first)) -= 2.0 * weight / m;
+            }
+            problem.hessian(r, r) += 2.0 * weight;
+            problem.gradient(r) -= 2.0 * weight * (value - mean);
+            qp.objective_offset += weight * (value - mean) * (value - mean);
+        }
+    }
+
+    // ρ: the mean curvature of the soft terms, so that it is neither negligible nor dominant.
+    double shift_curvature = count == 0 ? 1.0 : problem.hessian.diagonal().mean();
+    if (!(shift_curvature > 0.0)) {
+        shift_curvature = 1.0;
+    }
+    if (count > 0) {
+        problem.hessian(0, 0) += shift_curvature;
+    }
+    if (!detail::clearly_positive_definite(problem.hessian)) {
+        if (options.prior_weight > 0.0) {
+            double span_sum = 0.0;
+            double smallest_span = std::numeric_limits<double>::infinity();
+            for (std::size_t a = 0; a < actions; ++a) {
+                const auto span = static_cast<double>(classes.layer[classes.end_class[a]] -
+                                                      classes.layer[classes.start_class[a]]);
+                span_sum += span;
+                smallest_span = std::min(smallest_span, span);
+            }
+            const double typical_length =
+                target_length_count == 0
+                    ? 1.0
+                    : target_lengths / static_cast<double>(target_length_count);
+            // Large enough that the prior's target itself meets every hard constraint.
+            qp.prior_scale = std::max({typical_length * static_cast<double>(actions) / span_sum,
+                                       options.margin, options.min_length / smallest_span});
+            for (Eigen::Index c = 0; c < count; ++c) {
+                const double anchor =
+                    qp.prior_scale *
+                    static_cast<double>(classes.layer[static_cast<std::size_t>(c)]);
+                problem.hessian(c, c) += 2.0 * options.prior_weight;
+                problem.gradient(c) -= 2.0 * options.prior_weight * anchor;
+                qp.objective_offset += options.prior_weight * anchor * anchor;
+            }
+            qp.prior_used = true;
+        } else {
+            qp.strictly_convex = false;
+        }
+    }
+
+    if (count > 0) {
+        problem.equality_matrix = Eigen::MatrixXd::Zero(1, count);
+        problem.equality_matrix(0, 0) = 1.0;
+        problem.equality_rhs = Eigen::VectorXd::Zero(1);
+        qp.equality_rows.push_back({parametrization_constraint::kind::shift, 0, 0});
+    }
+    for (const auto& [earlier, later] : classes.strict_order) {
+        qp.inequality_rows.push_back({parametrization_constraint::kind::order, earlier, later});
+    }
+    for (std::size_t a = 0; a < actions; ++a) {
+        const std::size_t steps =
+            detail::longest_steps(classes, classes.start_class[a], classes.end_class[a]);
+        if (static_cast<double>(steps) * options.margin < options.min_length) {
+            qp.inequality_rows.push_back({parametrization_constraint::kind::length, a, 0});
+        }
+    }
+    const auto rows = static_cast<Eigen::Index>(qp.inequality_rows.size());
+    problem.inequality_matrix = Eigen::MatrixXd::Zero(rows, count);
+    problem.inequality_rhs = Eigen::VectorXd::Zero(rows);
+    for (Eigen::Index row = 0; row < rows; ++row) {
+        const parametrization_constraint& constraint =
+            qp.inequality_rows[static_cast<std::size_t>(row)];
+        const bool is_order = constraint.what == parametrization_constraint::kind::order;
+        const auto earlier = static_cast<Eigen::Index>(
+            is_order ? constraint.first : classes.start_class[constraint.first]);
+        const auto later = static_cast<Eigen::Index>(
+            is_order ? constraint.second : classes.end_class[constraint.first]);
+        problem.inequality_matrix(row, earlier) = 1.0;
+        problem.inequality_matrix(row, later) = -1.0;
+        problem.inequality_rhs(row) = is_order ? -options.margin : -options.min_length;
+    }
+    return qp;
+}
+
+/// Parametrizes a complete assignment: builds its QP (build_parametrization_qp, which raises
+/// input_error for bad input) and solves it with `solver` (an lvalue is used in place, so its
+/// workspace is reused; by default a fresh dual_active_set_solver). A failed solve is a
+/// status with a diagnosis naming the constraints or actions involved.
+template <class Solver = dual_active_set_solver<double>>
+requires qp_solver<std::remove_cvref_t<Solver>>
+[[nodiscard]] parametrization_result parametrize(
+    const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
+    const parametrization_options& options = {}, Solver&& solver = Solver{}) {
+    const parametrization_qp qp = build_parametrization_qp(relations, targets, options);
+    parametrization_result result;
+    result.prior_used = qp.prior_used;
+    if (!qp.strictly_convex) {
+        result.status = qp_status::not_convex;
+        result.diagnosis =
+            "the QP is not strictly convex: " + detail::unpinned_text(targets, options) +
+            "; give those targets, or a positive options.prior_weight";
+        return result;
+    }
+    const qp_result<double> solved = solver.solve(qp.problem);
+    result.status = solved.status;
+    result.solver_iterations = solved.iterations;
+    // First, because it checks that the result's sizes match the problem.
+    result.kkt = kkt_residuals(qp.problem, solved);
+    result.times = qp.times(solved.x);
+    result.objective = qp.objective(solved.x);
+    if (result.ok()) {
+        return result;
+    }
+
+    std::ostringstream diagnosis;
+    diagnosis << "the QP solver stopped with status " << solved.status << " after "
+              << solved.iterations << " active-set changes";
+    if (solved.status == qp_status::not_convex) {
+        diagnosis << " (" << detail::unpinned_text(targets, options) << ")";
+    }
+    std::string active;
+    for (std::size_t row = 0; row < qp.equality_rows.size(); ++row) {
+        active +=
+            "\n  " + detail::constraint_text(qp, targets, options, qp.equality_rows[row]);
+    }
+    for (const Eigen::Index row : solved.active_set) {
+        active += "\n  " +
+                  detail::constraint_text(qp, targets, options,
+                                               qp.inequality_rows[static_cast<std::size_t>(row)]);
+    }
+    diagnosis << "; constraints active at the returned point:"
+              << (active.empty() ? " none" : active);
+    std::string violated;
+    if (qp.problem.inequality_rhs.size() > 0) {
+        const Eigen::VectorXd residual =
+            qp.problem.inequality_matrix * solved.x - qp.problem.inequality_rhs;
+        for (Eigen::Index row = 0; row < residual.size(); ++row) {
+            if (!(residual(row) <= 1e-9 * (1.0 + std::abs(qp.problem.inequality_rhs(row))))) {
+                violated +=
+                    "\n  " +
+                    detail::constraint_text(
+                        qp, targets, options, qp.inequality_rows[static_cast<std::size_t>(row)]) +
+                    " (violated by " + format_number(residual(row)) + " s)";
+            }
+        }
+    }
+    diagnosis << "; constraints violated there:" << (violated.empty() ? " none" : violated);
+    result.diagnosis = diagnosis.str();
+    return result;
+}
+
+} // namespace tempo
+// end file tempo/plan/parametrizer.hpp
+// begin file tempo/plan/plan.hpp
+// A temporally parametrized plan: what each hand does and when (start and end in seconds),
+// which subtask each action belongs to, and the assignment of Allen relations it realises.
+// It is the value the planner produces and the evaluation, JSON and SVG consume; it must
+// never compute anything beyond reading itself.
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+
+namespace tempo {
+
+struct planned_action {
+    std::size_t action = 0;  ///< index in the task model's action set
+    std::string label;       ///< e.g. "left: hold bowl"
+    tempo::action what;
+    hand performer = hand::left;
+    std::size_t subtask = 0; ///< position of its subtask in execution order
+    interval time;
+};
+
+struct plan {
+    /// Indexed by action: actions[a].action == a.
+    std::vector<planned_action> actions;
+    /// The relation of every pair of actions the plan realises (atomic; pairs in different
+    /// subtasks are related by the subtask order).
+    constraint_network<interval_algebra> relations;
+    /// The score of each subtask's assignment, in subtask order.
+    std::vector<double> scores;
+
+    /// The actions of one hand, in time order (indices into `actions`).
+    [[nodiscard]] std::vector<std::size_t> sequence(hand h) const {
+        std::vector<std::size_t> chosen;
+        for (const planned_action& a : actions) {
+            if (a.performer == h) {
+                chosen.push_back(a.action);
+            }
+        }
+        std::sort(chosen.begin(), chosen.end(), [&](std::size_t left, std::size_t right) {
+            return actions[left].time.start < actions[right].time.start;
+        });
+        return chosen;
+    }
+    /// The times of every action, by action index.
+    [[nodiscard]] std::vector<interval> intervals() const {
+        std::vector<interval> times;
+        for (const planned_action& a : actions) {
+            times.push_back(a.time);
+        }
+        return times;
+    }
+    [[nodiscard]] double start() const noexcept {
+        double first = actions.empty() ? 0.0 : actions.front().time.start;
+        for (const planned_action& a : actions) {
+            first = std::min(first, a.time.start);
+        }
+        return first;
+    }
+    [[nodiscard]] double end() const noexcept {
+        double last = actions.empty() ? 0.0 : actions.front().time.end;
+        for (const planned_action& a : actions) {
+            last = std::max(last, a.time.end);
+        }
+        return last;
+    }
+};
+
+} // namespace tempo
+// end file tempo/plan/plan.hpp
+
+// begin file tempo/eval/distance.hpp
+// The plan distance of DESIGN.md §3: the shift-minimised distance between two timelines over
+// their common actions, and the mean distance of one timeline to several. Undefined (NaN)
+// where two timelines share no action; every caller skips and counts such pairs.
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+// begin file tempo/eval/timeline.hpp
+// What the evaluation compares: timelines, each action's interval or its absence, indexed by
+// the task's actions. A plan and every demonstration of a task give timelines of one size,
+// and a planner for the experiments is anything that turns training demonstrations into the
+// timeline of a plan, so this floor never depends on how plans are learned or made.
+
+#include <concepts>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+
+namespace tempo {
+
+/// When each action happens, indexed by action (the task's action set); std::nullopt when the
+/// action is absent. A plan and every demonstration of a task give timelines of one size.
+using timeline = std::vector<std::optional<interval>>;
+
+/// The plan's timeline: every action present. input_error when the plan is not indexed by
+/// action (actions[a].action != a), naming the position.
+[[nodiscard]] inline timeline timeline_of(const plan& planned) {
+    timeline times;
+    times.reserve(planned.actions.size());
+    for (std::size_t a = 0; a < planned.actions.size(); ++a) {
+        if (planned.actions[a].action != a) {
+            throw input_error("timeline_of: plan action " + std::to_string(a) + " (" +
+                              planned.actions[a].label + ") says it is action " +
+                              std::to_string(planned.actions[a].action) +
+                              ": a plan must be indexed by action");
+        }
+        times.emplace_back(planned.actions[a].time);
+    }
+    return times;
+}
+
+/// One demonstration's row of the occurrence table; input_error when it is out of range.
+[[nodiscard]] inline timeline timeline_of(const occurrence_table& table,
+                                          std::size_t demonstration) {
+    if (demonstration >= table.demonstrations()) {
+        throw input_error("timeline_of: demonstration " + std::to_string(demonstration) +
+                          " is out of range (" + std::to_string(table.demonstrations()) +
+                          " demonstrations)");
+    }
+    timeline times(table.actions());
+    for (std::size_t a = 0; a < table.actions(); ++a) {
+        if (const std::optional<action_occurrence>& seen = table(demonstration, a)) {
+            times[a] = seen->time;
+        }
+    }
+    return times;
+}
+
+/// Every demonstration's timeline, in the table's order.
+[[nodiscard]] inline std::vector<timeline> timelines_of(const occurrence_table& table) {
+    std::vector<timeline> all;
+    all.reserve(table.demonstrations());
+    for (std::size_t d = 0; d < table.demonstrations(); ++d) {
+        all.push_back(timeline_of(table, d));
+    }
+    return all;
+}
+
+/// A planner for the experiments: given the indices of the training demonstrations, the
+/// timeline of the plan learned from them. It is called through a const reference and, in
+/// learning_curve, from several threads at once, so it must be safe to call concurrently
+/// (a pure function of its argument is; the pipeline's planner is).
+template <class Planner>
+concept timeline_planner =
+    std::invocable<const Planner&, std::span<const std::size_t>> &&
+    std::convertible_to<std::invoke_result_t<const Planner&, std::span<const std::size_t>>,
+                        timeline>;
+
+} // namespace tempo
+// end file tempo/eval/timeline.hpp
+
+namespace tempo {
+
+/// d(P, Q) = min over s of ‖q − (p + s·1)‖, p and q the stacked starts and ends of the actions
+/// both timelines contain. With no common action the distance is undefined: distance and shift
+/// are NaN and common_actions is 0; every function below skips such pairs and counts them.
+struct timeline_distance {
+    double distance = std::numeric_limits<double>::quiet_NaN();
+    std::size_t common_actions = 0;
+    /// The minimising s = mean(q − p): what P must be shifted by to lie best on Q.
+    double shift = std::numeric_limits<double>::quiet_NaN();
+
+    /// The per-endpoint root mean square, distance / √(2·common_actions): comparable across
+    /// tasks with different numbers of actions. The experiments below report the plain
+    /// distance (DESIGN.md's, which the paper's comparison uses); this is for the reader.
+    [[nodiscard]] double rms() const noexcept {
+        return common_actions == 0 ? std::numeric_limits<double>::quiet_NaN()
+                                   : distance / std::sqrt(2.0 * double(common_actions));
+    }
+};
+
+namespace detail {
+
+/// input_error naming `what` and the action unless every present interval is valid and the
+/// timeline has `actions` entries.
+inline void check_timeline(const timeline& times, std::size_t actions, std::string_view what) {
+    if (times.size() != actions) {
+        throw input_error(std::string(what) + " has " + std::to_string(times.size()) +
+                          " actions, expected " + std::to_string(actions));
+    }
+    for (std::size_t a = 0; a < times.size(); ++a) {
+        if (times[a]) {
+            check_interval(*times[a], std::string(what) + ", action " + std::to_string(a));
+        }
+    }
+}
+
+/// The demonstrations must be non-empty, of one size, and hold valid intervals.
+inline void check_demonstrations(const std::vector<timeline>& demonstrations,
+                                 std::string_view caller) {
+    if (demonstrations.empty()) {
+        throw input_error(std::string(caller) + ": no demonstrations were given");
+    }
+    for (std::size_t d = 0; d < demonstrations.size(); ++d) {
+        check_timeline(demonstrations[d], demonstrations.front().size(),
+                       std::string(caller) + ": demonstration " + std::to_string(d));
+    }
+}
+
+/// The distance of two checked timelines of one size. Two passes (mean, then squared
+/// deviations) keep the result accurate when the timelines lie far from the origin.
+inline timeline_distance distance_unchecked(const timeline& p, const timeline& q) noexcept {
+    timeline_distance result;
+    double sum = 0.0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        if (p[a] && q[a]) {
+            ++result.common_actions;
+            sum += (q[a]->start - p[a]->start) + (q[a]->end - p[a]->end);
+        }
+    }
+    if (result.common_actions == 0) {
+        return result;
+    }
+    result.shift = sum / (2.0 * double(result.common_actions));
+    double squares = 0.0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        if (p[a] && q[a]) {
+            const double at_start = q[a]->start - p[a]->start - result.shift;
+            const double at_end = q[a]->end - p[a]->end - result.shift;
+            squares += at_start * at_start + at_end * at_end;
+        }
+    }
+    result.distance = std::sqrt(squares);
+    return result;
+}
+
+inline void check_among(std::span<const std::size_t> among, std::size_t demonstrations,
+                        std::string_view caller) {
+    if (among.empty()) {
+        throw input_error(std::string(caller) + ": `among` is empty (no demonstrations to use)");
+    }
+    std::vector<bool> seen(demonstrations, false);
+    for (std::size_t position = 0; position < among.size(); ++position) {
+        const std::size_t d = among[position];
+        if (d >= demonstrations) {
+            throw input_error(std::string(caller) + ": entry " + std::to_string(position) +
+                              " names demonstration " + std::to_string(d) +
+                              ", out of range (" + std::to_string(demonstrations) +
+                              " demonstrations)");
+        }
+        if (seen[d]) {
+            throw input_error(std::string(caller) + ": entry " + std::to_string(position) +
+                              " repeats demonstration " + std::to_string(d));
+        }
+        seen[d] = true;
+    }
+}
+
+} // namespace detail
+
+/// The distance of DESIGN.md §3 between two timelines of one size. input_error when their
+/// sizes differ or a present interval is invalid (naming which timeline and action).
+[[nodiscard]] inline timeline_distance distance(const timeline& p, const timeline& q) {
+    detail::check_timeline(p, p.size(), "distance: first timeline");
+    detail::check_timeline(q, p.size(), "distance: second timeline");
+    return detail::distance_unchecked(p, q);
+}
+
+/// The mean distance of one timeline to several; demonstrations sharing no action with it are
+/// counted in `incomparable` and left out of the mean (NaN when all are).
+struct mean_distance_result {
+    double mean = std::numeric_limits<double>::quiet_NaN();
+    std::size_t compared = 0;
+    std::size_t incomparable = 0;
+};
+
+namespace detail {
+
+inline mean_distance_result mean_distance_unchecked(const timeline& p,
+                                                    const std::vector<timeline>& demonstrations,
+                                                    std::span<const std::size_t> among) {
+    mean_distance_result result;
+    double sum = 0.0;
+    for (const std::size_t d : among) {
+        const timeline_distance between = distance_unchecked(p, demonstrations[d]);
+        if (between.common_actions == 0) {
+            ++result.incomparable;
+        } else {
+            ++result.compared;
+            sum += between.distance;
+        }
+    }
+    if (result.compared > 0) {
+        result.mean = sum / double(result.compared);
+    }
+    return result;
+}
+
+} // namespace detail
+
+/// The mean distance of `p` to the demonstrations listed in `among` (each at most once).
+/// input_error for an empty or bad `among`, or timelines of differing sizes or bad intervals.
+[[nodiscard]] inline mean_distance_result mean_distance(const timeline& p,
+                                                        const std::vector<timeline>& demonstrations,
+                                                        std::span<const std::size_t> among) {
+    detail::check_among(among, demonstrations.size(), "mean_distance");
+    detail::check_timeline(p, p.size(), "mean_distance: timeline");
+    for (const std::size_t d : among) {
+        detail::check_timeline(demonstrations[d], p.size(),
+                               "mean_distance: demonstration " + std::to_string(d));
+    }
+    return detail::mean_distance_unchecked(p, demonstrations, among);
+}
+
+/// The mean distance of `p` to every demonstration.
+[[nodiscard]] inline mean_distance_result mean_distance(
+    const timeline& p, const std::vector<timeline>& demonstrations) {
+    std::vector<std::size_t> all(demonstrations.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    return mean_distance(p, demonstrations, all);
+}
+
+} // namespace tempo
+// end file tempo/eval/distance.hpp
+// begin file tempo/eval/group_out.hpp
+// Leave-one-group-out: plan from every group of demonstrations but one (e.g. all subjects but
+// one) and compare with the held-out group, beside the most characteristic demonstration of
+// the training groups.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+// begin file tempo/eval/medoid.hpp
+// The baseline of the experiments: the most characteristic demonstration (DESIGN.md §3, the
+// medoid, ranked first by how many actions a demonstration performs).
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+
+namespace tempo {
+
+namespace detail {
+
+/// The medoid ranking: most actions performed, then fewest others it shares no action with,
+/// then least total distance to the others, then lowest demonstration index. Coverage comes
+/// first because the baseline stands for executing that demonstration as the plan: one that
+/// left out half of the task's actions would otherwise win by having fewer endpoints to be
+/// far on (on KIT task 6, a 6-of-22-action take was the plain medoid of all 60).
+struct medoid_candidate {
+    std::size_t index = 0;
+    std::size_t present = 0;
+    std::size_t incomparable = 0;
+    double total = 0.0;
+
+    [[nodiscard]] bool better_than(const medoid_candidate& other) const noexcept {
+        if (present != other.present) {
+            return present > other.present;
+        }
+        if (incomparable != other.incomparable) {
+            return incomparable < other.incomparable;
+        }
+        if (total != other.total) {
+            return total < other.total;
+        }
+        return index < other.index;
+    }
+};
+
+inline std::size_t present_actions(const timeline& times) noexcept {
+    return static_cast<std::size_t>(std::count_if(times.begin(), times.end(),
+                                                  [](const std::optional<interval>& span) { return span.has_value(); }));
+}
+
+} // namespace detail
+
+/// The most characteristic demonstration of those listed in `among` (DESIGN.md §3): the one
+/// with the least total distance to the others in `among`, among those performing the most
+/// actions (when every demonstration performs all of them, as in the paper's data, this is
+/// DESIGN.md's medoid; see medoid_candidate for why coverage comes first). Pairs sharing no
+/// action have no distance, so a candidate is next ranked by how many of the others it shares
+/// no action with (fewer is better; otherwise a demonstration sharing nothing would win with
+/// total 0); ties go to the lowest demonstration index. input_error when `among` is empty, names a
+/// demonstration out of range or twice, or a listed timeline is bad.
+[[nodiscard]] inline std::size_t most_characteristic(const std::vector<timeline>& demonstrations,
+                                                     std::span<const std::size_t> among) {
+    detail::check_among(among, demonstrations.size(), "most_characteristic");
+    const std::size_t actions = demonstrations[among.front()].size();
+    for (const std::size_t d : among) {
+        detail::check_timeline(demonstrations[d], actions,
+                               "most_characteristic: demonstration " + std::to_string(d));
+    }
+    std::optional<detail::medoid_candidate> best;
+    for (const std::size_t candidate : among) {
+        detail::medoid_candidate scored{candidate, detail::present_actions(demonstrations[candidate]), 0, 0.0};
+        for (const std::size_t other : among) {
+            if (other == candidate) {
+                continue;
+            }
+            const timeline_distance between =
+                detail::distance_unchecked(demonstrations[candidate], demonstrations[other]);
+            if (between.common_actions == 0) {
+                ++scored.incomparable;
+            } else {
+                scored.total += between.distance;
+            }
+        }
+        if (!best || scored.better_than(*best)) {
+            best = scored;
+        }
+    }
+    return best->index;
+}
+
+} // namespace tempo
+// end file tempo/eval/medoid.hpp
+
+namespace tempo {
+
+/// One held-out group: the plan trained on all other demonstrations, and the most
+/// characteristic of those (the baseline), each by its mean distance to the group's
+/// demonstrations (those sharing no action left out and counted).
+struct group_out_row {
+    std::string group;
+    std::size_t training = 0;
+    std::size_t tested = 0;
+    double plan_mean_distance = std::numeric_limits<double>::quiet_NaN();
+    double baseline_mean_distance = std::numeric_limits<double>::quiet_NaN();
+    std::size_t baseline_index = 0;
+    std::size_t plan_incomparable = 0;
+    std::size_t baseline_incomparable = 0;
+};
+
+/// "Closer" is strict; the mean ratio is over the groups where both means are finite and the
+/// baseline's is positive (ratio_groups of them; NaN when none).
+struct group_out_summary {
+    std::size_t groups = 0;
+    std::size_t plan_closer = 0;
+    double plan_closer_share = std::numeric_limits<double>::quiet_NaN();
+    double mean_ratio = std::numeric_limits<double>::quiet_NaN();
+    std::size_t ratio_groups = 0;
+};
+
+struct group_out_result {
+    /// In the order the groups first appear.
+    std::vector<group_out_row> rows;
+    group_out_summary summary;
+};
+
+/// Leave-one-group-out: for each group (e.g. the subject of each demonstration), plan from the
+/// demonstrations of all other groups (in index order) and compare with the held-out ones.
+/// The planner is called once per group, in order, on this thread. input_error for no
+/// demonstrations, bad timelines, `groups` not one per demonstration, fewer than two groups,
+/// and a plan timeline of the wrong size or with a bad interval (naming the group).
+template <class Planner>
+    requires timeline_planner<std::remove_cvref_t<Planner>>
+[[nodiscard]] group_out_result leave_one_group_out(const std::vector<timeline>& demonstrations,
+                                                   const std::vector<std::string>& groups,
+                                                   Planner&& planner) {
+    detail::check_demonstrations(demonstrations, "leave_one_group_out");
+    if (groups.size() != demonstrations.size()) {
+        throw input_error("leave_one_group_out: " + std::to_string(groups.size()) +
+                          " groups were given for " + std::to_string(demonstrations.size()) +
+                          " demonstrations (one per demonstration is needed)");
+    }
+    std::vector<std::string> names;
+    std::map<std::string, std::size_t> number_of;
+    for (const std::string& group : groups) {
+        if (number_of.try_emplace(group, names.size()).second) {
+            names.push_back(group);
+        }
+    }
+    if (names.size() < 2) {
+        throw input_error("leave_one_group_out: every demonstration is in group \"" +
+                          names.front() + "\": holding it out leaves nothing to train on");
+    }
+    const auto& call = std::as_const(planner);
+    group_out_result result;
+    group_out_summary& summary = result.summary;
+    double ratio_sum = 0.0;
+    for (std::size_t g = 0; g < names.size(); ++g) {
+        std::vector<std::size_t> training;
+        std::vector<std::size_t> tested;
+        for (std::size_t d = 0; d < demonstrations.size(); ++d) {
+            (number_of.at(groups[d]) == g ? tested : training).push_back(d);
+        }
+        const timeline planned = std::invoke(call, std::span<const std::size_t>(training));
+        detail::check_timeline(planned, demonstrations.front().size(),
+                               "leave_one_group_out: the plan without group \"" + names[g] +
+                                   "\"");
+        const mean_distance_result to_plan =
+            detail::mean_distance_unchecked(planned, demonstrations, tested);
+        const std::size_t baseline = most_characteristic(demonstrations, training);
+        const mean_distance_result to_baseline =
+            detail::mean_distance_unchecked(demonstrations[baseline], demonstrations, tested);
+        result.rows.push_back({names[g], training.size(), tested.size(), to_plan.mean,
+                               to_baseline.mean, baseline, to_plan.incomparable,
+                               to_baseline.incomparable});
+        ++summary.groups;
+        summary.plan_closer += to_plan.mean < to_baseline.mean ? 1 : 0;
+        if (std::isfinite(to_plan.mean) && std::isfinite(to_baseline.mean) &&
+            to_baseline.mean > 0.0) {
+            ++summary.ratio_groups;
+            ratio_sum += to_plan.mean / to_baseline.mean;
+        }
+    }
+    summary.plan_closer_share = double(summary.plan_closer) / double(summary.groups);
+    if (summary.ratio_groups > 0) {
+        summary.mean_ratio = ratio_sum / double(summary.ratio_groups);
+    }
+    return result;
+}
+
+/// The "subject_<digits>" component of a demonstration name such as
+/// "subject_3/task_5/take_0" (the KIT loaders' naming); input_error naming the name when no
+/// '/'-separated component has that form.
+[[nodiscard]] inline std::string subject_of(std::string_view demonstration_name) {
+    constexpr std::string_view prefix = "subject_";
+    std::size_t begin = 0;
+    while (begin <= demonstration_name.size()) {
+        std::size_t end = demonstration_name.find('/', begin);
+        if (end == std::string_view::npos) {
+            end = demonstration_name.size();
+        }
+        const std::string_view component = demonstration_name.substr(begin, end - begin);
+        if (component.size() > prefix.size() && component.starts_with(prefix) &&
+            std::all_of(component.begin() + std::ptrdiff_t(prefix.size()), component.end(),
+                        [](char c) { return c >= '0' && c <= '9'; })) {
+            return std::string(component);
+        }
+        begin = end + 1;
+    }
+    throw input_error("subject_of: demonstration name \"" + std::string(demonstration_name) +
+                      "\" has no component subject_<number> (as in \"subject_3/task_5/take_0\")");
+}
+
+} // namespace tempo
+// end file tempo/eval/group_out.hpp
+// begin file tempo/eval/learning_curve.hpp
+// The paper's learning-curve experiment: over shuffled repetitions, a plan learned from the
+// first k demonstrations against the most characteristic of those k, each by its mean
+// distance to all demonstrations. Repetitions run in parallel; the thread count and the
+// platform's standard library must never change a result.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <span>
+#include <string>
+#include <vector>
+
+
+namespace tempo {
+
+struct learning_curve_options {
+    std::size_t repetitions = 50;
+    std::uint64_t seed = 0;
+    /// Worker threads; 0 = std::thread::hardware_concurrency(). Results never depend on it.
+    std::size_t threads = 0;
+    /// The smallest training set size k (at least 1).
+    std::size_t min_demonstrations = 1;
+    /// The largest k; 0 = all demonstrations.
+    std::size_t max_demonstrations = 0;
+    /// The distance between consecutive k (at least 1): k = min, min + step, … up to the
+    /// largest. A coarser curve costs a step-th of the planning and samples the same curve:
+    /// its rows are the full curve's rows at those k, repetition by repetition.
+    std::size_t demonstrations_step = 1;
+};
+
+/// One training set: the first k demonstrations of repetition `repetition`'s order.
+/// Mean distances are to all N demonstrations (the training ones included; the baseline's
+/// distance to itself, 0, included), leaving out and counting those sharing no action.
+struct learning_curve_row {
+    std::size_t repetition = 0;
+    std::size_t k = 0;
+    double plan_mean_distance = std::numeric_limits<double>::quiet_NaN();
+    double baseline_mean_distance = std::numeric_limits<double>::quiet_NaN();
+    /// The most characteristic of the k training demonstrations (an index into all N).
+    std::size_t baseline_index = 0;
+    std::size_t plan_incomparable = 0;
+    std::size_t baseline_incomparable = 0;
+};
+
+/// The distribution of one quantity over the repetitions of one k. Quartiles interpolate
+/// linearly between order statistics (position (n − 1)·p, as numpy's default). NaN values
+/// (nothing comparable) are left out and counted in `undefined`; all fields are NaN when
+/// nothing is left.
+struct distance_summary {
+    std::size_t count = 0;
+    std::size_t undefined = 0;
+    double mean = std::numeric_limits<double>::quiet_NaN();
+    double min = std::numeric_limits<double>::quiet_NaN();
+    double lower_quartile = std::numeric_limits<double>::quiet_NaN();
+    double median = std::numeric_limits<double>::quiet_NaN();
+    double upper_quartile = std::numeric_limits<double>::quiet_NaN();
+    double max = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct learning_curve_point {
+    std::size_t k = 0;
+    distance_summary plan;
+    distance_summary baseline;
+};
+
+/// "Better" compares the means over repetitions of one k, strictly. The mean ratio is the mean
+/// over k of plan mean / baseline mean, over the k where both are finite and the baseline's is
+/// positive (ratio_points of them; NaN when none).
+struct learning_curve_summary {
+    std::size_t points = 0;
+    std::size_t plan_better = 0;
+    double plan_better_share = std::numeric_limits<double>::quiet_NaN();
+    std::size_t points_from_3 = 0; ///< points with k ≥ 3
+    std::size_t plan_better_from_3 = 0;
+    double plan_better_share_from_3 = std::numeric_limits<double>::quiet_NaN();
+    double mean_ratio = std::numeric_limits<double>::quiet_NaN();
+    std::size_t ratio_points = 0;
+};
+
+struct learning_curve_result {
+    /// By repetition, then k.
+    std::vector<learning_curve_row> rows;
+    /// By k.
+    std::vector<learning_curve_point> points;
+    learning_curve_summary summary;
+    /// Each repetition's order of the demonstrations: row (r, k) trained on orders[r][0, k).
+    std::vector<std::vector<std::size_t>> orders;
+};
+
+namespace detail {
+
+/// 0, …, n − 1 in the order of repetition `repetition` of an experiment seeded with `seed`.
+[[nodiscard]] inline std::vector<std::size_t> shuffled_indices(std::size_t n, std::uint64_t seed,
+                                                               std::size_t repetition) {
+    random_engine engine(item_seed(seed, repetition));
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    shuffle(std::span<std::size_t>(order), engine);
+    return order;
+}
+
+inline double quantile_of_sorted(const std::vector<double>& sorted, double probability) {
+    const double position = probability * double(sorted.size() - 1);
+    const std::size_t below = static_cast<std::size_t>(std::floor(position));
+    if (below + 1 >= sorted.size()) {
+        return sorted.back();
+    }
+    const double fraction = position - double(below);
+    return sorted[below] + fraction * (sorted[below + 1] - sorted[below]);
+}
+
+inline distance_summary summarise(const std::vector<double>& values) {
+    distance_summary summary;
+    std::vector<double> defined;
+    for (const double value : values) {
+        if (std::isnan(value)) {
+            ++summary.undefined;
+        } else {
+            defined.push_back(value);
+        }
+    }
+    summary.count = defined.size();
+    if (defined.empty()) {
+        return summary;
+    }
+    summary.mean = std::accumulate(defined.begin(), defined.end(), 0.0) / double(defined.size());
+    std::sort(defined.begin(), defined.end());
+    summary.min = defined.front();
+    summary.lower_quartile = quantile_of_sorted(defined, 0.25);
+    summary.median = quantile_of_sorted(defined, 0.5);
+    summary.upper_quartile = quantile_of_sorted(defined, 0.75);
+    summary.max = defined.back();
+    return summary;
+}
+
+/// Distances between all demonstrations (NaN where they share no action), and each one's
+/// mean distance to all of them: computed once, read by every repetition.
+struct demonstration_distances {
+    std::size_t n = 0;
+    std::vector<double> between;
+    std::vector<mean_distance_result> to_all;
+
+    explicit demonstration_distances(const std::vector<timeline>& demonstrations)
+        : n(demonstrations.size()), between(n * n), to_all(n) {
+        for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t j = i; j < n; ++j) {
+                const timeline_distance d =
+                    distance_unchecked(demonstrations[i], demonstrations[j]);
+                between[i * n + j] = between[j * n + i] = d.distance;
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            double sum = 0.0;
+            for (std::size_t j = 0; j < n; ++j) {
+                const double d = between[i * n + j];
+                if (std::isnan(d)) {
+                    ++to_all[i].incomparable;
+                } else {
+                    ++to_all[i].compared;
+                    sum += d;
+                }
+            }
+            if (to_all[i].compared > 0) {
+                to_all[i].mean = sum / double(to_all[i].compared);
+            }
+        }
+    }
+    [[nodiscard]] double operator()(std::size_t i, std::size_t j) const noexcept {
+        return between[i * n + j];
+    }
+};
+
+} // namespace detail
+
+/// The paper's learning-curve experiment. For each repetition r (its own generator, from seed
+/// and r only): shuffle the demonstrations; for k = min..max: train the planner on the first
+/// k, and record the plan's mean distance to all N demonstrations beside that of the most
+/// characteristic of the k (the baseline). Repetitions run on options.threads workers; the
+/// planner is called concurrently (see timeline_planner). Results are identical for every
+/// thread count. input_error for no demonstrations, bad timelines, repetitions = 0,
+/// min_demonstrations = 0, demonstrations_step = 0 or k beyond N, and for a plan timeline of
+/// the wrong size or with a bad interval (naming the repetition and k); an exception the
+/// planner throws is passed on (the one of the lowest repetition that failed).
+template <class Planner>
+    requires timeline_planner<std::remove_cvref_t<Planner>>
+[[nodiscard]] learning_curve_result learning_curve(const std::vector<timeline>& demonstrations,
+                                                   Planner&& planner,
+                                                   const learning_curve_options& options = {}) {
+    detail::check_demonstrations(demonstrations, "learning_curve");
+    const std::size_t n = demonstrations.size();
+    const std::size_t actions = demonstrations.front().size();
+    if (options.repetitions == 0) {
+        throw input_error("learning_curve: repetitions = 0: there is nothing to run");
+    }
+    const std::size_t largest = options.max_demonstrations == 0 ? n : options.max_demonstrations;
+    if (options.min_demonstrations == 0) {
+        throw input_error("learning_curve: min_demonstrations = 0: a plan needs at least one "
+                          "training demonstration");
+    }
+    if (largest > n) {
+        throw input_error("learning_curve: max_demonstrations = " + std::to_string(largest) +
+                          " is beyond the " + std::to_string(n) + " demonstrations");
+    }
+    if (options.min_demonstrations > largest) {
+        throw input_error("learning_curve: min_demonstrations = " +
+                          std::to_string(options.min_demonstrations) + " is beyond " +
+                          (options.max_demonstrations == 0
+                               ? "the " + std::to_string(n) + " demonstrations"
+                               : "max_demonstrations = " + std::to_string(largest)));
+    }
+    if (options.demonstrations_step == 0) {
+        throw input_error("learning_curve: demonstrations_step = 0: k would never grow");
+    }
+    const detail::demonstration_distances distances(demonstrations);
+    std::vector<std::size_t> all(n);
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    const std::size_t step = options.demonstrations_step;
+    const std::size_t sizes = (largest - options.min_demonstrations) / step + 1;
+
+    learning_curve_result result;
+    result.rows.resize(options.repetitions * sizes);
+    result.orders.resize(options.repetitions);
+    const auto& call = std::as_const(planner);
+    run_in_parallel(
+        options.repetitions, worker_count(options.threads, options.repetitions),
+        [&](std::size_t repetition) {
+            std::vector<std::size_t> order = detail::shuffled_indices(n, options.seed, repetition);
+            // Totals over the training set grow one demonstration at a time, in training
+            // order, so they equal most_characteristic's sums exactly.
+            std::vector<detail::medoid_candidate> candidates;
+            candidates.reserve(largest);
+            for (std::size_t k = 1; k <= largest; ++k) {
+                detail::medoid_candidate added{order[k - 1], detail::present_actions(demonstrations[order[k - 1]]), 0, 0.0};
+                for (detail::medoid_candidate& earlier : candidates) {
+                    const double d = distances(earlier.index, added.index);
+                    if (std::isnan(d)) {
+                        ++earlier.incomparable;
+                        ++added.incomparable;
+                    } else {
+                        earlier.total += d;
+                        added.total += d;
+                    }
+                }
+                candidates.push_back(added);
+                // The training totals above grow at every k; only the sampled k are planned.
+                if (k < options.min_demonstrations || (k - options.min_demonstrations) % step != 0) {
+                    continue;
+                }
+                const std::span<const std::size_t> training(order.data(), k);
+                const timeline planned = std::invoke(call, training);
+                detail::check_timeline(planned, actions,
+                                       "learning_curve: the plan of repetition " +
+                                           std::to_string(repetition) + ", k = " +
+                                           std::to_string(k));
+                const mean_distance_result to_plan =
+                    detail::mean_distance_unchecked(planned, demonstrations, all);
+                detail::medoid_candidate best = candidates.front();
+                for (const detail::medoid_candidate& candidate : candidates) {
+                    if (candidate.better_than(best)) {
+                        best = candidate;
+                    }
+                }
+                const mean_distance_result& to_baseline = distances.to_all[best.index];
+                result.rows[repetition * sizes + (k - options.min_demonstrations) / step] = {
+                    repetition,           k,
+                    to_plan.mean,         to_baseline.mean,
+                    best.index,           to_plan.incomparable,
+                    to_baseline.incomparable};
+            }
+            result.orders[repetition] = std::move(order);
+        });
+
+    learning_curve_summary& summary = result.summary;
+    double ratio_sum = 0.0;
+    for (std::size_t size = 0; size < sizes; ++size) {
+        std::vector<double> plan_values;
+        std::vector<double> baseline_values;
+        for (std::size_t repetition = 0; repetition < options.repetitions; ++repetition) {
+            const learning_curve_row& row = result.rows[repetition * sizes + size];
+            plan_values.push_back(row.plan_mean_distance);
+            baseline_values.push_back(row.baseline_mean_distance);
+        }
+        learning_curve_point point{options.min_demonstrations + size * step,
+                                   detail::summarise(plan_values),
+                                   detail::summarise(baseline_values)};
+        const bool better = point.plan.mean < point.baseline.mean;
+        ++summary.points;
+        summary.plan_better += better ? 1 : 0;
+        if (point.k >= 3) {
+            ++summary.points_from_3;
+            summary.plan_better_from_3 += better ? 1 : 0;
+        }
+        if (std::isfinite(point.plan.mean) && std::isfinite(point.baseline.mean) &&
+            point.baseline.mean > 0.0) {
+            ++summary.ratio_points;
+            ratio_sum += point.plan.mean / point.baseline.mean;
+        }
+        result.points.push_back(point);
+    }
+    summary.plan_better_share = double(summary.plan_better) / double(summary.points);
+    if (summary.points_from_3 > 0) {
+        summary.plan_better_share_from_3 =
+            double(summary.plan_better_from_3) / double(summary.points_from_3);
+    }
+    if (summary.ratio_points > 0) {
+        summary.mean_ratio = ratio_sum / double(summary.ratio_points);
+    }
+    return result;
+}
+
+} // namespace tempo
+// end file tempo/eval/learning_curve.hpp
+
+// begin file tempo/pipeline/consensus.hpp
+// The consensus parametrization: the plan under the assigned relations that minimises the
+// mean plan distance (DESIGN.md §3) to the demonstrations, found by iteratively reweighted
+// QPs, each demonstration weighted 1/d(plan, D) (Weiszfeld's scheme for the geometric
+// median, here over the timelines the relations allow). It is robust to demonstrations of
+// other task modes: a far demonstration pulls with a weight that shrinks with its distance.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+
+namespace tempo {
+
+/// Weiszfeld's floor: a demonstration the plan (nearly) passes through would get an unbounded
+/// weight; 50 ms is below the spread of any human timing and keeps the QP well scaled.
+inline constexpr double consensus_distance_floor = 0.05;
+
+/// The parametrization of `relations` after up to `rounds` reweighting rounds from the
+/// unweighted solve of `targets` (whose demonstrations' weights it replaces); rounds stop
+/// early once no weight changes by 0.1 %. Returns the first result that is not ok(), if any,
+/// so that a caller reports the round that failed.
+[[nodiscard]] inline parametrization_result consensus_parametrization(
+    const constraint_network<interval_algebra>& relations, parametrization_targets targets,
+    const parametrization_options& shape, std::size_t rounds) {
+    parametrization_result result = parametrize(relations, targets, shape);
+    for (std::size_t round = 0; round < rounds && result.ok(); ++round) {
+        bool changed = false;
+        const timeline current(result.times.begin(), result.times.end());
+        for (demonstration_target& shown : targets.demonstrations) {
+            const double d = distance(current, shown.times).distance;
+            const double weight = std::isnan(d) ? 0.0 : 1.0 / std::max(d, consensus_distance_floor);
+            changed = changed || std::abs(weight - shown.weight) > 1e-3 * shown.weight;
+            shown.weight = weight;
+        }
+        if (!changed) {
+            break;
+        }
+        result = parametrize(relations, targets, shape);
+    }
+    return result;
+}
+
+} // namespace tempo
+// end file tempo/pipeline/consensus.hpp
+// begin file tempo/pipeline/experiments.hpp
+// The paper's evaluation on a learned task (Dreher et al. 2026, §V): per subtask, the
+// learning curve (plans learned from the first k of shuffled demonstrations against the most
+// characteristic of those k) and leave-one-subject-out. The assignment of each subtask stays
+// the one planned from all demonstrations, as in the paper, so that only the learned timings
+// change with k. It only composes the pipeline and the evaluation; it must never change the
+// model it evaluates.
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+// begin file tempo/pipeline/pipeline.hpp
+// The whole pipeline (DESIGN.md §1): demonstrations → task model → ranked assignments per
+// subtask → timing targets under the assigned relations → QP parametrization → a plan, with
+// the subtasks laid out in their order. Each step is a function of its own (ranking.hpp,
+// planning.hpp), so a caller can stop, inspect or replace any of them; run_pipeline chains
+// them. A failed step raises tempo::error naming the subtask and what failed.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+// begin file tempo/pipeline/options.hpp
+// The pipeline's settings (DESIGN.md §1): how assignments are ranked, what the plan's timing
+// stays close to, the search budgets and the parametrization's shape, and what each step
+// hands to the next (ranked assignments, a subtask's plan).
+
+#include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -6682,1946 +11601,644 @@ private:
 
 namespace tempo {
 
-enum class hand : std::uint8_t { left, right };
+/// What the parametrization QP pulls the plan towards; the assignment always holds exactly.
+enum class timing_objective : std::uint8_t {
+    /// The demonstrations themselves: the plan minimising the mean plan distance (DESIGN.md §3)
+    /// to the demonstrations learned from, found by iteratively reweighted QPs (each
+    /// demonstration weighted 1/d(plan, D), Weiszfeld's scheme for the geometric median).
+    /// It plans for the measure the evaluation uses, is robust to demonstrations of other task
+    /// modes and copes with actions that only some demonstrations perform; on KIT task 6 it is
+    /// what makes plans beat the most characteristic demonstration (see the README).
+    consensus,
+    /// The paper's objective: per pair, the most likely τ³ of its mixture (re-weighted to the
+    /// demonstrations of the assignment's task mode) inside the assigned relation's region,
+    /// and per action the most likely duration, all weighted alike.
+    pair_models,
+};
 
-inline constexpr hand both_hands[] = {hand::left, hand::right};
-
-[[nodiscard]] constexpr std::string_view to_string(hand h) noexcept {
-    return h == hand::left ? "left" : "right";
+[[nodiscard]] constexpr std::string_view to_string(timing_objective objective) noexcept {
+    return objective == timing_objective::consensus ? "consensus" : "pair_models";
 }
 
-/// "left" or "right"; anything else raises input_error naming `where` and the text.
-[[nodiscard]] inline hand parse_hand(std::string_view text, std::string_view where = "hand") {
-    if (text == "left") {
-        return hand::left;
-    }
-    if (text == "right") {
-        return hand::right;
-    }
-    throw input_error(std::string(where) + ": unknown hand \"" + std::string(text) +
-                      "\" (expected \"left\" or \"right\")");
+/// How the search ranks a subtask's assignments.
+enum class assignment_score : std::uint8_t {
+    /// The sum of the assigned relations' degrees, < and > included: the assignment the
+    /// demonstrations support best. The default, because the paper's score gives a pair
+    /// seen as < in 60 % and o in 40 % of the demonstrations 0.4 for o and nothing for <, so
+    /// its best assignment realises minority relations wherever they are consistent (KIT task
+    /// 5, consensus objective: plans closer than the most characteristic demonstration at 74 %
+    /// of the learning curve's points with it, 100 % with this one).
+    degree_sum,
+    /// The paper's ScoreAssignment (Dreher et al. 2026, Algorithm 4): < and > count nothing.
+    paper,
+};
+
+[[nodiscard]] constexpr std::string_view to_string(assignment_score score) noexcept {
+    return score == assignment_score::degree_sum ? "degree_sum" : "paper";
 }
 
-/// What is done, to what: ("cut", "banana"). An empty object means none is named.
-struct action {
-    std::string verb;
-    std::string object;
-
-    [[nodiscard]] std::string label() const {
-        return object.empty() ? verb : verb + " " + object;
-    }
-    friend auto operator<=>(const action&, const action&) = default;
+struct pipeline_options {
+    task_model_options model;
+    /// The search considers, per pair, the relations observed in some demonstration and those
+    /// of degree at least min_degree (0 keeps every relation the hands and the pre-assignment
+    /// allow). When that leaves a subtask without a consistent assignment, its domains are
+    /// widened to everything allowed, and the result says so.
+    double min_degree = 0.05;
+    assignment_score score = assignment_score::degree_sum;
+    /// How many assignments per subtask are ranked (the plan uses `choice`).
+    std::size_t assignments = 5;
+    /// Per subtask (in execution order), the rank of the assignment to plan with; missing
+    /// entries mean 0, the best.
+    std::vector<std::size_t> choice;
+    /// Budgets of each subtask's search. Large subtasks cannot always be searched to the end:
+    /// by default each gets half a second and the best assignments found by then are used
+    /// (ranked_subtask::report says whether the ranking is proven).
+    search_options search = [] {
+        search_options defaults;
+        defaults.time_limit = std::chrono::duration<double>(0.5);
+        return defaults;
+    }();
+    parametrization_options parametrization;
+    most_likely_options most_likely;
+    /// Seconds between the end of one subtask and the start of the next (positive).
+    double subtask_gap = 1.0;
+    timing_objective objective = timing_objective::consensus;
+    /// consensus: reweighting rounds after the first (unweighted) solve; 0 is the plain
+    /// least-squares consensus. Rounds stop early once no weight changes by 0.1 %.
+    std::size_t consensus_rounds = 20;
+    /// pair_models: the targets come from the demonstrations whose share of pairs agreeing
+    /// with the assignment is within this of the best share (see plan_subtask).
+    double mode_slack = 0.05;
 };
 
-struct timed_action {
-    action what;
-    interval time;
-
-    friend bool operator==(const timed_action&, const timed_action&) = default;
+/// The ranked assignments of one subtask, over its local action indices.
+struct ranked_subtask {
+    std::vector<scored_assignment<interval_algebra>> assignments;
+    search_report report;
+    /// True when the domains restricted by min_degree had no consistent assignment.
+    bool widened = false;
 };
 
-/// One recording of the task: what each hand did, in time order, in seconds.
-struct demonstration {
-    std::string name; ///< where it came from, e.g. a file or "subject_1/task_5/take_0"
-    std::vector<timed_action> left;
-    std::vector<timed_action> right;
-
-    [[nodiscard]] const std::vector<timed_action>& of(hand h) const noexcept {
-        return h == hand::left ? left : right;
-    }
-    [[nodiscard]] std::vector<timed_action>& of(hand h) noexcept {
-        return h == hand::left ? left : right;
-    }
-    [[nodiscard]] std::size_t size() const noexcept { return left.size() + right.size(); }
-
-    friend bool operator==(const demonstration&, const demonstration&) = default;
-};
-
-/// A named set of demonstrations of one task.
-struct task_demonstrations {
-    std::string name;
-    std::vector<demonstration> demonstrations;
+/// Where a subtask's plan comes from: its assignment (local indices) and its times.
+struct subtask_plan {
+    constraint_network<interval_algebra> relations;
+    std::vector<interval> times; ///< local action order, the first endpoint at 0
+    parametrization_result parametrization;
 };
 
 namespace detail {
 
-inline std::string action_location(const demonstration& demo, hand h, std::size_t index) {
-    return "demonstration \"" + demo.name + "\", " + std::string(to_string(h)) +
-           " hand, action " + std::to_string(index);
+inline void check_pipeline_options(const pipeline_options& options) {
+    if (!(options.min_degree >= 0.0 && options.min_degree <= 1.0)) {
+        throw input_error("pipeline_options.min_degree = " + format_number(options.min_degree) +
+                          " is not in [0, 1]");
+    }
+    if (options.assignments == 0) {
+        throw input_error("pipeline_options.assignments = 0: at least one assignment per "
+                          "subtask is needed to plan");
+    }
+    if (!(options.subtask_gap > 0.0) || !std::isfinite(options.subtask_gap)) {
+        throw input_error("pipeline_options.subtask_gap = " + format_number(options.subtask_gap) +
+                          " is invalid: it must be finite and positive (seconds; subtasks are in "
+                          "strict precedence)");
+    }
+}
+
+template <action_identity Identity>
+std::string subtask_name(const task_model<Identity>& model, std::size_t position) {
+    return "subtask " + std::to_string(position) + " " + model.subtasks.describe_subtask(position);
 }
 
 } // namespace detail
 
-/// Throws input_error unless every action has a verb and a valid interval and the actions of
-/// each hand are in time order without overlapping (end of one ≤ start of the next).
-inline void validate(const demonstration& demo) {
-    for (const hand h : both_hands) {
-        const std::vector<timed_action>& actions = demo.of(h);
-        for (std::size_t index = 0; index < actions.size(); ++index) {
-            const std::string where = detail::action_location(demo, h, index);
-            if (actions[index].what.verb.empty()) {
-                throw input_error(where + ": the verb is empty");
-            }
-            check_interval(actions[index].time, where + " (" + actions[index].what.label() + ")");
-            if (index > 0 && actions[index].time.start < actions[index - 1].time.end) {
-                throw input_error(where + " (" + actions[index].what.label() + ") starts at " +
-                                  format_number(actions[index].time.start) +
-                                  " before the previous action of the same hand ends at " +
-                                  format_number(actions[index - 1].time.end));
-            }
-        }
-    }
-}
-
-/// validate() for each demonstration; an empty set is an error too (nothing to learn from).
-inline void validate(const task_demonstrations& task) {
-    if (task.demonstrations.empty()) {
-        throw input_error("task \"" + task.name + "\" has no demonstrations");
-    }
-    for (const demonstration& demo : task.demonstrations) {
-        validate(demo);
-    }
-}
-
 } // namespace tempo
-// end file tempo/task/demonstration.hpp
+// end file tempo/pipeline/options.hpp
+// begin file tempo/pipeline/planning.hpp
+// Planning with a chosen assignment: each subtask's timing targets and QP parametrization,
+// then the subtasks laid out in their order. It must never return a plan that violates its
+// assignment: a failed parametrization raises tempo::error naming the subtask.
 
-namespace tempo {
-
-/// The key an identity policy gives an action.
-template <class Identity>
-using action_key_t = std::remove_cvref_t<
-    std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
-
-/// An identity policy: `identity(performer, what, occurrence)` is the key under which an
-/// action is matched across demonstrations. Keys are ordered (they index a std::map), so the
-/// result never depends on hashing. The occurrence passed is counted by action_set: the number
-/// of earlier actions of the same demonstration whose key at occurrence 0 equals this action's
-/// key at occurrence 0, so a policy that ignores the hand counts occurrences across both hands.
-template <class Identity>
-concept action_identity =
-    std::copy_constructible<Identity> &&
-    std::invocable<const Identity&, hand, const action&, std::size_t> &&
-    std::totally_ordered<action_key_t<Identity>> && std::copyable<action_key_t<Identity>>;
-
-/// (hand, verb, object, occurrence): the default identity of DESIGN.md §3.
-struct hand_action_key {
-    hand performer = hand::left;
-    std::string verb;
-    std::string object;
-    std::size_t occurrence = 0;
-
-    friend auto operator<=>(const hand_action_key&, const hand_action_key&) = default;
-};
-
-/// The default policy: the same verb on the same object by the same hand, counted per hand.
-struct per_hand_identity {
-    [[nodiscard]] hand_action_key operator()(hand performer, const action& what,
-                                             std::size_t occurrence) const {
-        return {performer, what.verb, what.object, occurrence};
-    }
-};
-
-/// (verb, object, occurrence): an action either hand may perform.
-struct action_key {
-    std::string verb;
-    std::string object;
-    std::size_t occurrence = 0;
-
-    friend auto operator<=>(const action_key&, const action_key&) = default;
-};
-
-/// Ignores the hand: "the second cut of the banana" is one action whichever hand does it, and
-/// occurrences count over both hands in time order.
-struct either_hand_identity {
-    [[nodiscard]] action_key operator()(hand, const action& what, std::size_t occurrence) const {
-        return {what.verb, what.object, occurrence};
-    }
-};
-
-/// Where one kept action is in one demonstration.
-struct action_occurrence {
-    hand performer = hand::left;
-    /// Its index in the performer's sequence of that demonstration.
-    std::size_t position = 0;
-    interval time;
-};
-
-/// For each demonstration and each kept action, the action's occurrence, if the demonstration
-/// contains it. Dense (demonstrations × actions): a task has tens of each, and every pair
-/// statistic scans columns of it.
-class occurrence_table {
-public:
-    occurrence_table() = default;
-    occurrence_table(std::size_t demonstrations, std::size_t actions)
-        : demonstrations_(demonstrations), actions_(actions), cells_(demonstrations * actions) {}
-
-    [[nodiscard]] std::size_t demonstrations() const noexcept { return demonstrations_; }
-    [[nodiscard]] std::size_t actions() const noexcept { return actions_; }
-
-    /// Unchecked: demonstration < demonstrations(), action < actions().
-    [[nodiscard]] const std::optional<action_occurrence>& operator()(
-        std::size_t demonstration, std::size_t action) const noexcept {
-        return cells_[demonstration * actions_ + action];
-    }
-
-    /// Like operator(), but raises input_error for indices out of range.
-    [[nodiscard]] const std::optional<action_occurrence>& at(std::size_t demonstration,
-                                                             std::size_t action) const {
-        if (demonstration >= demonstrations_ || action >= actions_) {
-            throw input_error("occurrence_table: (demonstration " +
-                              std::to_string(demonstration) + ", action " +
-                              std::to_string(action) + ") is out of range (" +
-                              std::to_string(demonstrations_) + " demonstrations, " +
-                              std::to_string(actions_) + " actions)");
-        }
-        return (*this)(demonstration, action);
-    }
-
-    /// Records where `action` is in `demonstration` (unchecked, as operator()).
-    void set(std::size_t demonstration, std::size_t action, const action_occurrence& where) {
-        cells_[demonstration * actions_ + action] = where;
-    }
-
-private:
-    std::size_t demonstrations_ = 0;
-    std::size_t actions_ = 0;
-    std::vector<std::optional<action_occurrence>> cells_;
-};
-
-/// One identified action: its key and how it first appeared.
-template <class Key>
-struct identified_action {
-    Key key;
-    /// The hand, action and occurrence of its first appearance; under a policy that ignores
-    /// the hand (or the object) later appearances may differ.
-    hand performer = hand::left;
-    action what;
-    std::size_t occurrence = 0;
-    /// How many demonstrations contain it.
-    std::size_t demonstrations = 0;
-    /// True when every appearance is performed by `performer`.
-    bool one_hand = true;
-
-    /// "left: grasp bowl", with " #2" for the third occurrence (occurrences count from 0).
-    [[nodiscard]] std::string label() const {
-        std::string text = std::string(to_string(performer)) + ": " + what.label();
-        if (occurrence > 0) {
-            text += " #" + std::to_string(occurrence);
-        }
-        return text;
-    }
-};
-
-inline constexpr double default_kept_share = 0.5;
-
-namespace detail {
-
-inline void check_kept_share(double share, const std::string& name) {
-    if (!(share > 0.0 && share <= 1.0)) {
-        throw input_error(name + " = " + format_number(share) +
-                          " is invalid: it must be in (0, 1] (the share of demonstrations an "
-                          "action must appear in to be kept)");
-    }
-}
-
-/// The actions of a demonstration in time order across both hands: by start, then left hand
-/// first, then by position (within one hand starts strictly increase, so this is each hand's
-/// own order).
-struct timed_position {
-    double start;
-    hand performer;
-    std::size_t position;
-};
-
-inline std::vector<timed_position> time_order(const demonstration& demo) {
-    std::vector<timed_position> order;
-    order.reserve(demo.size());
-    for (const hand performer : both_hands) {
-        const std::vector<timed_action>& actions = demo.of(performer);
-        for (std::size_t position = 0; position < actions.size(); ++position) {
-            order.push_back({actions[position].time.start, performer, position});
-        }
-    }
-    std::stable_sort(order.begin(), order.end(), [](const timed_position& x,
-                                                    const timed_position& y) {
-        return x.start < y.start || (x.start == y.start && x.performer < y.performer);
-    });
-    return order;
-}
-
-} // namespace detail
-
-/// The actions of a task identified across its demonstrations by `Identity`, with the index
-/// order every later stage uses: by first appearance (the first demonstration that contains
-/// the action, then its start time, then left hand first). The order therefore follows the
-/// task as demonstrated, and does not change when a policy renames keys.
-///
-/// An action is kept when at least kept_share of the demonstrations contain it (compared with
-/// a relative slack of 1e-9 so that a share of 0.1 of 30 demonstrations means 3); the others
-/// are listed in left_out(), in the same order, with their counts.
-template <action_identity Identity = per_hand_identity>
-class action_set {
-public:
-    using key_type = action_key_t<Identity>;
-    using entry = identified_action<key_type>;
-
-    action_set() = default;
-
-    /// Validates the task (tempo::validate) and kept_share ∈ (0, 1]; raises input_error when
-    /// the policy gives two actions of one demonstration the same key (a policy must keep the
-    /// occurrence in its key), naming the demonstration and both actions.
-    explicit action_set(const task_demonstrations& task, double kept_share = default_kept_share,
-                        Identity identity = {})
-        : kept_share_(kept_share) {
-        detail::check_kept_share(kept_share, "action_set: kept_share");
-        validate(task);
-        demonstrations_ = task.demonstrations.size();
-        required_ = required_count(kept_share, demonstrations_);
-        identify(task, identity);
-    }
-
-    [[nodiscard]] std::size_t size() const noexcept { return kept_.size(); }
-    [[nodiscard]] const std::vector<entry>& actions() const noexcept { return kept_; }
-    /// Raises input_error for an index out of range.
-    [[nodiscard]] const entry& operator[](std::size_t index) const {
-        if (index >= kept_.size()) {
-            throw input_error("action_set: action " + std::to_string(index) +
-                              " is out of range (" + std::to_string(kept_.size()) +
-                              " kept actions)");
-        }
-        return kept_[index];
-    }
-
-    /// The actions seen in fewer than required_demonstrations() demonstrations.
-    [[nodiscard]] const std::vector<entry>& left_out() const noexcept { return left_out_; }
-
-    /// The index of the kept action with this key, if any.
-    [[nodiscard]] std::optional<std::size_t> find(const key_type& key) const {
-        const auto found = kept_index_.find(key);
-        if (found == kept_index_.end()) {
-            return std::nullopt;
-        }
-        return found->second;
-    }
-
-    [[nodiscard]] const occurrence_table& occurrences() const noexcept { return occurrences_; }
-    [[nodiscard]] std::size_t demonstrations() const noexcept { return demonstrations_; }
-    [[nodiscard]] double kept_share() const noexcept { return kept_share_; }
-    /// The least number of demonstrations a kept action appears in.
-    [[nodiscard]] std::size_t required_demonstrations() const noexcept { return required_; }
-
-private:
-    static std::size_t required_count(double share, std::size_t demonstrations) {
-        const double needed = share * double(demonstrations) * (1.0 - 1e-9);
-        return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(needed)));
-    }
-
-    struct appearance {
-        std::size_t demonstration;
-        hand performer;
-        std::size_t position;
-    };
-
-    void identify(const task_demonstrations& task, const Identity& identity) {
-        // Every identified action in first-appearance order, with all its appearances.
-        std::vector<entry> found;
-        std::vector<std::vector<appearance>> appearances;
-        std::map<key_type, std::size_t> index_of;
-        for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
-            const demonstration& demo = task.demonstrations[d];
-            std::map<key_type, std::size_t> seen_count;
-            std::map<key_type, std::pair<hand, std::size_t>> seen_here;
-            for (const detail::timed_position& at : detail::time_order(demo)) {
-                const action& what = demo.of(at.performer)[at.position].what;
-                std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
-                key_type key = identity(at.performer, what, occurrence);
-                const auto [earlier, fresh] = seen_here.try_emplace(key, at.performer, at.position);
-                if (!fresh) {
-                    throw input_error(
-                        detail::action_location(demo, at.performer, at.position) + " (" +
-                        what.label() + ") has the same identity key as " +
-                        std::string(to_string(earlier->second.first)) + " hand, action " +
-                        std::to_string(earlier->second.second) +
-                        ": the identity policy must distinguish occurrences");
-                }
-                const auto [slot, added] = index_of.try_emplace(std::move(key), found.size());
-                if (added) {
-                    found.push_back({slot->first, at.performer, what, occurrence, 0, true});
-                    appearances.emplace_back();
-                }
-                entry& identified = found[slot->second];
-                ++identified.demonstrations;
-                identified.one_hand = identified.one_hand && identified.performer == at.performer;
-                appearances[slot->second].push_back({d, at.performer, at.position});
-                ++occurrence;
-            }
-        }
-        std::vector<std::size_t> kept_from;
-        for (std::size_t index = 0; index < found.size(); ++index) {
-            if (found[index].demonstrations >= required_) {
-                kept_index_.emplace(found[index].key, kept_.size());
-                kept_from.push_back(index);
-                kept_.push_back(std::move(found[index]));
-            } else {
-                left_out_.push_back(std::move(found[index]));
-            }
-        }
-        occurrences_ = occurrence_table(demonstrations_, kept_.size());
-        for (std::size_t kept = 0; kept < kept_from.size(); ++kept) {
-            for (const appearance& seen : appearances[kept_from[kept]]) {
-                const demonstration& demo = task.demonstrations[seen.demonstration];
-                occurrences_.set(seen.demonstration, kept,
-                                 {seen.performer, seen.position,
-                                  demo.of(seen.performer)[seen.position].time});
-            }
-        }
-    }
-
-    std::vector<entry> kept_;
-    std::vector<entry> left_out_;
-    std::map<key_type, std::size_t> kept_index_;
-    occurrence_table occurrences_;
-    std::size_t demonstrations_ = 0;
-    std::size_t required_ = 1;
-    double kept_share_ = default_kept_share;
-};
-
-} // namespace tempo
-// end file tempo/task/action_set.hpp
-// begin file tempo/task/pair_statistics.hpp
-// What the demonstrations say about each pair of kept actions (DESIGN.md §1, §4): for every
-// demonstration containing both, the four keypoint differences, the timing τ³ and the crisp
-// Allen relation at tolerance ε. Both relation assessments and the timing models are
-// computed from this alone. Pairs never observed together are listed, never given made-up
-// samples; nothing here fits a model or draws a random number.
-
-#include <array>
-#include <cmath>
+#include <algorithm>
 #include <cstddef>
-#include <cstdint>
-#include <optional>
+#include <limits>
 #include <string>
+#include <utility>
+#include <vector>
+
+// begin file tempo/pipeline/targets.hpp
+// What a subtask's parametrization is pulled towards, per objective: the demonstrations
+// themselves (consensus), or the paper's most likely pair timings and durations under the
+// assigned relations, from the models re-weighted to the demonstrations of the assignment's
+// task mode (pair_models).
+
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
+// begin file tempo/pipeline/timings.hpp
+// What the planner learns timing from: the demonstrations it plans for and, for the paper's
+// objective, the timing models of the pairs and actions, either the model's own or refitted
+// to some of the demonstrations (the learning curve's training sets).
+
+#include <cstddef>
+#include <numeric>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
 
 namespace tempo {
 
-/// One frame at 30 fps, the frame rate of the KIT Bimanual Actions recordings: endpoints this
-/// close are one endpoint measured twice.
-inline constexpr double default_tolerance = 1.0 / 30.0;
-
-/// The four keypoint differences of a to b, in the order of allen::sign_pattern:
-/// (a⁻ − b⁻, a⁻ − b⁺, a⁺ − b⁻, a⁺ − b⁺).
-inline constexpr std::size_t keypoint_count = 4;
-[[nodiscard]] constexpr std::array<double, keypoint_count> keypoint_differences(
-    const interval& a, const interval& b) noexcept {
-    return {a.start - b.start, a.start - b.end, a.end - b.start, a.end - b.end};
-}
-
-/// The samples of one pair of kept actions (first < second, "a" and "b"), one per
-/// demonstration that contains both, in demonstration order: column n of every matrix and
-/// entry n of every vector belong to demonstrations[n].
-struct observed_pair {
-    std::size_t first = 0;
-    std::size_t second = 0;
+/// What the planner learns from: the demonstrations (indices into the model's task) and, for
+/// timing_objective::pair_models, the timing models learned from them, per pair of the
+/// model's actions (pair_index order) and per action; empty where nothing was learned (a pair
+/// never seen together). The consensus objective reads only `demonstrations`.
+struct planning_timings {
+    std::vector<std::optional<gaussian_mixture<3>>> pairs;
+    std::vector<std::optional<gaussian_mixture<1>>> durations;
     std::vector<std::size_t> demonstrations;
-    /// differences[k](n): keypoint difference k (see keypoint_differences) in demonstration n.
-    std::array<Eigen::RowVectorXd, keypoint_count> differences;
-    /// τ³ of (a, b), one column per demonstration.
-    Eigen::Matrix3Xd timings;
-    /// relation_of(a, b, tolerance) in each demonstration.
-    std::vector<allen::relation> relations;
-    /// In how many of them both actions are performed by the same hand.
-    std::size_t same_hand = 0;
-
-    [[nodiscard]] std::size_t size() const noexcept { return demonstrations.size(); }
 };
 
-namespace detail {
-
-inline void check_tolerance(double tolerance, const std::string& name) {
-    if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {
-        throw input_error(name + " = " + format_number(tolerance) +
-                          " is invalid: it must be finite and non-negative (seconds within "
-                          "which two endpoints count as equal)");
+/// The timing models of `model` as the planner reads them.
+template <action_identity Identity>
+[[nodiscard]] planning_timings timings_of(const task_model<Identity>& model) {
+    planning_timings timings;
+    const pair_index& pairs = model.statistics.pairs.pairs();
+    timings.pairs.resize(pairs.size());
+    for (const pair_timing_model& fitted : model.statistics.timings.pairs()) {
+        timings.pairs[pairs(fitted.first, fitted.second)] = fitted.mixture;
     }
+    timings.demonstrations.resize(model.statistics.actions.demonstrations());
+    std::iota(timings.demonstrations.begin(), timings.demonstrations.end(), std::size_t{0});
+    for (const gaussian_mixture<1>& duration : model.statistics.timings.durations()) {
+        timings.durations.emplace_back(duration);
+    }
+    return timings;
 }
 
-} // namespace detail
-
-/// The samples of every pair of kept actions observed together in at least one
-/// demonstration, in pair_index order, and the list of pairs that never were.
-class pair_statistics {
-public:
-    pair_statistics() = default;
-
-    /// Raises input_error for a tolerance that is negative or not finite.
-    explicit pair_statistics(const occurrence_table& occurrences,
-                             double tolerance = default_tolerance)
-        : pairs_(occurrences.actions()), position_(pairs_.size(), unobserved_position),
-          tolerance_(tolerance) {
-        detail::check_tolerance(tolerance, "pair_statistics: tolerance");
-        collect(occurrences);
-    }
-
-    [[nodiscard]] std::size_t actions() const noexcept { return pairs_.variables(); }
-    /// All pairs of kept actions, observed or not.
-    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
-    [[nodiscard]] double tolerance() const noexcept { return tolerance_; }
-
-    /// The observed pairs, in increasing pair_index order.
-    [[nodiscard]] const std::vector<observed_pair>& observed() const noexcept {
-        return observed_;
-    }
-    /// The pairs (first < second) no demonstration contains both actions of.
-    [[nodiscard]] const std::vector<std::pair<std::size_t, std::size_t>>& unobserved()
-        const noexcept {
-        return unobserved_;
-    }
-
-    /// The samples of {i, j} (stored from the lower to the higher index), or nullptr when the
-    /// pair was never observed; input_error for i = j or an index out of range.
-    [[nodiscard]] const observed_pair* find(std::size_t i, std::size_t j) const {
-        const std::size_t position = position_[pairs_.at(i, j)];
-        return position == unobserved_position ? nullptr : &observed_[position];
-    }
-    /// The position in observed() of pair `pair` (a pair_index id), or unobserved_position.
-    [[nodiscard]] std::size_t observed_position(std::size_t pair) const noexcept {
-        return position_[pair];
-    }
-
-    static constexpr std::size_t unobserved_position = static_cast<std::size_t>(-1);
-
-private:
-    void collect(const occurrence_table& occurrences) {
-        const std::size_t demos = occurrences.demonstrations();
-        // Counted first, so that every pair's samples are allocated once at their final size.
-        std::vector<std::size_t> together(pairs_.size(), 0);
-        for (std::size_t d = 0; d < demos; ++d) {
-            for (std::size_t pair = 0; pair < pairs_.size(); ++pair) {
-                const auto [i, j] = pairs_.endpoints(pair);
-                together[pair] += occurrences(d, i) && occurrences(d, j) ? 1 : 0;
-            }
-        }
-        for (std::size_t pair = 0; pair < pairs_.size(); ++pair) {
-            const auto [i, j] = pairs_.endpoints(pair);
-            if (together[pair] == 0) {
-                unobserved_.emplace_back(i, j);
-                continue;
-            }
-            position_[pair] = observed_.size();
-            observed_.push_back(sample(occurrences, i, j, together[pair]));
+/// Timing models learned from some of the demonstrations only (indices into the task the
+/// model was learned from), for the pairs within subtask `subtask` (all subtasks when
+/// empty): what the learning-curve evaluation plans from. Same options and seeds as the
+/// model's own.
+template <action_identity Identity>
+[[nodiscard]] planning_timings fit_timings(const task_model<Identity>& model,
+                                                  std::span<const std::size_t> demonstrations,
+                                                  std::optional<std::size_t> subtask = std::nullopt) {
+    const occurrence_table& all = model.statistics.actions.occurrences();
+    const learning_options& learning = model.statistics.options;
+    for (const std::size_t d : demonstrations) {
+        if (d >= all.demonstrations()) {
+            throw input_error("fit_timings: demonstration " + std::to_string(d) + " is out of range (" +
+                              std::to_string(all.demonstrations()) + " demonstrations)");
         }
     }
-
-    [[nodiscard]] observed_pair sample(const occurrence_table& occurrences, std::size_t i,
-                                       std::size_t j, std::size_t count) const {
-        observed_pair samples;
-        samples.first = i;
-        samples.second = j;
-        samples.demonstrations.reserve(count);
-        samples.relations.reserve(count);
-        for (Eigen::RowVectorXd& row : samples.differences) {
-            row.resize(Eigen::Index(count));
-        }
-        samples.timings.resize(3, Eigen::Index(count));
-        Eigen::Index column = 0;
-        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
-            const std::optional<action_occurrence>& a = occurrences(d, i);
-            const std::optional<action_occurrence>& b = occurrences(d, j);
-            if (!a || !b) {
-                continue;
-            }
-            const std::array<double, keypoint_count> differences =
-                keypoint_differences(a->time, b->time);
-            for (std::size_t k = 0; k < keypoint_count; ++k) {
-                samples.differences[k](column) = differences[k];
-            }
-            samples.timings.col(column) = to_timing3(a->time, b->time);
-            samples.relations.push_back(allen::relation_of(a->time, b->time, tolerance_));
-            samples.demonstrations.push_back(d);
-            samples.same_hand += a->performer == b->performer ? 1 : 0;
-            ++column;
-        }
-        return samples;
-    }
-
-    pair_index pairs_;
-    std::vector<std::size_t> position_;
-    std::vector<observed_pair> observed_;
-    std::vector<std::pair<std::size_t, std::size_t>> unobserved_;
-    double tolerance_ = default_tolerance;
-};
-
-} // namespace tempo
-// end file tempo/task/pair_statistics.hpp
-// begin file tempo/task/relation_assessment.hpp
-// Relation assessment (DESIGN.md §4): the degree in [0, 1] to which each of the 13 Allen
-// relations holds for each pair of kept actions, from the pair's samples. Two assessors, both
-// producing a degree_table over the kept actions, in which pairs never observed together
-// have every degree 0 (pair_statistics::unobserved() lists them):
-//
-// Fuzzy (after Dreher & Asfour 2024; this reconstruction is ours, the paper's exact formulas
-// are not public). For each of the four keypoint differences x_k of a to b, a univariate
-// Gaussian mixture p_k is fitted to its samples (K = 1..max_components by BIC, seeded EM).
-// Every component's variance is at least variance_floor: EM adds it to each variance in
-// every M-step, so a difference that is exactly 0 in every demonstration (an exact meet) is
-// a narrow Gaussian instead of a spike, and a few samples never look more certain than
-// frame-quantised endpoints are. With tolerance ε the difference is "<", "=", ">" to the
-// degrees
-//     μ_k(<) = P_k(x < −ε),  μ_k(=) = P_k(−ε ≤ x ≤ ε),  μ_k(>) = P_k(x > ε),
-// which sum to 1; per component they are normal CDF values, ½ erfc(·). Relation r, with
-// sign pattern (s_0, s_1, s_2, s_3) (allen::pattern_of), gets the degree
-//     μ(r) = T(μ_0(s_0), μ_1(s_1), μ_2(s_2), μ_3(s_3))
-// for a t-norm T (minimum by default: r is as true as its least certain endpoint order;
-// product: the endpoint orders are treated as independent events). Degrees of different
-// relations need not sum to 1. With ε = 0 every "=" degree is 0 (a continuous mixture puts
-// no mass on a point), so the relations with an equality (m, fi, si, =, s, f, mi) need ε > 0.
-//
-// Crisp share. μ(r) is the share of the demonstrations containing both actions in which
-// relation_of(a, b, ε) = r: the degrees of an observed pair sum to 1.
-//
-// Nothing here may depend on the order in which pairs are assessed: each fit's seed is
-// derived from the pair's index and the keypoint.
-
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <concepts>
-#include <cstddef>
-#include <cstdint>
-#include <string>
-#include <utility>
-#include <vector>
-
-#include <Eigen/Core>
-
-
-namespace tempo {
-
-/// A t-norm combining two degrees in [0, 1]: commutative, associative, monotone, with 1 as
-/// identity (the laws are the caller's promise; the tests check them for the two models).
-template <class Norm>
-concept t_norm = std::default_initializable<Norm> && std::copy_constructible<Norm> &&
-                 requires(const Norm& norm, double x, double y) {
-                     { norm(x, y) } -> std::convertible_to<double>;
-                 };
-
-/// The Gödel t-norm, the largest t-norm: a conjunction is as true as its weakest part.
-struct minimum_t_norm {
-    [[nodiscard]] constexpr double operator()(double x, double y) const noexcept {
-        return std::min(x, y);
-    }
-};
-
-/// The product t-norm: the parts are treated as independent events. Never above minimum.
-struct product_t_norm {
-    [[nodiscard]] constexpr double operator()(double x, double y) const noexcept {
-        return x * y;
-    }
-};
-
-/// The degrees that a keypoint difference is below −ε, within [−ε, ε], above ε.
-struct sign_degrees {
-    double less = 0.0;
-    double equal = 0.0;
-    double greater = 0.0;
-
-    [[nodiscard]] constexpr double of(allen::sign s) const noexcept {
-        return s == allen::sign::less ? less : (s == allen::sign::equal ? equal : greater);
-    }
-};
-
-/// The mass of `mixture` below −tolerance, inside [−tolerance, tolerance] and above
-/// tolerance, in closed form (the normal CDF of each component through std::erfc, which keeps
-/// the far tails accurate). `tolerance` must be ≥ 0 (unchecked).
-[[nodiscard]] inline sign_degrees sign_degrees_of(const gaussian_mixture<1>& mixture,
-                                                  double tolerance) noexcept {
-    sign_degrees degrees;
-    for (std::size_t k = 0; k < mixture.size(); ++k) {
-        const gaussian<1>& component = mixture.components()[k];
-        const double mean = component.mean()(0);
-        const double scale = std::sqrt(2.0 * component.covariance()(0, 0));
-        const double below = 0.5 * std::erfc((mean + tolerance) / scale);
-        const double above = 0.5 * std::erfc((tolerance - mean) / scale);
-        const double weight = mixture.weights()[k];
-        degrees.less += weight * below;
-        degrees.greater += weight * above;
-        degrees.equal += weight * std::max(0.0, 1.0 - below - above);
-    }
-    degrees.less = std::min(degrees.less, 1.0);
-    degrees.equal = std::min(degrees.equal, 1.0);
-    degrees.greater = std::min(degrees.greater, 1.0);
-    return degrees;
-}
-
-/// μ(r) = T over r's sign pattern, for all 13 relations (indexed by allen::index).
-template <t_norm Norm = minimum_t_norm>
-[[nodiscard]] constexpr std::array<double, allen::relation_count> relation_degrees(
-    const std::array<sign_degrees, keypoint_count>& keypoints, const Norm& norm = {}) {
-    std::array<double, allen::relation_count> degrees{};
-    for (const allen::relation r : allen::all_relations) {
-        const allen::sign_pattern pattern = allen::pattern_of(r);
-        double degree = keypoints[0].of(pattern[0]);
-        for (std::size_t k = 1; k < keypoint_count; ++k) {
-            degree = norm(degree, keypoints[k].of(pattern[k]));
-        }
-        degrees[allen::index(r)] = degree;
-    }
-    return degrees;
-}
-
-/// The variance floor: one half frame at 30 fps, squared. It puts 95% of an exactly
-/// repeated 0 difference inside the default tolerance of one frame, where a floor of a full
-/// frame squared (≈ 1.1e-3 s²) would cap that "=" degree at 68% and let `<` and `>` compete
-/// with exact meets.
-inline constexpr double default_variance_floor = (0.5 / 30.0) * (0.5 / 30.0);
-
-/// EM's stopping gain per sample for learning. Overlapping components make EM crawl, and at
-/// the fitting default of 1e-8 a task's thousands of small fits spend most of their
-/// iterations on gains no degree or timing can show; 1e-6 takes about a fifth fewer, and
-/// changes degrees far less than restarts reaching other local optima do.
-inline constexpr double default_em_convergence = 1e-6;
-
-struct fuzzy_assessment_options {
-    /// K of each keypoint mixture is chosen from 1..max_components by BIC.
-    std::size_t max_components = 3;
-    /// In s², added to every component variance (see the header comment).
-    double variance_floor = default_variance_floor;
-    /// k-means++ initialisations per K (em_options::restarts).
-    std::size_t restarts = 2;
-    /// EM stops when a step gains less log-likelihood per sample than this
-    /// (em_options::tolerance); see default_em_convergence.
-    double convergence = default_em_convergence;
-    std::uint64_t seed = 0;
-};
-
-/// The fitted mixture of one keypoint difference and its sign degrees at the tolerance.
-struct keypoint_model {
-    gaussian_mixture<1> mixture;
-    sign_degrees signs;
-};
-
-struct fuzzy_relation_assessment {
-    degree_table<interval_algebra> degrees;
-    /// keypoint_count per observed pair, in pair_statistics::observed() order; see keypoint().
-    std::vector<keypoint_model> keypoints;
-
-    /// The model of keypoint difference k of the observed pair at `position`.
-    [[nodiscard]] const keypoint_model& keypoint(std::size_t position, std::size_t k) const {
-        if (k >= keypoint_count || position * keypoint_count + k >= keypoints.size()) {
-            throw input_error("fuzzy_relation_assessment: keypoint " + std::to_string(k) +
-                              " of observed pair " + std::to_string(position) +
-                              " is out of range (" +
-                              std::to_string(keypoints.size() / keypoint_count) +
-                              " observed pairs, " + std::to_string(keypoint_count) +
-                              " keypoints each)");
-        }
-        return keypoints[position * keypoint_count + k];
-    }
-};
-
-namespace detail {
-
-inline void check_convergence(double convergence, const std::string& name) {
-    if (!(convergence >= 0.0) || !std::isfinite(convergence)) {
-        throw input_error(name + " = " + format_number(convergence) +
-                          " is invalid: it must be finite and non-negative (log-likelihood "
-                          "gain per sample)");
-    }
-}
-
-inline void check_fuzzy_options(const fuzzy_assessment_options& options,
-                                const std::string& prefix) {
-    if (options.max_components == 0) {
-        throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
-                                   "needed");
-    }
-    if (options.restarts == 0) {
-        throw input_error(prefix + "restarts = 0 is invalid: at least one initialisation is "
-                                   "needed");
-    }
-    if (!(options.variance_floor > 0.0) || !std::isfinite(options.variance_floor)) {
-        throw input_error(prefix + "variance_floor = " + format_number(options.variance_floor) +
-                          " is invalid: it must be finite and positive (s²)");
-    }
-    check_convergence(options.convergence, prefix + "convergence");
-}
-
-/// Distinguishes the seeds of keypoint fits from those of the timing models.
-inline constexpr std::uint64_t keypoint_seed_stream = 1;
-
-} // namespace detail
-
-/// The fuzzy assessment of every observed pair (see the header comment), at the tolerance
-/// the samples were taken with. Raises input_error naming the option for max_components = 0,
-/// restarts = 0, a variance floor that is not finite and positive, or a negative convergence.
-template <t_norm Norm = minimum_t_norm>
-[[nodiscard]] fuzzy_relation_assessment assess_relations_fuzzy(
-    const pair_statistics& statistics, const fuzzy_assessment_options& options = {},
-    const Norm& norm = {}) {
-    detail::check_fuzzy_options(options, "assess_relations_fuzzy: fuzzy_assessment_options.");
-    fuzzy_relation_assessment assessment{degree_table<interval_algebra>(statistics.actions()),
-                                         {}};
-    assessment.keypoints.reserve(statistics.observed().size() * keypoint_count);
-    model_selection_options selection;
-    selection.max_components = options.max_components;
-    selection.em.restarts = options.restarts;
-    selection.em.regularization = options.variance_floor;
-    selection.em.tolerance = options.convergence;
-    for (const observed_pair& samples : statistics.observed()) {
-        const std::size_t pair = statistics.pairs()(samples.first, samples.second);
-        std::array<sign_degrees, keypoint_count> signs;
-        for (std::size_t k = 0; k < keypoint_count; ++k) {
-            selection.em.seed = derived_seed(options.seed, detail::keypoint_seed_stream,
-                                                     pair * keypoint_count + k);
-            model_selection_result<1> fitted =
-                select_gaussian_mixture<1, double>(samples.differences[k], selection);
-            signs[k] = sign_degrees_of(fitted.best.mixture, statistics.tolerance());
-            assessment.keypoints.push_back({std::move(fitted.best.mixture), signs[k]});
-        }
-        const std::array<double, allen::relation_count> degrees = relation_degrees(signs, norm);
-        for (const allen::relation r : allen::all_relations) {
-            assessment.degrees.set(samples.first, samples.second, r, degrees[allen::index(r)]);
-        }
-    }
-    return assessment;
-}
-
-/// The crisp share of every observed pair: the share of its demonstrations in which each
-/// relation holds at the samples' tolerance.
-[[nodiscard]] inline degree_table<interval_algebra> assess_relations_crisp(
-    const pair_statistics& statistics) {
-    degree_table<interval_algebra> degrees(statistics.actions());
-    for (const observed_pair& samples : statistics.observed()) {
-        std::array<std::size_t, allen::relation_count> counts{};
-        for (const allen::relation r : samples.relations) {
-            ++counts[allen::index(r)];
-        }
-        for (const allen::relation r : allen::all_relations) {
-            degrees.set(samples.first, samples.second, r,
-                        double(counts[allen::index(r)]) / double(samples.size()));
-        }
-    }
-    return degrees;
-}
-
-} // namespace tempo
-// end file tempo/task/relation_assessment.hpp
-// begin file tempo/task/subtasks.hpp
-// Pre-assignment and subtasks (DESIGN.md §4). From the crisp relations observed for each
-// action pair, fixes the near-certain `<`, `m`, `mi`, `>`, restricts same-hand pairs to the
-// relations of non-overlapping intervals, checks the result with path consistency, and splits
-// the task into subtasks between which only strict precedence holds, in a deterministic order,
-// each with its own assignment problem. It knows nothing about how pair statistics are
-// computed: its input is the list of relations observed per pair. It must never repair or
-// drop bad data (same-hand overlaps, contradictory pre-assignments, precedence cycles): it
-// reports them, and its require_* conveniences raise input_error naming the actions.
-
-#include <algorithm>
-#include <array>
-#include <cstddef>
-#include <map>
-#include <optional>
-#include <string>
-#include <utility>
-#include <vector>
-
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/connected_components.hpp>
-
-
-namespace tempo {
-
-/// The relations of two intervals that do not overlap: the only ones two actions of one hand
-/// can have, and the only ones pre-assignment fixes (they say the actions do not interact
-/// beyond their order).
-inline constexpr allen::relation_set non_overlapping_relations{
-    allen::relation::before, allen::relation::meets, allen::relation::met_by,
-    allen::relation::after};
-
-/// An action pair (first < second) and a relation of first to second.
-struct action_pair_relation {
-    std::size_t first = 0;
-    std::size_t second = 0;
-    allen::relation relation = allen::relation::before;
-
-    friend bool operator==(const action_pair_relation&, const action_pair_relation&) = default;
-};
-
-namespace detail {
-
-inline std::string numbered_action(const std::vector<std::string>& names, std::size_t action) {
-    return action < names.size() ? names[action] : "action " + std::to_string(action);
-}
-
-inline std::string pair_relation_text(const std::vector<std::string>& names, std::size_t first,
-                                      allen::relation r, std::size_t second) {
-    return numbered_action(names, first) + " " + std::string(allen::short_name(r)) + " " +
-           numbered_action(names, second);
-}
-
-inline void check_action_names(const std::vector<std::string>& names, std::size_t actions,
-                               const char* where) {
-    if (!names.empty() && names.size() != actions) {
-        throw input_error(std::string(where) + ": " + std::to_string(names.size()) +
-                          " action names for " + std::to_string(actions) +
-                          " actions (give one per action, or none)");
-    }
-}
-
-} // namespace detail
-
-/// What the demonstrations say about each action pair: for every unordered pair, the crisp
-/// relation it had in each demonstration that contains both actions (none when never
-/// observed together). Relations are stored from the lower to the higher action index.
-class pair_observations {
-public:
-    pair_observations() = default;
-
-    /// One hand per action; `labels` (e.g. "cut banana") is empty or holds one per action.
-    explicit pair_observations(std::vector<hand> hands, std::vector<std::string> labels = {})
-        : hands_(std::move(hands)), labels_(std::move(labels)), pairs_(hands_.size()),
-          observed_(pairs_.size()) {
-        if (!labels_.empty() && labels_.size() != hands_.size()) {
-            throw input_error("pair_observations: " + std::to_string(labels_.size()) +
-                              " labels for " + std::to_string(hands_.size()) +
-                              " actions (give one per action, or none)");
-        }
-    }
-
-    [[nodiscard]] std::size_t actions() const noexcept { return hands_.size(); }
-    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
-
-    [[nodiscard]] hand hand_of(std::size_t action) const {
-        check_action(action);
-        return hands_[action];
-    }
-
-    /// How messages name an action: `action 3 "cut banana" (left hand)`.
-    [[nodiscard]] std::string describe(std::size_t action) const {
-        check_action(action);
-        std::string text = "action " + std::to_string(action);
-        if (!labels_.empty()) {
-            text += " \"" + labels_[action] + "\"";
-        }
-        return text + " (" + std::string(to_string(hands_[action])) + " hand)";
-    }
-
-    /// Records that, in one demonstration, action i had relation r to action j.
-    void observe(std::size_t i, std::size_t j, allen::relation r) {
-        const std::size_t pair = pairs_.at(i, j);
-        observed_[pair].push_back(i < j ? r : allen::converse(r));
-    }
-
-    /// The relations observed for pair `pair`, from its lower to its higher action.
-    [[nodiscard]] const std::vector<allen::relation>& observed(std::size_t pair) const {
-        if (pair >= observed_.size()) {
-            throw input_error("pair_observations: pair " + std::to_string(pair) +
-                              " is out of range for " + std::to_string(actions()) + " actions");
-        }
-        return observed_[pair];
-    }
-
-    /// The relations observed of action i to action j.
-    [[nodiscard]] std::vector<allen::relation> observed(std::size_t i, std::size_t j) const {
-        std::vector<allen::relation> relations = observed_[pairs_.at(i, j)];
-        if (i > j) {
-            std::transform(relations.begin(), relations.end(), relations.begin(),
-                           [](allen::relation r) { return allen::converse(r); });
-        }
-        return relations;
-    }
-
-private:
-    void check_action(std::size_t action) const {
-        if (action >= hands_.size()) {
-            throw input_error("pair_observations: action " + std::to_string(action) +
-                              " is out of range for " + std::to_string(hands_.size()) +
-                              " actions");
-        }
-    }
-
-    std::vector<hand> hands_;
-    std::vector<std::string> labels_;
-    pair_index pairs_;
-    std::vector<std::vector<allen::relation>> observed_;
-};
-
-struct pre_assignment_options {
-    /// θ: a relation of `<`, `m`, `mi`, `>` is pre-assigned when it holds in at least this
-    /// share of the demonstrations containing both actions. Must be in (0.5, 1], so that at
-    /// most one relation can qualify.
-    double share = 0.95;
-    /// Narrow every domain by path consistency when the pre-assignments are consistent. This
-    /// is a departure from the literal DESIGN: it turns precedences implied by others (a < b,
-    /// b < c give a < c even when a < c was seen in fewer than θ of the demonstrations) into
-    /// strict precedence, so subtasks split where the data says they must, and it guarantees
-    /// that the subtask order has no cycle (see find_subtasks). `false` keeps the literal
-    /// domains.
-    bool propagate = true;
-};
-
-/// A pre-assigned pair: `relation` held in `holding` of the `observed` demonstrations
-/// containing both actions.
-struct pre_assigned_pair {
-    std::size_t first = 0;
-    std::size_t second = 0;
-    allen::relation relation = allen::relation::before;
-    std::size_t holding = 0;
-    std::size_t observed = 0;
-
-    [[nodiscard]] double share() const noexcept {
-        return static_cast<double>(holding) / static_cast<double>(observed);
-    }
-    friend bool operator==(const pre_assigned_pair&, const pre_assigned_pair&) = default;
-};
-
-/// Bad data: two actions of one hand observed `count` times (of `observed`) with a relation
-/// of overlapping intervals. Their domain stays restricted to the non-overlapping relations.
-struct same_hand_violation {
-    std::size_t first = 0;
-    std::size_t second = 0;
-    allen::relation relation = allen::relation::overlaps;
-    std::size_t count = 0;
-    std::size_t observed = 0;
-};
-
-/// Pre-assignments that path consistency rejects together (with the same-hand restrictions):
-/// a minimal set, each one needed for the contradiction. `emptied` is the pair left with no
-/// possible relation when only these are applied.
-struct pre_assignment_contradiction {
-    std::vector<pre_assigned_pair> pre_assignments;
-    std::pair<std::size_t, std::size_t> emptied{0, 0};
-};
-
-struct pre_assignment_result {
-    /// The actions with their domains: same-hand pairs restricted, pre-assigned pairs fixed,
-    /// and, when `propagated`, every domain narrowed by path consistency.
-    assignment_problem<interval_algebra> problem;
-    /// How messages name each action.
-    std::vector<std::string> action_names;
-    /// In pair order.
-    std::vector<pre_assigned_pair> pre_assigned;
-    /// Pairs not pre-assigned that path consistency narrowed to one relation (only when
-    /// propagated).
-    std::vector<action_pair_relation> implied;
-    /// Pairs never observed together: their domain is left open (the hand restriction
-    /// applies), so they join the same subtask.
-    std::vector<std::pair<std::size_t, std::size_t>> unobserved;
-    std::vector<same_hand_violation> same_hand_violations;
-    /// Disjoint minimal sets of contradicting pre-assignments; dropping one pre-assignment of
-    /// each leaves a path-consistent problem. When not empty, `problem` is not propagated.
-    std::vector<pre_assignment_contradiction> contradictions;
-    bool propagated = false;
-
-    /// True when the data showed no same-hand overlap and the pre-assignments agree.
-    [[nodiscard]] bool ok() const noexcept {
-        return same_hand_violations.empty() && contradictions.empty();
-    }
-
-    /// What is wrong (empty when ok()), one line per problem, naming actions and relations.
-    [[nodiscard]] std::string problems() const {
-        std::string text;
-        for (const same_hand_violation& violation : same_hand_violations) {
-            text += detail::pair_relation_text(action_names, violation.first, violation.relation,
-                                               violation.second) +
-                    " (" + std::string(allen::long_name(violation.relation)) + ") in " +
-                    std::to_string(violation.count) + " of " +
-                    std::to_string(violation.observed) +
-                    " demonstrations, impossible for two actions of one hand\n";
-        }
-        for (const pre_assignment_contradiction& contradiction : contradictions) {
-            text += "contradictory pre-assignments:";
-            const char* separator = " ";
-            for (const pre_assigned_pair& pair : contradiction.pre_assignments) {
-                text += separator + describe(pair);
-                separator = "; ";
-            }
-            text += " (together they leave no relation for " + name(contradiction.emptied.first) +
-                    " and " + name(contradiction.emptied.second) + ")\n";
-        }
-        return text;
-    }
-
-    /// Everything pre-assignment did, one line per item.
-    [[nodiscard]] std::string summary() const {
-        std::string text = "pre-assigned " + std::to_string(pre_assigned.size()) + " of " +
-                           std::to_string(problem.pairs().size()) + " pairs\n";
-        for (const pre_assigned_pair& pair : pre_assigned) {
-            text += "  " + describe(pair) + "\n";
-        }
-        for (const action_pair_relation& pair : implied) {
-            text += "  implied by path consistency: " +
-                    detail::pair_relation_text(action_names, pair.first, pair.relation,
-                                               pair.second) +
-                    "\n";
-        }
-        for (const auto& [first, second] : unobserved) {
-            text += "  never observed together (domain left open): " + name(first) + " and " +
-                    name(second) + "\n";
-        }
-        return text + problems();
-    }
-
-    /// Raises input_error listing problems() unless ok().
-    void require_ok() const {
-        if (!ok()) {
-            throw input_error("pre-assignment: " + problems());
-        }
-    }
-
-    [[nodiscard]] std::string describe(const pre_assigned_pair& pair) const {
-        return detail::pair_relation_text(action_names, pair.first, pair.relation, pair.second) +
-               " in " + std::to_string(pair.holding) + " of " + std::to_string(pair.observed) +
-               " demonstrations (share " + format_number(pair.share()) + ")";
-    }
-
-private:
-    [[nodiscard]] std::string name(std::size_t action) const {
-        return detail::numbered_action(action_names, action);
-    }
-};
-
-namespace detail {
-
-inline constraint_network<interval_algebra>
-network_with(const assignment_problem<interval_algebra>& background,
-             const std::vector<pre_assigned_pair>& candidates,
-             const std::vector<std::size_t>& chosen) {
-    const std::size_t n = background.variables();
-    constraint_network<interval_algebra> network(n);
-    for (std::size_t pair = 0; pair < background.pairs().size(); ++pair) {
-        const auto [i, j] = background.pairs().endpoints(pair);
-        network.set(i, j, background.pair_domain(pair));
-    }
-    for (const std::size_t index : chosen) {
-        const pre_assigned_pair& pair = candidates[index];
-        network.constrain(pair.first, pair.second, allen::relation_set{pair.relation});
-    }
-    return network;
-}
-
-/// Deletion-based minimal sets: shrink the still-contradicting pre-assignments to a minimal
-/// core, record it, remove it, repeat until the rest is path-consistent. Path consistency is
-/// sound but not complete for these domains, so a contradiction found is real; one it misses
-/// is left to the assignment search (which then finds no assignment).
-inline std::vector<pre_assignment_contradiction>
-find_contradictions(const assignment_problem<interval_algebra>& background,
-                    const std::vector<pre_assigned_pair>& pre_assigned) {
-    const auto consistent = [&](const std::vector<std::size_t>& chosen) {
-        constraint_network<interval_algebra> network = network_with(background, pre_assigned, chosen);
-        return enforce_path_consistency(network);
-    };
-    std::vector<pre_assignment_contradiction> found;
-    std::vector<std::size_t> remaining(pre_assigned.size());
-    for (std::size_t index = 0; index < remaining.size(); ++index) {
-        remaining[index] = index;
-    }
-    while (!consistent(remaining).consistent) {
-        std::vector<std::size_t> core = remaining;
-        // From the back, so the core keeps the earliest pairs that still contradict.
-        for (auto candidate_at = remaining.rbegin(); candidate_at != remaining.rend();
-             ++candidate_at) {
-            const std::size_t candidate = *candidate_at;
-            std::vector<std::size_t> without;
-            for (const std::size_t kept : core) {
-                if (kept != candidate) {
-                    without.push_back(kept);
-                }
-            }
-            if (!consistent(without).consistent) {
-                core = std::move(without);
-            }
-        }
-        pre_assignment_contradiction contradiction;
-        contradiction.emptied = *consistent(core).empty_pair;
-        for (const std::size_t index : core) {
-            contradiction.pre_assignments.push_back(pre_assigned[index]);
-        }
-        found.push_back(std::move(contradiction));
-        if (core.empty()) {
-            break; // the restrictions alone contradict each other; nothing more to peel off
-        }
-        std::erase_if(remaining, [&](std::size_t index) {
-            return std::find(core.begin(), core.end(), index) != core.end();
-        });
-    }
-    return found;
-}
-
-} // namespace detail
-
-/// Builds the assignment problem of all actions from what was observed: same-hand pairs
-/// restricted to `<`, `m`, `mi`, `>`; a pair pre-assigned one of those when it held in at
-/// least options.share of the demonstrations containing both; then path consistency, which
-/// reports contradictions among the pre-assignments or (options.propagate) narrows all
-/// domains. Raises input_error only for bad options.
-[[nodiscard]] inline pre_assignment_result pre_assign(const pair_observations& observations,
-                                                      const pre_assignment_options& options = {}) {
-    if (!(options.share > 0.5 && options.share <= 1.0)) {
-        throw input_error("pre_assignment_options::share = " + format_number(options.share) +
-                          " is not in (0.5, 1]");
-    }
-    const std::size_t n = observations.actions();
-    pre_assignment_result result;
-    result.problem = assignment_problem<interval_algebra>(n);
-    for (std::size_t action = 0; action < n; ++action) {
-        result.action_names.push_back(observations.describe(action));
-    }
-    for (std::size_t pair = 0; pair < result.problem.pairs().size(); ++pair) {
-        const auto [i, j] = result.problem.pairs().endpoints(pair);
-        const bool same_hand = observations.hand_of(i) == observations.hand_of(j);
-        if (same_hand) {
-            result.problem.restrict(i, j, non_overlapping_relations);
-        }
-        const std::vector<allen::relation>& seen = observations.observed(pair);
-        if (seen.empty()) {
-            result.unobserved.emplace_back(i, j);
-            continue;
-        }
-        std::array<std::size_t, allen::relation_count> counts{};
-        for (const allen::relation r : seen) {
-            ++counts[allen::index(r)];
-        }
-        for (const allen::relation r : allen::all_relations) {
-            const std::size_t count = counts[allen::index(r)];
-            if (count == 0) {
-                continue;
-            }
-            if (same_hand && !non_overlapping_relations.contains(r)) {
-                result.same_hand_violations.push_back({i, j, r, count, seen.size()});
-            }
-            const pre_assigned_pair candidate{i, j, r, count, seen.size()};
-            if (non_overlapping_relations.contains(r) && candidate.share() >= options.share) {
-                result.pre_assigned.push_back(candidate);
-            }
-        }
-    }
-    const assignment_problem<interval_algebra> background = result.problem;
-    std::vector<std::size_t> all(result.pre_assigned.size());
-    for (std::size_t index = 0; index < all.size(); ++index) {
-        all[index] = index;
-        const pre_assigned_pair& pair = result.pre_assigned[index];
-        result.problem.assign(pair.first, pair.second, pair.relation);
-    }
-    constraint_network<interval_algebra> network =
-        detail::network_with(background, result.pre_assigned, all);
-    if (!enforce_path_consistency(network).consistent) {
-        result.contradictions = detail::find_contradictions(background, result.pre_assigned);
-        return result;
-    }
-    if (!options.propagate) {
-        return result;
-    }
-    for (std::size_t pair = 0; pair < result.problem.pairs().size(); ++pair) {
-        const auto [i, j] = result.problem.pairs().endpoints(pair);
-        const bool was_single = result.problem.pair_domain(pair).is_singleton();
-        result.problem.restrict(i, j, network(i, j));
-        const allen::relation_set narrowed = result.problem.pair_domain(pair);
-        if (!was_single && narrowed.is_singleton()) {
-            result.implied.push_back({i, j, narrowed.front()});
-        }
-    }
-    result.propagated = true;
-    return result;
-}
-
-/// A part of the task that can be planned on its own. Local variable k of `problem` is
-/// global action actions[k].
-struct subtask {
-    /// Global action indices, ascending.
     std::vector<std::size_t> actions;
-    /// The domains of the global problem among these actions.
-    assignment_problem<interval_algebra> problem;
+    if (subtask) {
+        actions = model.subtasks.subtasks.at(*subtask).actions;
+    } else {
+        actions.resize(model.actions());
+        std::iota(actions.begin(), actions.end(), std::size_t{0});
+    }
+    const timing_model_options options = timing_options(learning);
+    planning_timings timings;
+    const pair_index& pairs = model.statistics.pairs.pairs();
+    timings.pairs.resize(pairs.size());
+    timings.durations.resize(model.actions());
+    timings.demonstrations.assign(demonstrations.begin(), demonstrations.end());
+    for (std::size_t first = 0; first < actions.size(); ++first) {
+        const std::size_t a = actions[first];
+        timings.durations[a] = fit_duration_model(all, a, demonstrations, options);
+        for (std::size_t second = first + 1; second < actions.size(); ++second) {
+            const std::size_t b = actions[second];
+            timings.pairs[pairs(a, b)] = fit_pair_timing_model(all, pairs, a, b, demonstrations, options);
+        }
+    }
+    return timings;
+}
 
-    [[nodiscard]] std::size_t global_action(std::size_t local) const {
-        if (local >= actions.size()) {
-            throw input_error("subtask: local action " + std::to_string(local) +
-                              " is out of range for a subtask of " +
-                              std::to_string(actions.size()) + " actions");
+} // namespace tempo
+// end file tempo/pipeline/timings.hpp
+
+namespace tempo {
+
+/// The consensus objective's targets: each demonstration learned from, over the subtask's
+/// actions (absent where it does not perform one), at weight 1.
+inline void add_demonstration_targets(const occurrence_table& occurrences,
+                                      const std::vector<std::size_t>& actions,
+                                      std::span<const std::size_t> learned_from,
+                                      parametrization_targets& targets) {
+    for (const std::size_t d : learned_from) {
+        demonstration_target shown;
+        for (const std::size_t action : actions) {
+            const auto& seen = occurrences(d, action);
+            shown.times.push_back(seen ? std::optional<interval>(seen->time) : std::nullopt);
         }
-        return actions[local];
+        targets.demonstrations.push_back(std::move(shown));
     }
-    /// The local index of global action `global`, or empty when it is not in this subtask.
-    [[nodiscard]] std::optional<std::size_t> local_action(std::size_t global) const {
-        const auto found = std::lower_bound(actions.begin(), actions.end(), global);
-        if (found == actions.end() || *found != global) {
-            return std::nullopt;
-        }
-        return static_cast<std::size_t>(found - actions.begin());
-    }
-    /// The degrees of a table over all actions, renumbered to this subtask's local indices.
-    [[nodiscard]] degree_table<interval_algebra>
-    local_degrees(const degree_table<interval_algebra>& global) const {
-        degree_table<interval_algebra> local(actions.size());
+}
+
+namespace detail {
+
+/// The demonstrations (of `learned_from`) that agree best with the assignment `relations`
+/// of subtask `part`: those whose share of the subtask's pairs holding the assigned relation
+/// is within `slack` of the best share. They are the task mode the assignment describes.
+[[nodiscard]] inline std::vector<std::size_t> agreeing_demonstrations(
+    const occurrence_table& occurrences, const std::vector<std::size_t>& actions,
+    const constraint_network<interval_algebra>& relations, std::span<const std::size_t> learned_from,
+    double tolerance, double slack) {
+    std::vector<double> shares;
+    double best = 0.0;
+    for (const std::size_t d : learned_from) {
+        std::size_t together = 0;
+        std::size_t agreeing = 0;
         for (std::size_t a = 0; a < actions.size(); ++a) {
             for (std::size_t b = a + 1; b < actions.size(); ++b) {
-                for (const allen::relation r : allen::all_relations) {
-                    local.set(a, b, r, global(actions[a], actions[b], r));
+                const auto& first = occurrences(d, actions[a]);
+                const auto& second = occurrences(d, actions[b]);
+                if (first && second) {
+                    ++together;
+                    agreeing += allen::relation_of(first->time, second->time, tolerance) == relations(a, b).front() ? 1 : 0;
                 }
             }
         }
-        return local;
+        shares.push_back(together == 0 ? 0.0 : static_cast<double>(agreeing) / static_cast<double>(together));
+        best = std::max(best, shares.back());
     }
-};
-
-/// Subtask `earlier` strictly precedes subtask `later`: every listed action pair (an action of
-/// `earlier`, an action of `later`) has the domain {<}.
-struct subtask_precedence {
-    std::size_t earlier = 0;
-    std::size_t later = 0;
-    std::vector<std::pair<std::size_t, std::size_t>> action_pairs;
-};
-
-/// Subtasks that precede each other in a circle: subtasks[k] precedes subtasks[k + 1] (and
-/// the last the first) because of the action pair witnesses[k] = (earlier, later action).
-struct precedence_cycle {
-    std::vector<std::size_t> subtasks;
-    std::vector<std::pair<std::size_t, std::size_t>> witnesses;
-};
-
-struct subtask_decomposition {
-    /// In execution order when ordered(); otherwise the ones that could be ordered first, then
-    /// the rest by their smallest action.
-    std::vector<subtask> subtasks;
-    /// For each global action, the position of its subtask.
-    std::vector<std::size_t> subtask_of;
-    /// The precedences between subtasks, by (earlier, later).
-    std::vector<subtask_precedence> precedences;
-    std::optional<precedence_cycle> cycle;
-    std::vector<std::string> action_names;
-
-    [[nodiscard]] bool ordered() const noexcept { return !cycle.has_value(); }
-
-    /// "{action 0, action 2}".
-    [[nodiscard]] std::string describe_subtask(std::size_t position) const {
-        std::string text = "{";
-        const char* separator = "";
-        for (const std::size_t action : subtasks.at(position).actions) {
-            text += separator + detail::numbered_action(action_names, action);
-            separator = ", ";
-        }
-        return text + "}";
-    }
-
-    /// The cycle, naming the subtasks' actions and the pairs that order them (empty when
-    /// ordered()).
-    [[nodiscard]] std::string describe_cycle() const {
-        if (!cycle) {
-            return {};
-        }
-        std::string text = "the precedences between subtasks form a cycle:";
-        const std::size_t length = cycle->subtasks.size();
-        for (std::size_t step = 0; step < length; ++step) {
-            const auto [earlier, later] = cycle->witnesses[step];
-            text += (step == 0 ? " " : "; ") + describe_subtask(cycle->subtasks[step]) +
-                    " precedes " + describe_subtask(cycle->subtasks[(step + 1) % length]) +
-                    " because " +
-                    detail::pair_relation_text(action_names, earlier, allen::relation::before,
-                                               later);
-        }
-        return text;
-    }
-
-    [[nodiscard]] std::string summary() const {
-        std::string text = std::to_string(subtasks.size()) + " subtasks\n";
-        for (std::size_t position = 0; position < subtasks.size(); ++position) {
-            text += "  " + std::to_string(position) + ": " + describe_subtask(position) + "\n";
-        }
-        for (const subtask_precedence& precedence : precedences) {
-            text += "  subtask " + std::to_string(precedence.earlier) + " before subtask " +
-                    std::to_string(precedence.later) + " (" +
-                    std::to_string(precedence.action_pairs.size()) + " action pairs)\n";
-        }
-        return cycle ? text + describe_cycle() + "\n" : text;
-    }
-
-    /// Raises input_error naming the cycle unless ordered().
-    void require_ordered() const {
-        if (!ordered()) {
-            throw input_error("find_subtasks: " + describe_cycle());
+    std::vector<std::size_t> chosen;
+    for (std::size_t at = 0; at < shares.size(); ++at) {
+        if (shares[at] >= best - slack) {
+            chosen.push_back(learned_from[at]);
         }
     }
-};
-
-/// Splits `problem` into subtasks: the connected components of the graph whose edges are the
-/// pairs whose domain is not exactly {<} or {>} (so pairs that may meet join), ordered by a
-/// topological sort of the precedences between components. Every two components have a
-/// precedence pair between them (any other pair would have joined them), so the order, when
-/// there is one, is unique and needs no tie-breaking. A cycle is reported, not broken. When the
-/// domains are path-consistent (pre_assign's default) there is none: an action adjacent to x
-/// cannot come before y when x < y without path consistency forcing it after x, so all of a
-/// component precedes all of another, and a cycle of such would compose to a contradiction.
-/// `action_names` (one per action, or none) are used in messages. Raises input_error for an
-/// empty domain or a wrong number of names.
-[[nodiscard]] inline subtask_decomposition
-find_subtasks(const assignment_problem<interval_algebra>& problem,
-              std::vector<std::string> action_names = {}) {
-    const std::size_t n = problem.variables();
-    detail::check_action_names(action_names, n, "find_subtasks");
-    const allen::relation_set before{allen::relation::before};
-    const allen::relation_set after{allen::relation::after};
-
-    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> joined(n);
-    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
-        const auto [i, j] = problem.pairs().endpoints(pair);
-        const allen::relation_set domain = problem.pair_domain(pair);
-        if (domain.empty()) {
-            throw input_error("find_subtasks: the pair " +
-                              detail::numbered_action(action_names, i) + " and " +
-                              detail::numbered_action(action_names, j) +
-                              " has no possible relation");
-        }
-        if (domain != before && domain != after) {
-            boost::add_edge(i, j, joined);
-        }
-    }
-    std::vector<std::size_t> component(n);
-    const std::size_t components =
-        n == 0 ? 0 : static_cast<std::size_t>(boost::connected_components(joined, component.data()));
-
-    // Renumber components by their smallest action, so that the listing of unordered subtasks
-    // and the cycle reported do not depend on Boost's numbering.
-    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> label_of(components, unnumbered);
-    std::size_t next_label = 0;
-    for (std::size_t action = 0; action < n; ++action) {
-        if (label_of[component[action]] == unnumbered) {
-            label_of[component[action]] = next_label++;
-        }
-        component[action] = label_of[component[action]];
-    }
-
-    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>
-        edges;
-    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
-        const auto [i, j] = problem.pairs().endpoints(pair);
-        if (component[i] == component[j]) {
-            continue;
-        }
-        const bool i_first = problem.pair_domain(pair) == before;
-        const std::size_t earlier = i_first ? i : j;
-        const std::size_t later = i_first ? j : i;
-        edges[{component[earlier], component[later]}].emplace_back(earlier, later);
-    }
-
-    std::vector<std::size_t> in_degree(components, 0);
-    std::vector<std::vector<std::size_t>> successors(components);
-    std::vector<std::vector<std::size_t>> predecessors(components);
-    for (const auto& [ends, pairs] : edges) {
-        ++in_degree[ends.second];
-        successors[ends.first].push_back(ends.second);
-        predecessors[ends.second].push_back(ends.first);
-    }
-    // Kahn's algorithm; at most one component is ready at a time, as any two are ordered.
-    std::vector<std::size_t> ready;
-    for (std::size_t label = 0; label < components; ++label) {
-        if (in_degree[label] == 0) {
-            ready.push_back(label);
-        }
-    }
-    std::vector<std::size_t> order;
-    std::vector<bool> placed(components, false);
-    while (!ready.empty()) {
-        const std::size_t label = ready.back();
-        ready.pop_back();
-        order.push_back(label);
-        placed[label] = true;
-        for (const std::size_t successor : successors[label]) {
-            if (--in_degree[successor] == 0) {
-                ready.push_back(successor);
-            }
-        }
-    }
-
-    std::optional<std::vector<std::size_t>> cycle_labels;
-    if (order.size() < components) {
-        // Every unplaced component has an unplaced predecessor, so walking back through the
-        // smallest ones must revisit a component: the walk's loop, reversed, is a cycle.
-        std::size_t at = 0;
-        while (placed[at]) {
-            ++at;
-        }
-        std::vector<std::size_t> walk;
-        std::vector<std::size_t> step_of(components, unnumbered);
-        while (step_of[at] == unnumbered) {
-            step_of[at] = walk.size();
-            walk.push_back(at);
-            at = *std::find_if(predecessors[at].begin(), predecessors[at].end(),
-                               [&](std::size_t label) { return !placed[label]; });
-        }
-        std::vector<std::size_t> loop(walk.begin() + static_cast<std::ptrdiff_t>(step_of[at]),
-                                      walk.end());
-        std::reverse(loop.begin(), loop.end());
-        std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
-        cycle_labels = std::move(loop);
-        for (std::size_t label = 0; label < components; ++label) {
-            if (!placed[label]) {
-                order.push_back(label);
-            }
-        }
-    }
-
-    std::vector<std::size_t> position_of(components);
-    for (std::size_t position = 0; position < components; ++position) {
-        position_of[order[position]] = position;
-    }
-    subtask_decomposition result;
-    result.subtasks.resize(components);
-    result.subtask_of.resize(n);
-    for (std::size_t action = 0; action < n; ++action) {
-        result.subtask_of[action] = position_of[component[action]];
-        result.subtasks[result.subtask_of[action]].actions.push_back(action);
-    }
-    for (subtask& part : result.subtasks) {
-        part.problem = assignment_problem<interval_algebra>(part.actions.size());
-        for (std::size_t a = 0; a < part.actions.size(); ++a) {
-            for (std::size_t b = a + 1; b < part.actions.size(); ++b) {
-                part.problem.restrict(a, b, problem.domain(part.actions[a], part.actions[b]));
-            }
-        }
-    }
-    for (const auto& [ends, pairs] : edges) {
-        result.precedences.push_back({position_of[ends.first], position_of[ends.second], pairs});
-    }
-    std::sort(result.precedences.begin(), result.precedences.end(),
-              [](const subtask_precedence& left, const subtask_precedence& right) {
-                  return std::pair{left.earlier, left.later} < std::pair{right.earlier, right.later};
-              });
-    if (cycle_labels) {
-        precedence_cycle cycle;
-        for (std::size_t step = 0; step < cycle_labels->size(); ++step) {
-            const std::size_t from = (*cycle_labels)[step];
-            const std::size_t to = (*cycle_labels)[(step + 1) % cycle_labels->size()];
-            cycle.subtasks.push_back(position_of[from]);
-            cycle.witnesses.push_back(edges.at({from, to}).front());
-        }
-        result.cycle = std::move(cycle);
-    }
-    result.action_names = std::move(action_names);
-    return result;
+    return chosen;
 }
-
-/// find_subtasks on the problem pre-assignment built, naming actions as it does.
-[[nodiscard]] inline subtask_decomposition find_subtasks(const pre_assignment_result& pre) {
-    return find_subtasks(pre.problem, pre.action_names);
-}
-
-/// find_subtasks, raising input_error when the subtasks have no order.
-[[nodiscard]] inline subtask_decomposition
-find_ordered_subtasks(const assignment_problem<interval_algebra>& problem,
-                      std::vector<std::string> action_names = {}) {
-    subtask_decomposition result = find_subtasks(problem, std::move(action_names));
-    result.require_ordered();
-    return result;
-}
-
-/// Subtasks ready for planning: raises input_error when the data showed a same-hand overlap,
-/// the pre-assignments contradict each other, or the subtasks have no order.
-[[nodiscard]] inline subtask_decomposition find_ordered_subtasks(const pre_assignment_result& pre) {
-    pre.require_ok();
-    return find_ordered_subtasks(pre.problem, pre.action_names);
-}
-
-} // namespace tempo
-// end file tempo/task/subtasks.hpp
-// begin file tempo/task/task_model.hpp
-// The task model: everything the search and the planner need, learned from demonstrations in
-// one call. It joins the learning steps (action identity, pair statistics, relation degrees,
-// timing models) with pre-assignment and the split into subtasks, and keeps every step's
-// result so each can be inspected. It must never hide what a step reported: a task whose
-// data contradicts itself is returned with the report, and ordered_subtasks() is the place
-// that refuses it.
-
-#include <cstddef>
-#include <string>
-#include <utility>
-#include <vector>
-
-// begin file tempo/task/timing_models.hpp
-// The subsymbolic half of learning (DESIGN.md §4 "Timing models"): for every pair of kept
-// actions observed together a full-covariance 3-D Gaussian mixture over its timings τ³, and
-// for every kept action a 1-D mixture over its lengths. Also learn(), which runs the whole
-// learning stage (identity, pair statistics, both relation assessments, timing models) and
-// bundles its results in task_statistics. Fitting is seeded per pair and per action, so the
-// result never depends on the order of the fits; a pair with one sample or identical samples
-// gets a regularised single Gaussian, never an error.
-
-#include <cmath>
-#include <concepts>
-#include <cstddef>
-#include <cstdint>
-#include <optional>
-#include <string>
-#include <utility>
-#include <vector>
-
-#include <Eigen/Core>
-
-
-namespace tempo {
-
-/// The timing model of one pair (first < second): a mixture over τ³ of (first, second).
-struct pair_timing_model {
-    std::size_t first = 0;
-    std::size_t second = 0;
-    gaussian_mixture<3> mixture;
-};
-
-/// The timing models of a task's kept actions: one per observed pair, one duration model per
-/// action.
-class timing_models {
-public:
-    timing_models() = default;
-
-    /// Raises input_error when a pair is not first < second < actions, when a pair repeats, or
-    /// when there is not exactly one duration model per action.
-    timing_models(std::size_t actions, std::vector<pair_timing_model> pairs,
-                  std::vector<gaussian_mixture<1>> durations)
-        : index_(actions), position_(index_.size(), no_model), pairs_(std::move(pairs)),
-          durations_(std::move(durations)) {
-        if (durations_.size() != actions) {
-            throw input_error("timing_models: " + std::to_string(durations_.size()) +
-                              " duration models for " + std::to_string(actions) +
-                              " actions (one per action is needed)");
-        }
-        for (std::size_t at = 0; at < pairs_.size(); ++at) {
-            const pair_timing_model& model = pairs_[at];
-            if (!(model.first < model.second && model.second < actions)) {
-                throw input_error("timing_models: pair model " + std::to_string(at) +
-                                  " is for actions (" + std::to_string(model.first) + ", " +
-                                  std::to_string(model.second) +
-                                  "), which is not a pair first < second < " +
-                                  std::to_string(actions));
-            }
-            std::size_t& position = position_[index_(model.first, model.second)];
-            if (position != no_model) {
-                throw input_error("timing_models: pair model " + std::to_string(at) +
-                                  " repeats the pair (" + std::to_string(model.first) + ", " +
-                                  std::to_string(model.second) + ") of pair model " +
-                                  std::to_string(position));
-            }
-            position = at;
-        }
-    }
-
-    [[nodiscard]] std::size_t actions() const noexcept { return durations_.size(); }
-    [[nodiscard]] const std::vector<pair_timing_model>& pairs() const noexcept { return pairs_; }
-    [[nodiscard]] const std::vector<gaussian_mixture<1>>& durations() const noexcept {
-        return durations_;
-    }
-
-    /// The model of {i, j}, oriented from the lower to the higher index (for i > j the τ³ of
-    /// (i, j) is (λ_b, λ_a, −ω) of the stored one), or nullptr when the pair has none;
-    /// input_error for i = j or an index out of range.
-    [[nodiscard]] const pair_timing_model* find(std::size_t i, std::size_t j) const {
-        const std::size_t position = position_[index_.at(i, j)];
-        return position == no_model ? nullptr : &pairs_[position];
-    }
-
-    /// The duration model of action `action`; input_error when out of range.
-    [[nodiscard]] const gaussian_mixture<1>& duration(std::size_t action) const {
-        if (action >= durations_.size()) {
-            throw input_error("timing_models: action " + std::to_string(action) +
-                              " is out of range (" + std::to_string(durations_.size()) +
-                              " actions)");
-        }
-        return durations_[action];
-    }
-
-private:
-    static constexpr std::size_t no_model = static_cast<std::size_t>(-1);
-
-    pair_index index_;
-    std::vector<std::size_t> position_;
-    std::vector<pair_timing_model> pairs_;
-    std::vector<gaussian_mixture<1>> durations_;
-};
-
-struct timing_model_options {
-    /// K is chosen from 1..max_components by BIC.
-    std::size_t max_components = 3;
-    /// In s², added to every covariance diagonal in every M-step (a standard deviation floor
-    /// of 10 ms): a pair seen once, or always with the same timing, gets a proper Gaussian.
-    double regularization = 1e-4;
-    /// k-means++ initialisations per K (em_options::restarts).
-    std::size_t restarts = 2;
-    /// EM's stopping gain per sample (em_options::tolerance); see default_em_convergence.
-    double convergence = default_em_convergence;
-    std::uint64_t seed = 0;
-};
-
-namespace detail {
-
-inline void check_timing_options(const timing_model_options& options,
-                                 const std::string& prefix) {
-    if (options.max_components == 0) {
-        throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
-                                   "needed");
-    }
-    if (options.restarts == 0) {
-        throw input_error(prefix + "restarts = 0 is invalid: at least one initialisation is "
-                                   "needed");
-    }
-    if (!(options.regularization > 0.0) || !std::isfinite(options.regularization)) {
-        throw input_error(prefix + "regularization = " + format_number(options.regularization) +
-                          " is invalid: it must be finite and positive (s²)");
-    }
-    check_convergence(options.convergence, prefix + "convergence");
-}
-
-inline constexpr std::uint64_t timing_seed_stream = 2;
-inline constexpr std::uint64_t duration_seed_stream = 3;
 
 } // namespace detail
 
-/// How a timing model (3-D, samples τ³ per column) or a duration model (1-D, lengths) is
-/// estimated from its samples under the EM settings of the call. A policy, so that a caller
-/// can fix K or plug in another estimator without touching the learning code.
-template <class Estimator>
-concept mixture_estimator = requires(const Estimator& estimate, const Eigen::Matrix3Xd& timings,
-                                     const Eigen::RowVectorXd& lengths,
-                                     const model_selection_options& options) {
-    { estimate(timings, options) } -> std::same_as<gaussian_mixture<3>>;
-    { estimate(lengths, options) } -> std::same_as<gaussian_mixture<1>>;
-};
-
-/// The paper's estimator: of the EM fits with 1..max_components components, the one with
-/// the lowest BIC (select_gaussian_mixture).
-struct bic_mixture_estimator {
-    template <int D>
-    [[nodiscard]] gaussian_mixture<D> operator()(const Eigen::Matrix<double, D, Eigen::Dynamic>& samples,
-                                                 const model_selection_options& options) const {
-        return select_gaussian_mixture<D, double>(samples, options).best.mixture;
+/// The paper's targets (timing_objective::pair_models). Pair and duration models mix every
+/// task mode; the plan realises one. Each target comes from the mixture re-weighted to the
+/// demonstrations of that mode (those agreeing best with the assignment), so that the targets
+/// of different pairs describe the same way of doing the task and do not pull the plan
+/// between modes.
+template <action_identity Identity>
+void add_pair_model_targets(const task_model<Identity>& model, const subtask& part,
+                                   const constraint_network<interval_algebra>& relations,
+                                   const planning_timings& timings, const pipeline_options& options,
+                                   parametrization_targets& targets) {
+    const std::size_t n = part.actions.size();
+    const pair_index& global = model.statistics.pairs.pairs();
+    const pair_index local(n);
+    const parametrization_options& shape = options.parametrization;
+    const occurrence_table& occurrences = model.statistics.actions.occurrences();
+    const std::vector<std::size_t> agreeing =
+        detail::agreeing_demonstrations(occurrences, part.actions, relations, timings.demonstrations,
+                                model.statistics.pairs.tolerance(), options.mode_slack);
+    targets.pair_timings.resize(local.size());
+    targets.durations.resize(n);
+    for (std::size_t a = 0; a < n; ++a) {
+        if (const auto& duration = timings.durations[part.actions[a]]) {
+            Eigen::Matrix<double, 1, Eigen::Dynamic> lengths(1, Eigen::Index(agreeing.size()));
+            Eigen::Index count = 0;
+            for (const std::size_t d : agreeing) {
+                if (const auto& seen = occurrences(d, part.actions[a])) {
+                    lengths(0, count++) = seen->time.length();
+                }
+            }
+            const Eigen::Matrix<double, 1, Eigen::Dynamic> present = lengths.leftCols(count);
+            targets.durations[a] =
+                most_likely_at_least(conditioned_on<1>(*duration, present), shape.min_length, options.most_likely);
+        }
     }
-};
-
-/// Fits the timing model of every observed pair and the duration model of every kept action
-/// (over its lengths in the demonstrations containing it; every kept action appears in at
-/// least one) with `estimate`. Raises input_error naming the option for max_components = 0,
-/// restarts = 0, a regularisation that is not finite and positive or a negative convergence,
-/// and when `occurrences` and `statistics` disagree on the number of actions.
-template <mixture_estimator Estimator = bic_mixture_estimator>
-[[nodiscard]] timing_models fit_timing_models(const occurrence_table& occurrences,
-                                              const pair_statistics& statistics,
-                                              const timing_model_options& options = {},
-                                              const Estimator& estimate = {}) {
-    detail::check_timing_options(options, "fit_timing_models: timing_model_options.");
-    if (occurrences.actions() != statistics.actions()) {
-        throw input_error("fit_timing_models: the occurrence table has " +
-                          std::to_string(occurrences.actions()) +
-                          " actions but the pair statistics have " +
-                          std::to_string(statistics.actions()));
-    }
-    model_selection_options selection;
-    selection.max_components = options.max_components;
-    selection.em.restarts = options.restarts;
-    selection.em.regularization = options.regularization;
-    selection.em.tolerance = options.convergence;
-
-    std::vector<pair_timing_model> pairs;
-    pairs.reserve(statistics.observed().size());
-    for (const observed_pair& samples : statistics.observed()) {
-        selection.em.seed = derived_seed(options.seed, detail::timing_seed_stream,
-                                                 statistics.pairs()(samples.first, samples.second));
-        pairs.push_back({samples.first, samples.second, estimate(samples.timings, selection)});
-    }
-
-    std::vector<gaussian_mixture<1>> durations;
-    durations.reserve(occurrences.actions());
-    Eigen::RowVectorXd lengths(Eigen::Index(occurrences.demonstrations()));
-    for (std::size_t action = 0; action < occurrences.actions(); ++action) {
-        Eigen::Index count = 0;
-        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
-            if (const std::optional<action_occurrence>& seen = occurrences(d, action)) {
-                lengths(count++) = seen->time.length();
+    for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = a + 1; b < n; ++b) {
+            const auto& mixture = timings.pairs[global(part.actions[a], part.actions[b])];
+            if (!mixture) {
+                continue;
+            }
+            const region where = region_of(relations(a, b).front(), shape.margin, shape.min_length);
+            Eigen::Matrix3Xd samples(3, Eigen::Index(agreeing.size()));
+            Eigen::Index count = 0;
+            for (const std::size_t d : agreeing) {
+                const auto& first = occurrences(d, part.actions[a]);
+                const auto& second = occurrences(d, part.actions[b]);
+                if (first && second) {
+                    samples.col(count++) = to_timing3(first->time, second->time);
+                }
+            }
+            const Eigen::Matrix3Xd present = samples.leftCols(count);
+            const auto best = most_likely_in(conditioned_on<3>(*mixture, present), where, options.most_likely);
+            if (best.found()) {
+                targets.pair_timings[local(a, b)] = best.point;
             }
         }
-        if (count == 0) {
-            throw input_error("fit_timing_models: action " + std::to_string(action) +
-                              " appears in no demonstration, so it has no duration model");
-        }
-        selection.em.seed = derived_seed(options.seed, detail::duration_seed_stream,
-                                                 action);
-        const Eigen::RowVectorXd observed = lengths.head(count);
-        durations.push_back(estimate(observed, selection));
     }
-    return timing_models(occurrences.actions(), std::move(pairs), std::move(durations));
-}
-
-/// Which degree table task_statistics::degrees() returns.
-enum class relation_assessor : std::uint8_t { fuzzy, crisp_share };
-
-enum class t_norm_choice : std::uint8_t { minimum, product };
-
-/// Every knob of learn(), with the defaults of DESIGN.md.
-struct learning_options {
-    /// An action is kept when at least this share of the demonstrations contain it; in (0, 1].
-    double kept_share = default_kept_share;
-    /// Seconds within which two endpoints count as equal (crisp relations, fuzzy "=").
-    double tolerance = default_tolerance;
-    /// K_max of every mixture: keypoint differences, timings and durations.
-    std::size_t max_components = 3;
-    /// Added to every keypoint-difference variance (s²); see relation_assessment.hpp.
-    double variance_floor = default_variance_floor;
-    /// Added to the covariance diagonal of timing and duration models (s²).
-    double timing_regularization = 1e-4;
-    /// k-means++ initialisations of every EM fit, per K. Two, not more: a task has thousands of
-    /// small fits, restarts cost time (KIT-sized synthetic task, -O3: 115, 139, 175 ms for 1,
-    /// 2, 4 restarts), and on such data the BIC choice of K moved in under 1% of the keypoint
-    /// fits between one restart and two.
-    std::size_t restarts = 2;
-    /// EM's stopping gain per sample of every fit; see default_em_convergence.
-    double convergence = default_em_convergence;
-    std::uint64_t seed = 0;
-    t_norm_choice t_norm = t_norm_choice::minimum;
-    relation_assessor assessor = relation_assessor::fuzzy;
-};
-
-/// Raises input_error naming the field ("learning_options.kept_share = 1.5 ...") for every
-/// option out of its range.
-inline void validate(const learning_options& options) {
-    const std::string prefix = "learning_options.";
-    detail::check_kept_share(options.kept_share, prefix + "kept_share");
-    detail::check_tolerance(options.tolerance, prefix + "tolerance");
-    if (options.max_components == 0) {
-        throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
-                                   "needed");
-    }
-    if (options.restarts == 0) {
-        throw input_error(prefix + "restarts = 0 is invalid: at least one initialisation is "
-                                   "needed");
-    }
-    if (!(options.variance_floor > 0.0) || !std::isfinite(options.variance_floor)) {
-        throw input_error(prefix + "variance_floor = " + format_number(options.variance_floor) +
-                          " is invalid: it must be finite and positive (s²)");
-    }
-    if (!(options.timing_regularization > 0.0) || !std::isfinite(options.timing_regularization)) {
-        throw input_error(prefix + "timing_regularization = " +
-                          format_number(options.timing_regularization) +
-                          " is invalid: it must be finite and positive (s²)");
-    }
-    detail::check_convergence(options.convergence, prefix + "convergence");
-}
-
-/// Everything learned from a task's demonstrations. Indices of actions are those of
-/// `actions`; pairs never observed together (pairs.unobserved()) have all degrees 0 and no
-/// timing model.
-template <action_identity Identity = per_hand_identity>
-struct task_statistics {
-    learning_options options;
-    action_set<Identity> actions;
-    pair_statistics pairs;
-    fuzzy_relation_assessment fuzzy;
-    degree_table<interval_algebra> crisp;
-    timing_models timings;
-
-    /// The degree table options.assessor selects.
-    [[nodiscard]] const degree_table<interval_algebra>& degrees() const noexcept {
-        return options.assessor == relation_assessor::fuzzy ? fuzzy.degrees : crisp;
-    }
-};
-
-/// Learns a task: validates the options and the demonstrations (validate), identifies
-/// the actions with `identity`, collects the pair statistics, assesses the relations both
-/// ways and fits the timing models. Same input and seed, same result.
-template <action_identity Identity = per_hand_identity>
-[[nodiscard]] task_statistics<Identity> learn(const task_demonstrations& task,
-                                              const learning_options& options = {},
-                                              const Identity& identity = {}) {
-    validate(options);
-    task_statistics<Identity> learned;
-    learned.options = options;
-    learned.actions = action_set<Identity>(task, options.kept_share, identity);
-    learned.pairs = pair_statistics(learned.actions.occurrences(), options.tolerance);
-    const fuzzy_assessment_options fuzzy{options.max_components, options.variance_floor,
-                                         options.restarts, options.convergence, options.seed};
-    learned.fuzzy = options.t_norm == t_norm_choice::minimum
-                        ? assess_relations_fuzzy(learned.pairs, fuzzy, minimum_t_norm{})
-                        : assess_relations_fuzzy(learned.pairs, fuzzy, product_t_norm{});
-    learned.crisp = assess_relations_crisp(learned.pairs);
-    learned.timings = fit_timing_models(
-        learned.actions.occurrences(), learned.pairs,
-        {options.max_components, options.timing_regularization, options.restarts,
-         options.convergence, options.seed});
-    return learned;
 }
 
 } // namespace tempo
-// end file tempo/task/timing_models.hpp
+// end file tempo/pipeline/targets.hpp
 
 namespace tempo {
 
-struct task_model_options {
-    learning_options learning;
-    pre_assignment_options pre_assignment;
-};
-
-template <action_identity Identity = per_hand_identity>
-struct task_model {
-    std::string name;
-    task_statistics<Identity> statistics;
-    pre_assignment_result pre_assignment;
-    subtask_decomposition subtasks;
-
-    [[nodiscard]] std::size_t actions() const noexcept { return statistics.actions.size(); }
-    /// "left: hold bowl", in action index order.
-    [[nodiscard]] std::vector<std::string> action_labels() const {
-        std::vector<std::string> labels;
-        for (const auto& entry : statistics.actions.actions()) {
-            labels.push_back(entry.label());
-        }
-        return labels;
-    }
-    /// The subtasks in execution order; input_error naming the actions involved when the
-    /// data showed a same-hand overlap, contradictory pre-assignments or a precedence cycle.
-    [[nodiscard]] const subtask_decomposition& ordered_subtasks() const {
-        pre_assignment.require_ok();
-        subtasks.require_ordered();
-        return subtasks;
-    }
-};
-
-/// The crisp relations of every observed pair, in the form pre-assignment reads.
+/// Plans subtask `position` with the assignment `relations` (local indices): the timing
+/// targets of options.objective, then the QP.
 template <action_identity Identity>
-[[nodiscard]] pair_observations observations_of(const task_statistics<Identity>& statistics) {
-    std::vector<hand> hands;
-    std::vector<std::string> labels;
-    for (const auto& entry : statistics.actions.actions()) {
-        hands.push_back(entry.performer);
-        // pair_observations names the hand itself.
-        labels.push_back(entry.occurrence == 0 ? entry.what.label()
-                                               : entry.what.label() + " #" + std::to_string(entry.occurrence));
+[[nodiscard]] subtask_plan plan_subtask(const task_model<Identity>& model, std::size_t position,
+                                        const constraint_network<interval_algebra>& relations,
+                                        const planning_timings& timings,
+                                        const pipeline_options& options = {}) {
+    const subtask& part = model.subtasks.subtasks.at(position);
+    const std::size_t n = part.actions.size();
+    if (relations.size() != n) {
+        throw input_error(detail::subtask_name(model, position) + ": the assignment has " +
+                          std::to_string(relations.size()) + " actions, the subtask " + std::to_string(n));
     }
-    pair_observations observations(std::move(hands), std::move(labels));
-    for (const observed_pair& pair : statistics.pairs.observed()) {
-        for (const allen::relation r : pair.relations) {
-            observations.observe(pair.first, pair.second, r);
+    const occurrence_table& occurrences = model.statistics.actions.occurrences();
+    for (const std::size_t d : timings.demonstrations) {
+        if (d >= occurrences.demonstrations()) {
+            throw input_error(detail::subtask_name(model, position) + ": planning_timings names demonstration " +
+                              std::to_string(d) + ", out of range (" +
+                              std::to_string(occurrences.demonstrations()) + " demonstrations)");
         }
     }
-    return observations;
+    parametrization_targets targets;
+    for (std::size_t a = 0; a < n; ++a) {
+        const auto& entry = model.statistics.actions[part.actions[a]];
+        targets.hands.push_back(entry.performer);
+        targets.labels.push_back(entry.label());
+    }
+    const parametrization_options& shape = options.parametrization;
+    subtask_plan planned;
+    planned.relations = relations;
+    if (options.objective == timing_objective::pair_models) {
+        if (timings.pairs.size() != model.statistics.pairs.pairs().size() ||
+            timings.durations.size() != model.actions()) {
+            throw input_error(detail::subtask_name(model, position) + ": the pair_models objective needs timing "
+                              "models for all " + std::to_string(model.statistics.pairs.pairs().size()) +
+                              " pairs and " + std::to_string(model.actions()) + " actions; planning_timings has " +
+                              std::to_string(timings.pairs.size()) + " and " +
+                              std::to_string(timings.durations.size()) + " (see fit_timings and timings_of)");
+        }
+        add_pair_model_targets(model, part, relations, timings, options, targets);
+        planned.parametrization = parametrize(relations, targets, shape);
+    } else {
+        add_demonstration_targets(occurrences, part.actions, timings.demonstrations, targets);
+        planned.parametrization =
+            consensus_parametrization(relations, std::move(targets), shape, options.consensus_rounds);
+    }
+    if (!planned.parametrization.ok()) {
+        throw error(detail::subtask_name(model, position) + ": the plan parametrization failed (" +
+                    std::string(to_string(planned.parametrization.status)) +
+                    "): " + planned.parametrization.diagnosis);
+    }
+    planned.times = planned.parametrization.times;
+    // The QP fixes the first endpoint at 0 up to rounding; make it exact so that plans
+    // start at 0.0, not at -1e-17.
+    double first = std::numeric_limits<double>::infinity();
+    for (const interval& span : planned.times) {
+        first = std::min(first, span.start);
+    }
+    for (interval& span : planned.times) {
+        span = {span.start - first, span.end - first};
+    }
+    return planned;
 }
 
-/// Learns the task model of `task` (see learn(), pre_assign() and find_subtasks()).
-template <action_identity Identity = per_hand_identity>
-[[nodiscard]] task_model<Identity> learn_task_model(const task_demonstrations& task,
-                                                    const task_model_options& options = {},
-                                                    const Identity& identity = {}) {
-    task_model<Identity> model;
-    model.name = task.name;
-    model.statistics = learn(task, options.learning, identity);
-    model.pre_assignment = pre_assign(observations_of(model.statistics), options.pre_assignment);
-    model.subtasks = find_subtasks(model.pre_assignment);
-    return model;
+/// Lays the subtasks' plans out in their order, options.subtask_gap apart.
+template <action_identity Identity>
+[[nodiscard]] plan assemble_plan(const task_model<Identity>& model, const std::vector<subtask_plan>& subtasks,
+                                        const std::vector<double>& scores, const pipeline_options& options = {}) {
+    const subtask_decomposition& order = model.subtasks;
+    plan result;
+    result.actions.resize(model.actions());
+    result.relations = constraint_network<interval_algebra>(model.actions());
+    result.scores = scores;
+    double clock = 0.0;
+    for (std::size_t position = 0; position < subtasks.size(); ++position) {
+        const std::vector<std::size_t>& members = order.subtasks.at(position).actions;
+        double end = clock;
+        for (std::size_t a = 0; a < members.size(); ++a) {
+            const auto& entry = model.statistics.actions[members[a]];
+            const interval local = subtasks[position].times.at(a);
+            result.actions[members[a]] = {members[a], entry.label(), entry.what, entry.performer, position,
+                                          {clock + local.start, clock + local.end}};
+            end = std::max(end, clock + local.end);
+            for (std::size_t b = a + 1; b < members.size(); ++b) {
+                result.relations.set(members[a], members[b], allen::relation_set{subtasks[position].relations(a, b).front()});
+            }
+        }
+        for (std::size_t earlier = 0; earlier < position; ++earlier) {
+            for (const std::size_t a : order.subtasks[earlier].actions) {
+                for (const std::size_t b : members) {
+                    result.relations.set(a, b, allen::relation_set{allen::relation::before});
+                }
+            }
+        }
+        clock = end + options.subtask_gap;
+    }
+    return result;
 }
 
 } // namespace tempo
-// end file tempo/task/task_model.hpp
+// end file tempo/pipeline/planning.hpp
+// begin file tempo/pipeline/ranking.hpp
+// Ranking a subtask's assignments: the search problem of the subtask (its pre-assigned
+// domains, narrowed to the relations the demonstrations show) and the best assignments under
+// the chosen score, widened only when the narrowed domains admit no consistent assignment.
+
+#include <cstddef>
+#include <string>
+#include <utility>
+
+
+namespace tempo {
+
+/// The search problem of subtask `position`, with domains restricted by options.min_degree
+/// (or not, when `widen`), and its degree table.
+template <action_identity Identity>
+[[nodiscard]] std::pair<assignment_problem<interval_algebra>, degree_table<interval_algebra>>
+subtask_search_problem(const task_model<Identity>& model, std::size_t position, const pipeline_options& options,
+                       bool widen) {
+    const subtask& part = model.subtasks.subtasks.at(position);
+    assignment_problem<interval_algebra> problem = part.problem;
+    degree_table<interval_algebra> degrees = part.local_degrees(model.statistics.degrees());
+    if (!widen && options.min_degree > 0.0) {
+        const degree_table<interval_algebra> seen = part.local_degrees(model.statistics.crisp);
+        for (std::size_t i = 0; i < part.actions.size(); ++i) {
+            for (std::size_t j = i + 1; j < part.actions.size(); ++j) {
+                allen::relation_set kept;
+                for (const allen::relation r : allen::all_relations) {
+                    if (seen(i, j, r) > 0.0 || degrees(i, j, r) >= options.min_degree) {
+                        kept.insert(r);
+                    }
+                }
+                // A pair never observed together keeps what it was allowed.
+                if (!kept.empty()) {
+                    problem.restrict(i, j, kept);
+                }
+            }
+        }
+    }
+    return {std::move(problem), std::move(degrees)};
+}
+
+/// The best options.assignments assignments of subtask `position` under options.score.
+template <action_identity Identity>
+[[nodiscard]] ranked_subtask rank_subtask(const task_model<Identity>& model, std::size_t position,
+                                                 const pipeline_options& options = {}) {
+    detail::check_pipeline_options(options);
+    ranked_subtask ranked;
+    for (const bool widen : {false, true}) {
+        const auto [problem, degrees] = subtask_search_problem(model, position, options, widen);
+        best_assignments_result<interval_algebra> best =
+            options.score == assignment_score::paper
+                ? best_assignments(problem, paper_scorer<interval_algebra>(degrees), options.assignments, options.search)
+                : best_assignments(problem, degree_sum_scorer<interval_algebra>(degrees), options.assignments,
+                                   options.search);
+        ranked.assignments = std::move(best.assignments);
+        ranked.report = best.report;
+        ranked.widened = widen;
+        if (!ranked.assignments.empty() || options.min_degree == 0.0) {
+            break;
+        }
+    }
+    if (ranked.assignments.empty()) {
+        const bool budget = ranked.report.stop == search_stop::time_limit || ranked.report.stop == search_stop::node_limit;
+        throw error(detail::subtask_name(model, position) + ": no consistent assignment found (" +
+                    std::string(to_string(ranked.report.stop)) + " after " +
+                    std::to_string(ranked.report.nodes) + " nodes)" +
+                    (budget ? "; the search stopped before finding one: raise pipeline_options.search's limits "
+                              "(tempo --time-limit)"
+                            : ""));
+    }
+    return ranked;
+}
+
+} // namespace tempo
+// end file tempo/pipeline/ranking.hpp
+
+namespace tempo {
+
+/// Everything run_pipeline produced, for a caller to inspect: the model learned with the
+/// identity policy `Identity`, each subtask's ranking and plan, and the plan itself.
+template <action_identity Identity = per_hand_identity>
+struct pipeline_result {
+    task_model<Identity> model;
+    std::vector<ranked_subtask> ranked;
+    std::vector<subtask_plan> subtasks;
+    tempo::plan plan;
+};
+
+/// Demonstrations to plan, every step with `options`, the actions identified by `identity`.
+template <action_identity Identity = per_hand_identity>
+[[nodiscard]] pipeline_result<Identity> run_pipeline(const task_demonstrations& demonstrations,
+                                                     const pipeline_options& options = {},
+                                                     const Identity& identity = {}) {
+    detail::check_pipeline_options(options);
+    pipeline_result<Identity> result;
+    result.model = learn_task_model(demonstrations, options.model, identity);
+    const subtask_decomposition& order = result.model.ordered_subtasks();
+    const planning_timings timings = timings_of(result.model);
+    std::vector<double> scores;
+    for (std::size_t position = 0; position < order.subtasks.size(); ++position) {
+        result.ranked.push_back(rank_subtask(result.model, position, options));
+        const ranked_subtask& ranked = result.ranked.back();
+        const std::size_t wanted = position < options.choice.size() ? options.choice[position] : 0;
+        if (wanted >= ranked.assignments.size()) {
+            throw input_error("pipeline_options.choice[" + std::to_string(position) + "] = " +
+                              std::to_string(wanted) + ", but " + detail::subtask_name(result.model, position) +
+                              " has " + std::to_string(ranked.assignments.size()) + " ranked assignments");
+        }
+        const scored_assignment<interval_algebra>& chosen = ranked.assignments[wanted];
+        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings, options));
+        scores.push_back(chosen.score);
+    }
+    result.plan = assemble_plan(result.model, result.subtasks, scores, options);
+    return result;
+}
+
+} // namespace tempo
+// end file tempo/pipeline/pipeline.hpp
+
+namespace tempo {
+
+/// Every demonstration's timeline over the model's actions, with only subtask `position`'s
+/// actions present.
+template <action_identity Identity>
+[[nodiscard]] std::vector<timeline> subtask_timelines(const task_model<Identity>& model, std::size_t position) {
+    std::vector<timeline> timelines = timelines_of(model.statistics.actions.occurrences());
+    std::vector<bool> member(model.actions(), false);
+    for (const std::size_t a : model.subtasks.subtasks.at(position).actions) {
+        member[a] = true;
+    }
+    for (timeline& times : timelines) {
+        for (std::size_t a = 0; a < times.size(); ++a) {
+            if (!member[a]) {
+                times[a].reset();
+            }
+        }
+    }
+    return timelines;
+}
+
+/// The planner of subtask `position` as the evaluation calls it: timings learned from the
+/// given demonstrations only, the pipeline's assignment, a timeline over all actions.
+template <action_identity Identity>
+struct subtask_planner {
+    const pipeline_result<Identity>* planned;
+    std::size_t position;
+    pipeline_options options;
+
+    [[nodiscard]] timeline operator()(std::span<const std::size_t> training) const {
+        const task_model<Identity>& model = planned->model;
+        // The consensus objective reads the demonstrations only; fitting mixtures for it would
+        // be most of the experiment's time.
+        planning_timings timings;
+        if (options.objective == timing_objective::consensus) {
+            timings.demonstrations.assign(training.begin(), training.end());
+        } else {
+            timings = fit_timings(model, training, position);
+        }
+        const subtask_plan part = plan_subtask(model, position, planned->subtasks.at(position).relations, timings, options);
+        timeline times(model.actions());
+        const std::vector<std::size_t>& members = model.subtasks.subtasks[position].actions;
+        for (std::size_t a = 0; a < members.size(); ++a) {
+            times[members[a]] = part.times[a];
+        }
+        return times;
+    }
+};
+
+template <action_identity Identity>
+[[nodiscard]] learning_curve_result subtask_learning_curve(const pipeline_result<Identity>& planned,
+                                                                  std::size_t position,
+                                                                  const learning_curve_options& curve = {},
+                                                                  const pipeline_options& options = {}) {
+    return learning_curve(subtask_timelines(planned.model, position), subtask_planner<Identity>{&planned, position, options},
+                          curve);
+}
+
+/// Leave-one-subject-out for demonstrations named "subject_S/..." (the KIT loaders' names).
+template <action_identity Identity>
+[[nodiscard]] group_out_result subtask_leave_one_subject_out(const pipeline_result<Identity>& planned,
+                                                                    std::size_t position,
+                                                                    const std::vector<std::string>& demonstration_names,
+                                                                    const pipeline_options& options = {}) {
+    std::vector<std::string> subjects;
+    for (const std::string& name : demonstration_names) {
+        subjects.push_back(subject_of(name));
+    }
+    return leave_one_group_out(subtask_timelines(planned.model, position), subjects,
+                               subtask_planner<Identity>{&planned, position, options});
+}
+
+} // namespace tempo
+// end file tempo/pipeline/experiments.hpp
 
 // begin file tempo/io/bimacs.hpp
 // Loaders for the KIT Bimanual Actions Dataset (Bimacs; Dreher, Wächter, Asfour, RA-L 2020):
@@ -9936,6 +13553,96 @@ read_bimacs_manifest(const std::filesystem::path& manifest_csv) {
 
 } // namespace tempo
 // end file tempo/io/bimacs.hpp
+// begin file tempo/io/csv.hpp
+// The experiments' results as CSV (RFC 4180 quoting where a field needs it; numbers in
+// shortest round-trip form, "nan" when undefined), for plotting and for comparing runs.
+
+#include <string>
+#include <string_view>
+
+
+namespace tempo {
+
+namespace detail {
+
+inline std::string csv_field(std::string_view text) {
+    if (text.find_first_of(",\"\n\r") == std::string_view::npos) {
+        return std::string(text);
+    }
+    std::string quoted = "\"";
+    for (const char c : text) {
+        if (c == '"') {
+            quoted += '"';
+        }
+        quoted += c;
+    }
+    return quoted + "\"";
+}
+
+inline void append_summary_fields(std::string& line, const distance_summary& summary) {
+    for (const double value : {summary.mean, summary.min, summary.lower_quartile, summary.median,
+                               summary.upper_quartile, summary.max}) {
+        line += ',' + format_number(value);
+    }
+    line += ',' + std::to_string(summary.count) + ',' + std::to_string(summary.undefined);
+}
+
+} // namespace detail
+
+/// One row per (repetition, k), after the header
+/// repetition,k,plan_mean_distance,baseline_mean_distance,baseline_index,plan_incomparable,
+/// baseline_incomparable; numbers in shortest round-trip form ("nan" when undefined).
+[[nodiscard]] inline std::string to_csv(const learning_curve_result& result) {
+    std::string text = "repetition,k,plan_mean_distance,baseline_mean_distance,baseline_index,"
+                       "plan_incomparable,baseline_incomparable\n";
+    for (const learning_curve_row& row : result.rows) {
+        text += std::to_string(row.repetition) + ',' + std::to_string(row.k) + ',' +
+                format_number(row.plan_mean_distance) + ',' +
+                format_number(row.baseline_mean_distance) + ',' +
+                std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
+                ',' + std::to_string(row.baseline_incomparable) + '\n';
+    }
+    return text;
+}
+
+/// One row per k: k, then for plan_ and baseline_ each of mean, min, q1, median, q3, max,
+/// count, undefined.
+[[nodiscard]] inline std::string to_aggregate_csv(const learning_curve_result& result) {
+    std::string text = "k";
+    for (const std::string_view who : {"plan", "baseline"}) {
+        for (const std::string_view field :
+             {"mean", "min", "q1", "median", "q3", "max", "count", "undefined"}) {
+            text += ',' + std::string(who) + '_' + std::string(field);
+        }
+    }
+    text += '\n';
+    for (const learning_curve_point& point : result.points) {
+        std::string line = std::to_string(point.k);
+        detail::append_summary_fields(line, point.plan);
+        detail::append_summary_fields(line, point.baseline);
+        text += line + '\n';
+    }
+    return text;
+}
+
+/// One row per group after the header group,training,tested,plan_mean_distance,
+/// baseline_mean_distance,baseline_index,plan_incomparable,baseline_incomparable (group names
+/// quoted as RFC 4180 asks when they hold commas, quotes or line breaks).
+[[nodiscard]] inline std::string to_csv(const group_out_result& result) {
+    std::string text = "group,training,tested,plan_mean_distance,baseline_mean_distance,"
+                       "baseline_index,plan_incomparable,baseline_incomparable\n";
+    for (const group_out_row& row : result.rows) {
+        text += detail::csv_field(row.group) + ',' + std::to_string(row.training) + ',' +
+                std::to_string(row.tested) + ',' + format_number(row.plan_mean_distance) + ',' +
+                format_number(row.baseline_mean_distance) + ',' +
+                std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
+                ',' + std::to_string(row.baseline_incomparable) + '\n';
+    }
+    return text;
+}
+
+} // namespace tempo
+// end file tempo/io/csv.hpp
 // begin file tempo/io/model_json.hpp
 // JSON for what learning produces: Gaussian mixtures, the timing models of a task (one 3-D
 // mixture per observed pair, one 1-D duration mixture per action) and degree tables of Allen
@@ -10353,77 +14060,6 @@ template <int D>
 
 #include <nlohmann/json.hpp>
 
-// begin file tempo/plan/plan.hpp
-// A temporally parametrized plan: what each hand does and when (start and end in seconds),
-// which subtask each action belongs to, and the assignment of Allen relations it realises.
-// It is the value the planner produces and the evaluation, JSON and SVG consume; it must
-// never compute anything beyond reading itself.
-
-#include <algorithm>
-#include <cstddef>
-#include <string>
-#include <vector>
-
-
-namespace tempo {
-
-struct planned_action {
-    std::size_t action = 0;  ///< index in the task model's action set
-    std::string label;       ///< e.g. "left: hold bowl"
-    tempo::action what;
-    hand performer = hand::left;
-    std::size_t subtask = 0; ///< position of its subtask in execution order
-    interval time;
-};
-
-struct plan {
-    /// Indexed by action: actions[a].action == a.
-    std::vector<planned_action> actions;
-    /// The relation of every pair of actions the plan realises (atomic; pairs in different
-    /// subtasks are related by the subtask order).
-    constraint_network<interval_algebra> relations;
-    /// The score of each subtask's assignment, in subtask order.
-    std::vector<double> scores;
-
-    /// The actions of one hand, in time order (indices into `actions`).
-    [[nodiscard]] std::vector<std::size_t> sequence(hand h) const {
-        std::vector<std::size_t> chosen;
-        for (const planned_action& a : actions) {
-            if (a.performer == h) {
-                chosen.push_back(a.action);
-            }
-        }
-        std::sort(chosen.begin(), chosen.end(), [&](std::size_t left, std::size_t right) {
-            return actions[left].time.start < actions[right].time.start;
-        });
-        return chosen;
-    }
-    /// The times of every action, by action index.
-    [[nodiscard]] std::vector<interval> intervals() const {
-        std::vector<interval> times;
-        for (const planned_action& a : actions) {
-            times.push_back(a.time);
-        }
-        return times;
-    }
-    [[nodiscard]] double start() const noexcept {
-        double first = actions.empty() ? 0.0 : actions.front().time.start;
-        for (const planned_action& a : actions) {
-            first = std::min(first, a.time.start);
-        }
-        return first;
-    }
-    [[nodiscard]] double end() const noexcept {
-        double last = actions.empty() ? 0.0 : actions.front().time.end;
-        for (const planned_action& a : actions) {
-            last = std::max(last, a.time.end);
-        }
-        return last;
-    }
-};
-
-} // namespace tempo
-// end file tempo/plan/plan.hpp
 
 namespace tempo {
 
@@ -12196,3371 +15832,6 @@ inline std::string marker(std::size_t shape, double x, double y, double radius,
 
 } // namespace tempo
 // end file tempo/io/svg.hpp
-
-// begin file tempo/synth/cereal_task.hpp
-// A built-in ground truth modelled on "prepare cereals" (task 5 of the KIT Bimanual Actions
-// dataset): the demo's embedded default and the ground truth of learning tests. It must stay
-// small, plausible and stable: tests learn it back and compare against what is written here.
-//
-// Actions (index: hand, verb object; duration mean / deviation / minimum in seconds):
-//    0 left  approach bowl     0.8 / 0.15 / 0.3
-//    1 left  hold bowl         7.2 / 0.6  / 3.0   steadies the bowl while the right hand pours
-//    2 left  approach banana   0.8 / 0.15 / 0.3
-//    3 left  hold banana       3.6 / 0.5  / 1.5   keeps the banana still for the knife
-//    4 right lift cereals      1.0 / 0.2  / 0.4
-//    5 right pour cereals      2.0 / 0.4  / 0.8
-//    6 right place cereals     0.8 / 0.15 / 0.3
-//    7 right lift milk         0.8 / 0.15 / 0.3
-//    8 right pour milk         1.6 / 0.3  / 0.6
-//    9 right place milk        1.0 / 0.2  / 0.4
-//   10 right lift knife        0.8 / 0.15 / 0.3
-//   11 right cut banana        2.8 / 0.5  / 1.0   slices the banana over the bowl
-// Slack between events: 0.4 / 0.15 / 0.1; start offset 0.5 / 0.25 / 0.
-//
-// Two subtasks in every mode: "fill the bowl" {0, 1, 4, 5, 6, 7, 8, 9} is strictly before
-// "slice the banana" {2, 3, 10, 11} (every pair across them is <).
-//
-// Task modes, each given by a prototype timeline (seconds) from which its relations are read:
-//   mode 0 "cereals first" (weight 0.5)
-//     left   approach bowl [0.0, 0.8]  hold bowl [0.8, 8.0]
-//            approach banana [9.0, 9.8]  hold banana [9.8, 13.4]
-//     right  lift cereals [0.4, 1.4]  pour cereals [1.4, 3.4]  place cereals [3.4, 4.2]
-//            lift milk [5.2, 6.0]  pour milk [6.0, 7.6]  place milk [7.6, 8.6]
-//            lift knife [9.4, 10.2]  cut banana [10.2, 13.0]
-//   mode 1 "bowl grasped as the pour starts" (weight 0.3): as mode 0, but approach bowl
-//     [0.6, 1.4] and hold bowl [1.4, 8.0]: the hold starts with the pour
-//     (0 f 4, 0 m 5, 4 m 1, 1 si 5 instead of 0 o 4, 0 < 5, 4 o 1, 1 di 5)
-//   mode 2 "milk first" (weight 0.2): the right hand pours the milk first
-//     right  lift milk [0.4, 1.2]  pour milk [1.2, 2.8]  place milk [2.8, 3.8]
-//            lift cereals [4.6, 5.6]  pour cereals [5.6, 7.6]  place cereals [7.6, 8.4]
-//     (so 0 o 7, 7 o 1, 1 o 6, 1 di 9, and the cereal actions after the milk actions)
-// The same in every mode: the meets of consecutive actions within one hand (0 m 1, 2 m 3,
-// 4 m 5 m 6, 7 m 8 m 9, 10 m 11), hold bowl contains both pours (1 di 8; 1 di 5 except in
-// mode 1), and the whole banana subtask: 2 o 10, 10 o 3, 3 di 11, 2 < 11.
-
-#include <array>
-#include <cstddef>
-#include <utility>
-#include <vector>
-
-// begin file tempo/synth/task_model.hpp
-// The ground truth a synthetic task is generated from: its actions (who does what, and how
-// long it takes), its task modes (alternative ways to do the task, each a weight and one
-// Allen relation for every pair of actions), and the distributions of the idle time between
-// events. A synthetic_task is validated when it is built, so a generator can rely on it;
-// this header only describes and checks a model and must never draw a random number.
-
-#include <cmath>
-#include <cstddef>
-#include <span>
-#include <sstream>
-#include <string>
-#include <utility>
-#include <vector>
-
-// begin file tempo/plan/symbolic_planner.hpp
-// The symbolic planner: from a complete assignment (one basic Allen relation per pair) the
-// order of all 2n endpoints, and from it integer timings that realise every relation exactly.
-// Equal endpoints are merged (union-find), the strict orderings between the merged classes
-// form a DAG (Boost.Graph) that is sorted topologically and layered: each class sits one
-// layer above the latest class before it. It only orders and numbers; it must never pick a
-// duration or call a solver (that is the parametrizer's job).
-//
-// An atomic network compares every two endpoints (each pair's relation is one sign pattern of
-// its four keypoint differences, and every action starts before it ends), so for consistent
-// input the classes are totally ordered: the DAG is a tournament, its transitive reduction a
-// chain, and the layer of a class is its rank. The general DAG machinery is kept because it
-// costs nothing at these sizes and states the construction directly.
-
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/exception.hpp>
-#include <boost/graph/topological_sort.hpp>
-
-#include <algorithm>
-#include <cstddef>
-#include <cstdint>
-#include <iterator>
-#include <numeric>
-#include <sstream>
-#include <string>
-#include <string_view>
-#include <utility>
-#include <vector>
-
-
-namespace tempo {
-
-/// The endpoint classes of an atomic network. Classes are numbered in time order (by layer,
-/// then by their first endpoint), so class 0 is the earliest.
-struct endpoint_classes {
-    std::vector<std::size_t> start_class; ///< per action
-    std::vector<std::size_t> end_class;   ///< per action
-    std::size_t count = 0;                ///< number of classes (distinct times)
-    /// (earlier class, later class): the transitive reduction of the strict orderings,
-    /// sorted. Every strict ordering of two endpoints follows from a path of these.
-    std::vector<std::pair<std::size_t, std::size_t>> strict_order;
-    /// Per class: 0 when no class is before it, else 1 + the largest layer before it, which
-    /// is the length of the longest chain of strict orderings ending at it.
-    std::vector<std::size_t> layer;
-};
-
-namespace plan_detail {
-
-/// Endpoint 2 i is action i's start, 2 i + 1 its end.
-[[nodiscard]] inline std::string endpoint_name(std::size_t endpoint) {
-    return std::string(endpoint % 2 == 0 ? "start" : "end") + " of action " +
-           std::to_string(endpoint / 2);
-}
-
-/// One comparison the network fixes: `earlier` before (or equal to) `later`, because of the
-/// relation of pair (first, second), or, when first == second, because an action starts
-/// before it ends.
-struct endpoint_link {
-    std::size_t earlier;
-    std::size_t later;
-    std::size_t first;
-    std::size_t second;
-};
-
-class endpoint_union_find {
-public:
-    explicit endpoint_union_find(std::size_t size) : parent_(size) {
-        std::iota(parent_.begin(), parent_.end(), std::size_t{0});
-    }
-    [[nodiscard]] std::size_t root(std::size_t item) {
-        while (parent_[item] != item) {
-            parent_[item] = parent_[parent_[item]];
-            item = parent_[item];
-        }
-        return item;
-    }
-    void join(std::size_t left, std::size_t right) {
-        const std::size_t a = root(left);
-        const std::size_t b = root(right);
-        // The lower root wins, so that the result does not depend on the order of joins.
-        parent_[std::max(a, b)] = std::min(a, b);
-    }
-
-private:
-    std::vector<std::size_t> parent_;
-};
-
-/// Everything order_endpoint_classes derives before sorting, kept for explaining a cycle.
-struct endpoint_graph {
-    std::vector<endpoint_link> strict;
-    std::vector<endpoint_link> equal;
-    std::vector<std::size_t> class_of; ///< per endpoint, provisional class
-    std::size_t count = 0;
-};
-
-[[nodiscard]] inline std::string link_text(const constraint_network<interval_algebra>& network,
-                                           const endpoint_link& link) {
-    if (link.first == link.second) {
-        return "action " + std::to_string(link.first) + " starts before it ends";
-    }
-    return "action " + std::to_string(link.first) + " " +
-           std::string(allen::short_name(network(link.first, link.second).front())) + " action " +
-           std::to_string(link.second);
-}
-
-/// Equality links joining endpoint `from` to endpoint `to` of the same class (breadth first,
-/// so the explanation uses as few pairs as it can).
-[[nodiscard]] inline std::vector<std::size_t> equality_path(const endpoint_graph& graph,
-                                                            std::size_t from, std::size_t to) {
-    const std::size_t endpoints = graph.class_of.size();
-    constexpr std::size_t unseen = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> via(endpoints, unseen);
-    std::vector<std::size_t> queue{from};
-    std::vector<unsigned char> seen(endpoints, 0);
-    seen[from] = 1;
-    for (std::size_t head = 0; head < queue.size() && seen[to] == 0; ++head) {
-        const std::size_t at = queue[head];
-        for (std::size_t link = 0; link < graph.equal.size(); ++link) {
-            const endpoint_link& edge = graph.equal[link];
-            const std::size_t other = edge.earlier == at ? edge.later
-                                      : edge.later == at ? edge.earlier
-                                                         : unseen;
-            if (other != unseen && seen[other] == 0) {
-                seen[other] = 1;
-                via[other] = link;
-                queue.push_back(other);
-            }
-        }
-    }
-    std::vector<std::size_t> path;
-    for (std::size_t at = to; at != from;) {
-        const endpoint_link& edge = graph.equal[via[at]];
-        path.push_back(via[at]);
-        at = edge.earlier == at ? edge.later : edge.earlier;
-    }
-    std::reverse(path.begin(), path.end());
-    return path;
-}
-
-/// The input_error for a cycle of provisional classes (each entry a strict link whose later
-/// endpoint's class holds the next link's earlier endpoint, the last leading back to the
-/// first): the pairs whose relations force an endpoint before itself, in the order they do.
-[[noreturn]] inline void throw_cycle(const constraint_network<interval_algebra>& network,
-                                     const endpoint_graph& graph,
-                                     const std::vector<std::size_t>& cycle,
-                                     std::string_view caller) {
-    std::vector<std::string> reasons;
-    std::vector<std::pair<std::size_t, std::size_t>> pairs;
-    const auto note = [&](const endpoint_link& link) {
-        std::string text = link_text(network, link);
-        if (std::find(reasons.begin(), reasons.end(), text) == reasons.end()) {
-            reasons.push_back(std::move(text));
-        }
-        const std::pair<std::size_t, std::size_t> pair{link.first, link.second};
-        if (link.first != link.second &&
-            std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) {
-            pairs.push_back(pair);
-        }
-    };
-    for (std::size_t at = 0; at < cycle.size(); ++at) {
-        const endpoint_link& link = graph.strict[cycle[at]];
-        note(link);
-        const endpoint_link& next = graph.strict[cycle[(at + 1) % cycle.size()]];
-        for (const std::size_t equality : equality_path(graph, link.later, next.earlier)) {
-            note(graph.equal[equality]);
-        }
-    }
-    std::string joined;
-    for (std::size_t at = 0; at < reasons.size(); ++at) {
-        joined += (at == 0 ? "" : at + 1 == reasons.size() ? " and " : ", ") + reasons[at];
-    }
-    std::string pair_list;
-    for (std::size_t at = 0; at < pairs.size(); ++at) {
-        pair_list += (at == 0 ? "(" : ", (") + std::to_string(pairs[at].first) + ", " +
-                     std::to_string(pairs[at].second) + ")";
-    }
-    throw input_error(std::string(caller) + ": the relations cannot all hold at once: " + joined +
-                      " would put the " + endpoint_name(graph.strict[cycle.front()].earlier) +
-                      " before itself (pairs " + pair_list + ")");
-}
-
-/// A cycle of the provisional class graph (which topological sorting found to exist), as the
-/// strict links along it; depth first, iteratively.
-[[nodiscard]] inline std::vector<std::size_t> find_cycle(
-    const endpoint_graph& graph, const std::vector<std::vector<std::size_t>>& out_links) {
-    enum colour : unsigned char { white, grey, black };
-    std::vector<unsigned char> state(graph.count, white);
-    std::vector<std::size_t> entered_by(graph.count, 0);
-    for (std::size_t root = 0; root < graph.count; ++root) {
-        if (state[root] != white) {
-            continue;
-        }
-        // (class, next outgoing link to try)
-        std::vector<std::pair<std::size_t, std::size_t>> stack{{root, 0}};
-        state[root] = grey;
-        while (!stack.empty()) {
-            auto& [node, next] = stack.back();
-            if (next == out_links[node].size()) {
-                state[node] = black;
-                stack.pop_back();
-                continue;
-            }
-            const std::size_t link = out_links[node][next++];
-            const std::size_t target = graph.class_of[graph.strict[link].later];
-            if (state[target] == grey) {
-                std::vector<std::size_t> cycle{link};
-                for (std::size_t at = node; at != target;) {
-                    const std::size_t back = entered_by[at];
-                    cycle.push_back(back);
-                    at = graph.class_of[graph.strict[back].earlier];
-                }
-                std::reverse(cycle.begin(), cycle.end());
-                return cycle;
-            }
-            if (state[target] == white) {
-                state[target] = grey;
-                entered_by[target] = link;
-                stack.emplace_back(target, 0);
-            }
-        }
-    }
-    return {};
-}
-
-} // namespace plan_detail
-
-/// The endpoint classes of a complete assignment. Raises input_error naming the pair and its
-/// relations when a pair does not hold exactly one relation, and naming the pairs whose
-/// relations force an endpoint before itself when the relations are contradictory; `caller`
-/// heads those messages (pass your own function's name when you check input through this).
-[[nodiscard]] inline endpoint_classes order_endpoint_classes(
-    const constraint_network<interval_algebra>& network,
-    std::string_view caller = "order_endpoint_classes") {
-    using plan_detail::endpoint_graph;
-    using plan_detail::endpoint_union_find;
-    const std::size_t size = network.size();
-    for (std::size_t i = 0; i < size; ++i) {
-        for (std::size_t j = i + 1; j < size; ++j) {
-            const allen::relation_set relations = network(i, j);
-            if (!relations.is_singleton()) {
-                std::ostringstream listed;
-                listed << relations;
-                throw input_error(std::string(caller) + ": pair (" + std::to_string(i) + ", " +
-                                  std::to_string(j) + ") holds " +
-                                  (relations.empty() ? std::string("no relation")
-                                                     : std::to_string(relations.size()) +
-                                                           " relations " + listed.str()) +
-                                  "; a complete assignment has exactly one relation per pair");
-            }
-        }
-    }
-
-    const std::size_t endpoints = 2 * size;
-    endpoint_graph graph;
-    endpoint_union_find classes(endpoints);
-    // Each pair gives its four keypoint comparisons, each action its own start-end order.
-    graph.strict.reserve(size + 2 * size * (size > 0 ? size - 1 : 0));
-    for (std::size_t i = 0; i < size; ++i) {
-        graph.strict.push_back({2 * i, 2 * i + 1, i, i});
-    }
-    for (std::size_t i = 0; i < size; ++i) {
-        for (std::size_t j = i + 1; j < size; ++j) {
-            const allen::sign_pattern pattern = allen::pattern_of(network(i, j).front());
-            for (std::size_t at = 0; at < pattern.size(); ++at) {
-                // Keypoint differences in order a⁻−b⁻, a⁻−b⁺, a⁺−b⁻, a⁺−b⁺.
-                const std::size_t p = 2 * i + at / 2;
-                const std::size_t q = 2 * j + at % 2;
-                switch (pattern[at]) {
-                case allen::sign::less:
-                    graph.strict.push_back({p, q, i, j});
-                    break;
-                case allen::sign::greater:
-                    graph.strict.push_back({q, p, i, j});
-                    break;
-                case allen::sign::equal:
-                    graph.equal.push_back({p, q, i, j});
-                    classes.join(p, q);
-                    break;
-                }
-            }
-        }
-    }
-
-    // Provisional class numbers by first endpoint.
-    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> number_of_root(endpoints, unnumbered);
-    graph.class_of.resize(endpoints);
-    for (std::size_t p = 0; p < endpoints; ++p) {
-        std::size_t& number = number_of_root[classes.root(p)];
-        if (number == unnumbered) {
-            number = graph.count++;
-        }
-        graph.class_of[p] = number;
-    }
-
-    using digraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
-    digraph dag(graph.count);
-    std::vector<std::vector<std::size_t>> out_links(graph.count);
-    std::vector<unsigned char> linked(graph.count * graph.count, 0);
-    for (std::size_t link = 0; link < graph.strict.size(); ++link) {
-        const std::size_t from = graph.class_of[graph.strict[link].earlier];
-        const std::size_t to = graph.class_of[graph.strict[link].later];
-        if (from == to) {
-            plan_detail::throw_cycle(network, graph, {link}, caller);
-        }
-        if (linked[from * graph.count + to] == 0) {
-            linked[from * graph.count + to] = 1;
-            out_links[from].push_back(link);
-            boost::add_edge(from, to, dag);
-        }
-    }
-
-    std::vector<std::size_t> reverse_order;
-    reverse_order.reserve(graph.count);
-    try {
-        boost::topological_sort(dag, std::back_inserter(reverse_order));
-    } catch (const boost::not_a_dag&) {
-        plan_detail::throw_cycle(network, graph, plan_detail::find_cycle(graph, out_links), caller);
-    }
-
-    std::vector<std::size_t> provisional_layer(graph.count, 0);
-    for (auto at = reverse_order.rbegin(); at != reverse_order.rend(); ++at) {
-        for (const std::size_t link : out_links[*at]) {
-            std::size_t& later = provisional_layer[graph.class_of[graph.strict[link].later]];
-            later = std::max(later, provisional_layer[*at] + 1);
-        }
-    }
-
-    // Final numbers: by layer, then by provisional number. Layers grow along every edge, so
-    // this is a topological order too.
-    std::vector<std::size_t> by_time(graph.count);
-    std::iota(by_time.begin(), by_time.end(), std::size_t{0});
-    std::sort(by_time.begin(), by_time.end(), [&](std::size_t left, std::size_t right) {
-        return std::pair{provisional_layer[left], left} <
-               std::pair{provisional_layer[right], right};
-    });
-    std::vector<std::size_t> final_number(graph.count);
-    endpoint_classes result;
-    result.count = graph.count;
-    result.layer.resize(graph.count);
-    for (std::size_t at = 0; at < graph.count; ++at) {
-        final_number[by_time[at]] = at;
-        result.layer[at] = provisional_layer[by_time[at]];
-    }
-    for (std::size_t i = 0; i < size; ++i) {
-        result.start_class.push_back(final_number[graph.class_of[2 * i]]);
-        result.end_class.push_back(final_number[graph.class_of[2 * i + 1]]);
-    }
-
-    // Transitive reduction, latest class first: an edge u -> v is implied exactly when v is
-    // reachable from another successor of u, and every such successor is numbered below v,
-    // so scanning u's successors in increasing order finds v already covered.
-    const std::size_t words = (graph.count + 63) / 64;
-    std::vector<std::uint64_t> reach(graph.count * words, 0);
-    std::vector<std::vector<std::size_t>> successors(graph.count);
-    for (std::size_t from = 0; from < graph.count; ++from) {
-        for (const std::size_t link : out_links[from]) {
-            successors[final_number[from]].push_back(
-                final_number[graph.class_of[graph.strict[link].later]]);
-        }
-    }
-    for (std::size_t u = graph.count; u-- > 0;) {
-        std::sort(successors[u].begin(), successors[u].end());
-        std::uint64_t* covered = reach.data() + u * words;
-        for (const std::size_t v : successors[u]) {
-            if (((covered[v / 64] >> (v % 64)) & 1U) == 0) {
-                result.strict_order.emplace_back(u, v);
-                const std::uint64_t* from_v = reach.data() + v * words;
-                for (std::size_t word = 0; word < words; ++word) {
-                    covered[word] |= from_v[word];
-                }
-                covered[v / 64] |= std::uint64_t{1} << (v % 64);
-            }
-        }
-    }
-    std::sort(result.strict_order.begin(), result.strict_order.end());
-    return result;
-}
-
-/// Integer timings (as doubles) of a complete assignment: every endpoint at its class's
-/// layer, so the first endpoint is at 0, consecutive distinct times differ by 1 and every
-/// assigned relation holds exactly. Raises input_error like order_endpoint_classes.
-[[nodiscard]] inline std::vector<interval> symbolic_timings(
-    const constraint_network<interval_algebra>& network,
-    std::string_view caller = "symbolic_timings") {
-    const endpoint_classes classes = order_endpoint_classes(network, caller);
-    std::vector<interval> timings;
-    timings.reserve(network.size());
-    for (std::size_t i = 0; i < network.size(); ++i) {
-        timings.push_back({static_cast<double>(classes.layer[classes.start_class[i]]),
-                           static_cast<double>(classes.layer[classes.end_class[i]])});
-    }
-    return timings;
-}
-
-} // namespace tempo
-// end file tempo/plan/symbolic_planner.hpp
-
-namespace tempo {
-
-/// A normal distribution in seconds whose samples below `minimum` are redrawn.
-struct truncated_normal {
-    double mean = 1.0;
-    double standard_deviation = 0.0;
-    double minimum = 0.0;
-
-    friend bool operator==(const truncated_normal&, const truncated_normal&) = default;
-};
-
-/// One action of the ground truth: what is done, by which hand, and how long it lasts.
-struct synthetic_action {
-    action what;
-    hand performer = hand::left;
-    truncated_normal duration;
-
-    [[nodiscard]] std::string label() const {
-        return std::string(to_string(performer)) + " hand: " + what.label();
-    }
-};
-
-/// One way of doing the task: how often it is chosen (relative to the other modes' weights)
-/// and the one basic relation each action has to every other (indices as in the task's
-/// action list).
-struct task_mode {
-    std::string name;
-    double weight = 1.0;
-    constraint_network<interval_algebra> relations;
-};
-
-/// The time between consecutive distinct event times that no action's length fixes (idle
-/// time of both hands, the margin of strict orderings), and the time of the first event.
-struct synthetic_timing {
-    truncated_normal slack{0.4, 0.2, 0.1};
-    truncated_normal start_offset{0.5, 0.2, 0.0};
-};
-
-/// The order an atomic, consistent network fixes on the 2n endpoints: equal endpoints share a
-/// rank, and rank r's time is before rank r + 1's. Ranks run 0 .. distinct_times - 1.
-struct endpoint_order {
-    std::vector<std::size_t> start_rank; ///< per action
-    std::vector<std::size_t> end_rank;   ///< per action, always above its start_rank
-    std::size_t distinct_times = 0;
-};
-
-/// The endpoint order of an atomic network: the symbolic planner's endpoint classes, whose
-/// layers are ranks because an atomic network orders every two classes. Raises input_error
-/// when some pair does not hold exactly one relation, or when the relations cannot all hold
-/// at once (then no order fits; the message names the pairs).
-[[nodiscard]] inline endpoint_order order_endpoints(
-    const constraint_network<interval_algebra>& network) {
-    const std::size_t size = network.size();
-    for (std::size_t i = 0; i < size; ++i) {
-        for (std::size_t j = i + 1; j < size; ++j) {
-            if (!network(i, j).is_singleton()) {
-                throw input_error("order_endpoints: pair (" + std::to_string(i) + ", " +
-                                  std::to_string(j) + ") does not hold exactly one relation");
-            }
-        }
-    }
-    const endpoint_classes classes = order_endpoint_classes(network, "order_endpoints");
-    endpoint_order order;
-    order.distinct_times = classes.count;
-    for (std::size_t i = 0; i < size; ++i) {
-        order.start_rank.push_back(classes.layer[classes.start_class[i]]);
-        order.end_rank.push_back(classes.layer[classes.end_class[i]]);
-    }
-    return order;
-}
-
-/// The network of exact relations among the intervals of a prototype timeline: the easy way
-/// to write a task mode down (sketch one demonstration, read its relations off).
-[[nodiscard]] inline constraint_network<interval_algebra> relations_of(
-    std::span<const interval> timeline) {
-    for (std::size_t i = 0; i < timeline.size(); ++i) {
-        check_interval(timeline[i], "relations_of: interval " + std::to_string(i));
-    }
-    constraint_network<interval_algebra> network(timeline.size());
-    for (std::size_t i = 0; i < timeline.size(); ++i) {
-        for (std::size_t j = i + 1; j < timeline.size(); ++j) {
-            network.set(i, j,
-                        allen::relation_set{allen::exact_relation(
-                            timeline[i].start, timeline[i].end, timeline[j].start,
-                            timeline[j].end)});
-        }
-    }
-    return network;
-}
-
-/// A validated ground-truth task. Construction raises input_error naming the task, the mode,
-/// the action or the pair and the value at fault when: there are no actions or no modes; an
-/// action has no verb or repeats another's (hand, verb, object) (identity across
-/// demonstrations would then depend on order); a distribution is not finite, a duration or
-/// slack mean or minimum is not positive, a minimum exceeds its mean, a deviation is negative;
-/// a mode has no name or another mode's name, a weight that is not positive and finite, a
-/// network of the wrong size, a pair without exactly one relation, two actions of one hand
-/// that overlap (anything but <, m, mi, >), or a triangle of relations that cannot hold
-/// together (not path-consistent, which for one relation per pair means not realisable).
-class synthetic_task {
-public:
-    synthetic_task(std::string name, std::vector<synthetic_action> actions,
-                   std::vector<task_mode> modes, synthetic_timing timing = {})
-        : name_(std::move(name)), actions_(std::move(actions)), modes_(std::move(modes)),
-          timing_(timing) {
-        check_actions();
-        check_distribution(timing_.slack, "slack", true);
-        check_distribution(timing_.start_offset, "start_offset", false);
-        if (modes_.empty()) {
-            throw input_error(task_text() + " has no task modes");
-        }
-        for (std::size_t mode = 0; mode < modes_.size(); ++mode) {
-            check_mode(mode);
-            orders_.push_back(order_endpoints(modes_[mode].relations));
-        }
-    }
-
-    [[nodiscard]] const std::string& name() const noexcept { return name_; }
-    [[nodiscard]] const std::vector<synthetic_action>& actions() const noexcept {
-        return actions_;
-    }
-    [[nodiscard]] const std::vector<task_mode>& modes() const noexcept { return modes_; }
-    [[nodiscard]] const synthetic_timing& timing() const noexcept { return timing_; }
-    /// The endpoint order of mode `mode` (unchecked index).
-    [[nodiscard]] const endpoint_order& order(std::size_t mode) const noexcept {
-        return orders_[mode];
-    }
-    /// The relation of action i to action j in mode `mode` (unchecked indices).
-    [[nodiscard]] allen::relation relation(std::size_t mode, std::size_t i,
-                                           std::size_t j) const noexcept {
-        return modes_[mode].relations(i, j).front();
-    }
-
-private:
-    [[nodiscard]] std::string task_text() const { return "synthetic task \"" + name_ + "\""; }
-
-    [[nodiscard]] std::string action_text(std::size_t i) const {
-        return "action " + std::to_string(i) + " (" + actions_[i].label() + ")";
-    }
-
-    [[nodiscard]] std::string mode_text(std::size_t mode) const {
-        return task_text() + ", mode " + std::to_string(mode) + " \"" + modes_[mode].name + "\"";
-    }
-
-    [[nodiscard]] std::string pair_text(std::size_t i, std::size_t j) const {
-        return "pair (" + action_text(i) + ", " + action_text(j) + ")";
-    }
-
-    void check_actions() const {
-        if (actions_.empty()) {
-            throw input_error(task_text() + " has no actions");
-        }
-        for (std::size_t i = 0; i < actions_.size(); ++i) {
-            const synthetic_action& current = actions_[i];
-            if (current.what.verb.empty()) {
-                throw input_error(task_text() + ", " + action_text(i) + ": the verb is empty");
-            }
-            for (std::size_t earlier = 0; earlier < i; ++earlier) {
-                if (actions_[earlier].performer == current.performer &&
-                    actions_[earlier].what == current.what) {
-                    throw input_error(task_text() + ": " + action_text(i) + " repeats " +
-                                      action_text(earlier) +
-                                      "; give repeated actions distinct objects or verbs");
-                }
-            }
-            check_distribution(current.duration, action_text(i) + " duration", true);
-        }
-    }
-
-    /// Every field finite, deviation >= 0, minimum <= mean; `positive`: mean and minimum > 0
-    /// (lengths and strict gaps), otherwise minimum >= 0 (a start time).
-    void check_distribution(const truncated_normal& distribution, const std::string& field,
-                            bool positive) const {
-        const std::string where = task_text() + ", " + field;
-        const auto complain = [&](const char* member, double value, const char* requirement) {
-            throw input_error(where + ": " + member + " = " + format_number(value) + " " +
-                              requirement);
-        };
-        if (!std::isfinite(distribution.mean)) {
-            complain("mean", distribution.mean, "must be finite");
-        }
-        if (!std::isfinite(distribution.standard_deviation) ||
-            distribution.standard_deviation < 0.0) {
-            complain("standard_deviation", distribution.standard_deviation,
-                     "must be finite and non-negative");
-        }
-        if (!std::isfinite(distribution.minimum)) {
-            complain("minimum", distribution.minimum, "must be finite");
-        }
-        if (positive && !(distribution.mean > 0.0)) {
-            complain("mean", distribution.mean, "must be positive");
-        }
-        if (positive && !(distribution.minimum > 0.0)) {
-            complain("minimum", distribution.minimum, "must be positive");
-        }
-        if (!positive && distribution.minimum < 0.0) {
-            complain("minimum", distribution.minimum, "must be non-negative");
-        }
-        if (distribution.minimum > distribution.mean) {
-            throw input_error(where + ": minimum = " + format_number(distribution.minimum) +
-                              " exceeds mean = " + format_number(distribution.mean) +
-                              " (samples below the minimum are redrawn, so it must not "
-                              "exceed the mean)");
-        }
-    }
-
-    void check_mode(std::size_t mode) const {
-        const task_mode& current = modes_[mode];
-        if (current.name.empty()) {
-            throw input_error(mode_text(mode) + ": the mode has no name");
-        }
-        for (std::size_t earlier = 0; earlier < mode; ++earlier) {
-            if (modes_[earlier].name == current.name) {
-                throw input_error(mode_text(mode) + ": mode " + std::to_string(earlier) +
-                                  " has the same name");
-            }
-        }
-        if (!std::isfinite(current.weight) || !(current.weight > 0.0)) {
-            throw input_error(mode_text(mode) + ": weight = " + format_number(current.weight) +
-                              " must be positive and finite");
-        }
-        const constraint_network<interval_algebra>& network = current.relations;
-        const std::size_t size = actions_.size();
-        if (network.size() != size) {
-            throw input_error(mode_text(mode) + ": its network has " +
-                              std::to_string(network.size()) + " variables, the task has " +
-                              std::to_string(size) + " actions");
-        }
-        for (std::size_t i = 0; i < size; ++i) {
-            for (std::size_t j = i + 1; j < size; ++j) {
-                if (!network(i, j).is_singleton()) {
-                    std::ostringstream relations;
-                    relations << network(i, j);
-                    throw input_error(mode_text(mode) + ": " + pair_text(i, j) + " has relations " +
-                                      relations.str() +
-                                      "; a task mode needs exactly one relation per pair");
-                }
-            }
-        }
-        constexpr allen::relation_set hand_relations{
-            allen::relation::before, allen::relation::meets, allen::relation::met_by,
-            allen::relation::after};
-        for (std::size_t i = 0; i < size; ++i) {
-            for (std::size_t j = i + 1; j < size; ++j) {
-                const allen::relation r = network(i, j).front();
-                if (actions_[i].performer == actions_[j].performer && !hand_relations.contains(r)) {
-                    throw input_error(mode_text(mode) + ": " + pair_text(i, j) + " has relation " +
-                                      std::string(allen::short_name(r)) + ", but both are " +
-                                      std::string(to_string(actions_[i].performer)) +
-                                      "-hand actions, which cannot overlap (allowed: <, m, mi, >)");
-                }
-            }
-        }
-        for (std::size_t i = 0; i < size; ++i) {
-            for (std::size_t k = i + 1; k < size; ++k) {
-                for (std::size_t j = 0; j < size; ++j) {
-                    if (j == i || j == k) {
-                        continue;
-                    }
-                    const allen::relation first = network(i, j).front();
-                    const allen::relation second = network(j, k).front();
-                    const allen::relation_set possible = allen::compose(first, second);
-                    const allen::relation r = network(i, k).front();
-                    if (!possible.contains(r)) {
-                        std::ostringstream allowed;
-                        allowed << possible;
-                        throw input_error(
-                            mode_text(mode) + ": " + pair_text(i, k) + " has relation " +
-                            std::string(allen::short_name(r)) +
-                            ", which is not path-consistent: action " + std::to_string(i) + " " +
-                            std::string(allen::short_name(first)) + " action " +
-                            std::to_string(j) + " and action " + std::to_string(j) + " " +
-                            std::string(allen::short_name(second)) + " action " +
-                            std::to_string(k) + " allow only " + allowed.str());
-                    }
-                }
-            }
-        }
-    }
-
-    std::string name_;
-    std::vector<synthetic_action> actions_;
-    std::vector<task_mode> modes_;
-    synthetic_timing timing_;
-    std::vector<endpoint_order> orders_;
-};
-
-} // namespace tempo
-// end file tempo/synth/task_model.hpp
-
-namespace tempo {
-
-[[nodiscard]] inline synthetic_task cereal_task() {
-    const std::vector<synthetic_action> actions = {
-        {{"approach", "bowl"}, hand::left, {0.6, 0.1, 0.3}},
-        {{"hold", "bowl"}, hand::left, {7.4, 0.7, 3.0}},
-        {{"approach", "banana"}, hand::left, {0.8, 0.15, 0.3}},
-        {{"hold", "banana"}, hand::left, {4.2, 0.6, 2.0}},
-        {{"lift", "cereals"}, hand::right, {1.2, 0.15, 0.5}},
-        {{"pour", "cereals"}, hand::right, {2.0, 0.4, 0.8}},
-        {{"place", "cereals"}, hand::right, {0.8, 0.15, 0.3}},
-        {{"lift", "milk"}, hand::right, {0.8, 0.15, 0.3}},
-        {{"pour", "milk"}, hand::right, {1.6, 0.3, 0.6}},
-        {{"place", "milk"}, hand::right, {1.0, 0.2, 0.4}},
-        {{"lift", "knife"}, hand::right, {0.8, 0.15, 0.3}},
-        {{"cut", "banana"}, hand::right, {2.8, 0.3, 1.2}},
-    };
-    // The banana subtask is the same in every mode.
-    const interval approach_banana{9.0, 9.8};
-    const interval hold_banana{9.8, 14.0};
-    const interval lift_knife{9.4, 10.2};
-    const interval cut_banana{10.2, 13.0};
-
-    const std::array<interval, 12> cereals_first = {{
-        {0.0, 0.6}, {0.6, 8.0}, approach_banana, hold_banana,
-        {0.3, 1.5}, {1.5, 3.5}, {3.5, 4.3},
-        {5.3, 6.1}, {6.1, 7.7}, {7.7, 8.7},
-        lift_knife, cut_banana,
-    }};
-    std::array<interval, 12> grasp_with_pour = cereals_first;
-    grasp_with_pour[0] = {0.9, 1.5};
-    grasp_with_pour[1] = {1.5, 8.0};
-    const std::array<interval, 12> milk_first = {{
-        {0.0, 0.6}, {0.6, 8.0}, approach_banana, hold_banana,
-        {4.3, 5.5}, {5.5, 7.5}, {7.5, 8.3},
-        {0.3, 1.1}, {1.1, 2.7}, {2.7, 3.7},
-        lift_knife, cut_banana,
-    }};
-
-    std::vector<task_mode> modes = {
-        {"cereals first", 0.5, relations_of(cereals_first)},
-        {"bowl grasped as the pour starts", 0.3, relations_of(grasp_with_pour)},
-        {"milk first", 0.2, relations_of(milk_first)},
-    };
-    return synthetic_task("prepare cereals", actions, std::move(modes),
-                          synthetic_timing{{0.4, 0.15, 0.1}, {0.5, 0.25, 0.0}});
-}
-
-} // namespace tempo
-// end file tempo/synth/cereal_task.hpp
-// begin file tempo/synth/generator.hpp
-// Seeded synthetic demonstrations of a synthetic_task: each picks a task mode by weight and
-// realises every relation of that mode exactly, with action lengths that follow their
-// distributions as closely as the relations allow. The same model, count, seed and options
-// always give the same demonstrations; no standard-library distribution is used, so they do
-// not depend on the standard library (only on the last bits of log and cos). This header
-// must never return a demonstration that breaks its mode's relations.
-//
-// How a demonstration is made. A mode's atomic network fixes the order of all 2n endpoints
-// (endpoint_order: equal endpoints share a rank, ranks are strictly ordered). The unknowns are
-// the m - 1 gaps between consecutive ranks; every gap is at least a margin (the slack
-// minimum), so ranks are strictly increasing, and endpoints of one rank are one number, so
-// equal endpoints are bit-identical: relation_of(a, b, tolerance) returns the mode's relation
-// for every tolerance below the margin, 0 included. Within that polyhedron the gaps are the
-// solution of a small strictly convex QP (the library's dual active-set solver):
-//     minimise  sum_i (length_i - L_i)^2 / s_i^2  +  kappa w sum_k (gap_k - G_k)^2
-//     subject to gap_k >= margin, length_i >= the minimum of action i's duration,
-// where length_i is the sum of the gaps action i spans, L_i a length drawn from the action's
-// truncated normal (s_i its deviation, at least 0.01 s), G_k a gap drawn from the slack
-// distribution, w the smallest length weight min_i 1 / s_i^2 and kappa = 1e-3. Gaps no action
-// spans (idle time) take their drawn value. Gaps inside actions are split by the kappa term,
-// which is there to make the QP strictly convex: it moves a length by at most about kappa
-// times its distance from the drawn gap, so an action whose length the relations leave free
-// keeps its drawn length up to that. Where relations tie lengths together (=, s, d, ...) or a
-// draw cannot be realised (a "during" action drawn longer than its container), the precision
-// weights 1 / s_i^2 decide which action yields. The demonstration is then shifted so that its
-// first event is at a drawn start offset.
-
-#include <Eigen/Core>
-
-#include <algorithm>
-#include <cmath>
-#include <cstddef>
-#include <cstdint>
-#include <limits>
-#include <optional>
-#include <string>
-#include <utility>
-#include <vector>
-
-
-namespace tempo {
-
-struct generation_options {
-    /// When set, every time is a whole number of frames (k / frames_per_second), as in
-    /// recorded data. The margin between distinct event times is then raised to at least 2.5
-    /// frames, so the mode's relations still hold exactly, and also with a tolerance of one
-    /// frame; lengths may then differ from the QP's by up to one frame.
-    std::optional<double> frames_per_second;
-};
-
-/// Demonstrations with the index (into model.modes()) of the mode each one realises.
-struct labelled_demonstrations {
-    task_demonstrations demonstrations;
-    std::vector<std::size_t> modes;
-};
-
-namespace synth_detail {
-
-/// Rejection keeps the shape of the normal above the minimum; the model guarantees
-/// minimum <= mean, so each draw is accepted with probability at least one half.
-[[nodiscard]] inline double sample(const truncated_normal& distribution,
-                                   random_engine& engine) {
-    for (;;) {
-        const double value =
-            distribution.mean + distribution.standard_deviation * standard_normal(engine);
-        if (value >= distribution.minimum) {
-            return value;
-        }
-    }
-}
-
-[[nodiscard]] inline std::size_t pick_mode(const synthetic_task& model, random_engine& engine) {
-    double total = 0.0;
-    for (const task_mode& mode : model.modes()) {
-        total += mode.weight;
-    }
-    double remaining = uniform_unit(engine) * total;
-    for (std::size_t mode = 0; mode + 1 < model.modes().size(); ++mode) {
-        remaining -= model.modes()[mode].weight;
-        if (remaining < 0.0) {
-            return mode;
-        }
-    }
-    return model.modes().size() - 1;
-}
-
-/// Per mode: which gaps each action spans (row i, column k is 1 when action i covers the gap
-/// between ranks k and k + 1).
-[[nodiscard]] inline Eigen::MatrixXd span_matrix(const endpoint_order& order) {
-    const Eigen::Index actions = static_cast<Eigen::Index>(order.start_rank.size());
-    const Eigen::Index gaps = static_cast<Eigen::Index>(order.distinct_times) - 1;
-    Eigen::MatrixXd spans = Eigen::MatrixXd::Zero(actions, gaps);
-    for (Eigen::Index i = 0; i < actions; ++i) {
-        const std::size_t at = static_cast<std::size_t>(i);
-        for (std::size_t k = order.start_rank[at]; k < order.end_rank[at]; ++k) {
-            spans(i, static_cast<Eigen::Index>(k)) = 1.0;
-        }
-    }
-    return spans;
-}
-
-template <qp_solver Solver>
-class demonstration_builder {
-public:
-    demonstration_builder(const synthetic_task& model, const generation_options& options)
-        : model_(model), frames_per_second_(options.frames_per_second) {
-        margin_ = model.timing().slack.minimum;
-        if (frames_per_second_) {
-            margin_ = std::max(margin_, 2.5 / *frames_per_second_);
-        }
-        for (std::size_t mode = 0; mode < model.modes().size(); ++mode) {
-            spans_.push_back(span_matrix(model.order(mode)));
-        }
-        double smallest_weight = std::numeric_limits<double>::infinity();
-        for (const synthetic_action& act : model.actions()) {
-            smallest_weight = std::min(smallest_weight, length_weight(act.duration));
-        }
-        gap_weight_ = kappa * smallest_weight;
-    }
-
-    /// Demonstration `index` of the sequence that `seed` starts, and the mode it realises.
-    [[nodiscard]] std::pair<demonstration, std::size_t> build(std::uint64_t seed,
-                                                              std::size_t index) {
-        random_engine engine(item_seed(seed, index));
-        const std::size_t mode = pick_mode(model_, engine);
-        const std::vector<double> rank_times = sample_rank_times(mode, engine);
-        const endpoint_order& order = model_.order(mode);
-
-        demonstration demo;
-        demo.name = model_.name() + "/synthetic_" + std::to_string(index);
-        std::vector<std::size_t> by_start(model_.actions().size());
-        for (std::size_t i = 0; i < by_start.size(); ++i) {
-            by_start[i] = i;
-        }
-        std::sort(by_start.begin(), by_start.end(), [&](std::size_t a, std::size_t b) {
-            return order.start_rank[a] < order.start_rank[b];
-        });
-        for (const std::size_t i : by_start) {
-            const synthetic_action& act = model_.actions()[i];
-            demo.of(act.performer)
-                .push_back({act.what, {rank_times[order.start_rank[i]],
-                                       rank_times[order.end_rank[i]]}});
-        }
-        return {std::move(demo), mode};
-    }
-
-private:
-    static constexpr double kappa = 1e-3;
-    static constexpr double smallest_deviation = 0.01;
-
-    [[nodiscard]] static double length_weight(const truncated_normal& duration) {
-        const double deviation = std::max(duration.standard_deviation, smallest_deviation);
-        return 1.0 / (deviation * deviation);
-    }
-
-    [[nodiscard]] std::vector<double> sample_rank_times(std::size_t mode,
-                                                        random_engine& engine) {
-        const std::vector<synthetic_action>& actions = model_.actions();
-        const Eigen::MatrixXd& spans = spans_[mode];
-        const Eigen::Index action_count = spans.rows();
-        const Eigen::Index gap_count = spans.cols();
-
-        Eigen::VectorXd target_lengths(action_count);
-        Eigen::VectorXd length_weights(action_count);
-        for (Eigen::Index i = 0; i < action_count; ++i) {
-            const truncated_normal& duration = actions[static_cast<std::size_t>(i)].duration;
-            target_lengths(i) = sample(duration, engine);
-            length_weights(i) = length_weight(duration);
-        }
-        const truncated_normal& slack = model_.timing().slack;
-        Eigen::VectorXd target_gaps(gap_count);
-        for (Eigen::Index k = 0; k < gap_count; ++k) {
-            target_gaps(k) = sample(slack, engine);
-        }
-        const double start = sample(model_.timing().start_offset, engine);
-
-        qp_problem<double> problem;
-        problem.hessian = spans.transpose() * length_weights.asDiagonal() * spans;
-        problem.hessian.diagonal().array() += gap_weight_;
-        problem.gradient = -(spans.transpose() * length_weights.cwiseProduct(target_lengths) +
-                             gap_weight_ * target_gaps);
-        problem.inequality_matrix.resize(gap_count + action_count, gap_count);
-        problem.inequality_matrix.topRows(gap_count) =
-            -Eigen::MatrixXd::Identity(gap_count, gap_count);
-        problem.inequality_matrix.bottomRows(action_count) = -spans;
-        problem.inequality_rhs.resize(gap_count + action_count);
-        problem.inequality_rhs.head(gap_count).setConstant(-margin_);
-        for (Eigen::Index i = 0; i < action_count; ++i) {
-            problem.inequality_rhs(gap_count + i) =
-                -actions[static_cast<std::size_t>(i)].duration.minimum;
-        }
-        const qp_result<double> result = solver_.solve(problem);
-        if (!result.optimal()) {
-            throw error("generate_demonstrations: synthetic task \"" + model_.name() +
-                        "\", mode \"" + model_.modes()[mode].name + "\": the timing QP ended " +
-                        std::string(to_string(result.status)));
-        }
-
-        std::vector<double> times(static_cast<std::size_t>(gap_count) + 1);
-        times[0] = start;
-        for (Eigen::Index k = 0; k < gap_count; ++k) {
-            // The solver meets the margin up to its feasibility tolerance; exactness needs it
-            // met to the last bit.
-            const std::size_t at = static_cast<std::size_t>(k);
-            times[at + 1] = times[at] + std::max(result.x(k), margin_);
-        }
-        if (frames_per_second_) {
-            for (double& time : times) {
-                time = std::round(time * *frames_per_second_) / *frames_per_second_;
-            }
-        }
-        return times;
-    }
-
-    const synthetic_task& model_;
-    std::optional<double> frames_per_second_;
-    double margin_ = 0.0;
-    double gap_weight_ = 0.0;
-    std::vector<Eigen::MatrixXd> spans_;
-    Solver solver_;
-};
-
-inline void check_generation(std::size_t count, const generation_options& options) {
-    if (count == 0) {
-        throw input_error("generate_demonstrations: count = 0; ask for at least one "
-                          "demonstration");
-    }
-    if (options.frames_per_second &&
-        !(std::isfinite(*options.frames_per_second) && *options.frames_per_second > 0.0)) {
-        throw input_error("generate_demonstrations: frames_per_second = " +
-                          format_number(*options.frames_per_second) +
-                          " must be positive and finite");
-    }
-}
-
-} // namespace synth_detail
-
-/// `count` demonstrations of `model` and the mode each realises. Demonstration d depends only
-/// on (model, seed, d, options), so a longer run extends a shorter one. Raises input_error for
-/// count 0 or a frame rate that is not positive and finite. `Solver` solves the gap QPs.
-template <qp_solver Solver = dual_active_set_solver<double>>
-[[nodiscard]] labelled_demonstrations generate_labelled_demonstrations(
-    const synthetic_task& model, std::size_t count, std::uint64_t seed,
-    const generation_options& options = {}) {
-    synth_detail::check_generation(count, options);
-    synth_detail::demonstration_builder<Solver> builder(model, options);
-    labelled_demonstrations generated;
-    generated.demonstrations.name = model.name();
-    for (std::size_t index = 0; index < count; ++index) {
-        std::pair<demonstration, std::size_t> made = builder.build(seed, index);
-        generated.demonstrations.demonstrations.push_back(std::move(made.first));
-        generated.modes.push_back(made.second);
-    }
-    return generated;
-}
-
-/// generate_labelled_demonstrations without the modes.
-template <qp_solver Solver = dual_active_set_solver<double>>
-[[nodiscard]] task_demonstrations generate_demonstrations(
-    const synthetic_task& model, std::size_t count, std::uint64_t seed,
-    const generation_options& options = {}) {
-    return generate_labelled_demonstrations<Solver>(model, count, seed, options).demonstrations;
-}
-
-} // namespace tempo
-// end file tempo/synth/generator.hpp
-// begin file tempo/synth/random_task.hpp
-// Random bimanual ground-truth tasks of any size, for benchmarks and scaling tests: each hand
-// performs its share of the actions in sequence, and every task mode is a random timeline of
-// them (so every mode is consistent by construction), with consecutive actions of a hand
-// sometimes meeting and sometimes apart. Same size and seed, same task. It builds models
-// only; generating demonstrations from them is generator.hpp's job.
-
-#include <cmath>
-#include <cstddef>
-#include <iterator>
-#include <cstdint>
-#include <string>
-#include <utility>
-#include <vector>
-
-
-namespace tempo {
-
-struct random_task_options {
-    std::size_t actions = 10;
-    std::size_t modes = 2;
-    /// The chance that an action of a hand starts right as the hand's previous one ends.
-    double meets_share = 0.4;
-};
-
-/// A random task; actions alternate between the hands (action a is the left hand's when a
-/// is even), so each hand has about half of them.
-[[nodiscard]] inline synthetic_task random_bimanual_task(const random_task_options& options,
-                                                         std::uint64_t seed) {
-    if (options.actions == 0 || options.modes == 0) {
-        throw input_error("random_task_options: actions = " + std::to_string(options.actions) +
-                          " and modes = " + std::to_string(options.modes) +
-                          " must both be positive");
-    }
-    if (!(options.meets_share >= 0.0 && options.meets_share <= 1.0)) {
-        throw input_error("random_task_options: meets_share = " +
-                          format_number(options.meets_share) + " is not in [0, 1]");
-    }
-    static constexpr const char* verbs[] = {"approach", "lift", "hold", "pour", "cut", "place", "stir", "wipe"};
-    random_engine random(seed);
-    std::vector<synthetic_action> actions;
-    for (std::size_t a = 0; a < options.actions; ++a) {
-        const double mean = 0.5 + 2.5 * uniform_unit(random);
-        actions.push_back({{verbs[a % std::size(verbs)], "object_" + std::to_string(a)},
-                           a % 2 == 0 ? hand::left : hand::right,
-                           {mean, 0.1 * mean, 0.3 * mean}});
-    }
-    std::vector<task_mode> modes;
-    for (std::size_t mode = 0; mode < options.modes; ++mode) {
-        std::vector<interval> timeline(options.actions);
-        // Whole tenths of a second keep equal endpoints exactly equal.
-        double clock[2] = {std::round(10.0 * uniform_unit(random)) / 10.0, std::round(10.0 * uniform_unit(random)) / 10.0};
-        for (std::size_t a = 0; a < options.actions; ++a) {
-            double& now = clock[a % 2];
-            if (a >= 2 && uniform_unit(random) >= options.meets_share) {
-                now += std::round(1.0 + 20.0 * uniform_unit(random)) / 10.0;
-            }
-            const double length = std::round(10.0 * actions[a].duration.mean) / 10.0 + 0.1;
-            timeline[a] = {now, now + length};
-            now = timeline[a].end;
-        }
-        modes.push_back({"mode " + std::to_string(mode), 1.0, relations_of(timeline)});
-    }
-    return synthetic_task("random task of " + std::to_string(options.actions) + " actions",
-                          std::move(actions), std::move(modes));
-}
-
-} // namespace tempo
-// end file tempo/synth/random_task.hpp
-
-// begin file tempo/plan/evaluation.hpp
-// Evaluation of plans against demonstrations (DESIGN.md §3 "Plan distance"): the
-// shift-minimised distance between two timelines over their common actions, the most
-// characteristic demonstration (medoid), the paper's learning-curve experiment and a
-// leave-one-group-out experiment, with CSV output. Plans enter only as timelines made by a
-// caller-supplied planner, so this header must never depend on how plans are learned or made,
-// and must never let the thread count or the platform's standard library change a result.
-
-#include <algorithm>
-#include <cmath>
-#include <concepts>
-#include <cstddef>
-#include <cstdint>
-#include <functional>
-#include <limits>
-#include <map>
-#include <numeric>
-#include <optional>
-#include <span>
-#include <string>
-#include <string_view>
-#include <type_traits>
-#include <utility>
-#include <vector>
-
-
-namespace tempo {
-
-/// When each action happens, indexed by action (the task's action set); std::nullopt when the
-/// action is absent. A plan and every demonstration of a task give timelines of one size.
-using timeline = std::vector<std::optional<interval>>;
-
-/// The plan's timeline: every action present. input_error when the plan is not indexed by
-/// action (actions[a].action != a), naming the position.
-[[nodiscard]] inline timeline timeline_of(const plan& planned) {
-    timeline times;
-    times.reserve(planned.actions.size());
-    for (std::size_t a = 0; a < planned.actions.size(); ++a) {
-        if (planned.actions[a].action != a) {
-            throw input_error("timeline_of: plan action " + std::to_string(a) + " (" +
-                              planned.actions[a].label + ") says it is action " +
-                              std::to_string(planned.actions[a].action) +
-                              ": a plan must be indexed by action");
-        }
-        times.emplace_back(planned.actions[a].time);
-    }
-    return times;
-}
-
-/// One demonstration's row of the occurrence table; input_error when it is out of range.
-[[nodiscard]] inline timeline timeline_of(const occurrence_table& table,
-                                          std::size_t demonstration) {
-    if (demonstration >= table.demonstrations()) {
-        throw input_error("timeline_of: demonstration " + std::to_string(demonstration) +
-                          " is out of range (" + std::to_string(table.demonstrations()) +
-                          " demonstrations)");
-    }
-    timeline times(table.actions());
-    for (std::size_t a = 0; a < table.actions(); ++a) {
-        if (const std::optional<action_occurrence>& seen = table(demonstration, a)) {
-            times[a] = seen->time;
-        }
-    }
-    return times;
-}
-
-/// Every demonstration's timeline, in the table's order.
-[[nodiscard]] inline std::vector<timeline> timelines_of(const occurrence_table& table) {
-    std::vector<timeline> all;
-    all.reserve(table.demonstrations());
-    for (std::size_t d = 0; d < table.demonstrations(); ++d) {
-        all.push_back(timeline_of(table, d));
-    }
-    return all;
-}
-
-/// d(P, Q) = min over s of ‖q − (p + s·1)‖, p and q the stacked starts and ends of the actions
-/// both timelines contain. With no common action the distance is undefined: distance and shift
-/// are NaN and common_actions is 0; every function below skips such pairs and counts them.
-struct timeline_distance {
-    double distance = std::numeric_limits<double>::quiet_NaN();
-    std::size_t common_actions = 0;
-    /// The minimising s = mean(q − p): what P must be shifted by to lie best on Q.
-    double shift = std::numeric_limits<double>::quiet_NaN();
-
-    /// The per-endpoint root mean square, distance / √(2·common_actions): comparable across
-    /// tasks with different numbers of actions. The experiments below report the plain
-    /// distance (DESIGN.md's, which the paper's comparison uses); this is for the reader.
-    [[nodiscard]] double rms() const noexcept {
-        return common_actions == 0 ? std::numeric_limits<double>::quiet_NaN()
-                                   : distance / std::sqrt(2.0 * double(common_actions));
-    }
-};
-
-namespace detail {
-
-/// input_error naming `what` and the action unless every present interval is valid and the
-/// timeline has `actions` entries.
-inline void check_timeline(const timeline& times, std::size_t actions, std::string_view what) {
-    if (times.size() != actions) {
-        throw input_error(std::string(what) + " has " + std::to_string(times.size()) +
-                          " actions, expected " + std::to_string(actions));
-    }
-    for (std::size_t a = 0; a < times.size(); ++a) {
-        if (times[a]) {
-            check_interval(*times[a], std::string(what) + ", action " + std::to_string(a));
-        }
-    }
-}
-
-/// The demonstrations must be non-empty, of one size, and hold valid intervals.
-inline void check_demonstrations(const std::vector<timeline>& demonstrations,
-                                 std::string_view caller) {
-    if (demonstrations.empty()) {
-        throw input_error(std::string(caller) + ": no demonstrations were given");
-    }
-    for (std::size_t d = 0; d < demonstrations.size(); ++d) {
-        check_timeline(demonstrations[d], demonstrations.front().size(),
-                       std::string(caller) + ": demonstration " + std::to_string(d));
-    }
-}
-
-/// The distance of two checked timelines of one size. Two passes (mean, then squared
-/// deviations) keep the result accurate when the timelines lie far from the origin.
-inline timeline_distance distance_unchecked(const timeline& p, const timeline& q) noexcept {
-    timeline_distance result;
-    double sum = 0.0;
-    for (std::size_t a = 0; a < p.size(); ++a) {
-        if (p[a] && q[a]) {
-            ++result.common_actions;
-            sum += (q[a]->start - p[a]->start) + (q[a]->end - p[a]->end);
-        }
-    }
-    if (result.common_actions == 0) {
-        return result;
-    }
-    result.shift = sum / (2.0 * double(result.common_actions));
-    double squares = 0.0;
-    for (std::size_t a = 0; a < p.size(); ++a) {
-        if (p[a] && q[a]) {
-            const double at_start = q[a]->start - p[a]->start - result.shift;
-            const double at_end = q[a]->end - p[a]->end - result.shift;
-            squares += at_start * at_start + at_end * at_end;
-        }
-    }
-    result.distance = std::sqrt(squares);
-    return result;
-}
-
-/// The medoid ranking: most actions performed, then fewest others it shares no action with,
-/// then least total distance to the others, then lowest demonstration index. Coverage comes
-/// first because the baseline stands for executing that demonstration as the plan: one that
-/// left out half of the task's actions would otherwise win by having fewer endpoints to be
-/// far on (on KIT task 6, a 6-of-22-action take was the plain medoid of all 60).
-struct medoid_candidate {
-    std::size_t index = 0;
-    std::size_t present = 0;
-    std::size_t incomparable = 0;
-    double total = 0.0;
-
-    [[nodiscard]] bool better_than(const medoid_candidate& other) const noexcept {
-        if (present != other.present) {
-            return present > other.present;
-        }
-        if (incomparable != other.incomparable) {
-            return incomparable < other.incomparable;
-        }
-        if (total != other.total) {
-            return total < other.total;
-        }
-        return index < other.index;
-    }
-};
-
-inline std::size_t present_actions(const timeline& times) noexcept {
-    return static_cast<std::size_t>(std::count_if(times.begin(), times.end(),
-                                                  [](const std::optional<interval>& span) { return span.has_value(); }));
-}
-
-inline void check_among(std::span<const std::size_t> among, std::size_t demonstrations,
-                        std::string_view caller) {
-    if (among.empty()) {
-        throw input_error(std::string(caller) + ": `among` is empty (no demonstrations to use)");
-    }
-    std::vector<bool> seen(demonstrations, false);
-    for (std::size_t position = 0; position < among.size(); ++position) {
-        const std::size_t d = among[position];
-        if (d >= demonstrations) {
-            throw input_error(std::string(caller) + ": entry " + std::to_string(position) +
-                              " names demonstration " + std::to_string(d) +
-                              ", out of range (" + std::to_string(demonstrations) +
-                              " demonstrations)");
-        }
-        if (seen[d]) {
-            throw input_error(std::string(caller) + ": entry " + std::to_string(position) +
-                              " repeats demonstration " + std::to_string(d));
-        }
-        seen[d] = true;
-    }
-}
-
-/// 0, …, n − 1 in the order of repetition `repetition` of an experiment seeded with `seed`.
-[[nodiscard]] inline std::vector<std::size_t> shuffled_indices(std::size_t n, std::uint64_t seed,
-                                                               std::size_t repetition) {
-    random_engine engine(item_seed(seed, repetition));
-    std::vector<std::size_t> order(n);
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    shuffle(std::span<std::size_t>(order), engine);
-    return order;
-}
-
-} // namespace detail
-
-/// The distance of DESIGN.md §3 between two timelines of one size. input_error when their
-/// sizes differ or a present interval is invalid (naming which timeline and action).
-[[nodiscard]] inline timeline_distance distance(const timeline& p, const timeline& q) {
-    detail::check_timeline(p, p.size(), "distance: first timeline");
-    detail::check_timeline(q, p.size(), "distance: second timeline");
-    return detail::distance_unchecked(p, q);
-}
-
-/// The mean distance of one timeline to several; demonstrations sharing no action with it are
-/// counted in `incomparable` and left out of the mean (NaN when all are).
-struct mean_distance_result {
-    double mean = std::numeric_limits<double>::quiet_NaN();
-    std::size_t compared = 0;
-    std::size_t incomparable = 0;
-};
-
-namespace detail {
-
-inline mean_distance_result mean_distance_unchecked(const timeline& p,
-                                                    const std::vector<timeline>& demonstrations,
-                                                    std::span<const std::size_t> among) {
-    mean_distance_result result;
-    double sum = 0.0;
-    for (const std::size_t d : among) {
-        const timeline_distance between = distance_unchecked(p, demonstrations[d]);
-        if (between.common_actions == 0) {
-            ++result.incomparable;
-        } else {
-            ++result.compared;
-            sum += between.distance;
-        }
-    }
-    if (result.compared > 0) {
-        result.mean = sum / double(result.compared);
-    }
-    return result;
-}
-
-} // namespace detail
-
-/// The mean distance of `p` to the demonstrations listed in `among` (each at most once).
-/// input_error for an empty or bad `among`, or timelines of differing sizes or bad intervals.
-[[nodiscard]] inline mean_distance_result mean_distance(const timeline& p,
-                                                        const std::vector<timeline>& demonstrations,
-                                                        std::span<const std::size_t> among) {
-    detail::check_among(among, demonstrations.size(), "mean_distance");
-    detail::check_timeline(p, p.size(), "mean_distance: timeline");
-    for (const std::size_t d : among) {
-        detail::check_timeline(demonstrations[d], p.size(),
-                               "mean_distance: demonstration " + std::to_string(d));
-    }
-    return detail::mean_distance_unchecked(p, demonstrations, among);
-}
-
-/// The mean distance of `p` to every demonstration.
-[[nodiscard]] inline mean_distance_result mean_distance(
-    const timeline& p, const std::vector<timeline>& demonstrations) {
-    std::vector<std::size_t> all(demonstrations.size());
-    std::iota(all.begin(), all.end(), std::size_t{0});
-    return mean_distance(p, demonstrations, all);
-}
-
-/// The most characteristic demonstration of those listed in `among` (DESIGN.md §3): the one
-/// with the least total distance to the others in `among`, among those performing the most
-/// actions (when every demonstration performs all of them, as in the paper's data, this is
-/// DESIGN.md's medoid; see medoid_candidate for why coverage comes first). Pairs sharing no
-/// action have no distance, so a candidate is next ranked by how many of the others it shares
-/// no action with (fewer is better; otherwise a demonstration sharing nothing would win with
-/// total 0); ties go to the lowest demonstration index. input_error when `among` is empty, names a
-/// demonstration out of range or twice, or a listed timeline is bad.
-[[nodiscard]] inline std::size_t most_characteristic(const std::vector<timeline>& demonstrations,
-                                                     std::span<const std::size_t> among) {
-    detail::check_among(among, demonstrations.size(), "most_characteristic");
-    const std::size_t actions = demonstrations[among.front()].size();
-    for (const std::size_t d : among) {
-        detail::check_timeline(demonstrations[d], actions,
-                               "most_characteristic: demonstration " + std::to_string(d));
-    }
-    std::optional<detail::medoid_candidate> best;
-    for (const std::size_t candidate : among) {
-        detail::medoid_candidate scored{candidate, detail::present_actions(demonstrations[candidate]), 0, 0.0};
-        for (const std::size_t other : among) {
-            if (other == candidate) {
-                continue;
-            }
-            const timeline_distance between =
-                detail::distance_unchecked(demonstrations[candidate], demonstrations[other]);
-            if (between.common_actions == 0) {
-                ++scored.incomparable;
-            } else {
-                scored.total += between.distance;
-            }
-        }
-        if (!best || scored.better_than(*best)) {
-            best = scored;
-        }
-    }
-    return best->index;
-}
-
-/// A planner for the experiments: given the indices of the training demonstrations, the
-/// timeline of the plan learned from them. It is called through a const reference and, in
-/// learning_curve, from several threads at once, so it must be safe to call concurrently
-/// (a pure function of its argument is; the pipeline's planner is).
-template <class Planner>
-concept timeline_planner =
-    std::invocable<const Planner&, std::span<const std::size_t>> &&
-    std::convertible_to<std::invoke_result_t<const Planner&, std::span<const std::size_t>>,
-                        timeline>;
-
-struct learning_curve_options {
-    std::size_t repetitions = 50;
-    std::uint64_t seed = 0;
-    /// Worker threads; 0 = std::thread::hardware_concurrency(). Results never depend on it.
-    std::size_t threads = 0;
-    /// The smallest training set size k (at least 1).
-    std::size_t min_demonstrations = 1;
-    /// The largest k; 0 = all demonstrations.
-    std::size_t max_demonstrations = 0;
-    /// The distance between consecutive k (at least 1): k = min, min + step, … up to the
-    /// largest. A coarser curve costs a step-th of the planning and samples the same curve:
-    /// its rows are the full curve's rows at those k, repetition by repetition.
-    std::size_t demonstrations_step = 1;
-};
-
-/// One training set: the first k demonstrations of repetition `repetition`'s order.
-/// Mean distances are to all N demonstrations (the training ones included; the baseline's
-/// distance to itself, 0, included), leaving out and counting those sharing no action.
-struct learning_curve_row {
-    std::size_t repetition = 0;
-    std::size_t k = 0;
-    double plan_mean_distance = std::numeric_limits<double>::quiet_NaN();
-    double baseline_mean_distance = std::numeric_limits<double>::quiet_NaN();
-    /// The most characteristic of the k training demonstrations (an index into all N).
-    std::size_t baseline_index = 0;
-    std::size_t plan_incomparable = 0;
-    std::size_t baseline_incomparable = 0;
-};
-
-/// The distribution of one quantity over the repetitions of one k. Quartiles interpolate
-/// linearly between order statistics (position (n − 1)·p, as numpy's default). NaN values
-/// (nothing comparable) are left out and counted in `undefined`; all fields are NaN when
-/// nothing is left.
-struct distance_summary {
-    std::size_t count = 0;
-    std::size_t undefined = 0;
-    double mean = std::numeric_limits<double>::quiet_NaN();
-    double min = std::numeric_limits<double>::quiet_NaN();
-    double lower_quartile = std::numeric_limits<double>::quiet_NaN();
-    double median = std::numeric_limits<double>::quiet_NaN();
-    double upper_quartile = std::numeric_limits<double>::quiet_NaN();
-    double max = std::numeric_limits<double>::quiet_NaN();
-};
-
-struct learning_curve_point {
-    std::size_t k = 0;
-    distance_summary plan;
-    distance_summary baseline;
-};
-
-/// "Better" compares the means over repetitions of one k, strictly. The mean ratio is the mean
-/// over k of plan mean / baseline mean, over the k where both are finite and the baseline's is
-/// positive (ratio_points of them; NaN when none).
-struct learning_curve_summary {
-    std::size_t points = 0;
-    std::size_t plan_better = 0;
-    double plan_better_share = std::numeric_limits<double>::quiet_NaN();
-    std::size_t points_from_3 = 0; ///< points with k ≥ 3
-    std::size_t plan_better_from_3 = 0;
-    double plan_better_share_from_3 = std::numeric_limits<double>::quiet_NaN();
-    double mean_ratio = std::numeric_limits<double>::quiet_NaN();
-    std::size_t ratio_points = 0;
-};
-
-struct learning_curve_result {
-    /// By repetition, then k.
-    std::vector<learning_curve_row> rows;
-    /// By k.
-    std::vector<learning_curve_point> points;
-    learning_curve_summary summary;
-    /// Each repetition's order of the demonstrations: row (r, k) trained on orders[r][0, k).
-    std::vector<std::vector<std::size_t>> orders;
-};
-
-namespace detail {
-
-inline double quantile_of_sorted(const std::vector<double>& sorted, double probability) {
-    const double position = probability * double(sorted.size() - 1);
-    const std::size_t below = static_cast<std::size_t>(std::floor(position));
-    if (below + 1 >= sorted.size()) {
-        return sorted.back();
-    }
-    const double fraction = position - double(below);
-    return sorted[below] + fraction * (sorted[below + 1] - sorted[below]);
-}
-
-inline distance_summary summarise(const std::vector<double>& values) {
-    distance_summary summary;
-    std::vector<double> defined;
-    for (const double value : values) {
-        if (std::isnan(value)) {
-            ++summary.undefined;
-        } else {
-            defined.push_back(value);
-        }
-    }
-    summary.count = defined.size();
-    if (defined.empty()) {
-        return summary;
-    }
-    summary.mean = std::accumulate(defined.begin(), defined.end(), 0.0) / double(defined.size());
-    std::sort(defined.begin(), defined.end());
-    summary.min = defined.front();
-    summary.lower_quartile = quantile_of_sorted(defined, 0.25);
-    summary.median = quantile_of_sorted(defined, 0.5);
-    summary.upper_quartile = quantile_of_sorted(defined, 0.75);
-    summary.max = defined.back();
-    return summary;
-}
-
-/// Distances between all demonstrations (NaN where they share no action), and each one's
-/// mean distance to all of them: computed once, read by every repetition.
-struct demonstration_distances {
-    std::size_t n = 0;
-    std::vector<double> between;
-    std::vector<mean_distance_result> to_all;
-
-    explicit demonstration_distances(const std::vector<timeline>& demonstrations)
-        : n(demonstrations.size()), between(n * n), to_all(n) {
-        for (std::size_t i = 0; i < n; ++i) {
-            for (std::size_t j = i; j < n; ++j) {
-                const timeline_distance d =
-                    distance_unchecked(demonstrations[i], demonstrations[j]);
-                between[i * n + j] = between[j * n + i] = d.distance;
-            }
-        }
-        for (std::size_t i = 0; i < n; ++i) {
-            double sum = 0.0;
-            for (std::size_t j = 0; j < n; ++j) {
-                const double d = between[i * n + j];
-                if (std::isnan(d)) {
-                    ++to_all[i].incomparable;
-                } else {
-                    ++to_all[i].compared;
-                    sum += d;
-                }
-            }
-            if (to_all[i].compared > 0) {
-                to_all[i].mean = sum / double(to_all[i].compared);
-            }
-        }
-    }
-    [[nodiscard]] double operator()(std::size_t i, std::size_t j) const noexcept {
-        return between[i * n + j];
-    }
-};
-
-inline std::string csv_field(std::string_view text) {
-    if (text.find_first_of(",\"\n\r") == std::string_view::npos) {
-        return std::string(text);
-    }
-    std::string quoted = "\"";
-    for (const char c : text) {
-        if (c == '"') {
-            quoted += '"';
-        }
-        quoted += c;
-    }
-    return quoted + "\"";
-}
-
-inline void append_summary_fields(std::string& line, const distance_summary& summary) {
-    for (const double value : {summary.mean, summary.min, summary.lower_quartile, summary.median,
-                               summary.upper_quartile, summary.max}) {
-        line += ',' + format_number(value);
-    }
-    line += ',' + std::to_string(summary.count) + ',' + std::to_string(summary.undefined);
-}
-
-} // namespace detail
-
-/// The paper's learning-curve experiment. For each repetition r (its own generator, from seed
-/// and r only): shuffle the demonstrations; for k = min..max: train the planner on the first
-/// k, and record the plan's mean distance to all N demonstrations beside that of the most
-/// characteristic of the k (the baseline). Repetitions run on options.threads workers; the
-/// planner is called concurrently (see timeline_planner). Results are identical for every
-/// thread count. input_error for no demonstrations, bad timelines, repetitions = 0,
-/// min_demonstrations = 0, demonstrations_step = 0 or k beyond N, and for a plan timeline of
-/// the wrong size or with a bad interval (naming the repetition and k); an exception the
-/// planner throws is passed on (the one of the lowest repetition that failed).
-template <class Planner>
-    requires timeline_planner<std::remove_cvref_t<Planner>>
-[[nodiscard]] learning_curve_result learning_curve(const std::vector<timeline>& demonstrations,
-                                                   Planner&& planner,
-                                                   const learning_curve_options& options = {}) {
-    detail::check_demonstrations(demonstrations, "learning_curve");
-    const std::size_t n = demonstrations.size();
-    const std::size_t actions = demonstrations.front().size();
-    if (options.repetitions == 0) {
-        throw input_error("learning_curve: repetitions = 0: there is nothing to run");
-    }
-    const std::size_t largest = options.max_demonstrations == 0 ? n : options.max_demonstrations;
-    if (options.min_demonstrations == 0) {
-        throw input_error("learning_curve: min_demonstrations = 0: a plan needs at least one "
-                          "training demonstration");
-    }
-    if (largest > n) {
-        throw input_error("learning_curve: max_demonstrations = " + std::to_string(largest) +
-                          " is beyond the " + std::to_string(n) + " demonstrations");
-    }
-    if (options.min_demonstrations > largest) {
-        throw input_error("learning_curve: min_demonstrations = " +
-                          std::to_string(options.min_demonstrations) + " is beyond " +
-                          (options.max_demonstrations == 0
-                               ? "the " + std::to_string(n) + " demonstrations"
-                               : "max_demonstrations = " + std::to_string(largest)));
-    }
-    if (options.demonstrations_step == 0) {
-        throw input_error("learning_curve: demonstrations_step = 0: k would never grow");
-    }
-    const detail::demonstration_distances distances(demonstrations);
-    std::vector<std::size_t> all(n);
-    std::iota(all.begin(), all.end(), std::size_t{0});
-    const std::size_t step = options.demonstrations_step;
-    const std::size_t sizes = (largest - options.min_demonstrations) / step + 1;
-
-    learning_curve_result result;
-    result.rows.resize(options.repetitions * sizes);
-    result.orders.resize(options.repetitions);
-    const auto& call = std::as_const(planner);
-    run_in_parallel(
-        options.repetitions, worker_count(options.threads, options.repetitions),
-        [&](std::size_t repetition) {
-            std::vector<std::size_t> order = detail::shuffled_indices(n, options.seed, repetition);
-            // Totals over the training set grow one demonstration at a time, in training
-            // order, so they equal most_characteristic's sums exactly.
-            std::vector<detail::medoid_candidate> candidates;
-            candidates.reserve(largest);
-            for (std::size_t k = 1; k <= largest; ++k) {
-                detail::medoid_candidate added{order[k - 1], detail::present_actions(demonstrations[order[k - 1]]), 0, 0.0};
-                for (detail::medoid_candidate& earlier : candidates) {
-                    const double d = distances(earlier.index, added.index);
-                    if (std::isnan(d)) {
-                        ++earlier.incomparable;
-                        ++added.incomparable;
-                    } else {
-                        earlier.total += d;
-                        added.total += d;
-                    }
-                }
-                candidates.push_back(added);
-                // The training totals above grow at every k; only the sampled k are planned.
-                if (k < options.min_demonstrations || (k - options.min_demonstrations) % step != 0) {
-                    continue;
-                }
-                const std::span<const std::size_t> training(order.data(), k);
-                const timeline planned = std::invoke(call, training);
-                detail::check_timeline(planned, actions,
-                                       "learning_curve: the plan of repetition " +
-                                           std::to_string(repetition) + ", k = " +
-                                           std::to_string(k));
-                const mean_distance_result to_plan =
-                    detail::mean_distance_unchecked(planned, demonstrations, all);
-                detail::medoid_candidate best = candidates.front();
-                for (const detail::medoid_candidate& candidate : candidates) {
-                    if (candidate.better_than(best)) {
-                        best = candidate;
-                    }
-                }
-                const mean_distance_result& to_baseline = distances.to_all[best.index];
-                result.rows[repetition * sizes + (k - options.min_demonstrations) / step] = {
-                    repetition,           k,
-                    to_plan.mean,         to_baseline.mean,
-                    best.index,           to_plan.incomparable,
-                    to_baseline.incomparable};
-            }
-            result.orders[repetition] = std::move(order);
-        });
-
-    learning_curve_summary& summary = result.summary;
-    double ratio_sum = 0.0;
-    for (std::size_t size = 0; size < sizes; ++size) {
-        std::vector<double> plan_values;
-        std::vector<double> baseline_values;
-        for (std::size_t repetition = 0; repetition < options.repetitions; ++repetition) {
-            const learning_curve_row& row = result.rows[repetition * sizes + size];
-            plan_values.push_back(row.plan_mean_distance);
-            baseline_values.push_back(row.baseline_mean_distance);
-        }
-        learning_curve_point point{options.min_demonstrations + size * step,
-                                   detail::summarise(plan_values),
-                                   detail::summarise(baseline_values)};
-        const bool better = point.plan.mean < point.baseline.mean;
-        ++summary.points;
-        summary.plan_better += better ? 1 : 0;
-        if (point.k >= 3) {
-            ++summary.points_from_3;
-            summary.plan_better_from_3 += better ? 1 : 0;
-        }
-        if (std::isfinite(point.plan.mean) && std::isfinite(point.baseline.mean) &&
-            point.baseline.mean > 0.0) {
-            ++summary.ratio_points;
-            ratio_sum += point.plan.mean / point.baseline.mean;
-        }
-        result.points.push_back(point);
-    }
-    summary.plan_better_share = double(summary.plan_better) / double(summary.points);
-    if (summary.points_from_3 > 0) {
-        summary.plan_better_share_from_3 =
-            double(summary.plan_better_from_3) / double(summary.points_from_3);
-    }
-    if (summary.ratio_points > 0) {
-        summary.mean_ratio = ratio_sum / double(summary.ratio_points);
-    }
-    return result;
-}
-
-/// One row per (repetition, k), after the header
-/// repetition,k,plan_mean_distance,baseline_mean_distance,baseline_index,plan_incomparable,
-/// baseline_incomparable; numbers in shortest round-trip form ("nan" when undefined).
-[[nodiscard]] inline std::string to_csv(const learning_curve_result& result) {
-    std::string text = "repetition,k,plan_mean_distance,baseline_mean_distance,baseline_index,"
-                       "plan_incomparable,baseline_incomparable\n";
-    for (const learning_curve_row& row : result.rows) {
-        text += std::to_string(row.repetition) + ',' + std::to_string(row.k) + ',' +
-                format_number(row.plan_mean_distance) + ',' +
-                format_number(row.baseline_mean_distance) + ',' +
-                std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
-                ',' + std::to_string(row.baseline_incomparable) + '\n';
-    }
-    return text;
-}
-
-/// One row per k: k, then for plan_ and baseline_ each of mean, min, q1, median, q3, max,
-/// count, undefined.
-[[nodiscard]] inline std::string to_aggregate_csv(const learning_curve_result& result) {
-    std::string text = "k";
-    for (const std::string_view who : {"plan", "baseline"}) {
-        for (const std::string_view field :
-             {"mean", "min", "q1", "median", "q3", "max", "count", "undefined"}) {
-            text += ',' + std::string(who) + '_' + std::string(field);
-        }
-    }
-    text += '\n';
-    for (const learning_curve_point& point : result.points) {
-        std::string line = std::to_string(point.k);
-        detail::append_summary_fields(line, point.plan);
-        detail::append_summary_fields(line, point.baseline);
-        text += line + '\n';
-    }
-    return text;
-}
-
-/// One held-out group: the plan trained on all other demonstrations, and the most
-/// characteristic of those (the baseline), each by its mean distance to the group's
-/// demonstrations (those sharing no action left out and counted).
-struct group_out_row {
-    std::string group;
-    std::size_t training = 0;
-    std::size_t tested = 0;
-    double plan_mean_distance = std::numeric_limits<double>::quiet_NaN();
-    double baseline_mean_distance = std::numeric_limits<double>::quiet_NaN();
-    std::size_t baseline_index = 0;
-    std::size_t plan_incomparable = 0;
-    std::size_t baseline_incomparable = 0;
-};
-
-/// "Closer" is strict; the mean ratio is over the groups where both means are finite and the
-/// baseline's is positive (ratio_groups of them; NaN when none).
-struct group_out_summary {
-    std::size_t groups = 0;
-    std::size_t plan_closer = 0;
-    double plan_closer_share = std::numeric_limits<double>::quiet_NaN();
-    double mean_ratio = std::numeric_limits<double>::quiet_NaN();
-    std::size_t ratio_groups = 0;
-};
-
-struct group_out_result {
-    /// In the order the groups first appear.
-    std::vector<group_out_row> rows;
-    group_out_summary summary;
-};
-
-/// Leave-one-group-out: for each group (e.g. the subject of each demonstration), plan from the
-/// demonstrations of all other groups (in index order) and compare with the held-out ones.
-/// The planner is called once per group, in order, on this thread. input_error for no
-/// demonstrations, bad timelines, `groups` not one per demonstration, fewer than two groups,
-/// and a plan timeline of the wrong size or with a bad interval (naming the group).
-template <class Planner>
-    requires timeline_planner<std::remove_cvref_t<Planner>>
-[[nodiscard]] group_out_result leave_one_group_out(const std::vector<timeline>& demonstrations,
-                                                   const std::vector<std::string>& groups,
-                                                   Planner&& planner) {
-    detail::check_demonstrations(demonstrations, "leave_one_group_out");
-    if (groups.size() != demonstrations.size()) {
-        throw input_error("leave_one_group_out: " + std::to_string(groups.size()) +
-                          " groups were given for " + std::to_string(demonstrations.size()) +
-                          " demonstrations (one per demonstration is needed)");
-    }
-    std::vector<std::string> names;
-    std::map<std::string, std::size_t> number_of;
-    for (const std::string& group : groups) {
-        if (number_of.try_emplace(group, names.size()).second) {
-            names.push_back(group);
-        }
-    }
-    if (names.size() < 2) {
-        throw input_error("leave_one_group_out: every demonstration is in group \"" +
-                          names.front() + "\": holding it out leaves nothing to train on");
-    }
-    const auto& call = std::as_const(planner);
-    group_out_result result;
-    group_out_summary& summary = result.summary;
-    double ratio_sum = 0.0;
-    for (std::size_t g = 0; g < names.size(); ++g) {
-        std::vector<std::size_t> training;
-        std::vector<std::size_t> tested;
-        for (std::size_t d = 0; d < demonstrations.size(); ++d) {
-            (number_of.at(groups[d]) == g ? tested : training).push_back(d);
-        }
-        const timeline planned = std::invoke(call, std::span<const std::size_t>(training));
-        detail::check_timeline(planned, demonstrations.front().size(),
-                               "leave_one_group_out: the plan without group \"" + names[g] +
-                                   "\"");
-        const mean_distance_result to_plan =
-            detail::mean_distance_unchecked(planned, demonstrations, tested);
-        const std::size_t baseline = most_characteristic(demonstrations, training);
-        const mean_distance_result to_baseline =
-            detail::mean_distance_unchecked(demonstrations[baseline], demonstrations, tested);
-        result.rows.push_back({names[g], training.size(), tested.size(), to_plan.mean,
-                               to_baseline.mean, baseline, to_plan.incomparable,
-                               to_baseline.incomparable});
-        ++summary.groups;
-        summary.plan_closer += to_plan.mean < to_baseline.mean ? 1 : 0;
-        if (std::isfinite(to_plan.mean) && std::isfinite(to_baseline.mean) &&
-            to_baseline.mean > 0.0) {
-            ++summary.ratio_groups;
-            ratio_sum += to_plan.mean / to_baseline.mean;
-        }
-    }
-    summary.plan_closer_share = double(summary.plan_closer) / double(summary.groups);
-    if (summary.ratio_groups > 0) {
-        summary.mean_ratio = ratio_sum / double(summary.ratio_groups);
-    }
-    return result;
-}
-
-/// One row per group after the header group,training,tested,plan_mean_distance,
-/// baseline_mean_distance,baseline_index,plan_incomparable,baseline_incomparable (group names
-/// quoted as RFC 4180 asks when they hold commas, quotes or line breaks).
-[[nodiscard]] inline std::string to_csv(const group_out_result& result) {
-    std::string text = "group,training,tested,plan_mean_distance,baseline_mean_distance,"
-                       "baseline_index,plan_incomparable,baseline_incomparable\n";
-    for (const group_out_row& row : result.rows) {
-        text += detail::csv_field(row.group) + ',' + std::to_string(row.training) + ',' +
-                std::to_string(row.tested) + ',' + format_number(row.plan_mean_distance) + ',' +
-                format_number(row.baseline_mean_distance) + ',' +
-                std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
-                ',' + std::to_string(row.baseline_incomparable) + '\n';
-    }
-    return text;
-}
-
-/// The "subject_<digits>" component of a demonstration name such as
-/// "subject_3/task_5/take_0" (the KIT loaders' naming); input_error naming the name when no
-/// '/'-separated component has that form.
-[[nodiscard]] inline std::string subject_of(std::string_view demonstration_name) {
-    constexpr std::string_view prefix = "subject_";
-    std::size_t begin = 0;
-    while (begin <= demonstration_name.size()) {
-        std::size_t end = demonstration_name.find('/', begin);
-        if (end == std::string_view::npos) {
-            end = demonstration_name.size();
-        }
-        const std::string_view component = demonstration_name.substr(begin, end - begin);
-        if (component.size() > prefix.size() && component.starts_with(prefix) &&
-            std::all_of(component.begin() + std::ptrdiff_t(prefix.size()), component.end(),
-                        [](char c) { return c >= '0' && c <= '9'; })) {
-            return std::string(component);
-        }
-        begin = end + 1;
-    }
-    throw input_error("subject_of: demonstration name \"" + std::string(demonstration_name) +
-                      "\" has no component subject_<number> (as in \"subject_3/task_5/take_0\")");
-}
-
-} // namespace tempo
-// end file tempo/plan/evaluation.hpp
-// begin file tempo/plan/experiments.hpp
-// The paper's evaluation on a learned task (Dreher et al. 2026, §V): per subtask, the
-// learning curve (plans learned from the first k of shuffled demonstrations against the most
-// characteristic of those k) and leave-one-subject-out. The assignment of each subtask stays
-// the one planned from all demonstrations, as in the paper, so that only the learned timings
-// change with k. It only composes the pipeline and the evaluation; it must never change the
-// model it evaluates.
-
-#include <cstddef>
-#include <optional>
-#include <span>
-#include <string>
-#include <vector>
-
-// begin file tempo/plan/pipeline.hpp
-// The whole pipeline (DESIGN.md §1): demonstrations → task model → ranked assignments per
-// subtask → timing targets under the assigned relations → QP parametrization → a plan, with
-// the subtasks laid out in their order. Every step is a function of its own, so a caller
-// can stop, inspect or replace any of them; run_pipeline chains them with the defaults. It must never return a plan that violates its assignment:
-// a failed step raises tempo::error naming the subtask and what failed.
-
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <limits>
-#include <cstddef>
-#include <cstdint>
-#include <numeric>
-#include <optional>
-#include <span>
-#include <string>
-#include <string_view>
-#include <utility>
-#include <vector>
-
-#include <Eigen/Core>
-
-// begin file tempo/plan/parametrizer.hpp
-// The plan parametrizer: the times of a complete assignment's endpoints that stay closest to
-// the learned timings, as one strictly convex QP over the merged endpoint classes
-// (DESIGN.md §4 "Plan parametrization"). Hard constraints realise the assignment (strict
-// orders with a margin, minimum lengths, a fixed shift); soft terms pull every targeted pair
-// towards its most likely timing in T³, every targeted action towards its most likely
-// duration, and the plan towards every given demonstration (its plan distance of DESIGN.md
-// §3, squared and weighted). Bad input raises input_error; a solve that fails is a status
-// with a diagnosis, never an exception and never a success.
-//
-// Why the QP has the rows it has:
-//  - Equal endpoints share one unknown, so equalities of the assignment hold exactly and cost
-//    no constraint rows.
-//  - The classes of an atomic network are totally ordered (symbolic_planner.hpp), so the
-//    strict orders needed are the chain of consecutive classes: x_p + δ ≤ x_q for each edge
-//    of the transitive reduction implies every other strict order with margin at least δ.
-//  - A length row x_s + min_length ≤ x_e is added unless the chain already forces it
-//    (δ times the number of chain steps from the start class to the end class ≥ min_length).
-//  - Two actions of one hand must be related by <, m, mi or >; then their non-overlap is
-//    one of the orders above (or an equality of classes) and needs no row of its own.
-//  - Every soft term is invariant under a uniform shift, so the shift is fixed by the
-//    equality x_0 = 0 on the earliest class. The Hessian also gets a term ρ x_0², which is 0
-//    on every feasible point (so it changes neither the optimum nor the objective) but makes
-//    the Hessian positive definite in the shift direction, as the dual active-set method
-//    needs.
-//  - When the targets leave some relative placement free (pairs without targets, actions
-//    without any), the Hessian is still singular; only then a prior
-//    prior_weight Σ_c (x_c − s·layer_c)² pulls every class towards the symbolic timings
-//    scaled to the targets' typical length. It is left out whenever the targets alone make
-//    the QP strictly convex, so fully targeted plans are not biased by it at all.
-
-#include <Eigen/Core>
-
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <concepts>
-#include <cstddef>
-#include <cstdint>
-#include <limits>
-#include <numbers>
-#include <optional>
-#include <sstream>
-#include <string>
-#include <string_view>
-#include <type_traits>
-#include <utility>
-#include <vector>
-
-
-namespace tempo {
-
-struct parametrization_options {
-    double margin = 0.05;         ///< δ ≥ 0, seconds: a strict order x < y becomes x + δ ≤ y
-    double min_length = 0.1;      ///< > 0, seconds: every action lasts at least this long
-    double timing_weight = 1.0;   ///< ≥ 0: multiplies every pair's weight
-    double duration_weight = 1.0; ///< ≥ 0: multiplies every action's duration weight
-    double demonstration_weight = 1.0; ///< ≥ 0: multiplies every demonstration's weight
-    /// ≥ 0, per s²: the weight of the prior towards the scaled symbolic timings, used only when
-    /// the targets leave some relative placement free. 0 turns it off; such a QP is then
-    /// reported not_convex.
-    double prior_weight = 1e-6;
-};
-
-/// One demonstration the plan should stay close to as a whole: per action its interval, or
-/// nothing where it does not perform that action. Its term is weight · d(x, D)², the
-/// shift-minimised plan distance of DESIGN.md §3 over the actions it performs.
-struct demonstration_target {
-    std::vector<std::optional<interval>> times;
-    double weight = 1.0; ///< ≥ 0
-};
-
-/// What the plan should look like, per action and per pair (pairs numbered as pair_index(n):
-/// pair (i, j), i < j, holds the timing of i to j). Empty optional vectors mean "none given".
-struct parametrization_targets {
-    std::vector<hand> hands;         ///< per action (required)
-    std::vector<std::string> labels; ///< per action, for messages; or empty
-    /// τ*_ij = (|a|/√2, |b|/√2, ω) of action i to action j, per pair; or empty.
-    std::vector<std::optional<timing3>> pair_timings;
-    std::vector<double> pair_weights;             ///< per pair (≥ 0); empty: all 1
-    std::vector<std::optional<double>> durations; ///< per action (> 0 seconds); or empty
-    std::vector<double> duration_weights;         ///< per action (≥ 0); empty: all 1
-    /// Whole demonstrations (each of `actions` entries); their weights are multiplied by
-    /// parametrization_options::demonstration_weight.
-    std::vector<demonstration_target> demonstrations;
-};
-
-/// What one row of the parametrization QP stands for.
-struct parametrization_constraint {
-    enum class kind : std::uint8_t {
-        shift,  ///< class `first` (the earliest) at time 0
-        order,  ///< class `first` at least the margin before class `second`
-        length, ///< action `first` at least the minimum length long
-    };
-    kind what = kind::shift;
-    std::size_t first = 0;
-    std::size_t second = 0;
-};
-
-/// The parametrization QP over the endpoint classes: the unknown x_c is the time of class c.
-/// objective(x) is the full soft objective (plus the prior when used) at a feasible x.
-struct parametrization_qp {
-    qp_problem<double> problem;
-    endpoint_classes classes;
-    std::vector<parametrization_constraint> equality_rows;   ///< one per equality row
-    std::vector<parametrization_constraint> inequality_rows; ///< one per inequality row
-    double objective_offset = 0.0; ///< the soft objective minus 1/2 x'Gx + g'x on feasible x
-    bool prior_used = false;
-    double prior_scale = 0.0; ///< seconds per layer of the prior's target
-    /// False when the targets leave a relative placement free and the prior is off: G is
-    /// then singular and the problem is not handed to a solver.
-    bool strictly_convex = true;
-
-    /// The action intervals that class times x give.
-    [[nodiscard]] std::vector<interval> times(const Eigen::Ref<const Eigen::VectorXd>& x) const {
-        std::vector<interval> result;
-        result.reserve(classes.start_class.size());
-        for (std::size_t a = 0; a < classes.start_class.size(); ++a) {
-            result.push_back({x(static_cast<Eigen::Index>(classes.start_class[a])),
-                              x(static_cast<Eigen::Index>(classes.end_class[a]))});
-        }
-        return result;
-    }
-
-    [[nodiscard]] double objective(const Eigen::Ref<const Eigen::VectorXd>& x) const {
-        const Eigen::VectorXd curvature = problem.hessian * x;
-        return 0.5 * x.dot(curvature) + problem.gradient.dot(x) + objective_offset;
-    }
-};
-
-/// The outcome of parametrize. Only when ok() are `times` a plan: then they realise the
-/// assignment (strict orders with the margin, lengths at least the minimum) up to the
-/// solver's tolerance, with the earliest endpoint at 0.
-struct parametrization_result {
-    qp_status status = qp_status::infeasible;
-    std::vector<interval> times; ///< per action; empty when nothing was solved (not_convex)
-    double objective = 0.0;      ///< parametrization_qp::objective at the returned times
-    kkt_report kkt;              ///< of the solver's result; zero when nothing was solved
-    bool prior_used = false;
-    std::size_t solver_iterations = 0;
-    std::string diagnosis; ///< on failure: what went wrong and which constraints or actions
-
-    [[nodiscard]] bool ok() const noexcept { return status == qp_status::optimal; }
-};
-
-namespace plan_detail {
-
-inline constexpr std::string_view parametrization_caller = "plan parametrization";
-
-[[nodiscard]] inline std::string action_text(const parametrization_targets& targets,
-                                             std::size_t a) {
-    std::string text = "action " + std::to_string(a);
-    if (!targets.labels.empty()) {
-        text += " (" + targets.labels[a] + ")";
-    }
-    return text;
-}
-
-[[noreturn]] inline void throw_parametrization_error(const std::string& message) {
-    throw input_error(std::string(parametrization_caller) + ": " + message);
-}
-
-inline void check_option(double value, const char* name, bool positive) {
-    if (!std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {
-        throw_parametrization_error(
-            std::string("options.") + name + " = " + format_number(value) +
-            (positive ? " must be positive and finite" : " must be finite and non-negative"));
-    }
-}
-
-template <class Entries>
-void check_size(const Entries& entries, std::string_view field, std::size_t expected,
-                const std::string& expected_text, bool may_be_empty) {
-    if (entries.size() == expected || (may_be_empty && entries.empty())) {
-        return;
-    }
-    throw_parametrization_error("targets." + std::string(field) + " has " +
-                                std::to_string(entries.size()) + " entries, " + expected_text +
-                                (may_be_empty ? " (or leave it empty)" : ""));
-}
-
-/// `field` names the weight; it is called only to write the message.
-template <class Field>
-void check_weight(double weight, const Field& field) {
-    if (!std::isfinite(weight) || weight < 0.0) {
-        throw_parametrization_error(field() + " = " + format_number(weight) +
-                                    " must be finite and non-negative");
-    }
-}
-
-inline void check_inputs(std::size_t actions, const parametrization_targets& targets,
-                         const parametrization_options& options) {
-    check_option(options.margin, "margin", false);
-    check_option(options.min_length, "min_length", true);
-    check_option(options.timing_weight, "timing_weight", false);
-    check_option(options.duration_weight, "duration_weight", false);
-    check_option(options.demonstration_weight, "demonstration_weight", false);
-    check_option(options.prior_weight, "prior_weight", false);
-
-    const std::string action_count = "the network has " + std::to_string(actions) + " actions";
-    check_size(targets.hands, "hands", actions, action_count, false);
-    check_size(targets.labels, "labels", actions, action_count, true);
-    const pair_index pairs(actions);
-    const std::string pair_count = "the network's " + std::to_string(actions) + " actions have " +
-                                   std::to_string(pairs.size()) + " pairs";
-    check_size(targets.pair_timings, "pair_timings", pairs.size(), pair_count, true);
-    check_size(targets.pair_weights, "pair_weights", pairs.size(), pair_count, true);
-    check_size(targets.durations, "durations", actions, action_count, true);
-    check_size(targets.duration_weights, "duration_weights", actions, action_count, true);
-
-    for (std::size_t a = 0; a < actions; ++a) {
-        if (targets.hands[a] != hand::left && targets.hands[a] != hand::right) {
-            throw_parametrization_error("targets.hands[" + std::to_string(a) + "] (" +
-                                        action_text(targets, a) + ") is not a hand (value " +
-                                        std::to_string(static_cast<int>(targets.hands[a])) + ")");
-        }
-    }
-    const auto pair_text = [&](std::size_t pair) {
-        const auto [i, j] = pairs.endpoints(pair);
-        return "[" + std::to_string(pair) + "] (" + action_text(targets, i) + " to " +
-               action_text(targets, j) + ")";
-    };
-    for (std::size_t pair = 0; pair < targets.pair_weights.size(); ++pair) {
-        check_weight(targets.pair_weights[pair],
-                     [&] { return "targets.pair_weights" + pair_text(pair); });
-    }
-    for (std::size_t pair = 0; pair < targets.pair_timings.size(); ++pair) {
-        const std::optional<timing3>& target = targets.pair_timings[pair];
-        if (target && !(target->allFinite() && (*target)(0) > 0.0 && (*target)(1) > 0.0)) {
-            throw_parametrization_error(
-                "targets.pair_timings" + pair_text(pair) + " = (" + format_number((*target)(0)) +
-                ", " + format_number((*target)(1)) + ", " + format_number((*target)(2)) +
-                ") is invalid: every entry must be finite and the lengths |a|/√2, |b|/√2 "
-                "positive");
-        }
-    }
-    for (std::size_t a = 0; a < targets.durations.size(); ++a) {
-        const std::optional<double>& duration = targets.durations[a];
-        if (duration && !(std::isfinite(*duration) && *duration > 0.0)) {
-            throw_parametrization_error(
-                "targets.durations[" + std::to_string(a) + "] (" + action_text(targets, a) +
-                ") = " + format_number(*duration) + " must be positive and finite");
-        }
-    }
-    for (std::size_t a = 0; a < targets.duration_weights.size(); ++a) {
-        check_weight(targets.duration_weights[a], [&] {
-            return "targets.duration_weights[" + std::to_string(a) + "] (" +
-                   action_text(targets, a) + ")";
-        });
-    }
-    for (std::size_t d = 0; d < targets.demonstrations.size(); ++d) {
-        const demonstration_target& shown = targets.demonstrations[d];
-        const std::string name = "demonstrations[" + std::to_string(d) + "]";
-        check_size(shown.times, name + ".times", actions, action_count, false);
-        check_weight(shown.weight, [&] { return "targets." + name + ".weight"; });
-        for (std::size_t a = 0; a < actions; ++a) {
-            if (shown.times[a] && !is_valid(*shown.times[a])) {
-                throw_parametrization_error("targets." + name + ".times[" + std::to_string(a) + "] (" +
-                                            action_text(targets, a) + ") = [" + format_number(shown.times[a]->start) +
-                                            ", " + format_number(shown.times[a]->end) +
-                                            "] is invalid: its ends must be finite and its end after its start");
-            }
-        }
-    }
-}
-
-inline void check_hands(const constraint_network<interval_algebra>& relations,
-                        const parametrization_targets& targets) {
-    constexpr allen::relation_set apart{allen::relation::before, allen::relation::meets,
-                                        allen::relation::met_by, allen::relation::after};
-    for (std::size_t i = 0; i < relations.size(); ++i) {
-        for (std::size_t j = i + 1; j < relations.size(); ++j) {
-            const allen::relation r = relations(i, j).front();
-            if (targets.hands[i] == targets.hands[j] && !apart.contains(r)) {
-                throw_parametrization_error(
-                    action_text(targets, i) + " and " + action_text(targets, j) + " are both " +
-                    std::string(to_string(targets.hands[i])) + "-hand actions but " +
-                    std::to_string(i) + " " + std::string(allen::short_name(r)) + " " +
-                    std::to_string(j) +
-                    " makes them overlap; one hand's actions must be related "
-                    "by <, m, mi or >");
-            }
-        }
-    }
-}
-
-/// A linear function of the class times with at most four terms (merged endpoints may repeat
-/// a class; the outer product below sums such repeats correctly).
-struct linear_form {
-    std::array<std::pair<std::size_t, double>, 4> terms{};
-    std::size_t size = 0;
-    void add(std::size_t variable, double coefficient) { terms[size++] = {variable, coefficient}; }
-};
-
-/// Adds weight (f(x) − target)² to 1/2 x'Gx + g'x + offset.
-inline void add_square(qp_problem<double>& problem, double& offset, const linear_form& form,
-                       double target, double weight) {
-    for (std::size_t k = 0; k < form.size; ++k) {
-        const auto [row, coefficient] = form.terms[k];
-        for (std::size_t l = 0; l < form.size; ++l) {
-            const auto [column, other] = form.terms[l];
-            problem.hessian(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(column)) +=
-                2.0 * weight * coefficient * other;
-        }
-        problem.gradient(static_cast<Eigen::Index>(row)) -= 2.0 * weight * coefficient * target;
-    }
-    offset += weight * target * target;
-}
-
-/// Whether G is positive definite with every Cholesky pivot above 1e-10 of its diagonal entry,
-/// far above the dual active-set solver's own threshold, so a G that passes here is one it
-/// accepts, and a G that fails is singular for practical purposes.
-[[nodiscard]] inline bool clearly_positive_definite(Eigen::MatrixXd factor) {
-    const Eigen::Index n = factor.rows();
-    for (Eigen::Index k = 0; k < n; ++k) {
-        const double diagonal = factor(k, k);
-        for (Eigen::Index j = 0; j < k; ++j) {
-            factor(k, k) -= factor(k, j) * factor(k, j);
-        }
-        const double pivot = factor(k, k);
-        if (!(pivot > 1e-10 * diagonal)) {
-            return false;
-        }
-        const double root = std::sqrt(pivot);
-        factor(k, k) = root;
-        for (Eigen::Index i = k + 1; i < n; ++i) {
-            for (Eigen::Index j = 0; j < k; ++j) {
-                factor(i, k) -= factor(i, j) * factor(k, j);
-            }
-            factor(i, k) /= root;
-        }
-    }
-    return true;
-}
-
-/// The number of chain steps on the longest path of reduced strict orders from class `from`
-/// to class `to` (0 when there is none). Classes are numbered topologically and the edges
-/// are sorted, so one pass in edge order relaxes each class after all its predecessors.
-[[nodiscard]] inline std::size_t longest_steps(const endpoint_classes& classes, std::size_t from,
-                                               std::size_t to) {
-    constexpr std::size_t unreached = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> steps(classes.count, unreached);
-    steps[from] = 0;
-    for (const auto& [earlier, later] : classes.strict_order) {
-        if (earlier >= from && later <= to && steps[earlier] != unreached &&
-            (steps[later] == unreached || steps[later] < steps[earlier] + 1)) {
-            steps[later] = steps[earlier] + 1;
-        }
-    }
-    return steps[to] == unreached ? 0 : steps[to];
-}
-
-[[nodiscard]] inline std::string class_text(const endpoint_classes& classes,
-                                            const parametrization_targets& targets, std::size_t c) {
-    std::string text;
-    for (std::size_t a = 0; a < classes.start_class.size(); ++a) {
-        for (const bool is_end : {false, true}) {
-            if ((is_end ? classes.end_class[a] : classes.start_class[a]) == c) {
-                text += (text.empty() ? "" : " = ") + std::string(is_end ? "end" : "start") +
-                        " of " + action_text(targets, a);
-            }
-        }
-    }
-    return text;
-}
-
-[[nodiscard]] inline std::string constraint_text(const parametrization_qp& qp,
-                                                 const parametrization_targets& targets,
-                                                 const parametrization_options& options,
-                                                 const parametrization_constraint& row) {
-    switch (row.what) {
-    case parametrization_constraint::kind::shift:
-        return "shift: " + class_text(qp.classes, targets, row.first) + " at time 0";
-    case parametrization_constraint::kind::order:
-        return "order: " + class_text(qp.classes, targets, row.first) + " at least " +
-               format_number(options.margin) + " s before " +
-               class_text(qp.classes, targets, row.second);
-    case parametrization_constraint::kind::length:
-        return "length: " + action_text(targets, row.first) + " at least " +
-               format_number(options.min_length) + " s long";
-    }
-    return "unknown constraint";
-}
-
-/// Which actions the targets leave free: those with no target at all, and the groups that
-/// no pair target links.
-[[nodiscard]] inline std::string unpinned_text(const parametrization_targets& targets,
-                                               const parametrization_options& options) {
-    const std::size_t actions = targets.hands.size();
-    const pair_index pairs(actions);
-    endpoint_union_find groups(actions);
-    std::vector<unsigned char> targeted(actions, 0);
-    for (std::size_t pair = 0; pair < targets.pair_timings.size(); ++pair) {
-        const double weight = options.timing_weight *
-                              (targets.pair_weights.empty() ? 1.0 : targets.pair_weights[pair]);
-        if (targets.pair_timings[pair] && weight > 0.0) {
-            const auto [i, j] = pairs.endpoints(pair);
-            groups.join(i, j);
-            targeted[i] = targeted[j] = 1;
-        }
-    }
-    for (std::size_t a = 0; a < targets.durations.size(); ++a) {
-        const double weight =
-            options.duration_weight *
-            (targets.duration_weights.empty() ? 1.0 : targets.duration_weights[a]);
-        if (targets.durations[a] && weight > 0.0) {
-            targeted[a] = 1;
-        }
-    }
-    for (const demonstration_target& shown : targets.demonstrations) {
-        if (options.demonstration_weight * shown.weight == 0.0) {
-            continue;
-        }
-        std::optional<std::size_t> first;
-        for (std::size_t a = 0; a < actions; ++a) {
-            if (shown.times[a]) {
-                targeted[a] = 1;
-                if (first) {
-                    groups.join(*first, a);
-                } else {
-                    first = a;
-                }
-            }
-        }
-    }
-    std::string text;
-    for (std::size_t a = 0; a < actions; ++a) {
-        if (targeted[a] == 0) {
-            text += (text.empty() ? "" : ", ") + action_text(targets, a);
-        }
-    }
-    if (!text.empty()) {
-        text = "no target (of positive weight) involves " + text;
-    }
-    std::vector<std::vector<std::size_t>> members(actions);
-    for (std::size_t a = 0; a < actions; ++a) {
-        members[groups.root(a)].push_back(a);
-    }
-    std::string group_list;
-    std::size_t group_count = 0;
-    for (const std::vector<std::size_t>& group : members) {
-        if (group.empty()) {
-            continue;
-        }
-        ++group_count;
-        group_list += group_list.empty() ? "{" : ", {";
-        for (std::size_t at = 0; at < group.size(); ++at) {
-            group_list += (at == 0 ? "" : ", ") + std::to_string(group[at]);
-        }
-        group_list += "}";
-    }
-    if (group_count > 1) {
-        text += (text.empty() ? "" : "; ") +
-                std::string("pair targets link the actions only within the groups ") + group_list;
-    }
-    return text.empty() ? "the targets do not fix every endpoint relative to the others" : text;
-}
-
-} // namespace plan_detail
-
-/// The parametrization QP of a complete assignment (see the top of this header for its rows
-/// and terms). Raises input_error naming the field and index for malformed targets or options,
-/// the pair for a non-atomic or contradictory network, and the actions for two actions of one
-/// hand that overlap.
-[[nodiscard]] inline parametrization_qp build_parametrization_qp(
-    const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
-    const parametrization_options& options = {}) {
-    const std::size_t actions = relations.size();
-    plan_detail::check_inputs(actions, targets, options);
-    parametrization_qp qp;
-    qp.classes = order_endpoint_classes(relations, plan_detail::parametrization_caller);
-    plan_detail::check_hands(relations, targets);
-
-    const endpoint_classes& classes = qp.classes;
-    const auto count = static_cast<Eigen::Index>(classes.count);
-    qp_problem<double>& problem = qp.problem;
-    problem.hessian = Eigen::MatrixXd::Zero(count, count);
-    problem.gradient = Eigen::VectorXd::Zero(count);
-
-    constexpr double sqrt_half = std::numbers::sqrt2 / 2.0;
-    const pair_index pairs(actions);
-    double target_lengths = 0.0;
-    std::size_t target_length_count = 0;
-    for (std::size_t pair = 0; pair < targets.pair_timings.size(); ++pair) {
-        const std::optional<timing3>& target = targets.pair_timings[pair];
-        if (!target) {
-            continue;
-        }
-        target_lengths += std::numbers::sqrt2 * ((*target)(0) + (*target)(1));
-        target_length_count += 2;
-        const double weight = options.timing_weight *
-                              (targets.pair_weights.empty() ? 1.0 : targets.pair_weights[pair]);
-        if (weight == 0.0) {
-            continue;
-        }
-        const auto [i, j] = pairs.endpoints(pair);
-        plan_detail::linear_form first_length;
-        first_length.add(classes.end_class[i], sqrt_half);
-        first_length.add(classes.start_class[i], -sqrt_half);
-        plan_detail::linear_form second_length;
-        second_length.add(classes.end_class[j], sqrt_half);
-        second_length.add(classes.start_class[j], -sqrt_half);
-        plan_detail::linear_form offset;
-        offset.add(classes.start_class[j], 0.5);
-        offset.add(classes.end_class[j], 0.5);
-        offset.add(classes.start_class[i], -0.5);
-        offset.add(classes.end_class[i], -0.5);
-        plan_detail::add_square(problem, qp.objective_offset, first_length, (*target)(0), weight);
-        plan_detail::add_square(problem, qp.objective_offset, second_length, (*target)(1), weight);
-        plan_detail::add_square(problem, qp.objective_offset, offset, (*target)(2), weight);
-    }
-    for (std::size_t a = 0; a < targets.durations.size(); ++a) {
-        const std::optional<double>& duration = targets.durations[a];
-        if (!duration) {
-            continue;
-        }
-        target_lengths += *duration;
-        ++target_length_count;
-        const double weight =
-            options.duration_weight *
-            (targets.duration_weights.empty() ? 1.0 : targets.duration_weights[a]);
-        if (weight == 0.0) {
-            continue;
-        }
-        plan_detail::linear_form length;
-        length.add(classes.end_class[a], 1.0);
-        length.add(classes.start_class[a], -1.0);
-        plan_detail::add_square(problem, qp.objective_offset, length, *duration, weight);
-    }
-
-    // w · min_s ‖S x − q − s·1‖² = w · ‖C (S x − q)‖², S picking the endpoints D performs
-    // and C = I − 11ᵀ/m centring them: the Hessian gains 2w SᵀCS, the gradient −2w SᵀCq.
-    std::vector<std::pair<std::size_t, double>> endpoints;
-    for (const demonstration_target& shown : targets.demonstrations) {
-        const double weight = options.demonstration_weight * shown.weight;
-        endpoints.clear();
-        for (std::size_t a = 0; a < actions; ++a) {
-            if (shown.times[a]) {
-                endpoints.emplace_back(classes.start_class[a], shown.times[a]->start);
-                endpoints.emplace_back(classes.end_class[a], shown.times[a]->end);
-                target_lengths += shown.times[a]->length();
-                ++target_length_count;
-            }
-        }
-        if (weight == 0.0 || endpoints.empty()) {
-            continue;
-        }
-        const double m = static_cast<double>(endpoints.size());
-        double mean = 0.0;
-        for (const auto& endpoint : endpoints) {
-            mean += endpoint.second;
-        }
-        mean /= m;
-        for (const auto& [row, value] : endpoints) {
-            const auto r = static_cast<Eigen::Index>(row);
-            for (const auto& endpoint : endpoints) {
-                problem.hessian(r, static_cast<Eigen::Index>(endpoint.first)) -= 2.0 * weight / m;
-            }
-            problem.hessian(r, r) += 2.0 * weight;
-            problem.gradient(r) -= 2.0 * weight * (value - mean);
-            qp.objective_offset += weight * (value - mean) * (value - mean);
-        }
-    }
-
-    // ρ: the mean curvature of the soft terms, so that it is neither negligible nor dominant.
-    double shift_curvature = count == 0 ? 1.0 : problem.hessian.diagonal().mean();
-    if (!(shift_curvature > 0.0)) {
-        shift_curvature = 1.0;
-    }
-    if (count > 0) {
-        problem.hessian(0, 0) += shift_curvature;
-    }
-    if (!plan_detail::clearly_positive_definite(problem.hessian)) {
-        if (options.prior_weight > 0.0) {
-            double span_sum = 0.0;
-            double smallest_span = std::numeric_limits<double>::infinity();
-            for (std::size_t a = 0; a < actions; ++a) {
-                const auto span = static_cast<double>(classes.layer[classes.end_class[a]] -
-                                                      classes.layer[classes.start_class[a]]);
-                span_sum += span;
-                smallest_span = std::min(smallest_span, span);
-            }
-            const double typical_length =
-                target_length_count == 0
-                    ? 1.0
-                    : target_lengths / static_cast<double>(target_length_count);
-            // Large enough that the prior's target itself meets every hard constraint.
-            qp.prior_scale = std::max({typical_length * static_cast<double>(actions) / span_sum,
-                                       options.margin, options.min_length / smallest_span});
-            for (Eigen::Index c = 0; c < count; ++c) {
-                const double anchor =
-                    qp.prior_scale *
-                    static_cast<double>(classes.layer[static_cast<std::size_t>(c)]);
-                problem.hessian(c, c) += 2.0 * options.prior_weight;
-                problem.gradient(c) -= 2.0 * options.prior_weight * anchor;
-                qp.objective_offset += options.prior_weight * anchor * anchor;
-            }
-            qp.prior_used = true;
-        } else {
-            qp.strictly_convex = false;
-        }
-    }
-
-    if (count > 0) {
-        problem.equality_matrix = Eigen::MatrixXd::Zero(1, count);
-        problem.equality_matrix(0, 0) = 1.0;
-        problem.equality_rhs = Eigen::VectorXd::Zero(1);
-        qp.equality_rows.push_back({parametrization_constraint::kind::shift, 0, 0});
-    }
-    for (const auto& [earlier, later] : classes.strict_order) {
-        qp.inequality_rows.push_back({parametrization_constraint::kind::order, earlier, later});
-    }
-    for (std::size_t a = 0; a < actions; ++a) {
-        const std::size_t steps =
-            plan_detail::longest_steps(classes, classes.start_class[a], classes.end_class[a]);
-        if (static_cast<double>(steps) * options.margin < options.min_length) {
-            qp.inequality_rows.push_back({parametrization_constraint::kind::length, a, 0});
-        }
-    }
-    const auto rows = static_cast<Eigen::Index>(qp.inequality_rows.size());
-    problem.inequality_matrix = Eigen::MatrixXd::Zero(rows, count);
-    problem.inequality_rhs = Eigen::VectorXd::Zero(rows);
-    for (Eigen::Index row = 0; row < rows; ++row) {
-        const parametrization_constraint& constraint =
-            qp.inequality_rows[static_cast<std::size_t>(row)];
-        const bool is_order = constraint.what == parametrization_constraint::kind::order;
-        const auto earlier = static_cast<Eigen::Index>(
-            is_order ? constraint.first : classes.start_class[constraint.first]);
-        const auto later = static_cast<Eigen::Index>(
-            is_order ? constraint.second : classes.end_class[constraint.first]);
-        problem.inequality_matrix(row, earlier) = 1.0;
-        problem.inequality_matrix(row, later) = -1.0;
-        problem.inequality_rhs(row) = is_order ? -options.margin : -options.min_length;
-    }
-    return qp;
-}
-
-/// Parametrizes a complete assignment: builds its QP (build_parametrization_qp, which raises
-/// input_error for bad input) and solves it with `solver` (an lvalue is used in place, so its
-/// workspace is reused; by default a fresh dual_active_set_solver). A failed solve is a
-/// status with a diagnosis naming the constraints or actions involved.
-template <class Solver = dual_active_set_solver<double>>
-requires qp_solver<std::remove_cvref_t<Solver>>
-[[nodiscard]] parametrization_result parametrize(
-    const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
-    const parametrization_options& options = {}, Solver&& solver = Solver{}) {
-    const parametrization_qp qp = build_parametrization_qp(relations, targets, options);
-    parametrization_result result;
-    result.prior_used = qp.prior_used;
-    if (!qp.strictly_convex) {
-        result.status = qp_status::not_convex;
-        result.diagnosis =
-            "the QP is not strictly convex: " + plan_detail::unpinned_text(targets, options) +
-            "; give those targets, or a positive options.prior_weight";
-        return result;
-    }
-    const qp_result<double> solved = solver.solve(qp.problem);
-    result.status = solved.status;
-    result.solver_iterations = solved.iterations;
-    // First, because it checks that the result's sizes match the problem.
-    result.kkt = kkt_residuals(qp.problem, solved);
-    result.times = qp.times(solved.x);
-    result.objective = qp.objective(solved.x);
-    if (result.ok()) {
-        return result;
-    }
-
-    std::ostringstream diagnosis;
-    diagnosis << "the QP solver stopped with status " << solved.status << " after "
-              << solved.iterations << " active-set changes";
-    if (solved.status == qp_status::not_convex) {
-        diagnosis << " (" << plan_detail::unpinned_text(targets, options) << ")";
-    }
-    std::string active;
-    for (std::size_t row = 0; row < qp.equality_rows.size(); ++row) {
-        active +=
-            "\n  " + plan_detail::constraint_text(qp, targets, options, qp.equality_rows[row]);
-    }
-    for (const Eigen::Index row : solved.active_set) {
-        active += "\n  " +
-                  plan_detail::constraint_text(qp, targets, options,
-                                               qp.inequality_rows[static_cast<std::size_t>(row)]);
-    }
-    diagnosis << "; constraints active at the returned point:"
-              << (active.empty() ? " none" : active);
-    std::string violated;
-    if (qp.problem.inequality_rhs.size() > 0) {
-        const Eigen::VectorXd residual =
-            qp.problem.inequality_matrix * solved.x - qp.problem.inequality_rhs;
-        for (Eigen::Index row = 0; row < residual.size(); ++row) {
-            if (!(residual(row) <= 1e-9 * (1.0 + std::abs(qp.problem.inequality_rhs(row))))) {
-                violated +=
-                    "\n  " +
-                    plan_detail::constraint_text(
-                        qp, targets, options, qp.inequality_rows[static_cast<std::size_t>(row)]) +
-                    " (violated by " + format_number(residual(row)) + " s)";
-            }
-        }
-    }
-    diagnosis << "; constraints violated there:" << (violated.empty() ? " none" : violated);
-    result.diagnosis = diagnosis.str();
-    return result;
-}
-
-} // namespace tempo
-// end file tempo/plan/parametrizer.hpp
-
-namespace tempo {
-
-/// What the parametrization QP pulls the plan towards; the assignment always holds exactly.
-enum class timing_objective : std::uint8_t {
-    /// The demonstrations themselves: the plan minimising the mean plan distance (DESIGN.md §3)
-    /// to the demonstrations learned from, found by iteratively reweighted QPs (each
-    /// demonstration weighted 1/d(plan, D), Weiszfeld's scheme for the geometric median).
-    /// It plans for the measure the evaluation uses, is robust to demonstrations of other task
-    /// modes and copes with actions that only some demonstrations perform; on KIT task 6 it is
-    /// what makes plans beat the most characteristic demonstration (see the README).
-    consensus,
-    /// The paper's objective: per pair, the most likely τ³ of its mixture (re-weighted to the
-    /// demonstrations of the assignment's task mode) inside the assigned relation's region,
-    /// and per action the most likely duration, all weighted alike.
-    pair_models,
-};
-
-[[nodiscard]] constexpr std::string_view to_string(timing_objective objective) noexcept {
-    return objective == timing_objective::consensus ? "consensus" : "pair_models";
-}
-
-/// How the search ranks a subtask's assignments.
-enum class assignment_score : std::uint8_t {
-    /// The sum of the assigned relations' degrees, < and > included: the assignment the
-    /// demonstrations support best. The default, because the paper's score gives a pair
-    /// seen as < in 60 % and o in 40 % of the demonstrations 0.4 for o and nothing for <, so
-    /// its best assignment realises minority relations wherever they are consistent (KIT task
-    /// 5, consensus objective: plans closer than the most characteristic demonstration at 74 %
-    /// of the learning curve's points with it, 100 % with this one).
-    degree_sum,
-    /// The paper's ScoreAssignment (Dreher et al. 2026, Algorithm 4): < and > count nothing.
-    paper,
-};
-
-[[nodiscard]] constexpr std::string_view to_string(assignment_score score) noexcept {
-    return score == assignment_score::degree_sum ? "degree_sum" : "paper";
-}
-
-struct pipeline_options {
-    task_model_options model;
-    /// The search considers, per pair, the relations observed in some demonstration and those
-    /// of degree at least min_degree (0 keeps every relation the hands and the pre-assignment
-    /// allow). When that leaves a subtask without a consistent assignment, its domains are
-    /// widened to everything allowed, and the result says so.
-    double min_degree = 0.05;
-    assignment_score score = assignment_score::degree_sum;
-    /// How many assignments per subtask are ranked (the plan uses `choice`).
-    std::size_t assignments = 5;
-    /// Per subtask (in execution order), the rank of the assignment to plan with; missing
-    /// entries mean 0, the best.
-    std::vector<std::size_t> choice;
-    /// Budgets of each subtask's search. Large subtasks cannot always be searched to the end:
-    /// by default each gets half a second and the best assignments found by then are used
-    /// (ranked_subtask::report says whether the ranking is proven).
-    search_options search = [] {
-        search_options defaults;
-        defaults.time_limit = std::chrono::duration<double>(0.5);
-        return defaults;
-    }();
-    parametrization_options parametrization;
-    most_likely_options most_likely;
-    /// Seconds between the end of one subtask and the start of the next (positive).
-    double subtask_gap = 1.0;
-    timing_objective objective = timing_objective::consensus;
-    /// consensus: reweighting rounds after the first (unweighted) solve; 0 is the plain
-    /// least-squares consensus. Rounds stop early once no weight changes by 0.1 %.
-    std::size_t consensus_rounds = 20;
-    /// pair_models: the targets come from the demonstrations whose share of pairs agreeing
-    /// with the assignment is within this of the best share (see plan_subtask).
-    double mode_slack = 0.05;
-};
-
-/// The ranked assignments of one subtask, over its local action indices.
-struct ranked_subtask {
-    std::vector<scored_assignment<interval_algebra>> assignments;
-    search_report report;
-    /// True when the domains restricted by min_degree had no consistent assignment.
-    bool widened = false;
-};
-
-/// What the planner learns from: the demonstrations (indices into the model's task) and, for
-/// timing_objective::pair_models, the timing models learned from them, per pair of the
-/// model's actions (pair_index order) and per action; empty where nothing was learned (a pair
-/// never seen together). The consensus objective reads only `demonstrations`.
-struct planning_timings {
-    std::vector<std::optional<gaussian_mixture<3>>> pairs;
-    std::vector<std::optional<gaussian_mixture<1>>> durations;
-    std::vector<std::size_t> demonstrations;
-};
-
-/// Where a subtask's plan comes from: its assignment (local indices) and its times.
-struct subtask_plan {
-    constraint_network<interval_algebra> relations;
-    std::vector<interval> times; ///< local action order, the first endpoint at 0
-    parametrization_result parametrization;
-};
-
-/// Everything run_pipeline produced, for a caller to inspect: the model learned with the
-/// identity policy `Identity`, each subtask's ranking and plan, and the plan itself.
-template <action_identity Identity = per_hand_identity>
-struct pipeline_result {
-    task_model<Identity> model;
-    std::vector<ranked_subtask> ranked;
-    std::vector<subtask_plan> subtasks;
-    plan result;
-};
-
-namespace detail {
-
-inline void check_pipeline_options(const pipeline_options& options) {
-    if (!(options.min_degree >= 0.0 && options.min_degree <= 1.0)) {
-        throw input_error("pipeline_options.min_degree = " + format_number(options.min_degree) +
-                          " is not in [0, 1]");
-    }
-    if (options.assignments == 0) {
-        throw input_error("pipeline_options.assignments = 0: at least one assignment per "
-                          "subtask is needed to plan");
-    }
-    if (!(options.subtask_gap > 0.0) || !std::isfinite(options.subtask_gap)) {
-        throw input_error("pipeline_options.subtask_gap = " + format_number(options.subtask_gap) +
-                          " is invalid: it must be finite and positive (seconds; subtasks are in "
-                          "strict precedence)");
-    }
-}
-
-/// The most likely duration at least `minimum` under a 1-D mixture: from every component's
-/// mean (clipped) the minorise-maximise ascent of most_likely_in, whose QP step in one
-/// dimension is the responsibility-weighted precision mean, clipped to the bound.
-[[nodiscard]] inline double most_likely_duration(const gaussian_mixture<1>& mixture, double minimum,
-                                                 const most_likely_options& options) {
-    const auto density = [&](double x) { return mixture.log_density(Eigen::Matrix<double, 1, 1>(x)); };
-    double best = std::max(minimum, mixture.component(0).mean()(0));
-    double best_density = density(best);
-    for (std::size_t start = 0; start < mixture.size(); ++start) {
-        double x = std::max(minimum, mixture.component(start).mean()(0));
-        double current = density(x);
-        for (std::size_t step = 0; step < options.max_iterations; ++step) {
-            double weight = 0.0;
-            double weighted_mean = 0.0;
-            for (std::size_t k = 0; k < mixture.size(); ++k) {
-                const auto& component = mixture.component(k);
-                const double r = std::exp(std::log(mixture.weights()[k]) +
-                                          component.log_density(Eigen::Matrix<double, 1, 1>(x)) - current);
-                const double precision = 1.0 / component.covariance()(0, 0);
-                weight += r * precision;
-                weighted_mean += r * precision * component.mean()(0);
-            }
-            const double next = std::max(minimum, weighted_mean / weight);
-            const double next_density = density(next);
-            if (!(next_density > current)) {
-                break;
-            }
-            const double gain = next_density - current;
-            x = next;
-            current = next_density;
-            if (gain < options.tolerance) {
-                break;
-            }
-        }
-        if (current > best_density) {
-            best = x;
-            best_density = current;
-        }
-    }
-    return best;
-}
-
-/// The demonstrations (of `learned_from`) that agree best with the assignment `relations`
-/// of subtask `part`: those whose share of the subtask's pairs holding the assigned relation
-/// is within `slack` of the best share. They are the task mode the assignment describes.
-[[nodiscard]] inline std::vector<std::size_t> agreeing_demonstrations(
-    const occurrence_table& occurrences, const std::vector<std::size_t>& actions,
-    const constraint_network<interval_algebra>& relations, std::span<const std::size_t> learned_from,
-    double tolerance, double slack) {
-    std::vector<double> shares;
-    double best = 0.0;
-    for (const std::size_t d : learned_from) {
-        std::size_t together = 0;
-        std::size_t agreeing = 0;
-        for (std::size_t a = 0; a < actions.size(); ++a) {
-            for (std::size_t b = a + 1; b < actions.size(); ++b) {
-                const auto& first = occurrences(d, actions[a]);
-                const auto& second = occurrences(d, actions[b]);
-                if (first && second) {
-                    ++together;
-                    agreeing += allen::relation_of(first->time, second->time, tolerance) == relations(a, b).front() ? 1 : 0;
-                }
-            }
-        }
-        shares.push_back(together == 0 ? 0.0 : static_cast<double>(agreeing) / static_cast<double>(together));
-        best = std::max(best, shares.back());
-    }
-    std::vector<std::size_t> chosen;
-    for (std::size_t at = 0; at < shares.size(); ++at) {
-        if (shares[at] >= best - slack) {
-            chosen.push_back(learned_from[at]);
-        }
-    }
-    return chosen;
-}
-
-/// `mixture` with its weights replaced by the mean responsibilities of `samples` (one per
-/// column): the mixture of the components those samples came from. Unchanged without
-/// samples.
-template <int D>
-[[nodiscard]] gaussian_mixture<D> conditioned_on(const gaussian_mixture<D>& mixture,
-                                                 const Eigen::Matrix<double, D, Eigen::Dynamic>& samples) {
-    if (samples.cols() == 0) {
-        return mixture;
-    }
-    Eigen::VectorXd responsibilities(Eigen::Index(mixture.size()));
-    Eigen::VectorXd total = Eigen::VectorXd::Zero(Eigen::Index(mixture.size()));
-    for (Eigen::Index column = 0; column < samples.cols(); ++column) {
-        const Eigen::Matrix<double, D, 1> sample = samples.col(column);
-        (void)mixture.log_density(sample, responsibilities);
-        total += responsibilities;
-    }
-    std::vector<double> weights;
-    std::vector<typename gaussian_mixture<D>::component_type> components;
-    for (std::size_t k = 0; k < mixture.size(); ++k) {
-        // Components no agreeing sample comes from drop out; keep a trace so that weights stay
-        // positive, as a mixture requires.
-        weights.push_back(std::max(total(Eigen::Index(k)) / static_cast<double>(samples.cols()), 1e-12));
-        components.push_back(mixture.component(k));
-    }
-    const double sum = std::accumulate(weights.begin(), weights.end(), 0.0);
-    for (double& weight : weights) {
-        weight /= sum;
-    }
-    return gaussian_mixture<D>(std::move(weights), std::move(components));
-}
-
-template <action_identity Identity>
-std::string subtask_name(const task_model<Identity>& model, std::size_t position) {
-    return "subtask " + std::to_string(position) + " " + model.subtasks.describe_subtask(position);
-}
-
-} // namespace detail
-
-/// The timing models of `model` as the planner reads them.
-template <action_identity Identity>
-[[nodiscard]] planning_timings timings_of(const task_model<Identity>& model) {
-    planning_timings timings;
-    const pair_index& pairs = model.statistics.pairs.pairs();
-    timings.pairs.resize(pairs.size());
-    for (const pair_timing_model& fitted : model.statistics.timings.pairs()) {
-        timings.pairs[pairs(fitted.first, fitted.second)] = fitted.mixture;
-    }
-    timings.demonstrations.resize(model.statistics.actions.demonstrations());
-    std::iota(timings.demonstrations.begin(), timings.demonstrations.end(), std::size_t{0});
-    for (const gaussian_mixture<1>& duration : model.statistics.timings.durations()) {
-        timings.durations.emplace_back(duration);
-    }
-    return timings;
-}
-
-/// Timing models learned from some of the demonstrations only (indices into the task the
-/// model was learned from), for the pairs within subtask `subtask` (all subtasks when
-/// empty): what the learning-curve evaluation plans from. Same options and seeds as the
-/// model's own.
-template <action_identity Identity>
-[[nodiscard]] planning_timings fit_timings(const task_model<Identity>& model,
-                                                  std::span<const std::size_t> demonstrations,
-                                                  std::optional<std::size_t> subtask = std::nullopt) {
-    const occurrence_table& all = model.statistics.actions.occurrences();
-    const learning_options& learning = model.statistics.options;
-    for (const std::size_t d : demonstrations) {
-        if (d >= all.demonstrations()) {
-            throw input_error("fit_timings: demonstration " + std::to_string(d) + " is out of range (" +
-                              std::to_string(all.demonstrations()) + " demonstrations)");
-        }
-    }
-    std::vector<std::size_t> actions;
-    if (subtask) {
-        actions = model.subtasks.subtasks.at(*subtask).actions;
-    } else {
-        actions.resize(model.actions());
-        std::iota(actions.begin(), actions.end(), std::size_t{0});
-    }
-    model_selection_options selection;
-    selection.max_components = learning.max_components;
-    selection.em.restarts = learning.restarts;
-    selection.em.regularization = learning.timing_regularization;
-    selection.em.tolerance = learning.convergence;
-
-    planning_timings timings;
-    const pair_index& pairs = model.statistics.pairs.pairs();
-    timings.pairs.resize(pairs.size());
-    timings.durations.resize(model.actions());
-    timings.demonstrations.assign(demonstrations.begin(), demonstrations.end());
-    Eigen::Matrix3Xd samples(3, Eigen::Index(demonstrations.size()));
-    Eigen::RowVectorXd lengths(Eigen::Index(demonstrations.size()));
-    for (std::size_t first = 0; first < actions.size(); ++first) {
-        const std::size_t a = actions[first];
-        Eigen::Index count = 0;
-        for (const std::size_t d : demonstrations) {
-            if (const auto& seen = all(d, a)) {
-                lengths(count++) = seen->time.length();
-            }
-        }
-        if (count > 0) {
-            selection.em.seed = derived_seed(learning.seed, detail::duration_seed_stream, a);
-            const Eigen::RowVectorXd observed = lengths.head(count);
-            timings.durations[a] = bic_mixture_estimator{}(observed, selection);
-        }
-        for (std::size_t second = first + 1; second < actions.size(); ++second) {
-            const std::size_t b = actions[second];
-            count = 0;
-            for (const std::size_t d : demonstrations) {
-                const auto& seen_a = all(d, a);
-                const auto& seen_b = all(d, b);
-                if (seen_a && seen_b) {
-                    samples.col(count++) = to_timing3(seen_a->time, seen_b->time);
-                }
-            }
-            if (count > 0) {
-                selection.em.seed = derived_seed(learning.seed, detail::timing_seed_stream, pairs(a, b));
-                const Eigen::Matrix3Xd observed = samples.leftCols(count);
-                timings.pairs[pairs(a, b)] = bic_mixture_estimator{}(observed, selection);
-            }
-        }
-    }
-    return timings;
-}
-
-/// The search problem of subtask `position`, with domains restricted by options.min_degree
-/// (or not, when `widen`), and its degree table.
-template <action_identity Identity>
-[[nodiscard]] std::pair<assignment_problem<interval_algebra>, degree_table<interval_algebra>>
-subtask_search_problem(const task_model<Identity>& model, std::size_t position, const pipeline_options& options,
-                       bool widen) {
-    const subtask& part = model.subtasks.subtasks.at(position);
-    assignment_problem<interval_algebra> problem = part.problem;
-    degree_table<interval_algebra> degrees = part.local_degrees(model.statistics.degrees());
-    if (!widen && options.min_degree > 0.0) {
-        const degree_table<interval_algebra> seen = part.local_degrees(model.statistics.crisp);
-        for (std::size_t i = 0; i < part.actions.size(); ++i) {
-            for (std::size_t j = i + 1; j < part.actions.size(); ++j) {
-                allen::relation_set kept;
-                for (const allen::relation r : allen::all_relations) {
-                    if (seen(i, j, r) > 0.0 || degrees(i, j, r) >= options.min_degree) {
-                        kept.insert(r);
-                    }
-                }
-                // A pair never observed together keeps what it was allowed.
-                if (!kept.empty()) {
-                    problem.restrict(i, j, kept);
-                }
-            }
-        }
-    }
-    return {std::move(problem), std::move(degrees)};
-}
-
-/// The best options.assignments assignments of subtask `position` under options.score.
-template <action_identity Identity>
-[[nodiscard]] ranked_subtask rank_subtask(const task_model<Identity>& model, std::size_t position,
-                                                 const pipeline_options& options = {}) {
-    detail::check_pipeline_options(options);
-    ranked_subtask ranked;
-    for (const bool widen : {false, true}) {
-        const auto [problem, degrees] = subtask_search_problem(model, position, options, widen);
-        best_assignments_result<interval_algebra> best =
-            options.score == assignment_score::paper
-                ? best_assignments(problem, paper_scorer<interval_algebra>(degrees), options.assignments, options.search)
-                : best_assignments(problem, degree_sum_scorer<interval_algebra>(degrees), options.assignments,
-                                   options.search);
-        ranked.assignments = std::move(best.assignments);
-        ranked.report = best.report;
-        ranked.widened = widen;
-        if (!ranked.assignments.empty() || options.min_degree == 0.0) {
-            break;
-        }
-    }
-    if (ranked.assignments.empty()) {
-        const bool budget = ranked.report.stop == search_stop::time_limit || ranked.report.stop == search_stop::node_limit;
-        throw error(detail::subtask_name(model, position) + ": no consistent assignment found (" +
-                    std::string(to_string(ranked.report.stop)) + " after " +
-                    std::to_string(ranked.report.nodes) + " nodes)" +
-                    (budget ? "; the search stopped before finding one: raise pipeline_options.search's limits "
-                              "(tempo --time-limit)"
-                            : ""));
-    }
-    return ranked;
-}
-
-namespace detail {
-
-/// The paper's targets (timing_objective::pair_models). Pair and duration models mix every
-/// task mode; the plan realises one. Each target comes from the mixture re-weighted to the
-/// demonstrations of that mode (those agreeing best with the assignment), so that the targets
-/// of different pairs describe the same way of doing the task and do not pull the plan
-/// between modes.
-template <action_identity Identity>
-void add_pair_model_targets(const task_model<Identity>& model, const subtask& part,
-                                   const constraint_network<interval_algebra>& relations,
-                                   const planning_timings& timings, const pipeline_options& options,
-                                   parametrization_targets& targets) {
-    const std::size_t n = part.actions.size();
-    const pair_index& global = model.statistics.pairs.pairs();
-    const pair_index local(n);
-    const parametrization_options& shape = options.parametrization;
-    const occurrence_table& occurrences = model.statistics.actions.occurrences();
-    const std::vector<std::size_t> agreeing =
-        agreeing_demonstrations(occurrences, part.actions, relations, timings.demonstrations,
-                                model.statistics.pairs.tolerance(), options.mode_slack);
-    targets.pair_timings.resize(local.size());
-    targets.durations.resize(n);
-    for (std::size_t a = 0; a < n; ++a) {
-        if (const auto& duration = timings.durations[part.actions[a]]) {
-            Eigen::Matrix<double, 1, Eigen::Dynamic> lengths(1, Eigen::Index(agreeing.size()));
-            Eigen::Index count = 0;
-            for (const std::size_t d : agreeing) {
-                if (const auto& seen = occurrences(d, part.actions[a])) {
-                    lengths(0, count++) = seen->time.length();
-                }
-            }
-            const Eigen::Matrix<double, 1, Eigen::Dynamic> present = lengths.leftCols(count);
-            targets.durations[a] =
-                most_likely_duration(conditioned_on<1>(*duration, present), shape.min_length, options.most_likely);
-        }
-    }
-    for (std::size_t a = 0; a < n; ++a) {
-        for (std::size_t b = a + 1; b < n; ++b) {
-            const auto& mixture = timings.pairs[global(part.actions[a], part.actions[b])];
-            if (!mixture) {
-                continue;
-            }
-            const region where = region_of(relations(a, b).front(), shape.margin, shape.min_length);
-            Eigen::Matrix3Xd samples(3, Eigen::Index(agreeing.size()));
-            Eigen::Index count = 0;
-            for (const std::size_t d : agreeing) {
-                const auto& first = occurrences(d, part.actions[a]);
-                const auto& second = occurrences(d, part.actions[b]);
-                if (first && second) {
-                    samples.col(count++) = to_timing3(first->time, second->time);
-                }
-            }
-            const Eigen::Matrix3Xd present = samples.leftCols(count);
-            const auto best = most_likely_in(conditioned_on<3>(*mixture, present), where, options.most_likely);
-            if (best.found()) {
-                targets.pair_timings[local(a, b)] = best.point;
-            }
-        }
-    }
-}
-
-/// Weiszfeld's floor: a demonstration the plan (nearly) passes through would get an unbounded
-/// weight; 50 ms is below the spread of any human timing and keeps the QP well scaled.
-inline constexpr double consensus_distance_floor = 0.05;
-
-} // namespace detail
-
-/// Plans subtask `position` with the assignment `relations` (local indices): the timing
-/// targets of options.objective, then the QP.
-template <action_identity Identity>
-[[nodiscard]] subtask_plan plan_subtask(const task_model<Identity>& model, std::size_t position,
-                                               const constraint_network<interval_algebra>& relations,
-                                               const planning_timings& timings,
-                                               const pipeline_options& options = {}) {
-    const subtask& part = model.subtasks.subtasks.at(position);
-    const std::size_t n = part.actions.size();
-    if (relations.size() != n) {
-        throw input_error(detail::subtask_name(model, position) + ": the assignment has " +
-                          std::to_string(relations.size()) + " actions, the subtask " + std::to_string(n));
-    }
-    const parametrization_options& shape = options.parametrization;
-    parametrization_targets targets;
-    for (std::size_t a = 0; a < n; ++a) {
-        const auto& entry = model.statistics.actions[part.actions[a]];
-        targets.hands.push_back(entry.performer);
-        targets.labels.push_back(entry.label());
-    }
-    const occurrence_table& occurrences = model.statistics.actions.occurrences();
-    for (const std::size_t d : timings.demonstrations) {
-        if (d >= occurrences.demonstrations()) {
-            throw input_error(detail::subtask_name(model, position) + ": planning_timings names demonstration " +
-                              std::to_string(d) + ", out of range (" +
-                              std::to_string(occurrences.demonstrations()) + " demonstrations)");
-        }
-    }
-    if (options.objective == timing_objective::pair_models) {
-        if (timings.pairs.size() != model.statistics.pairs.pairs().size() ||
-            timings.durations.size() != model.actions()) {
-            throw input_error(detail::subtask_name(model, position) + ": the pair_models objective needs timing "
-                              "models for all " + std::to_string(model.statistics.pairs.pairs().size()) +
-                              " pairs and " + std::to_string(model.actions()) + " actions; planning_timings has " +
-                              std::to_string(timings.pairs.size()) + " and " +
-                              std::to_string(timings.durations.size()) + " (see fit_timings and timings_of)");
-        }
-        detail::add_pair_model_targets(model, part, relations, timings, options, targets);
-    } else {
-        for (const std::size_t d : timings.demonstrations) {
-            demonstration_target shown;
-            for (const std::size_t action : part.actions) {
-                const auto& seen = occurrences(d, action);
-                shown.times.push_back(seen ? std::optional<interval>(seen->time) : std::nullopt);
-            }
-            targets.demonstrations.push_back(std::move(shown));
-        }
-    }
-    const auto failed = [&](const parametrization_result& result) {
-        return error(detail::subtask_name(model, position) + ": the plan parametrization failed (" +
-                     std::string(to_string(result.status)) + "): " + result.diagnosis);
-    };
-    subtask_plan planned;
-    planned.relations = relations;
-    planned.parametrization = parametrize(relations, targets, shape);
-    if (!planned.parametrization.ok()) {
-        throw failed(planned.parametrization);
-    }
-    const std::size_t rounds = options.objective == timing_objective::consensus ? options.consensus_rounds : 0;
-    for (std::size_t round = 0; round < rounds; ++round) {
-        bool changed = false;
-        const timeline current(planned.parametrization.times.begin(), planned.parametrization.times.end());
-        for (demonstration_target& shown : targets.demonstrations) {
-            const double distance = detail::distance_unchecked(current, shown.times).distance;
-            const double weight =
-                std::isnan(distance) ? 0.0 : 1.0 / std::max(distance, detail::consensus_distance_floor);
-            changed = changed || std::abs(weight - shown.weight) > 1e-3 * shown.weight;
-            shown.weight = weight;
-        }
-        if (!changed) {
-            break;
-        }
-        planned.parametrization = parametrize(relations, targets, shape);
-        if (!planned.parametrization.ok()) {
-            throw failed(planned.parametrization);
-        }
-    }
-    planned.times = planned.parametrization.times;
-    // The QP fixes the first endpoint at 0 up to rounding; make it exact so that plans
-    // start at 0.0, not at -1e-17.
-    double first = std::numeric_limits<double>::infinity();
-    for (const interval& span : planned.times) {
-        first = std::min(first, span.start);
-    }
-    for (interval& span : planned.times) {
-        span = {span.start - first, span.end - first};
-    }
-    return planned;
-}
-
-/// Lays the subtasks' plans out in their order, options.subtask_gap apart.
-template <action_identity Identity>
-[[nodiscard]] plan assemble_plan(const task_model<Identity>& model, const std::vector<subtask_plan>& subtasks,
-                                        const std::vector<double>& scores, const pipeline_options& options = {}) {
-    const subtask_decomposition& order = model.subtasks;
-    plan result;
-    result.actions.resize(model.actions());
-    result.relations = constraint_network<interval_algebra>(model.actions());
-    result.scores = scores;
-    double clock = 0.0;
-    for (std::size_t position = 0; position < subtasks.size(); ++position) {
-        const std::vector<std::size_t>& members = order.subtasks.at(position).actions;
-        double end = clock;
-        for (std::size_t a = 0; a < members.size(); ++a) {
-            const auto& entry = model.statistics.actions[members[a]];
-            const interval local = subtasks[position].times.at(a);
-            result.actions[members[a]] = {members[a], entry.label(), entry.what, entry.performer, position,
-                                          {clock + local.start, clock + local.end}};
-            end = std::max(end, clock + local.end);
-            for (std::size_t b = a + 1; b < members.size(); ++b) {
-                result.relations.set(members[a], members[b], allen::relation_set{subtasks[position].relations(a, b).front()});
-            }
-        }
-        for (std::size_t earlier = 0; earlier < position; ++earlier) {
-            for (const std::size_t a : order.subtasks[earlier].actions) {
-                for (const std::size_t b : members) {
-                    result.relations.set(a, b, allen::relation_set{allen::relation::before});
-                }
-            }
-        }
-        clock = end + options.subtask_gap;
-    }
-    return result;
-}
-
-/// Demonstrations to plan, every step with `options`, the actions identified by `identity`.
-template <action_identity Identity = per_hand_identity>
-[[nodiscard]] pipeline_result<Identity> run_pipeline(const task_demonstrations& demonstrations,
-                                                     const pipeline_options& options = {},
-                                                     const Identity& identity = {}) {
-    detail::check_pipeline_options(options);
-    pipeline_result<Identity> result;
-    result.model = learn_task_model(demonstrations, options.model, identity);
-    const subtask_decomposition& order = result.model.ordered_subtasks();
-    const planning_timings timings = timings_of(result.model);
-    std::vector<double> scores;
-    for (std::size_t position = 0; position < order.subtasks.size(); ++position) {
-        result.ranked.push_back(rank_subtask(result.model, position, options));
-        const ranked_subtask& ranked = result.ranked.back();
-        const std::size_t wanted = position < options.choice.size() ? options.choice[position] : 0;
-        if (wanted >= ranked.assignments.size()) {
-            throw input_error("pipeline_options.choice[" + std::to_string(position) + "] = " +
-                              std::to_string(wanted) + ", but " + detail::subtask_name(result.model, position) +
-                              " has " + std::to_string(ranked.assignments.size()) + " ranked assignments");
-        }
-        const scored_assignment<interval_algebra>& chosen = ranked.assignments[wanted];
-        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings, options));
-        scores.push_back(chosen.score);
-    }
-    result.result = assemble_plan(result.model, result.subtasks, scores, options);
-    return result;
-}
-
-} // namespace tempo
-// end file tempo/plan/pipeline.hpp
-
-namespace tempo {
-
-/// Every demonstration's timeline over the model's actions, with only subtask `position`'s
-/// actions present.
-template <action_identity Identity>
-[[nodiscard]] std::vector<timeline> subtask_timelines(const task_model<Identity>& model, std::size_t position) {
-    std::vector<timeline> timelines = timelines_of(model.statistics.actions.occurrences());
-    std::vector<bool> member(model.actions(), false);
-    for (const std::size_t a : model.subtasks.subtasks.at(position).actions) {
-        member[a] = true;
-    }
-    for (timeline& times : timelines) {
-        for (std::size_t a = 0; a < times.size(); ++a) {
-            if (!member[a]) {
-                times[a].reset();
-            }
-        }
-    }
-    return timelines;
-}
-
-/// The planner of subtask `position` as the evaluation calls it: timings learned from the
-/// given demonstrations only, the pipeline's assignment, a timeline over all actions.
-template <action_identity Identity>
-struct subtask_planner {
-    const pipeline_result<Identity>* planned;
-    std::size_t position;
-    pipeline_options options;
-
-    [[nodiscard]] timeline operator()(std::span<const std::size_t> training) const {
-        const task_model<Identity>& model = planned->model;
-        // The consensus objective reads the demonstrations only; fitting mixtures for it would
-        // be most of the experiment's time.
-        planning_timings timings;
-        if (options.objective == timing_objective::consensus) {
-            timings.demonstrations.assign(training.begin(), training.end());
-        } else {
-            timings = fit_timings(model, training, position);
-        }
-        const subtask_plan part = plan_subtask(model, position, planned->subtasks.at(position).relations, timings, options);
-        timeline times(model.actions());
-        const std::vector<std::size_t>& members = model.subtasks.subtasks[position].actions;
-        for (std::size_t a = 0; a < members.size(); ++a) {
-            times[members[a]] = part.times[a];
-        }
-        return times;
-    }
-};
-
-template <action_identity Identity>
-[[nodiscard]] learning_curve_result subtask_learning_curve(const pipeline_result<Identity>& planned,
-                                                                  std::size_t position,
-                                                                  const learning_curve_options& curve = {},
-                                                                  const pipeline_options& options = {}) {
-    return learning_curve(subtask_timelines(planned.model, position), subtask_planner<Identity>{&planned, position, options},
-                          curve);
-}
-
-/// Leave-one-subject-out for demonstrations named "subject_S/..." (the KIT loaders' names).
-template <action_identity Identity>
-[[nodiscard]] group_out_result subtask_leave_one_subject_out(const pipeline_result<Identity>& planned,
-                                                                    std::size_t position,
-                                                                    const std::vector<std::string>& demonstration_names,
-                                                                    const pipeline_options& options = {}) {
-    std::vector<std::string> subjects;
-    for (const std::string& name : demonstration_names) {
-        subjects.push_back(subject_of(name));
-    }
-    return leave_one_group_out(subtask_timelines(planned.model, position), subjects,
-                               subtask_planner<Identity>{&planned, position, options});
-}
-
-} // namespace tempo
-// end file tempo/plan/experiments.hpp
 // end file tempo/tempo.hpp
 
 #endif // TEMPO_SINGLE_INCLUDE_TEMPO_HPP

@@ -28,7 +28,7 @@
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/point_algebra.hpp"
 #include "tempo/allen/relation_set.hpp"
-#include "tempo/plan/evaluation.hpp"
+#include "tempo/eval/timeline.hpp"
 #include "tempo/qp/dual_active_set.hpp"
 #include "tempo/qp/problem.hpp"
 #include "tempo/qp/qp_concepts.hpp"
@@ -808,7 +808,7 @@ static_assert(!tempo::mixture_estimator<estimator_without_options>);
 static_assert(!tempo::mixture_estimator<estimator_of_one_gaussian>);
 
 // ============================================================================================
-// tempo/plan/evaluation.hpp
+// tempo/eval/timeline.hpp
 // ============================================================================================
 
 // --- timeline_planner<Planner> --------------------------------------------------------------
@@ -820,7 +820,7 @@ struct minimal_planner {
 };
 static_assert(tempo::timeline_planner<minimal_planner>);
 
-// The library's own model, plan/experiments.hpp's subtask_planner, is not asserted here: that
+// The library's own model, pipeline/experiments.hpp's subtask_planner, is not asserted here: that
 // header adds half to this file's compile time, and subtask_learning_curve passes it where the
 // concept is required, so compiling unit-pipeline.cpp already proves it.
 

@@ -42,12 +42,12 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "tempo/allen/assignment_problem.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
 #include "tempo/io/json_support.hpp"
-#include "tempo/search/assignment_problem.hpp"
 #include "tempo/stats/gaussian.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"
 #include "tempo/task/timing_models.hpp"

@@ -70,7 +70,6 @@
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation.hpp"
-#include "tempo/allen/relation_of.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
 #include "tempo/io/json_support.hpp"
@@ -78,6 +77,7 @@
 #include "tempo/search/assignment.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/timing/interval.hpp"
+#include "tempo/timing/relation_of.hpp"
 
 namespace tempo {
 

@@ -49,6 +49,7 @@
 
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/pair_index.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
@@ -57,7 +58,6 @@
 #include "tempo/qp/kkt.hpp"
 #include "tempo/qp/problem.hpp"
 #include "tempo/qp/qp_concepts.hpp"
-#include "tempo/search/pair_index.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/timing/interval.hpp"
 #include "tempo/timing/timing_space.hpp"
@@ -157,7 +157,7 @@ struct parametrization_result {
     [[nodiscard]] bool ok() const noexcept { return status == qp_status::optimal; }
 };
 
-namespace plan_detail {
+namespace detail {
 
 inline constexpr std::string_view parametrization_caller = "plan parametrization";
 
@@ -470,7 +470,7 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
     return text.empty() ? "the targets do not fix every endpoint relative to the others" : text;
 }
 
-} // namespace plan_detail
+} // namespace detail
 
 /// The parametrization QP of a complete assignment (see the top of this header for its rows
 /// and terms). Raises input_error naming the field and index for malformed targets or options,
@@ -480,10 +480,10 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
     const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
     const parametrization_options& options = {}) {
     const std::size_t actions = relations.size();
-    plan_detail::check_inputs(actions, targets, options);
+    detail::check_inputs(actions, targets, options);
     parametrization_qp qp;
-    qp.classes = order_endpoint_classes(relations, plan_detail::parametrization_caller);
-    plan_detail::check_hands(relations, targets);
+    qp.classes = order_endpoint_classes(relations, detail::parametrization_caller);
+    detail::check_hands(relations, targets);
 
     const endpoint_classes& classes = qp.classes;
     const auto count = static_cast<Eigen::Index>(classes.count);
@@ -508,20 +508,20 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
             continue;
         }
         const auto [i, j] = pairs.endpoints(pair);
-        plan_detail::linear_form first_length;
+        detail::linear_form first_length;
         first_length.add(classes.end_class[i], sqrt_half);
         first_length.add(classes.start_class[i], -sqrt_half);
-        plan_detail::linear_form second_length;
+        detail::linear_form second_length;
         second_length.add(classes.end_class[j], sqrt_half);
         second_length.add(classes.start_class[j], -sqrt_half);
-        plan_detail::linear_form offset;
+        detail::linear_form offset;
         offset.add(classes.start_class[j], 0.5);
         offset.add(classes.end_class[j], 0.5);
         offset.add(classes.start_class[i], -0.5);
         offset.add(classes.end_class[i], -0.5);
-        plan_detail::add_square(problem, qp.objective_offset, first_length, (*target)(0), weight);
-        plan_detail::add_square(problem, qp.objective_offset, second_length, (*target)(1), weight);
-        plan_detail::add_square(problem, qp.objective_offset, offset, (*target)(2), weight);
+        detail::add_square(problem, qp.objective_offset, first_length, (*target)(0), weight);
+        detail::add_square(problem, qp.objective_offset, second_length, (*target)(1), weight);
+        detail::add_square(problem, qp.objective_offset, offset, (*target)(2), weight);
     }
     for (std::size_t a = 0; a < targets.durations.size(); ++a) {
         const std::optional<double>& duration = targets.durations[a];
@@ -536,10 +536,10 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
         if (weight == 0.0) {
             continue;
         }
-        plan_detail::linear_form length;
+        detail::linear_form length;
         length.add(classes.end_class[a], 1.0);
         length.add(classes.start_class[a], -1.0);
-        plan_detail::add_square(problem, qp.objective_offset, length, *duration, weight);
+        detail::add_square(problem, qp.objective_offset, length, *duration, weight);
     }
 
     // w · min_s ‖S x − q − s·1‖² = w · ‖C (S x − q)‖², S picking the endpoints D performs
@@ -584,7 +584,7 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
     if (count > 0) {
         problem.hessian(0, 0) += shift_curvature;
     }
-    if (!plan_detail::clearly_positive_definite(problem.hessian)) {
+    if (!detail::clearly_positive_definite(problem.hessian)) {
         if (options.prior_weight > 0.0) {
             double span_sum = 0.0;
             double smallest_span = std::numeric_limits<double>::infinity();
@@ -626,7 +626,7 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
     }
     for (std::size_t a = 0; a < actions; ++a) {
         const std::size_t steps =
-            plan_detail::longest_steps(classes, classes.start_class[a], classes.end_class[a]);
+            detail::longest_steps(classes, classes.start_class[a], classes.end_class[a]);
         if (static_cast<double>(steps) * options.margin < options.min_length) {
             qp.inequality_rows.push_back({parametrization_constraint::kind::length, a, 0});
         }
@@ -664,7 +664,7 @@ requires qp_solver<std::remove_cvref_t<Solver>>
     if (!qp.strictly_convex) {
         result.status = qp_status::not_convex;
         result.diagnosis =
-            "the QP is not strictly convex: " + plan_detail::unpinned_text(targets, options) +
+            "the QP is not strictly convex: " + detail::unpinned_text(targets, options) +
             "; give those targets, or a positive options.prior_weight";
         return result;
     }
@@ -683,16 +683,16 @@ requires qp_solver<std::remove_cvref_t<Solver>>
     diagnosis << "the QP solver stopped with status " << solved.status << " after "
               << solved.iterations << " active-set changes";
     if (solved.status == qp_status::not_convex) {
-        diagnosis << " (" << plan_detail::unpinned_text(targets, options) << ")";
+        diagnosis << " (" << detail::unpinned_text(targets, options) << ")";
     }
     std::string active;
     for (std::size_t row = 0; row < qp.equality_rows.size(); ++row) {
         active +=
-            "\n  " + plan_detail::constraint_text(qp, targets, options, qp.equality_rows[row]);
+            "\n  " + detail::constraint_text(qp, targets, options, qp.equality_rows[row]);
     }
     for (const Eigen::Index row : solved.active_set) {
         active += "\n  " +
-                  plan_detail::constraint_text(qp, targets, options,
+                  detail::constraint_text(qp, targets, options,
                                                qp.inequality_rows[static_cast<std::size_t>(row)]);
     }
     diagnosis << "; constraints active at the returned point:"
@@ -705,7 +705,7 @@ requires qp_solver<std::remove_cvref_t<Solver>>
             if (!(residual(row) <= 1e-9 * (1.0 + std::abs(qp.problem.inequality_rhs(row))))) {
                 violated +=
                     "\n  " +
-                    plan_detail::constraint_text(
+                    detail::constraint_text(
                         qp, targets, options, qp.inequality_rows[static_cast<std::size_t>(row)]) +
                     " (violated by " + format_number(residual(row)) + " s)";
             }

@@ -45,7 +45,7 @@ struct givens_rotation {
     }
 };
 
-namespace qp_detail {
+namespace detail {
 
 template <int Rows, class Scalar>
 void chain_upward_rows(Scalar* top, Eigen::Index stride, Eigen::Index first, Eigen::Index last,
@@ -101,7 +101,7 @@ void for_row_blocks(Scalar* data, Eigen::Index rows, Kernel8 eight, Kernel4 four
     }
 }
 
-} // namespace qp_detail
+} // namespace detail
 
 /// For at = last, last - 1, ..., first + 1 in this order, applies the rotation (cosines[at],
 /// sines[at]) to the column pair (at - 1, at) of the column-major matrix at `data` (`rows`
@@ -112,19 +112,19 @@ void rotate_columns_upward(Scalar* data, Eigen::Index rows, Eigen::Index stride,
     if (last <= first) {
         return;
     }
-    qp_detail::for_row_blocks(
+    detail::for_row_blocks(
         data, rows,
         [&](Scalar* top) {
-            qp_detail::chain_upward_rows<8>(top, stride, first, last, cosines, sines);
+            detail::chain_upward_rows<8>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_upward_rows<4>(top, stride, first, last, cosines, sines);
+            detail::chain_upward_rows<4>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_upward_rows<2>(top, stride, first, last, cosines, sines);
+            detail::chain_upward_rows<2>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_upward_rows<1>(top, stride, first, last, cosines, sines);
+            detail::chain_upward_rows<1>(top, stride, first, last, cosines, sines);
         });
 }
 
@@ -138,19 +138,19 @@ void rotate_columns_downward(Scalar* data, Eigen::Index rows, Eigen::Index strid
     if (last <= first) {
         return;
     }
-    qp_detail::for_row_blocks(
+    detail::for_row_blocks(
         data, rows,
         [&](Scalar* top) {
-            qp_detail::chain_downward_rows<8>(top, stride, first, last, cosines, sines);
+            detail::chain_downward_rows<8>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_downward_rows<4>(top, stride, first, last, cosines, sines);
+            detail::chain_downward_rows<4>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_downward_rows<2>(top, stride, first, last, cosines, sines);
+            detail::chain_downward_rows<2>(top, stride, first, last, cosines, sines);
         },
         [&](Scalar* top) {
-            qp_detail::chain_downward_rows<1>(top, stride, first, last, cosines, sines);
+            detail::chain_downward_rows<1>(top, stride, first, last, cosines, sines);
         });
 }
 

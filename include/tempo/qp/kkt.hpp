@@ -49,7 +49,7 @@ struct kkt_report {
     }
 };
 
-namespace qp_detail {
+namespace detail {
 
 /// NaN must not vanish in a max (std::max keeps its first argument when compared with NaN).
 [[nodiscard]] inline double worst(double current, double term) noexcept {
@@ -83,7 +83,7 @@ template <class Vector>
     return denominator > 0 ? residual / denominator : 0.0;
 }
 
-} // namespace qp_detail
+} // namespace detail
 
 /// Throws input_error when the problem is malformed (see validate) or the result's sizes do
 /// not match it. G is read through its lower triangle, as the solvers read it.
@@ -96,10 +96,10 @@ template <std::floating_point Scalar>
     const Eigen::Index n = problem.variables();
     const Eigen::Index equalities = problem.equality_rhs.rows();
     const Eigen::Index inequalities = problem.inequality_rhs.rows();
-    qp_detail::check_result_size(result.x.rows(), n, "x", "variable", "variables");
-    qp_detail::check_result_size(result.equality_multipliers.rows(), equalities,
+    detail::check_result_size(result.x.rows(), n, "x", "variable", "variables");
+    detail::check_result_size(result.equality_multipliers.rows(), equalities,
                                  "equality_multipliers", "equality", "equalities");
-    qp_detail::check_result_size(result.inequality_multipliers.rows(), inequalities,
+    detail::check_result_size(result.inequality_multipliers.rows(), inequalities,
                                  "inequality_multipliers", "inequality", "inequalities");
 
     const vector& x = result.x;
@@ -126,31 +126,31 @@ template <std::floating_point Scalar>
 
     kkt_report report;
     const double gradient_scale =
-        1.0 + std::max({qp_detail::inf_norm(curvature), qp_detail::inf_norm(problem.gradient),
-                        qp_detail::inf_norm(equality_term), qp_detail::inf_norm(inequality_term)});
+        1.0 + std::max({detail::inf_norm(curvature), detail::inf_norm(problem.gradient),
+                        detail::inf_norm(equality_term), detail::inf_norm(inequality_term)});
     const vector stationarity = curvature + problem.gradient + equality_term + inequality_term;
-    report.stationarity = qp_detail::worst(0.0, qp_detail::inf_norm(stationarity) / gradient_scale);
+    report.stationarity = detail::worst(0.0, detail::inf_norm(stationarity) / gradient_scale);
 
-    const double x_scale = 1.0 + qp_detail::inf_norm(x);
+    const double x_scale = 1.0 + detail::inf_norm(x);
     for (Eigen::Index row = 0; row < equalities; ++row) {
-        const double relative = qp_detail::relative_residual(
+        const double relative = detail::relative_residual(
             static_cast<double>(equality_residual(row)),
             static_cast<double>(problem.equality_matrix.row(row).norm()),
             static_cast<double>(problem.equality_rhs(row)), x_scale);
-        report.primal = qp_detail::worst(report.primal, std::abs(relative));
+        report.primal = detail::worst(report.primal, std::abs(relative));
     }
     for (Eigen::Index row = 0; row < inequalities; ++row) {
-        const double relative = qp_detail::relative_residual(
+        const double relative = detail::relative_residual(
             static_cast<double>(inequality_residual(row)),
             static_cast<double>(problem.inequality_matrix.row(row).norm()),
             static_cast<double>(problem.inequality_rhs(row)), x_scale);
-        report.primal = qp_detail::worst(report.primal, std::max(relative, 0.0));
-        const double row_size = qp_detail::inf_norm(problem.inequality_matrix.row(row));
+        report.primal = detail::worst(report.primal, std::max(relative, 0.0));
+        const double row_size = detail::inf_norm(problem.inequality_matrix.row(row));
         const double multiplier = static_cast<double>(lambda_i(row));
         report.dual =
-            qp_detail::worst(report.dual, std::max(-multiplier, 0.0) * row_size / gradient_scale);
+            detail::worst(report.dual, std::max(-multiplier, 0.0) * row_size / gradient_scale);
         report.complementarity =
-            qp_detail::worst(report.complementarity,
+            detail::worst(report.complementarity,
                              std::abs(multiplier) * row_size / gradient_scale * std::abs(relative));
     }
     return report;

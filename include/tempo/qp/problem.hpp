@@ -38,7 +38,7 @@ struct qp_problem {
     [[nodiscard]] Eigen::Index variables() const noexcept { return hessian.rows(); }
 };
 
-namespace qp_detail {
+namespace detail {
 
 /// "1 row", "3 rows"; `plural` defaults to the noun with an "s".
 [[nodiscard]] inline std::string count_text(Eigen::Index count, std::string_view noun,
@@ -91,7 +91,7 @@ void check_constraint_shape(const typename qp_problem<Scalar>::matrix& constrain
     }
 }
 
-} // namespace qp_detail
+} // namespace detail
 
 /// Relative asymmetry |G_ij - G_ji| <= sqrt(eps) * max|G| is accepted: a Hessian assembled by
 /// floating-point sums is rarely bit-symmetric, and solvers read only one triangle, so such
@@ -115,19 +115,19 @@ void validate(const qp_problem<Scalar>& problem) {
     }
     if (problem.gradient.rows() != n) {
         throw input_error("qp_problem: gradient has " +
-                          qp_detail::count_text(problem.gradient.rows(), "row") + ", hessian has " +
+                          detail::count_text(problem.gradient.rows(), "row") + ", hessian has " +
                           std::to_string(n));
     }
-    qp_detail::check_constraint_shape<Scalar>(problem.equality_matrix, problem.equality_rhs,
+    detail::check_constraint_shape<Scalar>(problem.equality_matrix, problem.equality_rhs,
                                               "equality_matrix", "equality_rhs", n);
-    qp_detail::check_constraint_shape<Scalar>(problem.inequality_matrix, problem.inequality_rhs,
+    detail::check_constraint_shape<Scalar>(problem.inequality_matrix, problem.inequality_rhs,
                                               "inequality_matrix", "inequality_rhs", n);
-    qp_detail::check_finite(problem.hessian, "hessian");
-    qp_detail::check_finite(problem.gradient, "gradient");
-    qp_detail::check_finite(problem.equality_matrix, "equality_matrix");
-    qp_detail::check_finite(problem.equality_rhs, "equality_rhs");
-    qp_detail::check_finite(problem.inequality_matrix, "inequality_matrix");
-    qp_detail::check_finite(problem.inequality_rhs, "inequality_rhs");
+    detail::check_finite(problem.hessian, "hessian");
+    detail::check_finite(problem.gradient, "gradient");
+    detail::check_finite(problem.equality_matrix, "equality_matrix");
+    detail::check_finite(problem.equality_rhs, "equality_rhs");
+    detail::check_finite(problem.inequality_matrix, "inequality_matrix");
+    detail::check_finite(problem.inequality_rhs, "inequality_rhs");
 
     const Scalar tolerance = symmetry_tolerance(problem);
     for (Eigen::Index column = 0; column < n; ++column) {

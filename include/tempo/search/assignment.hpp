@@ -8,7 +8,7 @@
 
 #include "tempo/allen/algebra_concepts.hpp"
 #include "tempo/allen/constraint_network.hpp"
-#include "tempo/search/pair_index.hpp"
+#include "tempo/allen/pair_index.hpp"
 
 namespace tempo {
 

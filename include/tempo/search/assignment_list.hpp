@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "tempo/allen/algebra_concepts.hpp"
+#include "tempo/allen/assignment_problem.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/search/assignment.hpp"
-#include "tempo/search/assignment_problem.hpp"
 #include "tempo/search/assignment_search.hpp"
 #include "tempo/search/search_concepts.hpp"
 #include "tempo/search/search_options.hpp"

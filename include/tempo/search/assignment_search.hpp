@@ -20,11 +20,11 @@
 #include <vector>
 
 #include "tempo/allen/algebra_concepts.hpp"
+#include "tempo/allen/assignment_problem.hpp"
 #include "tempo/allen/constraint_network.hpp"
+#include "tempo/allen/pair_index.hpp"
 #include "tempo/search/assignment.hpp"
-#include "tempo/search/assignment_problem.hpp"
 #include "tempo/search/backward_checking.hpp"
-#include "tempo/search/pair_index.hpp"
 #include "tempo/search/search_concepts.hpp"
 #include "tempo/search/search_options.hpp"
 #include "tempo/search/triangle_bound.hpp"

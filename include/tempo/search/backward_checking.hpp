@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "tempo/allen/algebra_concepts.hpp"
+#include "tempo/allen/assignment_problem.hpp"
 #include "tempo/search/assignment.hpp"
-#include "tempo/search/assignment_problem.hpp"
 #include "tempo/search/search_concepts.hpp"
 #include "tempo/search/search_options.hpp"
 

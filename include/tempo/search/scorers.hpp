@@ -6,7 +6,7 @@
 #include <cstddef>
 
 #include "tempo/allen/algebra_concepts.hpp"
-#include "tempo/search/assignment_problem.hpp"
+#include "tempo/allen/assignment_problem.hpp"
 
 namespace tempo {
 

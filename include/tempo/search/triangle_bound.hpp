@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "tempo/allen/algebra_concepts.hpp"
-#include "tempo/search/pair_index.hpp"
+#include "tempo/allen/pair_index.hpp"
 
 namespace tempo::detail {
 

@@ -9,6 +9,7 @@
 #include <concepts>
 #include <cstddef>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <string>
 #include <utility>
@@ -218,5 +219,36 @@ private:
     std::vector<component_type> components_;
     std::vector<Scalar> log_weights_;
 };
+
+/// `mixture` with its weights replaced by the mean responsibilities of `samples` (one per
+/// column): the mixture of the components those samples came from. Unchanged without
+/// samples.
+template <int D>
+[[nodiscard]] gaussian_mixture<D> conditioned_on(const gaussian_mixture<D>& mixture,
+                                                 const Eigen::Matrix<double, D, Eigen::Dynamic>& samples) {
+    if (samples.cols() == 0) {
+        return mixture;
+    }
+    Eigen::VectorXd responsibilities(Eigen::Index(mixture.size()));
+    Eigen::VectorXd total = Eigen::VectorXd::Zero(Eigen::Index(mixture.size()));
+    for (Eigen::Index column = 0; column < samples.cols(); ++column) {
+        const Eigen::Matrix<double, D, 1> sample = samples.col(column);
+        (void)mixture.log_density(sample, responsibilities);
+        total += responsibilities;
+    }
+    std::vector<double> weights;
+    std::vector<typename gaussian_mixture<D>::component_type> components;
+    for (std::size_t k = 0; k < mixture.size(); ++k) {
+        // Components no agreeing sample comes from drop out; keep a trace so that weights stay
+        // positive, as a mixture requires.
+        weights.push_back(std::max(total(Eigen::Index(k)) / static_cast<double>(samples.cols()), 1e-12));
+        components.push_back(mixture.component(k));
+    }
+    const double sum = std::accumulate(weights.begin(), weights.end(), 0.0);
+    for (double& weight : weights) {
+        weight /= sum;
+    }
+    return gaussian_mixture<D>(std::move(weights), std::move(components));
+}
 
 } // namespace tempo

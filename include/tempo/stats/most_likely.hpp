@@ -5,6 +5,8 @@
 // throws on numerical trouble: the result carries the QP status.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <limits>
@@ -135,6 +137,49 @@ most_likely_in(const gaussian_mixture<D, Scalar>& mixture, const Region& region,
             best.point = point;
             best.log_density = density;
             best.component = start;
+        }
+    }
+    return best;
+}
+
+/// The most likely value at least `minimum` under a 1-D mixture (a duration's most likely
+/// length above the shortest allowed): from every component's
+/// mean (clipped) the minorise-maximise ascent of most_likely_in, whose QP step in one
+/// dimension is the responsibility-weighted precision mean, clipped to the bound.
+[[nodiscard]] inline double most_likely_at_least(const gaussian_mixture<1>& mixture, double minimum,
+                                                 const most_likely_options& options) {
+    const auto density = [&](double x) { return mixture.log_density(Eigen::Matrix<double, 1, 1>(x)); };
+    double best = std::max(minimum, mixture.component(0).mean()(0));
+    double best_density = density(best);
+    for (std::size_t start = 0; start < mixture.size(); ++start) {
+        double x = std::max(minimum, mixture.component(start).mean()(0));
+        double current = density(x);
+        for (std::size_t step = 0; step < options.max_iterations; ++step) {
+            double weight = 0.0;
+            double weighted_mean = 0.0;
+            for (std::size_t k = 0; k < mixture.size(); ++k) {
+                const auto& component = mixture.component(k);
+                const double r = std::exp(std::log(mixture.weights()[k]) +
+                                          component.log_density(Eigen::Matrix<double, 1, 1>(x)) - current);
+                const double precision = 1.0 / component.covariance()(0, 0);
+                weight += r * precision;
+                weighted_mean += r * precision * component.mean()(0);
+            }
+            const double next = std::max(minimum, weighted_mean / weight);
+            const double next_density = density(next);
+            if (!(next_density > current)) {
+                break;
+            }
+            const double gain = next_density - current;
+            x = next;
+            current = next_density;
+            if (gain < options.tolerance) {
+                break;
+            }
+        }
+        if (current > best_density) {
+            best = x;
+            best_density = current;
         }
     }
     return best;

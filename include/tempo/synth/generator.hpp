@@ -63,7 +63,7 @@ struct labelled_demonstrations {
     std::vector<std::size_t> modes;
 };
 
-namespace synth_detail {
+namespace detail {
 
 /// Rejection keeps the shape of the normal above the minimum; the model guarantees
 /// minimum <= mean, so each draw is accepted with probability at least one half.
@@ -242,7 +242,7 @@ inline void check_generation(std::size_t count, const generation_options& option
     }
 }
 
-} // namespace synth_detail
+} // namespace detail
 
 /// `count` demonstrations of `model` and the mode each realises. Demonstration d depends only
 /// on (model, seed, d, options), so a longer run extends a shorter one. Raises input_error for
@@ -251,8 +251,8 @@ template <qp_solver Solver = dual_active_set_solver<double>>
 [[nodiscard]] labelled_demonstrations generate_labelled_demonstrations(
     const synthetic_task& model, std::size_t count, std::uint64_t seed,
     const generation_options& options = {}) {
-    synth_detail::check_generation(count, options);
-    synth_detail::demonstration_builder<Solver> builder(model, options);
+    detail::check_generation(count, options);
+    detail::demonstration_builder<Solver> builder(model, options);
     labelled_demonstrations generated;
     generated.demonstrations.name = model.name();
     for (std::size_t index = 0; index < count; ++index) {

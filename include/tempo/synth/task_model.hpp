@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "tempo/allen/constraint_network.hpp"
+#include "tempo/allen/endpoint_classes.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
-#include "tempo/plan/symbolic_planner.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/timing/interval.hpp"
 

@@ -16,14 +16,14 @@
 
 #include <Eigen/Core>
 
+#include "tempo/allen/pair_index.hpp"
 #include "tempo/allen/relation.hpp"
-#include "tempo/allen/relation_of.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
 #include "tempo/core/random.hpp"
-#include "tempo/search/pair_index.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/timing/interval.hpp"
+#include "tempo/timing/relation_of.hpp"
 #include "tempo/timing/timing_space.hpp"
 
 namespace tempo {

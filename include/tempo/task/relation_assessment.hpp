@@ -39,12 +39,12 @@
 
 #include <Eigen/Core>
 
+#include "tempo/allen/assignment_problem.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
 #include "tempo/core/random.hpp"
-#include "tempo/search/assignment_problem.hpp"
 #include "tempo/stats/em.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"
 #include "tempo/task/pair_statistics.hpp"
@@ -146,6 +146,16 @@ struct fuzzy_assessment_options {
     /// (em_options::tolerance); see default_em_convergence.
     double convergence = default_em_convergence;
     std::uint64_t seed = 0;
+
+    /// The EM settings of every keypoint fit (each fit sets its own seed).
+    [[nodiscard]] model_selection_options selection() const {
+        model_selection_options settings;
+        settings.max_components = max_components;
+        settings.em.restarts = restarts;
+        settings.em.regularization = variance_floor;
+        settings.em.tolerance = convergence;
+        return settings;
+    }
 };
 
 /// The fitted mixture of one keypoint difference and its sign degrees at the tolerance.
@@ -216,11 +226,7 @@ template <t_norm Norm = minimum_t_norm>
     fuzzy_relation_assessment assessment{degree_table<interval_algebra>(statistics.actions()),
                                          {}};
     assessment.keypoints.reserve(statistics.observed().size() * keypoint_count);
-    model_selection_options selection;
-    selection.max_components = options.max_components;
-    selection.em.restarts = options.restarts;
-    selection.em.regularization = options.variance_floor;
-    selection.em.tolerance = options.convergence;
+    model_selection_options selection = options.selection();
     for (const observed_pair& samples : statistics.observed()) {
         const std::size_t pair = statistics.pairs()(samples.first, samples.second);
         std::array<sign_degrees, keypoint_count> signs;

@@ -20,13 +20,13 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/connected_components.hpp>
 
+#include "tempo/allen/assignment_problem.hpp"
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/pair_index.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
-#include "tempo/search/assignment_problem.hpp"
-#include "tempo/search/pair_index.hpp"
 #include "tempo/task/demonstration.hpp"
 
 namespace tempo {

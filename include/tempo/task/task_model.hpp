@@ -14,6 +14,7 @@
 #include "tempo/task/action_set.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/task/subtasks.hpp"
+#include "tempo/task/learning.hpp"
 #include "tempo/task/timing_models.hpp"
 
 namespace tempo {

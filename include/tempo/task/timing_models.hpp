@@ -1,8 +1,7 @@
 // The subsymbolic half of learning (DESIGN.md §4 "Timing models"): for every pair of kept
 // actions observed together a full-covariance 3-D Gaussian mixture over its timings τ³, and
-// for every kept action a 1-D mixture over its lengths. Also learn(), which runs the whole
-// learning stage (identity, pair statistics, both relation assessments, timing models) and
-// bundles its results in task_statistics. Fitting is seeded per pair and per action, so the
+// for every kept action a 1-D mixture over its lengths, from all demonstrations or from some
+// (the learning curve's training sets). Fitting is seeded per pair and per action, so the
 // result never depends on the order of the fits; a pair with one sample or identical samples
 // gets a regularised single Gaussian, never an error.
 #pragma once
@@ -11,25 +10,28 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <numeric>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "tempo/allen/assignment_problem.hpp"
 #include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/pair_index.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
 #include "tempo/core/random.hpp"
-#include "tempo/search/assignment_problem.hpp"
-#include "tempo/search/pair_index.hpp"
 #include "tempo/stats/em.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/task/pair_statistics.hpp"
 #include "tempo/task/relation_assessment.hpp"
+#include "tempo/timing/timing_space.hpp"
 
 namespace tempo {
 
@@ -121,6 +123,16 @@ struct timing_model_options {
     /// EM's stopping gain per sample (em_options::tolerance); see default_em_convergence.
     double convergence = default_em_convergence;
     std::uint64_t seed = 0;
+
+    /// The EM settings of every fit (each fit sets its own seed).
+    [[nodiscard]] model_selection_options selection() const {
+        model_selection_options settings;
+        settings.max_components = max_components;
+        settings.em.restarts = restarts;
+        settings.em.regularization = regularization;
+        settings.em.tolerance = convergence;
+        return settings;
+    }
 };
 
 namespace detail {
@@ -168,6 +180,56 @@ struct bic_mixture_estimator {
     }
 };
 
+/// The duration model of `action` fitted with `estimate` to its lengths in the listed
+/// demonstrations (in their order), or nothing when none of them performs it. The seed is
+/// the action's own, so a model depends only on its samples.
+template <mixture_estimator Estimator = bic_mixture_estimator>
+[[nodiscard]] std::optional<gaussian_mixture<1>> fit_duration_model(
+    const occurrence_table& occurrences, std::size_t action,
+    std::span<const std::size_t> demonstrations, const timing_model_options& options,
+    const Estimator& estimate = {}) {
+    Eigen::RowVectorXd lengths(Eigen::Index(demonstrations.size()));
+    Eigen::Index count = 0;
+    for (const std::size_t d : demonstrations) {
+        if (const std::optional<action_occurrence>& seen = occurrences(d, action)) {
+            lengths(count++) = seen->time.length();
+        }
+    }
+    if (count == 0) {
+        return std::nullopt;
+    }
+    model_selection_options selection = options.selection();
+    selection.em.seed = derived_seed(options.seed, detail::duration_seed_stream, action);
+    const Eigen::RowVectorXd observed = lengths.head(count);
+    return estimate(observed, selection);
+}
+
+/// The timing model of the pair (first, second), first < second, fitted with `estimate` to
+/// its τ³ in the listed demonstrations that perform both (in their order), or nothing when
+/// none does. The seed is the pair's own (its index in `pairs`).
+template <mixture_estimator Estimator = bic_mixture_estimator>
+[[nodiscard]] std::optional<gaussian_mixture<3>> fit_pair_timing_model(
+    const occurrence_table& occurrences, const pair_index& pairs, std::size_t first,
+    std::size_t second, std::span<const std::size_t> demonstrations,
+    const timing_model_options& options, const Estimator& estimate = {}) {
+    Eigen::Matrix3Xd samples(3, Eigen::Index(demonstrations.size()));
+    Eigen::Index count = 0;
+    for (const std::size_t d : demonstrations) {
+        const std::optional<action_occurrence>& a = occurrences(d, first);
+        const std::optional<action_occurrence>& b = occurrences(d, second);
+        if (a && b) {
+            samples.col(count++) = to_timing3(a->time, b->time);
+        }
+    }
+    if (count == 0) {
+        return std::nullopt;
+    }
+    model_selection_options selection = options.selection();
+    selection.em.seed = derived_seed(options.seed, detail::timing_seed_stream, pairs(first, second));
+    const Eigen::Matrix3Xd observed = samples.leftCols(count);
+    return estimate(observed, selection);
+}
+
 /// Fits the timing model of every observed pair and the duration model of every kept action
 /// (over its lengths in the demonstrations containing it; every kept action appears in at
 /// least one) with `estimate`. Raises input_error naming the option for max_components = 0,
@@ -185,138 +247,29 @@ template <mixture_estimator Estimator = bic_mixture_estimator>
                           " actions but the pair statistics have " +
                           std::to_string(statistics.actions()));
     }
-    model_selection_options selection;
-    selection.max_components = options.max_components;
-    selection.em.restarts = options.restarts;
-    selection.em.regularization = options.regularization;
-    selection.em.tolerance = options.convergence;
+    std::vector<std::size_t> all(occurrences.demonstrations());
+    std::iota(all.begin(), all.end(), std::size_t{0});
 
     std::vector<pair_timing_model> pairs;
     pairs.reserve(statistics.observed().size());
     for (const observed_pair& samples : statistics.observed()) {
-        selection.em.seed = derived_seed(options.seed, detail::timing_seed_stream,
-                                                 statistics.pairs()(samples.first, samples.second));
-        pairs.push_back({samples.first, samples.second, estimate(samples.timings, selection)});
+        pairs.push_back({samples.first, samples.second,
+                         *fit_pair_timing_model(occurrences, statistics.pairs(), samples.first,
+                                                samples.second, all, options, estimate)});
     }
 
     std::vector<gaussian_mixture<1>> durations;
     durations.reserve(occurrences.actions());
-    Eigen::RowVectorXd lengths(Eigen::Index(occurrences.demonstrations()));
     for (std::size_t action = 0; action < occurrences.actions(); ++action) {
-        Eigen::Index count = 0;
-        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
-            if (const std::optional<action_occurrence>& seen = occurrences(d, action)) {
-                lengths(count++) = seen->time.length();
-            }
-        }
-        if (count == 0) {
+        std::optional<gaussian_mixture<1>> duration =
+            fit_duration_model(occurrences, action, all, options, estimate);
+        if (!duration) {
             throw input_error("fit_timing_models: action " + std::to_string(action) +
                               " appears in no demonstration, so it has no duration model");
         }
-        selection.em.seed = derived_seed(options.seed, detail::duration_seed_stream,
-                                                 action);
-        const Eigen::RowVectorXd observed = lengths.head(count);
-        durations.push_back(estimate(observed, selection));
+        durations.push_back(std::move(*duration));
     }
     return timing_models(occurrences.actions(), std::move(pairs), std::move(durations));
-}
-
-/// Which degree table task_statistics::degrees() returns.
-enum class relation_assessor : std::uint8_t { fuzzy, crisp_share };
-
-enum class t_norm_choice : std::uint8_t { minimum, product };
-
-/// Every knob of learn(), with the defaults of DESIGN.md.
-struct learning_options {
-    /// An action is kept when at least this share of the demonstrations contain it; in (0, 1].
-    double kept_share = default_kept_share;
-    /// Seconds within which two endpoints count as equal (crisp relations, fuzzy "=").
-    double tolerance = default_tolerance;
-    /// K_max of every mixture: keypoint differences, timings and durations.
-    std::size_t max_components = 3;
-    /// Added to every keypoint-difference variance (s²); see relation_assessment.hpp.
-    double variance_floor = default_variance_floor;
-    /// Added to the covariance diagonal of timing and duration models (s²).
-    double timing_regularization = 1e-4;
-    /// k-means++ initialisations of every EM fit, per K. Two, not more: a task has thousands of
-    /// small fits, restarts cost time (KIT-sized synthetic task, -O3: 115, 139, 175 ms for 1,
-    /// 2, 4 restarts), and on such data the BIC choice of K moved in under 1% of the keypoint
-    /// fits between one restart and two.
-    std::size_t restarts = 2;
-    /// EM's stopping gain per sample of every fit; see default_em_convergence.
-    double convergence = default_em_convergence;
-    std::uint64_t seed = 0;
-    t_norm_choice t_norm = t_norm_choice::minimum;
-    relation_assessor assessor = relation_assessor::fuzzy;
-};
-
-/// Raises input_error naming the field ("learning_options.kept_share = 1.5 ...") for every
-/// option out of its range.
-inline void validate(const learning_options& options) {
-    const std::string prefix = "learning_options.";
-    detail::check_kept_share(options.kept_share, prefix + "kept_share");
-    detail::check_tolerance(options.tolerance, prefix + "tolerance");
-    if (options.max_components == 0) {
-        throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
-                                   "needed");
-    }
-    if (options.restarts == 0) {
-        throw input_error(prefix + "restarts = 0 is invalid: at least one initialisation is "
-                                   "needed");
-    }
-    if (!(options.variance_floor > 0.0) || !std::isfinite(options.variance_floor)) {
-        throw input_error(prefix + "variance_floor = " + format_number(options.variance_floor) +
-                          " is invalid: it must be finite and positive (s²)");
-    }
-    if (!(options.timing_regularization > 0.0) || !std::isfinite(options.timing_regularization)) {
-        throw input_error(prefix + "timing_regularization = " +
-                          format_number(options.timing_regularization) +
-                          " is invalid: it must be finite and positive (s²)");
-    }
-    detail::check_convergence(options.convergence, prefix + "convergence");
-}
-
-/// Everything learned from a task's demonstrations. Indices of actions are those of
-/// `actions`; pairs never observed together (pairs.unobserved()) have all degrees 0 and no
-/// timing model.
-template <action_identity Identity = per_hand_identity>
-struct task_statistics {
-    learning_options options;
-    action_set<Identity> actions;
-    pair_statistics pairs;
-    fuzzy_relation_assessment fuzzy;
-    degree_table<interval_algebra> crisp;
-    timing_models timings;
-
-    /// The degree table options.assessor selects.
-    [[nodiscard]] const degree_table<interval_algebra>& degrees() const noexcept {
-        return options.assessor == relation_assessor::fuzzy ? fuzzy.degrees : crisp;
-    }
-};
-
-/// Learns a task: validates the options and the demonstrations (validate), identifies
-/// the actions with `identity`, collects the pair statistics, assesses the relations both
-/// ways and fits the timing models. Same input and seed, same result.
-template <action_identity Identity = per_hand_identity>
-[[nodiscard]] task_statistics<Identity> learn(const task_demonstrations& task,
-                                              const learning_options& options = {},
-                                              const Identity& identity = {}) {
-    validate(options);
-    task_statistics<Identity> learned;
-    learned.options = options;
-    learned.actions = action_set<Identity>(task, options.kept_share, identity);
-    learned.pairs = pair_statistics(learned.actions.occurrences(), options.tolerance);
-    const fuzzy_assessment_options fuzzy{options.max_components, options.variance_floor,
-                                         options.restarts, options.convergence, options.seed};
-    learned.fuzzy = options.t_norm == t_norm_choice::minimum
-                        ? assess_relations_fuzzy(learned.pairs, fuzzy, minimum_t_norm{})
-                        : assess_relations_fuzzy(learned.pairs, fuzzy, product_t_norm{});
-    learned.crisp = assess_relations_crisp(learned.pairs);
-    learned.timings = fit_timing_models(
-        learned.actions.occurrences(), learned.pairs,
-        {options.max_components, options.timing_regularization, options.restarts,
-         options.convergence, options.seed});
-    return learned;
 }
 
 } // namespace tempo

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "tempo/allen/algebra_concepts.hpp"
+#include "tempo/allen/pair_index.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
-#include "tempo/search/pair_index.hpp"
 
 namespace tempo {
 

@@ -12,8 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "tempo/plan/evaluation.hpp"
-#include "tempo/plan/pipeline.hpp"
+#include "tempo/eval/group_out.hpp"
+#include "tempo/eval/learning_curve.hpp"
+#include "tempo/eval/timeline.hpp"
+#include "tempo/pipeline/pipeline.hpp"
 
 namespace tempo {
 

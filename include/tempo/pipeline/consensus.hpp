@@ -1,0 +1,49 @@
+// The consensus parametrization: the plan under the assigned relations that minimises the
+// mean plan distance (DESIGN.md §3) to the demonstrations, found by iteratively reweighted
+// QPs, each demonstration weighted 1/d(plan, D) (Weiszfeld's scheme for the geometric
+// median, here over the timelines the relations allow). It is robust to demonstrations of
+// other task modes: a far demonstration pulls with a weight that shrinks with its distance.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "tempo/allen/constraint_network.hpp"
+#include "tempo/allen/interval_algebra.hpp"
+#include "tempo/eval/distance.hpp"
+#include "tempo/eval/timeline.hpp"
+#include "tempo/plan/parametrizer.hpp"
+
+namespace tempo {
+
+/// Weiszfeld's floor: a demonstration the plan (nearly) passes through would get an unbounded
+/// weight; 50 ms is below the spread of any human timing and keeps the QP well scaled.
+inline constexpr double consensus_distance_floor = 0.05;
+
+/// The parametrization of `relations` after up to `rounds` reweighting rounds from the
+/// unweighted solve of `targets` (whose demonstrations' weights it replaces); rounds stop
+/// early once no weight changes by 0.1 %. Returns the first result that is not ok(), if any,
+/// so that a caller reports the round that failed.
+[[nodiscard]] inline parametrization_result consensus_parametrization(
+    const constraint_network<interval_algebra>& relations, parametrization_targets targets,
+    const parametrization_options& shape, std::size_t rounds) {
+    parametrization_result result = parametrize(relations, targets, shape);
+    for (std::size_t round = 0; round < rounds && result.ok(); ++round) {
+        bool changed = false;
+        const timeline current(result.times.begin(), result.times.end());
+        for (demonstration_target& shown : targets.demonstrations) {
+            const double d = distance(current, shown.times).distance;
+            const double weight = std::isnan(d) ? 0.0 : 1.0 / std::max(d, consensus_distance_floor);
+            changed = changed || std::abs(weight - shown.weight) > 1e-3 * shown.weight;
+            shown.weight = weight;
+        }
+        if (!changed) {
+            break;
+        }
+        result = parametrize(relations, targets, shape);
+    }
+    return result;
+}
+
+} // namespace tempo

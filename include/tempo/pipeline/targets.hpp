@@ -1,0 +1,147 @@
+// What a subtask's parametrization is pulled towards, per objective: the demonstrations
+// themselves (consensus), or the paper's most likely pair timings and durations under the
+// assigned relations, from the models re-weighted to the demonstrations of the assignment's
+// task mode (pair_models).
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tempo/allen/constraint_network.hpp"
+#include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/pair_index.hpp"
+#include "tempo/pipeline/options.hpp"
+#include "tempo/pipeline/timings.hpp"
+#include "tempo/plan/parametrizer.hpp"
+#include "tempo/stats/gaussian_mixture.hpp"
+#include "tempo/stats/most_likely.hpp"
+#include "tempo/task/action_set.hpp"
+#include "tempo/task/subtasks.hpp"
+#include "tempo/task/task_model.hpp"
+#include "tempo/timing/interval.hpp"
+#include "tempo/timing/region.hpp"
+#include "tempo/timing/relation_of.hpp"
+#include "tempo/timing/timing_space.hpp"
+
+namespace tempo {
+
+/// The consensus objective's targets: each demonstration learned from, over the subtask's
+/// actions (absent where it does not perform one), at weight 1.
+inline void add_demonstration_targets(const occurrence_table& occurrences,
+                                      const std::vector<std::size_t>& actions,
+                                      std::span<const std::size_t> learned_from,
+                                      parametrization_targets& targets) {
+    for (const std::size_t d : learned_from) {
+        demonstration_target shown;
+        for (const std::size_t action : actions) {
+            const auto& seen = occurrences(d, action);
+            shown.times.push_back(seen ? std::optional<interval>(seen->time) : std::nullopt);
+        }
+        targets.demonstrations.push_back(std::move(shown));
+    }
+}
+
+namespace detail {
+
+/// The demonstrations (of `learned_from`) that agree best with the assignment `relations`
+/// of subtask `part`: those whose share of the subtask's pairs holding the assigned relation
+/// is within `slack` of the best share. They are the task mode the assignment describes.
+[[nodiscard]] inline std::vector<std::size_t> agreeing_demonstrations(
+    const occurrence_table& occurrences, const std::vector<std::size_t>& actions,
+    const constraint_network<interval_algebra>& relations, std::span<const std::size_t> learned_from,
+    double tolerance, double slack) {
+    std::vector<double> shares;
+    double best = 0.0;
+    for (const std::size_t d : learned_from) {
+        std::size_t together = 0;
+        std::size_t agreeing = 0;
+        for (std::size_t a = 0; a < actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < actions.size(); ++b) {
+                const auto& first = occurrences(d, actions[a]);
+                const auto& second = occurrences(d, actions[b]);
+                if (first && second) {
+                    ++together;
+                    agreeing += allen::relation_of(first->time, second->time, tolerance) == relations(a, b).front() ? 1 : 0;
+                }
+            }
+        }
+        shares.push_back(together == 0 ? 0.0 : static_cast<double>(agreeing) / static_cast<double>(together));
+        best = std::max(best, shares.back());
+    }
+    std::vector<std::size_t> chosen;
+    for (std::size_t at = 0; at < shares.size(); ++at) {
+        if (shares[at] >= best - slack) {
+            chosen.push_back(learned_from[at]);
+        }
+    }
+    return chosen;
+}
+
+} // namespace detail
+
+/// The paper's targets (timing_objective::pair_models). Pair and duration models mix every
+/// task mode; the plan realises one. Each target comes from the mixture re-weighted to the
+/// demonstrations of that mode (those agreeing best with the assignment), so that the targets
+/// of different pairs describe the same way of doing the task and do not pull the plan
+/// between modes.
+template <action_identity Identity>
+void add_pair_model_targets(const task_model<Identity>& model, const subtask& part,
+                                   const constraint_network<interval_algebra>& relations,
+                                   const planning_timings& timings, const pipeline_options& options,
+                                   parametrization_targets& targets) {
+    const std::size_t n = part.actions.size();
+    const pair_index& global = model.statistics.pairs.pairs();
+    const pair_index local(n);
+    const parametrization_options& shape = options.parametrization;
+    const occurrence_table& occurrences = model.statistics.actions.occurrences();
+    const std::vector<std::size_t> agreeing =
+        detail::agreeing_demonstrations(occurrences, part.actions, relations, timings.demonstrations,
+                                model.statistics.pairs.tolerance(), options.mode_slack);
+    targets.pair_timings.resize(local.size());
+    targets.durations.resize(n);
+    for (std::size_t a = 0; a < n; ++a) {
+        if (const auto& duration = timings.durations[part.actions[a]]) {
+            Eigen::Matrix<double, 1, Eigen::Dynamic> lengths(1, Eigen::Index(agreeing.size()));
+            Eigen::Index count = 0;
+            for (const std::size_t d : agreeing) {
+                if (const auto& seen = occurrences(d, part.actions[a])) {
+                    lengths(0, count++) = seen->time.length();
+                }
+            }
+            const Eigen::Matrix<double, 1, Eigen::Dynamic> present = lengths.leftCols(count);
+            targets.durations[a] =
+                most_likely_at_least(conditioned_on<1>(*duration, present), shape.min_length, options.most_likely);
+        }
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = a + 1; b < n; ++b) {
+            const auto& mixture = timings.pairs[global(part.actions[a], part.actions[b])];
+            if (!mixture) {
+                continue;
+            }
+            const region where = region_of(relations(a, b).front(), shape.margin, shape.min_length);
+            Eigen::Matrix3Xd samples(3, Eigen::Index(agreeing.size()));
+            Eigen::Index count = 0;
+            for (const std::size_t d : agreeing) {
+                const auto& first = occurrences(d, part.actions[a]);
+                const auto& second = occurrences(d, part.actions[b]);
+                if (first && second) {
+                    samples.col(count++) = to_timing3(first->time, second->time);
+                }
+            }
+            const Eigen::Matrix3Xd present = samples.leftCols(count);
+            const auto best = most_likely_in(conditioned_on<3>(*mixture, present), where, options.most_likely);
+            if (best.found()) {
+                targets.pair_timings[local(a, b)] = best.point;
+            }
+        }
+    }
+}
+
+} // namespace tempo
