@@ -56,6 +56,7 @@ endif()
 
 option(TEMPO_BUILD_TESTS "Build tempo's tests" ON)
 option(TEMPO_BUILD_EXAMPLES "Build tempo's examples" ON)
+option(TEMPO_BUILD_CLI "Build (and install) the tempo command line; needs CLI11" ON)
 option(TEMPO_BUILD_BENCHMARKS "Build tempo's benchmarks" ON)
 option(TEMPO_SINGLE_HEADER "Compile the unit tests against single_include/ instead of include/" OFF)
 option(TEMPO_UNIT_TESTS_ONLY
@@ -80,17 +81,25 @@ set(TEMPO_BIMACS_DIR ${tempo_bimacs_default} CACHE PATH "KIT Bimanual Actions da
 add_library(tempo_bimacs_data INTERFACE)
 target_compile_definitions(tempo_bimacs_data INTERFACE TEMPO_BIMACS_DIR="${TEMPO_BIMACS_DIR}")
 
-# Tests before examples: Ninja starts ready jobs in the order the targets are defined, and the
-# unit tests' few large translation units are what a build waits for.
+# Tests before the command line and the examples: Ninja starts ready jobs in the order the
+# targets are defined, and the unit tests' few large translation units are what a build waits for.
 if(TEMPO_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
 endif()
+# The command line is tempo's main program, not an example: it has its own option, install
+# rule and tests (examples/tempo/tests, registered with the other tests).
+if(TEMPO_BUILD_CLI)
+    # Build trees kept from when the program was examples/tempo.cpp hold it where its folder's
+    # build tree now goes, and would not configure.
+    set(tempo_old_cli ${PROJECT_BINARY_DIR}/examples/tempo)
+    if(EXISTS ${tempo_old_cli} AND NOT IS_DIRECTORY ${tempo_old_cli})
+        file(REMOVE ${tempo_old_cli})
+    endif()
+    add_subdirectory(examples/tempo)
+endif()
 if(TEMPO_BUILD_EXAMPLES)
     add_subdirectory(examples)
-    if(TEMPO_BUILD_TESTS AND NOT TEMPO_UNIT_TESTS_ONLY AND TARGET tempo_cli)
-        add_subdirectory(tests/cli)
-    endif()
 endif()
 if(TEMPO_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)

@@ -1,4 +1,4 @@
-# The command line (examples/tempo.cpp): each subcommand on the built-in task, and bad input
+# The command line (examples/tempo/): each subcommand on the built-in task, and bad input
 # with the exit status and message a user sees.
 function(tempo_cli_test name exit match)
     add_test(NAME cli/${name}

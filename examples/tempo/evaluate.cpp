@@ -1,0 +1,120 @@
+// tempo evaluate: the learning curve and (KIT data) leave-one-subject-out; --csv, --svg.
+#include <CLI/CLI.hpp>
+
+#include <cstddef>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cli.hpp"
+#include "tempo/eval/learning_curve.hpp"
+#include "tempo/io/csv.hpp"
+#include "tempo/io/svg.hpp"
+#include "tempo/pipeline/experiments.hpp"
+#include "tempo/pipeline/pipeline.hpp"
+
+// A namespace per subcommand file: the target compiles its files as one unity translation unit.
+namespace tempo::cli::evaluate_command {
+
+struct arguments {
+    input_options input;
+    std::size_t repetitions = 50;
+    std::string csv;
+    std::string svg;
+    bool by_subject = false;
+};
+
+int run(const arguments& given) {
+    const tempo::pipeline_options options = pipeline_options_of(given.input);
+    const tempo::task_demonstrations demonstrations = load_demonstrations(given.input);
+    const tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, options);
+    if (stderr_is_terminal()) {
+        std::cerr << '\n';
+    }
+    tempo::learning_curve_options curve;
+    curve.repetitions = given.repetitions;
+    curve.seed = given.input.seed;
+    std::string all_rows;
+    tempo::line_chart chart;
+    chart.title = result.model.name + ": mean distance to all demonstrations";
+    chart.x_label = "demonstrations learned from";
+    chart.y_label = "distance (s)";
+    for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
+        if (stderr_is_terminal()) {
+            std::cerr << "  learning curve of subtask " << s << " (" << given.repetitions << " repetitions)...\n";
+        }
+        const tempo::learning_curve_result measured = tempo::subtask_learning_curve(result, s, curve, options);
+        const tempo::learning_curve_summary& summary = measured.summary;
+        std::cout << "Subtask " << s << ": plan closer than the most characteristic demonstration for "
+                  << summary.plan_better << " of " << summary.points << " k (" << summary.plan_better_from_3
+                  << " of " << summary.points_from_3 << " for k >= 3, " << std::fixed << std::setprecision(1)
+                  << 100.0 * summary.plan_better_share_from_3 << " %); mean distance ratio plan / baseline "
+                  << std::setprecision(3) << summary.mean_ratio << '\n';
+        std::string rows = tempo::to_csv(measured);
+        if (!all_rows.empty()) {
+            rows = rows.substr(rows.find('\n') + 1);
+        }
+        all_rows += rows;
+        tempo::line_series plan_series;
+        plan_series.name = "plan, subtask " + std::to_string(s);
+        plan_series.band_label = "plan: quartiles over repetitions";
+        tempo::line_series baseline;
+        baseline.name = "most characteristic, subtask " + std::to_string(s);
+        baseline.band_label = "most characteristic: quartiles";
+        for (const tempo::learning_curve_point& point : measured.points) {
+            plan_series.x.push_back(static_cast<double>(point.k));
+            plan_series.y.push_back(point.plan.mean);
+            plan_series.low.push_back(point.plan.lower_quartile);
+            plan_series.high.push_back(point.plan.upper_quartile);
+            baseline.x.push_back(static_cast<double>(point.k));
+            baseline.y.push_back(point.baseline.mean);
+            baseline.low.push_back(point.baseline.lower_quartile);
+            baseline.high.push_back(point.baseline.upper_quartile);
+        }
+        chart.series.push_back(std::move(plan_series));
+        chart.series.push_back(std::move(baseline));
+        if (given.by_subject) {
+            std::vector<std::string> names;
+            for (const tempo::demonstration& demo : demonstrations.demonstrations) {
+                names.push_back(demo.name);
+            }
+            const tempo::group_out_result out = tempo::subtask_leave_one_subject_out(result, s, names, options);
+            std::cout << "Subtask " << s << ", leave one subject out: plan closer for " << out.summary.plan_closer
+                      << " of " << out.summary.groups << " subjects; mean distance ratio " << std::setprecision(3)
+                      << out.summary.mean_ratio << '\n';
+        }
+    }
+    if (!given.csv.empty()) {
+        write_text(given.csv, all_rows);
+        std::cout << "wrote " << given.csv << '\n';
+    }
+    if (!given.svg.empty()) {
+        write_text(given.svg, tempo::line_chart_svg(chart));
+        std::cout << "wrote " << given.svg << '\n';
+    }
+    return 0;
+}
+
+} // namespace tempo::cli::evaluate_command
+
+namespace tempo::cli {
+
+subcommand add_evaluate(CLI::App& app) {
+    const auto given = std::make_shared<evaluate_command::arguments>();
+    CLI::App* command = app.add_subcommand(
+        "evaluate", "the learning curve (plan vs the most characteristic demonstration) and leave-one-subject-out");
+    add_input_options(*command, given->input);
+    command->add_option("--repetitions", given->repetitions, "shuffles of the demonstrations")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command->add_option("--csv", given->csv, "write every (repetition, k) row to this CSV file");
+    command->add_option("--svg", given->svg, "write the learning curves to this SVG file");
+    command->add_flag("--leave-subject-out", given->by_subject,
+                      "also learn from all subjects but one and test on that one (names subject_S/...)");
+    return {command, [given] { return evaluate_command::run(*given); }};
+}
+
+} // namespace tempo::cli

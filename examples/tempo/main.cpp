@@ -1,0 +1,60 @@
+// tempo, the command line: learn a bimanual task from demonstrations and plan it.
+//
+//   tempo plan         subtasks, chosen assignments and the plan as a table; --json, --svg
+//   tempo assignments  the ranked assignments of a subtask with their scores
+//   tempo evaluate     the learning curve and (KIT data) leave-one-subject-out, CSV + SVG
+//   tempo inspect      what is learned: kept and left-out actions, pre-assignments, subtasks,
+//                      and for chosen pairs (--pair I J) the degrees and timing components
+//
+// Input: a demonstrations file in tempo's JSON format, or --bimacs DIR|segments.csv --task N
+// for the KIT Bimanual Actions Dataset; with neither, the built-in synthetic cereal task.
+// Exit status: 0 done, 1 a step failed, 2 bad input or usage.
+//
+// Each subcommand is a file of its own (plan.cpp, ...) that registers its options and runs it;
+// cli.hpp holds what they share.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <iostream>
+#include <vector>
+
+#include "cli.hpp"
+#include "tempo/core/error.hpp"
+
+// Each defined in the file of its name.
+namespace tempo::cli {
+subcommand add_plan(CLI::App& app);
+subcommand add_assignments(CLI::App& app);
+subcommand add_evaluate(CLI::App& app);
+subcommand add_inspect(CLI::App& app);
+} // namespace tempo::cli
+
+int main(int argc, char** argv) {
+    CLI::App app{"tempo: learn the temporal structure of a bimanual task from demonstrations and plan it"};
+    app.require_subcommand(1);
+    // In the order `tempo --help` lists them.
+    const std::vector<tempo::cli::subcommand> subcommands{
+        tempo::cli::add_plan(app),
+        tempo::cli::add_assignments(app),
+        tempo::cli::add_evaluate(app),
+        tempo::cli::add_inspect(app),
+    };
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& failure) {
+        const int status = app.exit(failure);
+        return status == 0 ? 0 : 2;
+    }
+    try {
+        // require_subcommand(1): a successful parse chose exactly one.
+        return std::ranges::find_if(subcommands, [](const tempo::cli::subcommand& s) { return s.command->parsed(); })
+            ->run();
+    } catch (const tempo::input_error& failure) {
+        std::cerr << "tempo: " << failure.what() << '\n';
+        return 2;
+    } catch (const tempo::error& failure) {
+        std::cerr << "tempo: " << failure.what() << '\n';
+        return 1;
+    }
+}
