@@ -3,6 +3,7 @@
 // must list headers only.
 #pragma once
 
+#include "tempo/core/cholesky.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
 #include "tempo/core/parallel.hpp"

@@ -10,6 +10,71 @@
 // It is also the root from which tools/amalgamate generates single_include/tempo/tempo.hpp, so it
 // must list headers only.
 
+// begin file tempo/core/cholesky.hpp
+// The Cholesky factorisation A = L Lᵀ of a small dense symmetric matrix, written out as plain
+// loops: the mixtures' covariances (fixed D, one factorisation per component and M-step) and
+// the plan parametrizer's Hessians (a few dozen unknowns) are far below the sizes where Eigen's
+// LLT, built for any size, pays for its generality (for 3 x 3 it costs several times more). It
+// factors in place and reports the first pivot that fails, so that a caller can say which
+// leading block is at fault. It never allocates and never reorders its floating-point
+// operations: a mixture fit and a plan are reproducible to the bit only while every caller gets
+// the same L from the same A.
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <concepts>
+
+namespace tempo {
+
+/// How a Cholesky factorisation ended: at the first pivot that failed its test, or with none.
+template <std::floating_point Scalar>
+struct cholesky_outcome {
+    /// The index j of the first failing pivot; −1 when every pivot passed.
+    Eigen::Index failed_pivot = -1;
+    /// The value that failed, A_jj − Σ_{m<j} L_jm²; 0 when none did.
+    Scalar pivot = 0;
+
+    [[nodiscard]] bool succeeded() const noexcept { return failed_pivot < 0; }
+};
+
+/// Overwrites the lower triangle of the square `matrix`, read as the lower triangle of a
+/// symmetric A, with L; the strictly upper triangle is neither read nor written. Pivot j passes
+/// when it is positive and exceeds relative_floor · A_jj: a floor relative to the diagonal makes
+/// the test invariant under diagonal scaling of A, and a floor above rounding turns a matrix
+/// that is singular up to rounding into a failure instead of a huge, meaningless L⁻¹. After a
+/// failure at j, columns 0..j−1 hold L and the rest is partly updated.
+///
+/// Column k is finished before column k + 1 is touched, and each of its entries subtracts the
+/// products L_im L_km in increasing m, then divides by L_kk.
+template <class Derived>
+[[nodiscard]] cholesky_outcome<typename Derived::Scalar>
+cholesky_in_place(Eigen::MatrixBase<Derived>& matrix, typename Derived::Scalar relative_floor) {
+    using Scalar = typename Derived::Scalar;
+    const Eigen::Index n = matrix.rows();
+    for (Eigen::Index k = 0; k < n; ++k) {
+        Scalar pivot = matrix(k, k);
+        for (Eigen::Index m = 0; m < k; ++m) {
+            pivot -= matrix(k, m) * matrix(k, m);
+        }
+        if (!(pivot > 0 && pivot > relative_floor * matrix(k, k))) {
+            return {k, pivot};
+        }
+        const Scalar root = std::sqrt(pivot);
+        matrix(k, k) = root;
+        for (Eigen::Index i = k + 1; i < n; ++i) {
+            Scalar entry = matrix(i, k);
+            for (Eigen::Index m = 0; m < k; ++m) {
+                entry -= matrix(i, m) * matrix(k, m);
+            }
+            matrix(i, k) = entry / root;
+        }
+    }
+    return {};
+}
+
+} // namespace tempo
+// end file tempo/core/cholesky.hpp
 // begin file tempo/core/error.hpp
 // The exceptions tempo throws. Bad input (files, demonstrations, intervals, names) raises
 // input_error with a message that names what is wrong and where; numerical routines report a
@@ -2717,6 +2782,12 @@ private:
     /// smallest eigenvalue of G is at most the smallest pivot, and the test is invariant under
     /// diagonal scaling of G. The fraction, 100 n eps, is a few times the cancellation error
     /// of a pivot of a singular G.
+    ///
+    /// This is not core/cholesky.hpp's factorisation, which is built for small matrices: G can
+    /// be large, so beyond direct_block the work goes by halves into Eigen's blocked products,
+    /// and the direct blocks scale a column by the reciprocal of its root (one division per
+    /// column, not one per entry) and test a pivot of a Schur complement against G's own
+    /// diagonal. Sharing the loops would change the solver's roundings or its speed.
     [[nodiscard]] bool factorize(const matrix& hessian) {
         factor_ = hessian;
         const Scalar threshold =
@@ -3422,7 +3493,6 @@ concept qp_solver = requires(Solver& solver, const qp_problem<Scalar>& problem) 
 #include <utility>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 // begin file tempo/stats/gaussian.hpp
@@ -3568,28 +3638,17 @@ private:
     }
 
     /// "Cholesky pivot j is p": where the factorisation of a matrix that is not positive
-    /// definite breaks down, so that the message says which leading block is at fault.
+    /// definite breaks down, so that the message says which leading block is at fault. Eigen's
+    /// LLT does not say, and its operations are ordered otherwise, so at the border of
+    /// definiteness the two may disagree.
     static std::string failed_pivot(const matrix& covariance) {
-        matrix factor = matrix::Zero();
-        for (int j = 0; j < D; ++j) {
-            Scalar pivot = covariance(j, j);
-            for (int m = 0; m < j; ++m) {
-                pivot -= factor(j, m) * factor(j, m);
-            }
-            if (!(pivot > 0)) {
-                return "Cholesky pivot " + std::to_string(j) + " is " +
-                       format_number(static_cast<double>(pivot));
-            }
-            factor(j, j) = std::sqrt(pivot);
-            for (int i = j + 1; i < D; ++i) {
-                Scalar entry = covariance(i, j);
-                for (int m = 0; m < j; ++m) {
-                    entry -= factor(i, m) * factor(j, m);
-                }
-                factor(i, j) = entry / factor(j, j);
-            }
+        matrix factor = covariance;
+        const cholesky_outcome<Scalar> outcome = cholesky_in_place(factor, Scalar(0));
+        if (outcome.succeeded()) {
+            return "its Cholesky factorisation failed";
         }
-        return "its Cholesky factorisation failed";
+        return "Cholesky pivot " + std::to_string(outcome.failed_pivot) + " is " +
+               format_number(static_cast<double>(outcome.pivot));
     }
 
     /// Rounding in a caller's computation (A Aᵀ, a sum of outer products) leaves a covariance
@@ -4346,8 +4405,7 @@ private:
                 // onto a few samples) keeps θ₂'s value; the rest of the step stands.
                 matrix excess = target.covariance;
                 excess.diagonal().array() -= regularization;
-                matrix excess_factor;
-                if (!lower_factor(excess, excess_factor)) {
+                if (!cholesky_in_place(excess, pivot_floor).succeeded()) {
                     target.covariance = c.covariance;
                 }
                 valid = target.weight > 0 && factor(target, false);
@@ -4613,8 +4671,9 @@ private:
     /// covariance = L Lᵀ, then L⁻¹ by forward substitution and −log det L, as the log of the
     /// product of the pivots unless that product leaves the normal range.
     static bool cholesky(component& target) {
-        matrix factor;
-        if (!lower_factor(target.covariance, factor)) {
+        // L in the lower triangle; the upper keeps covariance entries, which nothing here reads.
+        matrix factor = target.covariance;
+        if (!cholesky_in_place(factor, pivot_floor).succeeded()) {
             return false;
         }
         matrix& inverse = target.inverse_factor;
@@ -4640,32 +4699,10 @@ private:
         return std::isfinite(target.log_offset);
     }
 
-    /// The Cholesky factor of a symmetric matrix written out for the fixed D (Eigen's LLT is
-    /// built for any size and costs several times more for 3 x 3). A pivot must exceed
-    /// 16 D ε times its diagonal entry, more than rounding can make up: a matrix accepted here
-    /// is accepted by any Cholesky implementation (gaussian's, Eigen's LLT) as well.
-    static bool lower_factor(const matrix& symmetric, matrix& factor) {
-        constexpr Scalar relative_floor = Scalar(16 * D) * std::numeric_limits<Scalar>::epsilon();
-        factor.setZero();
-        for (int j = 0; j < D; ++j) {
-            Scalar pivot = symmetric(j, j);
-            for (int m = 0; m < j; ++m) {
-                pivot -= factor(j, m) * factor(j, m);
-            }
-            if (!(pivot > relative_floor * symmetric(j, j))) {
-                return false;
-            }
-            factor(j, j) = std::sqrt(pivot);
-            for (int i = j + 1; i < D; ++i) {
-                Scalar entry = symmetric(i, j);
-                for (int m = 0; m < j; ++m) {
-                    entry -= factor(i, m) * factor(j, m);
-                }
-                factor(i, j) = entry / factor(j, j);
-            }
-        }
-        return true;
-    }
+    /// A pivot must exceed 16 D ε times its diagonal entry, more than rounding can make up: a
+    /// covariance accepted here is accepted by any Cholesky implementation (gaussian's, Eigen's
+    /// LLT) as well.
+    static constexpr Scalar pivot_floor = Scalar(16 * D) * std::numeric_limits<Scalar>::epsilon();
 
     /// e^-708 is still a normal double, so 2^k in exponentiate stays representable.
     static constexpr Scalar min_exponent = -708;
@@ -10253,26 +10290,7 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
 /// far above the dual active-set solver's own threshold, so a G that passes here is one it
 /// accepts, and a G that fails is singular for practical purposes.
 [[nodiscard]] inline bool clearly_positive_definite(Eigen::MatrixXd factor) {
-    const Eigen::Index n = factor.rows();
-    for (Eigen::Index k = 0; k < n; ++k) {
-        const double diagonal = factor(k, k);
-        for (Eigen::Index j = 0; j < k; ++j) {
-            factor(k, k) -= factor(k, j) * factor(k, j);
-        }
-        const double pivot = factor(k, k);
-        if (!(pivot > 1e-10 * diagonal)) {
-            return false;
-        }
-        const double root = std::sqrt(pivot);
-        factor(k, k) = root;
-        for (Eigen::Index i = k + 1; i < n; ++i) {
-            for (Eigen::Index j = 0; j < k; ++j) {
-                factor(i, k) -= factor(i, j) * factor(k, j);
-            }
-            factor(i, k) /= root;
-        }
-    }
-    return true;
+    return cholesky_in_place(factor, 1e-10).succeeded();
 }
 
 /// The number of chain steps on the longest path of reduced strict orders from class `from`

@@ -51,6 +51,7 @@
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/pair_index.hpp"
 #include "tempo/allen/relation.hpp"
+#include "tempo/core/cholesky.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
 #include "tempo/plan/symbolic_planner.hpp"
@@ -325,26 +326,7 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
 /// far above the dual active-set solver's own threshold, so a G that passes here is one it
 /// accepts, and a G that fails is singular for practical purposes.
 [[nodiscard]] inline bool clearly_positive_definite(Eigen::MatrixXd factor) {
-    const Eigen::Index n = factor.rows();
-    for (Eigen::Index k = 0; k < n; ++k) {
-        const double diagonal = factor(k, k);
-        for (Eigen::Index j = 0; j < k; ++j) {
-            factor(k, k) -= factor(k, j) * factor(k, j);
-        }
-        const double pivot = factor(k, k);
-        if (!(pivot > 1e-10 * diagonal)) {
-            return false;
-        }
-        const double root = std::sqrt(pivot);
-        factor(k, k) = root;
-        for (Eigen::Index i = k + 1; i < n; ++i) {
-            for (Eigen::Index j = 0; j < k; ++j) {
-                factor(i, k) -= factor(i, j) * factor(k, j);
-            }
-            factor(i, k) /= root;
-        }
-    }
-    return true;
+    return cholesky_in_place(factor, 1e-10).succeeded();
 }
 
 /// The number of chain steps on the longest path of reduced strict orders from class `from`

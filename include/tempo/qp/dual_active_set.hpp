@@ -168,6 +168,12 @@ private:
     /// smallest eigenvalue of G is at most the smallest pivot, and the test is invariant under
     /// diagonal scaling of G. The fraction, 100 n eps, is a few times the cancellation error
     /// of a pivot of a singular G.
+    ///
+    /// This is not core/cholesky.hpp's factorisation, which is built for small matrices: G can
+    /// be large, so beyond direct_block the work goes by halves into Eigen's blocked products,
+    /// and the direct blocks scale a column by the reciprocal of its root (one division per
+    /// column, not one per entry) and test a pivot of a Schur complement against G's own
+    /// diagonal. Sharing the loops would change the solver's roundings or its speed.
     [[nodiscard]] bool factorize(const matrix& hessian) {
         factor_ = hessian;
         const Scalar threshold =

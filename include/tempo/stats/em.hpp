@@ -24,9 +24,9 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "tempo/core/cholesky.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
 #include "tempo/core/random.hpp"
@@ -496,8 +496,7 @@ private:
                 // onto a few samples) keeps θ₂'s value; the rest of the step stands.
                 matrix excess = target.covariance;
                 excess.diagonal().array() -= regularization;
-                matrix excess_factor;
-                if (!lower_factor(excess, excess_factor)) {
+                if (!cholesky_in_place(excess, pivot_floor).succeeded()) {
                     target.covariance = c.covariance;
                 }
                 valid = target.weight > 0 && factor(target, false);
@@ -763,8 +762,9 @@ private:
     /// covariance = L Lᵀ, then L⁻¹ by forward substitution and −log det L, as the log of the
     /// product of the pivots unless that product leaves the normal range.
     static bool cholesky(component& target) {
-        matrix factor;
-        if (!lower_factor(target.covariance, factor)) {
+        // L in the lower triangle; the upper keeps covariance entries, which nothing here reads.
+        matrix factor = target.covariance;
+        if (!cholesky_in_place(factor, pivot_floor).succeeded()) {
             return false;
         }
         matrix& inverse = target.inverse_factor;
@@ -790,32 +790,10 @@ private:
         return std::isfinite(target.log_offset);
     }
 
-    /// The Cholesky factor of a symmetric matrix written out for the fixed D (Eigen's LLT is
-    /// built for any size and costs several times more for 3 x 3). A pivot must exceed
-    /// 16 D ε times its diagonal entry, more than rounding can make up: a matrix accepted here
-    /// is accepted by any Cholesky implementation (gaussian's, Eigen's LLT) as well.
-    static bool lower_factor(const matrix& symmetric, matrix& factor) {
-        constexpr Scalar relative_floor = Scalar(16 * D) * std::numeric_limits<Scalar>::epsilon();
-        factor.setZero();
-        for (int j = 0; j < D; ++j) {
-            Scalar pivot = symmetric(j, j);
-            for (int m = 0; m < j; ++m) {
-                pivot -= factor(j, m) * factor(j, m);
-            }
-            if (!(pivot > relative_floor * symmetric(j, j))) {
-                return false;
-            }
-            factor(j, j) = std::sqrt(pivot);
-            for (int i = j + 1; i < D; ++i) {
-                Scalar entry = symmetric(i, j);
-                for (int m = 0; m < j; ++m) {
-                    entry -= factor(i, m) * factor(j, m);
-                }
-                factor(i, j) = entry / factor(j, j);
-            }
-        }
-        return true;
-    }
+    /// A pivot must exceed 16 D ε times its diagonal entry, more than rounding can make up: a
+    /// covariance accepted here is accepted by any Cholesky implementation (gaussian's, Eigen's
+    /// LLT) as well.
+    static constexpr Scalar pivot_floor = Scalar(16 * D) * std::numeric_limits<Scalar>::epsilon();
 
     /// e^-708 is still a normal double, so 2^k in exponentiate stays representable.
     static constexpr Scalar min_exponent = -708;

@@ -16,6 +16,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "tempo/core/cholesky.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
 
@@ -143,28 +144,17 @@ private:
     }
 
     /// "Cholesky pivot j is p": where the factorisation of a matrix that is not positive
-    /// definite breaks down, so that the message says which leading block is at fault.
+    /// definite breaks down, so that the message says which leading block is at fault. Eigen's
+    /// LLT does not say, and its operations are ordered otherwise, so at the border of
+    /// definiteness the two may disagree.
     static std::string failed_pivot(const matrix& covariance) {
-        matrix factor = matrix::Zero();
-        for (int j = 0; j < D; ++j) {
-            Scalar pivot = covariance(j, j);
-            for (int m = 0; m < j; ++m) {
-                pivot -= factor(j, m) * factor(j, m);
-            }
-            if (!(pivot > 0)) {
-                return "Cholesky pivot " + std::to_string(j) + " is " +
-                       format_number(static_cast<double>(pivot));
-            }
-            factor(j, j) = std::sqrt(pivot);
-            for (int i = j + 1; i < D; ++i) {
-                Scalar entry = covariance(i, j);
-                for (int m = 0; m < j; ++m) {
-                    entry -= factor(i, m) * factor(j, m);
-                }
-                factor(i, j) = entry / factor(j, j);
-            }
+        matrix factor = covariance;
+        const cholesky_outcome<Scalar> outcome = cholesky_in_place(factor, Scalar(0));
+        if (outcome.succeeded()) {
+            return "its Cholesky factorisation failed";
         }
-        return "its Cholesky factorisation failed";
+        return "Cholesky pivot " + std::to_string(outcome.failed_pivot) + " is " +
+               format_number(static_cast<double>(outcome.pivot));
     }
 
     /// Rounding in a caller's computation (A Aᵀ, a sum of outer products) leaves a covariance
