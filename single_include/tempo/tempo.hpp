@@ -15036,6 +15036,34 @@ inline double centred_baseline(double middle, double font_size) {
     return middle + 0.35 * font_size;
 }
 
+/// A one-pixel line: grid lines, axis lines and tick marks.
+inline std::string thin_line(double x1, double y1, double x2, double y2, std::string_view stroke) {
+    return "<line" + attribute("x1", x1) + attribute("y1", y1) + attribute("x2", x2) +
+           attribute("y2", y2) + attribute("stroke", stroke) + " stroke-width=\"1\"/>\n";
+}
+
+inline std::string chart_title(std::string_view title, double x, double baseline) {
+    return text_element("title", x, baseline, escape_xml(title), "start", 18, ink,
+                        " font-weight=\"bold\"");
+}
+
+/// An italic remark centred on (x, middle), where a chart has nothing to draw.
+inline std::string empty_chart_note(std::string_view text, double x, double middle) {
+    return text_element("note", x, centred_baseline(middle, 13), text, "middle", 13, muted_ink,
+                        " font-style=\"italic\"");
+}
+
+/// A tick on a horizontal axis at `axis_y`: its mark below the axis and its label below that.
+inline std::string x_axis_tick(std::string_view css_class, double x, double axis_y, double tick,
+                               int decimals) {
+    std::string out = "<g" + attribute("class", css_class) +
+                      attribute("data-value", fixed(tick, decimals)) + ">\n";
+    out += thin_line(x, axis_y, x, axis_y + 5, muted_ink);
+    out += text_element("tick-label", x, axis_y + 18, tick_text(tick, decimals), "middle", 11,
+                        muted_ink);
+    return out + "</g>\n";
+}
+
 } // namespace detail::svg
 
 /// Axis ticks on 1–2–5 steps (times a power of ten) spanning [low, high]: increasing, equally
@@ -15144,41 +15172,58 @@ struct gantt_legend_entry {
     bool faint = false; ///< drawn as thin stripes, like the demonstrations' bars
 };
 
-/// The legend in rows from `left`, wrapped before `right`; moves `cursor` below it.
-inline std::string gantt_legend(const std::vector<gantt_legend_entry>& legend, double left,
-                                double right, double& cursor) {
+struct gantt_legend_item {
+    gantt_legend_entry entry;
+    double x = 0, y = 0; ///< the swatch's top left corner
+};
+
+/// Lays the legend out in rows from `left`, wrapped before `right`, starting at `cursor`;
+/// moves `cursor` below it (not at all when there is nothing to show).
+inline std::vector<gantt_legend_item>
+place_gantt_legend(const std::vector<gantt_legend_entry>& legend, double left, double right,
+                   double& cursor) {
     if (legend.empty()) {
         return {};
     }
-    constexpr double font_size = 12;
-    std::string out = "<g class=\"legend\">\n";
+    std::vector<gantt_legend_item> placed;
     cursor += 8;
     double x = left;
     for (const gantt_legend_entry& entry : legend) {
-        const double item_width = 18 + text_width(entry.text, font_size) + 22;
+        const double item_width = 18 + text_width(entry.text, gantt_font_size) + 22;
         if (x > left && x + item_width > right) {
             x = left;
             cursor += 20;
         }
+        placed.push_back({entry, x, cursor});
+        x += item_width;
+    }
+    cursor += 13;
+    return placed;
+}
+
+inline std::string gantt_legend(const std::vector<gantt_legend_item>& legend) {
+    if (legend.empty()) {
+        return {};
+    }
+    std::string out = "<g class=\"legend\">\n";
+    for (const auto& [entry, x, y] : legend) {
         out += "<g class=\"legend-item\">\n";
         if (entry.faint) {
             for (int stripe = 0; stripe < 3; ++stripe) {
                 out += "<rect" + attribute("x", x + (stripe == 1 ? 1.5 : 0)) +
-                       attribute("y", cursor + 1 + 4.0 * stripe) + attribute("width", 11.5) +
+                       attribute("y", y + 1 + 4.0 * stripe) + attribute("width", 11.5) +
                        attribute("height", 2.5) + attribute("fill", entry.fill) +
                        " fill-opacity=\"0.45\"/>\n";
             }
         } else {
-            out += "<rect" + attribute("x", x) + attribute("y", cursor) + attribute("width", 13) +
+            out += "<rect" + attribute("x", x) + attribute("y", y) + attribute("width", 13) +
                    attribute("height", 13) + attribute("rx", 3) + attribute("fill", entry.fill) +
                    "/>\n";
         }
-        out += text_element("legend-label", x + 18, centred_baseline(cursor + 6.5, font_size),
-                            escape_xml(entry.text), "start", font_size, ink);
+        out += text_element("legend-label", x + 18, centred_baseline(y + 6.5, gantt_font_size),
+                            escape_xml(entry.text), "start", gantt_font_size, ink);
         out += "</g>\n";
-        x += item_width;
     }
-    cursor += 13;
     return out + "</g>\n";
 }
 
@@ -15274,34 +15319,23 @@ inline void check_gantt_input(const plan& shown, const gantt_options& options) {
     }
 }
 
-} // namespace detail::svg
+/// The time axis: where the plot lies across the picture and how times map onto it.
+struct gantt_time_axis {
+    double plot_left = 0, plot_right = 0, plot_width = 0;
+    double first = 0, last = 1; ///< the times at the plot's left and right edges
+    tick_scale scale;
 
-/// A Gantt chart of the plan: one lane per hand (left above right), each action a rounded bar
-/// coloured by subtask and labelled "verb object" (inside when it fits, else above, else
-/// abbreviated; the tooltip always holds the whole label and the times), a time axis in
-/// seconds, a legend of the subtasks and, when given, every demonstration's actions as thin
-/// translucent bars beneath the plan's bars in the same lane. An empty plan gives empty lanes
-/// with a note. Raises input_error naming the action or demonstration for times that are not
-/// finite or not intervals, and for demonstrations that do not have one entry per action.
-/// Elements carry classes for tools and tests: lane, lane-label, action (a group holding the
-/// bar, its label and its title), bar, label, demonstration-bar, legend-item, tick, note.
-[[nodiscard]] inline std::string gantt_svg(const plan& shown, const gantt_options& options = {}) {
-    namespace svg = detail::svg;
-    using svg::attribute;
-    using svg::number;
-    svg::check_gantt_input(shown, options);
-
-    const double width = options.width;
-    const std::array<std::string, 2> lane_names = {"left hand", "right hand"};
-    constexpr double lane_font_size = 13;
-    double lane_label_width = 0;
-    for (const std::string& name : lane_names) {
-        lane_label_width = std::max(lane_label_width, svg::text_width(name, lane_font_size));
+    [[nodiscard]] double x_of(double time) const {
+        return plot_left + (time - first) / (last - first) * plot_width;
     }
-    const double plot_left = std::ceil(16 + lane_label_width + 14);
-    const double plot_right = width - 28;
-    const double plot_width = plot_right - plot_left;
+};
 
+inline constexpr std::array<std::string_view, 2> gantt_lane_names = {"left hand", "right hand"};
+inline constexpr double gantt_lane_font_size = 13;
+
+/// The axis spans exactly the times shown (from 0 at the latest): extending it to the next nice
+/// tick can waste a third of a narrow chart. Without any time it is [0, 1].
+inline interval gantt_axis_span(const plan& shown, const gantt_options& options) {
     double first = 0;
     double last = 0;
     bool any_time = false;
@@ -15320,200 +15354,304 @@ inline void check_gantt_input(const plan& shown, const gantt_options& options) {
             }
         }
     }
-    // The axis spans exactly the times shown (from 0 at the latest): extending it to the
-    // next nice tick can waste a third of a narrow chart. Ticks are those inside the span.
-    const double axis_first = std::min(0.0, first);
-    const double axis_last = any_time ? last : 1.0;
-    svg::tick_scale scale =
-        svg::make_ticks(axis_first, axis_last,
-                        static_cast<std::size_t>(std::max(2.0, plot_width / 75)), "gantt_svg");
-    const double tick_tolerance = 1e-9 * scale.step;
-    std::erase_if(scale.ticks, [&](double tick) {
-        return tick < axis_first - tick_tolerance || tick > axis_last + tick_tolerance;
-    });
-    const auto x_of = [&](double time) {
-        return plot_left + (time - axis_first) / (axis_last - axis_first) * plot_width;
-    };
+    return {std::min(0.0, first), any_time ? last : 1.0};
+}
 
-    // Labels first: how many rows above the bars each lane needs decides the layout.
-    std::array<std::vector<std::size_t>, 2> lane_actions;
-    std::array<std::vector<svg::gantt_label>, 2> lane_labels;
-    std::array<std::size_t, 2> rows_used = {0, 0};
-    for (std::size_t lane = 0; lane < 2; ++lane) {
-        lane_actions[lane] = shown.sequence(both_hands[lane]);
-        std::vector<std::string> labels;
-        std::vector<std::pair<double, double>> bars;
-        for (const std::size_t index : lane_actions[lane]) {
-            labels.push_back(svg::bar_label(shown.actions[index]));
-            bars.emplace_back(x_of(shown.actions[index].time.start),
-                              x_of(shown.actions[index].time.end));
-        }
-        lane_labels[lane] = svg::place_lane_labels(labels, bars, plot_left, plot_right);
-        for (const svg::gantt_label& label : lane_labels[lane]) {
-            if (label.where == svg::gantt_label::placement::above) {
-                rows_used[lane] = std::max(rows_used[lane], label.row + 1);
-            }
+/// The plot starts right of the longer lane name; its ticks are those inside the axis span.
+inline gantt_time_axis make_gantt_time_axis(const plan& shown, const gantt_options& options) {
+    gantt_time_axis axis;
+    double lane_label_width = 0;
+    for (const std::string_view name : gantt_lane_names) {
+        lane_label_width = std::max(lane_label_width, text_width(name, gantt_lane_font_size));
+    }
+    axis.plot_left = std::ceil(16 + lane_label_width + 14);
+    axis.plot_right = options.width - 28;
+    axis.plot_width = axis.plot_right - axis.plot_left;
+
+    const interval span = gantt_axis_span(shown, options);
+    axis.first = span.start;
+    axis.last = span.end;
+    axis.scale =
+        make_ticks(axis.first, axis.last,
+                   static_cast<std::size_t>(std::max(2.0, axis.plot_width / 75)), "gantt_svg");
+    const double tick_tolerance = 1e-9 * axis.scale.step;
+    std::erase_if(axis.scale.ticks, [&](double tick) {
+        return tick < axis.first - tick_tolerance || tick > axis.last + tick_tolerance;
+    });
+    return axis;
+}
+
+/// One hand's lane: its actions in time order with their labels, and its vertical extent
+/// (set by stack_gantt_lanes, once every lane's rows of labels are known).
+struct gantt_lane {
+    std::vector<std::size_t> actions;
+    std::vector<gantt_label> labels;
+    std::size_t label_rows = 0; ///< rows of labels above the bars
+    double top = 0, bar_top = 0, strip_top = 0, bottom = 0;
+};
+
+inline gantt_lane place_gantt_lane_labels(const plan& shown, hand performer,
+                                          const gantt_time_axis& axis) {
+    gantt_lane lane;
+    lane.actions = shown.sequence(performer);
+    std::vector<std::string> labels;
+    std::vector<std::pair<double, double>> bars;
+    for (const std::size_t index : lane.actions) {
+        labels.push_back(bar_label(shown.actions[index]));
+        bars.emplace_back(axis.x_of(shown.actions[index].time.start),
+                          axis.x_of(shown.actions[index].time.end));
+    }
+    lane.labels = place_lane_labels(labels, bars, axis.plot_left, axis.plot_right);
+    for (const gantt_label& label : lane.labels) {
+        if (label.where == gantt_label::placement::above) {
+            lane.label_rows = std::max(lane.label_rows, label.row + 1);
         }
     }
+    return lane;
+}
 
+/// The subtasks the plan's actions belong to, ascending and each once: a subtask's position
+/// here picks its colour.
+inline std::vector<std::size_t> subtasks_shown(const plan& shown) {
     std::vector<std::size_t> subtasks;
     for (const planned_action& shown_action : shown.actions) {
         subtasks.push_back(shown_action.subtask);
     }
     std::sort(subtasks.begin(), subtasks.end());
     subtasks.erase(std::unique(subtasks.begin(), subtasks.end()), subtasks.end());
-    const auto colour_of = [&](std::size_t subtask) {
-        return svg::colour(static_cast<std::size_t>(
-            std::lower_bound(subtasks.begin(), subtasks.end(), subtask) - subtasks.begin()));
-    };
+    return subtasks;
+}
 
-    std::string body;
-    double cursor = 14;
-    if (!options.title.empty()) {
-        body += svg::text_element("title", plot_left, cursor + 18, escape_xml(options.title),
-                                  "start", 18, svg::ink, " font-weight=\"bold\"");
-        cursor += 30;
-    }
-
-    std::vector<svg::gantt_legend_entry> legend;
+inline std::vector<gantt_legend_entry>
+gantt_legend_entries(const gantt_options& options, const std::vector<std::size_t>& subtasks) {
+    std::vector<gantt_legend_entry> legend;
     for (std::size_t position = 0; position < subtasks.size(); ++position) {
-        legend.push_back({svg::subtask_name(options, subtasks[position]), svg::colour(position)});
+        legend.push_back({subtask_name(options, subtasks[position]), colour(position)});
     }
     if (!options.demonstrations.empty()) {
         legend.push_back(
             {std::to_string(options.demonstrations.size()) +
                  (options.demonstrations.size() == 1 ? " demonstration" : " demonstrations"),
-             svg::muted_ink, true});
+             muted_ink, true});
     }
-    body += svg::gantt_legend(legend, plot_left, plot_right, cursor);
-    cursor += 14;
+    return legend;
+}
 
-    const std::size_t demo_count = options.demonstrations.size();
-    const double strip_height =
-        demo_count == 0 ? 0 : std::clamp(4.0 * static_cast<double>(demo_count), 8.0, 40.0);
-    const double demo_pitch = demo_count == 0 ? 0 : strip_height / static_cast<double>(demo_count);
-    const double demo_bar_height = std::max(1.0, std::min(3.0, 0.75 * demo_pitch));
+/// The strip beneath each lane's bars that holds every demonstration's bars, one row each.
+struct gantt_demonstration_strip {
+    std::size_t count = 0;
+    double height = 0, pitch = 0, bar_height = 0, opacity = 0;
+};
+
+inline gantt_demonstration_strip make_demonstration_strip(std::size_t count) {
+    gantt_demonstration_strip strip;
+    strip.count = count;
+    strip.height = count == 0 ? 0 : std::clamp(4.0 * static_cast<double>(count), 8.0, 40.0);
+    strip.pitch = count == 0 ? 0 : strip.height / static_cast<double>(count);
+    strip.bar_height = std::max(1.0, std::min(3.0, 0.75 * strip.pitch));
     // Many demonstrations overlap: fainter bars keep the stack a density, not a solid block.
-    const double demo_opacity = 0.45 * std::min(1.0, demo_pitch / demo_bar_height);
+    strip.opacity = 0.45 * std::min(1.0, strip.pitch / strip.bar_height);
+    return strip;
+}
 
-    struct lane_layout {
-        double top = 0, bar_top = 0, strip_top = 0, bottom = 0;
-    };
-    std::array<lane_layout, 2> lanes;
+/// Stacks the lanes from `top` down, each with room for its rows of labels above the bars and
+/// for the demonstration strip beneath them.
+inline void stack_gantt_lanes(std::array<gantt_lane, 2>& lanes,
+                              const gantt_demonstration_strip& strip, double top) {
+    for (gantt_lane& lane : lanes) {
+        lane.top = top;
+        lane.bar_top = top + 10 + gantt_label_row_height * static_cast<double>(lane.label_rows);
+        lane.strip_top = lane.bar_top + gantt_bar_height + 5;
+        lane.bottom =
+            lane.bar_top + gantt_bar_height + (strip.count == 0 ? 10 : 5 + strip.height + 8);
+        top = lane.bottom + 6;
+    }
+}
+
+/// What goes where in a Gantt chart, decided before anything is written.
+struct gantt_layout {
+    double height = 0;
+    gantt_time_axis axis;
+    double title_baseline = 0;
+    std::vector<gantt_legend_item> legend;
+    std::array<gantt_lane, 2> lanes; ///< left hand, right hand
+    gantt_demonstration_strip demonstrations;
+    double axis_y = 0;
+    std::vector<std::size_t> subtasks; ///< as subtasks_shown
+
+    [[nodiscard]] std::string_view colour_of(std::size_t subtask) const {
+        return colour(static_cast<std::size_t>(
+            std::lower_bound(subtasks.begin(), subtasks.end(), subtask) - subtasks.begin()));
+    }
+};
+
+/// Labels are placed first: how many rows above the bars each lane needs decides the heights.
+/// From the top down: the title, the legend, the lanes, the axis.
+inline gantt_layout layout_gantt(const plan& shown, const gantt_options& options) {
+    gantt_layout layout;
+    layout.axis = make_gantt_time_axis(shown, options);
     for (std::size_t lane = 0; lane < 2; ++lane) {
-        lanes[lane].top = cursor;
-        lanes[lane].bar_top =
-            cursor + 10 + svg::gantt_label_row_height * static_cast<double>(rows_used[lane]);
-        lanes[lane].strip_top = lanes[lane].bar_top + svg::gantt_bar_height + 5;
-        lanes[lane].bottom = lanes[lane].bar_top + svg::gantt_bar_height +
-                             (demo_count == 0 ? 10 : 5 + strip_height + 8);
-        cursor = lanes[lane].bottom + 6;
+        layout.lanes[lane] = place_gantt_lane_labels(shown, both_hands[lane], layout.axis);
     }
-    const double axis_y = lanes[1].bottom + 4;
-    const double height = axis_y + (shown.actions.empty() ? 16 : 52);
+    layout.subtasks = subtasks_shown(shown);
 
+    constexpr double top_margin = 14;
+    layout.title_baseline = top_margin + 18;
+    double cursor = top_margin + (options.title.empty() ? 0 : 30);
+    layout.legend = place_gantt_legend(gantt_legend_entries(options, layout.subtasks),
+                                       layout.axis.plot_left, layout.axis.plot_right, cursor);
+    layout.demonstrations = make_demonstration_strip(options.demonstrations.size());
+    stack_gantt_lanes(layout.lanes, layout.demonstrations, cursor + 14);
+    layout.axis_y = layout.lanes[1].bottom + 4;
+    layout.height = layout.axis_y + (shown.actions.empty() ? 16 : 52);
+    return layout;
+}
+
+/// The lanes' backgrounds and names, beneath everything else of the lanes.
+inline std::string gantt_lanes(const gantt_layout& layout) {
+    std::string out;
     for (std::size_t lane = 0; lane < 2; ++lane) {
-        const lane_layout& layout = lanes[lane];
-        body += "<g class=\"lane\"" + attribute("data-hand", to_string(both_hands[lane])) + ">\n";
-        body += "<rect class=\"lane-background\"" + attribute("x", plot_left) +
-                attribute("y", layout.top) + attribute("width", plot_width) +
-                attribute("height", layout.bottom - layout.top) + " fill=\"#f6f6f6\"/>\n";
-        body += svg::text_element(
-            "lane-label", plot_left - 12,
-            svg::centred_baseline(layout.bar_top + 0.5 * svg::gantt_bar_height, lane_font_size),
-            escape_xml(lane_names[lane]), "end", lane_font_size, svg::ink, " font-weight=\"bold\"");
-        if (demo_count > 0) {
-            body +=
-                svg::text_element("lane-sublabel", plot_left - 12,
-                                  svg::centred_baseline(layout.strip_top + 0.5 * strip_height, 10),
-                                  "demonstrations", "end", 10, svg::muted_ink);
+        const gantt_lane& shown_lane = layout.lanes[lane];
+        out += "<g class=\"lane\"" + attribute("data-hand", to_string(both_hands[lane])) + ">\n";
+        out += "<rect class=\"lane-background\"" + attribute("x", layout.axis.plot_left) +
+               attribute("y", shown_lane.top) + attribute("width", layout.axis.plot_width) +
+               attribute("height", shown_lane.bottom - shown_lane.top) + " fill=\"#f6f6f6\"/>\n";
+        out += text_element(
+            "lane-label", layout.axis.plot_left - 12,
+            centred_baseline(shown_lane.bar_top + 0.5 * gantt_bar_height, gantt_lane_font_size),
+            escape_xml(gantt_lane_names[lane]), "end", gantt_lane_font_size, ink,
+            " font-weight=\"bold\"");
+        if (layout.demonstrations.count > 0) {
+            out += text_element(
+                "lane-sublabel", layout.axis.plot_left - 12,
+                centred_baseline(shown_lane.strip_top + 0.5 * layout.demonstrations.height, 10),
+                "demonstrations", "end", 10, muted_ink);
         }
-        body += "</g>\n";
+        out += "</g>\n";
     }
+    return out;
+}
 
-    if (!shown.actions.empty()) {
-        body += "<g class=\"grid\">\n";
-        for (const double tick : scale.ticks) {
-            body += "<line" + attribute("x1", x_of(tick)) + attribute("y1", lanes[0].top) +
-                    attribute("x2", x_of(tick)) + attribute("y2", axis_y) +
-                    attribute("stroke", svg::grid_colour) + " stroke-width=\"1\"/>\n";
-        }
-        body += "</g>\n";
+inline std::string gantt_grid(const gantt_layout& layout) {
+    std::string out = "<g class=\"grid\">\n";
+    for (const double tick : layout.axis.scale.ticks) {
+        const double x = layout.axis.x_of(tick);
+        out += thin_line(x, layout.lanes[0].top, x, layout.axis_y, grid_colour);
     }
+    return out + "</g>\n";
+}
 
-    if (demo_count > 0) {
-        body += "<g class=\"demonstrations\">\n";
-        for (std::size_t demo = 0; demo < demo_count; ++demo) {
-            const std::string name = options.demonstration_names.empty()
-                                         ? "demonstration " + std::to_string(demo + 1)
-                                         : options.demonstration_names[demo];
-            for (std::size_t index = 0; index < shown.actions.size(); ++index) {
-                const std::optional<interval>& time = options.demonstrations[demo][index];
-                if (!time) {
-                    continue;
-                }
-                const planned_action& shown_action = shown.actions[index];
-                const lane_layout& layout = lanes[shown_action.performer == hand::left ? 0 : 1];
-                const double y = layout.strip_top + demo_pitch * static_cast<double>(demo) +
-                                 0.5 * (demo_pitch - demo_bar_height);
-                body += "<rect class=\"demonstration-bar\"" + attribute("x", x_of(time->start)) +
-                        attribute("y", y) +
-                        attribute("width", x_of(time->end) - x_of(time->start)) +
-                        attribute("height", demo_bar_height) +
-                        attribute("fill", colour_of(shown_action.subtask)) +
-                        attribute("fill-opacity", demo_opacity) + "><title>" +
-                        escape_xml(name + ": " + svg::bar_label(shown_action) + ", " +
-                                   svg::seconds_span(*time)) +
-                        "</title></rect>\n";
+/// Every demonstration's actions as thin bars in the strip of their hand's lane, one row per
+/// demonstration, coloured like the plan's action they stand for.
+inline std::string gantt_demonstrations(const plan& shown, const gantt_options& options,
+                                        const gantt_layout& layout) {
+    const gantt_demonstration_strip& strip = layout.demonstrations;
+    std::string out = "<g class=\"demonstrations\">\n";
+    for (std::size_t demo = 0; demo < strip.count; ++demo) {
+        const std::string name = options.demonstration_names.empty()
+                                     ? "demonstration " + std::to_string(demo + 1)
+                                     : options.demonstration_names[demo];
+        for (std::size_t index = 0; index < shown.actions.size(); ++index) {
+            const std::optional<interval>& time = options.demonstrations[demo][index];
+            if (!time) {
+                continue;
             }
-        }
-        body += "</g>\n";
-    }
-
-    for (std::size_t lane = 0; lane < 2; ++lane) {
-        for (std::size_t position = 0; position < lane_actions[lane].size(); ++position) {
-            const planned_action& shown_action = shown.actions[lane_actions[lane][position]];
-            const std::string tooltip =
-                (shown_action.label.empty() ? std::string(to_string(shown_action.performer)) +
-                                                  ": " + shown_action.what.label()
-                                            : shown_action.label) +
-                "\n" + svg::seconds_span(shown_action.time) + "\n" +
-                svg::subtask_name(options, shown_action.subtask);
-            body += svg::gantt_action(
-                shown_action, lane_labels[lane][position], tooltip, colour_of(shown_action.subtask),
-                x_of(shown_action.time.start), x_of(shown_action.time.end), lanes[lane].bar_top);
+            const planned_action& shown_action = shown.actions[index];
+            const gantt_lane& lane = layout.lanes[shown_action.performer == hand::left ? 0 : 1];
+            const double y = lane.strip_top + strip.pitch * static_cast<double>(demo) +
+                             0.5 * (strip.pitch - strip.bar_height);
+            out += "<rect class=\"demonstration-bar\"" +
+                   attribute("x", layout.axis.x_of(time->start)) + attribute("y", y) +
+                   attribute("width", layout.axis.x_of(time->end) - layout.axis.x_of(time->start)) +
+                   attribute("height", strip.bar_height) +
+                   attribute("fill", layout.colour_of(shown_action.subtask)) +
+                   attribute("fill-opacity", strip.opacity) + "><title>" +
+                   escape_xml(name + ": " + bar_label(shown_action) + ", " + seconds_span(*time)) +
+                   "</title></rect>\n";
         }
     }
+    return out + "</g>\n";
+}
 
+/// An action's tooltip: its whole label, its times and its subtask.
+inline std::string action_tooltip(const planned_action& shown_action,
+                                  const gantt_options& options) {
+    return (shown_action.label.empty()
+                ? std::string(to_string(shown_action.performer)) + ": " + shown_action.what.label()
+                : shown_action.label) +
+           "\n" + seconds_span(shown_action.time) + "\n" +
+           subtask_name(options, shown_action.subtask);
+}
+
+/// The plan's actions, lane by lane in time order.
+inline std::string gantt_actions(const plan& shown, const gantt_options& options,
+                                 const gantt_layout& layout) {
+    std::string out;
+    for (const gantt_lane& lane : layout.lanes) {
+        for (std::size_t position = 0; position < lane.actions.size(); ++position) {
+            const planned_action& shown_action = shown.actions[lane.actions[position]];
+            out += gantt_action(
+                shown_action, lane.labels[position], action_tooltip(shown_action, options),
+                layout.colour_of(shown_action.subtask), layout.axis.x_of(shown_action.time.start),
+                layout.axis.x_of(shown_action.time.end), lane.bar_top);
+        }
+    }
+    return out;
+}
+
+inline std::string gantt_axis(const gantt_layout& layout, std::string_view time_label) {
+    const gantt_time_axis& axis = layout.axis;
+    std::string out = "<g class=\"axis\">\n";
+    out += thin_line(axis.plot_left, layout.axis_y, axis.plot_right, layout.axis_y, muted_ink);
+    for (const double tick : axis.scale.ticks) {
+        out += x_axis_tick("tick", axis.x_of(tick), layout.axis_y, tick, axis.scale.decimals);
+    }
+    out += text_element("axis-label", axis.plot_left + 0.5 * axis.plot_width, layout.axis_y + 40,
+                        escape_xml(time_label), "middle", 12, ink);
+    return out + "</g>\n";
+}
+
+} // namespace detail::svg
+
+/// A Gantt chart of the plan: one lane per hand (left above right), each action a rounded bar
+/// coloured by subtask and labelled "verb object" (inside when it fits, else above, else
+/// abbreviated; the tooltip always holds the whole label and the times), a time axis in
+/// seconds, a legend of the subtasks and, when given, every demonstration's actions as thin
+/// translucent bars beneath the plan's bars in the same lane. An empty plan gives empty lanes
+/// with a note. Raises input_error naming the action or demonstration for times that are not
+/// finite or not intervals, and for demonstrations that do not have one entry per action.
+/// Elements carry classes for tools and tests: lane, lane-label, action (a group holding the
+/// bar, its label and its title), bar, label, demonstration-bar, legend-item, tick, note.
+[[nodiscard]] inline std::string gantt_svg(const plan& shown, const gantt_options& options = {}) {
+    namespace svg = detail::svg;
+    svg::check_gantt_input(shown, options);
+    const svg::gantt_layout layout = svg::layout_gantt(shown, options);
+
+    std::string body;
+    if (!options.title.empty()) {
+        body += svg::chart_title(options.title, layout.axis.plot_left, layout.title_baseline);
+    }
+    body += svg::gantt_legend(layout.legend);
+    body += svg::gantt_lanes(layout);
+    if (!shown.actions.empty()) {
+        body += svg::gantt_grid(layout);
+    }
+    if (!options.demonstrations.empty()) {
+        body += svg::gantt_demonstrations(shown, options, layout);
+    }
+    body += svg::gantt_actions(shown, options, layout);
     if (shown.actions.empty()) {
-        body += svg::text_element("note", plot_left + 0.5 * plot_width,
-                                  svg::centred_baseline(0.5 * (lanes[0].top + lanes[0].bottom), 13),
-                                  "the plan has no actions", "middle", 13, svg::muted_ink,
-                                  " font-style=\"italic\"");
+        const svg::gantt_lane& first_lane = layout.lanes[0];
+        body += svg::empty_chart_note("the plan has no actions",
+                                      layout.axis.plot_left + 0.5 * layout.axis.plot_width,
+                                      0.5 * (first_lane.top + first_lane.bottom));
     } else {
-        body += "<g class=\"axis\">\n";
-        body += "<line" + attribute("x1", plot_left) + attribute("y1", axis_y) +
-                attribute("x2", plot_right) + attribute("y2", axis_y) +
-                attribute("stroke", svg::muted_ink) + " stroke-width=\"1\"/>\n";
-        for (const double tick : scale.ticks) {
-            body += "<g class=\"tick\"" +
-                    attribute("data-value", svg::fixed(tick, scale.decimals)) + ">\n";
-            body += "<line" + attribute("x1", x_of(tick)) + attribute("y1", axis_y) +
-                    attribute("x2", x_of(tick)) + attribute("y2", axis_y + 5) +
-                    attribute("stroke", svg::muted_ink) + " stroke-width=\"1\"/>\n";
-            body += svg::text_element("tick-label", x_of(tick), axis_y + 18,
-                                      svg::tick_text(tick, scale.decimals), "middle", 11,
-                                      svg::muted_ink);
-            body += "</g>\n";
-        }
-        body += svg::text_element("axis-label", plot_left + 0.5 * plot_width, axis_y + 40,
-                                  escape_xml(options.time_label), "middle", 12, svg::ink);
-        body += "</g>\n";
+        body += svg::gantt_axis(layout, options.time_label);
     }
 
     const std::string document_title = options.title.empty() ? std::string("plan") : options.title;
-    return svg::open_document(width, std::ceil(height), escape_xml(document_title)) + body +
-           "</svg>\n";
+    return svg::open_document(options.width, std::ceil(layout.height), escape_xml(document_title)) +
+           body + "</svg>\n";
 }
 
 namespace detail::svg {
@@ -15613,6 +15751,264 @@ inline std::string marker(std::size_t shape, double x, double y, double radius,
     return "<" + tag + geometry + style + ">" + std::string(inside) + "</" + tag + ">\n";
 }
 
+/// The smallest box holding every point and band; all zero when the chart has no point.
+struct data_extent {
+    double x_low = 0, x_high = 0, y_low = 0, y_high = 0;
+    bool any_point = false;
+};
+
+inline data_extent line_chart_extent(const line_chart& chart) {
+    data_extent extent;
+    for (const line_series& series : chart.series) {
+        for (std::size_t point = 0; point < series.x.size(); ++point) {
+            double bottom = series.y[point];
+            double top = series.y[point];
+            if (!series.low.empty()) {
+                bottom = std::min(bottom, series.low[point]);
+                top = std::max(top, series.high[point]);
+            }
+            const bool first = !extent.any_point;
+            extent.x_low = first ? series.x[point] : std::min(extent.x_low, series.x[point]);
+            extent.x_high = first ? series.x[point] : std::max(extent.x_high, series.x[point]);
+            extent.y_low = first ? bottom : std::min(extent.y_low, bottom);
+            extent.y_high = first ? top : std::max(extent.y_high, top);
+            extent.any_point = true;
+        }
+    }
+    return extent;
+}
+
+inline constexpr double line_chart_font_size = 12;
+inline constexpr double line_chart_tick_font_size = 11;
+
+struct line_legend_entry {
+    std::string text, full; ///< what is shown (perhaps abbreviated), and the whole text
+    std::size_t series = 0;
+    bool band = false;
+};
+
+/// One entry per series and one more per band with a label. Very long names are abbreviated
+/// (whole in the entry's tooltip) so that the plot keeps most of the width.
+inline std::vector<line_legend_entry> line_legend_entries(const line_chart& chart) {
+    std::vector<line_legend_entry> legend;
+    for (std::size_t index = 0; index < chart.series.size(); ++index) {
+        const line_series& series = chart.series[index];
+        const std::string name = series_name(series, index);
+        legend.push_back({name, name, index, false});
+        if (!series.low.empty() && !series.band_label.empty()) {
+            legend.push_back({series.band_label, series.band_label, index, true});
+        }
+    }
+    const double text_limit = 0.34 * chart.width;
+    for (line_legend_entry& entry : legend) {
+        if (text_width(entry.text, line_chart_font_size) > text_limit) {
+            entry.text = abbreviate(entry.text, line_chart_font_size, text_limit);
+        }
+    }
+    return legend;
+}
+
+inline double widest_legend_text(const std::vector<line_legend_entry>& legend) {
+    double widest = 0;
+    for (const line_legend_entry& entry : legend) {
+        widest = std::max(widest, text_width(entry.text, line_chart_font_size));
+    }
+    return widest;
+}
+
+/// What goes where in a line chart, decided before anything is written.
+struct line_chart_layout {
+    double height = 0;
+    double plot_left = 0, plot_right = 0, plot_top = 0, plot_bottom = 0;
+    double plot_width = 0, plot_height = 0;
+    bool any_point = false;
+    tick_scale x_scale, y_scale;
+    /// The values at the plot's edges: the outer ticks, or the data where it reaches beyond.
+    double x_first = 0, x_last = 1, y_first = 0, y_last = 1;
+    std::vector<line_legend_entry> legend;
+
+    [[nodiscard]] double x_of(double x) const {
+        return plot_left + (x - x_first) / (x_last - x_first) * plot_width;
+    }
+    [[nodiscard]] double y_of(double y) const {
+        return plot_bottom - (y - y_first) / (y_last - y_first) * plot_height;
+    }
+};
+
+/// The legend's width decides the right margin, the y tick labels' width the left one; so the
+/// y ticks are chosen before the x ticks.
+inline line_chart_layout layout_line_chart(const line_chart& chart) {
+    const data_extent extent = line_chart_extent(chart);
+    line_chart_layout layout;
+    layout.any_point = extent.any_point;
+    layout.legend = line_legend_entries(chart);
+    const double legend_text_width = widest_legend_text(layout.legend);
+
+    layout.plot_top = chart.title.empty() ? 20 : 52;
+    // A legend taller than the plot makes the picture taller rather than being cut off.
+    layout.height = std::max(chart.height, layout.plot_top + 4 +
+                                               20 * static_cast<double>(layout.legend.size()) + 8);
+    layout.plot_bottom = layout.height - (chart.x_label.empty() ? 36 : 56);
+    layout.plot_right = chart.width - 20 - (layout.legend.empty() ? 0 : legend_text_width + 44);
+    layout.plot_height = layout.plot_bottom - layout.plot_top;
+
+    layout.y_scale = make_ticks(
+        extent.any_point ? extent.y_low : 0, extent.any_point ? extent.y_high : 1,
+        static_cast<std::size_t>(std::max(2.0, layout.plot_height / 55)), "line_chart_svg");
+    double y_label_width = 0;
+    for (const double tick : layout.y_scale.ticks) {
+        y_label_width = std::max(y_label_width, text_width(tick_text(tick, layout.y_scale.decimals),
+                                                           line_chart_tick_font_size));
+    }
+    layout.plot_left = std::ceil(14 + (chart.y_label.empty() ? 0 : 22) + y_label_width + 8);
+    layout.plot_width = layout.plot_right - layout.plot_left;
+    layout.x_scale = make_ticks(
+        extent.any_point ? extent.x_low : 0, extent.any_point ? extent.x_high : 1,
+        static_cast<std::size_t>(std::max(2.0, layout.plot_width / 90)), "line_chart_svg");
+
+    layout.x_first = std::min(layout.x_scale.ticks.front(), extent.x_low);
+    layout.x_last = std::max(layout.x_scale.ticks.back(), extent.x_high);
+    layout.y_first = std::min(layout.y_scale.ticks.front(), extent.y_low);
+    layout.y_last = std::max(layout.y_scale.ticks.back(), extent.y_high);
+    return layout;
+}
+
+inline std::string line_chart_grid(const line_chart_layout& layout) {
+    std::string out = "<g class=\"grid\">\n";
+    for (const double tick : layout.y_scale.ticks) {
+        out += thin_line(layout.plot_left, layout.y_of(tick), layout.plot_right, layout.y_of(tick),
+                         grid_colour);
+    }
+    for (const double tick : layout.x_scale.ticks) {
+        out += thin_line(layout.x_of(tick), layout.plot_top, layout.x_of(tick), layout.plot_bottom,
+                         grid_colour);
+    }
+    return out + "</g>\n";
+}
+
+inline std::string line_chart_ticks(const line_chart_layout& layout) {
+    std::string out = "<g class=\"axis\">\n";
+    for (const double tick : layout.x_scale.ticks) {
+        out += x_axis_tick("x-tick", layout.x_of(tick), layout.plot_bottom, tick,
+                           layout.x_scale.decimals);
+    }
+    for (const double tick : layout.y_scale.ticks) {
+        const double y = layout.y_of(tick);
+        out += "<g class=\"y-tick\"" +
+               attribute("data-value", fixed(tick, layout.y_scale.decimals)) + ">\n";
+        out += thin_line(layout.plot_left - 5, y, layout.plot_left, y, muted_ink);
+        out += text_element(
+            "tick-label", layout.plot_left - 8, centred_baseline(y, line_chart_tick_font_size),
+            tick_text(tick, layout.y_scale.decimals), "end", line_chart_tick_font_size, muted_ink);
+        out += "</g>\n";
+    }
+    return out + "</g>\n";
+}
+
+/// The frame's left and bottom sides, and the axis labels beside them.
+inline std::string line_chart_frame(const line_chart& chart, const line_chart_layout& layout) {
+    std::string out = "<path class=\"frame\" d=\"M" + number(layout.plot_left) + " " +
+                      number(layout.plot_top) + "V" + number(layout.plot_bottom) + "H" +
+                      number(layout.plot_right) + "\" fill=\"none\"" +
+                      attribute("stroke", muted_ink) + " stroke-width=\"1\"/>\n";
+    if (!chart.x_label.empty()) {
+        out += text_element("axis-label", layout.plot_left + 0.5 * layout.plot_width,
+                            layout.plot_bottom + 40, escape_xml(chart.x_label), "middle",
+                            line_chart_font_size, ink);
+    }
+    if (!chart.y_label.empty()) {
+        const double x = 14 + 0.5 * line_chart_font_size;
+        const double y = layout.plot_top + 0.5 * layout.plot_height;
+        out += text_element("axis-label", x, y, escape_xml(chart.y_label), "middle",
+                            line_chart_font_size, ink,
+                            " transform=\"rotate(-90 " + number(x) + " " + number(y) + ")\"");
+    }
+    return out;
+}
+
+/// The band's outline: along the highs forwards, then back along the lows.
+inline std::string band_outline(const line_series& series, const line_chart_layout& layout) {
+    std::string outline;
+    for (std::size_t point = 0; point < series.x.size(); ++point) {
+        outline += (point == 0 ? "M" : "L") + number(layout.x_of(series.x[point])) + " " +
+                   number(layout.y_of(series.high[point]));
+    }
+    for (std::size_t point = series.x.size(); point-- > 0;) {
+        outline += "L" + number(layout.x_of(series.x[point])) + " " +
+                   number(layout.y_of(series.low[point]));
+    }
+    return outline + "Z";
+}
+
+inline std::string series_line(const line_series& series, const line_chart_layout& layout) {
+    std::string line;
+    for (std::size_t point = 0; point < series.x.size(); ++point) {
+        line += (point == 0 ? "M" : "L") + number(layout.x_of(series.x[point])) + " " +
+                number(layout.y_of(series.y[point]));
+    }
+    return line;
+}
+
+/// Markers shrink where points crowd; each has a tooltip with its values.
+inline std::string series_markers(const line_series& series, std::size_t index,
+                                  const line_chart_layout& layout) {
+    const double spacing = layout.plot_width / static_cast<double>(series.x.size());
+    const double radius = std::clamp(spacing / 3, 1.5, 3.5);
+    std::string out;
+    for (std::size_t point = 0; point < series.x.size(); ++point) {
+        std::string tooltip = series_name(series, index) + ": x = " + number(series.x[point], 4) +
+                              ", y = " + number(series.y[point], 4);
+        if (!series.low.empty()) {
+            tooltip +=
+                " (" + number(series.low[point], 4) + " to " + number(series.high[point], 4) + ")";
+        }
+        out += marker(index, layout.x_of(series.x[point]), layout.y_of(series.y[point]), radius,
+                      colour(index), "<title>" + escape_xml(tooltip) + "</title>");
+    }
+    return out;
+}
+
+/// A series with at least one point: its band (if any) beneath its line and markers.
+inline std::string series_group(const line_series& series, std::size_t index,
+                                const line_chart_layout& layout) {
+    const std::string_view fill = colour(index);
+    std::string out =
+        "<g class=\"series\"" + attribute("data-series", std::to_string(index)) + ">\n";
+    if (!series.low.empty()) {
+        out += "<path class=\"band\"" + attribute("d", band_outline(series, layout)) +
+               attribute("fill", fill) + " fill-opacity=\"0.18\" stroke=\"none\"/>\n";
+    }
+    out += "<path class=\"line\"" + attribute("d", series_line(series, layout)) + " fill=\"none\"" +
+           attribute("stroke", fill) +
+           " stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+    out += series_markers(series, index, layout);
+    return out + "</g>\n";
+}
+
+/// The legend at the right of the plot, one entry per row from the plot's top.
+inline std::string line_chart_legend(const line_chart_layout& layout) {
+    std::string out = "<g class=\"legend\">\n";
+    double y = layout.plot_top + 4;
+    const double x = layout.plot_right + 20;
+    for (const line_legend_entry& entry : layout.legend) {
+        const std::string_view fill = colour(entry.series);
+        out += "<g class=\"legend-item\">\n<title>" + escape_xml(entry.full) + "</title>\n";
+        if (entry.band) {
+            out += "<rect" + attribute("x", x) + attribute("y", y + 2) + attribute("width", 24) +
+                   attribute("height", 10) + attribute("fill", fill) + " fill-opacity=\"0.18\"/>\n";
+        } else {
+            out += "<line" + attribute("x1", x) + attribute("y1", y + 7) + attribute("x2", x + 24) +
+                   attribute("y2", y + 7) + attribute("stroke", fill) + " stroke-width=\"2\"/>\n";
+            out += marker(entry.series, x + 12, y + 7, 3.5, fill);
+        }
+        out += text_element("legend-label", x + 32, centred_baseline(y + 7, line_chart_font_size),
+                            escape_xml(entry.text), "start", line_chart_font_size, ink);
+        out += "</g>\n";
+        y += 20;
+    }
+    return out + "</g>\n";
+}
+
 } // namespace detail::svg
 
 /// A line chart: axes with 1–2–5 ticks and light grid lines, per series a shaded band from
@@ -15623,229 +16019,34 @@ inline std::string marker(std::size_t shape, double x, double y, double radius,
 /// Classes: series (a group per series), band, line, marker, legend-item, x-tick, y-tick, note.
 [[nodiscard]] inline std::string line_chart_svg(const line_chart& chart) {
     namespace svg = detail::svg;
-    using svg::attribute;
-    using svg::number;
     svg::check_line_chart_input(chart);
-
-    double x_low = 0, x_high = 0, y_low = 0, y_high = 0;
-    bool any_point = false;
-    for (const line_series& series : chart.series) {
-        for (std::size_t point = 0; point < series.x.size(); ++point) {
-            double bottom = series.y[point];
-            double top = series.y[point];
-            if (!series.low.empty()) {
-                bottom = std::min(bottom, series.low[point]);
-                top = std::max(top, series.high[point]);
-            }
-            x_low = any_point ? std::min(x_low, series.x[point]) : series.x[point];
-            x_high = any_point ? std::max(x_high, series.x[point]) : series.x[point];
-            y_low = any_point ? std::min(y_low, bottom) : bottom;
-            y_high = any_point ? std::max(y_high, top) : top;
-            any_point = true;
-        }
-    }
-
-    constexpr double font_size = 12;
-    constexpr double tick_font_size = 11;
-    const double width = chart.width;
-
-    // Legend entries decide the right margin; very long names are abbreviated (whole in the
-    // entry's tooltip) so that the plot keeps most of the width.
-    struct legend_entry {
-        std::string text, full;
-        std::size_t series = 0;
-        bool band = false;
-    };
-    std::vector<legend_entry> legend;
-    const double legend_text_limit = 0.34 * width;
-    double legend_text_width = 0;
-    for (std::size_t index = 0; index < chart.series.size(); ++index) {
-        const line_series& series = chart.series[index];
-        const std::string name = svg::series_name(series, index);
-        legend.push_back({name, name, index, false});
-        if (!series.low.empty() && !series.band_label.empty()) {
-            legend.push_back({series.band_label, series.band_label, index, true});
-        }
-    }
-    for (legend_entry& entry : legend) {
-        if (svg::text_width(entry.text, font_size) > legend_text_limit) {
-            entry.text = svg::abbreviate(entry.text, font_size, legend_text_limit);
-        }
-        legend_text_width = std::max(legend_text_width, svg::text_width(entry.text, font_size));
-    }
-
-    const double plot_top = chart.title.empty() ? 20 : 52;
-    // A legend taller than the plot makes the picture taller rather than being cut off.
-    const double height =
-        std::max(chart.height, plot_top + 4 + 20 * static_cast<double>(legend.size()) + 8);
-    const double plot_bottom = height - (chart.x_label.empty() ? 36 : 56);
-    const double plot_right = width - 20 - (legend.empty() ? 0 : legend_text_width + 44);
-    const double plot_height = plot_bottom - plot_top;
-
-    const svg::tick_scale y_scale = svg::make_ticks(
-        any_point ? y_low : 0, any_point ? y_high : 1,
-        static_cast<std::size_t>(std::max(2.0, plot_height / 55)), "line_chart_svg");
-    double y_label_width = 0;
-    for (const double tick : y_scale.ticks) {
-        y_label_width = std::max(
-            y_label_width, svg::text_width(svg::tick_text(tick, y_scale.decimals), tick_font_size));
-    }
-    const double plot_left = std::ceil(14 + (chart.y_label.empty() ? 0 : 22) + y_label_width + 8);
-    const double plot_width = plot_right - plot_left;
-    const svg::tick_scale x_scale =
-        svg::make_ticks(any_point ? x_low : 0, any_point ? x_high : 1,
-                        static_cast<std::size_t>(std::max(2.0, plot_width / 90)), "line_chart_svg");
-
-    const double x_first = std::min(x_scale.ticks.front(), x_low);
-    const double x_last = std::max(x_scale.ticks.back(), x_high);
-    const double y_first = std::min(y_scale.ticks.front(), y_low);
-    const double y_last = std::max(y_scale.ticks.back(), y_high);
-    const auto x_of = [&](double x) {
-        return plot_left + (x - x_first) / (x_last - x_first) * plot_width;
-    };
-    const auto y_of = [&](double y) {
-        return plot_bottom - (y - y_first) / (y_last - y_first) * plot_height;
-    };
+    const svg::line_chart_layout layout = svg::layout_line_chart(chart);
 
     std::string body;
     if (!chart.title.empty()) {
-        body += svg::text_element("title", plot_left, 30, escape_xml(chart.title), "start", 18,
-                                  svg::ink, " font-weight=\"bold\"");
+        body += svg::chart_title(chart.title, layout.plot_left, 30);
     }
-
-    if (any_point) {
-        body += "<g class=\"grid\">\n";
-        for (const double tick : y_scale.ticks) {
-            body += "<line" + attribute("x1", plot_left) + attribute("y1", y_of(tick)) +
-                    attribute("x2", plot_right) + attribute("y2", y_of(tick)) +
-                    attribute("stroke", svg::grid_colour) + " stroke-width=\"1\"/>\n";
-        }
-        for (const double tick : x_scale.ticks) {
-            body += "<line" + attribute("x1", x_of(tick)) + attribute("y1", plot_top) +
-                    attribute("x2", x_of(tick)) + attribute("y2", plot_bottom) +
-                    attribute("stroke", svg::grid_colour) + " stroke-width=\"1\"/>\n";
-        }
-        body += "</g>\n";
-
-        body += "<g class=\"axis\">\n";
-        for (const double tick : x_scale.ticks) {
-            const std::string text = svg::fixed(tick, x_scale.decimals);
-            body += "<g class=\"x-tick\"" + attribute("data-value", text) + ">\n";
-            body += "<line" + attribute("x1", x_of(tick)) + attribute("y1", plot_bottom) +
-                    attribute("x2", x_of(tick)) + attribute("y2", plot_bottom + 5) +
-                    attribute("stroke", svg::muted_ink) + " stroke-width=\"1\"/>\n";
-            body += svg::text_element("tick-label", x_of(tick), plot_bottom + 18,
-                                      svg::tick_text(tick, x_scale.decimals), "middle",
-                                      tick_font_size, svg::muted_ink);
-            body += "</g>\n";
-        }
-        for (const double tick : y_scale.ticks) {
-            const std::string text = svg::fixed(tick, y_scale.decimals);
-            body += "<g class=\"y-tick\"" + attribute("data-value", text) + ">\n";
-            body += "<line" + attribute("x1", plot_left - 5) + attribute("y1", y_of(tick)) +
-                    attribute("x2", plot_left) + attribute("y2", y_of(tick)) +
-                    attribute("stroke", svg::muted_ink) + " stroke-width=\"1\"/>\n";
-            body += svg::text_element(
-                "tick-label", plot_left - 8, svg::centred_baseline(y_of(tick), tick_font_size),
-                svg::tick_text(tick, y_scale.decimals), "end", tick_font_size, svg::muted_ink);
-            body += "</g>\n";
-        }
-        body += "</g>\n";
+    if (layout.any_point) {
+        body += svg::line_chart_grid(layout);
+        body += svg::line_chart_ticks(layout);
     }
-    body += "<path class=\"frame\" d=\"M" + number(plot_left) + " " + number(plot_top) + "V" +
-            number(plot_bottom) + "H" + number(plot_right) + "\" fill=\"none\"" +
-            attribute("stroke", svg::muted_ink) + " stroke-width=\"1\"/>\n";
-    if (!chart.x_label.empty()) {
-        body += svg::text_element("axis-label", plot_left + 0.5 * plot_width, plot_bottom + 40,
-                                  escape_xml(chart.x_label), "middle", font_size, svg::ink);
-    }
-    if (!chart.y_label.empty()) {
-        const double x = 14 + 0.5 * font_size;
-        const double y = plot_top + 0.5 * plot_height;
-        body += svg::text_element("axis-label", x, y, escape_xml(chart.y_label), "middle",
-                                  font_size, svg::ink,
-                                  " transform=\"rotate(-90 " + number(x) + " " + number(y) + ")\"");
-    }
-
+    body += svg::line_chart_frame(chart, layout);
     for (std::size_t index = 0; index < chart.series.size(); ++index) {
-        const line_series& series = chart.series[index];
-        if (series.x.empty()) {
-            continue;
+        if (!chart.series[index].x.empty()) {
+            body += svg::series_group(chart.series[index], index, layout);
         }
-        const std::string_view colour = svg::colour(index);
-        body += "<g class=\"series\"" + attribute("data-series", std::to_string(index)) + ">\n";
-        if (!series.low.empty()) {
-            std::string outline;
-            for (std::size_t point = 0; point < series.x.size(); ++point) {
-                outline += (point == 0 ? "M" : "L") + number(x_of(series.x[point])) + " " +
-                           number(y_of(series.high[point]));
-            }
-            for (std::size_t point = series.x.size(); point-- > 0;) {
-                outline +=
-                    "L" + number(x_of(series.x[point])) + " " + number(y_of(series.low[point]));
-            }
-            body += "<path class=\"band\"" + attribute("d", outline + "Z") +
-                    attribute("fill", colour) + " fill-opacity=\"0.18\" stroke=\"none\"/>\n";
-        }
-        std::string line;
-        for (std::size_t point = 0; point < series.x.size(); ++point) {
-            line += (point == 0 ? "M" : "L") + number(x_of(series.x[point])) + " " +
-                    number(y_of(series.y[point]));
-        }
-        body += "<path class=\"line\"" + attribute("d", line) + " fill=\"none\"" +
-                attribute("stroke", colour) +
-                " stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
-        const double spacing = plot_width / static_cast<double>(series.x.size());
-        const double radius = std::clamp(spacing / 3, 1.5, 3.5);
-        for (std::size_t point = 0; point < series.x.size(); ++point) {
-            std::string tooltip = svg::series_name(series, index) +
-                                  ": x = " + svg::number(series.x[point], 4) +
-                                  ", y = " + svg::number(series.y[point], 4);
-            if (!series.low.empty()) {
-                tooltip += " (" + svg::number(series.low[point], 4) + " to " +
-                           svg::number(series.high[point], 4) + ")";
-            }
-            body += svg::marker(index, x_of(series.x[point]), y_of(series.y[point]), radius, colour,
-                                "<title>" + escape_xml(tooltip) + "</title>");
-        }
-        body += "</g>\n";
     }
-
-    if (!legend.empty()) {
-        body += "<g class=\"legend\">\n";
-        double y = plot_top + 4;
-        const double x = plot_right + 20;
-        for (const legend_entry& entry : legend) {
-            const std::string_view colour = svg::colour(entry.series);
-            body += "<g class=\"legend-item\">\n<title>" + escape_xml(entry.full) + "</title>\n";
-            if (entry.band) {
-                body += "<rect" + attribute("x", x) + attribute("y", y + 2) +
-                        attribute("width", 24) + attribute("height", 10) +
-                        attribute("fill", colour) + " fill-opacity=\"0.18\"/>\n";
-            } else {
-                body += "<line" + attribute("x1", x) + attribute("y1", y + 7) +
-                        attribute("x2", x + 24) + attribute("y2", y + 7) +
-                        attribute("stroke", colour) + " stroke-width=\"2\"/>\n";
-                body += svg::marker(entry.series, x + 12, y + 7, 3.5, colour);
-            }
-            body +=
-                svg::text_element("legend-label", x + 32, svg::centred_baseline(y + 7, font_size),
-                                  escape_xml(entry.text), "start", font_size, svg::ink);
-            body += "</g>\n";
-            y += 20;
-        }
-        body += "</g>\n";
+    if (!layout.legend.empty()) {
+        body += svg::line_chart_legend(layout);
     }
-
-    if (!any_point) {
-        body +=
-            svg::text_element("note", plot_left + 0.5 * plot_width,
-                              svg::centred_baseline(plot_top + 0.5 * plot_height, 13), "no data",
-                              "middle", 13, svg::muted_ink, " font-style=\"italic\"");
+    if (!layout.any_point) {
+        body += svg::empty_chart_note("no data", layout.plot_left + 0.5 * layout.plot_width,
+                                      layout.plot_top + 0.5 * layout.plot_height);
     }
 
     const std::string document_title = chart.title.empty() ? std::string("chart") : chart.title;
-    return svg::open_document(width, height, escape_xml(document_title)) + body + "</svg>\n";
+    return svg::open_document(chart.width, layout.height, escape_xml(document_title)) + body +
+           "</svg>\n";
 }
 
 } // namespace tempo
