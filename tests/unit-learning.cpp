@@ -563,8 +563,9 @@ TEST_CASE("learning: the t-norms obey their laws and product never exceeds minim
     const tempo::task_demonstrations task = synthetic_task(12, 4, 5);
     tempo::learning_options options;
     const auto with_minimum = tempo::learn(task, options);
-    options.t_norm = tempo::t_norm_choice::product;
-    const auto with_product = tempo::learn(task, options);
+    const auto with_product = tempo::learn(
+        task, options,
+        tempo::learning_policies<tempo::per_hand_identity, tempo::fuzzy_assessor, tempo::product_t_norm>{});
     check_degree_invariants(with_product);
     for (std::size_t pair = 0; pair < with_minimum.pairs.pairs().size(); ++pair) {
         for (const relation r : tempo::allen::all_relations) {
@@ -602,11 +603,10 @@ TEST_CASE("learning: crisp shares count relation_of over the demonstrations") {
         CHECK(sum == doctest::Approx(1.0).epsilon(1e-12));
     }
     CHECK(in_all == learned.pairs.observed().size());
-    CHECK(&learned.degrees() == &learned.fuzzy.degrees);
-    tempo::learning_options crisp_options;
-    crisp_options.assessor = tempo::relation_assessor::crisp_share;
-    const auto crisp_learned = tempo::learn(task, crisp_options);
-    CHECK(&crisp_learned.degrees() == &crisp_learned.crisp);
+    require_same_degrees(learned.degrees(), learned.fuzzy.degrees);
+    const auto crisp_learned = tempo::learn(
+        task, {}, tempo::learning_policies<tempo::per_hand_identity, tempo::crisp_share_assessor>{});
+    require_same_degrees(crisp_learned.degrees(), crisp_learned.crisp);
 }
 
 TEST_CASE("learning: pairs never observed together have zero degrees and no timing model") {

@@ -93,10 +93,12 @@ TEST_CASE("pipeline: the plan of the built-in task realises its assignment and k
 TEST_CASE("pipeline: any action identity policy is planned end to end") {
     const tempo::pipeline_options options;
     const tempo::pipeline_result<tempo::either_hand_identity> result =
-        tempo::run_pipeline(cereal_demonstrations(), options, tempo::either_hand_identity{});
+        tempo::run_pipeline(cereal_demonstrations(), options,
+                            tempo::pipeline_policies<tempo::learning_policies<tempo::either_hand_identity>>{});
     check_plan_realises(result, options);
     const tempo::task_model<tempo::either_hand_identity> model =
-        tempo::learn_task_model(cereal_demonstrations(), options.model, tempo::either_hand_identity{});
+        tempo::learn_task_model(cereal_demonstrations(), options.model,
+                                tempo::learning_policies<tempo::either_hand_identity>{});
     CHECK(result.model.actions() == model.actions());
     for (std::size_t a = 0; a < model.actions(); ++a) {
         CHECK(result.plan.actions[a].label == model.statistics.actions[a].label());
@@ -141,10 +143,9 @@ TEST_CASE("pipeline: plan_subtask names timings that do not fit the model") {
     CHECK(beyond.find(": planning_timings names demonstration 40, out of range (40 demonstrations)") !=
           std::string::npos);
     timings.demonstrations = {0, 1};
-    tempo::pipeline_options paper = options;
-    paper.objective = tempo::timing_objective::pair_models;
-    const std::string no_models = tempo::testing::input_error_message(
-        [&] { (void)tempo::plan_subtask(result.model, 0, relations, timings, paper); });
+    const std::string no_models = tempo::testing::input_error_message([&] {
+        (void)tempo::plan_subtask(result.model, 0, relations, timings, options, tempo::pair_models_objective{});
+    });
     CHECK(no_models.find(": the pair_models objective needs timing models for all 66 pairs and 12 actions; "
                          "planning_timings has 0 and 0 (see fit_timings and timings_of)") != std::string::npos);
     // Consensus needs only the demonstrations.
@@ -198,11 +199,12 @@ TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close 
                                      tempo::synthetic_timing{{0.5, 0.1, 0.1}, {0.5, 0.1, 0.0}});
     const tempo::task_demonstrations mean = tempo::generate_demonstrations(without_spread(task), 1, 1);
     const tempo::task_demonstrations demonstrations = tempo::generate_demonstrations(task, 200, 11);
-    for (const tempo::timing_objective objective : {tempo::timing_objective::consensus, tempo::timing_objective::pair_models}) {
-        CAPTURE(tempo::to_string(objective));
-        tempo::pipeline_options options;
-        options.objective = objective;
-        const tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, options);
+    const auto check_objective = [&]<class Objective>(const Objective& objective) {
+        CAPTURE(Objective::name);
+        const tempo::pipeline_options options;
+        const tempo::pipeline_result<> result = tempo::run_pipeline(
+            demonstrations, options, tempo::pipeline_policies<tempo::learning_policies<>, tempo::degree_sum_score, Objective>{
+                                         {}, {}, objective});
         check_plan_realises(result, options);
         const tempo::task_model<> expected = tempo::learn_task_model(mean);
         REQUIRE(expected.actions() == result.model.actions());
@@ -224,7 +226,9 @@ TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close 
         // estimate the same point.
         MESSAGE("rms per endpoint " << off.rms() << " s");
         CHECK(off.rms() < 0.15);
-    }
+    };
+    check_objective(tempo::consensus_objective{});
+    check_objective(tempo::pair_models_objective{});
 }
 
 TEST_CASE("pipeline: consensus rounds never increase the mean distance, which ends below every demonstration's") {
@@ -235,9 +239,9 @@ TEST_CASE("pipeline: consensus rounds never increase the mean distance, which en
     std::vector<std::vector<double>> by_subtask;
     std::vector<std::vector<double>> demonstration_means;
     for (const std::size_t count : rounds) {
-        tempo::pipeline_options options;
-        options.consensus_rounds = count;
-        const tempo::pipeline_result<> result = tempo::run_pipeline(cereal_demonstrations(), options);
+        const tempo::pipeline_result<> result = tempo::run_pipeline(
+            cereal_demonstrations(), {},
+            tempo::pipeline_policies<>{.objective = tempo::consensus_objective{.rounds = count}});
         by_subtask.resize(result.subtasks.size());
         demonstration_means.resize(result.subtasks.size());
         for (std::size_t s = 0; s < result.subtasks.size(); ++s) {

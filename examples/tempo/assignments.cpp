@@ -34,7 +34,9 @@ int run(const arguments& given) {
         throw tempo::input_error("--subtask " + std::to_string(given.subtask) + ": the task has " +
                                  std::to_string(order.subtasks.size()) + " subtask(s)");
     }
-    const tempo::ranked_subtask ranked = tempo::rank_subtask(model, given.subtask, options);
+    const tempo::ranked_subtask ranked = with_policies(given.input, [&](const auto& policies) {
+        return tempo::rank_subtask(model, given.subtask, options, policies.score);
+    });
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <initializer_list>
 #include <iostream>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -24,27 +24,15 @@
 namespace tempo::cli {
 namespace {
 
-// The names --score and --objective accept are the library's own (to_string), and the options'
-// check and their meaning both read these tables, so the three cannot disagree.
-template <typename Choice>
-[[nodiscard]] CLI::TransformPairs<Choice> named_choices(std::initializer_list<Choice> choices) {
-    CLI::TransformPairs<Choice> named;
-    for (const Choice choice : choices) {
-        named.emplace_back(tempo::to_string(choice), choice);
-    }
-    return named;
+/// The names of `Choice`'s alternatives, for the option's check and its help.
+template <class Choice, std::size_t... Index>
+[[nodiscard]] std::vector<std::string> names_of(std::index_sequence<Index...>) {
+    return {std::string(std::variant_alternative_t<Index, Choice>::name)...};
 }
 
-const CLI::TransformPairs<tempo::assignment_score> score_choices =
-    named_choices({tempo::assignment_score::degree_sum, tempo::assignment_score::paper});
-const CLI::TransformPairs<tempo::timing_objective> objective_choices =
-    named_choices({tempo::timing_objective::consensus, tempo::timing_objective::pair_models});
-
-/// The value of a name the option's IsMember check (over the same table) let through.
-template <typename Choice>
-[[nodiscard]] Choice choice_named(const CLI::TransformPairs<Choice>& choices, const std::string& name) {
-    return std::find_if(choices.begin(), choices.end(), [&](const auto& choice) { return choice.first == name; })
-        ->second;
+template <class Choice>
+[[nodiscard]] std::vector<std::string> names_of() {
+    return names_of<Choice>(std::make_index_sequence<std::variant_size_v<Choice>>{});
 }
 
 } // namespace
@@ -71,14 +59,14 @@ void add_input_options(CLI::App& command, input_options& input) {
         .add_option("--score", input.score,
                     "how assignments are ranked: degree_sum (every assigned relation's degree) or paper (the "
                     "paper's score: < and > count nothing)")
-        ->check(CLI::IsMember(score_choices))
+        ->check(CLI::IsMember(names_of<score_choice>()))
         ->capture_default_str();
     command
         .add_option("--objective", input.objective,
                     "what the plan's timing stays close to: consensus (the demonstrations, least mean distance) "
                     "or pair_models (the paper's: each pair's most likely timing and each action's most likely "
                     "duration)")
-        ->check(CLI::IsMember(objective_choices))
+        ->check(CLI::IsMember(names_of<objective_choice>()))
         ->capture_default_str();
 }
 
@@ -106,8 +94,6 @@ tempo::pipeline_options pipeline_options_of(const input_options& input) {
     tempo::pipeline_options options;
     options.model.learning.seed = input.seed;
     options.min_degree = input.min_degree;
-    options.score = choice_named(score_choices, input.score);
-    options.objective = choice_named(objective_choices, input.objective);
     options.search.time_limit = std::chrono::duration<double>(input.time_limit);
     if (stderr_is_terminal()) {
         options.search.progress = [](const tempo::search_progress& progress) {

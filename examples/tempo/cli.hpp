@@ -7,6 +7,9 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
+#include <type_traits>
+#include <variant>
 
 #include "tempo/pipeline/pipeline.hpp"
 #include "tempo/search/assignment.hpp"
@@ -35,9 +38,37 @@ struct input_options {
     std::uint64_t seed = 1;
     double time_limit = 0.5;
     double min_degree = 0.05;
-    std::string score{tempo::to_string(tempo::assignment_score::degree_sum)};
-    std::string objective{tempo::to_string(tempo::timing_objective::consensus)};
+    std::string score{tempo::degree_sum_score::name};
+    std::string objective{tempo::consensus_objective::name};
 };
+
+/// The policies --score and --objective name, the one place where names become types.
+using score_choice = std::variant<tempo::degree_sum_score, tempo::paper_score>;
+using objective_choice = std::variant<tempo::consensus_objective, tempo::pair_models_objective>;
+
+/// The alternative of `Choice` whose `name` is `name` (add_input_options lets through only
+/// names of alternatives).
+template <class Choice, std::size_t Index = 0>
+[[nodiscard]] Choice choice_named(std::string_view name) {
+    using alternative = std::variant_alternative_t<Index, Choice>;
+    if constexpr (Index + 1 < std::variant_size_v<Choice>) {
+        if (alternative::name != name) {
+            return choice_named<Choice, Index + 1>(name);
+        }
+    }
+    return alternative{};
+}
+
+/// Calls `run` with the pipeline_policies `input` names; what it returns.
+template <class Run>
+decltype(auto) with_policies(const input_options& input, Run&& run) {
+    return std::visit(
+        [&](const auto& score, const auto& objective) {
+            return run(tempo::pipeline_policies<tempo::learning_policies<>, std::decay_t<decltype(score)>,
+                                                std::decay_t<decltype(objective)>>{{}, score, objective});
+        },
+        choice_named<score_choice>(input.score), choice_named<objective_choice>(input.objective));
+}
 
 /// Registers `input`'s options (and the demonstrations file as the positional argument).
 void add_input_options(CLI::App& command, input_options& input);
@@ -45,7 +76,8 @@ void add_input_options(CLI::App& command, input_options& input);
 /// The demonstrations file, the KIT task, or the built-in task's generated demonstrations.
 [[nodiscard]] tempo::task_demonstrations load_demonstrations(const input_options& input);
 
-/// The library's options for `input`; progress goes to stderr when that is a terminal.
+/// The library's settings for `input` (the policies are with_policies'); progress goes to
+/// stderr when that is a terminal.
 [[nodiscard]] tempo::pipeline_options pipeline_options_of(const input_options& input);
 
 /// Whether progress lines (overwritten in place with \r) can be shown.

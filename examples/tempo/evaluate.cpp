@@ -30,7 +30,8 @@ struct arguments {
 int run(const arguments& given) {
     const tempo::pipeline_options options = pipeline_options_of(given.input);
     const tempo::task_demonstrations demonstrations = load_demonstrations(given.input);
-    const tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, options);
+    const tempo::pipeline_result<> result = with_policies(
+        given.input, [&](const auto& policies) { return tempo::run_pipeline(demonstrations, options, policies); });
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }
@@ -46,7 +47,9 @@ int run(const arguments& given) {
         if (stderr_is_terminal()) {
             std::cerr << "  learning curve of subtask " << s << " (" << given.repetitions << " repetitions)...\n";
         }
-        const tempo::learning_curve_result measured = tempo::subtask_learning_curve(result, s, curve, options);
+        const tempo::learning_curve_result measured = with_policies(given.input, [&](const auto& policies) {
+            return tempo::subtask_learning_curve(result, s, curve, options, policies.objective);
+        });
         const tempo::learning_curve_summary& summary = measured.summary;
         std::cout << "Subtask " << s << ": plan closer than the most characteristic demonstration for "
                   << summary.plan_better << " of " << summary.points << " k (" << summary.plan_better_from_3
@@ -81,7 +84,9 @@ int run(const arguments& given) {
             for (const tempo::demonstration& demo : demonstrations.demonstrations) {
                 names.push_back(demo.name);
             }
-            const tempo::group_out_result out = tempo::subtask_leave_one_subject_out(result, s, names, options);
+            const tempo::group_out_result out = with_policies(given.input, [&](const auto& policies) {
+                return tempo::subtask_leave_one_subject_out(result, s, names, options, policies.objective);
+            });
             std::cout << "Subtask " << s << ", leave one subject out: plan closer for " << out.summary.plan_closer
                       << " of " << out.summary.groups << " subjects; mean distance ratio " << std::setprecision(3)
                       << out.summary.mean_ratio << '\n';

@@ -75,7 +75,8 @@ int run(const arguments& given) {
     tempo::pipeline_options options = pipeline_options_of(given.input);
     options.choice = given.choice;
     const tempo::task_demonstrations demonstrations = load_demonstrations(given.input);
-    const tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, options);
+    const tempo::pipeline_result<> result = with_policies(
+        given.input, [&](const auto& policies) { return tempo::run_pipeline(demonstrations, options, policies); });
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }

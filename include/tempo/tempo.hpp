@@ -75,6 +75,7 @@
 
 #include "tempo/pipeline/consensus.hpp"
 #include "tempo/pipeline/experiments.hpp"
+#include "tempo/pipeline/objectives.hpp"
 #include "tempo/pipeline/options.hpp"
 #include "tempo/pipeline/pipeline.hpp"
 #include "tempo/pipeline/planning.hpp"

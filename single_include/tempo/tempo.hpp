@@ -5500,6 +5500,7 @@ private:
 // place (fuzzy_options, timing_options). Same input and seed, same result.
 
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -6199,11 +6200,6 @@ template <mixture_estimator Estimator = bic_mixture_estimator>
 
 namespace tempo {
 
-/// Which degree table task_statistics::degrees() returns.
-enum class relation_assessor : std::uint8_t { fuzzy, crisp_share };
-
-enum class t_norm_choice : std::uint8_t { minimum, product };
-
 /// Every knob of learn(), with the defaults of DESIGN.md.
 struct learning_options {
     /// An action is kept when at least this share of the demonstrations contain it; in (0, 1].
@@ -6217,15 +6213,12 @@ struct learning_options {
     /// Added to the covariance diagonal of timing and duration models (s²).
     double timing_regularization = 1e-4;
     /// k-means++ initialisations of every EM fit, per K. Two, not more: a task has thousands of
-    /// small fits, restarts cost time (KIT-sized synthetic task, -O3: 115, 139, 175 ms for 1,
-    /// 2, 4 restarts), and on such data the BIC choice of K moved in under 1% of the keypoint
-    /// fits between one restart and two.
+    /// small fits, each restart costs time, and the BIC choice of K hardly moves beyond two
+    /// (the README's learning section has the measurements).
     std::size_t restarts = 2;
     /// EM's stopping gain per sample of every fit; see default_em_convergence.
     double convergence = default_em_convergence;
     std::uint64_t seed = 0;
-    t_norm_choice t_norm = t_norm_choice::minimum;
-    relation_assessor assessor = relation_assessor::fuzzy;
 };
 
 /// Raises input_error naming the field ("learning_options.kept_share = 1.5 ...") for every
@@ -6272,6 +6265,48 @@ inline void validate(const learning_options& options) {
             .seed = options.seed};
 }
 
+/// Which degrees the search ranks assignments by, from the two assessments learn() makes of
+/// every pair (DESIGN.md §4): the fuzzy degrees of the keypoint mixtures and the crisp shares
+/// of the demonstrations. A policy, so that a caller can rank by either or by a blend of both.
+template <class Assessor>
+concept relation_assessor = std::copy_constructible<Assessor> &&
+                            requires(const Assessor& assessor,
+                                     const fuzzy_relation_assessment& fuzzy,
+                                     const degree_table<interval_algebra>& crisp) {
+                                {
+                                    assessor.degrees(fuzzy, crisp)
+                                } -> std::convertible_to<degree_table<interval_algebra>>;
+                            };
+
+/// The paper's: the fuzzy degrees.
+struct fuzzy_assessor {
+    [[nodiscard]] const degree_table<interval_algebra>&
+    degrees(const fuzzy_relation_assessment& fuzzy,
+            const degree_table<interval_algebra>&) const noexcept {
+        return fuzzy.degrees;
+    }
+};
+
+/// The share of the demonstrations in which each relation holds exactly.
+struct crisp_share_assessor {
+    [[nodiscard]] const degree_table<interval_algebra>&
+    degrees(const fuzzy_relation_assessment&,
+            const degree_table<interval_algebra>& crisp) const noexcept {
+        return crisp;
+    }
+};
+
+/// The policies of learn(), as types: how actions are identified across demonstrations, how
+/// the search's degrees are assessed, and the t-norm that combines the keypoints' sign degrees
+/// into relation degrees.
+template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
+          t_norm Norm = minimum_t_norm>
+struct learning_policies {
+    Identity identity{};
+    Assessor assessor{};
+    Norm norm{};
+};
+
 /// Everything learned from a task's demonstrations. Indices of actions are those of
 /// `actions`; pairs never observed together (pairs.unobserved()) have all degrees 0 and no
 /// timing model.
@@ -6282,31 +6317,32 @@ struct task_statistics {
     pair_statistics pairs;
     fuzzy_relation_assessment fuzzy;
     degree_table<interval_algebra> crisp;
+    /// What the relation assessor made of the two: the degrees the search ranks by.
+    degree_table<interval_algebra> assessed;
     timing_models timings;
 
-    /// The degree table options.assessor selects.
     [[nodiscard]] const degree_table<interval_algebra>& degrees() const noexcept {
-        return options.assessor == relation_assessor::fuzzy ? fuzzy.degrees : crisp;
+        return assessed;
     }
 };
 
 /// Learns a task: validates the options and the demonstrations (validate), identifies
-/// the actions with `identity`, collects the pair statistics, assesses the relations both
-/// ways and fits the timing models. Same input and seed, same result.
-template <action_identity Identity = per_hand_identity>
-[[nodiscard]] task_statistics<Identity> learn(const task_demonstrations& task,
-                                              const learning_options& options = {},
-                                              const Identity& identity = {}) {
+/// the actions with the identity policy, collects the pair statistics, assesses the relations
+/// both ways (the fuzzy one with the policies' t-norm), lets the assessor choose the search's
+/// degrees, and fits the timing models. Same input and seed, same result.
+template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
+          t_norm Norm = minimum_t_norm>
+[[nodiscard]] task_statistics<Identity>
+learn(const task_demonstrations& task, const learning_options& options = {},
+      const learning_policies<Identity, Assessor, Norm>& policies = {}) {
     validate(options);
     task_statistics<Identity> learned;
     learned.options = options;
-    learned.actions = action_set<Identity>(task, options.kept_share, identity);
+    learned.actions = action_set<Identity>(task, options.kept_share, policies.identity);
     learned.pairs = pair_statistics(learned.actions.occurrences(), options.tolerance);
-    const fuzzy_assessment_options fuzzy = fuzzy_options(options);
-    learned.fuzzy = options.t_norm == t_norm_choice::minimum
-                        ? assess_relations_fuzzy(learned.pairs, fuzzy, minimum_t_norm{})
-                        : assess_relations_fuzzy(learned.pairs, fuzzy, product_t_norm{});
+    learned.fuzzy = assess_relations_fuzzy(learned.pairs, fuzzy_options(options), policies.norm);
     learned.crisp = assess_relations_crisp(learned.pairs);
+    learned.assessed = policies.assessor.degrees(learned.fuzzy, learned.crisp);
     learned.timings =
         fit_timing_models(learned.actions.occurrences(), learned.pairs, timing_options(options));
     return learned;
@@ -7098,14 +7134,16 @@ template <action_identity Identity>
     return observations;
 }
 
-/// Learns the task model of `task` (see learn(), pre_assign() and find_subtasks()).
-template <action_identity Identity = per_hand_identity>
-[[nodiscard]] task_model<Identity> learn_task_model(const task_demonstrations& task,
-                                                    const task_model_options& options = {},
-                                                    const Identity& identity = {}) {
+/// Learns the task model of `task` under the learning policies (see learn(), pre_assign() and
+/// find_subtasks()).
+template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
+          t_norm Norm = minimum_t_norm>
+[[nodiscard]] task_model<Identity>
+learn_task_model(const task_demonstrations& task, const task_model_options& options = {},
+                 const learning_policies<Identity, Assessor, Norm>& policies = {}) {
     task_model<Identity> model;
     model.name = task.name;
-    model.statistics = learn(task, options.learning, identity);
+    model.statistics = learn(task, options.learning, policies);
     model.pre_assignment = pre_assign(observations_of(model.statistics), options.pre_assignment);
     model.subtasks = find_subtasks(model.pre_assignment);
     return model;
@@ -9164,9 +9202,12 @@ std::vector<scored_assignment<Algebra>> find_assignments(const assignment_proble
 // begin file tempo/search/scorers.hpp
 // The two relation_scorer models: the paper's score (the sum of the assigned relations'
 // degrees, counting only relations other than before and after, which say only that two
-// actions do not interact) and the plain sum of degrees.
+// actions do not interact) and the plain sum of degrees; and the assignment_score policies
+// that make a scorer from a degree table, so that a caller chooses the score as a type.
 
+#include <concepts>
 #include <cstddef>
+#include <string_view>
 
 
 namespace tempo {
@@ -9202,6 +9243,41 @@ public:
 
 private:
     const degree_table<Algebra>* degrees_;
+};
+
+/// A way of scoring assignments: given the degrees of a problem's relations, the scorer the
+/// search ranks by; `name` is what messages and the command line call it.
+template <class Score>
+concept assignment_score =
+    std::copy_constructible<Score> &&
+    requires(const Score& score, const degree_table<interval_algebra>& degrees) {
+        { score.scorer(degrees) } -> relation_scorer<interval_algebra>;
+        { Score::name } -> std::convertible_to<std::string_view>;
+    };
+
+/// The sum of the degrees of all assigned relations (degree_sum_scorer), < and > included: the
+/// assignment the demonstrations support best. tempo's default, because the paper's score
+/// gives a pair seen as < in 60 % and o in 40 % of the demonstrations 0.4 for o and nothing for
+/// <, so its best assignment realises minority relations wherever they are consistent (the
+/// README's table shows what that costs on KIT task 5).
+struct degree_sum_score {
+    static constexpr std::string_view name = "degree_sum";
+
+    template <qualitative_algebra Algebra>
+    [[nodiscard]] degree_sum_scorer<Algebra> scorer(const degree_table<Algebra>& degrees) const noexcept {
+        return degree_sum_scorer<Algebra>(degrees);
+    }
+};
+
+/// The paper's ScoreAssignment (paper_scorer; Dreher et al. 2026, Algorithm 4): < and > count
+/// nothing.
+struct paper_score {
+    static constexpr std::string_view name = "paper";
+
+    template <qualitative_algebra Algebra>
+    [[nodiscard]] paper_scorer<Algebra> scorer(const degree_table<Algebra>& degrees) const noexcept {
+        return paper_scorer<Algebra>(degrees);
+    }
 };
 
 } // namespace tempo
@@ -11603,57 +11679,47 @@ inline constexpr double consensus_distance_floor = 0.05;
 #include <string>
 #include <vector>
 
+// begin file tempo/pipeline/objectives.hpp
+// What the parametrization QP pulls a subtask's plan towards, as policies: the assignment
+// always holds exactly (the QP's constraints); the objective decides the soft targets and how
+// the QP is solved for them. Two are provided, tempo's consensus and the paper's pair models;
+// the README's table compares them on the KIT data.
+
+#include <concepts>
+#include <cstddef>
+#include <string_view>
+#include <utility>
+
+// begin file tempo/pipeline/targets.hpp
+// What a subtask's parametrization is pulled towards, per objective: the demonstrations
+// themselves (consensus), or the paper's most likely pair timings and durations under the
+// assigned relations, from the models re-weighted to the demonstrations of the assignment's
+// task mode (pair_models).
+
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
 // begin file tempo/pipeline/options.hpp
-// The pipeline's settings (DESIGN.md §1): how assignments are ranked, what the plan's timing
-// stays close to, the search budgets and the parametrization's shape, and what each step
-// hands to the next (ranked assignments, a subtask's plan).
+// The pipeline's settings (DESIGN.md §1): how widely and how long each subtask is searched,
+// the parametrization's shape and the layout of subtasks, and what each step hands to the
+// next (ranked assignments, a subtask's plan). The policies (identity, assessor, score,
+// timing objective) are types, passed beside these settings (pipeline.hpp).
 
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <string_view>
 #include <vector>
 
 
 namespace tempo {
-
-/// What the parametrization QP pulls the plan towards; the assignment always holds exactly.
-enum class timing_objective : std::uint8_t {
-    /// The demonstrations themselves: the plan minimising the mean plan distance (DESIGN.md §3)
-    /// to the demonstrations learned from, found by iteratively reweighted QPs (each
-    /// demonstration weighted 1/d(plan, D), Weiszfeld's scheme for the geometric median).
-    /// It plans for the measure the evaluation uses, is robust to demonstrations of other task
-    /// modes and copes with actions that only some demonstrations perform; on KIT task 6 it is
-    /// what makes plans beat the most characteristic demonstration (see the README).
-    consensus,
-    /// The paper's objective: per pair, the most likely τ³ of its mixture (re-weighted to the
-    /// demonstrations of the assignment's task mode) inside the assigned relation's region,
-    /// and per action the most likely duration, all weighted alike.
-    pair_models,
-};
-
-[[nodiscard]] constexpr std::string_view to_string(timing_objective objective) noexcept {
-    return objective == timing_objective::consensus ? "consensus" : "pair_models";
-}
-
-/// How the search ranks a subtask's assignments.
-enum class assignment_score : std::uint8_t {
-    /// The sum of the assigned relations' degrees, < and > included: the assignment the
-    /// demonstrations support best. The default, because the paper's score gives a pair
-    /// seen as < in 60 % and o in 40 % of the demonstrations 0.4 for o and nothing for <, so
-    /// its best assignment realises minority relations wherever they are consistent (KIT task
-    /// 5, consensus objective: plans closer than the most characteristic demonstration at 74 %
-    /// of the learning curve's points with it, 100 % with this one).
-    degree_sum,
-    /// The paper's ScoreAssignment (Dreher et al. 2026, Algorithm 4): < and > count nothing.
-    paper,
-};
-
-[[nodiscard]] constexpr std::string_view to_string(assignment_score score) noexcept {
-    return score == assignment_score::degree_sum ? "degree_sum" : "paper";
-}
 
 struct pipeline_options {
     task_model_options model;
@@ -11662,7 +11728,6 @@ struct pipeline_options {
     /// allow). When that leaves a subtask without a consistent assignment, its domains are
     /// widened to everything allowed, and the result says so.
     double min_degree = 0.05;
-    assignment_score score = assignment_score::degree_sum;
     /// How many assignments per subtask are ranked (the plan uses `choice`).
     std::size_t assignments = 5;
     /// Per subtask (in execution order), the rank of the assignment to plan with; missing
@@ -11677,16 +11742,8 @@ struct pipeline_options {
         return defaults;
     }();
     parametrization_options parametrization;
-    most_likely_options most_likely;
     /// Seconds between the end of one subtask and the start of the next (positive).
     double subtask_gap = 1.0;
-    timing_objective objective = timing_objective::consensus;
-    /// consensus: reweighting rounds after the first (unweighted) solve; 0 is the plain
-    /// least-squares consensus. Rounds stop early once no weight changes by 0.1 %.
-    std::size_t consensus_rounds = 20;
-    /// pair_models: the targets come from the demonstrations whose share of pairs agreeing
-    /// with the assignment is within this of the best share (see plan_subtask).
-    double mode_slack = 0.05;
 };
 
 /// The ranked assignments of one subtask, over its local action indices.
@@ -11731,33 +11788,6 @@ std::string subtask_name(const task_model<Identity>& model, std::size_t position
 
 } // namespace tempo
 // end file tempo/pipeline/options.hpp
-// begin file tempo/pipeline/planning.hpp
-// Planning with a chosen assignment: each subtask's timing targets and QP parametrization,
-// then the subtasks laid out in their order. It must never return a plan that violates its
-// assignment: a failed parametrization raises tempo::error naming the subtask.
-
-#include <algorithm>
-#include <cstddef>
-#include <limits>
-#include <string>
-#include <utility>
-#include <vector>
-
-// begin file tempo/pipeline/targets.hpp
-// What a subtask's parametrization is pulled towards, per objective: the demonstrations
-// themselves (consensus), or the paper's most likely pair timings and durations under the
-// assigned relations, from the models re-weighted to the demonstrations of the assignment's
-// task mode (pair_models).
-
-#include <algorithm>
-#include <cstddef>
-#include <optional>
-#include <span>
-#include <utility>
-#include <vector>
-
-#include <Eigen/Core>
-
 // begin file tempo/pipeline/timings.hpp
 // What the planner learns timing from: the demonstrations it plans for and, for the paper's
 // objective, the timing models of the pairs and actions, either the model's own or refitted
@@ -11774,9 +11804,9 @@ std::string subtask_name(const task_model<Identity>& model, std::size_t position
 namespace tempo {
 
 /// What the planner learns from: the demonstrations (indices into the model's task) and, for
-/// timing_objective::pair_models, the timing models learned from them, per pair of the
-/// model's actions (pair_index order) and per action; empty where nothing was learned (a pair
-/// never seen together). The consensus objective reads only `demonstrations`.
+/// objectives that read them (pair_models_objective), the timing models learned from them,
+/// per pair of the model's actions (pair_index order) and per action; empty where nothing was
+/// learned (a pair never seen together). The consensus objective reads only `demonstrations`.
 struct planning_timings {
     std::vector<std::optional<gaussian_mixture<3>>> pairs;
     std::vector<std::optional<gaussian_mixture<1>>> durations;
@@ -11845,6 +11875,18 @@ template <action_identity Identity>
 
 namespace tempo {
 
+/// What a subtask's timing targets are made from: the model's occurrences and pair indices
+/// (the timing models' order), the learning tolerance, the subtask's actions (model indices),
+/// the assignment (local indices) and what the planner learns from.
+struct subtask_timing_input {
+    const occurrence_table& occurrences;
+    const pair_index& pairs;
+    double tolerance;
+    const std::vector<std::size_t>& actions;
+    const constraint_network<interval_algebra>& relations;
+    const planning_timings& timings;
+};
+
 /// The consensus objective's targets: each demonstration learned from, over the subtask's
 /// actions (absent where it does not perform one), at weight 1.
 inline void add_demonstration_targets(const occurrence_table& occurrences,
@@ -11899,43 +11941,43 @@ namespace detail {
 
 } // namespace detail
 
-/// The paper's targets (timing_objective::pair_models). Pair and duration models mix every
-/// task mode; the plan realises one. Each target comes from the mixture re-weighted to the
-/// demonstrations of that mode (those agreeing best with the assignment), so that the targets
-/// of different pairs describe the same way of doing the task and do not pull the plan
-/// between modes.
-template <action_identity Identity>
-void add_pair_model_targets(const task_model<Identity>& model, const subtask& part,
-                                   const constraint_network<interval_algebra>& relations,
-                                   const planning_timings& timings, const pipeline_options& options,
+/// The paper's targets (pair_models_objective). Pair and duration models mix every task mode;
+/// the plan realises one. Each target comes from the mixture re-weighted to the demonstrations
+/// of that mode (those whose share of pairs agreeing with the assignment is within
+/// `mode_slack` of the best share), so that the targets of different pairs describe the same
+/// way of doing the task and do not pull the plan between modes.
+inline void add_pair_model_targets(const subtask_timing_input& input, double mode_slack,
+                                   const most_likely_options& most_likely,
+                                   const parametrization_options& shape,
                                    parametrization_targets& targets) {
-    const std::size_t n = part.actions.size();
-    const pair_index& global = model.statistics.pairs.pairs();
+    const std::vector<std::size_t>& actions = input.actions;
+    const std::size_t n = actions.size();
+    const pair_index& global = input.pairs;
     const pair_index local(n);
-    const parametrization_options& shape = options.parametrization;
-    const occurrence_table& occurrences = model.statistics.actions.occurrences();
-    const std::vector<std::size_t> agreeing =
-        detail::agreeing_demonstrations(occurrences, part.actions, relations, timings.demonstrations,
-                                model.statistics.pairs.tolerance(), options.mode_slack);
+    const occurrence_table& occurrences = input.occurrences;
+    const constraint_network<interval_algebra>& relations = input.relations;
+    const planning_timings& timings = input.timings;
+    const std::vector<std::size_t> agreeing = detail::agreeing_demonstrations(
+        occurrences, actions, relations, timings.demonstrations, input.tolerance, mode_slack);
     targets.pair_timings.resize(local.size());
     targets.durations.resize(n);
     for (std::size_t a = 0; a < n; ++a) {
-        if (const auto& duration = timings.durations[part.actions[a]]) {
+        if (const auto& duration = timings.durations[actions[a]]) {
             Eigen::Matrix<double, 1, Eigen::Dynamic> lengths(1, Eigen::Index(agreeing.size()));
             Eigen::Index count = 0;
             for (const std::size_t d : agreeing) {
-                if (const auto& seen = occurrences(d, part.actions[a])) {
+                if (const auto& seen = occurrences(d, actions[a])) {
                     lengths(0, count++) = seen->time.length();
                 }
             }
             const Eigen::Matrix<double, 1, Eigen::Dynamic> present = lengths.leftCols(count);
             targets.durations[a] =
-                most_likely_at_least(conditioned_on<1>(*duration, present), shape.min_length, options.most_likely);
+                most_likely_at_least(conditioned_on<1>(*duration, present), shape.min_length, most_likely);
         }
     }
     for (std::size_t a = 0; a < n; ++a) {
         for (std::size_t b = a + 1; b < n; ++b) {
-            const auto& mixture = timings.pairs[global(part.actions[a], part.actions[b])];
+            const auto& mixture = timings.pairs[global(actions[a], actions[b])];
             if (!mixture) {
                 continue;
             }
@@ -11943,14 +11985,14 @@ void add_pair_model_targets(const task_model<Identity>& model, const subtask& pa
             Eigen::Matrix3Xd samples(3, Eigen::Index(agreeing.size()));
             Eigen::Index count = 0;
             for (const std::size_t d : agreeing) {
-                const auto& first = occurrences(d, part.actions[a]);
-                const auto& second = occurrences(d, part.actions[b]);
+                const auto& first = occurrences(d, actions[a]);
+                const auto& second = occurrences(d, actions[b]);
                 if (first && second) {
                     samples.col(count++) = to_timing3(first->time, second->time);
                 }
             }
             const Eigen::Matrix3Xd present = samples.leftCols(count);
-            const auto best = most_likely_in(conditioned_on<3>(*mixture, present), where, options.most_likely);
+            const auto best = most_likely_in(conditioned_on<3>(*mixture, present), where, most_likely);
             if (best.found()) {
                 targets.pair_timings[local(a, b)] = best.point;
             }
@@ -11963,13 +12005,87 @@ void add_pair_model_targets(const task_model<Identity>& model, const subtask& pa
 
 namespace tempo {
 
-/// Plans subtask `position` with the assignment `relations` (local indices): the timing
-/// targets of options.objective, then the QP.
-template <action_identity Identity>
+/// A timing objective: the parametrization of a subtask from its input and the targets that
+/// name its actions (hands, labels). needs_timing_models says whether it reads the timing
+/// models of planning_timings, so that a caller fits mixtures only for objectives that use
+/// them; `name` is what messages and the command line call it.
+template <class Objective>
+concept timing_objective =
+    std::copy_constructible<Objective> &&
+    requires(const Objective& objective, const subtask_timing_input& input,
+             parametrization_targets targets, const parametrization_options& shape) {
+        { objective.parametrize(input, std::move(targets), shape) } -> std::same_as<parametrization_result>;
+        { Objective::needs_timing_models } -> std::convertible_to<bool>;
+        { Objective::name } -> std::convertible_to<std::string_view>;
+    };
+
+/// The demonstrations themselves: the plan minimising the mean plan distance (DESIGN.md §3) to
+/// the demonstrations learned from (consensus_parametrization). It plans for the measure the
+/// evaluation uses, is robust to demonstrations of other task modes and copes with actions
+/// that only some demonstrations perform; on KIT task 6 it is what makes plans beat the most
+/// characteristic demonstration (see the README). The default.
+struct consensus_objective {
+    /// Reweighting rounds after the first (unweighted) solve; 0 is the plain least-squares
+    /// consensus. Rounds stop early once no weight changes by 0.1 %.
+    std::size_t rounds = 20;
+
+    static constexpr bool needs_timing_models = false;
+    static constexpr std::string_view name = "consensus";
+
+    [[nodiscard]] parametrization_result parametrize(const subtask_timing_input& input,
+                                                     parametrization_targets targets,
+                                                     const parametrization_options& shape) const {
+        add_demonstration_targets(input.occurrences, input.actions, input.timings.demonstrations,
+                                  targets);
+        return consensus_parametrization(input.relations, std::move(targets), shape, rounds);
+    }
+};
+
+/// The paper's objective: per pair, the most likely τ³ of its mixture (re-weighted to the
+/// demonstrations of the assignment's task mode) inside the assigned relation's region, and
+/// per action the most likely duration, all weighted alike (add_pair_model_targets).
+struct pair_models_objective {
+    /// The task mode's demonstrations are those whose share of the subtask's pairs agreeing
+    /// with the assignment is within this of the best share.
+    double mode_slack = 0.05;
+    most_likely_options most_likely;
+
+    static constexpr bool needs_timing_models = true;
+    static constexpr std::string_view name = "pair_models";
+
+    [[nodiscard]] parametrization_result parametrize(const subtask_timing_input& input,
+                                                     parametrization_targets targets,
+                                                     const parametrization_options& shape) const {
+        add_pair_model_targets(input, mode_slack, most_likely, shape, targets);
+        return tempo::parametrize(input.relations, targets, shape);
+    }
+};
+
+} // namespace tempo
+// end file tempo/pipeline/objectives.hpp
+// begin file tempo/pipeline/planning.hpp
+// Planning with a chosen assignment: each subtask's timing targets and QP parametrization,
+// then the subtasks laid out in their order. It must never return a plan that violates its
+// assignment: a failed parametrization raises tempo::error naming the subtask.
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+/// Plans subtask `position` with the assignment `relations` (local indices): the targets and
+/// the QP of `objective`.
+template <action_identity Identity, timing_objective Objective = consensus_objective>
 [[nodiscard]] subtask_plan plan_subtask(const task_model<Identity>& model, std::size_t position,
                                         const constraint_network<interval_algebra>& relations,
                                         const planning_timings& timings,
-                                        const pipeline_options& options = {}) {
+                                        const pipeline_options& options = {},
+                                        const Objective& objective = {}) {
     const subtask& part = model.subtasks.subtasks.at(position);
     const std::size_t n = part.actions.size();
     if (relations.size() != n) {
@@ -11984,31 +12100,27 @@ template <action_identity Identity>
                               std::to_string(occurrences.demonstrations()) + " demonstrations)");
         }
     }
+    if (Objective::needs_timing_models &&
+        (timings.pairs.size() != model.statistics.pairs.pairs().size() ||
+         timings.durations.size() != model.actions())) {
+        throw input_error(detail::subtask_name(model, position) + ": the " + std::string(Objective::name) +
+                          " objective needs timing models for all " + std::to_string(model.statistics.pairs.pairs().size()) +
+                          " pairs and " + std::to_string(model.actions()) + " actions; planning_timings has " +
+                          std::to_string(timings.pairs.size()) + " and " +
+                          std::to_string(timings.durations.size()) + " (see fit_timings and timings_of)");
+    }
     parametrization_targets targets;
     for (std::size_t a = 0; a < n; ++a) {
         const auto& entry = model.statistics.actions[part.actions[a]];
         targets.hands.push_back(entry.performer);
         targets.labels.push_back(entry.label());
     }
-    const parametrization_options& shape = options.parametrization;
+    const subtask_timing_input input{occurrences, model.statistics.pairs.pairs(),
+                                     model.statistics.pairs.tolerance(), part.actions, relations,
+                                     timings};
     subtask_plan planned;
     planned.relations = relations;
-    if (options.objective == timing_objective::pair_models) {
-        if (timings.pairs.size() != model.statistics.pairs.pairs().size() ||
-            timings.durations.size() != model.actions()) {
-            throw input_error(detail::subtask_name(model, position) + ": the pair_models objective needs timing "
-                              "models for all " + std::to_string(model.statistics.pairs.pairs().size()) +
-                              " pairs and " + std::to_string(model.actions()) + " actions; planning_timings has " +
-                              std::to_string(timings.pairs.size()) + " and " +
-                              std::to_string(timings.durations.size()) + " (see fit_timings and timings_of)");
-        }
-        add_pair_model_targets(model, part, relations, timings, options, targets);
-        planned.parametrization = parametrize(relations, targets, shape);
-    } else {
-        add_demonstration_targets(occurrences, part.actions, timings.demonstrations, targets);
-        planned.parametrization =
-            consensus_parametrization(relations, std::move(targets), shape, options.consensus_rounds);
-    }
+    planned.parametrization = objective.parametrize(input, std::move(targets), options.parametrization);
     if (!planned.parametrization.ok()) {
         throw error(detail::subtask_name(model, position) + ": the plan parametrization failed (" +
                     std::string(to_string(planned.parametrization.status)) +
@@ -12105,19 +12217,17 @@ subtask_search_problem(const task_model<Identity>& model, std::size_t position, 
     return {std::move(problem), std::move(degrees)};
 }
 
-/// The best options.assignments assignments of subtask `position` under options.score.
-template <action_identity Identity>
+/// The best options.assignments assignments of subtask `position` under `score`.
+template <action_identity Identity, assignment_score Score = degree_sum_score>
 [[nodiscard]] ranked_subtask rank_subtask(const task_model<Identity>& model, std::size_t position,
-                                                 const pipeline_options& options = {}) {
+                                          const pipeline_options& options = {},
+                                          const Score& score = {}) {
     detail::check_pipeline_options(options);
     ranked_subtask ranked;
     for (const bool widen : {false, true}) {
         const auto [problem, degrees] = subtask_search_problem(model, position, options, widen);
         best_assignments_result<interval_algebra> best =
-            options.score == assignment_score::paper
-                ? best_assignments(problem, paper_scorer<interval_algebra>(degrees), options.assignments, options.search)
-                : best_assignments(problem, degree_sum_scorer<interval_algebra>(degrees), options.assignments,
-                                   options.search);
+            best_assignments(problem, score.scorer(degrees), options.assignments, options.search);
         ranked.assignments = std::move(best.assignments);
         ranked.report = best.report;
         ranked.widened = widen;
@@ -12152,19 +12262,32 @@ struct pipeline_result {
     tempo::plan plan;
 };
 
-/// Demonstrations to plan, every step with `options`, the actions identified by `identity`.
-template <action_identity Identity = per_hand_identity>
-[[nodiscard]] pipeline_result<Identity> run_pipeline(const task_demonstrations& demonstrations,
-                                                     const pipeline_options& options = {},
-                                                     const Identity& identity = {}) {
+/// The policies of a pipeline run, as types: those of learning (identity, assessor, t-norm),
+/// how the search scores assignments, and what the plan's timing stays close to. Strings
+/// and enums naming them exist only at the command line, which maps them to these.
+template <class Learning = learning_policies<>, assignment_score Score = degree_sum_score,
+          timing_objective Objective = consensus_objective>
+struct pipeline_policies {
+    Learning learning{};
+    Score score{};
+    Objective objective{};
+};
+
+/// Demonstrations to plan, every step with `options` and `policies`.
+template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
+          t_norm Norm = minimum_t_norm, assignment_score Score = degree_sum_score,
+          timing_objective Objective = consensus_objective>
+[[nodiscard]] pipeline_result<Identity>
+run_pipeline(const task_demonstrations& demonstrations, const pipeline_options& options = {},
+             const pipeline_policies<learning_policies<Identity, Assessor, Norm>, Score, Objective>& policies = {}) {
     detail::check_pipeline_options(options);
     pipeline_result<Identity> result;
-    result.model = learn_task_model(demonstrations, options.model, identity);
+    result.model = learn_task_model(demonstrations, options.model, policies.learning);
     const subtask_decomposition& order = result.model.ordered_subtasks();
     const planning_timings timings = timings_of(result.model);
     std::vector<double> scores;
     for (std::size_t position = 0; position < order.subtasks.size(); ++position) {
-        result.ranked.push_back(rank_subtask(result.model, position, options));
+        result.ranked.push_back(rank_subtask(result.model, position, options, policies.score));
         const ranked_subtask& ranked = result.ranked.back();
         const std::size_t wanted = position < options.choice.size() ? options.choice[position] : 0;
         if (wanted >= ranked.assignments.size()) {
@@ -12173,7 +12296,7 @@ template <action_identity Identity = per_hand_identity>
                               " has " + std::to_string(ranked.assignments.size()) + " ranked assignments");
         }
         const scored_assignment<interval_algebra>& chosen = ranked.assignments[wanted];
-        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings, options));
+        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings, options, policies.objective));
         scores.push_back(chosen.score);
     }
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);
@@ -12206,23 +12329,25 @@ template <action_identity Identity>
 
 /// The planner of subtask `position` as the evaluation calls it: timings learned from the
 /// given demonstrations only, the pipeline's assignment, a timeline over all actions.
-template <action_identity Identity>
+template <action_identity Identity, timing_objective Objective = consensus_objective>
 struct subtask_planner {
     const pipeline_result<Identity>* planned;
     std::size_t position;
     pipeline_options options;
+    Objective objective{};
 
     [[nodiscard]] timeline operator()(std::span<const std::size_t> training) const {
         const task_model<Identity>& model = planned->model;
-        // The consensus objective reads the demonstrations only; fitting mixtures for it would
+        // An objective that reads the demonstrations only gets no mixtures: fitting them would
         // be most of the experiment's time.
         planning_timings timings;
-        if (options.objective == timing_objective::consensus) {
-            timings.demonstrations.assign(training.begin(), training.end());
-        } else {
+        if constexpr (Objective::needs_timing_models) {
             timings = fit_timings(model, training, position);
+        } else {
+            timings.demonstrations.assign(training.begin(), training.end());
         }
-        const subtask_plan part = plan_subtask(model, position, planned->subtasks.at(position).relations, timings, options);
+        const subtask_plan part = plan_subtask(model, position, planned->subtasks.at(position).relations,
+                                               timings, options, objective);
         timeline times(model.actions());
         const std::vector<std::size_t>& members = model.subtasks.subtasks[position].actions;
         for (std::size_t a = 0; a < members.size(); ++a) {
@@ -12232,27 +12357,31 @@ struct subtask_planner {
     }
 };
 
-template <action_identity Identity>
+/// The learning curve of subtask `position` of a pipeline's result, planned with `objective`
+/// (that of the run, for the curve to evaluate the pipeline's own plans).
+template <action_identity Identity, timing_objective Objective = consensus_objective>
 [[nodiscard]] learning_curve_result subtask_learning_curve(const pipeline_result<Identity>& planned,
-                                                                  std::size_t position,
-                                                                  const learning_curve_options& curve = {},
-                                                                  const pipeline_options& options = {}) {
-    return learning_curve(subtask_timelines(planned.model, position), subtask_planner<Identity>{&planned, position, options},
-                          curve);
+                                                           std::size_t position,
+                                                           const learning_curve_options& curve = {},
+                                                           const pipeline_options& options = {},
+                                                           const Objective& objective = {}) {
+    return learning_curve(subtask_timelines(planned.model, position),
+                          subtask_planner<Identity, Objective>{&planned, position, options, objective}, curve);
 }
 
 /// Leave-one-subject-out for demonstrations named "subject_S/..." (the KIT loaders' names).
-template <action_identity Identity>
+template <action_identity Identity, timing_objective Objective = consensus_objective>
 [[nodiscard]] group_out_result subtask_leave_one_subject_out(const pipeline_result<Identity>& planned,
-                                                                    std::size_t position,
-                                                                    const std::vector<std::string>& demonstration_names,
-                                                                    const pipeline_options& options = {}) {
+                                                             std::size_t position,
+                                                             const std::vector<std::string>& demonstration_names,
+                                                             const pipeline_options& options = {},
+                                                             const Objective& objective = {}) {
     std::vector<std::string> subjects;
     for (const std::string& name : demonstration_names) {
         subjects.push_back(subject_of(name));
     }
     return leave_one_group_out(subtask_timelines(planned.model, position), subjects,
-                               subtask_planner<Identity>{&planned, position, options});
+                               subtask_planner<Identity, Objective>{&planned, position, options, objective});
 }
 
 } // namespace tempo

@@ -20,6 +20,7 @@
 #include <iterator>
 #include <ostream>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -40,6 +41,7 @@
 #include "tempo/stats/stats_concepts.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/task/demonstration.hpp"
+#include "tempo/task/learning.hpp"
 #include "tempo/task/relation_assessment.hpp"
 #include "tempo/task/timing_models.hpp"
 #include "tempo/timing/interval.hpp"
@@ -806,6 +808,70 @@ static_assert(!tempo::mixture_estimator<estimator_of_lengths_only>);
 static_assert(!tempo::mixture_estimator<estimator_with_mutable_call>);
 static_assert(!tempo::mixture_estimator<estimator_without_options>);
 static_assert(!tempo::mixture_estimator<estimator_of_one_gaussian>);
+
+// ============================================================================================
+// tempo/task/learning.hpp
+// ============================================================================================
+
+// --- relation_assessor<Assessor> ------------------------------------------------------------
+// Promises a const call that makes the search's degrees from the two assessments learn()
+// makes (fuzzy and crisp), by value or by reference.
+using interval_degrees = tempo::degree_table<tempo::interval_algebra>;
+struct minimal_assessor {
+    interval_degrees degrees(const tempo::fuzzy_relation_assessment& fuzzy,
+                             const interval_degrees& crisp) const;
+};
+static_assert(tempo::relation_assessor<minimal_assessor>);
+
+static_assert(tempo::relation_assessor<tempo::fuzzy_assessor>);
+static_assert(tempo::relation_assessor<tempo::crisp_share_assessor>);
+
+struct assessor_of_fuzzy_only { // the crisp shares come with the call
+    interval_degrees degrees(const tempo::fuzzy_relation_assessment& fuzzy) const;
+};
+struct assessor_with_mutable_call { // called through a const reference
+    interval_degrees degrees(const tempo::fuzzy_relation_assessment& fuzzy,
+                             const interval_degrees& crisp);
+};
+struct assessor_of_one_pair { // every pair's degrees, not one
+    double degrees(const tempo::fuzzy_relation_assessment& fuzzy, const interval_degrees& crisp) const;
+};
+static_assert(!tempo::relation_assessor<assessor_of_fuzzy_only>);
+static_assert(!tempo::relation_assessor<assessor_with_mutable_call>);
+static_assert(!tempo::relation_assessor<assessor_of_one_pair>);
+
+// ============================================================================================
+// tempo/search/scorers.hpp: assignment_score
+// ============================================================================================
+
+// --- assignment_score<Score> ----------------------------------------------------------------
+// Promises a name and a const call making a relation_scorer from a problem's degrees. The
+// pipeline's timing_objective concept is not asserted here: its header brings in the whole
+// planning floor, and run_pipeline requires it of both objectives, so compiling
+// unit-pipeline.cpp proves it for them.
+struct minimal_score {
+    static constexpr std::string_view name = "minimal";
+    tempo::degree_sum_scorer<tempo::interval_algebra> scorer(const interval_degrees& degrees) const;
+};
+static_assert(tempo::assignment_score<minimal_score>);
+
+static_assert(tempo::assignment_score<tempo::degree_sum_score>);
+static_assert(tempo::assignment_score<tempo::paper_score>);
+
+struct score_without_name { // the command line and messages call it by its name
+    tempo::degree_sum_scorer<tempo::interval_algebra> scorer(const interval_degrees& degrees) const;
+};
+struct score_giving_a_number { // a scorer for the search, not a score
+    [[maybe_unused]] static constexpr std::string_view name = "number";
+    double scorer(const interval_degrees& degrees) const;
+};
+struct score_with_mutable_call { // called through a const reference
+    [[maybe_unused]] static constexpr std::string_view name = "mutable";
+    tempo::degree_sum_scorer<tempo::interval_algebra> scorer(const interval_degrees& degrees);
+};
+static_assert(!tempo::assignment_score<score_without_name>);
+static_assert(!tempo::assignment_score<score_giving_a_number>);
+static_assert(!tempo::assignment_score<score_with_mutable_call>);
 
 // ============================================================================================
 // tempo/eval/timeline.hpp

@@ -11,13 +11,17 @@
 
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/core/error.hpp"
+#include "tempo/pipeline/objectives.hpp"
 #include "tempo/pipeline/options.hpp"
 #include "tempo/pipeline/planning.hpp"
 #include "tempo/pipeline/ranking.hpp"
 #include "tempo/pipeline/timings.hpp"
 #include "tempo/plan/plan.hpp"
 #include "tempo/search/assignment.hpp"
+#include "tempo/search/scorers.hpp"
 #include "tempo/task/demonstration.hpp"
+#include "tempo/task/learning.hpp"
+#include "tempo/task/relation_assessment.hpp"
 #include "tempo/task/task_model.hpp"
 
 namespace tempo {
@@ -32,19 +36,32 @@ struct pipeline_result {
     tempo::plan plan;
 };
 
-/// Demonstrations to plan, every step with `options`, the actions identified by `identity`.
-template <action_identity Identity = per_hand_identity>
-[[nodiscard]] pipeline_result<Identity> run_pipeline(const task_demonstrations& demonstrations,
-                                                     const pipeline_options& options = {},
-                                                     const Identity& identity = {}) {
+/// The policies of a pipeline run, as types: those of learning (identity, assessor, t-norm),
+/// how the search scores assignments, and what the plan's timing stays close to. Strings
+/// and enums naming them exist only at the command line, which maps them to these.
+template <class Learning = learning_policies<>, assignment_score Score = degree_sum_score,
+          timing_objective Objective = consensus_objective>
+struct pipeline_policies {
+    Learning learning{};
+    Score score{};
+    Objective objective{};
+};
+
+/// Demonstrations to plan, every step with `options` and `policies`.
+template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
+          t_norm Norm = minimum_t_norm, assignment_score Score = degree_sum_score,
+          timing_objective Objective = consensus_objective>
+[[nodiscard]] pipeline_result<Identity>
+run_pipeline(const task_demonstrations& demonstrations, const pipeline_options& options = {},
+             const pipeline_policies<learning_policies<Identity, Assessor, Norm>, Score, Objective>& policies = {}) {
     detail::check_pipeline_options(options);
     pipeline_result<Identity> result;
-    result.model = learn_task_model(demonstrations, options.model, identity);
+    result.model = learn_task_model(demonstrations, options.model, policies.learning);
     const subtask_decomposition& order = result.model.ordered_subtasks();
     const planning_timings timings = timings_of(result.model);
     std::vector<double> scores;
     for (std::size_t position = 0; position < order.subtasks.size(); ++position) {
-        result.ranked.push_back(rank_subtask(result.model, position, options));
+        result.ranked.push_back(rank_subtask(result.model, position, options, policies.score));
         const ranked_subtask& ranked = result.ranked.back();
         const std::size_t wanted = position < options.choice.size() ? options.choice[position] : 0;
         if (wanted >= ranked.assignments.size()) {
@@ -53,7 +70,7 @@ template <action_identity Identity = per_hand_identity>
                               " has " + std::to_string(ranked.assignments.size()) + " ranked assignments");
         }
         const scored_assignment<interval_algebra>& chosen = ranked.assignments[wanted];
-        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings, options));
+        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings, options, policies.objective));
         scores.push_back(chosen.score);
     }
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);

@@ -14,7 +14,7 @@
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
-#include "tempo/pipeline/consensus.hpp"
+#include "tempo/pipeline/objectives.hpp"
 #include "tempo/pipeline/options.hpp"
 #include "tempo/pipeline/targets.hpp"
 #include "tempo/pipeline/timings.hpp"
@@ -25,13 +25,14 @@
 
 namespace tempo {
 
-/// Plans subtask `position` with the assignment `relations` (local indices): the timing
-/// targets of options.objective, then the QP.
-template <action_identity Identity>
+/// Plans subtask `position` with the assignment `relations` (local indices): the targets and
+/// the QP of `objective`.
+template <action_identity Identity, timing_objective Objective = consensus_objective>
 [[nodiscard]] subtask_plan plan_subtask(const task_model<Identity>& model, std::size_t position,
                                         const constraint_network<interval_algebra>& relations,
                                         const planning_timings& timings,
-                                        const pipeline_options& options = {}) {
+                                        const pipeline_options& options = {},
+                                        const Objective& objective = {}) {
     const subtask& part = model.subtasks.subtasks.at(position);
     const std::size_t n = part.actions.size();
     if (relations.size() != n) {
@@ -46,31 +47,27 @@ template <action_identity Identity>
                               std::to_string(occurrences.demonstrations()) + " demonstrations)");
         }
     }
+    if (Objective::needs_timing_models &&
+        (timings.pairs.size() != model.statistics.pairs.pairs().size() ||
+         timings.durations.size() != model.actions())) {
+        throw input_error(detail::subtask_name(model, position) + ": the " + std::string(Objective::name) +
+                          " objective needs timing models for all " + std::to_string(model.statistics.pairs.pairs().size()) +
+                          " pairs and " + std::to_string(model.actions()) + " actions; planning_timings has " +
+                          std::to_string(timings.pairs.size()) + " and " +
+                          std::to_string(timings.durations.size()) + " (see fit_timings and timings_of)");
+    }
     parametrization_targets targets;
     for (std::size_t a = 0; a < n; ++a) {
         const auto& entry = model.statistics.actions[part.actions[a]];
         targets.hands.push_back(entry.performer);
         targets.labels.push_back(entry.label());
     }
-    const parametrization_options& shape = options.parametrization;
+    const subtask_timing_input input{occurrences, model.statistics.pairs.pairs(),
+                                     model.statistics.pairs.tolerance(), part.actions, relations,
+                                     timings};
     subtask_plan planned;
     planned.relations = relations;
-    if (options.objective == timing_objective::pair_models) {
-        if (timings.pairs.size() != model.statistics.pairs.pairs().size() ||
-            timings.durations.size() != model.actions()) {
-            throw input_error(detail::subtask_name(model, position) + ": the pair_models objective needs timing "
-                              "models for all " + std::to_string(model.statistics.pairs.pairs().size()) +
-                              " pairs and " + std::to_string(model.actions()) + " actions; planning_timings has " +
-                              std::to_string(timings.pairs.size()) + " and " +
-                              std::to_string(timings.durations.size()) + " (see fit_timings and timings_of)");
-        }
-        add_pair_model_targets(model, part, relations, timings, options, targets);
-        planned.parametrization = parametrize(relations, targets, shape);
-    } else {
-        add_demonstration_targets(occurrences, part.actions, timings.demonstrations, targets);
-        planned.parametrization =
-            consensus_parametrization(relations, std::move(targets), shape, options.consensus_rounds);
-    }
+    planned.parametrization = objective.parametrize(input, std::move(targets), options.parametrization);
     if (!planned.parametrization.ok()) {
         throw error(detail::subtask_name(model, position) + ": the plan parametrization failed (" +
                     std::string(to_string(planned.parametrization.status)) +

@@ -47,19 +47,17 @@ subtask_search_problem(const task_model<Identity>& model, std::size_t position, 
     return {std::move(problem), std::move(degrees)};
 }
 
-/// The best options.assignments assignments of subtask `position` under options.score.
-template <action_identity Identity>
+/// The best options.assignments assignments of subtask `position` under `score`.
+template <action_identity Identity, assignment_score Score = degree_sum_score>
 [[nodiscard]] ranked_subtask rank_subtask(const task_model<Identity>& model, std::size_t position,
-                                                 const pipeline_options& options = {}) {
+                                          const pipeline_options& options = {},
+                                          const Score& score = {}) {
     detail::check_pipeline_options(options);
     ranked_subtask ranked;
     for (const bool widen : {false, true}) {
         const auto [problem, degrees] = subtask_search_problem(model, position, options, widen);
         best_assignments_result<interval_algebra> best =
-            options.score == assignment_score::paper
-                ? best_assignments(problem, paper_scorer<interval_algebra>(degrees), options.assignments, options.search)
-                : best_assignments(problem, degree_sum_scorer<interval_algebra>(degrees), options.assignments,
-                                   options.search);
+            best_assignments(problem, score.scorer(degrees), options.assignments, options.search);
         ranked.assignments = std::move(best.assignments);
         ranked.report = best.report;
         ranked.widened = widen;

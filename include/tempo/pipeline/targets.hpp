@@ -31,6 +31,18 @@
 
 namespace tempo {
 
+/// What a subtask's timing targets are made from: the model's occurrences and pair indices
+/// (the timing models' order), the learning tolerance, the subtask's actions (model indices),
+/// the assignment (local indices) and what the planner learns from.
+struct subtask_timing_input {
+    const occurrence_table& occurrences;
+    const pair_index& pairs;
+    double tolerance;
+    const std::vector<std::size_t>& actions;
+    const constraint_network<interval_algebra>& relations;
+    const planning_timings& timings;
+};
+
 /// The consensus objective's targets: each demonstration learned from, over the subtask's
 /// actions (absent where it does not perform one), at weight 1.
 inline void add_demonstration_targets(const occurrence_table& occurrences,
@@ -85,43 +97,43 @@ namespace detail {
 
 } // namespace detail
 
-/// The paper's targets (timing_objective::pair_models). Pair and duration models mix every
-/// task mode; the plan realises one. Each target comes from the mixture re-weighted to the
-/// demonstrations of that mode (those agreeing best with the assignment), so that the targets
-/// of different pairs describe the same way of doing the task and do not pull the plan
-/// between modes.
-template <action_identity Identity>
-void add_pair_model_targets(const task_model<Identity>& model, const subtask& part,
-                                   const constraint_network<interval_algebra>& relations,
-                                   const planning_timings& timings, const pipeline_options& options,
+/// The paper's targets (pair_models_objective). Pair and duration models mix every task mode;
+/// the plan realises one. Each target comes from the mixture re-weighted to the demonstrations
+/// of that mode (those whose share of pairs agreeing with the assignment is within
+/// `mode_slack` of the best share), so that the targets of different pairs describe the same
+/// way of doing the task and do not pull the plan between modes.
+inline void add_pair_model_targets(const subtask_timing_input& input, double mode_slack,
+                                   const most_likely_options& most_likely,
+                                   const parametrization_options& shape,
                                    parametrization_targets& targets) {
-    const std::size_t n = part.actions.size();
-    const pair_index& global = model.statistics.pairs.pairs();
+    const std::vector<std::size_t>& actions = input.actions;
+    const std::size_t n = actions.size();
+    const pair_index& global = input.pairs;
     const pair_index local(n);
-    const parametrization_options& shape = options.parametrization;
-    const occurrence_table& occurrences = model.statistics.actions.occurrences();
-    const std::vector<std::size_t> agreeing =
-        detail::agreeing_demonstrations(occurrences, part.actions, relations, timings.demonstrations,
-                                model.statistics.pairs.tolerance(), options.mode_slack);
+    const occurrence_table& occurrences = input.occurrences;
+    const constraint_network<interval_algebra>& relations = input.relations;
+    const planning_timings& timings = input.timings;
+    const std::vector<std::size_t> agreeing = detail::agreeing_demonstrations(
+        occurrences, actions, relations, timings.demonstrations, input.tolerance, mode_slack);
     targets.pair_timings.resize(local.size());
     targets.durations.resize(n);
     for (std::size_t a = 0; a < n; ++a) {
-        if (const auto& duration = timings.durations[part.actions[a]]) {
+        if (const auto& duration = timings.durations[actions[a]]) {
             Eigen::Matrix<double, 1, Eigen::Dynamic> lengths(1, Eigen::Index(agreeing.size()));
             Eigen::Index count = 0;
             for (const std::size_t d : agreeing) {
-                if (const auto& seen = occurrences(d, part.actions[a])) {
+                if (const auto& seen = occurrences(d, actions[a])) {
                     lengths(0, count++) = seen->time.length();
                 }
             }
             const Eigen::Matrix<double, 1, Eigen::Dynamic> present = lengths.leftCols(count);
             targets.durations[a] =
-                most_likely_at_least(conditioned_on<1>(*duration, present), shape.min_length, options.most_likely);
+                most_likely_at_least(conditioned_on<1>(*duration, present), shape.min_length, most_likely);
         }
     }
     for (std::size_t a = 0; a < n; ++a) {
         for (std::size_t b = a + 1; b < n; ++b) {
-            const auto& mixture = timings.pairs[global(part.actions[a], part.actions[b])];
+            const auto& mixture = timings.pairs[global(actions[a], actions[b])];
             if (!mixture) {
                 continue;
             }
@@ -129,14 +141,14 @@ void add_pair_model_targets(const task_model<Identity>& model, const subtask& pa
             Eigen::Matrix3Xd samples(3, Eigen::Index(agreeing.size()));
             Eigen::Index count = 0;
             for (const std::size_t d : agreeing) {
-                const auto& first = occurrences(d, part.actions[a]);
-                const auto& second = occurrences(d, part.actions[b]);
+                const auto& first = occurrences(d, actions[a]);
+                const auto& second = occurrences(d, actions[b]);
                 if (first && second) {
                     samples.col(count++) = to_timing3(first->time, second->time);
                 }
             }
             const Eigen::Matrix3Xd present = samples.leftCols(count);
-            const auto best = most_likely_in(conditioned_on<3>(*mixture, present), where, options.most_likely);
+            const auto best = most_likely_in(conditioned_on<3>(*mixture, present), where, most_likely);
             if (best.found()) {
                 targets.pair_timings[local(a, b)] = best.point;
             }

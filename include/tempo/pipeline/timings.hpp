@@ -20,9 +20,9 @@
 namespace tempo {
 
 /// What the planner learns from: the demonstrations (indices into the model's task) and, for
-/// timing_objective::pair_models, the timing models learned from them, per pair of the
-/// model's actions (pair_index order) and per action; empty where nothing was learned (a pair
-/// never seen together). The consensus objective reads only `demonstrations`.
+/// objectives that read them (pair_models_objective), the timing models learned from them,
+/// per pair of the model's actions (pair_index order) and per action; empty where nothing was
+/// learned (a pair never seen together). The consensus objective reads only `demonstrations`.
 struct planning_timings {
     std::vector<std::optional<gaussian_mixture<3>>> pairs;
     std::vector<std::optional<gaussian_mixture<1>>> durations;

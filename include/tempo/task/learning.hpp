@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -22,11 +23,6 @@
 
 namespace tempo {
 
-/// Which degree table task_statistics::degrees() returns.
-enum class relation_assessor : std::uint8_t { fuzzy, crisp_share };
-
-enum class t_norm_choice : std::uint8_t { minimum, product };
-
 /// Every knob of learn(), with the defaults of DESIGN.md.
 struct learning_options {
     /// An action is kept when at least this share of the demonstrations contain it; in (0, 1].
@@ -40,15 +36,12 @@ struct learning_options {
     /// Added to the covariance diagonal of timing and duration models (s²).
     double timing_regularization = 1e-4;
     /// k-means++ initialisations of every EM fit, per K. Two, not more: a task has thousands of
-    /// small fits, restarts cost time (KIT-sized synthetic task, -O3: 115, 139, 175 ms for 1,
-    /// 2, 4 restarts), and on such data the BIC choice of K moved in under 1% of the keypoint
-    /// fits between one restart and two.
+    /// small fits, each restart costs time, and the BIC choice of K hardly moves beyond two
+    /// (the README's learning section has the measurements).
     std::size_t restarts = 2;
     /// EM's stopping gain per sample of every fit; see default_em_convergence.
     double convergence = default_em_convergence;
     std::uint64_t seed = 0;
-    t_norm_choice t_norm = t_norm_choice::minimum;
-    relation_assessor assessor = relation_assessor::fuzzy;
 };
 
 /// Raises input_error naming the field ("learning_options.kept_share = 1.5 ...") for every
@@ -95,6 +88,48 @@ inline void validate(const learning_options& options) {
             .seed = options.seed};
 }
 
+/// Which degrees the search ranks assignments by, from the two assessments learn() makes of
+/// every pair (DESIGN.md §4): the fuzzy degrees of the keypoint mixtures and the crisp shares
+/// of the demonstrations. A policy, so that a caller can rank by either or by a blend of both.
+template <class Assessor>
+concept relation_assessor = std::copy_constructible<Assessor> &&
+                            requires(const Assessor& assessor,
+                                     const fuzzy_relation_assessment& fuzzy,
+                                     const degree_table<interval_algebra>& crisp) {
+                                {
+                                    assessor.degrees(fuzzy, crisp)
+                                } -> std::convertible_to<degree_table<interval_algebra>>;
+                            };
+
+/// The paper's: the fuzzy degrees.
+struct fuzzy_assessor {
+    [[nodiscard]] const degree_table<interval_algebra>&
+    degrees(const fuzzy_relation_assessment& fuzzy,
+            const degree_table<interval_algebra>&) const noexcept {
+        return fuzzy.degrees;
+    }
+};
+
+/// The share of the demonstrations in which each relation holds exactly.
+struct crisp_share_assessor {
+    [[nodiscard]] const degree_table<interval_algebra>&
+    degrees(const fuzzy_relation_assessment&,
+            const degree_table<interval_algebra>& crisp) const noexcept {
+        return crisp;
+    }
+};
+
+/// The policies of learn(), as types: how actions are identified across demonstrations, how
+/// the search's degrees are assessed, and the t-norm that combines the keypoints' sign degrees
+/// into relation degrees.
+template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
+          t_norm Norm = minimum_t_norm>
+struct learning_policies {
+    Identity identity{};
+    Assessor assessor{};
+    Norm norm{};
+};
+
 /// Everything learned from a task's demonstrations. Indices of actions are those of
 /// `actions`; pairs never observed together (pairs.unobserved()) have all degrees 0 and no
 /// timing model.
@@ -105,31 +140,32 @@ struct task_statistics {
     pair_statistics pairs;
     fuzzy_relation_assessment fuzzy;
     degree_table<interval_algebra> crisp;
+    /// What the relation assessor made of the two: the degrees the search ranks by.
+    degree_table<interval_algebra> assessed;
     timing_models timings;
 
-    /// The degree table options.assessor selects.
     [[nodiscard]] const degree_table<interval_algebra>& degrees() const noexcept {
-        return options.assessor == relation_assessor::fuzzy ? fuzzy.degrees : crisp;
+        return assessed;
     }
 };
 
 /// Learns a task: validates the options and the demonstrations (validate), identifies
-/// the actions with `identity`, collects the pair statistics, assesses the relations both
-/// ways and fits the timing models. Same input and seed, same result.
-template <action_identity Identity = per_hand_identity>
-[[nodiscard]] task_statistics<Identity> learn(const task_demonstrations& task,
-                                              const learning_options& options = {},
-                                              const Identity& identity = {}) {
+/// the actions with the identity policy, collects the pair statistics, assesses the relations
+/// both ways (the fuzzy one with the policies' t-norm), lets the assessor choose the search's
+/// degrees, and fits the timing models. Same input and seed, same result.
+template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
+          t_norm Norm = minimum_t_norm>
+[[nodiscard]] task_statistics<Identity>
+learn(const task_demonstrations& task, const learning_options& options = {},
+      const learning_policies<Identity, Assessor, Norm>& policies = {}) {
     validate(options);
     task_statistics<Identity> learned;
     learned.options = options;
-    learned.actions = action_set<Identity>(task, options.kept_share, identity);
+    learned.actions = action_set<Identity>(task, options.kept_share, policies.identity);
     learned.pairs = pair_statistics(learned.actions.occurrences(), options.tolerance);
-    const fuzzy_assessment_options fuzzy = fuzzy_options(options);
-    learned.fuzzy = options.t_norm == t_norm_choice::minimum
-                        ? assess_relations_fuzzy(learned.pairs, fuzzy, minimum_t_norm{})
-                        : assess_relations_fuzzy(learned.pairs, fuzzy, product_t_norm{});
+    learned.fuzzy = assess_relations_fuzzy(learned.pairs, fuzzy_options(options), policies.norm);
     learned.crisp = assess_relations_crisp(learned.pairs);
+    learned.assessed = policies.assessor.degrees(learned.fuzzy, learned.crisp);
     learned.timings =
         fit_timing_models(learned.actions.occurrences(), learned.pairs, timing_options(options));
     return learned;

@@ -69,14 +69,16 @@ template <action_identity Identity>
     return observations;
 }
 
-/// Learns the task model of `task` (see learn(), pre_assign() and find_subtasks()).
-template <action_identity Identity = per_hand_identity>
-[[nodiscard]] task_model<Identity> learn_task_model(const task_demonstrations& task,
-                                                    const task_model_options& options = {},
-                                                    const Identity& identity = {}) {
+/// Learns the task model of `task` under the learning policies (see learn(), pre_assign() and
+/// find_subtasks()).
+template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
+          t_norm Norm = minimum_t_norm>
+[[nodiscard]] task_model<Identity>
+learn_task_model(const task_demonstrations& task, const task_model_options& options = {},
+                 const learning_policies<Identity, Assessor, Norm>& policies = {}) {
     task_model<Identity> model;
     model.name = task.name;
-    model.statistics = learn(task, options.learning, identity);
+    model.statistics = learn(task, options.learning, policies);
     model.pre_assignment = pre_assign(observations_of(model.statistics), options.pre_assignment);
     model.subtasks = find_subtasks(model.pre_assignment);
     return model;

@@ -1,0 +1,75 @@
+// What the parametrization QP pulls a subtask's plan towards, as policies: the assignment
+// always holds exactly (the QP's constraints); the objective decides the soft targets and how
+// the QP is solved for them. Two are provided, tempo's consensus and the paper's pair models;
+// the README's table compares them on the KIT data.
+#pragma once
+
+#include <concepts>
+#include <cstddef>
+#include <string_view>
+#include <utility>
+
+#include "tempo/pipeline/consensus.hpp"
+#include "tempo/pipeline/targets.hpp"
+#include "tempo/plan/parametrizer.hpp"
+#include "tempo/stats/most_likely.hpp"
+
+namespace tempo {
+
+/// A timing objective: the parametrization of a subtask from its input and the targets that
+/// name its actions (hands, labels). needs_timing_models says whether it reads the timing
+/// models of planning_timings, so that a caller fits mixtures only for objectives that use
+/// them; `name` is what messages and the command line call it.
+template <class Objective>
+concept timing_objective =
+    std::copy_constructible<Objective> &&
+    requires(const Objective& objective, const subtask_timing_input& input,
+             parametrization_targets targets, const parametrization_options& shape) {
+        { objective.parametrize(input, std::move(targets), shape) } -> std::same_as<parametrization_result>;
+        { Objective::needs_timing_models } -> std::convertible_to<bool>;
+        { Objective::name } -> std::convertible_to<std::string_view>;
+    };
+
+/// The demonstrations themselves: the plan minimising the mean plan distance (DESIGN.md §3) to
+/// the demonstrations learned from (consensus_parametrization). It plans for the measure the
+/// evaluation uses, is robust to demonstrations of other task modes and copes with actions
+/// that only some demonstrations perform; on KIT task 6 it is what makes plans beat the most
+/// characteristic demonstration (see the README). The default.
+struct consensus_objective {
+    /// Reweighting rounds after the first (unweighted) solve; 0 is the plain least-squares
+    /// consensus. Rounds stop early once no weight changes by 0.1 %.
+    std::size_t rounds = 20;
+
+    static constexpr bool needs_timing_models = false;
+    static constexpr std::string_view name = "consensus";
+
+    [[nodiscard]] parametrization_result parametrize(const subtask_timing_input& input,
+                                                     parametrization_targets targets,
+                                                     const parametrization_options& shape) const {
+        add_demonstration_targets(input.occurrences, input.actions, input.timings.demonstrations,
+                                  targets);
+        return consensus_parametrization(input.relations, std::move(targets), shape, rounds);
+    }
+};
+
+/// The paper's objective: per pair, the most likely τ³ of its mixture (re-weighted to the
+/// demonstrations of the assignment's task mode) inside the assigned relation's region, and
+/// per action the most likely duration, all weighted alike (add_pair_model_targets).
+struct pair_models_objective {
+    /// The task mode's demonstrations are those whose share of the subtask's pairs agreeing
+    /// with the assignment is within this of the best share.
+    double mode_slack = 0.05;
+    most_likely_options most_likely;
+
+    static constexpr bool needs_timing_models = true;
+    static constexpr std::string_view name = "pair_models";
+
+    [[nodiscard]] parametrization_result parametrize(const subtask_timing_input& input,
+                                                     parametrization_targets targets,
+                                                     const parametrization_options& shape) const {
+        add_pair_model_targets(input, mode_slack, most_likely, shape, targets);
+        return tempo::parametrize(input.relations, targets, shape);
+    }
+};
+
+} // namespace tempo
