@@ -1,8 +1,14 @@
 // Tests of core/: the draws behind every random choice (random.hpp: the engine is the one the
 // standard specifies, and each draw has the distribution it claims, counts within five
 // standard errors of their expectation, so a correct draw fails about once in 3.5 million),
-// and running tasks in parallel with results and failures independent of the thread count.
+// running tasks in parallel with results and failures independent of the thread count, and
+// the cycle-recording depth-first search (graph_cycle.hpp) against Boost's topological_sort and
+// a recursive reference search.
 #include <doctest/doctest.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/exception.hpp>
+#include <boost/graph/topological_sort.hpp>
 
 #include <algorithm>
 #include <array>
@@ -13,9 +19,12 @@
 #include <map>
 #include <span>
 #include <stdexcept>
+#include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "tempo/core/graph_cycle.hpp"
 #include "tempo/core/parallel.hpp"
 #include "tempo/core/random.hpp"
 
@@ -151,6 +160,178 @@ TEST_CASE("parallel: every task runs once, and the lowest failing task's error i
         CHECK(message == "task 37");
         for (std::size_t index = 0; index < 37; ++index) {
             CHECK(reached[index] == 1);
+        }
+    }
+}
+
+namespace {
+
+using digraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+using vertex_pair = std::pair<std::size_t, std::size_t>;
+
+digraph graph_of(std::size_t vertices, const std::vector<vertex_pair>& edges) {
+    digraph graph(vertices);
+    for (const auto& [from, to] : edges) {
+        boost::add_edge(from, to, graph);
+    }
+    return graph;
+}
+
+std::vector<vertex_pair> ends_of(const std::vector<digraph::edge_descriptor>& edges,
+                                 const digraph& graph) {
+    std::vector<vertex_pair> ends;
+    for (const digraph::edge_descriptor& edge : edges) {
+        ends.emplace_back(boost::source(edge, graph), boost::target(edge, graph));
+    }
+    return ends;
+}
+
+/// The textbook recursive search, vertices in index order and out-edges in insertion order:
+/// at the first edge into a vertex still on the path, the path from that vertex on, closed.
+struct reference_search {
+    enum class mark { unseen, on_path, finished };
+
+    const digraph& graph;
+    std::vector<mark> marks;
+    std::vector<std::size_t> path;
+    std::vector<vertex_pair> cycle;
+
+    explicit reference_search(const digraph& searched)
+        : graph(searched), marks(boost::num_vertices(searched), mark::unseen) {
+        for (std::size_t root = 0; root < marks.size() && cycle.empty(); ++root) {
+            if (marks[root] == mark::unseen) {
+                visit(root);
+            }
+        }
+    }
+
+    void visit(std::size_t at) {
+        marks[at] = mark::on_path;
+        path.push_back(at);
+        for (const auto& edge : boost::make_iterator_range(boost::out_edges(at, graph))) {
+            if (!cycle.empty()) {
+                return;
+            }
+            const std::size_t next = boost::target(edge, graph);
+            if (marks[next] == mark::on_path) {
+                const auto from = std::find(path.begin(), path.end(), next);
+                for (auto step = from; step != path.end(); ++step) {
+                    const auto after = std::next(step);
+                    cycle.emplace_back(*step, after == path.end() ? next : *after);
+                }
+            } else if (marks[next] == mark::unseen) {
+                visit(next);
+            }
+        }
+        marks[at] = mark::finished;
+        path.pop_back();
+    }
+};
+
+/// Each edge ends where the next starts, the last where the first starts, and each is an edge
+/// of the graph.
+void check_closed_chain(const std::vector<vertex_pair>& cycle, const digraph& graph) {
+    REQUIRE(!cycle.empty());
+    for (std::size_t at = 0; at < cycle.size(); ++at) {
+        CHECK(cycle[at].second == cycle[(at + 1) % cycle.size()].first);
+        CHECK(boost::edge(cycle[at].first, cycle[at].second, graph).second);
+    }
+}
+
+/// A random graph on `vertices` whose edges (each present with probability 1/3) go from lower
+/// to higher vertices, in a shuffled order; `backwards` more edges go the other way.
+digraph random_graph(tempo::random_engine& engine, std::size_t vertices, std::size_t backwards) {
+    std::vector<vertex_pair> edges;
+    for (std::size_t from = 0; from < vertices; ++from) {
+        for (std::size_t to = from + 1; to < vertices; ++to) {
+            if (tempo::uniform_below(engine, 3) == 0) {
+                edges.emplace_back(from, to);
+            }
+        }
+    }
+    for (std::size_t added = 0; added < backwards && vertices > 1; ++added) {
+        const std::size_t to = tempo::uniform_below(engine, vertices - 1);
+        const std::size_t from = to + 1 + tempo::uniform_below(engine, vertices - 1 - to);
+        edges.emplace_back(from, to);
+    }
+    tempo::shuffle(std::span{edges}, engine);
+    return graph_of(vertices, edges);
+}
+
+} // namespace
+
+TEST_CASE("graph_cycle: on a DAG the finishing order is Boost's topological_sort, reversed "
+          "along every edge") {
+    tempo::random_engine engine(12);
+    for (std::size_t repetition = 0; repetition < 200; ++repetition) {
+        const std::size_t vertices = tempo::uniform_below(engine, 12);
+        const digraph graph = random_graph(engine, vertices, 0);
+        const tempo::depth_first_record<digraph> record = tempo::record_depth_first_search(graph);
+        CHECK(record.acyclic());
+        std::vector<std::size_t> boost_order;
+        boost::topological_sort(graph, std::back_inserter(boost_order));
+        CHECK(record.finishing_order == boost_order);
+        std::vector<std::size_t> position(vertices, vertices);
+        for (std::size_t at = 0; at < record.finishing_order.size(); ++at) {
+            position[record.finishing_order[at]] = at;
+        }
+        CHECK(std::find(position.begin(), position.end(), vertices) == position.end());
+        for (const auto& edge : boost::make_iterator_range(boost::edges(graph))) {
+            CHECK(position[boost::target(edge, graph)] < position[boost::source(edge, graph)]);
+        }
+    }
+}
+
+TEST_CASE("graph_cycle: a planted cycle is found as edges that chain and close") {
+    // 0 -> 1 -> 2 and 3 -> 4 -> 5 -> 3, with 2 -> 3 leading into the cycle.
+    const digraph graph = graph_of(6, {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {5, 3}});
+    const tempo::depth_first_record<digraph> record = tempo::record_depth_first_search(graph);
+    CHECK(!record.acyclic());
+    const std::vector<vertex_pair> cycle = ends_of(record.cycle, graph);
+    check_closed_chain(cycle, graph);
+    CHECK(cycle == std::vector<vertex_pair>{{3, 4}, {4, 5}, {5, 3}});
+    CHECK(record.finishing_order.size() == 6);
+}
+
+TEST_CASE("graph_cycle: a self-loop is a cycle of one edge") {
+    const digraph graph = graph_of(3, {{0, 1}, {1, 2}, {1, 1}});
+    const tempo::depth_first_record<digraph> record = tempo::record_depth_first_search(graph);
+    CHECK(ends_of(record.cycle, graph) == std::vector<vertex_pair>{{1, 1}});
+}
+
+TEST_CASE("graph_cycle: of several cycles, the first back edge's is reported") {
+    // Cycles 0 -> 1 -> 0, 1 -> 2 -> 3 -> 1 and 2 -> 3 -> 2. From 0 the search goes 0 -> 1
+    // -> 2 -> 3, whose first out-edge 3 -> 1 is the first back edge; 1 -> 0 comes after 1 -> 2
+    // in 1's list, so the cycle through 0 is never the one reported.
+    const digraph graph = graph_of(4, {{0, 1}, {1, 2}, {1, 0}, {2, 3}, {3, 1}, {3, 2}});
+    const tempo::depth_first_record<digraph> record = tempo::record_depth_first_search(graph);
+    CHECK(ends_of(record.cycle, graph) == std::vector<vertex_pair>{{1, 2}, {2, 3}, {3, 1}});
+
+    // The same cycles with 1's out-edges the other way round: 1 -> 0 is met first.
+    const digraph swapped = graph_of(4, {{0, 1}, {1, 0}, {1, 2}, {2, 3}, {3, 1}, {3, 2}});
+    CHECK(ends_of(tempo::record_depth_first_search(swapped).cycle, swapped) ==
+          std::vector<vertex_pair>{{0, 1}, {1, 0}});
+}
+
+TEST_CASE("graph_cycle: the cycle is the recursive reference search's, and found exactly when "
+          "topological_sort fails") {
+    tempo::random_engine engine(7);
+    for (std::size_t repetition = 0; repetition < 500; ++repetition) {
+        const std::size_t vertices = 1 + tempo::uniform_below(engine, 10);
+        const digraph graph = random_graph(engine, vertices, tempo::uniform_below(engine, 3));
+        const tempo::depth_first_record<digraph> record = tempo::record_depth_first_search(graph);
+        bool sortable = true;
+        try {
+            std::vector<std::size_t> order;
+            boost::topological_sort(graph, std::back_inserter(order));
+        } catch (const boost::not_a_dag&) {
+            sortable = false;
+        }
+        CHECK(record.acyclic() == sortable);
+        const std::vector<vertex_pair> cycle = ends_of(record.cycle, graph);
+        CHECK(cycle == reference_search(graph).cycle);
+        if (!sortable) {
+            check_closed_chain(cycle, graph);
         }
     }
 }

@@ -6,6 +6,7 @@
 #include "tempo/core/cholesky.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/core/graph_cycle.hpp"
 #include "tempo/core/parallel.hpp"
 #include "tempo/core/random.hpp"
 

@@ -126,6 +126,97 @@ inline std::string format_number(double value) {
 
 } // namespace tempo
 // end file tempo/core/format.hpp
+// begin file tempo/core/graph_cycle.hpp
+// One depth-first search of a directed Boost.Graph that both sorts and explains: it records the
+// order in which vertices finish (with no cycle, a reverse topological order: Boost's own
+// topological_sort is this search pushing on finish_vertex) and, at the first back edge, the
+// cycle that edge closes, as edges, so that a caller reporting a contradiction names the links
+// of one concrete cycle without searching a second time. Vertices are visited in index order
+// and out-edges in the graph's order, as boost::depth_first_search does, so the cycle found is
+// a function of the graph alone. It never decides what a cycle means: callers word the error.
+
+#include <boost/graph/depth_first_search.hpp>
+#include <boost/graph/graph_traits.hpp>
+#include <boost/graph/properties.hpp>
+
+#include <algorithm>
+#include <optional>
+#include <vector>
+
+namespace tempo {
+
+/// What one depth-first search of `Graph` (every vertex a root in index order when still
+/// undiscovered) saw.
+template <class Graph> struct depth_first_record {
+    using vertex = typename boost::graph_traits<Graph>::vertex_descriptor;
+    using edge = typename boost::graph_traits<Graph>::edge_descriptor;
+
+    explicit depth_first_record(const Graph& graph) : discovered_by(num_vertices(graph)) {}
+
+    /// Every vertex, in the order the search finished it. When `cycle` is empty this is a
+    /// reverse topological order: a vertex finishes after everything it reaches.
+    std::vector<vertex> finishing_order;
+    /// The cycle closed by the first back edge, empty when the graph has none: edges e₀ ... eₖ
+    /// where each ends where the next starts and eₖ (the back edge) ends where e₀ starts; the
+    /// tree edges from the back edge's target down to its source come first. A self-loop is a
+    /// cycle of one edge.
+    std::vector<edge> cycle;
+    /// Per vertex index, the tree edge through which the search discovered the vertex (none
+    /// for the roots): the path a cycle is read back along.
+    std::vector<std::optional<edge>> discovered_by;
+
+    [[nodiscard]] bool acyclic() const noexcept { return cycle.empty(); }
+};
+
+/// The Boost.Graph visitor filling a depth_first_record. Boost copies visitors, so it holds
+/// the record by address: every copy writes to the same record, which must outlive the search.
+/// The search continues past the first back edge (the finishing order stays complete) but the
+/// cycle recorded is the first one's. The graph's functions (source, target, get) are called
+/// unqualified: argument-dependent lookup finds them where the graph type declares them.
+template <class Graph> class cycle_recording_visitor : public boost::dfs_visitor<> {
+public:
+    using vertex = typename depth_first_record<Graph>::vertex;
+    using edge = typename depth_first_record<Graph>::edge;
+
+    explicit cycle_recording_visitor(depth_first_record<Graph>& record) : record_(&record) {}
+
+    void tree_edge(const edge& tree, const Graph& graph) const {
+        record_->discovered_by[get(boost::vertex_index, graph, target(tree, graph))] = tree;
+    }
+
+    void back_edge(const edge& back, const Graph& graph) const {
+        if (!record_->cycle.empty()) {
+            return;
+        }
+        // The back edge's target is an ancestor of its source still on the search path, so
+        // the tree edges walked up from the source reach it.
+        record_->cycle.push_back(back);
+        for (vertex at = source(back, graph); at != target(back, graph);) {
+            const edge tree = *record_->discovered_by[get(boost::vertex_index, graph, at)];
+            record_->cycle.push_back(tree);
+            at = source(tree, graph);
+        }
+        std::reverse(record_->cycle.begin(), record_->cycle.end());
+    }
+
+    void finish_vertex(const vertex& finished, const Graph&) const {
+        record_->finishing_order.push_back(finished);
+    }
+
+private:
+    depth_first_record<Graph>* record_;
+};
+
+/// A depth-first search of `graph` with a cycle_recording_visitor.
+template <class Graph>
+[[nodiscard]] depth_first_record<Graph> record_depth_first_search(const Graph& graph) {
+    depth_first_record<Graph> record(graph);
+    boost::depth_first_search(graph, boost::visitor(cycle_recording_visitor<Graph>(record)));
+    return record;
+}
+
+} // namespace tempo
+// end file tempo/core/graph_cycle.hpp
 // begin file tempo/core/parallel.hpp
 // Running independent tasks on several threads without letting the thread count change a
 // result: each task writes only its own output, and a failure is reported the same way
@@ -906,13 +997,11 @@ path_consistency_result enforce_path_consistency(constraint_network<Algebra>& ne
 // costs nothing at these sizes and states the construction directly.
 
 #include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/exception.hpp>
-#include <boost/graph/topological_sort.hpp>
+#include <boost/range/iterator_range.hpp>
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <iterator>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -1623,60 +1712,9 @@ struct endpoint_graph {
                       " before itself (pairs " + pair_list + ")");
 }
 
-/// A cycle of the provisional class graph (which topological sorting found to exist), as the
-/// strict links along it; depth first, iteratively.
-[[nodiscard]] inline std::vector<std::size_t> find_cycle(
-    const endpoint_graph& graph, const std::vector<std::vector<std::size_t>>& out_links) {
-    enum colour : unsigned char { white, grey, black };
-    std::vector<unsigned char> state(graph.count, white);
-    std::vector<std::size_t> entered_by(graph.count, 0);
-    for (std::size_t root = 0; root < graph.count; ++root) {
-        if (state[root] != white) {
-            continue;
-        }
-        // (class, next outgoing link to try)
-        std::vector<std::pair<std::size_t, std::size_t>> stack{{root, 0}};
-        state[root] = grey;
-        while (!stack.empty()) {
-            auto& [node, next] = stack.back();
-            if (next == out_links[node].size()) {
-                state[node] = black;
-                stack.pop_back();
-                continue;
-            }
-            const std::size_t link = out_links[node][next++];
-            const std::size_t target = graph.class_of[graph.strict[link].later];
-            if (state[target] == grey) {
-                std::vector<std::size_t> cycle{link};
-                for (std::size_t at = node; at != target;) {
-                    const std::size_t back = entered_by[at];
-                    cycle.push_back(back);
-                    at = graph.class_of[graph.strict[back].earlier];
-                }
-                std::reverse(cycle.begin(), cycle.end());
-                return cycle;
-            }
-            if (state[target] == white) {
-                state[target] = grey;
-                entered_by[target] = link;
-                stack.emplace_back(target, 0);
-            }
-        }
-    }
-    return {};
-}
-
-} // namespace detail
-
-/// The endpoint classes of a complete assignment. Raises input_error naming the pair and its
-/// relations when a pair does not hold exactly one relation, and naming the pairs whose
-/// relations force an endpoint before itself when the relations are contradictory; `caller`
-/// heads those messages (pass your own function's name when you check input through this).
-[[nodiscard]] inline endpoint_classes order_endpoint_classes(
-    const constraint_network<interval_algebra>& network,
-    std::string_view caller = "order_endpoint_classes") {
-    using detail::endpoint_graph;
-    using detail::endpoint_union_find;
+/// Raises input_error unless every pair holds exactly one relation.
+inline void check_complete_assignment(const constraint_network<interval_algebra>& network,
+                                      std::string_view caller) {
     const std::size_t size = network.size();
     for (std::size_t i = 0; i < size; ++i) {
         for (std::size_t j = i + 1; j < size; ++j) {
@@ -1693,11 +1731,15 @@ struct endpoint_graph {
             }
         }
     }
+}
 
-    const std::size_t endpoints = 2 * size;
+/// The strict and equal links of a complete assignment: first each action's own start-end
+/// order, then each pair's four keypoint comparisons, pairs in order (the order links are
+/// numbered in, which decides the cycle a contradiction is explained by).
+[[nodiscard]] inline endpoint_graph
+link_endpoints(const constraint_network<interval_algebra>& network) {
+    const std::size_t size = network.size();
     endpoint_graph graph;
-    endpoint_union_find classes(endpoints);
-    // Each pair gives its four keypoint comparisons, each action its own start-end order.
     graph.strict.reserve(size + 2 * size * (size > 0 ? size - 1 : 0));
     for (std::size_t i = 0; i < size; ++i) {
         graph.strict.push_back({2 * i, 2 * i + 1, i, i});
@@ -1718,14 +1760,21 @@ struct endpoint_graph {
                     break;
                 case allen::sign::equal:
                     graph.equal.push_back({p, q, i, j});
-                    classes.join(p, q);
                     break;
                 }
             }
         }
     }
+    return graph;
+}
 
-    // Provisional class numbers by first endpoint.
+/// Merges the endpoints the equal links join (union-find) and numbers the classes by their
+/// first endpoint: graph.class_of and graph.count.
+inline void number_provisional_classes(endpoint_graph& graph, std::size_t endpoints) {
+    endpoint_union_find classes(endpoints);
+    for (const endpoint_link& link : graph.equal) {
+        classes.join(link.earlier, link.later);
+    }
     constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
     std::vector<std::size_t> number_of_root(endpoints, unnumbered);
     graph.class_of.resize(endpoints);
@@ -1736,79 +1785,104 @@ struct endpoint_graph {
         }
         graph.class_of[p] = number;
     }
+}
 
-    using digraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
-    digraph dag(graph.count);
-    std::vector<std::vector<std::size_t>> out_links(graph.count);
+/// The strict orderings between provisional classes, one edge per ordered pair of classes,
+/// each edge holding the index of the first strict link that gave it.
+using class_dag = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS,
+                                        boost::no_property, std::size_t>;
+
+/// The class DAG, edges added in link order. Raises input_error, as a cycle of one link, at
+/// the first strict link between two endpoints of one class.
+[[nodiscard]] inline class_dag build_class_dag(const constraint_network<interval_algebra>& network,
+                                               const endpoint_graph& graph,
+                                               std::string_view caller) {
+    class_dag dag(graph.count);
     std::vector<unsigned char> linked(graph.count * graph.count, 0);
     for (std::size_t link = 0; link < graph.strict.size(); ++link) {
         const std::size_t from = graph.class_of[graph.strict[link].earlier];
         const std::size_t to = graph.class_of[graph.strict[link].later];
         if (from == to) {
-            detail::throw_cycle(network, graph, {link}, caller);
+            throw_cycle(network, graph, {link}, caller);
         }
         if (linked[from * graph.count + to] == 0) {
             linked[from * graph.count + to] = 1;
-            out_links[from].push_back(link);
-            boost::add_edge(from, to, dag);
+            boost::add_edge(from, to, link, dag);
         }
     }
+    return dag;
+}
 
-    std::vector<std::size_t> reverse_order;
-    reverse_order.reserve(graph.count);
-    try {
-        boost::topological_sort(dag, std::back_inserter(reverse_order));
-    } catch (const boost::not_a_dag&) {
-        detail::throw_cycle(network, graph, detail::find_cycle(graph, out_links), caller);
+/// The classes in reverse topological order, from one depth-first search that, when the
+/// relations are contradictory, also yields the cycle the input_error explains (the one
+/// Boost's topological_sort, the same search, would have stopped at).
+[[nodiscard]] inline std::vector<std::size_t>
+reverse_topological_classes(const constraint_network<interval_algebra>& network,
+                            const endpoint_graph& graph, const class_dag& dag,
+                            std::string_view caller) {
+    depth_first_record<class_dag> search = record_depth_first_search(dag);
+    if (!search.acyclic()) {
+        std::vector<std::size_t> cycle;
+        for (const auto& edge : search.cycle) {
+            cycle.push_back(dag[edge]);
+        }
+        throw_cycle(network, graph, cycle, caller);
     }
+    return std::move(search.finishing_order);
+}
 
-    std::vector<std::size_t> provisional_layer(graph.count, 0);
+/// Per provisional class, the length of the longest chain of strict orderings ending at it.
+[[nodiscard]] inline std::vector<std::size_t>
+layer_classes(const class_dag& dag, const std::vector<std::size_t>& reverse_order) {
+    std::vector<std::size_t> layer(boost::num_vertices(dag), 0);
     for (auto at = reverse_order.rbegin(); at != reverse_order.rend(); ++at) {
-        for (const std::size_t link : out_links[*at]) {
-            std::size_t& later = provisional_layer[graph.class_of[graph.strict[link].later]];
-            later = std::max(later, provisional_layer[*at] + 1);
+        for (const auto& edge : boost::make_iterator_range(boost::out_edges(*at, dag))) {
+            std::size_t& later = layer[boost::target(edge, dag)];
+            later = std::max(later, layer[*at] + 1);
         }
     }
+    return layer;
+}
 
-    // Final numbers: by layer, then by provisional number. Layers grow along every edge, so
-    // this is a topological order too.
-    std::vector<std::size_t> by_time(graph.count);
+/// Per provisional class, its final number: by layer, then by provisional number. Layers grow
+/// along every edge, so this is a topological order too.
+[[nodiscard]] inline std::vector<std::size_t>
+number_classes_by_time(const std::vector<std::size_t>& provisional_layer) {
+    std::vector<std::size_t> by_time(provisional_layer.size());
     std::iota(by_time.begin(), by_time.end(), std::size_t{0});
     std::sort(by_time.begin(), by_time.end(), [&](std::size_t left, std::size_t right) {
         return std::pair{provisional_layer[left], left} <
                std::pair{provisional_layer[right], right};
     });
-    std::vector<std::size_t> final_number(graph.count);
-    endpoint_classes result;
-    result.count = graph.count;
-    result.layer.resize(graph.count);
-    for (std::size_t at = 0; at < graph.count; ++at) {
+    std::vector<std::size_t> final_number(by_time.size());
+    for (std::size_t at = 0; at < by_time.size(); ++at) {
         final_number[by_time[at]] = at;
-        result.layer[at] = provisional_layer[by_time[at]];
     }
-    for (std::size_t i = 0; i < size; ++i) {
-        result.start_class.push_back(final_number[graph.class_of[2 * i]]);
-        result.end_class.push_back(final_number[graph.class_of[2 * i + 1]]);
-    }
+    return final_number;
+}
 
-    // Transitive reduction, latest class first: an edge u -> v is implied exactly when v is
-    // reachable from another successor of u, and every such successor is numbered below v,
-    // so scanning u's successors in increasing order finds v already covered.
-    const std::size_t words = (graph.count + 63) / 64;
-    std::vector<std::uint64_t> reach(graph.count * words, 0);
-    std::vector<std::vector<std::size_t>> successors(graph.count);
-    for (std::size_t from = 0; from < graph.count; ++from) {
-        for (const std::size_t link : out_links[from]) {
-            successors[final_number[from]].push_back(
-                final_number[graph.class_of[graph.strict[link].later]]);
+/// The transitive reduction of the class DAG in final numbers, sorted. Latest class first: an
+/// edge u -> v is implied exactly when v is reachable from another successor of u, and every
+/// such successor is numbered below v, so scanning u's successors in increasing order finds v
+/// already covered.
+[[nodiscard]] inline std::vector<std::pair<std::size_t, std::size_t>>
+transitive_reduction(const class_dag& dag, const std::vector<std::size_t>& final_number) {
+    const std::size_t count = final_number.size();
+    const std::size_t words = (count + 63) / 64;
+    std::vector<std::uint64_t> reach(count * words, 0);
+    std::vector<std::vector<std::size_t>> successors(count);
+    for (std::size_t from = 0; from < count; ++from) {
+        for (const auto& edge : boost::make_iterator_range(boost::out_edges(from, dag))) {
+            successors[final_number[from]].push_back(final_number[boost::target(edge, dag)]);
         }
     }
-    for (std::size_t u = graph.count; u-- > 0;) {
+    std::vector<std::pair<std::size_t, std::size_t>> reduction;
+    for (std::size_t u = count; u-- > 0;) {
         std::sort(successors[u].begin(), successors[u].end());
         std::uint64_t* covered = reach.data() + u * words;
         for (const std::size_t v : successors[u]) {
             if (((covered[v / 64] >> (v % 64)) & 1U) == 0) {
-                result.strict_order.emplace_back(u, v);
+                reduction.emplace_back(u, v);
                 const std::uint64_t* from_v = reach.data() + v * words;
                 for (std::size_t word = 0; word < words; ++word) {
                     covered[word] |= from_v[word];
@@ -1817,7 +1891,40 @@ struct endpoint_graph {
             }
         }
     }
-    std::sort(result.strict_order.begin(), result.strict_order.end());
+    std::sort(reduction.begin(), reduction.end());
+    return reduction;
+}
+
+} // namespace detail
+
+/// The endpoint classes of a complete assignment. Raises input_error naming the pair and its
+/// relations when a pair does not hold exactly one relation, and naming the pairs whose
+/// relations force an endpoint before itself when the relations are contradictory; `caller`
+/// heads those messages (pass your own function's name when you check input through this).
+[[nodiscard]] inline endpoint_classes order_endpoint_classes(
+    const constraint_network<interval_algebra>& network,
+    std::string_view caller = "order_endpoint_classes") {
+    detail::check_complete_assignment(network, caller);
+    const std::size_t size = network.size();
+    detail::endpoint_graph graph = detail::link_endpoints(network);
+    detail::number_provisional_classes(graph, 2 * size);
+    const detail::class_dag dag = detail::build_class_dag(network, graph, caller);
+    const std::vector<std::size_t> reverse_order =
+        detail::reverse_topological_classes(network, graph, dag, caller);
+    const std::vector<std::size_t> provisional_layer = detail::layer_classes(dag, reverse_order);
+    const std::vector<std::size_t> final_number = detail::number_classes_by_time(provisional_layer);
+
+    endpoint_classes result;
+    result.count = graph.count;
+    result.layer.resize(graph.count);
+    for (std::size_t provisional = 0; provisional < graph.count; ++provisional) {
+        result.layer[final_number[provisional]] = provisional_layer[provisional];
+    }
+    for (std::size_t i = 0; i < size; ++i) {
+        result.start_class.push_back(final_number[graph.class_of[2 * i]]);
+        result.end_class.push_back(final_number[graph.class_of[2 * i + 1]]);
+    }
+    result.strict_order = detail::transitive_reduction(dag, final_number);
     return result;
 }
 
@@ -6371,6 +6478,7 @@ learn(const task_demonstrations& task, const learning_options& options = {},
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/connected_components.hpp>
+#include <boost/range/iterator_range.hpp>
 
 
 namespace tempo {
@@ -6887,6 +6995,203 @@ struct subtask_decomposition {
     }
 };
 
+namespace detail {
+
+/// Raises input_error at the first pair (in pair order) with no possible relation.
+inline void check_no_empty_domain(const assignment_problem<interval_algebra>& problem,
+                                  const std::vector<std::string>& action_names) {
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        if (problem.pair_domain(pair).empty()) {
+            const auto [i, j] = problem.pairs().endpoints(pair);
+            throw input_error("find_subtasks: the pair " + numbered_action(action_names, i) +
+                              " and " + numbered_action(action_names, j) +
+                              " has no possible relation");
+        }
+    }
+}
+
+/// The connected components of the graph whose edges are the pairs whose domain is not
+/// exactly {<} or {>}: per action its component's label, labels numbered by their smallest
+/// action, so that the listing of unordered subtasks and the cycle reported do not depend on
+/// Boost's numbering.
+struct action_components {
+    std::vector<std::size_t> label_of_action;
+    std::size_t count = 0;
+};
+
+[[nodiscard]] inline action_components
+label_components(const assignment_problem<interval_algebra>& problem) {
+    const std::size_t n = problem.variables();
+    const allen::relation_set before{allen::relation::before};
+    const allen::relation_set after{allen::relation::after};
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> joined(n);
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        const allen::relation_set domain = problem.pair_domain(pair);
+        if (domain != before && domain != after) {
+            const auto [i, j] = problem.pairs().endpoints(pair);
+            boost::add_edge(i, j, joined);
+        }
+    }
+    action_components components;
+    std::vector<std::size_t>& label = components.label_of_action;
+    label.resize(n);
+    const std::size_t boost_count =
+        n == 0 ? 0 : static_cast<std::size_t>(boost::connected_components(joined, label.data()));
+    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> relabelled(boost_count, unnumbered);
+    for (std::size_t action = 0; action < n; ++action) {
+        if (relabelled[label[action]] == unnumbered) {
+            relabelled[label[action]] = components.count++;
+        }
+        label[action] = relabelled[label[action]];
+    }
+    return components;
+}
+
+/// (earlier component, later component) -> the action pairs (earlier action, later action)
+/// whose strict precedence orders them, in pair order.
+using component_precedences =
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>;
+
+[[nodiscard]] inline component_precedences
+collect_precedences(const assignment_problem<interval_algebra>& problem,
+                    const std::vector<std::size_t>& label_of_action) {
+    const allen::relation_set before{allen::relation::before};
+    component_precedences precedences;
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        const auto [i, j] = problem.pairs().endpoints(pair);
+        if (label_of_action[i] == label_of_action[j]) {
+            continue;
+        }
+        const bool i_first = problem.pair_domain(pair) == before;
+        const std::size_t earlier = i_first ? i : j;
+        const std::size_t later = i_first ? j : i;
+        precedences[{label_of_action[earlier], label_of_action[later]}].emplace_back(earlier,
+                                                                                     later);
+    }
+    return precedences;
+}
+
+/// Components in subtask order, and the labels of a cycle among them when there is one.
+struct component_order {
+    std::vector<std::size_t> labels;      ///< by position
+    std::vector<std::size_t> position_of; ///< by label
+    /// Each component precedes the next and the last the first, starting from the smallest
+    /// label.
+    std::optional<std::vector<std::size_t>> cycle;
+};
+
+/// One depth-first search over the edges from each component to the components before it,
+/// out-edges in increasing label. A component finishes only after every component before it,
+/// so with no cycle the finishing order is the subtask order. Any two components are ordered
+/// (a pair between them that is not strict precedence would have joined them), so the
+/// components that can be ordered first precede every other component: the search finishes
+/// them first, and they are the longest prefix of the finishing order whose every component
+/// has all its predecessors before it; the rest follow by label. Each of the rest has a
+/// predecessor among the rest, so from the smallest the search walks back through the
+/// smallest such predecessor (the ordered ones it meets on the way finish without a back
+/// edge) until it meets its own path: that loop, reversed, is the cycle reported.
+[[nodiscard]] inline component_order order_components(const component_precedences& precedences,
+                                                      std::size_t components) {
+    using predecessor_graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+    predecessor_graph preceded_by(components);
+    // The map is sorted by (earlier, later), so each component's out-edges come in
+    // increasing label.
+    for (const auto& [ends, pairs] : precedences) {
+        boost::add_edge(ends.second, ends.first, preceded_by);
+    }
+    const depth_first_record<predecessor_graph> search = record_depth_first_search(preceded_by);
+
+    component_order order;
+    std::vector<bool> placed(components, false);
+    for (const std::size_t label : search.finishing_order) {
+        const auto before = boost::make_iterator_range(boost::out_edges(label, preceded_by));
+        if (!std::all_of(before.begin(), before.end(), [&](const auto& edge) {
+                return placed[boost::target(edge, preceded_by)];
+            })) {
+            break;
+        }
+        placed[label] = true;
+        order.labels.push_back(label);
+    }
+    for (std::size_t label = 0; label < components; ++label) {
+        if (!placed[label]) {
+            order.labels.push_back(label);
+        }
+    }
+    order.position_of.resize(components);
+    for (std::size_t position = 0; position < components; ++position) {
+        order.position_of[order.labels[position]] = position;
+    }
+
+    if (!search.acyclic()) {
+        std::vector<std::size_t> loop;
+        for (const auto& edge : search.cycle) {
+            loop.push_back(boost::source(edge, preceded_by));
+        }
+        std::reverse(loop.begin(), loop.end());
+        std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+        order.cycle = std::move(loop);
+    }
+    return order;
+}
+
+/// The subtasks in order, each with its actions and the domains among them, and per action
+/// the position of its subtask.
+[[nodiscard]] inline subtask_decomposition
+split_into_subtasks(const assignment_problem<interval_algebra>& problem,
+                    const std::vector<std::size_t>& label_of_action,
+                    const component_order& order) {
+    const std::size_t n = problem.variables();
+    subtask_decomposition result;
+    result.subtasks.resize(order.labels.size());
+    result.subtask_of.resize(n);
+    for (std::size_t action = 0; action < n; ++action) {
+        result.subtask_of[action] = order.position_of[label_of_action[action]];
+        result.subtasks[result.subtask_of[action]].actions.push_back(action);
+    }
+    for (subtask& part : result.subtasks) {
+        part.problem = assignment_problem<interval_algebra>(part.actions.size());
+        for (std::size_t a = 0; a < part.actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < part.actions.size(); ++b) {
+                part.problem.restrict(a, b, problem.domain(part.actions[a], part.actions[b]));
+            }
+        }
+    }
+    return result;
+}
+
+/// The precedences between subtasks, by (earlier, later) position.
+[[nodiscard]] inline std::vector<subtask_precedence>
+subtask_precedences(const component_precedences& precedences, const component_order& order) {
+    std::vector<subtask_precedence> listed;
+    for (const auto& [ends, pairs] : precedences) {
+        listed.push_back({order.position_of[ends.first], order.position_of[ends.second], pairs});
+    }
+    std::sort(listed.begin(), listed.end(),
+              [](const subtask_precedence& left, const subtask_precedence& right) {
+                  return std::pair{left.earlier, left.later} < std::pair{right.earlier, right.later};
+              });
+    return listed;
+}
+
+/// The cycle of component labels as subtask positions, each step witnessed by its first
+/// action pair.
+[[nodiscard]] inline precedence_cycle
+subtask_cycle(const std::vector<std::size_t>& cycle_labels,
+              const component_precedences& precedences, const component_order& order) {
+    precedence_cycle cycle;
+    for (std::size_t step = 0; step < cycle_labels.size(); ++step) {
+        const std::size_t from = cycle_labels[step];
+        const std::size_t to = cycle_labels[(step + 1) % cycle_labels.size()];
+        cycle.subtasks.push_back(order.position_of[from]);
+        cycle.witnesses.push_back(precedences.at({from, to}).front());
+    }
+    return cycle;
+}
+
+} // namespace detail
+
 /// Splits `problem` into subtasks: the connected components of the graph whose edges are the
 /// pairs whose domain is not exactly {<} or {>} (so pairs that may meet join), ordered by a
 /// topological sort of the precedences between components. Every two components have a
@@ -6900,146 +7205,17 @@ struct subtask_decomposition {
 [[nodiscard]] inline subtask_decomposition
 find_subtasks(const assignment_problem<interval_algebra>& problem,
               std::vector<std::string> action_names = {}) {
-    const std::size_t n = problem.variables();
-    detail::check_action_names(action_names, n, "find_subtasks");
-    const allen::relation_set before{allen::relation::before};
-    const allen::relation_set after{allen::relation::after};
-
-    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> joined(n);
-    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
-        const auto [i, j] = problem.pairs().endpoints(pair);
-        const allen::relation_set domain = problem.pair_domain(pair);
-        if (domain.empty()) {
-            throw input_error("find_subtasks: the pair " +
-                              detail::numbered_action(action_names, i) + " and " +
-                              detail::numbered_action(action_names, j) +
-                              " has no possible relation");
-        }
-        if (domain != before && domain != after) {
-            boost::add_edge(i, j, joined);
-        }
-    }
-    std::vector<std::size_t> component(n);
-    const std::size_t components =
-        n == 0 ? 0 : static_cast<std::size_t>(boost::connected_components(joined, component.data()));
-
-    // Renumber components by their smallest action, so that the listing of unordered subtasks
-    // and the cycle reported do not depend on Boost's numbering.
-    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> label_of(components, unnumbered);
-    std::size_t next_label = 0;
-    for (std::size_t action = 0; action < n; ++action) {
-        if (label_of[component[action]] == unnumbered) {
-            label_of[component[action]] = next_label++;
-        }
-        component[action] = label_of[component[action]];
-    }
-
-    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>
-        edges;
-    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
-        const auto [i, j] = problem.pairs().endpoints(pair);
-        if (component[i] == component[j]) {
-            continue;
-        }
-        const bool i_first = problem.pair_domain(pair) == before;
-        const std::size_t earlier = i_first ? i : j;
-        const std::size_t later = i_first ? j : i;
-        edges[{component[earlier], component[later]}].emplace_back(earlier, later);
-    }
-
-    std::vector<std::size_t> in_degree(components, 0);
-    std::vector<std::vector<std::size_t>> successors(components);
-    std::vector<std::vector<std::size_t>> predecessors(components);
-    for (const auto& [ends, pairs] : edges) {
-        ++in_degree[ends.second];
-        successors[ends.first].push_back(ends.second);
-        predecessors[ends.second].push_back(ends.first);
-    }
-    // Kahn's algorithm; at most one component is ready at a time, as any two are ordered.
-    std::vector<std::size_t> ready;
-    for (std::size_t label = 0; label < components; ++label) {
-        if (in_degree[label] == 0) {
-            ready.push_back(label);
-        }
-    }
-    std::vector<std::size_t> order;
-    std::vector<bool> placed(components, false);
-    while (!ready.empty()) {
-        const std::size_t label = ready.back();
-        ready.pop_back();
-        order.push_back(label);
-        placed[label] = true;
-        for (const std::size_t successor : successors[label]) {
-            if (--in_degree[successor] == 0) {
-                ready.push_back(successor);
-            }
-        }
-    }
-
-    std::optional<std::vector<std::size_t>> cycle_labels;
-    if (order.size() < components) {
-        // Every unplaced component has an unplaced predecessor, so walking back through the
-        // smallest ones must revisit a component: the walk's loop, reversed, is a cycle.
-        std::size_t at = 0;
-        while (placed[at]) {
-            ++at;
-        }
-        std::vector<std::size_t> walk;
-        std::vector<std::size_t> step_of(components, unnumbered);
-        while (step_of[at] == unnumbered) {
-            step_of[at] = walk.size();
-            walk.push_back(at);
-            at = *std::find_if(predecessors[at].begin(), predecessors[at].end(),
-                               [&](std::size_t label) { return !placed[label]; });
-        }
-        std::vector<std::size_t> loop(walk.begin() + static_cast<std::ptrdiff_t>(step_of[at]),
-                                      walk.end());
-        std::reverse(loop.begin(), loop.end());
-        std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
-        cycle_labels = std::move(loop);
-        for (std::size_t label = 0; label < components; ++label) {
-            if (!placed[label]) {
-                order.push_back(label);
-            }
-        }
-    }
-
-    std::vector<std::size_t> position_of(components);
-    for (std::size_t position = 0; position < components; ++position) {
-        position_of[order[position]] = position;
-    }
-    subtask_decomposition result;
-    result.subtasks.resize(components);
-    result.subtask_of.resize(n);
-    for (std::size_t action = 0; action < n; ++action) {
-        result.subtask_of[action] = position_of[component[action]];
-        result.subtasks[result.subtask_of[action]].actions.push_back(action);
-    }
-    for (subtask& part : result.subtasks) {
-        part.problem = assignment_problem<interval_algebra>(part.actions.size());
-        for (std::size_t a = 0; a < part.actions.size(); ++a) {
-            for (std::size_t b = a + 1; b < part.actions.size(); ++b) {
-                part.problem.restrict(a, b, problem.domain(part.actions[a], part.actions[b]));
-            }
-        }
-    }
-    for (const auto& [ends, pairs] : edges) {
-        result.precedences.push_back({position_of[ends.first], position_of[ends.second], pairs});
-    }
-    std::sort(result.precedences.begin(), result.precedences.end(),
-              [](const subtask_precedence& left, const subtask_precedence& right) {
-                  return std::pair{left.earlier, left.later} < std::pair{right.earlier, right.later};
-              });
-    if (cycle_labels) {
-        precedence_cycle cycle;
-        for (std::size_t step = 0; step < cycle_labels->size(); ++step) {
-            const std::size_t from = (*cycle_labels)[step];
-            const std::size_t to = (*cycle_labels)[(step + 1) % cycle_labels->size()];
-            cycle.subtasks.push_back(position_of[from]);
-            cycle.witnesses.push_back(edges.at({from, to}).front());
-        }
-        result.cycle = std::move(cycle);
+    detail::check_action_names(action_names, problem.variables(), "find_subtasks");
+    detail::check_no_empty_domain(problem, action_names);
+    const detail::action_components components = detail::label_components(problem);
+    const detail::component_precedences precedences =
+        detail::collect_precedences(problem, components.label_of_action);
+    const detail::component_order order = detail::order_components(precedences, components.count);
+    subtask_decomposition result =
+        detail::split_into_subtasks(problem, components.label_of_action, order);
+    result.precedences = detail::subtask_precedences(precedences, order);
+    if (order.cycle) {
+        result.cycle = detail::subtask_cycle(*order.cycle, precedences, order);
     }
     result.action_names = std::move(action_names);
     return result;

@@ -13,13 +13,11 @@
 #pragma once
 
 #include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/exception.hpp>
-#include <boost/graph/topological_sort.hpp>
+#include <boost/range/iterator_range.hpp>
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <iterator>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -31,6 +29,7 @@
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
+#include "tempo/core/graph_cycle.hpp"
 
 namespace tempo {
 
@@ -183,60 +182,9 @@ struct endpoint_graph {
                       " before itself (pairs " + pair_list + ")");
 }
 
-/// A cycle of the provisional class graph (which topological sorting found to exist), as the
-/// strict links along it; depth first, iteratively.
-[[nodiscard]] inline std::vector<std::size_t> find_cycle(
-    const endpoint_graph& graph, const std::vector<std::vector<std::size_t>>& out_links) {
-    enum colour : unsigned char { white, grey, black };
-    std::vector<unsigned char> state(graph.count, white);
-    std::vector<std::size_t> entered_by(graph.count, 0);
-    for (std::size_t root = 0; root < graph.count; ++root) {
-        if (state[root] != white) {
-            continue;
-        }
-        // (class, next outgoing link to try)
-        std::vector<std::pair<std::size_t, std::size_t>> stack{{root, 0}};
-        state[root] = grey;
-        while (!stack.empty()) {
-            auto& [node, next] = stack.back();
-            if (next == out_links[node].size()) {
-                state[node] = black;
-                stack.pop_back();
-                continue;
-            }
-            const std::size_t link = out_links[node][next++];
-            const std::size_t target = graph.class_of[graph.strict[link].later];
-            if (state[target] == grey) {
-                std::vector<std::size_t> cycle{link};
-                for (std::size_t at = node; at != target;) {
-                    const std::size_t back = entered_by[at];
-                    cycle.push_back(back);
-                    at = graph.class_of[graph.strict[back].earlier];
-                }
-                std::reverse(cycle.begin(), cycle.end());
-                return cycle;
-            }
-            if (state[target] == white) {
-                state[target] = grey;
-                entered_by[target] = link;
-                stack.emplace_back(target, 0);
-            }
-        }
-    }
-    return {};
-}
-
-} // namespace detail
-
-/// The endpoint classes of a complete assignment. Raises input_error naming the pair and its
-/// relations when a pair does not hold exactly one relation, and naming the pairs whose
-/// relations force an endpoint before itself when the relations are contradictory; `caller`
-/// heads those messages (pass your own function's name when you check input through this).
-[[nodiscard]] inline endpoint_classes order_endpoint_classes(
-    const constraint_network<interval_algebra>& network,
-    std::string_view caller = "order_endpoint_classes") {
-    using detail::endpoint_graph;
-    using detail::endpoint_union_find;
+/// Raises input_error unless every pair holds exactly one relation.
+inline void check_complete_assignment(const constraint_network<interval_algebra>& network,
+                                      std::string_view caller) {
     const std::size_t size = network.size();
     for (std::size_t i = 0; i < size; ++i) {
         for (std::size_t j = i + 1; j < size; ++j) {
@@ -253,11 +201,15 @@ struct endpoint_graph {
             }
         }
     }
+}
 
-    const std::size_t endpoints = 2 * size;
+/// The strict and equal links of a complete assignment: first each action's own start-end
+/// order, then each pair's four keypoint comparisons, pairs in order (the order links are
+/// numbered in, which decides the cycle a contradiction is explained by).
+[[nodiscard]] inline endpoint_graph
+link_endpoints(const constraint_network<interval_algebra>& network) {
+    const std::size_t size = network.size();
     endpoint_graph graph;
-    endpoint_union_find classes(endpoints);
-    // Each pair gives its four keypoint comparisons, each action its own start-end order.
     graph.strict.reserve(size + 2 * size * (size > 0 ? size - 1 : 0));
     for (std::size_t i = 0; i < size; ++i) {
         graph.strict.push_back({2 * i, 2 * i + 1, i, i});
@@ -278,14 +230,21 @@ struct endpoint_graph {
                     break;
                 case allen::sign::equal:
                     graph.equal.push_back({p, q, i, j});
-                    classes.join(p, q);
                     break;
                 }
             }
         }
     }
+    return graph;
+}
 
-    // Provisional class numbers by first endpoint.
+/// Merges the endpoints the equal links join (union-find) and numbers the classes by their
+/// first endpoint: graph.class_of and graph.count.
+inline void number_provisional_classes(endpoint_graph& graph, std::size_t endpoints) {
+    endpoint_union_find classes(endpoints);
+    for (const endpoint_link& link : graph.equal) {
+        classes.join(link.earlier, link.later);
+    }
     constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
     std::vector<std::size_t> number_of_root(endpoints, unnumbered);
     graph.class_of.resize(endpoints);
@@ -296,79 +255,104 @@ struct endpoint_graph {
         }
         graph.class_of[p] = number;
     }
+}
 
-    using digraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
-    digraph dag(graph.count);
-    std::vector<std::vector<std::size_t>> out_links(graph.count);
+/// The strict orderings between provisional classes, one edge per ordered pair of classes,
+/// each edge holding the index of the first strict link that gave it.
+using class_dag = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS,
+                                        boost::no_property, std::size_t>;
+
+/// The class DAG, edges added in link order. Raises input_error, as a cycle of one link, at
+/// the first strict link between two endpoints of one class.
+[[nodiscard]] inline class_dag build_class_dag(const constraint_network<interval_algebra>& network,
+                                               const endpoint_graph& graph,
+                                               std::string_view caller) {
+    class_dag dag(graph.count);
     std::vector<unsigned char> linked(graph.count * graph.count, 0);
     for (std::size_t link = 0; link < graph.strict.size(); ++link) {
         const std::size_t from = graph.class_of[graph.strict[link].earlier];
         const std::size_t to = graph.class_of[graph.strict[link].later];
         if (from == to) {
-            detail::throw_cycle(network, graph, {link}, caller);
+            throw_cycle(network, graph, {link}, caller);
         }
         if (linked[from * graph.count + to] == 0) {
             linked[from * graph.count + to] = 1;
-            out_links[from].push_back(link);
-            boost::add_edge(from, to, dag);
+            boost::add_edge(from, to, link, dag);
         }
     }
+    return dag;
+}
 
-    std::vector<std::size_t> reverse_order;
-    reverse_order.reserve(graph.count);
-    try {
-        boost::topological_sort(dag, std::back_inserter(reverse_order));
-    } catch (const boost::not_a_dag&) {
-        detail::throw_cycle(network, graph, detail::find_cycle(graph, out_links), caller);
+/// The classes in reverse topological order, from one depth-first search that, when the
+/// relations are contradictory, also yields the cycle the input_error explains (the one
+/// Boost's topological_sort, the same search, would have stopped at).
+[[nodiscard]] inline std::vector<std::size_t>
+reverse_topological_classes(const constraint_network<interval_algebra>& network,
+                            const endpoint_graph& graph, const class_dag& dag,
+                            std::string_view caller) {
+    depth_first_record<class_dag> search = record_depth_first_search(dag);
+    if (!search.acyclic()) {
+        std::vector<std::size_t> cycle;
+        for (const auto& edge : search.cycle) {
+            cycle.push_back(dag[edge]);
+        }
+        throw_cycle(network, graph, cycle, caller);
     }
+    return std::move(search.finishing_order);
+}
 
-    std::vector<std::size_t> provisional_layer(graph.count, 0);
+/// Per provisional class, the length of the longest chain of strict orderings ending at it.
+[[nodiscard]] inline std::vector<std::size_t>
+layer_classes(const class_dag& dag, const std::vector<std::size_t>& reverse_order) {
+    std::vector<std::size_t> layer(boost::num_vertices(dag), 0);
     for (auto at = reverse_order.rbegin(); at != reverse_order.rend(); ++at) {
-        for (const std::size_t link : out_links[*at]) {
-            std::size_t& later = provisional_layer[graph.class_of[graph.strict[link].later]];
-            later = std::max(later, provisional_layer[*at] + 1);
+        for (const auto& edge : boost::make_iterator_range(boost::out_edges(*at, dag))) {
+            std::size_t& later = layer[boost::target(edge, dag)];
+            later = std::max(later, layer[*at] + 1);
         }
     }
+    return layer;
+}
 
-    // Final numbers: by layer, then by provisional number. Layers grow along every edge, so
-    // this is a topological order too.
-    std::vector<std::size_t> by_time(graph.count);
+/// Per provisional class, its final number: by layer, then by provisional number. Layers grow
+/// along every edge, so this is a topological order too.
+[[nodiscard]] inline std::vector<std::size_t>
+number_classes_by_time(const std::vector<std::size_t>& provisional_layer) {
+    std::vector<std::size_t> by_time(provisional_layer.size());
     std::iota(by_time.begin(), by_time.end(), std::size_t{0});
     std::sort(by_time.begin(), by_time.end(), [&](std::size_t left, std::size_t right) {
         return std::pair{provisional_layer[left], left} <
                std::pair{provisional_layer[right], right};
     });
-    std::vector<std::size_t> final_number(graph.count);
-    endpoint_classes result;
-    result.count = graph.count;
-    result.layer.resize(graph.count);
-    for (std::size_t at = 0; at < graph.count; ++at) {
+    std::vector<std::size_t> final_number(by_time.size());
+    for (std::size_t at = 0; at < by_time.size(); ++at) {
         final_number[by_time[at]] = at;
-        result.layer[at] = provisional_layer[by_time[at]];
     }
-    for (std::size_t i = 0; i < size; ++i) {
-        result.start_class.push_back(final_number[graph.class_of[2 * i]]);
-        result.end_class.push_back(final_number[graph.class_of[2 * i + 1]]);
-    }
+    return final_number;
+}
 
-    // Transitive reduction, latest class first: an edge u -> v is implied exactly when v is
-    // reachable from another successor of u, and every such successor is numbered below v,
-    // so scanning u's successors in increasing order finds v already covered.
-    const std::size_t words = (graph.count + 63) / 64;
-    std::vector<std::uint64_t> reach(graph.count * words, 0);
-    std::vector<std::vector<std::size_t>> successors(graph.count);
-    for (std::size_t from = 0; from < graph.count; ++from) {
-        for (const std::size_t link : out_links[from]) {
-            successors[final_number[from]].push_back(
-                final_number[graph.class_of[graph.strict[link].later]]);
+/// The transitive reduction of the class DAG in final numbers, sorted. Latest class first: an
+/// edge u -> v is implied exactly when v is reachable from another successor of u, and every
+/// such successor is numbered below v, so scanning u's successors in increasing order finds v
+/// already covered.
+[[nodiscard]] inline std::vector<std::pair<std::size_t, std::size_t>>
+transitive_reduction(const class_dag& dag, const std::vector<std::size_t>& final_number) {
+    const std::size_t count = final_number.size();
+    const std::size_t words = (count + 63) / 64;
+    std::vector<std::uint64_t> reach(count * words, 0);
+    std::vector<std::vector<std::size_t>> successors(count);
+    for (std::size_t from = 0; from < count; ++from) {
+        for (const auto& edge : boost::make_iterator_range(boost::out_edges(from, dag))) {
+            successors[final_number[from]].push_back(final_number[boost::target(edge, dag)]);
         }
     }
-    for (std::size_t u = graph.count; u-- > 0;) {
+    std::vector<std::pair<std::size_t, std::size_t>> reduction;
+    for (std::size_t u = count; u-- > 0;) {
         std::sort(successors[u].begin(), successors[u].end());
         std::uint64_t* covered = reach.data() + u * words;
         for (const std::size_t v : successors[u]) {
             if (((covered[v / 64] >> (v % 64)) & 1U) == 0) {
-                result.strict_order.emplace_back(u, v);
+                reduction.emplace_back(u, v);
                 const std::uint64_t* from_v = reach.data() + v * words;
                 for (std::size_t word = 0; word < words; ++word) {
                     covered[word] |= from_v[word];
@@ -377,7 +361,40 @@ struct endpoint_graph {
             }
         }
     }
-    std::sort(result.strict_order.begin(), result.strict_order.end());
+    std::sort(reduction.begin(), reduction.end());
+    return reduction;
+}
+
+} // namespace detail
+
+/// The endpoint classes of a complete assignment. Raises input_error naming the pair and its
+/// relations when a pair does not hold exactly one relation, and naming the pairs whose
+/// relations force an endpoint before itself when the relations are contradictory; `caller`
+/// heads those messages (pass your own function's name when you check input through this).
+[[nodiscard]] inline endpoint_classes order_endpoint_classes(
+    const constraint_network<interval_algebra>& network,
+    std::string_view caller = "order_endpoint_classes") {
+    detail::check_complete_assignment(network, caller);
+    const std::size_t size = network.size();
+    detail::endpoint_graph graph = detail::link_endpoints(network);
+    detail::number_provisional_classes(graph, 2 * size);
+    const detail::class_dag dag = detail::build_class_dag(network, graph, caller);
+    const std::vector<std::size_t> reverse_order =
+        detail::reverse_topological_classes(network, graph, dag, caller);
+    const std::vector<std::size_t> provisional_layer = detail::layer_classes(dag, reverse_order);
+    const std::vector<std::size_t> final_number = detail::number_classes_by_time(provisional_layer);
+
+    endpoint_classes result;
+    result.count = graph.count;
+    result.layer.resize(graph.count);
+    for (std::size_t provisional = 0; provisional < graph.count; ++provisional) {
+        result.layer[final_number[provisional]] = provisional_layer[provisional];
+    }
+    for (std::size_t i = 0; i < size; ++i) {
+        result.start_class.push_back(final_number[graph.class_of[2 * i]]);
+        result.end_class.push_back(final_number[graph.class_of[2 * i + 1]]);
+    }
+    result.strict_order = detail::transitive_reduction(dag, final_number);
     return result;
 }
 

@@ -19,6 +19,7 @@
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/connected_components.hpp>
+#include <boost/range/iterator_range.hpp>
 
 #include "tempo/allen/assignment_problem.hpp"
 #include "tempo/allen/constraint_network.hpp"
@@ -27,6 +28,7 @@
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/core/graph_cycle.hpp"
 #include "tempo/task/demonstration.hpp"
 
 namespace tempo {
@@ -543,6 +545,203 @@ struct subtask_decomposition {
     }
 };
 
+namespace detail {
+
+/// Raises input_error at the first pair (in pair order) with no possible relation.
+inline void check_no_empty_domain(const assignment_problem<interval_algebra>& problem,
+                                  const std::vector<std::string>& action_names) {
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        if (problem.pair_domain(pair).empty()) {
+            const auto [i, j] = problem.pairs().endpoints(pair);
+            throw input_error("find_subtasks: the pair " + numbered_action(action_names, i) +
+                              " and " + numbered_action(action_names, j) +
+                              " has no possible relation");
+        }
+    }
+}
+
+/// The connected components of the graph whose edges are the pairs whose domain is not
+/// exactly {<} or {>}: per action its component's label, labels numbered by their smallest
+/// action, so that the listing of unordered subtasks and the cycle reported do not depend on
+/// Boost's numbering.
+struct action_components {
+    std::vector<std::size_t> label_of_action;
+    std::size_t count = 0;
+};
+
+[[nodiscard]] inline action_components
+label_components(const assignment_problem<interval_algebra>& problem) {
+    const std::size_t n = problem.variables();
+    const allen::relation_set before{allen::relation::before};
+    const allen::relation_set after{allen::relation::after};
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> joined(n);
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        const allen::relation_set domain = problem.pair_domain(pair);
+        if (domain != before && domain != after) {
+            const auto [i, j] = problem.pairs().endpoints(pair);
+            boost::add_edge(i, j, joined);
+        }
+    }
+    action_components components;
+    std::vector<std::size_t>& label = components.label_of_action;
+    label.resize(n);
+    const std::size_t boost_count =
+        n == 0 ? 0 : static_cast<std::size_t>(boost::connected_components(joined, label.data()));
+    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> relabelled(boost_count, unnumbered);
+    for (std::size_t action = 0; action < n; ++action) {
+        if (relabelled[label[action]] == unnumbered) {
+            relabelled[label[action]] = components.count++;
+        }
+        label[action] = relabelled[label[action]];
+    }
+    return components;
+}
+
+/// (earlier component, later component) -> the action pairs (earlier action, later action)
+/// whose strict precedence orders them, in pair order.
+using component_precedences =
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>;
+
+[[nodiscard]] inline component_precedences
+collect_precedences(const assignment_problem<interval_algebra>& problem,
+                    const std::vector<std::size_t>& label_of_action) {
+    const allen::relation_set before{allen::relation::before};
+    component_precedences precedences;
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        const auto [i, j] = problem.pairs().endpoints(pair);
+        if (label_of_action[i] == label_of_action[j]) {
+            continue;
+        }
+        const bool i_first = problem.pair_domain(pair) == before;
+        const std::size_t earlier = i_first ? i : j;
+        const std::size_t later = i_first ? j : i;
+        precedences[{label_of_action[earlier], label_of_action[later]}].emplace_back(earlier,
+                                                                                     later);
+    }
+    return precedences;
+}
+
+/// Components in subtask order, and the labels of a cycle among them when there is one.
+struct component_order {
+    std::vector<std::size_t> labels;      ///< by position
+    std::vector<std::size_t> position_of; ///< by label
+    /// Each component precedes the next and the last the first, starting from the smallest
+    /// label.
+    std::optional<std::vector<std::size_t>> cycle;
+};
+
+/// One depth-first search over the edges from each component to the components before it,
+/// out-edges in increasing label. A component finishes only after every component before it,
+/// so with no cycle the finishing order is the subtask order. Any two components are ordered
+/// (a pair between them that is not strict precedence would have joined them), so the
+/// components that can be ordered first precede every other component: the search finishes
+/// them first, and they are the longest prefix of the finishing order whose every component
+/// has all its predecessors before it; the rest follow by label. Each of the rest has a
+/// predecessor among the rest, so from the smallest the search walks back through the
+/// smallest such predecessor (the ordered ones it meets on the way finish without a back
+/// edge) until it meets its own path: that loop, reversed, is the cycle reported.
+[[nodiscard]] inline component_order order_components(const component_precedences& precedences,
+                                                      std::size_t components) {
+    using predecessor_graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+    predecessor_graph preceded_by(components);
+    // The map is sorted by (earlier, later), so each component's out-edges come in
+    // increasing label.
+    for (const auto& [ends, pairs] : precedences) {
+        boost::add_edge(ends.second, ends.first, preceded_by);
+    }
+    const depth_first_record<predecessor_graph> search = record_depth_first_search(preceded_by);
+
+    component_order order;
+    std::vector<bool> placed(components, false);
+    for (const std::size_t label : search.finishing_order) {
+        const auto before = boost::make_iterator_range(boost::out_edges(label, preceded_by));
+        if (!std::all_of(before.begin(), before.end(), [&](const auto& edge) {
+                return placed[boost::target(edge, preceded_by)];
+            })) {
+            break;
+        }
+        placed[label] = true;
+        order.labels.push_back(label);
+    }
+    for (std::size_t label = 0; label < components; ++label) {
+        if (!placed[label]) {
+            order.labels.push_back(label);
+        }
+    }
+    order.position_of.resize(components);
+    for (std::size_t position = 0; position < components; ++position) {
+        order.position_of[order.labels[position]] = position;
+    }
+
+    if (!search.acyclic()) {
+        std::vector<std::size_t> loop;
+        for (const auto& edge : search.cycle) {
+            loop.push_back(boost::source(edge, preceded_by));
+        }
+        std::reverse(loop.begin(), loop.end());
+        std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+        order.cycle = std::move(loop);
+    }
+    return order;
+}
+
+/// The subtasks in order, each with its actions and the domains among them, and per action
+/// the position of its subtask.
+[[nodiscard]] inline subtask_decomposition
+split_into_subtasks(const assignment_problem<interval_algebra>& problem,
+                    const std::vector<std::size_t>& label_of_action,
+                    const component_order& order) {
+    const std::size_t n = problem.variables();
+    subtask_decomposition result;
+    result.subtasks.resize(order.labels.size());
+    result.subtask_of.resize(n);
+    for (std::size_t action = 0; action < n; ++action) {
+        result.subtask_of[action] = order.position_of[label_of_action[action]];
+        result.subtasks[result.subtask_of[action]].actions.push_back(action);
+    }
+    for (subtask& part : result.subtasks) {
+        part.problem = assignment_problem<interval_algebra>(part.actions.size());
+        for (std::size_t a = 0; a < part.actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < part.actions.size(); ++b) {
+                part.problem.restrict(a, b, problem.domain(part.actions[a], part.actions[b]));
+            }
+        }
+    }
+    return result;
+}
+
+/// The precedences between subtasks, by (earlier, later) position.
+[[nodiscard]] inline std::vector<subtask_precedence>
+subtask_precedences(const component_precedences& precedences, const component_order& order) {
+    std::vector<subtask_precedence> listed;
+    for (const auto& [ends, pairs] : precedences) {
+        listed.push_back({order.position_of[ends.first], order.position_of[ends.second], pairs});
+    }
+    std::sort(listed.begin(), listed.end(),
+              [](const subtask_precedence& left, const subtask_precedence& right) {
+                  return std::pair{left.earlier, left.later} < std::pair{right.earlier, right.later};
+              });
+    return listed;
+}
+
+/// The cycle of component labels as subtask positions, each step witnessed by its first
+/// action pair.
+[[nodiscard]] inline precedence_cycle
+subtask_cycle(const std::vector<std::size_t>& cycle_labels,
+              const component_precedences& precedences, const component_order& order) {
+    precedence_cycle cycle;
+    for (std::size_t step = 0; step < cycle_labels.size(); ++step) {
+        const std::size_t from = cycle_labels[step];
+        const std::size_t to = cycle_labels[(step + 1) % cycle_labels.size()];
+        cycle.subtasks.push_back(order.position_of[from]);
+        cycle.witnesses.push_back(precedences.at({from, to}).front());
+    }
+    return cycle;
+}
+
+} // namespace detail
+
 /// Splits `problem` into subtasks: the connected components of the graph whose edges are the
 /// pairs whose domain is not exactly {<} or {>} (so pairs that may meet join), ordered by a
 /// topological sort of the precedences between components. Every two components have a
@@ -556,146 +755,17 @@ struct subtask_decomposition {
 [[nodiscard]] inline subtask_decomposition
 find_subtasks(const assignment_problem<interval_algebra>& problem,
               std::vector<std::string> action_names = {}) {
-    const std::size_t n = problem.variables();
-    detail::check_action_names(action_names, n, "find_subtasks");
-    const allen::relation_set before{allen::relation::before};
-    const allen::relation_set after{allen::relation::after};
-
-    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> joined(n);
-    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
-        const auto [i, j] = problem.pairs().endpoints(pair);
-        const allen::relation_set domain = problem.pair_domain(pair);
-        if (domain.empty()) {
-            throw input_error("find_subtasks: the pair " +
-                              detail::numbered_action(action_names, i) + " and " +
-                              detail::numbered_action(action_names, j) +
-                              " has no possible relation");
-        }
-        if (domain != before && domain != after) {
-            boost::add_edge(i, j, joined);
-        }
-    }
-    std::vector<std::size_t> component(n);
-    const std::size_t components =
-        n == 0 ? 0 : static_cast<std::size_t>(boost::connected_components(joined, component.data()));
-
-    // Renumber components by their smallest action, so that the listing of unordered subtasks
-    // and the cycle reported do not depend on Boost's numbering.
-    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> label_of(components, unnumbered);
-    std::size_t next_label = 0;
-    for (std::size_t action = 0; action < n; ++action) {
-        if (label_of[component[action]] == unnumbered) {
-            label_of[component[action]] = next_label++;
-        }
-        component[action] = label_of[component[action]];
-    }
-
-    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>
-        edges;
-    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
-        const auto [i, j] = problem.pairs().endpoints(pair);
-        if (component[i] == component[j]) {
-            continue;
-        }
-        const bool i_first = problem.pair_domain(pair) == before;
-        const std::size_t earlier = i_first ? i : j;
-        const std::size_t later = i_first ? j : i;
-        edges[{component[earlier], component[later]}].emplace_back(earlier, later);
-    }
-
-    std::vector<std::size_t> in_degree(components, 0);
-    std::vector<std::vector<std::size_t>> successors(components);
-    std::vector<std::vector<std::size_t>> predecessors(components);
-    for (const auto& [ends, pairs] : edges) {
-        ++in_degree[ends.second];
-        successors[ends.first].push_back(ends.second);
-        predecessors[ends.second].push_back(ends.first);
-    }
-    // Kahn's algorithm; at most one component is ready at a time, as any two are ordered.
-    std::vector<std::size_t> ready;
-    for (std::size_t label = 0; label < components; ++label) {
-        if (in_degree[label] == 0) {
-            ready.push_back(label);
-        }
-    }
-    std::vector<std::size_t> order;
-    std::vector<bool> placed(components, false);
-    while (!ready.empty()) {
-        const std::size_t label = ready.back();
-        ready.pop_back();
-        order.push_back(label);
-        placed[label] = true;
-        for (const std::size_t successor : successors[label]) {
-            if (--in_degree[successor] == 0) {
-                ready.push_back(successor);
-            }
-        }
-    }
-
-    std::optional<std::vector<std::size_t>> cycle_labels;
-    if (order.size() < components) {
-        // Every unplaced component has an unplaced predecessor, so walking back through the
-        // smallest ones must revisit a component: the walk's loop, reversed, is a cycle.
-        std::size_t at = 0;
-        while (placed[at]) {
-            ++at;
-        }
-        std::vector<std::size_t> walk;
-        std::vector<std::size_t> step_of(components, unnumbered);
-        while (step_of[at] == unnumbered) {
-            step_of[at] = walk.size();
-            walk.push_back(at);
-            at = *std::find_if(predecessors[at].begin(), predecessors[at].end(),
-                               [&](std::size_t label) { return !placed[label]; });
-        }
-        std::vector<std::size_t> loop(walk.begin() + static_cast<std::ptrdiff_t>(step_of[at]),
-                                      walk.end());
-        std::reverse(loop.begin(), loop.end());
-        std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
-        cycle_labels = std::move(loop);
-        for (std::size_t label = 0; label < components; ++label) {
-            if (!placed[label]) {
-                order.push_back(label);
-            }
-        }
-    }
-
-    std::vector<std::size_t> position_of(components);
-    for (std::size_t position = 0; position < components; ++position) {
-        position_of[order[position]] = position;
-    }
-    subtask_decomposition result;
-    result.subtasks.resize(components);
-    result.subtask_of.resize(n);
-    for (std::size_t action = 0; action < n; ++action) {
-        result.subtask_of[action] = position_of[component[action]];
-        result.subtasks[result.subtask_of[action]].actions.push_back(action);
-    }
-    for (subtask& part : result.subtasks) {
-        part.problem = assignment_problem<interval_algebra>(part.actions.size());
-        for (std::size_t a = 0; a < part.actions.size(); ++a) {
-            for (std::size_t b = a + 1; b < part.actions.size(); ++b) {
-                part.problem.restrict(a, b, problem.domain(part.actions[a], part.actions[b]));
-            }
-        }
-    }
-    for (const auto& [ends, pairs] : edges) {
-        result.precedences.push_back({position_of[ends.first], position_of[ends.second], pairs});
-    }
-    std::sort(result.precedences.begin(), result.precedences.end(),
-              [](const subtask_precedence& left, const subtask_precedence& right) {
-                  return std::pair{left.earlier, left.later} < std::pair{right.earlier, right.later};
-              });
-    if (cycle_labels) {
-        precedence_cycle cycle;
-        for (std::size_t step = 0; step < cycle_labels->size(); ++step) {
-            const std::size_t from = (*cycle_labels)[step];
-            const std::size_t to = (*cycle_labels)[(step + 1) % cycle_labels->size()];
-            cycle.subtasks.push_back(position_of[from]);
-            cycle.witnesses.push_back(edges.at({from, to}).front());
-        }
-        result.cycle = std::move(cycle);
+    detail::check_action_names(action_names, problem.variables(), "find_subtasks");
+    detail::check_no_empty_domain(problem, action_names);
+    const detail::action_components components = detail::label_components(problem);
+    const detail::component_precedences precedences =
+        detail::collect_precedences(problem, components.label_of_action);
+    const detail::component_order order = detail::order_components(precedences, components.count);
+    subtask_decomposition result =
+        detail::split_into_subtasks(problem, components.label_of_action, order);
+    result.precedences = detail::subtask_precedences(precedences, order);
+    if (order.cycle) {
+        result.cycle = detail::subtask_cycle(*order.cycle, precedences, order);
     }
     result.action_names = std::move(action_names);
     return result;
