@@ -86,7 +86,7 @@ void pipeline_kit(benchmark::State& state) {
         if (!result) {
             break;
         }
-        benchmark::DoNotOptimize(result->result.actions.data());
+        benchmark::DoNotOptimize(result->plan.actions.data());
     }
     if (result) {
         report(state, *result, "demonstrations", demonstrations->demonstrations.size());
@@ -103,7 +103,7 @@ void pipeline_kit_from_file(benchmark::State& state) {
         if (!result) {
             break;
         }
-        benchmark::DoNotOptimize(result->result.actions.data());
+        benchmark::DoNotOptimize(result->plan.actions.data());
     }
     if (result) {
         report(state, *result, "demonstrations", demonstrations->demonstrations.size());
@@ -122,7 +122,7 @@ void pipeline_synthetic(benchmark::State& state) {
         if (!result) {
             break;
         }
-        benchmark::DoNotOptimize(result->result.actions.data());
+        benchmark::DoNotOptimize(result->plan.actions.data());
     }
     if (result) {
         report(state, *result, "pairs", result->model.statistics.pairs.observed().size());
