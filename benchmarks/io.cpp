@@ -11,7 +11,8 @@
 
 namespace {
 
-const std::filesystem::path kit_dir = std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta";
+const std::filesystem::path kit_dir =
+    std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta";
 
 template <class Loader>
 void load_kit_task(benchmark::State& state, const std::filesystem::path& source, Loader load) {
@@ -30,13 +31,16 @@ void load_kit_task(benchmark::State& state, const std::filesystem::path& source,
 
 void load_kit_ground_truth(benchmark::State& state) {
     load_kit_task(state, kit_dir / "reconstructed_ground_truth",
-                  [](const std::filesystem::path& path, int task) { return tempo::load_bimacs_ground_truth(path, task); });
+                  [](const std::filesystem::path& path, int task) {
+                      return tempo::load_bimacs_ground_truth(path, task);
+                  });
 }
 BENCHMARK(load_kit_ground_truth)->ArgName("task")->Arg(5)->Unit(benchmark::kMillisecond);
 
 void load_kit_segments(benchmark::State& state) {
-    load_kit_task(state, kit_dir / "segments.csv",
-                  [](const std::filesystem::path& path, int task) { return tempo::load_bimacs_segments(path, task); });
+    load_kit_task(state, kit_dir / "segments.csv", [](const std::filesystem::path& path, int task) {
+        return tempo::load_bimacs_segments(path, task);
+    });
 }
 BENCHMARK(load_kit_segments)->ArgName("task")->Arg(5)->Unit(benchmark::kMillisecond);
 

@@ -26,13 +26,14 @@ void report(benchmark::State& state, const tempo::task_model<>& model, std::size
 }
 
 void learn_kit_task(benchmark::State& state) {
-    const std::filesystem::path root = std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta" /
-                                       "reconstructed_ground_truth";
+    const std::filesystem::path root = std::filesystem::path(TEMPO_BIMACS_DIR) /
+                                       "kit_bimacs_marusta" / "reconstructed_ground_truth";
     if (!std::filesystem::is_directory(root)) {
         state.SkipWithError(("the KIT Bimanual Actions data is not at " + root.string()).c_str());
         return;
     }
-    const tempo::task_demonstrations task = tempo::load_bimacs_ground_truth(root, static_cast<int>(state.range(0)));
+    const tempo::task_demonstrations task =
+        tempo::load_bimacs_ground_truth(root, static_cast<int>(state.range(0)));
     tempo::task_model<> model;
     for (auto _ : state) {
         model = tempo::learn_task_model(task);
@@ -46,8 +47,8 @@ void learn_synthetic_task(benchmark::State& state) {
     tempo::random_task_options options;
     options.actions = static_cast<std::size_t>(state.range(0));
     const std::size_t demonstrations = 60;
-    const tempo::task_demonstrations task =
-        tempo::generate_demonstrations(tempo::random_bimanual_task(options, 17), demonstrations, 23);
+    const tempo::task_demonstrations task = tempo::generate_demonstrations(
+        tempo::random_bimanual_task(options, 17), demonstrations, 23);
     tempo::task_model<> model;
     for (auto _ : state) {
         model = tempo::learn_task_model(task);
@@ -56,6 +57,12 @@ void learn_synthetic_task(benchmark::State& state) {
     report(state, model, demonstrations);
 }
 // 30 actions: KIT task 5's size.
-BENCHMARK(learn_synthetic_task)->ArgName("actions")->Arg(10)->Arg(20)->Arg(30)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(learn_synthetic_task)
+    ->ArgName("actions")
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(30)
+    ->Arg(40)
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace

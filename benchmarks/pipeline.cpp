@@ -34,7 +34,8 @@ const std::filesystem::path segments_csv =
 /// The task's demonstrations, or nothing after skipping the benchmark with the reason.
 std::optional<tempo::task_demonstrations> load_kit_task(benchmark::State& state) {
     if (!std::filesystem::is_regular_file(segments_csv)) {
-        state.SkipWithError(("the KIT Bimanual Actions data is not at " + segments_csv.string()).c_str());
+        state.SkipWithError(
+            ("the KIT Bimanual Actions data is not at " + segments_csv.string()).c_str());
         return std::nullopt;
     }
     try {
@@ -47,12 +48,14 @@ std::optional<tempo::task_demonstrations> load_kit_task(benchmark::State& state)
 
 /// The pipeline's result, or nothing after skipping the benchmark: a plan without subtasks is
 /// a failure too, since it would time nothing.
-std::optional<tempo::pipeline_result<>> plan_or_skip(benchmark::State& state,
-                                                   const tempo::task_demonstrations& demonstrations) {
+std::optional<tempo::pipeline_result<>> plan_or_skip(
+    benchmark::State& state, const tempo::task_demonstrations& demonstrations) {
     try {
-        tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, tempo::pipeline_options{});
+        tempo::pipeline_result<> result =
+            tempo::run_pipeline(demonstrations, tempo::pipeline_options{});
         if (result.subtasks.empty()) {
-            state.SkipWithError(("run_pipeline planned no subtask for " + demonstrations.name).c_str());
+            state.SkipWithError(
+                ("run_pipeline planned no subtask for " + demonstrations.name).c_str());
             return std::nullopt;
         }
         return result;
@@ -63,8 +66,8 @@ std::optional<tempo::pipeline_result<>> plan_or_skip(benchmark::State& state,
 }
 
 /// size_counter names what the task size is counted in: demonstrations or pairs.
-void report(benchmark::State& state, const tempo::pipeline_result<>& result, const std::string& size_counter,
-            std::size_t value) {
+void report(benchmark::State& state, const tempo::pipeline_result<>& result,
+            const std::string& size_counter, std::size_t value) {
     state.counters[size_counter] = static_cast<double>(value);
     state.counters["actions"] = static_cast<double>(result.model.actions());
     state.counters["subtasks"] = static_cast<double>(result.subtasks.size());
@@ -164,7 +167,12 @@ void learning_curve_kit(benchmark::State& state) {
     state.counters["plan_better_from_3"] = better_share / subtasks;
     state.counters["mean_ratio"] = ratio / subtasks;
 }
-BENCHMARK(learning_curve_kit)->Arg(5)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond)
-    ->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(learning_curve_kit)
+    ->Arg(5)
+    ->Arg(6)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 } // namespace

@@ -81,7 +81,8 @@ void paper_benchmark_fast(benchmark::State& state) {
     options.propagation = tempo::propagation_level::backward_checking;
     std::size_t found = 0;
     for (auto _ : state) {
-        const tempo::assignment_list<interval_algebra> all = tempo::rank_all_assignments(task, scorer, options);
+        const tempo::assignment_list<interval_algebra> all =
+            tempo::rank_all_assignments(task, scorer, options);
         found = all.size();
         benchmark::DoNotOptimize(all[0].score());
     }
@@ -106,7 +107,8 @@ BENCHMARK(paper_benchmark_reference)->Unit(benchmark::kMillisecond);
 /// Half the actions on each hand: same-hand pairs can only be <, m, mi or >.
 problem bimanual(std::size_t n) {
     problem task(n);
-    const relation_set sequential{relation::before, relation::meets, relation::met_by, relation::after};
+    const relation_set sequential{relation::before, relation::meets, relation::met_by,
+                                  relation::after};
     for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = i + 1; j < n; ++j) {
             if (i % 2 == j % 2) {
@@ -154,7 +156,8 @@ void best_ten(benchmark::State& state) {
     const auto n = static_cast<std::size_t>(state.range(0));
     const problem task = state.range(1) != 0 ? bimanual(n) : problem(n);
     const double confusion = static_cast<double>(state.range(2)) / 100.0;
-    const degrees table = confusion > 0.0 ? assessment_like_degrees(n, confusion, 5 + n) : random_degrees(n, 5 + n);
+    const degrees table =
+        confusion > 0.0 ? assessment_like_degrees(n, confusion, 5 + n) : random_degrees(n, 5 + n);
     const tempo::paper_scorer<interval_algebra> scorer(table);
     tempo::search_options options;
     options.time_limit = std::chrono::duration<double>(10.0);
@@ -183,7 +186,8 @@ void ranked_first_ten(benchmark::State& state) {
     const degrees table = assessment_like_degrees(n, 0.05, 5 + n);
     const tempo::paper_scorer<interval_algebra> scorer(table);
     for (auto _ : state) {
-        tempo::ranked_assignments<interval_algebra, tempo::paper_scorer<interval_algebra>> ranked(task, scorer);
+        tempo::ranked_assignments<interval_algebra, tempo::paper_scorer<interval_algebra>> ranked(
+            task, scorer);
         for (int taken = 0; taken < 10 && ranked.next(); ++taken) {
         }
         benchmark::DoNotOptimize(ranked.report().nodes);

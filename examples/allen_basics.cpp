@@ -35,8 +35,8 @@ int main() {
                 continue;
             }
             const relation r = tempo::allen::relation_of(a.span, b.span, frame);
-            std::cout << "  " << std::left << std::setw(13) << a.name << ' ' << std::setw(2)
-                      << r << "  (" << tempo::allen::long_name(r) << ") " << b.name << '\n';
+            std::cout << "  " << std::left << std::setw(13) << a.name << ' ' << std::setw(2) << r
+                      << "  (" << tempo::allen::long_name(r) << ") " << b.name << '\n';
         }
     }
 
@@ -57,8 +57,8 @@ int main() {
         for (std::size_t i = 0; i < names.size(); ++i) {
             for (std::size_t j = i + 1; j < names.size(); ++j) {
                 const relation_set relations = network(i, j);
-                std::cout << "  " << std::left << std::setw(13) << names[i] << ' '
-                          << std::setw(13) << names[j] << ' '
+                std::cout << "  " << std::left << std::setw(13) << names[i] << ' ' << std::setw(13)
+                          << names[j] << ' '
                           << (relations.is_universe() ? std::string("anything")
                                                       : (std::ostringstream() << relations).str())
                           << '\n';
@@ -68,8 +68,9 @@ int main() {
     std::cout << "\nWhat we were told:\n";
     print_pairs();
     const tempo::path_consistency_result result = tempo::enforce_path_consistency(network);
-    std::cout << "\nWhat follows, by path consistency (" << (result.consistent ? "consistent" : "inconsistent")
-              << ", " << result.revisions << " pairs narrowed):\n";
+    std::cout << "\nWhat follows, by path consistency ("
+              << (result.consistent ? "consistent" : "inconsistent") << ", " << result.revisions
+              << " pairs narrowed):\n";
     print_pairs();
     return result.consistent ? 0 : 1;
 }

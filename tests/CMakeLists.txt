@@ -151,6 +151,21 @@ add_test(NAME floors
     COMMAND ${Python3_EXECUTABLE} tools/check_floors
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# Every source is formatted by .clang-format (scripts/format). clang-format 19 exactly: older
+# versions mis-format requires-expressions, and each version formats a little differently.
+find_program(TEMPO_CLANG_FORMAT clang-format-19)
+if(TEMPO_CLANG_FORMAT)
+    file(GLOB_RECURSE tempo_formatted_sources CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
+        ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/tests/*.cpp
+        ${PROJECT_SOURCE_DIR}/tests/*.hpp ${PROJECT_SOURCE_DIR}/benchmarks/*.cpp
+        ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/examples/*.hpp)
+    add_test(NAME format
+        COMMAND ${TEMPO_CLANG_FORMAT} --dry-run --Werror ${tempo_formatted_sources}
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+    message(STATUS "clang-format-19 not found: the format check is not registered (scripts/setup installs it)")
+endif()
+
 # The amalgamation is the same program as include/: a translation unit that includes the
 # umbrella is preprocessed against each edition (the "objects" are preprocessed text) and the
 # two texts must agree line for line (blank lines aside). With the freshness check above this

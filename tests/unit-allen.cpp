@@ -67,7 +67,6 @@ typename Algebra::relation_set compose_by_members(typename Algebra::relation_set
     return result;
 }
 
-
 } // namespace
 
 TEST_CASE("relation names round-trip and unknown names are reported") {
@@ -83,7 +82,8 @@ TEST_CASE("relation names round-trip and unknown names are reported") {
     CHECK(allen::long_name(relation::finished_by) == "finished-by");
     CHECK_FALSE(allen::find_relation("").has_value());
     CHECK_FALSE(allen::find_relation("during ").has_value());
-    const std::string message = input_error_message([] { (void)allen::parse_relation("sometimes"); });
+    const std::string message =
+        input_error_message([] { (void)allen::parse_relation("sometimes"); });
     CHECK(message.find("\"sometimes\"") != std::string::npos);
     CHECK(message.find("oi") != std::string::npos);
     CHECK(tempo::point::parse_relation(">") == tempo::point::relation::after);
@@ -201,20 +201,26 @@ TEST_CASE("relation_of with a tolerance reads near-equal endpoints as equal") {
 TEST_CASE("relation_of rejects invalid intervals and tolerances, naming the values") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
-    const std::string reversed = input_error_message([] { (void)allen::relation_of({3, 2}, {0, 1}); });
+    const std::string reversed =
+        input_error_message([] { (void)allen::relation_of({3, 2}, {0, 1}); });
     CHECK(reversed.find("interval a = [3, 2]") != std::string::npos);
     CHECK(reversed.find("greater than its start") != std::string::npos);
-    const std::string empty = input_error_message([] { (void)allen::relation_of({0, 1}, {1.5, 1.5}); });
+    const std::string empty =
+        input_error_message([] { (void)allen::relation_of({0, 1}, {1.5, 1.5}); });
     CHECK(empty.find("interval b = [1.5, 1.5]") != std::string::npos);
-    const std::string not_a_number = input_error_message([&] { (void)allen::relation_of({nan, 1}, {0, 1}); });
+    const std::string not_a_number =
+        input_error_message([&] { (void)allen::relation_of({nan, 1}, {0, 1}); });
     CHECK(not_a_number.find("[nan, 1]") != std::string::npos);
     CHECK(not_a_number.find("finite") != std::string::npos);
-    const std::string infinite = input_error_message([&] { (void)allen::relation_of({0, 1}, {0, inf}); });
+    const std::string infinite =
+        input_error_message([&] { (void)allen::relation_of({0, 1}, {0, inf}); });
     CHECK(infinite.find("[0, inf]") != std::string::npos);
-    const std::string negative = input_error_message([] { (void)allen::relation_of({0, 1}, {2, 3}, -0.5); });
+    const std::string negative =
+        input_error_message([] { (void)allen::relation_of({0, 1}, {2, 3}, -0.5); });
     CHECK(negative.find("tolerance = -0.5") != std::string::npos);
-    CHECK(input_error_message([&] { (void)allen::relation_of({0, 1}, {2, 3}, nan); }).find("tolerance = nan") !=
-          std::string::npos);
+    CHECK(input_error_message([&] {
+              (void)allen::relation_of({0, 1}, {2, 3}, nan);
+          }).find("tolerance = nan") != std::string::npos);
 }
 
 TEST_CASE("the composition table is sound and exact on measured intervals") {
@@ -305,7 +311,8 @@ bool naive_path_consistency(tempo::constraint_network<Algebra>& network) {
                     if (i == k || i == j || j == k) {
                         continue;
                     }
-                    changed |= network.constrain(i, k, Algebra::compose(network(i, j), network(j, k)));
+                    changed |=
+                        network.constrain(i, k, Algebra::compose(network(i, j), network(j, k)));
                     if (network(i, k).empty()) {
                         return false;
                     }
@@ -331,9 +338,8 @@ bool is_path_consistent(const tempo::constraint_network<Algebra>& network) {
 }
 
 /// A network whose every pair holds the true relation of random intervals plus random others.
-tempo::constraint_network<tempo::interval_algebra>
-widened_scenario(std::mt19937_64& random, const std::vector<interval>& intervals,
-                 double keep_universe) {
+tempo::constraint_network<tempo::interval_algebra> widened_scenario(
+    std::mt19937_64& random, const std::vector<interval>& intervals, double keep_universe) {
     tempo::constraint_network<tempo::interval_algebra> network(intervals.size());
     std::bernoulli_distribution universal(keep_universe);
     for (std::size_t i = 0; i < intervals.size(); ++i) {
@@ -341,7 +347,8 @@ widened_scenario(std::mt19937_64& random, const std::vector<interval>& intervals
             if (universal(random)) {
                 continue;
             }
-            relation_set widened = random_set<relation_set>(random) & random_set<relation_set>(random);
+            relation_set widened =
+                random_set<relation_set>(random) & random_set<relation_set>(random);
             widened.insert(allen::relation_of(intervals[i], intervals[j]));
             network.set(i, j, widened);
         }
@@ -410,7 +417,8 @@ TEST_CASE("path consistency detects inconsistent networks") {
         tempo::constraint_network<tempo::interval_algebra> network(size);
         for (std::size_t i = 0; i < size; ++i) {
             for (std::size_t j = i + 1; j < size; ++j) {
-                relation_set domain = random_set<relation_set>(random) & random_set<relation_set>(random);
+                relation_set domain =
+                    random_set<relation_set>(random) & random_set<relation_set>(random);
                 network.set(i, j, domain.empty() ? relation_set::universe() : domain);
             }
         }
@@ -444,7 +452,8 @@ TEST_CASE("constraint_network rejects bad pairs, naming them") {
           std::string::npos);
     CHECK(input_error_message([&] { network.set(2, 2, {relation::before}); }).find("itself") !=
           std::string::npos);
-    CHECK(input_error_message([&] { (void)network.at(5, 0); }).find("3 variables") != std::string::npos);
+    CHECK(input_error_message([&] { (void)network.at(5, 0); }).find("3 variables") !=
+          std::string::npos);
     CHECK(network.constrain(0, 1, {relation::before, relation::meets}));
     CHECK_FALSE(network.constrain(0, 1, relation_set::universe()));
     CHECK(network.at(1, 0) == relation_set{relation::after, relation::met_by});

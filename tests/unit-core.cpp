@@ -16,10 +16,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <span>
 #include <stdexcept>
-#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -143,7 +143,8 @@ TEST_CASE("parallel: every task runs once, and the lowest failing task's error i
         CAPTURE(workers);
         std::vector<std::atomic<int>> runs(count);
         tempo::run_in_parallel(count, workers, [&](std::size_t index) { ++runs[index]; });
-        CHECK(std::all_of(runs.begin(), runs.end(), [](const std::atomic<int>& r) { return r == 1; }));
+        CHECK(std::all_of(runs.begin(), runs.end(),
+                          [](const std::atomic<int>& r) { return r == 1; }));
 
         std::vector<std::atomic<int>> reached(count);
         std::string message;

@@ -163,8 +163,7 @@ std::size_t brute_force_medoid(const std::vector<timeline>& demonstrations,
 /// Noisy demonstrations of one ground truth: each shifted as a whole, each endpoint jittered,
 /// some actions missing.
 std::vector<timeline> noisy_demonstrations(std::uint64_t seed, std::size_t count,
-                                           std::size_t actions, double noise,
-                                           double absent_share) {
+                                           std::size_t actions, double noise, double absent_share) {
     std::mt19937_64 random(seed);
     std::normal_distribution<double> jitter(0.0, noise);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -251,7 +250,8 @@ double parse_double(const std::string& text) {
         return std::numeric_limits<double>::quiet_NaN();
     }
     double value = 0.0;
-    const std::from_chars_result read = std::from_chars(text.data(), text.data() + text.size(), value);
+    const std::from_chars_result read =
+        std::from_chars(text.data(), text.data() + text.size(), value);
     REQUIRE(read.ec == std::errc{});
     REQUIRE(read.ptr == text.data() + text.size());
     return value;
@@ -259,7 +259,8 @@ double parse_double(const std::string& text) {
 
 std::size_t parse_size(const std::string& text) {
     std::size_t value = 0;
-    const std::from_chars_result read = std::from_chars(text.data(), text.data() + text.size(), value);
+    const std::from_chars_result read =
+        std::from_chars(text.data(), text.data() + text.size(), value);
     REQUIRE(read.ec == std::errc{});
     REQUIRE(read.ptr == text.data() + text.size());
     return value;
@@ -382,10 +383,10 @@ TEST_CASE("evaluation: timelines come from occurrence tables and plans") {
     CHECK(contains(message, "2 demonstrations"));
 
     tempo::plan planned;
-    planned.actions.push_back({0, "left: grasp bowl", {"grasp", "bowl"}, tempo::hand::left, 0,
-                               {0.0, 1.5}});
-    planned.actions.push_back({1, "right: pour milk", {"pour", "milk"}, tempo::hand::right, 0,
-                               {1.0, 3.0}});
+    planned.actions.push_back(
+        {0, "left: grasp bowl", {"grasp", "bowl"}, tempo::hand::left, 0, {0.0, 1.5}});
+    planned.actions.push_back(
+        {1, "right: pour milk", {"pour", "milk"}, tempo::hand::right, 0, {1.0, 3.0}});
     CHECK(tempo::timeline_of(planned) == timeline{interval{0.0, 1.5}, interval{1.0, 3.0}});
     planned.actions[1].action = 5;
     const std::string misindexed = input_error_message([&] { (void)tempo::timeline_of(planned); });
@@ -425,11 +426,10 @@ TEST_CASE("evaluation: most_characteristic is the brute-force medoid") {
     CHECK(tempo::most_characteristic(with_loner, everyone) == 2);
     // A demonstration leaving an action out is not the baseline while a complete one exists,
     // although, with fewer endpoints to be far on, its total is smaller.
-    const std::vector<timeline> one_partial{
-        timeline{interval{0.0, 1.0}, std::nullopt},
-        timeline{interval{0.0, 1.0}, interval{5.0, 6.0}},
-        timeline{interval{0.0, 1.5}, interval{7.0, 8.0}},
-        timeline{interval{0.0, 1.0}, interval{9.0, 10.0}}};
+    const std::vector<timeline> one_partial{timeline{interval{0.0, 1.0}, std::nullopt},
+                                            timeline{interval{0.0, 1.0}, interval{5.0, 6.0}},
+                                            timeline{interval{0.0, 1.5}, interval{7.0, 8.0}},
+                                            timeline{interval{0.0, 1.0}, interval{9.0, 10.0}}};
     const std::vector<std::size_t> all_four{0, 1, 2, 3};
     CHECK(tempo::most_characteristic(one_partial, all_four) == 2);
 }
@@ -500,8 +500,9 @@ TEST_CASE("evaluation: learning-curve rows agree with recomputed distances and m
              {std::pair{point.plan, plan_values}, std::pair{point.baseline, baseline_values}}) {
             CHECK(summary.count == options.repetitions);
             CHECK(summary.undefined == 0);
-            CHECK(summary.mean == doctest::Approx(std::accumulate(values.begin(), values.end(), 0.0) /
-                                                  double(values.size())));
+            CHECK(summary.mean ==
+                  doctest::Approx(std::accumulate(values.begin(), values.end(), 0.0) /
+                                  double(values.size())));
             CHECK(summary.min == *std::min_element(values.begin(), values.end()));
             CHECK(summary.max == *std::max_element(values.begin(), values.end()));
             CHECK(summary.lower_quartile == doctest::Approx(quartile_oracle(values, 0.25)));
@@ -557,9 +558,11 @@ TEST_CASE("evaluation: the learning curve depends on the seed, not on the thread
     options.repetitions = 7;
     options.seed = 99;
     options.threads = 1;
-    const tempo::learning_curve_result one = tempo::learning_curve(demonstrations, planner, options);
+    const tempo::learning_curve_result one =
+        tempo::learning_curve(demonstrations, planner, options);
     options.threads = 4;
-    const tempo::learning_curve_result four = tempo::learning_curve(demonstrations, planner, options);
+    const tempo::learning_curve_result four =
+        tempo::learning_curve(demonstrations, planner, options);
     options.threads = 0;
     const tempo::learning_curve_result hardware =
         tempo::learning_curve(demonstrations, planner, options);
@@ -608,13 +611,16 @@ TEST_CASE("evaluation: a learning curve with a step holds the full curve's rows 
     options.repetitions = 4;
     options.seed = 3;
     options.min_demonstrations = 2;
-    const tempo::learning_curve_result full = tempo::learning_curve(demonstrations, planner, options);
+    const tempo::learning_curve_result full =
+        tempo::learning_curve(demonstrations, planner, options);
     const std::size_t full_sizes = demonstrations.size() - 1;
     REQUIRE(full.rows.size() == options.repetitions * full_sizes);
-    for (const std::size_t step : {std::size_t{2}, std::size_t{3}, std::size_t{10}, std::size_t{20}}) {
+    for (const std::size_t step :
+         {std::size_t{2}, std::size_t{3}, std::size_t{10}, std::size_t{20}}) {
         CAPTURE(step);
         options.demonstrations_step = step;
-        const tempo::learning_curve_result coarse = tempo::learning_curve(demonstrations, planner, options);
+        const tempo::learning_curve_result coarse =
+            tempo::learning_curve(demonstrations, planner, options);
         // k = 2, 2 + step, ... up to 11, inclusive.
         const std::size_t sizes = (demonstrations.size() - 2) / step + 1;
         REQUIRE(coarse.points.size() == sizes);
@@ -639,8 +645,9 @@ TEST_CASE("evaluation: a learning curve with a step holds the full curve's rows 
         }
     }
     options.demonstrations_step = 0;
-    CHECK(contains(input_error_message([&] { (void)tempo::learning_curve(demonstrations, planner, options); }),
-                   "learning_curve: demonstrations_step = 0"));
+    CHECK(contains(
+        input_error_message([&] { (void)tempo::learning_curve(demonstrations, planner, options); }),
+        "learning_curve: demonstrations_step = 0"));
 }
 
 TEST_CASE("evaluation: learning-curve CSVs read back exactly") {
@@ -749,8 +756,8 @@ TEST_CASE("evaluation: leave-one-group-out on a toy set computed by hand") {
 
     // Groups are kept in first-appearance order and named as given, quoted in CSV when needed.
     const std::vector<std::string> odd_names{"x, y", "b", "x, y", "b"};
-    const std::string csv = tempo::to_csv(tempo::leave_one_group_out(demonstrations, odd_names,
-                                                                     mean_length));
+    const std::string csv =
+        tempo::to_csv(tempo::leave_one_group_out(demonstrations, odd_names, mean_length));
     CHECK(csv.starts_with("group,training,tested,plan_mean_distance,"));
     CHECK(contains(csv, "\n\"x, y\",2,2,"));
     CHECK(contains(csv, "\nb,2,2,"));
@@ -760,8 +767,8 @@ TEST_CASE("evaluation: subject_of finds the subject component of a name") {
     CHECK(tempo::subject_of("subject_3/task_5/take_0") == "subject_3");
     CHECK(tempo::subject_of("data/subject_12/task_1/take_9") == "subject_12");
     CHECK(tempo::subject_of("subject_4") == "subject_4");
-    for (const std::string_view bad : {"task_5/take_0", "subject_/take_0", "subject_3x/task_1",
-                                       "my_subject_3/take_0", ""}) {
+    for (const std::string_view bad :
+         {"task_5/take_0", "subject_/take_0", "subject_3x/task_1", "my_subject_3/take_0", ""}) {
         const std::string message = input_error_message([&] { (void)tempo::subject_of(bad); });
         CHECK(contains(message, "subject_of"));
         CHECK(contains(message, "\"" + std::string(bad) + "\""));
@@ -774,8 +781,9 @@ TEST_CASE("evaluation: bad inputs raise input_error naming what is wrong") {
     const std::vector<timeline> none;
 
     const timeline short_one(2);
-    CHECK(contains(input_error_message([&] { (void)tempo::distance(demonstrations[0], short_one); }),
-                   "second timeline has 2 actions, expected 3"));
+    CHECK(
+        contains(input_error_message([&] { (void)tempo::distance(demonstrations[0], short_one); }),
+                 "second timeline has 2 actions, expected 3"));
     timeline broken = demonstrations[0];
     broken[1] = interval{2.0, 1.0};
     const std::string broken_message =
@@ -784,13 +792,13 @@ TEST_CASE("evaluation: bad inputs raise input_error naming what is wrong") {
     CHECK(contains(broken_message, "[2, 1]"));
 
     const std::vector<std::size_t> empty_among;
-    CHECK(contains(input_error_message(
-                       [&] { (void)tempo::most_characteristic(demonstrations, empty_among); }),
-                   "most_characteristic: `among` is empty"));
+    CHECK(contains(
+        input_error_message([&] { (void)tempo::most_characteristic(demonstrations, empty_among); }),
+        "most_characteristic: `among` is empty"));
     const std::vector<std::size_t> beyond{0, 7};
-    CHECK(contains(input_error_message(
-                       [&] { (void)tempo::most_characteristic(demonstrations, beyond); }),
-                   "entry 1 names demonstration 7, out of range (4 demonstrations)"));
+    CHECK(contains(
+        input_error_message([&] { (void)tempo::most_characteristic(demonstrations, beyond); }),
+        "entry 1 names demonstration 7, out of range (4 demonstrations)"));
     const std::vector<std::size_t> twice{1, 2, 1};
     CHECK(contains(
         input_error_message([&] { (void)tempo::most_characteristic(demonstrations, twice); }),
@@ -805,11 +813,12 @@ TEST_CASE("evaluation: bad inputs raise input_error naming what is wrong") {
 
     tempo::learning_curve_options options;
     options.repetitions = 2;
-    CHECK(contains(input_error_message([&] { (void)tempo::learning_curve(none, planner, options); }),
-                   "learning_curve: no demonstrations"));
-    CHECK(contains(
-        input_error_message([&] { (void)tempo::learning_curve(mixed, planner, options); }),
-        "learning_curve: demonstration 2 has 5 actions, expected 3"));
+    CHECK(
+        contains(input_error_message([&] { (void)tempo::learning_curve(none, planner, options); }),
+                 "learning_curve: no demonstrations"));
+    CHECK(
+        contains(input_error_message([&] { (void)tempo::learning_curve(mixed, planner, options); }),
+                 "learning_curve: demonstration 2 has 5 actions, expected 3"));
     std::vector<timeline> with_broken = demonstrations;
     with_broken[3] = broken;
     CHECK(contains(
@@ -817,19 +826,19 @@ TEST_CASE("evaluation: bad inputs raise input_error naming what is wrong") {
         "learning_curve: demonstration 3, action 1"));
     tempo::learning_curve_options too_many = options;
     too_many.min_demonstrations = 5;
-    CHECK(contains(
-        input_error_message([&] { (void)tempo::learning_curve(demonstrations, planner, too_many); }),
-        "min_demonstrations = 5 is beyond the 4 demonstrations"));
+    CHECK(contains(input_error_message(
+                       [&] { (void)tempo::learning_curve(demonstrations, planner, too_many); }),
+                   "min_demonstrations = 5 is beyond the 4 demonstrations"));
     too_many.min_demonstrations = 1;
     too_many.max_demonstrations = 9;
-    CHECK(contains(
-        input_error_message([&] { (void)tempo::learning_curve(demonstrations, planner, too_many); }),
-        "max_demonstrations = 9 is beyond the 4 demonstrations"));
+    CHECK(contains(input_error_message(
+                       [&] { (void)tempo::learning_curve(demonstrations, planner, too_many); }),
+                   "max_demonstrations = 9 is beyond the 4 demonstrations"));
     too_many.min_demonstrations = 3;
     too_many.max_demonstrations = 2;
-    CHECK(contains(
-        input_error_message([&] { (void)tempo::learning_curve(demonstrations, planner, too_many); }),
-        "min_demonstrations = 3 is beyond max_demonstrations = 2"));
+    CHECK(contains(input_error_message(
+                       [&] { (void)tempo::learning_curve(demonstrations, planner, too_many); }),
+                   "min_demonstrations = 3 is beyond max_demonstrations = 2"));
     tempo::learning_curve_options no_training = options;
     no_training.min_demonstrations = 0;
     CHECK(contains(input_error_message(
@@ -845,8 +854,8 @@ TEST_CASE("evaluation: bad inputs raise input_error naming what is wrong") {
         return training.size() == 3 ? timeline(2) : planner(training);
     };
     options.threads = 2;
-    const std::string wrong_message =
-        input_error_message([&] { (void)tempo::learning_curve(demonstrations, wrong_size, options); });
+    const std::string wrong_message = input_error_message(
+        [&] { (void)tempo::learning_curve(demonstrations, wrong_size, options); });
     CHECK(contains(wrong_message, "the plan of repetition 0, k = 3 has 2 actions, expected 3"));
     const auto backwards_plan = [&](std::span<const std::size_t>) {
         return timeline{interval{0.0, 1.0}, interval{5.0, 4.0}, std::nullopt};
@@ -867,9 +876,9 @@ TEST_CASE("evaluation: bad inputs raise input_error naming what is wrong") {
                    }),
                    "every demonstration is in group \"s\""));
     const std::vector<std::string> no_groups;
-    CHECK(contains(input_error_message(
-                       [&] { (void)tempo::leave_one_group_out(none, no_groups, planner); }),
-                   "leave_one_group_out: no demonstrations"));
+    CHECK(contains(
+        input_error_message([&] { (void)tempo::leave_one_group_out(none, no_groups, planner); }),
+        "leave_one_group_out: no demonstrations"));
     const std::vector<std::string> two_groups{"a", "b", "a", "b"};
     const auto wrong_group_plan = [&](std::span<const std::size_t>) { return timeline(1); };
     CHECK(contains(input_error_message([&] {

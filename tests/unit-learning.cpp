@@ -31,9 +31,9 @@
 #include "tempo/stats/gaussian_mixture.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/task/demonstration.hpp"
+#include "tempo/task/learning.hpp"
 #include "tempo/task/pair_statistics.hpp"
 #include "tempo/task/relation_assessment.hpp"
-#include "tempo/task/learning.hpp"
 #include "tempo/task/timing_models.hpp"
 #include "tempo/timing/relation_of.hpp"
 #include "tempo/timing/timing_space.hpp"
@@ -73,9 +73,7 @@ tempo::demonstration demo(std::string name, std::vector<tempo::timed_action> lef
 }
 
 /// Uniform in [0, 1) from the top 53 bits: the same draws under every standard library.
-double uniform(std::mt19937_64& generator) {
-    return double(generator() >> 11) * 0x1.0p-53;
-}
+double uniform(std::mt19937_64& generator) { return double(generator() >> 11) * 0x1.0p-53; }
 
 /// A task of `demos` demonstrations, each hand doing `per_hand` actions one after the other
 /// with jittered lengths and gaps (some gaps 0: meets), and a per-demonstration tempo.
@@ -563,9 +561,10 @@ TEST_CASE("learning: the t-norms obey their laws and product never exceeds minim
     const tempo::task_demonstrations task = synthetic_task(12, 4, 5);
     tempo::learning_options options;
     const auto with_minimum = tempo::learn(task, options);
-    const auto with_product = tempo::learn(
-        task, options,
-        tempo::learning_policies<tempo::per_hand_identity, tempo::fuzzy_assessor, tempo::product_t_norm>{});
+    const auto with_product =
+        tempo::learn(task, options,
+                     tempo::learning_policies<tempo::per_hand_identity, tempo::fuzzy_assessor,
+                                              tempo::product_t_norm>{});
     check_degree_invariants(with_product);
     for (std::size_t pair = 0; pair < with_minimum.pairs.pairs().size(); ++pair) {
         for (const relation r : tempo::allen::all_relations) {
@@ -605,7 +604,8 @@ TEST_CASE("learning: crisp shares count relation_of over the demonstrations") {
     CHECK(in_all == learned.pairs.observed().size());
     require_same_degrees(learned.degrees(), learned.fuzzy.degrees);
     const auto crisp_learned = tempo::learn(
-        task, {}, tempo::learning_policies<tempo::per_hand_identity, tempo::crisp_share_assessor>{});
+        task, {},
+        tempo::learning_policies<tempo::per_hand_identity, tempo::crisp_share_assessor>{});
     require_same_degrees(crisp_learned.degrees(), crisp_learned.crisp);
 }
 
@@ -695,9 +695,8 @@ TEST_CASE("learning: bad options and inputs name what is wrong") {
         CAPTURE(message);
         CHECK(message.find(what) != std::string::npos);
     };
-    names(input_error_message([] {
-              static_cast<void>(tempo::learn(tempo::task_demonstrations{"empty", {}}));
-          }),
+    names(input_error_message(
+              [] { static_cast<void>(tempo::learn(tempo::task_demonstrations{"empty", {}})); }),
           "task \"empty\" has no demonstrations");
     for (const double share : {0.0, -0.5, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
         names(learn_message({.kept_share = share}), "learning_options.kept_share = ");
@@ -888,7 +887,8 @@ namespace {
 /// second learning repeats the determinism property (tested on its own above), so a build with
 /// fewer repetitions checks it on the last tasks only.
 void check_kit_learning(bool from_segments) {
-    const std::filesystem::path root = std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta";
+    const std::filesystem::path root =
+        std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta";
     const std::filesystem::path ground_truth = root / "reconstructed_ground_truth";
     const std::filesystem::path segments = root / "segments.csv";
     if (!std::filesystem::is_directory(ground_truth) || !std::filesystem::exists(segments)) {
@@ -898,9 +898,9 @@ void check_kit_learning(bool from_segments) {
     const std::string source = from_segments ? "segments.csv" : "ground truth";
     for (int task_number = 1; task_number <= 6; ++task_number) {
         CAPTURE(task_number);
-        const tempo::task_demonstrations task = from_segments
-                                                    ? tempo::load_bimacs_segments(segments, task_number)
-                                                    : tempo::load_bimacs_ground_truth(ground_truth, task_number);
+        const tempo::task_demonstrations task =
+            from_segments ? tempo::load_bimacs_segments(segments, task_number)
+                          : tempo::load_bimacs_ground_truth(ground_truth, task_number);
         tempo::learning_options options;
         options.seed = 5;
         const auto learned = tempo::learn(task, options);
@@ -921,11 +921,13 @@ void check_kit_learning(bool from_segments) {
 
 // One test case per source, so that a parallel test run spreads them over its cores. The
 // official ground truth names no objects; segments.csv adds the curated ones.
-TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 (ground truth) give degrees in [0, 1] deterministically") {
+TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 (ground truth) give degrees in [0, 1] "
+          "deterministically") {
     check_kit_learning(false);
 }
 
-TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 (segments.csv) give degrees in [0, 1] deterministically") {
+TEST_CASE("learning: KIT Bimanual Actions tasks 1-6 (segments.csv) give degrees in [0, 1] "
+          "deterministically") {
     check_kit_learning(true);
 }
 

@@ -52,7 +52,8 @@ mixture3 random_timing_mixture(std::mt19937_64& random, std::size_t components) 
                 factor(row, column) += spread(random);
             }
         }
-        const Eigen::Matrix3d covariance = factor * factor.transpose() + 0.02 * Eigen::Matrix3d::Identity();
+        const Eigen::Matrix3d covariance =
+            factor * factor.transpose() + 0.02 * Eigen::Matrix3d::Identity();
         parts.emplace_back(mean, covariance);
         weights.push_back(std::uniform_real_distribution<double>(0.2, 1.0)(random));
         total += weights.back();
@@ -158,7 +159,8 @@ TEST_CASE("most_likely_in agrees with a grid search on every relation's region")
             CHECK(area.contains(found.point, 1e-7));
             CHECK(found.log_density == doctest::Approx(mixture.log_density(found.point)));
             CHECK(found.component < mixture.size());
-            const grid_best oracle = grid_search(mixture, area, r == allen::relation::equals ? 0.02 : 0.12);
+            const grid_best oracle =
+                grid_search(mixture, area, r == allen::relation::equals ? 0.02 : 0.12);
             REQUIRE(std::isfinite(oracle.log_density));
             // The grid cannot beat the optimum; it comes within what its resolution allows.
             CHECK(found.log_density >= oracle.log_density - 1e-6);
@@ -167,10 +169,12 @@ TEST_CASE("most_likely_in agrees with a grid search on every relation's region")
             const Eigen::VectorXd weights = mixture.responsibilities(found.point);
             timing3 gradient = timing3::Zero();
             for (std::size_t k = 0; k < mixture.size(); ++k) {
-                gradient += weights[static_cast<Eigen::Index>(k)] * mixture.component(k).precision() *
+                gradient += weights[static_cast<Eigen::Index>(k)] *
+                            mixture.component(k).precision() *
                             (mixture.component(k).mean() - found.point);
             }
-            CHECK(found.log_density - oracle.log_density <= gradient.norm() * fine_step * std::sqrt(3.0) + 1e-3);
+            CHECK(found.log_density - oracle.log_density <=
+                  gradient.norm() * fine_step * std::sqrt(3.0) + 1e-3);
             ++cases;
         }
     }
@@ -219,8 +223,9 @@ TEST_CASE("most_likely_in finds the point of the line for `=`") {
 }
 
 TEST_CASE("most_likely_at_least: one Gaussian's answer is its mean, or the bound above it") {
-    const tempo::gaussian_mixture<1> single({1.0}, {tempo::gaussian<1>(Eigen::Matrix<double, 1, 1>(1.5),
-                                                                       Eigen::Matrix<double, 1, 1>(0.04))});
+    const tempo::gaussian_mixture<1> single(
+        {1.0},
+        {tempo::gaussian<1>(Eigen::Matrix<double, 1, 1>(1.5), Eigen::Matrix<double, 1, 1>(0.04))});
     CHECK(tempo::most_likely_at_least(single, 0.1, {}) == 1.5);
     CHECK(tempo::most_likely_at_least(single, 1.5, {}) == 1.5);
     CHECK(tempo::most_likely_at_least(single, 2.0, {}) == 2.0);
@@ -243,7 +248,8 @@ TEST_CASE("most_likely_at_least: the most likely value above a bound of random 1
         for (std::size_t k = 0; k < count; ++k) {
             const double m = mean(random);
             const double sd = spread(random);
-            parts.emplace_back(Eigen::Matrix<double, 1, 1>(m), Eigen::Matrix<double, 1, 1>(sd * sd));
+            parts.emplace_back(Eigen::Matrix<double, 1, 1>(m),
+                               Eigen::Matrix<double, 1, 1>(sd * sd));
             weights.push_back(weight(random));
             highest_mean = std::max(highest_mean, m);
             widest = std::max(widest, sd);
@@ -269,7 +275,8 @@ TEST_CASE("most_likely_at_least: the most likely value above a bound of random 1
             const double upper = highest_mean + 6.0 * widest;
             constexpr int steps = 20000;
             for (int step = 0; step <= steps; ++step) {
-                grid_best = std::max(grid_best, log_density(minimum + (upper - minimum) * step / steps));
+                grid_best =
+                    std::max(grid_best, log_density(minimum + (upper - minimum) * step / steps));
             }
             CHECK(log_density(found) >= grid_best - 1e-6);
         }

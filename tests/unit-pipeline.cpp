@@ -41,7 +41,8 @@ const tempo::task_demonstrations& cereal_demonstrations() {
 /// Every pair of the plan holds its assigned relation, every action its minimum length, and
 /// no hand overlaps itself.
 template <class Identity>
-void check_plan_realises(const tempo::pipeline_result<Identity>& result, const tempo::pipeline_options& options) {
+void check_plan_realises(const tempo::pipeline_result<Identity>& result,
+                         const tempo::pipeline_options& options) {
     const tempo::plan& planned = result.plan;
     REQUIRE(planned.actions.size() == result.model.actions());
     REQUIRE(result.subtasks.size() == result.model.subtasks.subtasks.size());
@@ -52,21 +53,23 @@ void check_plan_realises(const tempo::pipeline_result<Identity>& result, const t
         for (std::size_t b = a + 1; b < planned.actions.size(); ++b) {
             CAPTURE(planned.actions[a].label);
             CAPTURE(planned.actions[b].label);
-            CHECK(tempo::allen::relation_of(planned.actions[a].time, planned.actions[b].time, tolerance) ==
-                  planned.relations(a, b).front());
+            CHECK(tempo::allen::relation_of(planned.actions[a].time, planned.actions[b].time,
+                                            tolerance) == planned.relations(a, b).front());
         }
     }
     for (const tempo::hand h : tempo::both_hands) {
         const auto sequence = planned.sequence(h);
         for (std::size_t at = 1; at < sequence.size(); ++at) {
-            CHECK(planned.actions[sequence[at - 1]].time.end <= planned.actions[sequence[at]].time.start + 1e-9);
+            CHECK(planned.actions[sequence[at - 1]].time.end <=
+                  planned.actions[sequence[at]].time.start + 1e-9);
         }
     }
 }
 
 } // namespace
 
-TEST_CASE("pipeline: the plan of the built-in task realises its assignment and keeps the hands apart") {
+TEST_CASE(
+    "pipeline: the plan of the built-in task realises its assignment and keeps the hands apart") {
     const tempo::pipeline_options options;
     const tempo::pipeline_result<> result = tempo::run_pipeline(cereal_demonstrations(), options);
     check_plan_realises(result, options);
@@ -86,15 +89,16 @@ TEST_CASE("pipeline: the plan of the built-in task realises its assignment and k
         CHECK(next_start - end == doctest::Approx(options.subtask_gap).epsilon(1e-9));
     }
     CHECK(planned.start() == 0.0);
-    const tempo::plan again = tempo::parse_plan(tempo::dump_plan(planned, result.model.name), "plan.json");
+    const tempo::plan again =
+        tempo::parse_plan(tempo::dump_plan(planned, result.model.name), "plan.json");
     CHECK(again.intervals() == planned.intervals());
 }
 
 TEST_CASE("pipeline: any action identity policy is planned end to end") {
     const tempo::pipeline_options options;
-    const tempo::pipeline_result<tempo::either_hand_identity> result =
-        tempo::run_pipeline(cereal_demonstrations(), options,
-                            tempo::pipeline_policies<tempo::learning_policies<tempo::either_hand_identity>>{});
+    const tempo::pipeline_result<tempo::either_hand_identity> result = tempo::run_pipeline(
+        cereal_demonstrations(), options,
+        tempo::pipeline_policies<tempo::learning_policies<tempo::either_hand_identity>>{});
     check_plan_realises(result, options);
     const tempo::task_model<tempo::either_hand_identity> model =
         tempo::learn_task_model(cereal_demonstrations(), options.model,
@@ -105,7 +109,8 @@ TEST_CASE("pipeline: any action identity policy is planned end to end") {
     }
 }
 
-TEST_CASE("pipeline: every ranked assignment of a subtask can be planned, and the choice is honoured") {
+TEST_CASE(
+    "pipeline: every ranked assignment of a subtask can be planned, and the choice is honoured") {
     tempo::pipeline_options options;
     options.assignments = 3;
     options.choice = {1};
@@ -119,16 +124,19 @@ TEST_CASE("pipeline: every ranked assignment of a subtask can be planned, and th
 TEST_CASE("pipeline: bad options are named") {
     tempo::pipeline_options options;
     options.min_degree = 2.0;
-    CHECK(tempo::testing::input_error_message([&] { (void)tempo::run_pipeline(cereal_demonstrations(), options); }) ==
-          "pipeline_options.min_degree = 2 is not in [0, 1]");
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::run_pipeline(cereal_demonstrations(), options);
+          }) == "pipeline_options.min_degree = 2 is not in [0, 1]");
     options = {};
     options.subtask_gap = 0.0;
-    CHECK(tempo::testing::input_error_message([&] { (void)tempo::run_pipeline(cereal_demonstrations(), options); })
-              .find("pipeline_options.subtask_gap = 0 is invalid") == 0);
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::run_pipeline(cereal_demonstrations(), options);
+          }).find("pipeline_options.subtask_gap = 0 is invalid") == 0);
     options = {};
     options.choice = {99};
-    CHECK(tempo::testing::input_error_message([&] { (void)tempo::run_pipeline(cereal_demonstrations(), options); })
-              .find("pipeline_options.choice[0] = 99") == 0);
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::run_pipeline(cereal_demonstrations(), options);
+          }).find("pipeline_options.choice[0] = 99") == 0);
 }
 
 TEST_CASE("pipeline: plan_subtask names timings that do not fit the model") {
@@ -140,16 +148,21 @@ TEST_CASE("pipeline: plan_subtask names timings that do not fit the model") {
     const std::string beyond = tempo::testing::input_error_message(
         [&] { (void)tempo::plan_subtask(result.model, 0, relations, timings, options); });
     CHECK(beyond.find("subtask 0 {") == 0);
-    CHECK(beyond.find(": planning_timings names demonstration 40, out of range (40 demonstrations)") !=
+    CHECK(beyond.find(
+              ": planning_timings names demonstration 40, out of range (40 demonstrations)") !=
           std::string::npos);
     timings.demonstrations = {0, 1};
     const std::string no_models = tempo::testing::input_error_message([&] {
-        (void)tempo::plan_subtask(result.model, 0, relations, timings, options, tempo::pair_models_objective{});
+        (void)tempo::plan_subtask(result.model, 0, relations, timings, options,
+                                  tempo::pair_models_objective{});
     });
-    CHECK(no_models.find(": the pair_models objective needs timing models for all 66 pairs and 12 actions; "
-                         "planning_timings has 0 and 0 (see fit_timings and timings_of)") != std::string::npos);
+    CHECK(no_models.find(
+              ": the pair_models objective needs timing models for all 66 pairs and 12 actions; "
+              "planning_timings has 0 and 0 (see fit_timings and timings_of)") !=
+          std::string::npos);
     // Consensus needs only the demonstrations.
-    const tempo::subtask_plan planned = tempo::plan_subtask(result.model, 0, relations, timings, options);
+    const tempo::subtask_plan planned =
+        tempo::plan_subtask(result.model, 0, relations, timings, options);
     CHECK(planned.times.size() == relations.size());
 }
 
@@ -167,8 +180,9 @@ TEST_CASE("pipeline: a search stopped before its first assignment says which lim
     CAPTURE(message);
     CHECK(message.find("subtask 0 {") == 0);
     CHECK(message.find(": no consistent assignment found (node limit after ") != std::string::npos);
-    CHECK(message.find(" nodes); the search stopped before finding one: raise pipeline_options.search's limits "
-                       "(tempo --time-limit)") != std::string::npos);
+    CHECK(message.find(" nodes); the search stopped before finding one: raise "
+                       "pipeline_options.search's limits (tempo --time-limit)") !=
+          std::string::npos);
 }
 
 namespace {
@@ -187,7 +201,8 @@ tempo::synthetic_task without_spread(const tempo::synthetic_task& task) {
 
 } // namespace
 
-TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close to the model's mean timing") {
+TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close to the model's "
+          "mean timing") {
     // One mode; spreads small enough that truncation at the minima changes no mean (durations
     // 10 % of the mean, 7 deviations above the minimum; gaps 0.5 ± 0.1 s above 0.1 s), so the
     // mean timing is the demonstration of the spread-free model.
@@ -197,14 +212,16 @@ TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close 
     const tempo::synthetic_task random = tempo::random_bimanual_task(shape, 3);
     const tempo::synthetic_task task(random.name(), random.actions(), random.modes(),
                                      tempo::synthetic_timing{{0.5, 0.1, 0.1}, {0.5, 0.1, 0.0}});
-    const tempo::task_demonstrations mean = tempo::generate_demonstrations(without_spread(task), 1, 1);
+    const tempo::task_demonstrations mean =
+        tempo::generate_demonstrations(without_spread(task), 1, 1);
     const tempo::task_demonstrations demonstrations = tempo::generate_demonstrations(task, 200, 11);
     const auto check_objective = [&]<class Objective>(const Objective& objective) {
         CAPTURE(Objective::name);
         const tempo::pipeline_options options;
         const tempo::pipeline_result<> result = tempo::run_pipeline(
-            demonstrations, options, tempo::pipeline_policies<tempo::learning_policies<>, tempo::degree_sum_score, Objective>{
-                                         {}, {}, objective});
+            demonstrations, options,
+            tempo::pipeline_policies<tempo::learning_policies<>, tempo::degree_sum_score,
+                                     Objective>{{}, {}, objective});
         check_plan_realises(result, options);
         const tempo::task_model<> expected = tempo::learn_task_model(mean);
         REQUIRE(expected.actions() == result.model.actions());
@@ -213,12 +230,14 @@ TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close 
         tempo::timeline truth(result.model.actions());
         for (std::size_t a = 0; a < expected.actions(); ++a) {
             for (std::size_t b = 0; b < result.model.actions(); ++b) {
-                if (result.model.statistics.actions[b].label() == expected.statistics.actions[a].label()) {
+                if (result.model.statistics.actions[b].label() ==
+                    expected.statistics.actions[a].label()) {
                     truth[b] = expected.statistics.actions.occurrences()(0, a)->time;
                 }
             }
         }
-        const tempo::timeline_distance off = tempo::distance(tempo::timeline_of(result.plan), truth);
+        const tempo::timeline_distance off =
+            tempo::distance(tempo::timeline_of(result.plan), truth);
         REQUIRE(off.common_actions == result.model.actions());
         // The stated bound: 0.15 s root mean square per endpoint. The mean of 200
         // demonstrations has about 0.02 s of sampling error per endpoint, and the geometric
@@ -231,7 +250,8 @@ TEST_CASE("pipeline: plans learned from many synthetic demonstrations are close 
     check_objective(tempo::pair_models_objective{});
 }
 
-TEST_CASE("pipeline: consensus rounds never increase the mean distance, which ends below every demonstration's") {
+TEST_CASE("pipeline: consensus rounds never increase the mean distance, which ends below every "
+          "demonstration's") {
     // Each round minimises a majoriser of Σ_D d(x, D) over the feasible plans (Weiszfeld's
     // scheme as majorise-minimise), so the mean distance to the demonstrations cannot grow
     // from one round to the next.
@@ -246,7 +266,8 @@ TEST_CASE("pipeline: consensus rounds never increase the mean distance, which en
         demonstration_means.resize(result.subtasks.size());
         for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
             const std::vector<tempo::timeline> shown = tempo::subtask_timelines(result.model, s);
-            by_subtask[s].push_back(tempo::mean_distance(tempo::timeline_of(result.plan), shown).mean);
+            by_subtask[s].push_back(
+                tempo::mean_distance(tempo::timeline_of(result.plan), shown).mean);
             if (demonstration_means[s].empty()) {
                 for (const tempo::timeline& one : shown) {
                     demonstration_means[s].push_back(tempo::mean_distance(one, shown).mean);
@@ -261,7 +282,8 @@ TEST_CASE("pipeline: consensus rounds never increase the mean distance, which en
             CHECK(by_subtask[s][at] <= by_subtask[s][at - 1] * (1.0 + 1e-9));
         }
         CHECK(by_subtask[s].back() < by_subtask[s].front());
-        CHECK(by_subtask[s].back() < *std::min_element(demonstration_means[s].begin(), demonstration_means[s].end()));
+        CHECK(by_subtask[s].back() <
+              *std::min_element(demonstration_means[s].begin(), demonstration_means[s].end()));
     }
 }
 
@@ -287,7 +309,8 @@ void check_kit_task_plans(int task, bool from_segments) {
     options.search.time_limit = std::chrono::duration<double>(60.0);
     const tempo::task_demonstrations demonstrations =
         from_segments ? tempo::load_bimacs_segments(segments, task)
-                      : tempo::load_bimacs_ground_truth(segments.parent_path() / "reconstructed_ground_truth", task);
+                      : tempo::load_bimacs_ground_truth(
+                            segments.parent_path() / "reconstructed_ground_truth", task);
     const tempo::pipeline_result<> result = tempo::run_pipeline(demonstrations, options);
     check_plan_realises(result, options);
     for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
@@ -296,10 +319,13 @@ void check_kit_task_plans(int task, bool from_segments) {
         curve.repetitions = repetitions;
         curve.seed = 1;
         curve.demonstrations_step = tempo::testing::learning_curve_step;
-        const tempo::learning_curve_result learned = tempo::subtask_learning_curve(result, s, curve, options);
-        MESSAGE("task " << task << (from_segments ? " (segments.csv)" : " (ground truth)") << ", subtask " << s
-                        << ": plan closer for " << learned.summary.plan_better_from_3 << " of "
-                        << learned.summary.points_from_3 << " k >= 3, mean ratio " << learned.summary.mean_ratio);
+        const tempo::learning_curve_result learned =
+            tempo::subtask_learning_curve(result, s, curve, options);
+        MESSAGE("task " << task << (from_segments ? " (segments.csv)" : " (ground truth)")
+                        << ", subtask " << s << ": plan closer for "
+                        << learned.summary.plan_better_from_3 << " of "
+                        << learned.summary.points_from_3 << " k >= 3, mean ratio "
+                        << learned.summary.mean_ratio);
         CHECK(learned.summary.plan_better_share_from_3 >= 0.9);
         CHECK(learned.summary.mean_ratio < 1.0);
     }
@@ -308,19 +334,23 @@ void check_kit_task_plans(int task, bool from_segments) {
 } // namespace
 
 // One test case per task and source, so that a parallel test run spreads them over its cores.
-TEST_CASE("pipeline: on KIT task 5 (segments.csv) plans realise their assignments and beat the most characteristic demonstration") {
+TEST_CASE("pipeline: on KIT task 5 (segments.csv) plans realise their assignments and beat the "
+          "most characteristic demonstration") {
     check_kit_task_plans(5, true);
 }
 
-TEST_CASE("pipeline: on KIT task 5 (ground truth) plans realise their assignments and beat the most characteristic demonstration") {
+TEST_CASE("pipeline: on KIT task 5 (ground truth) plans realise their assignments and beat the "
+          "most characteristic demonstration") {
     check_kit_task_plans(5, false);
 }
 
-TEST_CASE("pipeline: on KIT task 6 (segments.csv) plans realise their assignments and beat the most characteristic demonstration") {
+TEST_CASE("pipeline: on KIT task 6 (segments.csv) plans realise their assignments and beat the "
+          "most characteristic demonstration") {
     check_kit_task_plans(6, true);
 }
 
-TEST_CASE("pipeline: on KIT task 6 (ground truth) plans realise their assignments and beat the most characteristic demonstration") {
+TEST_CASE("pipeline: on KIT task 6 (ground truth) plans realise their assignments and beat the "
+          "most characteristic demonstration") {
     check_kit_task_plans(6, false);
 }
 

@@ -66,16 +66,21 @@ tempo::plan plan_of(const std::vector<action_spec>& specs, std::vector<double> s
     for (std::size_t a = 0; a < specs.size(); ++a) {
         const action_spec& spec = specs[a];
         const tempo::action what{spec.verb, spec.object};
-        result.actions.push_back({a, std::string(tempo::to_string(spec.performer)) + ": " +
-                                         what.label(),
-                                  what, spec.performer, spec.subtask, {spec.start, spec.end}});
+        result.actions.push_back(
+            {a,
+             std::string(tempo::to_string(spec.performer)) + ": " + what.label(),
+             what,
+             spec.performer,
+             spec.subtask,
+             {spec.start, spec.end}});
     }
     result.relations = network(specs.size());
     for (std::size_t i = 0; i < specs.size(); ++i) {
         for (std::size_t j = i + 1; j < specs.size(); ++j) {
-            result.relations.set(i, j, tempo::allen::relation_set{tempo::allen::relation_of(
-                                           result.actions[i].time, result.actions[j].time,
-                                           tempo::plan_time_tolerance)});
+            result.relations.set(
+                i, j,
+                tempo::allen::relation_set{tempo::allen::relation_of(
+                    result.actions[i].time, result.actions[j].time, tempo::plan_time_tolerance)});
         }
     }
     result.scores = std::move(scores);
@@ -96,11 +101,12 @@ tempo::plan cereal_plan() {
 
 /// Times and names that stress the shortest-form number output and the string escapes.
 tempo::plan awkward_plan() {
-    tempo::plan result = plan_of({{hand::left, "schütten", "Müsli 🥣", 0, 0.1 + 0.2, 1.0 / 3.0 + 1.0},
-                                  {hand::right, "hold", "\"bowl\"\t\\", 0, 1e-3 / 7.0, 2.0 / 3.0},
-                                  {hand::right, "place", "", 1, 1e5 / 7.0, 1e5 / 7.0 + 1e-3},
-                                  {hand::left, "準備", "x", 1, 1e5 / 7.0 + 0.125, 1e300}},
-                                 {-0.0, 1.0 / 3.0});
+    tempo::plan result =
+        plan_of({{hand::left, "schütten", "Müsli 🥣", 0, 0.1 + 0.2, 1.0 / 3.0 + 1.0},
+                 {hand::right, "hold", "\"bowl\"\t\\", 0, 1e-3 / 7.0, 2.0 / 3.0},
+                 {hand::right, "place", "", 1, 1e5 / 7.0, 1e5 / 7.0 + 1e-3},
+                 {hand::left, "準備", "x", 1, 1e5 / 7.0 + 0.125, 1e300}},
+                {-0.0, 1.0 / 3.0});
     result.actions[0].label = "";
     result.actions[2].label = "a label that says \"whatever\"\n";
     return result;
@@ -259,8 +265,8 @@ TEST_CASE("plan json: the documented example reads as documented") {
     std::vector<std::string> labels;
     const std::vector<assignment> ranked =
         tempo::parse_assignments(documented_assignments, "example.json", &labels);
-    CHECK(labels == std::vector<std::string>{"left: hold bowl", "right: pour cereals",
-                                             "left: place bowl"});
+    CHECK(labels ==
+          std::vector<std::string>{"left: hold bowl", "right: pour cereals", "left: place bowl"});
     REQUIRE(ranked.size() == 2);
     CHECK(ranked[0].score == 3.2);
     CHECK(ranked[0].network ==
@@ -304,7 +310,8 @@ TEST_CASE("plan json: random plans round-trip exactly through text") {
     for (std::uint64_t seed = 0; seed < 60; ++seed) {
         CAPTURE(seed);
         const tempo::plan original = random_plan(seed);
-        pairs += original.actions.size() * (original.actions.size() - (original.actions.empty() ? 0 : 1)) / 2;
+        pairs += original.actions.size() *
+                 (original.actions.size() - (original.actions.empty() ? 0 : 1)) / 2;
         std::string task;
         check_same_plan(tempo::parse_plan(tempo::dump_plan(original, "random"), "r.json", &task),
                         original);
@@ -346,18 +353,24 @@ TEST_CASE("plan json: every malformed plan field is reported with source and JSO
         {"/task", "expected a string, got number 7", [](json& d) { d["task"] = 7; }},
         {"/subtasks", "expected an array, got string", [](json& d) { d["subtasks"] = "x"; }},
         {"/subtasks/1", "expected an object, got number 3", [](json& d) { d["subtasks"][1] = 3; }},
-        {"/subtasks/0", "unknown member \"weight\"", [](json& d) { d["subtasks"][0]["weight"] = 1; }},
-        {"/subtasks/0", "missing member \"score\"", [](json& d) { d["subtasks"][0].erase("score"); }},
+        {"/subtasks/0", "unknown member \"weight\"",
+         [](json& d) { d["subtasks"][0]["weight"] = 1; }},
+        {"/subtasks/0", "missing member \"score\"",
+         [](json& d) { d["subtasks"][0].erase("score"); }},
         {"/subtasks/1/score", "expected a number, got string \"high\"",
          [](json& d) { d["subtasks"][1]["score"] = "high"; }},
         {"/subtasks/1/score", "the number inf is not finite",
          [](json& d) { d["subtasks"][1]["score"] = std::numeric_limits<double>::infinity(); }},
         {"/actions/3/subtask", "subtask 1 is out of range (there are 1 subtasks)",
          [](json& d) { d["subtasks"].erase(1); }},
-        {"/actions", "expected an array, got object", [](json& d) { d["actions"] = json::object(); }},
-        {"/actions/2", "expected an object, got string \"a\"", [](json& d) { d["actions"][2] = "a"; }},
-        {"/actions/2", "unknown member \"duration\"", [](json& d) { d["actions"][2]["duration"] = 1; }},
-        {"/actions/2", "missing member \"action\"", [](json& d) { d["actions"][2].erase("action"); }},
+        {"/actions", "expected an array, got object",
+         [](json& d) { d["actions"] = json::object(); }},
+        {"/actions/2", "expected an object, got string \"a\"",
+         [](json& d) { d["actions"][2] = "a"; }},
+        {"/actions/2", "unknown member \"duration\"",
+         [](json& d) { d["actions"][2]["duration"] = 1; }},
+        {"/actions/2", "missing member \"action\"",
+         [](json& d) { d["actions"][2].erase("action"); }},
         {"/actions/2/action", "expected a non-negative integer, got number -1",
          [](json& d) { d["actions"][2]["action"] = -1; }},
         {"/actions/2/action", "expected a non-negative integer, got number 2.0",
@@ -381,7 +394,8 @@ TEST_CASE("plan json: every malformed plan field is reported with source and JSO
          [](json& d) { d["actions"][2]["hand"] = "middle"; }},
         {"/actions/2/hand", "expected a string, got number 0",
          [](json& d) { d["actions"][2]["hand"] = 0; }},
-        {"/actions/2", "missing member \"subtask\"", [](json& d) { d["actions"][2].erase("subtask"); }},
+        {"/actions/2", "missing member \"subtask\"",
+         [](json& d) { d["actions"][2].erase("subtask"); }},
         {"/actions/2/subtask", "expected a non-negative integer, got string \"0\"",
          [](json& d) { d["actions"][2]["subtask"] = "0"; }},
         {"/actions/2/subtask", "subtask 2 is out of range (there are 2 subtasks)",
@@ -391,7 +405,8 @@ TEST_CASE("plan json: every malformed plan field is reported with source and JSO
          [](json& d) { d["actions"][2]["start"] = "1.5s"; }},
         {"/actions/2/start", "the number -inf is not finite",
          [](json& d) { d["actions"][2]["start"] = -std::numeric_limits<double>::infinity(); }},
-        {"/actions/2/end", "expected a number, got null", [](json& d) { d["actions"][2]["end"] = nullptr; }},
+        {"/actions/2/end", "expected a number, got null",
+         [](json& d) { d["actions"][2]["end"] = nullptr; }},
         {"/actions/2/end", "the end 1.5 is not after the start 1.5",
          [](json& d) { d["actions"][2]["end"] = 1.5; }},
         {"/actions/2/end", "the end 1 is not after the start 1.5",
@@ -407,7 +422,8 @@ TEST_CASE("plan json: every malformed plan field is reported with source and JSO
              d["actions"][4]["subtask"] = 0;
          }},
         {"/relations", "expected an array, got string", [](json& d) { d["relations"] = "x"; }},
-        {"/relations/3", "expected an array, got string", [](json& d) { d["relations"][3] = "0<4"; }},
+        {"/relations/3", "expected an array, got string",
+         [](json& d) { d["relations"][3] = "0<4"; }},
         {"/relations/3", "expected 3 entries, got 2",
          [](json& d) { d["relations"][3] = json::array({0, 4}); }},
         {"/relations/3/0", "expected a non-negative integer, got string \"0\"",
@@ -420,14 +436,16 @@ TEST_CASE("plan json: every malformed plan field is reported with source and JSO
          [](json& d) { d["relations"][3] = json::array({4, 4, "="}); }},
         {"/relations/3/2", "unknown Allen relation \"before-ish\"",
          [](json& d) { d["relations"][3][2] = "before-ish"; }},
-        {"/relations/3/2", "expected a string, got number 1", [](json& d) { d["relations"][3][2] = 1; }},
+        {"/relations/3/2", "expected a string, got number 1",
+         [](json& d) { d["relations"][3][2] = 1; }},
         {"/relations/15", "repeats the pair (0, 1) of /relations/0",
          [](json& d) { d["relations"].push_back(d["relations"][0]); }},
         {"/relations/7", "repeats the pair (0, 1) of /relations/0",
          [](json& d) { d["relations"][7] = d["relations"][0]; }},
         {"/relations", "the pair (1, 4) is missing (every pair of actions i < j is listed once)",
          [](json& d) { d["relations"].erase(7); }},
-        {"/relations", "the pair (0, 1) is missing", [](json& d) { d["relations"] = json::array(); }},
+        {"/relations", "the pair (0, 1) is missing",
+         [](json& d) { d["relations"] = json::array(); }},
         {"/relations/12",
          "the times give actions 3 (left: place bowl) = [5.1, 6] and 4 (right: place cereals) = "
          "[5.1, 5.5] the relation \"si\" (started-by), not the stated \"=\" (equals)",
@@ -475,11 +493,10 @@ TEST_CASE("plan json: times that contradict any stated relation are rejected nam
             CHECK(message.starts_with("p.json: /relations/" + std::to_string(entry) +
                                       ": the times give actions " + std::to_string(i) + " (" +
                                       original.actions[i].label + ")"));
-            CHECK(contains(message, " and " + std::to_string(j) + " (" +
-                                        original.actions[j].label + ")"));
+            CHECK(contains(message,
+                           " and " + std::to_string(j) + " (" + original.actions[j].label + ")"));
             CHECK(contains(message, "the relation \"" +
-                                        std::string(tempo::allen::short_name(realised)) +
-                                        "\""));
+                                        std::string(tempo::allen::short_name(realised)) + "\""));
             CHECK(contains(message, "not the stated \"" +
                                         std::string(tempo::allen::short_name(stated)) + "\""));
             ++rejected;
@@ -493,16 +510,19 @@ TEST_CASE("plan json: times that contradict any stated relation are rejected nam
     CHECK(tempo::plan_from_json(nearly, "p.json").actions[2].time.start ==
           1.5 + 0.5 * tempo::plan_time_tolerance);
     nearly["actions"][2]["start"] = 1.5 + 2 * tempo::plan_time_tolerance;
-    CHECK(input_error_message([&] { static_cast<void>(tempo::plan_from_json(nearly, "p.json")); })
-              .starts_with("p.json: /relations/5: the times give actions 1"));
+    CHECK(input_error_message([&] {
+              static_cast<void>(tempo::plan_from_json(nearly, "p.json"));
+          }).starts_with("p.json: /relations/5: the times give actions 1"));
 }
 
 TEST_CASE("plan json: syntax errors and unreadable files are reported with their path") {
     scratch_folder folder;
-    CHECK(input_error_message([] { static_cast<void>(tempo::parse_plan("{\"task\": ", "s.json")); })
-              .starts_with("s.json: invalid JSON at byte "));
-    CHECK(input_error_message([] { static_cast<void>(tempo::parse_plan("", "e.json")); })
-              .starts_with("e.json: invalid JSON at byte 1"));
+    CHECK(input_error_message([] {
+              static_cast<void>(tempo::parse_plan("{\"task\": ", "s.json"));
+          }).starts_with("s.json: invalid JSON at byte "));
+    CHECK(input_error_message([] {
+              static_cast<void>(tempo::parse_plan("", "e.json"));
+          }).starts_with("e.json: invalid JSON at byte 1"));
     const fs::path missing = folder.path() / "missing.json";
     CHECK(input_error_message([&] { static_cast<void>(tempo::read_plan(missing)); }) ==
           missing.string() + ": the file does not exist");
@@ -512,18 +532,21 @@ TEST_CASE("plan json: syntax errors and unreadable files are reported with their
           folder.path().string() + ": is not a regular file");
     const fs::path broken = folder.path() / "broken.json";
     write_file(broken, "{\"format\": \"tempo.plan\", \"task\": [");
-    CHECK(input_error_message([&] { static_cast<void>(tempo::read_plan(broken)); })
-              .starts_with(broken.string() + ": invalid JSON at byte "));
+    CHECK(input_error_message([&] {
+              static_cast<void>(tempo::read_plan(broken));
+          }).starts_with(broken.string() + ": invalid JSON at byte "));
     const fs::path wrong = folder.path() / "wrong.json";
     write_file(wrong, documented_assignments);
     CHECK(input_error_message([&] { static_cast<void>(tempo::read_plan(wrong)); }) ==
-          wrong.string() + ": /format: unknown format \"tempo.assignments\" (expected \"tempo.plan\")");
+          wrong.string() +
+              ": /format: unknown format \"tempo.assignments\" (expected \"tempo.plan\")");
     // A file's content is checked like a document, naming the file.
     std::string contradicted(documented_plan);
     contradicted.replace(contradicted.find("[0, 1, \"fi\"]"), 12, "[0, 1, \"o\"]");
     write_file(wrong, contradicted);
-    CHECK(input_error_message([&] { static_cast<void>(tempo::read_plan(wrong)); })
-              .starts_with(wrong.string() + ": /relations/0: the times give actions 0"));
+    CHECK(input_error_message([&] {
+              static_cast<void>(tempo::read_plan(wrong));
+          }).starts_with(wrong.string() + ": /relations/0: the times give actions 0"));
 }
 
 TEST_CASE("plan json: writing refuses what could not be read back and leaves no file") {
@@ -538,14 +561,16 @@ TEST_CASE("plan json: writing refuses what could not be read back and leaves no 
     {
         tempo::plan shown = cereal_plan();
         shown.relations = network(5);
-        cases.push_back({shown, "/relations", "the relation network has 5 variables, but there are 6 actions"});
+        cases.push_back(
+            {shown, "/relations", "the relation network has 5 variables, but there are 6 actions"});
     }
     {
         tempo::plan shown = cereal_plan();
         shown.relations = network(6);
-        cases.push_back({shown, "/relations",
-                         "the pair (0, 1) holds {<, m, o, fi, di, si, =, s, d, f, oi, mi, >}; a plan "
-                         "states exactly one relation"});
+        cases.push_back(
+            {shown, "/relations",
+             "the pair (0, 1) holds {<, m, o, fi, di, si, =, s, d, f, oi, mi, >}; a plan "
+             "states exactly one relation"});
     }
     {
         tempo::plan shown = cereal_plan();
@@ -620,8 +645,9 @@ TEST_CASE("plan json: writing refuses what could not be read back and leaves no 
     check_same_plan(tempo::read_plan(file, &task), cereal_plan());
     CHECK(task == "second");
     // A failed write leaves the previous file as it was.
-    CHECK(input_error_message([&] { tempo::write_plan(file, cases.front().shown, "third"); })
-              .starts_with(file.string() + ": cannot write: "));
+    CHECK(input_error_message([&] {
+              tempo::write_plan(file, cases.front().shown, "third");
+          }).starts_with(file.string() + ": cannot write: "));
     check_same_plan(tempo::read_plan(file, &task), cereal_plan());
     CHECK(task == "second");
 }
@@ -644,15 +670,17 @@ TEST_CASE("plan json: ranked assignments round-trip exactly through memory, text
         for (int k = 0; k < 5; ++k) {
             std::vector<tempo::interval> spans;
             for (std::size_t a = 0; a < size; ++a) {
-                const double start = k % 2 == 0 ? std::round(coordinate(random)) : coordinate(random);
+                const double start =
+                    k % 2 == 0 ? std::round(coordinate(random)) : coordinate(random);
                 spans.push_back({start, k % 2 == 0 ? start + std::round(length(random)) + 1.0
                                                    : start + length(random)});
             }
             network relations(size);
             for (std::size_t i = 0; i < size; ++i) {
                 for (std::size_t j = i + 1; j < size; ++j) {
-                    relations.set(i, j, tempo::allen::relation_set{
-                                            tempo::allen::relation_of(spans[i], spans[j])});
+                    relations.set(
+                        i, j,
+                        tempo::allen::relation_set{tempo::allen::relation_of(spans[i], spans[j])});
                 }
             }
             ranked.push_back({relations, score});
@@ -766,7 +794,8 @@ TEST_CASE("plan json: random atomic networks on four actions are read iff realis
 
 TEST_CASE("plan json: an inconsistent assignment names the pair and a triangle") {
     json document = json::parse(documented_assignments);
-    document["assignments"][1]["relations"] = json::parse(R"([[0, 1, "<"], [0, 2, ">"], [1, 2, "<"]])");
+    document["assignments"][1]["relations"] =
+        json::parse(R"([[0, 1, "<"], [0, 2, ">"], [1, 2, "<"]])");
     const std::string message = input_error_message(
         [&] { static_cast<void>(tempo::assignments_from_json(document, "a.json")); });
     CAPTURE(message);
@@ -793,11 +822,14 @@ TEST_CASE("plan json: every malformed assignments field is reported with source 
          [](json& d) { d["actions"].erase(2); }},
         {"/assignments", "expected an array, got object",
          [](json& d) { d["assignments"] = json::object(); }},
-        {"/assignments/1", "expected an object, got null", [](json& d) { d["assignments"][1] = nullptr; }},
+        {"/assignments/1", "expected an object, got null",
+         [](json& d) { d["assignments"][1] = nullptr; }},
         {"/assignments/1", "unknown member \"scores\"",
          [](json& d) { d["assignments"][1]["scores"] = 1; }},
-        {"/assignments/1", "missing member \"rank\"", [](json& d) { d["assignments"][1].erase("rank"); }},
-        {"/assignments/1", "missing member \"score\"", [](json& d) { d["assignments"][1].erase("score"); }},
+        {"/assignments/1", "missing member \"rank\"",
+         [](json& d) { d["assignments"][1].erase("rank"); }},
+        {"/assignments/1", "missing member \"score\"",
+         [](json& d) { d["assignments"][1].erase("score"); }},
         {"/assignments/1", "missing member \"relations\"",
          [](json& d) { d["assignments"][1].erase("relations"); }},
         {"/assignments/0/rank", "expected 0, got 1 (the rank is the position in the list)",
@@ -862,8 +894,9 @@ TEST_CASE("plan json: writing assignments refuses what could not be read back") 
     }
     scratch_folder folder;
     const fs::path file = folder.path() / "ranked.json";
-    CHECK(input_error_message([&] { tempo::write_assignments(file, cases[2].ranked, labels); })
-              .starts_with(file.string() + ": cannot write: /assignments/1/relations/"));
+    CHECK(input_error_message([&] {
+              tempo::write_assignments(file, cases[2].ranked, labels);
+          }).starts_with(file.string() + ": cannot write: /assignments/1/relations/"));
     CHECK_FALSE(fs::exists(file));
 }
 

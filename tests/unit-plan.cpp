@@ -265,7 +265,8 @@ tempo::parametrization_targets random_targets(const std::vector<interval>& scena
         const std::vector<interval> other = stretched(scenario, 2.0, 0.05, random);
         tempo::demonstration_target demonstration;
         for (const interval& span : other) {
-            demonstration.times.push_back(given(random) ? std::optional<interval>(span) : std::nullopt);
+            demonstration.times.push_back(given(random) ? std::optional<interval>(span)
+                                                        : std::nullopt);
         }
         demonstration.weight = weight(random);
         targets.demonstrations.push_back(std::move(demonstration));
@@ -311,7 +312,8 @@ double objective_of(const std::vector<interval>& times,
         const tempo::timeline_distance between =
             tempo::distance(tempo::timeline(times.begin(), times.end()), shown.times);
         if (between.common_actions > 0) {
-            total += options.demonstration_weight * shown.weight * between.distance * between.distance;
+            total +=
+                options.demonstration_weight * shown.weight * between.distance * between.distance;
         }
     }
     if (qp.prior_used) {
@@ -680,7 +682,8 @@ TEST_CASE("plan: demonstration targets alone give the weighted mean of aligned d
         double weights = 0.0;
         const std::size_t shown = std::uniform_int_distribution<std::size_t>(1, 4)(random);
         for (std::size_t d = 0; d < shown; ++d) {
-            const std::vector<interval> plan = stretched(scenario, 10.0 * double(d), options.min_length, random);
+            const std::vector<interval> plan =
+                stretched(scenario, 10.0 * double(d), options.min_length, random);
             tempo::demonstration_target demonstration{{plan.begin(), plan.end()}, weight(random)};
             double centre = 0.0;
             for (const interval& span : plan) {
@@ -699,7 +702,8 @@ TEST_CASE("plan: demonstration targets alone give the weighted mean of aligned d
             expected.push_back({starts[a] / weights, ends[a] / weights});
             first = std::min(first, expected.back().start);
         }
-        const tempo::parametrization_result result = tempo::parametrize(relations, targets, options);
+        const tempo::parametrization_result result =
+            tempo::parametrize(relations, targets, options);
         REQUIRE(result.ok());
         CHECK_FALSE(result.prior_used);
         CHECK(result.kkt.max() < 1e-9);
@@ -936,7 +940,7 @@ TEST_CASE("plan: bad parametrization input raises input_error naming the field")
     };
     CHECK(message(good) == "no input_error");
 
-    const auto with_option = [&](double tempo::parametrization_options::*field, double value) {
+    const auto with_option = [&](double tempo::parametrization_options::* field, double value) {
         tempo::parametrization_options options;
         options.*field = value;
         return message(good, options);
@@ -1003,16 +1007,19 @@ TEST_CASE("plan: bad parametrization input raises input_error naming the field")
     bad = good;
     bad.labels = {"left: hold", "right: cut"};
     bad.demonstrations = {{{interval{0.0, 1.0}}, 1.0}};
-    CHECK(message(bad) == "plan parametrization: targets.demonstrations[0].times has 1 entries, the "
-                          "network has 2 actions");
+    CHECK(message(bad) ==
+          "plan parametrization: targets.demonstrations[0].times has 1 entries, the "
+          "network has 2 actions");
     bad.demonstrations = {{{interval{0.0, 1.0}, interval{2.0, 1.5}}, 1.0}};
-    CHECK(message(bad) == "plan parametrization: targets.demonstrations[0].times[1] (action 1 (right: "
-                          "cut)) = [2, 1.5] is invalid: its ends must be finite and its end after its start");
+    CHECK(message(bad) ==
+          "plan parametrization: targets.demonstrations[0].times[1] (action 1 (right: "
+          "cut)) = [2, 1.5] is invalid: its ends must be finite and its end after its start");
     bad.demonstrations = {{{interval{0.0, 1.0}, std::nullopt}, -0.5}};
     CHECK(message(bad) == "plan parametrization: targets.demonstrations[0].weight = -0.5 must be "
                           "finite and non-negative");
-    CHECK(with_option(&tempo::parametrization_options::demonstration_weight, -1.0) ==
-          "plan parametrization: options.demonstration_weight = -1 must be finite and non-negative");
+    CHECK(
+        with_option(&tempo::parametrization_options::demonstration_weight, -1.0) ==
+        "plan parametrization: options.demonstration_weight = -1 must be finite and non-negative");
     bad = good;
     bad.hands[1] = static_cast<hand>(7);
     CHECK(message(bad) ==

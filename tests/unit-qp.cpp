@@ -334,7 +334,8 @@ vector simplex_projection(const vector& point) {
 // The conformance suite: what the qp_solver concept promises, checked for each model on the
 // problems within its reach.
 
-TEST_CASE_TEMPLATE("qp conformance: unconstrained problems return -G^-1 g", Solver, solver, enumeration_oracle) {
+TEST_CASE_TEMPLATE("qp conformance: unconstrained problems return -G^-1 g", Solver, solver,
+                   enumeration_oracle) {
     std::mt19937_64 random(11);
     Solver qp_solver;
     for (const Eigen::Index n : {1, 2, 3, 4, 5, 17, 64, 200}) {
@@ -355,8 +356,8 @@ TEST_CASE_TEMPLATE("qp conformance: unconstrained problems return -G^-1 g", Solv
     }
 }
 
-TEST_CASE_TEMPLATE("qp conformance: equality-only problems match the KKT system's solution", Solver, solver,
-                   enumeration_oracle) {
+TEST_CASE_TEMPLATE("qp conformance: equality-only problems match the KKT system's solution", Solver,
+                   solver, enumeration_oracle) {
     std::mt19937_64 random(12);
     Solver qp_solver;
     for (const Eigen::Index n : {1, 3, 4, 8, 40, 120}) {
@@ -388,8 +389,9 @@ TEST_CASE_TEMPLATE("qp conformance: equality-only problems match the KKT system'
     }
 }
 
-TEST_CASE_TEMPLATE("qp conformance: projections onto a box, a halfspace and the simplex have their closed forms",
-                   Solver, solver, enumeration_oracle) {
+TEST_CASE_TEMPLATE(
+    "qp conformance: projections onto a box, a halfspace and the simplex have their closed forms",
+    Solver, solver, enumeration_oracle) {
     std::mt19937_64 random(13);
     Solver qp_solver;
     for (const Eigen::Index n : {1, 2, 3, 6, 30, 150}) {
@@ -564,8 +566,8 @@ TEST_CASE("qp: the solver agrees with exhaustive active-set enumeration on tiny 
     CHECK(infeasible > 200);
 }
 
-TEST_CASE_TEMPLATE("qp conformance: contradictory inequalities are reported infeasible", Solver, solver,
-                   enumeration_oracle) {
+TEST_CASE_TEMPLATE("qp conformance: contradictory inequalities are reported infeasible", Solver,
+                   solver, enumeration_oracle) {
     Solver qp_solver;
     problem qp;
     qp.hessian = matrix::Identity(3, 3);

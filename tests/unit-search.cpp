@@ -53,11 +53,14 @@ struct collecting_visitor : tempo::null_search_visitor<Algebra> {
     void conflict(std::size_t) { ++conflicts; }
     void backtrack(std::size_t) { ++backtracks; }
     void propagate(std::size_t, typename Algebra::relation_set) { ++propagations; }
-    void solution(const tempo::assignment_view<Algebra>& view) { found.push_back(view.to_result()); }
+    void solution(const tempo::assignment_view<Algebra>& view) {
+        found.push_back(view.to_result());
+    }
 };
 
 template <class Algebra>
-bool ranks_before(const tempo::scored_assignment<Algebra>& left, const tempo::scored_assignment<Algebra>& right) {
+bool ranks_before(const tempo::scored_assignment<Algebra>& left,
+                  const tempo::scored_assignment<Algebra>& right) {
     if (left.score != right.score) {
         return left.score > right.score;
     }
@@ -91,18 +94,21 @@ tempo::assignment_problem<Algebra> random_problem(std::mt19937_64& random, std::
             }
             const int what = kind(random);
             if (what == 0) {
-                result.assign(i, j, static_cast<typename Algebra::relation>(random() % Algebra::relation_count));
+                result.assign(
+                    i, j,
+                    static_cast<typename Algebra::relation>(random() % Algebra::relation_count));
             } else if (what <= 3) {
-                result.restrict(i, j, set::from_bits(static_cast<typename set::bits_type>(bits(random))));
+                result.restrict(i, j,
+                                set::from_bits(static_cast<typename set::bits_type>(bits(random))));
             }
         }
     }
     return result;
 }
 
-constexpr tempo::propagation_level every_level[] = {
-    tempo::propagation_level::forward_checking, tempo::propagation_level::path_consistency,
-    tempo::propagation_level::backward_checking};
+constexpr tempo::propagation_level every_level[] = {tempo::propagation_level::forward_checking,
+                                                    tempo::propagation_level::path_consistency,
+                                                    tempo::propagation_level::backward_checking};
 
 tempo::search_options with(tempo::propagation_level level) {
     tempo::search_options options;
@@ -156,7 +162,8 @@ struct published_counts<tempo::point_algebra> {
 // The conformance suite: the search's properties for every algebra, at every propagation
 // level. An algebra joins it with its published_counts.
 
-TEST_CASE_TEMPLATE("search conformance: counting unconstrained networks gives the published scenario counts, at every propagation level",
+TEST_CASE_TEMPLATE("search conformance: counting unconstrained networks gives the published "
+                   "scenario counts, at every propagation level",
                    Algebra, interval_algebra, tempo::point_algebra) {
     using counts = published_counts<Algebra>;
     for (const tempo::propagation_level level : every_level) {
@@ -174,7 +181,8 @@ TEST_CASE_TEMPLATE("search conformance: counting unconstrained networks gives th
     }
 }
 
-TEST_CASE("backward checking reports decisions, conflicts and backtracks, and only consistent solutions") {
+TEST_CASE("backward checking reports decisions, conflicts and backtracks, and only consistent "
+          "solutions") {
     // Restricted so that some partial assignments cannot be extended: without look-ahead
     // the search only finds that out when it reaches (2, 3).
     problem task(4);
@@ -195,7 +203,8 @@ TEST_CASE("backward checking reports decisions, conflicts and backtracks, and on
     }
 }
 
-TEST_CASE_TEMPLATE("search conformance: every enumerated assignment is consistent and found once, and the visitor sees every event",
+TEST_CASE_TEMPLATE("search conformance: every enumerated assignment is consistent and found once, "
+                   "and the visitor sees every event",
                    Algebra, interval_algebra, tempo::point_algebra) {
     const std::size_t n = 4;
     const tempo::degree_table<Algebra> table(n);
@@ -203,8 +212,8 @@ TEST_CASE_TEMPLATE("search conformance: every enumerated assignment is consisten
     for (const tempo::propagation_level level : every_level) {
         CAPTURE(level);
         collecting_visitor<Algebra> visitor;
-        const tempo::search_report report =
-            tempo::enumerate_assignments(tempo::assignment_problem<Algebra>(n), scorer, visitor, with(level));
+        const tempo::search_report report = tempo::enumerate_assignments(
+            tempo::assignment_problem<Algebra>(n), scorer, visitor, with(level));
         CHECK(report.complete());
         CHECK(visitor.found.size() == published_counts<Algebra>::scenarios[n - 1]);
         CHECK(report.solutions == visitor.found.size());
@@ -236,7 +245,8 @@ TEST_CASE_TEMPLATE("search conformance: every enumerated assignment is consisten
     }
 }
 
-TEST_CASE_TEMPLATE("search conformance: the fast search and the paper's algorithm find the same assignments in the same order",
+TEST_CASE_TEMPLATE("search conformance: the fast search and the paper's algorithm find the same "
+                   "assignments in the same order",
                    Algebra, interval_algebra, tempo::point_algebra) {
     std::mt19937_64 random(61);
     std::size_t with_solutions = 0;
@@ -258,7 +268,8 @@ TEST_CASE_TEMPLATE("search conformance: the fast search and the paper's algorith
             for (std::size_t at = 0; at < expected.size(); ++at) {
                 CHECK(visitor.found[at] == expected[at]);
             }
-            const tempo::assignment_list<Algebra> ranked = tempo::rank_all_assignments(task, scorer, with(level));
+            const tempo::assignment_list<Algebra> ranked =
+                tempo::rank_all_assignments(task, scorer, with(level));
             CHECK(ranked.report().complete());
             REQUIRE(ranked.size() == expected.size());
             for (std::size_t at = 0; at < expected.size(); ++at) {
@@ -270,7 +281,8 @@ TEST_CASE_TEMPLATE("search conformance: the fast search and the paper's algorith
     CHECK(with_solutions > trials / 3);
 }
 
-TEST_CASE_TEMPLATE("search conformance: best k is the first k of the sorted enumeration, and ranked enumeration is the whole of it",
+TEST_CASE_TEMPLATE("search conformance: best k is the first k of the sorted enumeration, and "
+                   "ranked enumeration is the whole of it",
                    Algebra, interval_algebra, tempo::point_algebra) {
     std::mt19937_64 random(67);
     const std::size_t trials = tempo::testing::repetitions(40, 6);
@@ -337,7 +349,8 @@ TEST_CASE("ranked enumeration with a small frontier stays exact as far as it goe
     const auto expected = tempo::best_assignments(task, scorer, 200).assignments;
     tempo::ranked_options options;
     options.max_frontier = 64;
-    tempo::ranked_assignments<interval_algebra, tempo::degree_sum_scorer<interval_algebra>> ranked(task, scorer, options);
+    tempo::ranked_assignments<interval_algebra, tempo::degree_sum_scorer<interval_algebra>> ranked(
+        task, scorer, options);
     std::size_t at = 0;
     while (const auto next = ranked.next()) {
         REQUIRE(at < expected.size());
@@ -353,8 +366,8 @@ TEST_CASE("ranked enumeration with a small frontier stays exact as far as it goe
     }
 }
 
-TEST_CASE_TEMPLATE("search conformance: inconsistent problems have no assignments, and say so", Algebra,
-                   interval_algebra, tempo::point_algebra) {
+TEST_CASE_TEMPLATE("search conformance: inconsistent problems have no assignments, and say so",
+                   Algebra, interval_algebra, tempo::point_algebra) {
     using relation_of_algebra = typename Algebra::relation;
     tempo::assignment_problem<Algebra> cycle(3);
     cycle.assign(0, 1, relation_of_algebra::before);
@@ -382,8 +395,8 @@ TEST_CASE_TEMPLATE("search conformance: inconsistent problems have no assignment
 }
 
 TEST_CASE("budgets stop the search and mark the result partial") {
-    for (const tempo::propagation_level level :
-         {tempo::propagation_level::forward_checking, tempo::propagation_level::backward_checking}) {
+    for (const tempo::propagation_level level : {tempo::propagation_level::forward_checking,
+                                                 tempo::propagation_level::backward_checking}) {
         CAPTURE(level);
         tempo::search_options limited = with(level);
         limited.node_limit = 1000;
@@ -436,24 +449,30 @@ TEST_CASE("scorers: the paper's ignores before and after, the plain sum does not
     const auto best = tempo::best_assignments(problem(2), paper, 1);
     REQUIRE(best.assignments.size() == 1);
     CHECK(best.assignments[0].relation(0, 1) == relation::contains);
-    CHECK(tempo::best_assignments(problem(2), plain, 1).assignments[0].relation(0, 1) == relation::before);
+    CHECK(tempo::best_assignments(problem(2), plain, 1).assignments[0].relation(0, 1) ==
+          relation::before);
 }
 
 TEST_CASE("an assignment list refuses relations that do not fill its assignments") {
     const std::string message = tempo::testing::input_error_message([] {
-        const tempo::assignment_list<interval_algebra> list(tempo::pair_index(3), std::vector<relation>(5),
-                                                            std::vector<double>(2), {});
+        const tempo::assignment_list<interval_algebra> list(
+            tempo::pair_index(3), std::vector<relation>(5), std::vector<double>(2), {});
     });
     CHECK(message == "assignment_list: 5 relations do not make 2 assignments of 3 pairs");
 }
 
 TEST_CASE("bad pairs and degrees are reported") {
     problem task(3);
-    CHECK(tempo::testing::input_error_message([&] { task.assign(1, 1, relation::meets); }).find("(1, 1)") != std::string::npos);
-    CHECK(tempo::testing::input_error_message([&] { task.restrict(0, 3, relation_set{}); }).find("among 3") != std::string::npos);
+    CHECK(tempo::testing::input_error_message([&] {
+              task.assign(1, 1, relation::meets);
+          }).find("(1, 1)") != std::string::npos);
+    CHECK(tempo::testing::input_error_message([&] {
+              task.restrict(0, 3, relation_set{});
+          }).find("among 3") != std::string::npos);
     degrees table(3);
-    CHECK(tempo::testing::input_error_message([&] { table.set(0, 2, relation::meets, 1.5); }).find("= 1.5 is not in [0, 1]") !=
-          std::string::npos);
+    CHECK(tempo::testing::input_error_message([&] {
+              table.set(0, 2, relation::meets, 1.5);
+          }).find("= 1.5 is not in [0, 1]") != std::string::npos);
 }
 
 namespace {
@@ -461,12 +480,13 @@ namespace {
 /// A problem like a bimanual subtask of n actions: a random scenario (each hand's actions
 /// in sequence, the hands interleaved) whose relations are always allowed, same-hand pairs
 /// (same parity) only <, m, mi, >, a share `narrowed` of the other pairs narrowed to a
-/// random handful, the rest free. Degrees are either coarse (many ties) or like a relation assessment (the
-/// scenario's relation high, a few others confused low), the case the triangle bound is
-/// made for.
+/// random handful, the rest free. Degrees are either coarse (many ties) or like a relation
+/// assessment (the scenario's relation high, a few others confused low), the case the triangle
+/// bound is made for.
 problem bimanual_like_problem(std::mt19937_64& random, std::size_t n, double narrowed, bool coarse,
                               degrees& table) {
-    const relation_set sequential{relation::before, relation::meets, relation::met_by, relation::after};
+    const relation_set sequential{relation::before, relation::meets, relation::met_by,
+                                  relation::after};
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::vector<tempo::interval> spans(n);
     double clock[2] = {0.0, 0.0};
@@ -509,7 +529,8 @@ problem bimanual_like_problem(std::mt19937_64& random, std::size_t n, double nar
 
 } // namespace
 
-TEST_CASE("search: best k is the head of the full ranking on bimanual-like problems of 6 and 7 actions") {
+TEST_CASE(
+    "search: best k is the head of the full ranking on bimanual-like problems of 6 and 7 actions") {
     std::mt19937_64 random(73);
     tempo::search_options enumerate;
     enumerate.propagation = tempo::propagation_level::backward_checking;
@@ -522,10 +543,11 @@ TEST_CASE("search: best k is the head of the full ranking on bimanual-like probl
         degrees table;
         const problem task = bimanual_like_problem(random, n, 0.5, trial % 4 < 2, table);
         const tempo::paper_scorer<interval_algebra> scorer(table);
-        const tempo::assignment_list<interval_algebra> all = tempo::rank_all_assignments(task, scorer, enumerate);
+        const tempo::assignment_list<interval_algebra> all =
+            tempo::rank_all_assignments(task, scorer, enumerate);
         REQUIRE(all.report().complete());
-        for (const tempo::propagation_level level :
-             {tempo::propagation_level::forward_checking, tempo::propagation_level::path_consistency}) {
+        for (const tempo::propagation_level level : {tempo::propagation_level::forward_checking,
+                                                     tempo::propagation_level::path_consistency}) {
             for (const std::size_t k : {std::size_t{1}, std::size_t{4}, std::size_t{25}}) {
                 CAPTURE(k);
                 const auto best = tempo::best_assignments(task, scorer, k, with(level));

@@ -78,8 +78,8 @@ double closed_form_log_density(const vector_t<D>& x, const vector_t<D>& mean,
                                const matrix_t<D>& covariance) {
     const vector_t<D> difference = x - mean;
     const double quadratic = difference.dot(covariance.inverse() * difference);
-    return -0.5 * (D * std::log(2 * std::numbers::pi) + std::log(covariance.determinant()) +
-                   quadratic);
+    return -0.5 *
+           (D * std::log(2 * std::numbers::pi) + std::log(covariance.determinant()) + quadratic);
 }
 
 template <int D>
@@ -129,8 +129,7 @@ tempo::gaussian_mixture<D> separated_model(std::size_t components, std::uint64_t
 }
 
 template <int D>
-samples_t<D> draw(const tempo::gaussian_mixture<D>& model, std::size_t count,
-                  std::uint64_t seed) {
+samples_t<D> draw(const tempo::gaussian_mixture<D>& model, std::size_t count, std::uint64_t seed) {
     std::mt19937_64 random(seed);
     return model.sample(random, count);
 }
@@ -234,14 +233,13 @@ TEST_CASE("gaussian log_density matches the closed form in 3-D") {
         for (int point = 0; point < 5; ++point) {
             const vector_t<3> x(coordinate(random), coordinate(random), coordinate(random));
             CHECK(normal.log_density(x) ==
-                  doctest::Approx(closed_form_log_density<3>(x, mean, covariance))
-                      .epsilon(1e-10));
+                  doctest::Approx(closed_form_log_density<3>(x, mean, covariance)).epsilon(1e-10));
         }
     }
 }
 
-TEST_CASE_TEMPLATE("gaussian samples converge to its mean and covariance", Dimension,
-                   one_dimension, three_dimensions) {
+TEST_CASE_TEMPLATE("gaussian samples converge to its mean and covariance", Dimension, one_dimension,
+                   three_dimensions) {
     constexpr int D = Dimension::value;
     std::mt19937_64 random(11);
     const matrix_t<D> covariance = random_covariance<D>(random, 0.5, 2.0);
@@ -268,9 +266,8 @@ TEST_CASE_TEMPLATE("gaussian samples converge to its mean and covariance", Dimen
 TEST_CASE("gaussian rejects non-finite, asymmetric and indefinite parameters with the values") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
-    const std::string bad_mean = input_error_message([&] {
-        (void)tempo::gaussian<3>(vector_t<3>(0, nan, 1), matrix_t<3>::Identity());
-    });
+    const std::string bad_mean = input_error_message(
+        [&] { (void)tempo::gaussian<3>(vector_t<3>(0, nan, 1), matrix_t<3>::Identity()); });
     CHECK(contains(bad_mean, "mean coordinate 1 is nan"));
     matrix_t<3> infinite = matrix_t<3>::Identity();
     infinite(0, 2) = inf;
@@ -279,14 +276,14 @@ TEST_CASE("gaussian rejects non-finite, asymmetric and indefinite parameters wit
     CHECK(contains(bad_entry, "entry (0, 2) is inf"));
     matrix_t<2> asymmetric;
     asymmetric << 1, 0.5, 0.7, 1;
-    const std::string bad_symmetry = input_error_message(
-        [&] { (void)tempo::gaussian<2>(Eigen::Vector2d::Zero(), asymmetric); });
+    const std::string bad_symmetry =
+        input_error_message([&] { (void)tempo::gaussian<2>(Eigen::Vector2d::Zero(), asymmetric); });
     CHECK(contains(bad_symmetry, "not symmetric"));
     CHECK(contains(bad_symmetry, "entry (0, 1) is 0.5 but entry (1, 0) is 0.7"));
     matrix_t<2> indefinite;
     indefinite << 1, 2, 2, 1;
-    const std::string bad_definite = input_error_message(
-        [&] { (void)tempo::gaussian<2>(Eigen::Vector2d::Zero(), indefinite); });
+    const std::string bad_definite =
+        input_error_message([&] { (void)tempo::gaussian<2>(Eigen::Vector2d::Zero(), indefinite); });
     CHECK(contains(bad_definite, "[[1, 2], [2, 1]] is not positive definite"));
     CHECK(contains(bad_definite, "Cholesky pivot 1 is -3"));
     CHECK(contains(
@@ -311,8 +308,8 @@ TEST_CASE("gaussian_mixture log_density equals the log of the weighted sum of de
         for (std::size_t k = 0; k < mixture.size(); ++k) {
             const tempo::gaussian<3>& component = mixture.component(k);
             sum += static_cast<long double>(mixture.weight(k)) *
-                   std::exp(static_cast<long double>(closed_form_log_density<3>(
-                       x, component.mean(), component.covariance())));
+                   std::exp(static_cast<long double>(
+                       closed_form_log_density<3>(x, component.mean(), component.covariance())));
         }
         const double expected = double(std::log(sum));
         CHECK(mixture.log_density(x) ==
@@ -333,8 +330,8 @@ TEST_CASE("gaussian_mixture responsibilities sum to one and follow the weighted 
         REQUIRE(responsibilities.size() == 2);
         CHECK(responsibilities.sum() == doctest::Approx(1.0).epsilon(1e-14));
         const double first = 0.25 * std::exp(-0.5 * x * x) / std::sqrt(2 * std::numbers::pi);
-        const double second = 0.75 * std::exp(-(x - 2) * (x - 2)) /
-                              std::sqrt(2 * std::numbers::pi * 0.5);
+        const double second =
+            0.75 * std::exp(-(x - 2) * (x - 2)) / std::sqrt(2 * std::numbers::pi * 0.5);
         if (first + second > 1e-300) {
             CHECK(responsibilities(0) == doctest::Approx(first / (first + second)).epsilon(1e-12));
         }
@@ -352,8 +349,8 @@ TEST_CASE("conditioned_on re-weights a mixture to the mean responsibilities of i
     const tempo::gaussian_mixture<1> mixture(
         {0.5, 0.5}, {tempo::gaussian<1>(vector_t<1>(0.0), matrix_t<1>(0.25)),
                      tempo::gaussian<1>(vector_t<1>(3.0), matrix_t<1>(0.25))});
-    CHECK(tempo::conditioned_on<1>(mixture, Eigen::Matrix<double, 1, Eigen::Dynamic>(1, 0)).weights() ==
-          mixture.weights());
+    CHECK(tempo::conditioned_on<1>(mixture, Eigen::Matrix<double, 1, Eigen::Dynamic>(1, 0))
+              .weights() == mixture.weights());
 
     Eigen::Matrix<double, 1, Eigen::Dynamic> samples(1, 3);
     samples << 0.1, 1.4, 2.9;
@@ -675,8 +672,7 @@ TEST_CASE("EM is deterministic under a seed") {
     for (std::size_t k = 0; k < first.mixture.size(); ++k) {
         CHECK(first.mixture.weight(k) == second.mixture.weight(k));
         CHECK(first.mixture.component(k).mean() == second.mixture.component(k).mean());
-        CHECK(first.mixture.component(k).covariance() ==
-              second.mixture.component(k).covariance());
+        CHECK(first.mixture.component(k).covariance() == second.mixture.component(k).covariance());
     }
     // Overfitting one cluster with 4 components has many local optima: single restarts from
     // different seeds reach more than one of them.
@@ -735,19 +731,20 @@ TEST_CASE("EM and model selection reject invalid input with the values") {
                    "select_gaussian_mixture: no samples"));
     samples_t<3> samples = draw(separated_model<3>(1, 100), 10, 101);
     samples(2, 4) = nan;
-    CHECK(contains(
-        input_error_message([&] { (void)tempo::fit_gaussian_mixture(samples, defaults); }),
-        "sample 4, coordinate 2 is nan"));
+    CHECK(
+        contains(input_error_message([&] { (void)tempo::fit_gaussian_mixture(samples, defaults); }),
+                 "sample 4, coordinate 2 is nan"));
     samples(2, 4) = 0;
     samples(0, 7) = -inf;
     CHECK(contains(input_error_message([&] {
-                       (void)tempo::select_gaussian_mixture(samples, tempo::model_selection_options{});
+                       (void)tempo::select_gaussian_mixture(samples,
+                                                            tempo::model_selection_options{});
                    }),
                    "sample 7, coordinate 0 is -inf"));
     samples(0, 7) = 1e300;
-    CHECK(contains(
-        input_error_message([&] { (void)tempo::fit_gaussian_mixture(samples, defaults); }),
-        "sample 7, coordinate 0 is 1e+300 (too large"));
+    CHECK(
+        contains(input_error_message([&] { (void)tempo::fit_gaussian_mixture(samples, defaults); }),
+                 "sample 7, coordinate 0 is 1e+300 (too large"));
     samples(0, 7) = 0;
 
     const auto rejected = [&](auto change, const std::string& expected) {

@@ -38,8 +38,8 @@ using problem = tempo::assignment_problem<interval_algebra>;
 const relation_set before_only{relation::before};
 const relation_set after_only{relation::after};
 
-void observe_times(tempo::pair_observations& observations, std::size_t i, std::size_t j,
-                   relation r, std::size_t times) {
+void observe_times(tempo::pair_observations& observations, std::size_t i, std::size_t j, relation r,
+                   std::size_t times) {
     for (std::size_t k = 0; k < times; ++k) {
         observations.observe(i, j, r);
     }
@@ -176,11 +176,11 @@ void check_decomposition(const problem& domains, const tempo::subtask_decomposit
             const auto [earlier, later] = cycle.witnesses[step];
             CHECK(domains.domain(earlier, later) == before_only);
             CHECK(result.subtask_of[earlier] == cycle.subtasks[step]);
-            CHECK(result.subtask_of[later] ==
-                  cycle.subtasks[(step + 1) % cycle.subtasks.size()]);
+            CHECK(result.subtask_of[later] == cycle.subtasks[(step + 1) % cycle.subtasks.size()]);
         }
-        CHECK(tempo::testing::input_error_message([&] { result.require_ordered(); })
-                  .find("form a cycle") != std::string::npos);
+        CHECK(tempo::testing::input_error_message([&] {
+                  result.require_ordered();
+              }).find("form a cycle") != std::string::npos);
     }
 }
 
@@ -216,8 +216,8 @@ TEST_CASE("subtasks: the share threshold is inclusive, against an exact integer 
         std::size_t numerator;
         std::size_t denominator;
     };
-    const threshold thresholds[] = {{0.95, 19, 20}, {0.75, 3, 4}, {1.0, 1, 1}, {0.51, 51, 100},
-                                    {0.6, 3, 5}};
+    const threshold thresholds[] = {
+        {0.95, 19, 20}, {0.75, 3, 4}, {1.0, 1, 1}, {0.51, 51, 100}, {0.6, 3, 5}};
     const relation pre_assignable[] = {relation::before, relation::meets, relation::met_by,
                                        relation::after};
     for (const threshold& theta : thresholds) {
@@ -292,8 +292,7 @@ TEST_CASE("subtasks: same-hand pairs are restricted and same-hand overlaps are r
     CHECK(violation.relation == relation::overlaps);
     CHECK(violation.count == 1);
     CHECK(violation.observed == 20);
-    const std::string message =
-        tempo::testing::input_error_message([&] { reported.require_ok(); });
+    const std::string message = tempo::testing::input_error_message([&] { reported.require_ok(); });
     CHECK(message.find("action 0 \"grasp cup\" (left hand) o action 1 \"pour cup\" (left hand) "
                        "(overlaps) in 1 of 20 demonstrations, impossible for two actions of "
                        "one hand") != std::string::npos);
@@ -302,7 +301,8 @@ TEST_CASE("subtasks: same-hand pairs are restricted and same-hand overlaps are r
 
     tempo::pair_observations only_overlaps(hands, labels);
     observe_times(only_overlaps, 0, 1, relation::during, 20);
-    const tempo::pre_assignment_result kept = tempo::pre_assign(only_overlaps, {.propagate = false});
+    const tempo::pre_assignment_result kept =
+        tempo::pre_assign(only_overlaps, {.propagate = false});
     CHECK(kept.pre_assigned.empty());
     CHECK(kept.problem.domain(0, 1) == tempo::non_overlapping_relations);
     REQUIRE(kept.same_hand_violations.size() == 1);
@@ -362,8 +362,7 @@ TEST_CASE("subtasks: a precedence cycle is reported naming the actions and pairs
 
     // The literal DESIGN rule yields that cycle when a < c fell short of θ; propagation
     // turns the implied a < c into a precedence and orders a, b, c.
-    tempo::pair_observations observations({hand::left, hand::right, hand::left},
-                                          {"a", "b", "c"});
+    tempo::pair_observations observations({hand::left, hand::right, hand::left}, {"a", "b", "c"});
     observe_times(observations, 0, 1, relation::before, 20);
     observe_times(observations, 1, 2, relation::before, 20);
     observe_times(observations, 0, 2, relation::before, 18);
@@ -373,9 +372,9 @@ TEST_CASE("subtasks: a precedence cycle is reported naming the actions and pairs
     REQUIRE(literal.ok());
     const tempo::subtask_decomposition cyclic = tempo::find_subtasks(literal);
     CHECK_FALSE(cyclic.ordered());
-    CHECK(tempo::testing::input_error_message([&] { cyclic.require_ordered(); })
-              .find("action 1 \"b\" (right hand) < action 2 \"c\" (left hand)") !=
-          std::string::npos);
+    CHECK(tempo::testing::input_error_message([&] {
+              cyclic.require_ordered();
+          }).find("action 1 \"b\" (right hand) < action 2 \"c\" (left hand)") != std::string::npos);
 
     const tempo::pre_assignment_result propagated = tempo::pre_assign(observations);
     REQUIRE(propagated.propagated);
@@ -387,7 +386,7 @@ TEST_CASE("subtasks: a precedence cycle is reported naming the actions and pairs
 }
 
 TEST_CASE("subtasks: contradictory pre-assignments are found by path consistency") {
-    const std::vector<hand> hands = {hand::left, hand::right, hand::left, hand::right,
+    const std::vector<hand> hands = {hand::left, hand::right, hand::left,  hand::right,
                                      hand::left, hand::left,  hand::right, hand::left};
     tempo::pair_observations observations(hands);
     observe_times(observations, 0, 1, relation::before, 20);
@@ -409,13 +408,11 @@ TEST_CASE("subtasks: contradictory pre-assignments are found by path consistency
         return relations;
     };
     CHECK(relations_of(result.contradictions[0]) ==
-          std::vector<tempo::action_pair_relation>{{0, 1, relation::before},
-                                                   {0, 2, relation::after},
-                                                   {1, 2, relation::before}});
+          std::vector<tempo::action_pair_relation>{
+              {0, 1, relation::before}, {0, 2, relation::after}, {1, 2, relation::before}});
     CHECK(relations_of(result.contradictions[1]) ==
-          std::vector<tempo::action_pair_relation>{{5, 6, relation::meets},
-                                                   {5, 7, relation::after},
-                                                   {6, 7, relation::meets}});
+          std::vector<tempo::action_pair_relation>{
+              {5, 6, relation::meets}, {5, 7, relation::after}, {6, 7, relation::meets}});
     CHECK(result.problem.domain(0, 2) == after_only);
     CHECK(result.problem.domain(3, 4) == relation_set{relation::meets});
     const std::string message = tempo::testing::input_error_message([&] { result.require_ok(); });
@@ -471,8 +468,8 @@ TEST_CASE("subtasks: random pre-assignments match a recount, and propagation nev
                 const relation usual = common[random() % 4];
                 for (std::size_t k = 0; k < times; ++k) {
                     const bool noise = random() % 8 == 0;
-                    observations.observe(i, j, noise ? tempo::allen::all_relations[random() % 13]
-                                                     : usual);
+                    observations.observe(
+                        i, j, noise ? tempo::allen::all_relations[random() % 13] : usual);
                 }
             }
         }
@@ -492,7 +489,8 @@ TEST_CASE("subtasks: random pre-assignments match a recount, and propagation nev
             const std::vector<relation>& seen = observations.observed(pair);
             unobserved += seen.empty() ? 1 : 0;
             for (const relation r : tempo::allen::all_relations) {
-                const auto count = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), r));
+                const auto count =
+                    static_cast<std::size_t>(std::count(seen.begin(), seen.end(), r));
                 if (count > 0 && hands[i] == hands[j] &&
                     !tempo::non_overlapping_relations.contains(r)) {
                     ++violations;
@@ -514,7 +512,8 @@ TEST_CASE("subtasks: random pre-assignments match a recount, and propagation nev
             CHECK(result.problem.pair_domains() == unpropagated.pair_domains());
             std::vector<tempo::pre_assigned_pair> rest = result.pre_assigned;
             for (const tempo::pre_assignment_contradiction& contradiction : result.contradictions) {
-                CHECK_FALSE(path_consistent(with_pre_assignments(hands, contradiction.pre_assignments)));
+                CHECK_FALSE(
+                    path_consistent(with_pre_assignments(hands, contradiction.pre_assignments)));
                 for (std::size_t drop = 0; drop < contradiction.pre_assignments.size(); ++drop) {
                     std::vector<tempo::pre_assigned_pair> fewer = contradiction.pre_assignments;
                     fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(drop));
@@ -591,12 +590,12 @@ TEST_CASE("subtasks: subtask degree tables are the global degrees renumbered") {
 
 TEST_CASE("subtasks: bad options and inputs raise input_error naming them") {
     tempo::pair_observations observations({hand::left, hand::right});
-    for (const double share : {0.5, 0.0, -1.0, 1.0000001, 2.0,
-                               std::numeric_limits<double>::quiet_NaN()}) {
-        CHECK(tempo::testing::input_error_message(
-                  [&] { (void)tempo::pre_assign(observations, {.share = share}); }) ==
-              "pre_assignment_options::share = " + tempo::format_number(share) +
-                  " is not in (0.5, 1]");
+    for (const double share :
+         {0.5, 0.0, -1.0, 1.0000001, 2.0, std::numeric_limits<double>::quiet_NaN()}) {
+        CHECK(tempo::testing::input_error_message([&] {
+                  (void)tempo::pre_assign(observations, {.share = share});
+              }) == "pre_assignment_options::share = " + tempo::format_number(share) +
+                        " is not in (0.5, 1]");
     }
     CHECK_NOTHROW((void)tempo::pre_assign(observations, {.share = 1.0}));
     CHECK(tempo::testing::input_error_message([] {
@@ -605,8 +604,9 @@ TEST_CASE("subtasks: bad options and inputs raise input_error naming them") {
     CHECK(tempo::testing::input_error_message([&] {
               observations.observe(0, 2, relation::before);
           }).find("pair (0, 2)") != std::string::npos);
-    CHECK(tempo::testing::input_error_message([&] { (void)observations.describe(2); })
-              .find("action 2 is out of range") != std::string::npos);
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)observations.describe(2);
+          }).find("action 2 is out of range") != std::string::npos);
     CHECK(tempo::testing::input_error_message([] {
               (void)tempo::find_subtasks(problem(3), {"a", "b"});
           }) == "find_subtasks: 2 action names for 3 actions (give one per action, or none)");
@@ -616,8 +616,9 @@ TEST_CASE("subtasks: bad options and inputs raise input_error naming them") {
               (void)tempo::find_subtasks(emptied, {"a", "b", "c"});
           }) == "find_subtasks: the pair b and c has no possible relation");
     const tempo::subtask_decomposition single = tempo::find_subtasks(problem(2));
-    CHECK(tempo::testing::input_error_message([&] { (void)single.subtasks[0].global_action(2); })
-              .find("local action 2 is out of range") != std::string::npos);
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)single.subtasks[0].global_action(2);
+          }).find("local action 2 is out of range") != std::string::npos);
     CHECK(tempo::find_subtasks(problem(0)).subtasks.empty());
 }
 

@@ -124,9 +124,9 @@ tempo::plan cereal_plan() {
 
 /// Demonstrations jittered around the plan (seeded); `missing` (demonstration, action) pairs
 /// are left out.
-std::vector<std::vector<std::optional<tempo::interval>>>
-jittered_demonstrations(const tempo::plan& shown, std::size_t count,
-                        const std::set<std::pair<std::size_t, std::size_t>>& missing) {
+std::vector<std::vector<std::optional<tempo::interval>>> jittered_demonstrations(
+    const tempo::plan& shown, std::size_t count,
+    const std::set<std::pair<std::size_t, std::size_t>>& missing) {
     std::mt19937_64 generator(42);
     std::normal_distribution<double> jitter(0.0, 0.2);
     std::vector<std::vector<std::optional<tempo::interval>>> demonstrations(count);

@@ -48,8 +48,7 @@ using tempo::testing::union_find;
 using network = tempo::constraint_network<tempo::interval_algebra>;
 
 /// The interval of every model action in `demo`, in model order; each must occur once.
-std::vector<interval> intervals_of(const synthetic_task& model,
-                                   const tempo::demonstration& demo) {
+std::vector<interval> intervals_of(const synthetic_task& model, const tempo::demonstration& demo) {
     const std::vector<synthetic_action>& actions = model.actions();
     std::vector<interval> found(actions.size());
     std::vector<int> seen(actions.size(), 0);
@@ -91,12 +90,10 @@ std::vector<task_mode> two_modes() {
     return {{"A", 1.0, three_relations()}, {"B", 2.0, tempo::relations_of(later_pour)}};
 }
 
-std::string construction_error(std::vector<synthetic_action> actions,
-                               std::vector<task_mode> modes,
+std::string construction_error(std::vector<synthetic_action> actions, std::vector<task_mode> modes,
                                tempo::synthetic_timing timing = {}) {
-    return input_error_message([&] {
-        const synthetic_task model("toy", std::move(actions), std::move(modes), timing);
-    });
+    return input_error_message(
+        [&] { const synthetic_task model("toy", std::move(actions), std::move(modes), timing); });
 }
 
 /// A random timeline on an integer grid: each hand's actions in a random order, separated by
@@ -135,16 +132,16 @@ synthetic_task random_task(std::mt19937_64& random) {
     for (std::size_t i = 0; i < n; ++i) {
         const hand h = left(random) ? hand::left : hand::right;
         const double average = mean(random);
-        actions.push_back({{"act", "object " + std::to_string(i)}, h,
-                           {average, 0.4 * average, 0.5 * average}});
+        actions.push_back(
+            {{"act", "object " + std::to_string(i)}, h, {average, 0.4 * average, 0.5 * average}});
         hands.push_back(h);
     }
     std::vector<task_mode> modes;
     const std::size_t m = mode_count(random);
     for (std::size_t mode = 0; mode < m; ++mode) {
         const std::vector<interval> prototype = random_prototype(hands, random);
-        modes.push_back({"mode " + std::to_string(mode), 1.0 + double(mode),
-                         tempo::relations_of(prototype)});
+        modes.push_back(
+            {"mode " + std::to_string(mode), 1.0 + double(mode), tempo::relations_of(prototype)});
     }
     return synthetic_task("random", std::move(actions), std::move(modes),
                           tempo::synthetic_timing{{0.3, 0.1, 0.05}, {0.2, 0.1, 0.0}});
@@ -330,9 +327,9 @@ TEST_CASE("synth: relations_of and order_endpoints against prototype timelines")
           "order_endpoints: pair (0, 1) does not hold exactly one relation");
     network impossible = three_relations();
     impossible.set(0, 1, {relation::after});
-    CHECK(contains(input_error_message(
-                       [&] { static_cast<void>(tempo::order_endpoints(impossible)); }),
-                   "order_endpoints: the relations cannot all hold at once"));
+    CHECK(contains(
+        input_error_message([&] { static_cast<void>(tempo::order_endpoints(impossible)); }),
+        "order_endpoints: the relations cannot all hold at once"));
 
     std::mt19937_64 random(11);
     for (int round = 0; round < 200; ++round) {
@@ -345,9 +342,8 @@ TEST_CASE("synth: relations_of and order_endpoints against prototype timelines")
         for (std::size_t i = 0; i < prototype.size(); ++i) {
             for (std::size_t j = 0; j < prototype.size(); ++j) {
                 if (i != j) {
-                    CHECK(relations(i, j) ==
-                          tempo::allen::relation_set{tempo::allen::relation_of(prototype[i],
-                                                                               prototype[j])});
+                    CHECK(relations(i, j) == tempo::allen::relation_set{tempo::allen::relation_of(
+                                                 prototype[i], prototype[j])});
                 }
             }
         }
@@ -388,8 +384,7 @@ TEST_CASE("synth: generated demonstrations are valid and realise their mode exac
             REQUIRE(mode < model.modes().size());
             const std::vector<interval> intervals = intervals_of(model, demo);
             for (std::size_t i = 0; i < intervals.size(); ++i) {
-                CHECK(intervals[i].length() >=
-                      model.actions()[i].duration.minimum - 1e-9);
+                CHECK(intervals[i].length() >= model.actions()[i].duration.minimum - 1e-9);
                 for (std::size_t j = 0; j < intervals.size(); ++j) {
                     if (i == j) {
                         continue;
@@ -550,9 +545,9 @@ TEST_CASE("synth: lengths tied by the relations agree with each other") {
 
 TEST_CASE("synth: generator input errors name the argument") {
     const synthetic_task model = tempo::cereal_task();
-    CHECK(input_error_message(
-              [&] { static_cast<void>(tempo::generate_demonstrations(model, 0, 1)); }) ==
-          "generate_demonstrations: count = 0; ask for at least one demonstration");
+    CHECK(input_error_message([&] {
+              static_cast<void>(tempo::generate_demonstrations(model, 0, 1));
+          }) == "generate_demonstrations: count = 0; ask for at least one demonstration");
     for (const double fps : {0.0, -30.0, std::numeric_limits<double>::quiet_NaN()}) {
         CHECK(input_error_message([&] {
                   static_cast<void>(tempo::generate_demonstrations(model, 3, 1, {fps}));

@@ -34,9 +34,10 @@ std::vector<std::size_t> ground_truth_indices(const tempo::task_model<>& model,
                                               const tempo::synthetic_task& truth) {
     std::vector<std::size_t> indices;
     for (const auto& learned : model.statistics.actions.actions()) {
-        const auto found = std::find_if(truth.actions().begin(), truth.actions().end(), [&](const auto& a) {
-            return a.performer == learned.performer && a.what == learned.what;
-        });
+        const auto found =
+            std::find_if(truth.actions().begin(), truth.actions().end(), [&](const auto& a) {
+                return a.performer == learned.performer && a.what == learned.what;
+            });
         REQUIRE(found != truth.actions().end());
         indices.push_back(static_cast<std::size_t>(found - truth.actions().begin()));
     }
@@ -80,7 +81,8 @@ std::set<std::set<std::size_t>> ground_truth_subtasks(const tempo::synthetic_tas
 
 } // namespace
 
-TEST_CASE("task model: learned from synthetic demonstrations, it recovers the generating relations") {
+TEST_CASE(
+    "task model: learned from synthetic demonstrations, it recovers the generating relations") {
     const tempo::synthetic_task truth = tempo::cereal_task();
     const tempo::task_demonstrations demonstrations = tempo::generate_demonstrations(truth, 60, 11);
     const tempo::task_model<> model = tempo::learn_task_model(demonstrations);
@@ -105,7 +107,8 @@ TEST_CASE("task model: learned from synthetic demonstrations, it recovers the ge
                 CHECK(degrees(i, j, r) >= 0.0);
                 CHECK(degrees(i, j, r) <= 1.0);
             }
-            const auto top = static_cast<relation>(std::max_element(of_pair.begin(), of_pair.end()) - of_pair.begin());
+            const auto top = static_cast<relation>(
+                std::max_element(of_pair.begin(), of_pair.end()) - of_pair.begin());
             if (generated.size() == 1) {
                 ++agreeing;
                 CHECK(top == *generated.begin());
@@ -126,7 +129,8 @@ TEST_CASE("task model: learned from synthetic demonstrations, it recovers the ge
 
 TEST_CASE("task model: the subtasks of synthetic demonstrations are the generating task's") {
     const tempo::synthetic_task truth = tempo::cereal_task();
-    const tempo::task_model<> model = tempo::learn_task_model(tempo::generate_demonstrations(truth, 40, 5));
+    const tempo::task_model<> model =
+        tempo::learn_task_model(tempo::generate_demonstrations(truth, 40, 5));
     const std::vector<std::size_t> truth_of = ground_truth_indices(model, truth);
     const tempo::subtask_decomposition& subtasks = model.ordered_subtasks();
     std::set<std::set<std::size_t>> learned;
@@ -144,8 +148,10 @@ TEST_CASE("task model: the subtasks of synthetic demonstrations are the generati
         for (const std::size_t a : subtasks.subtasks[order.earlier].actions) {
             for (const std::size_t b : subtasks.subtasks[order.later].actions) {
                 for (const tempo::observed_pair& pair : model.statistics.pairs.observed()) {
-                    if ((pair.first == a && pair.second == b) || (pair.first == b && pair.second == a)) {
-                        const relation expected = pair.first == a ? relation::before : relation::after;
+                    if ((pair.first == a && pair.second == b) ||
+                        (pair.first == b && pair.second == a)) {
+                        const relation expected =
+                            pair.first == a ? relation::before : relation::after;
                         CHECK(std::all_of(pair.relations.begin(), pair.relations.end(),
                                           [&](relation r) { return r == expected; }));
                     }
@@ -155,8 +161,10 @@ TEST_CASE("task model: the subtasks of synthetic demonstrations are the generati
     }
 }
 
-TEST_CASE("task model: the same demonstrations and seed give the same model, another seed may not") {
-    const tempo::task_demonstrations demonstrations = tempo::generate_demonstrations(tempo::cereal_task(), 30, 3);
+TEST_CASE(
+    "task model: the same demonstrations and seed give the same model, another seed may not") {
+    const tempo::task_demonstrations demonstrations =
+        tempo::generate_demonstrations(tempo::cereal_task(), 30, 3);
     tempo::task_model_options options;
     options.learning.seed = 9;
     const tempo::task_model<> first = tempo::learn_task_model(demonstrations, options);
@@ -172,27 +180,32 @@ TEST_CASE("task model: the same demonstrations and seed give the same model, ano
 }
 
 TEST_CASE("task model: bad options are named") {
-    const tempo::task_demonstrations demonstrations = tempo::generate_demonstrations(tempo::cereal_task(), 5, 1);
+    const tempo::task_demonstrations demonstrations =
+        tempo::generate_demonstrations(tempo::cereal_task(), 5, 1);
     tempo::task_model_options options;
     options.learning.kept_share = 1.5;
-    CHECK(tempo::testing::input_error_message([&] { (void)tempo::learn_task_model(demonstrations, options); })
-              .find("kept_share = 1.5") != std::string::npos);
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::learn_task_model(demonstrations, options);
+          }).find("kept_share = 1.5") != std::string::npos);
     options = {};
     options.pre_assignment.share = 0.2;
-    CHECK(tempo::testing::input_error_message([&] { (void)tempo::learn_task_model(demonstrations, options); })
-              .find("share = 0.2") != std::string::npos);
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::learn_task_model(demonstrations, options);
+          }).find("share = 0.2") != std::string::npos);
 }
 
-TEST_CASE("task model: every KIT task (1-6) learns, with degrees in [0, 1] and a fixed result per seed") {
-    const std::filesystem::path root =
-        std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta" / "reconstructed_ground_truth";
+TEST_CASE(
+    "task model: every KIT task (1-6) learns, with degrees in [0, 1] and a fixed result per seed") {
+    const std::filesystem::path root = std::filesystem::path(TEMPO_BIMACS_DIR) /
+                                       "kit_bimacs_marusta" / "reconstructed_ground_truth";
     if (!std::filesystem::is_directory(root)) {
         MESSAGE("skipped: the KIT Bimanual Actions data is not at " << root.string());
         return;
     }
     for (int task = 1; task <= 6; ++task) {
         CAPTURE(task);
-        const tempo::task_demonstrations demonstrations = tempo::load_bimacs_ground_truth(root, task);
+        const tempo::task_demonstrations demonstrations =
+            tempo::load_bimacs_ground_truth(root, task);
         CHECK(demonstrations.demonstrations.size() == 60);
         const tempo::task_model<> model = tempo::learn_task_model(demonstrations);
         CHECK(model.actions() > 2);
@@ -204,9 +217,10 @@ TEST_CASE("task model: every KIT task (1-6) learns, with degrees in [0, 1] and a
             }
         }
         CHECK(outside == 0);
-        CHECK(std::accumulate(model.subtasks.subtasks.begin(), model.subtasks.subtasks.end(), std::size_t{0},
-                              [](std::size_t sum, const tempo::subtask& part) { return sum + part.actions.size(); }) ==
-              model.actions());
+        CHECK(std::accumulate(model.subtasks.subtasks.begin(), model.subtasks.subtasks.end(),
+                              std::size_t{0}, [](std::size_t sum, const tempo::subtask& part) {
+                                  return sum + part.actions.size();
+                              }) == model.actions());
         if (task == 5) {
             const tempo::task_model<> again = tempo::learn_task_model(demonstrations);
             for (const tempo::observed_pair& pair : model.statistics.pairs.observed()) {

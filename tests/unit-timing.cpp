@@ -60,11 +60,14 @@ double shift_minimised_distance(const timing4& first, const timing4& second) {
 TEST_CASE("distance in T3 equals the shift-minimised distance in T4") {
     std::mt19937_64 random(41);
     for (int trial = 0; trial < 2000; ++trial) {
-        const timing4 first = tempo::to_timing4(random_interval(random, 10.0), random_interval(random, 10.0));
-        const timing4 second = tempo::to_timing4(random_interval(random, 10.0), random_interval(random, 10.0));
+        const timing4 first =
+            tempo::to_timing4(random_interval(random, 10.0), random_interval(random, 10.0));
+        const timing4 second =
+            tempo::to_timing4(random_interval(random, 10.0), random_interval(random, 10.0));
         const double in_t3 = tempo::distance(tempo::to_timing3(first), tempo::to_timing3(second));
         CHECK(in_t3 == doctest::Approx(shift_minimised_distance(first, second)).epsilon(1e-7));
-        CHECK(in_t3 == doctest::Approx(tempo::shift_invariant_distance(first, second)).epsilon(1e-12));
+        CHECK(in_t3 ==
+              doctest::Approx(tempo::shift_invariant_distance(first, second)).epsilon(1e-12));
     }
 }
 
@@ -155,10 +158,12 @@ TEST_CASE("margins and minimum lengths shrink the region as promised") {
 
 TEST_CASE("region_of rejects bad margins and lengths, naming them") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    CHECK(tempo::testing::input_error_message([] { (void)tempo::region_of(allen::relation::meets, -1.0); })
-              .find("region_of(m): margin = -1") != std::string::npos);
-    CHECK(tempo::testing::input_error_message([&] { (void)tempo::region_of(allen::relation::during, 0.0, nan); })
-              .find("min_length = nan") != std::string::npos);
+    CHECK(tempo::testing::input_error_message([] {
+              (void)tempo::region_of(allen::relation::meets, -1.0);
+          }).find("region_of(m): margin = -1") != std::string::npos);
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::region_of(allen::relation::during, 0.0, nan);
+          }).find("min_length = nan") != std::string::npos);
     CHECK(tempo::testing::input_error_message([] {
               (void)tempo::region_of(allen::relation::during, 0.0,
                                      std::numeric_limits<double>::infinity());

@@ -41,8 +41,10 @@ int run(const arguments& given) {
         std::cerr << '\n';
     }
     std::cout << "Subtask " << given.subtask << " " << order.describe_subtask(given.subtask) << ": "
-              << (ranked.report.complete() ? "exact ranking" : "best found before the search stopped (" +
-                                                                   std::string(tempo::to_string(ranked.report.stop)) + ")")
+              << (ranked.report.complete()
+                      ? "exact ranking"
+                      : "best found before the search stopped (" +
+                            std::string(tempo::to_string(ranked.report.stop)) + ")")
               << ", " << ranked.report.nodes << " nodes\n";
     for (std::size_t rank = 0; rank < ranked.assignments.size(); ++rank) {
         std::cout << "\n  #" << rank + 1 << "  score " << std::fixed << std::setprecision(3)
@@ -66,13 +68,16 @@ namespace tempo::cli {
 
 subcommand add_assignments(CLI::App& app) {
     const auto given = std::make_shared<assignments_command::arguments>();
-    CLI::App* command = app.add_subcommand("assignments", "the ranked assignments of one subtask, with scores");
+    CLI::App* command =
+        app.add_subcommand("assignments", "the ranked assignments of one subtask, with scores");
     add_input_options(*command, given->input);
-    command->add_option("--subtask", given->subtask, "the subtask, in execution order")->capture_default_str();
+    command->add_option("--subtask", given->subtask, "the subtask, in execution order")
+        ->capture_default_str();
     command->add_option("--top", given->top, "how many assignments")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    command->add_option("--json", given->json, "write the ranked assignments as JSON (tempo.assignments) to this file");
+    command->add_option("--json", given->json,
+                        "write the ranked assignments as JSON (tempo.assignments) to this file");
     return {command, [given] { return assignments_command::run(*given); }};
 }
 

@@ -39,33 +39,41 @@ template <class Choice>
 
 void add_input_options(CLI::App& command, input_options& input) {
     command.add_option("demonstrations", input.demonstrations,
-                       "demonstrations in tempo's JSON format (tempo.demonstrations, see io/demonstration_json.hpp)");
-    command.add_option("--bimacs", input.bimacs,
-                       "the KIT Bimanual Actions Dataset: a folder subject_S/<task>/take_K.json or segments.csv");
+                       "demonstrations in tempo's JSON format "
+                       "(tempo.demonstrations, see io/demonstration_json.hpp)");
+    command.add_option(
+        "--bimacs", input.bimacs,
+        "the KIT Bimanual Actions Dataset: a folder subject_S/<task>/take_K.json or segments.csv");
     command.add_option("--task", input.task, "the KIT task number (1..9), with --bimacs");
-    command.add_option("--synthetic", input.synthetic,
-                       "without input: how many demonstrations of the built-in cereal task to generate")
+    command
+        .add_option(
+            "--synthetic", input.synthetic,
+            "without input: how many demonstrations of the built-in cereal task to generate")
         ->capture_default_str();
-    command.add_option("--seed", input.seed, "seed of every random choice (generation, EM, shuffles)")
+    command
+        .add_option("--seed", input.seed, "seed of every random choice (generation, EM, shuffles)")
         ->capture_default_str();
-    command.add_option("--time-limit", input.time_limit,
-                       "seconds of assignment search per subtask; the best found by then is used")
+    command
+        .add_option("--time-limit", input.time_limit,
+                    "seconds of assignment search per subtask; the best found by then is used")
         ->capture_default_str();
-    command.add_option("--min-degree", input.min_degree,
-                       "per pair, search only relations seen in a demonstration or of at least this degree "
-                       "(0: every relation)")
+    command
+        .add_option(
+            "--min-degree", input.min_degree,
+            "per pair, search only relations seen in a demonstration or of at least this degree "
+            "(0: every relation)")
         ->capture_default_str();
     command
         .add_option("--score", input.score,
-                    "how assignments are ranked: degree_sum (every assigned relation's degree) or paper (the "
-                    "paper's score: < and > count nothing)")
+                    "how assignments are ranked: degree_sum (every assigned relation's degree) or "
+                    "paper (the paper's score: < and > count nothing)")
         ->check(CLI::IsMember(names_of<score_choice>()))
         ->capture_default_str();
     command
         .add_option("--objective", input.objective,
-                    "what the plan's timing stays close to: consensus (the demonstrations, least mean distance) "
-                    "or pair_models (the paper's: each pair's most likely timing and each action's most likely "
-                    "duration)")
+                    "what the plan's timing stays close to: consensus (the demonstrations, least "
+                    "mean distance) or pair_models (the paper's: each pair's most likely timing "
+                    "and each action's most likely duration)")
         ->check(CLI::IsMember(names_of<objective_choice>()))
         ->capture_default_str();
 }
@@ -97,9 +105,9 @@ tempo::pipeline_options pipeline_options_of(const input_options& input) {
     options.search.time_limit = std::chrono::duration<double>(input.time_limit);
     if (stderr_is_terminal()) {
         options.search.progress = [](const tempo::search_progress& progress) {
-            std::cerr << "\r  searching: " << progress.nodes << " nodes, best " << std::fixed << std::setprecision(3)
-                      << progress.best_score << ", " << std::setprecision(1) << progress.elapsed_seconds << " s   "
-                      << std::flush;
+            std::cerr << "\r  searching: " << progress.nodes << " nodes, best " << std::fixed
+                      << std::setprecision(3) << progress.best_score << ", " << std::setprecision(1)
+                      << progress.elapsed_seconds << " s   " << std::flush;
         };
     }
     return options;
@@ -122,7 +130,8 @@ std::string relation_list(const tempo::task_model<>& model, std::size_t position
         for (std::size_t b = a + 1; b < members.size(); ++b) {
             const tempo::allen::relation r = assignment.relation(a, b);
             if (r != tempo::allen::relation::before && r != tempo::allen::relation::after) {
-                text << "      " << labels[members[a]] << "  " << r << "  " << labels[members[b]] << '\n';
+                text << "      " << labels[members[a]] << "  " << r << "  " << labels[members[b]]
+                     << '\n';
             }
         }
     }

@@ -64,8 +64,9 @@ template <class Run>
 decltype(auto) with_policies(const input_options& input, Run&& run) {
     return std::visit(
         [&](const auto& score, const auto& objective) {
-            return run(tempo::pipeline_policies<tempo::learning_policies<>, std::decay_t<decltype(score)>,
-                                                std::decay_t<decltype(objective)>>{{}, score, objective});
+            return run(
+                tempo::pipeline_policies<tempo::learning_policies<>, std::decay_t<decltype(score)>,
+                                         std::decay_t<decltype(objective)>>{{}, score, objective});
         },
         choice_named<score_choice>(input.score), choice_named<objective_choice>(input.objective));
 }
@@ -87,7 +88,8 @@ void write_text(const std::string& path, const std::string& text);
 
 /// The assignment's relations other than < and > (precedence is the default between actions
 /// that do not interact), one "label  relation  label" line each.
-[[nodiscard]] std::string relation_list(const tempo::task_model<>& model, std::size_t position,
-                                        const tempo::scored_assignment<tempo::interval_algebra>& assignment);
+[[nodiscard]] std::string relation_list(
+    const tempo::task_model<>& model, std::size_t position,
+    const tempo::scored_assignment<tempo::interval_algebra>& assignment);
 
 } // namespace tempo::cli

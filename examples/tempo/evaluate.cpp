@@ -30,8 +30,9 @@ struct arguments {
 int run(const arguments& given) {
     const tempo::pipeline_options options = pipeline_options_of(given.input);
     const tempo::task_demonstrations demonstrations = load_demonstrations(given.input);
-    const tempo::pipeline_result<> result = with_policies(
-        given.input, [&](const auto& policies) { return tempo::run_pipeline(demonstrations, options, policies); });
+    const tempo::pipeline_result<> result = with_policies(given.input, [&](const auto& policies) {
+        return tempo::run_pipeline(demonstrations, options, policies);
+    });
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }
@@ -45,17 +46,22 @@ int run(const arguments& given) {
     chart.y_label = "distance (s)";
     for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
         if (stderr_is_terminal()) {
-            std::cerr << "  learning curve of subtask " << s << " (" << given.repetitions << " repetitions)...\n";
+            std::cerr << "  learning curve of subtask " << s << " (" << given.repetitions
+                      << " repetitions)...\n";
         }
-        const tempo::learning_curve_result measured = with_policies(given.input, [&](const auto& policies) {
-            return tempo::subtask_learning_curve(result, s, curve, options, policies.objective);
-        });
+        const tempo::learning_curve_result measured =
+            with_policies(given.input, [&](const auto& policies) {
+                return tempo::subtask_learning_curve(result, s, curve, options, policies.objective);
+            });
         const tempo::learning_curve_summary& summary = measured.summary;
-        std::cout << "Subtask " << s << ": plan closer than the most characteristic demonstration for "
-                  << summary.plan_better << " of " << summary.points << " k (" << summary.plan_better_from_3
-                  << " of " << summary.points_from_3 << " for k >= 3, " << std::fixed << std::setprecision(1)
-                  << 100.0 * summary.plan_better_share_from_3 << " %); mean distance ratio plan / baseline "
-                  << std::setprecision(3) << summary.mean_ratio << '\n';
+        std::cout << "Subtask " << s
+                  << ": plan closer than the most characteristic demonstration for "
+                  << summary.plan_better << " of " << summary.points << " k ("
+                  << summary.plan_better_from_3 << " of " << summary.points_from_3
+                  << " for k >= 3, " << std::fixed << std::setprecision(1)
+                  << 100.0 * summary.plan_better_share_from_3
+                  << " %); mean distance ratio plan / baseline " << std::setprecision(3)
+                  << summary.mean_ratio << '\n';
         std::string rows = tempo::to_csv(measured);
         if (!all_rows.empty()) {
             rows = rows.substr(rows.find('\n') + 1);
@@ -84,11 +90,14 @@ int run(const arguments& given) {
             for (const tempo::demonstration& demo : demonstrations.demonstrations) {
                 names.push_back(demo.name);
             }
-            const tempo::group_out_result out = with_policies(given.input, [&](const auto& policies) {
-                return tempo::subtask_leave_one_subject_out(result, s, names, options, policies.objective);
-            });
-            std::cout << "Subtask " << s << ", leave one subject out: plan closer for " << out.summary.plan_closer
-                      << " of " << out.summary.groups << " subjects; mean distance ratio " << std::setprecision(3)
+            const tempo::group_out_result out =
+                with_policies(given.input, [&](const auto& policies) {
+                    return tempo::subtask_leave_one_subject_out(result, s, names, options,
+                                                                policies.objective);
+                });
+            std::cout << "Subtask " << s << ", leave one subject out: plan closer for "
+                      << out.summary.plan_closer << " of " << out.summary.groups
+                      << " subjects; mean distance ratio " << std::setprecision(3)
                       << out.summary.mean_ratio << '\n';
         }
     }
@@ -109,16 +118,18 @@ namespace tempo::cli {
 
 subcommand add_evaluate(CLI::App& app) {
     const auto given = std::make_shared<evaluate_command::arguments>();
-    CLI::App* command = app.add_subcommand(
-        "evaluate", "the learning curve (plan vs the most characteristic demonstration) and leave-one-subject-out");
+    CLI::App* command =
+        app.add_subcommand("evaluate", "the learning curve (plan vs the most characteristic "
+                                       "demonstration) and leave-one-subject-out");
     add_input_options(*command, given->input);
     command->add_option("--repetitions", given->repetitions, "shuffles of the demonstrations")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     command->add_option("--csv", given->csv, "write every (repetition, k) row to this CSV file");
     command->add_option("--svg", given->svg, "write the learning curves to this SVG file");
-    command->add_flag("--leave-subject-out", given->by_subject,
-                      "also learn from all subjects but one and test on that one (names subject_S/...)");
+    command->add_flag(
+        "--leave-subject-out", given->by_subject,
+        "also learn from all subjects but one and test on that one (names subject_S/...)");
     return {command, [given] { return evaluate_command::run(*given); }};
 }
 

@@ -26,7 +26,8 @@ struct arguments {
 };
 
 /// The pairs whose two highest degrees are closest: where the demonstrations disagree.
-std::vector<std::pair<std::size_t, std::size_t>> most_ambiguous(const tempo::task_model<>& model, std::size_t count) {
+std::vector<std::pair<std::size_t, std::size_t>> most_ambiguous(const tempo::task_model<>& model,
+                                                                std::size_t count) {
     std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> ranked;
     for (const tempo::observed_pair& pair : model.statistics.pairs.observed()) {
         std::vector<double> degrees;
@@ -44,9 +45,10 @@ std::vector<std::pair<std::size_t, std::size_t>> most_ambiguous(const tempo::tas
     return chosen;
 }
 
-void show_pair(const tempo::task_model<>& model, const std::vector<std::string>& labels, std::size_t i,
-               std::size_t j) {
-    std::cout << "\n(" << i << ") " << labels.at(i) << "  vs  (" << j << ") " << labels.at(j) << '\n';
+void show_pair(const tempo::task_model<>& model, const std::vector<std::string>& labels,
+               std::size_t i, std::size_t j) {
+    std::cout << "\n(" << i << ") " << labels.at(i) << "  vs  (" << j << ") " << labels.at(j)
+              << '\n';
     const tempo::observed_pair* samples = model.statistics.pairs.find(i, j);
     if (samples == nullptr) {
         std::cout << "  never observed together\n";
@@ -64,21 +66,24 @@ void show_pair(const tempo::task_model<>& model, const std::vector<std::string>&
     if (timing == nullptr) {
         return;
     }
-    std::cout << "  timing model over (|a|/√2, |b|/√2, offset), " << timing->mixture.size() << " component(s):\n";
+    std::cout << "  timing model over (|a|/√2, |b|/√2, offset), " << timing->mixture.size()
+              << " component(s):\n";
     for (std::size_t c = 0; c < timing->mixture.size(); ++c) {
         const auto& component = timing->mixture.component(c);
-        std::cout << "    weight " << std::setprecision(2) << timing->mixture.weights()[c] << "  mean ("
-                  << std::setprecision(3) << component.mean()(0) << ", " << component.mean()(1) << ", "
-                  << component.mean()(2) << ")  sd (" << std::sqrt(component.covariance()(0, 0)) << ", "
-                  << std::sqrt(component.covariance()(1, 1)) << ", " << std::sqrt(component.covariance()(2, 2))
-                  << ")\n";
+        std::cout << "    weight " << std::setprecision(2) << timing->mixture.weights()[c]
+                  << "  mean (" << std::setprecision(3) << component.mean()(0) << ", "
+                  << component.mean()(1) << ", " << component.mean()(2) << ")  sd ("
+                  << std::sqrt(component.covariance()(0, 0)) << ", "
+                  << std::sqrt(component.covariance()(1, 1)) << ", "
+                  << std::sqrt(component.covariance()(2, 2)) << ")\n";
     }
 }
 
 /// Without any --pair, the three most ambiguous pairs are shown.
 int run(const arguments& given) {
     const tempo::task_demonstrations demonstrations = load_demonstrations(given.input);
-    const tempo::task_model<> model = tempo::learn_task_model(demonstrations, pipeline_options_of(given.input).model);
+    const tempo::task_model<> model =
+        tempo::learn_task_model(demonstrations, pipeline_options_of(given.input).model);
     const std::vector<std::string> labels = model.action_labels();
     std::vector<std::pair<std::size_t, std::size_t>> pairs;
     for (std::size_t at = 0; at + 1 < given.pair_indices.size(); at += 2) {
@@ -86,7 +91,8 @@ int run(const arguments& given) {
         const std::size_t j = given.pair_indices[at + 1];
         if (i >= model.actions() || j >= model.actions() || i == j) {
             throw tempo::input_error("--pair " + std::to_string(i) + " " + std::to_string(j) +
-                                     ": give two different actions below " + std::to_string(model.actions()));
+                                     ": give two different actions below " +
+                                     std::to_string(model.actions()));
         }
         pairs.emplace_back(i, j);
     }
@@ -94,11 +100,12 @@ int run(const arguments& given) {
         pairs = most_ambiguous(model, 3);
     }
 
-    std::cout << "Task \"" << model.name << "\": " << demonstrations.demonstrations.size() << " demonstrations, "
-              << model.actions() << " actions kept (in at least "
+    std::cout << "Task \"" << model.name << "\": " << demonstrations.demonstrations.size()
+              << " demonstrations, " << model.actions() << " actions kept (in at least "
               << model.statistics.actions.required_demonstrations() << " demonstrations):\n";
     for (std::size_t a = 0; a < model.actions(); ++a) {
-        std::cout << "  (" << a << ") " << labels[a] << "  in " << model.statistics.actions[a].demonstrations << '\n';
+        std::cout << "  (" << a << ") " << labels[a] << "  in "
+                  << model.statistics.actions[a].demonstrations << '\n';
     }
     if (!model.statistics.actions.left_out().empty()) {
         std::cout << "Left out (too rare):";
@@ -125,11 +132,14 @@ namespace tempo::cli {
 
 subcommand add_inspect(CLI::App& app) {
     const auto given = std::make_shared<inspect_command::arguments>();
-    CLI::App* command = app.add_subcommand(
-        "inspect", "what is learned: kept actions, pre-assignments, subtasks, and chosen pairs' degrees and timing");
+    CLI::App* command =
+        app.add_subcommand("inspect", "what is learned: kept actions, pre-assignments, subtasks, "
+                                      "and chosen pairs' degrees and timing");
     add_input_options(*command, given->input);
-    command->add_option("--pair", given->pair_indices, "I J: show this pair of actions (repeatable; default: the three "
-                                                       "pairs whose demonstrations disagree most)")
+    command
+        ->add_option("--pair", given->pair_indices,
+                     "I J: show this pair of actions (repeatable; default: the three "
+                     "pairs whose demonstrations disagree most)")
         ->expected(2);
     return {command, [given] { return inspect_command::run(*given); }};
 }

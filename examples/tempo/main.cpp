@@ -30,7 +30,8 @@ subcommand add_inspect(CLI::App& app);
 } // namespace tempo::cli
 
 int main(int argc, char** argv) {
-    CLI::App app{"tempo: learn the temporal structure of a bimanual task from demonstrations and plan it"};
+    CLI::App app{
+        "tempo: learn the temporal structure of a bimanual task from demonstrations and plan it"};
     app.require_subcommand(1);
     // In the order `tempo --help` lists them.
     const std::vector<tempo::cli::subcommand> subcommands{
@@ -48,7 +49,8 @@ int main(int argc, char** argv) {
     }
     try {
         // require_subcommand(1): a successful parse chose exactly one.
-        return std::ranges::find_if(subcommands, [](const tempo::cli::subcommand& s) { return s.command->parsed(); })
+        return std::ranges::find_if(
+                   subcommands, [](const tempo::cli::subcommand& s) { return s.command->parsed(); })
             ->run();
     } catch (const tempo::input_error& failure) {
         std::cerr << "tempo: " << failure.what() << '\n';

@@ -33,21 +33,26 @@ void print_plan(const tempo::pipeline_result<>& result) {
               << model.subtasks.subtasks.size() << " subtask(s)\n";
     for (std::size_t s = 0; s < result.ranked.size(); ++s) {
         const tempo::ranked_subtask& ranked = result.ranked[s];
-        std::cout << "\nSubtask " << s << " " << model.subtasks.describe_subtask(s) << "\n  assignment score "
-                  << std::fixed << std::setprecision(3) << result.plan.scores[s]
-                  << (ranked.report.complete() ? " (proven best)" : " (best found; search stopped: " +
-                                                                        std::string(tempo::to_string(ranked.report.stop)) + ")")
-                  << (ranked.widened ? ", domains widened" : "") << "; relations other than < and >:\n"
+        std::cout << "\nSubtask " << s << " " << model.subtasks.describe_subtask(s)
+                  << "\n  assignment score " << std::fixed << std::setprecision(3)
+                  << result.plan.scores[s]
+                  << (ranked.report.complete()
+                          ? " (proven best)"
+                          : " (best found; search stopped: " +
+                                std::string(tempo::to_string(ranked.report.stop)) + ")")
+                  << (ranked.widened ? ", domains widened" : "")
+                  << "; relations other than < and >:\n"
                   << relation_list(model, s, ranked.assignments.front());
     }
-    std::cout << "\nPlan (seconds):\n  " << std::left << std::setw(6) << "hand" << std::right << std::setw(8) << "start"
-              << std::setw(8) << "end" << "  action (subtask)\n";
+    std::cout << "\nPlan (seconds):\n  " << std::left << std::setw(6) << "hand" << std::right
+              << std::setw(8) << "start" << std::setw(8) << "end" << "  action (subtask)\n";
     for (const tempo::hand h : tempo::both_hands) {
         for (const std::size_t a : result.plan.sequence(h)) {
             const tempo::planned_action& step = result.plan.actions[a];
-            std::cout << "  " << std::left << std::setw(6) << tempo::to_string(h) << std::right << std::fixed
-                      << std::setprecision(2) << std::setw(8) << step.time.start << std::setw(8) << step.time.end
-                      << "  " << step.what.label() << " (" << step.subtask << ")\n";
+            std::cout << "  " << std::left << std::setw(6) << tempo::to_string(h) << std::right
+                      << std::fixed << std::setprecision(2) << std::setw(8) << step.time.start
+                      << std::setw(8) << step.time.end << "  " << step.what.label() << " ("
+                      << step.subtask << ")\n";
         }
     }
 }
@@ -56,7 +61,8 @@ void print_plan(const tempo::pipeline_result<>& result) {
 std::vector<tempo::timeline> aligned_demonstrations(const tempo::pipeline_result<>& result) {
     const tempo::timeline planned = tempo::timeline_of(result.plan);
     std::vector<tempo::timeline> aligned;
-    for (tempo::timeline times : tempo::timelines_of(result.model.statistics.actions.occurrences())) {
+    for (tempo::timeline times :
+         tempo::timelines_of(result.model.statistics.actions.occurrences())) {
         const tempo::timeline_distance fit = tempo::distance(planned, times);
         if (fit.common_actions == 0) {
             continue;
@@ -75,8 +81,9 @@ int run(const arguments& given) {
     tempo::pipeline_options options = pipeline_options_of(given.input);
     options.choice = given.choice;
     const tempo::task_demonstrations demonstrations = load_demonstrations(given.input);
-    const tempo::pipeline_result<> result = with_policies(
-        given.input, [&](const auto& policies) { return tempo::run_pipeline(demonstrations, options, policies); });
+    const tempo::pipeline_result<> result = with_policies(given.input, [&](const auto& policies) {
+        return tempo::run_pipeline(demonstrations, options, policies);
+    });
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }
@@ -104,14 +111,16 @@ namespace tempo::cli {
 
 subcommand add_plan(CLI::App& app) {
     const auto given = std::make_shared<plan_command::arguments>();
-    CLI::App* command =
-        app.add_subcommand("plan", "learn the task and print (and write) a temporally parametrized plan");
+    CLI::App* command = app.add_subcommand(
+        "plan", "learn the task and print (and write) a temporally parametrized plan");
     add_input_options(*command, given->input);
     command->add_option("--json", given->json, "write the plan as JSON (tempo.plan) to this file");
-    command->add_option("--svg", given->svg,
-                        "write a Gantt chart of the plan, demonstrations faintly beneath, to this file");
-    command->add_option("--choice", given->choice,
-                        "per subtask, the rank of the assignment to plan with (default: 0, the best)");
+    command->add_option(
+        "--svg", given->svg,
+        "write a Gantt chart of the plan, demonstrations faintly beneath, to this file");
+    command->add_option(
+        "--choice", given->choice,
+        "per subtask, the rank of the assignment to plan with (default: 0, the best)");
     return {command, [given] { return plan_command::run(*given); }};
 }
 

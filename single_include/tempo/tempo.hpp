@@ -48,8 +48,8 @@ struct cholesky_outcome {
 /// Column k is finished before column k + 1 is touched, and each of its entries subtracts the
 /// products L_im L_km in increasing m, then divides by L_kk.
 template <class Derived>
-[[nodiscard]] cholesky_outcome<typename Derived::Scalar>
-cholesky_in_place(Eigen::MatrixBase<Derived>& matrix, typename Derived::Scalar relative_floor) {
+[[nodiscard]] cholesky_outcome<typename Derived::Scalar> cholesky_in_place(
+    Eigen::MatrixBase<Derived>& matrix, typename Derived::Scalar relative_floor) {
     using Scalar = typename Derived::Scalar;
     const Eigen::Index n = matrix.rows();
     for (Eigen::Index k = 0; k < n; ++k) {
@@ -147,7 +147,8 @@ namespace tempo {
 
 /// What one depth-first search of `Graph` (every vertex a root in index order when still
 /// undiscovered) saw.
-template <class Graph> struct depth_first_record {
+template <class Graph>
+struct depth_first_record {
     using vertex = typename boost::graph_traits<Graph>::vertex_descriptor;
     using edge = typename boost::graph_traits<Graph>::edge_descriptor;
 
@@ -173,7 +174,8 @@ template <class Graph> struct depth_first_record {
 /// The search continues past the first back edge (the finishing order stays complete) but the
 /// cycle recorded is the first one's. The graph's functions (source, target, get) are called
 /// unqualified: argument-dependent lookup finds them where the graph type declares them.
-template <class Graph> class cycle_recording_visitor : public boost::dfs_visitor<> {
+template <class Graph>
+class cycle_recording_visitor : public boost::dfs_visitor<> {
 public:
     using vertex = typename depth_first_record<Graph>::vertex;
     using edge = typename depth_first_record<Graph>::edge;
@@ -392,23 +394,22 @@ namespace tempo {
 /// A set of basic relations `Relation`: cheap to copy, with membership, size, and the usual
 /// set operations.
 template <class Set, class Relation>
-concept relation_set_of =
-    std::regular<Set> && std::is_trivially_copyable_v<Set> &&
-    requires(Set set, const Set& other, Relation member) {
-        { set.contains(member) } -> std::same_as<bool>;
-        { set.empty() } -> std::same_as<bool>;
-        { set.size() } -> std::convertible_to<std::size_t>;
-        { set.is_singleton() } -> std::same_as<bool>;
-        { set.front() } -> std::same_as<Relation>;
-        { set.is_subset_of(other) } -> std::same_as<bool>;
-        { set | other } -> std::same_as<Set>;
-        { set & other } -> std::same_as<Set>;
-        { set - other } -> std::same_as<Set>;
-        { set.insert(member) } -> std::same_as<Set&>;
-        { Set{member} } -> std::same_as<Set>;
-        requires std::ranges::forward_range<Set>;
-        requires std::same_as<std::ranges::range_value_t<Set>, Relation>;
-    };
+concept relation_set_of = std::regular<Set> && std::is_trivially_copyable_v<Set> &&
+                          requires(Set set, const Set& other, Relation member) {
+                              { set.contains(member) } -> std::same_as<bool>;
+                              { set.empty() } -> std::same_as<bool>;
+                              { set.size() } -> std::convertible_to<std::size_t>;
+                              { set.is_singleton() } -> std::same_as<bool>;
+                              { set.front() } -> std::same_as<Relation>;
+                              { set.is_subset_of(other) } -> std::same_as<bool>;
+                              { set | other } -> std::same_as<Set>;
+                              { (set & other) } -> std::same_as<Set>;
+                              { set - other } -> std::same_as<Set>;
+                              { set.insert(member) } -> std::same_as<Set&>;
+                              { Set{member} } -> std::same_as<Set>;
+                              requires std::ranges::forward_range<Set>;
+                              requires std::same_as<std::ranges::range_value_t<Set>, Relation>;
+                          };
 
 /// A qualitative calculus: a finite set of jointly exhaustive, pairwise disjoint basic
 /// relations closed under converse, with an identity and a composition table.
@@ -464,7 +465,8 @@ namespace tempo {
 class pair_index {
 public:
     pair_index() = default;
-    explicit pair_index(std::size_t variables) : variables_(variables), ids_(variables * variables) {
+    explicit pair_index(std::size_t variables)
+        : variables_(variables), ids_(variables * variables) {
         for (std::size_t i = 0; i < variables; ++i) {
             for (std::size_t j = i + 1; j < variables; ++j) {
                 ids_[i * variables + j] = ids_[j * variables + i] = ends_.size();
@@ -669,9 +671,8 @@ public:
                     const std::size_t lowest = layout::offsets[chunk] + lowest_member(value);
                     row_[base + value] = static_cast<Bits>(row_[base + without_lowest(value)] |
                                                            basic_[relation * Count + lowest]);
-                    column_[base + value] =
-                        static_cast<Bits>(column_[base + without_lowest(value)] |
-                                          basic_[lowest * Count + relation]);
+                    column_[base + value] = static_cast<Bits>(
+                        column_[base + without_lowest(value)] | basic_[lowest * Count + relation]);
                 }
             }
         }
@@ -683,7 +684,8 @@ public:
                     for (std::size_t right_value = 0;
                          right_value < (std::size_t{1} << layout::widths[right]); ++right_value) {
                         pair_[pair_index(left, right, left_value, right_value)] = static_cast<Bits>(
-                            pair_[pair_index(left, right, without_lowest(left_value), right_value)] |
+                            pair_[pair_index(left, right, without_lowest(left_value),
+                                             right_value)] |
                             row_[lowest * layout::total_values + layout::value_offsets[right] +
                                  right_value]);
                     }
@@ -699,9 +701,9 @@ public:
     [[nodiscard]] constexpr Bits relation_with_set(std::size_t relation, Bits set) const noexcept {
         Bits result = 0;
         for (std::size_t chunk = 0; chunk < layout::count; ++chunk) {
-            result = static_cast<Bits>(result | row_[relation * layout::total_values +
-                                                     layout::value_offsets[chunk] +
-                                                     layout::value(set, chunk)]);
+            result = static_cast<Bits>(
+                result | row_[relation * layout::total_values + layout::value_offsets[chunk] +
+                              layout::value(set, chunk)]);
         }
         return result;
     }
@@ -709,9 +711,9 @@ public:
     [[nodiscard]] constexpr Bits set_with_relation(Bits set, std::size_t relation) const noexcept {
         Bits result = 0;
         for (std::size_t chunk = 0; chunk < layout::count; ++chunk) {
-            result = static_cast<Bits>(result | column_[relation * layout::total_values +
-                                                        layout::value_offsets[chunk] +
-                                                        layout::value(set, chunk)]);
+            result = static_cast<Bits>(
+                result | column_[relation * layout::total_values + layout::value_offsets[chunk] +
+                                 layout::value(set, chunk)]);
         }
         return result;
     }
@@ -721,9 +723,9 @@ public:
         for (std::size_t left_chunk = 0; left_chunk < layout::count; ++left_chunk) {
             const std::size_t left_value = layout::value(left, left_chunk);
             for (std::size_t right_chunk = 0; right_chunk < layout::count; ++right_chunk) {
-                result = static_cast<Bits>(
-                    result | pair_[pair_index(left_chunk, right_chunk, left_value,
-                                              layout::value(right, right_chunk))]);
+                result = static_cast<Bits>(result |
+                                           pair_[pair_index(left_chunk, right_chunk, left_value,
+                                                            layout::value(right, right_chunk))]);
             }
         }
         return result;
@@ -1154,10 +1156,10 @@ public:
     }
     [[nodiscard]] constexpr bool empty() const noexcept { return bits_ == 0; }
     [[nodiscard]] constexpr bool is_universe() const noexcept { return bits_ == all_bits; }
-    [[nodiscard]] constexpr std::size_t size() const noexcept {
-        return detail::count_bits(bits_);
+    [[nodiscard]] constexpr std::size_t size() const noexcept { return detail::count_bits(bits_); }
+    [[nodiscard]] constexpr bool is_singleton() const noexcept {
+        return std::has_single_bit(bits_);
     }
-    [[nodiscard]] constexpr bool is_singleton() const noexcept { return std::has_single_bit(bits_); }
     /// The member with the smallest index; the set must not be empty.
     [[nodiscard]] constexpr Relation front() const noexcept {
         return static_cast<Relation>(std::countr_zero(bits_));
@@ -1267,10 +1269,10 @@ inline constexpr std::size_t relation_count = 13;
 using relation_set = basic_relation_set<relation, relation_count>;
 
 inline constexpr std::array<relation, relation_count> all_relations = {
-    relation::before,   relation::meets,         relation::overlaps, relation::finished_by,
-    relation::contains, relation::started_by,    relation::equals,   relation::starts,
-    relation::during,   relation::finishes,      relation::overlapped_by,
-    relation::met_by,   relation::after,
+    relation::before,   relation::meets,      relation::overlaps,      relation::finished_by,
+    relation::contains, relation::started_by, relation::equals,        relation::starts,
+    relation::during,   relation::finishes,   relation::overlapped_by, relation::met_by,
+    relation::after,
 };
 
 [[nodiscard]] constexpr std::size_t index(relation r) noexcept {
@@ -1285,8 +1287,8 @@ inline constexpr std::array<std::string_view, relation_count> short_names = {
     "<", "m", "o", "fi", "di", "si", "=", "s", "d", "f", "oi", "mi", ">"};
 
 inline constexpr std::array<std::string_view, relation_count> long_names = {
-    "before", "meets",  "overlaps", "finished-by", "contains",      "started-by", "equals",
-    "starts", "during", "finishes", "overlapped-by", "met-by",      "after"};
+    "before", "meets",  "overlaps", "finished-by",   "contains", "started-by", "equals",
+    "starts", "during", "finishes", "overlapped-by", "met-by",   "after"};
 
 [[nodiscard]] constexpr std::string_view short_name(relation r) noexcept {
     return short_names[index(r)];
@@ -1326,8 +1328,8 @@ inline constexpr std::array<std::string_view, relation_count> long_names = {
         known += known.empty() ? "" : ", ";
         known += short_name(r);
     }
-    throw input_error("unknown Allen relation \"" + std::string(name) +
-                      "\": expected one of " + known + " or their long names");
+    throw input_error("unknown Allen relation \"" + std::string(name) + "\": expected one of " +
+                      known + " or their long names");
 }
 
 inline std::ostream& operator<<(std::ostream& out, relation r) { return out << short_name(r); }
@@ -1383,7 +1385,8 @@ inline constexpr std::array<std::uint8_t, 81> relation_by_pattern = [] {
 } // namespace detail
 
 /// The relation with sign pattern `pattern`, or empty when no pair of intervals has it.
-[[nodiscard]] constexpr std::optional<relation> relation_with_pattern(sign_pattern pattern) noexcept {
+[[nodiscard]] constexpr std::optional<relation> relation_with_pattern(
+    sign_pattern pattern) noexcept {
     const std::uint8_t entry = detail::relation_by_pattern[detail::pattern_code(pattern)];
     if (entry == 0) {
         return std::nullopt;
@@ -1399,10 +1402,9 @@ template <class T>
 /// The exact relation of [a_start, a_end] to [b_start, b_end]; both must have end > start.
 template <class T>
 [[nodiscard]] constexpr relation exact_relation(T a_start, T a_end, T b_start, T b_end) noexcept {
-    return *relation_with_pattern({sign_of_difference(a_start, b_start),
-                                   sign_of_difference(a_start, b_end),
-                                   sign_of_difference(a_end, b_start),
-                                   sign_of_difference(a_end, b_end)});
+    return *relation_with_pattern(
+        {sign_of_difference(a_start, b_start), sign_of_difference(a_start, b_end),
+         sign_of_difference(a_end, b_start), sign_of_difference(a_end, b_end)});
 }
 
 } // namespace tempo::allen
@@ -1455,8 +1457,7 @@ struct tabled_algebra {
     [[nodiscard]] static constexpr relation_set compose(relation_set s1, relation r2) noexcept {
         return relation_set::from_bits(Composition.set_with_relation(s1.bits(), index(r2)));
     }
-    [[nodiscard]] static constexpr relation_set compose(relation_set s1,
-                                                        relation_set s2) noexcept {
+    [[nodiscard]] static constexpr relation_set compose(relation_set s1, relation_set s2) noexcept {
         return relation_set::from_bits(Composition.sets(s1.bits(), s2.bits()));
     }
 
@@ -1467,7 +1468,8 @@ private:
     // a table beats reversing bits.
     static constexpr std::size_t converse_table_limit = 13;
     static constexpr auto converse_table = [] {
-        std::array<bits_type, (std::size_t{1} << (Count <= converse_table_limit ? Count : 1))> table{};
+        std::array<bits_type, (std::size_t{1} << (Count <= converse_table_limit ? Count : 1))>
+            table{};
         for (std::size_t bits = 0; bits < table.size(); ++bits) {
             table[bits] = reverse_low_bits<Count>(static_cast<bits_type>(bits));
         }
@@ -1532,7 +1534,7 @@ inline constexpr tempo::detail::set_composition<relation_count, bits> compositio
 } // namespace detail
 
 using algebra = tempo::detail::tabled_algebra<relation, relation_count, relation::equals,
-                                               all_relations, detail::composition>;
+                                              all_relations, detail::composition>;
 
 /// The relations a r c can have when a r1 b and b r2 c.
 [[nodiscard]] constexpr relation_set compose(relation r1, relation r2) noexcept {
@@ -1736,8 +1738,8 @@ inline void check_complete_assignment(const constraint_network<interval_algebra>
 /// The strict and equal links of a complete assignment: first each action's own start-end
 /// order, then each pair's four keypoint comparisons, pairs in order (the order links are
 /// numbered in, which decides the cycle a contradiction is explained by).
-[[nodiscard]] inline endpoint_graph
-link_endpoints(const constraint_network<interval_algebra>& network) {
+[[nodiscard]] inline endpoint_graph link_endpoints(
+    const constraint_network<interval_algebra>& network) {
     const std::size_t size = network.size();
     endpoint_graph graph;
     graph.strict.reserve(size + 2 * size * (size > 0 ? size - 1 : 0));
@@ -1752,15 +1754,9 @@ link_endpoints(const constraint_network<interval_algebra>& network) {
                 const std::size_t p = 2 * i + at / 2;
                 const std::size_t q = 2 * j + at % 2;
                 switch (pattern[at]) {
-                case allen::sign::less:
-                    graph.strict.push_back({p, q, i, j});
-                    break;
-                case allen::sign::greater:
-                    graph.strict.push_back({q, p, i, j});
-                    break;
-                case allen::sign::equal:
-                    graph.equal.push_back({p, q, i, j});
-                    break;
+                case allen::sign::less: graph.strict.push_back({p, q, i, j}); break;
+                case allen::sign::greater: graph.strict.push_back({q, p, i, j}); break;
+                case allen::sign::equal: graph.equal.push_back({p, q, i, j}); break;
                 }
             }
         }
@@ -1816,10 +1812,9 @@ using class_dag = boost::adjacency_list<boost::vecS, boost::vecS, boost::directe
 /// The classes in reverse topological order, from one depth-first search that, when the
 /// relations are contradictory, also yields the cycle the input_error explains (the one
 /// Boost's topological_sort, the same search, would have stopped at).
-[[nodiscard]] inline std::vector<std::size_t>
-reverse_topological_classes(const constraint_network<interval_algebra>& network,
-                            const endpoint_graph& graph, const class_dag& dag,
-                            std::string_view caller) {
+[[nodiscard]] inline std::vector<std::size_t> reverse_topological_classes(
+    const constraint_network<interval_algebra>& network, const endpoint_graph& graph,
+    const class_dag& dag, std::string_view caller) {
     depth_first_record<class_dag> search = record_depth_first_search(dag);
     if (!search.acyclic()) {
         std::vector<std::size_t> cycle;
@@ -1832,8 +1827,8 @@ reverse_topological_classes(const constraint_network<interval_algebra>& network,
 }
 
 /// Per provisional class, the length of the longest chain of strict orderings ending at it.
-[[nodiscard]] inline std::vector<std::size_t>
-layer_classes(const class_dag& dag, const std::vector<std::size_t>& reverse_order) {
+[[nodiscard]] inline std::vector<std::size_t> layer_classes(
+    const class_dag& dag, const std::vector<std::size_t>& reverse_order) {
     std::vector<std::size_t> layer(boost::num_vertices(dag), 0);
     for (auto at = reverse_order.rbegin(); at != reverse_order.rend(); ++at) {
         for (const auto& edge : boost::make_iterator_range(boost::out_edges(*at, dag))) {
@@ -1846,8 +1841,8 @@ layer_classes(const class_dag& dag, const std::vector<std::size_t>& reverse_orde
 
 /// Per provisional class, its final number: by layer, then by provisional number. Layers grow
 /// along every edge, so this is a topological order too.
-[[nodiscard]] inline std::vector<std::size_t>
-number_classes_by_time(const std::vector<std::size_t>& provisional_layer) {
+[[nodiscard]] inline std::vector<std::size_t> number_classes_by_time(
+    const std::vector<std::size_t>& provisional_layer) {
     std::vector<std::size_t> by_time(provisional_layer.size());
     std::iota(by_time.begin(), by_time.end(), std::size_t{0});
     std::sort(by_time.begin(), by_time.end(), [&](std::size_t left, std::size_t right) {
@@ -1865,8 +1860,8 @@ number_classes_by_time(const std::vector<std::size_t>& provisional_layer) {
 /// edge u -> v is implied exactly when v is reachable from another successor of u, and every
 /// such successor is numbered below v, so scanning u's successors in increasing order finds v
 /// already covered.
-[[nodiscard]] inline std::vector<std::pair<std::size_t, std::size_t>>
-transitive_reduction(const class_dag& dag, const std::vector<std::size_t>& final_number) {
+[[nodiscard]] inline std::vector<std::pair<std::size_t, std::size_t>> transitive_reduction(
+    const class_dag& dag, const std::vector<std::size_t>& final_number) {
     const std::size_t count = final_number.size();
     const std::size_t words = (count + 63) / 64;
     std::vector<std::uint64_t> reach(count * words, 0);
@@ -2009,8 +2004,8 @@ using bits = relation_set::bits_type;
     for (int p = 0; p < grid; ++p) {
         for (int q = 0; q < grid; ++q) {
             for (int r = 0; r < grid; ++r) {
-                const std::size_t cell = index(relation_of(p, q)) * relation_count +
-                                         index(relation_of(q, r));
+                const std::size_t cell =
+                    index(relation_of(p, q)) * relation_count + index(relation_of(q, r));
                 table[cell] = static_cast<bits>(table[cell] | (1U << index(relation_of(p, r))));
             }
         }
@@ -2024,7 +2019,7 @@ inline constexpr tempo::detail::set_composition<relation_count, bits> compositio
 } // namespace detail
 
 using algebra = tempo::detail::tabled_algebra<relation, relation_count, relation::equals,
-                                               all_relations, detail::composition>;
+                                              all_relations, detail::composition>;
 
 [[nodiscard]] constexpr relation_set compose(relation r1, relation r2) noexcept {
     return algebra::compose(r1, r2);
@@ -2174,8 +2169,8 @@ struct interval_pair {
 }
 
 /// min over s of ‖τ⁴₁ − (τ⁴₂ + s·1)‖: the best shift is the mean difference.
-[[nodiscard]] inline double shift_invariant_distance(const Eigen::Ref<const timing4>& first,
-                                                     const Eigen::Ref<const timing4>& second) noexcept {
+[[nodiscard]] inline double shift_invariant_distance(
+    const Eigen::Ref<const timing4>& first, const Eigen::Ref<const timing4>& second) noexcept {
     const timing4 difference = first - second;
     return (difference.array() - difference.mean()).matrix().norm();
 }
@@ -2240,8 +2235,8 @@ inline const std::array<Eigen::RowVector3d, 4>& keypoint_rows() {
 
 inline void check_region_parameter(double value, const char* name, allen::relation r) {
     if (!std::isfinite(value) || value < 0.0) {
-        throw input_error(std::string("region_of(") + std::string(allen::short_name(r)) + "): " +
-                          name + " = " + format_number(value) +
+        throw input_error(std::string("region_of(") + std::string(allen::short_name(r)) +
+                          "): " + name + " = " + format_number(value) +
                           " is invalid: it must be finite and non-negative");
     }
 }
@@ -2277,9 +2272,7 @@ inline void check_region_parameter(double value, const char* name, allen::relati
     for (std::size_t at = 0; at < pattern.size(); ++at) {
         const Eigen::RowVector3d& difference = detail::keypoint_rows()[at];
         switch (pattern[at]) {
-        case allen::sign::equal:
-            result.equality_matrix.row(equality_row++) = difference;
-            break;
+        case allen::sign::equal: result.equality_matrix.row(equality_row++) = difference; break;
         case allen::sign::less:
             result.inequality_matrix.row(inequality_row) = difference;
             result.inequality_rhs[inequality_row++] = -margin;
@@ -2331,8 +2324,8 @@ namespace tempo::allen {
         throw input_error("relation_of: tolerance = " + format_number(tolerance) +
                           " is invalid: it must be finite and non-negative");
     }
-    const std::array<double, 4> differences = {a.start - b.start, a.start - b.end,
-                                               a.end - b.start, a.end - b.end};
+    const std::array<double, 4> differences = {a.start - b.start, a.start - b.end, a.end - b.start,
+                                               a.end - b.end};
     sign_pattern tolerant{};
     for (std::size_t at = 0; at < differences.size(); ++at) {
         tolerant[at] = std::abs(differences[at]) <= tolerance
@@ -2689,9 +2682,9 @@ void validate(const qp_problem<Scalar>& problem) {
                           std::to_string(n));
     }
     detail::check_constraint_shape<Scalar>(problem.equality_matrix, problem.equality_rhs,
-                                              "equality_matrix", "equality_rhs", n);
+                                           "equality_matrix", "equality_rhs", n);
     detail::check_constraint_shape<Scalar>(problem.inequality_matrix, problem.inequality_rhs,
-                                              "inequality_matrix", "inequality_rhs", n);
+                                           "inequality_matrix", "inequality_rhs", n);
     detail::check_finite(problem.hessian, "hessian");
     detail::check_finite(problem.gradient, "gradient");
     detail::check_finite(problem.equality_matrix, "equality_matrix");
@@ -2725,14 +2718,10 @@ enum class qp_status {
 
 [[nodiscard]] constexpr std::string_view to_string(qp_status status) noexcept {
     switch (status) {
-    case qp_status::optimal:
-        return "optimal";
-    case qp_status::infeasible:
-        return "infeasible";
-    case qp_status::iteration_limit:
-        return "iteration_limit";
-    case qp_status::not_convex:
-        return "not_convex";
+    case qp_status::optimal: return "optimal";
+    case qp_status::infeasible: return "infeasible";
+    case qp_status::iteration_limit: return "iteration_limit";
+    case qp_status::not_convex: return "not_convex";
     }
     return "unknown";
 }
@@ -3495,9 +3484,9 @@ template <std::floating_point Scalar>
     const Eigen::Index inequalities = problem.inequality_rhs.rows();
     detail::check_result_size(result.x.rows(), n, "x", "variable", "variables");
     detail::check_result_size(result.equality_multipliers.rows(), equalities,
-                                 "equality_multipliers", "equality", "equalities");
+                              "equality_multipliers", "equality", "equalities");
     detail::check_result_size(result.inequality_multipliers.rows(), inequalities,
-                                 "inequality_multipliers", "inequality", "inequalities");
+                              "inequality_multipliers", "inequality", "inequalities");
 
     const vector& x = result.x;
     const vector& lambda_e = result.equality_multipliers;
@@ -3530,10 +3519,10 @@ template <std::floating_point Scalar>
 
     const double x_scale = 1.0 + detail::inf_norm(x);
     for (Eigen::Index row = 0; row < equalities; ++row) {
-        const double relative = detail::relative_residual(
-            static_cast<double>(equality_residual(row)),
-            static_cast<double>(problem.equality_matrix.row(row).norm()),
-            static_cast<double>(problem.equality_rhs(row)), x_scale);
+        const double relative =
+            detail::relative_residual(static_cast<double>(equality_residual(row)),
+                                      static_cast<double>(problem.equality_matrix.row(row).norm()),
+                                      static_cast<double>(problem.equality_rhs(row)), x_scale);
         report.primal = detail::worst(report.primal, std::abs(relative));
     }
     for (Eigen::Index row = 0; row < inequalities; ++row) {
@@ -3548,7 +3537,7 @@ template <std::floating_point Scalar>
             detail::worst(report.dual, std::max(-multiplier, 0.0) * row_size / gradient_scale);
         report.complementarity =
             detail::worst(report.complementarity,
-                             std::abs(multiplier) * row_size / gradient_scale * std::abs(relative));
+                          std::abs(multiplier) * row_size / gradient_scale * std::abs(relative));
     }
     return report;
 }
@@ -3672,9 +3661,9 @@ public:
         // Σ⁻¹ = L⁻ᵀ L⁻¹, symmetric by construction.
         precision_ = inverse_factor_.transpose() * inverse_factor_;
         log_determinant_ = Scalar(2) * cholesky_.matrixLLT().diagonal().array().log().sum();
-        log_normalizer_ = -(Scalar(D) * std::log(Scalar(2) * std::numbers::pi_v<Scalar>) +
-                            log_determinant_) /
-                          Scalar(2);
+        log_normalizer_ =
+            -(Scalar(D) * std::log(Scalar(2) * std::numbers::pi_v<Scalar>) + log_determinant_) /
+            Scalar(2);
     }
 
     [[nodiscard]] const vector& mean() const noexcept { return mean_; }
@@ -3688,9 +3677,7 @@ public:
 
     /// L⁻¹ (lower triangular), cached: d²(x) = ‖L⁻¹(x − μ)‖², and the change of variables
     /// y = L⁻¹(x − μ) turns this density into a standard normal.
-    [[nodiscard]] const matrix& inverse_cholesky_factor() const noexcept {
-        return inverse_factor_;
-    }
+    [[nodiscard]] const matrix& inverse_cholesky_factor() const noexcept { return inverse_factor_; }
 
     /// log det(covariance), cached.
     [[nodiscard]] Scalar log_determinant() const noexcept { return log_determinant_; }
@@ -3734,11 +3721,10 @@ private:
         for (int row = 0; row < D; ++row) {
             for (int column = 0; column < D; ++column) {
                 if (!std::isfinite(covariance(row, column))) {
-                    throw input_error(
-                        "gaussian: covariance entry (" + std::to_string(row) + ", " +
-                        std::to_string(column) + ") is " +
-                        format_number(static_cast<double>(covariance(row, column))) +
-                        " (covariance " + detail::format_matrix(covariance) + ")");
+                    throw input_error("gaussian: covariance entry (" + std::to_string(row) + ", " +
+                                      std::to_string(column) + ") is " +
+                                      format_number(static_cast<double>(covariance(row, column))) +
+                                      " (covariance " + detail::format_matrix(covariance) + ")");
                 }
             }
         }
@@ -3767,18 +3753,17 @@ private:
             for (int column = row + 1; column < D; ++column) {
                 const Scalar upper = covariance(row, column);
                 const Scalar lower = covariance(column, row);
-                const Scalar scale =
-                    std::max({std::abs(upper), std::abs(lower),
-                              std::sqrt(std::abs(covariance(row, row) *
-                                                 covariance(column, column)))});
+                const Scalar scale = std::max(
+                    {std::abs(upper), std::abs(lower),
+                     std::sqrt(std::abs(covariance(row, row) * covariance(column, column)))});
                 if (std::abs(upper - lower) > tolerance * scale) {
-                    throw input_error(
-                        "gaussian: covariance is not symmetric: entry (" + std::to_string(row) +
-                        ", " + std::to_string(column) + ") is " +
-                        format_number(static_cast<double>(upper)) + " but entry (" +
-                        std::to_string(column) + ", " + std::to_string(row) + ") is " +
-                        format_number(static_cast<double>(lower)) + " (covariance " +
-                        detail::format_matrix(covariance) + ")");
+                    throw input_error("gaussian: covariance is not symmetric: entry (" +
+                                      std::to_string(row) + ", " + std::to_string(column) +
+                                      ") is " + format_number(static_cast<double>(upper)) +
+                                      " but entry (" + std::to_string(column) + ", " +
+                                      std::to_string(row) + ") is " +
+                                      format_number(static_cast<double>(lower)) + " (covariance " +
+                                      detail::format_matrix(covariance) + ")");
                 }
             }
         }
@@ -3968,8 +3953,7 @@ private:
         }
         if (weights_.size() != components_.size()) {
             throw input_error("gaussian_mixture: " + std::to_string(weights_.size()) +
-                              " weights but " + std::to_string(components_.size()) +
-                              " components");
+                              " weights but " + std::to_string(components_.size()) + " components");
         }
         Scalar sum = 0;
         for (std::size_t k = 0; k < weights_.size(); ++k) {
@@ -3981,9 +3965,8 @@ private:
             sum += weights_[k];
         }
         // Weights a caller computed in Scalar carry rounding of order K epsilon.
-        const Scalar tolerance =
-            std::max(Scalar(1e-9), Scalar(8 * weights_.size()) *
-                                       std::numeric_limits<Scalar>::epsilon());
+        const Scalar tolerance = std::max(Scalar(1e-9), Scalar(8 * weights_.size()) *
+                                                            std::numeric_limits<Scalar>::epsilon());
         if (!(std::abs(sum - Scalar(1)) <= tolerance)) {
             std::string listed;
             for (std::size_t k = 0; k < weights_.size(); ++k) {
@@ -4019,8 +4002,8 @@ private:
 /// column): the mixture of the components those samples came from. Unchanged without
 /// samples.
 template <int D>
-[[nodiscard]] gaussian_mixture<D> conditioned_on(const gaussian_mixture<D>& mixture,
-                                                 const Eigen::Matrix<double, D, Eigen::Dynamic>& samples) {
+[[nodiscard]] gaussian_mixture<D> conditioned_on(
+    const gaussian_mixture<D>& mixture, const Eigen::Matrix<double, D, Eigen::Dynamic>& samples) {
     if (samples.cols() == 0) {
         return mixture;
     }
@@ -4036,7 +4019,8 @@ template <int D>
     for (std::size_t k = 0; k < mixture.size(); ++k) {
         // Components no agreeing sample comes from drop out; keep a trace so that weights stay
         // positive, as a mixture requires.
-        weights.push_back(std::max(total(Eigen::Index(k)) / static_cast<double>(samples.cols()), 1e-12));
+        weights.push_back(
+            std::max(total(Eigen::Index(k)) / static_cast<double>(samples.cols()), 1e-12));
         components.push_back(mixture.component(k));
     }
     const double sum = std::accumulate(weights.begin(), weights.end(), 0.0);
@@ -4130,14 +4114,10 @@ public:
     using matrix = Eigen::Matrix<Scalar, D, D>;
 
     em_engine(const samples& points, std::size_t max_components)
-        : points_(points),
-          responsibilities_(Eigen::Index(max_components), points.cols()),
+        : points_(points), responsibilities_(Eigen::Index(max_components), points.cols()),
           block_max_(std::min(points.cols(), block_size)),
-          block_sum_(std::min(points.cols(), block_size)),
-          nearest_(points.cols()),
-          distance_(points.cols()),
-          labels_(points.cols()),
-          assignment_(points.cols()),
+          block_sum_(std::min(points.cols(), block_size)), nearest_(points.cols()),
+          distance_(points.cols()), labels_(points.cols()), assignment_(points.cols()),
           scale_(data_scale(points)) {
         for (parameters& slot : slots_) {
             slot.reserve(max_components);
@@ -4176,14 +4156,13 @@ public:
             }
         }
         const Scalar tolerance = Scalar(options.tolerance) * Scalar(points_.cols());
-        const Scalar screening =
-            Scalar(std::max(options.tolerance, options.screening_tolerance)) *
-            Scalar(points_.cols());
+        const Scalar screening = Scalar(std::max(options.tolerance, options.screening_tolerance)) *
+                                 Scalar(points_.cols());
         const bool screened = partitions.size() > 1 && screening > tolerance;
         std::optional<restart_outcome> best;
         for (const auto& [partition, clusters] : partitions) {
-            restart_outcome outcome = start(partition, clusters, options,
-                                            screened ? screening : tolerance);
+            restart_outcome outcome =
+                start(partition, clusters, options, screened ? screening : tolerance);
             // A fit that kept more of the requested components wins; then the likelihood.
             if (!best || outcome.fitted->size() > best_.size() ||
                 (outcome.fitted->size() == best_.size() &&
@@ -4489,8 +4468,8 @@ private:
         if (!(second_difference > 0)) {
             return Scalar(-1);
         }
-        Scalar step = std::clamp(-std::sqrt(first_difference / second_difference), -limit,
-                                 Scalar(-1));
+        Scalar step =
+            std::clamp(-std::sqrt(first_difference / second_difference), -limit, Scalar(-1));
         trial.resize(zero.size());
         for (; step < Scalar(-1.01); step = (step - Scalar(1)) / Scalar(2)) {
             const Scalar along = -2 * step;
@@ -4504,8 +4483,8 @@ private:
                 component& target = trial[k];
                 target.weight = a.weight + along * (b.weight - a.weight) +
                                 bend * (c.weight - 2 * b.weight + a.weight);
-                target.mean = a.mean + along * (b.mean - a.mean) +
-                              bend * (c.mean - 2 * b.mean + a.mean);
+                target.mean =
+                    a.mean + along * (b.mean - a.mean) + bend * (c.mean - 2 * b.mean + a.mean);
                 target.covariance = a.covariance + along * (b.covariance - a.covariance) +
                                     bend * (c.covariance - 2 * b.covariance + a.covariance);
                 // A covariance extrapolated below the floor (typically a component shrinking
@@ -4694,8 +4673,7 @@ private:
                 }
             }
         }
-        const Scalar negligible =
-            Scalar(points_.cols()) * std::numeric_limits<Scalar>::epsilon();
+        const Scalar negligible = Scalar(points_.cols()) * std::numeric_limits<Scalar>::epsilon();
         for (component& target : out) {
             if (target.weight > negligible) {
                 target.mean /= target.weight;
@@ -4876,11 +4854,11 @@ void check_samples(const Eigen::Matrix<Scalar, D, Eigen::Dynamic>& samples, cons
         for (int coordinate = 0; coordinate < D; ++coordinate) {
             const Scalar value = samples(coordinate, at);
             if (!std::isfinite(value) || std::abs(value) > largest) {
-                throw input_error(std::string(caller) + ": sample " + std::to_string(at) +
-                                  ", coordinate " + std::to_string(coordinate) + " is " +
-                                  format_number(static_cast<double>(value)) +
-                                  (std::isfinite(value) ? " (too large: its square would overflow)"
-                                                        : ""));
+                throw input_error(
+                    std::string(caller) + ": sample " + std::to_string(at) + ", coordinate " +
+                    std::to_string(coordinate) + " is " +
+                    format_number(static_cast<double>(value)) +
+                    (std::isfinite(value) ? " (too large: its square would overflow)" : ""));
             }
         }
     }
@@ -5005,9 +4983,9 @@ struct most_likely_result {
 /// Each step therefore never lowers the density; the best point over all starts is kept.
 template <int D, class Scalar, linear_region Region,
           qp_solver<Scalar> Solver = dual_active_set_solver<Scalar>>
-[[nodiscard]] most_likely_result<D, Scalar>
-most_likely_in(const gaussian_mixture<D, Scalar>& mixture, const Region& region,
-               const most_likely_options& options = {}, Solver solver = Solver{}) {
+[[nodiscard]] most_likely_result<D, Scalar> most_likely_in(
+    const gaussian_mixture<D, Scalar>& mixture, const Region& region,
+    const most_likely_options& options = {}, Solver solver = Solver{}) {
     using vector = Eigen::Matrix<Scalar, D, 1>;
     using matrix = Eigen::Matrix<Scalar, D, D>;
 
@@ -5091,7 +5069,9 @@ most_likely_in(const gaussian_mixture<D, Scalar>& mixture, const Region& region,
 /// dimension is the responsibility-weighted precision mean, clipped to the bound.
 [[nodiscard]] inline double most_likely_at_least(const gaussian_mixture<1>& mixture, double minimum,
                                                  const most_likely_options& options) {
-    const auto density = [&](double x) { return mixture.log_density(Eigen::Matrix<double, 1, 1>(x)); };
+    const auto density = [&](double x) {
+        return mixture.log_density(Eigen::Matrix<double, 1, 1>(x));
+    };
     double best = std::max(minimum, mixture.component(0).mean()(0));
     double best_density = density(best);
     for (std::size_t start = 0; start < mixture.size(); ++start) {
@@ -5102,8 +5082,9 @@ most_likely_in(const gaussian_mixture<D, Scalar>& mixture, const Region& region,
             double weighted_mean = 0.0;
             for (std::size_t k = 0; k < mixture.size(); ++k) {
                 const auto& component = mixture.component(k);
-                const double r = std::exp(std::log(mixture.weights()[k]) +
-                                          component.log_density(Eigen::Matrix<double, 1, 1>(x)) - current);
+                const double r =
+                    std::exp(std::log(mixture.weights()[k]) +
+                             component.log_density(Eigen::Matrix<double, 1, 1>(x)) - current);
                 const double precision = 1.0 / component.covariance()(0, 0);
                 weight += r * precision;
                 weighted_mean += r * precision * component.mean()(0);
@@ -5217,9 +5198,7 @@ struct action {
     std::string verb;
     std::string object;
 
-    [[nodiscard]] std::string label() const {
-        return object.empty() ? verb : verb + " " + object;
-    }
+    [[nodiscard]] std::string label() const { return object.empty() ? verb : verb + " " + object; }
     friend auto operator<=>(const action&, const action&) = default;
 };
 
@@ -5256,8 +5235,8 @@ struct task_demonstrations {
 namespace detail {
 
 inline std::string action_location(const demonstration& demo, hand h, std::size_t index) {
-    return "demonstration \"" + demo.name + "\", " + std::string(to_string(h)) +
-           " hand, action " + std::to_string(index);
+    return "demonstration \"" + demo.name + "\", " + std::string(to_string(h)) + " hand, action " +
+           std::to_string(index);
 }
 
 } // namespace detail
@@ -5300,8 +5279,8 @@ namespace tempo {
 
 /// The key an identity policy gives an action.
 template <class Identity>
-using action_key_t = std::remove_cvref_t<
-    std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
+using action_key_t =
+    std::remove_cvref_t<std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
 
 /// An identity policy: `identity(performer, what, occurrence)` is the key under which an
 /// action is matched across demonstrations. Keys are ordered (they index a std::map), so the
@@ -5379,9 +5358,8 @@ public:
     [[nodiscard]] const std::optional<action_occurrence>& at(std::size_t demonstration,
                                                              std::size_t action) const {
         if (demonstration >= demonstrations_ || action >= actions_) {
-            throw input_error("occurrence_table: (demonstration " +
-                              std::to_string(demonstration) + ", action " +
-                              std::to_string(action) + ") is out of range (" +
+            throw input_error("occurrence_table: (demonstration " + std::to_string(demonstration) +
+                              ", action " + std::to_string(action) + ") is out of range (" +
                               std::to_string(demonstrations_) + " demonstrations, " +
                               std::to_string(actions_) + " actions)");
         }
@@ -5453,10 +5431,10 @@ inline std::vector<timed_position> time_order(const demonstration& demo) {
             order.push_back({actions[position].time.start, performer, position});
         }
     }
-    std::stable_sort(order.begin(), order.end(), [](const timed_position& x,
-                                                    const timed_position& y) {
-        return x.start < y.start || (x.start == y.start && x.performer < y.performer);
-    });
+    std::stable_sort(
+        order.begin(), order.end(), [](const timed_position& x, const timed_position& y) {
+            return x.start < y.start || (x.start == y.start && x.performer < y.performer);
+        });
     return order;
 }
 
@@ -5496,9 +5474,8 @@ public:
     /// Raises input_error for an index out of range.
     [[nodiscard]] const entry& operator[](std::size_t index) const {
         if (index >= kept_.size()) {
-            throw input_error("action_set: action " + std::to_string(index) +
-                              " is out of range (" + std::to_string(kept_.size()) +
-                              " kept actions)");
+            throw input_error("action_set: action " + std::to_string(index) + " is out of range (" +
+                              std::to_string(kept_.size()) + " kept actions)");
         }
         return kept_[index];
     }
@@ -5548,12 +5525,11 @@ private:
                 key_type key = identity(at.performer, what, occurrence);
                 const auto [earlier, fresh] = seen_here.try_emplace(key, at.performer, at.position);
                 if (!fresh) {
-                    throw input_error(
-                        detail::action_location(demo, at.performer, at.position) + " (" +
-                        what.label() + ") has the same identity key as " +
-                        std::string(to_string(earlier->second.first)) + " hand, action " +
-                        std::to_string(earlier->second.second) +
-                        ": the identity policy must distinguish occurrences");
+                    throw input_error(detail::action_location(demo, at.performer, at.position) +
+                                      " (" + what.label() + ") has the same identity key as " +
+                                      std::string(to_string(earlier->second.first)) +
+                                      " hand, action " + std::to_string(earlier->second.second) +
+                                      ": the identity policy must distinguish occurrences");
                 }
                 const auto [slot, added] = index_of.try_emplace(std::move(key), found.size());
                 if (added) {
@@ -5581,9 +5557,9 @@ private:
         for (std::size_t kept = 0; kept < kept_from.size(); ++kept) {
             for (const appearance& seen : appearances[kept_from[kept]]) {
                 const demonstration& demo = task.demonstrations[seen.demonstration];
-                occurrences_.set(seen.demonstration, kept,
-                                 {seen.performer, seen.position,
-                                  demo.of(seen.performer)[seen.position].time});
+                occurrences_.set(
+                    seen.demonstration, kept,
+                    {seen.performer, seen.position, demo.of(seen.performer)[seen.position].time});
             }
         }
     }
@@ -5697,9 +5673,7 @@ public:
     [[nodiscard]] double tolerance() const noexcept { return tolerance_; }
 
     /// The observed pairs, in increasing pair_index order.
-    [[nodiscard]] const std::vector<observed_pair>& observed() const noexcept {
-        return observed_;
-    }
+    [[nodiscard]] const std::vector<observed_pair>& observed() const noexcept { return observed_; }
     /// The pairs (first < second) no demonstration contains both actions of.
     [[nodiscard]] const std::vector<std::pair<std::size_t, std::size_t>>& unobserved()
         const noexcept {
@@ -5843,9 +5817,7 @@ struct minimum_t_norm {
 
 /// The product t-norm: the parts are treated as independent events. Never above minimum.
 struct product_t_norm {
-    [[nodiscard]] constexpr double operator()(double x, double y) const noexcept {
-        return x * y;
-    }
+    [[nodiscard]] constexpr double operator()(double x, double y) const noexcept { return x * y; }
 };
 
 /// The degrees that a keypoint difference is below −ε, within [−ε, ε], above ε.
@@ -5947,12 +5919,11 @@ struct fuzzy_relation_assessment {
     /// The model of keypoint difference k of the observed pair at `position`.
     [[nodiscard]] const keypoint_model& keypoint(std::size_t position, std::size_t k) const {
         if (k >= keypoint_count || position * keypoint_count + k >= keypoints.size()) {
-            throw input_error("fuzzy_relation_assessment: keypoint " + std::to_string(k) +
-                              " of observed pair " + std::to_string(position) +
-                              " is out of range (" +
-                              std::to_string(keypoints.size() / keypoint_count) +
-                              " observed pairs, " + std::to_string(keypoint_count) +
-                              " keypoints each)");
+            throw input_error(
+                "fuzzy_relation_assessment: keypoint " + std::to_string(k) + " of observed pair " +
+                std::to_string(position) + " is out of range (" +
+                std::to_string(keypoints.size() / keypoint_count) + " observed pairs, " +
+                std::to_string(keypoint_count) + " keypoints each)");
         }
         return keypoints[position * keypoint_count + k];
     }
@@ -5998,16 +5969,15 @@ template <t_norm Norm = minimum_t_norm>
     const pair_statistics& statistics, const fuzzy_assessment_options& options = {},
     const Norm& norm = {}) {
     detail::check_fuzzy_options(options, "assess_relations_fuzzy: fuzzy_assessment_options.");
-    fuzzy_relation_assessment assessment{degree_table<interval_algebra>(statistics.actions()),
-                                         {}};
+    fuzzy_relation_assessment assessment{degree_table<interval_algebra>(statistics.actions()), {}};
     assessment.keypoints.reserve(statistics.observed().size() * keypoint_count);
     model_selection_options selection = options.selection();
     for (const observed_pair& samples : statistics.observed()) {
         const std::size_t pair = statistics.pairs()(samples.first, samples.second);
         std::array<sign_degrees, keypoint_count> signs;
         for (std::size_t k = 0; k < keypoint_count; ++k) {
-            selection.em.seed = derived_seed(options.seed, detail::keypoint_seed_stream,
-                                                     pair * keypoint_count + k);
+            selection.em.seed =
+                derived_seed(options.seed, detail::keypoint_seed_stream, pair * keypoint_count + k);
             model_selection_result<1> fitted =
                 select_gaussian_mixture<1, double>(samples.differences[k], selection);
             signs[k] = sign_degrees_of(fitted.best.mixture, statistics.tolerance());
@@ -6092,11 +6062,10 @@ public:
         for (std::size_t at = 0; at < pairs_.size(); ++at) {
             const pair_timing_model& model = pairs_[at];
             if (!(model.first < model.second && model.second < actions)) {
-                throw input_error("timing_models: pair model " + std::to_string(at) +
-                                  " is for actions (" + std::to_string(model.first) + ", " +
-                                  std::to_string(model.second) +
-                                  "), which is not a pair first < second < " +
-                                  std::to_string(actions));
+                throw input_error(
+                    "timing_models: pair model " + std::to_string(at) + " is for actions (" +
+                    std::to_string(model.first) + ", " + std::to_string(model.second) +
+                    "), which is not a pair first < second < " + std::to_string(actions));
             }
             std::size_t& position = position_[index_(model.first, model.second)];
             if (position != no_model) {
@@ -6167,8 +6136,7 @@ struct timing_model_options {
 
 namespace detail {
 
-inline void check_timing_options(const timing_model_options& options,
-                                 const std::string& prefix) {
+inline void check_timing_options(const timing_model_options& options, const std::string& prefix) {
     if (options.max_components == 0) {
         throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
                                    "needed");
@@ -6193,19 +6161,20 @@ inline constexpr std::uint64_t duration_seed_stream = 3;
 /// estimated from its samples under the EM settings of the call. A policy, so that a caller
 /// can fix K or plug in another estimator without touching the learning code.
 template <class Estimator>
-concept mixture_estimator = requires(const Estimator& estimate, const Eigen::Matrix3Xd& timings,
-                                     const Eigen::RowVectorXd& lengths,
-                                     const model_selection_options& options) {
-    { estimate(timings, options) } -> std::same_as<gaussian_mixture<3>>;
-    { estimate(lengths, options) } -> std::same_as<gaussian_mixture<1>>;
-};
+concept mixture_estimator =
+    requires(const Estimator& estimate, const Eigen::Matrix3Xd& timings,
+             const Eigen::RowVectorXd& lengths, const model_selection_options& options) {
+        { estimate(timings, options) } -> std::same_as<gaussian_mixture<3>>;
+        { estimate(lengths, options) } -> std::same_as<gaussian_mixture<1>>;
+    };
 
 /// The paper's estimator: of the EM fits with 1..max_components components, the one with
 /// the lowest BIC (select_gaussian_mixture).
 struct bic_mixture_estimator {
     template <int D>
-    [[nodiscard]] gaussian_mixture<D> operator()(const Eigen::Matrix<double, D, Eigen::Dynamic>& samples,
-                                                 const model_selection_options& options) const {
+    [[nodiscard]] gaussian_mixture<D> operator()(
+        const Eigen::Matrix<double, D, Eigen::Dynamic>& samples,
+        const model_selection_options& options) const {
         return select_gaussian_mixture<D, double>(samples, options).best.mixture;
     }
 };
@@ -6255,7 +6224,8 @@ template <mixture_estimator Estimator = bic_mixture_estimator>
         return std::nullopt;
     }
     model_selection_options selection = options.selection();
-    selection.em.seed = derived_seed(options.seed, detail::timing_seed_stream, pairs(first, second));
+    selection.em.seed =
+        derived_seed(options.seed, detail::timing_seed_stream, pairs(first, second));
     const Eigen::Matrix3Xd observed = samples.leftCols(count);
     return estimate(observed, selection);
 }
@@ -6272,10 +6242,9 @@ template <mixture_estimator Estimator = bic_mixture_estimator>
                                               const Estimator& estimate = {}) {
     detail::check_timing_options(options, "fit_timing_models: timing_model_options.");
     if (occurrences.actions() != statistics.actions()) {
-        throw input_error("fit_timing_models: the occurrence table has " +
-                          std::to_string(occurrences.actions()) +
-                          " actions but the pair statistics have " +
-                          std::to_string(statistics.actions()));
+        throw input_error(
+            "fit_timing_models: the occurrence table has " + std::to_string(occurrences.actions()) +
+            " actions but the pair statistics have " + std::to_string(statistics.actions()));
     }
     std::vector<std::size_t> all(occurrences.demonstrations());
     std::iota(all.begin(), all.end(), std::size_t{0});
@@ -6347,9 +6316,9 @@ inline void validate(const learning_options& options) {
                           " is invalid: it must be finite and positive (s²)");
     }
     if (!(options.timing_regularization > 0.0) || !std::isfinite(options.timing_regularization)) {
-        throw input_error(prefix + "timing_regularization = " +
-                          format_number(options.timing_regularization) +
-                          " is invalid: it must be finite and positive (s²)");
+        throw input_error(
+            prefix + "timing_regularization = " + format_number(options.timing_regularization) +
+            " is invalid: it must be finite and positive (s²)");
     }
     detail::check_convergence(options.convergence, prefix + "convergence");
 }
@@ -6376,29 +6345,27 @@ inline void validate(const learning_options& options) {
 /// every pair (DESIGN.md §4): the fuzzy degrees of the keypoint mixtures and the crisp shares
 /// of the demonstrations. A policy, so that a caller can rank by either or by a blend of both.
 template <class Assessor>
-concept relation_assessor = std::copy_constructible<Assessor> &&
-                            requires(const Assessor& assessor,
-                                     const fuzzy_relation_assessment& fuzzy,
-                                     const degree_table<interval_algebra>& crisp) {
-                                {
-                                    assessor.degrees(fuzzy, crisp)
-                                } -> std::convertible_to<degree_table<interval_algebra>>;
-                            };
+concept relation_assessor =
+    std::copy_constructible<Assessor> &&
+    requires(const Assessor& assessor, const fuzzy_relation_assessment& fuzzy,
+             const degree_table<interval_algebra>& crisp) {
+        { assessor.degrees(fuzzy, crisp) } -> std::convertible_to<degree_table<interval_algebra>>;
+    };
 
 /// The paper's: the fuzzy degrees.
 struct fuzzy_assessor {
-    [[nodiscard]] const degree_table<interval_algebra>&
-    degrees(const fuzzy_relation_assessment& fuzzy,
-            const degree_table<interval_algebra>&) const noexcept {
+    [[nodiscard]] const degree_table<interval_algebra>& degrees(
+        const fuzzy_relation_assessment& fuzzy,
+        const degree_table<interval_algebra>&) const noexcept {
         return fuzzy.degrees;
     }
 };
 
 /// The share of the demonstrations in which each relation holds exactly.
 struct crisp_share_assessor {
-    [[nodiscard]] const degree_table<interval_algebra>&
-    degrees(const fuzzy_relation_assessment&,
-            const degree_table<interval_algebra>& crisp) const noexcept {
+    [[nodiscard]] const degree_table<interval_algebra>& degrees(
+        const fuzzy_relation_assessment&,
+        const degree_table<interval_algebra>& crisp) const noexcept {
         return crisp;
     }
 };
@@ -6439,9 +6406,9 @@ struct task_statistics {
 /// degrees, and fits the timing models. Same input and seed, same result.
 template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
           t_norm Norm = minimum_t_norm>
-[[nodiscard]] task_statistics<Identity>
-learn(const task_demonstrations& task, const learning_options& options = {},
-      const learning_policies<Identity, Assessor, Norm>& policies = {}) {
+[[nodiscard]] task_statistics<Identity> learn(
+    const task_demonstrations& task, const learning_options& options = {},
+    const learning_policies<Identity, Assessor, Norm>& policies = {}) {
     validate(options);
     task_statistics<Identity> learned;
     learned.options = options;
@@ -6587,8 +6554,7 @@ private:
     void check_action(std::size_t action) const {
         if (action >= hands_.size()) {
             throw input_error("pair_observations: action " + std::to_string(action) +
-                              " is out of range for " + std::to_string(hands_.size()) +
-                              " actions");
+                              " is out of range for " + std::to_string(hands_.size()) + " actions");
         }
     }
 
@@ -6677,8 +6643,7 @@ struct pre_assignment_result {
             text += detail::pair_relation_text(action_names, violation.first, violation.relation,
                                                violation.second) +
                     " (" + std::string(allen::long_name(violation.relation)) + ") in " +
-                    std::to_string(violation.count) + " of " +
-                    std::to_string(violation.observed) +
+                    std::to_string(violation.count) + " of " + std::to_string(violation.observed) +
                     " demonstrations, impossible for two actions of one hand\n";
         }
         for (const pre_assignment_contradiction& contradiction : contradictions) {
@@ -6702,10 +6667,10 @@ struct pre_assignment_result {
             text += "  " + describe(pair) + "\n";
         }
         for (const action_pair_relation& pair : implied) {
-            text += "  implied by path consistency: " +
-                    detail::pair_relation_text(action_names, pair.first, pair.relation,
-                                               pair.second) +
-                    "\n";
+            text +=
+                "  implied by path consistency: " +
+                detail::pair_relation_text(action_names, pair.first, pair.relation, pair.second) +
+                "\n";
         }
         for (const auto& [first, second] : unobserved) {
             text += "  never observed together (domain left open): " + name(first) + " and " +
@@ -6735,10 +6700,9 @@ private:
 
 namespace detail {
 
-inline constraint_network<interval_algebra>
-network_with(const assignment_problem<interval_algebra>& background,
-             const std::vector<pre_assigned_pair>& candidates,
-             const std::vector<std::size_t>& chosen) {
+inline constraint_network<interval_algebra> network_with(
+    const assignment_problem<interval_algebra>& background,
+    const std::vector<pre_assigned_pair>& candidates, const std::vector<std::size_t>& chosen) {
     const std::size_t n = background.variables();
     constraint_network<interval_algebra> network(n);
     for (std::size_t pair = 0; pair < background.pairs().size(); ++pair) {
@@ -6756,11 +6720,12 @@ network_with(const assignment_problem<interval_algebra>& background,
 /// core, record it, remove it, repeat until the rest is path-consistent. Path consistency is
 /// sound but not complete for these domains, so a contradiction found is real; one it misses
 /// is left to the assignment search (which then finds no assignment).
-inline std::vector<pre_assignment_contradiction>
-find_contradictions(const assignment_problem<interval_algebra>& background,
-                    const std::vector<pre_assigned_pair>& pre_assigned) {
+inline std::vector<pre_assignment_contradiction> find_contradictions(
+    const assignment_problem<interval_algebra>& background,
+    const std::vector<pre_assigned_pair>& pre_assigned) {
     const auto consistent = [&](const std::vector<std::size_t>& chosen) {
-        constraint_network<interval_algebra> network = network_with(background, pre_assigned, chosen);
+        constraint_network<interval_algebra> network =
+            network_with(background, pre_assigned, chosen);
         return enforce_path_consistency(network);
     };
     std::vector<pre_assignment_contradiction> found;
@@ -6902,8 +6867,8 @@ struct subtask {
         return static_cast<std::size_t>(found - actions.begin());
     }
     /// The degrees of a table over all actions, renumbered to this subtask's local indices.
-    [[nodiscard]] degree_table<interval_algebra>
-    local_degrees(const degree_table<interval_algebra>& global) const {
+    [[nodiscard]] degree_table<interval_algebra> local_degrees(
+        const degree_table<interval_algebra>& global) const {
         degree_table<interval_algebra> local(actions.size());
         for (std::size_t a = 0; a < actions.size(); ++a) {
             for (std::size_t b = a + 1; b < actions.size(); ++b) {
@@ -6965,11 +6930,10 @@ struct subtask_decomposition {
         const std::size_t length = cycle->subtasks.size();
         for (std::size_t step = 0; step < length; ++step) {
             const auto [earlier, later] = cycle->witnesses[step];
-            text += (step == 0 ? " " : "; ") + describe_subtask(cycle->subtasks[step]) +
-                    " precedes " + describe_subtask(cycle->subtasks[(step + 1) % length]) +
-                    " because " +
-                    detail::pair_relation_text(action_names, earlier, allen::relation::before,
-                                               later);
+            text +=
+                (step == 0 ? " " : "; ") + describe_subtask(cycle->subtasks[step]) + " precedes " +
+                describe_subtask(cycle->subtasks[(step + 1) % length]) + " because " +
+                detail::pair_relation_text(action_names, earlier, allen::relation::before, later);
         }
         return text;
     }
@@ -7019,8 +6983,8 @@ struct action_components {
     std::size_t count = 0;
 };
 
-[[nodiscard]] inline action_components
-label_components(const assignment_problem<interval_algebra>& problem) {
+[[nodiscard]] inline action_components label_components(
+    const assignment_problem<interval_algebra>& problem) {
     const std::size_t n = problem.variables();
     const allen::relation_set before{allen::relation::before};
     const allen::relation_set after{allen::relation::after};
@@ -7053,9 +7017,9 @@ label_components(const assignment_problem<interval_algebra>& problem) {
 using component_precedences =
     std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>;
 
-[[nodiscard]] inline component_precedences
-collect_precedences(const assignment_problem<interval_algebra>& problem,
-                    const std::vector<std::size_t>& label_of_action) {
+[[nodiscard]] inline component_precedences collect_precedences(
+    const assignment_problem<interval_algebra>& problem,
+    const std::vector<std::size_t>& label_of_action) {
     const allen::relation_set before{allen::relation::before};
     component_precedences precedences;
     for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
@@ -7138,10 +7102,9 @@ struct component_order {
 
 /// The subtasks in order, each with its actions and the domains among them, and per action
 /// the position of its subtask.
-[[nodiscard]] inline subtask_decomposition
-split_into_subtasks(const assignment_problem<interval_algebra>& problem,
-                    const std::vector<std::size_t>& label_of_action,
-                    const component_order& order) {
+[[nodiscard]] inline subtask_decomposition split_into_subtasks(
+    const assignment_problem<interval_algebra>& problem,
+    const std::vector<std::size_t>& label_of_action, const component_order& order) {
     const std::size_t n = problem.variables();
     subtask_decomposition result;
     result.subtasks.resize(order.labels.size());
@@ -7162,24 +7125,25 @@ split_into_subtasks(const assignment_problem<interval_algebra>& problem,
 }
 
 /// The precedences between subtasks, by (earlier, later) position.
-[[nodiscard]] inline std::vector<subtask_precedence>
-subtask_precedences(const component_precedences& precedences, const component_order& order) {
+[[nodiscard]] inline std::vector<subtask_precedence> subtask_precedences(
+    const component_precedences& precedences, const component_order& order) {
     std::vector<subtask_precedence> listed;
     for (const auto& [ends, pairs] : precedences) {
         listed.push_back({order.position_of[ends.first], order.position_of[ends.second], pairs});
     }
     std::sort(listed.begin(), listed.end(),
               [](const subtask_precedence& left, const subtask_precedence& right) {
-                  return std::pair{left.earlier, left.later} < std::pair{right.earlier, right.later};
+                  return std::pair{left.earlier, left.later} <
+                         std::pair{right.earlier, right.later};
               });
     return listed;
 }
 
 /// The cycle of component labels as subtask positions, each step witnessed by its first
 /// action pair.
-[[nodiscard]] inline precedence_cycle
-subtask_cycle(const std::vector<std::size_t>& cycle_labels,
-              const component_precedences& precedences, const component_order& order) {
+[[nodiscard]] inline precedence_cycle subtask_cycle(const std::vector<std::size_t>& cycle_labels,
+                                                    const component_precedences& precedences,
+                                                    const component_order& order) {
     precedence_cycle cycle;
     for (std::size_t step = 0; step < cycle_labels.size(); ++step) {
         const std::size_t from = cycle_labels[step];
@@ -7202,9 +7166,9 @@ subtask_cycle(const std::vector<std::size_t>& cycle_labels,
 /// component precedes all of another, and a cycle of such would compose to a contradiction.
 /// `action_names` (one per action, or none) are used in messages. Raises input_error for an
 /// empty domain or a wrong number of names.
-[[nodiscard]] inline subtask_decomposition
-find_subtasks(const assignment_problem<interval_algebra>& problem,
-              std::vector<std::string> action_names = {}) {
+[[nodiscard]] inline subtask_decomposition find_subtasks(
+    const assignment_problem<interval_algebra>& problem,
+    std::vector<std::string> action_names = {}) {
     detail::check_action_names(action_names, problem.variables(), "find_subtasks");
     detail::check_no_empty_domain(problem, action_names);
     const detail::action_components components = detail::label_components(problem);
@@ -7227,9 +7191,9 @@ find_subtasks(const assignment_problem<interval_algebra>& problem,
 }
 
 /// find_subtasks, raising input_error when the subtasks have no order.
-[[nodiscard]] inline subtask_decomposition
-find_ordered_subtasks(const assignment_problem<interval_algebra>& problem,
-                      std::vector<std::string> action_names = {}) {
+[[nodiscard]] inline subtask_decomposition find_ordered_subtasks(
+    const assignment_problem<interval_algebra>& problem,
+    std::vector<std::string> action_names = {}) {
     subtask_decomposition result = find_subtasks(problem, std::move(action_names));
     result.require_ordered();
     return result;
@@ -7298,8 +7262,9 @@ template <action_identity Identity>
     for (const auto& entry : statistics.actions.actions()) {
         hands.push_back(entry.performer);
         // pair_observations names the hand itself.
-        labels.push_back(entry.occurrence == 0 ? entry.what.label()
-                                               : entry.what.label() + " #" + std::to_string(entry.occurrence));
+        labels.push_back(entry.occurrence == 0
+                             ? entry.what.label()
+                             : entry.what.label() + " #" + std::to_string(entry.occurrence));
     }
     pair_observations observations(std::move(hands), std::move(labels));
     for (const observed_pair& pair : statistics.pairs.observed()) {
@@ -7314,9 +7279,9 @@ template <action_identity Identity>
 /// find_subtasks()).
 template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
           t_norm Norm = minimum_t_norm>
-[[nodiscard]] task_model<Identity>
-learn_task_model(const task_demonstrations& task, const task_model_options& options = {},
-                 const learning_policies<Identity, Assessor, Norm>& policies = {}) {
+[[nodiscard]] task_model<Identity> learn_task_model(
+    const task_demonstrations& task, const task_model_options& options = {},
+    const learning_policies<Identity, Assessor, Norm>& policies = {}) {
     task_model<Identity> model;
     model.name = task.name;
     model.statistics = learn(task, options.learning, policies);
@@ -7420,9 +7385,9 @@ private:
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <limits>
-#include <cstring>
 #include <span>
 #include <type_traits>
 #include <vector>
@@ -7558,7 +7523,9 @@ enum class search_stop {
     }
     return "?";
 }
-inline std::ostream& operator<<(std::ostream& out, search_stop stop) { return out << to_string(stop); }
+inline std::ostream& operator<<(std::ostream& out, search_stop stop) {
+    return out << to_string(stop);
+}
 
 /// A snapshot of a running search.
 struct search_progress {
@@ -7727,7 +7694,8 @@ public:
                 --depth;
                 continue;
             }
-            const double score = scores_[depth] + (Mode::scored ? mode.contribution(pair, choice) : 0.0);
+            const double score =
+                scores_[depth] + (Mode::scored ? mode.contribution(pair, choice) : 0.0);
             if constexpr (Mode::scored) {
                 // Candidates come in descending contribution: once one cannot reach the
                 // threshold, none of its successors can.
@@ -7810,7 +7778,8 @@ private:
             }
             choice = order[next];
         } else {
-            choice = static_cast<relation>(std::countr_zero(static_cast<std::uint64_t>(untried.bits())));
+            choice =
+                static_cast<relation>(std::countr_zero(static_cast<std::uint64_t>(untried.bits())));
         }
         untried.erase(choice);
         return true;
@@ -7823,9 +7792,10 @@ private:
         for (std::size_t pair = 0; pair < pairs_; ++pair) {
             relation* first = &ranked_[pair * Algebra::relation_count];
             std::copy(Algebra::basic_relations().begin(), Algebra::basic_relations().end(), first);
-            std::stable_sort(first, first + Algebra::relation_count, [&](relation left, relation right) {
-                return mode.contribution(pair, left) > mode.contribution(pair, right);
-            });
+            std::stable_sort(
+                first, first + Algebra::relation_count, [&](relation left, relation right) {
+                    return mode.contribution(pair, left) > mode.contribution(pair, right);
+                });
         }
         for (std::size_t depth = pairs_; depth-- > 0;) {
             const std::size_t pair = steps_[depth].pair;
@@ -7863,15 +7833,15 @@ private:
     const assignment_problem<Algebra>* problem_;
     std::size_t pairs_;
     std::size_t variables_;
-    std::vector<step> steps_;                     ///< the pair decided at each depth
-    std::vector<relation_set> initial_;           ///< per depth: its pair's initial domain
-    std::vector<relation_set> untried_;           ///< per depth
-    std::vector<std::size_t> next_;               ///< per depth: position in ranked_ (scored)
-    std::vector<double> scores_;                  ///< per depth: score of the decided pairs
-    std::vector<relation> decided_;               ///< (i, j), i < j, at i * variables + j
-    std::vector<relation> relations_;             ///< per pair, gathered for each solution
-    std::vector<relation> ranked_;                ///< per pair: relations by contribution
-    std::vector<double> bound_after_;             ///< per depth: most the pairs from it on add
+    std::vector<step> steps_;           ///< the pair decided at each depth
+    std::vector<relation_set> initial_; ///< per depth: its pair's initial domain
+    std::vector<relation_set> untried_; ///< per depth
+    std::vector<std::size_t> next_;     ///< per depth: position in ranked_ (scored)
+    std::vector<double> scores_;        ///< per depth: score of the decided pairs
+    std::vector<relation> decided_;     ///< (i, j), i < j, at i * variables + j
+    std::vector<relation> relations_;   ///< per pair, gathered for each solution
+    std::vector<relation> ranked_;      ///< per pair: relations by contribution
+    std::vector<double> bound_after_;   ///< per depth: most the pairs from it on add
 };
 
 } // namespace tempo::detail
@@ -7952,7 +7922,8 @@ public:
                 of_pair_[triangles_[at][side]].push_back({static_cast<std::uint32_t>(at), side});
             }
         }
-        deepest_table_ = std::min(frames - 1, max_stored_weights / (count * sizeof(weight_table) / sizeof(double)) - 1);
+        deepest_table_ = std::min(
+            frames - 1, max_stored_weights / (count * sizeof(weight_table) / sizeof(double)) - 1);
         weights_.assign((deepest_table_ + 1) * count, {});
         const double share = 1.0 / static_cast<double>(n - 2);
         for (std::size_t at = 0; at < count; ++at) {
@@ -7974,7 +7945,6 @@ public:
         touched_.assign(count, 0);
         stamp_ = 0;
         drops_.assign(pairs_, {});
-
     }
 
     [[nodiscard]] bool active() const noexcept { return active_; }
@@ -8030,7 +8000,9 @@ private:
     // keep the deepest table's weights (by then most pairs are decided).
     static constexpr std::size_t max_stored_weights = std::size_t{1} << 21;
 
-    [[nodiscard]] static std::size_t index_of(relation r) noexcept { return static_cast<std::size_t>(r); }
+    [[nodiscard]] static std::size_t index_of(relation r) noexcept {
+        return static_cast<std::size_t>(r);
+    }
 
     [[nodiscard]] const weight_table* weights_at(std::size_t depth) const noexcept {
         return &weights_[std::min(depth, deepest_table_) * triangles_.size()];
@@ -8243,7 +8215,6 @@ private:
     static constexpr std::size_t no_losses = std::numeric_limits<std::size_t>::max();
     std::size_t losses_depth_ = no_losses;
     std::vector<weight_table> marginals_;
-
 };
 
 } // namespace tempo::detail
@@ -8382,8 +8353,8 @@ public:
             frame& current = frames_[depth];
             const relation_set domain = domains_[depth * stride_ + current.pair];
             const bool by_index = !Mode::scored || depth >= flat_depth_;
-            const std::size_t position = by_index ? next_member(current, domain)
-                                                  : next_candidate(current, domain);
+            const std::size_t position =
+                by_index ? next_member(current, domain) : next_candidate(current, domain);
             if (position == Algebra::relation_count) {
                 visitor.backtrack(current.pair);
                 if (depth == flat_depth_) {
@@ -8397,8 +8368,7 @@ public:
             }
             current.next = position + 1;
             const relation choice =
-                by_index ? static_cast<relation>(position)
-                         : current.order[position];
+                by_index ? static_cast<relation>(position) : current.order[position];
             const double score =
                 current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
 
@@ -8468,9 +8438,10 @@ private:
         const relation* order = &order_[pair * Algebra::relation_count];
         std::copy_n(order, Algebra::relation_count, made.order.begin());
         if (bound_.has_losses(depth)) {
-            std::stable_sort(made.order.begin(), made.order.end(), [&](relation left, relation right) {
-                return bound_.loss(pair, left) < bound_.loss(pair, right);
-            });
+            std::stable_sort(made.order.begin(), made.order.end(),
+                             [&](relation left, relation right) {
+                                 return bound_.loss(pair, left) < bound_.loss(pair, right);
+                             });
         }
         return made;
     }
@@ -8490,17 +8461,18 @@ private:
 
     /// The position in order_ of the next relation to try in descending contribution;
     /// relation_count when none is left.
-    [[nodiscard]] std::size_t next_candidate(const frame& current, relation_set domain) const noexcept {
+    [[nodiscard]] std::size_t next_candidate(const frame& current,
+                                             relation_set domain) const noexcept {
         std::size_t position = current.next;
-        while (position < Algebra::relation_count &&
-               !domain.contains(current.order[position])) {
+        while (position < Algebra::relation_count && !domain.contains(current.order[position])) {
             ++position;
         }
         return position;
     }
 
     /// The index of the next member of `domain` to try; relation_count when none is left.
-    [[nodiscard]] static std::size_t next_member(const frame& current, relation_set domain) noexcept {
+    [[nodiscard]] static std::size_t next_member(const frame& current,
+                                                 relation_set domain) noexcept {
         const std::uint64_t remaining =
             static_cast<std::uint64_t>(domain.bits()) >> current.next << current.next;
         return remaining == 0 ? Algebra::relation_count
@@ -8517,14 +8489,14 @@ private:
         order_.resize(pairs_ * Algebra::relation_count);
         best_.assign(pairs_ * Algebra::relation_count, 0.0);
         for (std::size_t pair = 0; pair < pairs_; ++pair) {
-            auto first = order_.begin() + static_cast<std::ptrdiff_t>(pair * Algebra::relation_count);
+            auto first =
+                order_.begin() + static_cast<std::ptrdiff_t>(pair * Algebra::relation_count);
             std::copy(Algebra::basic_relations().begin(), Algebra::basic_relations().end(), first);
             if constexpr (Mode::scored) {
-                std::stable_sort(first, first + Algebra::relation_count,
-                                 [&](relation left, relation right) {
-                                     return mode.contribution(pair, left) >
-                                            mode.contribution(pair, right);
-                                 });
+                std::stable_sort(
+                    first, first + Algebra::relation_count, [&](relation left, relation right) {
+                        return mode.contribution(pair, left) > mode.contribution(pair, right);
+                    });
                 for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
                     best_[pair * Algebra::relation_count + at] =
                         mode.contribution(pair, *(first + static_cast<std::ptrdiff_t>(at)));
@@ -8544,9 +8516,8 @@ private:
                     problem_->pairs(),
                     [&](std::size_t pair, relation r) { return mode.contribution(pair, r); },
                     pairs_ + 1);
-                return !bound_.active() ||
-                       bound_.evaluate(0, domains_.data(), mode.threshold()) !=
-                           triangle_bound<Algebra>::infeasible;
+                return !bound_.active() || bound_.evaluate(0, domains_.data(), mode.threshold()) !=
+                                               triangle_bound<Algebra>::infeasible;
             }
         }
         return true;
@@ -8577,7 +8548,8 @@ private:
         const std::uint64_t* open = &open_[depth * words_];
         for (std::size_t word = 0; word < words_; ++word) {
             for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
-                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const std::size_t pair =
+                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
                 relation_set& domain = domains[pair];
                 const double* best = &best_[pair * Algebra::relation_count];
                 const relation* order = &order_[pair * Algebra::relation_count];
@@ -8602,7 +8574,8 @@ private:
         const std::uint64_t* open = &open_[depth * words_];
         for (std::size_t word = 0; word < words_; ++word) {
             for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
-                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const std::size_t pair =
+                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
                 const relation_set domain = domains_[depth * stride_ + pair];
                 for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
                     if (domain.contains(order_[pair * Algebra::relation_count + at])) {
@@ -8647,7 +8620,8 @@ private:
         std::size_t best_size = Algebra::relation_count + 1;
         for (std::size_t word = 0; word < words_; ++word) {
             for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
-                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const std::size_t pair =
+                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
                 const std::size_t size = domains[pair].size();
                 if (size <= 1) {
                     return pair;
@@ -8817,12 +8791,18 @@ struct counting_mode {
     static constexpr bool count_only = true;
     std::size_t count = 0;
     [[nodiscard]] double contribution(std::size_t, auto) const noexcept { return 0.0; }
-    [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double threshold() const noexcept {
+        return -std::numeric_limits<double>::infinity();
+    }
     [[nodiscard]] static constexpr std::size_t tie_limit() noexcept { return 0; }
-    [[nodiscard]] double best_score() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double best_score() const noexcept {
+        return -std::numeric_limits<double>::infinity();
+    }
     void add_solutions(std::size_t solutions) noexcept { count += solutions; }
     template <class Relations>
-    void solution(const Relations&, double) noexcept { ++count; }
+    void solution(const Relations&, double) noexcept {
+        ++count;
+    }
 };
 
 template <class Scorer>
@@ -8831,13 +8811,19 @@ struct visiting_mode {
     static constexpr bool count_only = false;
     const Scorer* scorer;
     double best = -std::numeric_limits<double>::infinity();
-    [[nodiscard]] double contribution(std::size_t pair, auto r) const { return scorer->contribution(pair, r); }
-    [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double contribution(std::size_t pair, auto r) const {
+        return scorer->contribution(pair, r);
+    }
+    [[nodiscard]] double threshold() const noexcept {
+        return -std::numeric_limits<double>::infinity();
+    }
     [[nodiscard]] static constexpr std::size_t tie_limit() noexcept { return 0; }
     [[nodiscard]] double best_score() const noexcept { return best; }
     void add_solutions(std::size_t) noexcept {}
     template <class Relations>
-    void solution(const Relations&, double score) noexcept { best = std::max(best, score); }
+    void solution(const Relations&, double score) noexcept {
+        best = std::max(best, score);
+    }
 };
 
 /// Runs `mode` on the engine that options.propagation asks for.
@@ -8974,8 +8960,8 @@ public:
         ranking_.resize(scores_.size());
         std::iota(ranking_.begin(), ranking_.end(), std::size_t{0});
         std::sort(ranking_.begin(), ranking_.end(), [&](std::size_t left, std::size_t right) {
-            return detail::ranks_before<relation>(scores_[left], relations_of(left),
-                                                   scores_[right], relations_of(right));
+            return detail::ranks_before<relation>(scores_[left], relations_of(left), scores_[right],
+                                                  relations_of(right));
         });
     }
 
@@ -9134,7 +9120,9 @@ private:
         }
     };
 
-    [[nodiscard]] static double slack(double score) noexcept { return 1e-9 * (1.0 + std::abs(score)); }
+    [[nodiscard]] static double slack(double score) noexcept {
+        return 1e-9 * (1.0 + std::abs(score));
+    }
 
     [[nodiscard]] static bool heap_less(const node& left, const node& right) noexcept {
         return left.bound < right.bound;
@@ -9147,9 +9135,11 @@ private:
             std::sort_heap(frontier_.begin(), frontier_.end(), heap_less);
             const std::size_t keep = frontier_.size() / 2;
             const std::size_t dropped_best = frontier_.size() - keep - 1;
-            dropped_bound_ = std::max(dropped_bound_.value_or(-std::numeric_limits<double>::infinity()),
-                                      frontier_[dropped_best].bound);
-            frontier_.erase(frontier_.begin(), frontier_.begin() + static_cast<std::ptrdiff_t>(dropped_best + 1));
+            dropped_bound_ =
+                std::max(dropped_bound_.value_or(-std::numeric_limits<double>::infinity()),
+                         frontier_[dropped_best].bound);
+            frontier_.erase(frontier_.begin(),
+                            frontier_.begin() + static_cast<std::ptrdiff_t>(dropped_best + 1));
             std::make_heap(frontier_.begin(), frontier_.end(), heap_less);
         }
     }
@@ -9186,8 +9176,8 @@ private:
         search_stop why{};
         if (budget_.exhausted(why, [&] {
                 return search_progress{0, report_.solutions,
-                                       -std::numeric_limits<double>::infinity(),
-                                       frontier_.size(), 0.0};
+                                       -std::numeric_limits<double>::infinity(), frontier_.size(),
+                                       0.0};
             })) {
             stop(why);
             return;
@@ -9392,9 +9382,11 @@ namespace tempo {
 template <qualitative_algebra Algebra>
 class degree_sum_scorer {
 public:
-    explicit degree_sum_scorer(const degree_table<Algebra>& degrees) noexcept : degrees_(&degrees) {}
+    explicit degree_sum_scorer(const degree_table<Algebra>& degrees) noexcept
+        : degrees_(&degrees) {}
 
-    [[nodiscard]] double contribution(std::size_t pair, typename Algebra::relation r) const noexcept {
+    [[nodiscard]] double contribution(std::size_t pair,
+                                      typename Algebra::relation r) const noexcept {
         return degrees_->of_pair(pair, r);
     }
 
@@ -9405,12 +9397,16 @@ private:
 /// The paper's ScoreAssignment: the sum of degrees of assigned relations other than before
 /// and after (Dreher et al. 2026, Algorithm 4).
 template <qualitative_algebra Algebra>
-    requires requires { Algebra::relation::before; Algebra::relation::after; }
+    requires requires {
+        Algebra::relation::before;
+        Algebra::relation::after;
+    }
 class paper_scorer {
 public:
     explicit paper_scorer(const degree_table<Algebra>& degrees) noexcept : degrees_(&degrees) {}
 
-    [[nodiscard]] double contribution(std::size_t pair, typename Algebra::relation r) const noexcept {
+    [[nodiscard]] double contribution(std::size_t pair,
+                                      typename Algebra::relation r) const noexcept {
         if (r == Algebra::relation::before || r == Algebra::relation::after) {
             return 0.0;
         }
@@ -9440,7 +9436,8 @@ struct degree_sum_score {
     static constexpr std::string_view name = "degree_sum";
 
     template <qualitative_algebra Algebra>
-    [[nodiscard]] degree_sum_scorer<Algebra> scorer(const degree_table<Algebra>& degrees) const noexcept {
+    [[nodiscard]] degree_sum_scorer<Algebra> scorer(
+        const degree_table<Algebra>& degrees) const noexcept {
         return degree_sum_scorer<Algebra>(degrees);
     }
 };
@@ -9451,7 +9448,8 @@ struct paper_score {
     static constexpr std::string_view name = "paper";
 
     template <qualitative_algebra Algebra>
-    [[nodiscard]] paper_scorer<Algebra> scorer(const degree_table<Algebra>& degrees) const noexcept {
+    [[nodiscard]] paper_scorer<Algebra> scorer(
+        const degree_table<Algebra>& degrees) const noexcept {
         return paper_scorer<Algebra>(degrees);
     }
 };
@@ -9602,10 +9600,10 @@ struct endpoint_order {
     constraint_network<interval_algebra> network(timeline.size());
     for (std::size_t i = 0; i < timeline.size(); ++i) {
         for (std::size_t j = i + 1; j < timeline.size(); ++j) {
-            network.set(i, j,
-                        allen::relation_set{allen::exact_relation(
-                            timeline[i].start, timeline[i].end, timeline[j].start,
-                            timeline[j].end)});
+            network.set(
+                i, j,
+                allen::relation_set{allen::exact_relation(timeline[i].start, timeline[i].end,
+                                                          timeline[j].start, timeline[j].end)});
         }
     }
     return network;
@@ -9639,9 +9637,7 @@ public:
     }
 
     [[nodiscard]] const std::string& name() const noexcept { return name_; }
-    [[nodiscard]] const std::vector<synthetic_action>& actions() const noexcept {
-        return actions_;
-    }
+    [[nodiscard]] const std::vector<synthetic_action>& actions() const noexcept { return actions_; }
     [[nodiscard]] const std::vector<task_mode>& modes() const noexcept { return modes_; }
     [[nodiscard]] const synthetic_timing& timing() const noexcept { return timing_; }
     /// The endpoint order of mode `mode` (unchecked index).
@@ -9791,8 +9787,8 @@ private:
                             mode_text(mode) + ": " + pair_text(i, k) + " has relation " +
                             std::string(allen::short_name(r)) +
                             ", which is not path-consistent: action " + std::to_string(i) + " " +
-                            std::string(allen::short_name(first)) + " action " +
-                            std::to_string(j) + " and action " + std::to_string(j) + " " +
+                            std::string(allen::short_name(first)) + " action " + std::to_string(j) +
+                            " and action " + std::to_string(j) + " " +
                             std::string(allen::short_name(second)) + " action " +
                             std::to_string(k) + " allow only " + allowed.str());
                     }
@@ -9834,21 +9830,25 @@ namespace tempo {
     const interval lift_knife{9.4, 10.2};
     const interval cut_banana{10.2, 13.0};
 
+    // clang-format off: one row per subtask (bowl and banana, cereals, milk, knife)
     const std::array<interval, 12> cereals_first = {{
         {0.0, 0.6}, {0.6, 8.0}, approach_banana, hold_banana,
         {0.3, 1.5}, {1.5, 3.5}, {3.5, 4.3},
         {5.3, 6.1}, {6.1, 7.7}, {7.7, 8.7},
         lift_knife, cut_banana,
     }};
+    // clang-format on
     std::array<interval, 12> grasp_with_pour = cereals_first;
     grasp_with_pour[0] = {0.9, 1.5};
     grasp_with_pour[1] = {1.5, 8.0};
+    // clang-format off: one row per subtask (bowl and banana, cereals, milk, knife)
     const std::array<interval, 12> milk_first = {{
         {0.0, 0.6}, {0.6, 8.0}, approach_banana, hold_banana,
         {4.3, 5.5}, {5.5, 7.5}, {7.5, 8.3},
         {0.3, 1.1}, {1.1, 2.7}, {2.7, 3.7},
         lift_knife, cut_banana,
     }};
+    // clang-format on
 
     std::vector<task_mode> modes = {
         {"cereals first", 0.5, relations_of(cereals_first)},
@@ -9922,8 +9922,7 @@ namespace detail {
 
 /// Rejection keeps the shape of the normal above the minimum; the model guarantees
 /// minimum <= mean, so each draw is accepted with probability at least one half.
-[[nodiscard]] inline double sample(const truncated_normal& distribution,
-                                   random_engine& engine) {
+[[nodiscard]] inline double sample(const truncated_normal& distribution, random_engine& engine) {
     for (;;) {
         const double value =
             distribution.mean + distribution.standard_deviation * standard_normal(engine);
@@ -10002,8 +10001,8 @@ public:
         for (const std::size_t i : by_start) {
             const synthetic_action& act = model_.actions()[i];
             demo.of(act.performer)
-                .push_back({act.what, {rank_times[order.start_rank[i]],
-                                       rank_times[order.end_rank[i]]}});
+                .push_back(
+                    {act.what, {rank_times[order.start_rank[i]], rank_times[order.end_rank[i]]}});
         }
         return {std::move(demo), mode};
     }
@@ -10017,8 +10016,7 @@ private:
         return 1.0 / (deviation * deviation);
     }
 
-    [[nodiscard]] std::vector<double> sample_rank_times(std::size_t mode,
-                                                        random_engine& engine) {
+    [[nodiscard]] std::vector<double> sample_rank_times(std::size_t mode, random_engine& engine) {
         const std::vector<synthetic_action>& actions = model_.actions();
         const Eigen::MatrixXd& spans = spans_[mode];
         const Eigen::Index action_count = spans.rows();
@@ -10120,9 +10118,9 @@ template <qp_solver Solver = dual_active_set_solver<double>>
 
 /// generate_labelled_demonstrations without the modes.
 template <qp_solver Solver = dual_active_set_solver<double>>
-[[nodiscard]] task_demonstrations generate_demonstrations(
-    const synthetic_task& model, std::size_t count, std::uint64_t seed,
-    const generation_options& options = {}) {
+[[nodiscard]] task_demonstrations generate_demonstrations(const synthetic_task& model,
+                                                          std::size_t count, std::uint64_t seed,
+                                                          const generation_options& options = {}) {
     return generate_labelled_demonstrations<Solver>(model, count, seed, options).demonstrations;
 }
 
@@ -10137,8 +10135,8 @@ template <qp_solver Solver = dual_active_set_solver<double>>
 
 #include <cmath>
 #include <cstddef>
-#include <iterator>
 #include <cstdint>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10166,7 +10164,8 @@ struct random_task_options {
         throw input_error("random_task_options: meets_share = " +
                           format_number(options.meets_share) + " is not in [0, 1]");
     }
-    static constexpr const char* verbs[] = {"approach", "lift", "hold", "pour", "cut", "place", "stir", "wipe"};
+    static constexpr const char* verbs[] = {"approach", "lift",  "hold", "pour",
+                                            "cut",      "place", "stir", "wipe"};
     random_engine random(seed);
     std::vector<synthetic_action> actions;
     for (std::size_t a = 0; a < options.actions; ++a) {
@@ -10179,7 +10178,8 @@ struct random_task_options {
     for (std::size_t mode = 0; mode < options.modes; ++mode) {
         std::vector<interval> timeline(options.actions);
         // Whole tenths of a second keep equal endpoints exactly equal.
-        double clock[2] = {std::round(10.0 * uniform_unit(random)) / 10.0, std::round(10.0 * uniform_unit(random)) / 10.0};
+        double clock[2] = {std::round(10.0 * uniform_unit(random)) / 10.0,
+                           std::round(10.0 * uniform_unit(random)) / 10.0};
         for (std::size_t a = 0; a < options.actions; ++a) {
             double& now = clock[a % 2];
             if (a >= 2 && uniform_unit(random) >= options.meets_share) {
@@ -10282,10 +10282,10 @@ namespace tempo {
 namespace tempo {
 
 struct parametrization_options {
-    double margin = 0.05;         ///< δ ≥ 0, seconds: a strict order x < y becomes x + δ ≤ y
-    double min_length = 0.1;      ///< > 0, seconds: every action lasts at least this long
-    double timing_weight = 1.0;   ///< ≥ 0: multiplies every pair's weight
-    double duration_weight = 1.0; ///< ≥ 0: multiplies every action's duration weight
+    double margin = 0.05;              ///< δ ≥ 0, seconds: a strict order x < y becomes x + δ ≤ y
+    double min_length = 0.1;           ///< > 0, seconds: every action lasts at least this long
+    double timing_weight = 1.0;        ///< ≥ 0: multiplies every pair's weight
+    double duration_weight = 1.0;      ///< ≥ 0: multiplies every action's duration weight
     double demonstration_weight = 1.0; ///< ≥ 0: multiplies every demonstration's weight
     /// ≥ 0, per s²: the weight of the prior towards the scaled symbolic timings, used only when
     /// the targets leave some relative placement free. 0 turns it off; such a QP is then
@@ -10486,10 +10486,11 @@ inline void check_inputs(std::size_t actions, const parametrization_targets& tar
         check_weight(shown.weight, [&] { return "targets." + name + ".weight"; });
         for (std::size_t a = 0; a < actions; ++a) {
             if (shown.times[a] && !is_valid(*shown.times[a])) {
-                throw_parametrization_error("targets." + name + ".times[" + std::to_string(a) + "] (" +
-                                            action_text(targets, a) + ") = [" + format_number(shown.times[a]->start) +
-                                            ", " + format_number(shown.times[a]->end) +
-                                            "] is invalid: its ends must be finite and its end after its start");
+                throw_parametrization_error(
+                    "targets." + name + ".times[" + std::to_string(a) + "] (" +
+                    action_text(targets, a) + ") = [" + format_number(shown.times[a]->start) +
+                    ", " + format_number(shown.times[a]->end) +
+                    "] is invalid: its ends must be finite and its end after its start");
             }
         }
     }
@@ -10852,7 +10853,7 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
 /// workspace is reused; by default a fresh dual_active_set_solver). A failed solve is a
 /// status with a diagnosis naming the constraints or actions involved.
 template <class Solver = dual_active_set_solver<double>>
-requires qp_solver<std::remove_cvref_t<Solver>>
+    requires qp_solver<std::remove_cvref_t<Solver>>
 [[nodiscard]] parametrization_result parametrize(
     const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
     const parametrization_options& options = {}, Solver&& solver = Solver{}) {
@@ -10885,13 +10886,12 @@ requires qp_solver<std::remove_cvref_t<Solver>>
     }
     std::string active;
     for (std::size_t row = 0; row < qp.equality_rows.size(); ++row) {
-        active +=
-            "\n  " + detail::constraint_text(qp, targets, options, qp.equality_rows[row]);
+        active += "\n  " + detail::constraint_text(qp, targets, options, qp.equality_rows[row]);
     }
     for (const Eigen::Index row : solved.active_set) {
-        active += "\n  " +
-                  detail::constraint_text(qp, targets, options,
-                                               qp.inequality_rows[static_cast<std::size_t>(row)]);
+        active +=
+            "\n  " + detail::constraint_text(qp, targets, options,
+                                             qp.inequality_rows[static_cast<std::size_t>(row)]);
     }
     diagnosis << "; constraints active at the returned point:"
               << (active.empty() ? " none" : active);
@@ -10903,8 +10903,8 @@ requires qp_solver<std::remove_cvref_t<Solver>>
             if (!(residual(row) <= 1e-9 * (1.0 + std::abs(qp.problem.inequality_rhs(row))))) {
                 violated +=
                     "\n  " +
-                    detail::constraint_text(
-                        qp, targets, options, qp.inequality_rows[static_cast<std::size_t>(row)]) +
+                    detail::constraint_text(qp, targets, options,
+                                            qp.inequality_rows[static_cast<std::size_t>(row)]) +
                     " (violated by " + format_number(residual(row)) + " s)";
             }
         }
@@ -10931,8 +10931,8 @@ requires qp_solver<std::remove_cvref_t<Solver>>
 namespace tempo {
 
 struct planned_action {
-    std::size_t action = 0;  ///< index in the task model's action set
-    std::string label;       ///< e.g. "left: hold bowl"
+    std::size_t action = 0; ///< index in the task model's action set
+    std::string label;      ///< e.g. "left: hold bowl"
     tempo::action what;
     hand performer = hand::left;
     std::size_t subtask = 0; ///< position of its subtask in execution order
@@ -11110,7 +11110,9 @@ inline void check_timeline(const timeline& times, std::size_t actions, std::stri
                           " actions, expected " + std::to_string(actions));
     }
     for (std::size_t a = 0; a < times.size(); ++a) {
-        if (times[a]) {
+        // The message is built only for a bad interval: the consensus checks every
+        // demonstration in every reweighting round.
+        if (times[a] && !is_valid(*times[a])) {
             check_interval(*times[a], std::string(what) + ", action " + std::to_string(a));
         }
     }
@@ -11165,9 +11167,8 @@ inline void check_among(std::span<const std::size_t> among, std::size_t demonstr
         const std::size_t d = among[position];
         if (d >= demonstrations) {
             throw input_error(std::string(caller) + ": entry " + std::to_string(position) +
-                              " names demonstration " + std::to_string(d) +
-                              ", out of range (" + std::to_string(demonstrations) +
-                              " demonstrations)");
+                              " names demonstration " + std::to_string(d) + ", out of range (" +
+                              std::to_string(demonstrations) + " demonstrations)");
         }
         if (seen[d]) {
             throw input_error(std::string(caller) + ": entry " + std::to_string(position) +
@@ -11299,8 +11300,9 @@ struct medoid_candidate {
 };
 
 inline std::size_t present_actions(const timeline& times) noexcept {
-    return static_cast<std::size_t>(std::count_if(times.begin(), times.end(),
-                                                  [](const std::optional<interval>& span) { return span.has_value(); }));
+    return static_cast<std::size_t>(
+        std::count_if(times.begin(), times.end(),
+                      [](const std::optional<interval>& span) { return span.has_value(); }));
 }
 
 } // namespace detail
@@ -11323,7 +11325,8 @@ inline std::size_t present_actions(const timeline& times) noexcept {
     }
     std::optional<detail::medoid_candidate> best;
     for (const std::size_t candidate : among) {
-        detail::medoid_candidate scored{candidate, detail::present_actions(demonstrations[candidate]), 0, 0.0};
+        detail::medoid_candidate scored{candidate,
+                                        detail::present_actions(demonstrations[candidate]), 0, 0.0};
         for (const std::size_t other : among) {
             if (other == candidate) {
                 continue;
@@ -11417,8 +11420,7 @@ template <class Planner>
         }
         const timeline planned = std::invoke(call, std::span<const std::size_t>(training));
         detail::check_timeline(planned, demonstrations.front().size(),
-                               "leave_one_group_out: the plan without group \"" + names[g] +
-                                   "\"");
+                               "leave_one_group_out: the plan without group \"" + names[g] + "\"");
         const mean_distance_result to_plan =
             detail::mean_distance_unchecked(planned, demonstrations, tested);
         const std::size_t baseline = most_characteristic(demonstrations, training);
@@ -11476,8 +11478,8 @@ template <class Planner>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <span>
@@ -11676,11 +11678,11 @@ template <class Planner>
                           " is beyond the " + std::to_string(n) + " demonstrations");
     }
     if (options.min_demonstrations > largest) {
-        throw input_error("learning_curve: min_demonstrations = " +
-                          std::to_string(options.min_demonstrations) + " is beyond " +
-                          (options.max_demonstrations == 0
-                               ? "the " + std::to_string(n) + " demonstrations"
-                               : "max_demonstrations = " + std::to_string(largest)));
+        throw input_error(
+            "learning_curve: min_demonstrations = " + std::to_string(options.min_demonstrations) +
+            " is beyond " +
+            (options.max_demonstrations == 0 ? "the " + std::to_string(n) + " demonstrations"
+                                             : "max_demonstrations = " + std::to_string(largest)));
     }
     if (options.demonstrations_step == 0) {
         throw input_error("learning_curve: demonstrations_step = 0: k would never grow");
@@ -11704,7 +11706,8 @@ template <class Planner>
             std::vector<detail::medoid_candidate> candidates;
             candidates.reserve(largest);
             for (std::size_t k = 1; k <= largest; ++k) {
-                detail::medoid_candidate added{order[k - 1], detail::present_actions(demonstrations[order[k - 1]]), 0, 0.0};
+                detail::medoid_candidate added{
+                    order[k - 1], detail::present_actions(demonstrations[order[k - 1]]), 0, 0.0};
                 for (detail::medoid_candidate& earlier : candidates) {
                     const double d = distances(earlier.index, added.index);
                     if (std::isnan(d)) {
@@ -11717,15 +11720,16 @@ template <class Planner>
                 }
                 candidates.push_back(added);
                 // The training totals above grow at every k; only the sampled k are planned.
-                if (k < options.min_demonstrations || (k - options.min_demonstrations) % step != 0) {
+                if (k < options.min_demonstrations ||
+                    (k - options.min_demonstrations) % step != 0) {
                     continue;
                 }
                 const std::span<const std::size_t> training(order.data(), k);
                 const timeline planned = std::invoke(call, training);
                 detail::check_timeline(planned, actions,
                                        "learning_curve: the plan of repetition " +
-                                           std::to_string(repetition) + ", k = " +
-                                           std::to_string(k));
+                                           std::to_string(repetition) +
+                                           ", k = " + std::to_string(k));
                 const mean_distance_result to_plan =
                     detail::mean_distance_unchecked(planned, demonstrations, all);
                 detail::medoid_candidate best = candidates.front();
@@ -11736,9 +11740,12 @@ template <class Planner>
                 }
                 const mean_distance_result& to_baseline = distances.to_all[best.index];
                 result.rows[repetition * sizes + (k - options.min_demonstrations) / step] = {
-                    repetition,           k,
-                    to_plan.mean,         to_baseline.mean,
-                    best.index,           to_plan.incomparable,
+                    repetition,
+                    k,
+                    to_plan.mean,
+                    to_baseline.mean,
+                    best.index,
+                    to_plan.incomparable,
                     to_baseline.incomparable};
             }
             result.orders[repetition] = std::move(order);
@@ -12012,14 +12019,15 @@ template <action_identity Identity>
 /// model's own.
 template <action_identity Identity>
 [[nodiscard]] planning_timings fit_timings(const task_model<Identity>& model,
-                                                  std::span<const std::size_t> demonstrations,
-                                                  std::optional<std::size_t> subtask = std::nullopt) {
+                                           std::span<const std::size_t> demonstrations,
+                                           std::optional<std::size_t> subtask = std::nullopt) {
     const occurrence_table& all = model.statistics.actions.occurrences();
     const learning_options& learning = model.statistics.options;
     for (const std::size_t d : demonstrations) {
         if (d >= all.demonstrations()) {
-            throw input_error("fit_timings: demonstration " + std::to_string(d) + " is out of range (" +
-                              std::to_string(all.demonstrations()) + " demonstrations)");
+            throw input_error("fit_timings: demonstration " + std::to_string(d) +
+                              " is out of range (" + std::to_string(all.demonstrations()) +
+                              " demonstrations)");
         }
     }
     std::vector<std::size_t> actions;
@@ -12040,7 +12048,8 @@ template <action_identity Identity>
         timings.durations[a] = fit_duration_model(all, a, demonstrations, options);
         for (std::size_t second = first + 1; second < actions.size(); ++second) {
             const std::size_t b = actions[second];
-            timings.pairs[pairs(a, b)] = fit_pair_timing_model(all, pairs, a, b, demonstrations, options);
+            timings.pairs[pairs(a, b)] =
+                fit_pair_timing_model(all, pairs, a, b, demonstrations, options);
         }
     }
     return timings;
@@ -12086,8 +12095,8 @@ namespace detail {
 /// is within `slack` of the best share. They are the task mode the assignment describes.
 [[nodiscard]] inline std::vector<std::size_t> agreeing_demonstrations(
     const occurrence_table& occurrences, const std::vector<std::size_t>& actions,
-    const constraint_network<interval_algebra>& relations, std::span<const std::size_t> learned_from,
-    double tolerance, double slack) {
+    const constraint_network<interval_algebra>& relations,
+    std::span<const std::size_t> learned_from, double tolerance, double slack) {
     std::vector<double> shares;
     double best = 0.0;
     for (const std::size_t d : learned_from) {
@@ -12099,11 +12108,15 @@ namespace detail {
                 const auto& second = occurrences(d, actions[b]);
                 if (first && second) {
                     ++together;
-                    agreeing += allen::relation_of(first->time, second->time, tolerance) == relations(a, b).front() ? 1 : 0;
+                    agreeing += allen::relation_of(first->time, second->time, tolerance) ==
+                                        relations(a, b).front()
+                                    ? 1
+                                    : 0;
                 }
             }
         }
-        shares.push_back(together == 0 ? 0.0 : static_cast<double>(agreeing) / static_cast<double>(together));
+        shares.push_back(
+            together == 0 ? 0.0 : static_cast<double>(agreeing) / static_cast<double>(together));
         best = std::max(best, shares.back());
     }
     std::vector<std::size_t> chosen;
@@ -12147,8 +12160,8 @@ inline void add_pair_model_targets(const subtask_timing_input& input, double mod
                 }
             }
             const Eigen::Matrix<double, 1, Eigen::Dynamic> present = lengths.leftCols(count);
-            targets.durations[a] =
-                most_likely_at_least(conditioned_on<1>(*duration, present), shape.min_length, most_likely);
+            targets.durations[a] = most_likely_at_least(conditioned_on<1>(*duration, present),
+                                                        shape.min_length, most_likely);
         }
     }
     for (std::size_t a = 0; a < n; ++a) {
@@ -12168,7 +12181,8 @@ inline void add_pair_model_targets(const subtask_timing_input& input, double mod
                 }
             }
             const Eigen::Matrix3Xd present = samples.leftCols(count);
-            const auto best = most_likely_in(conditioned_on<3>(*mixture, present), where, most_likely);
+            const auto best =
+                most_likely_in(conditioned_on<3>(*mixture, present), where, most_likely);
             if (best.found()) {
                 targets.pair_timings[local(a, b)] = best.point;
             }
@@ -12190,7 +12204,9 @@ concept timing_objective =
     std::copy_constructible<Objective> &&
     requires(const Objective& objective, const subtask_timing_input& input,
              parametrization_targets targets, const parametrization_options& shape) {
-        { objective.parametrize(input, std::move(targets), shape) } -> std::same_as<parametrization_result>;
+        {
+            objective.parametrize(input, std::move(targets), shape)
+        } -> std::same_as<parametrization_result>;
         { Objective::needs_timing_models } -> std::convertible_to<bool>;
         { Objective::name } -> std::convertible_to<std::string_view>;
     };
@@ -12266,24 +12282,28 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
     const std::size_t n = part.actions.size();
     if (relations.size() != n) {
         throw input_error(detail::subtask_name(model, position) + ": the assignment has " +
-                          std::to_string(relations.size()) + " actions, the subtask " + std::to_string(n));
+                          std::to_string(relations.size()) + " actions, the subtask " +
+                          std::to_string(n));
     }
     const occurrence_table& occurrences = model.statistics.actions.occurrences();
     for (const std::size_t d : timings.demonstrations) {
         if (d >= occurrences.demonstrations()) {
-            throw input_error(detail::subtask_name(model, position) + ": planning_timings names demonstration " +
-                              std::to_string(d) + ", out of range (" +
-                              std::to_string(occurrences.demonstrations()) + " demonstrations)");
+            throw input_error(detail::subtask_name(model, position) +
+                              ": planning_timings names demonstration " + std::to_string(d) +
+                              ", out of range (" + std::to_string(occurrences.demonstrations()) +
+                              " demonstrations)");
         }
     }
     if (Objective::needs_timing_models &&
         (timings.pairs.size() != model.statistics.pairs.pairs().size() ||
          timings.durations.size() != model.actions())) {
-        throw input_error(detail::subtask_name(model, position) + ": the " + std::string(Objective::name) +
-                          " objective needs timing models for all " + std::to_string(model.statistics.pairs.pairs().size()) +
-                          " pairs and " + std::to_string(model.actions()) + " actions; planning_timings has " +
+        throw input_error(detail::subtask_name(model, position) + ": the " +
+                          std::string(Objective::name) + " objective needs timing models for all " +
+                          std::to_string(model.statistics.pairs.pairs().size()) + " pairs and " +
+                          std::to_string(model.actions()) + " actions; planning_timings has " +
                           std::to_string(timings.pairs.size()) + " and " +
-                          std::to_string(timings.durations.size()) + " (see fit_timings and timings_of)");
+                          std::to_string(timings.durations.size()) +
+                          " (see fit_timings and timings_of)");
     }
     parametrization_targets targets;
     for (std::size_t a = 0; a < n; ++a) {
@@ -12291,12 +12311,16 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
         targets.hands.push_back(entry.performer);
         targets.labels.push_back(entry.label());
     }
-    const subtask_timing_input input{occurrences, model.statistics.pairs.pairs(),
-                                     model.statistics.pairs.tolerance(), part.actions, relations,
+    const subtask_timing_input input{occurrences,
+                                     model.statistics.pairs.pairs(),
+                                     model.statistics.pairs.tolerance(),
+                                     part.actions,
+                                     relations,
                                      timings};
     subtask_plan planned;
     planned.relations = relations;
-    planned.parametrization = objective.parametrize(input, std::move(targets), options.parametrization);
+    planned.parametrization =
+        objective.parametrize(input, std::move(targets), options.parametrization);
     if (!planned.parametrization.ok()) {
         throw error(detail::subtask_name(model, position) + ": the plan parametrization failed (" +
                     std::string(to_string(planned.parametrization.status)) +
@@ -12317,8 +12341,10 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
 
 /// Lays the subtasks' plans out in their order, options.subtask_gap apart.
 template <action_identity Identity>
-[[nodiscard]] plan assemble_plan(const task_model<Identity>& model, const std::vector<subtask_plan>& subtasks,
-                                        const std::vector<double>& scores, const pipeline_options& options = {}) {
+[[nodiscard]] plan assemble_plan(const task_model<Identity>& model,
+                                 const std::vector<subtask_plan>& subtasks,
+                                 const std::vector<double>& scores,
+                                 const pipeline_options& options = {}) {
     const subtask_decomposition& order = model.subtasks;
     plan result;
     result.actions.resize(model.actions());
@@ -12331,11 +12357,14 @@ template <action_identity Identity>
         for (std::size_t a = 0; a < members.size(); ++a) {
             const auto& entry = model.statistics.actions[members[a]];
             const interval local = subtasks[position].times.at(a);
-            result.actions[members[a]] = {members[a], entry.label(), entry.what, entry.performer, position,
-                                          {clock + local.start, clock + local.end}};
+            result.actions[members[a]] = {members[a], entry.label(),
+                                          entry.what, entry.performer,
+                                          position,   {clock + local.start, clock + local.end}};
             end = std::max(end, clock + local.end);
             for (std::size_t b = a + 1; b < members.size(); ++b) {
-                result.relations.set(members[a], members[b], allen::relation_set{subtasks[position].relations(a, b).front()});
+                result.relations.set(
+                    members[a], members[b],
+                    allen::relation_set{subtasks[position].relations(a, b).front()});
             }
         }
         for (std::size_t earlier = 0; earlier < position; ++earlier) {
@@ -12368,8 +12397,8 @@ namespace tempo {
 /// (or not, when `widen`), and its degree table.
 template <action_identity Identity>
 [[nodiscard]] std::pair<assignment_problem<interval_algebra>, degree_table<interval_algebra>>
-subtask_search_problem(const task_model<Identity>& model, std::size_t position, const pipeline_options& options,
-                       bool widen) {
+subtask_search_problem(const task_model<Identity>& model, std::size_t position,
+                       const pipeline_options& options, bool widen) {
     const subtask& part = model.subtasks.subtasks.at(position);
     assignment_problem<interval_algebra> problem = part.problem;
     degree_table<interval_algebra> degrees = part.local_degrees(model.statistics.degrees());
@@ -12412,12 +12441,13 @@ template <action_identity Identity, assignment_score Score = degree_sum_score>
         }
     }
     if (ranked.assignments.empty()) {
-        const bool budget = ranked.report.stop == search_stop::time_limit || ranked.report.stop == search_stop::node_limit;
+        const bool budget = ranked.report.stop == search_stop::time_limit ||
+                            ranked.report.stop == search_stop::node_limit;
         throw error(detail::subtask_name(model, position) + ": no consistent assignment found (" +
                     std::string(to_string(ranked.report.stop)) + " after " +
                     std::to_string(ranked.report.nodes) + " nodes)" +
-                    (budget ? "; the search stopped before finding one: raise pipeline_options.search's limits "
-                              "(tempo --time-limit)"
+                    (budget ? "; the search stopped before finding one: raise "
+                              "pipeline_options.search's limits (tempo --time-limit)"
                             : ""));
     }
     return ranked;
@@ -12453,9 +12483,10 @@ struct pipeline_policies {
 template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
           t_norm Norm = minimum_t_norm, assignment_score Score = degree_sum_score,
           timing_objective Objective = consensus_objective>
-[[nodiscard]] pipeline_result<Identity>
-run_pipeline(const task_demonstrations& demonstrations, const pipeline_options& options = {},
-             const pipeline_policies<learning_policies<Identity, Assessor, Norm>, Score, Objective>& policies = {}) {
+[[nodiscard]] pipeline_result<Identity> run_pipeline(
+    const task_demonstrations& demonstrations, const pipeline_options& options = {},
+    const pipeline_policies<learning_policies<Identity, Assessor, Norm>, Score, Objective>&
+        policies = {}) {
     detail::check_pipeline_options(options);
     pipeline_result<Identity> result;
     result.model = learn_task_model(demonstrations, options.model, policies.learning);
@@ -12467,12 +12498,14 @@ run_pipeline(const task_demonstrations& demonstrations, const pipeline_options& 
         const ranked_subtask& ranked = result.ranked.back();
         const std::size_t wanted = position < options.choice.size() ? options.choice[position] : 0;
         if (wanted >= ranked.assignments.size()) {
-            throw input_error("pipeline_options.choice[" + std::to_string(position) + "] = " +
-                              std::to_string(wanted) + ", but " + detail::subtask_name(result.model, position) +
-                              " has " + std::to_string(ranked.assignments.size()) + " ranked assignments");
+            throw input_error("pipeline_options.choice[" + std::to_string(position) +
+                              "] = " + std::to_string(wanted) + ", but " +
+                              detail::subtask_name(result.model, position) + " has " +
+                              std::to_string(ranked.assignments.size()) + " ranked assignments");
         }
         const scored_assignment<interval_algebra>& chosen = ranked.assignments[wanted];
-        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings, options, policies.objective));
+        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings,
+                                               options, policies.objective));
         scores.push_back(chosen.score);
     }
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);
@@ -12487,7 +12520,8 @@ namespace tempo {
 /// Every demonstration's timeline over the model's actions, with only subtask `position`'s
 /// actions present.
 template <action_identity Identity>
-[[nodiscard]] std::vector<timeline> subtask_timelines(const task_model<Identity>& model, std::size_t position) {
+[[nodiscard]] std::vector<timeline> subtask_timelines(const task_model<Identity>& model,
+                                                      std::size_t position) {
     std::vector<timeline> timelines = timelines_of(model.statistics.actions.occurrences());
     std::vector<bool> member(model.actions(), false);
     for (const std::size_t a : model.subtasks.subtasks.at(position).actions) {
@@ -12522,8 +12556,8 @@ struct subtask_planner {
         } else {
             timings.demonstrations.assign(training.begin(), training.end());
         }
-        const subtask_plan part = plan_subtask(model, position, planned->subtasks.at(position).relations,
-                                               timings, options, objective);
+        const subtask_plan part = plan_subtask(
+            model, position, planned->subtasks.at(position).relations, timings, options, objective);
         timeline times(model.actions());
         const std::vector<std::size_t>& members = model.subtasks.subtasks[position].actions;
         for (std::size_t a = 0; a < members.size(); ++a) {
@@ -12541,23 +12575,24 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
                                                            const learning_curve_options& curve = {},
                                                            const pipeline_options& options = {},
                                                            const Objective& objective = {}) {
-    return learning_curve(subtask_timelines(planned.model, position),
-                          subtask_planner<Identity, Objective>{&planned, position, options, objective}, curve);
+    return learning_curve(
+        subtask_timelines(planned.model, position),
+        subtask_planner<Identity, Objective>{&planned, position, options, objective}, curve);
 }
 
 /// Leave-one-subject-out for demonstrations named "subject_S/..." (the KIT loaders' names).
 template <action_identity Identity, timing_objective Objective = consensus_objective>
-[[nodiscard]] group_out_result subtask_leave_one_subject_out(const pipeline_result<Identity>& planned,
-                                                             std::size_t position,
-                                                             const std::vector<std::string>& demonstration_names,
-                                                             const pipeline_options& options = {},
-                                                             const Objective& objective = {}) {
+[[nodiscard]] group_out_result subtask_leave_one_subject_out(
+    const pipeline_result<Identity>& planned, std::size_t position,
+    const std::vector<std::string>& demonstration_names, const pipeline_options& options = {},
+    const Objective& objective = {}) {
     std::vector<std::string> subjects;
     for (const std::string& name : demonstration_names) {
         subjects.push_back(subject_of(name));
     }
-    return leave_one_group_out(subtask_timelines(planned.model, position), subjects,
-                               subtask_planner<Identity, Objective>{&planned, position, options, objective});
+    return leave_one_group_out(
+        subtask_timelines(planned.model, position), subjects,
+        subtask_planner<Identity, Objective>{&planned, position, options, objective});
 }
 
 } // namespace tempo
@@ -12864,8 +12899,7 @@ public:
     }
 
     /// "format" and "version" are optional; when present they must be `format` and `version`.
-    void check_header(const nlohmann::json& document, std::string_view format,
-                      int version) const {
+    void check_header(const nlohmann::json& document, std::string_view format, int version) const {
         if (const auto name = document.find("format"); name != document.end()) {
             const std::string stated = text(*name, "/format");
             if (stated != format) {
@@ -12949,8 +12983,8 @@ public:
         result.name = text(member(value, pointer, "name"), pointer + "/name");
         for (const hand h : both_hands) {
             const std::string hand_pointer = pointer + "/" + std::string(to_string(h));
-            const nlohmann::json& actions = array(
-                member(value, pointer, h == hand::left ? "left" : "right"), hand_pointer);
+            const nlohmann::json& actions =
+                array(member(value, pointer, h == hand::left ? "left" : "right"), hand_pointer);
             std::vector<timed_action>& sequence = result.of(h);
             sequence.reserve(actions.size());
             for (std::size_t index = 0; index < actions.size(); ++index) {
@@ -13770,8 +13804,8 @@ void for_each_bimacs_segment_row(const std::filesystem::path& segments_csv, Visi
 /// end_frame, action_id, action, object_heuristic, object_heuristic_id, object_curated,
 /// object_curated_id, source), in file order. Bad rows raise input_error "file:line: column
 /// name: ...".
-[[nodiscard]] inline std::vector<bimacs_segment_row>
-read_bimacs_segment_rows(const std::filesystem::path& segments_csv) {
+[[nodiscard]] inline std::vector<bimacs_segment_row> read_bimacs_segment_rows(
+    const std::filesystem::path& segments_csv) {
     std::vector<bimacs_segment_row> rows;
     detail::for_each_bimacs_segment_row(
         segments_csv, [&rows](const bimacs_segment_row& row) { rows.push_back(row); });
@@ -13783,10 +13817,9 @@ read_bimacs_segment_rows(const std::filesystem::path& segments_csv) {
 /// of the chosen object column ("" none, several joined with '+'). Within one take and hand,
 /// rows must come in time order without overlapping; a row that breaks this, and a task with
 /// no rows, raise input_error naming the file (and line and column).
-[[nodiscard]] inline task_demonstrations
-load_bimacs_segments(const std::filesystem::path& segments_csv, int task,
-                     double frames_per_second = 30.0,
-                     bimacs_object_source objects = bimacs_object_source::curated) {
+[[nodiscard]] inline task_demonstrations load_bimacs_segments(
+    const std::filesystem::path& segments_csv, int task, double frames_per_second = 30.0,
+    bimacs_object_source objects = bimacs_object_source::curated) {
     const std::string_view task_name = bimacs_task_name(task);
     const std::string source = segments_csv.string();
     detail::check_frames_per_second(frames_per_second, source);
@@ -13836,8 +13869,8 @@ load_bimacs_segments(const std::filesystem::path& segments_csv, int task,
 /// Every row of manifest.csv (columns subject, task, take, task_name, n_frames,
 /// right_segments, right_complete, left_segments_known, left_complete,
 /// left_known_until_frame), in file order; bad rows raise input_error "file:line: column ...".
-[[nodiscard]] inline std::vector<bimacs_manifest_row>
-read_bimacs_manifest(const std::filesystem::path& manifest_csv) {
+[[nodiscard]] inline std::vector<bimacs_manifest_row> read_bimacs_manifest(
+    const std::filesystem::path& manifest_csv) {
     enum column : std::size_t {
         subject,
         task,
@@ -14028,8 +14061,8 @@ public:
     void check_model_header(const nlohmann::json& document, std::string_view format) const {
         if (const auto name = document.find("format"); name != document.end()) {
             if (!name->is_string() || name->get<std::string>() != format) {
-                fail("/format", "expected \"" + std::string(format) + "\", got " +
-                                    describe_json_value(*name));
+                fail("/format",
+                     "expected \"" + std::string(format) + "\", got " + describe_json_value(*name));
             }
         }
         if (const auto version = document.find("version"); version != document.end()) {
@@ -14047,11 +14080,11 @@ public:
     template <int D>
     gaussian_mixture<D> mixture(const nlohmann::json& value, const std::string& pointer) const {
         expect_object(value, pointer, {"dimension", "weights", "means", "covariances"});
-        const std::size_t dimension = index(member(value, pointer, "dimension"),
-                                            pointer + "/dimension");
+        const std::size_t dimension =
+            index(member(value, pointer, "dimension"), pointer + "/dimension");
         if (dimension != std::size_t(D)) {
-            fail(pointer + "/dimension", "expected " + std::to_string(D) + ", got " +
-                                             std::to_string(dimension));
+            fail(pointer + "/dimension",
+                 "expected " + std::to_string(D) + ", got " + std::to_string(dimension));
         }
         const nlohmann::json& weights_json =
             array(member(value, pointer, "weights"), pointer + "/weights");
@@ -14102,14 +14135,13 @@ public:
 
     /// "first" and "second" of a pair entry, checked first < second < variables.
     std::pair<std::size_t, std::size_t> pair_ends(const nlohmann::json& entry,
-                                                  const std::string& pointer,
-                                                  std::size_t variables,
+                                                  const std::string& pointer, std::size_t variables,
                                                   const char* what) const {
         const std::size_t first = index(member(entry, pointer, "first"), pointer + "/first");
         const std::size_t second = index(member(entry, pointer, "second"), pointer + "/second");
         if (!(first < second)) {
-            fail(pointer, "first = " + std::to_string(first) + " must be less than second = " +
-                              std::to_string(second));
+            fail(pointer, "first = " + std::to_string(first) +
+                              " must be less than second = " + std::to_string(second));
         }
         if (second >= variables) {
             fail(pointer + "/second", std::to_string(second) + " is out of range (" +
@@ -14117,7 +14149,6 @@ public:
         }
         return {first, second};
     }
-
 };
 
 } // namespace detail
@@ -14211,8 +14242,8 @@ template <int D>
     std::vector<gaussian_mixture<1>> durations;
     durations.reserve(actions);
     for (std::size_t action = 0; action < actions; ++action) {
-        durations.push_back(reader.mixture<1>(durations_json[action],
-                                              "/durations/" + std::to_string(action)));
+        durations.push_back(
+            reader.mixture<1>(durations_json[action], "/durations/" + std::to_string(action)));
     }
     return timing_models(actions, std::move(pairs), std::move(durations));
 }
@@ -14251,8 +14282,8 @@ template <int D>
     reader.check_model_header(document, degree_table_format_name);
     const std::size_t variables =
         reader.index(reader.member(document, "", "variables"), "/variables");
-    const nlohmann::json& relations = reader.array(reader.member(document, "", "relations"),
-                                                   "/relations", allen::relation_count);
+    const nlohmann::json& relations =
+        reader.array(reader.member(document, "", "relations"), "/relations", allen::relation_count);
     for (const allen::relation r : allen::all_relations) {
         const nlohmann::json& name = relations[allen::index(r)];
         if (!name.is_string() || name.get<std::string>() != allen::short_name(r)) {
@@ -14430,8 +14461,7 @@ struct relation_entries {
 /// before the network is allocated, so a short list cannot make a huge network.
 inline relation_entries read_relation_entries(const json_reader& reader,
                                               const nlohmann::json& value,
-                                              const std::string& pointer,
-                                              std::size_t variables) {
+                                              const std::string& pointer, std::size_t variables) {
     const nlohmann::json& entries = reader.array(value, pointer);
     // (first, second, position, relation), sorted by pair then position below.
     std::vector<std::tuple<std::size_t, std::size_t, std::size_t, allen::relation>> listed;
@@ -14496,20 +14526,20 @@ inline relation_entries read_relation_entries(const json_reader& reader,
 
 /// Throws input_error naming `pointer` unless the network has `variables` variables and one
 /// relation per pair: what the format cannot state must not reach the document.
-inline void check_atomic(const constraint_network<interval_algebra>& network,
-                         std::size_t variables, const std::string& pointer, const char* holder) {
+inline void check_atomic(const constraint_network<interval_algebra>& network, std::size_t variables,
+                         const std::string& pointer, const char* holder) {
     if (network.size() != variables) {
-        throw_json_error("", pointer, "the relation network has " +
-                                          std::to_string(network.size()) +
-                                          " variables, but there are " +
-                                          std::to_string(variables) + " actions");
+        throw_json_error("", pointer,
+                         "the relation network has " + std::to_string(network.size()) +
+                             " variables, but there are " + std::to_string(variables) + " actions");
     }
     for (std::size_t i = 0; i < variables; ++i) {
         for (std::size_t j = i + 1; j < variables; ++j) {
             if (!network(i, j).is_singleton()) {
-                throw_json_error("", pointer, "the pair " + pair_text(i, j) + " holds " +
-                                                  relation_set_text(network(i, j)) + "; " +
-                                                  holder + " states exactly one relation");
+                throw_json_error("", pointer,
+                                 "the pair " + pair_text(i, j) + " holds " +
+                                     relation_set_text(network(i, j)) + "; " + holder +
+                                     " states exactly one relation");
             }
         }
     }
@@ -14553,8 +14583,8 @@ inline std::string plan_action_name(const planned_action& entry) {
 inline planned_action read_planned_action(const json_reader& reader, const nlohmann::json& value,
                                           const std::string& pointer, std::size_t position,
                                           std::size_t subtasks) {
-    reader.expect_object(value, pointer, {"action", "label", "verb", "object", "hand", "subtask",
-                                          "start", "end"});
+    reader.expect_object(value, pointer,
+                         {"action", "label", "verb", "object", "hand", "subtask", "start", "end"});
     planned_action result;
     result.action = reader.index(reader.member(value, pointer, "action"), pointer + "/action");
     if (result.action != position) {
@@ -14608,8 +14638,8 @@ inline void check_hands_apart(const json_reader& reader,
                 reader.fail("/actions/" + std::to_string(j),
                             "action " + plan_action_name(actions[j]) + " overlaps action " +
                                 plan_action_name(actions[i]) + " of the same hand (" +
-                                std::string(to_string(actions[j].performer)) + "): " +
-                                std::to_string(i) + " " + quoted_relation(between) + " " +
+                                std::string(to_string(actions[j].performer)) +
+                                "): " + std::to_string(i) + " " + quoted_relation(between) + " " +
                                 std::to_string(j));
             }
         }
@@ -14625,8 +14655,7 @@ inline void check_plan_relations(const json_reader& reader, const plan& result,
             const planned_action& first = result.actions[i];
             const planned_action& second = result.actions[j];
             const allen::relation stated = relations.network(i, j).front();
-            const std::string entry_pointer =
-                "/relations/" + std::to_string(relations.entry(i, j));
+            const std::string entry_pointer = "/relations/" + std::to_string(relations.entry(i, j));
             const allen::relation realised =
                 allen::relation_of(first.time, second.time, plan_time_tolerance);
             if (realised != stated) {
@@ -14645,8 +14674,8 @@ inline void check_plan_relations(const json_reader& reader, const plan& result,
                                 std::to_string(first.subtask) + ") and " + std::to_string(j) +
                                 " (subtask " + std::to_string(second.subtask) +
                                 ") belong to different subtasks, so the action of the earlier "
-                                "subtask must be before or meet the other, but the relation "
-                                "is " + quoted_relation(stated));
+                                "subtask must be before or meet the other, but the relation is " +
+                                quoted_relation(stated));
             }
         }
     }
@@ -14679,16 +14708,15 @@ inline void check_assignment_consistent(const json_reader& reader,
         const allen::relation_set allowed = allen::compose(network(low, y), network(y, high));
         if (!allowed.contains(stated)) {
             witness = ": with action " + named(y) + ", " + std::to_string(low) + " " +
-                      quoted_relation(network(low, y).front()) + " " + std::to_string(y) +
-                      " and " + std::to_string(y) + " " +
-                      quoted_relation(network(y, high).front()) + " " + std::to_string(high) +
-                      " allow only " + relation_set_text(allowed);
+                      quoted_relation(network(low, y).front()) + " " + std::to_string(y) + " and " +
+                      std::to_string(y) + " " + quoted_relation(network(y, high).front()) + " " +
+                      std::to_string(high) + " allow only " + relation_set_text(allowed);
         }
     }
     reader.fail(pointer + "/" + std::to_string(relations.entry(low, high)),
-                "the relations are inconsistent: path consistency leaves no relation for "
-                "actions " + named(low) + " and " + named(high) + ", stated " +
-                    quoted_relation(stated) + witness);
+                "the relations are inconsistent: path consistency leaves no relation for actions " +
+                    named(low) + " and " + named(high) + ", stated " + quoted_relation(stated) +
+                    witness);
 }
 
 } // namespace detail
@@ -14866,11 +14894,10 @@ inline void write_plan(const std::filesystem::path& file, const plan& shown,
         const double score =
             reader.number(reader.member(entry, pointer, "score"), pointer + "/score");
         if (at > 0 && score > result.back().score) {
-            reader.fail(pointer + "/score", "the score " + format_number(score) +
-                                                " is higher than the score " +
-                                                format_number(result.back().score) +
-                                                " of rank " + std::to_string(at - 1) +
-                                                " (assignments are listed best first)");
+            reader.fail(pointer + "/score",
+                        "the score " + format_number(score) + " is higher than the score " +
+                            format_number(result.back().score) + " of rank " +
+                            std::to_string(at - 1) + " (assignments are listed best first)");
         }
         const std::string relations_pointer = pointer + "/relations";
         detail::relation_entries relations = detail::read_relation_entries(
@@ -14900,8 +14927,7 @@ inline void write_plan(const std::filesystem::path& file, const plan& shown,
     for (std::size_t at = 0; at < assignments.size(); ++at) {
         const scored_assignment<interval_algebra>& assignment = assignments[at];
         detail::check_atomic(assignment.network, action_labels.size(),
-                             "/assignments/" + std::to_string(at) + "/relations",
-                             "an assignment");
+                             "/assignments/" + std::to_string(at) + "/relations", "an assignment");
         nlohmann::json entry = nlohmann::json::object();
         entry["rank"] = at;
         entry["score"] = assignment.score;
@@ -14941,8 +14967,7 @@ inline void write_plan(const std::filesystem::path& file, const plan& shown,
         text += at == 0 ? "\n    " : ",\n    ";
         text += "{\"rank\": " + std::to_string(at) +
                 ", \"score\": " + nlohmann::json(assignments[at].score).dump() +
-                ", \"relations\": " + detail::relations_text(assignments[at].network, "    ") +
-                "}";
+                ", \"relations\": " + detail::relations_text(assignments[at].network, "    ") + "}";
     }
     text += assignments.empty() ? "]\n}\n" : "\n  ]\n}\n";
     return text;
@@ -15267,9 +15292,7 @@ inline tick_scale make_ticks(double low, double high, std::size_t target_count,
 inline constexpr std::array<std::string_view, 7> palette = {
     "#0072B2", "#E69F00", "#009E73", "#D55E00", "#56B4E9", "#CC79A7", "#F0E442"};
 
-inline std::string_view colour(std::size_t index) {
-    return palette[index % palette.size()];
-}
+inline std::string_view colour(std::size_t index) { return palette[index % palette.size()]; }
 
 inline double relative_luminance(std::string_view hex) {
     double luminance = 0;
@@ -15403,10 +15426,9 @@ inline constexpr std::size_t gantt_label_rows = 2;
 /// Places the labels of one lane's bars, in time order: inside when the whole label fits (at
 /// the normal size, else a little smaller), else above the bar in the first row where it
 /// collides with nothing, else abbreviated inside, else only in the tooltip.
-inline std::vector<gantt_label>
-place_lane_labels(const std::vector<std::string>& labels,
-                  const std::vector<std::pair<double, double>>& bars, double plot_left,
-                  double plot_right) {
+inline std::vector<gantt_label> place_lane_labels(
+    const std::vector<std::string>& labels, const std::vector<std::pair<double, double>>& bars,
+    double plot_left, double plot_right) {
     constexpr double padding = 5;
     constexpr double gap = 8;
     std::vector<gantt_label> placed(labels.size());
@@ -15484,9 +15506,8 @@ struct gantt_legend_item {
 
 /// Lays the legend out in rows from `left`, wrapped before `right`, starting at `cursor`;
 /// moves `cursor` below it (not at all when there is nothing to show).
-inline std::vector<gantt_legend_item>
-place_gantt_legend(const std::vector<gantt_legend_entry>& legend, double left, double right,
-                   double& cursor) {
+inline std::vector<gantt_legend_item> place_gantt_legend(
+    const std::vector<gantt_legend_entry>& legend, double left, double right, double& cursor) {
     if (legend.empty()) {
         return {};
     }
@@ -15727,8 +15748,8 @@ inline std::vector<std::size_t> subtasks_shown(const plan& shown) {
     return subtasks;
 }
 
-inline std::vector<gantt_legend_entry>
-gantt_legend_entries(const gantt_options& options, const std::vector<std::size_t>& subtasks) {
+inline std::vector<gantt_legend_entry> gantt_legend_entries(
+    const gantt_options& options, const std::vector<std::size_t>& subtasks) {
     std::vector<gantt_legend_entry> legend;
     for (std::size_t position = 0; position < subtasks.size(); ++position) {
         legend.push_back({subtask_name(options, subtasks[position]), colour(position)});

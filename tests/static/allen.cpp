@@ -66,12 +66,14 @@ static_assert(converse_reverses_composition());
 
 constexpr bool converse_is_involution() {
     for (const relation r : all_relations) {
-        if (converse(converse(r)) != r || tempo::allen::index(converse(r)) != 12 - tempo::allen::index(r)) {
+        if (converse(converse(r)) != r ||
+            tempo::allen::index(converse(r)) != 12 - tempo::allen::index(r)) {
             return false;
         }
     }
     for (unsigned bits = 0; bits < 8192; ++bits) {
-        const relation_set set = relation_set::from_bits(static_cast<relation_set::bits_type>(bits));
+        const relation_set set =
+            relation_set::from_bits(static_cast<relation_set::bits_type>(bits));
         if (converse(converse(set)) != set || converse(set).size() != set.size()) {
             return false;
         }
@@ -92,7 +94,8 @@ static_assert(compose(relation::starts, relation::started_by) ==
 
 // Set composition is the union of its members' cells.
 static_assert(compose(relation_set{relation::meets, relation::starts}, relation::during) ==
-              (compose(relation::meets, relation::during) | compose(relation::starts, relation::during)));
+              (compose(relation::meets, relation::during) |
+               compose(relation::starts, relation::during)));
 static_assert(compose(relation_set::universe(), relation_set{relation::equals}).is_universe());
 static_assert(compose(relation_set{}, relation_set::universe()).empty());
 

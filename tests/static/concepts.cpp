@@ -156,34 +156,50 @@ template <class Relation, set_flaw Flaw = set_flaw::none>
 struct set_of : set_construction<Relation, Flaw> {
     using set_construction<Relation, Flaw>::set_construction;
 
-    bool operator==(const set_of&) const requires(Flaw != set_flaw::no_equality);
+    bool operator==(const set_of&) const
+        requires(Flaw != set_flaw::no_equality);
 
     bool contains(Relation) const
         requires(Flaw != set_flaw::contains_returns_int && Flaw != set_flaw::mutable_contains);
-    int contains(Relation) const requires(Flaw == set_flaw::contains_returns_int);
-    bool contains(Relation) requires(Flaw == set_flaw::mutable_contains);
+    int contains(Relation) const
+        requires(Flaw == set_flaw::contains_returns_int);
+    bool contains(Relation)
+        requires(Flaw == set_flaw::mutable_contains);
 
-    bool empty() const requires(Flaw != set_flaw::no_empty);
+    bool empty() const
+        requires(Flaw != set_flaw::no_empty);
 
-    std::size_t size() const requires(Flaw != set_flaw::size_returns_nothing);
-    void size() const requires(Flaw == set_flaw::size_returns_nothing);
+    std::size_t size() const
+        requires(Flaw != set_flaw::size_returns_nothing);
+    void size() const
+        requires(Flaw == set_flaw::size_returns_nothing);
 
-    bool is_singleton() const requires(Flaw != set_flaw::no_is_singleton);
+    bool is_singleton() const
+        requires(Flaw != set_flaw::no_is_singleton);
 
-    Relation front() const requires(Flaw != set_flaw::front_returns_index);
-    std::size_t front() const requires(Flaw == set_flaw::front_returns_index);
+    Relation front() const
+        requires(Flaw != set_flaw::front_returns_index);
+    std::size_t front() const
+        requires(Flaw == set_flaw::front_returns_index);
 
-    bool is_subset_of(const set_of&) const requires(Flaw != set_flaw::no_is_subset_of);
+    bool is_subset_of(const set_of&) const
+        requires(Flaw != set_flaw::no_is_subset_of);
 
-    set_of operator|(const set_of&) const requires(Flaw != set_flaw::no_union);
+    set_of operator|(const set_of&) const
+        requires(Flaw != set_flaw::no_union);
 
-    set_of operator&(const set_of&) const requires(Flaw != set_flaw::intersection_returns_bool);
-    bool operator&(const set_of&) const requires(Flaw == set_flaw::intersection_returns_bool);
+    set_of operator&(const set_of&) const
+        requires(Flaw != set_flaw::intersection_returns_bool);
+    bool operator&(const set_of&) const
+        requires(Flaw == set_flaw::intersection_returns_bool);
 
-    set_of operator-(const set_of&) const requires(Flaw != set_flaw::no_difference);
+    set_of operator-(const set_of&) const
+        requires(Flaw != set_flaw::no_difference);
 
-    set_of& insert(Relation) requires(Flaw != set_flaw::insert_returns_copy);
-    set_of insert(Relation) requires(Flaw == set_flaw::insert_returns_copy);
+    set_of& insert(Relation)
+        requires(Flaw != set_flaw::insert_returns_copy);
+    set_of insert(Relation)
+        requires(Flaw == set_flaw::insert_returns_copy);
 
     // Defined, unlike the other members: the range concepts odr-use them.
     typename set_iteration<Relation, Flaw>::iterator begin() const
@@ -304,22 +320,32 @@ template <class Relation, class Set, algebra_flaw Flaw = algebra_flaw::none>
 struct algebra_of : algebra_types<Relation, Set, Flaw> {
     static const std::array<Relation, 1>& basic_relations()
         requires(Flaw != algebra_flaw::basic_relations_not_a_range);
-    static Relation basic_relations() requires(Flaw == algebra_flaw::basic_relations_not_a_range);
+    static Relation basic_relations()
+        requires(Flaw == algebra_flaw::basic_relations_not_a_range);
 
-    static Relation identity() requires(Flaw != algebra_flaw::identity_returns_set);
-    static Set identity() requires(Flaw == algebra_flaw::identity_returns_set);
+    static Relation identity()
+        requires(Flaw != algebra_flaw::identity_returns_set);
+    static Set identity()
+        requires(Flaw == algebra_flaw::identity_returns_set);
 
-    static Set universe() requires(Flaw != algebra_flaw::universe_returns_relation);
-    static Relation universe() requires(Flaw == algebra_flaw::universe_returns_relation);
+    static Set universe()
+        requires(Flaw != algebra_flaw::universe_returns_relation);
+    static Relation universe()
+        requires(Flaw == algebra_flaw::universe_returns_relation);
 
-    static Relation converse(Relation) requires(Flaw != algebra_flaw::no_relation_converse);
-    static Set converse(Set) requires(Flaw != algebra_flaw::no_set_converse);
+    static Relation converse(Relation)
+        requires(Flaw != algebra_flaw::no_relation_converse);
+    static Set converse(Set)
+        requires(Flaw != algebra_flaw::no_set_converse);
 
     static Set compose(Relation, Relation)
         requires(Flaw != algebra_flaw::no_relation_relation_composition);
-    static Set compose(Relation, Set) requires(Flaw != algebra_flaw::no_relation_set_composition);
-    static Set compose(Set, Relation) requires(Flaw != algebra_flaw::no_set_relation_composition);
-    static Set compose(Set, Set) requires(Flaw != algebra_flaw::no_set_set_composition);
+    static Set compose(Relation, Set)
+        requires(Flaw != algebra_flaw::no_relation_set_composition);
+    static Set compose(Set, Relation)
+        requires(Flaw != algebra_flaw::no_set_relation_composition);
+    static Set compose(Set, Set)
+        requires(Flaw != algebra_flaw::no_set_set_composition);
 };
 
 using minimal_algebra = algebra_of<minimal_relation, minimal_relation_set>;
@@ -352,11 +378,11 @@ static_assert(!tempo::qualitative_algebra<algebra_of<int, set_of<int>>>);
 // Sets as raw bitmasks: not a relation_set_of.
 static_assert(!tempo::qualitative_algebra<algebra_of<minimal_relation, unsigned char>>);
 // A set that is a fine relation_set_of, but cannot be printed.
-static_assert(!tempo::qualitative_algebra<
-              algebra_of<minimal_relation, flawed_set<set_flaw::unprintable>>>);
+static_assert(
+    !tempo::qualitative_algebra<algebra_of<minimal_relation, flawed_set<set_flaw::unprintable>>>);
 // Relations that cannot be printed (their sets can).
-static_assert(!tempo::qualitative_algebra<
-              algebra_of<unprintable_relation, set_of<unprintable_relation>>>);
+static_assert(
+    !tempo::qualitative_algebra<algebra_of<unprintable_relation, set_of<unprintable_relation>>>);
 
 // Gap: relation_count need not be a constant expression, but the search sizes a std::array
 // by it (assignment_search.hpp, frame::order).
@@ -379,12 +405,12 @@ static_assert(tempo::relation_scorer<minimal_scorer, minimal_algebra>);
 
 static_assert(tempo::relation_scorer<tempo::degree_sum_scorer<tempo::interval_algebra>,
                                      tempo::interval_algebra>);
-static_assert(tempo::relation_scorer<tempo::degree_sum_scorer<tempo::point_algebra>,
-                                     tempo::point_algebra>);
-static_assert(tempo::relation_scorer<tempo::paper_scorer<tempo::interval_algebra>,
-                                     tempo::interval_algebra>);
-static_assert(tempo::relation_scorer<tempo::paper_scorer<tempo::point_algebra>,
-                                     tempo::point_algebra>);
+static_assert(
+    tempo::relation_scorer<tempo::degree_sum_scorer<tempo::point_algebra>, tempo::point_algebra>);
+static_assert(
+    tempo::relation_scorer<tempo::paper_scorer<tempo::interval_algebra>, tempo::interval_algebra>);
+static_assert(
+    tempo::relation_scorer<tempo::paper_scorer<tempo::point_algebra>, tempo::point_algebra>);
 // degree_sum_scorer is generic over the algebra: even the minimal one.
 static_assert(tempo::relation_scorer<tempo::degree_sum_scorer<minimal_algebra>, minimal_algebra>);
 // A scorer scores one algebra's relations.
@@ -408,9 +434,9 @@ static_assert(!tempo::relation_scorer<scorer_with_mutable_contribution, minimal_
 static_assert(!tempo::relation_scorer<scorer_returning_nothing, minimal_algebra>);
 static_assert(!tempo::relation_scorer<scorer_of_relations_alone, minimal_algebra>);
 // The algebra must be one: the scorer is fine, the algebra lacks a composition.
-static_assert(!tempo::relation_scorer<
-              minimal_scorer, algebra_of<minimal_relation, minimal_relation_set,
-                                         algebra_flaw::no_set_set_composition>>);
+static_assert(
+    !tempo::relation_scorer<minimal_scorer, algebra_of<minimal_relation, minimal_relation_set,
+                                                       algebra_flaw::no_set_set_composition>>);
 
 // --- search_visitor<Visitor, Algebra> -------------------------------------------------------
 // Promises the five events on a mutable visitor: decide(pair, relation, depth),
@@ -427,8 +453,8 @@ static_assert(tempo::search_visitor<minimal_visitor, minimal_algebra>);
 
 static_assert(tempo::search_visitor<tempo::null_search_visitor<tempo::interval_algebra>,
                                     tempo::interval_algebra>);
-static_assert(tempo::search_visitor<tempo::null_search_visitor<tempo::point_algebra>,
-                                    tempo::point_algebra>);
+static_assert(
+    tempo::search_visitor<tempo::null_search_visitor<tempo::point_algebra>, tempo::point_algebra>);
 static_assert(tempo::search_visitor<tempo::null_search_visitor<minimal_algebra>, minimal_algebra>);
 
 // The documented use of null_search_visitor: derive from it and hide the events you want.
@@ -472,9 +498,9 @@ static_assert(!tempo::search_visitor<visitor_without_backtrack, minimal_algebra>
 static_assert(!tempo::search_visitor<visitor_without_solution, minimal_algebra>);
 static_assert(!tempo::search_visitor<visitor_editing_solutions, minimal_algebra>);
 // The algebra must be one: the visitor is fine, the algebra lacks the converse of a relation.
-static_assert(!tempo::search_visitor<
-              minimal_visitor, algebra_of<minimal_relation, minimal_relation_set,
-                                          algebra_flaw::no_relation_converse>>);
+static_assert(
+    !tempo::search_visitor<minimal_visitor, algebra_of<minimal_relation, minimal_relation_set,
+                                                       algebra_flaw::no_relation_converse>>);
 
 // ============================================================================================
 // tempo/qp/qp_concepts.hpp
@@ -834,7 +860,8 @@ struct assessor_with_mutable_call { // called through a const reference
                              const interval_degrees& crisp);
 };
 struct assessor_of_one_pair { // every pair's degrees, not one
-    double degrees(const tempo::fuzzy_relation_assessment& fuzzy, const interval_degrees& crisp) const;
+    double degrees(const tempo::fuzzy_relation_assessment& fuzzy,
+                   const interval_degrees& crisp) const;
 };
 static_assert(!tempo::relation_assessor<assessor_of_fuzzy_only>);
 static_assert(!tempo::relation_assessor<assessor_with_mutable_call>);

@@ -18,7 +18,8 @@
 
 namespace tempo::testing {
 
-inline Eigen::MatrixXd gaussian_matrix(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& random) {
+inline Eigen::MatrixXd gaussian_matrix(Eigen::Index rows, Eigen::Index cols,
+                                       std::mt19937_64& random) {
     std::normal_distribution<double> normal;
     Eigen::MatrixXd values(rows, cols);
     for (Eigen::Index j = 0; j < cols; ++j) {

@@ -18,7 +18,8 @@ static_assert(repetition_divisor > 0, "TEMPO_TEST_REPETITION_DIVISOR must be pos
 /// `full` divided by the build's divisor, and never less than `at_least`: a trial loop whose
 /// instances cycle through cases (sizes, kinds) passes the number of cases, so that every case
 /// is still drawn.
-[[nodiscard]] constexpr std::size_t repetitions(std::size_t full, std::size_t at_least = 1) noexcept {
+[[nodiscard]] constexpr std::size_t repetitions(std::size_t full,
+                                                std::size_t at_least = 1) noexcept {
     const std::size_t scaled = full / repetition_divisor;
     return scaled > at_least ? scaled : at_least;
 }

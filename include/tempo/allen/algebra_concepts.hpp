@@ -14,23 +14,22 @@ namespace tempo {
 /// A set of basic relations `Relation`: cheap to copy, with membership, size, and the usual
 /// set operations.
 template <class Set, class Relation>
-concept relation_set_of =
-    std::regular<Set> && std::is_trivially_copyable_v<Set> &&
-    requires(Set set, const Set& other, Relation member) {
-        { set.contains(member) } -> std::same_as<bool>;
-        { set.empty() } -> std::same_as<bool>;
-        { set.size() } -> std::convertible_to<std::size_t>;
-        { set.is_singleton() } -> std::same_as<bool>;
-        { set.front() } -> std::same_as<Relation>;
-        { set.is_subset_of(other) } -> std::same_as<bool>;
-        { set | other } -> std::same_as<Set>;
-        { set & other } -> std::same_as<Set>;
-        { set - other } -> std::same_as<Set>;
-        { set.insert(member) } -> std::same_as<Set&>;
-        { Set{member} } -> std::same_as<Set>;
-        requires std::ranges::forward_range<Set>;
-        requires std::same_as<std::ranges::range_value_t<Set>, Relation>;
-    };
+concept relation_set_of = std::regular<Set> && std::is_trivially_copyable_v<Set> &&
+                          requires(Set set, const Set& other, Relation member) {
+                              { set.contains(member) } -> std::same_as<bool>;
+                              { set.empty() } -> std::same_as<bool>;
+                              { set.size() } -> std::convertible_to<std::size_t>;
+                              { set.is_singleton() } -> std::same_as<bool>;
+                              { set.front() } -> std::same_as<Relation>;
+                              { set.is_subset_of(other) } -> std::same_as<bool>;
+                              { set | other } -> std::same_as<Set>;
+                              { (set & other) } -> std::same_as<Set>;
+                              { set - other } -> std::same_as<Set>;
+                              { set.insert(member) } -> std::same_as<Set&>;
+                              { Set{member} } -> std::same_as<Set>;
+                              requires std::ranges::forward_range<Set>;
+                              requires std::same_as<std::ranges::range_value_t<Set>, Relation>;
+                          };
 
 /// A qualitative calculus: a finite set of jointly exhaustive, pairwise disjoint basic
 /// relations closed under converse, with an identity and a composition table.

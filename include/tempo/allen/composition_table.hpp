@@ -78,9 +78,8 @@ public:
                     const std::size_t lowest = layout::offsets[chunk] + lowest_member(value);
                     row_[base + value] = static_cast<Bits>(row_[base + without_lowest(value)] |
                                                            basic_[relation * Count + lowest]);
-                    column_[base + value] =
-                        static_cast<Bits>(column_[base + without_lowest(value)] |
-                                          basic_[lowest * Count + relation]);
+                    column_[base + value] = static_cast<Bits>(
+                        column_[base + without_lowest(value)] | basic_[lowest * Count + relation]);
                 }
             }
         }
@@ -92,7 +91,8 @@ public:
                     for (std::size_t right_value = 0;
                          right_value < (std::size_t{1} << layout::widths[right]); ++right_value) {
                         pair_[pair_index(left, right, left_value, right_value)] = static_cast<Bits>(
-                            pair_[pair_index(left, right, without_lowest(left_value), right_value)] |
+                            pair_[pair_index(left, right, without_lowest(left_value),
+                                             right_value)] |
                             row_[lowest * layout::total_values + layout::value_offsets[right] +
                                  right_value]);
                     }
@@ -108,9 +108,9 @@ public:
     [[nodiscard]] constexpr Bits relation_with_set(std::size_t relation, Bits set) const noexcept {
         Bits result = 0;
         for (std::size_t chunk = 0; chunk < layout::count; ++chunk) {
-            result = static_cast<Bits>(result | row_[relation * layout::total_values +
-                                                     layout::value_offsets[chunk] +
-                                                     layout::value(set, chunk)]);
+            result = static_cast<Bits>(
+                result | row_[relation * layout::total_values + layout::value_offsets[chunk] +
+                              layout::value(set, chunk)]);
         }
         return result;
     }
@@ -118,9 +118,9 @@ public:
     [[nodiscard]] constexpr Bits set_with_relation(Bits set, std::size_t relation) const noexcept {
         Bits result = 0;
         for (std::size_t chunk = 0; chunk < layout::count; ++chunk) {
-            result = static_cast<Bits>(result | column_[relation * layout::total_values +
-                                                        layout::value_offsets[chunk] +
-                                                        layout::value(set, chunk)]);
+            result = static_cast<Bits>(
+                result | column_[relation * layout::total_values + layout::value_offsets[chunk] +
+                                 layout::value(set, chunk)]);
         }
         return result;
     }
@@ -130,9 +130,9 @@ public:
         for (std::size_t left_chunk = 0; left_chunk < layout::count; ++left_chunk) {
             const std::size_t left_value = layout::value(left, left_chunk);
             for (std::size_t right_chunk = 0; right_chunk < layout::count; ++right_chunk) {
-                result = static_cast<Bits>(
-                    result | pair_[pair_index(left_chunk, right_chunk, left_value,
-                                              layout::value(right, right_chunk))]);
+                result = static_cast<Bits>(result |
+                                           pair_[pair_index(left_chunk, right_chunk, left_value,
+                                                            layout::value(right, right_chunk))]);
             }
         }
         return result;

@@ -206,8 +206,8 @@ inline void check_complete_assignment(const constraint_network<interval_algebra>
 /// The strict and equal links of a complete assignment: first each action's own start-end
 /// order, then each pair's four keypoint comparisons, pairs in order (the order links are
 /// numbered in, which decides the cycle a contradiction is explained by).
-[[nodiscard]] inline endpoint_graph
-link_endpoints(const constraint_network<interval_algebra>& network) {
+[[nodiscard]] inline endpoint_graph link_endpoints(
+    const constraint_network<interval_algebra>& network) {
     const std::size_t size = network.size();
     endpoint_graph graph;
     graph.strict.reserve(size + 2 * size * (size > 0 ? size - 1 : 0));
@@ -222,15 +222,9 @@ link_endpoints(const constraint_network<interval_algebra>& network) {
                 const std::size_t p = 2 * i + at / 2;
                 const std::size_t q = 2 * j + at % 2;
                 switch (pattern[at]) {
-                case allen::sign::less:
-                    graph.strict.push_back({p, q, i, j});
-                    break;
-                case allen::sign::greater:
-                    graph.strict.push_back({q, p, i, j});
-                    break;
-                case allen::sign::equal:
-                    graph.equal.push_back({p, q, i, j});
-                    break;
+                case allen::sign::less: graph.strict.push_back({p, q, i, j}); break;
+                case allen::sign::greater: graph.strict.push_back({q, p, i, j}); break;
+                case allen::sign::equal: graph.equal.push_back({p, q, i, j}); break;
                 }
             }
         }
@@ -286,10 +280,9 @@ using class_dag = boost::adjacency_list<boost::vecS, boost::vecS, boost::directe
 /// The classes in reverse topological order, from one depth-first search that, when the
 /// relations are contradictory, also yields the cycle the input_error explains (the one
 /// Boost's topological_sort, the same search, would have stopped at).
-[[nodiscard]] inline std::vector<std::size_t>
-reverse_topological_classes(const constraint_network<interval_algebra>& network,
-                            const endpoint_graph& graph, const class_dag& dag,
-                            std::string_view caller) {
+[[nodiscard]] inline std::vector<std::size_t> reverse_topological_classes(
+    const constraint_network<interval_algebra>& network, const endpoint_graph& graph,
+    const class_dag& dag, std::string_view caller) {
     depth_first_record<class_dag> search = record_depth_first_search(dag);
     if (!search.acyclic()) {
         std::vector<std::size_t> cycle;
@@ -302,8 +295,8 @@ reverse_topological_classes(const constraint_network<interval_algebra>& network,
 }
 
 /// Per provisional class, the length of the longest chain of strict orderings ending at it.
-[[nodiscard]] inline std::vector<std::size_t>
-layer_classes(const class_dag& dag, const std::vector<std::size_t>& reverse_order) {
+[[nodiscard]] inline std::vector<std::size_t> layer_classes(
+    const class_dag& dag, const std::vector<std::size_t>& reverse_order) {
     std::vector<std::size_t> layer(boost::num_vertices(dag), 0);
     for (auto at = reverse_order.rbegin(); at != reverse_order.rend(); ++at) {
         for (const auto& edge : boost::make_iterator_range(boost::out_edges(*at, dag))) {
@@ -316,8 +309,8 @@ layer_classes(const class_dag& dag, const std::vector<std::size_t>& reverse_orde
 
 /// Per provisional class, its final number: by layer, then by provisional number. Layers grow
 /// along every edge, so this is a topological order too.
-[[nodiscard]] inline std::vector<std::size_t>
-number_classes_by_time(const std::vector<std::size_t>& provisional_layer) {
+[[nodiscard]] inline std::vector<std::size_t> number_classes_by_time(
+    const std::vector<std::size_t>& provisional_layer) {
     std::vector<std::size_t> by_time(provisional_layer.size());
     std::iota(by_time.begin(), by_time.end(), std::size_t{0});
     std::sort(by_time.begin(), by_time.end(), [&](std::size_t left, std::size_t right) {
@@ -335,8 +328,8 @@ number_classes_by_time(const std::vector<std::size_t>& provisional_layer) {
 /// edge u -> v is implied exactly when v is reachable from another successor of u, and every
 /// such successor is numbered below v, so scanning u's successors in increasing order finds v
 /// already covered.
-[[nodiscard]] inline std::vector<std::pair<std::size_t, std::size_t>>
-transitive_reduction(const class_dag& dag, const std::vector<std::size_t>& final_number) {
+[[nodiscard]] inline std::vector<std::pair<std::size_t, std::size_t>> transitive_reduction(
+    const class_dag& dag, const std::vector<std::size_t>& final_number) {
     const std::size_t count = final_number.size();
     const std::size_t words = (count + 63) / 64;
     std::vector<std::uint64_t> reach(count * words, 0);

@@ -61,7 +61,7 @@ inline constexpr tempo::detail::set_composition<relation_count, bits> compositio
 } // namespace detail
 
 using algebra = tempo::detail::tabled_algebra<relation, relation_count, relation::equals,
-                                               all_relations, detail::composition>;
+                                              all_relations, detail::composition>;
 
 /// The relations a r c can have when a r1 b and b r2 c.
 [[nodiscard]] constexpr relation_set compose(relation r1, relation r2) noexcept {

@@ -16,7 +16,8 @@ namespace tempo {
 class pair_index {
 public:
     pair_index() = default;
-    explicit pair_index(std::size_t variables) : variables_(variables), ids_(variables * variables) {
+    explicit pair_index(std::size_t variables)
+        : variables_(variables), ids_(variables * variables) {
         for (std::size_t i = 0; i < variables; ++i) {
             for (std::size_t j = i + 1; j < variables; ++j) {
                 ids_[i * variables + j] = ids_[j * variables + i] = ends_.size();

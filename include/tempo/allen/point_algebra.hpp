@@ -81,8 +81,8 @@ using bits = relation_set::bits_type;
     for (int p = 0; p < grid; ++p) {
         for (int q = 0; q < grid; ++q) {
             for (int r = 0; r < grid; ++r) {
-                const std::size_t cell = index(relation_of(p, q)) * relation_count +
-                                         index(relation_of(q, r));
+                const std::size_t cell =
+                    index(relation_of(p, q)) * relation_count + index(relation_of(q, r));
                 table[cell] = static_cast<bits>(table[cell] | (1U << index(relation_of(p, r))));
             }
         }
@@ -96,7 +96,7 @@ inline constexpr tempo::detail::set_composition<relation_count, bits> compositio
 } // namespace detail
 
 using algebra = tempo::detail::tabled_algebra<relation, relation_count, relation::equals,
-                                               all_relations, detail::composition>;
+                                              all_relations, detail::composition>;
 
 [[nodiscard]] constexpr relation_set compose(relation r1, relation r2) noexcept {
     return algebra::compose(r1, r2);

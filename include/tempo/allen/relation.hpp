@@ -39,10 +39,10 @@ inline constexpr std::size_t relation_count = 13;
 using relation_set = basic_relation_set<relation, relation_count>;
 
 inline constexpr std::array<relation, relation_count> all_relations = {
-    relation::before,   relation::meets,         relation::overlaps, relation::finished_by,
-    relation::contains, relation::started_by,    relation::equals,   relation::starts,
-    relation::during,   relation::finishes,      relation::overlapped_by,
-    relation::met_by,   relation::after,
+    relation::before,   relation::meets,      relation::overlaps,      relation::finished_by,
+    relation::contains, relation::started_by, relation::equals,        relation::starts,
+    relation::during,   relation::finishes,   relation::overlapped_by, relation::met_by,
+    relation::after,
 };
 
 [[nodiscard]] constexpr std::size_t index(relation r) noexcept {
@@ -57,8 +57,8 @@ inline constexpr std::array<std::string_view, relation_count> short_names = {
     "<", "m", "o", "fi", "di", "si", "=", "s", "d", "f", "oi", "mi", ">"};
 
 inline constexpr std::array<std::string_view, relation_count> long_names = {
-    "before", "meets",  "overlaps", "finished-by", "contains",      "started-by", "equals",
-    "starts", "during", "finishes", "overlapped-by", "met-by",      "after"};
+    "before", "meets",  "overlaps", "finished-by",   "contains", "started-by", "equals",
+    "starts", "during", "finishes", "overlapped-by", "met-by",   "after"};
 
 [[nodiscard]] constexpr std::string_view short_name(relation r) noexcept {
     return short_names[index(r)];
@@ -98,8 +98,8 @@ inline constexpr std::array<std::string_view, relation_count> long_names = {
         known += known.empty() ? "" : ", ";
         known += short_name(r);
     }
-    throw input_error("unknown Allen relation \"" + std::string(name) +
-                      "\": expected one of " + known + " or their long names");
+    throw input_error("unknown Allen relation \"" + std::string(name) + "\": expected one of " +
+                      known + " or their long names");
 }
 
 inline std::ostream& operator<<(std::ostream& out, relation r) { return out << short_name(r); }
@@ -155,7 +155,8 @@ inline constexpr std::array<std::uint8_t, 81> relation_by_pattern = [] {
 } // namespace detail
 
 /// The relation with sign pattern `pattern`, or empty when no pair of intervals has it.
-[[nodiscard]] constexpr std::optional<relation> relation_with_pattern(sign_pattern pattern) noexcept {
+[[nodiscard]] constexpr std::optional<relation> relation_with_pattern(
+    sign_pattern pattern) noexcept {
     const std::uint8_t entry = detail::relation_by_pattern[detail::pattern_code(pattern)];
     if (entry == 0) {
         return std::nullopt;
@@ -171,10 +172,9 @@ template <class T>
 /// The exact relation of [a_start, a_end] to [b_start, b_end]; both must have end > start.
 template <class T>
 [[nodiscard]] constexpr relation exact_relation(T a_start, T a_end, T b_start, T b_end) noexcept {
-    return *relation_with_pattern({sign_of_difference(a_start, b_start),
-                                   sign_of_difference(a_start, b_end),
-                                   sign_of_difference(a_end, b_start),
-                                   sign_of_difference(a_end, b_end)});
+    return *relation_with_pattern(
+        {sign_of_difference(a_start, b_start), sign_of_difference(a_start, b_end),
+         sign_of_difference(a_end, b_start), sign_of_difference(a_end, b_end)});
 }
 
 } // namespace tempo::allen

@@ -121,10 +121,10 @@ public:
     }
     [[nodiscard]] constexpr bool empty() const noexcept { return bits_ == 0; }
     [[nodiscard]] constexpr bool is_universe() const noexcept { return bits_ == all_bits; }
-    [[nodiscard]] constexpr std::size_t size() const noexcept {
-        return detail::count_bits(bits_);
+    [[nodiscard]] constexpr std::size_t size() const noexcept { return detail::count_bits(bits_); }
+    [[nodiscard]] constexpr bool is_singleton() const noexcept {
+        return std::has_single_bit(bits_);
     }
-    [[nodiscard]] constexpr bool is_singleton() const noexcept { return std::has_single_bit(bits_); }
     /// The member with the smallest index; the set must not be empty.
     [[nodiscard]] constexpr Relation front() const noexcept {
         return static_cast<Relation>(std::countr_zero(bits_));

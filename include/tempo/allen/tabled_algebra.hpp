@@ -48,8 +48,7 @@ struct tabled_algebra {
     [[nodiscard]] static constexpr relation_set compose(relation_set s1, relation r2) noexcept {
         return relation_set::from_bits(Composition.set_with_relation(s1.bits(), index(r2)));
     }
-    [[nodiscard]] static constexpr relation_set compose(relation_set s1,
-                                                        relation_set s2) noexcept {
+    [[nodiscard]] static constexpr relation_set compose(relation_set s1, relation_set s2) noexcept {
         return relation_set::from_bits(Composition.sets(s1.bits(), s2.bits()));
     }
 
@@ -60,7 +59,8 @@ private:
     // a table beats reversing bits.
     static constexpr std::size_t converse_table_limit = 13;
     static constexpr auto converse_table = [] {
-        std::array<bits_type, (std::size_t{1} << (Count <= converse_table_limit ? Count : 1))> table{};
+        std::array<bits_type, (std::size_t{1} << (Count <= converse_table_limit ? Count : 1))>
+            table{};
         for (std::size_t bits = 0; bits < table.size(); ++bits) {
             table[bits] = reverse_low_bits<Count>(static_cast<bits_type>(bits));
         }

@@ -36,8 +36,8 @@ struct cholesky_outcome {
 /// Column k is finished before column k + 1 is touched, and each of its entries subtracts the
 /// products L_im L_km in increasing m, then divides by L_kk.
 template <class Derived>
-[[nodiscard]] cholesky_outcome<typename Derived::Scalar>
-cholesky_in_place(Eigen::MatrixBase<Derived>& matrix, typename Derived::Scalar relative_floor) {
+[[nodiscard]] cholesky_outcome<typename Derived::Scalar> cholesky_in_place(
+    Eigen::MatrixBase<Derived>& matrix, typename Derived::Scalar relative_floor) {
     using Scalar = typename Derived::Scalar;
     const Eigen::Index n = matrix.rows();
     for (Eigen::Index k = 0; k < n; ++k) {

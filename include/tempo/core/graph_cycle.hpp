@@ -19,7 +19,8 @@ namespace tempo {
 
 /// What one depth-first search of `Graph` (every vertex a root in index order when still
 /// undiscovered) saw.
-template <class Graph> struct depth_first_record {
+template <class Graph>
+struct depth_first_record {
     using vertex = typename boost::graph_traits<Graph>::vertex_descriptor;
     using edge = typename boost::graph_traits<Graph>::edge_descriptor;
 
@@ -45,7 +46,8 @@ template <class Graph> struct depth_first_record {
 /// The search continues past the first back edge (the finishing order stays complete) but the
 /// cycle recorded is the first one's. The graph's functions (source, target, get) are called
 /// unqualified: argument-dependent lookup finds them where the graph type declares them.
-template <class Graph> class cycle_recording_visitor : public boost::dfs_visitor<> {
+template <class Graph>
+class cycle_recording_visitor : public boost::dfs_visitor<> {
 public:
     using vertex = typename depth_first_record<Graph>::vertex;
     using edge = typename depth_first_record<Graph>::edge;

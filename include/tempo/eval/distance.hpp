@@ -46,7 +46,9 @@ inline void check_timeline(const timeline& times, std::size_t actions, std::stri
                           " actions, expected " + std::to_string(actions));
     }
     for (std::size_t a = 0; a < times.size(); ++a) {
-        if (times[a]) {
+        // The message is built only for a bad interval: the consensus checks every
+        // demonstration in every reweighting round.
+        if (times[a] && !is_valid(*times[a])) {
             check_interval(*times[a], std::string(what) + ", action " + std::to_string(a));
         }
     }
@@ -101,9 +103,8 @@ inline void check_among(std::span<const std::size_t> among, std::size_t demonstr
         const std::size_t d = among[position];
         if (d >= demonstrations) {
             throw input_error(std::string(caller) + ": entry " + std::to_string(position) +
-                              " names demonstration " + std::to_string(d) +
-                              ", out of range (" + std::to_string(demonstrations) +
-                              " demonstrations)");
+                              " names demonstration " + std::to_string(d) + ", out of range (" +
+                              std::to_string(demonstrations) + " demonstrations)");
         }
         if (seen[d]) {
             throw input_error(std::string(caller) + ": entry " + std::to_string(position) +

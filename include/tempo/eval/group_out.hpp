@@ -90,8 +90,7 @@ template <class Planner>
         }
         const timeline planned = std::invoke(call, std::span<const std::size_t>(training));
         detail::check_timeline(planned, demonstrations.front().size(),
-                               "leave_one_group_out: the plan without group \"" + names[g] +
-                                   "\"");
+                               "leave_one_group_out: the plan without group \"" + names[g] + "\"");
         const mean_distance_result to_plan =
             detail::mean_distance_unchecked(planned, demonstrations, tested);
         const std::size_t baseline = most_characteristic(demonstrations, training);

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <span>
@@ -213,11 +213,11 @@ template <class Planner>
                           " is beyond the " + std::to_string(n) + " demonstrations");
     }
     if (options.min_demonstrations > largest) {
-        throw input_error("learning_curve: min_demonstrations = " +
-                          std::to_string(options.min_demonstrations) + " is beyond " +
-                          (options.max_demonstrations == 0
-                               ? "the " + std::to_string(n) + " demonstrations"
-                               : "max_demonstrations = " + std::to_string(largest)));
+        throw input_error(
+            "learning_curve: min_demonstrations = " + std::to_string(options.min_demonstrations) +
+            " is beyond " +
+            (options.max_demonstrations == 0 ? "the " + std::to_string(n) + " demonstrations"
+                                             : "max_demonstrations = " + std::to_string(largest)));
     }
     if (options.demonstrations_step == 0) {
         throw input_error("learning_curve: demonstrations_step = 0: k would never grow");
@@ -241,7 +241,8 @@ template <class Planner>
             std::vector<detail::medoid_candidate> candidates;
             candidates.reserve(largest);
             for (std::size_t k = 1; k <= largest; ++k) {
-                detail::medoid_candidate added{order[k - 1], detail::present_actions(demonstrations[order[k - 1]]), 0, 0.0};
+                detail::medoid_candidate added{
+                    order[k - 1], detail::present_actions(demonstrations[order[k - 1]]), 0, 0.0};
                 for (detail::medoid_candidate& earlier : candidates) {
                     const double d = distances(earlier.index, added.index);
                     if (std::isnan(d)) {
@@ -254,15 +255,16 @@ template <class Planner>
                 }
                 candidates.push_back(added);
                 // The training totals above grow at every k; only the sampled k are planned.
-                if (k < options.min_demonstrations || (k - options.min_demonstrations) % step != 0) {
+                if (k < options.min_demonstrations ||
+                    (k - options.min_demonstrations) % step != 0) {
                     continue;
                 }
                 const std::span<const std::size_t> training(order.data(), k);
                 const timeline planned = std::invoke(call, training);
                 detail::check_timeline(planned, actions,
                                        "learning_curve: the plan of repetition " +
-                                           std::to_string(repetition) + ", k = " +
-                                           std::to_string(k));
+                                           std::to_string(repetition) +
+                                           ", k = " + std::to_string(k));
                 const mean_distance_result to_plan =
                     detail::mean_distance_unchecked(planned, demonstrations, all);
                 detail::medoid_candidate best = candidates.front();
@@ -273,9 +275,12 @@ template <class Planner>
                 }
                 const mean_distance_result& to_baseline = distances.to_all[best.index];
                 result.rows[repetition * sizes + (k - options.min_demonstrations) / step] = {
-                    repetition,           k,
-                    to_plan.mean,         to_baseline.mean,
-                    best.index,           to_plan.incomparable,
+                    repetition,
+                    k,
+                    to_plan.mean,
+                    to_baseline.mean,
+                    best.index,
+                    to_plan.incomparable,
                     to_baseline.incomparable};
             }
             result.orders[repetition] = std::move(order);

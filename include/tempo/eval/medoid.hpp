@@ -40,8 +40,9 @@ struct medoid_candidate {
 };
 
 inline std::size_t present_actions(const timeline& times) noexcept {
-    return static_cast<std::size_t>(std::count_if(times.begin(), times.end(),
-                                                  [](const std::optional<interval>& span) { return span.has_value(); }));
+    return static_cast<std::size_t>(
+        std::count_if(times.begin(), times.end(),
+                      [](const std::optional<interval>& span) { return span.has_value(); }));
 }
 
 } // namespace detail
@@ -64,7 +65,8 @@ inline std::size_t present_actions(const timeline& times) noexcept {
     }
     std::optional<detail::medoid_candidate> best;
     for (const std::size_t candidate : among) {
-        detail::medoid_candidate scored{candidate, detail::present_actions(demonstrations[candidate]), 0, 0.0};
+        detail::medoid_candidate scored{candidate,
+                                        detail::present_actions(demonstrations[candidate]), 0, 0.0};
         for (const std::size_t other : among) {
             if (other == candidate) {
                 continue;

@@ -682,8 +682,8 @@ void for_each_bimacs_segment_row(const std::filesystem::path& segments_csv, Visi
 /// end_frame, action_id, action, object_heuristic, object_heuristic_id, object_curated,
 /// object_curated_id, source), in file order. Bad rows raise input_error "file:line: column
 /// name: ...".
-[[nodiscard]] inline std::vector<bimacs_segment_row>
-read_bimacs_segment_rows(const std::filesystem::path& segments_csv) {
+[[nodiscard]] inline std::vector<bimacs_segment_row> read_bimacs_segment_rows(
+    const std::filesystem::path& segments_csv) {
     std::vector<bimacs_segment_row> rows;
     detail::for_each_bimacs_segment_row(
         segments_csv, [&rows](const bimacs_segment_row& row) { rows.push_back(row); });
@@ -695,10 +695,9 @@ read_bimacs_segment_rows(const std::filesystem::path& segments_csv) {
 /// of the chosen object column ("" none, several joined with '+'). Within one take and hand,
 /// rows must come in time order without overlapping; a row that breaks this, and a task with
 /// no rows, raise input_error naming the file (and line and column).
-[[nodiscard]] inline task_demonstrations
-load_bimacs_segments(const std::filesystem::path& segments_csv, int task,
-                     double frames_per_second = 30.0,
-                     bimacs_object_source objects = bimacs_object_source::curated) {
+[[nodiscard]] inline task_demonstrations load_bimacs_segments(
+    const std::filesystem::path& segments_csv, int task, double frames_per_second = 30.0,
+    bimacs_object_source objects = bimacs_object_source::curated) {
     const std::string_view task_name = bimacs_task_name(task);
     const std::string source = segments_csv.string();
     detail::check_frames_per_second(frames_per_second, source);
@@ -748,8 +747,8 @@ load_bimacs_segments(const std::filesystem::path& segments_csv, int task,
 /// Every row of manifest.csv (columns subject, task, take, task_name, n_frames,
 /// right_segments, right_complete, left_segments_known, left_complete,
 /// left_known_until_frame), in file order; bad rows raise input_error "file:line: column ...".
-[[nodiscard]] inline std::vector<bimacs_manifest_row>
-read_bimacs_manifest(const std::filesystem::path& manifest_csv) {
+[[nodiscard]] inline std::vector<bimacs_manifest_row> read_bimacs_manifest(
+    const std::filesystem::path& manifest_csv) {
     enum column : std::size_t {
         subject,
         task,

@@ -101,8 +101,8 @@ public:
         result.name = text(member(value, pointer, "name"), pointer + "/name");
         for (const hand h : both_hands) {
             const std::string hand_pointer = pointer + "/" + std::string(to_string(h));
-            const nlohmann::json& actions = array(
-                member(value, pointer, h == hand::left ? "left" : "right"), hand_pointer);
+            const nlohmann::json& actions =
+                array(member(value, pointer, h == hand::left ? "left" : "right"), hand_pointer);
             std::vector<timed_action>& sequence = result.of(h);
             sequence.reserve(actions.size());
             for (std::size_t index = 0; index < actions.size(); ++index) {

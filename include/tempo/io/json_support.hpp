@@ -232,8 +232,7 @@ public:
     }
 
     /// "format" and "version" are optional; when present they must be `format` and `version`.
-    void check_header(const nlohmann::json& document, std::string_view format,
-                      int version) const {
+    void check_header(const nlohmann::json& document, std::string_view format, int version) const {
         if (const auto name = document.find("format"); name != document.end()) {
             const std::string stated = text(*name, "/format");
             if (stated != format) {

@@ -69,8 +69,8 @@ public:
     void check_model_header(const nlohmann::json& document, std::string_view format) const {
         if (const auto name = document.find("format"); name != document.end()) {
             if (!name->is_string() || name->get<std::string>() != format) {
-                fail("/format", "expected \"" + std::string(format) + "\", got " +
-                                    describe_json_value(*name));
+                fail("/format",
+                     "expected \"" + std::string(format) + "\", got " + describe_json_value(*name));
             }
         }
         if (const auto version = document.find("version"); version != document.end()) {
@@ -88,11 +88,11 @@ public:
     template <int D>
     gaussian_mixture<D> mixture(const nlohmann::json& value, const std::string& pointer) const {
         expect_object(value, pointer, {"dimension", "weights", "means", "covariances"});
-        const std::size_t dimension = index(member(value, pointer, "dimension"),
-                                            pointer + "/dimension");
+        const std::size_t dimension =
+            index(member(value, pointer, "dimension"), pointer + "/dimension");
         if (dimension != std::size_t(D)) {
-            fail(pointer + "/dimension", "expected " + std::to_string(D) + ", got " +
-                                             std::to_string(dimension));
+            fail(pointer + "/dimension",
+                 "expected " + std::to_string(D) + ", got " + std::to_string(dimension));
         }
         const nlohmann::json& weights_json =
             array(member(value, pointer, "weights"), pointer + "/weights");
@@ -143,14 +143,13 @@ public:
 
     /// "first" and "second" of a pair entry, checked first < second < variables.
     std::pair<std::size_t, std::size_t> pair_ends(const nlohmann::json& entry,
-                                                  const std::string& pointer,
-                                                  std::size_t variables,
+                                                  const std::string& pointer, std::size_t variables,
                                                   const char* what) const {
         const std::size_t first = index(member(entry, pointer, "first"), pointer + "/first");
         const std::size_t second = index(member(entry, pointer, "second"), pointer + "/second");
         if (!(first < second)) {
-            fail(pointer, "first = " + std::to_string(first) + " must be less than second = " +
-                              std::to_string(second));
+            fail(pointer, "first = " + std::to_string(first) +
+                              " must be less than second = " + std::to_string(second));
         }
         if (second >= variables) {
             fail(pointer + "/second", std::to_string(second) + " is out of range (" +
@@ -158,7 +157,6 @@ public:
         }
         return {first, second};
     }
-
 };
 
 } // namespace detail
@@ -252,8 +250,8 @@ template <int D>
     std::vector<gaussian_mixture<1>> durations;
     durations.reserve(actions);
     for (std::size_t action = 0; action < actions; ++action) {
-        durations.push_back(reader.mixture<1>(durations_json[action],
-                                              "/durations/" + std::to_string(action)));
+        durations.push_back(
+            reader.mixture<1>(durations_json[action], "/durations/" + std::to_string(action)));
     }
     return timing_models(actions, std::move(pairs), std::move(durations));
 }
@@ -292,8 +290,8 @@ template <int D>
     reader.check_model_header(document, degree_table_format_name);
     const std::size_t variables =
         reader.index(reader.member(document, "", "variables"), "/variables");
-    const nlohmann::json& relations = reader.array(reader.member(document, "", "relations"),
-                                                   "/relations", allen::relation_count);
+    const nlohmann::json& relations =
+        reader.array(reader.member(document, "", "relations"), "/relations", allen::relation_count);
     for (const allen::relation r : allen::all_relations) {
         const nlohmann::json& name = relations[allen::index(r)];
         if (!name.is_string() || name.get<std::string>() != allen::short_name(r)) {

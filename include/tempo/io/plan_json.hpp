@@ -125,8 +125,7 @@ struct relation_entries {
 /// before the network is allocated, so a short list cannot make a huge network.
 inline relation_entries read_relation_entries(const json_reader& reader,
                                               const nlohmann::json& value,
-                                              const std::string& pointer,
-                                              std::size_t variables) {
+                                              const std::string& pointer, std::size_t variables) {
     const nlohmann::json& entries = reader.array(value, pointer);
     // (first, second, position, relation), sorted by pair then position below.
     std::vector<std::tuple<std::size_t, std::size_t, std::size_t, allen::relation>> listed;
@@ -191,20 +190,20 @@ inline relation_entries read_relation_entries(const json_reader& reader,
 
 /// Throws input_error naming `pointer` unless the network has `variables` variables and one
 /// relation per pair: what the format cannot state must not reach the document.
-inline void check_atomic(const constraint_network<interval_algebra>& network,
-                         std::size_t variables, const std::string& pointer, const char* holder) {
+inline void check_atomic(const constraint_network<interval_algebra>& network, std::size_t variables,
+                         const std::string& pointer, const char* holder) {
     if (network.size() != variables) {
-        throw_json_error("", pointer, "the relation network has " +
-                                          std::to_string(network.size()) +
-                                          " variables, but there are " +
-                                          std::to_string(variables) + " actions");
+        throw_json_error("", pointer,
+                         "the relation network has " + std::to_string(network.size()) +
+                             " variables, but there are " + std::to_string(variables) + " actions");
     }
     for (std::size_t i = 0; i < variables; ++i) {
         for (std::size_t j = i + 1; j < variables; ++j) {
             if (!network(i, j).is_singleton()) {
-                throw_json_error("", pointer, "the pair " + pair_text(i, j) + " holds " +
-                                                  relation_set_text(network(i, j)) + "; " +
-                                                  holder + " states exactly one relation");
+                throw_json_error("", pointer,
+                                 "the pair " + pair_text(i, j) + " holds " +
+                                     relation_set_text(network(i, j)) + "; " + holder +
+                                     " states exactly one relation");
             }
         }
     }
@@ -248,8 +247,8 @@ inline std::string plan_action_name(const planned_action& entry) {
 inline planned_action read_planned_action(const json_reader& reader, const nlohmann::json& value,
                                           const std::string& pointer, std::size_t position,
                                           std::size_t subtasks) {
-    reader.expect_object(value, pointer, {"action", "label", "verb", "object", "hand", "subtask",
-                                          "start", "end"});
+    reader.expect_object(value, pointer,
+                         {"action", "label", "verb", "object", "hand", "subtask", "start", "end"});
     planned_action result;
     result.action = reader.index(reader.member(value, pointer, "action"), pointer + "/action");
     if (result.action != position) {
@@ -303,8 +302,8 @@ inline void check_hands_apart(const json_reader& reader,
                 reader.fail("/actions/" + std::to_string(j),
                             "action " + plan_action_name(actions[j]) + " overlaps action " +
                                 plan_action_name(actions[i]) + " of the same hand (" +
-                                std::string(to_string(actions[j].performer)) + "): " +
-                                std::to_string(i) + " " + quoted_relation(between) + " " +
+                                std::string(to_string(actions[j].performer)) +
+                                "): " + std::to_string(i) + " " + quoted_relation(between) + " " +
                                 std::to_string(j));
             }
         }
@@ -320,8 +319,7 @@ inline void check_plan_relations(const json_reader& reader, const plan& result,
             const planned_action& first = result.actions[i];
             const planned_action& second = result.actions[j];
             const allen::relation stated = relations.network(i, j).front();
-            const std::string entry_pointer =
-                "/relations/" + std::to_string(relations.entry(i, j));
+            const std::string entry_pointer = "/relations/" + std::to_string(relations.entry(i, j));
             const allen::relation realised =
                 allen::relation_of(first.time, second.time, plan_time_tolerance);
             if (realised != stated) {
@@ -340,8 +338,8 @@ inline void check_plan_relations(const json_reader& reader, const plan& result,
                                 std::to_string(first.subtask) + ") and " + std::to_string(j) +
                                 " (subtask " + std::to_string(second.subtask) +
                                 ") belong to different subtasks, so the action of the earlier "
-                                "subtask must be before or meet the other, but the relation "
-                                "is " + quoted_relation(stated));
+                                "subtask must be before or meet the other, but the relation is " +
+                                quoted_relation(stated));
             }
         }
     }
@@ -374,16 +372,15 @@ inline void check_assignment_consistent(const json_reader& reader,
         const allen::relation_set allowed = allen::compose(network(low, y), network(y, high));
         if (!allowed.contains(stated)) {
             witness = ": with action " + named(y) + ", " + std::to_string(low) + " " +
-                      quoted_relation(network(low, y).front()) + " " + std::to_string(y) +
-                      " and " + std::to_string(y) + " " +
-                      quoted_relation(network(y, high).front()) + " " + std::to_string(high) +
-                      " allow only " + relation_set_text(allowed);
+                      quoted_relation(network(low, y).front()) + " " + std::to_string(y) + " and " +
+                      std::to_string(y) + " " + quoted_relation(network(y, high).front()) + " " +
+                      std::to_string(high) + " allow only " + relation_set_text(allowed);
         }
     }
     reader.fail(pointer + "/" + std::to_string(relations.entry(low, high)),
-                "the relations are inconsistent: path consistency leaves no relation for "
-                "actions " + named(low) + " and " + named(high) + ", stated " +
-                    quoted_relation(stated) + witness);
+                "the relations are inconsistent: path consistency leaves no relation for actions " +
+                    named(low) + " and " + named(high) + ", stated " + quoted_relation(stated) +
+                    witness);
 }
 
 } // namespace detail
@@ -561,11 +558,10 @@ inline void write_plan(const std::filesystem::path& file, const plan& shown,
         const double score =
             reader.number(reader.member(entry, pointer, "score"), pointer + "/score");
         if (at > 0 && score > result.back().score) {
-            reader.fail(pointer + "/score", "the score " + format_number(score) +
-                                                " is higher than the score " +
-                                                format_number(result.back().score) +
-                                                " of rank " + std::to_string(at - 1) +
-                                                " (assignments are listed best first)");
+            reader.fail(pointer + "/score",
+                        "the score " + format_number(score) + " is higher than the score " +
+                            format_number(result.back().score) + " of rank " +
+                            std::to_string(at - 1) + " (assignments are listed best first)");
         }
         const std::string relations_pointer = pointer + "/relations";
         detail::relation_entries relations = detail::read_relation_entries(
@@ -595,8 +591,7 @@ inline void write_plan(const std::filesystem::path& file, const plan& shown,
     for (std::size_t at = 0; at < assignments.size(); ++at) {
         const scored_assignment<interval_algebra>& assignment = assignments[at];
         detail::check_atomic(assignment.network, action_labels.size(),
-                             "/assignments/" + std::to_string(at) + "/relations",
-                             "an assignment");
+                             "/assignments/" + std::to_string(at) + "/relations", "an assignment");
         nlohmann::json entry = nlohmann::json::object();
         entry["rank"] = at;
         entry["score"] = assignment.score;
@@ -636,8 +631,7 @@ inline void write_plan(const std::filesystem::path& file, const plan& shown,
         text += at == 0 ? "\n    " : ",\n    ";
         text += "{\"rank\": " + std::to_string(at) +
                 ", \"score\": " + nlohmann::json(assignments[at].score).dump() +
-                ", \"relations\": " + detail::relations_text(assignments[at].network, "    ") +
-                "}";
+                ", \"relations\": " + detail::relations_text(assignments[at].network, "    ") + "}";
     }
     text += assignments.empty() ? "]\n}\n" : "\n  ]\n}\n";
     return text;

@@ -300,9 +300,7 @@ inline tick_scale make_ticks(double low, double high, std::size_t target_count,
 inline constexpr std::array<std::string_view, 7> palette = {
     "#0072B2", "#E69F00", "#009E73", "#D55E00", "#56B4E9", "#CC79A7", "#F0E442"};
 
-inline std::string_view colour(std::size_t index) {
-    return palette[index % palette.size()];
-}
+inline std::string_view colour(std::size_t index) { return palette[index % palette.size()]; }
 
 inline double relative_luminance(std::string_view hex) {
     double luminance = 0;
@@ -436,10 +434,9 @@ inline constexpr std::size_t gantt_label_rows = 2;
 /// Places the labels of one lane's bars, in time order: inside when the whole label fits (at
 /// the normal size, else a little smaller), else above the bar in the first row where it
 /// collides with nothing, else abbreviated inside, else only in the tooltip.
-inline std::vector<gantt_label>
-place_lane_labels(const std::vector<std::string>& labels,
-                  const std::vector<std::pair<double, double>>& bars, double plot_left,
-                  double plot_right) {
+inline std::vector<gantt_label> place_lane_labels(
+    const std::vector<std::string>& labels, const std::vector<std::pair<double, double>>& bars,
+    double plot_left, double plot_right) {
     constexpr double padding = 5;
     constexpr double gap = 8;
     std::vector<gantt_label> placed(labels.size());
@@ -517,9 +514,8 @@ struct gantt_legend_item {
 
 /// Lays the legend out in rows from `left`, wrapped before `right`, starting at `cursor`;
 /// moves `cursor` below it (not at all when there is nothing to show).
-inline std::vector<gantt_legend_item>
-place_gantt_legend(const std::vector<gantt_legend_entry>& legend, double left, double right,
-                   double& cursor) {
+inline std::vector<gantt_legend_item> place_gantt_legend(
+    const std::vector<gantt_legend_entry>& legend, double left, double right, double& cursor) {
     if (legend.empty()) {
         return {};
     }
@@ -760,8 +756,8 @@ inline std::vector<std::size_t> subtasks_shown(const plan& shown) {
     return subtasks;
 }
 
-inline std::vector<gantt_legend_entry>
-gantt_legend_entries(const gantt_options& options, const std::vector<std::size_t>& subtasks) {
+inline std::vector<gantt_legend_entry> gantt_legend_entries(
+    const gantt_options& options, const std::vector<std::size_t>& subtasks) {
     std::vector<gantt_legend_entry> legend;
     for (std::size_t position = 0; position < subtasks.size(); ++position) {
         legend.push_back({subtask_name(options, subtasks[position]), colour(position)});

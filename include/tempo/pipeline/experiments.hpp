@@ -22,7 +22,8 @@ namespace tempo {
 /// Every demonstration's timeline over the model's actions, with only subtask `position`'s
 /// actions present.
 template <action_identity Identity>
-[[nodiscard]] std::vector<timeline> subtask_timelines(const task_model<Identity>& model, std::size_t position) {
+[[nodiscard]] std::vector<timeline> subtask_timelines(const task_model<Identity>& model,
+                                                      std::size_t position) {
     std::vector<timeline> timelines = timelines_of(model.statistics.actions.occurrences());
     std::vector<bool> member(model.actions(), false);
     for (const std::size_t a : model.subtasks.subtasks.at(position).actions) {
@@ -57,8 +58,8 @@ struct subtask_planner {
         } else {
             timings.demonstrations.assign(training.begin(), training.end());
         }
-        const subtask_plan part = plan_subtask(model, position, planned->subtasks.at(position).relations,
-                                               timings, options, objective);
+        const subtask_plan part = plan_subtask(
+            model, position, planned->subtasks.at(position).relations, timings, options, objective);
         timeline times(model.actions());
         const std::vector<std::size_t>& members = model.subtasks.subtasks[position].actions;
         for (std::size_t a = 0; a < members.size(); ++a) {
@@ -76,23 +77,24 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
                                                            const learning_curve_options& curve = {},
                                                            const pipeline_options& options = {},
                                                            const Objective& objective = {}) {
-    return learning_curve(subtask_timelines(planned.model, position),
-                          subtask_planner<Identity, Objective>{&planned, position, options, objective}, curve);
+    return learning_curve(
+        subtask_timelines(planned.model, position),
+        subtask_planner<Identity, Objective>{&planned, position, options, objective}, curve);
 }
 
 /// Leave-one-subject-out for demonstrations named "subject_S/..." (the KIT loaders' names).
 template <action_identity Identity, timing_objective Objective = consensus_objective>
-[[nodiscard]] group_out_result subtask_leave_one_subject_out(const pipeline_result<Identity>& planned,
-                                                             std::size_t position,
-                                                             const std::vector<std::string>& demonstration_names,
-                                                             const pipeline_options& options = {},
-                                                             const Objective& objective = {}) {
+[[nodiscard]] group_out_result subtask_leave_one_subject_out(
+    const pipeline_result<Identity>& planned, std::size_t position,
+    const std::vector<std::string>& demonstration_names, const pipeline_options& options = {},
+    const Objective& objective = {}) {
     std::vector<std::string> subjects;
     for (const std::string& name : demonstration_names) {
         subjects.push_back(subject_of(name));
     }
-    return leave_one_group_out(subtask_timelines(planned.model, position), subjects,
-                               subtask_planner<Identity, Objective>{&planned, position, options, objective});
+    return leave_one_group_out(
+        subtask_timelines(planned.model, position), subjects,
+        subtask_planner<Identity, Objective>{&planned, position, options, objective});
 }
 
 } // namespace tempo

@@ -25,7 +25,9 @@ concept timing_objective =
     std::copy_constructible<Objective> &&
     requires(const Objective& objective, const subtask_timing_input& input,
              parametrization_targets targets, const parametrization_options& shape) {
-        { objective.parametrize(input, std::move(targets), shape) } -> std::same_as<parametrization_result>;
+        {
+            objective.parametrize(input, std::move(targets), shape)
+        } -> std::same_as<parametrization_result>;
         { Objective::needs_timing_models } -> std::convertible_to<bool>;
         { Objective::name } -> std::convertible_to<std::string_view>;
     };

@@ -51,9 +51,10 @@ struct pipeline_policies {
 template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
           t_norm Norm = minimum_t_norm, assignment_score Score = degree_sum_score,
           timing_objective Objective = consensus_objective>
-[[nodiscard]] pipeline_result<Identity>
-run_pipeline(const task_demonstrations& demonstrations, const pipeline_options& options = {},
-             const pipeline_policies<learning_policies<Identity, Assessor, Norm>, Score, Objective>& policies = {}) {
+[[nodiscard]] pipeline_result<Identity> run_pipeline(
+    const task_demonstrations& demonstrations, const pipeline_options& options = {},
+    const pipeline_policies<learning_policies<Identity, Assessor, Norm>, Score, Objective>&
+        policies = {}) {
     detail::check_pipeline_options(options);
     pipeline_result<Identity> result;
     result.model = learn_task_model(demonstrations, options.model, policies.learning);
@@ -65,12 +66,14 @@ run_pipeline(const task_demonstrations& demonstrations, const pipeline_options& 
         const ranked_subtask& ranked = result.ranked.back();
         const std::size_t wanted = position < options.choice.size() ? options.choice[position] : 0;
         if (wanted >= ranked.assignments.size()) {
-            throw input_error("pipeline_options.choice[" + std::to_string(position) + "] = " +
-                              std::to_string(wanted) + ", but " + detail::subtask_name(result.model, position) +
-                              " has " + std::to_string(ranked.assignments.size()) + " ranked assignments");
+            throw input_error("pipeline_options.choice[" + std::to_string(position) +
+                              "] = " + std::to_string(wanted) + ", but " +
+                              detail::subtask_name(result.model, position) + " has " +
+                              std::to_string(ranked.assignments.size()) + " ranked assignments");
         }
         const scored_assignment<interval_algebra>& chosen = ranked.assignments[wanted];
-        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings, options, policies.objective));
+        result.subtasks.push_back(plan_subtask(result.model, position, chosen.network, timings,
+                                               options, policies.objective));
         scores.push_back(chosen.score);
     }
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);

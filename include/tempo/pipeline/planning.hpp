@@ -37,24 +37,28 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
     const std::size_t n = part.actions.size();
     if (relations.size() != n) {
         throw input_error(detail::subtask_name(model, position) + ": the assignment has " +
-                          std::to_string(relations.size()) + " actions, the subtask " + std::to_string(n));
+                          std::to_string(relations.size()) + " actions, the subtask " +
+                          std::to_string(n));
     }
     const occurrence_table& occurrences = model.statistics.actions.occurrences();
     for (const std::size_t d : timings.demonstrations) {
         if (d >= occurrences.demonstrations()) {
-            throw input_error(detail::subtask_name(model, position) + ": planning_timings names demonstration " +
-                              std::to_string(d) + ", out of range (" +
-                              std::to_string(occurrences.demonstrations()) + " demonstrations)");
+            throw input_error(detail::subtask_name(model, position) +
+                              ": planning_timings names demonstration " + std::to_string(d) +
+                              ", out of range (" + std::to_string(occurrences.demonstrations()) +
+                              " demonstrations)");
         }
     }
     if (Objective::needs_timing_models &&
         (timings.pairs.size() != model.statistics.pairs.pairs().size() ||
          timings.durations.size() != model.actions())) {
-        throw input_error(detail::subtask_name(model, position) + ": the " + std::string(Objective::name) +
-                          " objective needs timing models for all " + std::to_string(model.statistics.pairs.pairs().size()) +
-                          " pairs and " + std::to_string(model.actions()) + " actions; planning_timings has " +
+        throw input_error(detail::subtask_name(model, position) + ": the " +
+                          std::string(Objective::name) + " objective needs timing models for all " +
+                          std::to_string(model.statistics.pairs.pairs().size()) + " pairs and " +
+                          std::to_string(model.actions()) + " actions; planning_timings has " +
                           std::to_string(timings.pairs.size()) + " and " +
-                          std::to_string(timings.durations.size()) + " (see fit_timings and timings_of)");
+                          std::to_string(timings.durations.size()) +
+                          " (see fit_timings and timings_of)");
     }
     parametrization_targets targets;
     for (std::size_t a = 0; a < n; ++a) {
@@ -62,12 +66,16 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
         targets.hands.push_back(entry.performer);
         targets.labels.push_back(entry.label());
     }
-    const subtask_timing_input input{occurrences, model.statistics.pairs.pairs(),
-                                     model.statistics.pairs.tolerance(), part.actions, relations,
+    const subtask_timing_input input{occurrences,
+                                     model.statistics.pairs.pairs(),
+                                     model.statistics.pairs.tolerance(),
+                                     part.actions,
+                                     relations,
                                      timings};
     subtask_plan planned;
     planned.relations = relations;
-    planned.parametrization = objective.parametrize(input, std::move(targets), options.parametrization);
+    planned.parametrization =
+        objective.parametrize(input, std::move(targets), options.parametrization);
     if (!planned.parametrization.ok()) {
         throw error(detail::subtask_name(model, position) + ": the plan parametrization failed (" +
                     std::string(to_string(planned.parametrization.status)) +
@@ -88,8 +96,10 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
 
 /// Lays the subtasks' plans out in their order, options.subtask_gap apart.
 template <action_identity Identity>
-[[nodiscard]] plan assemble_plan(const task_model<Identity>& model, const std::vector<subtask_plan>& subtasks,
-                                        const std::vector<double>& scores, const pipeline_options& options = {}) {
+[[nodiscard]] plan assemble_plan(const task_model<Identity>& model,
+                                 const std::vector<subtask_plan>& subtasks,
+                                 const std::vector<double>& scores,
+                                 const pipeline_options& options = {}) {
     const subtask_decomposition& order = model.subtasks;
     plan result;
     result.actions.resize(model.actions());
@@ -102,11 +112,14 @@ template <action_identity Identity>
         for (std::size_t a = 0; a < members.size(); ++a) {
             const auto& entry = model.statistics.actions[members[a]];
             const interval local = subtasks[position].times.at(a);
-            result.actions[members[a]] = {members[a], entry.label(), entry.what, entry.performer, position,
-                                          {clock + local.start, clock + local.end}};
+            result.actions[members[a]] = {members[a], entry.label(),
+                                          entry.what, entry.performer,
+                                          position,   {clock + local.start, clock + local.end}};
             end = std::max(end, clock + local.end);
             for (std::size_t b = a + 1; b < members.size(); ++b) {
-                result.relations.set(members[a], members[b], allen::relation_set{subtasks[position].relations(a, b).front()});
+                result.relations.set(
+                    members[a], members[b],
+                    allen::relation_set{subtasks[position].relations(a, b).front()});
             }
         }
         for (std::size_t earlier = 0; earlier < position; ++earlier) {

@@ -22,8 +22,8 @@ namespace tempo {
 /// (or not, when `widen`), and its degree table.
 template <action_identity Identity>
 [[nodiscard]] std::pair<assignment_problem<interval_algebra>, degree_table<interval_algebra>>
-subtask_search_problem(const task_model<Identity>& model, std::size_t position, const pipeline_options& options,
-                       bool widen) {
+subtask_search_problem(const task_model<Identity>& model, std::size_t position,
+                       const pipeline_options& options, bool widen) {
     const subtask& part = model.subtasks.subtasks.at(position);
     assignment_problem<interval_algebra> problem = part.problem;
     degree_table<interval_algebra> degrees = part.local_degrees(model.statistics.degrees());
@@ -66,12 +66,13 @@ template <action_identity Identity, assignment_score Score = degree_sum_score>
         }
     }
     if (ranked.assignments.empty()) {
-        const bool budget = ranked.report.stop == search_stop::time_limit || ranked.report.stop == search_stop::node_limit;
+        const bool budget = ranked.report.stop == search_stop::time_limit ||
+                            ranked.report.stop == search_stop::node_limit;
         throw error(detail::subtask_name(model, position) + ": no consistent assignment found (" +
                     std::string(to_string(ranked.report.stop)) + " after " +
                     std::to_string(ranked.report.nodes) + " nodes)" +
-                    (budget ? "; the search stopped before finding one: raise pipeline_options.search's limits "
-                              "(tempo --time-limit)"
+                    (budget ? "; the search stopped before finding one: raise "
+                              "pipeline_options.search's limits (tempo --time-limit)"
                             : ""));
     }
     return ranked;

@@ -66,8 +66,8 @@ namespace detail {
 /// is within `slack` of the best share. They are the task mode the assignment describes.
 [[nodiscard]] inline std::vector<std::size_t> agreeing_demonstrations(
     const occurrence_table& occurrences, const std::vector<std::size_t>& actions,
-    const constraint_network<interval_algebra>& relations, std::span<const std::size_t> learned_from,
-    double tolerance, double slack) {
+    const constraint_network<interval_algebra>& relations,
+    std::span<const std::size_t> learned_from, double tolerance, double slack) {
     std::vector<double> shares;
     double best = 0.0;
     for (const std::size_t d : learned_from) {
@@ -79,11 +79,15 @@ namespace detail {
                 const auto& second = occurrences(d, actions[b]);
                 if (first && second) {
                     ++together;
-                    agreeing += allen::relation_of(first->time, second->time, tolerance) == relations(a, b).front() ? 1 : 0;
+                    agreeing += allen::relation_of(first->time, second->time, tolerance) ==
+                                        relations(a, b).front()
+                                    ? 1
+                                    : 0;
                 }
             }
         }
-        shares.push_back(together == 0 ? 0.0 : static_cast<double>(agreeing) / static_cast<double>(together));
+        shares.push_back(
+            together == 0 ? 0.0 : static_cast<double>(agreeing) / static_cast<double>(together));
         best = std::max(best, shares.back());
     }
     std::vector<std::size_t> chosen;
@@ -127,8 +131,8 @@ inline void add_pair_model_targets(const subtask_timing_input& input, double mod
                 }
             }
             const Eigen::Matrix<double, 1, Eigen::Dynamic> present = lengths.leftCols(count);
-            targets.durations[a] =
-                most_likely_at_least(conditioned_on<1>(*duration, present), shape.min_length, most_likely);
+            targets.durations[a] = most_likely_at_least(conditioned_on<1>(*duration, present),
+                                                        shape.min_length, most_likely);
         }
     }
     for (std::size_t a = 0; a < n; ++a) {
@@ -148,7 +152,8 @@ inline void add_pair_model_targets(const subtask_timing_input& input, double mod
                 }
             }
             const Eigen::Matrix3Xd present = samples.leftCols(count);
-            const auto best = most_likely_in(conditioned_on<3>(*mixture, present), where, most_likely);
+            const auto best =
+                most_likely_in(conditioned_on<3>(*mixture, present), where, most_likely);
             if (best.found()) {
                 targets.pair_timings[local(a, b)] = best.point;
             }

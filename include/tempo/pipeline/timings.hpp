@@ -52,14 +52,15 @@ template <action_identity Identity>
 /// model's own.
 template <action_identity Identity>
 [[nodiscard]] planning_timings fit_timings(const task_model<Identity>& model,
-                                                  std::span<const std::size_t> demonstrations,
-                                                  std::optional<std::size_t> subtask = std::nullopt) {
+                                           std::span<const std::size_t> demonstrations,
+                                           std::optional<std::size_t> subtask = std::nullopt) {
     const occurrence_table& all = model.statistics.actions.occurrences();
     const learning_options& learning = model.statistics.options;
     for (const std::size_t d : demonstrations) {
         if (d >= all.demonstrations()) {
-            throw input_error("fit_timings: demonstration " + std::to_string(d) + " is out of range (" +
-                              std::to_string(all.demonstrations()) + " demonstrations)");
+            throw input_error("fit_timings: demonstration " + std::to_string(d) +
+                              " is out of range (" + std::to_string(all.demonstrations()) +
+                              " demonstrations)");
         }
     }
     std::vector<std::size_t> actions;
@@ -80,7 +81,8 @@ template <action_identity Identity>
         timings.durations[a] = fit_duration_model(all, a, demonstrations, options);
         for (std::size_t second = first + 1; second < actions.size(); ++second) {
             const std::size_t b = actions[second];
-            timings.pairs[pairs(a, b)] = fit_pair_timing_model(all, pairs, a, b, demonstrations, options);
+            timings.pairs[pairs(a, b)] =
+                fit_pair_timing_model(all, pairs, a, b, demonstrations, options);
         }
     }
     return timings;

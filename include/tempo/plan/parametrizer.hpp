@@ -66,10 +66,10 @@
 namespace tempo {
 
 struct parametrization_options {
-    double margin = 0.05;         ///< δ ≥ 0, seconds: a strict order x < y becomes x + δ ≤ y
-    double min_length = 0.1;      ///< > 0, seconds: every action lasts at least this long
-    double timing_weight = 1.0;   ///< ≥ 0: multiplies every pair's weight
-    double duration_weight = 1.0; ///< ≥ 0: multiplies every action's duration weight
+    double margin = 0.05;              ///< δ ≥ 0, seconds: a strict order x < y becomes x + δ ≤ y
+    double min_length = 0.1;           ///< > 0, seconds: every action lasts at least this long
+    double timing_weight = 1.0;        ///< ≥ 0: multiplies every pair's weight
+    double duration_weight = 1.0;      ///< ≥ 0: multiplies every action's duration weight
     double demonstration_weight = 1.0; ///< ≥ 0: multiplies every demonstration's weight
     /// ≥ 0, per s²: the weight of the prior towards the scaled symbolic timings, used only when
     /// the targets leave some relative placement free. 0 turns it off; such a QP is then
@@ -270,10 +270,11 @@ inline void check_inputs(std::size_t actions, const parametrization_targets& tar
         check_weight(shown.weight, [&] { return "targets." + name + ".weight"; });
         for (std::size_t a = 0; a < actions; ++a) {
             if (shown.times[a] && !is_valid(*shown.times[a])) {
-                throw_parametrization_error("targets." + name + ".times[" + std::to_string(a) + "] (" +
-                                            action_text(targets, a) + ") = [" + format_number(shown.times[a]->start) +
-                                            ", " + format_number(shown.times[a]->end) +
-                                            "] is invalid: its ends must be finite and its end after its start");
+                throw_parametrization_error(
+                    "targets." + name + ".times[" + std::to_string(a) + "] (" +
+                    action_text(targets, a) + ") = [" + format_number(shown.times[a]->start) +
+                    ", " + format_number(shown.times[a]->end) +
+                    "] is invalid: its ends must be finite and its end after its start");
             }
         }
     }
@@ -636,7 +637,7 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
 /// workspace is reused; by default a fresh dual_active_set_solver). A failed solve is a
 /// status with a diagnosis naming the constraints or actions involved.
 template <class Solver = dual_active_set_solver<double>>
-requires qp_solver<std::remove_cvref_t<Solver>>
+    requires qp_solver<std::remove_cvref_t<Solver>>
 [[nodiscard]] parametrization_result parametrize(
     const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
     const parametrization_options& options = {}, Solver&& solver = Solver{}) {
@@ -669,13 +670,12 @@ requires qp_solver<std::remove_cvref_t<Solver>>
     }
     std::string active;
     for (std::size_t row = 0; row < qp.equality_rows.size(); ++row) {
-        active +=
-            "\n  " + detail::constraint_text(qp, targets, options, qp.equality_rows[row]);
+        active += "\n  " + detail::constraint_text(qp, targets, options, qp.equality_rows[row]);
     }
     for (const Eigen::Index row : solved.active_set) {
-        active += "\n  " +
-                  detail::constraint_text(qp, targets, options,
-                                               qp.inequality_rows[static_cast<std::size_t>(row)]);
+        active +=
+            "\n  " + detail::constraint_text(qp, targets, options,
+                                             qp.inequality_rows[static_cast<std::size_t>(row)]);
     }
     diagnosis << "; constraints active at the returned point:"
               << (active.empty() ? " none" : active);
@@ -687,8 +687,8 @@ requires qp_solver<std::remove_cvref_t<Solver>>
             if (!(residual(row) <= 1e-9 * (1.0 + std::abs(qp.problem.inequality_rhs(row))))) {
                 violated +=
                     "\n  " +
-                    detail::constraint_text(
-                        qp, targets, options, qp.inequality_rows[static_cast<std::size_t>(row)]) +
+                    detail::constraint_text(qp, targets, options,
+                                            qp.inequality_rows[static_cast<std::size_t>(row)]) +
                     " (violated by " + format_number(residual(row)) + " s)";
             }
         }

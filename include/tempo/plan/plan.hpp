@@ -17,8 +17,8 @@
 namespace tempo {
 
 struct planned_action {
-    std::size_t action = 0;  ///< index in the task model's action set
-    std::string label;       ///< e.g. "left: hold bowl"
+    std::size_t action = 0; ///< index in the task model's action set
+    std::string label;      ///< e.g. "left: hold bowl"
     tempo::action what;
     hand performer = hand::left;
     std::size_t subtask = 0; ///< position of its subtask in execution order

@@ -98,9 +98,9 @@ template <std::floating_point Scalar>
     const Eigen::Index inequalities = problem.inequality_rhs.rows();
     detail::check_result_size(result.x.rows(), n, "x", "variable", "variables");
     detail::check_result_size(result.equality_multipliers.rows(), equalities,
-                                 "equality_multipliers", "equality", "equalities");
+                              "equality_multipliers", "equality", "equalities");
     detail::check_result_size(result.inequality_multipliers.rows(), inequalities,
-                                 "inequality_multipliers", "inequality", "inequalities");
+                              "inequality_multipliers", "inequality", "inequalities");
 
     const vector& x = result.x;
     const vector& lambda_e = result.equality_multipliers;
@@ -133,10 +133,10 @@ template <std::floating_point Scalar>
 
     const double x_scale = 1.0 + detail::inf_norm(x);
     for (Eigen::Index row = 0; row < equalities; ++row) {
-        const double relative = detail::relative_residual(
-            static_cast<double>(equality_residual(row)),
-            static_cast<double>(problem.equality_matrix.row(row).norm()),
-            static_cast<double>(problem.equality_rhs(row)), x_scale);
+        const double relative =
+            detail::relative_residual(static_cast<double>(equality_residual(row)),
+                                      static_cast<double>(problem.equality_matrix.row(row).norm()),
+                                      static_cast<double>(problem.equality_rhs(row)), x_scale);
         report.primal = detail::worst(report.primal, std::abs(relative));
     }
     for (Eigen::Index row = 0; row < inequalities; ++row) {
@@ -151,7 +151,7 @@ template <std::floating_point Scalar>
             detail::worst(report.dual, std::max(-multiplier, 0.0) * row_size / gradient_scale);
         report.complementarity =
             detail::worst(report.complementarity,
-                             std::abs(multiplier) * row_size / gradient_scale * std::abs(relative));
+                          std::abs(multiplier) * row_size / gradient_scale * std::abs(relative));
     }
     return report;
 }

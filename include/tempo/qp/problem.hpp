@@ -119,9 +119,9 @@ void validate(const qp_problem<Scalar>& problem) {
                           std::to_string(n));
     }
     detail::check_constraint_shape<Scalar>(problem.equality_matrix, problem.equality_rhs,
-                                              "equality_matrix", "equality_rhs", n);
+                                           "equality_matrix", "equality_rhs", n);
     detail::check_constraint_shape<Scalar>(problem.inequality_matrix, problem.inequality_rhs,
-                                              "inequality_matrix", "inequality_rhs", n);
+                                           "inequality_matrix", "inequality_rhs", n);
     detail::check_finite(problem.hessian, "hessian");
     detail::check_finite(problem.gradient, "gradient");
     detail::check_finite(problem.equality_matrix, "equality_matrix");
@@ -155,14 +155,10 @@ enum class qp_status {
 
 [[nodiscard]] constexpr std::string_view to_string(qp_status status) noexcept {
     switch (status) {
-    case qp_status::optimal:
-        return "optimal";
-    case qp_status::infeasible:
-        return "infeasible";
-    case qp_status::iteration_limit:
-        return "iteration_limit";
-    case qp_status::not_convex:
-        return "not_convex";
+    case qp_status::optimal: return "optimal";
+    case qp_status::infeasible: return "infeasible";
+    case qp_status::iteration_limit: return "iteration_limit";
+    case qp_status::not_convex: return "not_convex";
     }
     return "unknown";
 }

@@ -44,8 +44,8 @@ public:
         ranking_.resize(scores_.size());
         std::iota(ranking_.begin(), ranking_.end(), std::size_t{0});
         std::sort(ranking_.begin(), ranking_.end(), [&](std::size_t left, std::size_t right) {
-            return detail::ranks_before<relation>(scores_[left], relations_of(left),
-                                                   scores_[right], relations_of(right));
+            return detail::ranks_before<relation>(scores_[left], relations_of(left), scores_[right],
+                                                  relations_of(right));
         });
     }
 

@@ -12,9 +12,9 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <limits>
-#include <cstring>
 #include <span>
 #include <type_traits>
 #include <vector>
@@ -162,8 +162,8 @@ public:
             frame& current = frames_[depth];
             const relation_set domain = domains_[depth * stride_ + current.pair];
             const bool by_index = !Mode::scored || depth >= flat_depth_;
-            const std::size_t position = by_index ? next_member(current, domain)
-                                                  : next_candidate(current, domain);
+            const std::size_t position =
+                by_index ? next_member(current, domain) : next_candidate(current, domain);
             if (position == Algebra::relation_count) {
                 visitor.backtrack(current.pair);
                 if (depth == flat_depth_) {
@@ -177,8 +177,7 @@ public:
             }
             current.next = position + 1;
             const relation choice =
-                by_index ? static_cast<relation>(position)
-                         : current.order[position];
+                by_index ? static_cast<relation>(position) : current.order[position];
             const double score =
                 current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
 
@@ -248,9 +247,10 @@ private:
         const relation* order = &order_[pair * Algebra::relation_count];
         std::copy_n(order, Algebra::relation_count, made.order.begin());
         if (bound_.has_losses(depth)) {
-            std::stable_sort(made.order.begin(), made.order.end(), [&](relation left, relation right) {
-                return bound_.loss(pair, left) < bound_.loss(pair, right);
-            });
+            std::stable_sort(made.order.begin(), made.order.end(),
+                             [&](relation left, relation right) {
+                                 return bound_.loss(pair, left) < bound_.loss(pair, right);
+                             });
         }
         return made;
     }
@@ -270,17 +270,18 @@ private:
 
     /// The position in order_ of the next relation to try in descending contribution;
     /// relation_count when none is left.
-    [[nodiscard]] std::size_t next_candidate(const frame& current, relation_set domain) const noexcept {
+    [[nodiscard]] std::size_t next_candidate(const frame& current,
+                                             relation_set domain) const noexcept {
         std::size_t position = current.next;
-        while (position < Algebra::relation_count &&
-               !domain.contains(current.order[position])) {
+        while (position < Algebra::relation_count && !domain.contains(current.order[position])) {
             ++position;
         }
         return position;
     }
 
     /// The index of the next member of `domain` to try; relation_count when none is left.
-    [[nodiscard]] static std::size_t next_member(const frame& current, relation_set domain) noexcept {
+    [[nodiscard]] static std::size_t next_member(const frame& current,
+                                                 relation_set domain) noexcept {
         const std::uint64_t remaining =
             static_cast<std::uint64_t>(domain.bits()) >> current.next << current.next;
         return remaining == 0 ? Algebra::relation_count
@@ -297,14 +298,14 @@ private:
         order_.resize(pairs_ * Algebra::relation_count);
         best_.assign(pairs_ * Algebra::relation_count, 0.0);
         for (std::size_t pair = 0; pair < pairs_; ++pair) {
-            auto first = order_.begin() + static_cast<std::ptrdiff_t>(pair * Algebra::relation_count);
+            auto first =
+                order_.begin() + static_cast<std::ptrdiff_t>(pair * Algebra::relation_count);
             std::copy(Algebra::basic_relations().begin(), Algebra::basic_relations().end(), first);
             if constexpr (Mode::scored) {
-                std::stable_sort(first, first + Algebra::relation_count,
-                                 [&](relation left, relation right) {
-                                     return mode.contribution(pair, left) >
-                                            mode.contribution(pair, right);
-                                 });
+                std::stable_sort(
+                    first, first + Algebra::relation_count, [&](relation left, relation right) {
+                        return mode.contribution(pair, left) > mode.contribution(pair, right);
+                    });
                 for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
                     best_[pair * Algebra::relation_count + at] =
                         mode.contribution(pair, *(first + static_cast<std::ptrdiff_t>(at)));
@@ -324,9 +325,8 @@ private:
                     problem_->pairs(),
                     [&](std::size_t pair, relation r) { return mode.contribution(pair, r); },
                     pairs_ + 1);
-                return !bound_.active() ||
-                       bound_.evaluate(0, domains_.data(), mode.threshold()) !=
-                           triangle_bound<Algebra>::infeasible;
+                return !bound_.active() || bound_.evaluate(0, domains_.data(), mode.threshold()) !=
+                                               triangle_bound<Algebra>::infeasible;
             }
         }
         return true;
@@ -357,7 +357,8 @@ private:
         const std::uint64_t* open = &open_[depth * words_];
         for (std::size_t word = 0; word < words_; ++word) {
             for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
-                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const std::size_t pair =
+                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
                 relation_set& domain = domains[pair];
                 const double* best = &best_[pair * Algebra::relation_count];
                 const relation* order = &order_[pair * Algebra::relation_count];
@@ -382,7 +383,8 @@ private:
         const std::uint64_t* open = &open_[depth * words_];
         for (std::size_t word = 0; word < words_; ++word) {
             for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
-                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const std::size_t pair =
+                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
                 const relation_set domain = domains_[depth * stride_ + pair];
                 for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
                     if (domain.contains(order_[pair * Algebra::relation_count + at])) {
@@ -427,7 +429,8 @@ private:
         std::size_t best_size = Algebra::relation_count + 1;
         for (std::size_t word = 0; word < words_; ++word) {
             for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
-                const std::size_t pair = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const std::size_t pair =
+                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
                 const std::size_t size = domains[pair].size();
                 if (size <= 1) {
                     return pair;
@@ -597,12 +600,18 @@ struct counting_mode {
     static constexpr bool count_only = true;
     std::size_t count = 0;
     [[nodiscard]] double contribution(std::size_t, auto) const noexcept { return 0.0; }
-    [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double threshold() const noexcept {
+        return -std::numeric_limits<double>::infinity();
+    }
     [[nodiscard]] static constexpr std::size_t tie_limit() noexcept { return 0; }
-    [[nodiscard]] double best_score() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double best_score() const noexcept {
+        return -std::numeric_limits<double>::infinity();
+    }
     void add_solutions(std::size_t solutions) noexcept { count += solutions; }
     template <class Relations>
-    void solution(const Relations&, double) noexcept { ++count; }
+    void solution(const Relations&, double) noexcept {
+        ++count;
+    }
 };
 
 template <class Scorer>
@@ -611,13 +620,19 @@ struct visiting_mode {
     static constexpr bool count_only = false;
     const Scorer* scorer;
     double best = -std::numeric_limits<double>::infinity();
-    [[nodiscard]] double contribution(std::size_t pair, auto r) const { return scorer->contribution(pair, r); }
-    [[nodiscard]] double threshold() const noexcept { return -std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double contribution(std::size_t pair, auto r) const {
+        return scorer->contribution(pair, r);
+    }
+    [[nodiscard]] double threshold() const noexcept {
+        return -std::numeric_limits<double>::infinity();
+    }
     [[nodiscard]] static constexpr std::size_t tie_limit() noexcept { return 0; }
     [[nodiscard]] double best_score() const noexcept { return best; }
     void add_solutions(std::size_t) noexcept {}
     template <class Relations>
-    void solution(const Relations&, double score) noexcept { best = std::max(best, score); }
+    void solution(const Relations&, double score) noexcept {
+        best = std::max(best, score);
+    }
 };
 
 /// Runs `mode` on the engine that options.propagation asks for.

@@ -81,7 +81,8 @@ public:
                 --depth;
                 continue;
             }
-            const double score = scores_[depth] + (Mode::scored ? mode.contribution(pair, choice) : 0.0);
+            const double score =
+                scores_[depth] + (Mode::scored ? mode.contribution(pair, choice) : 0.0);
             if constexpr (Mode::scored) {
                 // Candidates come in descending contribution: once one cannot reach the
                 // threshold, none of its successors can.
@@ -164,7 +165,8 @@ private:
             }
             choice = order[next];
         } else {
-            choice = static_cast<relation>(std::countr_zero(static_cast<std::uint64_t>(untried.bits())));
+            choice =
+                static_cast<relation>(std::countr_zero(static_cast<std::uint64_t>(untried.bits())));
         }
         untried.erase(choice);
         return true;
@@ -177,9 +179,10 @@ private:
         for (std::size_t pair = 0; pair < pairs_; ++pair) {
             relation* first = &ranked_[pair * Algebra::relation_count];
             std::copy(Algebra::basic_relations().begin(), Algebra::basic_relations().end(), first);
-            std::stable_sort(first, first + Algebra::relation_count, [&](relation left, relation right) {
-                return mode.contribution(pair, left) > mode.contribution(pair, right);
-            });
+            std::stable_sort(
+                first, first + Algebra::relation_count, [&](relation left, relation right) {
+                    return mode.contribution(pair, left) > mode.contribution(pair, right);
+                });
         }
         for (std::size_t depth = pairs_; depth-- > 0;) {
             const std::size_t pair = steps_[depth].pair;
@@ -217,15 +220,15 @@ private:
     const assignment_problem<Algebra>* problem_;
     std::size_t pairs_;
     std::size_t variables_;
-    std::vector<step> steps_;                     ///< the pair decided at each depth
-    std::vector<relation_set> initial_;           ///< per depth: its pair's initial domain
-    std::vector<relation_set> untried_;           ///< per depth
-    std::vector<std::size_t> next_;               ///< per depth: position in ranked_ (scored)
-    std::vector<double> scores_;                  ///< per depth: score of the decided pairs
-    std::vector<relation> decided_;               ///< (i, j), i < j, at i * variables + j
-    std::vector<relation> relations_;             ///< per pair, gathered for each solution
-    std::vector<relation> ranked_;                ///< per pair: relations by contribution
-    std::vector<double> bound_after_;             ///< per depth: most the pairs from it on add
+    std::vector<step> steps_;           ///< the pair decided at each depth
+    std::vector<relation_set> initial_; ///< per depth: its pair's initial domain
+    std::vector<relation_set> untried_; ///< per depth
+    std::vector<std::size_t> next_;     ///< per depth: position in ranked_ (scored)
+    std::vector<double> scores_;        ///< per depth: score of the decided pairs
+    std::vector<relation> decided_;     ///< (i, j), i < j, at i * variables + j
+    std::vector<relation> relations_;   ///< per pair, gathered for each solution
+    std::vector<relation> ranked_;      ///< per pair: relations by contribution
+    std::vector<double> bound_after_;   ///< per depth: most the pairs from it on add
 };
 
 } // namespace tempo::detail

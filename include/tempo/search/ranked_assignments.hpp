@@ -116,7 +116,9 @@ private:
         }
     };
 
-    [[nodiscard]] static double slack(double score) noexcept { return 1e-9 * (1.0 + std::abs(score)); }
+    [[nodiscard]] static double slack(double score) noexcept {
+        return 1e-9 * (1.0 + std::abs(score));
+    }
 
     [[nodiscard]] static bool heap_less(const node& left, const node& right) noexcept {
         return left.bound < right.bound;
@@ -129,9 +131,11 @@ private:
             std::sort_heap(frontier_.begin(), frontier_.end(), heap_less);
             const std::size_t keep = frontier_.size() / 2;
             const std::size_t dropped_best = frontier_.size() - keep - 1;
-            dropped_bound_ = std::max(dropped_bound_.value_or(-std::numeric_limits<double>::infinity()),
-                                      frontier_[dropped_best].bound);
-            frontier_.erase(frontier_.begin(), frontier_.begin() + static_cast<std::ptrdiff_t>(dropped_best + 1));
+            dropped_bound_ =
+                std::max(dropped_bound_.value_or(-std::numeric_limits<double>::infinity()),
+                         frontier_[dropped_best].bound);
+            frontier_.erase(frontier_.begin(),
+                            frontier_.begin() + static_cast<std::ptrdiff_t>(dropped_best + 1));
             std::make_heap(frontier_.begin(), frontier_.end(), heap_less);
         }
     }
@@ -168,8 +172,8 @@ private:
         search_stop why{};
         if (budget_.exhausted(why, [&] {
                 return search_progress{0, report_.solutions,
-                                       -std::numeric_limits<double>::infinity(),
-                                       frontier_.size(), 0.0};
+                                       -std::numeric_limits<double>::infinity(), frontier_.size(),
+                                       0.0};
             })) {
             stop(why);
             return;

@@ -19,9 +19,11 @@ namespace tempo {
 template <qualitative_algebra Algebra>
 class degree_sum_scorer {
 public:
-    explicit degree_sum_scorer(const degree_table<Algebra>& degrees) noexcept : degrees_(&degrees) {}
+    explicit degree_sum_scorer(const degree_table<Algebra>& degrees) noexcept
+        : degrees_(&degrees) {}
 
-    [[nodiscard]] double contribution(std::size_t pair, typename Algebra::relation r) const noexcept {
+    [[nodiscard]] double contribution(std::size_t pair,
+                                      typename Algebra::relation r) const noexcept {
         return degrees_->of_pair(pair, r);
     }
 
@@ -32,12 +34,16 @@ private:
 /// The paper's ScoreAssignment: the sum of degrees of assigned relations other than before
 /// and after (Dreher et al. 2026, Algorithm 4).
 template <qualitative_algebra Algebra>
-    requires requires { Algebra::relation::before; Algebra::relation::after; }
+    requires requires {
+        Algebra::relation::before;
+        Algebra::relation::after;
+    }
 class paper_scorer {
 public:
     explicit paper_scorer(const degree_table<Algebra>& degrees) noexcept : degrees_(&degrees) {}
 
-    [[nodiscard]] double contribution(std::size_t pair, typename Algebra::relation r) const noexcept {
+    [[nodiscard]] double contribution(std::size_t pair,
+                                      typename Algebra::relation r) const noexcept {
         if (r == Algebra::relation::before || r == Algebra::relation::after) {
             return 0.0;
         }
@@ -67,7 +73,8 @@ struct degree_sum_score {
     static constexpr std::string_view name = "degree_sum";
 
     template <qualitative_algebra Algebra>
-    [[nodiscard]] degree_sum_scorer<Algebra> scorer(const degree_table<Algebra>& degrees) const noexcept {
+    [[nodiscard]] degree_sum_scorer<Algebra> scorer(
+        const degree_table<Algebra>& degrees) const noexcept {
         return degree_sum_scorer<Algebra>(degrees);
     }
 };
@@ -78,7 +85,8 @@ struct paper_score {
     static constexpr std::string_view name = "paper";
 
     template <qualitative_algebra Algebra>
-    [[nodiscard]] paper_scorer<Algebra> scorer(const degree_table<Algebra>& degrees) const noexcept {
+    [[nodiscard]] paper_scorer<Algebra> scorer(
+        const degree_table<Algebra>& degrees) const noexcept {
         return paper_scorer<Algebra>(degrees);
     }
 };

@@ -59,7 +59,9 @@ enum class search_stop {
     }
     return "?";
 }
-inline std::ostream& operator<<(std::ostream& out, search_stop stop) { return out << to_string(stop); }
+inline std::ostream& operator<<(std::ostream& out, search_stop stop) {
+    return out << to_string(stop);
+}
 
 /// A snapshot of a running search.
 struct search_progress {

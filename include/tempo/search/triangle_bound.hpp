@@ -76,7 +76,8 @@ public:
                 of_pair_[triangles_[at][side]].push_back({static_cast<std::uint32_t>(at), side});
             }
         }
-        deepest_table_ = std::min(frames - 1, max_stored_weights / (count * sizeof(weight_table) / sizeof(double)) - 1);
+        deepest_table_ = std::min(
+            frames - 1, max_stored_weights / (count * sizeof(weight_table) / sizeof(double)) - 1);
         weights_.assign((deepest_table_ + 1) * count, {});
         const double share = 1.0 / static_cast<double>(n - 2);
         for (std::size_t at = 0; at < count; ++at) {
@@ -98,7 +99,6 @@ public:
         touched_.assign(count, 0);
         stamp_ = 0;
         drops_.assign(pairs_, {});
-
     }
 
     [[nodiscard]] bool active() const noexcept { return active_; }
@@ -154,7 +154,9 @@ private:
     // keep the deepest table's weights (by then most pairs are decided).
     static constexpr std::size_t max_stored_weights = std::size_t{1} << 21;
 
-    [[nodiscard]] static std::size_t index_of(relation r) noexcept { return static_cast<std::size_t>(r); }
+    [[nodiscard]] static std::size_t index_of(relation r) noexcept {
+        return static_cast<std::size_t>(r);
+    }
 
     [[nodiscard]] const weight_table* weights_at(std::size_t depth) const noexcept {
         return &weights_[std::min(depth, deepest_table_) * triangles_.size()];
@@ -367,7 +369,6 @@ private:
     static constexpr std::size_t no_losses = std::numeric_limits<std::size_t>::max();
     std::size_t losses_depth_ = no_losses;
     std::vector<weight_table> marginals_;
-
 };
 
 } // namespace tempo::detail

@@ -114,14 +114,10 @@ public:
     using matrix = Eigen::Matrix<Scalar, D, D>;
 
     em_engine(const samples& points, std::size_t max_components)
-        : points_(points),
-          responsibilities_(Eigen::Index(max_components), points.cols()),
+        : points_(points), responsibilities_(Eigen::Index(max_components), points.cols()),
           block_max_(std::min(points.cols(), block_size)),
-          block_sum_(std::min(points.cols(), block_size)),
-          nearest_(points.cols()),
-          distance_(points.cols()),
-          labels_(points.cols()),
-          assignment_(points.cols()),
+          block_sum_(std::min(points.cols(), block_size)), nearest_(points.cols()),
+          distance_(points.cols()), labels_(points.cols()), assignment_(points.cols()),
           scale_(data_scale(points)) {
         for (parameters& slot : slots_) {
             slot.reserve(max_components);
@@ -160,14 +156,13 @@ public:
             }
         }
         const Scalar tolerance = Scalar(options.tolerance) * Scalar(points_.cols());
-        const Scalar screening =
-            Scalar(std::max(options.tolerance, options.screening_tolerance)) *
-            Scalar(points_.cols());
+        const Scalar screening = Scalar(std::max(options.tolerance, options.screening_tolerance)) *
+                                 Scalar(points_.cols());
         const bool screened = partitions.size() > 1 && screening > tolerance;
         std::optional<restart_outcome> best;
         for (const auto& [partition, clusters] : partitions) {
-            restart_outcome outcome = start(partition, clusters, options,
-                                            screened ? screening : tolerance);
+            restart_outcome outcome =
+                start(partition, clusters, options, screened ? screening : tolerance);
             // A fit that kept more of the requested components wins; then the likelihood.
             if (!best || outcome.fitted->size() > best_.size() ||
                 (outcome.fitted->size() == best_.size() &&
@@ -473,8 +468,8 @@ private:
         if (!(second_difference > 0)) {
             return Scalar(-1);
         }
-        Scalar step = std::clamp(-std::sqrt(first_difference / second_difference), -limit,
-                                 Scalar(-1));
+        Scalar step =
+            std::clamp(-std::sqrt(first_difference / second_difference), -limit, Scalar(-1));
         trial.resize(zero.size());
         for (; step < Scalar(-1.01); step = (step - Scalar(1)) / Scalar(2)) {
             const Scalar along = -2 * step;
@@ -488,8 +483,8 @@ private:
                 component& target = trial[k];
                 target.weight = a.weight + along * (b.weight - a.weight) +
                                 bend * (c.weight - 2 * b.weight + a.weight);
-                target.mean = a.mean + along * (b.mean - a.mean) +
-                              bend * (c.mean - 2 * b.mean + a.mean);
+                target.mean =
+                    a.mean + along * (b.mean - a.mean) + bend * (c.mean - 2 * b.mean + a.mean);
                 target.covariance = a.covariance + along * (b.covariance - a.covariance) +
                                     bend * (c.covariance - 2 * b.covariance + a.covariance);
                 // A covariance extrapolated below the floor (typically a component shrinking
@@ -678,8 +673,7 @@ private:
                 }
             }
         }
-        const Scalar negligible =
-            Scalar(points_.cols()) * std::numeric_limits<Scalar>::epsilon();
+        const Scalar negligible = Scalar(points_.cols()) * std::numeric_limits<Scalar>::epsilon();
         for (component& target : out) {
             if (target.weight > negligible) {
                 target.mean /= target.weight;
@@ -860,11 +854,11 @@ void check_samples(const Eigen::Matrix<Scalar, D, Eigen::Dynamic>& samples, cons
         for (int coordinate = 0; coordinate < D; ++coordinate) {
             const Scalar value = samples(coordinate, at);
             if (!std::isfinite(value) || std::abs(value) > largest) {
-                throw input_error(std::string(caller) + ": sample " + std::to_string(at) +
-                                  ", coordinate " + std::to_string(coordinate) + " is " +
-                                  format_number(static_cast<double>(value)) +
-                                  (std::isfinite(value) ? " (too large: its square would overflow)"
-                                                        : ""));
+                throw input_error(
+                    std::string(caller) + ": sample " + std::to_string(at) + ", coordinate " +
+                    std::to_string(coordinate) + " is " +
+                    format_number(static_cast<double>(value)) +
+                    (std::isfinite(value) ? " (too large: its square would overflow)" : ""));
             }
         }
     }

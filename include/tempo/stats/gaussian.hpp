@@ -71,9 +71,9 @@ public:
         // Σ⁻¹ = L⁻ᵀ L⁻¹, symmetric by construction.
         precision_ = inverse_factor_.transpose() * inverse_factor_;
         log_determinant_ = Scalar(2) * cholesky_.matrixLLT().diagonal().array().log().sum();
-        log_normalizer_ = -(Scalar(D) * std::log(Scalar(2) * std::numbers::pi_v<Scalar>) +
-                            log_determinant_) /
-                          Scalar(2);
+        log_normalizer_ =
+            -(Scalar(D) * std::log(Scalar(2) * std::numbers::pi_v<Scalar>) + log_determinant_) /
+            Scalar(2);
     }
 
     [[nodiscard]] const vector& mean() const noexcept { return mean_; }
@@ -87,9 +87,7 @@ public:
 
     /// L⁻¹ (lower triangular), cached: d²(x) = ‖L⁻¹(x − μ)‖², and the change of variables
     /// y = L⁻¹(x − μ) turns this density into a standard normal.
-    [[nodiscard]] const matrix& inverse_cholesky_factor() const noexcept {
-        return inverse_factor_;
-    }
+    [[nodiscard]] const matrix& inverse_cholesky_factor() const noexcept { return inverse_factor_; }
 
     /// log det(covariance), cached.
     [[nodiscard]] Scalar log_determinant() const noexcept { return log_determinant_; }
@@ -133,11 +131,10 @@ private:
         for (int row = 0; row < D; ++row) {
             for (int column = 0; column < D; ++column) {
                 if (!std::isfinite(covariance(row, column))) {
-                    throw input_error(
-                        "gaussian: covariance entry (" + std::to_string(row) + ", " +
-                        std::to_string(column) + ") is " +
-                        format_number(static_cast<double>(covariance(row, column))) +
-                        " (covariance " + detail::format_matrix(covariance) + ")");
+                    throw input_error("gaussian: covariance entry (" + std::to_string(row) + ", " +
+                                      std::to_string(column) + ") is " +
+                                      format_number(static_cast<double>(covariance(row, column))) +
+                                      " (covariance " + detail::format_matrix(covariance) + ")");
                 }
             }
         }
@@ -166,18 +163,17 @@ private:
             for (int column = row + 1; column < D; ++column) {
                 const Scalar upper = covariance(row, column);
                 const Scalar lower = covariance(column, row);
-                const Scalar scale =
-                    std::max({std::abs(upper), std::abs(lower),
-                              std::sqrt(std::abs(covariance(row, row) *
-                                                 covariance(column, column)))});
+                const Scalar scale = std::max(
+                    {std::abs(upper), std::abs(lower),
+                     std::sqrt(std::abs(covariance(row, row) * covariance(column, column)))});
                 if (std::abs(upper - lower) > tolerance * scale) {
-                    throw input_error(
-                        "gaussian: covariance is not symmetric: entry (" + std::to_string(row) +
-                        ", " + std::to_string(column) + ") is " +
-                        format_number(static_cast<double>(upper)) + " but entry (" +
-                        std::to_string(column) + ", " + std::to_string(row) + ") is " +
-                        format_number(static_cast<double>(lower)) + " (covariance " +
-                        detail::format_matrix(covariance) + ")");
+                    throw input_error("gaussian: covariance is not symmetric: entry (" +
+                                      std::to_string(row) + ", " + std::to_string(column) +
+                                      ") is " + format_number(static_cast<double>(upper)) +
+                                      " but entry (" + std::to_string(column) + ", " +
+                                      std::to_string(row) + ") is " +
+                                      format_number(static_cast<double>(lower)) + " (covariance " +
+                                      detail::format_matrix(covariance) + ")");
                 }
             }
         }

@@ -173,8 +173,7 @@ private:
         }
         if (weights_.size() != components_.size()) {
             throw input_error("gaussian_mixture: " + std::to_string(weights_.size()) +
-                              " weights but " + std::to_string(components_.size()) +
-                              " components");
+                              " weights but " + std::to_string(components_.size()) + " components");
         }
         Scalar sum = 0;
         for (std::size_t k = 0; k < weights_.size(); ++k) {
@@ -186,9 +185,8 @@ private:
             sum += weights_[k];
         }
         // Weights a caller computed in Scalar carry rounding of order K epsilon.
-        const Scalar tolerance =
-            std::max(Scalar(1e-9), Scalar(8 * weights_.size()) *
-                                       std::numeric_limits<Scalar>::epsilon());
+        const Scalar tolerance = std::max(Scalar(1e-9), Scalar(8 * weights_.size()) *
+                                                            std::numeric_limits<Scalar>::epsilon());
         if (!(std::abs(sum - Scalar(1)) <= tolerance)) {
             std::string listed;
             for (std::size_t k = 0; k < weights_.size(); ++k) {
@@ -224,8 +222,8 @@ private:
 /// column): the mixture of the components those samples came from. Unchanged without
 /// samples.
 template <int D>
-[[nodiscard]] gaussian_mixture<D> conditioned_on(const gaussian_mixture<D>& mixture,
-                                                 const Eigen::Matrix<double, D, Eigen::Dynamic>& samples) {
+[[nodiscard]] gaussian_mixture<D> conditioned_on(
+    const gaussian_mixture<D>& mixture, const Eigen::Matrix<double, D, Eigen::Dynamic>& samples) {
     if (samples.cols() == 0) {
         return mixture;
     }
@@ -241,7 +239,8 @@ template <int D>
     for (std::size_t k = 0; k < mixture.size(); ++k) {
         // Components no agreeing sample comes from drop out; keep a trace so that weights stay
         // positive, as a mixture requires.
-        weights.push_back(std::max(total(Eigen::Index(k)) / static_cast<double>(samples.cols()), 1e-12));
+        weights.push_back(
+            std::max(total(Eigen::Index(k)) / static_cast<double>(samples.cols()), 1e-12));
         components.push_back(mixture.component(k));
     }
     const double sum = std::accumulate(weights.begin(), weights.end(), 0.0);

@@ -62,9 +62,9 @@ struct most_likely_result {
 /// Each step therefore never lowers the density; the best point over all starts is kept.
 template <int D, class Scalar, linear_region Region,
           qp_solver<Scalar> Solver = dual_active_set_solver<Scalar>>
-[[nodiscard]] most_likely_result<D, Scalar>
-most_likely_in(const gaussian_mixture<D, Scalar>& mixture, const Region& region,
-               const most_likely_options& options = {}, Solver solver = Solver{}) {
+[[nodiscard]] most_likely_result<D, Scalar> most_likely_in(
+    const gaussian_mixture<D, Scalar>& mixture, const Region& region,
+    const most_likely_options& options = {}, Solver solver = Solver{}) {
     using vector = Eigen::Matrix<Scalar, D, 1>;
     using matrix = Eigen::Matrix<Scalar, D, D>;
 
@@ -148,7 +148,9 @@ most_likely_in(const gaussian_mixture<D, Scalar>& mixture, const Region& region,
 /// dimension is the responsibility-weighted precision mean, clipped to the bound.
 [[nodiscard]] inline double most_likely_at_least(const gaussian_mixture<1>& mixture, double minimum,
                                                  const most_likely_options& options) {
-    const auto density = [&](double x) { return mixture.log_density(Eigen::Matrix<double, 1, 1>(x)); };
+    const auto density = [&](double x) {
+        return mixture.log_density(Eigen::Matrix<double, 1, 1>(x));
+    };
     double best = std::max(minimum, mixture.component(0).mean()(0));
     double best_density = density(best);
     for (std::size_t start = 0; start < mixture.size(); ++start) {
@@ -159,8 +161,9 @@ most_likely_in(const gaussian_mixture<D, Scalar>& mixture, const Region& region,
             double weighted_mean = 0.0;
             for (std::size_t k = 0; k < mixture.size(); ++k) {
                 const auto& component = mixture.component(k);
-                const double r = std::exp(std::log(mixture.weights()[k]) +
-                                          component.log_density(Eigen::Matrix<double, 1, 1>(x)) - current);
+                const double r =
+                    std::exp(std::log(mixture.weights()[k]) +
+                             component.log_density(Eigen::Matrix<double, 1, 1>(x)) - current);
                 const double precision = 1.0 / component.covariance()(0, 0);
                 weight += r * precision;
                 weighted_mean += r * precision * component.mean()(0);

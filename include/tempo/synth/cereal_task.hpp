@@ -71,21 +71,25 @@ namespace tempo {
     const interval lift_knife{9.4, 10.2};
     const interval cut_banana{10.2, 13.0};
 
+    // clang-format off: one row per subtask (bowl and banana, cereals, milk, knife)
     const std::array<interval, 12> cereals_first = {{
         {0.0, 0.6}, {0.6, 8.0}, approach_banana, hold_banana,
         {0.3, 1.5}, {1.5, 3.5}, {3.5, 4.3},
         {5.3, 6.1}, {6.1, 7.7}, {7.7, 8.7},
         lift_knife, cut_banana,
     }};
+    // clang-format on
     std::array<interval, 12> grasp_with_pour = cereals_first;
     grasp_with_pour[0] = {0.9, 1.5};
     grasp_with_pour[1] = {1.5, 8.0};
+    // clang-format off: one row per subtask (bowl and banana, cereals, milk, knife)
     const std::array<interval, 12> milk_first = {{
         {0.0, 0.6}, {0.6, 8.0}, approach_banana, hold_banana,
         {4.3, 5.5}, {5.5, 7.5}, {7.5, 8.3},
         {0.3, 1.1}, {1.1, 2.7}, {2.7, 3.7},
         lift_knife, cut_banana,
     }};
+    // clang-format on
 
     std::vector<task_mode> modes = {
         {"cereals first", 0.5, relations_of(cereals_first)},

@@ -67,8 +67,7 @@ namespace detail {
 
 /// Rejection keeps the shape of the normal above the minimum; the model guarantees
 /// minimum <= mean, so each draw is accepted with probability at least one half.
-[[nodiscard]] inline double sample(const truncated_normal& distribution,
-                                   random_engine& engine) {
+[[nodiscard]] inline double sample(const truncated_normal& distribution, random_engine& engine) {
     for (;;) {
         const double value =
             distribution.mean + distribution.standard_deviation * standard_normal(engine);
@@ -147,8 +146,8 @@ public:
         for (const std::size_t i : by_start) {
             const synthetic_action& act = model_.actions()[i];
             demo.of(act.performer)
-                .push_back({act.what, {rank_times[order.start_rank[i]],
-                                       rank_times[order.end_rank[i]]}});
+                .push_back(
+                    {act.what, {rank_times[order.start_rank[i]], rank_times[order.end_rank[i]]}});
         }
         return {std::move(demo), mode};
     }
@@ -162,8 +161,7 @@ private:
         return 1.0 / (deviation * deviation);
     }
 
-    [[nodiscard]] std::vector<double> sample_rank_times(std::size_t mode,
-                                                        random_engine& engine) {
+    [[nodiscard]] std::vector<double> sample_rank_times(std::size_t mode, random_engine& engine) {
         const std::vector<synthetic_action>& actions = model_.actions();
         const Eigen::MatrixXd& spans = spans_[mode];
         const Eigen::Index action_count = spans.rows();
@@ -265,9 +263,9 @@ template <qp_solver Solver = dual_active_set_solver<double>>
 
 /// generate_labelled_demonstrations without the modes.
 template <qp_solver Solver = dual_active_set_solver<double>>
-[[nodiscard]] task_demonstrations generate_demonstrations(
-    const synthetic_task& model, std::size_t count, std::uint64_t seed,
-    const generation_options& options = {}) {
+[[nodiscard]] task_demonstrations generate_demonstrations(const synthetic_task& model,
+                                                          std::size_t count, std::uint64_t seed,
+                                                          const generation_options& options = {}) {
     return generate_labelled_demonstrations<Solver>(model, count, seed, options).demonstrations;
 }
 

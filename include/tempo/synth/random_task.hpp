@@ -7,8 +7,8 @@
 
 #include <cmath>
 #include <cstddef>
-#include <iterator>
 #include <cstdint>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,7 +42,8 @@ struct random_task_options {
         throw input_error("random_task_options: meets_share = " +
                           format_number(options.meets_share) + " is not in [0, 1]");
     }
-    static constexpr const char* verbs[] = {"approach", "lift", "hold", "pour", "cut", "place", "stir", "wipe"};
+    static constexpr const char* verbs[] = {"approach", "lift",  "hold", "pour",
+                                            "cut",      "place", "stir", "wipe"};
     random_engine random(seed);
     std::vector<synthetic_action> actions;
     for (std::size_t a = 0; a < options.actions; ++a) {
@@ -55,7 +56,8 @@ struct random_task_options {
     for (std::size_t mode = 0; mode < options.modes; ++mode) {
         std::vector<interval> timeline(options.actions);
         // Whole tenths of a second keep equal endpoints exactly equal.
-        double clock[2] = {std::round(10.0 * uniform_unit(random)) / 10.0, std::round(10.0 * uniform_unit(random)) / 10.0};
+        double clock[2] = {std::round(10.0 * uniform_unit(random)) / 10.0,
+                           std::round(10.0 * uniform_unit(random)) / 10.0};
         for (std::size_t a = 0; a < options.actions; ++a) {
             double& now = clock[a % 2];
             if (a >= 2 && uniform_unit(random) >= options.meets_share) {

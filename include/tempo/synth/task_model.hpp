@@ -103,10 +103,10 @@ struct endpoint_order {
     constraint_network<interval_algebra> network(timeline.size());
     for (std::size_t i = 0; i < timeline.size(); ++i) {
         for (std::size_t j = i + 1; j < timeline.size(); ++j) {
-            network.set(i, j,
-                        allen::relation_set{allen::exact_relation(
-                            timeline[i].start, timeline[i].end, timeline[j].start,
-                            timeline[j].end)});
+            network.set(
+                i, j,
+                allen::relation_set{allen::exact_relation(timeline[i].start, timeline[i].end,
+                                                          timeline[j].start, timeline[j].end)});
         }
     }
     return network;
@@ -140,9 +140,7 @@ public:
     }
 
     [[nodiscard]] const std::string& name() const noexcept { return name_; }
-    [[nodiscard]] const std::vector<synthetic_action>& actions() const noexcept {
-        return actions_;
-    }
+    [[nodiscard]] const std::vector<synthetic_action>& actions() const noexcept { return actions_; }
     [[nodiscard]] const std::vector<task_mode>& modes() const noexcept { return modes_; }
     [[nodiscard]] const synthetic_timing& timing() const noexcept { return timing_; }
     /// The endpoint order of mode `mode` (unchecked index).
@@ -292,8 +290,8 @@ private:
                             mode_text(mode) + ": " + pair_text(i, k) + " has relation " +
                             std::string(allen::short_name(r)) +
                             ", which is not path-consistent: action " + std::to_string(i) + " " +
-                            std::string(allen::short_name(first)) + " action " +
-                            std::to_string(j) + " and action " + std::to_string(j) + " " +
+                            std::string(allen::short_name(first)) + " action " + std::to_string(j) +
+                            " and action " + std::to_string(j) + " " +
                             std::string(allen::short_name(second)) + " action " +
                             std::to_string(k) + " allow only " + allowed.str());
                     }

@@ -27,8 +27,8 @@ namespace tempo {
 
 /// The key an identity policy gives an action.
 template <class Identity>
-using action_key_t = std::remove_cvref_t<
-    std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
+using action_key_t =
+    std::remove_cvref_t<std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
 
 /// An identity policy: `identity(performer, what, occurrence)` is the key under which an
 /// action is matched across demonstrations. Keys are ordered (they index a std::map), so the
@@ -106,9 +106,8 @@ public:
     [[nodiscard]] const std::optional<action_occurrence>& at(std::size_t demonstration,
                                                              std::size_t action) const {
         if (demonstration >= demonstrations_ || action >= actions_) {
-            throw input_error("occurrence_table: (demonstration " +
-                              std::to_string(demonstration) + ", action " +
-                              std::to_string(action) + ") is out of range (" +
+            throw input_error("occurrence_table: (demonstration " + std::to_string(demonstration) +
+                              ", action " + std::to_string(action) + ") is out of range (" +
                               std::to_string(demonstrations_) + " demonstrations, " +
                               std::to_string(actions_) + " actions)");
         }
@@ -180,10 +179,10 @@ inline std::vector<timed_position> time_order(const demonstration& demo) {
             order.push_back({actions[position].time.start, performer, position});
         }
     }
-    std::stable_sort(order.begin(), order.end(), [](const timed_position& x,
-                                                    const timed_position& y) {
-        return x.start < y.start || (x.start == y.start && x.performer < y.performer);
-    });
+    std::stable_sort(
+        order.begin(), order.end(), [](const timed_position& x, const timed_position& y) {
+            return x.start < y.start || (x.start == y.start && x.performer < y.performer);
+        });
     return order;
 }
 
@@ -223,9 +222,8 @@ public:
     /// Raises input_error for an index out of range.
     [[nodiscard]] const entry& operator[](std::size_t index) const {
         if (index >= kept_.size()) {
-            throw input_error("action_set: action " + std::to_string(index) +
-                              " is out of range (" + std::to_string(kept_.size()) +
-                              " kept actions)");
+            throw input_error("action_set: action " + std::to_string(index) + " is out of range (" +
+                              std::to_string(kept_.size()) + " kept actions)");
         }
         return kept_[index];
     }
@@ -275,12 +273,11 @@ private:
                 key_type key = identity(at.performer, what, occurrence);
                 const auto [earlier, fresh] = seen_here.try_emplace(key, at.performer, at.position);
                 if (!fresh) {
-                    throw input_error(
-                        detail::action_location(demo, at.performer, at.position) + " (" +
-                        what.label() + ") has the same identity key as " +
-                        std::string(to_string(earlier->second.first)) + " hand, action " +
-                        std::to_string(earlier->second.second) +
-                        ": the identity policy must distinguish occurrences");
+                    throw input_error(detail::action_location(demo, at.performer, at.position) +
+                                      " (" + what.label() + ") has the same identity key as " +
+                                      std::string(to_string(earlier->second.first)) +
+                                      " hand, action " + std::to_string(earlier->second.second) +
+                                      ": the identity policy must distinguish occurrences");
                 }
                 const auto [slot, added] = index_of.try_emplace(std::move(key), found.size());
                 if (added) {
@@ -308,9 +305,9 @@ private:
         for (std::size_t kept = 0; kept < kept_from.size(); ++kept) {
             for (const appearance& seen : appearances[kept_from[kept]]) {
                 const demonstration& demo = task.demonstrations[seen.demonstration];
-                occurrences_.set(seen.demonstration, kept,
-                                 {seen.performer, seen.position,
-                                  demo.of(seen.performer)[seen.position].time});
+                occurrences_.set(
+                    seen.demonstration, kept,
+                    {seen.performer, seen.position, demo.of(seen.performer)[seen.position].time});
             }
         }
     }

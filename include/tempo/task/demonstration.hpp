@@ -42,9 +42,7 @@ struct action {
     std::string verb;
     std::string object;
 
-    [[nodiscard]] std::string label() const {
-        return object.empty() ? verb : verb + " " + object;
-    }
+    [[nodiscard]] std::string label() const { return object.empty() ? verb : verb + " " + object; }
     friend auto operator<=>(const action&, const action&) = default;
 };
 
@@ -81,8 +79,8 @@ struct task_demonstrations {
 namespace detail {
 
 inline std::string action_location(const demonstration& demo, hand h, std::size_t index) {
-    return "demonstration \"" + demo.name + "\", " + std::string(to_string(h)) +
-           " hand, action " + std::to_string(index);
+    return "demonstration \"" + demo.name + "\", " + std::string(to_string(h)) + " hand, action " +
+           std::to_string(index);
 }
 
 } // namespace detail

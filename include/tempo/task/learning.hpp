@@ -63,9 +63,9 @@ inline void validate(const learning_options& options) {
                           " is invalid: it must be finite and positive (s²)");
     }
     if (!(options.timing_regularization > 0.0) || !std::isfinite(options.timing_regularization)) {
-        throw input_error(prefix + "timing_regularization = " +
-                          format_number(options.timing_regularization) +
-                          " is invalid: it must be finite and positive (s²)");
+        throw input_error(
+            prefix + "timing_regularization = " + format_number(options.timing_regularization) +
+            " is invalid: it must be finite and positive (s²)");
     }
     detail::check_convergence(options.convergence, prefix + "convergence");
 }
@@ -92,29 +92,27 @@ inline void validate(const learning_options& options) {
 /// every pair (DESIGN.md §4): the fuzzy degrees of the keypoint mixtures and the crisp shares
 /// of the demonstrations. A policy, so that a caller can rank by either or by a blend of both.
 template <class Assessor>
-concept relation_assessor = std::copy_constructible<Assessor> &&
-                            requires(const Assessor& assessor,
-                                     const fuzzy_relation_assessment& fuzzy,
-                                     const degree_table<interval_algebra>& crisp) {
-                                {
-                                    assessor.degrees(fuzzy, crisp)
-                                } -> std::convertible_to<degree_table<interval_algebra>>;
-                            };
+concept relation_assessor =
+    std::copy_constructible<Assessor> &&
+    requires(const Assessor& assessor, const fuzzy_relation_assessment& fuzzy,
+             const degree_table<interval_algebra>& crisp) {
+        { assessor.degrees(fuzzy, crisp) } -> std::convertible_to<degree_table<interval_algebra>>;
+    };
 
 /// The paper's: the fuzzy degrees.
 struct fuzzy_assessor {
-    [[nodiscard]] const degree_table<interval_algebra>&
-    degrees(const fuzzy_relation_assessment& fuzzy,
-            const degree_table<interval_algebra>&) const noexcept {
+    [[nodiscard]] const degree_table<interval_algebra>& degrees(
+        const fuzzy_relation_assessment& fuzzy,
+        const degree_table<interval_algebra>&) const noexcept {
         return fuzzy.degrees;
     }
 };
 
 /// The share of the demonstrations in which each relation holds exactly.
 struct crisp_share_assessor {
-    [[nodiscard]] const degree_table<interval_algebra>&
-    degrees(const fuzzy_relation_assessment&,
-            const degree_table<interval_algebra>& crisp) const noexcept {
+    [[nodiscard]] const degree_table<interval_algebra>& degrees(
+        const fuzzy_relation_assessment&,
+        const degree_table<interval_algebra>& crisp) const noexcept {
         return crisp;
     }
 };
@@ -155,9 +153,9 @@ struct task_statistics {
 /// degrees, and fits the timing models. Same input and seed, same result.
 template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
           t_norm Norm = minimum_t_norm>
-[[nodiscard]] task_statistics<Identity>
-learn(const task_demonstrations& task, const learning_options& options = {},
-      const learning_policies<Identity, Assessor, Norm>& policies = {}) {
+[[nodiscard]] task_statistics<Identity> learn(
+    const task_demonstrations& task, const learning_options& options = {},
+    const learning_policies<Identity, Assessor, Norm>& policies = {}) {
     validate(options);
     task_statistics<Identity> learned;
     learned.options = options;

@@ -92,9 +92,7 @@ public:
     [[nodiscard]] double tolerance() const noexcept { return tolerance_; }
 
     /// The observed pairs, in increasing pair_index order.
-    [[nodiscard]] const std::vector<observed_pair>& observed() const noexcept {
-        return observed_;
-    }
+    [[nodiscard]] const std::vector<observed_pair>& observed() const noexcept { return observed_; }
     /// The pairs (first < second) no demonstration contains both actions of.
     [[nodiscard]] const std::vector<std::pair<std::size_t, std::size_t>>& unobserved()
         const noexcept {

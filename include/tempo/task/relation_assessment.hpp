@@ -68,9 +68,7 @@ struct minimum_t_norm {
 
 /// The product t-norm: the parts are treated as independent events. Never above minimum.
 struct product_t_norm {
-    [[nodiscard]] constexpr double operator()(double x, double y) const noexcept {
-        return x * y;
-    }
+    [[nodiscard]] constexpr double operator()(double x, double y) const noexcept { return x * y; }
 };
 
 /// The degrees that a keypoint difference is below −ε, within [−ε, ε], above ε.
@@ -172,12 +170,11 @@ struct fuzzy_relation_assessment {
     /// The model of keypoint difference k of the observed pair at `position`.
     [[nodiscard]] const keypoint_model& keypoint(std::size_t position, std::size_t k) const {
         if (k >= keypoint_count || position * keypoint_count + k >= keypoints.size()) {
-            throw input_error("fuzzy_relation_assessment: keypoint " + std::to_string(k) +
-                              " of observed pair " + std::to_string(position) +
-                              " is out of range (" +
-                              std::to_string(keypoints.size() / keypoint_count) +
-                              " observed pairs, " + std::to_string(keypoint_count) +
-                              " keypoints each)");
+            throw input_error(
+                "fuzzy_relation_assessment: keypoint " + std::to_string(k) + " of observed pair " +
+                std::to_string(position) + " is out of range (" +
+                std::to_string(keypoints.size() / keypoint_count) + " observed pairs, " +
+                std::to_string(keypoint_count) + " keypoints each)");
         }
         return keypoints[position * keypoint_count + k];
     }
@@ -223,16 +220,15 @@ template <t_norm Norm = minimum_t_norm>
     const pair_statistics& statistics, const fuzzy_assessment_options& options = {},
     const Norm& norm = {}) {
     detail::check_fuzzy_options(options, "assess_relations_fuzzy: fuzzy_assessment_options.");
-    fuzzy_relation_assessment assessment{degree_table<interval_algebra>(statistics.actions()),
-                                         {}};
+    fuzzy_relation_assessment assessment{degree_table<interval_algebra>(statistics.actions()), {}};
     assessment.keypoints.reserve(statistics.observed().size() * keypoint_count);
     model_selection_options selection = options.selection();
     for (const observed_pair& samples : statistics.observed()) {
         const std::size_t pair = statistics.pairs()(samples.first, samples.second);
         std::array<sign_degrees, keypoint_count> signs;
         for (std::size_t k = 0; k < keypoint_count; ++k) {
-            selection.em.seed = derived_seed(options.seed, detail::keypoint_seed_stream,
-                                                     pair * keypoint_count + k);
+            selection.em.seed =
+                derived_seed(options.seed, detail::keypoint_seed_stream, pair * keypoint_count + k);
             model_selection_result<1> fitted =
                 select_gaussian_mixture<1, double>(samples.differences[k], selection);
             signs[k] = sign_degrees_of(fitted.best.mixture, statistics.tolerance());

@@ -137,8 +137,7 @@ private:
     void check_action(std::size_t action) const {
         if (action >= hands_.size()) {
             throw input_error("pair_observations: action " + std::to_string(action) +
-                              " is out of range for " + std::to_string(hands_.size()) +
-                              " actions");
+                              " is out of range for " + std::to_string(hands_.size()) + " actions");
         }
     }
 
@@ -227,8 +226,7 @@ struct pre_assignment_result {
             text += detail::pair_relation_text(action_names, violation.first, violation.relation,
                                                violation.second) +
                     " (" + std::string(allen::long_name(violation.relation)) + ") in " +
-                    std::to_string(violation.count) + " of " +
-                    std::to_string(violation.observed) +
+                    std::to_string(violation.count) + " of " + std::to_string(violation.observed) +
                     " demonstrations, impossible for two actions of one hand\n";
         }
         for (const pre_assignment_contradiction& contradiction : contradictions) {
@@ -252,10 +250,10 @@ struct pre_assignment_result {
             text += "  " + describe(pair) + "\n";
         }
         for (const action_pair_relation& pair : implied) {
-            text += "  implied by path consistency: " +
-                    detail::pair_relation_text(action_names, pair.first, pair.relation,
-                                               pair.second) +
-                    "\n";
+            text +=
+                "  implied by path consistency: " +
+                detail::pair_relation_text(action_names, pair.first, pair.relation, pair.second) +
+                "\n";
         }
         for (const auto& [first, second] : unobserved) {
             text += "  never observed together (domain left open): " + name(first) + " and " +
@@ -285,10 +283,9 @@ private:
 
 namespace detail {
 
-inline constraint_network<interval_algebra>
-network_with(const assignment_problem<interval_algebra>& background,
-             const std::vector<pre_assigned_pair>& candidates,
-             const std::vector<std::size_t>& chosen) {
+inline constraint_network<interval_algebra> network_with(
+    const assignment_problem<interval_algebra>& background,
+    const std::vector<pre_assigned_pair>& candidates, const std::vector<std::size_t>& chosen) {
     const std::size_t n = background.variables();
     constraint_network<interval_algebra> network(n);
     for (std::size_t pair = 0; pair < background.pairs().size(); ++pair) {
@@ -306,11 +303,12 @@ network_with(const assignment_problem<interval_algebra>& background,
 /// core, record it, remove it, repeat until the rest is path-consistent. Path consistency is
 /// sound but not complete for these domains, so a contradiction found is real; one it misses
 /// is left to the assignment search (which then finds no assignment).
-inline std::vector<pre_assignment_contradiction>
-find_contradictions(const assignment_problem<interval_algebra>& background,
-                    const std::vector<pre_assigned_pair>& pre_assigned) {
+inline std::vector<pre_assignment_contradiction> find_contradictions(
+    const assignment_problem<interval_algebra>& background,
+    const std::vector<pre_assigned_pair>& pre_assigned) {
     const auto consistent = [&](const std::vector<std::size_t>& chosen) {
-        constraint_network<interval_algebra> network = network_with(background, pre_assigned, chosen);
+        constraint_network<interval_algebra> network =
+            network_with(background, pre_assigned, chosen);
         return enforce_path_consistency(network);
     };
     std::vector<pre_assignment_contradiction> found;
@@ -452,8 +450,8 @@ struct subtask {
         return static_cast<std::size_t>(found - actions.begin());
     }
     /// The degrees of a table over all actions, renumbered to this subtask's local indices.
-    [[nodiscard]] degree_table<interval_algebra>
-    local_degrees(const degree_table<interval_algebra>& global) const {
+    [[nodiscard]] degree_table<interval_algebra> local_degrees(
+        const degree_table<interval_algebra>& global) const {
         degree_table<interval_algebra> local(actions.size());
         for (std::size_t a = 0; a < actions.size(); ++a) {
             for (std::size_t b = a + 1; b < actions.size(); ++b) {
@@ -515,11 +513,10 @@ struct subtask_decomposition {
         const std::size_t length = cycle->subtasks.size();
         for (std::size_t step = 0; step < length; ++step) {
             const auto [earlier, later] = cycle->witnesses[step];
-            text += (step == 0 ? " " : "; ") + describe_subtask(cycle->subtasks[step]) +
-                    " precedes " + describe_subtask(cycle->subtasks[(step + 1) % length]) +
-                    " because " +
-                    detail::pair_relation_text(action_names, earlier, allen::relation::before,
-                                               later);
+            text +=
+                (step == 0 ? " " : "; ") + describe_subtask(cycle->subtasks[step]) + " precedes " +
+                describe_subtask(cycle->subtasks[(step + 1) % length]) + " because " +
+                detail::pair_relation_text(action_names, earlier, allen::relation::before, later);
         }
         return text;
     }
@@ -569,8 +566,8 @@ struct action_components {
     std::size_t count = 0;
 };
 
-[[nodiscard]] inline action_components
-label_components(const assignment_problem<interval_algebra>& problem) {
+[[nodiscard]] inline action_components label_components(
+    const assignment_problem<interval_algebra>& problem) {
     const std::size_t n = problem.variables();
     const allen::relation_set before{allen::relation::before};
     const allen::relation_set after{allen::relation::after};
@@ -603,9 +600,9 @@ label_components(const assignment_problem<interval_algebra>& problem) {
 using component_precedences =
     std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>;
 
-[[nodiscard]] inline component_precedences
-collect_precedences(const assignment_problem<interval_algebra>& problem,
-                    const std::vector<std::size_t>& label_of_action) {
+[[nodiscard]] inline component_precedences collect_precedences(
+    const assignment_problem<interval_algebra>& problem,
+    const std::vector<std::size_t>& label_of_action) {
     const allen::relation_set before{allen::relation::before};
     component_precedences precedences;
     for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
@@ -688,10 +685,9 @@ struct component_order {
 
 /// The subtasks in order, each with its actions and the domains among them, and per action
 /// the position of its subtask.
-[[nodiscard]] inline subtask_decomposition
-split_into_subtasks(const assignment_problem<interval_algebra>& problem,
-                    const std::vector<std::size_t>& label_of_action,
-                    const component_order& order) {
+[[nodiscard]] inline subtask_decomposition split_into_subtasks(
+    const assignment_problem<interval_algebra>& problem,
+    const std::vector<std::size_t>& label_of_action, const component_order& order) {
     const std::size_t n = problem.variables();
     subtask_decomposition result;
     result.subtasks.resize(order.labels.size());
@@ -712,24 +708,25 @@ split_into_subtasks(const assignment_problem<interval_algebra>& problem,
 }
 
 /// The precedences between subtasks, by (earlier, later) position.
-[[nodiscard]] inline std::vector<subtask_precedence>
-subtask_precedences(const component_precedences& precedences, const component_order& order) {
+[[nodiscard]] inline std::vector<subtask_precedence> subtask_precedences(
+    const component_precedences& precedences, const component_order& order) {
     std::vector<subtask_precedence> listed;
     for (const auto& [ends, pairs] : precedences) {
         listed.push_back({order.position_of[ends.first], order.position_of[ends.second], pairs});
     }
     std::sort(listed.begin(), listed.end(),
               [](const subtask_precedence& left, const subtask_precedence& right) {
-                  return std::pair{left.earlier, left.later} < std::pair{right.earlier, right.later};
+                  return std::pair{left.earlier, left.later} <
+                         std::pair{right.earlier, right.later};
               });
     return listed;
 }
 
 /// The cycle of component labels as subtask positions, each step witnessed by its first
 /// action pair.
-[[nodiscard]] inline precedence_cycle
-subtask_cycle(const std::vector<std::size_t>& cycle_labels,
-              const component_precedences& precedences, const component_order& order) {
+[[nodiscard]] inline precedence_cycle subtask_cycle(const std::vector<std::size_t>& cycle_labels,
+                                                    const component_precedences& precedences,
+                                                    const component_order& order) {
     precedence_cycle cycle;
     for (std::size_t step = 0; step < cycle_labels.size(); ++step) {
         const std::size_t from = cycle_labels[step];
@@ -752,9 +749,9 @@ subtask_cycle(const std::vector<std::size_t>& cycle_labels,
 /// component precedes all of another, and a cycle of such would compose to a contradiction.
 /// `action_names` (one per action, or none) are used in messages. Raises input_error for an
 /// empty domain or a wrong number of names.
-[[nodiscard]] inline subtask_decomposition
-find_subtasks(const assignment_problem<interval_algebra>& problem,
-              std::vector<std::string> action_names = {}) {
+[[nodiscard]] inline subtask_decomposition find_subtasks(
+    const assignment_problem<interval_algebra>& problem,
+    std::vector<std::string> action_names = {}) {
     detail::check_action_names(action_names, problem.variables(), "find_subtasks");
     detail::check_no_empty_domain(problem, action_names);
     const detail::action_components components = detail::label_components(problem);
@@ -777,9 +774,9 @@ find_subtasks(const assignment_problem<interval_algebra>& problem,
 }
 
 /// find_subtasks, raising input_error when the subtasks have no order.
-[[nodiscard]] inline subtask_decomposition
-find_ordered_subtasks(const assignment_problem<interval_algebra>& problem,
-                      std::vector<std::string> action_names = {}) {
+[[nodiscard]] inline subtask_decomposition find_ordered_subtasks(
+    const assignment_problem<interval_algebra>& problem,
+    std::vector<std::string> action_names = {}) {
     subtask_decomposition result = find_subtasks(problem, std::move(action_names));
     result.require_ordered();
     return result;

@@ -13,8 +13,8 @@
 
 #include "tempo/task/action_set.hpp"
 #include "tempo/task/demonstration.hpp"
-#include "tempo/task/subtasks.hpp"
 #include "tempo/task/learning.hpp"
+#include "tempo/task/subtasks.hpp"
 #include "tempo/task/timing_models.hpp"
 
 namespace tempo {
@@ -57,8 +57,9 @@ template <action_identity Identity>
     for (const auto& entry : statistics.actions.actions()) {
         hands.push_back(entry.performer);
         // pair_observations names the hand itself.
-        labels.push_back(entry.occurrence == 0 ? entry.what.label()
-                                               : entry.what.label() + " #" + std::to_string(entry.occurrence));
+        labels.push_back(entry.occurrence == 0
+                             ? entry.what.label()
+                             : entry.what.label() + " #" + std::to_string(entry.occurrence));
     }
     pair_observations observations(std::move(hands), std::move(labels));
     for (const observed_pair& pair : statistics.pairs.observed()) {
@@ -73,9 +74,9 @@ template <action_identity Identity>
 /// find_subtasks()).
 template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
           t_norm Norm = minimum_t_norm>
-[[nodiscard]] task_model<Identity>
-learn_task_model(const task_demonstrations& task, const task_model_options& options = {},
-                 const learning_policies<Identity, Assessor, Norm>& policies = {}) {
+[[nodiscard]] task_model<Identity> learn_task_model(
+    const task_demonstrations& task, const task_model_options& options = {},
+    const learning_policies<Identity, Assessor, Norm>& policies = {}) {
     task_model<Identity> model;
     model.name = task.name;
     model.statistics = learn(task, options.learning, policies);

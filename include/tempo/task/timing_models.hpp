@@ -62,11 +62,10 @@ public:
         for (std::size_t at = 0; at < pairs_.size(); ++at) {
             const pair_timing_model& model = pairs_[at];
             if (!(model.first < model.second && model.second < actions)) {
-                throw input_error("timing_models: pair model " + std::to_string(at) +
-                                  " is for actions (" + std::to_string(model.first) + ", " +
-                                  std::to_string(model.second) +
-                                  "), which is not a pair first < second < " +
-                                  std::to_string(actions));
+                throw input_error(
+                    "timing_models: pair model " + std::to_string(at) + " is for actions (" +
+                    std::to_string(model.first) + ", " + std::to_string(model.second) +
+                    "), which is not a pair first < second < " + std::to_string(actions));
             }
             std::size_t& position = position_[index_(model.first, model.second)];
             if (position != no_model) {
@@ -137,8 +136,7 @@ struct timing_model_options {
 
 namespace detail {
 
-inline void check_timing_options(const timing_model_options& options,
-                                 const std::string& prefix) {
+inline void check_timing_options(const timing_model_options& options, const std::string& prefix) {
     if (options.max_components == 0) {
         throw input_error(prefix + "max_components = 0 is invalid: at least one component is "
                                    "needed");
@@ -163,19 +161,20 @@ inline constexpr std::uint64_t duration_seed_stream = 3;
 /// estimated from its samples under the EM settings of the call. A policy, so that a caller
 /// can fix K or plug in another estimator without touching the learning code.
 template <class Estimator>
-concept mixture_estimator = requires(const Estimator& estimate, const Eigen::Matrix3Xd& timings,
-                                     const Eigen::RowVectorXd& lengths,
-                                     const model_selection_options& options) {
-    { estimate(timings, options) } -> std::same_as<gaussian_mixture<3>>;
-    { estimate(lengths, options) } -> std::same_as<gaussian_mixture<1>>;
-};
+concept mixture_estimator =
+    requires(const Estimator& estimate, const Eigen::Matrix3Xd& timings,
+             const Eigen::RowVectorXd& lengths, const model_selection_options& options) {
+        { estimate(timings, options) } -> std::same_as<gaussian_mixture<3>>;
+        { estimate(lengths, options) } -> std::same_as<gaussian_mixture<1>>;
+    };
 
 /// The paper's estimator: of the EM fits with 1..max_components components, the one with
 /// the lowest BIC (select_gaussian_mixture).
 struct bic_mixture_estimator {
     template <int D>
-    [[nodiscard]] gaussian_mixture<D> operator()(const Eigen::Matrix<double, D, Eigen::Dynamic>& samples,
-                                                 const model_selection_options& options) const {
+    [[nodiscard]] gaussian_mixture<D> operator()(
+        const Eigen::Matrix<double, D, Eigen::Dynamic>& samples,
+        const model_selection_options& options) const {
         return select_gaussian_mixture<D, double>(samples, options).best.mixture;
     }
 };
@@ -225,7 +224,8 @@ template <mixture_estimator Estimator = bic_mixture_estimator>
         return std::nullopt;
     }
     model_selection_options selection = options.selection();
-    selection.em.seed = derived_seed(options.seed, detail::timing_seed_stream, pairs(first, second));
+    selection.em.seed =
+        derived_seed(options.seed, detail::timing_seed_stream, pairs(first, second));
     const Eigen::Matrix3Xd observed = samples.leftCols(count);
     return estimate(observed, selection);
 }
@@ -242,10 +242,9 @@ template <mixture_estimator Estimator = bic_mixture_estimator>
                                               const Estimator& estimate = {}) {
     detail::check_timing_options(options, "fit_timing_models: timing_model_options.");
     if (occurrences.actions() != statistics.actions()) {
-        throw input_error("fit_timing_models: the occurrence table has " +
-                          std::to_string(occurrences.actions()) +
-                          " actions but the pair statistics have " +
-                          std::to_string(statistics.actions()));
+        throw input_error(
+            "fit_timing_models: the occurrence table has " + std::to_string(occurrences.actions()) +
+            " actions but the pair statistics have " + std::to_string(statistics.actions()));
     }
     std::vector<std::size_t> all(occurrences.demonstrations());
     std::iota(all.begin(), all.end(), std::size_t{0});

@@ -73,8 +73,8 @@ inline const std::array<Eigen::RowVector3d, 4>& keypoint_rows() {
 
 inline void check_region_parameter(double value, const char* name, allen::relation r) {
     if (!std::isfinite(value) || value < 0.0) {
-        throw input_error(std::string("region_of(") + std::string(allen::short_name(r)) + "): " +
-                          name + " = " + format_number(value) +
+        throw input_error(std::string("region_of(") + std::string(allen::short_name(r)) +
+                          "): " + name + " = " + format_number(value) +
                           " is invalid: it must be finite and non-negative");
     }
 }
@@ -110,9 +110,7 @@ inline void check_region_parameter(double value, const char* name, allen::relati
     for (std::size_t at = 0; at < pattern.size(); ++at) {
         const Eigen::RowVector3d& difference = detail::keypoint_rows()[at];
         switch (pattern[at]) {
-        case allen::sign::equal:
-            result.equality_matrix.row(equality_row++) = difference;
-            break;
+        case allen::sign::equal: result.equality_matrix.row(equality_row++) = difference; break;
         case allen::sign::less:
             result.inequality_matrix.row(inequality_row) = difference;
             result.inequality_rhs[inequality_row++] = -margin;

@@ -33,8 +33,8 @@ namespace tempo::allen {
         throw input_error("relation_of: tolerance = " + format_number(tolerance) +
                           " is invalid: it must be finite and non-negative");
     }
-    const std::array<double, 4> differences = {a.start - b.start, a.start - b.end,
-                                               a.end - b.start, a.end - b.end};
+    const std::array<double, 4> differences = {a.start - b.start, a.start - b.end, a.end - b.start,
+                                               a.end - b.end};
     sign_pattern tolerant{};
     for (std::size_t at = 0; at < differences.size(); ++at) {
         tolerant[at] = std::abs(differences[at]) <= tolerance

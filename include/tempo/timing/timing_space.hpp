@@ -63,8 +63,8 @@ struct interval_pair {
 }
 
 /// min over s of ‖τ⁴₁ − (τ⁴₂ + s·1)‖: the best shift is the mean difference.
-[[nodiscard]] inline double shift_invariant_distance(const Eigen::Ref<const timing4>& first,
-                                                     const Eigen::Ref<const timing4>& second) noexcept {
+[[nodiscard]] inline double shift_invariant_distance(
+    const Eigen::Ref<const timing4>& first, const Eigen::Ref<const timing4>& second) noexcept {
     const timing4 difference = first - second;
     return (difference.array() - difference.mean()).matrix().norm();
 }
