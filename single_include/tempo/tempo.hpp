@@ -10669,80 +10669,87 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
     return text.empty() ? "the targets do not fix every endpoint relative to the others" : text;
 }
 
-} // namespace detail
+/// The lengths the targets state (of pairs' actions, durations and demonstrations' actions),
+/// summed: their mean scales the prior when the soft terms leave the plan free.
+struct target_length_tally {
+    double sum = 0.0;
+    std::size_t count = 0;
 
-/// The parametrization QP of a complete assignment (see the top of this header for its rows
-/// and terms). Raises input_error naming the field and index for malformed targets or options,
-/// the pair for a non-atomic or contradictory network, and the actions for two actions of one
-/// hand that overlap.
-[[nodiscard]] inline parametrization_qp build_parametrization_qp(
-    const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
-    const parametrization_options& options = {}) {
-    const std::size_t actions = relations.size();
-    detail::check_inputs(actions, targets, options);
-    parametrization_qp qp;
-    qp.classes = order_endpoint_classes(relations, detail::parametrization_caller);
-    detail::check_hands(relations, targets);
+    [[nodiscard]] double mean() const noexcept {
+        return count == 0 ? 1.0 : sum / static_cast<double>(count);
+    }
+};
 
-    const endpoint_classes& classes = qp.classes;
-    const auto count = static_cast<Eigen::Index>(classes.count);
-    qp_problem<double>& problem = qp.problem;
-    problem.hessian = Eigen::MatrixXd::Zero(count, count);
-    problem.gradient = Eigen::VectorXd::Zero(count);
-
+/// The pair-timing terms: each targeted τ³ = (|a|/√2, |b|/√2, ω) as three squares.
+inline void add_pair_timing_terms(parametrization_qp& qp, const parametrization_targets& targets,
+                                  const parametrization_options& options, std::size_t actions,
+                                  target_length_tally& lengths) {
     constexpr double sqrt_half = std::numbers::sqrt2 / 2.0;
+    const endpoint_classes& classes = qp.classes;
     const pair_index pairs(actions);
-    double target_lengths = 0.0;
-    std::size_t target_length_count = 0;
     for (std::size_t pair = 0; pair < targets.pair_timings.size(); ++pair) {
         const std::optional<timing3>& target = targets.pair_timings[pair];
         if (!target) {
             continue;
         }
-        target_lengths += std::numbers::sqrt2 * ((*target)(0) + (*target)(1));
-        target_length_count += 2;
+        lengths.sum += std::numbers::sqrt2 * ((*target)(0) + (*target)(1));
+        lengths.count += 2;
         const double weight = options.timing_weight *
                               (targets.pair_weights.empty() ? 1.0 : targets.pair_weights[pair]);
         if (weight == 0.0) {
             continue;
         }
         const auto [i, j] = pairs.endpoints(pair);
-        detail::linear_form first_length;
+        linear_form first_length;
         first_length.add(classes.end_class[i], sqrt_half);
         first_length.add(classes.start_class[i], -sqrt_half);
-        detail::linear_form second_length;
+        linear_form second_length;
         second_length.add(classes.end_class[j], sqrt_half);
         second_length.add(classes.start_class[j], -sqrt_half);
-        detail::linear_form offset;
+        linear_form offset;
         offset.add(classes.start_class[j], 0.5);
         offset.add(classes.end_class[j], 0.5);
         offset.add(classes.start_class[i], -0.5);
         offset.add(classes.end_class[i], -0.5);
-        detail::add_square(problem, qp.objective_offset, first_length, (*target)(0), weight);
-        detail::add_square(problem, qp.objective_offset, second_length, (*target)(1), weight);
-        detail::add_square(problem, qp.objective_offset, offset, (*target)(2), weight);
+        add_square(qp.problem, qp.objective_offset, first_length, (*target)(0), weight);
+        add_square(qp.problem, qp.objective_offset, second_length, (*target)(1), weight);
+        add_square(qp.problem, qp.objective_offset, offset, (*target)(2), weight);
     }
+}
+
+/// The duration terms: each targeted length as one square.
+inline void add_duration_terms(parametrization_qp& qp, const parametrization_targets& targets,
+                               const parametrization_options& options,
+                               target_length_tally& lengths) {
+    const endpoint_classes& classes = qp.classes;
     for (std::size_t a = 0; a < targets.durations.size(); ++a) {
         const std::optional<double>& duration = targets.durations[a];
         if (!duration) {
             continue;
         }
-        target_lengths += *duration;
-        ++target_length_count;
+        lengths.sum += *duration;
+        ++lengths.count;
         const double weight =
             options.duration_weight *
             (targets.duration_weights.empty() ? 1.0 : targets.duration_weights[a]);
         if (weight == 0.0) {
             continue;
         }
-        detail::linear_form length;
+        linear_form length;
         length.add(classes.end_class[a], 1.0);
         length.add(classes.start_class[a], -1.0);
-        detail::add_square(problem, qp.objective_offset, length, *duration, weight);
+        add_square(qp.problem, qp.objective_offset, length, *duration, weight);
     }
+}
 
-    // w · min_s ‖S x − q − s·1‖² = w · ‖C (S x − q)‖², S picking the endpoints D performs
-    // and C = I − 11ᵀ/m centring them: the Hessian gains 2w SᵀCS, the gradient −2w SᵀCq.
+/// The demonstration terms: w · min_s ‖S x − q − s·1‖² = w · ‖C (S x − q)‖², S picking the
+/// endpoints D performs and C = I − 11ᵀ/m centring them: the Hessian gains 2w SᵀCS, the
+/// gradient −2w SᵀCq.
+inline void add_demonstration_terms(parametrization_qp& qp, const parametrization_targets& targets,
+                                    const parametrization_options& options, std::size_t actions,
+                                    target_length_tally& lengths) {
+    const endpoint_classes& classes = qp.classes;
+    qp_problem<double>& problem = qp.problem;
     std::vector<std::pair<std::size_t, double>> endpoints;
     for (const demonstration_target& shown : targets.demonstrations) {
         const double weight = options.demonstration_weight * shown.weight;
@@ -10751,8 +10758,8 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
             if (shown.times[a]) {
                 endpoints.emplace_back(classes.start_class[a], shown.times[a]->start);
                 endpoints.emplace_back(classes.end_class[a], shown.times[a]->end);
-                target_lengths += shown.times[a]->length();
-                ++target_length_count;
+                lengths.sum += shown.times[a]->length();
+                ++lengths.count;
             }
         }
         if (weight == 0.0 || endpoints.empty()) {
@@ -10774,8 +10781,18 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
             qp.objective_offset += weight * (value - mean) * (value - mean);
         }
     }
+}
 
-    // ρ: the mean curvature of the soft terms, so that it is neither negligible nor dominant.
+/// The shift term ρ x₀² (ρ the mean curvature of the soft terms, so that it is neither
+/// negligible nor dominant) and, when the soft terms still leave a placement free, the prior
+/// that pulls every class towards its layer times a scale large enough that the prior's target
+/// itself meets every hard constraint (or, with the prior off, the mark that the problem is not
+/// strictly convex).
+inline void add_shift_and_prior(parametrization_qp& qp, const parametrization_options& options,
+                                std::size_t actions, const target_length_tally& lengths) {
+    const endpoint_classes& classes = qp.classes;
+    qp_problem<double>& problem = qp.problem;
+    const auto count = static_cast<Eigen::Index>(classes.count);
     double shift_curvature = count == 0 ? 1.0 : problem.hessian.diagonal().mean();
     if (!(shift_curvature > 0.0)) {
         shift_curvature = 1.0;
@@ -10783,37 +10800,41 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
     if (count > 0) {
         problem.hessian(0, 0) += shift_curvature;
     }
-    if (!detail::clearly_positive_definite(problem.hessian)) {
-        if (options.prior_weight > 0.0) {
-            double span_sum = 0.0;
-            double smallest_span = std::numeric_limits<double>::infinity();
-            for (std::size_t a = 0; a < actions; ++a) {
-                const auto span = static_cast<double>(classes.layer[classes.end_class[a]] -
-                                                      classes.layer[classes.start_class[a]]);
-                span_sum += span;
-                smallest_span = std::min(smallest_span, span);
-            }
-            const double typical_length =
-                target_length_count == 0
-                    ? 1.0
-                    : target_lengths / static_cast<double>(target_length_count);
-            // Large enough that the prior's target itself meets every hard constraint.
-            qp.prior_scale = std::max({typical_length * static_cast<double>(actions) / span_sum,
-                                       options.margin, options.min_length / smallest_span});
-            for (Eigen::Index c = 0; c < count; ++c) {
-                const double anchor =
-                    qp.prior_scale *
-                    static_cast<double>(classes.layer[static_cast<std::size_t>(c)]);
-                problem.hessian(c, c) += 2.0 * options.prior_weight;
-                problem.gradient(c) -= 2.0 * options.prior_weight * anchor;
-                qp.objective_offset += options.prior_weight * anchor * anchor;
-            }
-            qp.prior_used = true;
-        } else {
-            qp.strictly_convex = false;
-        }
+    if (clearly_positive_definite(problem.hessian)) {
+        return;
     }
+    if (!(options.prior_weight > 0.0)) {
+        qp.strictly_convex = false;
+        return;
+    }
+    double span_sum = 0.0;
+    double smallest_span = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < actions; ++a) {
+        const auto span = static_cast<double>(classes.layer[classes.end_class[a]] -
+                                              classes.layer[classes.start_class[a]]);
+        span_sum += span;
+        smallest_span = std::min(smallest_span, span);
+    }
+    qp.prior_scale = std::max({lengths.mean() * static_cast<double>(actions) / span_sum,
+                               options.margin, options.min_length / smallest_span});
+    for (Eigen::Index c = 0; c < count; ++c) {
+        const double anchor =
+            qp.prior_scale * static_cast<double>(classes.layer[static_cast<std::size_t>(c)]);
+        problem.hessian(c, c) += 2.0 * options.prior_weight;
+        problem.gradient(c) -= 2.0 * options.prior_weight * anchor;
+        qp.objective_offset += options.prior_weight * anchor * anchor;
+    }
+    qp.prior_used = true;
+}
 
+/// The hard rows: the first class at 0, every strict order of the endpoint order by the
+/// margin, and every action's minimum length where the margins along its longest chain of
+/// orders do not already give it.
+inline void add_hard_constraints(parametrization_qp& qp, const parametrization_options& options,
+                                 std::size_t actions) {
+    const endpoint_classes& classes = qp.classes;
+    qp_problem<double>& problem = qp.problem;
+    const auto count = static_cast<Eigen::Index>(classes.count);
     if (count > 0) {
         problem.equality_matrix = Eigen::MatrixXd::Zero(1, count);
         problem.equality_matrix(0, 0) = 1.0;
@@ -10825,7 +10846,7 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
     }
     for (std::size_t a = 0; a < actions; ++a) {
         const std::size_t steps =
-            detail::longest_steps(classes, classes.start_class[a], classes.end_class[a]);
+            longest_steps(classes, classes.start_class[a], classes.end_class[a]);
         if (static_cast<double>(steps) * options.margin < options.min_length) {
             qp.inequality_rows.push_back({parametrization_constraint::kind::length, a, 0});
         }
@@ -10845,6 +10866,32 @@ inline void add_square(qp_problem<double>& problem, double& offset, const linear
         problem.inequality_matrix(row, later) = -1.0;
         problem.inequality_rhs(row) = is_order ? -options.margin : -options.min_length;
     }
+}
+
+} // namespace detail
+
+/// The parametrization QP of a complete assignment (see the top of this header for its rows
+/// and terms). Raises input_error naming the field and index for malformed targets or options,
+/// the pair for a non-atomic or contradictory network, and the actions for two actions of one
+/// hand that overlap.
+[[nodiscard]] inline parametrization_qp build_parametrization_qp(
+    const constraint_network<interval_algebra>& relations, const parametrization_targets& targets,
+    const parametrization_options& options = {}) {
+    const std::size_t actions = relations.size();
+    detail::check_inputs(actions, targets, options);
+    parametrization_qp qp;
+    qp.classes = order_endpoint_classes(relations, detail::parametrization_caller);
+    detail::check_hands(relations, targets);
+    const auto count = static_cast<Eigen::Index>(qp.classes.count);
+    qp.problem.hessian = Eigen::MatrixXd::Zero(count, count);
+    qp.problem.gradient = Eigen::VectorXd::Zero(count);
+
+    detail::target_length_tally lengths;
+    detail::add_pair_timing_terms(qp, targets, options, actions, lengths);
+    detail::add_duration_terms(qp, targets, options, lengths);
+    detail::add_demonstration_terms(qp, targets, options, actions, lengths);
+    detail::add_shift_and_prior(qp, options, actions, lengths);
+    detail::add_hard_constraints(qp, options, actions);
     return qp;
 }
 
