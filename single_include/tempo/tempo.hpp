@@ -11860,11 +11860,13 @@ inline constexpr double consensus_distance_floor = 0.05;
 /// The parametrization of `relations` after up to `rounds` reweighting rounds from the
 /// unweighted solve of `targets` (whose demonstrations' weights it replaces); rounds stop
 /// early once no weight changes by 0.1 %. Returns the first result that is not ok(), if any,
-/// so that a caller reports the round that failed.
-[[nodiscard]] inline parametrization_result consensus_parametrization(
+/// so that a caller reports the round that failed. Each solve uses a fresh `Solver`. A template,
+/// so that nothing of the solver is compiled into a translation unit that does not call it.
+template <class Solver = dual_active_set_solver<double>>
+[[nodiscard]] parametrization_result consensus_parametrization(
     const constraint_network<interval_algebra>& relations, parametrization_targets targets,
     const parametrization_options& shape, std::size_t rounds) {
-    parametrization_result result = parametrize(relations, targets, shape);
+    parametrization_result result = parametrize<Solver>(relations, targets, shape);
     for (std::size_t round = 0; round < rounds && result.ok(); ++round) {
         bool changed = false;
         const timeline current(result.times.begin(), result.times.end());
@@ -11877,7 +11879,7 @@ inline constexpr double consensus_distance_floor = 0.05;
         if (!changed) {
             break;
         }
-        result = parametrize(relations, targets, shape);
+        result = parametrize<Solver>(relations, targets, shape);
     }
     return result;
 }
@@ -11913,7 +11915,8 @@ inline constexpr double consensus_distance_floor = 0.05;
 // What the parametrization QP pulls a subtask's plan towards, as policies: the assignment
 // always holds exactly (the QP's constraints); the objective decides the soft targets and how
 // the QP is solved for them. Two are provided, tempo's consensus and the paper's pair models;
-// the README's table compares them on the KIT data.
+// the README's table compares them on the KIT data. Their members are templates on the QP
+// solver, so that a translation unit that only includes this header compiles none of it.
 
 #include <concepts>
 #include <cstddef>
@@ -12182,10 +12185,14 @@ namespace detail {
 /// of that mode (those whose share of pairs agreeing with the assignment is within
 /// `mode_slack` of the best share), so that the targets of different pairs describe the same
 /// way of doing the task and do not pull the plan between modes.
-inline void add_pair_model_targets(const subtask_timing_input& input, double mode_slack,
-                                   const most_likely_options& most_likely,
-                                   const parametrization_options& shape,
-                                   parametrization_targets& targets) {
+///
+/// A template on the solver of the most likely timings, so that nothing of it is compiled into
+/// a translation unit that does not call it.
+template <class Solver = dual_active_set_solver<double>>
+void add_pair_model_targets(const subtask_timing_input& input, double mode_slack,
+                            const most_likely_options& most_likely,
+                            const parametrization_options& shape,
+                            parametrization_targets& targets) {
     const std::vector<std::size_t>& actions = input.actions;
     const std::size_t n = actions.size();
     const pair_index& global = input.pairs;
@@ -12228,8 +12235,8 @@ inline void add_pair_model_targets(const subtask_timing_input& input, double mod
                 }
             }
             const Eigen::Matrix3Xd present = samples.leftCols(count);
-            const auto best =
-                most_likely_in(conditioned_on<3>(*mixture, present), where, most_likely);
+            const auto best = most_likely_in<3, double, region, Solver>(
+                conditioned_on<3>(*mixture, present), where, most_likely);
             if (best.found()) {
                 targets.pair_timings[local(a, b)] = best.point;
             }
@@ -12271,12 +12278,14 @@ struct consensus_objective {
     static constexpr bool needs_timing_models = false;
     static constexpr std::string_view name = "consensus";
 
+    template <class Solver = dual_active_set_solver<double>>
     [[nodiscard]] parametrization_result parametrize(const subtask_timing_input& input,
                                                      parametrization_targets targets,
                                                      const parametrization_options& shape) const {
         add_demonstration_targets(input.occurrences, input.actions, input.timings.demonstrations,
                                   targets);
-        return consensus_parametrization(input.relations, std::move(targets), shape, rounds);
+        return consensus_parametrization<Solver>(input.relations, std::move(targets), shape,
+                                                 rounds);
     }
 };
 
@@ -12292,11 +12301,12 @@ struct pair_models_objective {
     static constexpr bool needs_timing_models = true;
     static constexpr std::string_view name = "pair_models";
 
+    template <class Solver = dual_active_set_solver<double>>
     [[nodiscard]] parametrization_result parametrize(const subtask_timing_input& input,
                                                      parametrization_targets targets,
                                                      const parametrization_options& shape) const {
-        add_pair_model_targets(input, mode_slack, most_likely, shape, targets);
-        return tempo::parametrize(input.relations, targets, shape);
+        add_pair_model_targets<Solver>(input, mode_slack, most_likely, shape, targets);
+        return tempo::parametrize<Solver>(input.relations, targets, shape);
     }
 };
 

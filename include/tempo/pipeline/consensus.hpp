@@ -14,6 +14,7 @@
 #include "tempo/eval/distance.hpp"
 #include "tempo/eval/timeline.hpp"
 #include "tempo/plan/parametrizer.hpp"
+#include "tempo/qp/dual_active_set.hpp"
 
 namespace tempo {
 
@@ -24,11 +25,13 @@ inline constexpr double consensus_distance_floor = 0.05;
 /// The parametrization of `relations` after up to `rounds` reweighting rounds from the
 /// unweighted solve of `targets` (whose demonstrations' weights it replaces); rounds stop
 /// early once no weight changes by 0.1 %. Returns the first result that is not ok(), if any,
-/// so that a caller reports the round that failed.
-[[nodiscard]] inline parametrization_result consensus_parametrization(
+/// so that a caller reports the round that failed. Each solve uses a fresh `Solver`. A template,
+/// so that nothing of the solver is compiled into a translation unit that does not call it.
+template <class Solver = dual_active_set_solver<double>>
+[[nodiscard]] parametrization_result consensus_parametrization(
     const constraint_network<interval_algebra>& relations, parametrization_targets targets,
     const parametrization_options& shape, std::size_t rounds) {
-    parametrization_result result = parametrize(relations, targets, shape);
+    parametrization_result result = parametrize<Solver>(relations, targets, shape);
     for (std::size_t round = 0; round < rounds && result.ok(); ++round) {
         bool changed = false;
         const timeline current(result.times.begin(), result.times.end());
@@ -41,7 +44,7 @@ inline constexpr double consensus_distance_floor = 0.05;
         if (!changed) {
             break;
         }
-        result = parametrize(relations, targets, shape);
+        result = parametrize<Solver>(relations, targets, shape);
     }
     return result;
 }

@@ -1,7 +1,8 @@
 // What the parametrization QP pulls a subtask's plan towards, as policies: the assignment
 // always holds exactly (the QP's constraints); the objective decides the soft targets and how
 // the QP is solved for them. Two are provided, tempo's consensus and the paper's pair models;
-// the README's table compares them on the KIT data.
+// the README's table compares them on the KIT data. Their members are templates on the QP
+// solver, so that a translation unit that only includes this header compiles none of it.
 #pragma once
 
 #include <concepts>
@@ -12,6 +13,7 @@
 #include "tempo/pipeline/consensus.hpp"
 #include "tempo/pipeline/targets.hpp"
 #include "tempo/plan/parametrizer.hpp"
+#include "tempo/qp/dual_active_set.hpp"
 #include "tempo/stats/most_likely.hpp"
 
 namespace tempo {
@@ -45,12 +47,14 @@ struct consensus_objective {
     static constexpr bool needs_timing_models = false;
     static constexpr std::string_view name = "consensus";
 
+    template <class Solver = dual_active_set_solver<double>>
     [[nodiscard]] parametrization_result parametrize(const subtask_timing_input& input,
                                                      parametrization_targets targets,
                                                      const parametrization_options& shape) const {
         add_demonstration_targets(input.occurrences, input.actions, input.timings.demonstrations,
                                   targets);
-        return consensus_parametrization(input.relations, std::move(targets), shape, rounds);
+        return consensus_parametrization<Solver>(input.relations, std::move(targets), shape,
+                                                 rounds);
     }
 };
 
@@ -66,11 +70,12 @@ struct pair_models_objective {
     static constexpr bool needs_timing_models = true;
     static constexpr std::string_view name = "pair_models";
 
+    template <class Solver = dual_active_set_solver<double>>
     [[nodiscard]] parametrization_result parametrize(const subtask_timing_input& input,
                                                      parametrization_targets targets,
                                                      const parametrization_options& shape) const {
-        add_pair_model_targets(input, mode_slack, most_likely, shape, targets);
-        return tempo::parametrize(input.relations, targets, shape);
+        add_pair_model_targets<Solver>(input, mode_slack, most_likely, shape, targets);
+        return tempo::parametrize<Solver>(input.relations, targets, shape);
     }
 };
 

@@ -19,6 +19,7 @@
 #include "tempo/pipeline/options.hpp"
 #include "tempo/pipeline/timings.hpp"
 #include "tempo/plan/parametrizer.hpp"
+#include "tempo/qp/dual_active_set.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"
 #include "tempo/stats/most_likely.hpp"
 #include "tempo/task/action_set.hpp"
@@ -106,10 +107,14 @@ namespace detail {
 /// of that mode (those whose share of pairs agreeing with the assignment is within
 /// `mode_slack` of the best share), so that the targets of different pairs describe the same
 /// way of doing the task and do not pull the plan between modes.
-inline void add_pair_model_targets(const subtask_timing_input& input, double mode_slack,
-                                   const most_likely_options& most_likely,
-                                   const parametrization_options& shape,
-                                   parametrization_targets& targets) {
+///
+/// A template on the solver of the most likely timings, so that nothing of it is compiled into
+/// a translation unit that does not call it.
+template <class Solver = dual_active_set_solver<double>>
+void add_pair_model_targets(const subtask_timing_input& input, double mode_slack,
+                            const most_likely_options& most_likely,
+                            const parametrization_options& shape,
+                            parametrization_targets& targets) {
     const std::vector<std::size_t>& actions = input.actions;
     const std::size_t n = actions.size();
     const pair_index& global = input.pairs;
@@ -152,8 +157,8 @@ inline void add_pair_model_targets(const subtask_timing_input& input, double mod
                 }
             }
             const Eigen::Matrix3Xd present = samples.leftCols(count);
-            const auto best =
-                most_likely_in(conditioned_on<3>(*mixture, present), where, most_likely);
+            const auto best = most_likely_in<3, double, region, Solver>(
+                conditioned_on<3>(*mixture, present), where, most_likely);
             if (best.found()) {
                 targets.pair_timings[local(a, b)] = best.point;
             }
