@@ -27,28 +27,26 @@ template <class Scalar>
 using dynamic_matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
 /// B Bᵀ + n I for a random B: symmetric, positive definite and well conditioned.
-template <class Matrix>
-Matrix random_positive_definite(Eigen::Index n, std::mt19937_64& random) {
-    using Scalar = typename Matrix::Scalar;
+template <class Scalar>
+dynamic_matrix<Scalar> random_positive_definite(Eigen::Index n, std::mt19937_64& random) {
     std::uniform_real_distribution<double> entry(-1.0, 1.0);
-    Matrix b(n, n);
+    dynamic_matrix<Scalar> b(n, n);
     for (Eigen::Index row = 0; row < n; ++row) {
         for (Eigen::Index column = 0; column < n; ++column) {
             b(row, column) = static_cast<Scalar>(entry(random));
         }
     }
-    Matrix a = b * b.transpose();
+    dynamic_matrix<Scalar> a = b * b.transpose();
     a.diagonal().array() += static_cast<Scalar>(n);
     return a;
 }
 
 /// L_ik = (A_ik − Σ_{m<k} L_im L_km) / L_kk with the sum subtracted term by term in increasing m,
 /// and L_kk the square root of the same difference for i = k: the order the header promises.
-template <class Matrix>
-Matrix textbook_factor(const Matrix& a) {
-    using Scalar = typename Matrix::Scalar;
+template <class Scalar>
+dynamic_matrix<Scalar> textbook_factor(const dynamic_matrix<Scalar>& a) {
     const Eigen::Index n = a.rows();
-    Matrix l = Matrix::Zero(n, n);
+    dynamic_matrix<Scalar> l = dynamic_matrix<Scalar>::Zero(n, n);
     for (Eigen::Index k = 0; k < n; ++k) {
         Scalar pivot = a(k, k);
         for (Eigen::Index m = 0; m < k; ++m) {
@@ -66,8 +64,11 @@ Matrix textbook_factor(const Matrix& a) {
     return l;
 }
 
-/// Factors random positive definite matrices of type Matrix and size n, with NaN in the strictly
-/// upper triangle to show it is not read, and checks every oracle.
+/// Factors random positive definite matrices of size n stored as Matrix (fixed or dynamic),
+/// with NaN in the strictly upper triangle to show it is not read, and checks every oracle.
+/// Only the factorisation runs on Matrix: the oracles run on dynamic matrices of its scalar,
+/// so that each fixed size instantiates the code under test and nothing else (Eigen's LLT at
+/// every fixed size would cost more to compile than the rest of the light test group).
 template <class Matrix>
 void check_factorisation(Eigen::Index n, std::mt19937_64& random) {
     using Scalar = typename Matrix::Scalar;
@@ -75,24 +76,25 @@ void check_factorisation(Eigen::Index n, std::mt19937_64& random) {
     for (int instance = 0; instance < 10; ++instance) {
         CAPTURE(n);
         CAPTURE(instance);
-        const Matrix a = random_positive_definite<Matrix>(n, random);
-        Matrix factor = a;
-        factor.template triangularView<Eigen::StrictlyUpper>().setConstant(
+        const dynamic_matrix<Scalar> a = random_positive_definite<Scalar>(n, random);
+        Matrix stored = a;
+        stored.template triangularView<Eigen::StrictlyUpper>().setConstant(
             std::numeric_limits<Scalar>::quiet_NaN());
-        const tempo::cholesky_outcome<Scalar> outcome = tempo::cholesky_in_place(factor, Scalar(0));
+        const tempo::cholesky_outcome<Scalar> outcome = tempo::cholesky_in_place(stored, Scalar(0));
         REQUIRE(outcome.succeeded());
         CHECK(outcome.failed_pivot == -1);
         CHECK(outcome.pivot == Scalar(0));
-        const Matrix upper = factor.template triangularView<Eigen::StrictlyUpper>();
+        const dynamic_matrix<Scalar> factor = stored;
+        const dynamic_matrix<Scalar> upper = factor.template triangularView<Eigen::StrictlyUpper>();
         CHECK(upper.array().isNaN().count() == n * (n - 1) / 2);
-        const Matrix l = factor.template triangularView<Eigen::Lower>();
+        const dynamic_matrix<Scalar> l = factor.template triangularView<Eigen::Lower>();
         CHECK((l.diagonal().array() > Scalar(0)).all());
 
         const Scalar scale = Scalar(16) * Scalar(n) * epsilon;
         CHECK((l * l.transpose() - a).norm() <= scale * a.norm());
-        const Eigen::LLT<Matrix> eigen(a);
+        const Eigen::LLT<dynamic_matrix<Scalar>> eigen(a);
         REQUIRE(eigen.info() == Eigen::Success);
-        const Matrix eigen_l = eigen.matrixL();
+        const dynamic_matrix<Scalar> eigen_l = eigen.matrixL();
         CHECK((l - eigen_l).norm() <= scale * l.norm());
         // Exactly, not within a tolerance: the order of the operations is the contract.
         CHECK((l == textbook_factor(a)));
