@@ -42,7 +42,7 @@ set(tempo_unity_groups
     "learning: unit-learning unit-task-model unit-subtasks unit-synth unit-pipeline unit-evaluation"
     "numerics: unit-qp unit-stats unit-most-likely unit-plan"
     "search: unit-search"
-    "light: unit-io unit-plan-json unit-svg unit-allen unit-timing unit-precision unit-core unit-cholesky")
+    "light: unit-io unit-plan-json unit-svg unit-allen unit-timing unit-precision unit-core unit-cholesky unit-modes")
 set(tempo_grouped_sources)
 set(tempo_test_sources)
 set(tempo_light_sources)

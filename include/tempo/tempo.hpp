@@ -33,6 +33,7 @@
 #include "tempo/qp/problem.hpp"
 #include "tempo/qp/qp_concepts.hpp"
 
+#include "tempo/stats/clustering.hpp"
 #include "tempo/stats/em.hpp"
 #include "tempo/stats/gaussian.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"
@@ -40,8 +41,10 @@
 #include "tempo/stats/stats_concepts.hpp"
 
 #include "tempo/task/action_set.hpp"
+#include "tempo/task/correspondence.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/task/learning.hpp"
+#include "tempo/task/modes.hpp"
 #include "tempo/task/pair_statistics.hpp"
 #include "tempo/task/relation_assessment.hpp"
 #include "tempo/task/subtasks.hpp"

@@ -3563,6 +3563,172 @@ concept qp_solver = requires(Solver& solver, const qp_problem<Scalar>& problem) 
 } // namespace tempo
 // end file tempo/qp/qp_concepts.hpp
 
+// begin file tempo/stats/clustering.hpp
+// Agglomerative clustering with average linkage (UPGMA): start from singletons and merge the two
+// clusters whose members are closest on average, until the closest two are farther apart than
+// a threshold. A threshold in the distance's own units, not a number of clusters, is the
+// stopping rule, so the caller states what "too different to be one group" means and the data
+// decide how many groups there are. The result depends only on the distances and the order of
+// the items (ties go to the pair of clusters whose first members come first), never on
+// addresses or hashing. The adjusted Rand index compares a clustering with a known partition.
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+/// A symmetric matrix of distances between `size` items, row-major and dense.
+class distance_matrix {
+public:
+    explicit distance_matrix(std::size_t size) : size_(size), cells_(size * size, 0.0) {}
+
+    [[nodiscard]] std::size_t size() const noexcept { return size_; }
+    [[nodiscard]] double operator()(std::size_t a, std::size_t b) const noexcept {
+        return cells_[a * size_ + b];
+    }
+    /// Sets both (a, b) and (b, a).
+    void set(std::size_t a, std::size_t b, double distance) noexcept {
+        cells_[a * size_ + b] = distance;
+        cells_[b * size_ + a] = distance;
+    }
+
+private:
+    std::size_t size_;
+    std::vector<double> cells_;
+};
+
+/// The clusters of average-linkage clustering stopped before the first merge of two clusters
+/// whose mean pairwise distance exceeds `max_distance`: each cluster's items ascending, the
+/// clusters by their first item. Raises input_error for a negative or non-finite distance or
+/// threshold, naming the pair.
+[[nodiscard]] inline std::vector<std::vector<std::size_t>> average_linkage_clusters(
+    const distance_matrix& distances, double max_distance) {
+    if (!(max_distance >= 0.0) || !std::isfinite(max_distance)) {
+        throw input_error("average_linkage_clusters: max_distance = " +
+                          format_number(max_distance) + " must be finite and not negative");
+    }
+    const std::size_t count = distances.size();
+    for (std::size_t a = 0; a < count; ++a) {
+        for (std::size_t b = a + 1; b < count; ++b) {
+            if (!(distances(a, b) >= 0.0) || !std::isfinite(distances(a, b))) {
+                throw input_error("average_linkage_clusters: the distance of items " +
+                                  std::to_string(a) + " and " + std::to_string(b) + " is " +
+                                  format_number(distances(a, b)) +
+                                  " (it must be finite and not negative)");
+            }
+        }
+    }
+    // Active clusters by position; linkage(x, y) is the mean distance of their members,
+    // updated by the Lance–Williams rule for average linkage when two clusters merge.
+    std::vector<std::vector<std::size_t>> clusters(count);
+    for (std::size_t a = 0; a < count; ++a) {
+        clusters[a] = {a};
+    }
+    distance_matrix linkage = distances;
+    std::vector<bool> active(count, true);
+    for (std::size_t remaining = count; remaining > 1; --remaining) {
+        double best = std::numeric_limits<double>::infinity();
+        std::size_t into = 0;
+        std::size_t from = 0;
+        for (std::size_t x = 0; x < count; ++x) {
+            if (!active[x]) {
+                continue;
+            }
+            for (std::size_t y = x + 1; y < count; ++y) {
+                if (active[y] && linkage(x, y) < best) {
+                    best = linkage(x, y);
+                    into = x;
+                    from = y;
+                }
+            }
+        }
+        if (best > max_distance) {
+            break;
+        }
+        const double into_size = double(clusters[into].size());
+        const double from_size = double(clusters[from].size());
+        for (std::size_t z = 0; z < count; ++z) {
+            if (active[z] && z != into && z != from) {
+                linkage.set(into, z,
+                            (into_size * linkage(into, z) + from_size * linkage(from, z)) /
+                                (into_size + from_size));
+            }
+        }
+        std::vector<std::size_t> merged;
+        merged.reserve(clusters[into].size() + clusters[from].size());
+        std::size_t i = 0;
+        std::size_t j = 0;
+        while (i < clusters[into].size() || j < clusters[from].size()) {
+            if (j == clusters[from].size() ||
+                (i < clusters[into].size() && clusters[into][i] < clusters[from][j])) {
+                merged.push_back(clusters[into][i++]);
+            } else {
+                merged.push_back(clusters[from][j++]);
+            }
+        }
+        clusters[into] = std::move(merged);
+        clusters[from].clear();
+        active[from] = false;
+    }
+    std::vector<std::vector<std::size_t>> result;
+    for (std::size_t x = 0; x < count; ++x) {
+        if (active[x]) {
+            result.push_back(std::move(clusters[x]));
+        }
+    }
+    return result;
+}
+
+/// The adjusted Rand index of two labellings of the same items (Hubert & Arabie 1985): the
+/// Rand index corrected for chance, 1 when the partitions are equal, about 0 for independent
+/// ones. Computed from the contingency table, in exact integer pair counts up to the final
+/// division. Two partitions of fewer than two items, or both with a single cluster, agree (1).
+/// Raises input_error when the labellings differ in length.
+[[nodiscard]] inline double adjusted_rand_index(const std::vector<std::size_t>& first,
+                                                const std::vector<std::size_t>& second) {
+    if (first.size() != second.size()) {
+        throw input_error("adjusted_rand_index: the labellings have " +
+                          std::to_string(first.size()) + " and " + std::to_string(second.size()) +
+                          " items");
+    }
+    const auto pairs = [](std::size_t n) { return n * (n - 1) / 2; };
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> cells;
+    std::map<std::size_t, std::size_t> rows;
+    std::map<std::size_t, std::size_t> columns;
+    for (std::size_t item = 0; item < first.size(); ++item) {
+        ++cells[{first[item], second[item]}];
+        ++rows[first[item]];
+        ++columns[second[item]];
+    }
+    std::size_t together = 0;
+    for (const auto& [labels, count] : cells) {
+        together += pairs(count);
+    }
+    std::size_t first_pairs = 0;
+    for (const auto& [label, count] : rows) {
+        first_pairs += pairs(count);
+    }
+    std::size_t second_pairs = 0;
+    for (const auto& [label, count] : columns) {
+        second_pairs += pairs(count);
+    }
+    const double all = double(pairs(first.size()));
+    const double expected = all == 0.0 ? 0.0 : double(first_pairs) * double(second_pairs) / all;
+    const double largest = 0.5 * double(first_pairs + second_pairs);
+    if (largest == expected) {
+        return 1.0;
+    }
+    return (double(together) - expected) / (largest - expected);
+}
+
+} // namespace tempo
+// end file tempo/stats/clustering.hpp
 // begin file tempo/stats/em.hpp
 // Fitting Gaussian mixtures to samples by expectation-maximisation (full covariances, a
 // regularised diagonal, k-means++ initialisation, seeded restarts, squared extrapolation to
@@ -5139,9 +5305,10 @@ concept timing_model =
 
 // begin file tempo/task/action_set.hpp
 // Action identity across demonstrations (DESIGN.md §3): which action of one demonstration is
-// "the same" action as which action of another. The identity is a policy (a key from hand,
-// action and occurrence); action_set applies it to a task, keeps the actions that enough
-// demonstrations contain, reports the ones it leaves out, and records when each kept action
+// "the same" action as which action of another. The identity is a policy: a key from hand,
+// action and occurrence, or a key for every action from all demonstrations at once (a
+// sequence identity, e.g. an alignment); action_set applies it to a task, keeps the actions that
+// enough demonstrations contain, reports the ones it leaves out, and records when each kept action
 // happened in each demonstration. It must never drop an action without reporting it, nor
 // depend on anything but the demonstrations' order and content (no hashing, no addresses).
 
@@ -5277,21 +5444,84 @@ inline void validate(const task_demonstrations& task) {
 
 namespace tempo {
 
-/// The key an identity policy gives an action.
+/// An identity policy that keys one action at a time: `identity(performer, what, occurrence)`
+/// is the key under which an action is matched across demonstrations. Keys are ordered (they
+/// index a std::map), so the result never depends on hashing. The occurrence passed is counted
+/// by action_set: the number of earlier actions of the same demonstration whose key at
+/// occurrence 0 equals this action's key at occurrence 0, so a policy that ignores the hand
+/// counts occurrences across both hands.
 template <class Identity>
-using action_key_t =
-    std::remove_cvref_t<std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
-
-/// An identity policy: `identity(performer, what, occurrence)` is the key under which an
-/// action is matched across demonstrations. Keys are ordered (they index a std::map), so the
-/// result never depends on hashing. The occurrence passed is counted by action_set: the number
-/// of earlier actions of the same demonstration whose key at occurrence 0 equals this action's
-/// key at occurrence 0, so a policy that ignores the hand counts occurrences across both hands.
-template <class Identity>
-concept action_identity =
+concept action_key_identity =
     std::copy_constructible<Identity> &&
     std::invocable<const Identity&, hand, const action&, std::size_t> &&
-    std::totally_ordered<action_key_t<Identity>> && std::copyable<action_key_t<Identity>>;
+    std::totally_ordered<std::remove_cvref_t<
+        std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>> &&
+    std::copyable<std::remove_cvref_t<
+        std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>>;
+
+/// The key a sequence identity gives one action, and which appearance of its (hand, action)
+/// that key stands for (what labels number, as " #2").
+template <class Key>
+struct keyed_action {
+    Key key;
+    std::size_t occurrence = 0;
+};
+
+/// The keys of one demonstration's actions, per hand in position order.
+template <class Key>
+struct demonstration_keys {
+    std::vector<keyed_action<Key>> left;
+    std::vector<keyed_action<Key>> right;
+
+    [[nodiscard]] const std::vector<keyed_action<Key>>& of(hand h) const noexcept {
+        return h == hand::left ? left : right;
+    }
+    [[nodiscard]] std::vector<keyed_action<Key>>& of(hand h) noexcept {
+        return h == hand::left ? left : right;
+    }
+};
+
+/// An identity policy that keys every action of a task at once, from all its demonstrations:
+/// `identity.keys(task)` holds one demonstration_keys per demonstration, one key per action.
+/// Such a policy can match "the same step" across demonstrations that insert or skip others
+/// (task/correspondence.hpp aligns them); a per-action policy only sees occurrence counts.
+template <class Identity>
+concept sequence_identity =
+    std::copy_constructible<Identity> && requires { typename Identity::key_type; } &&
+    std::totally_ordered<typename Identity::key_type> &&
+    std::copyable<typename Identity::key_type> &&
+    requires(const Identity& identity, const task_demonstrations& task) {
+        {
+            identity.keys(task)
+        } -> std::same_as<std::vector<demonstration_keys<typename Identity::key_type>>>;
+    };
+
+/// Either kind of identity policy; action_set applies both.
+template <class Identity>
+concept action_identity = action_key_identity<Identity> || sequence_identity<Identity>;
+
+namespace detail {
+
+template <class Identity>
+struct identity_key;
+
+template <sequence_identity Identity>
+struct identity_key<Identity> {
+    using type = typename Identity::key_type;
+};
+
+template <action_key_identity Identity>
+    requires(!sequence_identity<Identity>)
+struct identity_key<Identity> {
+    using type = std::remove_cvref_t<
+        std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
+};
+
+} // namespace detail
+
+/// The key an identity policy gives an action.
+template <action_identity Identity>
+using action_key_t = typename detail::identity_key<Identity>::type;
 
 /// (hand, verb, object, occurrence): the default identity of DESIGN.md §3.
 struct hand_action_key {
@@ -5510,19 +5740,63 @@ private:
         std::size_t position;
     };
 
+    /// The key of the action at `at` of demonstration d and which occurrence it is: looked up
+    /// for a sequence identity, counted per key at occurrence 0 otherwise.
+    static keyed_action<key_type> key_of(
+        [[maybe_unused]] const Identity& identity,
+        [[maybe_unused]] const std::vector<demonstration_keys<key_type>>& sequence_keys,
+        [[maybe_unused]] std::map<key_type, std::size_t>& seen_count,
+        [[maybe_unused]] std::size_t d, const detail::timed_position& at,
+        [[maybe_unused]] const action& what) {
+        if constexpr (sequence_identity<Identity>) {
+            return sequence_keys[d].of(at.performer)[at.position];
+        } else {
+            std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
+            keyed_action<key_type> keyed{identity(at.performer, what, occurrence), occurrence};
+            ++occurrence;
+            return keyed;
+        }
+    }
+
+    /// A sequence identity must key every action exactly once: one demonstration_keys per
+    /// demonstration, one key per action of each hand.
+    static void check_sequence_keys(const task_demonstrations& task,
+                                    const std::vector<demonstration_keys<key_type>>& keys) {
+        if (keys.size() != task.demonstrations.size()) {
+            throw error("action_set: the identity policy keyed " + std::to_string(keys.size()) +
+                        " demonstrations of " + std::to_string(task.demonstrations.size()));
+        }
+        for (std::size_t d = 0; d < keys.size(); ++d) {
+            for (const hand h : both_hands) {
+                const std::size_t actions = task.demonstrations[d].of(h).size();
+                if (keys[d].of(h).size() != actions) {
+                    throw error("action_set: the identity policy keyed " +
+                                std::to_string(keys[d].of(h).size()) + " actions of the " +
+                                std::string(to_string(h)) + " hand of demonstration \"" +
+                                task.demonstrations[d].name + "\", which has " +
+                                std::to_string(actions));
+                }
+            }
+        }
+    }
+
     void identify(const task_demonstrations& task, const Identity& identity) {
         // Every identified action in first-appearance order, with all its appearances.
         std::vector<entry> found;
         std::vector<std::vector<appearance>> appearances;
         std::map<key_type, std::size_t> index_of;
+        std::vector<demonstration_keys<key_type>> sequence_keys;
+        if constexpr (sequence_identity<Identity>) {
+            sequence_keys = identity.keys(task);
+            check_sequence_keys(task, sequence_keys);
+        }
         for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
             const demonstration& demo = task.demonstrations[d];
             std::map<key_type, std::size_t> seen_count;
             std::map<key_type, std::pair<hand, std::size_t>> seen_here;
             for (const detail::timed_position& at : detail::time_order(demo)) {
                 const action& what = demo.of(at.performer)[at.position].what;
-                std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
-                key_type key = identity(at.performer, what, occurrence);
+                auto [key, occurrence] = key_of(identity, sequence_keys, seen_count, d, at, what);
                 const auto [earlier, fresh] = seen_here.try_emplace(key, at.performer, at.position);
                 if (!fresh) {
                     throw input_error(detail::action_location(demo, at.performer, at.position) +
@@ -5540,7 +5814,6 @@ private:
                 ++identified.demonstrations;
                 identified.one_hand = identified.one_hand && identified.performer == at.performer;
                 appearances[slot->second].push_back({d, at.performer, at.position});
-                ++occurrence;
             }
         }
         std::vector<std::size_t> kept_from;
@@ -5575,6 +5848,381 @@ private:
 
 } // namespace tempo
 // end file tempo/task/action_set.hpp
+// begin file tempo/task/correspondence.hpp
+// Which action of one demonstration is which action of another, found by aligning the
+// demonstrations instead of counting occurrences. People insert, skip and repeat steps: with
+// occurrence counting one extra "approach cereals" early in a take renumbers every later one,
+// so the same step gets different identities in different takes. Aligning each hand's sequence
+// of (verb, object) against all the others keeps an inserted or missing action from changing
+// any other action's identity. Aligning both ways round also finds the demonstrations performed
+// with the hands swapped (a left-handed subject), which can then be mirrored.
+//
+// The alignment is progressive, against a profile per hand: a sequence of columns, each one
+// (verb, object) with the number of sequences aligned into it so far (its support).
+//  - Scoring: an action may only join a column of its own (verb, object) and scores the
+//    column's support; every gap scores 0. The best alignment of a sequence therefore matches
+//    the columns that most sequences share and never pairs two different actions. Actions left
+//    unmatched become new columns of support 1, placed between the columns their neighbours
+//    matched (after the gap's existing columns), so each hand's order is kept.
+//  - Order: the demonstrations are added from the most typical to the least, ranked by their
+//    summed indel distance to all others (|a| + |b| − 2 LCS(a, b), per hand, summed over both
+//    hands, and with mirroring the smaller of the two orientations); ties go by content. The
+//    ranks are integers and the content order is the actions' names, so the result does not
+//    depend on the order of the demonstrations in the input.
+//  - Mirroring: a demonstration is aligned with its hands exchanged when that scores strictly
+//    higher against the profiles built so far. When that happens to more than half of the
+//    demonstrations, every flag is inverted (the hands are named as most people used them).
+//
+// Keys are (hand, verb, object, ordinal): the form of the default identity's keys, but the
+// ordinal ranks the hand's columns of that (verb, object) by support (most demonstrations
+// first, ties in column order), so that n means "the (n + 1)-th most common step of this kind"
+// rather than "the (n + 1)-th time in this take", and a rare inserted step never renumbers a
+// common one. Two adjacent actions of the same kind are the one ambiguous case: the later one
+// joins the column, the earlier one is taken as the insertion.
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <map>
+#include <numeric>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+/// One column of a hand's alignment: a step that the demonstrations aligned into it perform.
+struct aligned_column {
+    action what;
+    /// The column's rank among the hand's columns of the same action, by support (see above).
+    std::size_t ordinal = 0;
+    /// How many demonstrations perform it.
+    std::size_t support = 0;
+};
+
+/// The alignment of all demonstrations of a task. Hands are as aligned: for a mirrored
+/// demonstration, hand::left means its recorded right hand.
+struct action_alignment {
+    /// Per hand (index by hand), the columns in order.
+    std::array<std::vector<aligned_column>, 2> columns;
+    /// Per demonstration and hand as aligned, the column of each action in position order.
+    std::vector<std::array<std::vector<std::size_t>, 2>> column_of;
+    /// Per demonstration: whether it was aligned with its hands exchanged.
+    std::vector<bool> mirrored;
+
+    [[nodiscard]] const std::vector<aligned_column>& of(hand h) const noexcept {
+        return columns[static_cast<std::size_t>(h)];
+    }
+    [[nodiscard]] std::size_t mirrored_count() const noexcept {
+        return static_cast<std::size_t>(std::count(mirrored.begin(), mirrored.end(), true));
+    }
+};
+
+namespace detail {
+
+using symbol_sequence = std::vector<std::size_t>;
+
+/// Each hand's actions as symbols: indices into the sorted list of distinct actions, so that
+/// comparing symbols compares names.
+struct symbolised_task {
+    std::vector<action> symbols;
+    std::vector<std::array<symbol_sequence, 2>> sequences;
+};
+
+inline symbolised_task symbolise(const task_demonstrations& task) {
+    std::map<action, std::size_t> index;
+    for (const demonstration& demo : task.demonstrations) {
+        for (const hand h : both_hands) {
+            for (const timed_action& step : demo.of(h)) {
+                index.emplace(step.what, 0);
+            }
+        }
+    }
+    symbolised_task result;
+    for (auto& [what, at] : index) {
+        at = result.symbols.size();
+        result.symbols.push_back(what);
+    }
+    for (const demonstration& demo : task.demonstrations) {
+        std::array<symbol_sequence, 2>& sequences = result.sequences.emplace_back();
+        for (const hand h : both_hands) {
+            for (const timed_action& step : demo.of(h)) {
+                sequences[static_cast<std::size_t>(h)].push_back(index.at(step.what));
+            }
+        }
+    }
+    return result;
+}
+
+/// The length of a longest common subsequence; `row` is scratch space.
+inline std::size_t common_subsequence_length(const symbol_sequence& a, const symbol_sequence& b,
+                                             std::vector<std::size_t>& row) {
+    row.assign(b.size() + 1, 0);
+    for (const std::size_t x : a) {
+        std::size_t diagonal = 0;
+        for (std::size_t j = 0; j < b.size(); ++j) {
+            const std::size_t above = row[j + 1];
+            row[j + 1] = x == b[j] ? diagonal + 1 : std::max(above, row[j]);
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+/// Insertions plus deletions that turn one sequence into the other.
+inline std::size_t indel_distance(const symbol_sequence& a, const symbol_sequence& b,
+                                  std::vector<std::size_t>& row) {
+    return a.size() + b.size() - 2 * common_subsequence_length(a, b, row);
+}
+
+/// The order in which demonstrations join the alignment: by summed indel distance to all
+/// others, then by content (the symbols of the left hand, then of the right).
+inline std::vector<std::size_t> alignment_order(const symbolised_task& task, bool mirror) {
+    const std::size_t count = task.sequences.size();
+    std::vector<std::size_t> total(count, 0);
+    std::vector<std::size_t> row;
+    for (std::size_t a = 0; a < count; ++a) {
+        const auto& [left_a, right_a] = task.sequences[a];
+        for (std::size_t b = a + 1; b < count; ++b) {
+            const auto& [left_b, right_b] = task.sequences[b];
+            std::size_t distance =
+                indel_distance(left_a, left_b, row) + indel_distance(right_a, right_b, row);
+            if (mirror) {
+                distance = std::min(distance, indel_distance(left_a, right_b, row) +
+                                                  indel_distance(right_a, left_b, row));
+            }
+            total[a] += distance;
+            total[b] += distance;
+        }
+    }
+    std::vector<std::size_t> order(count);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        if (total[a] != total[b]) {
+            return total[a] < total[b];
+        }
+        return task.sequences[a] < task.sequences[b];
+    });
+    return order;
+}
+
+/// A hand's profile while demonstrations join it; `id` is a column's index in the final list
+/// of columns created (stable while columns are inserted before it).
+struct profile_column {
+    std::size_t symbol = 0;
+    std::size_t support = 0;
+    std::size_t id = 0;
+};
+
+/// The best alignment of `sequence` to `profile`: the score (the summed support of the matched
+/// columns) and, per action, the index of its matched column in `profile` or none.
+struct profile_match {
+    std::size_t score = 0;
+    std::vector<std::ptrdiff_t> column;
+};
+
+inline profile_match align_to_profile(const symbol_sequence& sequence,
+                                      const std::vector<profile_column>& profile,
+                                      std::vector<std::size_t>& table) {
+    const std::size_t rows = sequence.size() + 1;
+    const std::size_t columns = profile.size() + 1;
+    table.assign(rows * columns, 0);
+    const auto cell = [&](std::size_t i, std::size_t j) -> std::size_t& {
+        return table[i * columns + j];
+    };
+    for (std::size_t i = 1; i < rows; ++i) {
+        for (std::size_t j = 1; j < columns; ++j) {
+            std::size_t best = std::max(cell(i - 1, j), cell(i, j - 1));
+            if (sequence[i - 1] == profile[j - 1].symbol) {
+                best = std::max(best, cell(i - 1, j - 1) + profile[j - 1].support);
+            }
+            cell(i, j) = best;
+        }
+    }
+    profile_match match{cell(rows - 1, columns - 1),
+                        std::vector<std::ptrdiff_t>(sequence.size(), -1)};
+    std::size_t i = rows - 1;
+    std::size_t j = columns - 1;
+    while (i > 0 && j > 0) {
+        if (sequence[i - 1] == profile[j - 1].symbol &&
+            cell(i, j) == cell(i - 1, j - 1) + profile[j - 1].support) {
+            match.column[i - 1] = static_cast<std::ptrdiff_t>(j - 1);
+            --i;
+            --j;
+        } else if (cell(i, j) == cell(i, j - 1)) {
+            --j;
+        } else {
+            --i;
+        }
+    }
+    return match;
+}
+
+/// Adds `sequence` to `profile` along `match`, creating a column (with the next id) for every
+/// unmatched action; returns the id of each action's column.
+inline std::vector<std::size_t> join_profile(const symbol_sequence& sequence,
+                                             const profile_match& match,
+                                             std::vector<profile_column>& profile,
+                                             std::size_t& next_id) {
+    std::vector<profile_column> joined;
+    joined.reserve(profile.size() + sequence.size());
+    std::vector<std::size_t> ids(sequence.size());
+    std::size_t next_column = 0;
+    std::vector<std::size_t> pending;
+    const auto add_pending = [&] {
+        for (const std::size_t action : pending) {
+            ids[action] = next_id;
+            joined.push_back({sequence[action], 1, next_id++});
+        }
+        pending.clear();
+    };
+    for (std::size_t action = 0; action < sequence.size(); ++action) {
+        if (match.column[action] < 0) {
+            pending.push_back(action);
+            continue;
+        }
+        const std::size_t matched = static_cast<std::size_t>(match.column[action]);
+        while (next_column < matched) {
+            joined.push_back(profile[next_column++]);
+        }
+        add_pending();
+        profile_column column = profile[next_column++];
+        ++column.support;
+        ids[action] = column.id;
+        joined.push_back(column);
+    }
+    while (next_column < profile.size()) {
+        joined.push_back(profile[next_column++]);
+    }
+    add_pending();
+    profile = std::move(joined);
+    return ids;
+}
+
+/// Numbers the columns of each action by support, most supported first, ties in column order:
+/// a step that few demonstrations insert never renumbers the step most of them perform.
+inline void rank_repeated_steps(std::vector<aligned_column>& columns) {
+    std::map<action, std::vector<std::size_t>> of_action;
+    for (std::size_t at = 0; at < columns.size(); ++at) {
+        of_action[columns[at].what].push_back(at);
+    }
+    for (auto& [what, positions] : of_action) {
+        std::stable_sort(positions.begin(), positions.end(), [&](std::size_t a, std::size_t b) {
+            return columns[a].support > columns[b].support;
+        });
+        for (std::size_t rank = 0; rank < positions.size(); ++rank) {
+            columns[positions[rank]].ordinal = rank;
+        }
+    }
+}
+
+} // namespace detail
+
+/// Aligns every demonstration of `task` (see the top of this header); with `mirror`, also
+/// decides which demonstrations to align with their hands exchanged.
+[[nodiscard]] inline action_alignment align_actions(const task_demonstrations& task, bool mirror) {
+    const detail::symbolised_task symbols = detail::symbolise(task);
+    const std::size_t count = symbols.sequences.size();
+    std::array<std::vector<detail::profile_column>, 2> profiles;
+    std::vector<std::array<std::vector<std::size_t>, 2>> ids(count);
+    std::vector<bool> mirrored(count, false);
+    std::size_t next_id = 0;
+    std::vector<std::size_t> table;
+    for (const std::size_t d : detail::alignment_order(symbols, mirror)) {
+        const auto& [left, right] = symbols.sequences[d];
+        std::array<detail::profile_match, 2> as_recorded{
+            detail::align_to_profile(left, profiles[0], table),
+            detail::align_to_profile(right, profiles[1], table)};
+        std::array<const detail::symbol_sequence*, 2> aligned{&left, &right};
+        if (mirror) {
+            std::array<detail::profile_match, 2> exchanged{
+                detail::align_to_profile(right, profiles[0], table),
+                detail::align_to_profile(left, profiles[1], table)};
+            if (exchanged[0].score + exchanged[1].score >
+                as_recorded[0].score + as_recorded[1].score) {
+                mirrored[d] = true;
+                as_recorded = std::move(exchanged);
+                std::swap(aligned[0], aligned[1]);
+            }
+        }
+        for (std::size_t h = 0; h < 2; ++h) {
+            ids[d][h] = detail::join_profile(*aligned[h], as_recorded[h], profiles[h], next_id);
+        }
+    }
+    if (2 * static_cast<std::size_t>(std::count(mirrored.begin(), mirrored.end(), true)) > count) {
+        std::swap(profiles[0], profiles[1]);
+        for (std::size_t d = 0; d < count; ++d) {
+            mirrored[d] = !mirrored[d];
+            std::swap(ids[d][0], ids[d][1]);
+        }
+    }
+
+    action_alignment alignment;
+    alignment.mirrored = std::move(mirrored);
+    std::vector<std::size_t> position_of(next_id);
+    for (std::size_t h = 0; h < 2; ++h) {
+        for (const detail::profile_column& column : profiles[h]) {
+            position_of[column.id] = alignment.columns[h].size();
+            alignment.columns[h].push_back({symbols.symbols[column.symbol], 0, column.support});
+        }
+        detail::rank_repeated_steps(alignment.columns[h]);
+    }
+    alignment.column_of.resize(count);
+    for (std::size_t d = 0; d < count; ++d) {
+        for (std::size_t h = 0; h < 2; ++h) {
+            for (const std::size_t id : ids[d][h]) {
+                alignment.column_of[d][h].push_back(position_of[id]);
+            }
+        }
+    }
+    return alignment;
+}
+
+/// The demonstration with its hands exchanged.
+[[nodiscard]] inline demonstration mirrored(demonstration demo) {
+    std::swap(demo.left, demo.right);
+    return demo;
+}
+
+/// The task with the demonstrations that `alignment` mirrored exchanged, so that every later
+/// stage sees each hand in the role most demonstrations give it.
+[[nodiscard]] inline task_demonstrations oriented(const task_demonstrations& task,
+                                                  const action_alignment& alignment) {
+    task_demonstrations result{task.name, {}};
+    result.demonstrations.reserve(task.demonstrations.size());
+    for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
+        result.demonstrations.push_back(alignment.mirrored.at(d) ? mirrored(task.demonstrations[d])
+                                                                 : task.demonstrations[d]);
+    }
+    return result;
+}
+
+/// The sequence identity that aligns the demonstrations (see the top of this header) as they
+/// are given, without mirroring: orient them first (oriented()) to match swapped hands.
+struct aligned_identity {
+    using key_type = hand_action_key;
+
+    [[nodiscard]] std::vector<demonstration_keys<key_type>> keys(
+        const task_demonstrations& task) const {
+        const action_alignment alignment = align_actions(task, false);
+        std::vector<demonstration_keys<key_type>> keys(task.demonstrations.size());
+        for (std::size_t d = 0; d < keys.size(); ++d) {
+            for (const hand h : both_hands) {
+                for (const std::size_t column :
+                     alignment.column_of[d][static_cast<std::size_t>(h)]) {
+                    const aligned_column& step = alignment.of(h)[column];
+                    keys[d].of(h).push_back(
+                        {{h, step.what.verb, step.what.object, step.ordinal}, step.ordinal});
+                }
+            }
+        }
+        return keys;
+    }
+};
+
+} // namespace tempo
+// end file tempo/task/correspondence.hpp
 // begin file tempo/task/learning.hpp
 // The learning stage (DESIGN.md §4): learn() identifies the kept actions, collects the pair
 // statistics, assesses every pair's relations both ways (fuzzy degrees and crisp shares) and
@@ -6424,6 +7072,324 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
 
 } // namespace tempo
 // end file tempo/task/learning.hpp
+// begin file tempo/task/modes.hpp
+// Task modes: the ways people perform one task. Demonstrations of one mode perform the same
+// steps with the same hands in a compatible order; a plan is learned per mode, because one plan
+// for all would superpose alternatives no demonstration performs together (the cereals lifted
+// by the left hand in some takes and by the right in others).
+//
+// How the modes are found (find_modes):
+//  1. Orient: align the demonstrations with mirroring (task/correspondence.hpp), and exchange
+//     the hands of those recorded the other way round.
+//  2. Describe each demonstration by its steps: the (hand, column) pairs of the alignment it
+//     performs, leaving out the noise, steps that fewer than max(2, noise_share · N) of the N
+//     demonstrations perform (a step nobody else repeats cannot characterise a way of working;
+//     it would only make each demonstration a mode of its own). Steps of one kind performed in a
+//     different order fall into different columns, so a changed order is a changed set.
+//  3. Cluster with average linkage on the Jaccard distance of those sets (stats/clustering.hpp)
+//     and stop before a merge whose mean similarity falls below merge_similarity. The default,
+//     one half, is the point where two groups' demonstrations have, on average, as many steps in
+//     common as steps that only one of them performs (J ≥ 1/2 ⇔ |A ∩ B| ≥ |A △ B|): more in
+//     common than not is one way of doing the task; less is another.
+//  4. Settle: each demonstration moves to the mode it is most similar to on average, until none
+//     moves (average linkage alone is greedy; see detail::settled).
+// Demonstrations are clustered in a canonical order (by their step sets, then names), so the
+// modes do not depend on the order of the input; modes are listed largest first.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+struct mode_options {
+    /// Whether demonstrations recorded with the hands swapped are mirrored before anything else.
+    bool mirror = true;
+    /// Steps fewer than max(2, noise_share · N) demonstrations perform do not define modes.
+    double noise_share = 0.1;
+    /// Two groups are one mode while their demonstrations' mean Jaccard similarity is at least
+    /// this; in [0, 1] (0: one mode, 1: only identical step sets share a mode).
+    double merge_similarity = 0.5;
+};
+
+/// One found mode.
+struct demonstrated_mode {
+    /// Indices into the task's demonstrations, ascending.
+    std::vector<std::size_t> demonstrations;
+    /// The share of all demonstrations.
+    double support = 0.0;
+    /// Per hand (as oriented), the steps at least half of the mode's demonstrations perform, in
+    /// the alignment's order: the mode's characteristic sequence.
+    std::array<std::vector<action>, 2> sequence;
+    /// The mean Jaccard similarity of its demonstrations' step sets (1 for a single one).
+    double similarity = 1.0;
+
+    [[nodiscard]] std::size_t size() const noexcept { return demonstrations.size(); }
+    [[nodiscard]] const std::vector<action>& sequence_of(hand h) const noexcept {
+        return sequence[static_cast<std::size_t>(h)];
+    }
+};
+
+/// The modes of a task and what they were found from.
+struct task_modes {
+    /// The task with the mirrored demonstrations' hands exchanged (same order, same names).
+    task_demonstrations oriented;
+    action_alignment alignment;
+    /// Largest first; ties in the canonical order (by step sets, then names).
+    std::vector<demonstrated_mode> modes;
+    /// The mean Jaccard similarity of the step sets of all pairs of demonstrations.
+    double similarity = 1.0;
+    mode_options options;
+
+    /// The indices of the mirrored demonstrations, ascending.
+    [[nodiscard]] std::vector<std::size_t> mirrored() const {
+        std::vector<std::size_t> indices;
+        for (std::size_t d = 0; d < alignment.mirrored.size(); ++d) {
+            if (alignment.mirrored[d]) {
+                indices.push_back(d);
+            }
+        }
+        return indices;
+    }
+
+    /// The oriented demonstrations of mode `mode`; input_error naming the count when out of
+    /// range.
+    [[nodiscard]] task_demonstrations demonstrations_of(std::size_t mode) const {
+        if (mode >= modes.size()) {
+            throw input_error("mode " + std::to_string(mode) + " does not exist: task \"" +
+                              oriented.name + "\" has " + std::to_string(modes.size()) +
+                              " mode(s), numbered from 0");
+        }
+        task_demonstrations members{oriented.name, {}};
+        for (const std::size_t d : modes[mode].demonstrations) {
+            members.demonstrations.push_back(oriented.demonstrations[d]);
+        }
+        return members;
+    }
+};
+
+namespace detail {
+
+inline void check_mode_options(const mode_options& options) {
+    if (!(options.noise_share >= 0.0 && options.noise_share < 1.0)) {
+        throw input_error("mode_options.noise_share = " + format_number(options.noise_share) +
+                          " is not in [0, 1)");
+    }
+    if (!(options.merge_similarity >= 0.0 && options.merge_similarity <= 1.0)) {
+        throw input_error("mode_options.merge_similarity = " +
+                          format_number(options.merge_similarity) + " is not in [0, 1]");
+    }
+}
+
+using step_set = std::vector<std::size_t>;
+
+/// |a ∩ b| / |a ∪ b| of two ascending sets; two empty sets are alike.
+inline double jaccard_similarity(const step_set& a, const step_set& b) {
+    std::size_t common = 0;
+    std::size_t i = 0;
+    std::size_t j = 0;
+    while (i < a.size() && j < b.size()) {
+        if (a[i] == b[j]) {
+            ++common;
+            ++i;
+            ++j;
+        } else if (a[i] < b[j]) {
+            ++i;
+        } else {
+            ++j;
+        }
+    }
+    const std::size_t joined = a.size() + b.size() - common;
+    return joined == 0 ? 1.0 : double(common) / double(joined);
+}
+
+/// Each demonstration's steps that are not noise, as ascending indices (left columns first).
+inline std::vector<step_set> step_sets(const action_alignment& alignment, std::size_t required) {
+    const std::size_t left_columns = alignment.of(hand::left).size();
+    std::vector<step_set> sets(alignment.column_of.size());
+    for (std::size_t d = 0; d < sets.size(); ++d) {
+        for (const hand h : both_hands) {
+            const std::size_t offset = h == hand::left ? 0 : left_columns;
+            for (const std::size_t column : alignment.column_of[d][static_cast<std::size_t>(h)]) {
+                if (alignment.of(h)[column].support >= required) {
+                    sets[d].push_back(offset + column);
+                }
+            }
+        }
+        std::sort(sets[d].begin(), sets[d].end());
+    }
+    return sets;
+}
+
+inline double mean_similarity(const std::vector<step_set>& sets,
+                              const std::vector<std::size_t>& members) {
+    if (members.size() < 2) {
+        return 1.0;
+    }
+    double total = 0.0;
+    for (std::size_t a = 0; a < members.size(); ++a) {
+        for (std::size_t b = a + 1; b < members.size(); ++b) {
+            total += jaccard_similarity(sets[members[a]], sets[members[b]]);
+        }
+    }
+    return total / (double(members.size()) * double(members.size() - 1) / 2.0);
+}
+
+/// The steps at least half of `members` perform, per hand in column order.
+inline std::array<std::vector<action>, 2> characteristic_sequence(
+    const action_alignment& alignment, const std::vector<std::size_t>& members) {
+    std::array<std::vector<action>, 2> sequence;
+    for (const hand h : both_hands) {
+        const std::size_t at = static_cast<std::size_t>(h);
+        std::vector<std::size_t> performed(alignment.of(h).size(), 0);
+        for (const std::size_t d : members) {
+            for (const std::size_t column : alignment.column_of[d][at]) {
+                ++performed[column];
+            }
+        }
+        for (std::size_t column = 0; column < performed.size(); ++column) {
+            if (2 * performed[column] >= members.size()) {
+                sequence[at].push_back(alignment.of(h)[column].what);
+            }
+        }
+    }
+    return sequence;
+}
+
+/// Average linkage merges greedily: two sparse demonstrations of different modes that happen to
+/// be close merge early, and their pair then joins one mode as a whole. So each demonstration
+/// then moves to the cluster it is closest to on average (itself left out; an item alone counts
+/// as max_distance from its own cluster), all at once per
+/// round, until no demonstration moves; at most one round per item, since a move can undo an
+/// earlier one. Clusters left empty disappear; the rest keep their items ascending and are
+/// ordered by first item.
+inline std::vector<std::vector<std::size_t>> settled(std::vector<std::vector<std::size_t>> clusters,
+                                                     const distance_matrix& distances,
+                                                     double max_distance) {
+    const std::size_t count = distances.size();
+    std::vector<std::size_t> cluster_of(count);
+    for (std::size_t c = 0; c < clusters.size(); ++c) {
+        for (const std::size_t item : clusters[c]) {
+            cluster_of[item] = c;
+        }
+    }
+    for (std::size_t round = 0; round < count; ++round) {
+        std::vector<std::size_t> moved = cluster_of;
+        for (std::size_t item = 0; item < count; ++item) {
+            double best = 0.0;
+            bool found = false;
+            for (std::size_t c = 0; c < clusters.size(); ++c) {
+                double total = 0.0;
+                std::size_t others = 0;
+                for (const std::size_t member : clusters[c]) {
+                    if (member != item) {
+                        total += distances(item, member);
+                        ++others;
+                    }
+                }
+                if (others == 0 && c != cluster_of[item]) {
+                    continue;
+                }
+                // Alone, an item is as far from itself as the threshold: it joins a cluster
+                // only where it could have merged.
+                const double mean = others == 0 ? max_distance : total / double(others);
+                if (!found || mean < best || (mean == best && c == cluster_of[item])) {
+                    best = mean;
+                    moved[item] = c;
+                    found = true;
+                }
+            }
+        }
+        if (moved == cluster_of) {
+            break;
+        }
+        cluster_of = std::move(moved);
+        for (std::vector<std::size_t>& cluster : clusters) {
+            cluster.clear();
+        }
+        for (std::size_t item = 0; item < count; ++item) {
+            clusters[cluster_of[item]].push_back(item);
+        }
+    }
+    std::vector<std::vector<std::size_t>> result;
+    for (std::vector<std::size_t>& cluster : clusters) {
+        if (!cluster.empty()) {
+            result.push_back(std::move(cluster));
+        }
+    }
+    std::sort(result.begin(), result.end());
+    return result;
+}
+
+} // namespace detail
+
+/// The modes of `task` (see the top of this header). Validates the task and the options.
+[[nodiscard]] inline task_modes find_modes(const task_demonstrations& task,
+                                           const mode_options& options = {}) {
+    detail::check_mode_options(options);
+    validate(task);
+    task_modes found;
+    found.options = options;
+    found.alignment = align_actions(task, options.mirror);
+    found.oriented = oriented(task, found.alignment);
+
+    const std::size_t count = task.demonstrations.size();
+    const std::size_t required = std::max<std::size_t>(
+        2, static_cast<std::size_t>(std::ceil(options.noise_share * double(count) * (1.0 - 1e-9))));
+    const std::vector<detail::step_set> sets = detail::step_sets(found.alignment, required);
+
+    std::vector<std::size_t> canonical(count);
+    std::iota(canonical.begin(), canonical.end(), std::size_t{0});
+    std::stable_sort(canonical.begin(), canonical.end(), [&](std::size_t a, std::size_t b) {
+        if (sets[a] != sets[b]) {
+            return sets[a] < sets[b];
+        }
+        return task.demonstrations[a].name < task.demonstrations[b].name;
+    });
+    distance_matrix distances(count);
+    for (std::size_t a = 0; a < count; ++a) {
+        for (std::size_t b = a + 1; b < count; ++b) {
+            distances.set(a, b,
+                          1.0 - detail::jaccard_similarity(sets[canonical[a]], sets[canonical[b]]));
+        }
+    }
+    // In canonical positions from here on, so that ties and sums do not see the input order.
+    std::vector<detail::step_set> canonical_sets;
+    for (const std::size_t d : canonical) {
+        canonical_sets.push_back(sets[d]);
+    }
+    std::vector<std::vector<std::size_t>> clusters =
+        detail::settled(average_linkage_clusters(distances, 1.0 - options.merge_similarity),
+                        distances, 1.0 - options.merge_similarity);
+    std::stable_sort(clusters.begin(), clusters.end(),
+                     [](const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) {
+                         return a.size() > b.size();
+                     });
+    for (const std::vector<std::size_t>& cluster : clusters) {
+        demonstrated_mode mode;
+        for (const std::size_t at : cluster) {
+            mode.demonstrations.push_back(canonical[at]);
+        }
+        std::sort(mode.demonstrations.begin(), mode.demonstrations.end());
+        mode.support = double(mode.size()) / double(count);
+        mode.sequence = detail::characteristic_sequence(found.alignment, mode.demonstrations);
+        mode.similarity = detail::mean_similarity(canonical_sets, cluster);
+        found.modes.push_back(std::move(mode));
+    }
+    std::vector<std::size_t> everyone(count);
+    std::iota(everyone.begin(), everyone.end(), std::size_t{0});
+    found.similarity = detail::mean_similarity(canonical_sets, everyone);
+    return found;
+}
+
+} // namespace tempo
+// end file tempo/task/modes.hpp
 // begin file tempo/task/subtasks.hpp
 // Pre-assignment and subtasks (DESIGN.md §4). From the crisp relations observed for each
 // action pair, fixes the near-certain `<`, `m`, `mi`, `>`, restricts same-hand pairs to the

@@ -1,7 +1,8 @@
 // Action identity across demonstrations (DESIGN.md §3): which action of one demonstration is
-// "the same" action as which action of another. The identity is a policy (a key from hand,
-// action and occurrence); action_set applies it to a task, keeps the actions that enough
-// demonstrations contain, reports the ones it leaves out, and records when each kept action
+// "the same" action as which action of another. The identity is a policy: a key from hand,
+// action and occurrence, or a key for every action from all demonstrations at once (a
+// sequence identity, e.g. an alignment); action_set applies it to a task, keeps the actions that
+// enough demonstrations contain, reports the ones it leaves out, and records when each kept action
 // happened in each demonstration. It must never drop an action without reporting it, nor
 // depend on anything but the demonstrations' order and content (no hashing, no addresses).
 #pragma once
@@ -25,21 +26,84 @@
 
 namespace tempo {
 
-/// The key an identity policy gives an action.
+/// An identity policy that keys one action at a time: `identity(performer, what, occurrence)`
+/// is the key under which an action is matched across demonstrations. Keys are ordered (they
+/// index a std::map), so the result never depends on hashing. The occurrence passed is counted
+/// by action_set: the number of earlier actions of the same demonstration whose key at
+/// occurrence 0 equals this action's key at occurrence 0, so a policy that ignores the hand
+/// counts occurrences across both hands.
 template <class Identity>
-using action_key_t =
-    std::remove_cvref_t<std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
-
-/// An identity policy: `identity(performer, what, occurrence)` is the key under which an
-/// action is matched across demonstrations. Keys are ordered (they index a std::map), so the
-/// result never depends on hashing. The occurrence passed is counted by action_set: the number
-/// of earlier actions of the same demonstration whose key at occurrence 0 equals this action's
-/// key at occurrence 0, so a policy that ignores the hand counts occurrences across both hands.
-template <class Identity>
-concept action_identity =
+concept action_key_identity =
     std::copy_constructible<Identity> &&
     std::invocable<const Identity&, hand, const action&, std::size_t> &&
-    std::totally_ordered<action_key_t<Identity>> && std::copyable<action_key_t<Identity>>;
+    std::totally_ordered<std::remove_cvref_t<
+        std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>> &&
+    std::copyable<std::remove_cvref_t<
+        std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>>;
+
+/// The key a sequence identity gives one action, and which appearance of its (hand, action)
+/// that key stands for (what labels number, as " #2").
+template <class Key>
+struct keyed_action {
+    Key key;
+    std::size_t occurrence = 0;
+};
+
+/// The keys of one demonstration's actions, per hand in position order.
+template <class Key>
+struct demonstration_keys {
+    std::vector<keyed_action<Key>> left;
+    std::vector<keyed_action<Key>> right;
+
+    [[nodiscard]] const std::vector<keyed_action<Key>>& of(hand h) const noexcept {
+        return h == hand::left ? left : right;
+    }
+    [[nodiscard]] std::vector<keyed_action<Key>>& of(hand h) noexcept {
+        return h == hand::left ? left : right;
+    }
+};
+
+/// An identity policy that keys every action of a task at once, from all its demonstrations:
+/// `identity.keys(task)` holds one demonstration_keys per demonstration, one key per action.
+/// Such a policy can match "the same step" across demonstrations that insert or skip others
+/// (task/correspondence.hpp aligns them); a per-action policy only sees occurrence counts.
+template <class Identity>
+concept sequence_identity =
+    std::copy_constructible<Identity> && requires { typename Identity::key_type; } &&
+    std::totally_ordered<typename Identity::key_type> &&
+    std::copyable<typename Identity::key_type> &&
+    requires(const Identity& identity, const task_demonstrations& task) {
+        {
+            identity.keys(task)
+        } -> std::same_as<std::vector<demonstration_keys<typename Identity::key_type>>>;
+    };
+
+/// Either kind of identity policy; action_set applies both.
+template <class Identity>
+concept action_identity = action_key_identity<Identity> || sequence_identity<Identity>;
+
+namespace detail {
+
+template <class Identity>
+struct identity_key;
+
+template <sequence_identity Identity>
+struct identity_key<Identity> {
+    using type = typename Identity::key_type;
+};
+
+template <action_key_identity Identity>
+    requires(!sequence_identity<Identity>)
+struct identity_key<Identity> {
+    using type = std::remove_cvref_t<
+        std::invoke_result_t<const Identity&, hand, const action&, std::size_t>>;
+};
+
+} // namespace detail
+
+/// The key an identity policy gives an action.
+template <action_identity Identity>
+using action_key_t = typename detail::identity_key<Identity>::type;
 
 /// (hand, verb, object, occurrence): the default identity of DESIGN.md §3.
 struct hand_action_key {
@@ -258,19 +322,63 @@ private:
         std::size_t position;
     };
 
+    /// The key of the action at `at` of demonstration d and which occurrence it is: looked up
+    /// for a sequence identity, counted per key at occurrence 0 otherwise.
+    static keyed_action<key_type> key_of(
+        [[maybe_unused]] const Identity& identity,
+        [[maybe_unused]] const std::vector<demonstration_keys<key_type>>& sequence_keys,
+        [[maybe_unused]] std::map<key_type, std::size_t>& seen_count,
+        [[maybe_unused]] std::size_t d, const detail::timed_position& at,
+        [[maybe_unused]] const action& what) {
+        if constexpr (sequence_identity<Identity>) {
+            return sequence_keys[d].of(at.performer)[at.position];
+        } else {
+            std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
+            keyed_action<key_type> keyed{identity(at.performer, what, occurrence), occurrence};
+            ++occurrence;
+            return keyed;
+        }
+    }
+
+    /// A sequence identity must key every action exactly once: one demonstration_keys per
+    /// demonstration, one key per action of each hand.
+    static void check_sequence_keys(const task_demonstrations& task,
+                                    const std::vector<demonstration_keys<key_type>>& keys) {
+        if (keys.size() != task.demonstrations.size()) {
+            throw error("action_set: the identity policy keyed " + std::to_string(keys.size()) +
+                        " demonstrations of " + std::to_string(task.demonstrations.size()));
+        }
+        for (std::size_t d = 0; d < keys.size(); ++d) {
+            for (const hand h : both_hands) {
+                const std::size_t actions = task.demonstrations[d].of(h).size();
+                if (keys[d].of(h).size() != actions) {
+                    throw error("action_set: the identity policy keyed " +
+                                std::to_string(keys[d].of(h).size()) + " actions of the " +
+                                std::string(to_string(h)) + " hand of demonstration \"" +
+                                task.demonstrations[d].name + "\", which has " +
+                                std::to_string(actions));
+                }
+            }
+        }
+    }
+
     void identify(const task_demonstrations& task, const Identity& identity) {
         // Every identified action in first-appearance order, with all its appearances.
         std::vector<entry> found;
         std::vector<std::vector<appearance>> appearances;
         std::map<key_type, std::size_t> index_of;
+        std::vector<demonstration_keys<key_type>> sequence_keys;
+        if constexpr (sequence_identity<Identity>) {
+            sequence_keys = identity.keys(task);
+            check_sequence_keys(task, sequence_keys);
+        }
         for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
             const demonstration& demo = task.demonstrations[d];
             std::map<key_type, std::size_t> seen_count;
             std::map<key_type, std::pair<hand, std::size_t>> seen_here;
             for (const detail::timed_position& at : detail::time_order(demo)) {
                 const action& what = demo.of(at.performer)[at.position].what;
-                std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
-                key_type key = identity(at.performer, what, occurrence);
+                auto [key, occurrence] = key_of(identity, sequence_keys, seen_count, d, at, what);
                 const auto [earlier, fresh] = seen_here.try_emplace(key, at.performer, at.position);
                 if (!fresh) {
                     throw input_error(detail::action_location(demo, at.performer, at.position) +
@@ -288,7 +396,6 @@ private:
                 ++identified.demonstrations;
                 identified.one_hand = identified.one_hand && identified.performer == at.performer;
                 appearances[slot->second].push_back({d, at.performer, at.position});
-                ++occurrence;
             }
         }
         std::vector<std::size_t> kept_from;
