@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -20,6 +22,7 @@
 #include "tempo/io/demonstration_json.hpp"
 #include "tempo/synth/cereal_task.hpp"
 #include "tempo/synth/generator.hpp"
+#include "tempo/task/modes.hpp"
 
 namespace tempo::cli {
 namespace {
@@ -76,9 +79,14 @@ void add_input_options(CLI::App& command, input_options& input) {
                     "and each action's most likely duration)")
         ->check(CLI::IsMember(names_of<objective_choice>()))
         ->capture_default_str();
+    command
+        .add_option("--mode", input.mode,
+                    "learn from one task mode, numbered as tempo modes lists them (largest "
+                    "first), or from all demonstrations as given")
+        ->capture_default_str();
 }
 
-tempo::task_demonstrations load_demonstrations(const input_options& input) {
+tempo::task_demonstrations load_all_demonstrations(const input_options& input) {
     if (!input.demonstrations.empty() && !input.bimacs.empty()) {
         throw tempo::input_error("give either a demonstrations file or --bimacs, not both");
     }
@@ -94,6 +102,21 @@ tempo::task_demonstrations load_demonstrations(const input_options& input) {
                                           : tempo::load_bimacs_ground_truth(path, input.task);
     }
     return tempo::generate_demonstrations(tempo::cereal_task(), input.synthetic, input.seed);
+}
+
+tempo::task_demonstrations load_demonstrations(const input_options& input) {
+    tempo::task_demonstrations task = load_all_demonstrations(input);
+    if (input.mode == "all") {
+        return task;
+    }
+    std::size_t mode = 0;
+    const auto [end, failure] =
+        std::from_chars(input.mode.data(), input.mode.data() + input.mode.size(), mode);
+    if (failure != std::errc{} || end != input.mode.data() + input.mode.size()) {
+        throw tempo::input_error("--mode " + input.mode +
+                                 ": give a mode number (see tempo modes) or all");
+    }
+    return tempo::find_modes(task).demonstrations_of(mode);
 }
 
 bool stderr_is_terminal() { return isatty(fileno(stderr)) != 0; }

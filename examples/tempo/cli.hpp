@@ -40,6 +40,8 @@ struct input_options {
     double min_degree = 0.05;
     std::string score{tempo::degree_sum_score::name};
     std::string objective{tempo::consensus_objective::name};
+    /// The task mode to learn from ("all": every demonstration as given).
+    std::string mode{"all"};
 };
 
 /// The policies --score and --objective name, the one place where names become types.
@@ -75,6 +77,10 @@ decltype(auto) with_policies(const input_options& input, Run&& run) {
 void add_input_options(CLI::App& command, input_options& input);
 
 /// The demonstrations file, the KIT task, or the built-in task's generated demonstrations.
+[[nodiscard]] tempo::task_demonstrations load_all_demonstrations(const input_options& input);
+
+/// load_all_demonstrations, narrowed to the demonstrations of --mode (oriented: those recorded
+/// with the hands swapped exchanged; task/modes.hpp) unless it is "all".
 [[nodiscard]] tempo::task_demonstrations load_demonstrations(const input_options& input);
 
 /// The library's settings for `input` (the policies are with_policies'); progress goes to

@@ -27,6 +27,7 @@ subcommand add_plan(CLI::App& app);
 subcommand add_assignments(CLI::App& app);
 subcommand add_evaluate(CLI::App& app);
 subcommand add_inspect(CLI::App& app);
+subcommand add_modes(CLI::App& app);
 } // namespace tempo::cli
 
 int main(int argc, char** argv) {
@@ -35,10 +36,9 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     // In the order `tempo --help` lists them.
     const std::vector<tempo::cli::subcommand> subcommands{
-        tempo::cli::add_plan(app),
-        tempo::cli::add_assignments(app),
-        tempo::cli::add_evaluate(app),
-        tempo::cli::add_inspect(app),
+        tempo::cli::add_plan(app),     tempo::cli::add_assignments(app),
+        tempo::cli::add_evaluate(app), tempo::cli::add_inspect(app),
+        tempo::cli::add_modes(app),
     };
 
     try {

@@ -17,6 +17,10 @@ tempo_cli_test(evaluate 0 "plan closer than the most characteristic demonstratio
 tempo_cli_test(inspect 0 "Pre-assigned pairs: " inspect --synthetic 20)
 tempo_cli_test(inspect_pair 0 "observed together in 20 demonstrations" inspect --synthetic 20 --pair 0 1)
 tempo_cli_test(inspect_bad_pair 2 "--pair 3 3: give two different actions below" inspect --synthetic 20 --pair 3 3)
+tempo_cli_test(modes 0 "Mode 0: 20 demonstrations \\(100 %\\)" modes --synthetic 20)
+tempo_cli_test(plan_mode 0 "Plan \\(seconds\\)" plan --synthetic 20 --mode 0)
+tempo_cli_test(mode_out_of_range 2 "mode 1 does not exist: task \"prepare cereals\" has 1 mode" plan --synthetic 20 --mode 1)
+tempo_cli_test(mode_not_a_number 2 "--mode first: give a mode number" plan --synthetic 20 --mode first)
 tempo_cli_test(help 0 "assignments" --help)
 tempo_cli_test(missing_file 2 "tempo: /nonexistent/demonstrations.json: the file does not exist"
                plan /nonexistent/demonstrations.json)
