@@ -334,9 +334,16 @@ TEST_CASE("learning: kept share keeps frequent actions and reports the rest") {
 
     const tempo::action_set<> all(task, 1.0);
     CHECK(all.size() == 1);
-    const tempo::action_set<> any(task, 0.25);
+    const tempo::action_set<> any(task, 0.25, {}, tempo::alternatives::keep_all);
     CHECK(any.size() == 3);
     CHECK(any.left_out().empty());
+    // By default, of two actions no demonstration performs together only the better supported
+    // one stays.
+    const tempo::action_set<> exclusive(task, 0.25);
+    CHECK(exclusive.size() + exclusive.left_out().size() == 3);
+    for (const auto& entry : exclusive.left_out()) {
+        CHECK(entry.never_together_with.has_value());
+    }
 
     // A share that is a rounded product keeps its intended count: 0.1 of 30 is 3.
     tempo::task_demonstrations thirty{"thirty", {}};
@@ -345,7 +352,8 @@ TEST_CASE("learning: kept share keeps frequent actions and reports the rest") {
             demo(std::to_string(d), {act(d < 3 ? "rare" : "common", "", 0, 1)}, {}));
     }
     CHECK(tempo::action_set<>(thirty, 0.1).required_demonstrations() == 3);
-    CHECK(tempo::action_set<>(thirty, 0.1).size() == 2);
+    CHECK(tempo::action_set<>(thirty, 0.1, {}, tempo::alternatives::keep_all).size() == 2);
+    CHECK(tempo::action_set<>(thirty, 0.1).size() == 1);
 }
 
 TEST_CASE("learning: keypoint differences and timings match a hand computation") {
@@ -614,8 +622,10 @@ TEST_CASE("learning: pairs never observed together have zero degrees and no timi
         "apart",
         {demo("0", {act("a", "", 0, 1)}, {}), demo("1", {act("a", "", 0, 1.5)}, {}),
          demo("2", {}, {act("b", "", 0, 2)}), demo("3", {}, {act("b", "", 0.5, 2)})}};
-    const auto learned = tempo::learn(task);
+    // Alternatives kept on purpose: by default only one of the two would be.
+    const auto learned = tempo::learn(task, {.alternatives = tempo::alternatives::keep_all});
     REQUIRE(learned.actions.size() == 2);
+    CHECK(tempo::learn(task).actions.size() == 1);
     CHECK(learned.pairs.observed().empty());
     REQUIRE(learned.pairs.unobserved().size() == 1);
     CHECK(learned.pairs.unobserved()[0] == std::pair<std::size_t, std::size_t>{0, 1});

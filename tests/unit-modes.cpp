@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -230,6 +231,70 @@ TEST_CASE("correspondence: action_set keeps an aligned step however its take num
     CHECK(aligned.occurrences()(odd, lift)->position == 3);
     const std::size_t counted_lift = *counted.find({hand::left, "lift", "cup", 0});
     CHECK(counted.occurrences()(odd, counted_lift)->position == 1);
+}
+
+TEST_CASE("correspondence: of two alternatives never performed together only one is kept") {
+    // Half of the takes lift the cup with the left hand, half with the right.
+    tempo::task_demonstrations task{"alternatives", {}};
+    for (int d = 0; d < 6; ++d) {
+        const std::vector<std::string> lift{"lift"};
+        const std::vector<std::string> none;
+        tempo::demonstration demo =
+            sequential("take_" + std::to_string(d), d < 3 ? lift : none, d < 3 ? none : lift);
+        for (tempo::timed_action& step : demo.right) {
+            step.what.object = "cup";
+        }
+        demo.left.push_back({{"wave", "hand"}, {5.0, 6.0}});
+        task.demonstrations.push_back(std::move(demo));
+    }
+    const tempo::action_set<tempo::aligned_identity> actions(task, 0.5);
+    REQUIRE(actions.size() == 2);
+    CHECK(actions[0].label() == "left: lift cup");
+    CHECK(actions[1].label() == "left: wave hand");
+    REQUIRE(actions.left_out().size() == 1);
+    CHECK(actions.left_out()[0].label() == "right: lift cup");
+    CHECK(actions.left_out()[0].demonstrations == 3);
+    CHECK(actions.left_out()[0].never_together_with == std::optional<std::size_t>{0});
+}
+
+TEST_CASE("correspondence: every two kept actions are performed together somewhere") {
+    // Property: takes choose a hand per step at random and skip steps at random; whatever the
+    // kept share, no two kept actions lack a take that performs both.
+    std::mt19937_64 random(37);
+    std::uniform_int_distribution<int> coin(0, 1);
+    std::uniform_int_distribution<int> sixth(0, 5);
+    const std::vector<std::string> steps{"reach", "grasp", "lift", "carry", "put", "let go"};
+    for (int instance = 0; instance < 50; ++instance) {
+        CAPTURE(instance);
+        tempo::task_demonstrations task{"random hands", {}};
+        for (int d = 0; d < 4 + instance % 9; ++d) {
+            std::vector<std::string> left;
+            std::vector<std::string> right;
+            for (const std::string& step : steps) {
+                if (sixth(random) != 0) {
+                    (coin(random) == 0 ? left : right).push_back(step);
+                }
+            }
+            task.demonstrations.push_back(sequential("take_" + std::to_string(d), left, right));
+        }
+        for (const double share : {0.3, 0.5}) {
+            const tempo::action_set<tempo::aligned_identity> actions(task, share);
+            for (std::size_t a = 0; a < actions.size(); ++a) {
+                for (std::size_t b = a + 1; b < actions.size(); ++b) {
+                    bool together = false;
+                    for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
+                        together = together || (actions.occurrences()(d, a).has_value() &&
+                                                actions.occurrences()(d, b).has_value());
+                    }
+                    CHECK(together);
+                }
+            }
+            for (const auto& left_out : actions.left_out()) {
+                CHECK((left_out.demonstrations < actions.required_demonstrations() ||
+                       left_out.never_together_with.has_value()));
+            }
+        }
+    }
 }
 
 namespace {

@@ -5317,6 +5317,7 @@ concept timing_model =
 #include <compare>
 #include <concepts>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -5620,6 +5621,9 @@ struct identified_action {
     std::size_t demonstrations = 0;
     /// True when every appearance is performed by `performer`.
     bool one_hand = true;
+    /// For an action left out although enough demonstrations perform it: the index of the kept
+    /// action that no demonstration performs together with it.
+    std::optional<std::size_t> never_together_with;
 
     /// "left: grasp bowl", with " #2" for the third occurrence (occurrences count from 0).
     [[nodiscard]] std::string label() const {
@@ -5632,6 +5636,12 @@ struct identified_action {
 };
 
 inline constexpr double default_kept_share = 0.5;
+
+/// What action_set does with two frequent actions that no demonstration performs together
+/// (alternatives, such as one step done by the left hand in some takes and by the right in
+/// others): keep only the better supported one, so that a plan never schedules both, or keep
+/// both (as a low kept share asks for when rare variants are wanted).
+enum class alternatives : std::uint8_t { keep_better_supported, keep_all };
 
 namespace detail {
 
@@ -5676,8 +5686,13 @@ inline std::vector<timed_position> time_order(const demonstration& demo) {
 /// task as demonstrated, and does not change when a policy renames keys.
 ///
 /// An action is kept when at least kept_share of the demonstrations contain it (compared with
-/// a relative slack of 1e-9 so that a share of 0.1 of 30 demonstrations means 3); the others
-/// are listed in left_out(), in the same order, with their counts.
+/// a relative slack of 1e-9 so that a share of 0.1 of 30 demonstrations means 3) and some
+/// (unless `handling` is alternatives::keep_all) some demonstration performs it together with
+/// every other kept action: of two alternatives that no demonstration performs together (the
+/// cup lifted by the left hand in half of the takes and by the right in the other half), only
+/// the better supported one is kept, so that a plan never holds both (ties by first
+/// appearance). The others are listed in left_out(), in the
+/// same order, with their counts and, for an alternative, the kept action it yields to.
 template <action_identity Identity = per_hand_identity>
 class action_set {
 public:
@@ -5690,8 +5705,9 @@ public:
     /// the policy gives two actions of one demonstration the same key (a policy must keep the
     /// occurrence in its key), naming the demonstration and both actions.
     explicit action_set(const task_demonstrations& task, double kept_share = default_kept_share,
-                        Identity identity = {})
-        : kept_share_(kept_share) {
+                        Identity identity = {},
+                        alternatives handling = alternatives::keep_better_supported)
+        : kept_share_(kept_share), alternatives_(handling) {
         detail::check_kept_share(kept_share, "action_set: kept_share");
         validate(task);
         demonstrations_ = task.demonstrations.size();
@@ -5807,7 +5823,8 @@ private:
                 }
                 const auto [slot, added] = index_of.try_emplace(std::move(key), found.size());
                 if (added) {
-                    found.push_back({slot->first, at.performer, what, occurrence, 0, true});
+                    found.push_back(
+                        {slot->first, at.performer, what, occurrence, 0, true, std::nullopt});
                     appearances.emplace_back();
                 }
                 entry& identified = found[slot->second];
@@ -5816,13 +5833,23 @@ private:
                 appearances[slot->second].push_back({d, at.performer, at.position});
             }
         }
+        const std::vector<std::optional<std::size_t>> excluded_by =
+            exclusions(found, appearances, task.demonstrations.size());
         std::vector<std::size_t> kept_from;
+        std::vector<std::size_t> kept_position(found.size(), 0);
         for (std::size_t index = 0; index < found.size(); ++index) {
-            if (found[index].demonstrations >= required_) {
+            if (found[index].demonstrations >= required_ && !excluded_by[index]) {
+                kept_position[index] = kept_.size();
                 kept_index_.emplace(found[index].key, kept_.size());
                 kept_from.push_back(index);
                 kept_.push_back(std::move(found[index]));
-            } else {
+            }
+        }
+        for (std::size_t index = 0; index < found.size(); ++index) {
+            if (found[index].demonstrations < required_ || excluded_by[index]) {
+                if (excluded_by[index]) {
+                    found[index].never_together_with = kept_position[*excluded_by[index]];
+                }
                 left_out_.push_back(std::move(found[index]));
             }
         }
@@ -5837,6 +5864,49 @@ private:
         }
     }
 
+    /// Per found action, the action that keeps it out although enough demonstrations perform
+    /// it: the best-supported action accepted before it (by support, then first appearance)
+    /// that no demonstration performs together with it.
+    std::vector<std::optional<std::size_t>> exclusions(
+        const std::vector<entry>& found, const std::vector<std::vector<appearance>>& appearances,
+        std::size_t demonstrations) const {
+        std::vector<std::size_t> by_support;
+        for (std::size_t index = 0; index < found.size(); ++index) {
+            if (found[index].demonstrations >= required_) {
+                by_support.push_back(index);
+            }
+        }
+        std::stable_sort(by_support.begin(), by_support.end(), [&](std::size_t a, std::size_t b) {
+            return found[a].demonstrations > found[b].demonstrations;
+        });
+        std::vector<std::vector<bool>> performed_in;
+        std::vector<std::size_t> accepted;
+        std::vector<std::optional<std::size_t>> excluded_by(found.size());
+        if (alternatives_ == alternatives::keep_all) {
+            return excluded_by;
+        }
+        for (const std::size_t candidate : by_support) {
+            std::vector<bool> in(demonstrations, false);
+            for (const appearance& seen : appearances[candidate]) {
+                in[seen.demonstration] = true;
+            }
+            for (std::size_t at = 0; at < accepted.size() && !excluded_by[candidate]; ++at) {
+                bool together = false;
+                for (std::size_t d = 0; d < demonstrations && !together; ++d) {
+                    together = in[d] && performed_in[at][d];
+                }
+                if (!together) {
+                    excluded_by[candidate] = accepted[at];
+                }
+            }
+            if (!excluded_by[candidate]) {
+                accepted.push_back(candidate);
+                performed_in.push_back(std::move(in));
+            }
+        }
+        return excluded_by;
+    }
+
     std::vector<entry> kept_;
     std::vector<entry> left_out_;
     std::map<key_type, std::size_t> kept_index_;
@@ -5844,6 +5914,7 @@ private:
     std::size_t demonstrations_ = 0;
     std::size_t required_ = 1;
     double kept_share_ = default_kept_share;
+    alternatives alternatives_ = alternatives::keep_better_supported;
 };
 
 } // namespace tempo
@@ -6928,6 +6999,9 @@ namespace tempo {
 struct learning_options {
     /// An action is kept when at least this share of the demonstrations contain it; in (0, 1].
     double kept_share = default_kept_share;
+    /// Whether of two kept actions that no demonstration performs together only the better
+    /// supported one stays (see action_set).
+    tempo::alternatives alternatives = tempo::alternatives::keep_better_supported;
     /// Seconds within which two endpoints count as equal (crisp relations, fuzzy "=").
     double tolerance = default_tolerance;
     /// K_max of every mixture: keypoint differences, timings and durations.
@@ -7060,7 +7134,8 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
     validate(options);
     task_statistics<Identity> learned;
     learned.options = options;
-    learned.actions = action_set<Identity>(task, options.kept_share, policies.identity);
+    learned.actions =
+        action_set<Identity>(task, options.kept_share, policies.identity, options.alternatives);
     learned.pairs = pair_statistics(learned.actions.occurrences(), options.tolerance);
     learned.fuzzy = assess_relations_fuzzy(learned.pairs, fuzzy_options(options), policies.norm);
     learned.crisp = assess_relations_crisp(learned.pairs);

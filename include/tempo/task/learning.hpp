@@ -27,6 +27,9 @@ namespace tempo {
 struct learning_options {
     /// An action is kept when at least this share of the demonstrations contain it; in (0, 1].
     double kept_share = default_kept_share;
+    /// Whether of two kept actions that no demonstration performs together only the better
+    /// supported one stays (see action_set).
+    tempo::alternatives alternatives = tempo::alternatives::keep_better_supported;
     /// Seconds within which two endpoints count as equal (crisp relations, fuzzy "=").
     double tolerance = default_tolerance;
     /// K_max of every mixture: keypoint differences, timings and durations.
@@ -159,7 +162,8 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
     validate(options);
     task_statistics<Identity> learned;
     learned.options = options;
-    learned.actions = action_set<Identity>(task, options.kept_share, policies.identity);
+    learned.actions =
+        action_set<Identity>(task, options.kept_share, policies.identity, options.alternatives);
     learned.pairs = pair_statistics(learned.actions.occurrences(), options.tolerance);
     learned.fuzzy = assess_relations_fuzzy(learned.pairs, fuzzy_options(options), policies.norm);
     learned.crisp = assess_relations_crisp(learned.pairs);
