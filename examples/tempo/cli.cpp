@@ -22,6 +22,7 @@
 #include "tempo/io/demonstration_json.hpp"
 #include "tempo/synth/cereal_task.hpp"
 #include "tempo/synth/generator.hpp"
+#include "tempo/task/action_set.hpp"
 #include "tempo/task/modes.hpp"
 
 namespace tempo::cli {
@@ -105,9 +106,62 @@ tempo::task_demonstrations load_all_demonstrations(const input_options& input) {
 }
 
 tempo::task_demonstrations load_demonstrations(const input_options& input) {
-    tempo::task_demonstrations task = load_all_demonstrations(input);
+    return select_demonstrations(input, load_all_demonstrations(input));
+}
+
+std::string left_out_report(const tempo::task_demonstrations& all,
+                            const tempo::task_demonstrations& chosen,
+                            const tempo::task_model<>& model) {
+    const auto segments = [](const tempo::task_demonstrations& task) {
+        std::size_t count = 0;
+        for (const tempo::demonstration& demo : task.demonstrations) {
+            count += demo.size();
+        }
+        return count;
+    };
+    const tempo::action_set<>& actions = model.statistics.actions;
+    std::size_t rare_segments = 0;
+    std::size_t alternative_segments = 0;
+    std::ostringstream rare;
+    std::ostringstream alternatives;
+    for (const auto& entry : actions.left_out()) {
+        if (entry.never_together_with) {
+            alternative_segments += entry.demonstrations;
+            alternatives << "\n    " << entry.label() << " (" << entry.demonstrations
+                         << "), never performed together with "
+                         << actions[*entry.never_together_with].label();
+        } else {
+            rare_segments += entry.demonstrations;
+            rare << (rare_segments == entry.demonstrations ? "\n    " : ", ") << entry.label()
+                 << " (" << entry.demonstrations << ")";
+        }
+    }
+    const std::size_t total = segments(all);
+    const std::size_t other_modes = total - segments(chosen);
+    std::ostringstream text;
+    text << "Left out: " << other_modes + rare_segments + alternative_segments << " of " << total
+         << " labelled segments\n";
+    if (other_modes > 0) {
+        text << "  " << other_modes << " in the "
+             << all.demonstrations.size() - chosen.demonstrations.size()
+             << " demonstrations of other modes\n";
+    }
+    if (rare_segments > 0) {
+        text << "  " << rare_segments << " of actions in fewer than "
+             << actions.required_demonstrations() << " of the " << chosen.demonstrations.size()
+             << " demonstrations:" << rare.str() << '\n';
+    }
+    if (alternative_segments > 0) {
+        text << "  " << alternative_segments
+             << " of alternatives to a kept action:" << alternatives.str() << '\n';
+    }
+    return text.str();
+}
+
+tempo::task_demonstrations select_demonstrations(const input_options& input,
+                                                 const tempo::task_demonstrations& all) {
     if (input.mode == "all") {
-        return task;
+        return all;
     }
     std::size_t mode = 0;
     const auto [end, failure] =
@@ -116,7 +170,7 @@ tempo::task_demonstrations load_demonstrations(const input_options& input) {
         throw tempo::input_error("--mode " + input.mode +
                                  ": give a mode number (see tempo modes) or all");
     }
-    return tempo::find_modes(task).demonstrations_of(mode);
+    return tempo::find_modes(all).demonstrations_of(mode);
 }
 
 bool stderr_is_terminal() { return isatty(fileno(stderr)) != 0; }

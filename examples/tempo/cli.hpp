@@ -79,9 +79,20 @@ void add_input_options(CLI::App& command, input_options& input);
 /// The demonstrations file, the KIT task, or the built-in task's generated demonstrations.
 [[nodiscard]] tempo::task_demonstrations load_all_demonstrations(const input_options& input);
 
-/// load_all_demonstrations, narrowed to the demonstrations of --mode (oriented: those recorded
-/// with the hands swapped exchanged; task/modes.hpp) unless it is "all".
+/// `all` narrowed to the demonstrations of --mode (oriented: those recorded with the hands
+/// swapped exchanged; task/modes.hpp) unless it is "all".
+[[nodiscard]] tempo::task_demonstrations select_demonstrations(
+    const input_options& input, const tempo::task_demonstrations& all);
+
+/// select_demonstrations of load_all_demonstrations.
 [[nodiscard]] tempo::task_demonstrations load_demonstrations(const input_options& input);
+
+/// What the model leaves out of `all` and why: the segments of demonstrations outside the
+/// chosen mode, and the actions of the chosen demonstrations that are too rare or yield to an
+/// alternative (one line each, with counts).
+[[nodiscard]] std::string left_out_report(const tempo::task_demonstrations& all,
+                                          const tempo::task_demonstrations& chosen,
+                                          const tempo::task_model<>& model);
 
 /// The library's settings for `input` (the policies are with_policies'); progress goes to
 /// stderr when that is a terminal.

@@ -107,13 +107,7 @@ int run(const arguments& given) {
         std::cout << "  (" << a << ") " << labels[a] << "  in "
                   << model.statistics.actions[a].demonstrations << '\n';
     }
-    if (!model.statistics.actions.left_out().empty()) {
-        std::cout << "Left out (too rare):";
-        for (const auto& rare : model.statistics.actions.left_out()) {
-            std::cout << "  " << rare.label() << " (" << rare.demonstrations << ")";
-        }
-        std::cout << '\n';
-    }
+    std::cout << left_out_report(demonstrations, demonstrations, model);
     std::cout << "\nPre-assigned pairs: " << model.pre_assignment.pre_assigned.size() << " of "
               << model.statistics.pairs.pairs().size() << '\n';
     if (!model.pre_assignment.ok()) {

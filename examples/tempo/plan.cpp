@@ -80,7 +80,8 @@ std::vector<tempo::timeline> aligned_demonstrations(const tempo::pipeline_result
 int run(const arguments& given) {
     tempo::pipeline_options options = pipeline_options_of(given.input);
     options.choice = given.choice;
-    const tempo::task_demonstrations demonstrations = load_demonstrations(given.input);
+    const tempo::task_demonstrations all = load_all_demonstrations(given.input);
+    const tempo::task_demonstrations demonstrations = select_demonstrations(given.input, all);
     const tempo::pipeline_result<> result = with_policies(given.input, [&](const auto& policies) {
         return tempo::run_pipeline(demonstrations, options, policies);
     });
@@ -88,6 +89,7 @@ int run(const arguments& given) {
         std::cerr << '\n';
     }
     print_plan(result);
+    std::cout << '\n' << left_out_report(all, demonstrations, result.model);
     if (!given.json.empty()) {
         tempo::write_plan(given.json, result.plan, result.model.name);
         std::cout << "\nwrote " << given.json << '\n';
