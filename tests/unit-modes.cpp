@@ -20,6 +20,8 @@
 
 #include "tempo/io/bimacs.hpp"
 #include "tempo/stats/clustering.hpp"
+#include "tempo/synth/generator.hpp"
+#include "tempo/synth/task_model.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/task/correspondence.hpp"
 #include "tempo/task/demonstration.hpp"
@@ -324,7 +326,7 @@ static_assert(!tempo::sequence_identity<tempo::per_hand_identity>);
 
 TEST_CASE("correspondence: action_set refuses a sequence identity that skips an action") {
     const tempo::task_demonstrations task{"short", {sequential("only", {"a", "b"}, {})}};
-    CHECK_THROWS_WITH(tempo::action_set<short_identity>(task, 0.5),
+    CHECK_THROWS_WITH((void)tempo::action_set<short_identity>(task, 0.5),
                       doctest::Contains("keyed 1 actions of the left hand of demonstration "
                                         "\"only\", which has 2"));
 }
@@ -395,9 +397,9 @@ TEST_CASE("clustering: average linkage agrees with recomputing every cluster dis
 TEST_CASE("clustering: bad distances and thresholds are named") {
     tempo::distance_matrix d(3);
     d.set(0, 2, -1.0);
-    CHECK_THROWS_WITH(tempo::average_linkage_clusters(d, 0.5),
+    CHECK_THROWS_WITH((void)tempo::average_linkage_clusters(d, 0.5),
                       doctest::Contains("the distance of items 0 and 2 is -1"));
-    CHECK_THROWS_WITH(tempo::average_linkage_clusters(tempo::distance_matrix(2), -0.5),
+    CHECK_THROWS_WITH((void)tempo::average_linkage_clusters(tempo::distance_matrix(2), -0.5),
                       doctest::Contains("max_distance = -0.5"));
 }
 
@@ -554,6 +556,144 @@ TEST_CASE("modes: the KIT tasks' modes of five or more takes hold two thirds of 
         }
         CHECK(members == task.demonstrations.size());
     }
+}
+
+namespace {
+
+/// A synthetic task of two modes that differ in which hand performs a five-step chain (the
+/// bottle fetched, poured and put back by the left hand, or by the right): seven steps are the
+/// same in both, five change hands, so the modes are no mirror image of each other and share
+/// fewer than half of their steps. Each hand works through its steps one after the other; the
+/// actions a mode does not perform come after its own, so that every mode is one timeline.
+tempo::synthetic_task chain_task() {
+    const std::vector<std::string> left_steps{"fold", "smooth", "lay", "press"};
+    const std::vector<std::string> right_steps{"open", "hold", "close"};
+    const std::vector<std::string> chain{"approach", "lift", "pour", "place", "retreat"};
+    std::vector<tempo::synthetic_action> actions;
+    for (const std::string& verb : left_steps) {
+        actions.push_back({{verb, "cloth"}, hand::left, {1.0, 0.1, 0.5}});
+    }
+    for (const std::string& verb : right_steps) {
+        actions.push_back({{verb, "jar"}, hand::right, {1.0, 0.1, 0.5}});
+    }
+    for (const hand h : tempo::both_hands) {
+        for (const std::string& verb : chain) {
+            actions.push_back({{verb, "bottle"}, h, {0.8, 0.1, 0.4}});
+        }
+    }
+    // Indices: cloth 0-3 (left), jar 4-6 (right), the chain by the left 7-11, by the right 12-16.
+    const auto timeline = [&](hand chain_hand) {
+        std::vector<tempo::interval> times(actions.size());
+        double next[2] = {0.0, 0.0};
+        const auto place = [&](std::size_t i) {
+            double& at = next[static_cast<std::size_t>(actions[i].performer)];
+            times[i] = {at, at + 1.0};
+            at += 1.5;
+        };
+        for (std::size_t i = 0; i < 7; ++i) {
+            place(i);
+        }
+        const std::size_t performed_chain = chain_hand == hand::left ? 7 : 12;
+        const std::size_t other_chain = chain_hand == hand::left ? 12 : 7;
+        for (std::size_t i = 0; i < 5; ++i) {
+            place(performed_chain + i);
+        }
+        for (std::size_t i = 0; i < 5; ++i) {
+            place(other_chain + i);
+        }
+        return times;
+    };
+    std::vector<double> left_chain(actions.size(), 1.0);
+    std::vector<double> right_chain(actions.size(), 1.0);
+    for (std::size_t i = 0; i < 5; ++i) {
+        left_chain[12 + i] = 0.0;
+        right_chain[7 + i] = 0.0;
+    }
+    std::vector<tempo::task_mode> modes{
+        {"left pours", 0.6, tempo::relations_of(timeline(hand::left)), left_chain},
+        {"right pours", 0.4, tempo::relations_of(timeline(hand::right)), right_chain}};
+    return tempo::synthetic_task("chain", std::move(actions), std::move(modes));
+}
+
+} // namespace
+
+TEST_CASE("modes: the generator's modes are recovered, with noise and swapped hands") {
+    const tempo::synthetic_task model = chain_task();
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        CAPTURE(seed);
+        const tempo::labelled_demonstrations clean =
+            tempo::generate_labelled_demonstrations(model, 60, seed);
+        const tempo::task_modes clean_modes = tempo::find_modes(clean.demonstrations);
+        CHECK(tempo::adjusted_rand_index(labels_of(clean_modes), clean.modes) == 1.0);
+        CHECK(clean_modes.mirrored().empty());
+
+        tempo::generation_options noisy;
+        noisy.missing_share = 0.05;
+        noisy.extra_share = 0.05;
+        noisy.mirrored_share = 0.1;
+        const tempo::labelled_demonstrations generated =
+            tempo::generate_labelled_demonstrations(model, 60, seed, noisy);
+        const tempo::task_modes found = tempo::find_modes(generated.demonstrations);
+        CHECK(tempo::adjusted_rand_index(labels_of(found), generated.modes) >= 0.9);
+        std::vector<std::size_t> swapped;
+        for (std::size_t d = 0; d < generated.mirrored.size(); ++d) {
+            if (generated.mirrored[d]) {
+                swapped.push_back(d);
+            }
+        }
+        CHECK(found.mirrored() == swapped);
+
+        // A mode's model holds only its own chain: never the bottle steps of both hands.
+        for (std::size_t m = 0; m < found.modes.size(); ++m) {
+            if (found.modes[m].size() < 5) {
+                continue;
+            }
+            const tempo::action_set<tempo::aligned_identity> actions(found.demonstrations_of(m));
+            bool left_bottle = false;
+            bool right_bottle = false;
+            for (const auto& entry : actions.actions()) {
+                if (entry.what.object == "bottle") {
+                    (entry.performer == hand::left ? left_bottle : right_bottle) = true;
+                }
+            }
+            CHECK_FALSE((left_bottle && right_bottle));
+        }
+    }
+}
+
+TEST_CASE("modes: the generator's optional actions and noise are as asked") {
+    const tempo::synthetic_task model = chain_task();
+    tempo::generation_options noisy;
+    noisy.missing_share = 0.5;
+    noisy.extra_share = 0.5;
+    const tempo::labelled_demonstrations generated =
+        tempo::generate_labelled_demonstrations(model, 400, 9, noisy);
+    std::size_t missing = 0;
+    std::size_t extra = 0;
+    for (std::size_t d = 0; d < generated.modes.size(); ++d) {
+        const tempo::demonstration& demo = generated.demonstrations.demonstrations[d];
+        tempo::validate(demo);
+        const std::size_t expected =
+            12 - (generated.missing[d] ? 1 : 0) + (generated.extra[d] ? 1 : 0);
+        CHECK(demo.size() == expected);
+        missing += generated.missing[d] ? 1 : 0;
+        extra += generated.extra[d] ? 1 : 0;
+    }
+    // Binomial(400, 1/2): within 5 standard deviations (10) of 200.
+    CHECK(missing >= 150);
+    CHECK(missing <= 250);
+    CHECK(extra >= 150);
+    CHECK(extra <= 250);
+    tempo::generation_options impossible;
+    impossible.missing_share = 1.5;
+    CHECK_THROWS_WITH((void)tempo::generate_demonstrations(model, 5, 1, impossible),
+                      doctest::Contains("missing_share = 1.5 is not a share in [0, 1]"));
+    std::vector<tempo::task_mode> bad_modes = model.modes();
+    bad_modes[1].performed[3] = 2.0;
+    CHECK_THROWS_WITH(
+        (void)tempo::synthetic_task("bad", model.actions(), bad_modes),
+        doctest::Contains("mode 1 \"right pours\", action 3 (left hand: press cloth): "
+                          "performed = 2 is not a probability"));
 }
 
 TEST_SUITE_END();

@@ -10586,9 +10586,28 @@ struct synthetic_action {
 /// and the one basic relation each action has to every other (indices as in the task's
 /// action list).
 struct task_mode {
+    task_mode() = default;
+    /// A constructor rather than an aggregate, so that a mode performing every action always is
+    /// written {name, weight, relations} without a fourth member.
+    task_mode(std::string mode_name, double mode_weight,
+              constraint_network<interval_algebra> mode_relations,
+              std::vector<double> performed_share = {})
+        : name(std::move(mode_name)), weight(mode_weight), relations(std::move(mode_relations)),
+          performed(std::move(performed_share)) {}
+
     std::string name;
     double weight = 1.0;
     constraint_network<interval_algebra> relations;
+    /// Per action, the probability that a demonstration of this mode performs it; empty means
+    /// every action always. 0 leaves an action out of the mode (modes that give one step to
+    /// different hands list both actions and perform one each), a value in (0, 1) makes it
+    /// optional. The relations of the performed actions hold as stated either way.
+    std::vector<double> performed;
+
+    /// The probability that a demonstration of this mode performs action `i`.
+    [[nodiscard]] double performs(std::size_t i) const noexcept {
+        return performed.empty() ? 1.0 : performed[i];
+    }
 };
 
 /// The time between consecutive distinct event times that no action's length fixes (idle
@@ -10764,6 +10783,29 @@ private:
         }
     }
 
+    void check_performed(std::size_t mode) const {
+        const std::vector<double>& performed = modes_[mode].performed;
+        if (performed.empty()) {
+            return;
+        }
+        if (performed.size() != actions_.size()) {
+            throw input_error(mode_text(mode) + ": performed has " +
+                              std::to_string(performed.size()) + " probabilities, the task has " +
+                              std::to_string(actions_.size()) + " actions");
+        }
+        bool any = false;
+        for (std::size_t i = 0; i < performed.size(); ++i) {
+            if (!(performed[i] >= 0.0 && performed[i] <= 1.0)) {
+                throw input_error(mode_text(mode) + ", " + action_text(i) + ": performed = " +
+                                  format_number(performed[i]) + " is not a probability in [0, 1]");
+            }
+            any = any || performed[i] > 0.0;
+        }
+        if (!any) {
+            throw input_error(mode_text(mode) + ": performs no action (every probability is 0)");
+        }
+    }
+
     void check_mode(std::size_t mode) const {
         const task_mode& current = modes_[mode];
         if (current.name.empty()) {
@@ -10786,6 +10828,7 @@ private:
                               std::to_string(network.size()) + " variables, the task has " +
                               std::to_string(size) + " actions");
         }
+        check_performed(mode);
         for (std::size_t i = 0; i < size; ++i) {
             for (std::size_t j = i + 1; j < size; ++j) {
                 if (!network(i, j).is_singleton()) {
@@ -10929,6 +10972,11 @@ namespace tempo {
 // draw cannot be realised (a "during" action drawn longer than its container), the precision
 // weights 1 / s_i^2 decide which action yields. The demonstration is then shifted so that its
 // first event is at a drawn start offset.
+//
+// A mode may perform some actions only sometimes (task_mode::performed): the relations among
+// the performed ones hold as stated. Noise (generation_options) comes last and is outside the
+// mode: a skipped action, a repeated one appended after its hand's last action, the hands
+// swapped; labelled_demonstrations says which demonstration carries which.
 
 #include <Eigen/Core>
 
@@ -10951,12 +10999,32 @@ struct generation_options {
     /// frames, so the mode's relations still hold exactly, and also with a tolerance of one
     /// frame; lengths may then differ from the QP's by up to one frame.
     std::optional<double> frames_per_second;
+    /// Noise, each in [0, 1]: the share of demonstrations that skip one action (any of the
+    /// performed ones, if there are two or more), that repeat one (a copy of one of a hand's
+    /// actions other than its last, appended after that hand's last action), and that are
+    /// recorded with the hands swapped. With a share of 0 nothing is drawn for it, so the
+    /// demonstrations without noise are those of earlier versions.
+    double missing_share = 0.0;
+    double extra_share = 0.0;
+    double mirrored_share = 0.0;
 };
 
-/// Demonstrations with the index (into model.modes()) of the mode each one realises.
+/// Demonstrations with the index (into model.modes()) of the mode each one realises, and the
+/// noise each one carries.
 struct labelled_demonstrations {
     task_demonstrations demonstrations;
     std::vector<std::size_t> modes;
+    /// Per demonstration: an action skipped, an action repeated, the hands swapped.
+    std::vector<bool> missing;
+    std::vector<bool> extra;
+    std::vector<bool> mirrored;
+};
+
+/// The noise of one generated demonstration.
+struct demonstration_noise {
+    bool missing = false;
+    bool extra = false;
+    bool mirrored = false;
 };
 
 namespace detail {
@@ -11007,7 +11075,7 @@ template <qp_solver Solver>
 class demonstration_builder {
 public:
     demonstration_builder(const synthetic_task& model, const generation_options& options)
-        : model_(model), frames_per_second_(options.frames_per_second) {
+        : model_(model), options_(options), frames_per_second_(options.frames_per_second) {
         margin_ = model.timing().slack.minimum;
         if (frames_per_second_) {
             margin_ = std::max(margin_, 2.5 / *frames_per_second_);
@@ -11022,13 +11090,27 @@ public:
         gap_weight_ = kappa * smallest_weight;
     }
 
-    /// Demonstration `index` of the sequence that `seed` starts, and the mode it realises.
-    [[nodiscard]] std::pair<demonstration, std::size_t> build(std::uint64_t seed,
-                                                              std::size_t index) {
+    struct built {
+        demonstration demo;
+        std::size_t mode = 0;
+        demonstration_noise noise;
+    };
+
+    /// Demonstration `index` of the sequence that `seed` starts, the mode it realises and its
+    /// noise.
+    [[nodiscard]] built build(std::uint64_t seed, std::size_t index) {
         random_engine engine(item_seed(seed, index));
         const std::size_t mode = pick_mode(model_, engine);
         const std::vector<double> rank_times = sample_rank_times(mode, engine);
         const endpoint_order& order = model_.order(mode);
+        const task_mode& chosen = model_.modes()[mode];
+        std::vector<bool> performed(model_.actions().size(), true);
+        for (std::size_t i = 0; i < performed.size(); ++i) {
+            const double probability = chosen.performs(i);
+            if (probability < 1.0) {
+                performed[i] = probability > 0.0 && uniform_unit(engine) < probability;
+            }
+        }
 
         demonstration demo;
         demo.name = model_.name() + "/synthetic_" + std::to_string(index);
@@ -11040,15 +11122,57 @@ public:
             return order.start_rank[a] < order.start_rank[b];
         });
         for (const std::size_t i : by_start) {
+            if (!performed[i]) {
+                continue;
+            }
             const synthetic_action& act = model_.actions()[i];
             demo.of(act.performer)
                 .push_back(
                     {act.what, {rank_times[order.start_rank[i]], rank_times[order.end_rank[i]]}});
         }
-        return {std::move(demo), mode};
+        const demonstration_noise noise = add_noise(demo, engine);
+        return {std::move(demo), mode, noise};
     }
 
 private:
+    /// Draws each kind of noise whose share is positive, in the order of generation_options.
+    [[nodiscard]] demonstration_noise add_noise(demonstration& demo, random_engine& engine) const {
+        demonstration_noise noise;
+        if (options_.missing_share > 0.0 && uniform_unit(engine) < options_.missing_share &&
+            demo.size() >= 2) {
+            std::size_t skipped = static_cast<std::size_t>(uniform_below(engine, demo.size()));
+            std::vector<timed_action>& left = demo.left;
+            std::vector<timed_action>& actions = skipped < left.size() ? left : demo.right;
+            skipped = skipped < left.size() ? skipped : skipped - left.size();
+            actions.erase(actions.begin() + static_cast<std::ptrdiff_t>(skipped));
+            noise.missing = true;
+        }
+        if (options_.extra_share > 0.0 && uniform_unit(engine) < options_.extra_share) {
+            const hand chosen = uniform_below(engine, 2) == 0 ? hand::left : hand::right;
+            std::vector<timed_action>& actions = demo.of(chosen);
+            if (!actions.empty()) {
+                const std::size_t copied =
+                    actions.size() == 1
+                        ? 0
+                        : static_cast<std::size_t>(uniform_below(engine, actions.size() - 1));
+                const timed_action copy = actions[copied];
+                double start = actions.back().time.end + margin_;
+                double end = start + (copy.time.end - copy.time.start);
+                if (frames_per_second_) {
+                    start = std::round(start * *frames_per_second_) / *frames_per_second_;
+                    end = std::round(end * *frames_per_second_) / *frames_per_second_;
+                }
+                actions.push_back({copy.what, {start, end}});
+                noise.extra = true;
+            }
+        }
+        if (options_.mirrored_share > 0.0 && uniform_unit(engine) < options_.mirrored_share) {
+            std::swap(demo.left, demo.right);
+            noise.mirrored = true;
+        }
+        return noise;
+    }
+
     static constexpr double kappa = 1e-3;
     static constexpr double smallest_deviation = 0.01;
 
@@ -11116,6 +11240,7 @@ private:
     }
 
     const synthetic_task& model_;
+    generation_options options_;
     std::optional<double> frames_per_second_;
     double margin_ = 0.0;
     double gap_weight_ = 0.0;
@@ -11134,6 +11259,15 @@ inline void check_generation(std::size_t count, const generation_options& option
                           format_number(*options.frames_per_second) +
                           " must be positive and finite");
     }
+    const auto check_share = [](double share, const char* name) {
+        if (!(share >= 0.0 && share <= 1.0)) {
+            throw input_error(std::string("generate_demonstrations: ") + name + " = " +
+                              format_number(share) + " is not a share in [0, 1]");
+        }
+    };
+    check_share(options.missing_share, "missing_share");
+    check_share(options.extra_share, "extra_share");
+    check_share(options.mirrored_share, "mirrored_share");
 }
 
 } // namespace detail
@@ -11150,9 +11284,12 @@ template <qp_solver Solver = dual_active_set_solver<double>>
     labelled_demonstrations generated;
     generated.demonstrations.name = model.name();
     for (std::size_t index = 0; index < count; ++index) {
-        std::pair<demonstration, std::size_t> made = builder.build(seed, index);
-        generated.demonstrations.demonstrations.push_back(std::move(made.first));
-        generated.modes.push_back(made.second);
+        auto made = builder.build(seed, index);
+        generated.demonstrations.demonstrations.push_back(std::move(made.demo));
+        generated.modes.push_back(made.mode);
+        generated.missing.push_back(made.noise.missing);
+        generated.extra.push_back(made.noise.extra);
+        generated.mirrored.push_back(made.noise.mirrored);
     }
     return generated;
 }

@@ -48,9 +48,28 @@ struct synthetic_action {
 /// and the one basic relation each action has to every other (indices as in the task's
 /// action list).
 struct task_mode {
+    task_mode() = default;
+    /// A constructor rather than an aggregate, so that a mode performing every action always is
+    /// written {name, weight, relations} without a fourth member.
+    task_mode(std::string mode_name, double mode_weight,
+              constraint_network<interval_algebra> mode_relations,
+              std::vector<double> performed_share = {})
+        : name(std::move(mode_name)), weight(mode_weight), relations(std::move(mode_relations)),
+          performed(std::move(performed_share)) {}
+
     std::string name;
     double weight = 1.0;
     constraint_network<interval_algebra> relations;
+    /// Per action, the probability that a demonstration of this mode performs it; empty means
+    /// every action always. 0 leaves an action out of the mode (modes that give one step to
+    /// different hands list both actions and perform one each), a value in (0, 1) makes it
+    /// optional. The relations of the performed actions hold as stated either way.
+    std::vector<double> performed;
+
+    /// The probability that a demonstration of this mode performs action `i`.
+    [[nodiscard]] double performs(std::size_t i) const noexcept {
+        return performed.empty() ? 1.0 : performed[i];
+    }
 };
 
 /// The time between consecutive distinct event times that no action's length fixes (idle
@@ -226,6 +245,29 @@ private:
         }
     }
 
+    void check_performed(std::size_t mode) const {
+        const std::vector<double>& performed = modes_[mode].performed;
+        if (performed.empty()) {
+            return;
+        }
+        if (performed.size() != actions_.size()) {
+            throw input_error(mode_text(mode) + ": performed has " +
+                              std::to_string(performed.size()) + " probabilities, the task has " +
+                              std::to_string(actions_.size()) + " actions");
+        }
+        bool any = false;
+        for (std::size_t i = 0; i < performed.size(); ++i) {
+            if (!(performed[i] >= 0.0 && performed[i] <= 1.0)) {
+                throw input_error(mode_text(mode) + ", " + action_text(i) + ": performed = " +
+                                  format_number(performed[i]) + " is not a probability in [0, 1]");
+            }
+            any = any || performed[i] > 0.0;
+        }
+        if (!any) {
+            throw input_error(mode_text(mode) + ": performs no action (every probability is 0)");
+        }
+    }
+
     void check_mode(std::size_t mode) const {
         const task_mode& current = modes_[mode];
         if (current.name.empty()) {
@@ -248,6 +290,7 @@ private:
                               std::to_string(network.size()) + " variables, the task has " +
                               std::to_string(size) + " actions");
         }
+        check_performed(mode);
         for (std::size_t i = 0; i < size; ++i) {
             for (std::size_t j = i + 1; j < size; ++j) {
                 if (!network(i, j).is_singleton()) {
