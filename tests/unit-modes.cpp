@@ -19,7 +19,9 @@
 #include <vector>
 
 #include "tempo/io/bimacs.hpp"
+#include "tempo/io/modes_json.hpp"
 #include "tempo/stats/clustering.hpp"
+#include "tempo/synth/either_hand_task.hpp"
 #include "tempo/synth/generator.hpp"
 #include "tempo/synth/task_model.hpp"
 #include "tempo/task/action_set.hpp"
@@ -501,6 +503,43 @@ TEST_CASE("modes: two ways of doing a task are recovered exactly, in any input o
     }
 }
 
+TEST_CASE("modes: the tempo.modes document names every member, mirrored take and step") {
+    std::mt19937_64 random(31);
+    two_ways made = two_ways_of(6, 4, random);
+    made.task.demonstrations[7] = tempo::mirrored(made.task.demonstrations[7]);
+    const tempo::task_modes found = tempo::find_modes(made.task);
+    const nlohmann::json document =
+        nlohmann::json::parse(tempo::modes_to_json(made.task, found).dump());
+    CHECK(document.at("format") == "tempo.modes");
+    CHECK(document.at("version") == 1);
+    CHECK(document.at("demonstrations") == 10);
+    CHECK(document.at("similarity").get<double>() == found.similarity);
+    CHECK(document.at("mirrored") == nlohmann::json::array({"plate_1"}));
+    REQUIRE(document.at("modes").size() == found.modes.size());
+    for (std::size_t m = 0; m < found.modes.size(); ++m) {
+        const nlohmann::json& mode = document.at("modes").at(m);
+        CHECK(mode.at("mode") == m);
+        CHECK(mode.at("support").get<double>() == found.modes[m].support);
+        REQUIRE(mode.at("demonstrations").size() == found.modes[m].size());
+        for (std::size_t at = 0; at < found.modes[m].size(); ++at) {
+            CHECK(mode.at("demonstrations").at(at) ==
+                  made.task.demonstrations[found.modes[m].demonstrations[at]].name);
+        }
+        for (const hand h : tempo::both_hands) {
+            const nlohmann::json& steps = mode.at("sequence").at(std::string(tempo::to_string(h)));
+            REQUIRE(steps.size() == found.modes[m].sequence_of(h).size());
+            for (std::size_t at = 0; at < steps.size(); ++at) {
+                CHECK(steps.at(at).at("verb") == found.modes[m].sequence_of(h)[at].verb);
+            }
+        }
+    }
+    tempo::task_demonstrations fewer = made.task;
+    fewer.demonstrations.pop_back();
+    CHECK_THROWS_WITH((void)tempo::modes_to_json(fewer, found),
+                      doctest::Contains("the modes are of 10 demonstrations, the task \"skips\" "
+                                        "has 9"));
+}
+
 TEST_CASE("modes: an extra or a missing step in a tenth of the takes moves no take") {
     std::mt19937_64 random(23);
     for (int instance = 0; instance < 10; ++instance) {
@@ -558,67 +597,9 @@ TEST_CASE("modes: the KIT tasks' modes of five or more takes hold two thirds of 
     }
 }
 
-namespace {
-
-/// A synthetic task of two modes that differ in which hand performs a five-step chain (the
-/// bottle fetched, poured and put back by the left hand, or by the right): seven steps are the
-/// same in both, five change hands, so the modes are no mirror image of each other and share
-/// fewer than half of their steps. Each hand works through its steps one after the other; the
-/// actions a mode does not perform come after its own, so that every mode is one timeline.
-tempo::synthetic_task chain_task() {
-    const std::vector<std::string> left_steps{"fold", "smooth", "lay", "press"};
-    const std::vector<std::string> right_steps{"open", "hold", "close"};
-    const std::vector<std::string> chain{"approach", "lift", "pour", "place", "retreat"};
-    std::vector<tempo::synthetic_action> actions;
-    for (const std::string& verb : left_steps) {
-        actions.push_back({{verb, "cloth"}, hand::left, {1.0, 0.1, 0.5}});
-    }
-    for (const std::string& verb : right_steps) {
-        actions.push_back({{verb, "jar"}, hand::right, {1.0, 0.1, 0.5}});
-    }
-    for (const hand h : tempo::both_hands) {
-        for (const std::string& verb : chain) {
-            actions.push_back({{verb, "bottle"}, h, {0.8, 0.1, 0.4}});
-        }
-    }
-    // Indices: cloth 0-3 (left), jar 4-6 (right), the chain by the left 7-11, by the right 12-16.
-    const auto timeline = [&](hand chain_hand) {
-        std::vector<tempo::interval> times(actions.size());
-        double next[2] = {0.0, 0.0};
-        const auto place = [&](std::size_t i) {
-            double& at = next[static_cast<std::size_t>(actions[i].performer)];
-            times[i] = {at, at + 1.0};
-            at += 1.5;
-        };
-        for (std::size_t i = 0; i < 7; ++i) {
-            place(i);
-        }
-        const std::size_t performed_chain = chain_hand == hand::left ? 7 : 12;
-        const std::size_t other_chain = chain_hand == hand::left ? 12 : 7;
-        for (std::size_t i = 0; i < 5; ++i) {
-            place(performed_chain + i);
-        }
-        for (std::size_t i = 0; i < 5; ++i) {
-            place(other_chain + i);
-        }
-        return times;
-    };
-    std::vector<double> left_chain(actions.size(), 1.0);
-    std::vector<double> right_chain(actions.size(), 1.0);
-    for (std::size_t i = 0; i < 5; ++i) {
-        left_chain[12 + i] = 0.0;
-        right_chain[7 + i] = 0.0;
-    }
-    std::vector<tempo::task_mode> modes{
-        {"left pours", 0.6, tempo::relations_of(timeline(hand::left)), left_chain},
-        {"right pours", 0.4, tempo::relations_of(timeline(hand::right)), right_chain}};
-    return tempo::synthetic_task("chain", std::move(actions), std::move(modes));
-}
-
-} // namespace
-
+// The built-in either_hand_task: two modes that give a five-step chain to different hands.
 TEST_CASE("modes: the generator's modes are recovered, with noise and swapped hands") {
-    const tempo::synthetic_task model = chain_task();
+    const tempo::synthetic_task model = tempo::either_hand_task();
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
         CAPTURE(seed);
         const tempo::labelled_demonstrations clean =
@@ -662,7 +643,7 @@ TEST_CASE("modes: the generator's modes are recovered, with noise and swapped ha
 }
 
 TEST_CASE("modes: the generator's optional actions and noise are as asked") {
-    const tempo::synthetic_task model = chain_task();
+    const tempo::synthetic_task model = tempo::either_hand_task();
     tempo::generation_options noisy;
     noisy.missing_share = 0.5;
     noisy.extra_share = 0.5;

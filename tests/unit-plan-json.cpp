@@ -100,6 +100,7 @@ tempo::plan cereal_plan() {
 }
 
 /// Times and names that stress the shortest-form number output and the string escapes.
+/// An awkward plan is also one of a task mode.
 tempo::plan awkward_plan() {
     tempo::plan result =
         plan_of({{hand::left, "schütten", "Müsli 🥣", 0, 0.1 + 0.2, 1.0 / 3.0 + 1.0},
@@ -109,6 +110,7 @@ tempo::plan awkward_plan() {
                 {-0.0, 1.0 / 3.0});
     result.actions[0].label = "";
     result.actions[2].label = "a label that says \"whatever\"\n";
+    result.mode = tempo::plan_mode{3, 19, 60};
     return result;
 }
 
@@ -161,6 +163,7 @@ void check_same_plan(const tempo::plan& read, const tempo::plan& written) {
         CHECK(x.time == y.time);
         CHECK(std::signbit(x.time.start) == std::signbit(y.time.start));
     }
+    CHECK(read.mode == written.mode);
     CHECK(read.relations == written.relations);
     REQUIRE(read.scores.size() == written.scores.size());
     for (std::size_t s = 0; s < read.scores.size(); ++s) {
@@ -342,6 +345,14 @@ TEST_CASE("plan json: every malformed plan field is reported with source and JSO
         {"top level", "expected an object, got array", [](json& d) { d = json::array(); }},
         {"top level", "unknown member \"extra\"", [](json& d) { d["extra"] = 1; }},
         {"top level", "missing member \"task\"", [](json& d) { d.erase("task"); }},
+        {"/mode", "a mode of 0 of 60 demonstrations (it needs 1 to all of them)",
+         [](json& d) { d["mode"] = {{"mode", 0}, {"demonstrations", 0}, {"of", 60}}; }},
+        {"/mode", "a mode of 61 of 60 demonstrations",
+         [](json& d) { d["mode"] = {{"mode", 0}, {"demonstrations", 61}, {"of", 60}}; }},
+        {"/mode", "missing member \"of\"",
+         [](json& d) { d["mode"] = {{"mode", 0}, {"demonstrations", 6}}; }},
+        {"/mode/mode", "expected",
+         [](json& d) { d["mode"] = {{"mode", -1}, {"demonstrations", 6}, {"of", 6}}; }},
         {"top level", "missing member \"subtasks\"", [](json& d) { d.erase("subtasks"); }},
         {"top level", "missing member \"actions\"", [](json& d) { d.erase("actions"); }},
         {"top level", "missing member \"relations\"", [](json& d) { d.erase("relations"); }},

@@ -21,6 +21,7 @@
 #include "tempo/io/bimacs.hpp"
 #include "tempo/io/demonstration_json.hpp"
 #include "tempo/synth/cereal_task.hpp"
+#include "tempo/synth/either_hand_task.hpp"
 #include "tempo/synth/generator.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/task/modes.hpp"
@@ -53,6 +54,12 @@ void add_input_options(CLI::App& command, input_options& input) {
         .add_option(
             "--synthetic", input.synthetic,
             "without input: how many demonstrations of the built-in cereal task to generate")
+        ->capture_default_str();
+    command
+        .add_option("--builtin", input.builtin,
+                    "without input: the built-in task to generate, cereal (prepare cereals, one "
+                    "mode) or either_hand (pour with either hand, two modes)")
+        ->check(CLI::IsMember({"cereal", "either_hand"}))
         ->capture_default_str();
     command
         .add_option("--seed", input.seed, "seed of every random choice (generation, EM, shuffles)")
@@ -102,7 +109,9 @@ tempo::task_demonstrations load_all_demonstrations(const input_options& input) {
         return path.extension() == ".csv" ? tempo::load_bimacs_segments(path, input.task)
                                           : tempo::load_bimacs_ground_truth(path, input.task);
     }
-    return tempo::generate_demonstrations(tempo::cereal_task(), input.synthetic, input.seed);
+    return tempo::generate_demonstrations(input.builtin == "either_hand" ? tempo::either_hand_task()
+                                                                         : tempo::cereal_task(),
+                                          input.synthetic, input.seed);
 }
 
 tempo::task_demonstrations load_demonstrations(const input_options& input) {

@@ -35,6 +35,8 @@ struct input_options {
     std::string bimacs;
     int task = 0;
     std::size_t synthetic = 60;
+    /// Which built-in task --synthetic generates: "cereal" or "either_hand".
+    std::string builtin{"cereal"};
     std::uint64_t seed = 1;
     double time_limit = 0.5;
     double min_degree = 0.05;

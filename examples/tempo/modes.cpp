@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "tempo/io/modes_json.hpp"
 #include "tempo/task/modes.hpp"
 
 // A namespace per subcommand file: the target compiles its files as one unity translation unit.
@@ -18,6 +19,7 @@ namespace tempo::cli::modes_command {
 
 struct arguments {
     input_options input;
+    std::string json;
 };
 
 void print_modes(const tempo::task_demonstrations& task, const tempo::task_modes& found) {
@@ -52,7 +54,12 @@ void print_modes(const tempo::task_demonstrations& task, const tempo::task_modes
 
 int run(const arguments& given) {
     const tempo::task_demonstrations task = load_all_demonstrations(given.input);
-    print_modes(task, tempo::find_modes(task));
+    const tempo::task_modes found = tempo::find_modes(task);
+    print_modes(task, found);
+    if (!given.json.empty()) {
+        tempo::write_modes(given.json, task, found);
+        std::cout << "\nwrote " << given.json << '\n';
+    }
     return 0;
 }
 
@@ -65,6 +72,9 @@ subcommand add_modes(CLI::App& app) {
     CLI::App* command = app.add_subcommand(
         "modes", "the task modes: ways the demonstrations perform the task, and mirrored takes");
     add_input_options(*command, given->input);
+    command->add_option(
+        "--json", given->json,
+        "write the modes as JSON (tempo.modes, see io/modes_json.hpp) to this file");
     return {command, [given] { return modes_command::run(*given); }};
 }
 

@@ -29,8 +29,13 @@ struct arguments {
 
 void print_plan(const tempo::pipeline_result<>& result) {
     const tempo::task_model<>& model = result.model;
-    std::cout << "Task \"" << model.name << "\": " << model.actions() << " actions in "
-              << model.subtasks.subtasks.size() << " subtask(s)\n";
+    std::cout << "Task \"" << model.name << "\"";
+    if (result.plan.mode) {
+        std::cout << ", mode " << result.plan.mode->mode << " (" << result.plan.mode->demonstrations
+                  << " of " << result.plan.mode->of << " demonstrations)";
+    }
+    std::cout << ": " << model.actions() << " actions in " << model.subtasks.subtasks.size()
+              << " subtask(s)\n";
     for (std::size_t s = 0; s < result.ranked.size(); ++s) {
         const tempo::ranked_subtask& ranked = result.ranked[s];
         std::cout << "\nSubtask " << s << " " << model.subtasks.describe_subtask(s)
@@ -82,9 +87,15 @@ int run(const arguments& given) {
     options.choice = given.choice;
     const tempo::task_demonstrations all = load_all_demonstrations(given.input);
     const tempo::task_demonstrations demonstrations = select_demonstrations(given.input, all);
-    const tempo::pipeline_result<> result = with_policies(given.input, [&](const auto& policies) {
+    tempo::pipeline_result<> result = with_policies(given.input, [&](const auto& policies) {
         return tempo::run_pipeline(demonstrations, options, policies);
     });
+    if (given.input.mode != "all") {
+        // select_demonstrations has read the number.
+        result.plan.mode =
+            tempo::plan_mode{std::stoul(given.input.mode), demonstrations.demonstrations.size(),
+                             all.demonstrations.size()};
+    }
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }
@@ -97,6 +108,11 @@ int run(const arguments& given) {
     if (!given.svg.empty()) {
         tempo::gantt_options picture;
         picture.title = result.model.name;
+        if (result.plan.mode) {
+            picture.title += ", mode " + std::to_string(result.plan.mode->mode) + " (" +
+                             std::to_string(result.plan.mode->demonstrations) + " of " +
+                             std::to_string(result.plan.mode->of) + " demonstrations)";
+        }
         picture.demonstrations = aligned_demonstrations(result);
         for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
             picture.subtask_names.push_back("subtask " + std::to_string(s));

@@ -63,6 +63,7 @@
 #include "tempo/search/triangle_bound.hpp"
 
 #include "tempo/synth/cereal_task.hpp"
+#include "tempo/synth/either_hand_task.hpp"
 #include "tempo/synth/generator.hpp"
 #include "tempo/synth/random_task.hpp"
 #include "tempo/synth/task_model.hpp"
@@ -92,5 +93,6 @@
 #include "tempo/io/demonstration_json.hpp"
 #include "tempo/io/json_support.hpp"
 #include "tempo/io/model_json.hpp"
+#include "tempo/io/modes_json.hpp"
 #include "tempo/io/plan_json.hpp"
 #include "tempo/io/svg.hpp"

@@ -10945,6 +10945,91 @@ namespace tempo {
 
 } // namespace tempo
 // end file tempo/synth/cereal_task.hpp
+// begin file tempo/synth/either_hand_task.hpp
+// A built-in ground truth with task modes that differ in which hand performs a step chain, for
+// the tests and the demo of correspondence and modes (task/modes.hpp): "pour with either
+// hand". The left hand folds a cloth, the right hand opens and closes a jar, and a five-step
+// bottle chain (approach, lift, pour, place, retreat) is done by the left hand after the cloth
+// in one mode and by the right hand after the jar in the other. Seven steps are the same in both
+// modes and five change hands: the modes share fewer than half of their steps (so they are two
+// modes), and fewer than half of the steps change hands (so neither is the other recorded with
+// the hands swapped). It must stay stable: tests recover its modes exactly.
+//
+// Actions (index: hand, verb object; duration mean / deviation / minimum in seconds):
+//    0-3   left   fold, smooth, lay, press cloth           1.0 / 0.1 / 0.5
+//    4-6   right  open, hold, close jar                    1.0 / 0.1 / 0.5
+//    7-11  left   approach, lift, pour, place, retreat bottle   0.8 / 0.1 / 0.4
+//   12-16  right  approach, lift, pour, place, retreat bottle   0.8 / 0.1 / 0.4
+//
+// Modes (prototype timelines: each hand's steps one after the other, 1 s each with 0.5 s
+// between, both hands starting at 0; the actions a mode never performs follow its own):
+//   mode 0 "left pours" (weight 0.6): performs 0-11, never 12-16
+//   mode 1 "right pours" (weight 0.4): performs 0-6 and 12-16, never 7-11
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+[[nodiscard]] inline synthetic_task either_hand_task() {
+    const std::vector<std::string> cloth_steps{"fold", "smooth", "lay", "press"};
+    const std::vector<std::string> jar_steps{"open", "hold", "close"};
+    const std::vector<std::string> bottle_steps{"approach", "lift", "pour", "place", "retreat"};
+    std::vector<synthetic_action> actions;
+    for (const std::string& verb : cloth_steps) {
+        actions.push_back({{verb, "cloth"}, hand::left, {1.0, 0.1, 0.5}});
+    }
+    for (const std::string& verb : jar_steps) {
+        actions.push_back({{verb, "jar"}, hand::right, {1.0, 0.1, 0.5}});
+    }
+    for (const hand performer : both_hands) {
+        for (const std::string& verb : bottle_steps) {
+            actions.push_back({{verb, "bottle"}, performer, {0.8, 0.1, 0.4}});
+        }
+    }
+    constexpr std::size_t shared = 7;
+    constexpr std::size_t chain = 5;
+    constexpr std::size_t left_chain = shared;
+    constexpr std::size_t right_chain = shared + chain;
+    const auto timeline = [&](std::size_t performed_chain, std::size_t other_chain) {
+        std::vector<interval> times(actions.size());
+        double next[2] = {0.0, 0.0};
+        const auto place = [&](std::size_t i) {
+            double& at = next[static_cast<std::size_t>(actions[i].performer)];
+            times[i] = {at, at + 1.0};
+            at += 1.5;
+        };
+        for (std::size_t i = 0; i < shared; ++i) {
+            place(i);
+        }
+        for (std::size_t i = 0; i < chain; ++i) {
+            place(performed_chain + i);
+        }
+        for (std::size_t i = 0; i < chain; ++i) {
+            place(other_chain + i);
+        }
+        return times;
+    };
+    const auto performing = [&](std::size_t never_from) {
+        std::vector<double> performed(actions.size(), 1.0);
+        for (std::size_t i = 0; i < chain; ++i) {
+            performed[never_from + i] = 0.0;
+        }
+        return performed;
+    };
+    std::vector<task_mode> modes{
+        {"left pours", 0.6, relations_of(timeline(left_chain, right_chain)),
+         performing(right_chain)},
+        {"right pours", 0.4, relations_of(timeline(right_chain, left_chain)),
+         performing(left_chain)}};
+    return synthetic_task("pour with either hand", std::move(actions), std::move(modes));
+}
+
+} // namespace tempo
+// end file tempo/synth/either_hand_task.hpp
 // begin file tempo/synth/generator.hpp
 // Seeded synthetic demonstrations of a synthetic_task: each picks a task mode by weight and
 // realises every relation of that mode exactly, with action lengths that follow their
@@ -12149,6 +12234,7 @@ template <class Solver = dual_active_set_solver<double>>
 
 #include <algorithm>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12164,6 +12250,16 @@ struct planned_action {
     interval time;
 };
 
+/// Which task mode a plan was learned from (task/modes.hpp): its number, and how many of the
+/// task's demonstrations it holds.
+struct plan_mode {
+    std::size_t mode = 0;
+    std::size_t demonstrations = 0;
+    std::size_t of = 0;
+
+    friend bool operator==(const plan_mode&, const plan_mode&) = default;
+};
+
 struct plan {
     /// Indexed by action: actions[a].action == a.
     std::vector<planned_action> actions;
@@ -12172,6 +12268,8 @@ struct plan {
     constraint_network<interval_algebra> relations;
     /// The score of each subtask's assignment, in subtask order.
     std::vector<double> scores;
+    /// The mode it was learned from; none when from all demonstrations as given.
+    std::optional<plan_mode> mode;
 
     /// The actions of one hand, in time order (indices into `actions`).
     [[nodiscard]] std::vector<std::size_t> sequence(hand h) const {
@@ -15580,6 +15678,125 @@ template <int D>
 
 } // namespace tempo
 // end file tempo/io/model_json.hpp
+// begin file tempo/io/modes_json.hpp
+// The JSON output of the task modes ("tempo.modes", version 1): what find_modes found, for a
+// reader outside tempo (a script choosing which mode to plan, a report). It is an output only:
+// tempo never reads it back, since the modes are a function of the demonstrations. Names, not
+// indices, identify demonstrations, so the file stays meaningful beside its input.
+//
+//   {"format": "tempo.modes", "version": 1, "task": "task_5_k_cereals",
+//    "demonstrations": 60, "similarity": 0.44,
+//    "mirrored": ["subject_3/task_5/take_0", ...],
+//    "modes": [
+//      {"mode": 0, "demonstrations": ["subject_1/task_5/take_5", ...], "support": 0.3167,
+//       "similarity": 0.66,
+//       "sequence": {"left": [{"verb": "approach", "object": "bowl"}, ...],
+//                    "right": [{"verb": "approach", "object": "cereals"}, ...]}}, ...]}
+//
+// - "demonstrations" (integer): how many the task has; "similarity": the mean Jaccard
+//   similarity of the step sets of all pairs of them (task/modes.hpp).
+// - "mirrored": the names of the demonstrations recorded with the hands swapped, in input
+//   order; every later member names hands as oriented (mirrored ones exchanged).
+// - "modes": largest first, "mode" is the position (the number --mode takes). "demonstrations":
+//   the members' names in input order; "support": their share of all; "similarity": the mean
+//   Jaccard similarity within; "sequence": per hand, the steps at least half of the members
+//   perform, in order ("object" omitted when empty).
+// Numbers are written in their shortest form that reads back exactly.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+
+namespace tempo {
+
+inline constexpr const char* modes_format_name = "tempo.modes";
+inline constexpr int modes_format_version = 1;
+
+/// The document of `found`, the modes of `task` (the demonstrations find_modes was given).
+/// Raises input_error when the two do not belong together or a name cannot be written.
+[[nodiscard]] inline nlohmann::json modes_to_json(const task_demonstrations& task,
+                                                  const task_modes& found) {
+    const std::size_t count = task.demonstrations.size();
+    if (found.oriented.demonstrations.size() != count || found.alignment.mirrored.size() != count) {
+        throw input_error("modes_to_json: the modes are of " +
+                          std::to_string(found.oriented.demonstrations.size()) +
+                          " demonstrations, the task \"" + task.name + "\" has " +
+                          std::to_string(count));
+    }
+    const auto name_of = [&](std::size_t d, const std::string& pointer) {
+        const std::string& name = task.demonstrations[d].name;
+        detail::check_writable_string(name, pointer);
+        return name;
+    };
+    detail::check_writable_string(task.name, "/task");
+    nlohmann::json mirrored = nlohmann::json::array();
+    for (const std::size_t d : found.mirrored()) {
+        mirrored.push_back(name_of(d, "/mirrored/" + std::to_string(mirrored.size())));
+    }
+    nlohmann::json modes = nlohmann::json::array();
+    for (std::size_t m = 0; m < found.modes.size(); ++m) {
+        const demonstrated_mode& mode = found.modes[m];
+        const std::string pointer = "/modes/" + std::to_string(m);
+        nlohmann::json members = nlohmann::json::array();
+        for (const std::size_t d : mode.demonstrations) {
+            members.push_back(
+                name_of(d, pointer + "/demonstrations/" + std::to_string(members.size())));
+        }
+        nlohmann::json sequence = nlohmann::json::object();
+        for (const hand h : both_hands) {
+            nlohmann::json steps = nlohmann::json::array();
+            for (const action& step : mode.sequence_of(h)) {
+                const std::string at = pointer + "/sequence/" + std::string(to_string(h)) + "/" +
+                                       std::to_string(steps.size());
+                detail::check_writable_string(step.verb, at + "/verb");
+                detail::check_writable_string(step.object, at + "/object");
+                nlohmann::json entry = nlohmann::json::object();
+                entry["verb"] = step.verb;
+                if (!step.object.empty()) {
+                    entry["object"] = step.object;
+                }
+                steps.push_back(std::move(entry));
+            }
+            sequence[std::string(to_string(h))] = std::move(steps);
+        }
+        nlohmann::json entry = nlohmann::json::object();
+        entry["mode"] = m;
+        entry["demonstrations"] = std::move(members);
+        entry["support"] = mode.support;
+        entry["similarity"] = mode.similarity;
+        entry["sequence"] = std::move(sequence);
+        modes.push_back(std::move(entry));
+    }
+    nlohmann::json document = nlohmann::json::object();
+    document["format"] = modes_format_name;
+    document["version"] = modes_format_version;
+    document["task"] = task.name;
+    document["demonstrations"] = count;
+    document["similarity"] = found.similarity;
+    document["mirrored"] = std::move(mirrored);
+    document["modes"] = std::move(modes);
+    return document;
+}
+
+/// Writes modes_to_json to `file` (replacing it) without ever leaving a partial file; failures
+/// name the path.
+inline void write_modes(const std::filesystem::path& file, const task_demonstrations& task,
+                        const task_modes& found) {
+    std::string text;
+    try {
+        text = modes_to_json(task, found).dump(2) + "\n";
+    } catch (const input_error& failure) {
+        throw input_error(file.string() + ": cannot write: " + failure.what());
+    }
+    detail::write_text_file(file, text);
+}
+
+} // namespace tempo
+// end file tempo/io/modes_json.hpp
 // begin file tempo/io/plan_json.hpp
 // The JSON file formats for temporally parametrized plans ("tempo.plan", version 1) and for
 // ranked task assignments ("tempo.assignments", version 1), read and written with
@@ -15606,6 +15823,9 @@ template <int D>
 //   "tempo.plan" and 1. Always written.
 // - "task" (string): the task's name. "subtasks": one object {"score": number} per subtask,
 //   in execution order (the score of that subtask's assignment).
+// - "mode" (optional; written when the plan has one): the task mode it was learned from,
+//   {"mode": m, "demonstrations": k, "of": n}, its number (tempo modes) and k of the task's n
+//   demonstrations, 1 <= k <= n.
 // - "actions": entry a has "action": a (every index 0..n-1 once, in order); "label" (string,
 //   free text); "verb" (non-empty string); "object" (string, optional, "" when absent and
 //   omitted on writing when empty); "hand" ("left" or "right"); "subtask" (index into
@@ -15964,10 +16184,24 @@ inline void check_assignment_consistent(const json_reader& reader,
     // The header first: a document of another format is named as such, not by its members.
     reader.expect_object(document, "");
     reader.check_header(document, plan_format_name, plan_format_version);
-    reader.expect_only_members(document, "",
-                               {"format", "version", "task", "subtasks", "actions", "relations"});
+    reader.expect_only_members(
+        document, "", {"format", "version", "task", "mode", "subtasks", "actions", "relations"});
     std::string name = reader.text(reader.member(document, "", "task"), "/task");
     plan result;
+    if (document.contains("mode")) {
+        const nlohmann::json& mode = document["mode"];
+        reader.expect_object(mode, "/mode", {"mode", "demonstrations", "of"});
+        result.mode = plan_mode{
+            reader.index(reader.member(mode, "/mode", "mode"), "/mode/mode"),
+            reader.index(reader.member(mode, "/mode", "demonstrations"), "/mode/demonstrations"),
+            reader.index(reader.member(mode, "/mode", "of"), "/mode/of")};
+        if (result.mode->demonstrations == 0 || result.mode->demonstrations > result.mode->of) {
+            detail::throw_json_error(source, "/mode",
+                                     "a mode of " + std::to_string(result.mode->demonstrations) +
+                                         " of " + std::to_string(result.mode->of) +
+                                         " demonstrations (it needs 1 to all of them)");
+        }
+    }
     const nlohmann::json& subtasks =
         reader.array(reader.member(document, "", "subtasks"), "/subtasks");
     result.scores.reserve(subtasks.size());
@@ -16031,6 +16265,11 @@ inline void check_assignment_consistent(const json_reader& reader,
     document["format"] = plan_format_name;
     document["version"] = plan_format_version;
     document["task"] = task;
+    if (shown.mode) {
+        document["mode"] = {{"mode", shown.mode->mode},
+                            {"demonstrations", shown.mode->demonstrations},
+                            {"of", shown.mode->of}};
+    }
     document["subtasks"] = std::move(subtasks);
     document["actions"] = std::move(actions);
     document["relations"] = detail::relations_to_json(shown.relations);
@@ -16050,8 +16289,13 @@ inline void check_assignment_consistent(const json_reader& reader,
     static_cast<void>(to_json(shown, task_name));
     std::string text = "{\n  \"format\": " + nlohmann::json(plan_format_name).dump() +
                        ",\n  \"version\": " + std::to_string(plan_format_version) +
-                       ",\n  \"task\": " + nlohmann::json(std::string(task_name)).dump() +
-                       ",\n  \"subtasks\": [";
+                       ",\n  \"task\": " + nlohmann::json(std::string(task_name)).dump();
+    if (shown.mode) {
+        text += ",\n  \"mode\": {\"mode\": " + std::to_string(shown.mode->mode) +
+                ", \"demonstrations\": " + std::to_string(shown.mode->demonstrations) +
+                ", \"of\": " + std::to_string(shown.mode->of) + "}";
+    }
+    text += ",\n  \"subtasks\": [";
     for (std::size_t at = 0; at < shown.scores.size(); ++at) {
         text += at == 0 ? "" : ", ";
         text += "{\"score\": " + nlohmann::json(shown.scores[at]).dump() + "}";

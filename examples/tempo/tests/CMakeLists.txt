@@ -19,7 +19,11 @@ tempo_cli_test(inspect_pair 0 "observed together in 20 demonstrations" inspect -
 tempo_cli_test(inspect_bad_pair 2 "--pair 3 3: give two different actions below" inspect --synthetic 20 --pair 3 3)
 tempo_cli_test(modes 0 "Mode 0: 20 demonstrations \\(100 %\\)" modes --synthetic 20)
 tempo_cli_test(plan_left_out 0 "Left out: 0 of 240 labelled segments" plan --synthetic 20)
-tempo_cli_test(plan_mode 0 "Plan \\(seconds\\)" plan --synthetic 20 --mode 0)
+tempo_cli_test(modes_json 0 "wrote .*cli-modes.json" modes --synthetic 20
+               --json ${CMAKE_CURRENT_BINARY_DIR}/cli-modes.json)
+tempo_cli_test(modes_either_hand 0 "Mode 1: [0-9]+ demonstrations" modes --builtin either_hand)
+tempo_cli_test(plan_mode 0 "mode 0 \\(20 of 20 demonstrations\\)" plan --synthetic 20 --mode 0
+               --json ${CMAKE_CURRENT_BINARY_DIR}/cli-plan-mode.json)
 tempo_cli_test(mode_out_of_range 2 "mode 1 does not exist: task \"prepare cereals\" has 1 mode" plan --synthetic 20 --mode 1)
 tempo_cli_test(mode_not_a_number 2 "--mode first: give a mode number" plan --synthetic 20 --mode first)
 tempo_cli_test(help 0 "assignments" --help)

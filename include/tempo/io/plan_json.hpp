@@ -23,6 +23,9 @@
 //   "tempo.plan" and 1. Always written.
 // - "task" (string): the task's name. "subtasks": one object {"score": number} per subtask,
 //   in execution order (the score of that subtask's assignment).
+// - "mode" (optional; written when the plan has one): the task mode it was learned from,
+//   {"mode": m, "demonstrations": k, "of": n}, its number (tempo modes) and k of the task's n
+//   demonstrations, 1 <= k <= n.
 // - "actions": entry a has "action": a (every index 0..n-1 once, in order); "label" (string,
 //   free text); "verb" (non-empty string); "object" (string, optional, "" when absent and
 //   omitted on writing when empty); "hand" ("left" or "right"); "subtask" (index into
@@ -393,10 +396,24 @@ inline void check_assignment_consistent(const json_reader& reader,
     // The header first: a document of another format is named as such, not by its members.
     reader.expect_object(document, "");
     reader.check_header(document, plan_format_name, plan_format_version);
-    reader.expect_only_members(document, "",
-                               {"format", "version", "task", "subtasks", "actions", "relations"});
+    reader.expect_only_members(
+        document, "", {"format", "version", "task", "mode", "subtasks", "actions", "relations"});
     std::string name = reader.text(reader.member(document, "", "task"), "/task");
     plan result;
+    if (document.contains("mode")) {
+        const nlohmann::json& mode = document["mode"];
+        reader.expect_object(mode, "/mode", {"mode", "demonstrations", "of"});
+        result.mode = plan_mode{
+            reader.index(reader.member(mode, "/mode", "mode"), "/mode/mode"),
+            reader.index(reader.member(mode, "/mode", "demonstrations"), "/mode/demonstrations"),
+            reader.index(reader.member(mode, "/mode", "of"), "/mode/of")};
+        if (result.mode->demonstrations == 0 || result.mode->demonstrations > result.mode->of) {
+            detail::throw_json_error(source, "/mode",
+                                     "a mode of " + std::to_string(result.mode->demonstrations) +
+                                         " of " + std::to_string(result.mode->of) +
+                                         " demonstrations (it needs 1 to all of them)");
+        }
+    }
     const nlohmann::json& subtasks =
         reader.array(reader.member(document, "", "subtasks"), "/subtasks");
     result.scores.reserve(subtasks.size());
@@ -460,6 +477,11 @@ inline void check_assignment_consistent(const json_reader& reader,
     document["format"] = plan_format_name;
     document["version"] = plan_format_version;
     document["task"] = task;
+    if (shown.mode) {
+        document["mode"] = {{"mode", shown.mode->mode},
+                            {"demonstrations", shown.mode->demonstrations},
+                            {"of", shown.mode->of}};
+    }
     document["subtasks"] = std::move(subtasks);
     document["actions"] = std::move(actions);
     document["relations"] = detail::relations_to_json(shown.relations);
@@ -479,8 +501,13 @@ inline void check_assignment_consistent(const json_reader& reader,
     static_cast<void>(to_json(shown, task_name));
     std::string text = "{\n  \"format\": " + nlohmann::json(plan_format_name).dump() +
                        ",\n  \"version\": " + std::to_string(plan_format_version) +
-                       ",\n  \"task\": " + nlohmann::json(std::string(task_name)).dump() +
-                       ",\n  \"subtasks\": [";
+                       ",\n  \"task\": " + nlohmann::json(std::string(task_name)).dump();
+    if (shown.mode) {
+        text += ",\n  \"mode\": {\"mode\": " + std::to_string(shown.mode->mode) +
+                ", \"demonstrations\": " + std::to_string(shown.mode->demonstrations) +
+                ", \"of\": " + std::to_string(shown.mode->of) + "}";
+    }
+    text += ",\n  \"subtasks\": [";
     for (std::size_t at = 0; at < shown.scores.size(); ++at) {
         text += at == 0 ? "" : ", ";
         text += "{\"score\": " + nlohmann::json(shown.scores[at]).dump() + "}";

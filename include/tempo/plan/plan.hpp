@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,16 @@ struct planned_action {
     interval time;
 };
 
+/// Which task mode a plan was learned from (task/modes.hpp): its number, and how many of the
+/// task's demonstrations it holds.
+struct plan_mode {
+    std::size_t mode = 0;
+    std::size_t demonstrations = 0;
+    std::size_t of = 0;
+
+    friend bool operator==(const plan_mode&, const plan_mode&) = default;
+};
+
 struct plan {
     /// Indexed by action: actions[a].action == a.
     std::vector<planned_action> actions;
@@ -33,6 +44,8 @@ struct plan {
     constraint_network<interval_algebra> relations;
     /// The score of each subtask's assignment, in subtask order.
     std::vector<double> scores;
+    /// The mode it was learned from; none when from all demonstrations as given.
+    std::optional<plan_mode> mode;
 
     /// The actions of one hand, in time order (indices into `actions`).
     [[nodiscard]] std::vector<std::size_t> sequence(hand h) const {
