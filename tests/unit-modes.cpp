@@ -572,11 +572,17 @@ TEST_CASE("modes: mode options out of range and a mode out of range are named") 
 }
 
 TEST_CASE("modes: the KIT tasks' modes of five or more takes hold two thirds of the takes") {
-    const std::filesystem::path segments =
-        std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta" / "segments.csv";
-    for (int task_number = 1; task_number <= 6; ++task_number) {
+    const std::filesystem::path kit =
+        std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta";
+    for (int loaded = 0; loaded < 2 * 6; ++loaded) {
+        const int task_number = 1 + loaded % 6;
+        const bool from_segments = loaded < 6;
         CAPTURE(task_number);
-        const tempo::task_demonstrations task = tempo::load_bimacs_segments(segments, task_number);
+        CAPTURE(from_segments);
+        const tempo::task_demonstrations task =
+            from_segments
+                ? tempo::load_bimacs_segments(kit / "segments.csv", task_number)
+                : tempo::load_bimacs_ground_truth(kit / "reconstructed_ground_truth", task_number);
         const tempo::task_modes found = tempo::find_modes(task);
         std::size_t in_large_modes = 0;
         for (const tempo::demonstrated_mode& mode : found.modes) {
