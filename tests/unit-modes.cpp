@@ -623,8 +623,8 @@ TEST_CASE("modes: the generator's modes are recovered, with noise and swapped ha
         const tempo::task_modes found = tempo::find_modes(generated.demonstrations);
         CHECK(tempo::adjusted_rand_index(labels_of(found), generated.modes) >= 0.9);
         std::vector<std::size_t> swapped;
-        for (std::size_t d = 0; d < generated.mirrored.size(); ++d) {
-            if (generated.mirrored[d]) {
+        for (std::size_t d = 0; d < generated.noise.size(); ++d) {
+            if (generated.noise[d].mirrored) {
                 swapped.push_back(d);
             }
         }
@@ -661,10 +661,10 @@ TEST_CASE("modes: the generator's optional actions and noise are as asked") {
         const tempo::demonstration& demo = generated.demonstrations.demonstrations[d];
         tempo::validate(demo);
         const std::size_t expected =
-            12 - (generated.missing[d] ? 1 : 0) + (generated.extra[d] ? 1 : 0);
+            12 - (generated.noise[d].missing ? 1 : 0) + (generated.noise[d].extra ? 1 : 0);
         CHECK(demo.size() == expected);
-        missing += generated.missing[d] ? 1 : 0;
-        extra += generated.extra[d] ? 1 : 0;
+        missing += generated.noise[d].missing ? 1 : 0;
+        extra += generated.noise[d].extra ? 1 : 0;
     }
     // Binomial(400, 1/2): within 5 standard deviations (10) of 200.
     CHECK(missing >= 150);

@@ -167,10 +167,9 @@ std::string left_out_report(const tempo::task_demonstrations& all,
     return text.str();
 }
 
-tempo::task_demonstrations select_demonstrations(const input_options& input,
-                                                 const tempo::task_demonstrations& all) {
+std::optional<std::size_t> chosen_mode(const input_options& input) {
     if (input.mode == "all") {
-        return all;
+        return std::nullopt;
     }
     std::size_t mode = 0;
     const auto [end, failure] =
@@ -179,7 +178,13 @@ tempo::task_demonstrations select_demonstrations(const input_options& input,
         throw tempo::input_error("--mode " + input.mode +
                                  ": give a mode number (see tempo modes) or all");
     }
-    return tempo::find_modes(all).demonstrations_of(mode);
+    return mode;
+}
+
+tempo::task_demonstrations select_demonstrations(const input_options& input,
+                                                 const tempo::task_demonstrations& all) {
+    const std::optional<std::size_t> mode = chosen_mode(input);
+    return mode ? tempo::find_modes(all).demonstrations_of(*mode) : all;
 }
 
 bool stderr_is_terminal() { return isatty(fileno(stderr)) != 0; }

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -80,6 +81,9 @@ void add_input_options(CLI::App& command, input_options& input);
 
 /// The demonstrations file, the KIT task, or the built-in task's generated demonstrations.
 [[nodiscard]] tempo::task_demonstrations load_all_demonstrations(const input_options& input);
+
+/// The mode --mode names, none for "all"; input_error for anything else.
+[[nodiscard]] std::optional<std::size_t> chosen_mode(const input_options& input);
 
 /// `all` narrowed to the demonstrations of --mode (oriented: those recorded with the hands
 /// swapped exchanged; task/modes.hpp) unless it is "all".

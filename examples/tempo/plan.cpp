@@ -90,11 +90,9 @@ int run(const arguments& given) {
     tempo::pipeline_result<> result = with_policies(given.input, [&](const auto& policies) {
         return tempo::run_pipeline(demonstrations, options, policies);
     });
-    if (given.input.mode != "all") {
-        // select_demonstrations has read the number.
-        result.plan.mode =
-            tempo::plan_mode{std::stoul(given.input.mode), demonstrations.demonstrations.size(),
-                             all.demonstrations.size()};
+    if (const std::optional<std::size_t> mode = chosen_mode(given.input)) {
+        result.plan.mode = tempo::plan_mode{*mode, demonstrations.demonstrations.size(),
+                                            all.demonstrations.size()};
     }
     if (stderr_is_terminal()) {
         std::cerr << '\n';

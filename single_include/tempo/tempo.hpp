@@ -5645,6 +5645,13 @@ enum class alternatives : std::uint8_t { keep_better_supported, keep_all };
 
 namespace detail {
 
+/// How many of `demonstrations` a share asks for: at least one, compared with a relative slack
+/// of 1e-9 so that a share of 0.1 of 30 demonstrations means 3.
+inline std::size_t share_of(double share, std::size_t demonstrations) {
+    const double needed = share * double(demonstrations) * (1.0 - 1e-9);
+    return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(needed)));
+}
+
 inline void check_kept_share(double share, const std::string& name) {
     if (!(share > 0.0 && share <= 1.0)) {
         throw input_error(name + " = " + format_number(share) +
@@ -5711,7 +5718,7 @@ public:
         detail::check_kept_share(kept_share, "action_set: kept_share");
         validate(task);
         demonstrations_ = task.demonstrations.size();
-        required_ = required_count(kept_share, demonstrations_);
+        required_ = detail::share_of(kept_share, demonstrations_);
         identify(task, identity);
     }
 
@@ -5745,11 +5752,6 @@ public:
     [[nodiscard]] std::size_t required_demonstrations() const noexcept { return required_; }
 
 private:
-    static std::size_t required_count(double share, std::size_t demonstrations) {
-        const double needed = share * double(demonstrations) * (1.0 - 1e-9);
-        return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(needed)));
-    }
-
     struct appearance {
         std::size_t demonstration;
         hand performer;
@@ -7173,7 +7175,6 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <numeric>
 #include <string>
@@ -7220,7 +7221,6 @@ struct task_modes {
     std::vector<demonstrated_mode> modes;
     /// The mean Jaccard similarity of the step sets of all pairs of demonstrations.
     double similarity = 1.0;
-    mode_options options;
 
     /// The indices of the mirrored demonstrations, ascending.
     [[nodiscard]] std::vector<std::size_t> mirrored() const {
@@ -7410,13 +7410,12 @@ inline std::vector<std::vector<std::size_t>> settled(std::vector<std::vector<std
     detail::check_mode_options(options);
     validate(task);
     task_modes found;
-    found.options = options;
     found.alignment = align_actions(task, options.mirror);
     found.oriented = oriented(task, found.alignment);
 
     const std::size_t count = task.demonstrations.size();
-    const std::size_t required = std::max<std::size_t>(
-        2, static_cast<std::size_t>(std::ceil(options.noise_share * double(count) * (1.0 - 1e-9))));
+    const std::size_t required =
+        std::max<std::size_t>(2, detail::share_of(options.noise_share, count));
     const std::vector<detail::step_set> sets = detail::step_sets(found.alignment, required);
 
     std::vector<std::size_t> canonical(count);
@@ -11094,22 +11093,20 @@ struct generation_options {
     double mirrored_share = 0.0;
 };
 
+/// The noise of one generated demonstration: an action skipped, an action repeated, the hands
+/// swapped.
+struct demonstration_noise {
+    bool missing = false;
+    bool extra = false;
+    bool mirrored = false;
+};
+
 /// Demonstrations with the index (into model.modes()) of the mode each one realises, and the
 /// noise each one carries.
 struct labelled_demonstrations {
     task_demonstrations demonstrations;
     std::vector<std::size_t> modes;
-    /// Per demonstration: an action skipped, an action repeated, the hands swapped.
-    std::vector<bool> missing;
-    std::vector<bool> extra;
-    std::vector<bool> mirrored;
-};
-
-/// The noise of one generated demonstration.
-struct demonstration_noise {
-    bool missing = false;
-    bool extra = false;
-    bool mirrored = false;
+    std::vector<demonstration_noise> noise;
 };
 
 namespace detail {
@@ -11372,9 +11369,7 @@ template <qp_solver Solver = dual_active_set_solver<double>>
         auto made = builder.build(seed, index);
         generated.demonstrations.demonstrations.push_back(std::move(made.demo));
         generated.modes.push_back(made.mode);
-        generated.missing.push_back(made.noise.missing);
-        generated.extra.push_back(made.noise.extra);
-        generated.mirrored.push_back(made.noise.mirrored);
+        generated.noise.push_back(made.noise);
     }
     return generated;
 }

@@ -70,22 +70,20 @@ struct generation_options {
     double mirrored_share = 0.0;
 };
 
+/// The noise of one generated demonstration: an action skipped, an action repeated, the hands
+/// swapped.
+struct demonstration_noise {
+    bool missing = false;
+    bool extra = false;
+    bool mirrored = false;
+};
+
 /// Demonstrations with the index (into model.modes()) of the mode each one realises, and the
 /// noise each one carries.
 struct labelled_demonstrations {
     task_demonstrations demonstrations;
     std::vector<std::size_t> modes;
-    /// Per demonstration: an action skipped, an action repeated, the hands swapped.
-    std::vector<bool> missing;
-    std::vector<bool> extra;
-    std::vector<bool> mirrored;
-};
-
-/// The noise of one generated demonstration.
-struct demonstration_noise {
-    bool missing = false;
-    bool extra = false;
-    bool mirrored = false;
+    std::vector<demonstration_noise> noise;
 };
 
 namespace detail {
@@ -348,9 +346,7 @@ template <qp_solver Solver = dual_active_set_solver<double>>
         auto made = builder.build(seed, index);
         generated.demonstrations.demonstrations.push_back(std::move(made.demo));
         generated.modes.push_back(made.mode);
-        generated.missing.push_back(made.noise.missing);
-        generated.extra.push_back(made.noise.extra);
-        generated.mirrored.push_back(made.noise.mirrored);
+        generated.noise.push_back(made.noise);
     }
     return generated;
 }

@@ -227,6 +227,13 @@ enum class alternatives : std::uint8_t { keep_better_supported, keep_all };
 
 namespace detail {
 
+/// How many of `demonstrations` a share asks for: at least one, compared with a relative slack
+/// of 1e-9 so that a share of 0.1 of 30 demonstrations means 3.
+inline std::size_t share_of(double share, std::size_t demonstrations) {
+    const double needed = share * double(demonstrations) * (1.0 - 1e-9);
+    return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(needed)));
+}
+
 inline void check_kept_share(double share, const std::string& name) {
     if (!(share > 0.0 && share <= 1.0)) {
         throw input_error(name + " = " + format_number(share) +
@@ -293,7 +300,7 @@ public:
         detail::check_kept_share(kept_share, "action_set: kept_share");
         validate(task);
         demonstrations_ = task.demonstrations.size();
-        required_ = required_count(kept_share, demonstrations_);
+        required_ = detail::share_of(kept_share, demonstrations_);
         identify(task, identity);
     }
 
@@ -327,11 +334,6 @@ public:
     [[nodiscard]] std::size_t required_demonstrations() const noexcept { return required_; }
 
 private:
-    static std::size_t required_count(double share, std::size_t demonstrations) {
-        const double needed = share * double(demonstrations) * (1.0 - 1e-9);
-        return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(needed)));
-    }
-
     struct appearance {
         std::size_t demonstration;
         hand performer;

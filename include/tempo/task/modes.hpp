@@ -24,7 +24,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <numeric>
 #include <string>
@@ -77,7 +76,6 @@ struct task_modes {
     std::vector<demonstrated_mode> modes;
     /// The mean Jaccard similarity of the step sets of all pairs of demonstrations.
     double similarity = 1.0;
-    mode_options options;
 
     /// The indices of the mirrored demonstrations, ascending.
     [[nodiscard]] std::vector<std::size_t> mirrored() const {
@@ -267,13 +265,12 @@ inline std::vector<std::vector<std::size_t>> settled(std::vector<std::vector<std
     detail::check_mode_options(options);
     validate(task);
     task_modes found;
-    found.options = options;
     found.alignment = align_actions(task, options.mirror);
     found.oriented = oriented(task, found.alignment);
 
     const std::size_t count = task.demonstrations.size();
-    const std::size_t required = std::max<std::size_t>(
-        2, static_cast<std::size_t>(std::ceil(options.noise_share * double(count) * (1.0 - 1e-9))));
+    const std::size_t required =
+        std::max<std::size_t>(2, detail::share_of(options.noise_share, count));
     const std::vector<detail::step_set> sets = detail::step_sets(found.alignment, required);
 
     std::vector<std::size_t> canonical(count);
