@@ -86,11 +86,9 @@ std::vector<tempo::demonstration_keys<tempo::hand_action_key>> aligned_keys(
     return tempo::aligned_identity{}.keys(task);
 }
 
-} // namespace
-
-TEST_CASE("correspondence: without repeated steps the aligned keys are the per-hand keys") {
-    std::mt19937_64 random(3);
-    const tempo::task_demonstrations task = with_skips(30, random);
+/// A task without repeated steps: every aligned key is the per-hand key of the first
+/// occurrence.
+void check_keys_are_per_hand(const tempo::task_demonstrations& task) {
     const auto keys = aligned_keys(task);
     REQUIRE(keys.size() == task.demonstrations.size());
     for (std::size_t d = 0; d < keys.size(); ++d) {
@@ -103,6 +101,14 @@ TEST_CASE("correspondence: without repeated steps the aligned keys are the per-h
             }
         }
     }
+}
+
+} // namespace
+
+TEST_CASE("correspondence: without repeated steps the aligned keys are the per-hand keys") {
+    std::mt19937_64 random(3);
+    const tempo::task_demonstrations task = with_skips(30, random);
+    check_keys_are_per_hand(task);
 }
 
 TEST_CASE("correspondence: an inserted action changes no other action's key") {
@@ -235,6 +241,49 @@ TEST_CASE("correspondence: action_set keeps an aligned step however its take num
     CHECK(aligned.occurrences()(odd, lift)->position == 3);
     const std::size_t counted_lift = *counted.find({hand::left, "lift", "cup", 0});
     CHECK(counted.occurrences()(odd, counted_lift)->position == 1);
+}
+
+TEST_CASE("correspondence: a step some takes perform earlier keeps one key in every take") {
+    // Two takes in three wipe the cup last, the others first: the alignment, which keeps each
+    // hand's order, puts the two wipes in different columns, and the identity joins them,
+    // since no take wipes twice. Without repeated steps the keys are then the per-hand ones.
+    tempo::task_demonstrations task{"wipe", {}};
+    for (int d = 0; d < 9; ++d) {
+        const std::vector<std::string> usual{"approach", "lift", "pour", "place", "wipe"};
+        const std::vector<std::string> wiped_first{"wipe", "approach", "lift", "pour", "place"};
+        task.demonstrations.push_back(
+            sequential("take_" + std::to_string(d), d % 3 == 0 ? wiped_first : usual, {"hold"}));
+    }
+    const tempo::action_alignment alignment = tempo::align_actions(task, false);
+    CHECK(std::count_if(
+              alignment.of(hand::left).begin(), alignment.of(hand::left).end(),
+              [](const tempo::aligned_column& column) { return column.what.verb == "wipe"; }) == 2);
+    check_keys_are_per_hand(task);
+    const tempo::action_set<tempo::aligned_identity> actions(task, 0.5);
+    CHECK(actions.size() == 6);
+    CHECK(actions.left_out().empty());
+    CHECK(actions[*actions.find({hand::left, "wipe", "cup", 0})].demonstrations == 9);
+}
+
+TEST_CASE("correspondence: a per-action identity counts occurrences per key in time order") {
+    // The key ignores the hand, so the three approaches of the cup count 0, 1, 2 across both
+    // hands by start time; the lift is the first of its kind.
+    tempo::demonstration demo{"take", {}, {}};
+    demo.left = {{{"approach", "cup"}, {0.0, 1.0}}, {{"approach", "cup"}, {2.0, 3.0}}};
+    demo.right = {{{"approach", "cup"}, {0.5, 1.5}}, {{"lift", "cup"}, {1.5, 2.5}}};
+    const tempo::task_demonstrations task{"counted", {demo}};
+    const auto keys = tempo::identity_keys(tempo::either_hand_identity{}, task);
+    REQUIRE(keys.size() == 1);
+    REQUIRE(keys[0].left.size() == 2);
+    REQUIRE(keys[0].right.size() == 2);
+    CHECK(keys[0].left[0].occurrence == 0);
+    CHECK(keys[0].right[0].occurrence == 1);
+    CHECK(keys[0].left[1].occurrence == 2);
+    CHECK(keys[0].right[1].occurrence == 0);
+    CHECK(keys[0].left[1].key == tempo::action_key{"approach", "cup", 2});
+    const auto per_hand = tempo::identity_keys(tempo::per_hand_identity{}, task);
+    CHECK(per_hand[0].left[1].key == tempo::hand_action_key{hand::left, "approach", "cup", 1});
+    CHECK(per_hand[0].right[0].key == tempo::hand_action_key{hand::right, "approach", "cup", 0});
 }
 
 TEST_CASE("correspondence: of two alternatives never performed together only one is kept") {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "tempo/pipeline/experiments.hpp"
 #include "tempo/pipeline/pipeline.hpp"
 #include "tempo/synth/cereal_task.hpp"
+#include "tempo/synth/either_hand_task.hpp"
 #include "tempo/synth/generator.hpp"
 #include "tempo/synth/random_task.hpp"
 #include "tempo/timing/relation_of.hpp"
@@ -137,6 +139,78 @@ TEST_CASE("pipeline: bad options are named") {
     CHECK(tempo::testing::input_error_message([&] {
               (void)tempo::run_pipeline(cereal_demonstrations(), options);
           }).find("pipeline_options.choice[0] = 99") == 0);
+}
+
+TEST_CASE("pipeline: the largest mode is planned by default, another on request, or all") {
+    // either_hand_task's two modes give the bottle chain to different hands.
+    const tempo::task_demonstrations task =
+        tempo::generate_demonstrations(tempo::either_hand_task(), 30, 3);
+    const tempo::task_modes found = tempo::find_modes(task);
+    REQUIRE(found.modes.size() == 2);
+    const auto bottle_hands = [](const tempo::plan& planned) {
+        std::vector<tempo::hand> hands;
+        for (const tempo::planned_action& step : planned.actions) {
+            if (step.what.object == "bottle" &&
+                std::find(hands.begin(), hands.end(), step.performer) == hands.end()) {
+                hands.push_back(step.performer);
+            }
+        }
+        return hands;
+    };
+    tempo::pipeline_options options;
+    std::vector<std::vector<tempo::hand>> per_mode;
+    for (std::size_t m = 0; m < found.modes.size(); ++m) {
+        CAPTURE(m);
+        if (m > 0) {
+            options.modes.mode = m;
+        }
+        const tempo::pipeline_result<> result = tempo::run_pipeline(task, options);
+        check_plan_realises(result, options);
+        REQUIRE(result.plan.mode.has_value());
+        CHECK(*result.plan.mode == tempo::plan_mode{m, found.modes[m].size(), 30});
+        const tempo::task_demonstrations members = found.demonstrations_of(m);
+        REQUIRE(result.selection.learned_from.demonstrations.size() ==
+                members.demonstrations.size());
+        for (std::size_t d = 0; d < members.demonstrations.size(); ++d) {
+            CHECK(result.selection.learned_from.demonstrations[d].name ==
+                  members.demonstrations[d].name);
+        }
+        per_mode.push_back(bottle_hands(result.plan));
+        CHECK(per_mode.back().size() == 1);
+    }
+    CHECK(per_mode[0] != per_mode[1]);
+    options.modes.mode = std::nullopt;
+    const tempo::pipeline_result<> everything = tempo::run_pipeline(task, options);
+    CHECK_FALSE(everything.plan.mode.has_value());
+    CHECK_FALSE(everything.selection.modes.has_value());
+    CHECK(everything.selection.learned_from.demonstrations.size() == 30);
+}
+
+TEST_CASE("pipeline: a mode that does not exist or is too small to learn from is named") {
+    const tempo::task_demonstrations task =
+        tempo::generate_demonstrations(tempo::either_hand_task(), 30, 3);
+    const tempo::task_modes found = tempo::find_modes(task);
+    REQUIRE(found.modes.size() == 2);
+    tempo::mode_selection selection;
+    selection.mode = 2;
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::select_demonstrations(task, selection);
+          }) == "mode 2 does not exist: task \"" + task.name + "\" has 2 mode(s), numbered from 0");
+    selection.mode = 1;
+    selection.min_demonstrations = found.modes[1].size() + 1;
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::select_demonstrations(task, selection);
+          }) == "mode 1 of task \"" + task.name + "\" has " +
+                    std::to_string(found.modes[1].size()) + " of the 30 demonstrations (" +
+                    tempo::format_number(100.0 * found.modes[1].support) +
+                    " %), too few to learn from: at least " +
+                    std::to_string(selection.min_demonstrations) +
+                    " are needed (pipeline_options.modes.min_demonstrations)");
+    tempo::pipeline_options options;
+    options.modes.min_demonstrations = 0;
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::run_pipeline(task, options);
+          }).find("pipeline_options.modes.min_demonstrations = 0 is invalid") == 0);
 }
 
 TEST_CASE("pipeline: plan_subtask names timings that do not fit the model") {

@@ -24,19 +24,19 @@ struct arguments {
     std::string json;
 };
 
-int run(const arguments& given) {
-    tempo::pipeline_options options = pipeline_options_of(given.input);
-    options.assignments = given.top;
-    const tempo::task_demonstrations demonstrations = load_demonstrations(given.input);
-    const tempo::task_model<> model = tempo::learn_task_model(demonstrations, options.model);
+template <class Policies>
+void rank(const arguments& given, const tempo::pipeline_options& options,
+          const tempo::task_demonstrations& all, const Policies& policies) {
+    const auto model =
+        tempo::learn_task_model(tempo::select_demonstrations(all, options.modes).learned_from,
+                                options.model, policies.learning);
     const tempo::subtask_decomposition& order = model.ordered_subtasks();
     if (given.subtask >= order.subtasks.size()) {
         throw tempo::input_error("--subtask " + std::to_string(given.subtask) + ": the task has " +
                                  std::to_string(order.subtasks.size()) + " subtask(s)");
     }
-    const tempo::ranked_subtask ranked = with_policies(given.input, [&](const auto& policies) {
-        return tempo::rank_subtask(model, given.subtask, options, policies.score);
-    });
+    const tempo::ranked_subtask ranked =
+        tempo::rank_subtask(model, given.subtask, options, policies.score);
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }
@@ -59,6 +59,13 @@ int run(const arguments& given) {
         tempo::write_assignments(given.json, ranked.assignments, labels);
         std::cout << "wrote " << given.json << '\n';
     }
+}
+
+int run(const arguments& given) {
+    tempo::pipeline_options options = pipeline_options_of(given.input);
+    options.assignments = given.top;
+    const tempo::task_demonstrations all = load_demonstrations(given.input);
+    with_policies(given.input, [&](const auto& policies) { rank(given, options, all, policies); });
     return 0;
 }
 

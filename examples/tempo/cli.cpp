@@ -89,12 +89,20 @@ void add_input_options(CLI::App& command, input_options& input) {
         ->capture_default_str();
     command
         .add_option("--mode", input.mode,
-                    "learn from one task mode, numbered as tempo modes lists them (largest "
-                    "first), or from all demonstrations as given")
+                    "learn from one task mode, numbered as tempo modes lists them (0: the one "
+                    "with the most demonstrations), or from all demonstrations as given")
+        ->capture_default_str();
+    command
+        .add_option("--identity", input.identity,
+                    "which actions of different demonstrations are the same: aligned (each "
+                    "hand's steps aligned across the demonstrations; an extra or missing step "
+                    "renames no other) or occurrence (the n-th time a hand does a verb on an "
+                    "object)")
+        ->check(CLI::IsMember(names_of<identity_choice>()))
         ->capture_default_str();
 }
 
-tempo::task_demonstrations load_all_demonstrations(const input_options& input) {
+tempo::task_demonstrations load_demonstrations(const input_options& input) {
     if (!input.demonstrations.empty() && !input.bimacs.empty()) {
         throw tempo::input_error("give either a demonstrations file or --bimacs, not both");
     }
@@ -114,59 +122,6 @@ tempo::task_demonstrations load_all_demonstrations(const input_options& input) {
                                           input.synthetic, input.seed);
 }
 
-tempo::task_demonstrations load_demonstrations(const input_options& input) {
-    return select_demonstrations(input, load_all_demonstrations(input));
-}
-
-std::string left_out_report(const tempo::task_demonstrations& all,
-                            const tempo::task_demonstrations& chosen,
-                            const tempo::task_model<>& model) {
-    const auto segments = [](const tempo::task_demonstrations& task) {
-        std::size_t count = 0;
-        for (const tempo::demonstration& demo : task.demonstrations) {
-            count += demo.size();
-        }
-        return count;
-    };
-    const tempo::action_set<>& actions = model.statistics.actions;
-    std::size_t rare_segments = 0;
-    std::size_t alternative_segments = 0;
-    std::ostringstream rare;
-    std::ostringstream alternatives;
-    for (const auto& entry : actions.left_out()) {
-        if (entry.never_together_with) {
-            alternative_segments += entry.demonstrations;
-            alternatives << "\n    " << entry.label() << " (" << entry.demonstrations
-                         << "), never performed together with "
-                         << actions[*entry.never_together_with].label();
-        } else {
-            rare_segments += entry.demonstrations;
-            rare << (rare_segments == entry.demonstrations ? "\n    " : ", ") << entry.label()
-                 << " (" << entry.demonstrations << ")";
-        }
-    }
-    const std::size_t total = segments(all);
-    const std::size_t other_modes = total - segments(chosen);
-    std::ostringstream text;
-    text << "Left out: " << other_modes + rare_segments + alternative_segments << " of " << total
-         << " labelled segments\n";
-    if (other_modes > 0) {
-        text << "  " << other_modes << " in the "
-             << all.demonstrations.size() - chosen.demonstrations.size()
-             << " demonstrations of other modes\n";
-    }
-    if (rare_segments > 0) {
-        text << "  " << rare_segments << " of actions in fewer than "
-             << actions.required_demonstrations() << " of the " << chosen.demonstrations.size()
-             << " demonstrations:" << rare.str() << '\n';
-    }
-    if (alternative_segments > 0) {
-        text << "  " << alternative_segments
-             << " of alternatives to a kept action:" << alternatives.str() << '\n';
-    }
-    return text.str();
-}
-
 std::optional<std::size_t> chosen_mode(const input_options& input) {
     if (input.mode == "all") {
         return std::nullopt;
@@ -181,16 +136,11 @@ std::optional<std::size_t> chosen_mode(const input_options& input) {
     return mode;
 }
 
-tempo::task_demonstrations select_demonstrations(const input_options& input,
-                                                 const tempo::task_demonstrations& all) {
-    const std::optional<std::size_t> mode = chosen_mode(input);
-    return mode ? tempo::find_modes(all).demonstrations_of(*mode) : all;
-}
-
 bool stderr_is_terminal() { return isatty(fileno(stderr)) != 0; }
 
 tempo::pipeline_options pipeline_options_of(const input_options& input) {
     tempo::pipeline_options options;
+    options.modes.mode = chosen_mode(input);
     options.model.learning.seed = input.seed;
     options.min_degree = input.min_degree;
     options.search.time_limit = std::chrono::duration<double>(input.time_limit);
@@ -210,23 +160,6 @@ void write_text(const std::string& path, const std::string& text) {
     if (!out) {
         throw tempo::input_error(path + ": cannot be written");
     }
-}
-
-std::string relation_list(const tempo::task_model<>& model, std::size_t position,
-                          const tempo::scored_assignment<tempo::interval_algebra>& assignment) {
-    const std::vector<std::size_t>& members = model.subtasks.subtasks[position].actions;
-    const std::vector<std::string> labels = model.action_labels();
-    std::ostringstream text;
-    for (std::size_t a = 0; a < members.size(); ++a) {
-        for (std::size_t b = a + 1; b < members.size(); ++b) {
-            const tempo::allen::relation r = assignment.relation(a, b);
-            if (r != tempo::allen::relation::before && r != tempo::allen::relation::after) {
-                text << "      " << labels[members[a]] << "  " << r << "  " << labels[members[b]]
-                     << '\n';
-            }
-        }
-    }
-    return text.str();
 }
 
 } // namespace tempo::cli

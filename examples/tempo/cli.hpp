@@ -7,13 +7,17 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 #include "tempo/pipeline/pipeline.hpp"
 #include "tempo/search/assignment.hpp"
+#include "tempo/task/action_set.hpp"
+#include "tempo/task/correspondence.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/task/task_model.hpp"
 
@@ -43,13 +47,30 @@ struct input_options {
     double min_degree = 0.05;
     std::string score{tempo::degree_sum_score::name};
     std::string objective{tempo::consensus_objective::name};
+    std::string identity{tempo::aligned_identity::name};
     /// The task mode to learn from ("all": every demonstration as given).
-    std::string mode{"all"};
+    std::string mode{"0"};
 };
 
-/// The policies --score and --objective name, the one place where names become types.
+/// The policies --identity, --score and --objective name, the one place where names become
+/// types.
+using identity_choice = std::variant<tempo::aligned_identity, tempo::per_hand_identity>;
 using score_choice = std::variant<tempo::degree_sum_score, tempo::paper_score>;
 using objective_choice = std::variant<tempo::consensus_objective, tempo::pair_models_objective>;
+
+/// The identity --identity names, as one sequence identity that holds either policy: both key
+/// actions as hand_action_key, and this way the pipeline is compiled once per score and
+/// objective instead of once more per identity (which doubled the command line's build time).
+struct chosen_identity {
+    using key_type = tempo::hand_action_key;
+    identity_choice policy;
+
+    [[nodiscard]] std::vector<tempo::demonstration_keys<key_type>> keys(
+        const tempo::task_demonstrations& task) const {
+        return std::visit(
+            [&](const auto& identity) { return tempo::identity_keys(identity, task); }, policy);
+    }
+};
 
 /// The alternative of `Choice` whose `name` is `name` (add_input_options lets through only
 /// names of alternatives).
@@ -64,14 +85,17 @@ template <class Choice, std::size_t Index = 0>
     return alternative{};
 }
 
-/// Calls `run` with the pipeline_policies `input` names; what it returns.
+/// Calls `run` with the pipeline_policies `input` names; what it returns (the same type for
+/// every policy).
 template <class Run>
 decltype(auto) with_policies(const input_options& input, Run&& run) {
+    using learning = tempo::learning_policies<chosen_identity>;
+    const learning chosen{{choice_named<identity_choice>(input.identity)}, {}, {}};
     return std::visit(
         [&](const auto& score, const auto& objective) {
-            return run(
-                tempo::pipeline_policies<tempo::learning_policies<>, std::decay_t<decltype(score)>,
-                                         std::decay_t<decltype(objective)>>{{}, score, objective});
+            return run(tempo::pipeline_policies<learning, std::decay_t<decltype(score)>,
+                                                std::decay_t<decltype(objective)>>{chosen, score,
+                                                                                   objective});
         },
         choice_named<score_choice>(input.score), choice_named<objective_choice>(input.objective));
 }
@@ -80,25 +104,63 @@ decltype(auto) with_policies(const input_options& input, Run&& run) {
 void add_input_options(CLI::App& command, input_options& input);
 
 /// The demonstrations file, the KIT task, or the built-in task's generated demonstrations.
-[[nodiscard]] tempo::task_demonstrations load_all_demonstrations(const input_options& input);
+[[nodiscard]] tempo::task_demonstrations load_demonstrations(const input_options& input);
 
 /// The mode --mode names, none for "all"; input_error for anything else.
 [[nodiscard]] std::optional<std::size_t> chosen_mode(const input_options& input);
 
-/// `all` narrowed to the demonstrations of --mode (oriented: those recorded with the hands
-/// swapped exchanged; task/modes.hpp) unless it is "all".
-[[nodiscard]] tempo::task_demonstrations select_demonstrations(
-    const input_options& input, const tempo::task_demonstrations& all);
-
-/// select_demonstrations of load_all_demonstrations.
-[[nodiscard]] tempo::task_demonstrations load_demonstrations(const input_options& input);
-
 /// What the model leaves out of `all` and why: the segments of demonstrations outside the
 /// chosen mode, and the actions of the chosen demonstrations that are too rare or yield to an
 /// alternative (one line each, with counts).
+template <tempo::action_identity Identity>
 [[nodiscard]] std::string left_out_report(const tempo::task_demonstrations& all,
                                           const tempo::task_demonstrations& chosen,
-                                          const tempo::task_model<>& model);
+                                          const tempo::task_model<Identity>& model) {
+    const auto segments = [](const tempo::task_demonstrations& task) {
+        std::size_t count = 0;
+        for (const tempo::demonstration& demo : task.demonstrations) {
+            count += demo.size();
+        }
+        return count;
+    };
+    const tempo::action_set<Identity>& actions = model.statistics.actions;
+    std::size_t rare_segments = 0;
+    std::size_t alternative_segments = 0;
+    std::ostringstream rare;
+    std::ostringstream alternatives;
+    for (const auto& entry : actions.left_out()) {
+        if (entry.never_together_with) {
+            alternative_segments += entry.demonstrations;
+            alternatives << "\n    " << entry.label() << " (" << entry.demonstrations
+                         << "), never performed together with "
+                         << actions[*entry.never_together_with].label();
+        } else {
+            rare_segments += entry.demonstrations;
+            rare << (rare_segments == entry.demonstrations ? "\n    " : ", ") << entry.label()
+                 << " (" << entry.demonstrations << ")";
+        }
+    }
+    const std::size_t total = segments(all);
+    const std::size_t other_modes = total - segments(chosen);
+    std::ostringstream text;
+    text << "Left out: " << other_modes + rare_segments + alternative_segments << " of " << total
+         << " labelled segments\n";
+    if (other_modes > 0) {
+        text << "  " << other_modes << " in the "
+             << all.demonstrations.size() - chosen.demonstrations.size()
+             << " demonstrations of other modes\n";
+    }
+    if (rare_segments > 0) {
+        text << "  " << rare_segments << " of actions in fewer than "
+             << actions.required_demonstrations() << " of the " << chosen.demonstrations.size()
+             << " demonstrations:" << rare.str() << '\n';
+    }
+    if (alternative_segments > 0) {
+        text << "  " << alternative_segments
+             << " of alternatives to a kept action:" << alternatives.str() << '\n';
+    }
+    return text.str();
+}
 
 /// The library's settings for `input` (the policies are with_policies'); progress goes to
 /// stderr when that is a terminal.
@@ -111,8 +173,23 @@ void write_text(const std::string& path, const std::string& text);
 
 /// The assignment's relations other than < and > (precedence is the default between actions
 /// that do not interact), one "label  relation  label" line each.
+template <tempo::action_identity Identity>
 [[nodiscard]] std::string relation_list(
-    const tempo::task_model<>& model, std::size_t position,
-    const tempo::scored_assignment<tempo::interval_algebra>& assignment);
+    const tempo::task_model<Identity>& model, std::size_t position,
+    const tempo::scored_assignment<tempo::interval_algebra>& assignment) {
+    const std::vector<std::size_t>& members = model.subtasks.subtasks[position].actions;
+    const std::vector<std::string> labels = model.action_labels();
+    std::ostringstream text;
+    for (std::size_t a = 0; a < members.size(); ++a) {
+        for (std::size_t b = a + 1; b < members.size(); ++b) {
+            const tempo::allen::relation r = assignment.relation(a, b);
+            if (r != tempo::allen::relation::before && r != tempo::allen::relation::after) {
+                text << "      " << labels[members[a]] << "  " << r << "  " << labels[members[b]]
+                     << '\n';
+            }
+        }
+    }
+    return text.str();
+}
 
 } // namespace tempo::cli

@@ -27,12 +27,10 @@ struct arguments {
     bool by_subject = false;
 };
 
-int run(const arguments& given) {
-    const tempo::pipeline_options options = pipeline_options_of(given.input);
-    const tempo::task_demonstrations demonstrations = load_demonstrations(given.input);
-    const tempo::pipeline_result<> result = with_policies(given.input, [&](const auto& policies) {
-        return tempo::run_pipeline(demonstrations, options, policies);
-    });
+template <class Policies>
+void evaluate(const arguments& given, const tempo::pipeline_options& options,
+              const tempo::task_demonstrations& all, const Policies& policies) {
+    const auto result = tempo::run_pipeline(all, options, policies);
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }
@@ -50,9 +48,7 @@ int run(const arguments& given) {
                       << " repetitions)...\n";
         }
         const tempo::learning_curve_result measured =
-            with_policies(given.input, [&](const auto& policies) {
-                return tempo::subtask_learning_curve(result, s, curve, options, policies.objective);
-            });
+            tempo::subtask_learning_curve(result, s, curve, options, policies.objective);
         const tempo::learning_curve_summary& summary = measured.summary;
         std::cout << "Subtask " << s
                   << ": plan closer than the most characteristic demonstration for "
@@ -87,14 +83,11 @@ int run(const arguments& given) {
         chart.series.push_back(std::move(baseline));
         if (given.by_subject) {
             std::vector<std::string> names;
-            for (const tempo::demonstration& demo : demonstrations.demonstrations) {
+            for (const tempo::demonstration& demo : result.selection.learned_from.demonstrations) {
                 names.push_back(demo.name);
             }
             const tempo::group_out_result out =
-                with_policies(given.input, [&](const auto& policies) {
-                    return tempo::subtask_leave_one_subject_out(result, s, names, options,
-                                                                policies.objective);
-                });
+                tempo::subtask_leave_one_subject_out(result, s, names, options, policies.objective);
             std::cout << "Subtask " << s << ", leave one subject out: plan closer for "
                       << out.summary.plan_closer << " of " << out.summary.groups
                       << " subjects; mean distance ratio " << std::setprecision(3)
@@ -109,6 +102,13 @@ int run(const arguments& given) {
         write_text(given.svg, tempo::line_chart_svg(chart));
         std::cout << "wrote " << given.svg << '\n';
     }
+}
+
+int run(const arguments& given) {
+    const tempo::pipeline_options options = pipeline_options_of(given.input);
+    const tempo::task_demonstrations all = load_demonstrations(given.input);
+    with_policies(given.input,
+                  [&](const auto& policies) { evaluate(given, options, all, policies); });
     return 0;
 }
 

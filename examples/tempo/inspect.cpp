@@ -26,8 +26,9 @@ struct arguments {
 };
 
 /// The pairs whose two highest degrees are closest: where the demonstrations disagree.
-std::vector<std::pair<std::size_t, std::size_t>> most_ambiguous(const tempo::task_model<>& model,
-                                                                std::size_t count) {
+template <tempo::action_identity Identity>
+std::vector<std::pair<std::size_t, std::size_t>> most_ambiguous(
+    const tempo::task_model<Identity>& model, std::size_t count) {
     std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> ranked;
     for (const tempo::observed_pair& pair : model.statistics.pairs.observed()) {
         std::vector<double> degrees;
@@ -45,7 +46,8 @@ std::vector<std::pair<std::size_t, std::size_t>> most_ambiguous(const tempo::tas
     return chosen;
 }
 
-void show_pair(const tempo::task_model<>& model, const std::vector<std::string>& labels,
+template <tempo::action_identity Identity>
+void show_pair(const tempo::task_model<Identity>& model, const std::vector<std::string>& labels,
                std::size_t i, std::size_t j) {
     std::cout << "\n(" << i << ") " << labels.at(i) << "  vs  (" << j << ") " << labels.at(j)
               << '\n';
@@ -80,10 +82,13 @@ void show_pair(const tempo::task_model<>& model, const std::vector<std::string>&
 }
 
 /// Without any --pair, the three most ambiguous pairs are shown.
-int run(const arguments& given) {
-    const tempo::task_demonstrations demonstrations = load_demonstrations(given.input);
-    const tempo::task_model<> model =
-        tempo::learn_task_model(demonstrations, pipeline_options_of(given.input).model);
+template <class Policies>
+void inspect(const arguments& given, const tempo::task_demonstrations& all,
+             const Policies& policies) {
+    const tempo::pipeline_options options = pipeline_options_of(given.input);
+    const tempo::task_demonstrations demonstrations =
+        tempo::select_demonstrations(all, options.modes).learned_from;
+    const auto model = tempo::learn_task_model(demonstrations, options.model, policies.learning);
     const std::vector<std::string> labels = model.action_labels();
     std::vector<std::pair<std::size_t, std::size_t>> pairs;
     for (std::size_t at = 0; at + 1 < given.pair_indices.size(); at += 2) {
@@ -107,7 +112,7 @@ int run(const arguments& given) {
         std::cout << "  (" << a << ") " << labels[a] << "  in "
                   << model.statistics.actions[a].demonstrations << '\n';
     }
-    std::cout << left_out_report(demonstrations, demonstrations, model);
+    std::cout << left_out_report(all, demonstrations, model);
     std::cout << "\nPre-assigned pairs: " << model.pre_assignment.pre_assigned.size() << " of "
               << model.statistics.pairs.pairs().size() << '\n';
     if (!model.pre_assignment.ok()) {
@@ -117,6 +122,11 @@ int run(const arguments& given) {
     for (const auto& [i, j] : pairs) {
         show_pair(model, labels, i, j);
     }
+}
+
+int run(const arguments& given) {
+    const tempo::task_demonstrations all = load_demonstrations(given.input);
+    with_policies(given.input, [&](const auto& policies) { inspect(given, all, policies); });
     return 0;
 }
 

@@ -27,8 +27,9 @@ struct arguments {
     std::vector<std::size_t> choice;
 };
 
-void print_plan(const tempo::pipeline_result<>& result) {
-    const tempo::task_model<>& model = result.model;
+template <tempo::action_identity Identity>
+void print_plan(const tempo::pipeline_result<Identity>& result) {
+    const tempo::task_model<Identity>& model = result.model;
     std::cout << "Task \"" << model.name << "\"";
     if (result.plan.mode) {
         std::cout << ", mode " << result.plan.mode->mode << " (" << result.plan.mode->demonstrations
@@ -63,7 +64,9 @@ void print_plan(const tempo::pipeline_result<>& result) {
 }
 
 /// Each demonstration's timeline shifted onto the plan, for drawing beneath it.
-std::vector<tempo::timeline> aligned_demonstrations(const tempo::pipeline_result<>& result) {
+template <tempo::action_identity Identity>
+std::vector<tempo::timeline> aligned_demonstrations(
+    const tempo::pipeline_result<Identity>& result) {
     const tempo::timeline planned = tempo::timeline_of(result.plan);
     std::vector<tempo::timeline> aligned;
     for (tempo::timeline times :
@@ -82,23 +85,14 @@ std::vector<tempo::timeline> aligned_demonstrations(const tempo::pipeline_result
     return aligned;
 }
 
-int run(const arguments& given) {
-    tempo::pipeline_options options = pipeline_options_of(given.input);
-    options.choice = given.choice;
-    const tempo::task_demonstrations all = load_all_demonstrations(given.input);
-    const tempo::task_demonstrations demonstrations = select_demonstrations(given.input, all);
-    tempo::pipeline_result<> result = with_policies(given.input, [&](const auto& policies) {
-        return tempo::run_pipeline(demonstrations, options, policies);
-    });
-    if (const std::optional<std::size_t> mode = chosen_mode(given.input)) {
-        result.plan.mode = tempo::plan_mode{*mode, demonstrations.demonstrations.size(),
-                                            all.demonstrations.size()};
-    }
+template <tempo::action_identity Identity>
+void report(const arguments& given, const tempo::task_demonstrations& all,
+            const tempo::pipeline_result<Identity>& result) {
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }
     print_plan(result);
-    std::cout << '\n' << left_out_report(all, demonstrations, result.model);
+    std::cout << '\n' << left_out_report(all, result.selection.learned_from, result.model);
     if (!given.json.empty()) {
         tempo::write_plan(given.json, result.plan, result.model.name);
         std::cout << "\nwrote " << given.json << '\n';
@@ -118,6 +112,15 @@ int run(const arguments& given) {
         write_text(given.svg, tempo::gantt_svg(result.plan, picture));
         std::cout << "wrote " << given.svg << '\n';
     }
+}
+
+int run(const arguments& given) {
+    tempo::pipeline_options options = pipeline_options_of(given.input);
+    options.choice = given.choice;
+    const tempo::task_demonstrations all = load_demonstrations(given.input);
+    with_policies(given.input, [&](const auto& policies) {
+        report(given, all, tempo::run_pipeline(all, options, policies));
+    });
     return 0;
 }
 

@@ -85,6 +85,7 @@
 #include "tempo/pipeline/pipeline.hpp"
 #include "tempo/pipeline/planning.hpp"
 #include "tempo/pipeline/ranking.hpp"
+#include "tempo/pipeline/selection.hpp"
 #include "tempo/pipeline/targets.hpp"
 #include "tempo/pipeline/timings.hpp"
 

@@ -5321,6 +5321,7 @@ concept timing_model =
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -5536,6 +5537,8 @@ struct hand_action_key {
 
 /// The default policy: the same verb on the same object by the same hand, counted per hand.
 struct per_hand_identity {
+    static constexpr std::string_view name = "occurrence";
+
     [[nodiscard]] hand_action_key operator()(hand performer, const action& what,
                                              std::size_t occurrence) const {
         return {performer, what.verb, what.object, occurrence};
@@ -5685,7 +5688,61 @@ inline std::vector<timed_position> time_order(const demonstration& demo) {
     return order;
 }
 
+/// A sequence identity must key every action exactly once: one demonstration_keys per
+/// demonstration, one key per action of each hand.
+template <class Key>
+void check_sequence_keys(const task_demonstrations& task,
+                         const std::vector<demonstration_keys<Key>>& keys) {
+    if (keys.size() != task.demonstrations.size()) {
+        throw error("action_set: the identity policy keyed " + std::to_string(keys.size()) +
+                    " demonstrations of " + std::to_string(task.demonstrations.size()));
+    }
+    for (std::size_t d = 0; d < keys.size(); ++d) {
+        for (const hand h : both_hands) {
+            const std::size_t actions = task.demonstrations[d].of(h).size();
+            if (keys[d].of(h).size() != actions) {
+                throw error("action_set: the identity policy keyed " +
+                            std::to_string(keys[d].of(h).size()) + " actions of the " +
+                            std::string(to_string(h)) + " hand of demonstration \"" +
+                            task.demonstrations[d].name + "\", which has " +
+                            std::to_string(actions));
+            }
+        }
+    }
+}
+
 } // namespace detail
+
+/// The key `identity` gives every action of `task`, per demonstration and hand in position
+/// order: a sequence identity's keys (checked to key every action once), or for a per-action
+/// identity its key of each action with the occurrence counted in time order, per key at
+/// occurrence 0. The one place where either kind of policy becomes keys.
+template <action_identity Identity>
+[[nodiscard]] std::vector<demonstration_keys<action_key_t<Identity>>> identity_keys(
+    const Identity& identity, const task_demonstrations& task) {
+    using key_type = action_key_t<Identity>;
+    if constexpr (sequence_identity<Identity>) {
+        std::vector<demonstration_keys<key_type>> keys = identity.keys(task);
+        detail::check_sequence_keys(task, keys);
+        return keys;
+    } else {
+        std::vector<demonstration_keys<key_type>> keys(task.demonstrations.size());
+        for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
+            const demonstration& demo = task.demonstrations[d];
+            std::map<key_type, std::size_t> seen_count;
+            // time_order visits each hand's actions in position order, so appending keeps it.
+            for (const detail::timed_position& at : detail::time_order(demo)) {
+                const action& what = demo.of(at.performer)[at.position].what;
+                std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
+                keys[d]
+                    .of(at.performer)
+                    .push_back({identity(at.performer, what, occurrence), occurrence});
+                ++occurrence;
+            }
+        }
+        return keys;
+    }
+}
 
 /// The actions of a task identified across its demonstrations by `Identity`, with the index
 /// order every later stage uses: by first appearance (the first demonstration that contains
@@ -5758,63 +5815,18 @@ private:
         std::size_t position;
     };
 
-    /// The key of the action at `at` of demonstration d and which occurrence it is: looked up
-    /// for a sequence identity, counted per key at occurrence 0 otherwise.
-    static keyed_action<key_type> key_of(
-        [[maybe_unused]] const Identity& identity,
-        [[maybe_unused]] const std::vector<demonstration_keys<key_type>>& sequence_keys,
-        [[maybe_unused]] std::map<key_type, std::size_t>& seen_count,
-        [[maybe_unused]] std::size_t d, const detail::timed_position& at,
-        [[maybe_unused]] const action& what) {
-        if constexpr (sequence_identity<Identity>) {
-            return sequence_keys[d].of(at.performer)[at.position];
-        } else {
-            std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
-            keyed_action<key_type> keyed{identity(at.performer, what, occurrence), occurrence};
-            ++occurrence;
-            return keyed;
-        }
-    }
-
-    /// A sequence identity must key every action exactly once: one demonstration_keys per
-    /// demonstration, one key per action of each hand.
-    static void check_sequence_keys(const task_demonstrations& task,
-                                    const std::vector<demonstration_keys<key_type>>& keys) {
-        if (keys.size() != task.demonstrations.size()) {
-            throw error("action_set: the identity policy keyed " + std::to_string(keys.size()) +
-                        " demonstrations of " + std::to_string(task.demonstrations.size()));
-        }
-        for (std::size_t d = 0; d < keys.size(); ++d) {
-            for (const hand h : both_hands) {
-                const std::size_t actions = task.demonstrations[d].of(h).size();
-                if (keys[d].of(h).size() != actions) {
-                    throw error("action_set: the identity policy keyed " +
-                                std::to_string(keys[d].of(h).size()) + " actions of the " +
-                                std::string(to_string(h)) + " hand of demonstration \"" +
-                                task.demonstrations[d].name + "\", which has " +
-                                std::to_string(actions));
-                }
-            }
-        }
-    }
-
     void identify(const task_demonstrations& task, const Identity& identity) {
         // Every identified action in first-appearance order, with all its appearances.
         std::vector<entry> found;
         std::vector<std::vector<appearance>> appearances;
         std::map<key_type, std::size_t> index_of;
-        std::vector<demonstration_keys<key_type>> sequence_keys;
-        if constexpr (sequence_identity<Identity>) {
-            sequence_keys = identity.keys(task);
-            check_sequence_keys(task, sequence_keys);
-        }
+        const std::vector<demonstration_keys<key_type>> keys = identity_keys(identity, task);
         for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
             const demonstration& demo = task.demonstrations[d];
-            std::map<key_type, std::size_t> seen_count;
             std::map<key_type, std::pair<hand, std::size_t>> seen_here;
             for (const detail::timed_position& at : detail::time_order(demo)) {
                 const action& what = demo.of(at.performer)[at.position].what;
-                auto [key, occurrence] = key_of(identity, sequence_keys, seen_count, d, at, what);
+                auto [key, occurrence] = keys[d].of(at.performer)[at.position];
                 const auto [earlier, fresh] = seen_here.try_emplace(key, at.performer, at.position);
                 if (!fresh) {
                     throw input_error(detail::action_location(demo, at.performer, at.position) +
@@ -5951,14 +5963,21 @@ private:
 // first, ties in column order), so that n means "the (n + 1)-th most common step of this kind"
 // rather than "the (n + 1)-th time in this take", and a rare inserted step never renumbers a
 // common one. Two adjacent actions of the same kind are the one ambiguous case: the later one
-// joins the column, the earlier one is taken as the insertion.
+// joins the column, the earlier one is taken as the insertion. An alignment keeps each hand's
+// order, so a step that some demonstrations perform earlier than others (the milk poured before
+// the cereals) falls into two columns; aligned_identity keys such columns, which no
+// demonstration performs together, as one step, so that the learned relations show the changed
+// order instead of losing the step. Modes (task/modes.hpp) still see the columns: a changed
+// order is a different way of doing the task.
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -6271,22 +6290,96 @@ inline void rank_repeated_steps(std::vector<aligned_column>& columns) {
     return result;
 }
 
+namespace detail {
+
+/// Per column of hand `h`, the step it stands for: columns of one action that no demonstration
+/// performs together are one step performed at different points of the sequence (the milk
+/// poured before the cereals in some takes and after them in others), which an alignment, keeping
+/// each hand's order, must put in different columns. Columns join greedily, the best supported
+/// first (ties in column order), the first step of their action whose demonstrations they do not
+/// share; steps of one action are numbered by support, most first, ties by their first column.
+inline std::vector<std::size_t> step_of_column(const action_alignment& alignment, hand h) {
+    const std::vector<aligned_column>& columns = alignment.of(h);
+    std::vector<std::vector<bool>> performs(columns.size(),
+                                            std::vector<bool>(alignment.column_of.size(), false));
+    for (std::size_t d = 0; d < alignment.column_of.size(); ++d) {
+        for (const std::size_t column : alignment.column_of[d][static_cast<std::size_t>(h)]) {
+            performs[column][d] = true;
+        }
+    }
+    std::map<action, std::vector<std::size_t>> of_action;
+    for (std::size_t at = 0; at < columns.size(); ++at) {
+        of_action[columns[at].what].push_back(at);
+    }
+    std::vector<std::size_t> step(columns.size(), 0);
+    for (auto& [what, positions] : of_action) {
+        std::stable_sort(positions.begin(), positions.end(), [&](std::size_t a, std::size_t b) {
+            return columns[a].support > columns[b].support;
+        });
+        struct merged_step {
+            std::vector<bool> demonstrations;
+            std::size_t support = 0;
+            std::size_t first_column = 0;
+            std::vector<std::size_t> columns;
+        };
+        std::vector<merged_step> steps;
+        for (const std::size_t column : positions) {
+            const auto disjoint = [&](const merged_step& candidate) {
+                for (std::size_t d = 0; d < performs[column].size(); ++d) {
+                    if (performs[column][d] && candidate.demonstrations[d]) {
+                        return false;
+                    }
+                }
+                return true;
+            };
+            auto joined = std::find_if(steps.begin(), steps.end(), disjoint);
+            if (joined == steps.end()) {
+                steps.push_back({std::vector<bool>(performs[column].size(), false), 0, column, {}});
+                joined = std::prev(steps.end());
+            }
+            for (std::size_t d = 0; d < performs[column].size(); ++d) {
+                joined->demonstrations[d] = joined->demonstrations[d] || performs[column][d];
+            }
+            joined->support += columns[column].support;
+            joined->first_column = std::min(joined->first_column, column);
+            joined->columns.push_back(column);
+        }
+        std::stable_sort(steps.begin(), steps.end(),
+                         [](const merged_step& a, const merged_step& b) {
+                             return a.support > b.support ||
+                                    (a.support == b.support && a.first_column < b.first_column);
+                         });
+        for (std::size_t rank = 0; rank < steps.size(); ++rank) {
+            for (const std::size_t column : steps[rank].columns) {
+                step[column] = rank;
+            }
+        }
+    }
+    return step;
+}
+
+} // namespace detail
+
 /// The sequence identity that aligns the demonstrations (see the top of this header) as they
-/// are given, without mirroring: orient them first (oriented()) to match swapped hands.
+/// are given, without mirroring: orient them first (oriented()) to match swapped hands. An
+/// action's key is its step (detail::step_of_column): its column, joined with the columns of
+/// the same action that no demonstration performs together with it.
 struct aligned_identity {
     using key_type = hand_action_key;
+    static constexpr std::string_view name = "aligned";
 
     [[nodiscard]] std::vector<demonstration_keys<key_type>> keys(
         const task_demonstrations& task) const {
         const action_alignment alignment = align_actions(task, false);
         std::vector<demonstration_keys<key_type>> keys(task.demonstrations.size());
-        for (std::size_t d = 0; d < keys.size(); ++d) {
-            for (const hand h : both_hands) {
+        for (const hand h : both_hands) {
+            const std::vector<std::size_t> step = detail::step_of_column(alignment, h);
+            for (std::size_t d = 0; d < keys.size(); ++d) {
                 for (const std::size_t column :
                      alignment.column_of[d][static_cast<std::size_t>(h)]) {
-                    const aligned_column& step = alignment.of(h)[column];
+                    const action& what = alignment.of(h)[column].what;
                     keys[d].of(h).push_back(
-                        {{h, step.what.verb, step.what.object, step.ordinal}, step.ordinal});
+                        {{h, what.verb, what.object, step[column]}, step[column]});
                 }
             }
         }
@@ -13172,11 +13265,12 @@ template <class Solver = dual_active_set_solver<double>>
 #include <vector>
 
 // begin file tempo/pipeline/pipeline.hpp
-// The whole pipeline (DESIGN.md §1): demonstrations → task model → ranked assignments per
-// subtask → timing targets under the assigned relations → QP parametrization → a plan, with
-// the subtasks laid out in their order. Each step is a function of its own (ranking.hpp,
-// planning.hpp), so a caller can stop, inspect or replace any of them; run_pipeline chains
-// them. A failed step raises tempo::error naming the subtask and what failed.
+// The whole pipeline (DESIGN.md §1): demonstrations → those of the chosen task mode → task
+// model → ranked assignments per subtask → timing targets under the assigned relations → QP
+// parametrization → a plan, with the subtasks laid out in their order. Each step is a function
+// of its own (selection.hpp, ranking.hpp, planning.hpp), so a caller can stop, inspect or
+// replace any of them; run_pipeline chains them. A failed step raises tempo::error naming the
+// subtask and what failed.
 
 #include <cstddef>
 #include <string>
@@ -13210,22 +13304,37 @@ template <class Solver = dual_active_set_solver<double>>
 #include <Eigen/Core>
 
 // begin file tempo/pipeline/options.hpp
-// The pipeline's settings (DESIGN.md §1): how widely and how long each subtask is searched,
-// the parametrization's shape and the layout of subtasks, and what each step hands to the
-// next (ranked assignments, a subtask's plan). The policies (identity, assessor, score,
-// timing objective) are types, passed beside these settings (pipeline.hpp).
+// The pipeline's settings (DESIGN.md §1): which task mode is learned from, how widely and how
+// long each subtask is searched, the parametrization's shape and the layout of subtasks, and what
+// each step hands to the next (ranked assignments, a subtask's plan). The policies (identity,
+// assessor, score, timing objective) are types, passed beside these settings (pipeline.hpp).
 
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 
 namespace tempo {
 
+/// Which demonstrations the pipeline learns from (task/modes.hpp). People perform a task in
+/// several ways; one plan for all of them would schedule alternatives that no demonstration
+/// performs together, so by default the plan is of the mode most demonstrations follow.
+struct mode_selection {
+    /// The mode to learn from, numbered as find_modes lists them (0: the most demonstrations);
+    /// none: every demonstration as given, not oriented.
+    std::optional<std::size_t> mode = 0;
+    mode_options finding;
+    /// A mode of fewer demonstrations is refused: the timing models need a spread, and from a
+    /// single demonstration a plan can only replay it. At least 1.
+    std::size_t min_demonstrations = 2;
+};
+
 struct pipeline_options {
+    mode_selection modes;
     task_model_options model;
     /// The search considers, per pair, the relations observed in some demonstration and those
     /// of degree at least min_degree (0 keeps every relation the hands and the pre-assignment
@@ -13268,6 +13377,10 @@ struct subtask_plan {
 namespace detail {
 
 inline void check_pipeline_options(const pipeline_options& options) {
+    if (options.modes.min_demonstrations == 0) {
+        throw input_error("pipeline_options.modes.min_demonstrations = 0 is invalid: a mode "
+                          "needs at least one demonstration to learn from");
+    }
     if (!(options.min_degree >= 0.0 && options.min_degree <= 1.0)) {
         throw input_error("pipeline_options.min_degree = " + format_number(options.min_degree) +
                           " is not in [0, 1]");
@@ -13783,13 +13896,63 @@ template <action_identity Identity, assignment_score Score = degree_sum_score>
 
 } // namespace tempo
 // end file tempo/pipeline/ranking.hpp
+// begin file tempo/pipeline/selection.hpp
+// The pipeline's first step: the demonstrations it learns from. By default these are the
+// demonstrations of the task's largest mode (task/modes.hpp), oriented so that each hand has
+// the role most demonstrations give it; pipeline_options::modes chooses another mode or every
+// demonstration as given.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
 
 namespace tempo {
 
-/// Everything run_pipeline produced, for a caller to inspect: the model learned with the
-/// identity policy `Identity`, each subtask's ranking and plan, and the plan itself.
+/// What select_demonstrations chose, and from what.
+struct selected_demonstrations {
+    /// What is learned from: the chosen mode's oriented demonstrations, or all as given.
+    task_demonstrations learned_from;
+    /// The modes found, when a mode was chosen.
+    std::optional<task_modes> modes;
+    /// Which mode, with its size and the task's, when a mode was chosen.
+    std::optional<plan_mode> mode;
+};
+
+/// The demonstrations of `task` that `selection` chooses; input_error naming the mode and its
+/// support when it does not exist or holds fewer than selection.min_demonstrations.
+[[nodiscard]] inline selected_demonstrations select_demonstrations(
+    const task_demonstrations& task, const mode_selection& selection = {}) {
+    if (!selection.mode) {
+        return {task, std::nullopt, std::nullopt};
+    }
+    selected_demonstrations selected;
+    selected.modes = find_modes(task, selection.finding);
+    selected.learned_from = selected.modes->demonstrations_of(*selection.mode);
+    const demonstrated_mode& chosen = selected.modes->modes[*selection.mode];
+    if (chosen.size() < selection.min_demonstrations) {
+        throw input_error("mode " + std::to_string(*selection.mode) + " of task \"" + task.name +
+                          "\" has " + std::to_string(chosen.size()) + " of the " +
+                          std::to_string(task.demonstrations.size()) + " demonstrations (" +
+                          format_number(100.0 * chosen.support) + " %), too few to learn from: " +
+                          "at least " + std::to_string(selection.min_demonstrations) +
+                          " are needed (pipeline_options.modes.min_demonstrations)");
+    }
+    selected.mode = plan_mode{*selection.mode, chosen.size(), task.demonstrations.size()};
+    return selected;
+}
+
+} // namespace tempo
+// end file tempo/pipeline/selection.hpp
+
+namespace tempo {
+
+/// Everything run_pipeline produced, for a caller to inspect: the demonstrations learned from
+/// (and the modes they were chosen among), the model learned with the identity policy
+/// `Identity`, each subtask's ranking and plan, and the plan itself.
 template <action_identity Identity = per_hand_identity>
 struct pipeline_result {
+    selected_demonstrations selection;
     task_model<Identity> model;
     std::vector<ranked_subtask> ranked;
     std::vector<subtask_plan> subtasks;
@@ -13817,7 +13980,9 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
         policies = {}) {
     detail::check_pipeline_options(options);
     pipeline_result<Identity> result;
-    result.model = learn_task_model(demonstrations, options.model, policies.learning);
+    result.selection = select_demonstrations(demonstrations, options.modes);
+    result.model =
+        learn_task_model(result.selection.learned_from, options.model, policies.learning);
     const subtask_decomposition& order = result.model.ordered_subtasks();
     const planning_timings timings = timings_of(result.model);
     std::vector<double> scores;
@@ -13837,6 +14002,7 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
         scores.push_back(chosen.score);
     }
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);
+    result.plan.mode = result.selection.mode;
     return result;
 }
 

@@ -22,8 +22,13 @@ tempo_cli_test(plan_left_out 0 "Left out: 0 of 240 labelled segments" plan --syn
 tempo_cli_test(modes_json 0 "wrote .*cli-modes.json" modes --synthetic 20
                --json ${CMAKE_CURRENT_BINARY_DIR}/cli-modes.json)
 tempo_cli_test(modes_either_hand 0 "Mode 1: [0-9]+ demonstrations" modes --builtin either_hand)
-tempo_cli_test(plan_mode 0 "mode 0 \\(20 of 20 demonstrations\\)" plan --synthetic 20 --mode 0
+tempo_cli_test(plan_mode 0 "mode 0 \\(20 of 20 demonstrations\\)" plan --synthetic 20
                --json ${CMAKE_CURRENT_BINARY_DIR}/cli-plan-mode.json)
+tempo_cli_test(plan_mode_all 0 "Task \"prepare cereals\": 12 actions" plan --synthetic 20 --mode all)
+tempo_cli_test(plan_either_hand_mode 0 "mode 1 \\([0-9]+ of 60 demonstrations\\)" plan
+               --builtin either_hand --mode 1)
+tempo_cli_test(identity_occurrence 0 "Plan \\(seconds\\)" plan --synthetic 20 --identity occurrence)
+tempo_cli_test(unknown_identity 2 "--identity: bogus not in" plan --identity bogus)
 tempo_cli_test(mode_out_of_range 2 "mode 1 does not exist: task \"prepare cereals\" has 1 mode" plan --synthetic 20 --mode 1)
 tempo_cli_test(mode_not_a_number 2 "--mode first: give a mode number" plan --synthetic 20 --mode first)
 tempo_cli_test(help 0 "assignments" --help)

@@ -1,13 +1,14 @@
-// The pipeline's settings (DESIGN.md §1): how widely and how long each subtask is searched,
-// the parametrization's shape and the layout of subtasks, and what each step hands to the
-// next (ranked assignments, a subtask's plan). The policies (identity, assessor, score,
-// timing objective) are types, passed beside these settings (pipeline.hpp).
+// The pipeline's settings (DESIGN.md §1): which task mode is learned from, how widely and how
+// long each subtask is searched, the parametrization's shape and the layout of subtasks, and what
+// each step hands to the next (ranked assignments, a subtask's plan). The policies (identity,
+// assessor, score, timing objective) are types, passed beside these settings (pipeline.hpp).
 #pragma once
 
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,12 +19,27 @@
 #include "tempo/plan/parametrizer.hpp"
 #include "tempo/search/assignment.hpp"
 #include "tempo/search/search_options.hpp"
+#include "tempo/task/modes.hpp"
 #include "tempo/task/task_model.hpp"
 #include "tempo/timing/interval.hpp"
 
 namespace tempo {
 
+/// Which demonstrations the pipeline learns from (task/modes.hpp). People perform a task in
+/// several ways; one plan for all of them would schedule alternatives that no demonstration
+/// performs together, so by default the plan is of the mode most demonstrations follow.
+struct mode_selection {
+    /// The mode to learn from, numbered as find_modes lists them (0: the most demonstrations);
+    /// none: every demonstration as given, not oriented.
+    std::optional<std::size_t> mode = 0;
+    mode_options finding;
+    /// A mode of fewer demonstrations is refused: the timing models need a spread, and from a
+    /// single demonstration a plan can only replay it. At least 1.
+    std::size_t min_demonstrations = 2;
+};
+
 struct pipeline_options {
+    mode_selection modes;
     task_model_options model;
     /// The search considers, per pair, the relations observed in some demonstration and those
     /// of degree at least min_degree (0 keeps every relation the hands and the pre-assignment
@@ -66,6 +82,10 @@ struct subtask_plan {
 namespace detail {
 
 inline void check_pipeline_options(const pipeline_options& options) {
+    if (options.modes.min_demonstrations == 0) {
+        throw input_error("pipeline_options.modes.min_demonstrations = 0 is invalid: a mode "
+                          "needs at least one demonstration to learn from");
+    }
     if (!(options.min_degree >= 0.0 && options.min_degree <= 1.0)) {
         throw input_error("pipeline_options.min_degree = " + format_number(options.min_degree) +
                           " is not in [0, 1]");

@@ -1,8 +1,9 @@
-// The whole pipeline (DESIGN.md §1): demonstrations → task model → ranked assignments per
-// subtask → timing targets under the assigned relations → QP parametrization → a plan, with
-// the subtasks laid out in their order. Each step is a function of its own (ranking.hpp,
-// planning.hpp), so a caller can stop, inspect or replace any of them; run_pipeline chains
-// them. A failed step raises tempo::error naming the subtask and what failed.
+// The whole pipeline (DESIGN.md §1): demonstrations → those of the chosen task mode → task
+// model → ranked assignments per subtask → timing targets under the assigned relations → QP
+// parametrization → a plan, with the subtasks laid out in their order. Each step is a function
+// of its own (selection.hpp, ranking.hpp, planning.hpp), so a caller can stop, inspect or
+// replace any of them; run_pipeline chains them. A failed step raises tempo::error naming the
+// subtask and what failed.
 #pragma once
 
 #include <cstddef>
@@ -15,6 +16,7 @@
 #include "tempo/pipeline/options.hpp"
 #include "tempo/pipeline/planning.hpp"
 #include "tempo/pipeline/ranking.hpp"
+#include "tempo/pipeline/selection.hpp"
 #include "tempo/pipeline/timings.hpp"
 #include "tempo/plan/plan.hpp"
 #include "tempo/search/assignment.hpp"
@@ -26,10 +28,12 @@
 
 namespace tempo {
 
-/// Everything run_pipeline produced, for a caller to inspect: the model learned with the
-/// identity policy `Identity`, each subtask's ranking and plan, and the plan itself.
+/// Everything run_pipeline produced, for a caller to inspect: the demonstrations learned from
+/// (and the modes they were chosen among), the model learned with the identity policy
+/// `Identity`, each subtask's ranking and plan, and the plan itself.
 template <action_identity Identity = per_hand_identity>
 struct pipeline_result {
+    selected_demonstrations selection;
     task_model<Identity> model;
     std::vector<ranked_subtask> ranked;
     std::vector<subtask_plan> subtasks;
@@ -57,7 +61,9 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
         policies = {}) {
     detail::check_pipeline_options(options);
     pipeline_result<Identity> result;
-    result.model = learn_task_model(demonstrations, options.model, policies.learning);
+    result.selection = select_demonstrations(demonstrations, options.modes);
+    result.model =
+        learn_task_model(result.selection.learned_from, options.model, policies.learning);
     const subtask_decomposition& order = result.model.ordered_subtasks();
     const planning_timings timings = timings_of(result.model);
     std::vector<double> scores;
@@ -77,6 +83,7 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
         scores.push_back(chosen.score);
     }
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);
+    result.plan.mode = result.selection.mode;
     return result;
 }
 

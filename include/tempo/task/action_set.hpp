@@ -16,6 +16,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -118,6 +119,8 @@ struct hand_action_key {
 
 /// The default policy: the same verb on the same object by the same hand, counted per hand.
 struct per_hand_identity {
+    static constexpr std::string_view name = "occurrence";
+
     [[nodiscard]] hand_action_key operator()(hand performer, const action& what,
                                              std::size_t occurrence) const {
         return {performer, what.verb, what.object, occurrence};
@@ -267,7 +270,61 @@ inline std::vector<timed_position> time_order(const demonstration& demo) {
     return order;
 }
 
+/// A sequence identity must key every action exactly once: one demonstration_keys per
+/// demonstration, one key per action of each hand.
+template <class Key>
+void check_sequence_keys(const task_demonstrations& task,
+                         const std::vector<demonstration_keys<Key>>& keys) {
+    if (keys.size() != task.demonstrations.size()) {
+        throw error("action_set: the identity policy keyed " + std::to_string(keys.size()) +
+                    " demonstrations of " + std::to_string(task.demonstrations.size()));
+    }
+    for (std::size_t d = 0; d < keys.size(); ++d) {
+        for (const hand h : both_hands) {
+            const std::size_t actions = task.demonstrations[d].of(h).size();
+            if (keys[d].of(h).size() != actions) {
+                throw error("action_set: the identity policy keyed " +
+                            std::to_string(keys[d].of(h).size()) + " actions of the " +
+                            std::string(to_string(h)) + " hand of demonstration \"" +
+                            task.demonstrations[d].name + "\", which has " +
+                            std::to_string(actions));
+            }
+        }
+    }
+}
+
 } // namespace detail
+
+/// The key `identity` gives every action of `task`, per demonstration and hand in position
+/// order: a sequence identity's keys (checked to key every action once), or for a per-action
+/// identity its key of each action with the occurrence counted in time order, per key at
+/// occurrence 0. The one place where either kind of policy becomes keys.
+template <action_identity Identity>
+[[nodiscard]] std::vector<demonstration_keys<action_key_t<Identity>>> identity_keys(
+    const Identity& identity, const task_demonstrations& task) {
+    using key_type = action_key_t<Identity>;
+    if constexpr (sequence_identity<Identity>) {
+        std::vector<demonstration_keys<key_type>> keys = identity.keys(task);
+        detail::check_sequence_keys(task, keys);
+        return keys;
+    } else {
+        std::vector<demonstration_keys<key_type>> keys(task.demonstrations.size());
+        for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
+            const demonstration& demo = task.demonstrations[d];
+            std::map<key_type, std::size_t> seen_count;
+            // time_order visits each hand's actions in position order, so appending keeps it.
+            for (const detail::timed_position& at : detail::time_order(demo)) {
+                const action& what = demo.of(at.performer)[at.position].what;
+                std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
+                keys[d]
+                    .of(at.performer)
+                    .push_back({identity(at.performer, what, occurrence), occurrence});
+                ++occurrence;
+            }
+        }
+        return keys;
+    }
+}
 
 /// The actions of a task identified across its demonstrations by `Identity`, with the index
 /// order every later stage uses: by first appearance (the first demonstration that contains
@@ -340,63 +397,18 @@ private:
         std::size_t position;
     };
 
-    /// The key of the action at `at` of demonstration d and which occurrence it is: looked up
-    /// for a sequence identity, counted per key at occurrence 0 otherwise.
-    static keyed_action<key_type> key_of(
-        [[maybe_unused]] const Identity& identity,
-        [[maybe_unused]] const std::vector<demonstration_keys<key_type>>& sequence_keys,
-        [[maybe_unused]] std::map<key_type, std::size_t>& seen_count,
-        [[maybe_unused]] std::size_t d, const detail::timed_position& at,
-        [[maybe_unused]] const action& what) {
-        if constexpr (sequence_identity<Identity>) {
-            return sequence_keys[d].of(at.performer)[at.position];
-        } else {
-            std::size_t& occurrence = seen_count[identity(at.performer, what, 0)];
-            keyed_action<key_type> keyed{identity(at.performer, what, occurrence), occurrence};
-            ++occurrence;
-            return keyed;
-        }
-    }
-
-    /// A sequence identity must key every action exactly once: one demonstration_keys per
-    /// demonstration, one key per action of each hand.
-    static void check_sequence_keys(const task_demonstrations& task,
-                                    const std::vector<demonstration_keys<key_type>>& keys) {
-        if (keys.size() != task.demonstrations.size()) {
-            throw error("action_set: the identity policy keyed " + std::to_string(keys.size()) +
-                        " demonstrations of " + std::to_string(task.demonstrations.size()));
-        }
-        for (std::size_t d = 0; d < keys.size(); ++d) {
-            for (const hand h : both_hands) {
-                const std::size_t actions = task.demonstrations[d].of(h).size();
-                if (keys[d].of(h).size() != actions) {
-                    throw error("action_set: the identity policy keyed " +
-                                std::to_string(keys[d].of(h).size()) + " actions of the " +
-                                std::string(to_string(h)) + " hand of demonstration \"" +
-                                task.demonstrations[d].name + "\", which has " +
-                                std::to_string(actions));
-                }
-            }
-        }
-    }
-
     void identify(const task_demonstrations& task, const Identity& identity) {
         // Every identified action in first-appearance order, with all its appearances.
         std::vector<entry> found;
         std::vector<std::vector<appearance>> appearances;
         std::map<key_type, std::size_t> index_of;
-        std::vector<demonstration_keys<key_type>> sequence_keys;
-        if constexpr (sequence_identity<Identity>) {
-            sequence_keys = identity.keys(task);
-            check_sequence_keys(task, sequence_keys);
-        }
+        const std::vector<demonstration_keys<key_type>> keys = identity_keys(identity, task);
         for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
             const demonstration& demo = task.demonstrations[d];
-            std::map<key_type, std::size_t> seen_count;
             std::map<key_type, std::pair<hand, std::size_t>> seen_here;
             for (const detail::timed_position& at : detail::time_order(demo)) {
                 const action& what = demo.of(at.performer)[at.position].what;
-                auto [key, occurrence] = key_of(identity, sequence_keys, seen_count, d, at, what);
+                auto [key, occurrence] = keys[d].of(at.performer)[at.position];
                 const auto [earlier, fresh] = seen_here.try_emplace(key, at.performer, at.position);
                 if (!fresh) {
                     throw input_error(detail::action_location(demo, at.performer, at.position) +

@@ -27,15 +27,22 @@
 // first, ties in column order), so that n means "the (n + 1)-th most common step of this kind"
 // rather than "the (n + 1)-th time in this take", and a rare inserted step never renumbers a
 // common one. Two adjacent actions of the same kind are the one ambiguous case: the later one
-// joins the column, the earlier one is taken as the insertion.
+// joins the column, the earlier one is taken as the insertion. An alignment keeps each hand's
+// order, so a step that some demonstrations perform earlier than others (the milk poured before
+// the cereals) falls into two columns; aligned_identity keys such columns, which no
+// demonstration performs together, as one step, so that the learned relations show the changed
+// order instead of losing the step. Modes (task/modes.hpp) still see the columns: a changed
+// order is a different way of doing the task.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -350,22 +357,96 @@ inline void rank_repeated_steps(std::vector<aligned_column>& columns) {
     return result;
 }
 
+namespace detail {
+
+/// Per column of hand `h`, the step it stands for: columns of one action that no demonstration
+/// performs together are one step performed at different points of the sequence (the milk
+/// poured before the cereals in some takes and after them in others), which an alignment, keeping
+/// each hand's order, must put in different columns. Columns join greedily, the best supported
+/// first (ties in column order), the first step of their action whose demonstrations they do not
+/// share; steps of one action are numbered by support, most first, ties by their first column.
+inline std::vector<std::size_t> step_of_column(const action_alignment& alignment, hand h) {
+    const std::vector<aligned_column>& columns = alignment.of(h);
+    std::vector<std::vector<bool>> performs(columns.size(),
+                                            std::vector<bool>(alignment.column_of.size(), false));
+    for (std::size_t d = 0; d < alignment.column_of.size(); ++d) {
+        for (const std::size_t column : alignment.column_of[d][static_cast<std::size_t>(h)]) {
+            performs[column][d] = true;
+        }
+    }
+    std::map<action, std::vector<std::size_t>> of_action;
+    for (std::size_t at = 0; at < columns.size(); ++at) {
+        of_action[columns[at].what].push_back(at);
+    }
+    std::vector<std::size_t> step(columns.size(), 0);
+    for (auto& [what, positions] : of_action) {
+        std::stable_sort(positions.begin(), positions.end(), [&](std::size_t a, std::size_t b) {
+            return columns[a].support > columns[b].support;
+        });
+        struct merged_step {
+            std::vector<bool> demonstrations;
+            std::size_t support = 0;
+            std::size_t first_column = 0;
+            std::vector<std::size_t> columns;
+        };
+        std::vector<merged_step> steps;
+        for (const std::size_t column : positions) {
+            const auto disjoint = [&](const merged_step& candidate) {
+                for (std::size_t d = 0; d < performs[column].size(); ++d) {
+                    if (performs[column][d] && candidate.demonstrations[d]) {
+                        return false;
+                    }
+                }
+                return true;
+            };
+            auto joined = std::find_if(steps.begin(), steps.end(), disjoint);
+            if (joined == steps.end()) {
+                steps.push_back({std::vector<bool>(performs[column].size(), false), 0, column, {}});
+                joined = std::prev(steps.end());
+            }
+            for (std::size_t d = 0; d < performs[column].size(); ++d) {
+                joined->demonstrations[d] = joined->demonstrations[d] || performs[column][d];
+            }
+            joined->support += columns[column].support;
+            joined->first_column = std::min(joined->first_column, column);
+            joined->columns.push_back(column);
+        }
+        std::stable_sort(steps.begin(), steps.end(),
+                         [](const merged_step& a, const merged_step& b) {
+                             return a.support > b.support ||
+                                    (a.support == b.support && a.first_column < b.first_column);
+                         });
+        for (std::size_t rank = 0; rank < steps.size(); ++rank) {
+            for (const std::size_t column : steps[rank].columns) {
+                step[column] = rank;
+            }
+        }
+    }
+    return step;
+}
+
+} // namespace detail
+
 /// The sequence identity that aligns the demonstrations (see the top of this header) as they
-/// are given, without mirroring: orient them first (oriented()) to match swapped hands.
+/// are given, without mirroring: orient them first (oriented()) to match swapped hands. An
+/// action's key is its step (detail::step_of_column): its column, joined with the columns of
+/// the same action that no demonstration performs together with it.
 struct aligned_identity {
     using key_type = hand_action_key;
+    static constexpr std::string_view name = "aligned";
 
     [[nodiscard]] std::vector<demonstration_keys<key_type>> keys(
         const task_demonstrations& task) const {
         const action_alignment alignment = align_actions(task, false);
         std::vector<demonstration_keys<key_type>> keys(task.demonstrations.size());
-        for (std::size_t d = 0; d < keys.size(); ++d) {
-            for (const hand h : both_hands) {
+        for (const hand h : both_hands) {
+            const std::vector<std::size_t> step = detail::step_of_column(alignment, h);
+            for (std::size_t d = 0; d < keys.size(); ++d) {
                 for (const std::size_t column :
                      alignment.column_of[d][static_cast<std::size_t>(h)]) {
-                    const aligned_column& step = alignment.of(h)[column];
+                    const action& what = alignment.of(h)[column].what;
                     keys[d].of(h).push_back(
-                        {{h, step.what.verb, step.what.object, step.ordinal}, step.ordinal});
+                        {{h, what.verb, what.object, step[column]}, step[column]});
                 }
             }
         }
