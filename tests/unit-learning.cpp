@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/errors.hpp"
+#include "support/kit_data.hpp"
 #include "support/repetitions.hpp"
 #include "tempo/allen/relation.hpp"
 #include "tempo/core/error.hpp"
@@ -897,14 +898,12 @@ namespace {
 /// second learning repeats the determinism property (tested on its own above), so a build with
 /// fewer repetitions checks it on the last tasks only.
 void check_kit_learning(bool from_segments) {
-    const std::filesystem::path root =
-        std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta";
-    const std::filesystem::path ground_truth = root / "reconstructed_ground_truth";
-    const std::filesystem::path segments = root / "segments.csv";
-    if (!std::filesystem::is_directory(ground_truth) || !std::filesystem::exists(segments)) {
-        MESSAGE("skipped: the KIT Bimanual Actions data is not under " << root.string());
+    const std::optional<std::filesystem::path> root = tempo::testing::kit_data();
+    if (!root) {
         return;
     }
+    const std::filesystem::path ground_truth = *root / "reconstructed_ground_truth";
+    const std::filesystem::path segments = *root / "segments.csv";
     const std::string source = from_segments ? "segments.csv" : "ground truth";
     for (int task_number = 1; task_number <= 6; ++task_number) {
         CAPTURE(task_number);

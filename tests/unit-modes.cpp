@@ -29,6 +29,8 @@
 #include "tempo/task/demonstration.hpp"
 #include "tempo/task/modes.hpp"
 
+#include "support/kit_data.hpp"
+
 namespace tempo_tests::correspondence {
 
 TEST_SUITE_BEGIN("correspondence");
@@ -621,8 +623,11 @@ TEST_CASE("modes: mode options out of range and a mode out of range are named") 
 }
 
 TEST_CASE("modes: the KIT tasks' modes of five or more takes hold two thirds of the takes") {
-    const std::filesystem::path kit =
-        std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta";
+    const std::optional<std::filesystem::path> root = tempo::testing::kit_data();
+    if (!root) {
+        return;
+    }
+    const std::filesystem::path& kit = *root;
     for (int loaded = 0; loaded < 2 * 6; ++loaded) {
         const int task_number = 1 + loaded % 6;
         const bool from_segments = loaded < 6;

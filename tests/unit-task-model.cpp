@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "tempo/task/task_model.hpp"
 
 #include "support/errors.hpp"
+#include "support/kit_data.hpp"
 
 namespace tempo_tests::task_model {
 
@@ -196,12 +198,11 @@ TEST_CASE("task model: bad options are named") {
 
 TEST_CASE(
     "task model: every KIT task (1-6) learns, with degrees in [0, 1] and a fixed result per seed") {
-    const std::filesystem::path root = std::filesystem::path(TEMPO_BIMACS_DIR) /
-                                       "kit_bimacs_marusta" / "reconstructed_ground_truth";
-    if (!std::filesystem::is_directory(root)) {
-        MESSAGE("skipped: the KIT Bimanual Actions data is not at " << root.string());
+    const std::optional<std::filesystem::path> kit = tempo::testing::kit_data();
+    if (!kit) {
         return;
     }
+    const std::filesystem::path root = *kit / "reconstructed_ground_truth";
     for (int task = 1; task <= 6; ++task) {
         CAPTURE(task);
         const tempo::task_demonstrations demonstrations =
