@@ -27,9 +27,11 @@
 #include "tempo/eval/group_out.hpp"
 #include "tempo/eval/learning_curve.hpp"
 #include "tempo/eval/medoid.hpp"
+#include "tempo/eval/realism.hpp"
 #include "tempo/eval/timeline.hpp"
 #include "tempo/io/csv.hpp"
 #include "tempo/plan/plan.hpp"
+#include "tempo/stats/quantile.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/timing/interval.hpp"
 
@@ -891,3 +893,109 @@ TEST_CASE("evaluation: bad inputs raise input_error naming what is wrong") {
 TEST_SUITE_END();
 
 } // namespace tempo_tests::evaluation
+
+namespace tempo_tests::realism {
+
+TEST_SUITE_BEGIN("evaluation");
+
+namespace {
+
+/// Five demonstrations of two actions of the left hand: "reach" lasts 1, 2, 3, 4, 5 s and
+/// starts at 0; "grasp" follows it after a second and lasts 0.5 s, but the fifth
+/// demonstration does not perform it.
+tempo::occurrence_table five_demonstrations() {
+    tempo::occurrence_table table(5, 2);
+    for (std::size_t d = 0; d < 5; ++d) {
+        const double reach = double(d + 1);
+        table.set(d, 0, {tempo::hand::left, 0, {0.0, reach}});
+        if (d < 4) {
+            table.set(d, 1, {tempo::hand::left, 1, {reach + 1.0, reach + 1.5}});
+        }
+    }
+    return table;
+}
+
+tempo::plan two_step_plan(double reach, double grasp) {
+    tempo::plan planned;
+    planned.actions = {{0, "left: reach cup", {"reach", "cup"}, tempo::hand::left, 0, {0.0, reach}},
+                       {1,
+                        "left: grasp cup",
+                        {"grasp", "cup"},
+                        tempo::hand::left,
+                        0,
+                        {reach + 1.0, reach + 1.0 + grasp}}};
+    return planned;
+}
+
+} // namespace
+
+TEST_CASE("realism: quantiles interpolate between order statistics (Hyndman and Fan 7)") {
+    // R's quantile(c(1, 2, 3, 4), c(0, 0.1, 0.5, 0.9, 1)) is 1.0, 1.3, 2.5, 3.7, 4.0.
+    const std::vector<double> sorted{1.0, 2.0, 3.0, 4.0};
+    CHECK(tempo::quantile_of_sorted(sorted, 0.0) == 1.0);
+    CHECK(tempo::quantile_of_sorted(sorted, 0.1) == doctest::Approx(1.3));
+    CHECK(tempo::quantile_of_sorted(sorted, 0.5) == doctest::Approx(2.5));
+    CHECK(tempo::quantile_of_sorted(sorted, 0.9) == doctest::Approx(3.7));
+    CHECK(tempo::quantile_of_sorted(sorted, 1.0) == 4.0);
+    const std::vector<double> single{2.5};
+    CHECK(tempo::quantile_of_sorted(single, 0.1) == 2.5);
+    CHECK(tempo::testing::input_error_message([] {
+              (void)tempo::quantile_of_sorted(std::vector<double>{}, 0.5);
+          }) == "quantile_of_sorted: no values");
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::quantile_of_sorted(sorted, 1.5);
+          }) == "quantile_of_sorted: probability 1.5 is not in [0, 1]");
+}
+
+TEST_CASE("realism: each planned duration and the plan's length against the demonstrated range") {
+    const tempo::occurrence_table table = five_demonstrations();
+    // reach: p10 1.4, median 3, p90 4.6 over 5; grasp: 0.5 over 4; lengths 2.5, 3.5, 4.5, 5.5
+    // and 5 (the fifth only reaches): p10 2.9, p90 5.3.
+    const tempo::realism_report typical = tempo::assess_realism(two_step_plan(3.0, 0.5), table);
+    REQUIRE(typical.actions.size() == 2);
+    CHECK(typical.actions[0].shown.low == doctest::Approx(1.4));
+    CHECK(typical.actions[0].shown.median == doctest::Approx(3.0));
+    CHECK(typical.actions[0].shown.high == doctest::Approx(4.6));
+    CHECK(typical.actions[0].shown.demonstrations == 5);
+    CHECK(typical.actions[1].shown.demonstrations == 4);
+    CHECK(typical.inside() == 2);
+    CHECK(typical.planned_length == doctest::Approx(4.5));
+    CHECK(typical.shown_length.low == doctest::Approx(2.9));
+    CHECK(typical.shown_length.high == doctest::Approx(5.3));
+    CHECK(typical.length_inside);
+    CHECK(typical.summary() ==
+          "2 of 2 durations inside their demonstrated p10–p90; length 4.5 s, demonstrated "
+          "p10–p90 2.9–5.3 s (inside)");
+
+    // A reach squeezed to the minimum length, a grasp twice as long as anyone's.
+    const tempo::realism_report squeezed = tempo::assess_realism(two_step_plan(0.1, 1.0), table);
+    CHECK_FALSE(squeezed.actions[0].inside);
+    CHECK_FALSE(squeezed.actions[1].inside);
+    CHECK(squeezed.inside() == 0);
+    CHECK_FALSE(squeezed.length_inside);
+    // The whole range counts with low 0 and high 1.
+    const tempo::realism_report whole =
+        tempo::assess_realism(two_step_plan(1.0, 0.5), table, {0.0, 1.0});
+    CHECK(whole.actions[0].inside);
+    CHECK(whole.summary().find("2 of 2 durations inside their demonstrated p0–p100") == 0);
+}
+
+TEST_CASE("realism: options, a plan of other actions and an action nobody performs are named") {
+    const tempo::occurrence_table table = five_demonstrations();
+    const tempo::plan planned = two_step_plan(3.0, 0.5);
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::assess_realism(planned, table, {0.9, 0.1});
+          }) == "realism_options: low = 0.9 and high = 0.1 must satisfy 0 <= low <= high <= 1");
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::assess_realism(planned, tempo::occurrence_table(5, 3));
+          }) == "assess_realism: the plan has 2 actions, the demonstrations' occurrence table 3");
+    tempo::occurrence_table unperformed(2, 2);
+    unperformed.set(0, 0, {tempo::hand::left, 0, {0.0, 1.0}});
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::assess_realism(planned, unperformed);
+          }) == "assess_realism: action 1 (left: grasp cup) is performed by no demonstration");
+}
+
+TEST_SUITE_END();
+
+} // namespace tempo_tests::realism

@@ -14,6 +14,7 @@
 
 #include "tempo/eval/distance.hpp"
 #include "tempo/eval/learning_curve.hpp"
+#include "tempo/eval/realism.hpp"
 #include "tempo/eval/timeline.hpp"
 #include "tempo/io/bimacs.hpp"
 #include "tempo/io/plan_json.hpp"
@@ -26,6 +27,7 @@
 #include "tempo/timing/relation_of.hpp"
 
 #include "support/errors.hpp"
+#include "support/kit_data.hpp"
 #include "support/repetitions.hpp"
 
 namespace tempo_tests::pipeline {
@@ -328,14 +330,16 @@ TEST_CASE("pipeline: consensus rounds never increase the mean distance, which en
           "demonstration's") {
     // Each round minimises a majoriser of Σ_D d(x, D) over the feasible plans (Weiszfeld's
     // scheme as majorise-minimise), so the mean distance to the demonstrations cannot grow
-    // from one round to the next.
+    // from one round to the next. Without duration targets: with them, the sum that never
+    // grows has their terms too.
     const std::vector<std::size_t> rounds{0, 1, 2, 5, 20};
     std::vector<std::vector<double>> by_subtask;
     std::vector<std::vector<double>> demonstration_means;
     for (const std::size_t count : rounds) {
         const tempo::pipeline_result<> result = tempo::run_pipeline(
             cereal_demonstrations(), {},
-            tempo::pipeline_policies<>{.objective = tempo::consensus_objective{.rounds = count}});
+            tempo::pipeline_policies<>{
+                .objective = tempo::consensus_objective{.rounds = count, .duration_share = 0.0}});
         by_subtask.resize(result.subtasks.size());
         demonstration_means.resize(result.subtasks.size());
         for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
@@ -367,12 +371,11 @@ namespace {
 /// its assignment, and per subtask the learning curve's plans are closer than the most
 /// characteristic demonstration at 90 % of the points from k = 3 on, and on average.
 void check_kit_task_plans(int task, bool from_segments) {
-    const std::filesystem::path segments =
-        std::filesystem::path(TEMPO_BIMACS_DIR) / "kit_bimacs_marusta" / "segments.csv";
-    if (!std::filesystem::is_regular_file(segments)) {
-        MESSAGE("skipped: the KIT Bimanual Actions data is not at " << segments.string());
+    const std::optional<std::filesystem::path> kit = tempo::testing::kit_data();
+    if (!kit) {
         return;
     }
+    const std::filesystem::path segments = *kit / "segments.csv";
     // Ten repetitions: the share is of means over repetitions, which two would leave noisy.
     const std::size_t repetitions = 10;
     // The result is what is tested, not the speed: sanitizers slow the search down tenfold, a
@@ -406,6 +409,78 @@ void check_kit_task_plans(int task, bool from_segments) {
 }
 
 } // namespace
+
+TEST_CASE("pipeline: the KIT plans keep the durations and lengths people show") {
+    // Tasks 1-6 from segments.csv, each planned from its largest mode with the aligned identity
+    // (the command line's defaults): at least 95 % of the planned durations inside their
+    // demonstrated p10-p90 (101 of 111 without the consensus objective's duration terms), every
+    // plan's length inside the demonstrations', and no action at the minimum length unless its
+    // demonstrations are that short.
+    const std::optional<std::filesystem::path> kit = tempo::testing::kit_data();
+    if (!kit) {
+        return;
+    }
+    tempo::pipeline_options options;
+    options.search.time_limit = std::chrono::duration<double>(60.0);
+    using aligned = tempo::learning_policies<tempo::aligned_identity>;
+    std::size_t inside = 0;
+    std::size_t planned = 0;
+    for (int task = 1; task <= 6; ++task) {
+        CAPTURE(task);
+        const tempo::pipeline_result<tempo::aligned_identity> result =
+            tempo::run_pipeline(tempo::load_bimacs_segments(*kit / "segments.csv", task), options,
+                                tempo::pipeline_policies<aligned>{});
+        const tempo::realism_report realism =
+            tempo::assess_realism(result.plan, result.model.statistics.actions.occurrences());
+        MESSAGE("task " << task << ": " << realism.summary());
+        CHECK(realism.length_inside);
+        for (const tempo::action_realism& action : realism.actions) {
+            CAPTURE(result.plan.actions[action.action].label);
+            CHECK((action.planned > options.parametrization.min_length + 1e-6 ||
+                   action.shown.low <= options.parametrization.min_length));
+        }
+        inside += realism.inside();
+        planned += realism.actions.size();
+    }
+    CHECK(double(inside) >= 0.95 * double(planned));
+}
+
+TEST_CASE("pipeline: the consensus objective's duration targets are medians, weighed by all") {
+    // Three demonstrations of two actions; the second is performed by the first two only.
+    tempo::occurrence_table occurrences(3, 2);
+    for (std::size_t d = 0; d < 3; ++d) {
+        occurrences.set(d, 0, {tempo::hand::left, 0, {0.0, 1.0 + double(d)}});
+    }
+    occurrences.set(0, 1, {tempo::hand::right, 0, {0.0, 0.5}});
+    occurrences.set(1, 1, {tempo::hand::right, 0, {0.0, 1.5}});
+    tempo::parametrization_targets targets;
+    const std::vector<std::size_t> both{0, 1};
+    const std::vector<std::size_t> learned_from{0, 1, 2};
+    tempo::add_median_durations(occurrences, both, learned_from, targets);
+    REQUIRE(targets.durations.size() == 2);
+    CHECK(targets.durations[0] == doctest::Approx(2.0));
+    CHECK(targets.durations[1] == doctest::Approx(1.0));
+    // Learned from the third alone, nobody performs the second action.
+    const std::vector<std::size_t> third{2};
+    tempo::add_median_durations(occurrences, both, third, targets);
+    CHECK(targets.durations[0] == doctest::Approx(3.0));
+    CHECK_FALSE(targets.durations[1].has_value());
+    targets.demonstrations.resize(3);
+    targets.demonstrations[0].weight = 0.5;
+    targets.demonstrations[1].weight = 1.0;
+    targets.demonstrations[2].weight = 2.5;
+    tempo::detail::weigh_durations(targets, 10.0);
+    CHECK(targets.duration_weights == std::vector<double>{40.0, 40.0});
+    tempo::consensus_objective objective;
+    objective.duration_share = -1.0;
+    const tempo::pipeline_policies<tempo::learning_policies<>, tempo::degree_sum_score,
+                                   tempo::consensus_objective>
+        negative{{}, {}, objective};
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::run_pipeline(cereal_demonstrations(), tempo::pipeline_options{},
+                                        negative);
+          }).find("consensus_objective.duration_share = -1 is invalid") != std::string::npos);
+}
 
 // One test case per task and source, so that a parallel test run spreads them over its cores.
 TEST_CASE("pipeline: on KIT task 5 (segments.csv) plans realise their assignments and beat the "

@@ -88,6 +88,13 @@ void add_input_options(CLI::App& command, input_options& input) {
         ->check(CLI::IsMember(names_of<objective_choice>()))
         ->capture_default_str();
     command
+        .add_option("--duration-share", input.duration_share,
+                    "consensus: how strongly each action keeps its demonstrated median duration, "
+                    "as a share of all demonstrations' weight (0: only the demonstrations that "
+                    "perform it pull)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    command
         .add_option("--mode", input.mode,
                     "learn from one task mode, numbered as tempo modes lists them (0: the one "
                     "with the most demonstrations), or from all demonstrations as given")

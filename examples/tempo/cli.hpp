@@ -47,6 +47,8 @@ struct input_options {
     double min_degree = 0.05;
     std::string score{tempo::degree_sum_score::name};
     std::string objective{tempo::consensus_objective::name};
+    /// consensus_objective::duration_share (the consensus objective only).
+    double duration_share = tempo::consensus_objective{}.duration_share;
     std::string identity{tempo::aligned_identity::name};
     /// The task mode to learn from ("all": every demonstration as given).
     std::string mode{"0"};
@@ -92,10 +94,12 @@ decltype(auto) with_policies(const input_options& input, Run&& run) {
     using learning = tempo::learning_policies<chosen_identity>;
     const learning chosen{{choice_named<identity_choice>(input.identity)}, {}, {}};
     return std::visit(
-        [&](const auto& score, const auto& objective) {
+        [&](const auto& score, auto objective) {
+            if constexpr (std::is_same_v<decltype(objective), tempo::consensus_objective>) {
+                objective.duration_share = input.duration_share;
+            }
             return run(tempo::pipeline_policies<learning, std::decay_t<decltype(score)>,
-                                                std::decay_t<decltype(objective)>>{chosen, score,
-                                                                                   objective});
+                                                decltype(objective)>{chosen, score, objective});
         },
         choice_named<score_choice>(input.score), choice_named<objective_choice>(input.objective));
 }

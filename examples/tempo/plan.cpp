@@ -6,12 +6,14 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "cli.hpp"
 #include "tempo/eval/distance.hpp"
+#include "tempo/eval/realism.hpp"
 #include "tempo/eval/timeline.hpp"
 #include "tempo/io/plan_json.hpp"
 #include "tempo/io/svg.hpp"
@@ -50,17 +52,27 @@ void print_plan(const tempo::pipeline_result<Identity>& result) {
                   << "; relations other than < and >:\n"
                   << relation_list(model, s, ranked.assignments.front());
     }
-    std::cout << "\nPlan (seconds):\n  " << std::left << std::setw(6) << "hand" << std::right
-              << std::setw(8) << "start" << std::setw(8) << "end" << "  action (subtask)\n";
+    const tempo::realism_report realism =
+        tempo::assess_realism(result.plan, model.statistics.actions.occurrences());
+    std::cout << "\nPlan (seconds; shown: the demonstrated p10–p90 of the duration, * outside):\n  "
+              << std::left << std::setw(6) << "hand" << std::right << std::setw(8) << "start"
+              << std::setw(8) << "end" << std::setw(8) << "length" << std::setw(14) << "shown"
+              << "  action (subtask)\n";
     for (const tempo::hand h : tempo::both_hands) {
         for (const std::size_t a : result.plan.sequence(h)) {
             const tempo::planned_action& step = result.plan.actions[a];
+            const tempo::action_realism& typical = realism.actions[a];
+            std::ostringstream shown;
+            shown << std::fixed << std::setprecision(2) << typical.shown.low << "–"
+                  << typical.shown.high << (typical.inside ? " " : "*");
             std::cout << "  " << std::left << std::setw(6) << tempo::to_string(h) << std::right
                       << std::fixed << std::setprecision(2) << std::setw(8) << step.time.start
-                      << std::setw(8) << step.time.end << "  " << step.what.label() << " ("
+                      << std::setw(8) << step.time.end << std::setw(8) << typical.planned
+                      << std::setw(16) << shown.str() << "  " << step.what.label() << " ("
                       << step.subtask << ")\n";
         }
     }
+    std::cout << "Realism: " << realism.summary() << '\n';
 }
 
 /// Each demonstration's timeline shifted onto the plan, for drawing beneath it.

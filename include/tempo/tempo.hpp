@@ -38,6 +38,7 @@
 #include "tempo/stats/gaussian.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"
 #include "tempo/stats/most_likely.hpp"
+#include "tempo/stats/quantile.hpp"
 #include "tempo/stats/stats_concepts.hpp"
 
 #include "tempo/task/action_set.hpp"
@@ -76,6 +77,7 @@
 #include "tempo/eval/group_out.hpp"
 #include "tempo/eval/learning_curve.hpp"
 #include "tempo/eval/medoid.hpp"
+#include "tempo/eval/realism.hpp"
 #include "tempo/eval/timeline.hpp"
 
 #include "tempo/pipeline/consensus.hpp"

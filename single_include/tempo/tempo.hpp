@@ -5277,6 +5277,41 @@ template <int D, class Scalar, linear_region Region,
 
 } // namespace tempo
 // end file tempo/stats/most_likely.hpp
+// begin file tempo/stats/quantile.hpp
+// Sample quantiles by linear interpolation between order statistics (Hyndman & Fan 1996,
+// definition 7, the default of R and NumPy): the p-quantile of n sorted values x₀ ≤ … ≤ xₙ₋₁
+// is x_⌊h⌋ + (h − ⌊h⌋)(x_⌊h⌋+1 − x_⌊h⌋) with h = p (n − 1), so p = 0 and 1 give the extremes
+// and a single value is every quantile of itself.
+
+#include <cmath>
+#include <cstddef>
+#include <span>
+#include <string>
+
+
+namespace tempo {
+
+/// The `probability`-quantile of `sorted` (ascending); input_error when it is empty or
+/// `probability` is not in [0, 1].
+[[nodiscard]] inline double quantile_of_sorted(std::span<const double> sorted, double probability) {
+    if (sorted.empty()) {
+        throw input_error("quantile_of_sorted: no values");
+    }
+    if (!(probability >= 0.0 && probability <= 1.0)) {
+        throw input_error("quantile_of_sorted: probability " + format_number(probability) +
+                          " is not in [0, 1]");
+    }
+    const double position = probability * double(sorted.size() - 1);
+    const std::size_t below = static_cast<std::size_t>(std::floor(position));
+    if (below + 1 >= sorted.size()) {
+        return sorted.back();
+    }
+    const double fraction = position - double(below);
+    return sorted[below] + fraction * (sorted[below + 1] - sorted[below]);
+}
+
+} // namespace tempo
+// end file tempo/stats/quantile.hpp
 // begin file tempo/stats/stats_concepts.hpp
 // The concept code that consumes timing densities is written against: a model of points in a
 // fixed dimension D that evaluates its log-density. gaussian and gaussian_mixture model it.
@@ -12986,16 +13021,6 @@ namespace detail {
     return order;
 }
 
-inline double quantile_of_sorted(const std::vector<double>& sorted, double probability) {
-    const double position = probability * double(sorted.size() - 1);
-    const std::size_t below = static_cast<std::size_t>(std::floor(position));
-    if (below + 1 >= sorted.size()) {
-        return sorted.back();
-    }
-    const double fraction = position - double(below);
-    return sorted[below] + fraction * (sorted[below + 1] - sorted[below]);
-}
-
 inline distance_summary summarise(const std::vector<double>& values) {
     distance_summary summary;
     std::vector<double> defined;
@@ -13202,6 +13227,156 @@ template <class Planner>
 
 } // namespace tempo
 // end file tempo/eval/learning_curve.hpp
+// begin file tempo/eval/realism.hpp
+// Whether a plan could be executed the way people did: is each planned duration within the
+// range most demonstrations of that action take (by default the 10th to the 90th percentile of
+// its durations in the demonstrations that perform it), and is the plan's length within the
+// range of the demonstrations' lengths? The plan distance (distance.hpp) cannot see this: it
+// counts only the actions each demonstration performs, so squeezing an action that few
+// demonstrations perform to the minimum length costs it almost nothing, and a plan can beat
+// every demonstration with slivers no robot should execute.
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+
+namespace tempo {
+
+struct realism_options {
+    /// The range a planned value must fall in: these quantiles of the demonstrated values,
+    /// 0 ≤ low ≤ high ≤ 1.
+    double low = 0.1;
+    double high = 0.9;
+};
+
+/// The spread of one demonstrated quantity (seconds).
+struct demonstrated_range {
+    double low = 0.0;
+    double median = 0.0;
+    double high = 0.0;
+    /// How many demonstrations it is taken over.
+    std::size_t demonstrations = 0;
+
+    /// Whether `value` is in [low, high], up to a nanosecond (the QP's rounding).
+    [[nodiscard]] bool contains(double value) const noexcept {
+        return value >= low - 1e-9 && value <= high + 1e-9;
+    }
+};
+
+struct action_realism {
+    std::size_t action = 0;
+    double planned = 0.0; ///< the planned duration
+    demonstrated_range shown;
+    bool inside = false;
+};
+
+struct realism_report {
+    realism_options options;
+    /// Per planned action, by action index.
+    std::vector<action_realism> actions;
+    /// From the plan's first start to its last end.
+    double planned_length = 0.0;
+    /// Each demonstration's length: from the first start to the last end of the plan's actions
+    /// it performs (demonstrations that perform none are not counted).
+    demonstrated_range shown_length;
+    bool length_inside = false;
+
+    /// How many planned durations are inside their demonstrated range.
+    [[nodiscard]] std::size_t inside() const noexcept {
+        return static_cast<std::size_t>(std::count_if(
+            actions.begin(), actions.end(), [](const action_realism& a) { return a.inside; }));
+    }
+    /// "k of n durations inside their demonstrated p10–p90; length L s, demonstrated p10–p90
+    /// a–b s (inside|outside)".
+    [[nodiscard]] std::string summary() const {
+        const auto percent = [](double share) {
+            return std::to_string(static_cast<int>(share * 100.0 + 0.5));
+        };
+        const std::string range = "p" + percent(options.low) + "–p" + percent(options.high);
+        std::ostringstream text;
+        text.precision(3);
+        text << inside() << " of " << actions.size() << " durations inside their demonstrated "
+             << range << "; length " << planned_length << " s, demonstrated " << range << ' '
+             << shown_length.low << "–" << shown_length.high << " s ("
+             << (length_inside ? "inside" : "outside") << ')';
+        return text.str();
+    }
+};
+
+namespace detail {
+
+[[nodiscard]] inline demonstrated_range range_of(std::vector<double> values,
+                                                 const realism_options& options) {
+    std::sort(values.begin(), values.end());
+    return {quantile_of_sorted(values, options.low), quantile_of_sorted(values, 0.5),
+            quantile_of_sorted(values, options.high), values.size()};
+}
+
+} // namespace detail
+
+/// The realism of `planned` against the demonstrations of `occurrences` (the table of the model
+/// it was planned from: one column per planned action). Raises input_error when the options are
+/// out of range, the table's actions are not the plan's, or an action is performed by no
+/// demonstration.
+[[nodiscard]] inline realism_report assess_realism(const plan& planned,
+                                                   const occurrence_table& occurrences,
+                                                   const realism_options& options = {}) {
+    if (!(options.low >= 0.0 && options.low <= options.high && options.high <= 1.0)) {
+        throw input_error("realism_options: low = " + format_number(options.low) + " and high = " +
+                          format_number(options.high) + " must satisfy 0 <= low <= high <= 1");
+    }
+    if (occurrences.actions() != planned.actions.size()) {
+        throw input_error("assess_realism: the plan has " + std::to_string(planned.actions.size()) +
+                          " actions, the demonstrations' "
+                          "occurrence table " +
+                          std::to_string(occurrences.actions()));
+    }
+    realism_report report;
+    report.options = options;
+    for (std::size_t a = 0; a < planned.actions.size(); ++a) {
+        std::vector<double> durations;
+        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+            if (const auto& seen = occurrences(d, a)) {
+                durations.push_back(seen->time.length());
+            }
+        }
+        if (durations.empty()) {
+            throw input_error("assess_realism: action " + std::to_string(a) + " (" +
+                              planned.actions[a].label + ") is performed by no demonstration");
+        }
+        action_realism assessed{a, planned.actions[a].time.length(),
+                                detail::range_of(std::move(durations), options), false};
+        assessed.inside = assessed.shown.contains(assessed.planned);
+        report.actions.push_back(assessed);
+    }
+    std::vector<double> lengths;
+    for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+        double first = std::numeric_limits<double>::infinity();
+        double last = -std::numeric_limits<double>::infinity();
+        for (std::size_t a = 0; a < occurrences.actions(); ++a) {
+            if (const auto& seen = occurrences(d, a)) {
+                first = std::min(first, seen->time.start);
+                last = std::max(last, seen->time.end);
+            }
+        }
+        if (first <= last) {
+            lengths.push_back(last - first);
+        }
+    }
+    report.planned_length = planned.end() - planned.start();
+    if (!lengths.empty()) {
+        report.shown_length = detail::range_of(std::move(lengths), options);
+        report.length_inside = report.shown_length.contains(report.planned_length);
+    }
+    return report;
+}
+
+} // namespace tempo
+// end file tempo/eval/realism.hpp
 
 // begin file tempo/pipeline/consensus.hpp
 // The consensus parametrization: the plan under the assigned relations that minimises the
@@ -13221,15 +13396,40 @@ namespace tempo {
 /// weight; 50 ms is below the spread of any human timing and keeps the QP well scaled.
 inline constexpr double consensus_distance_floor = 0.05;
 
+namespace detail {
+
+/// Every duration target weighs `duration_share` times the demonstrations' total weight: as if
+/// that share of every demonstration, whether it performs the action or not, asked for the
+/// target duration. An action few demonstrations perform would otherwise be pulled by few
+/// terms and could be squeezed to the minimum length to suit the others.
+inline void weigh_durations(parametrization_targets& targets, double duration_share) {
+    if (targets.durations.empty()) {
+        return;
+    }
+    double total = 0.0;
+    for (const demonstration_target& shown : targets.demonstrations) {
+        total += shown.weight;
+    }
+    targets.duration_weights.assign(targets.durations.size(), duration_share * total);
+}
+
+} // namespace detail
+
 /// The parametrization of `relations` after up to `rounds` reweighting rounds from the
 /// unweighted solve of `targets` (whose demonstrations' weights it replaces); rounds stop
-/// early once no weight changes by 0.1 %. Returns the first result that is not ok(), if any,
-/// so that a caller reports the round that failed. Each solve uses a fresh `Solver`. A template,
-/// so that nothing of the solver is compiled into a translation unit that does not call it.
+/// early once no weight changes by 0.1 %. Duration targets, if any, are weighed with
+/// `duration_share` (detail::weigh_durations) for the first solve and again, once, with the
+/// first reweighted demonstrations; from then on their weight κ stays fixed, so that every
+/// round minimises a majoriser of Σ_D d(x, D) + κ/2 · Σ_a (|a| − target_a)² and that sum
+/// never increases (with no duration targets: the mean distance never increases). Returns the
+/// first result that is not ok(), if any, so that a caller reports the round that failed. Each
+/// solve uses a fresh `Solver`. A template, so that nothing of the solver is compiled into a
+/// translation unit that does not call it.
 template <class Solver = dual_active_set_solver<double>>
 [[nodiscard]] parametrization_result consensus_parametrization(
     const constraint_network<interval_algebra>& relations, parametrization_targets targets,
-    const parametrization_options& shape, std::size_t rounds) {
+    const parametrization_options& shape, std::size_t rounds, double duration_share = 0.0) {
+    detail::weigh_durations(targets, duration_share);
     parametrization_result result = parametrize<Solver>(relations, targets, shape);
     for (std::size_t round = 0; round < rounds && result.ok(); ++round) {
         bool changed = false;
@@ -13242,6 +13442,9 @@ template <class Solver = dual_active_set_solver<double>>
         }
         if (!changed) {
             break;
+        }
+        if (round == 0) {
+            detail::weigh_durations(targets, duration_share);
         }
         result = parametrize<Solver>(relations, targets, shape);
     }
@@ -13283,6 +13486,7 @@ template <class Solver = dual_active_set_solver<double>>
 // the README's table compares them on the KIT data. Their members are templates on the QP
 // solver, so that a translation unit that only includes this header compiles none of it.
 
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <string_view>
@@ -13522,6 +13726,28 @@ inline void add_demonstration_targets(const occurrence_table& occurrences,
     }
 }
 
+/// The consensus objective's duration targets: per action, the median of its durations in
+/// the demonstrations of `learned_from` that perform it (none for an action none of them
+/// performs). Their weights are the objective's to set (consensus_parametrization).
+inline void add_median_durations(const occurrence_table& occurrences,
+                                 const std::vector<std::size_t>& actions,
+                                 std::span<const std::size_t> learned_from,
+                                 parametrization_targets& targets) {
+    targets.durations.assign(actions.size(), std::nullopt);
+    for (std::size_t a = 0; a < actions.size(); ++a) {
+        std::vector<double> durations;
+        for (const std::size_t d : learned_from) {
+            if (const auto& seen = occurrences(d, actions[a])) {
+                durations.push_back(seen->time.length());
+            }
+        }
+        if (!durations.empty()) {
+            std::sort(durations.begin(), durations.end());
+            targets.durations[a] = quantile_of_sorted(durations, 0.5);
+        }
+    }
+}
+
 namespace detail {
 
 /// The demonstrations (of `learned_from`) that agree best with the assignment `relations`
@@ -13658,6 +13884,14 @@ struct consensus_objective {
     /// Reweighting rounds after the first (unweighted) solve; 0 is the plain least-squares
     /// consensus. Rounds stop early once no weight changes by 0.1 %.
     std::size_t rounds = 20;
+    /// Each action's duration is pulled towards its median over the demonstrations that
+    /// perform it, with this share of all demonstrations' weight (detail::weigh_durations), so
+    /// that the plan keeps durations people show; 0 leaves durations to the demonstration
+    /// terms alone, and actions few demonstrations perform may then be squeezed. On the
+    /// largest modes of KIT tasks 1-6, 0 put 101 of the 111 planned durations inside their
+    /// demonstrated p10-p90, 2 put 104, 10 put 105 and 20 put 106, with every learning curve
+    /// still 100 % (README); hence 20.
+    double duration_share = 20.0;
 
     static constexpr bool needs_timing_models = false;
     static constexpr std::string_view name = "consensus";
@@ -13666,10 +13900,19 @@ struct consensus_objective {
     [[nodiscard]] parametrization_result parametrize(const subtask_timing_input& input,
                                                      parametrization_targets targets,
                                                      const parametrization_options& shape) const {
+        if (!(duration_share >= 0.0) || !std::isfinite(duration_share)) {
+            throw input_error(
+                "consensus_objective.duration_share = " + format_number(duration_share) +
+                " is invalid: it must be finite and at least 0");
+        }
         add_demonstration_targets(input.occurrences, input.actions, input.timings.demonstrations,
                                   targets);
-        return consensus_parametrization<Solver>(input.relations, std::move(targets), shape,
-                                                 rounds);
+        if (duration_share > 0.0) {
+            add_median_durations(input.occurrences, input.actions, input.timings.demonstrations,
+                                 targets);
+        }
+        return consensus_parametrization<Solver>(input.relations, std::move(targets), shape, rounds,
+                                                 duration_share);
     }
 };
 

@@ -5,12 +5,12 @@ function(tempo_cli_test name exit match)
         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tempo_cli>;${ARGN}" -DEXIT=${exit}
                 "-DMATCH=${match}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
 endfunction()
-tempo_cli_test(plan 0 "Plan \\(seconds\\)" plan --synthetic 20 --svg ${CMAKE_CURRENT_BINARY_DIR}/cli-plan.svg
+tempo_cli_test(plan 0 "Plan \\(seconds" plan --synthetic 20 --svg ${CMAKE_CURRENT_BINARY_DIR}/cli-plan.svg
                --json ${CMAKE_CURRENT_BINARY_DIR}/cli-plan.json)
 tempo_cli_test(assignments 0 "#2  score" assignments --synthetic 20 --top 2)
 tempo_cli_test(assignments_json 0 "wrote .*cli-assignments.json" assignments --synthetic 20 --top 2
                --json ${CMAKE_CURRENT_BINARY_DIR}/cli-assignments.json)
-tempo_cli_test(paper_method 0 "Plan \\(seconds\\)" plan --synthetic 20 --score paper --objective pair_models)
+tempo_cli_test(paper_method 0 "Plan \\(seconds" plan --synthetic 20 --score paper --objective pair_models)
 tempo_cli_test(unknown_score 2 "--score: bogus not in" plan --score bogus)
 tempo_cli_test(evaluate 0 "plan closer than the most characteristic demonstration" evaluate --synthetic 10
                --repetitions 2)
@@ -18,6 +18,8 @@ tempo_cli_test(inspect 0 "Pre-assigned pairs: " inspect --synthetic 20)
 tempo_cli_test(inspect_pair 0 "observed together in 20 demonstrations" inspect --synthetic 20 --pair 0 1)
 tempo_cli_test(inspect_bad_pair 2 "--pair 3 3: give two different actions below" inspect --synthetic 20 --pair 3 3)
 tempo_cli_test(modes 0 "Mode 0: 20 demonstrations \\(100 %\\)" modes --synthetic 20)
+tempo_cli_test(plan_realism 0 "Realism: [0-9]+ of 12 durations inside their demonstrated p10–p90; length" plan --synthetic 20)
+tempo_cli_test(bad_duration_share 2 "--duration-share" plan --duration-share -1)
 tempo_cli_test(plan_left_out 0 "Left out: 0 of 240 labelled segments" plan --synthetic 20)
 tempo_cli_test(modes_json 0 "wrote .*cli-modes.json" modes --synthetic 20
                --json ${CMAKE_CURRENT_BINARY_DIR}/cli-modes.json)
@@ -27,7 +29,7 @@ tempo_cli_test(plan_mode 0 "mode 0 \\(20 of 20 demonstrations\\)" plan --synthet
 tempo_cli_test(plan_mode_all 0 "Task \"prepare cereals\": 12 actions" plan --synthetic 20 --mode all)
 tempo_cli_test(plan_either_hand_mode 0 "mode 1 \\([0-9]+ of 60 demonstrations\\)" plan
                --builtin either_hand --mode 1)
-tempo_cli_test(identity_occurrence 0 "Plan \\(seconds\\)" plan --synthetic 20 --identity occurrence)
+tempo_cli_test(identity_occurrence 0 "Plan \\(seconds" plan --synthetic 20 --identity occurrence)
 tempo_cli_test(unknown_identity 2 "--identity: bogus not in" plan --identity bogus)
 tempo_cli_test(mode_out_of_range 2 "mode 1 does not exist: task \"prepare cereals\" has 1 mode" plan --synthetic 20 --mode 1)
 tempo_cli_test(mode_not_a_number 2 "--mode first: give a mode number" plan --synthetic 20 --mode first)

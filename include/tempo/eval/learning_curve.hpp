@@ -21,6 +21,7 @@
 #include "tempo/eval/distance.hpp"
 #include "tempo/eval/medoid.hpp"
 #include "tempo/eval/timeline.hpp"
+#include "tempo/stats/quantile.hpp"
 
 namespace tempo {
 
@@ -108,16 +109,6 @@ namespace detail {
     std::iota(order.begin(), order.end(), std::size_t{0});
     shuffle(std::span<std::size_t>(order), engine);
     return order;
-}
-
-inline double quantile_of_sorted(const std::vector<double>& sorted, double probability) {
-    const double position = probability * double(sorted.size() - 1);
-    const std::size_t below = static_cast<std::size_t>(std::floor(position));
-    if (below + 1 >= sorted.size()) {
-        return sorted.back();
-    }
-    const double fraction = position - double(below);
-    return sorted[below] + fraction * (sorted[below + 1] - sorted[below]);
 }
 
 inline distance_summary summarise(const std::vector<double>& values) {

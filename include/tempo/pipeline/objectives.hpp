@@ -5,11 +5,14 @@
 // solver, so that a translation unit that only includes this header compiles none of it.
 #pragma once
 
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <string_view>
 #include <utility>
 
+#include "tempo/core/error.hpp"
+#include "tempo/core/format.hpp"
 #include "tempo/pipeline/consensus.hpp"
 #include "tempo/pipeline/targets.hpp"
 #include "tempo/plan/parametrizer.hpp"
@@ -43,6 +46,14 @@ struct consensus_objective {
     /// Reweighting rounds after the first (unweighted) solve; 0 is the plain least-squares
     /// consensus. Rounds stop early once no weight changes by 0.1 %.
     std::size_t rounds = 20;
+    /// Each action's duration is pulled towards its median over the demonstrations that
+    /// perform it, with this share of all demonstrations' weight (detail::weigh_durations), so
+    /// that the plan keeps durations people show; 0 leaves durations to the demonstration
+    /// terms alone, and actions few demonstrations perform may then be squeezed. On the
+    /// largest modes of KIT tasks 1-6, 0 put 101 of the 111 planned durations inside their
+    /// demonstrated p10-p90, 2 put 104, 10 put 105 and 20 put 106, with every learning curve
+    /// still 100 % (README); hence 20.
+    double duration_share = 20.0;
 
     static constexpr bool needs_timing_models = false;
     static constexpr std::string_view name = "consensus";
@@ -51,10 +62,19 @@ struct consensus_objective {
     [[nodiscard]] parametrization_result parametrize(const subtask_timing_input& input,
                                                      parametrization_targets targets,
                                                      const parametrization_options& shape) const {
+        if (!(duration_share >= 0.0) || !std::isfinite(duration_share)) {
+            throw input_error(
+                "consensus_objective.duration_share = " + format_number(duration_share) +
+                " is invalid: it must be finite and at least 0");
+        }
         add_demonstration_targets(input.occurrences, input.actions, input.timings.demonstrations,
                                   targets);
-        return consensus_parametrization<Solver>(input.relations, std::move(targets), shape,
-                                                 rounds);
+        if (duration_share > 0.0) {
+            add_median_durations(input.occurrences, input.actions, input.timings.demonstrations,
+                                 targets);
+        }
+        return consensus_parametrization<Solver>(input.relations, std::move(targets), shape, rounds,
+                                                 duration_share);
     }
 };
 

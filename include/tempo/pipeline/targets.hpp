@@ -22,6 +22,7 @@
 #include "tempo/qp/dual_active_set.hpp"
 #include "tempo/stats/gaussian_mixture.hpp"
 #include "tempo/stats/most_likely.hpp"
+#include "tempo/stats/quantile.hpp"
 #include "tempo/task/action_set.hpp"
 #include "tempo/task/subtasks.hpp"
 #include "tempo/task/task_model.hpp"
@@ -57,6 +58,28 @@ inline void add_demonstration_targets(const occurrence_table& occurrences,
             shown.times.push_back(seen ? std::optional<interval>(seen->time) : std::nullopt);
         }
         targets.demonstrations.push_back(std::move(shown));
+    }
+}
+
+/// The consensus objective's duration targets: per action, the median of its durations in
+/// the demonstrations of `learned_from` that perform it (none for an action none of them
+/// performs). Their weights are the objective's to set (consensus_parametrization).
+inline void add_median_durations(const occurrence_table& occurrences,
+                                 const std::vector<std::size_t>& actions,
+                                 std::span<const std::size_t> learned_from,
+                                 parametrization_targets& targets) {
+    targets.durations.assign(actions.size(), std::nullopt);
+    for (std::size_t a = 0; a < actions.size(); ++a) {
+        std::vector<double> durations;
+        for (const std::size_t d : learned_from) {
+            if (const auto& seen = occurrences(d, actions[a])) {
+                durations.push_back(seen->time.length());
+            }
+        }
+        if (!durations.empty()) {
+            std::sort(durations.begin(), durations.end());
+            targets.durations[a] = quantile_of_sorted(durations, 0.5);
+        }
     }
 }
 
