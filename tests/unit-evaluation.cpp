@@ -988,12 +988,17 @@ TEST_CASE("realism: options, a plan of other actions and an action nobody perfor
           }) == "realism_options: low = 0.9 and high = 0.1 must satisfy 0 <= low <= high <= 1");
     CHECK(tempo::testing::input_error_message([&] {
               (void)tempo::assess_realism(planned, tempo::occurrence_table(5, 3));
-          }) == "assess_realism: the plan has 2 actions, the demonstrations' occurrence table 3");
+          }) == "shown_timing_of: the plan has 2 actions, the demonstrations' occurrence table 3");
     tempo::occurrence_table unperformed(2, 2);
     unperformed.set(0, 0, {tempo::hand::left, 0, {0.0, 1.0}});
     CHECK(tempo::testing::input_error_message([&] {
               (void)tempo::assess_realism(planned, unperformed);
-          }) == "assess_realism: action 1 (left: grasp cup) is performed by no demonstration");
+          }) == "shown_timing_of: action 1 (left: grasp cup) is performed by no demonstration");
+    tempo::shown_timing one_range = tempo::shown_timing_of(planned, table);
+    one_range.durations.pop_back();
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::assess_realism(planned, one_range);
+          }) == "assess_realism: the plan has 2 actions, its shown timing 1 duration ranges");
 }
 
 TEST_SUITE_END();

@@ -430,8 +430,11 @@ TEST_CASE("pipeline: the KIT plans keep the durations and lengths people show") 
         const tempo::pipeline_result<tempo::aligned_identity> result =
             tempo::run_pipeline(tempo::load_bimacs_segments(*kit / "segments.csv", task), options,
                                 tempo::pipeline_policies<aligned>{});
+        REQUIRE(result.plan.shown.has_value());
+        CHECK(*result.plan.shown ==
+              tempo::shown_timing_of(result.plan, result.model.statistics.actions.occurrences()));
         const tempo::realism_report realism =
-            tempo::assess_realism(result.plan, result.model.statistics.actions.occurrences());
+            tempo::assess_realism(result.plan, *result.plan.shown);
         MESSAGE("task " << task << ": " << realism.summary());
         CHECK(realism.length_inside);
         for (const tempo::action_realism& action : realism.actions) {

@@ -111,7 +111,27 @@ tempo::plan awkward_plan() {
     result.actions[0].label = "";
     result.actions[2].label = "a label that says \"whatever\"\n";
     result.mode = tempo::plan_mode{3, 19, 60};
+    tempo::shown_timing shown;
+    shown.low_quantile = 0.1 + 0.2;
+    shown.high_quantile = 2.0 / 3.0;
+    shown.length = {1.0 / 3.0, 0.5, 1e300, 19};
+    shown.durations = {{0.0, 0.0, 0.0, 1},
+                       {1e-3 / 7.0, 0.1 + 0.2, 1.0, 19},
+                       {1.0, 1.0, 1.0 / 0.3, 2},
+                       {0.125, 1e5 / 7.0, 1e300, 7}};
+    result.shown = shown;
     return result;
+}
+
+/// A valid "shown" member for the six actions of cereal_plan.
+json cereal_shown() {
+    json durations = json::array();
+    for (int a = 0; a < 6; ++a) {
+        durations.push_back({{"low", 0.5}, {"median", 1.0}, {"high", 2.0}, {"demonstrations", 6}});
+    }
+    return {{"quantiles", {0.1, 0.9}},
+            {"length", {{"low", 5.0}, {"median", 6.0}, {"high", 7.0}, {"demonstrations", 6}}},
+            {"durations", durations}};
 }
 
 /// Random plans: up to 3 subtasks laid out in order, per hand random sequences with exact
@@ -164,6 +184,7 @@ void check_same_plan(const tempo::plan& read, const tempo::plan& written) {
         CHECK(std::signbit(x.time.start) == std::signbit(y.time.start));
     }
     CHECK(read.mode == written.mode);
+    CHECK(read.shown == written.shown);
     CHECK(read.relations == written.relations);
     REQUIRE(read.scores.size() == written.scores.size());
     for (std::size_t s = 0; s < read.scores.size(); ++s) {
@@ -339,6 +360,9 @@ TEST_CASE("plan json: format and version may be left out, long relation names ar
 
 TEST_CASE("plan json: every malformed plan field is reported with source and JSON pointer") {
     const json valid = tempo::to_json(cereal_plan(), "prepare cereals");
+    json with_shown = valid;
+    with_shown["shown"] = cereal_shown();
+    CHECK(tempo::plan_from_json(with_shown, "case.json").shown->durations.size() == 6);
     // Relations, row by row: (0,1)=0 (0,2)=1 (0,3)=2 (0,4)=3 (0,5)=4 (1,2)=5 (1,3)=6 (1,4)=7
     // (1,5)=8 (2,3)=9 (2,4)=10 (2,5)=11 (3,4)=12 (3,5)=13 (4,5)=14.
     const std::vector<malformed_case> cases = {
@@ -353,6 +377,48 @@ TEST_CASE("plan json: every malformed plan field is reported with source and JSO
          [](json& d) { d["mode"] = {{"mode", 0}, {"demonstrations", 6}}; }},
         {"/mode/mode", "expected",
          [](json& d) { d["mode"] = {{"mode", -1}, {"demonstrations", 6}, {"of", 6}}; }},
+        {"/shown", "missing member \"durations\"",
+         [](json& d) {
+             d["shown"] = cereal_shown();
+             d["shown"].erase("durations");
+         }},
+        {"/shown/durations", "5 ranges for 6 actions",
+         [](json& d) {
+             d["shown"] = cereal_shown();
+             d["shown"]["durations"].erase(0);
+         }},
+        {"/shown/quantiles", "[0.9, 0.1] must satisfy 0 <= low <= high <= 1",
+         [](json& d) {
+             d["shown"] = cereal_shown();
+             d["shown"]["quantiles"] = {0.9, 0.1};
+         }},
+        {"/shown/quantiles", "expected [low, high], got 3 numbers",
+         [](json& d) {
+             d["shown"] = cereal_shown();
+             d["shown"]["quantiles"] = {0.1, 0.5, 0.9};
+         }},
+        {"/shown/durations/2",
+         "low 0.5, median 0.25 and high 2 must satisfy 0 <= low <= "
+         "median <= high",
+         [](json& d) {
+             d["shown"] = cereal_shown();
+             d["shown"]["durations"][2]["median"] = 0.25;
+         }},
+        {"/shown/durations/3/demonstrations", "a range over 0 demonstrations (at least 1 needed)",
+         [](json& d) {
+             d["shown"] = cereal_shown();
+             d["shown"]["durations"][3]["demonstrations"] = 0;
+         }},
+        {"/shown/length", "unknown member \"mean\"",
+         [](json& d) {
+             d["shown"] = cereal_shown();
+             d["shown"]["length"]["mean"] = 6.0;
+         }},
+        {"/shown/length/high", "expected a number, got string",
+         [](json& d) {
+             d["shown"] = cereal_shown();
+             d["shown"]["length"]["high"] = "long";
+         }},
         {"top level", "missing member \"subtasks\"", [](json& d) { d.erase("subtasks"); }},
         {"top level", "missing member \"actions\"", [](json& d) { d.erase("actions"); }},
         {"top level", "missing member \"relations\"", [](json& d) { d.erase("relations"); }},

@@ -52,8 +52,7 @@ void print_plan(const tempo::pipeline_result<Identity>& result) {
                   << "; relations other than < and >:\n"
                   << relation_list(model, s, ranked.assignments.front());
     }
-    const tempo::realism_report realism =
-        tempo::assess_realism(result.plan, model.statistics.actions.occurrences());
+    const tempo::realism_report realism = tempo::assess_realism(result.plan, *result.plan.shown);
     std::cout << "\nPlan (seconds; shown: the demonstrated p10–p90 of the duration, * outside):\n  "
               << std::left << std::setw(6) << "hand" << std::right << std::setw(8) << "start"
               << std::setw(8) << "end" << std::setw(8) << "length" << std::setw(14) << "shown"

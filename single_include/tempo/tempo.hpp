@@ -12383,6 +12383,36 @@ struct plan_mode {
     friend bool operator==(const plan_mode&, const plan_mode&) = default;
 };
 
+/// What the demonstrations show of one planned quantity (seconds): the median and two
+/// quantiles of its values (which ones, shown_timing says), over `demonstrations` of them.
+struct demonstrated_range {
+    double low = 0.0;
+    double median = 0.0;
+    double high = 0.0;
+    std::size_t demonstrations = 0;
+
+    /// Whether `value` is in [low, high], up to a nanosecond (the QP's rounding).
+    [[nodiscard]] bool contains(double value) const noexcept {
+        return value >= low - 1e-9 && value <= high + 1e-9;
+    }
+    friend bool operator==(const demonstrated_range&, const demonstrated_range&) = default;
+};
+
+/// What the demonstrations a plan was learned from show of its timing (eval/realism.hpp
+/// computes it): per action the spread of its durations, and the spread of the
+/// demonstrations' lengths, each between the quantiles low_quantile and high_quantile.
+struct shown_timing {
+    double low_quantile = 0.1;
+    double high_quantile = 0.9;
+    /// By action index.
+    std::vector<demonstrated_range> durations;
+    /// Each demonstration's length, from the first start to the last end of the planned
+    /// actions it performs (demonstrations that perform none are not counted).
+    demonstrated_range length;
+
+    friend bool operator==(const shown_timing&, const shown_timing&) = default;
+};
+
 struct plan {
     /// Indexed by action: actions[a].action == a.
     std::vector<planned_action> actions;
@@ -12393,6 +12423,8 @@ struct plan {
     std::vector<double> scores;
     /// The mode it was learned from; none when from all demonstrations as given.
     std::optional<plan_mode> mode;
+    /// What its demonstrations show of its timing, when known (run_pipeline records it).
+    std::optional<shown_timing> shown;
 
     /// The actions of one hand, in time order (indices into `actions`).
     [[nodiscard]] std::vector<std::size_t> sequence(hand h) const {
@@ -13253,20 +13285,6 @@ struct realism_options {
     double high = 0.9;
 };
 
-/// The spread of one demonstrated quantity (seconds).
-struct demonstrated_range {
-    double low = 0.0;
-    double median = 0.0;
-    double high = 0.0;
-    /// How many demonstrations it is taken over.
-    std::size_t demonstrations = 0;
-
-    /// Whether `value` is in [low, high], up to a nanosecond (the QP's rounding).
-    [[nodiscard]] bool contains(double value) const noexcept {
-        return value >= low - 1e-9 && value <= high + 1e-9;
-    }
-};
-
 struct action_realism {
     std::size_t action = 0;
     double planned = 0.0; ///< the planned duration
@@ -13316,27 +13334,33 @@ namespace detail {
             quantile_of_sorted(values, options.high), values.size()};
 }
 
-} // namespace detail
-
-/// The realism of `planned` against the demonstrations of `occurrences` (the table of the model
-/// it was planned from: one column per planned action). Raises input_error when the options are
-/// out of range, the table's actions are not the plan's, or an action is performed by no
-/// demonstration.
-[[nodiscard]] inline realism_report assess_realism(const plan& planned,
-                                                   const occurrence_table& occurrences,
-                                                   const realism_options& options = {}) {
+inline void check_realism_options(const realism_options& options) {
     if (!(options.low >= 0.0 && options.low <= options.high && options.high <= 1.0)) {
         throw input_error("realism_options: low = " + format_number(options.low) + " and high = " +
                           format_number(options.high) + " must satisfy 0 <= low <= high <= 1");
     }
+}
+
+} // namespace detail
+
+/// What the demonstrations of `occurrences` (the table of the model `planned` was planned
+/// from: one column per planned action) show of its timing. Raises input_error when the
+/// options are out of range, the table's actions are not the plan's, or an action is
+/// performed by no demonstration.
+[[nodiscard]] inline shown_timing shown_timing_of(const plan& planned,
+                                                  const occurrence_table& occurrences,
+                                                  const realism_options& options = {}) {
+    detail::check_realism_options(options);
     if (occurrences.actions() != planned.actions.size()) {
-        throw input_error("assess_realism: the plan has " + std::to_string(planned.actions.size()) +
+        throw input_error("shown_timing_of: the plan has " +
+                          std::to_string(planned.actions.size()) +
                           " actions, the demonstrations' "
                           "occurrence table " +
                           std::to_string(occurrences.actions()));
     }
-    realism_report report;
-    report.options = options;
+    shown_timing shown;
+    shown.low_quantile = options.low;
+    shown.high_quantile = options.high;
     for (std::size_t a = 0; a < planned.actions.size(); ++a) {
         std::vector<double> durations;
         for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
@@ -13345,13 +13369,10 @@ namespace detail {
             }
         }
         if (durations.empty()) {
-            throw input_error("assess_realism: action " + std::to_string(a) + " (" +
+            throw input_error("shown_timing_of: action " + std::to_string(a) + " (" +
                               planned.actions[a].label + ") is performed by no demonstration");
         }
-        action_realism assessed{a, planned.actions[a].time.length(),
-                                detail::range_of(std::move(durations), options), false};
-        assessed.inside = assessed.shown.contains(assessed.planned);
-        report.actions.push_back(assessed);
+        shown.durations.push_back(detail::range_of(std::move(durations), options));
     }
     std::vector<double> lengths;
     for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
@@ -13367,12 +13388,39 @@ namespace detail {
             lengths.push_back(last - first);
         }
     }
-    report.planned_length = planned.end() - planned.start();
     if (!lengths.empty()) {
-        report.shown_length = detail::range_of(std::move(lengths), options);
-        report.length_inside = report.shown_length.contains(report.planned_length);
+        shown.length = detail::range_of(std::move(lengths), options);
     }
+    return shown;
+}
+
+/// The realism of `planned` against what `shown` records of its demonstrations; input_error
+/// when `shown` does not have one duration range per planned action.
+[[nodiscard]] inline realism_report assess_realism(const plan& planned, const shown_timing& shown) {
+    if (shown.durations.size() != planned.actions.size()) {
+        throw input_error("assess_realism: the plan has " + std::to_string(planned.actions.size()) +
+                          " actions, its shown timing " + std::to_string(shown.durations.size()) +
+                          " duration ranges");
+    }
+    realism_report report;
+    report.options = {shown.low_quantile, shown.high_quantile};
+    for (std::size_t a = 0; a < planned.actions.size(); ++a) {
+        action_realism assessed{a, planned.actions[a].time.length(), shown.durations[a], false};
+        assessed.inside = assessed.shown.contains(assessed.planned);
+        report.actions.push_back(assessed);
+    }
+    report.planned_length = planned.end() - planned.start();
+    report.shown_length = shown.length;
+    report.length_inside =
+        shown.length.demonstrations > 0 && shown.length.contains(report.planned_length);
     return report;
+}
+
+/// assess_realism against shown_timing_of(planned, occurrences, options).
+[[nodiscard]] inline realism_report assess_realism(const plan& planned,
+                                                   const occurrence_table& occurrences,
+                                                   const realism_options& options = {}) {
+    return assess_realism(planned, shown_timing_of(planned, occurrences, options));
 }
 
 } // namespace tempo
@@ -14246,6 +14294,7 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
     }
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);
     result.plan.mode = result.selection.mode;
+    result.plan.shown = shown_timing_of(result.plan, result.model.statistics.actions.occurrences());
     return result;
 }
 
@@ -16230,6 +16279,13 @@ inline void write_modes(const std::filesystem::path& file, const task_demonstrat
 // - "mode" (optional; written when the plan has one): the task mode it was learned from,
 //   {"mode": m, "demonstrations": k, "of": n}, its number (tempo modes) and k of the task's n
 //   demonstrations, 1 <= k <= n.
+// - "shown" (optional; written when the plan has one): what its demonstrations show of its
+//   timing (eval/realism.hpp), {"quantiles": [low, high], "length": range, "durations":
+//   [range per action, in action order]}, each range {"low", "median", "high",
+//   "demonstrations"} in seconds between those quantiles over that many demonstrations:
+//   0 <= low <= median <= high, and 0 <= low quantile <= high quantile <= 1. A duration's
+//   range is over at least one demonstration; the length's over none only when the plan has
+//   no action.
 // - "actions": entry a has "action": a (every index 0..n-1 once, in order); "label" (string,
 //   free text); "verb" (non-empty string); "object" (string, optional, "" when absent and
 //   omitted on writing when empty); "hand" ("left" or "right"); "subtask" (index into
@@ -16578,6 +16634,73 @@ inline void check_assignment_consistent(const json_reader& reader,
                     witness);
 }
 
+inline demonstrated_range read_range(const json_reader& reader, const nlohmann::json& value,
+                                     const std::string& pointer, std::size_t least_demonstrations) {
+    reader.expect_object(value, pointer, {"low", "median", "high", "demonstrations"});
+    const demonstrated_range range{
+        reader.number(reader.member(value, pointer, "low"), pointer + "/low"),
+        reader.number(reader.member(value, pointer, "median"), pointer + "/median"),
+        reader.number(reader.member(value, pointer, "high"), pointer + "/high"),
+        reader.index(reader.member(value, pointer, "demonstrations"), pointer + "/demonstrations")};
+    if (!(0.0 <= range.low && range.low <= range.median && range.median <= range.high)) {
+        throw_json_error(reader.source(), pointer,
+                         "low " + format_number(range.low) + ", median " +
+                             format_number(range.median) + " and high " +
+                             format_number(range.high) +
+                             " must satisfy 0 <= low <= median <= high");
+    }
+    if (range.demonstrations < least_demonstrations) {
+        throw_json_error(reader.source(), pointer + "/demonstrations",
+                         "a range over " + std::to_string(range.demonstrations) +
+                             " demonstrations (at least " + std::to_string(least_demonstrations) +
+                             " needed)");
+    }
+    return range;
+}
+
+inline shown_timing read_shown_timing(const json_reader& reader, const nlohmann::json& value,
+                                      std::size_t actions) {
+    reader.expect_object(value, "/shown", {"quantiles", "length", "durations"});
+    shown_timing shown;
+    const nlohmann::json& quantiles =
+        reader.array(reader.member(value, "/shown", "quantiles"), "/shown/quantiles");
+    if (quantiles.size() != 2) {
+        throw_json_error(reader.source(), "/shown/quantiles",
+                         "expected [low, high], got " + std::to_string(quantiles.size()) +
+                             " numbers");
+    }
+    shown.low_quantile = reader.number(quantiles[0], "/shown/quantiles/0");
+    shown.high_quantile = reader.number(quantiles[1], "/shown/quantiles/1");
+    if (!(0.0 <= shown.low_quantile && shown.low_quantile <= shown.high_quantile &&
+          shown.high_quantile <= 1.0)) {
+        throw_json_error(reader.source(), "/shown/quantiles",
+                         "[" + format_number(shown.low_quantile) + ", " +
+                             format_number(shown.high_quantile) +
+                             "] must satisfy 0 <= low <= high <= 1");
+    }
+    shown.length = read_range(reader, reader.member(value, "/shown", "length"), "/shown/length",
+                              actions == 0 ? 0 : 1);
+    const nlohmann::json& durations =
+        reader.array(reader.member(value, "/shown", "durations"), "/shown/durations");
+    if (durations.size() != actions) {
+        throw_json_error(reader.source(), "/shown/durations",
+                         std::to_string(durations.size()) + " ranges for " +
+                             std::to_string(actions) + " actions");
+    }
+    for (std::size_t a = 0; a < durations.size(); ++a) {
+        shown.durations.push_back(
+            read_range(reader, durations[a], "/shown/durations/" + std::to_string(a), 1));
+    }
+    return shown;
+}
+
+inline std::string range_text(const demonstrated_range& range) {
+    return "{\"low\": " + nlohmann::json(range.low).dump() +
+           ", \"median\": " + nlohmann::json(range.median).dump() +
+           ", \"high\": " + nlohmann::json(range.high).dump() +
+           ", \"demonstrations\": " + std::to_string(range.demonstrations) + "}";
+}
+
 } // namespace detail
 
 /// The plan read from `document`; `task_name`, when given, receives the task's name. Every
@@ -16589,7 +16712,8 @@ inline void check_assignment_consistent(const json_reader& reader,
     reader.expect_object(document, "");
     reader.check_header(document, plan_format_name, plan_format_version);
     reader.expect_only_members(
-        document, "", {"format", "version", "task", "mode", "subtasks", "actions", "relations"});
+        document, "",
+        {"format", "version", "task", "mode", "shown", "subtasks", "actions", "relations"});
     std::string name = reader.text(reader.member(document, "", "task"), "/task");
     plan result;
     if (document.contains("mode")) {
@@ -16627,6 +16751,9 @@ inline void check_assignment_consistent(const json_reader& reader,
         reader, reader.member(document, "", "relations"), "/relations", actions.size());
     detail::check_plan_relations(reader, result, relations);
     result.relations = std::move(relations.network);
+    if (document.contains("shown")) {
+        result.shown = detail::read_shown_timing(reader, document["shown"], result.actions.size());
+    }
     if (task_name != nullptr) {
         *task_name = std::move(name);
     }
@@ -16674,6 +16801,21 @@ inline void check_assignment_consistent(const json_reader& reader,
                             {"demonstrations", shown.mode->demonstrations},
                             {"of", shown.mode->of}};
     }
+    if (shown.shown) {
+        const auto range = [](const demonstrated_range& r) {
+            return nlohmann::json{{"low", r.low},
+                                  {"median", r.median},
+                                  {"high", r.high},
+                                  {"demonstrations", r.demonstrations}};
+        };
+        nlohmann::json durations = nlohmann::json::array();
+        for (const demonstrated_range& r : shown.shown->durations) {
+            durations.push_back(range(r));
+        }
+        document["shown"] = {{"quantiles", {shown.shown->low_quantile, shown.shown->high_quantile}},
+                             {"length", range(shown.shown->length)},
+                             {"durations", std::move(durations)}};
+    }
     document["subtasks"] = std::move(subtasks);
     document["actions"] = std::move(actions);
     document["relations"] = detail::relations_to_json(shown.relations);
@@ -16720,7 +16862,19 @@ inline void check_assignment_consistent(const json_reader& reader,
                 ", \"end\": " + nlohmann::json(entry.time.end).dump() + "}";
     }
     text += shown.actions.empty() ? "]" : "\n  ]";
-    text += ",\n  \"relations\": " + detail::relations_text(shown.relations, "  ") + "\n}\n";
+    text += ",\n  \"relations\": " + detail::relations_text(shown.relations, "  ");
+    if (shown.shown) {
+        text += ",\n  \"shown\": {\"quantiles\": [" +
+                nlohmann::json(shown.shown->low_quantile).dump() + ", " +
+                nlohmann::json(shown.shown->high_quantile).dump() +
+                "], \"length\": " + detail::range_text(shown.shown->length) + ", \"durations\": [";
+        for (std::size_t at = 0; at < shown.shown->durations.size(); ++at) {
+            text += at == 0 ? "\n    " : ",\n    ";
+            text += detail::range_text(shown.shown->durations[at]);
+        }
+        text += shown.shown->durations.empty() ? "]}" : "\n  ]}";
+    }
+    text += "\n}\n";
     return text;
 }
 

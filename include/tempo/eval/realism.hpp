@@ -29,20 +29,6 @@ struct realism_options {
     double high = 0.9;
 };
 
-/// The spread of one demonstrated quantity (seconds).
-struct demonstrated_range {
-    double low = 0.0;
-    double median = 0.0;
-    double high = 0.0;
-    /// How many demonstrations it is taken over.
-    std::size_t demonstrations = 0;
-
-    /// Whether `value` is in [low, high], up to a nanosecond (the QP's rounding).
-    [[nodiscard]] bool contains(double value) const noexcept {
-        return value >= low - 1e-9 && value <= high + 1e-9;
-    }
-};
-
 struct action_realism {
     std::size_t action = 0;
     double planned = 0.0; ///< the planned duration
@@ -92,27 +78,33 @@ namespace detail {
             quantile_of_sorted(values, options.high), values.size()};
 }
 
-} // namespace detail
-
-/// The realism of `planned` against the demonstrations of `occurrences` (the table of the model
-/// it was planned from: one column per planned action). Raises input_error when the options are
-/// out of range, the table's actions are not the plan's, or an action is performed by no
-/// demonstration.
-[[nodiscard]] inline realism_report assess_realism(const plan& planned,
-                                                   const occurrence_table& occurrences,
-                                                   const realism_options& options = {}) {
+inline void check_realism_options(const realism_options& options) {
     if (!(options.low >= 0.0 && options.low <= options.high && options.high <= 1.0)) {
         throw input_error("realism_options: low = " + format_number(options.low) + " and high = " +
                           format_number(options.high) + " must satisfy 0 <= low <= high <= 1");
     }
+}
+
+} // namespace detail
+
+/// What the demonstrations of `occurrences` (the table of the model `planned` was planned
+/// from: one column per planned action) show of its timing. Raises input_error when the
+/// options are out of range, the table's actions are not the plan's, or an action is
+/// performed by no demonstration.
+[[nodiscard]] inline shown_timing shown_timing_of(const plan& planned,
+                                                  const occurrence_table& occurrences,
+                                                  const realism_options& options = {}) {
+    detail::check_realism_options(options);
     if (occurrences.actions() != planned.actions.size()) {
-        throw input_error("assess_realism: the plan has " + std::to_string(planned.actions.size()) +
+        throw input_error("shown_timing_of: the plan has " +
+                          std::to_string(planned.actions.size()) +
                           " actions, the demonstrations' "
                           "occurrence table " +
                           std::to_string(occurrences.actions()));
     }
-    realism_report report;
-    report.options = options;
+    shown_timing shown;
+    shown.low_quantile = options.low;
+    shown.high_quantile = options.high;
     for (std::size_t a = 0; a < planned.actions.size(); ++a) {
         std::vector<double> durations;
         for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
@@ -121,13 +113,10 @@ namespace detail {
             }
         }
         if (durations.empty()) {
-            throw input_error("assess_realism: action " + std::to_string(a) + " (" +
+            throw input_error("shown_timing_of: action " + std::to_string(a) + " (" +
                               planned.actions[a].label + ") is performed by no demonstration");
         }
-        action_realism assessed{a, planned.actions[a].time.length(),
-                                detail::range_of(std::move(durations), options), false};
-        assessed.inside = assessed.shown.contains(assessed.planned);
-        report.actions.push_back(assessed);
+        shown.durations.push_back(detail::range_of(std::move(durations), options));
     }
     std::vector<double> lengths;
     for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
@@ -143,12 +132,39 @@ namespace detail {
             lengths.push_back(last - first);
         }
     }
-    report.planned_length = planned.end() - planned.start();
     if (!lengths.empty()) {
-        report.shown_length = detail::range_of(std::move(lengths), options);
-        report.length_inside = report.shown_length.contains(report.planned_length);
+        shown.length = detail::range_of(std::move(lengths), options);
     }
+    return shown;
+}
+
+/// The realism of `planned` against what `shown` records of its demonstrations; input_error
+/// when `shown` does not have one duration range per planned action.
+[[nodiscard]] inline realism_report assess_realism(const plan& planned, const shown_timing& shown) {
+    if (shown.durations.size() != planned.actions.size()) {
+        throw input_error("assess_realism: the plan has " + std::to_string(planned.actions.size()) +
+                          " actions, its shown timing " + std::to_string(shown.durations.size()) +
+                          " duration ranges");
+    }
+    realism_report report;
+    report.options = {shown.low_quantile, shown.high_quantile};
+    for (std::size_t a = 0; a < planned.actions.size(); ++a) {
+        action_realism assessed{a, planned.actions[a].time.length(), shown.durations[a], false};
+        assessed.inside = assessed.shown.contains(assessed.planned);
+        report.actions.push_back(assessed);
+    }
+    report.planned_length = planned.end() - planned.start();
+    report.shown_length = shown.length;
+    report.length_inside =
+        shown.length.demonstrations > 0 && shown.length.contains(report.planned_length);
     return report;
+}
+
+/// assess_realism against shown_timing_of(planned, occurrences, options).
+[[nodiscard]] inline realism_report assess_realism(const plan& planned,
+                                                   const occurrence_table& occurrences,
+                                                   const realism_options& options = {}) {
+    return assess_realism(planned, shown_timing_of(planned, occurrences, options));
 }
 
 } // namespace tempo

@@ -26,6 +26,13 @@
 // - "mode" (optional; written when the plan has one): the task mode it was learned from,
 //   {"mode": m, "demonstrations": k, "of": n}, its number (tempo modes) and k of the task's n
 //   demonstrations, 1 <= k <= n.
+// - "shown" (optional; written when the plan has one): what its demonstrations show of its
+//   timing (eval/realism.hpp), {"quantiles": [low, high], "length": range, "durations":
+//   [range per action, in action order]}, each range {"low", "median", "high",
+//   "demonstrations"} in seconds between those quantiles over that many demonstrations:
+//   0 <= low <= median <= high, and 0 <= low quantile <= high quantile <= 1. A duration's
+//   range is over at least one demonstration; the length's over none only when the plan has
+//   no action.
 // - "actions": entry a has "action": a (every index 0..n-1 once, in order); "label" (string,
 //   free text); "verb" (non-empty string); "object" (string, optional, "" when absent and
 //   omitted on writing when empty); "hand" ("left" or "right"); "subtask" (index into
@@ -386,6 +393,73 @@ inline void check_assignment_consistent(const json_reader& reader,
                     witness);
 }
 
+inline demonstrated_range read_range(const json_reader& reader, const nlohmann::json& value,
+                                     const std::string& pointer, std::size_t least_demonstrations) {
+    reader.expect_object(value, pointer, {"low", "median", "high", "demonstrations"});
+    const demonstrated_range range{
+        reader.number(reader.member(value, pointer, "low"), pointer + "/low"),
+        reader.number(reader.member(value, pointer, "median"), pointer + "/median"),
+        reader.number(reader.member(value, pointer, "high"), pointer + "/high"),
+        reader.index(reader.member(value, pointer, "demonstrations"), pointer + "/demonstrations")};
+    if (!(0.0 <= range.low && range.low <= range.median && range.median <= range.high)) {
+        throw_json_error(reader.source(), pointer,
+                         "low " + format_number(range.low) + ", median " +
+                             format_number(range.median) + " and high " +
+                             format_number(range.high) +
+                             " must satisfy 0 <= low <= median <= high");
+    }
+    if (range.demonstrations < least_demonstrations) {
+        throw_json_error(reader.source(), pointer + "/demonstrations",
+                         "a range over " + std::to_string(range.demonstrations) +
+                             " demonstrations (at least " + std::to_string(least_demonstrations) +
+                             " needed)");
+    }
+    return range;
+}
+
+inline shown_timing read_shown_timing(const json_reader& reader, const nlohmann::json& value,
+                                      std::size_t actions) {
+    reader.expect_object(value, "/shown", {"quantiles", "length", "durations"});
+    shown_timing shown;
+    const nlohmann::json& quantiles =
+        reader.array(reader.member(value, "/shown", "quantiles"), "/shown/quantiles");
+    if (quantiles.size() != 2) {
+        throw_json_error(reader.source(), "/shown/quantiles",
+                         "expected [low, high], got " + std::to_string(quantiles.size()) +
+                             " numbers");
+    }
+    shown.low_quantile = reader.number(quantiles[0], "/shown/quantiles/0");
+    shown.high_quantile = reader.number(quantiles[1], "/shown/quantiles/1");
+    if (!(0.0 <= shown.low_quantile && shown.low_quantile <= shown.high_quantile &&
+          shown.high_quantile <= 1.0)) {
+        throw_json_error(reader.source(), "/shown/quantiles",
+                         "[" + format_number(shown.low_quantile) + ", " +
+                             format_number(shown.high_quantile) +
+                             "] must satisfy 0 <= low <= high <= 1");
+    }
+    shown.length = read_range(reader, reader.member(value, "/shown", "length"), "/shown/length",
+                              actions == 0 ? 0 : 1);
+    const nlohmann::json& durations =
+        reader.array(reader.member(value, "/shown", "durations"), "/shown/durations");
+    if (durations.size() != actions) {
+        throw_json_error(reader.source(), "/shown/durations",
+                         std::to_string(durations.size()) + " ranges for " +
+                             std::to_string(actions) + " actions");
+    }
+    for (std::size_t a = 0; a < durations.size(); ++a) {
+        shown.durations.push_back(
+            read_range(reader, durations[a], "/shown/durations/" + std::to_string(a), 1));
+    }
+    return shown;
+}
+
+inline std::string range_text(const demonstrated_range& range) {
+    return "{\"low\": " + nlohmann::json(range.low).dump() +
+           ", \"median\": " + nlohmann::json(range.median).dump() +
+           ", \"high\": " + nlohmann::json(range.high).dump() +
+           ", \"demonstrations\": " + std::to_string(range.demonstrations) + "}";
+}
+
 } // namespace detail
 
 /// The plan read from `document`; `task_name`, when given, receives the task's name. Every
@@ -397,7 +471,8 @@ inline void check_assignment_consistent(const json_reader& reader,
     reader.expect_object(document, "");
     reader.check_header(document, plan_format_name, plan_format_version);
     reader.expect_only_members(
-        document, "", {"format", "version", "task", "mode", "subtasks", "actions", "relations"});
+        document, "",
+        {"format", "version", "task", "mode", "shown", "subtasks", "actions", "relations"});
     std::string name = reader.text(reader.member(document, "", "task"), "/task");
     plan result;
     if (document.contains("mode")) {
@@ -435,6 +510,9 @@ inline void check_assignment_consistent(const json_reader& reader,
         reader, reader.member(document, "", "relations"), "/relations", actions.size());
     detail::check_plan_relations(reader, result, relations);
     result.relations = std::move(relations.network);
+    if (document.contains("shown")) {
+        result.shown = detail::read_shown_timing(reader, document["shown"], result.actions.size());
+    }
     if (task_name != nullptr) {
         *task_name = std::move(name);
     }
@@ -482,6 +560,21 @@ inline void check_assignment_consistent(const json_reader& reader,
                             {"demonstrations", shown.mode->demonstrations},
                             {"of", shown.mode->of}};
     }
+    if (shown.shown) {
+        const auto range = [](const demonstrated_range& r) {
+            return nlohmann::json{{"low", r.low},
+                                  {"median", r.median},
+                                  {"high", r.high},
+                                  {"demonstrations", r.demonstrations}};
+        };
+        nlohmann::json durations = nlohmann::json::array();
+        for (const demonstrated_range& r : shown.shown->durations) {
+            durations.push_back(range(r));
+        }
+        document["shown"] = {{"quantiles", {shown.shown->low_quantile, shown.shown->high_quantile}},
+                             {"length", range(shown.shown->length)},
+                             {"durations", std::move(durations)}};
+    }
     document["subtasks"] = std::move(subtasks);
     document["actions"] = std::move(actions);
     document["relations"] = detail::relations_to_json(shown.relations);
@@ -528,7 +621,19 @@ inline void check_assignment_consistent(const json_reader& reader,
                 ", \"end\": " + nlohmann::json(entry.time.end).dump() + "}";
     }
     text += shown.actions.empty() ? "]" : "\n  ]";
-    text += ",\n  \"relations\": " + detail::relations_text(shown.relations, "  ") + "\n}\n";
+    text += ",\n  \"relations\": " + detail::relations_text(shown.relations, "  ");
+    if (shown.shown) {
+        text += ",\n  \"shown\": {\"quantiles\": [" +
+                nlohmann::json(shown.shown->low_quantile).dump() + ", " +
+                nlohmann::json(shown.shown->high_quantile).dump() +
+                "], \"length\": " + detail::range_text(shown.shown->length) + ", \"durations\": [";
+        for (std::size_t at = 0; at < shown.shown->durations.size(); ++at) {
+            text += at == 0 ? "\n    " : ",\n    ";
+            text += detail::range_text(shown.shown->durations[at]);
+        }
+        text += shown.shown->durations.empty() ? "]}" : "\n  ]}";
+    }
+    text += "\n}\n";
     return text;
 }
 

@@ -12,6 +12,7 @@
 
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/core/error.hpp"
+#include "tempo/eval/realism.hpp"
 #include "tempo/pipeline/objectives.hpp"
 #include "tempo/pipeline/options.hpp"
 #include "tempo/pipeline/planning.hpp"
@@ -84,6 +85,7 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
     }
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);
     result.plan.mode = result.selection.mode;
+    result.plan.shown = shown_timing_of(result.plan, result.model.statistics.actions.occurrences());
     return result;
 }
 

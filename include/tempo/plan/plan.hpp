@@ -36,6 +36,36 @@ struct plan_mode {
     friend bool operator==(const plan_mode&, const plan_mode&) = default;
 };
 
+/// What the demonstrations show of one planned quantity (seconds): the median and two
+/// quantiles of its values (which ones, shown_timing says), over `demonstrations` of them.
+struct demonstrated_range {
+    double low = 0.0;
+    double median = 0.0;
+    double high = 0.0;
+    std::size_t demonstrations = 0;
+
+    /// Whether `value` is in [low, high], up to a nanosecond (the QP's rounding).
+    [[nodiscard]] bool contains(double value) const noexcept {
+        return value >= low - 1e-9 && value <= high + 1e-9;
+    }
+    friend bool operator==(const demonstrated_range&, const demonstrated_range&) = default;
+};
+
+/// What the demonstrations a plan was learned from show of its timing (eval/realism.hpp
+/// computes it): per action the spread of its durations, and the spread of the
+/// demonstrations' lengths, each between the quantiles low_quantile and high_quantile.
+struct shown_timing {
+    double low_quantile = 0.1;
+    double high_quantile = 0.9;
+    /// By action index.
+    std::vector<demonstrated_range> durations;
+    /// Each demonstration's length, from the first start to the last end of the planned
+    /// actions it performs (demonstrations that perform none are not counted).
+    demonstrated_range length;
+
+    friend bool operator==(const shown_timing&, const shown_timing&) = default;
+};
+
 struct plan {
     /// Indexed by action: actions[a].action == a.
     std::vector<planned_action> actions;
@@ -46,6 +76,8 @@ struct plan {
     std::vector<double> scores;
     /// The mode it was learned from; none when from all demonstrations as given.
     std::optional<plan_mode> mode;
+    /// What its demonstrations show of its timing, when known (run_pipeline records it).
+    std::optional<shown_timing> shown;
 
     /// The actions of one hand, in time order (indices into `actions`).
     [[nodiscard]] std::vector<std::size_t> sequence(hand h) const {
