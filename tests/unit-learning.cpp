@@ -616,6 +616,23 @@ TEST_CASE("learning: crisp shares count relation_of over the demonstrations") {
         task, {},
         tempo::learning_policies<tempo::per_hand_identity, tempo::crisp_share_assessor>{});
     require_same_degrees(crisp_learned.degrees(), crisp_learned.crisp);
+    // Gated: the fuzzy degree where some demonstration shows the relation, 0 elsewhere.
+    const auto gated = tempo::learn(
+        task, {},
+        tempo::learning_policies<tempo::per_hand_identity, tempo::shown_fuzzy_assessor>{});
+    std::size_t zeroed = 0;
+    for (std::size_t i = 0; i < gated.actions.size(); ++i) {
+        for (std::size_t j = i + 1; j < gated.actions.size(); ++j) {
+            for (const relation r : tempo::allen::all_relations) {
+                const bool shown = gated.crisp(i, j, r) > 0.0;
+                CHECK(gated.degrees()(i, j, r) == (shown ? gated.fuzzy.degrees(i, j, r) : 0.0));
+                CHECK(gated.degrees()(j, i, tempo::allen::converse(r)) == gated.degrees()(i, j, r));
+                zeroed += !shown && gated.fuzzy.degrees(i, j, r) > 0.0 ? 1 : 0;
+            }
+        }
+    }
+    // The synthetic task's mixtures do give relations nobody shows a degree: the gate works.
+    CHECK(zeroed > 0);
 }
 
 TEST_CASE("learning: pairs never observed together have zero degrees and no timing model") {

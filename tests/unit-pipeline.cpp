@@ -410,7 +410,7 @@ void check_kit_task_plans(int task, bool from_segments) {
 
 } // namespace
 
-TEST_CASE("pipeline: the KIT plans keep the durations and lengths people show") {
+TEST_CASE("pipeline: the KIT plans keep the durations, lengths and relations people show") {
     // Tasks 1-6 from segments.csv, each planned from its largest mode with the aligned identity
     // (the command line's defaults): at least 95 % of the planned durations inside their
     // demonstrated p10-p90 (101 of 111 without the consensus objective's duration terms), every
@@ -444,6 +444,22 @@ TEST_CASE("pipeline: the KIT plans keep the durations and lengths people show") 
         }
         inside += realism.inside();
         planned += realism.actions.size();
+        // Every planned relation of two actions some demonstration performs together is one
+        // such a demonstration shows.
+        for (std::size_t a = 0; a < result.plan.actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < result.plan.actions.size(); ++b) {
+                const tempo::observed_pair* together = result.model.statistics.pairs.find(a, b);
+                if (together == nullptr) {
+                    continue;
+                }
+                const tempo::allen::relation planned_relation = result.plan.relations(a, b).front();
+                CAPTURE(result.plan.actions[a].label);
+                CAPTURE(result.plan.actions[b].label);
+                CAPTURE(planned_relation);
+                CHECK(std::find(together->relations.begin(), together->relations.end(),
+                                planned_relation) != together->relations.end());
+            }
+        }
     }
     CHECK(double(inside) >= 0.95 * double(planned));
 }

@@ -120,6 +120,30 @@ struct crisp_share_assessor {
     }
 };
 
+/// The fuzzy degrees of the relations some demonstration shows (crisp share above 0), and 0
+/// for the others. The marginal keypoint mixtures do not see how the four keypoint
+/// differences co-vary: when the demonstrations split between two orders, relations that mix
+/// both get a fuzzy degree although no demonstration performs them (on all 60 takes of KIT
+/// task 5, "hold bowl o pour bottle" had 0.42 while its 25 takes with both actions showed <,
+/// di, oi, > and si). Gating by the crisp share keeps the fuzzy grading among the relations
+/// people show.
+struct shown_fuzzy_assessor {
+    [[nodiscard]] degree_table<interval_algebra> degrees(
+        const fuzzy_relation_assessment& fuzzy, const degree_table<interval_algebra>& crisp) const {
+        degree_table<interval_algebra> gated = fuzzy.degrees;
+        for (std::size_t i = 0; i < gated.variables(); ++i) {
+            for (std::size_t j = i + 1; j < gated.variables(); ++j) {
+                for (const allen::relation r : allen::all_relations) {
+                    if (crisp(i, j, r) == 0.0) {
+                        gated.set(i, j, r, 0.0);
+                    }
+                }
+            }
+        }
+        return gated;
+    }
+};
+
 /// The policies of learn(), as types: how actions are identified across demonstrations, how
 /// the search's degrees are assessed, and the t-norm that combines the keypoints' sign degrees
 /// into relation degrees.
