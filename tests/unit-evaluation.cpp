@@ -524,6 +524,43 @@ TEST_CASE("evaluation: learning-curve rows agree with recomputed distances and m
           doctest::Approx(double(better_from_3) / double(sizes - 1)));
 }
 
+TEST_CASE("evaluation: held out, every point is measured on the demonstrations not learned from") {
+    const std::vector<timeline> demonstrations = noisy_demonstrations(12, 7, 4, 0.4, 0.2);
+    const mean_planner planner{&demonstrations};
+    tempo::learning_curve_options options;
+    options.repetitions = 4;
+    options.seed = 9;
+    options.held_out = true;
+    const tempo::learning_curve_result result =
+        tempo::learning_curve(demonstrations, planner, options);
+    // k = 1 .. N - 1: at N nothing would be left to measure on.
+    const std::size_t sizes = demonstrations.size() - 1;
+    REQUIRE(result.rows.size() == options.repetitions * sizes);
+    for (const tempo::learning_curve_row& row : result.rows) {
+        CAPTURE(row.repetition);
+        CAPTURE(row.k);
+        const std::vector<std::size_t>& order = result.orders[row.repetition];
+        const std::vector<std::size_t> training(order.begin(),
+                                                order.begin() + std::ptrdiff_t(row.k));
+        const std::vector<std::size_t> held(order.begin() + std::ptrdiff_t(row.k), order.end());
+        const tempo::mean_distance_result to_plan =
+            tempo::mean_distance(planner(training), demonstrations, held);
+        CHECK(same(row.plan_mean_distance, to_plan.mean));
+        CHECK(row.plan_incomparable == to_plan.incomparable);
+        CHECK(row.baseline_index == tempo::most_characteristic(demonstrations, training));
+        const tempo::mean_distance_result to_baseline =
+            tempo::mean_distance(demonstrations[row.baseline_index], demonstrations, held);
+        CHECK(same(row.baseline_mean_distance, to_baseline.mean));
+        CHECK(row.baseline_incomparable == to_baseline.incomparable);
+    }
+    options.max_demonstrations = demonstrations.size();
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::learning_curve(demonstrations, planner, options);
+          }) == "learning_curve: max_demonstrations = " + std::to_string(demonstrations.size()) +
+                    " is beyond the " + std::to_string(demonstrations.size()) +
+                    " demonstrations less the one held out");
+}
+
 TEST_CASE("evaluation: the mean planner beats the medoid on noisy data, a bad plan loses") {
     const std::vector<timeline> demonstrations = noisy_demonstrations(22, 24, 8, 0.5, 0.0);
     tempo::learning_curve_options options;

@@ -1,6 +1,7 @@
 // tempo evaluate: the learning curve and (KIT data) leave-one-subject-out; --csv, --svg.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <iomanip>
 #include <iostream>
@@ -58,6 +59,21 @@ void evaluate(const arguments& given, const tempo::pipeline_options& options,
                   << 100.0 * summary.plan_better_share_from_3
                   << " %); mean distance ratio plan / baseline " << std::setprecision(3)
                   << summary.mean_ratio << '\n';
+        std::size_t most_incomparable = 0;
+        for (const tempo::learning_curve_row& row : measured.rows) {
+            most_incomparable = std::max(most_incomparable, row.plan_incomparable);
+        }
+        std::cout << "  demonstrations sharing no action with the plan (left out of its mean): "
+                  << "at most " << most_incomparable << '\n';
+        tempo::learning_curve_options held_out = curve;
+        held_out.held_out = true;
+        const tempo::learning_curve_summary out_of_sample =
+            tempo::subtask_learning_curve(result, s, held_out, options, policies.objective).summary;
+        std::cout << "  measured only on the demonstrations not learned from: plan closer for "
+                  << out_of_sample.plan_better_from_3 << " of " << out_of_sample.points_from_3
+                  << " k >= 3 (" << std::setprecision(1)
+                  << 100.0 * out_of_sample.plan_better_share_from_3 << " %); mean ratio "
+                  << std::setprecision(3) << out_of_sample.mean_ratio << '\n';
         std::string rows = tempo::to_csv(measured);
         if (!all_rows.empty()) {
             rows = rows.substr(rows.find('\n') + 1);

@@ -13004,11 +13004,16 @@ struct learning_curve_options {
     /// largest. A coarser curve costs a step-th of the planning and samples the same curve:
     /// its rows are the full curve's rows at those k, repetition by repetition.
     std::size_t demonstrations_step = 1;
+    /// Measure each point on the N − k demonstrations not learned from instead of on all N
+    /// (the paper's, the k learned from included, which is exactly what the consensus
+    /// objective minimises). Then k stops at N − 1, where one demonstration is held out.
+    bool held_out = false;
 };
 
 /// One training set: the first k demonstrations of repetition `repetition`'s order.
 /// Mean distances are to all N demonstrations (the training ones included; the baseline's
-/// distance to itself, 0, included), leaving out and counting those sharing no action.
+/// distance to itself, 0, included), or with learning_curve_options::held_out to the N − k
+/// others, leaving out and counting those sharing no action.
 struct learning_curve_row {
     std::size_t repetition = 0;
     std::size_t k = 0;
@@ -13117,24 +13122,33 @@ struct demonstration_distances {
                 between[i * n + j] = between[j * n + i] = d.distance;
             }
         }
+        std::vector<std::size_t> everyone(n);
+        std::iota(everyone.begin(), everyone.end(), std::size_t{0});
         for (std::size_t i = 0; i < n; ++i) {
-            double sum = 0.0;
-            for (std::size_t j = 0; j < n; ++j) {
-                const double d = between[i * n + j];
-                if (std::isnan(d)) {
-                    ++to_all[i].incomparable;
-                } else {
-                    ++to_all[i].compared;
-                    sum += d;
-                }
-            }
-            if (to_all[i].compared > 0) {
-                to_all[i].mean = sum / double(to_all[i].compared);
-            }
+            to_all[i] = mean_to(i, everyone);
         }
     }
     [[nodiscard]] double operator()(std::size_t i, std::size_t j) const noexcept {
         return between[i * n + j];
+    }
+    /// The mean distance of demonstration i to those of `among`, as mean_distance counts it.
+    [[nodiscard]] mean_distance_result mean_to(std::size_t i,
+                                               std::span<const std::size_t> among) const {
+        mean_distance_result result;
+        double sum = 0.0;
+        for (const std::size_t j : among) {
+            const double d = (*this)(i, j);
+            if (std::isnan(d)) {
+                ++result.incomparable;
+            } else {
+                ++result.compared;
+                sum += d;
+            }
+        }
+        if (result.compared > 0) {
+            result.mean = sum / double(result.compared);
+        }
+        return result;
     }
 };
 
@@ -13160,21 +13174,25 @@ template <class Planner>
     if (options.repetitions == 0) {
         throw input_error("learning_curve: repetitions = 0: there is nothing to run");
     }
-    const std::size_t largest = options.max_demonstrations == 0 ? n : options.max_demonstrations;
+    const std::size_t everyone = options.held_out ? n - 1 : n;
+    const std::size_t largest =
+        options.max_demonstrations == 0 ? everyone : options.max_demonstrations;
     if (options.min_demonstrations == 0) {
         throw input_error("learning_curve: min_demonstrations = 0: a plan needs at least one "
                           "training demonstration");
     }
-    if (largest > n) {
+    if (largest > everyone) {
         throw input_error("learning_curve: max_demonstrations = " + std::to_string(largest) +
-                          " is beyond the " + std::to_string(n) + " demonstrations");
+                          " is beyond the " + std::to_string(n) + " demonstrations" +
+                          (options.held_out ? " less the one held out" : ""));
     }
     if (options.min_demonstrations > largest) {
         throw input_error(
             "learning_curve: min_demonstrations = " + std::to_string(options.min_demonstrations) +
             " is beyond " +
-            (options.max_demonstrations == 0 ? "the " + std::to_string(n) + " demonstrations"
-                                             : "max_demonstrations = " + std::to_string(largest)));
+            (options.max_demonstrations == 0
+                 ? "the " + std::to_string(everyone) + " demonstrations that can be learned from"
+                 : "max_demonstrations = " + std::to_string(largest)));
     }
     if (options.demonstrations_step == 0) {
         throw input_error("learning_curve: demonstrations_step = 0: k would never grow");
@@ -13222,15 +13240,20 @@ template <class Planner>
                                        "learning_curve: the plan of repetition " +
                                            std::to_string(repetition) +
                                            ", k = " + std::to_string(k));
+                const std::span<const std::size_t> measured =
+                    options.held_out ? std::span<const std::size_t>(order).subspan(k)
+                                     : std::span<const std::size_t>(all);
                 const mean_distance_result to_plan =
-                    detail::mean_distance_unchecked(planned, demonstrations, all);
+                    detail::mean_distance_unchecked(planned, demonstrations, measured);
                 detail::medoid_candidate best = candidates.front();
                 for (const detail::medoid_candidate& candidate : candidates) {
                     if (candidate.better_than(best)) {
                         best = candidate;
                     }
                 }
-                const mean_distance_result& to_baseline = distances.to_all[best.index];
+                const mean_distance_result to_baseline =
+                    options.held_out ? distances.mean_to(best.index, measured)
+                                     : distances.to_all[best.index];
                 result.rows[repetition * sizes + (k - options.min_demonstrations) / step] = {
                     repetition,
                     k,
