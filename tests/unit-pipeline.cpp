@@ -464,7 +464,7 @@ TEST_CASE("pipeline: the KIT plans keep the durations, lengths and relations peo
     CHECK(double(inside) >= 0.95 * double(planned));
 }
 
-TEST_CASE("pipeline: the consensus objective's duration targets are medians, weighed by all") {
+TEST_CASE("pipeline: the consensus objective's duration bands are quantiles of who performs it") {
     // Three demonstrations of two actions; the second is performed by the first two only.
     tempo::occurrence_table occurrences(3, 2);
     for (std::size_t d = 0; d < 3; ++d) {
@@ -472,33 +472,36 @@ TEST_CASE("pipeline: the consensus objective's duration targets are medians, wei
     }
     occurrences.set(0, 1, {tempo::hand::right, 0, {0.0, 0.5}});
     occurrences.set(1, 1, {tempo::hand::right, 0, {0.0, 1.5}});
-    tempo::parametrization_targets targets;
     const std::vector<std::size_t> both{0, 1};
     const std::vector<std::size_t> learned_from{0, 1, 2};
-    tempo::add_median_durations(occurrences, both, learned_from, targets);
-    REQUIRE(targets.durations.size() == 2);
-    CHECK(targets.durations[0] == doctest::Approx(2.0));
-    CHECK(targets.durations[1] == doctest::Approx(1.0));
+    const auto bands = tempo::duration_bands(occurrences, both, learned_from, 0.25, 0.75);
+    REQUIRE(bands.size() == 2);
+    REQUIRE(bands[0].has_value());
+    REQUIRE(bands[1].has_value());
+    CHECK(bands[0]->low == doctest::Approx(1.5));
+    CHECK(bands[0]->high == doctest::Approx(2.5));
+    CHECK(bands[1]->low == doctest::Approx(0.75));
+    CHECK(bands[1]->high == doctest::Approx(1.25));
     // Learned from the third alone, nobody performs the second action.
     const std::vector<std::size_t> third{2};
-    tempo::add_median_durations(occurrences, both, third, targets);
-    CHECK(targets.durations[0] == doctest::Approx(3.0));
-    CHECK_FALSE(targets.durations[1].has_value());
-    targets.demonstrations.resize(3);
-    targets.demonstrations[0].weight = 0.5;
-    targets.demonstrations[1].weight = 1.0;
-    targets.demonstrations[2].weight = 2.5;
-    tempo::detail::weigh_durations(targets, 10.0);
-    CHECK(targets.duration_weights == std::vector<double>{40.0, 40.0});
-    tempo::consensus_objective objective;
-    objective.duration_share = -1.0;
-    const tempo::pipeline_policies<tempo::learning_policies<>, tempo::degree_sum_score,
-                                   tempo::consensus_objective>
-        negative{{}, {}, objective};
-    CHECK(tempo::testing::input_error_message([&] {
-              (void)tempo::run_pipeline(cereal_demonstrations(), tempo::pipeline_options{},
-                                        negative);
-          }).find("consensus_objective.duration_share = -1 is invalid") != std::string::npos);
+    const auto alone = tempo::duration_bands(occurrences, both, third, 0.25, 0.75);
+    CHECK(alone[0]->low == 3.0);
+    CHECK(alone[0]->high == 3.0);
+    CHECK_FALSE(alone[1].has_value());
+
+    const auto run_with = [](const tempo::consensus_objective& objective) {
+        return tempo::testing::input_error_message([&] {
+            (void)tempo::run_pipeline(
+                cereal_demonstrations(), tempo::pipeline_options{},
+                tempo::pipeline_policies<tempo::learning_policies<>, tempo::degree_sum_score,
+                                         tempo::consensus_objective>{{}, {}, objective});
+        });
+    };
+    CHECK(run_with({.duration_share = -1.0})
+              .find("consensus_objective.duration_share = -1 is invalid") != std::string::npos);
+    CHECK(run_with({.band_low = 0.8, .band_high = 0.2})
+              .find("consensus_objective: band_low = 0.8 and band_high = 0.2 must satisfy") !=
+          std::string::npos);
 }
 
 // One test case per task and source, so that a parallel test run spreads them over its cores.

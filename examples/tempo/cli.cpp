@@ -89,9 +89,9 @@ void add_input_options(CLI::App& command, input_options& input) {
         ->capture_default_str();
     command
         .add_option("--duration-share", input.duration_share,
-                    "consensus: how strongly each action keeps its demonstrated median duration, "
-                    "as a share of all demonstrations' weight (0: only the demonstrations that "
-                    "perform it pull)")
+                    "consensus: how strongly each action's duration is kept in the interquartile "
+                    "range of its demonstrated durations, as a share of all demonstrations' "
+                    "weight (0: no duration terms)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     command

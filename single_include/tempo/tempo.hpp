@@ -13483,6 +13483,8 @@ inline void check_realism_options(const realism_options& options) {
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
+#include <span>
 
 
 namespace tempo {
@@ -13491,41 +13493,43 @@ namespace tempo {
 /// weight; 50 ms is below the spread of any human timing and keeps the QP well scaled.
 inline constexpr double consensus_distance_floor = 0.05;
 
-namespace detail {
-
-/// Every duration target weighs `duration_share` times the demonstrations' total weight: as if
-/// that share of every demonstration, whether it performs the action or not, asked for the
-/// target duration. An action few demonstrations perform would otherwise be pulled by few
-/// terms and could be squeezed to the minimum length to suit the others.
-inline void weigh_durations(parametrization_targets& targets, double duration_share) {
-    if (targets.durations.empty()) {
-        return;
-    }
-    double total = 0.0;
-    for (const demonstration_target& shown : targets.demonstrations) {
-        total += shown.weight;
-    }
-    targets.duration_weights.assign(targets.durations.size(), duration_share * total);
-}
-
-} // namespace detail
+/// The range of one action's duration the consensus keeps it in (seconds, low ≤ high).
+struct duration_band {
+    double low = 0.0;
+    double high = 0.0;
+};
 
 /// The parametrization of `relations` after up to `rounds` reweighting rounds from the
 /// unweighted solve of `targets` (whose demonstrations' weights it replaces); rounds stop
-/// early once no weight changes by 0.1 %. Duration targets, if any, are weighed with
-/// `duration_share` (detail::weigh_durations) for the first solve and again, once, with the
-/// first reweighted demonstrations; from then on their weight κ stays fixed, so that every
-/// round minimises a majoriser of Σ_D d(x, D) + κ/2 · Σ_a (|a| − target_a)² and that sum
-/// never increases (with no duration targets: the mean distance never increases). Returns the
-/// first result that is not ok(), if any, so that a caller reports the round that failed. Each
-/// solve uses a fresh `Solver`. A template, so that nothing of the solver is compiled into a
-/// translation unit that does not call it.
+/// early once no weight changes by 0.1 % and no duration target moves.
+///
+/// With `bands` (one entry per action, none for an action without one) and duration_share
+/// > 0, the rounds also keep each duration in its band: they minimise, by majorise-minimise,
+///   Σ_D d(x, D) + κ/2 · Σ_a dist(|a|, band_a)²,
+/// κ = duration_share × the demonstrations' total weight after the first reweighting, then
+/// fixed. dist(·, band)² is majorised at the current duration by the squared distance to the
+/// current duration's projection onto the band, so each round adds, per action, a duration
+/// term towards that projection: a duration outside its band is pulled to the nearest edge,
+/// one inside is held where it is (a proximal term). The sum never increases from the first
+/// reweighted round on, and durations already inside their bands cost nothing. An action that
+/// few demonstrations perform would otherwise be pulled by few terms and could be squeezed to
+/// the minimum length to suit the others.
+///
+/// Returns the first result that is not ok(), if any, so that a caller reports the round that
+/// failed. Each solve uses a fresh `Solver`. A template, so that nothing of the solver is
+/// compiled into a translation unit that does not call it.
 template <class Solver = dual_active_set_solver<double>>
 [[nodiscard]] parametrization_result consensus_parametrization(
     const constraint_network<interval_algebra>& relations, parametrization_targets targets,
-    const parametrization_options& shape, std::size_t rounds, double duration_share = 0.0) {
-    detail::weigh_durations(targets, duration_share);
+    const parametrization_options& shape, std::size_t rounds, double duration_share = 0.0,
+    std::span<const std::optional<duration_band>> bands = {}) {
+    const bool banded = !bands.empty() && duration_share > 0.0;
+    if (banded) {
+        targets.durations.assign(bands.size(), std::nullopt);
+        targets.duration_weights.assign(bands.size(), 0.0);
+    }
     parametrization_result result = parametrize<Solver>(relations, targets, shape);
+    double kappa = -1.0;
     for (std::size_t round = 0; round < rounds && result.ok(); ++round) {
         bool changed = false;
         const timeline current(result.times.begin(), result.times.end());
@@ -13535,11 +13539,27 @@ template <class Solver = dual_active_set_solver<double>>
             changed = changed || std::abs(weight - shown.weight) > 1e-3 * shown.weight;
             shown.weight = weight;
         }
+        if (banded) {
+            if (kappa < 0.0) {
+                kappa = 0.0;
+                for (const demonstration_target& shown : targets.demonstrations) {
+                    kappa += duration_share * shown.weight;
+                }
+            }
+            for (std::size_t a = 0; a < bands.size(); ++a) {
+                if (!bands[a]) {
+                    continue;
+                }
+                const double length = result.times[a].length();
+                const double nearest = std::clamp(length, bands[a]->low, bands[a]->high);
+                changed = changed || !targets.durations[a] ||
+                          std::abs(nearest - *targets.durations[a]) > 1e-6;
+                targets.durations[a] = nearest;
+                targets.duration_weights[a] = kappa;
+            }
+        }
         if (!changed) {
             break;
-        }
-        if (round == 0) {
-            detail::weigh_durations(targets, duration_share);
         }
         result = parametrize<Solver>(relations, targets, shape);
     }
@@ -13584,8 +13604,10 @@ template <class Solver = dual_active_set_solver<double>>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <optional>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 // begin file tempo/pipeline/targets.hpp
 // What a subtask's parametrization is pulled towards, per objective: the demonstrations
@@ -13821,14 +13843,13 @@ inline void add_demonstration_targets(const occurrence_table& occurrences,
     }
 }
 
-/// The consensus objective's duration targets: per action, the median of its durations in
-/// the demonstrations of `learned_from` that perform it (none for an action none of them
-/// performs). Their weights are the objective's to set (consensus_parametrization).
-inline void add_median_durations(const occurrence_table& occurrences,
-                                 const std::vector<std::size_t>& actions,
-                                 std::span<const std::size_t> learned_from,
-                                 parametrization_targets& targets) {
-    targets.durations.assign(actions.size(), std::nullopt);
+/// The consensus objective's duration bands: per action, the `low` to `high` quantiles of its
+/// durations in the demonstrations of `learned_from` that perform it (none for an action none
+/// of them performs).
+[[nodiscard]] inline std::vector<std::optional<duration_band>> duration_bands(
+    const occurrence_table& occurrences, const std::vector<std::size_t>& actions,
+    std::span<const std::size_t> learned_from, double low, double high) {
+    std::vector<std::optional<duration_band>> bands(actions.size());
     for (std::size_t a = 0; a < actions.size(); ++a) {
         std::vector<double> durations;
         for (const std::size_t d : learned_from) {
@@ -13838,9 +13859,11 @@ inline void add_median_durations(const occurrence_table& occurrences,
         }
         if (!durations.empty()) {
             std::sort(durations.begin(), durations.end());
-            targets.durations[a] = quantile_of_sorted(durations, 0.5);
+            bands[a] = duration_band{quantile_of_sorted(durations, low),
+                                     quantile_of_sorted(durations, high)};
         }
     }
+    return bands;
 }
 
 namespace detail {
@@ -13979,14 +14002,16 @@ struct consensus_objective {
     /// Reweighting rounds after the first (unweighted) solve; 0 is the plain least-squares
     /// consensus. Rounds stop early once no weight changes by 0.1 %.
     std::size_t rounds = 20;
-    /// Each action's duration is pulled towards its median over the demonstrations that
-    /// perform it, with this share of all demonstrations' weight (detail::weigh_durations), so
-    /// that the plan keeps durations people show; 0 leaves durations to the demonstration
-    /// terms alone, and actions few demonstrations perform may then be squeezed. On the
-    /// largest modes of KIT tasks 1-6, 0 put 101 of the 111 planned durations inside their
-    /// demonstrated p10-p90, 2 put 104, 10 put 105 and 20 put 106, with every learning curve
-    /// still 100 % (README); hence 20.
+    /// Each action's duration is kept in its band, the band_low to band_high quantiles of its
+    /// durations in the demonstrations that perform it, by a penalty of duration_share times
+    /// all demonstrations' weight on its squared distance to the band (consensus_parametrization).
+    /// 0 leaves durations to the demonstration terms alone, and actions few demonstrations
+    /// perform may then be squeezed. On the largest modes of KIT tasks 1-6 the interquartile
+    /// band at 20 put 110 of the 111 planned durations inside their demonstrated p10-p90
+    /// (101 at 0), with the learning curves at least as close (README).
     double duration_share = 20.0;
+    double band_low = 0.25;
+    double band_high = 0.75;
 
     static constexpr bool needs_timing_models = false;
     static constexpr std::string_view name = "consensus";
@@ -14000,14 +14025,19 @@ struct consensus_objective {
                 "consensus_objective.duration_share = " + format_number(duration_share) +
                 " is invalid: it must be finite and at least 0");
         }
+        if (!(band_low >= 0.0 && band_low <= band_high && band_high <= 1.0)) {
+            throw input_error("consensus_objective: band_low = " + format_number(band_low) +
+                              " and band_high = " + format_number(band_high) +
+                              " must satisfy 0 <= band_low <= band_high <= 1");
+        }
         add_demonstration_targets(input.occurrences, input.actions, input.timings.demonstrations,
                                   targets);
-        if (duration_share > 0.0) {
-            add_median_durations(input.occurrences, input.actions, input.timings.demonstrations,
-                                 targets);
-        }
+        const std::vector<std::optional<duration_band>> bands =
+            duration_share > 0.0 ? duration_bands(input.occurrences, input.actions,
+                                                  input.timings.demonstrations, band_low, band_high)
+                                 : std::vector<std::optional<duration_band>>{};
         return consensus_parametrization<Solver>(input.relations, std::move(targets), shape, rounds,
-                                                 duration_share);
+                                                 duration_share, bands);
     }
 };
 

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
+#include <span>
 
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
@@ -22,41 +24,43 @@ namespace tempo {
 /// weight; 50 ms is below the spread of any human timing and keeps the QP well scaled.
 inline constexpr double consensus_distance_floor = 0.05;
 
-namespace detail {
-
-/// Every duration target weighs `duration_share` times the demonstrations' total weight: as if
-/// that share of every demonstration, whether it performs the action or not, asked for the
-/// target duration. An action few demonstrations perform would otherwise be pulled by few
-/// terms and could be squeezed to the minimum length to suit the others.
-inline void weigh_durations(parametrization_targets& targets, double duration_share) {
-    if (targets.durations.empty()) {
-        return;
-    }
-    double total = 0.0;
-    for (const demonstration_target& shown : targets.demonstrations) {
-        total += shown.weight;
-    }
-    targets.duration_weights.assign(targets.durations.size(), duration_share * total);
-}
-
-} // namespace detail
+/// The range of one action's duration the consensus keeps it in (seconds, low ≤ high).
+struct duration_band {
+    double low = 0.0;
+    double high = 0.0;
+};
 
 /// The parametrization of `relations` after up to `rounds` reweighting rounds from the
 /// unweighted solve of `targets` (whose demonstrations' weights it replaces); rounds stop
-/// early once no weight changes by 0.1 %. Duration targets, if any, are weighed with
-/// `duration_share` (detail::weigh_durations) for the first solve and again, once, with the
-/// first reweighted demonstrations; from then on their weight κ stays fixed, so that every
-/// round minimises a majoriser of Σ_D d(x, D) + κ/2 · Σ_a (|a| − target_a)² and that sum
-/// never increases (with no duration targets: the mean distance never increases). Returns the
-/// first result that is not ok(), if any, so that a caller reports the round that failed. Each
-/// solve uses a fresh `Solver`. A template, so that nothing of the solver is compiled into a
-/// translation unit that does not call it.
+/// early once no weight changes by 0.1 % and no duration target moves.
+///
+/// With `bands` (one entry per action, none for an action without one) and duration_share
+/// > 0, the rounds also keep each duration in its band: they minimise, by majorise-minimise,
+///   Σ_D d(x, D) + κ/2 · Σ_a dist(|a|, band_a)²,
+/// κ = duration_share × the demonstrations' total weight after the first reweighting, then
+/// fixed. dist(·, band)² is majorised at the current duration by the squared distance to the
+/// current duration's projection onto the band, so each round adds, per action, a duration
+/// term towards that projection: a duration outside its band is pulled to the nearest edge,
+/// one inside is held where it is (a proximal term). The sum never increases from the first
+/// reweighted round on, and durations already inside their bands cost nothing. An action that
+/// few demonstrations perform would otherwise be pulled by few terms and could be squeezed to
+/// the minimum length to suit the others.
+///
+/// Returns the first result that is not ok(), if any, so that a caller reports the round that
+/// failed. Each solve uses a fresh `Solver`. A template, so that nothing of the solver is
+/// compiled into a translation unit that does not call it.
 template <class Solver = dual_active_set_solver<double>>
 [[nodiscard]] parametrization_result consensus_parametrization(
     const constraint_network<interval_algebra>& relations, parametrization_targets targets,
-    const parametrization_options& shape, std::size_t rounds, double duration_share = 0.0) {
-    detail::weigh_durations(targets, duration_share);
+    const parametrization_options& shape, std::size_t rounds, double duration_share = 0.0,
+    std::span<const std::optional<duration_band>> bands = {}) {
+    const bool banded = !bands.empty() && duration_share > 0.0;
+    if (banded) {
+        targets.durations.assign(bands.size(), std::nullopt);
+        targets.duration_weights.assign(bands.size(), 0.0);
+    }
     parametrization_result result = parametrize<Solver>(relations, targets, shape);
+    double kappa = -1.0;
     for (std::size_t round = 0; round < rounds && result.ok(); ++round) {
         bool changed = false;
         const timeline current(result.times.begin(), result.times.end());
@@ -66,11 +70,27 @@ template <class Solver = dual_active_set_solver<double>>
             changed = changed || std::abs(weight - shown.weight) > 1e-3 * shown.weight;
             shown.weight = weight;
         }
+        if (banded) {
+            if (kappa < 0.0) {
+                kappa = 0.0;
+                for (const demonstration_target& shown : targets.demonstrations) {
+                    kappa += duration_share * shown.weight;
+                }
+            }
+            for (std::size_t a = 0; a < bands.size(); ++a) {
+                if (!bands[a]) {
+                    continue;
+                }
+                const double length = result.times[a].length();
+                const double nearest = std::clamp(length, bands[a]->low, bands[a]->high);
+                changed = changed || !targets.durations[a] ||
+                          std::abs(nearest - *targets.durations[a]) > 1e-6;
+                targets.durations[a] = nearest;
+                targets.duration_weights[a] = kappa;
+            }
+        }
         if (!changed) {
             break;
-        }
-        if (round == 0) {
-            detail::weigh_durations(targets, duration_share);
         }
         result = parametrize<Solver>(relations, targets, shape);
     }

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <optional>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
@@ -46,14 +48,16 @@ struct consensus_objective {
     /// Reweighting rounds after the first (unweighted) solve; 0 is the plain least-squares
     /// consensus. Rounds stop early once no weight changes by 0.1 %.
     std::size_t rounds = 20;
-    /// Each action's duration is pulled towards its median over the demonstrations that
-    /// perform it, with this share of all demonstrations' weight (detail::weigh_durations), so
-    /// that the plan keeps durations people show; 0 leaves durations to the demonstration
-    /// terms alone, and actions few demonstrations perform may then be squeezed. On the
-    /// largest modes of KIT tasks 1-6, 0 put 101 of the 111 planned durations inside their
-    /// demonstrated p10-p90, 2 put 104, 10 put 105 and 20 put 106, with every learning curve
-    /// still 100 % (README); hence 20.
+    /// Each action's duration is kept in its band, the band_low to band_high quantiles of its
+    /// durations in the demonstrations that perform it, by a penalty of duration_share times
+    /// all demonstrations' weight on its squared distance to the band (consensus_parametrization).
+    /// 0 leaves durations to the demonstration terms alone, and actions few demonstrations
+    /// perform may then be squeezed. On the largest modes of KIT tasks 1-6 the interquartile
+    /// band at 20 put 110 of the 111 planned durations inside their demonstrated p10-p90
+    /// (101 at 0), with the learning curves at least as close (README).
     double duration_share = 20.0;
+    double band_low = 0.25;
+    double band_high = 0.75;
 
     static constexpr bool needs_timing_models = false;
     static constexpr std::string_view name = "consensus";
@@ -67,14 +71,19 @@ struct consensus_objective {
                 "consensus_objective.duration_share = " + format_number(duration_share) +
                 " is invalid: it must be finite and at least 0");
         }
+        if (!(band_low >= 0.0 && band_low <= band_high && band_high <= 1.0)) {
+            throw input_error("consensus_objective: band_low = " + format_number(band_low) +
+                              " and band_high = " + format_number(band_high) +
+                              " must satisfy 0 <= band_low <= band_high <= 1");
+        }
         add_demonstration_targets(input.occurrences, input.actions, input.timings.demonstrations,
                                   targets);
-        if (duration_share > 0.0) {
-            add_median_durations(input.occurrences, input.actions, input.timings.demonstrations,
-                                 targets);
-        }
+        const std::vector<std::optional<duration_band>> bands =
+            duration_share > 0.0 ? duration_bands(input.occurrences, input.actions,
+                                                  input.timings.demonstrations, band_low, band_high)
+                                 : std::vector<std::optional<duration_band>>{};
         return consensus_parametrization<Solver>(input.relations, std::move(targets), shape, rounds,
-                                                 duration_share);
+                                                 duration_share, bands);
     }
 };
 

@@ -16,6 +16,7 @@
 #include "tempo/allen/constraint_network.hpp"
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/allen/pair_index.hpp"
+#include "tempo/pipeline/consensus.hpp"
 #include "tempo/pipeline/options.hpp"
 #include "tempo/pipeline/timings.hpp"
 #include "tempo/plan/parametrizer.hpp"
@@ -61,14 +62,13 @@ inline void add_demonstration_targets(const occurrence_table& occurrences,
     }
 }
 
-/// The consensus objective's duration targets: per action, the median of its durations in
-/// the demonstrations of `learned_from` that perform it (none for an action none of them
-/// performs). Their weights are the objective's to set (consensus_parametrization).
-inline void add_median_durations(const occurrence_table& occurrences,
-                                 const std::vector<std::size_t>& actions,
-                                 std::span<const std::size_t> learned_from,
-                                 parametrization_targets& targets) {
-    targets.durations.assign(actions.size(), std::nullopt);
+/// The consensus objective's duration bands: per action, the `low` to `high` quantiles of its
+/// durations in the demonstrations of `learned_from` that perform it (none for an action none
+/// of them performs).
+[[nodiscard]] inline std::vector<std::optional<duration_band>> duration_bands(
+    const occurrence_table& occurrences, const std::vector<std::size_t>& actions,
+    std::span<const std::size_t> learned_from, double low, double high) {
+    std::vector<std::optional<duration_band>> bands(actions.size());
     for (std::size_t a = 0; a < actions.size(); ++a) {
         std::vector<double> durations;
         for (const std::size_t d : learned_from) {
@@ -78,9 +78,11 @@ inline void add_median_durations(const occurrence_table& occurrences,
         }
         if (!durations.empty()) {
             std::sort(durations.begin(), durations.end());
-            targets.durations[a] = quantile_of_sorted(durations, 0.5);
+            bands[a] = duration_band{quantile_of_sorted(durations, low),
+                                     quantile_of_sorted(durations, high)};
         }
     }
+    return bands;
 }
 
 namespace detail {
