@@ -96,6 +96,24 @@ TEST_CASE(
     const tempo::plan again =
         tempo::parse_plan(tempo::dump_plan(planned, result.model.name), "plan.json");
     CHECK(again.intervals() == planned.intervals());
+    CHECK(again.chains == planned.chains);
+    // The paper's subtasks: the bowl and the cereals, the milk, the banana; the bowl's hold
+    // spans the first two, and no other action spans anything in the plan.
+    REQUIRE(planned.chains.has_value());
+    CHECK(planned.chains->count == 3);
+    for (const tempo::planned_action& step : planned.actions) {
+        CAPTURE(step.label);
+        const bool hold_bowl = step.what == tempo::action{"hold", "bowl"};
+        CHECK(planned.chains->spanning(step.action) == hold_bowl);
+        if (hold_bowl) {
+            CHECK(planned.chains->spans[step.action] == std::vector<std::size_t>{0, 1});
+        }
+        const std::size_t expected =
+            step.what.object == "milk"
+                ? 1
+                : (step.what.object == "banana" || step.what.object == "knife" ? 2 : 0);
+        CHECK(planned.chains->home[step.action] == expected);
+    }
 }
 
 TEST_CASE("pipeline: any action identity policy is planned end to end") {
@@ -444,6 +462,22 @@ TEST_CASE("pipeline: the KIT plans keep the durations, lengths and relations peo
         }
         inside += realism.inside();
         planned += realism.actions.size();
+        // The paper's subtasks of the plan are those of its model, widened where the plan
+        // relates actions of two subtasks by more than precedence.
+        REQUIRE(result.plan.chains.has_value());
+        CHECK(result.plan.chains->home == result.model.chains.subtask_of);
+        for (std::size_t a = 0; a < result.plan.actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < result.plan.actions.size(); ++b) {
+                const auto& spans = result.plan.chains->spans;
+                const std::size_t home_a = result.plan.chains->home[a];
+                const std::size_t home_b = result.plan.chains->home[b];
+                if (home_a != home_b &&
+                    !result.plan.relations(a, b).is_subset_of(tempo::non_overlapping_relations)) {
+                    CHECK((std::count(spans[a].begin(), spans[a].end(), home_b) == 1 ||
+                           std::count(spans[b].begin(), spans[b].end(), home_a) == 1));
+                }
+            }
+        }
         // Every planned relation of two actions some demonstration performs together is one
         // such a demonstration shows.
         for (std::size_t a = 0; a < result.plan.actions.size(); ++a) {

@@ -120,7 +120,15 @@ tempo::plan awkward_plan() {
                        {1.0, 1.0, 1.0 / 0.3, 2},
                        {0.125, 1e5 / 7.0, 1e300, 7}};
     result.shown = shown;
+    result.chains = tempo::chain_membership{2, {0, 0, 1, 1}, {{0}, {0, 1}, {1}, {1}}};
     return result;
+}
+
+/// A valid "chain_subtasks" member for the six actions of cereal_plan: the bowl's hold spans
+/// both subtasks.
+json cereal_chains() {
+    return {
+        {"count", 2}, {"home", {0, 0, 0, 1, 1, 1}}, {"spans", {{0, 1}, {0}, {0}, {1}, {1}, {1}}}};
 }
 
 /// A valid "shown" member for the six actions of cereal_plan.
@@ -185,6 +193,7 @@ void check_same_plan(const tempo::plan& read, const tempo::plan& written) {
     }
     CHECK(read.mode == written.mode);
     CHECK(read.shown == written.shown);
+    CHECK(read.chains == written.chains);
     CHECK(read.relations == written.relations);
     REQUIRE(read.scores.size() == written.scores.size());
     for (std::size_t s = 0; s < read.scores.size(); ++s) {
@@ -363,6 +372,9 @@ TEST_CASE("plan json: every malformed plan field is reported with source and JSO
     json with_shown = valid;
     with_shown["shown"] = cereal_shown();
     CHECK(tempo::plan_from_json(with_shown, "case.json").shown->durations.size() == 6);
+    json with_chains = valid;
+    with_chains["chain_subtasks"] = cereal_chains();
+    CHECK(tempo::plan_from_json(with_chains, "case.json").chains->spanning(0));
     // Relations, row by row: (0,1)=0 (0,2)=1 (0,3)=2 (0,4)=3 (0,5)=4 (1,2)=5 (1,3)=6 (1,4)=7
     // (1,5)=8 (2,3)=9 (2,4)=10 (2,5)=11 (3,4)=12 (3,5)=13 (4,5)=14.
     const std::vector<malformed_case> cases = {
@@ -418,6 +430,36 @@ TEST_CASE("plan json: every malformed plan field is reported with source and JSO
          [](json& d) {
              d["shown"] = cereal_shown();
              d["shown"]["length"]["high"] = "long";
+         }},
+        {"/chain_subtasks", "missing member \"spans\"",
+         [](json& d) {
+             d["chain_subtasks"] = cereal_chains();
+             d["chain_subtasks"].erase("spans");
+         }},
+        {"/chain_subtasks/home", "5 entries for 6 actions (one per action)",
+         [](json& d) {
+             d["chain_subtasks"] = cereal_chains();
+             d["chain_subtasks"]["home"].erase(5);
+         }},
+        {"/chain_subtasks/home/2", "subtask 2 is out of range (count 2)",
+         [](json& d) {
+             d["chain_subtasks"] = cereal_chains();
+             d["chain_subtasks"]["home"][2] = 2;
+         }},
+        {"/chain_subtasks/spans/0/1", "out of range or out of order",
+         [](json& d) {
+             d["chain_subtasks"] = cereal_chains();
+             d["chain_subtasks"]["spans"][0] = {1, 0};
+         }},
+        {"/chain_subtasks/spans/3", "do not hold the action's home subtask 1",
+         [](json& d) {
+             d["chain_subtasks"] = cereal_chains();
+             d["chain_subtasks"]["spans"][3] = {0};
+         }},
+        {"/chain_subtasks/count", "subtask 2 is the home of no action",
+         [](json& d) {
+             d["chain_subtasks"] = cereal_chains();
+             d["chain_subtasks"]["count"] = 3;
          }},
         {"top level", "missing member \"subtasks\"", [](json& d) { d.erase("subtasks"); }},
         {"top level", "missing member \"actions\"", [](json& d) { d.erase("actions"); }},

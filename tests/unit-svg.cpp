@@ -334,6 +334,49 @@ TEST_CASE("svg: gantt chart has one bar per action in the lane of its hand") {
     CHECK(find_all(tree, "text", "title").front()->data() == "prepare cereals");
 }
 
+TEST_CASE("svg: with the paper's subtasks, bars take their home's colour and spanning ones a "
+          "dashed outline") {
+    tempo::plan shown = cereal_plan();
+    // Bowl and cereals, milk, banana and knife; the bowl's hold spans the first two.
+    const std::vector<std::size_t> home = {0, 0, 2, 2, 0, 0, 0, 1, 1, 1, 2, 2};
+    tempo::chain_membership chains{3, home, {}};
+    for (const std::size_t h : home) {
+        chains.spans.push_back({h});
+    }
+    chains.spans[1] = {0, 1};
+    shown.chains = chains;
+    const pt::ptree tree = parse_svg(tempo::gantt_svg(shown));
+    const std::vector<const pt::ptree*> spanning = find_all(tree, "rect", "spanning");
+    REQUIRE(spanning.size() == 1);
+    CHECK(attribute(*spanning.front(), "stroke-dasharray") == "4 3");
+    std::map<std::size_t, std::set<std::string>> fills_by_home;
+    for (const pt::ptree* group : find_all(tree, "g", "action")) {
+        const std::size_t index = std::stoul(attribute(*group, "data-action"));
+        const pt::ptree& bar = *find_all(*group, "rect", "bar").front();
+        fills_by_home[home[index]].insert(attribute(bar, "fill"));
+        const std::string tooltip = group->get_child("title").data();
+        if (index == 1) {
+            CHECK(has_class(bar, "spanning"));
+            CHECK(tooltip.ends_with("spans subtask 1, subtask 2"));
+        } else {
+            CHECK_FALSE(has_class(bar, "spanning"));
+            CHECK(tooltip.ends_with("subtask " + std::to_string(home[index] + 1)));
+        }
+    }
+    REQUIRE(fills_by_home.size() == 3);
+    std::set<std::string> colours;
+    for (const auto& [subtask, fills] : fills_by_home) {
+        CHECK(fills.size() == 1);
+        colours.insert(*fills.begin());
+    }
+    CHECK(colours.size() == 3);
+    CHECK(find_all(tree, "g", "legend-item").size() == 3);
+
+    shown.chains->home.pop_back();
+    CHECK(input_error_message([&] { (void)tempo::gantt_svg(shown); }) ==
+          "gantt_svg: plan.chains has 11 homes and 12 spans for 12 actions");
+}
+
 TEST_CASE("svg: gantt time axis has monotone ticks spanning the plan") {
     const tempo::plan shown = cereal_plan();
     for (const double width : {320.0, 560.0, 960.0, 2400.0}) {

@@ -29,6 +29,19 @@ struct arguments {
     std::vector<std::size_t> choice;
 };
 
+/// "2" for one subtask, "1–3" for a run, "0, 2" otherwise.
+inline std::string span_text(const std::vector<std::size_t>& spans) {
+    const bool run = spans.size() > 2 && spans.back() - spans.front() + 1 == spans.size();
+    if (run) {
+        return std::to_string(spans.front()) + "–" + std::to_string(spans.back());
+    }
+    std::string text;
+    for (const std::size_t s : spans) {
+        text += (text.empty() ? "" : ", ") + std::to_string(s);
+    }
+    return text;
+}
+
 template <tempo::action_identity Identity>
 void print_plan(const tempo::pipeline_result<Identity>& result) {
     const tempo::task_model<Identity>& model = result.model;
@@ -37,11 +50,29 @@ void print_plan(const tempo::pipeline_result<Identity>& result) {
         std::cout << ", mode " << result.plan.mode->mode << " (" << result.plan.mode->demonstrations
                   << " of " << result.plan.mode->of << " demonstrations)";
     }
-    std::cout << ": " << model.actions() << " actions in " << model.subtasks.subtasks.size()
-              << " subtask(s)\n";
+    const tempo::chain_membership& chains = *result.plan.chains;
+    std::cout << ": " << model.actions() << " actions in " << chains.count
+              << " subtask(s) from chains of meets (largest " << model.chains.largest()
+              << " actions), searched as " << model.subtasks.subtasks.size()
+              << " independent part(s)\n";
+    for (std::size_t s = 0; s < chains.count; ++s) {
+        std::cout << "  subtask " << s << ":";
+        const char* separator = " ";
+        for (const std::size_t a : model.chains.subtasks[s].actions) {
+            std::cout << separator << result.plan.actions[a].label;
+            separator = ", ";
+        }
+        std::cout << '\n';
+    }
+    for (std::size_t a = 0; a < model.actions(); ++a) {
+        if (chains.spanning(a)) {
+            std::cout << "  " << result.plan.actions[a].label << " spans subtasks "
+                      << span_text(chains.spans[a]) << '\n';
+        }
+    }
     for (std::size_t s = 0; s < result.ranked.size(); ++s) {
         const tempo::ranked_subtask& ranked = result.ranked[s];
-        std::cout << "\nSubtask " << s << " " << model.subtasks.describe_subtask(s)
+        std::cout << "\nPart " << s << " " << model.subtasks.describe_subtask(s)
                   << "\n  assignment score " << std::fixed << std::setprecision(3)
                   << result.plan.scores[s]
                   << (ranked.report.complete()
@@ -68,7 +99,7 @@ void print_plan(const tempo::pipeline_result<Identity>& result) {
                       << std::fixed << std::setprecision(2) << std::setw(8) << step.time.start
                       << std::setw(8) << step.time.end << std::setw(8) << typical.planned
                       << std::setw(16) << shown.str() << "  " << step.what.label() << " ("
-                      << step.subtask << ")\n";
+                      << span_text(chains.spans[a]) << ")\n";
         }
     }
     std::cout << "Realism: " << realism.summary() << '\n';
@@ -117,7 +148,7 @@ void report(const arguments& given, const tempo::task_demonstrations& all,
                              std::to_string(result.plan.mode->of) + " demonstrations)";
         }
         picture.demonstrations = aligned_demonstrations(result);
-        for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
+        for (std::size_t s = 0; s < result.plan.chains->count; ++s) {
             picture.subtask_names.push_back("subtask " + std::to_string(s));
         }
         write_text(given.svg, tempo::gantt_svg(result.plan, picture));

@@ -42,6 +42,7 @@
 #include "tempo/stats/stats_concepts.hpp"
 
 #include "tempo/task/action_set.hpp"
+#include "tempo/task/chains.hpp"
 #include "tempo/task/correspondence.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/task/learning.hpp"

@@ -5968,6 +5968,1563 @@ private:
 
 } // namespace tempo
 // end file tempo/task/action_set.hpp
+// begin file tempo/task/chains.hpp
+// The paper's subtasks (Dreher & Asfour 2022, as used by Dreher et al. 2026): units of one
+// hand's chain of actions that meet (approach–lift–pour–place–retreat) and the other hand's
+// actions that go with it, with precedence between them, and actions that span several of
+// them (a hand holding the bowl through two pours of the other hand) as a case of its own.
+//
+// The rule, from the demonstrations' times only (each quantity is the median over the
+// demonstrations that contain what it is measured on, so one odd take does not move it):
+// 1. Hand order: each hand's actions by their median start.
+// 2. Chains: two consecutive actions of a hand are linked when they meet (the second starts
+//    within the tolerance of the first's end) in at least `link_share` of the demonstrations
+//    containing both, and the episode boundary policy does not separate them. A chain is a
+//    maximal run of linked actions. Why a boundary policy: people rarely pause between
+//    episodes (in KIT tasks 1-6, 80 % of the retreats are met by the next approach), so the
+//    meets alone make one chain of a whole hand.
+// 3. Spanning actions: an action that overlaps at least `overlap` of the span of two or more
+//    chains of the other hand (its span in a demonstration: first start to last end of its
+//    actions there).
+// 4. Pieces: the chains with their spanning actions taken out (a chain splits where one was).
+// 5. Subtasks: the connected components of the pieces, two pieces of different hands joined
+//    when their spans overlap by at least `overlap` of the shorter one; in order of their
+//    members' earliest median start.
+// 6. What each action spans: a member of a piece spans its subtask; a spanning action spans
+//    every subtask holding a piece of the other hand it overlaps by `overlap` of that piece's
+//    span, and its home is the first of them.
+// Relations between subtasks are not forced: a plan's relations may show a member of one
+// subtask overlapping one of the next (a retreat still running as the other hand's next
+// approach starts), and with_plan_spans() adds those subtasks to what the action spans.
+// Nothing here changes the search problem or the plan's timing: the decomposition is the
+// task's structure, reported, drawn and evaluated per subtask.
+
+#include <algorithm>
+#include <concepts>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/connected_components.hpp>
+
+// begin file tempo/task/pair_statistics.hpp
+// What the demonstrations say about each pair of kept actions (DESIGN.md §1, §4): for every
+// demonstration containing both, the four keypoint differences, the timing τ³ and the crisp
+// Allen relation at tolerance ε. Both relation assessments and the timing models are
+// computed from this alone. Pairs never observed together are listed, never given made-up
+// samples; nothing here fits a model or draws a random number.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+
+namespace tempo {
+
+/// One frame at 30 fps, the frame rate of the KIT Bimanual Actions recordings: endpoints this
+/// close are one endpoint measured twice.
+inline constexpr double default_tolerance = 1.0 / 30.0;
+
+/// The four keypoint differences of a to b, in the order of allen::sign_pattern:
+/// (a⁻ − b⁻, a⁻ − b⁺, a⁺ − b⁻, a⁺ − b⁺).
+inline constexpr std::size_t keypoint_count = 4;
+[[nodiscard]] constexpr std::array<double, keypoint_count> keypoint_differences(
+    const interval& a, const interval& b) noexcept {
+    return {a.start - b.start, a.start - b.end, a.end - b.start, a.end - b.end};
+}
+
+/// The samples of one pair of kept actions (first < second, "a" and "b"), one per
+/// demonstration that contains both, in demonstration order: column n of every matrix and
+/// entry n of every vector belong to demonstrations[n].
+struct observed_pair {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    std::vector<std::size_t> demonstrations;
+    /// differences[k](n): keypoint difference k (see keypoint_differences) in demonstration n.
+    std::array<Eigen::RowVectorXd, keypoint_count> differences;
+    /// τ³ of (a, b), one column per demonstration.
+    Eigen::Matrix3Xd timings;
+    /// relation_of(a, b, tolerance) in each demonstration.
+    std::vector<allen::relation> relations;
+    /// In how many of them both actions are performed by the same hand.
+    std::size_t same_hand = 0;
+
+    [[nodiscard]] std::size_t size() const noexcept { return demonstrations.size(); }
+};
+
+namespace detail {
+
+inline void check_tolerance(double tolerance, const std::string& name) {
+    if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {
+        throw input_error(name + " = " + format_number(tolerance) +
+                          " is invalid: it must be finite and non-negative (seconds within "
+                          "which two endpoints count as equal)");
+    }
+}
+
+} // namespace detail
+
+/// The samples of every pair of kept actions observed together in at least one
+/// demonstration, in pair_index order, and the list of pairs that never were.
+class pair_statistics {
+public:
+    pair_statistics() = default;
+
+    /// Raises input_error for a tolerance that is negative or not finite.
+    explicit pair_statistics(const occurrence_table& occurrences,
+                             double tolerance = default_tolerance)
+        : pairs_(occurrences.actions()), position_(pairs_.size(), unobserved_position),
+          tolerance_(tolerance) {
+        detail::check_tolerance(tolerance, "pair_statistics: tolerance");
+        collect(occurrences);
+    }
+
+    [[nodiscard]] std::size_t actions() const noexcept { return pairs_.variables(); }
+    /// All pairs of kept actions, observed or not.
+    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
+    [[nodiscard]] double tolerance() const noexcept { return tolerance_; }
+
+    /// The observed pairs, in increasing pair_index order.
+    [[nodiscard]] const std::vector<observed_pair>& observed() const noexcept { return observed_; }
+    /// The pairs (first < second) no demonstration contains both actions of.
+    [[nodiscard]] const std::vector<std::pair<std::size_t, std::size_t>>& unobserved()
+        const noexcept {
+        return unobserved_;
+    }
+
+    /// The samples of {i, j} (stored from the lower to the higher index), or nullptr when the
+    /// pair was never observed; input_error for i = j or an index out of range.
+    [[nodiscard]] const observed_pair* find(std::size_t i, std::size_t j) const {
+        const std::size_t position = position_[pairs_.at(i, j)];
+        return position == unobserved_position ? nullptr : &observed_[position];
+    }
+    /// The position in observed() of pair `pair` (a pair_index id), or unobserved_position.
+    [[nodiscard]] std::size_t observed_position(std::size_t pair) const noexcept {
+        return position_[pair];
+    }
+
+    static constexpr std::size_t unobserved_position = static_cast<std::size_t>(-1);
+
+private:
+    void collect(const occurrence_table& occurrences) {
+        const std::size_t demos = occurrences.demonstrations();
+        // Counted first, so that every pair's samples are allocated once at their final size.
+        std::vector<std::size_t> together(pairs_.size(), 0);
+        for (std::size_t d = 0; d < demos; ++d) {
+            for (std::size_t pair = 0; pair < pairs_.size(); ++pair) {
+                const auto [i, j] = pairs_.endpoints(pair);
+                together[pair] += occurrences(d, i) && occurrences(d, j) ? 1 : 0;
+            }
+        }
+        for (std::size_t pair = 0; pair < pairs_.size(); ++pair) {
+            const auto [i, j] = pairs_.endpoints(pair);
+            if (together[pair] == 0) {
+                unobserved_.emplace_back(i, j);
+                continue;
+            }
+            position_[pair] = observed_.size();
+            observed_.push_back(sample(occurrences, i, j, together[pair]));
+        }
+    }
+
+    [[nodiscard]] observed_pair sample(const occurrence_table& occurrences, std::size_t i,
+                                       std::size_t j, std::size_t count) const {
+        observed_pair samples;
+        samples.first = i;
+        samples.second = j;
+        samples.demonstrations.reserve(count);
+        samples.relations.reserve(count);
+        for (Eigen::RowVectorXd& row : samples.differences) {
+            row.resize(Eigen::Index(count));
+        }
+        samples.timings.resize(3, Eigen::Index(count));
+        Eigen::Index column = 0;
+        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+            const std::optional<action_occurrence>& a = occurrences(d, i);
+            const std::optional<action_occurrence>& b = occurrences(d, j);
+            if (!a || !b) {
+                continue;
+            }
+            const std::array<double, keypoint_count> differences =
+                keypoint_differences(a->time, b->time);
+            for (std::size_t k = 0; k < keypoint_count; ++k) {
+                samples.differences[k](column) = differences[k];
+            }
+            samples.timings.col(column) = to_timing3(a->time, b->time);
+            samples.relations.push_back(allen::relation_of(a->time, b->time, tolerance_));
+            samples.demonstrations.push_back(d);
+            samples.same_hand += a->performer == b->performer ? 1 : 0;
+            ++column;
+        }
+        return samples;
+    }
+
+    pair_index pairs_;
+    std::vector<std::size_t> position_;
+    std::vector<observed_pair> observed_;
+    std::vector<std::pair<std::size_t, std::size_t>> unobserved_;
+    double tolerance_ = default_tolerance;
+};
+
+} // namespace tempo
+// end file tempo/task/pair_statistics.hpp
+// begin file tempo/task/subtasks.hpp
+// Pre-assignment and subtasks (DESIGN.md §4). From the crisp relations observed for each
+// action pair, fixes the near-certain `<`, `m`, `mi`, `>`, restricts same-hand pairs to the
+// relations of non-overlapping intervals, checks the result with path consistency, and splits
+// the task into subtasks between which only strict precedence holds, in a deterministic order,
+// each with its own assignment problem. It knows nothing about how pair statistics are
+// computed: its input is the list of relations observed per pair. It must never repair or
+// drop bad data (same-hand overlaps, contradictory pre-assignments, precedence cycles): it
+// reports them, and its require_* conveniences raise input_error naming the actions.
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/connected_components.hpp>
+#include <boost/range/iterator_range.hpp>
+
+
+namespace tempo {
+
+/// The relations of two intervals that do not overlap: the only ones two actions of one hand
+/// can have, and the only ones pre-assignment fixes (they say the actions do not interact
+/// beyond their order).
+inline constexpr allen::relation_set non_overlapping_relations{
+    allen::relation::before, allen::relation::meets, allen::relation::met_by,
+    allen::relation::after};
+
+/// An action pair (first < second) and a relation of first to second.
+struct action_pair_relation {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    allen::relation relation = allen::relation::before;
+
+    friend bool operator==(const action_pair_relation&, const action_pair_relation&) = default;
+};
+
+namespace detail {
+
+inline std::string numbered_action(const std::vector<std::string>& names, std::size_t action) {
+    return action < names.size() ? names[action] : "action " + std::to_string(action);
+}
+
+inline std::string pair_relation_text(const std::vector<std::string>& names, std::size_t first,
+                                      allen::relation r, std::size_t second) {
+    return numbered_action(names, first) + " " + std::string(allen::short_name(r)) + " " +
+           numbered_action(names, second);
+}
+
+inline void check_action_names(const std::vector<std::string>& names, std::size_t actions,
+                               const char* where) {
+    if (!names.empty() && names.size() != actions) {
+        throw input_error(std::string(where) + ": " + std::to_string(names.size()) +
+                          " action names for " + std::to_string(actions) +
+                          " actions (give one per action, or none)");
+    }
+}
+
+} // namespace detail
+
+/// What the demonstrations say about each action pair: for every unordered pair, the crisp
+/// relation it had in each demonstration that contains both actions (none when never
+/// observed together). Relations are stored from the lower to the higher action index.
+class pair_observations {
+public:
+    pair_observations() = default;
+
+    /// One hand per action; `labels` (e.g. "cut banana") is empty or holds one per action.
+    explicit pair_observations(std::vector<hand> hands, std::vector<std::string> labels = {})
+        : hands_(std::move(hands)), labels_(std::move(labels)), pairs_(hands_.size()),
+          observed_(pairs_.size()) {
+        if (!labels_.empty() && labels_.size() != hands_.size()) {
+            throw input_error("pair_observations: " + std::to_string(labels_.size()) +
+                              " labels for " + std::to_string(hands_.size()) +
+                              " actions (give one per action, or none)");
+        }
+    }
+
+    [[nodiscard]] std::size_t actions() const noexcept { return hands_.size(); }
+    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
+
+    [[nodiscard]] hand hand_of(std::size_t action) const {
+        check_action(action);
+        return hands_[action];
+    }
+
+    /// How messages name an action: `action 3 "cut banana" (left hand)`.
+    [[nodiscard]] std::string describe(std::size_t action) const {
+        check_action(action);
+        std::string text = "action " + std::to_string(action);
+        if (!labels_.empty()) {
+            text += " \"" + labels_[action] + "\"";
+        }
+        return text + " (" + std::string(to_string(hands_[action])) + " hand)";
+    }
+
+    /// Records that, in one demonstration, action i had relation r to action j.
+    void observe(std::size_t i, std::size_t j, allen::relation r) {
+        const std::size_t pair = pairs_.at(i, j);
+        observed_[pair].push_back(i < j ? r : allen::converse(r));
+    }
+
+    /// The relations observed for pair `pair`, from its lower to its higher action.
+    [[nodiscard]] const std::vector<allen::relation>& observed(std::size_t pair) const {
+        if (pair >= observed_.size()) {
+            throw input_error("pair_observations: pair " + std::to_string(pair) +
+                              " is out of range for " + std::to_string(actions()) + " actions");
+        }
+        return observed_[pair];
+    }
+
+    /// The relations observed of action i to action j.
+    [[nodiscard]] std::vector<allen::relation> observed(std::size_t i, std::size_t j) const {
+        std::vector<allen::relation> relations = observed_[pairs_.at(i, j)];
+        if (i > j) {
+            std::transform(relations.begin(), relations.end(), relations.begin(),
+                           [](allen::relation r) { return allen::converse(r); });
+        }
+        return relations;
+    }
+
+private:
+    void check_action(std::size_t action) const {
+        if (action >= hands_.size()) {
+            throw input_error("pair_observations: action " + std::to_string(action) +
+                              " is out of range for " + std::to_string(hands_.size()) + " actions");
+        }
+    }
+
+    std::vector<hand> hands_;
+    std::vector<std::string> labels_;
+    pair_index pairs_;
+    std::vector<std::vector<allen::relation>> observed_;
+};
+
+struct pre_assignment_options {
+    /// θ: a relation of `<`, `m`, `mi`, `>` is pre-assigned when it holds in at least this
+    /// share of the demonstrations containing both actions. Must be in (0.5, 1], so that at
+    /// most one relation can qualify.
+    double share = 0.95;
+    /// Narrow every domain by path consistency when the pre-assignments are consistent. This
+    /// is a departure from the literal DESIGN: it turns precedences implied by others (a < b,
+    /// b < c give a < c even when a < c was seen in fewer than θ of the demonstrations) into
+    /// strict precedence, so subtasks split where the data says they must, and it guarantees
+    /// that the subtask order has no cycle (see find_subtasks). `false` keeps the literal
+    /// domains.
+    bool propagate = true;
+};
+
+/// A pre-assigned pair: `relation` held in `holding` of the `observed` demonstrations
+/// containing both actions.
+struct pre_assigned_pair {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    allen::relation relation = allen::relation::before;
+    std::size_t holding = 0;
+    std::size_t observed = 0;
+
+    [[nodiscard]] double share() const noexcept {
+        return static_cast<double>(holding) / static_cast<double>(observed);
+    }
+    friend bool operator==(const pre_assigned_pair&, const pre_assigned_pair&) = default;
+};
+
+/// Bad data: two actions of one hand observed `count` times (of `observed`) with a relation
+/// of overlapping intervals. Their domain stays restricted to the non-overlapping relations.
+struct same_hand_violation {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    allen::relation relation = allen::relation::overlaps;
+    std::size_t count = 0;
+    std::size_t observed = 0;
+};
+
+/// Pre-assignments that path consistency rejects together (with the same-hand restrictions):
+/// a minimal set, each one needed for the contradiction. `emptied` is the pair left with no
+/// possible relation when only these are applied.
+struct pre_assignment_contradiction {
+    std::vector<pre_assigned_pair> pre_assignments;
+    std::pair<std::size_t, std::size_t> emptied{0, 0};
+};
+
+struct pre_assignment_result {
+    /// The actions with their domains: same-hand pairs restricted, pre-assigned pairs fixed,
+    /// and, when `propagated`, every domain narrowed by path consistency.
+    assignment_problem<interval_algebra> problem;
+    /// How messages name each action.
+    std::vector<std::string> action_names;
+    /// In pair order.
+    std::vector<pre_assigned_pair> pre_assigned;
+    /// Pairs not pre-assigned that path consistency narrowed to one relation (only when
+    /// propagated).
+    std::vector<action_pair_relation> implied;
+    /// Pairs never observed together: their domain is left open (the hand restriction
+    /// applies), so they join the same subtask.
+    std::vector<std::pair<std::size_t, std::size_t>> unobserved;
+    std::vector<same_hand_violation> same_hand_violations;
+    /// Disjoint minimal sets of contradicting pre-assignments; dropping one pre-assignment of
+    /// each leaves a path-consistent problem. When not empty, `problem` is not propagated.
+    std::vector<pre_assignment_contradiction> contradictions;
+    bool propagated = false;
+
+    /// True when the data showed no same-hand overlap and the pre-assignments agree.
+    [[nodiscard]] bool ok() const noexcept {
+        return same_hand_violations.empty() && contradictions.empty();
+    }
+
+    /// What is wrong (empty when ok()), one line per problem, naming actions and relations.
+    [[nodiscard]] std::string problems() const {
+        std::string text;
+        for (const same_hand_violation& violation : same_hand_violations) {
+            text += detail::pair_relation_text(action_names, violation.first, violation.relation,
+                                               violation.second) +
+                    " (" + std::string(allen::long_name(violation.relation)) + ") in " +
+                    std::to_string(violation.count) + " of " + std::to_string(violation.observed) +
+                    " demonstrations, impossible for two actions of one hand\n";
+        }
+        for (const pre_assignment_contradiction& contradiction : contradictions) {
+            text += "contradictory pre-assignments:";
+            const char* separator = " ";
+            for (const pre_assigned_pair& pair : contradiction.pre_assignments) {
+                text += separator + describe(pair);
+                separator = "; ";
+            }
+            text += " (together they leave no relation for " + name(contradiction.emptied.first) +
+                    " and " + name(contradiction.emptied.second) + ")\n";
+        }
+        return text;
+    }
+
+    /// Everything pre-assignment did, one line per item.
+    [[nodiscard]] std::string summary() const {
+        std::string text = "pre-assigned " + std::to_string(pre_assigned.size()) + " of " +
+                           std::to_string(problem.pairs().size()) + " pairs\n";
+        for (const pre_assigned_pair& pair : pre_assigned) {
+            text += "  " + describe(pair) + "\n";
+        }
+        for (const action_pair_relation& pair : implied) {
+            text +=
+                "  implied by path consistency: " +
+                detail::pair_relation_text(action_names, pair.first, pair.relation, pair.second) +
+                "\n";
+        }
+        for (const auto& [first, second] : unobserved) {
+            text += "  never observed together (domain left open): " + name(first) + " and " +
+                    name(second) + "\n";
+        }
+        return text + problems();
+    }
+
+    /// Raises input_error listing problems() unless ok().
+    void require_ok() const {
+        if (!ok()) {
+            throw input_error("pre-assignment: " + problems());
+        }
+    }
+
+    [[nodiscard]] std::string describe(const pre_assigned_pair& pair) const {
+        return detail::pair_relation_text(action_names, pair.first, pair.relation, pair.second) +
+               " in " + std::to_string(pair.holding) + " of " + std::to_string(pair.observed) +
+               " demonstrations (share " + format_number(pair.share()) + ")";
+    }
+
+private:
+    [[nodiscard]] std::string name(std::size_t action) const {
+        return detail::numbered_action(action_names, action);
+    }
+};
+
+namespace detail {
+
+inline constraint_network<interval_algebra> network_with(
+    const assignment_problem<interval_algebra>& background,
+    const std::vector<pre_assigned_pair>& candidates, const std::vector<std::size_t>& chosen) {
+    const std::size_t n = background.variables();
+    constraint_network<interval_algebra> network(n);
+    for (std::size_t pair = 0; pair < background.pairs().size(); ++pair) {
+        const auto [i, j] = background.pairs().endpoints(pair);
+        network.set(i, j, background.pair_domain(pair));
+    }
+    for (const std::size_t index : chosen) {
+        const pre_assigned_pair& pair = candidates[index];
+        network.constrain(pair.first, pair.second, allen::relation_set{pair.relation});
+    }
+    return network;
+}
+
+/// Deletion-based minimal sets: shrink the still-contradicting pre-assignments to a minimal
+/// core, record it, remove it, repeat until the rest is path-consistent. Path consistency is
+/// sound but not complete for these domains, so a contradiction found is real; one it misses
+/// is left to the assignment search (which then finds no assignment).
+inline std::vector<pre_assignment_contradiction> find_contradictions(
+    const assignment_problem<interval_algebra>& background,
+    const std::vector<pre_assigned_pair>& pre_assigned) {
+    const auto consistent = [&](const std::vector<std::size_t>& chosen) {
+        constraint_network<interval_algebra> network =
+            network_with(background, pre_assigned, chosen);
+        return enforce_path_consistency(network);
+    };
+    std::vector<pre_assignment_contradiction> found;
+    std::vector<std::size_t> remaining(pre_assigned.size());
+    for (std::size_t index = 0; index < remaining.size(); ++index) {
+        remaining[index] = index;
+    }
+    while (!consistent(remaining).consistent) {
+        std::vector<std::size_t> core = remaining;
+        // From the back, so the core keeps the earliest pairs that still contradict.
+        for (auto candidate_at = remaining.rbegin(); candidate_at != remaining.rend();
+             ++candidate_at) {
+            const std::size_t candidate = *candidate_at;
+            std::vector<std::size_t> without;
+            for (const std::size_t kept : core) {
+                if (kept != candidate) {
+                    without.push_back(kept);
+                }
+            }
+            if (!consistent(without).consistent) {
+                core = std::move(without);
+            }
+        }
+        pre_assignment_contradiction contradiction;
+        contradiction.emptied = *consistent(core).empty_pair;
+        for (const std::size_t index : core) {
+            contradiction.pre_assignments.push_back(pre_assigned[index]);
+        }
+        found.push_back(std::move(contradiction));
+        if (core.empty()) {
+            break; // the restrictions alone contradict each other; nothing more to peel off
+        }
+        std::erase_if(remaining, [&](std::size_t index) {
+            return std::find(core.begin(), core.end(), index) != core.end();
+        });
+    }
+    return found;
+}
+
+} // namespace detail
+
+/// Builds the assignment problem of all actions from what was observed: same-hand pairs
+/// restricted to `<`, `m`, `mi`, `>`; a pair pre-assigned one of those when it held in at
+/// least options.share of the demonstrations containing both; then path consistency, which
+/// reports contradictions among the pre-assignments or (options.propagate) narrows all
+/// domains. Raises input_error only for bad options.
+[[nodiscard]] inline pre_assignment_result pre_assign(const pair_observations& observations,
+                                                      const pre_assignment_options& options = {}) {
+    if (!(options.share > 0.5 && options.share <= 1.0)) {
+        throw input_error("pre_assignment_options::share = " + format_number(options.share) +
+                          " is not in (0.5, 1]");
+    }
+    const std::size_t n = observations.actions();
+    pre_assignment_result result;
+    result.problem = assignment_problem<interval_algebra>(n);
+    for (std::size_t action = 0; action < n; ++action) {
+        result.action_names.push_back(observations.describe(action));
+    }
+    for (std::size_t pair = 0; pair < result.problem.pairs().size(); ++pair) {
+        const auto [i, j] = result.problem.pairs().endpoints(pair);
+        const bool same_hand = observations.hand_of(i) == observations.hand_of(j);
+        if (same_hand) {
+            result.problem.restrict(i, j, non_overlapping_relations);
+        }
+        const std::vector<allen::relation>& seen = observations.observed(pair);
+        if (seen.empty()) {
+            result.unobserved.emplace_back(i, j);
+            continue;
+        }
+        std::array<std::size_t, allen::relation_count> counts{};
+        for (const allen::relation r : seen) {
+            ++counts[allen::index(r)];
+        }
+        for (const allen::relation r : allen::all_relations) {
+            const std::size_t count = counts[allen::index(r)];
+            if (count == 0) {
+                continue;
+            }
+            if (same_hand && !non_overlapping_relations.contains(r)) {
+                result.same_hand_violations.push_back({i, j, r, count, seen.size()});
+            }
+            const pre_assigned_pair candidate{i, j, r, count, seen.size()};
+            if (non_overlapping_relations.contains(r) && candidate.share() >= options.share) {
+                result.pre_assigned.push_back(candidate);
+            }
+        }
+    }
+    const assignment_problem<interval_algebra> background = result.problem;
+    std::vector<std::size_t> all(result.pre_assigned.size());
+    for (std::size_t index = 0; index < all.size(); ++index) {
+        all[index] = index;
+        const pre_assigned_pair& pair = result.pre_assigned[index];
+        result.problem.assign(pair.first, pair.second, pair.relation);
+    }
+    constraint_network<interval_algebra> network =
+        detail::network_with(background, result.pre_assigned, all);
+    if (!enforce_path_consistency(network).consistent) {
+        result.contradictions = detail::find_contradictions(background, result.pre_assigned);
+        return result;
+    }
+    if (!options.propagate) {
+        return result;
+    }
+    for (std::size_t pair = 0; pair < result.problem.pairs().size(); ++pair) {
+        const auto [i, j] = result.problem.pairs().endpoints(pair);
+        const bool was_single = result.problem.pair_domain(pair).is_singleton();
+        result.problem.restrict(i, j, network(i, j));
+        const allen::relation_set narrowed = result.problem.pair_domain(pair);
+        if (!was_single && narrowed.is_singleton()) {
+            result.implied.push_back({i, j, narrowed.front()});
+        }
+    }
+    result.propagated = true;
+    return result;
+}
+
+/// A part of the task that can be planned on its own. Local variable k of `problem` is
+/// global action actions[k].
+struct subtask {
+    /// Global action indices, ascending.
+    std::vector<std::size_t> actions;
+    /// The domains of the global problem among these actions.
+    assignment_problem<interval_algebra> problem;
+
+    [[nodiscard]] std::size_t global_action(std::size_t local) const {
+        if (local >= actions.size()) {
+            throw input_error("subtask: local action " + std::to_string(local) +
+                              " is out of range for a subtask of " +
+                              std::to_string(actions.size()) + " actions");
+        }
+        return actions[local];
+    }
+    /// The local index of global action `global`, or empty when it is not in this subtask.
+    [[nodiscard]] std::optional<std::size_t> local_action(std::size_t global) const {
+        const auto found = std::lower_bound(actions.begin(), actions.end(), global);
+        if (found == actions.end() || *found != global) {
+            return std::nullopt;
+        }
+        return static_cast<std::size_t>(found - actions.begin());
+    }
+    /// The degrees of a table over all actions, renumbered to this subtask's local indices.
+    [[nodiscard]] degree_table<interval_algebra> local_degrees(
+        const degree_table<interval_algebra>& global) const {
+        degree_table<interval_algebra> local(actions.size());
+        for (std::size_t a = 0; a < actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < actions.size(); ++b) {
+                for (const allen::relation r : allen::all_relations) {
+                    local.set(a, b, r, global(actions[a], actions[b], r));
+                }
+            }
+        }
+        return local;
+    }
+};
+
+/// Subtask `earlier` strictly precedes subtask `later`: every listed action pair (an action of
+/// `earlier`, an action of `later`) has the domain {<}.
+struct subtask_precedence {
+    std::size_t earlier = 0;
+    std::size_t later = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> action_pairs;
+};
+
+/// Subtasks that precede each other in a circle: subtasks[k] precedes subtasks[k + 1] (and
+/// the last the first) because of the action pair witnesses[k] = (earlier, later action).
+struct precedence_cycle {
+    std::vector<std::size_t> subtasks;
+    std::vector<std::pair<std::size_t, std::size_t>> witnesses;
+};
+
+struct subtask_decomposition {
+    /// In execution order when ordered(); otherwise the ones that could be ordered first, then
+    /// the rest by their smallest action.
+    std::vector<subtask> subtasks;
+    /// For each global action, the position of its subtask.
+    std::vector<std::size_t> subtask_of;
+    /// The precedences between subtasks, by (earlier, later).
+    std::vector<subtask_precedence> precedences;
+    std::optional<precedence_cycle> cycle;
+    std::vector<std::string> action_names;
+
+    [[nodiscard]] bool ordered() const noexcept { return !cycle.has_value(); }
+
+    /// "{action 0, action 2}".
+    [[nodiscard]] std::string describe_subtask(std::size_t position) const {
+        std::string text = "{";
+        const char* separator = "";
+        for (const std::size_t action : subtasks.at(position).actions) {
+            text += separator + detail::numbered_action(action_names, action);
+            separator = ", ";
+        }
+        return text + "}";
+    }
+
+    /// The cycle, naming the subtasks' actions and the pairs that order them (empty when
+    /// ordered()).
+    [[nodiscard]] std::string describe_cycle() const {
+        if (!cycle) {
+            return {};
+        }
+        std::string text = "the precedences between subtasks form a cycle:";
+        const std::size_t length = cycle->subtasks.size();
+        for (std::size_t step = 0; step < length; ++step) {
+            const auto [earlier, later] = cycle->witnesses[step];
+            text +=
+                (step == 0 ? " " : "; ") + describe_subtask(cycle->subtasks[step]) + " precedes " +
+                describe_subtask(cycle->subtasks[(step + 1) % length]) + " because " +
+                detail::pair_relation_text(action_names, earlier, allen::relation::before, later);
+        }
+        return text;
+    }
+
+    [[nodiscard]] std::string summary() const {
+        std::string text = std::to_string(subtasks.size()) + " subtasks\n";
+        for (std::size_t position = 0; position < subtasks.size(); ++position) {
+            text += "  " + std::to_string(position) + ": " + describe_subtask(position) + "\n";
+        }
+        for (const subtask_precedence& precedence : precedences) {
+            text += "  subtask " + std::to_string(precedence.earlier) + " before subtask " +
+                    std::to_string(precedence.later) + " (" +
+                    std::to_string(precedence.action_pairs.size()) + " action pairs)\n";
+        }
+        return cycle ? text + describe_cycle() + "\n" : text;
+    }
+
+    /// Raises input_error naming the cycle unless ordered().
+    void require_ordered() const {
+        if (!ordered()) {
+            throw input_error("find_subtasks: " + describe_cycle());
+        }
+    }
+};
+
+namespace detail {
+
+/// Raises input_error at the first pair (in pair order) with no possible relation.
+inline void check_no_empty_domain(const assignment_problem<interval_algebra>& problem,
+                                  const std::vector<std::string>& action_names) {
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        if (problem.pair_domain(pair).empty()) {
+            const auto [i, j] = problem.pairs().endpoints(pair);
+            throw input_error("find_subtasks: the pair " + numbered_action(action_names, i) +
+                              " and " + numbered_action(action_names, j) +
+                              " has no possible relation");
+        }
+    }
+}
+
+/// The connected components of the graph whose edges are the pairs whose domain is not
+/// exactly {<} or {>}: per action its component's label, labels numbered by their smallest
+/// action, so that the listing of unordered subtasks and the cycle reported do not depend on
+/// Boost's numbering.
+struct action_components {
+    std::vector<std::size_t> label_of_action;
+    std::size_t count = 0;
+};
+
+[[nodiscard]] inline action_components label_components(
+    const assignment_problem<interval_algebra>& problem) {
+    const std::size_t n = problem.variables();
+    const allen::relation_set before{allen::relation::before};
+    const allen::relation_set after{allen::relation::after};
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> joined(n);
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        const allen::relation_set domain = problem.pair_domain(pair);
+        if (domain != before && domain != after) {
+            const auto [i, j] = problem.pairs().endpoints(pair);
+            boost::add_edge(i, j, joined);
+        }
+    }
+    action_components components;
+    std::vector<std::size_t>& label = components.label_of_action;
+    label.resize(n);
+    const std::size_t boost_count =
+        n == 0 ? 0 : static_cast<std::size_t>(boost::connected_components(joined, label.data()));
+    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> relabelled(boost_count, unnumbered);
+    for (std::size_t action = 0; action < n; ++action) {
+        if (relabelled[label[action]] == unnumbered) {
+            relabelled[label[action]] = components.count++;
+        }
+        label[action] = relabelled[label[action]];
+    }
+    return components;
+}
+
+/// (earlier component, later component) -> the action pairs (earlier action, later action)
+/// whose strict precedence orders them, in pair order.
+using component_precedences =
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>;
+
+[[nodiscard]] inline component_precedences collect_precedences(
+    const assignment_problem<interval_algebra>& problem,
+    const std::vector<std::size_t>& label_of_action) {
+    const allen::relation_set before{allen::relation::before};
+    component_precedences precedences;
+    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
+        const auto [i, j] = problem.pairs().endpoints(pair);
+        if (label_of_action[i] == label_of_action[j]) {
+            continue;
+        }
+        const bool i_first = problem.pair_domain(pair) == before;
+        const std::size_t earlier = i_first ? i : j;
+        const std::size_t later = i_first ? j : i;
+        precedences[{label_of_action[earlier], label_of_action[later]}].emplace_back(earlier,
+                                                                                     later);
+    }
+    return precedences;
+}
+
+/// Components in subtask order, and the labels of a cycle among them when there is one.
+struct component_order {
+    std::vector<std::size_t> labels;      ///< by position
+    std::vector<std::size_t> position_of; ///< by label
+    /// Each component precedes the next and the last the first, starting from the smallest
+    /// label.
+    std::optional<std::vector<std::size_t>> cycle;
+};
+
+/// One depth-first search over the edges from each component to the components before it,
+/// out-edges in increasing label. A component finishes only after every component before it,
+/// so with no cycle the finishing order is the subtask order. Any two components are ordered
+/// (a pair between them that is not strict precedence would have joined them), so the
+/// components that can be ordered first precede every other component: the search finishes
+/// them first, and they are the longest prefix of the finishing order whose every component
+/// has all its predecessors before it; the rest follow by label. Each of the rest has a
+/// predecessor among the rest, so from the smallest the search walks back through the
+/// smallest such predecessor (the ordered ones it meets on the way finish without a back
+/// edge) until it meets its own path: that loop, reversed, is the cycle reported.
+[[nodiscard]] inline component_order order_components(const component_precedences& precedences,
+                                                      std::size_t components) {
+    using predecessor_graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+    predecessor_graph preceded_by(components);
+    // The map is sorted by (earlier, later), so each component's out-edges come in
+    // increasing label.
+    for (const auto& [ends, pairs] : precedences) {
+        boost::add_edge(ends.second, ends.first, preceded_by);
+    }
+    const depth_first_record<predecessor_graph> search = record_depth_first_search(preceded_by);
+
+    component_order order;
+    std::vector<bool> placed(components, false);
+    for (const std::size_t label : search.finishing_order) {
+        const auto before = boost::make_iterator_range(boost::out_edges(label, preceded_by));
+        if (!std::all_of(before.begin(), before.end(), [&](const auto& edge) {
+                return placed[boost::target(edge, preceded_by)];
+            })) {
+            break;
+        }
+        placed[label] = true;
+        order.labels.push_back(label);
+    }
+    for (std::size_t label = 0; label < components; ++label) {
+        if (!placed[label]) {
+            order.labels.push_back(label);
+        }
+    }
+    order.position_of.resize(components);
+    for (std::size_t position = 0; position < components; ++position) {
+        order.position_of[order.labels[position]] = position;
+    }
+
+    if (!search.acyclic()) {
+        std::vector<std::size_t> loop;
+        for (const auto& edge : search.cycle) {
+            loop.push_back(boost::source(edge, preceded_by));
+        }
+        std::reverse(loop.begin(), loop.end());
+        std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+        order.cycle = std::move(loop);
+    }
+    return order;
+}
+
+/// The subtasks in order, each with its actions and the domains among them, and per action
+/// the position of its subtask.
+[[nodiscard]] inline subtask_decomposition split_into_subtasks(
+    const assignment_problem<interval_algebra>& problem,
+    const std::vector<std::size_t>& label_of_action, const component_order& order) {
+    const std::size_t n = problem.variables();
+    subtask_decomposition result;
+    result.subtasks.resize(order.labels.size());
+    result.subtask_of.resize(n);
+    for (std::size_t action = 0; action < n; ++action) {
+        result.subtask_of[action] = order.position_of[label_of_action[action]];
+        result.subtasks[result.subtask_of[action]].actions.push_back(action);
+    }
+    for (subtask& part : result.subtasks) {
+        part.problem = assignment_problem<interval_algebra>(part.actions.size());
+        for (std::size_t a = 0; a < part.actions.size(); ++a) {
+            for (std::size_t b = a + 1; b < part.actions.size(); ++b) {
+                part.problem.restrict(a, b, problem.domain(part.actions[a], part.actions[b]));
+            }
+        }
+    }
+    return result;
+}
+
+/// The precedences between subtasks, by (earlier, later) position.
+[[nodiscard]] inline std::vector<subtask_precedence> subtask_precedences(
+    const component_precedences& precedences, const component_order& order) {
+    std::vector<subtask_precedence> listed;
+    for (const auto& [ends, pairs] : precedences) {
+        listed.push_back({order.position_of[ends.first], order.position_of[ends.second], pairs});
+    }
+    std::sort(listed.begin(), listed.end(),
+              [](const subtask_precedence& left, const subtask_precedence& right) {
+                  return std::pair{left.earlier, left.later} <
+                         std::pair{right.earlier, right.later};
+              });
+    return listed;
+}
+
+/// The cycle of component labels as subtask positions, each step witnessed by its first
+/// action pair.
+[[nodiscard]] inline precedence_cycle subtask_cycle(const std::vector<std::size_t>& cycle_labels,
+                                                    const component_precedences& precedences,
+                                                    const component_order& order) {
+    precedence_cycle cycle;
+    for (std::size_t step = 0; step < cycle_labels.size(); ++step) {
+        const std::size_t from = cycle_labels[step];
+        const std::size_t to = cycle_labels[(step + 1) % cycle_labels.size()];
+        cycle.subtasks.push_back(order.position_of[from]);
+        cycle.witnesses.push_back(precedences.at({from, to}).front());
+    }
+    return cycle;
+}
+
+} // namespace detail
+
+/// Splits `problem` into subtasks: the connected components of the graph whose edges are the
+/// pairs whose domain is not exactly {<} or {>} (so pairs that may meet join), ordered by a
+/// topological sort of the precedences between components. Every two components have a
+/// precedence pair between them (any other pair would have joined them), so the order, when
+/// there is one, is unique and needs no tie-breaking. A cycle is reported, not broken. When the
+/// domains are path-consistent (pre_assign's default) there is none: an action adjacent to x
+/// cannot come before y when x < y without path consistency forcing it after x, so all of a
+/// component precedes all of another, and a cycle of such would compose to a contradiction.
+/// `action_names` (one per action, or none) are used in messages. Raises input_error for an
+/// empty domain or a wrong number of names.
+[[nodiscard]] inline subtask_decomposition find_subtasks(
+    const assignment_problem<interval_algebra>& problem,
+    std::vector<std::string> action_names = {}) {
+    detail::check_action_names(action_names, problem.variables(), "find_subtasks");
+    detail::check_no_empty_domain(problem, action_names);
+    const detail::action_components components = detail::label_components(problem);
+    const detail::component_precedences precedences =
+        detail::collect_precedences(problem, components.label_of_action);
+    const detail::component_order order = detail::order_components(precedences, components.count);
+    subtask_decomposition result =
+        detail::split_into_subtasks(problem, components.label_of_action, order);
+    result.precedences = detail::subtask_precedences(precedences, order);
+    if (order.cycle) {
+        result.cycle = detail::subtask_cycle(*order.cycle, precedences, order);
+    }
+    result.action_names = std::move(action_names);
+    return result;
+}
+
+/// find_subtasks on the problem pre-assignment built, naming actions as it does.
+[[nodiscard]] inline subtask_decomposition find_subtasks(const pre_assignment_result& pre) {
+    return find_subtasks(pre.problem, pre.action_names);
+}
+
+/// find_subtasks, raising input_error when the subtasks have no order.
+[[nodiscard]] inline subtask_decomposition find_ordered_subtasks(
+    const assignment_problem<interval_algebra>& problem,
+    std::vector<std::string> action_names = {}) {
+    subtask_decomposition result = find_subtasks(problem, std::move(action_names));
+    result.require_ordered();
+    return result;
+}
+
+/// Subtasks ready for planning: raises input_error when the data showed a same-hand overlap,
+/// the pre-assignments contradict each other, or the subtasks have no order.
+[[nodiscard]] inline subtask_decomposition find_ordered_subtasks(const pre_assignment_result& pre) {
+    pre.require_ok();
+    return find_ordered_subtasks(pre.problem, pre.action_names);
+}
+
+} // namespace tempo
+// end file tempo/task/subtasks.hpp
+
+namespace tempo {
+
+/// Where a hand's chain of meeting actions ends although the actions meet: `separates(earlier,
+/// later)` for two consecutive actions of one hand.
+template <class Boundary>
+concept episode_boundary =
+    std::copy_constructible<Boundary> &&
+    requires(const Boundary& boundary, const action& earlier, const action& later) {
+        { boundary.separates(earlier, later) } -> std::convertible_to<bool>;
+    };
+
+/// Chains end only where a hand pauses: the literal chains of meets.
+struct pause_boundary {
+    [[nodiscard]] bool separates(const action&, const action&) const noexcept { return false; }
+};
+
+/// The episodes of the KIT Bimanual Actions vocabulary (and the built-in tasks): a chain ends
+/// with a verb of `ending` and a new one begins with a verb of `starting`.
+struct episode_verbs {
+    std::vector<std::string> ending{"retreat"};
+    std::vector<std::string> starting{"approach"};
+
+    [[nodiscard]] bool separates(const action& earlier, const action& later) const {
+        return std::find(ending.begin(), ending.end(), earlier.verb) != ending.end() ||
+               std::find(starting.begin(), starting.end(), later.verb) != starting.end();
+    }
+};
+
+struct chain_options {
+    /// Two consecutive actions of a hand are linked when they meet in at least this share of
+    /// the demonstrations containing both; in (0, 1].
+    double link_share = 0.5;
+    /// The share of a span that counts as overlapping it; in (0, 1].
+    double overlap = 0.5;
+    /// Two pieces of different hands are partners (rule step 5) when the shorter one's core
+    /// lies at least `overlap` within the longer one's and covers at least this share of it;
+    /// in (0, 1].
+    double partner_share = 0.25;
+};
+
+namespace detail {
+
+inline void check_chain_share(double value, const char* field) {
+    if (!(value > 0.0 && value <= 1.0)) {
+        throw input_error(std::string("chain_options.") + field + " = " + format_number(value) +
+                          " is invalid: it must be in (0, 1]");
+    }
+}
+
+} // namespace detail
+
+/// Raises input_error naming the field for an option out of its range.
+inline void validate(const chain_options& options) {
+    detail::check_chain_share(options.link_share, "link_share");
+    detail::check_chain_share(options.overlap, "overlap");
+    detail::check_chain_share(options.partner_share, "partner_share");
+}
+
+/// One hand's run of linked actions, in hand order.
+struct action_chain {
+    hand performer = hand::left;
+    std::vector<std::size_t> actions;
+};
+
+struct chain_subtask {
+    /// Its members (the actions whose home it is), by median start.
+    std::vector<std::size_t> actions;
+};
+
+struct chain_decomposition {
+    /// Left hand's chains first, each hand's in hand order.
+    std::vector<action_chain> chains;
+    /// In order.
+    std::vector<chain_subtask> subtasks;
+    /// Per action: the position of its home subtask.
+    std::vector<std::size_t> subtask_of;
+    /// Per action: the subtasks it spans, ascending, its home first; more than one for an
+    /// action that spans subtasks.
+    std::vector<std::vector<std::size_t>> spans;
+    /// Per action: whether it overlaps two or more chains of the other hand (rule step 3).
+    std::vector<bool> long_spanning;
+    std::vector<std::string> action_names;
+
+    [[nodiscard]] std::size_t actions() const noexcept { return subtask_of.size(); }
+    [[nodiscard]] bool spanning(std::size_t action) const { return spans.at(action).size() > 1; }
+    /// The most members of one subtask (0 for no actions).
+    [[nodiscard]] std::size_t largest() const noexcept {
+        std::size_t most = 0;
+        for (const chain_subtask& part : subtasks) {
+            most = std::max(most, part.actions.size());
+        }
+        return most;
+    }
+
+    /// One line per subtask with its members, and one per spanning action.
+    [[nodiscard]] std::string summary() const {
+        std::string text = std::to_string(subtasks.size()) + " subtasks from chains of meets\n";
+        for (std::size_t position = 0; position < subtasks.size(); ++position) {
+            text += "  " + std::to_string(position) + ": {";
+            const char* separator = "";
+            for (const std::size_t action : subtasks[position].actions) {
+                text += separator + detail::numbered_action(action_names, action);
+                separator = ", ";
+            }
+            text += "}\n";
+        }
+        for (std::size_t action = 0; action < actions(); ++action) {
+            if (spanning(action)) {
+                text += "  " + detail::numbered_action(action_names, action) + " spans subtasks";
+                for (const std::size_t position : spans[action]) {
+                    text += " " + std::to_string(position);
+                }
+                text += "\n";
+            }
+        }
+        return text;
+    }
+};
+
+namespace detail {
+
+/// The median of `values` (not empty).
+[[nodiscard]] inline double median_of(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return quantile_of_sorted(values, 0.5);
+}
+
+/// The share of `of` that `other` covers; a point covered counts whole.
+[[nodiscard]] inline double covered_share(const interval& other, const interval& of) {
+    const double common = std::min(other.end, of.end) - std::max(other.start, of.start);
+    if (of.end <= of.start) {
+        return common >= 0.0 ? 1.0 : 0.0;
+    }
+    return std::max(0.0, common) / (of.end - of.start);
+}
+
+/// The span of `members` in demonstration `d`: first start to last end of those it contains.
+[[nodiscard]] inline std::optional<interval> span_in(const occurrence_table& occurrences,
+                                                     std::size_t d,
+                                                     const std::vector<std::size_t>& members) {
+    std::optional<interval> span;
+    for (const std::size_t action : members) {
+        if (const auto& at = occurrences(d, action)) {
+            span = span ? interval{std::min(span->start, at->time.start),
+                                   std::max(span->end, at->time.end)}
+                        : at->time;
+        }
+    }
+    return span;
+}
+
+/// The median over the demonstrations containing both groups of `measure(span of first, span
+/// of second)`; none when no demonstration contains both.
+template <class Measure>
+[[nodiscard]] std::optional<double> median_over_demonstrations(
+    const occurrence_table& occurrences, const std::vector<std::size_t>& first,
+    const std::vector<std::size_t>& second, Measure measure) {
+    std::vector<double> values;
+    for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+        const std::optional<interval> a = span_in(occurrences, d, first);
+        const std::optional<interval> b = span_in(occurrences, d, second);
+        if (a && b) {
+            values.push_back(measure(*a, *b));
+        }
+    }
+    if (values.empty()) {
+        return std::nullopt;
+    }
+    return median_of(std::move(values));
+}
+
+/// Whether `share` of the median over demonstrations is at least `threshold`.
+template <class Measure>
+[[nodiscard]] bool overlaps_by(const occurrence_table& occurrences,
+                               const std::vector<std::size_t>& first,
+                               const std::vector<std::size_t>& second, double threshold,
+                               Measure measure) {
+    const std::optional<double> share =
+        median_over_demonstrations(occurrences, first, second, measure);
+    return share && *share >= threshold;
+}
+
+/// Whether `later` starts before `earlier` in most of the demonstrations containing both.
+[[nodiscard]] inline bool usually_first(const occurrence_table& occurrences, std::size_t later,
+                                        std::size_t earlier) {
+    std::size_t both = 0;
+    std::size_t first = 0;
+    for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+        const auto& a = occurrences(d, earlier);
+        const auto& b = occurrences(d, later);
+        if (a && b) {
+            ++both;
+            first += b->time.start < a->time.start ? 1 : 0;
+        }
+    }
+    return 2 * first > both;
+}
+
+/// Swaps neighbours of a hand's order (by typical start) that the demonstrations containing
+/// both perform the other way round, until none is left: typical starts of actions that few
+/// demonstrations perform can misplace them next to their neighbours. At most as many
+/// passes as actions, so it ends even when the pairwise orders form a cycle.
+inline void repair_hand_order(const occurrence_table& occurrences,
+                              std::vector<std::size_t>& order) {
+    for (std::size_t pass = 0; pass < order.size(); ++pass) {
+        bool swapped = false;
+        for (std::size_t index = 1; index < order.size(); ++index) {
+            if (usually_first(occurrences, order[index], order[index - 1])) {
+                std::swap(order[index], order[index - 1]);
+                swapped = true;
+            }
+        }
+        if (!swapped) {
+            return;
+        }
+    }
+}
+
+/// What of a piece of a chain does the work: without its first and last action (the approach
+/// and the retreat, which overlap the neighbouring subtasks as hands hand over) when it has
+/// three or more.
+[[nodiscard]] inline std::vector<std::size_t> core_of(const std::vector<std::size_t>& piece) {
+    if (piece.size() < 3) {
+        return piece;
+    }
+    return {piece.begin() + 1, piece.end() - 1};
+}
+
+/// Whether `later` meets `earlier` in at least `share` of the demonstrations with both.
+[[nodiscard]] inline bool meets_often(const occurrence_table& occurrences, std::size_t earlier,
+                                      std::size_t later, double tolerance, double share) {
+    std::size_t both = 0;
+    std::size_t meeting = 0;
+    for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+        const auto& a = occurrences(d, earlier);
+        const auto& b = occurrences(d, later);
+        if (a && b) {
+            ++both;
+            meeting += std::abs(b->time.start - a->time.end) <= tolerance ? 1 : 0;
+        }
+    }
+    return both > 0 && double(meeting) >= share * double(both);
+}
+
+/// Per action, the median over the demonstrations containing it of its start as a share of
+/// the demonstration's length (first start to last end of its kept actions): where in the task
+/// it typically begins. Shares, not seconds, so that a slow start of some takes does not
+/// reorder what follows.
+[[nodiscard]] inline std::vector<double> typical_starts(const occurrence_table& occurrences) {
+    std::vector<std::vector<double>> shares(occurrences.actions());
+    for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+        std::vector<std::size_t> everything(occurrences.actions());
+        std::iota(everything.begin(), everything.end(), std::size_t{0});
+        const std::optional<interval> whole = span_in(occurrences, d, everything);
+        if (!whole) {
+            continue;
+        }
+        const double length = whole->end - whole->start;
+        for (std::size_t action = 0; action < occurrences.actions(); ++action) {
+            if (const auto& at = occurrences(d, action)) {
+                shares[action].push_back(length > 0.0 ? (at->time.start - whole->start) / length
+                                                      : 0.0);
+            }
+        }
+    }
+    std::vector<double> starts(occurrences.actions(), 0.0);
+    for (std::size_t action = 0; action < occurrences.actions(); ++action) {
+        if (shares[action].empty()) {
+            throw input_error("find_chain_subtasks: action " + std::to_string(action) +
+                              " occurs in no demonstration");
+        }
+        starts[action] = median_of(std::move(shares[action]));
+    }
+    return starts;
+}
+
+} // namespace detail
+
+/// The paper's subtasks of a task (the rule is at the top of this header). `performers` and
+/// `what` hold one entry per action of `occurrences`; `names` one or none (for messages);
+/// `tolerance` (seconds) is the learning's, within which an end and a start meet. Raises
+/// input_error for invalid options, mismatched sizes or an action that occurs nowhere.
+template <episode_boundary Boundary = episode_verbs>
+[[nodiscard]] chain_decomposition find_chain_subtasks(
+    const occurrence_table& occurrences, const std::vector<hand>& performers,
+    const std::vector<action>& what, double tolerance, const chain_options& options = {},
+    const Boundary& boundary = {}, std::vector<std::string> names = {}) {
+    validate(options);
+    detail::check_tolerance(tolerance, "find_chain_subtasks: the tolerance");
+    const std::size_t n = occurrences.actions();
+    if (performers.size() != n || what.size() != n) {
+        throw input_error("find_chain_subtasks: " + std::to_string(performers.size()) +
+                          " hands and " + std::to_string(what.size()) + " actions for " +
+                          std::to_string(n) + " actions of the occurrence table");
+    }
+    detail::check_action_names(names, n, "find_chain_subtasks");
+    const std::vector<double> start = detail::typical_starts(occurrences);
+    const auto by_start = [&](std::size_t a, std::size_t b) {
+        return std::pair{start[a], a} < std::pair{start[b], b};
+    };
+
+    chain_decomposition result;
+    result.action_names = std::move(names);
+    std::vector<std::size_t> chain_of(n);
+    for (const hand h : both_hands) {
+        std::vector<std::size_t> order;
+        for (std::size_t action = 0; action < n; ++action) {
+            if (performers[action] == h) {
+                order.push_back(action);
+            }
+        }
+        std::sort(order.begin(), order.end(), by_start);
+        detail::repair_hand_order(occurrences, order);
+        for (std::size_t index = 0; index < order.size(); ++index) {
+            const bool linked = index > 0 &&
+                                detail::meets_often(occurrences, order[index - 1], order[index],
+                                                    tolerance, options.link_share) &&
+                                !boundary.separates(what[order[index - 1]], what[order[index]]);
+            if (!linked) {
+                result.chains.push_back({h, {}});
+            }
+            result.chains.back().actions.push_back(order[index]);
+            chain_of[order[index]] = result.chains.size() - 1;
+        }
+    }
+
+    const auto share_of_second = [](const interval& first, const interval& second) {
+        return detail::covered_share(first, second);
+    };
+    // Partners: the shorter core lies mostly within the longer one and fills a fair part of
+    // it. Without the second condition a short piece done meanwhile (the left hand turning
+    // the drive over while the right puts the screwdriver down, KIT task 6) would join the
+    // long one, and chains of every subtask would join in a row.
+    const auto partners = [&](const interval& first, const interval& second) {
+        const double of_first = detail::covered_share(second, first);
+        const double of_second = detail::covered_share(first, second);
+        return std::max(of_first, of_second) >= options.overlap &&
+                       std::min(of_first, of_second) >= options.partner_share
+                   ? 1.0
+                   : 0.0;
+    };
+    result.long_spanning.assign(n, false);
+    for (std::size_t action = 0; action < n; ++action) {
+        std::size_t covered = 0;
+        for (const action_chain& chain : result.chains) {
+            covered += chain.performer != performers[action] &&
+                               detail::overlaps_by(occurrences, {action}, chain.actions,
+                                                   options.overlap, share_of_second)
+                           ? 1
+                           : 0;
+        }
+        result.long_spanning[action] = covered >= 2;
+    }
+
+    std::vector<action_chain> pieces;
+    // Per piece, the spanning action of its chain just before it and just after it.
+    constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+    std::vector<std::pair<std::size_t, std::size_t>> spanning_beside;
+    for (const action_chain& chain : result.chains) {
+        bool open = false;
+        std::size_t previous_spanning = none;
+        for (const std::size_t action : chain.actions) {
+            if (result.long_spanning[action]) {
+                if (open) {
+                    spanning_beside.back().second = action;
+                }
+                open = false;
+                previous_spanning = action;
+            } else {
+                if (!open) {
+                    pieces.push_back({chain.performer, {}});
+                    spanning_beside.emplace_back(previous_spanning, none);
+                    open = true;
+                }
+                pieces.back().actions.push_back(action);
+            }
+        }
+    }
+    std::vector<std::vector<std::size_t>> cores;
+    for (const action_chain& piece : pieces) {
+        cores.push_back(detail::core_of(piece.actions));
+    }
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> joined(pieces.size());
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        for (std::size_t q = p + 1; q < pieces.size(); ++q) {
+            if (pieces[p].performer != pieces[q].performer &&
+                detail::overlaps_by(occurrences, cores[p], cores[q], 0.5, partners)) {
+                boost::add_edge(p, q, joined);
+            }
+        }
+    }
+    // A piece with no partner that a spanning action split off its chain (the approach
+    // before a long hold) goes with the first subtask the hold spans, or the last when it
+    // follows the hold.
+    const auto covered_by = [&](std::size_t action) {
+        std::vector<std::size_t> covered;
+        for (std::size_t q = 0; q < pieces.size(); ++q) {
+            if (pieces[q].performer != performers[action] &&
+                detail::overlaps_by(occurrences, {action}, pieces[q].actions, options.overlap,
+                                    share_of_second)) {
+                covered.push_back(q);
+            }
+        }
+        return covered;
+    };
+    const auto piece_start = [&](std::size_t q) {
+        return std::pair{start[pieces[q].actions.front()], q};
+    };
+    std::vector<std::pair<std::size_t, std::size_t>> fragment_edges;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        if (boost::out_degree(p, joined) > 0) {
+            continue;
+        }
+        const auto [before, after] = spanning_beside[p];
+        const bool precedes = after != none;
+        const std::vector<std::size_t> covered = covered_by(precedes ? after : before);
+        if ((precedes || before != none) && !covered.empty()) {
+            const auto by_start = [&](std::size_t a, std::size_t b) {
+                return piece_start(a) < piece_start(b);
+            };
+            fragment_edges.emplace_back(
+                p, precedes ? *std::min_element(covered.begin(), covered.end(), by_start)
+                            : *std::max_element(covered.begin(), covered.end(), by_start));
+        }
+    }
+    for (const auto& [p, q] : fragment_edges) {
+        boost::add_edge(p, q, joined);
+    }
+    std::vector<std::size_t> component(pieces.size());
+    const std::size_t components =
+        pieces.empty()
+            ? 0
+            : static_cast<std::size_t>(boost::connected_components(joined, component.data()));
+
+    // Components in order of their earliest member.
+    std::vector<double> earliest(components, std::numeric_limits<double>::infinity());
+    std::vector<std::size_t> first_member(components, n);
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        for (const std::size_t action : pieces[p].actions) {
+            const std::size_t c = component[p];
+            if (std::pair{start[action], action} < std::pair{earliest[c], first_member[c]}) {
+                earliest[c] = start[action];
+                first_member[c] = action;
+            }
+        }
+    }
+    std::vector<std::size_t> order(components);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return std::pair{earliest[a], first_member[a]} < std::pair{earliest[b], first_member[b]};
+    });
+    std::vector<std::size_t> position_of(components);
+    for (std::size_t position = 0; position < components; ++position) {
+        position_of[order[position]] = position;
+    }
+
+    // With no piece at all (every action spans), the actions form one subtask.
+    result.subtasks.resize(std::max<std::size_t>(components, n == 0 ? 0 : 1));
+    result.subtask_of.assign(n, 0);
+    result.spans.assign(n, {});
+    std::vector<std::size_t> piece_subtask(pieces.size());
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        piece_subtask[p] = position_of[component[p]];
+        for (const std::size_t action : pieces[p].actions) {
+            result.subtask_of[action] = piece_subtask[p];
+            result.spans[action] = {piece_subtask[p]};
+        }
+    }
+    for (std::size_t action = 0; action < n; ++action) {
+        if (!result.long_spanning[action]) {
+            continue;
+        }
+        std::vector<std::size_t>& spanned = result.spans[action];
+        for (std::size_t p = 0; p < pieces.size(); ++p) {
+            if (pieces[p].performer != performers[action] &&
+                detail::overlaps_by(occurrences, {action}, pieces[p].actions, options.overlap,
+                                    share_of_second)) {
+                spanned.push_back(piece_subtask[p]);
+            }
+        }
+        if (spanned.empty()) {
+            // Every piece it covers belongs to chains that are spanning themselves: it goes
+            // with the subtask that starts nearest to it.
+            std::size_t nearest = 0;
+            for (std::size_t position = 1; position < components; ++position) {
+                if (std::abs(earliest[order[position]] - start[action]) <
+                    std::abs(earliest[order[nearest]] - start[action])) {
+                    nearest = position;
+                }
+            }
+            spanned.push_back(nearest);
+        }
+        std::sort(spanned.begin(), spanned.end());
+        spanned.erase(std::unique(spanned.begin(), spanned.end()), spanned.end());
+        result.subtask_of[action] = spanned.front();
+    }
+    for (std::size_t action = 0; action < n; ++action) {
+        result.subtasks[result.subtask_of[action]].actions.push_back(action);
+    }
+    for (chain_subtask& part : result.subtasks) {
+        std::sort(part.actions.begin(), part.actions.end(), by_start);
+    }
+    return result;
+}
+
+/// find_chain_subtasks on what learning identified: the kept actions, their hands and their
+/// occurrences, with the actions' labels in messages.
+template <episode_boundary Boundary = episode_verbs, class Actions>
+[[nodiscard]] chain_decomposition find_chain_subtasks(const Actions& actions, double tolerance,
+                                                      const chain_options& options = {},
+                                                      const Boundary& boundary = {}) {
+    std::vector<hand> performers;
+    std::vector<action> what;
+    std::vector<std::string> names;
+    for (const auto& entry : actions.actions()) {
+        performers.push_back(entry.performer);
+        what.push_back(entry.what);
+        names.push_back(entry.label());
+    }
+    return find_chain_subtasks(actions.occurrences(), performers, what, tolerance, options,
+                               boundary, std::move(names));
+}
+
+/// `structure` with, for each pair of actions of different subtasks whose relation in
+/// `relations` (atomic, over the same actions) is not one of precedence, each action's span
+/// widened to the other's home: what a plan shows that its subtasks overlap.
+[[nodiscard]] inline chain_decomposition with_plan_spans(
+    chain_decomposition structure, const constraint_network<interval_algebra>& relations) {
+    const std::size_t n = structure.actions();
+    if (relations.size() != n) {
+        throw input_error("with_plan_spans: the relations are over " +
+                          std::to_string(relations.size()) + " actions, the subtasks over " +
+                          std::to_string(n));
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = a + 1; b < n; ++b) {
+            const std::size_t home_a = structure.subtask_of[a];
+            const std::size_t home_b = structure.subtask_of[b];
+            if (home_a == home_b || relations(a, b).is_subset_of(non_overlapping_relations)) {
+                continue;
+            }
+            // A long spanning action overlaps the members of what it spans; that does not
+            // make them span its home.
+            if (!structure.long_spanning[b]) {
+                structure.spans[a].push_back(home_b);
+            }
+            if (!structure.long_spanning[a]) {
+                structure.spans[b].push_back(home_a);
+            }
+        }
+    }
+    for (std::vector<std::size_t>& spanned : structure.spans) {
+        std::sort(spanned.begin(), spanned.end());
+        spanned.erase(std::unique(spanned.begin(), spanned.end()), spanned.end());
+    }
+    return structure;
+}
+
+} // namespace tempo
+// end file tempo/task/chains.hpp
 // begin file tempo/task/correspondence.hpp
 // Which action of one demonstration is which action of another, found by aligning the
 // demonstrations instead of counting occurrences. People insert, skip and repeat steps: with
@@ -6437,174 +7994,6 @@ struct aligned_identity {
 #include <cstdint>
 #include <string>
 
-// begin file tempo/task/pair_statistics.hpp
-// What the demonstrations say about each pair of kept actions (DESIGN.md §1, §4): for every
-// demonstration containing both, the four keypoint differences, the timing τ³ and the crisp
-// Allen relation at tolerance ε. Both relation assessments and the timing models are
-// computed from this alone. Pairs never observed together are listed, never given made-up
-// samples; nothing here fits a model or draws a random number.
-
-#include <array>
-#include <cmath>
-#include <cstddef>
-#include <cstdint>
-#include <optional>
-#include <string>
-#include <utility>
-#include <vector>
-
-#include <Eigen/Core>
-
-
-namespace tempo {
-
-/// One frame at 30 fps, the frame rate of the KIT Bimanual Actions recordings: endpoints this
-/// close are one endpoint measured twice.
-inline constexpr double default_tolerance = 1.0 / 30.0;
-
-/// The four keypoint differences of a to b, in the order of allen::sign_pattern:
-/// (a⁻ − b⁻, a⁻ − b⁺, a⁺ − b⁻, a⁺ − b⁺).
-inline constexpr std::size_t keypoint_count = 4;
-[[nodiscard]] constexpr std::array<double, keypoint_count> keypoint_differences(
-    const interval& a, const interval& b) noexcept {
-    return {a.start - b.start, a.start - b.end, a.end - b.start, a.end - b.end};
-}
-
-/// The samples of one pair of kept actions (first < second, "a" and "b"), one per
-/// demonstration that contains both, in demonstration order: column n of every matrix and
-/// entry n of every vector belong to demonstrations[n].
-struct observed_pair {
-    std::size_t first = 0;
-    std::size_t second = 0;
-    std::vector<std::size_t> demonstrations;
-    /// differences[k](n): keypoint difference k (see keypoint_differences) in demonstration n.
-    std::array<Eigen::RowVectorXd, keypoint_count> differences;
-    /// τ³ of (a, b), one column per demonstration.
-    Eigen::Matrix3Xd timings;
-    /// relation_of(a, b, tolerance) in each demonstration.
-    std::vector<allen::relation> relations;
-    /// In how many of them both actions are performed by the same hand.
-    std::size_t same_hand = 0;
-
-    [[nodiscard]] std::size_t size() const noexcept { return demonstrations.size(); }
-};
-
-namespace detail {
-
-inline void check_tolerance(double tolerance, const std::string& name) {
-    if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {
-        throw input_error(name + " = " + format_number(tolerance) +
-                          " is invalid: it must be finite and non-negative (seconds within "
-                          "which two endpoints count as equal)");
-    }
-}
-
-} // namespace detail
-
-/// The samples of every pair of kept actions observed together in at least one
-/// demonstration, in pair_index order, and the list of pairs that never were.
-class pair_statistics {
-public:
-    pair_statistics() = default;
-
-    /// Raises input_error for a tolerance that is negative or not finite.
-    explicit pair_statistics(const occurrence_table& occurrences,
-                             double tolerance = default_tolerance)
-        : pairs_(occurrences.actions()), position_(pairs_.size(), unobserved_position),
-          tolerance_(tolerance) {
-        detail::check_tolerance(tolerance, "pair_statistics: tolerance");
-        collect(occurrences);
-    }
-
-    [[nodiscard]] std::size_t actions() const noexcept { return pairs_.variables(); }
-    /// All pairs of kept actions, observed or not.
-    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
-    [[nodiscard]] double tolerance() const noexcept { return tolerance_; }
-
-    /// The observed pairs, in increasing pair_index order.
-    [[nodiscard]] const std::vector<observed_pair>& observed() const noexcept { return observed_; }
-    /// The pairs (first < second) no demonstration contains both actions of.
-    [[nodiscard]] const std::vector<std::pair<std::size_t, std::size_t>>& unobserved()
-        const noexcept {
-        return unobserved_;
-    }
-
-    /// The samples of {i, j} (stored from the lower to the higher index), or nullptr when the
-    /// pair was never observed; input_error for i = j or an index out of range.
-    [[nodiscard]] const observed_pair* find(std::size_t i, std::size_t j) const {
-        const std::size_t position = position_[pairs_.at(i, j)];
-        return position == unobserved_position ? nullptr : &observed_[position];
-    }
-    /// The position in observed() of pair `pair` (a pair_index id), or unobserved_position.
-    [[nodiscard]] std::size_t observed_position(std::size_t pair) const noexcept {
-        return position_[pair];
-    }
-
-    static constexpr std::size_t unobserved_position = static_cast<std::size_t>(-1);
-
-private:
-    void collect(const occurrence_table& occurrences) {
-        const std::size_t demos = occurrences.demonstrations();
-        // Counted first, so that every pair's samples are allocated once at their final size.
-        std::vector<std::size_t> together(pairs_.size(), 0);
-        for (std::size_t d = 0; d < demos; ++d) {
-            for (std::size_t pair = 0; pair < pairs_.size(); ++pair) {
-                const auto [i, j] = pairs_.endpoints(pair);
-                together[pair] += occurrences(d, i) && occurrences(d, j) ? 1 : 0;
-            }
-        }
-        for (std::size_t pair = 0; pair < pairs_.size(); ++pair) {
-            const auto [i, j] = pairs_.endpoints(pair);
-            if (together[pair] == 0) {
-                unobserved_.emplace_back(i, j);
-                continue;
-            }
-            position_[pair] = observed_.size();
-            observed_.push_back(sample(occurrences, i, j, together[pair]));
-        }
-    }
-
-    [[nodiscard]] observed_pair sample(const occurrence_table& occurrences, std::size_t i,
-                                       std::size_t j, std::size_t count) const {
-        observed_pair samples;
-        samples.first = i;
-        samples.second = j;
-        samples.demonstrations.reserve(count);
-        samples.relations.reserve(count);
-        for (Eigen::RowVectorXd& row : samples.differences) {
-            row.resize(Eigen::Index(count));
-        }
-        samples.timings.resize(3, Eigen::Index(count));
-        Eigen::Index column = 0;
-        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
-            const std::optional<action_occurrence>& a = occurrences(d, i);
-            const std::optional<action_occurrence>& b = occurrences(d, j);
-            if (!a || !b) {
-                continue;
-            }
-            const std::array<double, keypoint_count> differences =
-                keypoint_differences(a->time, b->time);
-            for (std::size_t k = 0; k < keypoint_count; ++k) {
-                samples.differences[k](column) = differences[k];
-            }
-            samples.timings.col(column) = to_timing3(a->time, b->time);
-            samples.relations.push_back(allen::relation_of(a->time, b->time, tolerance_));
-            samples.demonstrations.push_back(d);
-            samples.same_hand += a->performer == b->performer ? 1 : 0;
-            ++column;
-        }
-        return samples;
-    }
-
-    pair_index pairs_;
-    std::vector<std::size_t> position_;
-    std::vector<observed_pair> observed_;
-    std::vector<std::pair<std::size_t, std::size_t>> unobserved_;
-    double tolerance_ = default_tolerance;
-};
-
-} // namespace tempo
-// end file tempo/task/pair_statistics.hpp
 // begin file tempo/task/relation_assessment.hpp
 // Relation assessment (DESIGN.md §4): the degree in [0, 1] to which each of the 13 Allen
 // relations holds for each pair of kept actions, from the pair's samples. Two assessors, both
@@ -7616,790 +9005,6 @@ inline std::vector<std::vector<std::size_t>> settled(std::vector<std::vector<std
 
 } // namespace tempo
 // end file tempo/task/modes.hpp
-// begin file tempo/task/subtasks.hpp
-// Pre-assignment and subtasks (DESIGN.md §4). From the crisp relations observed for each
-// action pair, fixes the near-certain `<`, `m`, `mi`, `>`, restricts same-hand pairs to the
-// relations of non-overlapping intervals, checks the result with path consistency, and splits
-// the task into subtasks between which only strict precedence holds, in a deterministic order,
-// each with its own assignment problem. It knows nothing about how pair statistics are
-// computed: its input is the list of relations observed per pair. It must never repair or
-// drop bad data (same-hand overlaps, contradictory pre-assignments, precedence cycles): it
-// reports them, and its require_* conveniences raise input_error naming the actions.
-
-#include <algorithm>
-#include <array>
-#include <cstddef>
-#include <map>
-#include <optional>
-#include <string>
-#include <utility>
-#include <vector>
-
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/connected_components.hpp>
-#include <boost/range/iterator_range.hpp>
-
-
-namespace tempo {
-
-/// The relations of two intervals that do not overlap: the only ones two actions of one hand
-/// can have, and the only ones pre-assignment fixes (they say the actions do not interact
-/// beyond their order).
-inline constexpr allen::relation_set non_overlapping_relations{
-    allen::relation::before, allen::relation::meets, allen::relation::met_by,
-    allen::relation::after};
-
-/// An action pair (first < second) and a relation of first to second.
-struct action_pair_relation {
-    std::size_t first = 0;
-    std::size_t second = 0;
-    allen::relation relation = allen::relation::before;
-
-    friend bool operator==(const action_pair_relation&, const action_pair_relation&) = default;
-};
-
-namespace detail {
-
-inline std::string numbered_action(const std::vector<std::string>& names, std::size_t action) {
-    return action < names.size() ? names[action] : "action " + std::to_string(action);
-}
-
-inline std::string pair_relation_text(const std::vector<std::string>& names, std::size_t first,
-                                      allen::relation r, std::size_t second) {
-    return numbered_action(names, first) + " " + std::string(allen::short_name(r)) + " " +
-           numbered_action(names, second);
-}
-
-inline void check_action_names(const std::vector<std::string>& names, std::size_t actions,
-                               const char* where) {
-    if (!names.empty() && names.size() != actions) {
-        throw input_error(std::string(where) + ": " + std::to_string(names.size()) +
-                          " action names for " + std::to_string(actions) +
-                          " actions (give one per action, or none)");
-    }
-}
-
-} // namespace detail
-
-/// What the demonstrations say about each action pair: for every unordered pair, the crisp
-/// relation it had in each demonstration that contains both actions (none when never
-/// observed together). Relations are stored from the lower to the higher action index.
-class pair_observations {
-public:
-    pair_observations() = default;
-
-    /// One hand per action; `labels` (e.g. "cut banana") is empty or holds one per action.
-    explicit pair_observations(std::vector<hand> hands, std::vector<std::string> labels = {})
-        : hands_(std::move(hands)), labels_(std::move(labels)), pairs_(hands_.size()),
-          observed_(pairs_.size()) {
-        if (!labels_.empty() && labels_.size() != hands_.size()) {
-            throw input_error("pair_observations: " + std::to_string(labels_.size()) +
-                              " labels for " + std::to_string(hands_.size()) +
-                              " actions (give one per action, or none)");
-        }
-    }
-
-    [[nodiscard]] std::size_t actions() const noexcept { return hands_.size(); }
-    [[nodiscard]] const pair_index& pairs() const noexcept { return pairs_; }
-
-    [[nodiscard]] hand hand_of(std::size_t action) const {
-        check_action(action);
-        return hands_[action];
-    }
-
-    /// How messages name an action: `action 3 "cut banana" (left hand)`.
-    [[nodiscard]] std::string describe(std::size_t action) const {
-        check_action(action);
-        std::string text = "action " + std::to_string(action);
-        if (!labels_.empty()) {
-            text += " \"" + labels_[action] + "\"";
-        }
-        return text + " (" + std::string(to_string(hands_[action])) + " hand)";
-    }
-
-    /// Records that, in one demonstration, action i had relation r to action j.
-    void observe(std::size_t i, std::size_t j, allen::relation r) {
-        const std::size_t pair = pairs_.at(i, j);
-        observed_[pair].push_back(i < j ? r : allen::converse(r));
-    }
-
-    /// The relations observed for pair `pair`, from its lower to its higher action.
-    [[nodiscard]] const std::vector<allen::relation>& observed(std::size_t pair) const {
-        if (pair >= observed_.size()) {
-            throw input_error("pair_observations: pair " + std::to_string(pair) +
-                              " is out of range for " + std::to_string(actions()) + " actions");
-        }
-        return observed_[pair];
-    }
-
-    /// The relations observed of action i to action j.
-    [[nodiscard]] std::vector<allen::relation> observed(std::size_t i, std::size_t j) const {
-        std::vector<allen::relation> relations = observed_[pairs_.at(i, j)];
-        if (i > j) {
-            std::transform(relations.begin(), relations.end(), relations.begin(),
-                           [](allen::relation r) { return allen::converse(r); });
-        }
-        return relations;
-    }
-
-private:
-    void check_action(std::size_t action) const {
-        if (action >= hands_.size()) {
-            throw input_error("pair_observations: action " + std::to_string(action) +
-                              " is out of range for " + std::to_string(hands_.size()) + " actions");
-        }
-    }
-
-    std::vector<hand> hands_;
-    std::vector<std::string> labels_;
-    pair_index pairs_;
-    std::vector<std::vector<allen::relation>> observed_;
-};
-
-struct pre_assignment_options {
-    /// θ: a relation of `<`, `m`, `mi`, `>` is pre-assigned when it holds in at least this
-    /// share of the demonstrations containing both actions. Must be in (0.5, 1], so that at
-    /// most one relation can qualify.
-    double share = 0.95;
-    /// Narrow every domain by path consistency when the pre-assignments are consistent. This
-    /// is a departure from the literal DESIGN: it turns precedences implied by others (a < b,
-    /// b < c give a < c even when a < c was seen in fewer than θ of the demonstrations) into
-    /// strict precedence, so subtasks split where the data says they must, and it guarantees
-    /// that the subtask order has no cycle (see find_subtasks). `false` keeps the literal
-    /// domains.
-    bool propagate = true;
-};
-
-/// A pre-assigned pair: `relation` held in `holding` of the `observed` demonstrations
-/// containing both actions.
-struct pre_assigned_pair {
-    std::size_t first = 0;
-    std::size_t second = 0;
-    allen::relation relation = allen::relation::before;
-    std::size_t holding = 0;
-    std::size_t observed = 0;
-
-    [[nodiscard]] double share() const noexcept {
-        return static_cast<double>(holding) / static_cast<double>(observed);
-    }
-    friend bool operator==(const pre_assigned_pair&, const pre_assigned_pair&) = default;
-};
-
-/// Bad data: two actions of one hand observed `count` times (of `observed`) with a relation
-/// of overlapping intervals. Their domain stays restricted to the non-overlapping relations.
-struct same_hand_violation {
-    std::size_t first = 0;
-    std::size_t second = 0;
-    allen::relation relation = allen::relation::overlaps;
-    std::size_t count = 0;
-    std::size_t observed = 0;
-};
-
-/// Pre-assignments that path consistency rejects together (with the same-hand restrictions):
-/// a minimal set, each one needed for the contradiction. `emptied` is the pair left with no
-/// possible relation when only these are applied.
-struct pre_assignment_contradiction {
-    std::vector<pre_assigned_pair> pre_assignments;
-    std::pair<std::size_t, std::size_t> emptied{0, 0};
-};
-
-struct pre_assignment_result {
-    /// The actions with their domains: same-hand pairs restricted, pre-assigned pairs fixed,
-    /// and, when `propagated`, every domain narrowed by path consistency.
-    assignment_problem<interval_algebra> problem;
-    /// How messages name each action.
-    std::vector<std::string> action_names;
-    /// In pair order.
-    std::vector<pre_assigned_pair> pre_assigned;
-    /// Pairs not pre-assigned that path consistency narrowed to one relation (only when
-    /// propagated).
-    std::vector<action_pair_relation> implied;
-    /// Pairs never observed together: their domain is left open (the hand restriction
-    /// applies), so they join the same subtask.
-    std::vector<std::pair<std::size_t, std::size_t>> unobserved;
-    std::vector<same_hand_violation> same_hand_violations;
-    /// Disjoint minimal sets of contradicting pre-assignments; dropping one pre-assignment of
-    /// each leaves a path-consistent problem. When not empty, `problem` is not propagated.
-    std::vector<pre_assignment_contradiction> contradictions;
-    bool propagated = false;
-
-    /// True when the data showed no same-hand overlap and the pre-assignments agree.
-    [[nodiscard]] bool ok() const noexcept {
-        return same_hand_violations.empty() && contradictions.empty();
-    }
-
-    /// What is wrong (empty when ok()), one line per problem, naming actions and relations.
-    [[nodiscard]] std::string problems() const {
-        std::string text;
-        for (const same_hand_violation& violation : same_hand_violations) {
-            text += detail::pair_relation_text(action_names, violation.first, violation.relation,
-                                               violation.second) +
-                    " (" + std::string(allen::long_name(violation.relation)) + ") in " +
-                    std::to_string(violation.count) + " of " + std::to_string(violation.observed) +
-                    " demonstrations, impossible for two actions of one hand\n";
-        }
-        for (const pre_assignment_contradiction& contradiction : contradictions) {
-            text += "contradictory pre-assignments:";
-            const char* separator = " ";
-            for (const pre_assigned_pair& pair : contradiction.pre_assignments) {
-                text += separator + describe(pair);
-                separator = "; ";
-            }
-            text += " (together they leave no relation for " + name(contradiction.emptied.first) +
-                    " and " + name(contradiction.emptied.second) + ")\n";
-        }
-        return text;
-    }
-
-    /// Everything pre-assignment did, one line per item.
-    [[nodiscard]] std::string summary() const {
-        std::string text = "pre-assigned " + std::to_string(pre_assigned.size()) + " of " +
-                           std::to_string(problem.pairs().size()) + " pairs\n";
-        for (const pre_assigned_pair& pair : pre_assigned) {
-            text += "  " + describe(pair) + "\n";
-        }
-        for (const action_pair_relation& pair : implied) {
-            text +=
-                "  implied by path consistency: " +
-                detail::pair_relation_text(action_names, pair.first, pair.relation, pair.second) +
-                "\n";
-        }
-        for (const auto& [first, second] : unobserved) {
-            text += "  never observed together (domain left open): " + name(first) + " and " +
-                    name(second) + "\n";
-        }
-        return text + problems();
-    }
-
-    /// Raises input_error listing problems() unless ok().
-    void require_ok() const {
-        if (!ok()) {
-            throw input_error("pre-assignment: " + problems());
-        }
-    }
-
-    [[nodiscard]] std::string describe(const pre_assigned_pair& pair) const {
-        return detail::pair_relation_text(action_names, pair.first, pair.relation, pair.second) +
-               " in " + std::to_string(pair.holding) + " of " + std::to_string(pair.observed) +
-               " demonstrations (share " + format_number(pair.share()) + ")";
-    }
-
-private:
-    [[nodiscard]] std::string name(std::size_t action) const {
-        return detail::numbered_action(action_names, action);
-    }
-};
-
-namespace detail {
-
-inline constraint_network<interval_algebra> network_with(
-    const assignment_problem<interval_algebra>& background,
-    const std::vector<pre_assigned_pair>& candidates, const std::vector<std::size_t>& chosen) {
-    const std::size_t n = background.variables();
-    constraint_network<interval_algebra> network(n);
-    for (std::size_t pair = 0; pair < background.pairs().size(); ++pair) {
-        const auto [i, j] = background.pairs().endpoints(pair);
-        network.set(i, j, background.pair_domain(pair));
-    }
-    for (const std::size_t index : chosen) {
-        const pre_assigned_pair& pair = candidates[index];
-        network.constrain(pair.first, pair.second, allen::relation_set{pair.relation});
-    }
-    return network;
-}
-
-/// Deletion-based minimal sets: shrink the still-contradicting pre-assignments to a minimal
-/// core, record it, remove it, repeat until the rest is path-consistent. Path consistency is
-/// sound but not complete for these domains, so a contradiction found is real; one it misses
-/// is left to the assignment search (which then finds no assignment).
-inline std::vector<pre_assignment_contradiction> find_contradictions(
-    const assignment_problem<interval_algebra>& background,
-    const std::vector<pre_assigned_pair>& pre_assigned) {
-    const auto consistent = [&](const std::vector<std::size_t>& chosen) {
-        constraint_network<interval_algebra> network =
-            network_with(background, pre_assigned, chosen);
-        return enforce_path_consistency(network);
-    };
-    std::vector<pre_assignment_contradiction> found;
-    std::vector<std::size_t> remaining(pre_assigned.size());
-    for (std::size_t index = 0; index < remaining.size(); ++index) {
-        remaining[index] = index;
-    }
-    while (!consistent(remaining).consistent) {
-        std::vector<std::size_t> core = remaining;
-        // From the back, so the core keeps the earliest pairs that still contradict.
-        for (auto candidate_at = remaining.rbegin(); candidate_at != remaining.rend();
-             ++candidate_at) {
-            const std::size_t candidate = *candidate_at;
-            std::vector<std::size_t> without;
-            for (const std::size_t kept : core) {
-                if (kept != candidate) {
-                    without.push_back(kept);
-                }
-            }
-            if (!consistent(without).consistent) {
-                core = std::move(without);
-            }
-        }
-        pre_assignment_contradiction contradiction;
-        contradiction.emptied = *consistent(core).empty_pair;
-        for (const std::size_t index : core) {
-            contradiction.pre_assignments.push_back(pre_assigned[index]);
-        }
-        found.push_back(std::move(contradiction));
-        if (core.empty()) {
-            break; // the restrictions alone contradict each other; nothing more to peel off
-        }
-        std::erase_if(remaining, [&](std::size_t index) {
-            return std::find(core.begin(), core.end(), index) != core.end();
-        });
-    }
-    return found;
-}
-
-} // namespace detail
-
-/// Builds the assignment problem of all actions from what was observed: same-hand pairs
-/// restricted to `<`, `m`, `mi`, `>`; a pair pre-assigned one of those when it held in at
-/// least options.share of the demonstrations containing both; then path consistency, which
-/// reports contradictions among the pre-assignments or (options.propagate) narrows all
-/// domains. Raises input_error only for bad options.
-[[nodiscard]] inline pre_assignment_result pre_assign(const pair_observations& observations,
-                                                      const pre_assignment_options& options = {}) {
-    if (!(options.share > 0.5 && options.share <= 1.0)) {
-        throw input_error("pre_assignment_options::share = " + format_number(options.share) +
-                          " is not in (0.5, 1]");
-    }
-    const std::size_t n = observations.actions();
-    pre_assignment_result result;
-    result.problem = assignment_problem<interval_algebra>(n);
-    for (std::size_t action = 0; action < n; ++action) {
-        result.action_names.push_back(observations.describe(action));
-    }
-    for (std::size_t pair = 0; pair < result.problem.pairs().size(); ++pair) {
-        const auto [i, j] = result.problem.pairs().endpoints(pair);
-        const bool same_hand = observations.hand_of(i) == observations.hand_of(j);
-        if (same_hand) {
-            result.problem.restrict(i, j, non_overlapping_relations);
-        }
-        const std::vector<allen::relation>& seen = observations.observed(pair);
-        if (seen.empty()) {
-            result.unobserved.emplace_back(i, j);
-            continue;
-        }
-        std::array<std::size_t, allen::relation_count> counts{};
-        for (const allen::relation r : seen) {
-            ++counts[allen::index(r)];
-        }
-        for (const allen::relation r : allen::all_relations) {
-            const std::size_t count = counts[allen::index(r)];
-            if (count == 0) {
-                continue;
-            }
-            if (same_hand && !non_overlapping_relations.contains(r)) {
-                result.same_hand_violations.push_back({i, j, r, count, seen.size()});
-            }
-            const pre_assigned_pair candidate{i, j, r, count, seen.size()};
-            if (non_overlapping_relations.contains(r) && candidate.share() >= options.share) {
-                result.pre_assigned.push_back(candidate);
-            }
-        }
-    }
-    const assignment_problem<interval_algebra> background = result.problem;
-    std::vector<std::size_t> all(result.pre_assigned.size());
-    for (std::size_t index = 0; index < all.size(); ++index) {
-        all[index] = index;
-        const pre_assigned_pair& pair = result.pre_assigned[index];
-        result.problem.assign(pair.first, pair.second, pair.relation);
-    }
-    constraint_network<interval_algebra> network =
-        detail::network_with(background, result.pre_assigned, all);
-    if (!enforce_path_consistency(network).consistent) {
-        result.contradictions = detail::find_contradictions(background, result.pre_assigned);
-        return result;
-    }
-    if (!options.propagate) {
-        return result;
-    }
-    for (std::size_t pair = 0; pair < result.problem.pairs().size(); ++pair) {
-        const auto [i, j] = result.problem.pairs().endpoints(pair);
-        const bool was_single = result.problem.pair_domain(pair).is_singleton();
-        result.problem.restrict(i, j, network(i, j));
-        const allen::relation_set narrowed = result.problem.pair_domain(pair);
-        if (!was_single && narrowed.is_singleton()) {
-            result.implied.push_back({i, j, narrowed.front()});
-        }
-    }
-    result.propagated = true;
-    return result;
-}
-
-/// A part of the task that can be planned on its own. Local variable k of `problem` is
-/// global action actions[k].
-struct subtask {
-    /// Global action indices, ascending.
-    std::vector<std::size_t> actions;
-    /// The domains of the global problem among these actions.
-    assignment_problem<interval_algebra> problem;
-
-    [[nodiscard]] std::size_t global_action(std::size_t local) const {
-        if (local >= actions.size()) {
-            throw input_error("subtask: local action " + std::to_string(local) +
-                              " is out of range for a subtask of " +
-                              std::to_string(actions.size()) + " actions");
-        }
-        return actions[local];
-    }
-    /// The local index of global action `global`, or empty when it is not in this subtask.
-    [[nodiscard]] std::optional<std::size_t> local_action(std::size_t global) const {
-        const auto found = std::lower_bound(actions.begin(), actions.end(), global);
-        if (found == actions.end() || *found != global) {
-            return std::nullopt;
-        }
-        return static_cast<std::size_t>(found - actions.begin());
-    }
-    /// The degrees of a table over all actions, renumbered to this subtask's local indices.
-    [[nodiscard]] degree_table<interval_algebra> local_degrees(
-        const degree_table<interval_algebra>& global) const {
-        degree_table<interval_algebra> local(actions.size());
-        for (std::size_t a = 0; a < actions.size(); ++a) {
-            for (std::size_t b = a + 1; b < actions.size(); ++b) {
-                for (const allen::relation r : allen::all_relations) {
-                    local.set(a, b, r, global(actions[a], actions[b], r));
-                }
-            }
-        }
-        return local;
-    }
-};
-
-/// Subtask `earlier` strictly precedes subtask `later`: every listed action pair (an action of
-/// `earlier`, an action of `later`) has the domain {<}.
-struct subtask_precedence {
-    std::size_t earlier = 0;
-    std::size_t later = 0;
-    std::vector<std::pair<std::size_t, std::size_t>> action_pairs;
-};
-
-/// Subtasks that precede each other in a circle: subtasks[k] precedes subtasks[k + 1] (and
-/// the last the first) because of the action pair witnesses[k] = (earlier, later action).
-struct precedence_cycle {
-    std::vector<std::size_t> subtasks;
-    std::vector<std::pair<std::size_t, std::size_t>> witnesses;
-};
-
-struct subtask_decomposition {
-    /// In execution order when ordered(); otherwise the ones that could be ordered first, then
-    /// the rest by their smallest action.
-    std::vector<subtask> subtasks;
-    /// For each global action, the position of its subtask.
-    std::vector<std::size_t> subtask_of;
-    /// The precedences between subtasks, by (earlier, later).
-    std::vector<subtask_precedence> precedences;
-    std::optional<precedence_cycle> cycle;
-    std::vector<std::string> action_names;
-
-    [[nodiscard]] bool ordered() const noexcept { return !cycle.has_value(); }
-
-    /// "{action 0, action 2}".
-    [[nodiscard]] std::string describe_subtask(std::size_t position) const {
-        std::string text = "{";
-        const char* separator = "";
-        for (const std::size_t action : subtasks.at(position).actions) {
-            text += separator + detail::numbered_action(action_names, action);
-            separator = ", ";
-        }
-        return text + "}";
-    }
-
-    /// The cycle, naming the subtasks' actions and the pairs that order them (empty when
-    /// ordered()).
-    [[nodiscard]] std::string describe_cycle() const {
-        if (!cycle) {
-            return {};
-        }
-        std::string text = "the precedences between subtasks form a cycle:";
-        const std::size_t length = cycle->subtasks.size();
-        for (std::size_t step = 0; step < length; ++step) {
-            const auto [earlier, later] = cycle->witnesses[step];
-            text +=
-                (step == 0 ? " " : "; ") + describe_subtask(cycle->subtasks[step]) + " precedes " +
-                describe_subtask(cycle->subtasks[(step + 1) % length]) + " because " +
-                detail::pair_relation_text(action_names, earlier, allen::relation::before, later);
-        }
-        return text;
-    }
-
-    [[nodiscard]] std::string summary() const {
-        std::string text = std::to_string(subtasks.size()) + " subtasks\n";
-        for (std::size_t position = 0; position < subtasks.size(); ++position) {
-            text += "  " + std::to_string(position) + ": " + describe_subtask(position) + "\n";
-        }
-        for (const subtask_precedence& precedence : precedences) {
-            text += "  subtask " + std::to_string(precedence.earlier) + " before subtask " +
-                    std::to_string(precedence.later) + " (" +
-                    std::to_string(precedence.action_pairs.size()) + " action pairs)\n";
-        }
-        return cycle ? text + describe_cycle() + "\n" : text;
-    }
-
-    /// Raises input_error naming the cycle unless ordered().
-    void require_ordered() const {
-        if (!ordered()) {
-            throw input_error("find_subtasks: " + describe_cycle());
-        }
-    }
-};
-
-namespace detail {
-
-/// Raises input_error at the first pair (in pair order) with no possible relation.
-inline void check_no_empty_domain(const assignment_problem<interval_algebra>& problem,
-                                  const std::vector<std::string>& action_names) {
-    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
-        if (problem.pair_domain(pair).empty()) {
-            const auto [i, j] = problem.pairs().endpoints(pair);
-            throw input_error("find_subtasks: the pair " + numbered_action(action_names, i) +
-                              " and " + numbered_action(action_names, j) +
-                              " has no possible relation");
-        }
-    }
-}
-
-/// The connected components of the graph whose edges are the pairs whose domain is not
-/// exactly {<} or {>}: per action its component's label, labels numbered by their smallest
-/// action, so that the listing of unordered subtasks and the cycle reported do not depend on
-/// Boost's numbering.
-struct action_components {
-    std::vector<std::size_t> label_of_action;
-    std::size_t count = 0;
-};
-
-[[nodiscard]] inline action_components label_components(
-    const assignment_problem<interval_algebra>& problem) {
-    const std::size_t n = problem.variables();
-    const allen::relation_set before{allen::relation::before};
-    const allen::relation_set after{allen::relation::after};
-    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> joined(n);
-    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
-        const allen::relation_set domain = problem.pair_domain(pair);
-        if (domain != before && domain != after) {
-            const auto [i, j] = problem.pairs().endpoints(pair);
-            boost::add_edge(i, j, joined);
-        }
-    }
-    action_components components;
-    std::vector<std::size_t>& label = components.label_of_action;
-    label.resize(n);
-    const std::size_t boost_count =
-        n == 0 ? 0 : static_cast<std::size_t>(boost::connected_components(joined, label.data()));
-    constexpr std::size_t unnumbered = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> relabelled(boost_count, unnumbered);
-    for (std::size_t action = 0; action < n; ++action) {
-        if (relabelled[label[action]] == unnumbered) {
-            relabelled[label[action]] = components.count++;
-        }
-        label[action] = relabelled[label[action]];
-    }
-    return components;
-}
-
-/// (earlier component, later component) -> the action pairs (earlier action, later action)
-/// whose strict precedence orders them, in pair order.
-using component_precedences =
-    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>>;
-
-[[nodiscard]] inline component_precedences collect_precedences(
-    const assignment_problem<interval_algebra>& problem,
-    const std::vector<std::size_t>& label_of_action) {
-    const allen::relation_set before{allen::relation::before};
-    component_precedences precedences;
-    for (std::size_t pair = 0; pair < problem.pairs().size(); ++pair) {
-        const auto [i, j] = problem.pairs().endpoints(pair);
-        if (label_of_action[i] == label_of_action[j]) {
-            continue;
-        }
-        const bool i_first = problem.pair_domain(pair) == before;
-        const std::size_t earlier = i_first ? i : j;
-        const std::size_t later = i_first ? j : i;
-        precedences[{label_of_action[earlier], label_of_action[later]}].emplace_back(earlier,
-                                                                                     later);
-    }
-    return precedences;
-}
-
-/// Components in subtask order, and the labels of a cycle among them when there is one.
-struct component_order {
-    std::vector<std::size_t> labels;      ///< by position
-    std::vector<std::size_t> position_of; ///< by label
-    /// Each component precedes the next and the last the first, starting from the smallest
-    /// label.
-    std::optional<std::vector<std::size_t>> cycle;
-};
-
-/// One depth-first search over the edges from each component to the components before it,
-/// out-edges in increasing label. A component finishes only after every component before it,
-/// so with no cycle the finishing order is the subtask order. Any two components are ordered
-/// (a pair between them that is not strict precedence would have joined them), so the
-/// components that can be ordered first precede every other component: the search finishes
-/// them first, and they are the longest prefix of the finishing order whose every component
-/// has all its predecessors before it; the rest follow by label. Each of the rest has a
-/// predecessor among the rest, so from the smallest the search walks back through the
-/// smallest such predecessor (the ordered ones it meets on the way finish without a back
-/// edge) until it meets its own path: that loop, reversed, is the cycle reported.
-[[nodiscard]] inline component_order order_components(const component_precedences& precedences,
-                                                      std::size_t components) {
-    using predecessor_graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
-    predecessor_graph preceded_by(components);
-    // The map is sorted by (earlier, later), so each component's out-edges come in
-    // increasing label.
-    for (const auto& [ends, pairs] : precedences) {
-        boost::add_edge(ends.second, ends.first, preceded_by);
-    }
-    const depth_first_record<predecessor_graph> search = record_depth_first_search(preceded_by);
-
-    component_order order;
-    std::vector<bool> placed(components, false);
-    for (const std::size_t label : search.finishing_order) {
-        const auto before = boost::make_iterator_range(boost::out_edges(label, preceded_by));
-        if (!std::all_of(before.begin(), before.end(), [&](const auto& edge) {
-                return placed[boost::target(edge, preceded_by)];
-            })) {
-            break;
-        }
-        placed[label] = true;
-        order.labels.push_back(label);
-    }
-    for (std::size_t label = 0; label < components; ++label) {
-        if (!placed[label]) {
-            order.labels.push_back(label);
-        }
-    }
-    order.position_of.resize(components);
-    for (std::size_t position = 0; position < components; ++position) {
-        order.position_of[order.labels[position]] = position;
-    }
-
-    if (!search.acyclic()) {
-        std::vector<std::size_t> loop;
-        for (const auto& edge : search.cycle) {
-            loop.push_back(boost::source(edge, preceded_by));
-        }
-        std::reverse(loop.begin(), loop.end());
-        std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
-        order.cycle = std::move(loop);
-    }
-    return order;
-}
-
-/// The subtasks in order, each with its actions and the domains among them, and per action
-/// the position of its subtask.
-[[nodiscard]] inline subtask_decomposition split_into_subtasks(
-    const assignment_problem<interval_algebra>& problem,
-    const std::vector<std::size_t>& label_of_action, const component_order& order) {
-    const std::size_t n = problem.variables();
-    subtask_decomposition result;
-    result.subtasks.resize(order.labels.size());
-    result.subtask_of.resize(n);
-    for (std::size_t action = 0; action < n; ++action) {
-        result.subtask_of[action] = order.position_of[label_of_action[action]];
-        result.subtasks[result.subtask_of[action]].actions.push_back(action);
-    }
-    for (subtask& part : result.subtasks) {
-        part.problem = assignment_problem<interval_algebra>(part.actions.size());
-        for (std::size_t a = 0; a < part.actions.size(); ++a) {
-            for (std::size_t b = a + 1; b < part.actions.size(); ++b) {
-                part.problem.restrict(a, b, problem.domain(part.actions[a], part.actions[b]));
-            }
-        }
-    }
-    return result;
-}
-
-/// The precedences between subtasks, by (earlier, later) position.
-[[nodiscard]] inline std::vector<subtask_precedence> subtask_precedences(
-    const component_precedences& precedences, const component_order& order) {
-    std::vector<subtask_precedence> listed;
-    for (const auto& [ends, pairs] : precedences) {
-        listed.push_back({order.position_of[ends.first], order.position_of[ends.second], pairs});
-    }
-    std::sort(listed.begin(), listed.end(),
-              [](const subtask_precedence& left, const subtask_precedence& right) {
-                  return std::pair{left.earlier, left.later} <
-                         std::pair{right.earlier, right.later};
-              });
-    return listed;
-}
-
-/// The cycle of component labels as subtask positions, each step witnessed by its first
-/// action pair.
-[[nodiscard]] inline precedence_cycle subtask_cycle(const std::vector<std::size_t>& cycle_labels,
-                                                    const component_precedences& precedences,
-                                                    const component_order& order) {
-    precedence_cycle cycle;
-    for (std::size_t step = 0; step < cycle_labels.size(); ++step) {
-        const std::size_t from = cycle_labels[step];
-        const std::size_t to = cycle_labels[(step + 1) % cycle_labels.size()];
-        cycle.subtasks.push_back(order.position_of[from]);
-        cycle.witnesses.push_back(precedences.at({from, to}).front());
-    }
-    return cycle;
-}
-
-} // namespace detail
-
-/// Splits `problem` into subtasks: the connected components of the graph whose edges are the
-/// pairs whose domain is not exactly {<} or {>} (so pairs that may meet join), ordered by a
-/// topological sort of the precedences between components. Every two components have a
-/// precedence pair between them (any other pair would have joined them), so the order, when
-/// there is one, is unique and needs no tie-breaking. A cycle is reported, not broken. When the
-/// domains are path-consistent (pre_assign's default) there is none: an action adjacent to x
-/// cannot come before y when x < y without path consistency forcing it after x, so all of a
-/// component precedes all of another, and a cycle of such would compose to a contradiction.
-/// `action_names` (one per action, or none) are used in messages. Raises input_error for an
-/// empty domain or a wrong number of names.
-[[nodiscard]] inline subtask_decomposition find_subtasks(
-    const assignment_problem<interval_algebra>& problem,
-    std::vector<std::string> action_names = {}) {
-    detail::check_action_names(action_names, problem.variables(), "find_subtasks");
-    detail::check_no_empty_domain(problem, action_names);
-    const detail::action_components components = detail::label_components(problem);
-    const detail::component_precedences precedences =
-        detail::collect_precedences(problem, components.label_of_action);
-    const detail::component_order order = detail::order_components(precedences, components.count);
-    subtask_decomposition result =
-        detail::split_into_subtasks(problem, components.label_of_action, order);
-    result.precedences = detail::subtask_precedences(precedences, order);
-    if (order.cycle) {
-        result.cycle = detail::subtask_cycle(*order.cycle, precedences, order);
-    }
-    result.action_names = std::move(action_names);
-    return result;
-}
-
-/// find_subtasks on the problem pre-assignment built, naming actions as it does.
-[[nodiscard]] inline subtask_decomposition find_subtasks(const pre_assignment_result& pre) {
-    return find_subtasks(pre.problem, pre.action_names);
-}
-
-/// find_subtasks, raising input_error when the subtasks have no order.
-[[nodiscard]] inline subtask_decomposition find_ordered_subtasks(
-    const assignment_problem<interval_algebra>& problem,
-    std::vector<std::string> action_names = {}) {
-    subtask_decomposition result = find_subtasks(problem, std::move(action_names));
-    result.require_ordered();
-    return result;
-}
-
-/// Subtasks ready for planning: raises input_error when the data showed a same-hand overlap,
-/// the pre-assignments contradict each other, or the subtasks have no order.
-[[nodiscard]] inline subtask_decomposition find_ordered_subtasks(const pre_assignment_result& pre) {
-    pre.require_ok();
-    return find_ordered_subtasks(pre.problem, pre.action_names);
-}
-
-} // namespace tempo
-// end file tempo/task/subtasks.hpp
 // begin file tempo/task/task_model.hpp
 // The task model: everything the search and the planner need, learned from demonstrations in
 // one call. It joins the learning steps (action identity, pair statistics, relation degrees,
@@ -8419,6 +9024,9 @@ namespace tempo {
 struct task_model_options {
     learning_options learning;
     pre_assignment_options pre_assignment;
+    /// The paper's subtasks (chains.hpp); empty verb lists give the literal chains of meets.
+    chain_options chains;
+    episode_verbs episodes;
 };
 
 template <action_identity Identity = per_hand_identity>
@@ -8426,7 +9034,11 @@ struct task_model {
     std::string name;
     task_statistics<Identity> statistics;
     pre_assignment_result pre_assignment;
+    /// The independent parts of the search: components of the pairs not in strict
+    /// precedence, each searched and parametrized on its own.
     subtask_decomposition subtasks;
+    /// The paper's subtasks, from chains of meets, with the actions that span them.
+    chain_decomposition chains;
 
     [[nodiscard]] std::size_t actions() const noexcept { return statistics.actions.size(); }
     /// "left: hold bowl", in action index order.
@@ -8479,6 +9091,8 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
     model.statistics = learn(task, options.learning, policies);
     model.pre_assignment = pre_assign(observations_of(model.statistics), options.pre_assignment);
     model.subtasks = find_subtasks(model.pre_assignment);
+    model.chains = find_chain_subtasks(model.statistics.actions, options.learning.tolerance,
+                                       options.chains, options.episodes);
     return model;
 }
 
@@ -12437,6 +13051,19 @@ struct shown_timing {
     friend bool operator==(const shown_timing&, const shown_timing&) = default;
 };
 
+/// Where a plan's actions stand in the paper's subtasks (task/chains.hpp), by action index:
+/// each action's home subtask and the subtasks it spans (ascending, its home among them; more
+/// than one for an action that spans subtasks, such as a hand holding the bowl through two
+/// pours of the other hand). The subtasks are numbered 0..count-1 in execution order.
+struct chain_membership {
+    std::size_t count = 0;
+    std::vector<std::size_t> home;
+    std::vector<std::vector<std::size_t>> spans;
+
+    [[nodiscard]] bool spanning(std::size_t action) const { return spans.at(action).size() > 1; }
+    friend bool operator==(const chain_membership&, const chain_membership&) = default;
+};
+
 struct plan {
     /// Indexed by action: actions[a].action == a.
     std::vector<planned_action> actions;
@@ -12449,6 +13076,10 @@ struct plan {
     std::optional<plan_mode> mode;
     /// What its demonstrations show of its timing, when known (run_pipeline records it).
     std::optional<shown_timing> shown;
+    /// Its actions in the paper's subtasks, when known (run_pipeline records them). The
+    /// actions' `subtask` is the independent part of the search they were planned in, a
+    /// coarser split: a part holds every subtask that shares a non-precedence pair with it.
+    std::optional<chain_membership> chains;
 
     /// The actions of one hand, in time order (indices into `actions`).
     [[nodiscard]] std::vector<std::size_t> sequence(hand h) const {
@@ -13592,6 +14223,7 @@ template <class Solver = dual_active_set_solver<double>>
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 // begin file tempo/pipeline/objectives.hpp
@@ -14372,6 +15004,9 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);
     result.plan.mode = result.selection.mode;
     result.plan.shown = shown_timing_of(result.plan, result.model.statistics.actions.occurrences());
+    chain_decomposition spanned = with_plan_spans(result.model.chains, result.plan.relations);
+    result.plan.chains = chain_membership{spanned.subtasks.size(), std::move(spanned.subtask_of),
+                                          std::move(spanned.spans)};
     return result;
 }
 
@@ -16363,6 +16998,10 @@ inline void write_modes(const std::filesystem::path& file, const task_demonstrat
 //   0 <= low <= median <= high, and 0 <= low quantile <= high quantile <= 1. A duration's
 //   range is over at least one demonstration; the length's over none only when the plan has
 //   no action.
+// - "chain_subtasks" (optional; written when the plan has them): the paper's subtasks
+//   (task/chains.hpp), {"count": k, "home": [h per action], "spans": [[s, ...] per action]}:
+//   every h and s in 0..k-1, each action's spans ascending without repeats and holding its
+//   home, and every subtask the home of some action.
 // - "actions": entry a has "action": a (every index 0..n-1 once, in order); "label" (string,
 //   free text); "verb" (non-empty string); "object" (string, optional, "" when absent and
 //   omitted on writing when empty); "hand" ("left" or "right"); "subtask" (index into
@@ -16771,6 +17410,62 @@ inline shown_timing read_shown_timing(const json_reader& reader, const nlohmann:
     return shown;
 }
 
+inline chain_membership read_chain_membership(const json_reader& reader,
+                                              const nlohmann::json& value, std::size_t actions) {
+    const std::string where = "/chain_subtasks";
+    reader.expect_object(value, where, {"count", "home", "spans"});
+    chain_membership chains;
+    chains.count = reader.index(reader.member(value, where, "count"), where + "/count");
+    const nlohmann::json& home = reader.array(reader.member(value, where, "home"), where + "/home");
+    const nlohmann::json& spans =
+        reader.array(reader.member(value, where, "spans"), where + "/spans");
+    for (const auto& [list, name] : {std::pair{&home, "home"}, std::pair{&spans, "spans"}}) {
+        if (list->size() != actions) {
+            throw_json_error(reader.source(), where + "/" + name,
+                             std::to_string(list->size()) + " entries for " +
+                                 std::to_string(actions) + " actions (one per action)");
+        }
+    }
+    std::vector<bool> is_home(chains.count, false);
+    for (std::size_t a = 0; a < actions; ++a) {
+        const std::string at = "/" + std::to_string(a);
+        const std::size_t h = reader.index(home[a], where + "/home" + at);
+        if (h >= chains.count) {
+            throw_json_error(reader.source(), where + "/home" + at,
+                             "subtask " + std::to_string(h) + " is out of range (count " +
+                                 std::to_string(chains.count) + ")");
+        }
+        is_home[h] = true;
+        chains.home.push_back(h);
+        const nlohmann::json& spanned = reader.array(spans[a], where + "/spans" + at);
+        std::vector<std::size_t> read;
+        for (std::size_t k = 0; k < spanned.size(); ++k) {
+            const std::string pointer = where + "/spans" + at + "/" + std::to_string(k);
+            read.push_back(reader.index(spanned[k], pointer));
+            if (read.back() >= chains.count || (k > 0 && read[k] <= read[k - 1])) {
+                throw_json_error(reader.source(), pointer,
+                                 "subtask " + std::to_string(read.back()) +
+                                     " is out of range or out of order (ascending, each once, "
+                                     "below the count " +
+                                     std::to_string(chains.count) + ")");
+            }
+        }
+        if (std::find(read.begin(), read.end(), h) == read.end()) {
+            throw_json_error(reader.source(), where + "/spans" + at,
+                             "the spans do not hold the action's home subtask " +
+                                 std::to_string(h));
+        }
+        chains.spans.push_back(std::move(read));
+    }
+    for (std::size_t s = 0; s < chains.count; ++s) {
+        if (!is_home[s]) {
+            throw_json_error(reader.source(), where + "/count",
+                             "subtask " + std::to_string(s) + " is the home of no action");
+        }
+    }
+    return chains;
+}
+
 inline std::string range_text(const demonstrated_range& range) {
     return "{\"low\": " + nlohmann::json(range.low).dump() +
            ", \"median\": " + nlohmann::json(range.median).dump() +
@@ -16788,9 +17483,9 @@ inline std::string range_text(const demonstrated_range& range) {
     // The header first: a document of another format is named as such, not by its members.
     reader.expect_object(document, "");
     reader.check_header(document, plan_format_name, plan_format_version);
-    reader.expect_only_members(
-        document, "",
-        {"format", "version", "task", "mode", "shown", "subtasks", "actions", "relations"});
+    reader.expect_only_members(document, "",
+                               {"format", "version", "task", "mode", "shown", "chain_subtasks",
+                                "subtasks", "actions", "relations"});
     std::string name = reader.text(reader.member(document, "", "task"), "/task");
     plan result;
     if (document.contains("mode")) {
@@ -16830,6 +17525,10 @@ inline std::string range_text(const demonstrated_range& range) {
     result.relations = std::move(relations.network);
     if (document.contains("shown")) {
         result.shown = detail::read_shown_timing(reader, document["shown"], result.actions.size());
+    }
+    if (document.contains("chain_subtasks")) {
+        result.chains = detail::read_chain_membership(reader, document["chain_subtasks"],
+                                                      result.actions.size());
     }
     if (task_name != nullptr) {
         *task_name = std::move(name);
@@ -16893,6 +17592,11 @@ inline std::string range_text(const demonstrated_range& range) {
                              {"length", range(shown.shown->length)},
                              {"durations", std::move(durations)}};
     }
+    if (shown.chains) {
+        document["chain_subtasks"] = {{"count", shown.chains->count},
+                                      {"home", shown.chains->home},
+                                      {"spans", shown.chains->spans}};
+    }
     document["subtasks"] = std::move(subtasks);
     document["actions"] = std::move(actions);
     document["relations"] = detail::relations_to_json(shown.relations);
@@ -16950,6 +17654,11 @@ inline std::string range_text(const demonstrated_range& range) {
             text += detail::range_text(shown.shown->durations[at]);
         }
         text += shown.shown->durations.empty() ? "]}" : "\n  ]}";
+    }
+    if (shown.chains) {
+        text += ",\n  \"chain_subtasks\": {\"count\": " + std::to_string(shown.chains->count) +
+                ", \"home\": " + nlohmann::json(shown.chains->home).dump() +
+                ",\n    \"spans\": " + nlohmann::json(shown.chains->spans).dump() + "}";
     }
     text += "\n}\n";
     return text;
@@ -17669,18 +18378,23 @@ inline std::string gantt_legend(const std::vector<gantt_legend_item>& legend) {
 
 /// One action: a group with its tooltip, its bar and its label (inside, or above with an
 /// optional leader line).
+/// An action that spans subtasks is drawn apart: its bar lighter, outlined with dashes in
+/// the ink colour, so that a long hold reads as running beneath the subtasks it spans.
 inline std::string gantt_action(const planned_action& shown_action, const gantt_label& label,
                                 const std::string& tooltip, std::string_view fill, double left,
-                                double right, double bar_top) {
+                                double right, double bar_top, bool spanning) {
     const double bar_width = right - left;
     std::string out = "<g class=\"action\"" +
                       attribute("data-action", std::to_string(shown_action.action)) +
                       attribute("data-hand", to_string(shown_action.performer)) + ">\n";
     out += "<title>" + escape_xml(tooltip) + "</title>\n";
-    out += "<rect class=\"bar\"" + attribute("x", left) + attribute("y", bar_top) +
-           attribute("width", bar_width) + attribute("height", gantt_bar_height) +
-           attribute("rx", std::min(4.0, 0.5 * bar_width)) + attribute("fill", fill) +
-           " stroke=\"#ffffff\" stroke-width=\"1\"/>\n";
+    out += std::string(spanning ? "<rect class=\"bar spanning\"" : "<rect class=\"bar\"") +
+           attribute("x", left) + attribute("y", bar_top) + attribute("width", bar_width) +
+           attribute("height", gantt_bar_height) + attribute("rx", std::min(4.0, 0.5 * bar_width)) +
+           attribute("fill", fill) +
+           (spanning ? std::string(" fill-opacity=\"0.45\" stroke=\"") + std::string(ink) +
+                           "\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"/>\n"
+                     : std::string(" stroke=\"#ffffff\" stroke-width=\"1\"/>\n"));
     if (label.where == gantt_label::placement::inside) {
         out +=
             text_element("label", left + 0.5 * bar_width,
@@ -17735,6 +18449,13 @@ inline void check_gantt_input(const plan& shown, const gantt_options& options) {
         }
         check_interval(shown.actions[index].time,
                        "gantt_svg: " + action_location(shown, index) + " time");
+    }
+    if (shown.chains && (shown.chains->home.size() != shown.actions.size() ||
+                         shown.chains->spans.size() != shown.actions.size())) {
+        throw input_error("gantt_svg: plan.chains has " +
+                          std::to_string(shown.chains->home.size()) + " homes and " +
+                          std::to_string(shown.chains->spans.size()) + " spans for " +
+                          std::to_string(shown.actions.size()) + " actions");
     }
     if (!options.demonstration_names.empty() &&
         options.demonstration_names.size() != options.demonstrations.size()) {
@@ -17850,12 +18571,22 @@ inline gantt_lane place_gantt_lane_labels(const plan& shown, hand performer,
     return lane;
 }
 
-/// The subtasks the plan's actions belong to, ascending and each once: a subtask's position
-/// here picks its colour.
+/// The subtask an action is drawn in: its home among the paper's subtasks when the plan has
+/// them, else the part of the search it was planned in.
+inline std::size_t drawn_subtask(const plan& shown, std::size_t action) {
+    return shown.chains ? shown.chains->home.at(action) : shown.actions.at(action).subtask;
+}
+
+inline bool drawn_spanning(const plan& shown, std::size_t action) {
+    return shown.chains && shown.chains->spanning(action);
+}
+
+/// The subtasks the plan's actions are drawn in, ascending and each once: a subtask's
+/// position here picks its colour.
 inline std::vector<std::size_t> subtasks_shown(const plan& shown) {
     std::vector<std::size_t> subtasks;
-    for (const planned_action& shown_action : shown.actions) {
-        subtasks.push_back(shown_action.subtask);
+    for (std::size_t action = 0; action < shown.actions.size(); ++action) {
+        subtasks.push_back(drawn_subtask(shown, action));
     }
     std::sort(subtasks.begin(), subtasks.end());
     subtasks.erase(std::unique(subtasks.begin(), subtasks.end()), subtasks.end());
@@ -18004,7 +18735,7 @@ inline std::string gantt_demonstrations(const plan& shown, const gantt_options& 
                    attribute("x", layout.axis.x_of(time->start)) + attribute("y", y) +
                    attribute("width", layout.axis.x_of(time->end) - layout.axis.x_of(time->start)) +
                    attribute("height", strip.bar_height) +
-                   attribute("fill", layout.colour_of(shown_action.subtask)) +
+                   attribute("fill", layout.colour_of(drawn_subtask(shown, index))) +
                    attribute("fill-opacity", strip.opacity) + "><title>" +
                    escape_xml(name + ": " + bar_label(shown_action) + ", " + seconds_span(*time)) +
                    "</title></rect>\n";
@@ -18013,14 +18744,24 @@ inline std::string gantt_demonstrations(const plan& shown, const gantt_options& 
     return out + "</g>\n";
 }
 
-/// An action's tooltip: its whole label, its times and its subtask.
-inline std::string action_tooltip(const planned_action& shown_action,
+/// An action's tooltip: its whole label, its times and its subtask, or every subtask it
+/// spans.
+inline std::string action_tooltip(const plan& shown, std::size_t action,
                                   const gantt_options& options) {
+    const planned_action& shown_action = shown.actions[action];
+    std::string subtasks = subtask_name(options, drawn_subtask(shown, action));
+    if (drawn_spanning(shown, action)) {
+        subtasks = "spans";
+        const char* separator = " ";
+        for (const std::size_t spanned : shown.chains->spans[action]) {
+            subtasks += separator + subtask_name(options, spanned);
+            separator = ", ";
+        }
+    }
     return (shown_action.label.empty()
                 ? std::string(to_string(shown_action.performer)) + ": " + shown_action.what.label()
                 : shown_action.label) +
-           "\n" + seconds_span(shown_action.time) + "\n" +
-           subtask_name(options, shown_action.subtask);
+           "\n" + seconds_span(shown_action.time) + "\n" + subtasks;
 }
 
 /// The plan's actions, lane by lane in time order.
@@ -18029,11 +18770,13 @@ inline std::string gantt_actions(const plan& shown, const gantt_options& options
     std::string out;
     for (const gantt_lane& lane : layout.lanes) {
         for (std::size_t position = 0; position < lane.actions.size(); ++position) {
-            const planned_action& shown_action = shown.actions[lane.actions[position]];
+            const std::size_t action = lane.actions[position];
+            const planned_action& shown_action = shown.actions[action];
             out += gantt_action(
-                shown_action, lane.labels[position], action_tooltip(shown_action, options),
-                layout.colour_of(shown_action.subtask), layout.axis.x_of(shown_action.time.start),
-                layout.axis.x_of(shown_action.time.end), lane.bar_top);
+                shown_action, lane.labels[position], action_tooltip(shown, action, options),
+                layout.colour_of(drawn_subtask(shown, action)),
+                layout.axis.x_of(shown_action.time.start), layout.axis.x_of(shown_action.time.end),
+                lane.bar_top, drawn_spanning(shown, action));
         }
     }
     return out;
@@ -18054,9 +18797,11 @@ inline std::string gantt_axis(const gantt_layout& layout, std::string_view time_
 } // namespace detail::svg
 
 /// A Gantt chart of the plan: one lane per hand (left above right), each action a rounded bar
-/// coloured by subtask and labelled "verb object" (inside when it fits, else above, else
-/// abbreviated; the tooltip always holds the whole label and the times), a time axis in
-/// seconds, a legend of the subtasks and, when given, every demonstration's actions as thin
+/// coloured by subtask (the paper's subtasks when the plan has them, see drawn_subtask) and
+/// labelled "verb object" (inside when it fits, else above, else abbreviated; the tooltip
+/// always holds the whole label, the times and the subtasks), an action that spans subtasks
+/// lighter with a dashed outline (class "bar spanning"), a time axis in seconds, a legend of
+/// the subtasks and, when given, every demonstration's actions as thin
 /// translucent bars beneath the plan's bars in the same lane. An empty plan gives empty lanes
 /// with a note. Raises input_error naming the action or demonstration for times that are not
 /// finite or not intervals, and for demonstrations that do not have one entry per action.

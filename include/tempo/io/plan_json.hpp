@@ -33,6 +33,10 @@
 //   0 <= low <= median <= high, and 0 <= low quantile <= high quantile <= 1. A duration's
 //   range is over at least one demonstration; the length's over none only when the plan has
 //   no action.
+// - "chain_subtasks" (optional; written when the plan has them): the paper's subtasks
+//   (task/chains.hpp), {"count": k, "home": [h per action], "spans": [[s, ...] per action]}:
+//   every h and s in 0..k-1, each action's spans ascending without repeats and holding its
+//   home, and every subtask the home of some action.
 // - "actions": entry a has "action": a (every index 0..n-1 once, in order); "label" (string,
 //   free text); "verb" (non-empty string); "object" (string, optional, "" when absent and
 //   omitted on writing when empty); "hand" ("left" or "right"); "subtask" (index into
@@ -453,6 +457,62 @@ inline shown_timing read_shown_timing(const json_reader& reader, const nlohmann:
     return shown;
 }
 
+inline chain_membership read_chain_membership(const json_reader& reader,
+                                              const nlohmann::json& value, std::size_t actions) {
+    const std::string where = "/chain_subtasks";
+    reader.expect_object(value, where, {"count", "home", "spans"});
+    chain_membership chains;
+    chains.count = reader.index(reader.member(value, where, "count"), where + "/count");
+    const nlohmann::json& home = reader.array(reader.member(value, where, "home"), where + "/home");
+    const nlohmann::json& spans =
+        reader.array(reader.member(value, where, "spans"), where + "/spans");
+    for (const auto& [list, name] : {std::pair{&home, "home"}, std::pair{&spans, "spans"}}) {
+        if (list->size() != actions) {
+            throw_json_error(reader.source(), where + "/" + name,
+                             std::to_string(list->size()) + " entries for " +
+                                 std::to_string(actions) + " actions (one per action)");
+        }
+    }
+    std::vector<bool> is_home(chains.count, false);
+    for (std::size_t a = 0; a < actions; ++a) {
+        const std::string at = "/" + std::to_string(a);
+        const std::size_t h = reader.index(home[a], where + "/home" + at);
+        if (h >= chains.count) {
+            throw_json_error(reader.source(), where + "/home" + at,
+                             "subtask " + std::to_string(h) + " is out of range (count " +
+                                 std::to_string(chains.count) + ")");
+        }
+        is_home[h] = true;
+        chains.home.push_back(h);
+        const nlohmann::json& spanned = reader.array(spans[a], where + "/spans" + at);
+        std::vector<std::size_t> read;
+        for (std::size_t k = 0; k < spanned.size(); ++k) {
+            const std::string pointer = where + "/spans" + at + "/" + std::to_string(k);
+            read.push_back(reader.index(spanned[k], pointer));
+            if (read.back() >= chains.count || (k > 0 && read[k] <= read[k - 1])) {
+                throw_json_error(reader.source(), pointer,
+                                 "subtask " + std::to_string(read.back()) +
+                                     " is out of range or out of order (ascending, each once, "
+                                     "below the count " +
+                                     std::to_string(chains.count) + ")");
+            }
+        }
+        if (std::find(read.begin(), read.end(), h) == read.end()) {
+            throw_json_error(reader.source(), where + "/spans" + at,
+                             "the spans do not hold the action's home subtask " +
+                                 std::to_string(h));
+        }
+        chains.spans.push_back(std::move(read));
+    }
+    for (std::size_t s = 0; s < chains.count; ++s) {
+        if (!is_home[s]) {
+            throw_json_error(reader.source(), where + "/count",
+                             "subtask " + std::to_string(s) + " is the home of no action");
+        }
+    }
+    return chains;
+}
+
 inline std::string range_text(const demonstrated_range& range) {
     return "{\"low\": " + nlohmann::json(range.low).dump() +
            ", \"median\": " + nlohmann::json(range.median).dump() +
@@ -470,9 +530,9 @@ inline std::string range_text(const demonstrated_range& range) {
     // The header first: a document of another format is named as such, not by its members.
     reader.expect_object(document, "");
     reader.check_header(document, plan_format_name, plan_format_version);
-    reader.expect_only_members(
-        document, "",
-        {"format", "version", "task", "mode", "shown", "subtasks", "actions", "relations"});
+    reader.expect_only_members(document, "",
+                               {"format", "version", "task", "mode", "shown", "chain_subtasks",
+                                "subtasks", "actions", "relations"});
     std::string name = reader.text(reader.member(document, "", "task"), "/task");
     plan result;
     if (document.contains("mode")) {
@@ -512,6 +572,10 @@ inline std::string range_text(const demonstrated_range& range) {
     result.relations = std::move(relations.network);
     if (document.contains("shown")) {
         result.shown = detail::read_shown_timing(reader, document["shown"], result.actions.size());
+    }
+    if (document.contains("chain_subtasks")) {
+        result.chains = detail::read_chain_membership(reader, document["chain_subtasks"],
+                                                      result.actions.size());
     }
     if (task_name != nullptr) {
         *task_name = std::move(name);
@@ -575,6 +639,11 @@ inline std::string range_text(const demonstrated_range& range) {
                              {"length", range(shown.shown->length)},
                              {"durations", std::move(durations)}};
     }
+    if (shown.chains) {
+        document["chain_subtasks"] = {{"count", shown.chains->count},
+                                      {"home", shown.chains->home},
+                                      {"spans", shown.chains->spans}};
+    }
     document["subtasks"] = std::move(subtasks);
     document["actions"] = std::move(actions);
     document["relations"] = detail::relations_to_json(shown.relations);
@@ -632,6 +701,11 @@ inline std::string range_text(const demonstrated_range& range) {
             text += detail::range_text(shown.shown->durations[at]);
         }
         text += shown.shown->durations.empty() ? "]}" : "\n  ]}";
+    }
+    if (shown.chains) {
+        text += ",\n  \"chain_subtasks\": {\"count\": " + std::to_string(shown.chains->count) +
+                ", \"home\": " + nlohmann::json(shown.chains->home).dump() +
+                ",\n    \"spans\": " + nlohmann::json(shown.chains->spans).dump() + "}";
     }
     text += "\n}\n";
     return text;

@@ -563,18 +563,23 @@ inline std::string gantt_legend(const std::vector<gantt_legend_item>& legend) {
 
 /// One action: a group with its tooltip, its bar and its label (inside, or above with an
 /// optional leader line).
+/// An action that spans subtasks is drawn apart: its bar lighter, outlined with dashes in
+/// the ink colour, so that a long hold reads as running beneath the subtasks it spans.
 inline std::string gantt_action(const planned_action& shown_action, const gantt_label& label,
                                 const std::string& tooltip, std::string_view fill, double left,
-                                double right, double bar_top) {
+                                double right, double bar_top, bool spanning) {
     const double bar_width = right - left;
     std::string out = "<g class=\"action\"" +
                       attribute("data-action", std::to_string(shown_action.action)) +
                       attribute("data-hand", to_string(shown_action.performer)) + ">\n";
     out += "<title>" + escape_xml(tooltip) + "</title>\n";
-    out += "<rect class=\"bar\"" + attribute("x", left) + attribute("y", bar_top) +
-           attribute("width", bar_width) + attribute("height", gantt_bar_height) +
-           attribute("rx", std::min(4.0, 0.5 * bar_width)) + attribute("fill", fill) +
-           " stroke=\"#ffffff\" stroke-width=\"1\"/>\n";
+    out += std::string(spanning ? "<rect class=\"bar spanning\"" : "<rect class=\"bar\"") +
+           attribute("x", left) + attribute("y", bar_top) + attribute("width", bar_width) +
+           attribute("height", gantt_bar_height) + attribute("rx", std::min(4.0, 0.5 * bar_width)) +
+           attribute("fill", fill) +
+           (spanning ? std::string(" fill-opacity=\"0.45\" stroke=\"") + std::string(ink) +
+                           "\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"/>\n"
+                     : std::string(" stroke=\"#ffffff\" stroke-width=\"1\"/>\n"));
     if (label.where == gantt_label::placement::inside) {
         out +=
             text_element("label", left + 0.5 * bar_width,
@@ -629,6 +634,13 @@ inline void check_gantt_input(const plan& shown, const gantt_options& options) {
         }
         check_interval(shown.actions[index].time,
                        "gantt_svg: " + action_location(shown, index) + " time");
+    }
+    if (shown.chains && (shown.chains->home.size() != shown.actions.size() ||
+                         shown.chains->spans.size() != shown.actions.size())) {
+        throw input_error("gantt_svg: plan.chains has " +
+                          std::to_string(shown.chains->home.size()) + " homes and " +
+                          std::to_string(shown.chains->spans.size()) + " spans for " +
+                          std::to_string(shown.actions.size()) + " actions");
     }
     if (!options.demonstration_names.empty() &&
         options.demonstration_names.size() != options.demonstrations.size()) {
@@ -744,12 +756,22 @@ inline gantt_lane place_gantt_lane_labels(const plan& shown, hand performer,
     return lane;
 }
 
-/// The subtasks the plan's actions belong to, ascending and each once: a subtask's position
-/// here picks its colour.
+/// The subtask an action is drawn in: its home among the paper's subtasks when the plan has
+/// them, else the part of the search it was planned in.
+inline std::size_t drawn_subtask(const plan& shown, std::size_t action) {
+    return shown.chains ? shown.chains->home.at(action) : shown.actions.at(action).subtask;
+}
+
+inline bool drawn_spanning(const plan& shown, std::size_t action) {
+    return shown.chains && shown.chains->spanning(action);
+}
+
+/// The subtasks the plan's actions are drawn in, ascending and each once: a subtask's
+/// position here picks its colour.
 inline std::vector<std::size_t> subtasks_shown(const plan& shown) {
     std::vector<std::size_t> subtasks;
-    for (const planned_action& shown_action : shown.actions) {
-        subtasks.push_back(shown_action.subtask);
+    for (std::size_t action = 0; action < shown.actions.size(); ++action) {
+        subtasks.push_back(drawn_subtask(shown, action));
     }
     std::sort(subtasks.begin(), subtasks.end());
     subtasks.erase(std::unique(subtasks.begin(), subtasks.end()), subtasks.end());
@@ -898,7 +920,7 @@ inline std::string gantt_demonstrations(const plan& shown, const gantt_options& 
                    attribute("x", layout.axis.x_of(time->start)) + attribute("y", y) +
                    attribute("width", layout.axis.x_of(time->end) - layout.axis.x_of(time->start)) +
                    attribute("height", strip.bar_height) +
-                   attribute("fill", layout.colour_of(shown_action.subtask)) +
+                   attribute("fill", layout.colour_of(drawn_subtask(shown, index))) +
                    attribute("fill-opacity", strip.opacity) + "><title>" +
                    escape_xml(name + ": " + bar_label(shown_action) + ", " + seconds_span(*time)) +
                    "</title></rect>\n";
@@ -907,14 +929,24 @@ inline std::string gantt_demonstrations(const plan& shown, const gantt_options& 
     return out + "</g>\n";
 }
 
-/// An action's tooltip: its whole label, its times and its subtask.
-inline std::string action_tooltip(const planned_action& shown_action,
+/// An action's tooltip: its whole label, its times and its subtask, or every subtask it
+/// spans.
+inline std::string action_tooltip(const plan& shown, std::size_t action,
                                   const gantt_options& options) {
+    const planned_action& shown_action = shown.actions[action];
+    std::string subtasks = subtask_name(options, drawn_subtask(shown, action));
+    if (drawn_spanning(shown, action)) {
+        subtasks = "spans";
+        const char* separator = " ";
+        for (const std::size_t spanned : shown.chains->spans[action]) {
+            subtasks += separator + subtask_name(options, spanned);
+            separator = ", ";
+        }
+    }
     return (shown_action.label.empty()
                 ? std::string(to_string(shown_action.performer)) + ": " + shown_action.what.label()
                 : shown_action.label) +
-           "\n" + seconds_span(shown_action.time) + "\n" +
-           subtask_name(options, shown_action.subtask);
+           "\n" + seconds_span(shown_action.time) + "\n" + subtasks;
 }
 
 /// The plan's actions, lane by lane in time order.
@@ -923,11 +955,13 @@ inline std::string gantt_actions(const plan& shown, const gantt_options& options
     std::string out;
     for (const gantt_lane& lane : layout.lanes) {
         for (std::size_t position = 0; position < lane.actions.size(); ++position) {
-            const planned_action& shown_action = shown.actions[lane.actions[position]];
+            const std::size_t action = lane.actions[position];
+            const planned_action& shown_action = shown.actions[action];
             out += gantt_action(
-                shown_action, lane.labels[position], action_tooltip(shown_action, options),
-                layout.colour_of(shown_action.subtask), layout.axis.x_of(shown_action.time.start),
-                layout.axis.x_of(shown_action.time.end), lane.bar_top);
+                shown_action, lane.labels[position], action_tooltip(shown, action, options),
+                layout.colour_of(drawn_subtask(shown, action)),
+                layout.axis.x_of(shown_action.time.start), layout.axis.x_of(shown_action.time.end),
+                lane.bar_top, drawn_spanning(shown, action));
         }
     }
     return out;
@@ -948,9 +982,11 @@ inline std::string gantt_axis(const gantt_layout& layout, std::string_view time_
 } // namespace detail::svg
 
 /// A Gantt chart of the plan: one lane per hand (left above right), each action a rounded bar
-/// coloured by subtask and labelled "verb object" (inside when it fits, else above, else
-/// abbreviated; the tooltip always holds the whole label and the times), a time axis in
-/// seconds, a legend of the subtasks and, when given, every demonstration's actions as thin
+/// coloured by subtask (the paper's subtasks when the plan has them, see drawn_subtask) and
+/// labelled "verb object" (inside when it fits, else above, else abbreviated; the tooltip
+/// always holds the whole label, the times and the subtasks), an action that spans subtasks
+/// lighter with a dashed outline (class "bar spanning"), a time axis in seconds, a legend of
+/// the subtasks and, when given, every demonstration's actions as thin
 /// translucent bars beneath the plan's bars in the same lane. An empty plan gives empty lanes
 /// with a note. Raises input_error naming the action or demonstration for times that are not
 /// finite or not intervals, and for demonstrations that do not have one entry per action.

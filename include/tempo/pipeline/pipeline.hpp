@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tempo/allen/interval_algebra.hpp"
@@ -22,6 +23,7 @@
 #include "tempo/plan/plan.hpp"
 #include "tempo/search/assignment.hpp"
 #include "tempo/search/scorers.hpp"
+#include "tempo/task/chains.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/task/learning.hpp"
 #include "tempo/task/relation_assessment.hpp"
@@ -86,6 +88,9 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);
     result.plan.mode = result.selection.mode;
     result.plan.shown = shown_timing_of(result.plan, result.model.statistics.actions.occurrences());
+    chain_decomposition spanned = with_plan_spans(result.model.chains, result.plan.relations);
+    result.plan.chains = chain_membership{spanned.subtasks.size(), std::move(spanned.subtask_of),
+                                          std::move(spanned.spans)};
     return result;
 }
 

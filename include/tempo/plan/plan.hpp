@@ -66,6 +66,19 @@ struct shown_timing {
     friend bool operator==(const shown_timing&, const shown_timing&) = default;
 };
 
+/// Where a plan's actions stand in the paper's subtasks (task/chains.hpp), by action index:
+/// each action's home subtask and the subtasks it spans (ascending, its home among them; more
+/// than one for an action that spans subtasks, such as a hand holding the bowl through two
+/// pours of the other hand). The subtasks are numbered 0..count-1 in execution order.
+struct chain_membership {
+    std::size_t count = 0;
+    std::vector<std::size_t> home;
+    std::vector<std::vector<std::size_t>> spans;
+
+    [[nodiscard]] bool spanning(std::size_t action) const { return spans.at(action).size() > 1; }
+    friend bool operator==(const chain_membership&, const chain_membership&) = default;
+};
+
 struct plan {
     /// Indexed by action: actions[a].action == a.
     std::vector<planned_action> actions;
@@ -78,6 +91,10 @@ struct plan {
     std::optional<plan_mode> mode;
     /// What its demonstrations show of its timing, when known (run_pipeline records it).
     std::optional<shown_timing> shown;
+    /// Its actions in the paper's subtasks, when known (run_pipeline records them). The
+    /// actions' `subtask` is the independent part of the search they were planned in, a
+    /// coarser split: a part holds every subtask that shares a non-precedence pair with it.
+    std::optional<chain_membership> chains;
 
     /// The actions of one hand, in time order (indices into `actions`).
     [[nodiscard]] std::vector<std::size_t> sequence(hand h) const {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tempo/task/action_set.hpp"
+#include "tempo/task/chains.hpp"
 #include "tempo/task/demonstration.hpp"
 #include "tempo/task/learning.hpp"
 #include "tempo/task/subtasks.hpp"
@@ -22,6 +23,9 @@ namespace tempo {
 struct task_model_options {
     learning_options learning;
     pre_assignment_options pre_assignment;
+    /// The paper's subtasks (chains.hpp); empty verb lists give the literal chains of meets.
+    chain_options chains;
+    episode_verbs episodes;
 };
 
 template <action_identity Identity = per_hand_identity>
@@ -29,7 +33,11 @@ struct task_model {
     std::string name;
     task_statistics<Identity> statistics;
     pre_assignment_result pre_assignment;
+    /// The independent parts of the search: components of the pairs not in strict
+    /// precedence, each searched and parametrized on its own.
     subtask_decomposition subtasks;
+    /// The paper's subtasks, from chains of meets, with the actions that span them.
+    chain_decomposition chains;
 
     [[nodiscard]] std::size_t actions() const noexcept { return statistics.actions.size(); }
     /// "left: hold bowl", in action index order.
@@ -82,6 +90,8 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
     model.statistics = learn(task, options.learning, policies);
     model.pre_assignment = pre_assign(observations_of(model.statistics), options.pre_assignment);
     model.subtasks = find_subtasks(model.pre_assignment);
+    model.chains = find_chain_subtasks(model.statistics.actions, options.learning.tolerance,
+                                       options.chains, options.episodes);
     return model;
 }
 
