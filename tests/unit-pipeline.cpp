@@ -143,6 +143,89 @@ TEST_CASE(
     CHECK(result.ranked.front().assignments[0].score >= result.ranked.front().assignments[1].score);
 }
 
+TEST_CASE("pipeline: the paper's experiment per subtask plans the part and measures the subtask") {
+    const tempo::pipeline_result<> result = tempo::run_pipeline(cereal_demonstrations());
+    const tempo::task_model<>& model = result.model;
+    REQUIRE(model.chains.subtasks.size() == 3);
+    tempo::learning_curve_options curve;
+    curve.repetitions = 4;
+    curve.demonstrations_step = 6;
+    curve.min_demonstrations = 3;
+    for (std::size_t s = 0; s < model.chains.subtasks.size(); ++s) {
+        CAPTURE(s);
+        const tempo::evaluated_actions evaluated = tempo::chain_subtask_actions(model, s);
+        CHECK(evaluated.members == model.chains.subtasks[s].actions);
+        for (const std::size_t a : evaluated.members) {
+            CHECK(model.subtasks.subtask_of[a] == evaluated.part);
+        }
+        // The planner's timeline holds the subtask's members only, at the times of the part's
+        // plan learned from the same demonstrations.
+        const tempo::subtask_planner<tempo::per_hand_identity> planner{&result, evaluated, {}};
+        std::vector<std::size_t> everyone(cereal_demonstrations().demonstrations.size());
+        for (std::size_t d = 0; d < everyone.size(); ++d) {
+            everyone[d] = d;
+        }
+        const tempo::timeline planned = planner(everyone);
+        const tempo::subtask_planner<tempo::per_hand_identity> whole_part{
+            &result, tempo::part_actions(model, evaluated.part), {}};
+        const tempo::timeline part = whole_part(everyone);
+        for (std::size_t a = 0; a < model.actions(); ++a) {
+            const bool member =
+                std::count(evaluated.members.begin(), evaluated.members.end(), a) != 0;
+            CHECK(planned[a].has_value() == member);
+            if (member) {
+                CHECK(*planned[a] == *part[a]);
+            }
+        }
+        const tempo::learning_curve_result measured =
+            tempo::learning_curve_of(result, evaluated, curve);
+        CHECK(measured.summary.plan_better_from_3 == measured.summary.points_from_3);
+    }
+    CHECK(tempo::testing::input_error_message([&] {
+              static_cast<void>(tempo::chain_subtask_actions(model, 3));
+          }) == "chain_subtask_actions: subtask 3 is out of range (the task has 3 subtasks)");
+}
+
+TEST_CASE("pipeline: the consensus adds per-subtask targets only where a part holds several") {
+    // The banana's part is one subtask: its plan is the same with and without the per-subtask
+    // terms; the bowl's part holds two, and the terms move it.
+    const tempo::pipeline_result<> with = tempo::run_pipeline(cereal_demonstrations());
+    const tempo::pipeline_result<> without = tempo::run_pipeline(
+        cereal_demonstrations(), {},
+        tempo::pipeline_policies<>{.objective = tempo::consensus_objective{.per_subtask = false}});
+    REQUIRE(with.subtasks.size() == 2);
+    CHECK(with.subtasks[1].times == without.subtasks[1].times);
+    CHECK(with.subtasks[0].times != without.subtasks[0].times);
+    // One target per demonstration and subtask it performs some of.
+    const tempo::task_model<>& model = with.model;
+    const std::vector<std::size_t>& actions = model.subtasks.subtasks[0].actions;
+    std::vector<std::size_t> subtask_of;
+    for (const std::size_t a : actions) {
+        subtask_of.push_back(model.chains.subtask_of[a]);
+    }
+    const std::vector<std::size_t> learned_from = {0, 1, 2};
+    tempo::parametrization_targets targets;
+    tempo::add_subtask_demonstration_targets(model.statistics.actions.occurrences(), actions,
+                                             subtask_of, learned_from, targets);
+    CHECK(targets.demonstrations.size() == 2 * learned_from.size());
+    for (const tempo::demonstration_target& shown : targets.demonstrations) {
+        std::vector<std::size_t> present;
+        for (std::size_t a = 0; a < actions.size(); ++a) {
+            if (shown.times[a]) {
+                present.push_back(subtask_of[a]);
+            }
+        }
+        REQUIRE_FALSE(present.empty());
+        CHECK(std::count(present.begin(), present.end(), present.front()) ==
+              static_cast<std::ptrdiff_t>(present.size()));
+    }
+    tempo::parametrization_targets none;
+    tempo::add_subtask_demonstration_targets(model.statistics.actions.occurrences(), actions,
+                                             std::vector<std::size_t>(actions.size(), 0),
+                                             learned_from, none);
+    CHECK(none.demonstrations.empty());
+}
+
 TEST_CASE("pipeline: bad options are named") {
     tempo::pipeline_options options;
     options.min_degree = 2.0;
@@ -357,7 +440,8 @@ TEST_CASE("pipeline: consensus rounds never increase the mean distance, which en
         const tempo::pipeline_result<> result = tempo::run_pipeline(
             cereal_demonstrations(), {},
             tempo::pipeline_policies<>{
-                .objective = tempo::consensus_objective{.rounds = count, .duration_share = 0.0}});
+                .objective = tempo::consensus_objective{
+                    .rounds = count, .duration_share = 0.0, .per_subtask = false}});
         by_subtask.resize(result.subtasks.size());
         demonstration_means.resize(result.subtasks.size());
         for (std::size_t s = 0; s < result.subtasks.size(); ++s) {

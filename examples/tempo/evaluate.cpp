@@ -28,6 +28,85 @@ struct arguments {
     bool by_subject = false;
 };
 
+/// One experiment's report: the paper's curve, the demonstrations that drop out of its means,
+/// the held-out curve and, when asked, leave-one-subject-out; the curve's rows are appended to
+/// `all_rows` and its series to `chart`.
+template <class Result, class Policies>
+void report_experiment(const arguments& given, const tempo::pipeline_options& options,
+                       const Result& result, const Policies& policies,
+                       const tempo::evaluated_actions& evaluated, const std::string& name,
+                       std::string& all_rows, tempo::line_chart& chart) {
+    tempo::learning_curve_options curve;
+    curve.repetitions = given.repetitions;
+    curve.seed = given.input.seed;
+    if (stderr_is_terminal()) {
+        std::cerr << "  learning curve of " << name << " (" << given.repetitions
+                  << " repetitions)...\n";
+    }
+    const tempo::learning_curve_result measured =
+        tempo::learning_curve_of(result, evaluated, curve, options, policies.objective);
+    const tempo::learning_curve_summary& summary = measured.summary;
+    std::cout << name << " (" << evaluated.members.size()
+              << " actions): plan closer than the most characteristic demonstration for "
+              << summary.plan_better << " of " << summary.points << " k ("
+              << summary.plan_better_from_3 << " of " << summary.points_from_3 << " for k >= 3, "
+              << std::fixed << std::setprecision(1) << 100.0 * summary.plan_better_share_from_3
+              << " %); mean distance ratio plan / baseline " << std::setprecision(3)
+              << summary.mean_ratio << '\n';
+    std::size_t most_incomparable = 0;
+    for (const tempo::learning_curve_row& row : measured.rows) {
+        most_incomparable = std::max(most_incomparable, row.plan_incomparable);
+    }
+    std::cout << "  demonstrations sharing no action with the plan (left out of its mean): "
+              << "at most " << most_incomparable << '\n';
+    tempo::learning_curve_options held_out = curve;
+    held_out.held_out = true;
+    const tempo::learning_curve_summary out_of_sample =
+        tempo::learning_curve_of(result, evaluated, held_out, options, policies.objective).summary;
+    std::cout << "  measured only on the demonstrations not learned from: plan closer for "
+              << out_of_sample.plan_better_from_3 << " of " << out_of_sample.points_from_3
+              << " k >= 3 (" << std::setprecision(1)
+              << 100.0 * out_of_sample.plan_better_share_from_3 << " %); mean ratio "
+              << std::setprecision(3) << out_of_sample.mean_ratio << '\n';
+    if (given.by_subject) {
+        std::vector<std::string> names;
+        for (const tempo::demonstration& demo : result.selection.learned_from.demonstrations) {
+            names.push_back(demo.name);
+        }
+        const tempo::group_out_result out =
+            tempo::leave_one_subject_out_of(result, evaluated, names, options, policies.objective);
+        std::cout << "  leave one subject out: plan closer for " << out.summary.plan_closer
+                  << " of " << out.summary.groups << " subjects; mean distance ratio "
+                  << std::setprecision(3) << out.summary.mean_ratio << '\n';
+    }
+    std::string rows = tempo::to_csv(measured);
+    if (!all_rows.empty()) {
+        rows = rows.substr(rows.find('\n') + 1);
+    }
+    all_rows += rows;
+    tempo::line_series plan_series;
+    plan_series.name = "plan, " + name;
+    plan_series.band_label = "plan: quartiles over repetitions";
+    tempo::line_series baseline;
+    baseline.name = "most characteristic, " + name;
+    baseline.band_label = "most characteristic: quartiles";
+    for (const tempo::learning_curve_point& point : measured.points) {
+        plan_series.x.push_back(static_cast<double>(point.k));
+        plan_series.y.push_back(point.plan.mean);
+        plan_series.low.push_back(point.plan.lower_quartile);
+        plan_series.high.push_back(point.plan.upper_quartile);
+        baseline.x.push_back(static_cast<double>(point.k));
+        baseline.y.push_back(point.baseline.mean);
+        baseline.low.push_back(point.baseline.lower_quartile);
+        baseline.high.push_back(point.baseline.upper_quartile);
+    }
+    chart.series.push_back(std::move(plan_series));
+    chart.series.push_back(std::move(baseline));
+}
+
+/// The experiments of every independent part of the search and, unless a part is one of them
+/// already, of every subtask of the paper (the rows and the chart hold the parts' curves
+/// only: the subtasks' points measure the same plans on fewer actions).
 template <class Policies>
 void evaluate(const arguments& given, const tempo::pipeline_options& options,
               const tempo::task_demonstrations& all, const Policies& policies) {
@@ -35,80 +114,26 @@ void evaluate(const arguments& given, const tempo::pipeline_options& options,
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }
-    tempo::learning_curve_options curve;
-    curve.repetitions = given.repetitions;
-    curve.seed = given.input.seed;
     std::string all_rows;
     tempo::line_chart chart;
     chart.title = result.model.name + ": mean distance to all demonstrations";
     chart.x_label = "demonstrations learned from";
     chart.y_label = "distance (s)";
     for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
-        if (stderr_is_terminal()) {
-            std::cerr << "  learning curve of subtask " << s << " (" << given.repetitions
-                      << " repetitions)...\n";
+        report_experiment(given, options, result, policies, tempo::part_actions(result.model, s),
+                          "Part " + std::to_string(s), all_rows, chart);
+    }
+    std::string ignored_rows;
+    tempo::line_chart ignored_chart;
+    for (std::size_t s = 0; s < result.model.chains.subtasks.size(); ++s) {
+        const tempo::evaluated_actions evaluated = tempo::chain_subtask_actions(result.model, s);
+        if (evaluated.members.size() ==
+            result.model.subtasks.subtasks[evaluated.part].actions.size()) {
+            std::cout << "Subtask " << s << " is part " << evaluated.part << '\n';
+            continue;
         }
-        const tempo::learning_curve_result measured =
-            tempo::subtask_learning_curve(result, s, curve, options, policies.objective);
-        const tempo::learning_curve_summary& summary = measured.summary;
-        std::cout << "Subtask " << s
-                  << ": plan closer than the most characteristic demonstration for "
-                  << summary.plan_better << " of " << summary.points << " k ("
-                  << summary.plan_better_from_3 << " of " << summary.points_from_3
-                  << " for k >= 3, " << std::fixed << std::setprecision(1)
-                  << 100.0 * summary.plan_better_share_from_3
-                  << " %); mean distance ratio plan / baseline " << std::setprecision(3)
-                  << summary.mean_ratio << '\n';
-        std::size_t most_incomparable = 0;
-        for (const tempo::learning_curve_row& row : measured.rows) {
-            most_incomparable = std::max(most_incomparable, row.plan_incomparable);
-        }
-        std::cout << "  demonstrations sharing no action with the plan (left out of its mean): "
-                  << "at most " << most_incomparable << '\n';
-        tempo::learning_curve_options held_out = curve;
-        held_out.held_out = true;
-        const tempo::learning_curve_summary out_of_sample =
-            tempo::subtask_learning_curve(result, s, held_out, options, policies.objective).summary;
-        std::cout << "  measured only on the demonstrations not learned from: plan closer for "
-                  << out_of_sample.plan_better_from_3 << " of " << out_of_sample.points_from_3
-                  << " k >= 3 (" << std::setprecision(1)
-                  << 100.0 * out_of_sample.plan_better_share_from_3 << " %); mean ratio "
-                  << std::setprecision(3) << out_of_sample.mean_ratio << '\n';
-        std::string rows = tempo::to_csv(measured);
-        if (!all_rows.empty()) {
-            rows = rows.substr(rows.find('\n') + 1);
-        }
-        all_rows += rows;
-        tempo::line_series plan_series;
-        plan_series.name = "plan, subtask " + std::to_string(s);
-        plan_series.band_label = "plan: quartiles over repetitions";
-        tempo::line_series baseline;
-        baseline.name = "most characteristic, subtask " + std::to_string(s);
-        baseline.band_label = "most characteristic: quartiles";
-        for (const tempo::learning_curve_point& point : measured.points) {
-            plan_series.x.push_back(static_cast<double>(point.k));
-            plan_series.y.push_back(point.plan.mean);
-            plan_series.low.push_back(point.plan.lower_quartile);
-            plan_series.high.push_back(point.plan.upper_quartile);
-            baseline.x.push_back(static_cast<double>(point.k));
-            baseline.y.push_back(point.baseline.mean);
-            baseline.low.push_back(point.baseline.lower_quartile);
-            baseline.high.push_back(point.baseline.upper_quartile);
-        }
-        chart.series.push_back(std::move(plan_series));
-        chart.series.push_back(std::move(baseline));
-        if (given.by_subject) {
-            std::vector<std::string> names;
-            for (const tempo::demonstration& demo : result.selection.learned_from.demonstrations) {
-                names.push_back(demo.name);
-            }
-            const tempo::group_out_result out =
-                tempo::subtask_leave_one_subject_out(result, s, names, options, policies.objective);
-            std::cout << "Subtask " << s << ", leave one subject out: plan closer for "
-                      << out.summary.plan_closer << " of " << out.summary.groups
-                      << " subjects; mean distance ratio " << std::setprecision(3)
-                      << out.summary.mean_ratio << '\n';
-        }
+        report_experiment(given, options, result, policies, evaluated,
+                          "Subtask " + std::to_string(s), ignored_rows, ignored_chart);
     }
     if (!given.csv.empty()) {
         write_text(given.csv, all_rows);

@@ -14137,14 +14137,17 @@ struct duration_band {
 /// With `bands` (one entry per action, none for an action without one) and duration_share
 /// > 0, the rounds also keep each duration in its band: they minimise, by majorise-minimise,
 ///   Σ_D d(x, D) + κ/2 · Σ_a dist(|a|, band_a)²,
-/// κ = duration_share × the demonstrations' total weight after the first reweighting, then
-/// fixed. dist(·, band)² is majorised at the current duration by the squared distance to the
-/// current duration's projection onto the band, so each round adds, per action, a duration
-/// term towards that projection: a duration outside its band is pulled to the nearest edge,
-/// one inside is held where it is (a proximal term). The sum never increases from the first
-/// reweighted round on, and durations already inside their bands cost nothing. An action that
-/// few demonstrations perform would otherwise be pulled by few terms and could be squeezed to
-/// the minimum length to suit the others.
+/// κ = duration_share × the total weight of the first `whole_demonstrations` targets (all by
+/// default) after the first reweighting, then fixed: a caller that adds more targets per
+/// demonstration (parts of it, see add_subtask_demonstration_targets) names the whole ones,
+/// so that the bands weigh as much against the demonstrations as without the parts. dist(·, band)²
+/// is majorised at the current duration by the squared distance to the current duration's
+/// projection onto the band, so each round adds, per action, a duration term towards that
+/// projection: a duration outside its band is pulled to the nearest edge, one inside is held where
+/// it is (a proximal term). The sum never increases from the first reweighted round on, and
+/// durations already inside their bands cost nothing. An action that few demonstrations perform
+/// would otherwise be pulled by few terms and could be squeezed to the minimum length to suit the
+/// others.
 ///
 /// Returns the first result that is not ok(), if any, so that a caller reports the round that
 /// failed. Each solve uses a fresh `Solver`. A template, so that nothing of the solver is
@@ -14153,7 +14156,8 @@ template <class Solver = dual_active_set_solver<double>>
 [[nodiscard]] parametrization_result consensus_parametrization(
     const constraint_network<interval_algebra>& relations, parametrization_targets targets,
     const parametrization_options& shape, std::size_t rounds, double duration_share = 0.0,
-    std::span<const std::optional<duration_band>> bands = {}) {
+    std::span<const std::optional<duration_band>> bands = {},
+    std::size_t whole_demonstrations = static_cast<std::size_t>(-1)) {
     const bool banded = !bands.empty() && duration_share > 0.0;
     if (banded) {
         targets.durations.assign(bands.size(), std::nullopt);
@@ -14173,8 +14177,10 @@ template <class Solver = dual_active_set_solver<double>>
         if (banded) {
             if (kappa < 0.0) {
                 kappa = 0.0;
-                for (const demonstration_target& shown : targets.demonstrations) {
-                    kappa += duration_share * shown.weight;
+                const std::size_t counted =
+                    std::min(whole_demonstrations, targets.demonstrations.size());
+                for (std::size_t t = 0; t < counted; ++t) {
+                    kappa += duration_share * targets.demonstrations[t].weight;
                 }
             }
             for (std::size_t a = 0; a < bands.size(); ++a) {
@@ -14200,12 +14206,12 @@ template <class Solver = dual_active_set_solver<double>>
 } // namespace tempo
 // end file tempo/pipeline/consensus.hpp
 // begin file tempo/pipeline/experiments.hpp
-// The paper's evaluation on a learned task (Dreher et al. 2026, §V): per subtask, the
-// learning curve (plans learned from the first k of shuffled demonstrations against the most
-// characteristic of those k) and leave-one-subject-out. The assignment of each subtask stays
-// the one planned from all demonstrations, as in the paper, so that only the learned timings
-// change with k. It only composes the pipeline and the evaluation; it must never change the
-// model it evaluates.
+// The paper's evaluation on a learned task (Dreher et al. 2026, §V): per independent part of
+// the search or per subtask of the paper (task/chains.hpp), the learning curve (plans learned from
+// the first k of shuffled demonstrations against the most characteristic of those k) and
+// leave-one-subject-out. The assignment of each subtask stays the one planned from all
+// demonstrations, as in the paper, so that only the learned timings change with k. It only composes
+// the pipeline and the evaluation; it must never change the model it evaluates.
 
 #include <cstddef>
 #include <optional>
@@ -14450,6 +14456,9 @@ namespace tempo {
 /// What a subtask's timing targets are made from: the model's occurrences and pair indices
 /// (the timing models' order), the learning tolerance, the subtask's actions (model indices),
 /// the assignment (local indices) and what the planner learns from.
+/// In subtask_timing_input::subtask_of: an action that belongs to no one subtask.
+inline constexpr std::size_t no_subtask = static_cast<std::size_t>(-1);
+
 struct subtask_timing_input {
     const occurrence_table& occurrences;
     const pair_index& pairs;
@@ -14457,6 +14466,9 @@ struct subtask_timing_input {
     const std::vector<std::size_t>& actions;
     const constraint_network<interval_algebra>& relations;
     const planning_timings& timings;
+    /// Per action of `actions`, the paper's subtask it belongs to (task/chains.hpp), or
+    /// no_subtask for one that spans several by itself; empty when not known.
+    const std::vector<std::size_t>& subtask_of;
 };
 
 /// The consensus objective's targets: each demonstration learned from, over the subtask's
@@ -14472,6 +14484,45 @@ inline void add_demonstration_targets(const occurrence_table& occurrences,
             shown.times.push_back(seen ? std::optional<interval>(seen->time) : std::nullopt);
         }
         targets.demonstrations.push_back(std::move(shown));
+    }
+}
+
+/// Each demonstration learned from once more per subtask of the paper, over that subtask's
+/// actions only, for every subtask that is not all of `actions` and that the demonstration
+/// performs some of: so that a plan distance measured per subtask (each with its own shift,
+/// as the paper's evaluation does) is part of what the consensus minimises. `subtask_of`
+/// holds one entry per action (empty: nothing is added).
+inline void add_subtask_demonstration_targets(const occurrence_table& occurrences,
+                                              const std::vector<std::size_t>& actions,
+                                              const std::vector<std::size_t>& subtask_of,
+                                              std::span<const std::size_t> learned_from,
+                                              parametrization_targets& targets) {
+    if (subtask_of.empty()) {
+        return;
+    }
+    std::vector<std::size_t> subtasks = subtask_of;
+    std::sort(subtasks.begin(), subtasks.end());
+    subtasks.erase(std::unique(subtasks.begin(), subtasks.end()), subtasks.end());
+    if (!subtasks.empty() && subtasks.back() == no_subtask) {
+        subtasks.pop_back();
+    }
+    if (subtasks.size() < 2) {
+        return;
+    }
+    for (const std::size_t d : learned_from) {
+        for (const std::size_t subtask : subtasks) {
+            demonstration_target shown;
+            bool performed = false;
+            for (std::size_t a = 0; a < actions.size(); ++a) {
+                const auto& seen = occurrences(d, actions[a]);
+                const bool counted = seen && subtask_of[a] == subtask;
+                shown.times.push_back(counted ? std::optional<interval>(seen->time) : std::nullopt);
+                performed = performed || counted;
+            }
+            if (performed) {
+                targets.demonstrations.push_back(std::move(shown));
+            }
+        }
     }
 }
 
@@ -14644,6 +14695,9 @@ struct consensus_objective {
     double duration_share = 20.0;
     double band_low = 0.25;
     double band_high = 0.75;
+    /// Also minimise each demonstration's distance per subtask of the paper (its own shift
+    /// per subtask, as the paper's evaluation measures it; add_subtask_demonstration_targets).
+    bool per_subtask = true;
 
     static constexpr bool needs_timing_models = false;
     static constexpr std::string_view name = "consensus";
@@ -14664,12 +14718,17 @@ struct consensus_objective {
         }
         add_demonstration_targets(input.occurrences, input.actions, input.timings.demonstrations,
                                   targets);
+        const std::size_t whole_demonstrations = targets.demonstrations.size();
+        if (per_subtask) {
+            add_subtask_demonstration_targets(input.occurrences, input.actions, input.subtask_of,
+                                              input.timings.demonstrations, targets);
+        }
         const std::vector<std::optional<duration_band>> bands =
             duration_share > 0.0 ? duration_bands(input.occurrences, input.actions,
                                                   input.timings.demonstrations, band_low, band_high)
                                  : std::vector<std::optional<duration_band>>{};
         return consensus_parametrization<Solver>(input.relations, std::move(targets), shape, rounds,
-                                                 duration_share, bands);
+                                                 duration_share, bands, whole_demonstrations);
     }
 };
 
@@ -14752,12 +14811,20 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
         targets.hands.push_back(entry.performer);
         targets.labels.push_back(entry.label());
     }
+    std::vector<std::size_t> chain_subtask_of;
+    if (model.chains.actions() == model.actions()) {
+        for (const std::size_t a : part.actions) {
+            chain_subtask_of.push_back(model.chains.long_spanning[a] ? no_subtask
+                                                                     : model.chains.subtask_of[a]);
+        }
+    }
     const subtask_timing_input input{occurrences,
                                      model.statistics.pairs.pairs(),
                                      model.statistics.pairs.tolerance(),
                                      part.actions,
                                      relations,
-                                     timings};
+                                     timings,
+                                     chain_subtask_of};
     subtask_plan planned;
     planned.relations = relations;
     planned.parametrization =
@@ -15015,15 +15082,53 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
 
 namespace tempo {
 
-/// Every demonstration's timeline over the model's actions, with only subtask `position`'s
-/// actions present.
+/// What one experiment measures: the times of `members`, planned in the independent part
+/// `part` of the search (which holds them all).
+struct evaluated_actions {
+    std::size_t part = 0;
+    std::vector<std::size_t> members;
+};
+
+/// Every action of part `position`.
 template <action_identity Identity>
-[[nodiscard]] std::vector<timeline> subtask_timelines(const task_model<Identity>& model,
+[[nodiscard]] evaluated_actions part_actions(const task_model<Identity>& model,
+                                             std::size_t position) {
+    return {position, model.subtasks.subtasks.at(position).actions};
+}
+
+/// The members of the paper's subtask `position` (task/chains.hpp; an action spanning several
+/// counts in its home only), with the part that holds them. input_error when the position is
+/// out of range or its members lie in more than one part: the parts are planned apart, so the
+/// distance between their times would be the layout's gap, not a learned timing.
+template <action_identity Identity>
+[[nodiscard]] evaluated_actions chain_subtask_actions(const task_model<Identity>& model,
                                                       std::size_t position) {
+    if (position >= model.chains.subtasks.size()) {
+        throw input_error("chain_subtask_actions: subtask " + std::to_string(position) +
+                          " is out of range (the task has " +
+                          std::to_string(model.chains.subtasks.size()) + " subtasks)");
+    }
+    const std::vector<std::size_t>& members = model.chains.subtasks[position].actions;
+    evaluated_actions chosen{model.subtasks.subtask_of.at(members.front()), members};
+    for (const std::size_t a : members) {
+        if (model.subtasks.subtask_of[a] != chosen.part) {
+            throw input_error("chain_subtask_actions: subtask " + std::to_string(position) +
+                              " has actions in parts " + std::to_string(chosen.part) + " and " +
+                              std::to_string(model.subtasks.subtask_of[a]) +
+                              " of the search, which are planned apart");
+        }
+    }
+    return chosen;
+}
+
+/// Every demonstration's timeline over the model's actions, with only `members` present.
+template <action_identity Identity>
+[[nodiscard]] std::vector<timeline> timelines_of_members(const task_model<Identity>& model,
+                                                         const std::vector<std::size_t>& members) {
     std::vector<timeline> timelines = timelines_of(model.statistics.actions.occurrences());
     std::vector<bool> member(model.actions(), false);
-    for (const std::size_t a : model.subtasks.subtasks.at(position).actions) {
-        member[a] = true;
+    for (const std::size_t a : members) {
+        member.at(a) = true;
     }
     for (timeline& times : timelines) {
         for (std::size_t a = 0; a < times.size(); ++a) {
@@ -15035,17 +15140,27 @@ template <action_identity Identity>
     return timelines;
 }
 
-/// The planner of subtask `position` as the evaluation calls it: timings learned from the
-/// given demonstrations only, the pipeline's assignment, a timeline over all actions.
+/// Every demonstration's timeline over the model's actions, with only part `position`'s
+/// actions present.
+template <action_identity Identity>
+[[nodiscard]] std::vector<timeline> subtask_timelines(const task_model<Identity>& model,
+                                                      std::size_t position) {
+    return timelines_of_members(model, part_actions(model, position).members);
+}
+
+/// The planner of an experiment as the evaluation calls it: timings learned from the given
+/// demonstrations only, the pipeline's assignment of the part, a timeline over all actions
+/// with only the evaluated ones present.
 template <action_identity Identity, timing_objective Objective = consensus_objective>
 struct subtask_planner {
     const pipeline_result<Identity>* planned;
-    std::size_t position;
+    evaluated_actions evaluated;
     pipeline_options options;
     Objective objective{};
 
     [[nodiscard]] timeline operator()(std::span<const std::size_t> training) const {
         const task_model<Identity>& model = planned->model;
+        const std::size_t position = evaluated.part;
         // An objective that reads the demonstrations only gets no mixtures: fitting them would
         // be most of the experiment's time.
         planning_timings timings;
@@ -15056,32 +15171,48 @@ struct subtask_planner {
         }
         const subtask_plan part = plan_subtask(
             model, position, planned->subtasks.at(position).relations, timings, options, objective);
+        timeline all(model.actions());
+        const std::vector<std::size_t>& in_part = model.subtasks.subtasks[position].actions;
+        for (std::size_t a = 0; a < in_part.size(); ++a) {
+            all[in_part[a]] = part.times[a];
+        }
         timeline times(model.actions());
-        const std::vector<std::size_t>& members = model.subtasks.subtasks[position].actions;
-        for (std::size_t a = 0; a < members.size(); ++a) {
-            times[members[a]] = part.times[a];
+        for (const std::size_t a : evaluated.members) {
+            times[a] = all[a];
         }
         return times;
     }
 };
 
-/// The learning curve of subtask `position` of a pipeline's result, planned with `objective`
-/// (that of the run, for the curve to evaluate the pipeline's own plans).
+/// The learning curve of `evaluated` in a pipeline's result, planned with `objective` (that
+/// of the run, for the curve to evaluate the pipeline's own plans).
+template <action_identity Identity, timing_objective Objective = consensus_objective>
+[[nodiscard]] learning_curve_result learning_curve_of(const pipeline_result<Identity>& planned,
+                                                      const evaluated_actions& evaluated,
+                                                      const learning_curve_options& curve = {},
+                                                      const pipeline_options& options = {},
+                                                      const Objective& objective = {}) {
+    return learning_curve(
+        timelines_of_members(planned.model, evaluated.members),
+        subtask_planner<Identity, Objective>{&planned, evaluated, options, objective}, curve);
+}
+
+/// The learning curve of part `position` of a pipeline's result.
 template <action_identity Identity, timing_objective Objective = consensus_objective>
 [[nodiscard]] learning_curve_result subtask_learning_curve(const pipeline_result<Identity>& planned,
                                                            std::size_t position,
                                                            const learning_curve_options& curve = {},
                                                            const pipeline_options& options = {},
                                                            const Objective& objective = {}) {
-    return learning_curve(
-        subtask_timelines(planned.model, position),
-        subtask_planner<Identity, Objective>{&planned, position, options, objective}, curve);
+    return learning_curve_of(planned, part_actions(planned.model, position), curve, options,
+                             objective);
 }
 
-/// Leave-one-subject-out for demonstrations named "subject_S/..." (the KIT loaders' names).
+/// Leave-one-subject-out of `evaluated`, for demonstrations named "subject_S/..." (the KIT
+/// loaders' names).
 template <action_identity Identity, timing_objective Objective = consensus_objective>
-[[nodiscard]] group_out_result subtask_leave_one_subject_out(
-    const pipeline_result<Identity>& planned, std::size_t position,
+[[nodiscard]] group_out_result leave_one_subject_out_of(
+    const pipeline_result<Identity>& planned, const evaluated_actions& evaluated,
     const std::vector<std::string>& demonstration_names, const pipeline_options& options = {},
     const Objective& objective = {}) {
     std::vector<std::string> subjects;
@@ -15089,8 +15220,18 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
         subjects.push_back(subject_of(name));
     }
     return leave_one_group_out(
-        subtask_timelines(planned.model, position), subjects,
-        subtask_planner<Identity, Objective>{&planned, position, options, objective});
+        timelines_of_members(planned.model, evaluated.members), subjects,
+        subtask_planner<Identity, Objective>{&planned, evaluated, options, objective});
+}
+
+/// Leave-one-subject-out of part `position`.
+template <action_identity Identity, timing_objective Objective = consensus_objective>
+[[nodiscard]] group_out_result subtask_leave_one_subject_out(
+    const pipeline_result<Identity>& planned, std::size_t position,
+    const std::vector<std::string>& demonstration_names, const pipeline_options& options = {},
+    const Objective& objective = {}) {
+    return leave_one_subject_out_of(planned, part_actions(planned.model, position),
+                                    demonstration_names, options, objective);
 }
 
 } // namespace tempo

@@ -37,14 +37,17 @@ struct duration_band {
 /// With `bands` (one entry per action, none for an action without one) and duration_share
 /// > 0, the rounds also keep each duration in its band: they minimise, by majorise-minimise,
 ///   Σ_D d(x, D) + κ/2 · Σ_a dist(|a|, band_a)²,
-/// κ = duration_share × the demonstrations' total weight after the first reweighting, then
-/// fixed. dist(·, band)² is majorised at the current duration by the squared distance to the
-/// current duration's projection onto the band, so each round adds, per action, a duration
-/// term towards that projection: a duration outside its band is pulled to the nearest edge,
-/// one inside is held where it is (a proximal term). The sum never increases from the first
-/// reweighted round on, and durations already inside their bands cost nothing. An action that
-/// few demonstrations perform would otherwise be pulled by few terms and could be squeezed to
-/// the minimum length to suit the others.
+/// κ = duration_share × the total weight of the first `whole_demonstrations` targets (all by
+/// default) after the first reweighting, then fixed: a caller that adds more targets per
+/// demonstration (parts of it, see add_subtask_demonstration_targets) names the whole ones,
+/// so that the bands weigh as much against the demonstrations as without the parts. dist(·, band)²
+/// is majorised at the current duration by the squared distance to the current duration's
+/// projection onto the band, so each round adds, per action, a duration term towards that
+/// projection: a duration outside its band is pulled to the nearest edge, one inside is held where
+/// it is (a proximal term). The sum never increases from the first reweighted round on, and
+/// durations already inside their bands cost nothing. An action that few demonstrations perform
+/// would otherwise be pulled by few terms and could be squeezed to the minimum length to suit the
+/// others.
 ///
 /// Returns the first result that is not ok(), if any, so that a caller reports the round that
 /// failed. Each solve uses a fresh `Solver`. A template, so that nothing of the solver is
@@ -53,7 +56,8 @@ template <class Solver = dual_active_set_solver<double>>
 [[nodiscard]] parametrization_result consensus_parametrization(
     const constraint_network<interval_algebra>& relations, parametrization_targets targets,
     const parametrization_options& shape, std::size_t rounds, double duration_share = 0.0,
-    std::span<const std::optional<duration_band>> bands = {}) {
+    std::span<const std::optional<duration_band>> bands = {},
+    std::size_t whole_demonstrations = static_cast<std::size_t>(-1)) {
     const bool banded = !bands.empty() && duration_share > 0.0;
     if (banded) {
         targets.durations.assign(bands.size(), std::nullopt);
@@ -73,8 +77,10 @@ template <class Solver = dual_active_set_solver<double>>
         if (banded) {
             if (kappa < 0.0) {
                 kappa = 0.0;
-                for (const demonstration_target& shown : targets.demonstrations) {
-                    kappa += duration_share * shown.weight;
+                const std::size_t counted =
+                    std::min(whole_demonstrations, targets.demonstrations.size());
+                for (std::size_t t = 0; t < counted; ++t) {
+                    kappa += duration_share * targets.demonstrations[t].weight;
                 }
             }
             for (std::size_t a = 0; a < bands.size(); ++a) {

@@ -58,6 +58,9 @@ struct consensus_objective {
     double duration_share = 20.0;
     double band_low = 0.25;
     double band_high = 0.75;
+    /// Also minimise each demonstration's distance per subtask of the paper (its own shift
+    /// per subtask, as the paper's evaluation measures it; add_subtask_demonstration_targets).
+    bool per_subtask = true;
 
     static constexpr bool needs_timing_models = false;
     static constexpr std::string_view name = "consensus";
@@ -78,12 +81,17 @@ struct consensus_objective {
         }
         add_demonstration_targets(input.occurrences, input.actions, input.timings.demonstrations,
                                   targets);
+        const std::size_t whole_demonstrations = targets.demonstrations.size();
+        if (per_subtask) {
+            add_subtask_demonstration_targets(input.occurrences, input.actions, input.subtask_of,
+                                              input.timings.demonstrations, targets);
+        }
         const std::vector<std::optional<duration_band>> bands =
             duration_share > 0.0 ? duration_bands(input.occurrences, input.actions,
                                                   input.timings.demonstrations, band_low, band_high)
                                  : std::vector<std::optional<duration_band>>{};
         return consensus_parametrization<Solver>(input.relations, std::move(targets), shape, rounds,
-                                                 duration_share, bands);
+                                                 duration_share, bands, whole_demonstrations);
     }
 };
 

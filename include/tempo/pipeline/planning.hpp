@@ -66,12 +66,20 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
         targets.hands.push_back(entry.performer);
         targets.labels.push_back(entry.label());
     }
+    std::vector<std::size_t> chain_subtask_of;
+    if (model.chains.actions() == model.actions()) {
+        for (const std::size_t a : part.actions) {
+            chain_subtask_of.push_back(model.chains.long_spanning[a] ? no_subtask
+                                                                     : model.chains.subtask_of[a]);
+        }
+    }
     const subtask_timing_input input{occurrences,
                                      model.statistics.pairs.pairs(),
                                      model.statistics.pairs.tolerance(),
                                      part.actions,
                                      relations,
-                                     timings};
+                                     timings,
+                                     chain_subtask_of};
     subtask_plan planned;
     planned.relations = relations;
     planned.parametrization =

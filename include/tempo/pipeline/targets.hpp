@@ -37,6 +37,9 @@ namespace tempo {
 /// What a subtask's timing targets are made from: the model's occurrences and pair indices
 /// (the timing models' order), the learning tolerance, the subtask's actions (model indices),
 /// the assignment (local indices) and what the planner learns from.
+/// In subtask_timing_input::subtask_of: an action that belongs to no one subtask.
+inline constexpr std::size_t no_subtask = static_cast<std::size_t>(-1);
+
 struct subtask_timing_input {
     const occurrence_table& occurrences;
     const pair_index& pairs;
@@ -44,6 +47,9 @@ struct subtask_timing_input {
     const std::vector<std::size_t>& actions;
     const constraint_network<interval_algebra>& relations;
     const planning_timings& timings;
+    /// Per action of `actions`, the paper's subtask it belongs to (task/chains.hpp), or
+    /// no_subtask for one that spans several by itself; empty when not known.
+    const std::vector<std::size_t>& subtask_of;
 };
 
 /// The consensus objective's targets: each demonstration learned from, over the subtask's
@@ -59,6 +65,45 @@ inline void add_demonstration_targets(const occurrence_table& occurrences,
             shown.times.push_back(seen ? std::optional<interval>(seen->time) : std::nullopt);
         }
         targets.demonstrations.push_back(std::move(shown));
+    }
+}
+
+/// Each demonstration learned from once more per subtask of the paper, over that subtask's
+/// actions only, for every subtask that is not all of `actions` and that the demonstration
+/// performs some of: so that a plan distance measured per subtask (each with its own shift,
+/// as the paper's evaluation does) is part of what the consensus minimises. `subtask_of`
+/// holds one entry per action (empty: nothing is added).
+inline void add_subtask_demonstration_targets(const occurrence_table& occurrences,
+                                              const std::vector<std::size_t>& actions,
+                                              const std::vector<std::size_t>& subtask_of,
+                                              std::span<const std::size_t> learned_from,
+                                              parametrization_targets& targets) {
+    if (subtask_of.empty()) {
+        return;
+    }
+    std::vector<std::size_t> subtasks = subtask_of;
+    std::sort(subtasks.begin(), subtasks.end());
+    subtasks.erase(std::unique(subtasks.begin(), subtasks.end()), subtasks.end());
+    if (!subtasks.empty() && subtasks.back() == no_subtask) {
+        subtasks.pop_back();
+    }
+    if (subtasks.size() < 2) {
+        return;
+    }
+    for (const std::size_t d : learned_from) {
+        for (const std::size_t subtask : subtasks) {
+            demonstration_target shown;
+            bool performed = false;
+            for (std::size_t a = 0; a < actions.size(); ++a) {
+                const auto& seen = occurrences(d, actions[a]);
+                const bool counted = seen && subtask_of[a] == subtask;
+                shown.times.push_back(counted ? std::optional<interval>(seen->time) : std::nullopt);
+                performed = performed || counted;
+            }
+            if (performed) {
+                targets.demonstrations.push_back(std::move(shown));
+            }
+        }
     }
 }
 
