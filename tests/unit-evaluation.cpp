@@ -366,6 +366,10 @@ TEST_CASE("evaluation: only the common actions count") {
     CHECK(mean.compared == 2);
     CHECK(mean.incomparable == 1);
     CHECK(mean.mean == doctest::Approx(0.5 * d.distance));
+    // The per-endpoint RMS: the distance to q over its 2 endpoints, to p itself 0.
+    CHECK(mean.mean_rms == doctest::Approx(0.5 * d.distance / std::sqrt(2.0)));
+    CHECK(d.rms() == doctest::Approx(d.distance / std::sqrt(2.0)));
+    CHECK(std::isnan(none.rms()));
     const std::vector<std::size_t> only_disjoint{1};
     CHECK(std::isnan(tempo::mean_distance(p, set, only_disjoint).mean));
 }
@@ -478,6 +482,7 @@ TEST_CASE("evaluation: learning-curve rows agree with recomputed distances and m
         const tempo::mean_distance_result to_plan =
             tempo::mean_distance(planner(training), demonstrations);
         CHECK(same(row.plan_mean_distance, to_plan.mean));
+        CHECK(same(row.plan_mean_rms, to_plan.mean_rms));
         CHECK(row.plan_incomparable == to_plan.incomparable);
         CHECK(row.baseline_index == brute_force_medoid(demonstrations, training));
         CHECK(row.baseline_index == tempo::most_characteristic(demonstrations, training));
@@ -546,10 +551,12 @@ TEST_CASE("evaluation: held out, every point is measured on the demonstrations n
         const tempo::mean_distance_result to_plan =
             tempo::mean_distance(planner(training), demonstrations, held);
         CHECK(same(row.plan_mean_distance, to_plan.mean));
+        CHECK(same(row.plan_mean_rms, to_plan.mean_rms));
         CHECK(row.plan_incomparable == to_plan.incomparable);
         CHECK(row.baseline_index == tempo::most_characteristic(demonstrations, training));
         const tempo::mean_distance_result to_baseline =
             tempo::mean_distance(demonstrations[row.baseline_index], demonstrations, held);
+        CHECK(same(row.baseline_mean_rms, to_baseline.mean_rms));
         CHECK(same(row.baseline_mean_distance, to_baseline.mean));
         CHECK(row.baseline_incomparable == to_baseline.incomparable);
     }
@@ -706,11 +713,14 @@ TEST_CASE("evaluation: learning-curve CSVs read back exactly") {
     REQUIRE(table.size() == result.rows.size() + 1);
     CHECK(table[0] == std::vector<std::string>{"repetition", "k", "plan_mean_distance",
                                                "baseline_mean_distance", "baseline_index",
-                                               "plan_incomparable", "baseline_incomparable"});
+                                               "plan_incomparable", "baseline_incomparable",
+                                               "plan_mean_rms", "baseline_mean_rms"});
     std::size_t undefined = 0;
     for (std::size_t i = 0; i < result.rows.size(); ++i) {
         const std::vector<std::string>& fields = table[i + 1];
-        REQUIRE(fields.size() == 7);
+        REQUIRE(fields.size() == 9);
+        CHECK(same(parse_double(fields[7]), result.rows[i].plan_mean_rms));
+        CHECK(same(parse_double(fields[8]), result.rows[i].baseline_mean_rms));
         const tempo::learning_curve_row& row = result.rows[i];
         CHECK(parse_size(fields[0]) == row.repetition);
         CHECK(parse_size(fields[1]) == row.k);
@@ -792,6 +802,10 @@ TEST_CASE("evaluation: leave-one-group-out on a toy set computed by hand") {
     CHECK(result.summary.plan_closer_share == 0.5);
     CHECK(result.summary.ratio_groups == 2);
     CHECK(result.summary.mean_ratio == doctest::Approx((2.0 + 2.0 / 3.0) / 2.0));
+    // One action: the RMS is the distance over 2 endpoints, and orders the same.
+    CHECK(result.rows[0].plan_mean_rms == doctest::Approx(root2 / root2));
+    CHECK(result.rows[1].baseline_mean_rms == doctest::Approx(3.0 / root2 / root2));
+    CHECK(result.summary.plan_closer_rms == 1);
 
     // Groups are kept in first-appearance order and named as given, quoted in CSV when needed.
     const std::vector<std::string> odd_names{"x, y", "b", "x, y", "b"};

@@ -226,6 +226,45 @@ TEST_CASE("pipeline: the consensus adds per-subtask targets only where a part ho
     CHECK(none.demonstrations.empty());
 }
 
+TEST_CASE("pipeline: leave-one-subject-out re-learns everything without the subject") {
+    // The built-in task's demonstrations as four subjects of ten takes each.
+    tempo::task_demonstrations task = cereal_demonstrations();
+    for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
+        task.demonstrations[d].name =
+            "subject_" + std::to_string(d / 10) + "/take_" + std::to_string(d % 10);
+    }
+    // Read by labels, every take a model learned from is its row of the occurrence table.
+    const tempo::pipeline_result<> all = tempo::run_pipeline(task);
+    const tempo::occurrence_table& occurrences = all.model.statistics.actions.occurrences();
+    for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+        CHECK(tempo::timeline_by_labels(all.model, all.selection.learned_from.demonstrations[d]) ==
+              tempo::timeline_of(occurrences, d));
+    }
+    const tempo::group_out_result out = tempo::relearned_leave_one_subject_out(task);
+    REQUIRE(out.rows.size() == 4);
+    for (std::size_t s = 0; s < 4; ++s) {
+        CAPTURE(s);
+        const tempo::group_out_row& row = out.rows[s];
+        CHECK(row.group == "subject_" + std::to_string(s));
+        CHECK(row.tested == 10);
+        CHECK(row.training == 30);
+        CHECK(std::isfinite(row.plan_mean_distance));
+        CHECK(std::isfinite(row.baseline_mean_distance));
+        // Every held-out take performs the same actions as the model it is read against.
+        CHECK(row.plan_incomparable == 0);
+    }
+    // All subjects perform one model: learned without any one of them, the plan is closer to
+    // that subject's takes than the most characteristic of the others.
+    CHECK(out.summary.plan_closer == 4);
+    CHECK(tempo::testing::input_error_message([&] {
+              tempo::task_demonstrations one_subject = task;
+              for (tempo::demonstration& demo : one_subject.demonstrations) {
+                  demo.name = "subject_1/take";
+              }
+              static_cast<void>(tempo::relearned_leave_one_subject_out(one_subject));
+          }).find("fewer than two subjects") != std::string::npos);
+}
+
 TEST_CASE("pipeline: bad options are named") {
     tempo::pipeline_options options;
     options.min_degree = 2.0;

@@ -52,7 +52,9 @@ void report_experiment(const arguments& given, const tempo::pipeline_options& op
               << summary.plan_better_from_3 << " of " << summary.points_from_3 << " for k >= 3, "
               << std::fixed << std::setprecision(1) << 100.0 * summary.plan_better_share_from_3
               << " %); mean distance ratio plan / baseline " << std::setprecision(3)
-              << summary.mean_ratio << '\n';
+              << summary.mean_ratio << '\n'
+              << "  by the per-endpoint RMS distance: plan closer for "
+              << summary.plan_better_rms_from_3 << " of " << summary.points_from_3 << " k >= 3\n";
     std::size_t most_incomparable = 0;
     for (const tempo::learning_curve_row& row : measured.rows) {
         most_incomparable = std::max(most_incomparable, row.plan_incomparable);
@@ -67,7 +69,9 @@ void report_experiment(const arguments& given, const tempo::pipeline_options& op
               << out_of_sample.plan_better_from_3 << " of " << out_of_sample.points_from_3
               << " k >= 3 (" << std::setprecision(1)
               << 100.0 * out_of_sample.plan_better_share_from_3 << " %); mean ratio "
-              << std::setprecision(3) << out_of_sample.mean_ratio << '\n';
+              << std::setprecision(3) << out_of_sample.mean_ratio << "; by RMS "
+              << out_of_sample.plan_better_rms_from_3 << " of " << out_of_sample.points_from_3
+              << '\n';
     if (given.by_subject) {
         std::vector<std::string> names;
         for (const tempo::demonstration& demo : result.selection.learned_from.demonstrations) {
@@ -77,7 +81,8 @@ void report_experiment(const arguments& given, const tempo::pipeline_options& op
             tempo::leave_one_subject_out_of(result, evaluated, names, options, policies.objective);
         std::cout << "  leave one subject out: plan closer for " << out.summary.plan_closer
                   << " of " << out.summary.groups << " subjects; mean distance ratio "
-                  << std::setprecision(3) << out.summary.mean_ratio << '\n';
+                  << std::setprecision(3) << out.summary.mean_ratio << "; by RMS "
+                  << out.summary.plan_closer_rms << " of " << out.summary.groups << '\n';
     }
     std::string rows = tempo::to_csv(measured);
     if (!all_rows.empty()) {
@@ -122,6 +127,17 @@ void evaluate(const arguments& given, const tempo::pipeline_options& options,
     for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
         report_experiment(given, options, result, policies, tempo::part_actions(result.model, s),
                           "Part " + std::to_string(s), all_rows, chart);
+    }
+    if (given.by_subject) {
+        const tempo::group_out_result relearned =
+            tempo::relearned_leave_one_subject_out(all, options, policies);
+        std::cout << "Leave one subject out, everything re-learned from the other subjects (mode, "
+                     "actions, subtasks, assignment, timing): plan closer for "
+                  << relearned.summary.plan_closer << " of " << relearned.summary.groups
+                  << " subjects; mean distance ratio " << std::setprecision(3)
+                  << relearned.summary.mean_ratio << "; by RMS "
+                  << relearned.summary.plan_closer_rms << " of " << relearned.summary.groups
+                  << '\n';
     }
     std::string ignored_rows;
     tempo::line_chart ignored_chart;

@@ -13225,8 +13225,8 @@ struct timeline_distance {
     double shift = std::numeric_limits<double>::quiet_NaN();
 
     /// The per-endpoint root mean square, distance / √(2·common_actions): comparable across
-    /// tasks with different numbers of actions. The experiments below report the plain
-    /// distance (DESIGN.md's, which the paper's comparison uses); this is for the reader.
+    /// tasks with different numbers of actions. The experiments report it beside the plain
+    /// distance (DESIGN.md's, which the paper's comparison uses and the baseline is chosen by).
     [[nodiscard]] double rms() const noexcept {
         return common_actions == 0 ? std::numeric_limits<double>::quiet_NaN()
                                    : distance / std::sqrt(2.0 * double(common_actions));
@@ -13325,6 +13325,10 @@ inline void check_among(std::span<const std::size_t> among, std::size_t demonstr
 /// counted in `incomparable` and left out of the mean (NaN when all are).
 struct mean_distance_result {
     double mean = std::numeric_limits<double>::quiet_NaN();
+    /// The mean over the same demonstrations of the per-endpoint root mean square
+    /// (timeline_distance::rms): the sum favours timelines with fewer common actions, this
+    /// does not.
+    double mean_rms = std::numeric_limits<double>::quiet_NaN();
     std::size_t compared = 0;
     std::size_t incomparable = 0;
 };
@@ -13336,6 +13340,7 @@ inline mean_distance_result mean_distance_unchecked(const timeline& p,
                                                     std::span<const std::size_t> among) {
     mean_distance_result result;
     double sum = 0.0;
+    double rms_sum = 0.0;
     for (const std::size_t d : among) {
         const timeline_distance between = distance_unchecked(p, demonstrations[d]);
         if (between.common_actions == 0) {
@@ -13343,10 +13348,12 @@ inline mean_distance_result mean_distance_unchecked(const timeline& p,
         } else {
             ++result.compared;
             sum += between.distance;
+            rms_sum += between.rms();
         }
     }
     if (result.compared > 0) {
         result.mean = sum / double(result.compared);
+        result.mean_rms = rms_sum / double(result.compared);
     }
     return result;
 }
@@ -13391,6 +13398,7 @@ inline mean_distance_result mean_distance_unchecked(const timeline& p,
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 // begin file tempo/eval/medoid.hpp
@@ -13496,6 +13504,9 @@ struct group_out_row {
     std::size_t baseline_index = 0;
     std::size_t plan_incomparable = 0;
     std::size_t baseline_incomparable = 0;
+    /// The same means of the per-endpoint RMS distance (mean_distance_result::mean_rms).
+    double plan_mean_rms = std::numeric_limits<double>::quiet_NaN();
+    double baseline_mean_rms = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// "Closer" is strict; the mean ratio is over the groups where both means are finite and the
@@ -13506,6 +13517,8 @@ struct group_out_summary {
     double plan_closer_share = std::numeric_limits<double>::quiet_NaN();
     double mean_ratio = std::numeric_limits<double>::quiet_NaN();
     std::size_t ratio_groups = 0;
+    /// Groups where the plan's mean per-endpoint RMS distance is below the baseline's.
+    std::size_t plan_closer_rms = 0;
 };
 
 struct group_out_result {
@@ -13513,6 +13526,40 @@ struct group_out_result {
     std::vector<group_out_row> rows;
     group_out_summary summary;
 };
+
+namespace detail {
+
+/// The rows of a leave-one-group-out experiment as they come, and the sum of their ratios.
+struct group_tally {
+    group_out_result result;
+    double ratio_sum = 0.0;
+};
+
+/// Adds one held-out group's row to the rows and the summary's counts.
+inline void record_group(group_tally& tally, group_out_row row) {
+    group_out_summary& summary = tally.result.summary;
+    ++summary.groups;
+    summary.plan_closer += row.plan_mean_distance < row.baseline_mean_distance ? 1 : 0;
+    summary.plan_closer_rms += row.plan_mean_rms < row.baseline_mean_rms ? 1 : 0;
+    if (std::isfinite(row.plan_mean_distance) && std::isfinite(row.baseline_mean_distance) &&
+        row.baseline_mean_distance > 0.0) {
+        ++summary.ratio_groups;
+        tally.ratio_sum += row.plan_mean_distance / row.baseline_mean_distance;
+    }
+    tally.result.rows.push_back(std::move(row));
+}
+
+/// The result with its shares and mean ratio (at least one group recorded).
+[[nodiscard]] inline group_out_result finish_groups(group_tally tally) {
+    group_out_summary& summary = tally.result.summary;
+    summary.plan_closer_share = double(summary.plan_closer) / double(summary.groups);
+    if (summary.ratio_groups > 0) {
+        summary.mean_ratio = tally.ratio_sum / double(summary.ratio_groups);
+    }
+    return std::move(tally.result);
+}
+
+} // namespace detail
 
 /// Leave-one-group-out: for each group (e.g. the subject of each demonstration), plan from the
 /// demonstrations of all other groups (in index order) and compare with the held-out ones.
@@ -13542,9 +13589,7 @@ template <class Planner>
                           names.front() + "\": holding it out leaves nothing to train on");
     }
     const auto& call = std::as_const(planner);
-    group_out_result result;
-    group_out_summary& summary = result.summary;
-    double ratio_sum = 0.0;
+    detail::group_tally tally;
     for (std::size_t g = 0; g < names.size(); ++g) {
         std::vector<std::size_t> training;
         std::vector<std::size_t> tested;
@@ -13559,22 +13604,12 @@ template <class Planner>
         const std::size_t baseline = most_characteristic(demonstrations, training);
         const mean_distance_result to_baseline =
             detail::mean_distance_unchecked(demonstrations[baseline], demonstrations, tested);
-        result.rows.push_back({names[g], training.size(), tested.size(), to_plan.mean,
-                               to_baseline.mean, baseline, to_plan.incomparable,
-                               to_baseline.incomparable});
-        ++summary.groups;
-        summary.plan_closer += to_plan.mean < to_baseline.mean ? 1 : 0;
-        if (std::isfinite(to_plan.mean) && std::isfinite(to_baseline.mean) &&
-            to_baseline.mean > 0.0) {
-            ++summary.ratio_groups;
-            ratio_sum += to_plan.mean / to_baseline.mean;
-        }
+        detail::record_group(tally,
+                             {names[g], training.size(), tested.size(), to_plan.mean,
+                              to_baseline.mean, baseline, to_plan.incomparable,
+                              to_baseline.incomparable, to_plan.mean_rms, to_baseline.mean_rms});
     }
-    summary.plan_closer_share = double(summary.plan_closer) / double(summary.groups);
-    if (summary.ratio_groups > 0) {
-        summary.mean_ratio = ratio_sum / double(summary.ratio_groups);
-    }
-    return result;
+    return detail::finish_groups(std::move(tally));
 }
 
 /// The "subject_<digits>" component of a demonstration name such as
@@ -13654,6 +13689,9 @@ struct learning_curve_row {
     std::size_t baseline_index = 0;
     std::size_t plan_incomparable = 0;
     std::size_t baseline_incomparable = 0;
+    /// The same means of the per-endpoint RMS distance (mean_distance_result::mean_rms).
+    double plan_mean_rms = std::numeric_limits<double>::quiet_NaN();
+    double baseline_mean_rms = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The distribution of one quantity over the repetitions of one k. Quartiles interpolate
@@ -13675,6 +13713,9 @@ struct learning_curve_point {
     std::size_t k = 0;
     distance_summary plan;
     distance_summary baseline;
+    /// Of the per-endpoint RMS distances.
+    distance_summary plan_rms;
+    distance_summary baseline_rms;
 };
 
 /// "Better" compares the means over repetitions of one k, strictly. The mean ratio is the mean
@@ -13689,6 +13730,9 @@ struct learning_curve_summary {
     double plan_better_share_from_3 = std::numeric_limits<double>::quiet_NaN();
     double mean_ratio = std::numeric_limits<double>::quiet_NaN();
     std::size_t ratio_points = 0;
+    /// Points with k ≥ 3 where the plan's mean per-endpoint RMS distance is below the
+    /// baseline's (of points_from_3).
+    std::size_t plan_better_rms_from_3 = 0;
 };
 
 struct learning_curve_result {
@@ -13742,15 +13786,17 @@ inline distance_summary summarise(const std::vector<double>& values) {
 struct demonstration_distances {
     std::size_t n = 0;
     std::vector<double> between;
+    std::vector<double> between_rms;
     std::vector<mean_distance_result> to_all;
 
     explicit demonstration_distances(const std::vector<timeline>& demonstrations)
-        : n(demonstrations.size()), between(n * n), to_all(n) {
+        : n(demonstrations.size()), between(n * n), between_rms(n * n), to_all(n) {
         for (std::size_t i = 0; i < n; ++i) {
             for (std::size_t j = i; j < n; ++j) {
                 const timeline_distance d =
                     distance_unchecked(demonstrations[i], demonstrations[j]);
                 between[i * n + j] = between[j * n + i] = d.distance;
+                between_rms[i * n + j] = between_rms[j * n + i] = d.rms();
             }
         }
         std::vector<std::size_t> everyone(n);
@@ -13767,6 +13813,7 @@ struct demonstration_distances {
                                                std::span<const std::size_t> among) const {
         mean_distance_result result;
         double sum = 0.0;
+        double rms_sum = 0.0;
         for (const std::size_t j : among) {
             const double d = (*this)(i, j);
             if (std::isnan(d)) {
@@ -13774,10 +13821,12 @@ struct demonstration_distances {
             } else {
                 ++result.compared;
                 sum += d;
+                rms_sum += between_rms[i * n + j];
             }
         }
         if (result.compared > 0) {
             result.mean = sum / double(result.compared);
+            result.mean_rms = rms_sum / double(result.compared);
         }
         return result;
     }
@@ -13892,7 +13941,9 @@ template <class Planner>
                     to_baseline.mean,
                     best.index,
                     to_plan.incomparable,
-                    to_baseline.incomparable};
+                    to_baseline.incomparable,
+                    to_plan.mean_rms,
+                    to_baseline.mean_rms};
             }
             result.orders[repetition] = std::move(order);
         });
@@ -13902,20 +13953,26 @@ template <class Planner>
     for (std::size_t size = 0; size < sizes; ++size) {
         std::vector<double> plan_values;
         std::vector<double> baseline_values;
+        std::vector<double> plan_rms;
+        std::vector<double> baseline_rms;
         for (std::size_t repetition = 0; repetition < options.repetitions; ++repetition) {
             const learning_curve_row& row = result.rows[repetition * sizes + size];
             plan_values.push_back(row.plan_mean_distance);
             baseline_values.push_back(row.baseline_mean_distance);
+            plan_rms.push_back(row.plan_mean_rms);
+            baseline_rms.push_back(row.baseline_mean_rms);
         }
         learning_curve_point point{options.min_demonstrations + size * step,
                                    detail::summarise(plan_values),
-                                   detail::summarise(baseline_values)};
+                                   detail::summarise(baseline_values), detail::summarise(plan_rms),
+                                   detail::summarise(baseline_rms)};
         const bool better = point.plan.mean < point.baseline.mean;
         ++summary.points;
         summary.plan_better += better ? 1 : 0;
         if (point.k >= 3) {
             ++summary.points_from_3;
             summary.plan_better_from_3 += better ? 1 : 0;
+            summary.plan_better_rms_from_3 += point.plan_rms.mean < point.baseline_rms.mean ? 1 : 0;
         }
         if (std::isfinite(point.plan.mean) && std::isfinite(point.baseline.mean) &&
             point.baseline.mean > 0.0) {
@@ -14213,10 +14270,14 @@ template <class Solver = dual_active_set_solver<double>>
 // demonstrations, as in the paper, so that only the learned timings change with k. It only composes
 // the pipeline and the evaluation; it must never change the model it evaluates.
 
+#include <algorithm>
 #include <cstddef>
+#include <map>
+#include <numeric>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 // begin file tempo/pipeline/pipeline.hpp
@@ -15121,21 +15182,28 @@ template <action_identity Identity>
     return chosen;
 }
 
+/// `times` with only the actions of `members` present.
+[[nodiscard]] inline timeline only_members(timeline times,
+                                           const std::vector<std::size_t>& members) {
+    std::vector<bool> member(times.size(), false);
+    for (const std::size_t a : members) {
+        member.at(a) = true;
+    }
+    for (std::size_t a = 0; a < times.size(); ++a) {
+        if (!member[a]) {
+            times[a].reset();
+        }
+    }
+    return times;
+}
+
 /// Every demonstration's timeline over the model's actions, with only `members` present.
 template <action_identity Identity>
 [[nodiscard]] std::vector<timeline> timelines_of_members(const task_model<Identity>& model,
                                                          const std::vector<std::size_t>& members) {
-    std::vector<timeline> timelines = timelines_of(model.statistics.actions.occurrences());
-    std::vector<bool> member(model.actions(), false);
-    for (const std::size_t a : members) {
-        member.at(a) = true;
-    }
-    for (timeline& times : timelines) {
-        for (std::size_t a = 0; a < times.size(); ++a) {
-            if (!member[a]) {
-                times[a].reset();
-            }
-        }
+    std::vector<timeline> timelines;
+    for (timeline& times : timelines_of(model.statistics.actions.occurrences())) {
+        timelines.push_back(only_members(std::move(times), members));
     }
     return timelines;
 }
@@ -15176,11 +15244,7 @@ struct subtask_planner {
         for (std::size_t a = 0; a < in_part.size(); ++a) {
             all[in_part[a]] = part.times[a];
         }
-        timeline times(model.actions());
-        for (const std::size_t a : evaluated.members) {
-            times[a] = all[a];
-        }
-        return times;
+        return only_members(std::move(all), evaluated.members);
     }
 };
 
@@ -15222,6 +15286,115 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
     return leave_one_group_out(
         timelines_of_members(planned.model, evaluated.members), subjects,
         subtask_planner<Identity, Objective>{&planned, evaluated, options, objective});
+}
+
+/// A demonstration's timeline over a learned action set, its actions matched by label: the
+/// k-th time (from 0) a hand performs an action in time order matches the learned action
+/// labelled "hand: verb object #k" (no suffix for k = 0). Actions it performs that the set
+/// does not hold are left out. How a take nobody learned from is read against a model learned
+/// without it; an identity that aligns sequences may number a step differently, so such a
+/// step then counts as not performed.
+template <action_identity Identity>
+[[nodiscard]] timeline timeline_by_labels(const task_model<Identity>& model,
+                                          const demonstration& demo) {
+    std::map<std::string, std::size_t> index_of;
+    for (std::size_t a = 0; a < model.actions(); ++a) {
+        index_of.emplace(model.statistics.actions[a].label(), a);
+    }
+    timeline times(model.actions());
+    for (const hand h : both_hands) {
+        std::map<std::string, std::size_t> seen;
+        for (const timed_action& step : demo.of(h)) {
+            const std::string base = std::string(to_string(h)) + ": " + step.what.label();
+            const std::size_t occurrence = seen[base]++;
+            const auto found =
+                index_of.find(occurrence == 0 ? base : base + " #" + std::to_string(occurrence));
+            if (found != index_of.end()) {
+                times[found->second] = step.time;
+            }
+        }
+    }
+    return times;
+}
+
+/// Leave-one-subject-out with everything re-learned: for each subject (demonstrations named
+/// "subject_S/..."), run the whole pipeline on the other subjects' demonstrations (task mode,
+/// action set, subtasks, assignments, timing), and compare its plan and the most
+/// characteristic of the demonstrations it learned from with the held-out subject's
+/// demonstrations, read against the re-learned action set (timeline_by_labels), part by part
+/// of the search: a row's distances are the sums over the parts of the mean distances (its
+/// RMS the mean of the parts' mean RMS, its baseline index the first part's), each part with
+/// its own most characteristic demonstration. Subjects in
+/// the order they first appear. input_error when fewer than two subjects are named; a
+/// pipeline that fails without a subject passes its error on, naming the subject.
+template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
+          t_norm Norm = minimum_t_norm, assignment_score Score = degree_sum_score,
+          timing_objective Objective = consensus_objective>
+[[nodiscard]] group_out_result relearned_leave_one_subject_out(
+    const task_demonstrations& task, const pipeline_options& options = {},
+    const pipeline_policies<learning_policies<Identity, Assessor, Norm>, Score, Objective>&
+        policies = {}) {
+    std::vector<std::string> subjects;
+    std::vector<std::string> subject_of_demonstration;
+    for (const demonstration& demo : task.demonstrations) {
+        subject_of_demonstration.push_back(subject_of(demo.name));
+        if (std::find(subjects.begin(), subjects.end(), subject_of_demonstration.back()) ==
+            subjects.end()) {
+            subjects.push_back(subject_of_demonstration.back());
+        }
+    }
+    if (subjects.size() < 2) {
+        throw input_error("relearned_leave_one_subject_out: the demonstrations of task \"" +
+                          task.name + "\" name fewer than two subjects");
+    }
+    detail::group_tally tally;
+    for (const std::string& subject : subjects) {
+        task_demonstrations training{task.name, {}};
+        std::vector<const demonstration*> tested;
+        for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
+            if (subject_of_demonstration[d] == subject) {
+                tested.push_back(&task.demonstrations[d]);
+            } else {
+                training.demonstrations.push_back(task.demonstrations[d]);
+            }
+        }
+        pipeline_result<Identity> learned;
+        try {
+            learned = run_pipeline(training, options, policies);
+        } catch (const input_error& failure) {
+            throw input_error("relearned_leave_one_subject_out: without " + subject + ": " +
+                              failure.what());
+        }
+        // Part by part, each aligned on its own: how the parts lie to each other is the
+        // layout's gap (pipeline_options::subtask_gap), not something learned.
+        group_out_row row{
+            subject, training.demonstrations.size(), tested.size(), 0.0, 0.0, 0, 0, 0, 0.0, 0.0};
+        const std::size_t parts = learned.model.subtasks.subtasks.size();
+        for (std::size_t part = 0; part < parts; ++part) {
+            const std::vector<std::size_t>& members = learned.model.subtasks.subtasks[part].actions;
+            const std::vector<timeline> shown = timelines_of_members(learned.model, members);
+            std::vector<timeline> held_out;
+            for (const demonstration* demo : tested) {
+                held_out.push_back(only_members(timeline_by_labels(learned.model, *demo), members));
+            }
+            std::vector<std::size_t> everyone(shown.size());
+            std::iota(everyone.begin(), everyone.end(), std::size_t{0});
+            const std::size_t baseline = most_characteristic(shown, everyone);
+            const mean_distance_result to_plan =
+                mean_distance(only_members(timeline_of(learned.plan), members), held_out);
+            const mean_distance_result to_baseline = mean_distance(shown[baseline], held_out);
+            row.baseline_index = part == 0 ? baseline : row.baseline_index;
+            row.plan_mean_distance += to_plan.mean;
+            row.baseline_mean_distance += to_baseline.mean;
+            row.plan_mean_rms += to_plan.mean_rms / double(parts);
+            row.baseline_mean_rms += to_baseline.mean_rms / double(parts);
+            row.plan_incomparable = std::max(row.plan_incomparable, to_plan.incomparable);
+            row.baseline_incomparable =
+                std::max(row.baseline_incomparable, to_baseline.incomparable);
+        }
+        detail::record_group(tally, std::move(row));
+    }
+    return detail::finish_groups(std::move(tally));
 }
 
 /// Leave-one-subject-out of part `position`.
@@ -16586,16 +16759,19 @@ inline void append_summary_fields(std::string& line, const distance_summary& sum
 
 /// One row per (repetition, k), after the header
 /// repetition,k,plan_mean_distance,baseline_mean_distance,baseline_index,plan_incomparable,
-/// baseline_incomparable; numbers in shortest round-trip form ("nan" when undefined).
+/// baseline_incomparable,plan_mean_rms,baseline_mean_rms; numbers in shortest round-trip form
+/// ("nan" when undefined).
 [[nodiscard]] inline std::string to_csv(const learning_curve_result& result) {
     std::string text = "repetition,k,plan_mean_distance,baseline_mean_distance,baseline_index,"
-                       "plan_incomparable,baseline_incomparable\n";
+                       "plan_incomparable,baseline_incomparable,plan_mean_rms,baseline_mean_rms\n";
     for (const learning_curve_row& row : result.rows) {
         text += std::to_string(row.repetition) + ',' + std::to_string(row.k) + ',' +
                 format_number(row.plan_mean_distance) + ',' +
                 format_number(row.baseline_mean_distance) + ',' +
                 std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
-                ',' + std::to_string(row.baseline_incomparable) + '\n';
+                ',' + std::to_string(row.baseline_incomparable) + ',' +
+                format_number(row.plan_mean_rms) + ',' + format_number(row.baseline_mean_rms) +
+                '\n';
     }
     return text;
 }
@@ -16621,17 +16797,21 @@ inline void append_summary_fields(std::string& line, const distance_summary& sum
 }
 
 /// One row per group after the header group,training,tested,plan_mean_distance,
-/// baseline_mean_distance,baseline_index,plan_incomparable,baseline_incomparable (group names
+/// baseline_mean_distance,baseline_index,plan_incomparable,baseline_incomparable,plan_mean_rms,
+/// baseline_mean_rms (group names
 /// quoted as RFC 4180 asks when they hold commas, quotes or line breaks).
 [[nodiscard]] inline std::string to_csv(const group_out_result& result) {
     std::string text = "group,training,tested,plan_mean_distance,baseline_mean_distance,"
-                       "baseline_index,plan_incomparable,baseline_incomparable\n";
+                       "baseline_index,plan_incomparable,baseline_incomparable,plan_mean_rms,"
+                       "baseline_mean_rms\n";
     for (const group_out_row& row : result.rows) {
         text += detail::csv_field(row.group) + ',' + std::to_string(row.training) + ',' +
                 std::to_string(row.tested) + ',' + format_number(row.plan_mean_distance) + ',' +
                 format_number(row.baseline_mean_distance) + ',' +
                 std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
-                ',' + std::to_string(row.baseline_incomparable) + '\n';
+                ',' + std::to_string(row.baseline_incomparable) + ',' +
+                format_number(row.plan_mean_rms) + ',' + format_number(row.baseline_mean_rms) +
+                '\n';
     }
     return text;
 }

@@ -14,6 +14,10 @@ tempo_cli_test(paper_method 0 "Plan \\(seconds" plan --synthetic 20 --score pape
 tempo_cli_test(unknown_score 2 "--score: bogus not in" plan --score bogus)
 tempo_cli_test(evaluate 0 "plan closer than the most characteristic demonstration" evaluate --synthetic 10
                --repetitions 2)
+tempo_cli_test(evaluate_subtasks 0 "Subtask 0 \\(5 actions\\): plan closer.*by the per-endpoint RMS distance"
+               evaluate --synthetic 10 --repetitions 2)
+tempo_cli_test(plan_subtasks 0 "3 subtask\\(s\\) from chains of meets.*left: hold bowl spans subtasks 0, 1"
+               plan --synthetic 20)
 tempo_cli_test(inspect 0 "Pre-assigned pairs: " inspect --synthetic 20)
 tempo_cli_test(inspect_pair 0 "observed together in 20 demonstrations" inspect --synthetic 20 --pair 0 1)
 tempo_cli_test(inspect_bad_pair 2 "--pair 3 3: give two different actions below" inspect --synthetic 20 --pair 3 3)

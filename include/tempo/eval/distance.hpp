@@ -28,8 +28,8 @@ struct timeline_distance {
     double shift = std::numeric_limits<double>::quiet_NaN();
 
     /// The per-endpoint root mean square, distance / √(2·common_actions): comparable across
-    /// tasks with different numbers of actions. The experiments below report the plain
-    /// distance (DESIGN.md's, which the paper's comparison uses); this is for the reader.
+    /// tasks with different numbers of actions. The experiments report it beside the plain
+    /// distance (DESIGN.md's, which the paper's comparison uses and the baseline is chosen by).
     [[nodiscard]] double rms() const noexcept {
         return common_actions == 0 ? std::numeric_limits<double>::quiet_NaN()
                                    : distance / std::sqrt(2.0 * double(common_actions));
@@ -128,6 +128,10 @@ inline void check_among(std::span<const std::size_t> among, std::size_t demonstr
 /// counted in `incomparable` and left out of the mean (NaN when all are).
 struct mean_distance_result {
     double mean = std::numeric_limits<double>::quiet_NaN();
+    /// The mean over the same demonstrations of the per-endpoint root mean square
+    /// (timeline_distance::rms): the sum favours timelines with fewer common actions, this
+    /// does not.
+    double mean_rms = std::numeric_limits<double>::quiet_NaN();
     std::size_t compared = 0;
     std::size_t incomparable = 0;
 };
@@ -139,6 +143,7 @@ inline mean_distance_result mean_distance_unchecked(const timeline& p,
                                                     std::span<const std::size_t> among) {
     mean_distance_result result;
     double sum = 0.0;
+    double rms_sum = 0.0;
     for (const std::size_t d : among) {
         const timeline_distance between = distance_unchecked(p, demonstrations[d]);
         if (between.common_actions == 0) {
@@ -146,10 +151,12 @@ inline mean_distance_result mean_distance_unchecked(const timeline& p,
         } else {
             ++result.compared;
             sum += between.distance;
+            rms_sum += between.rms();
         }
     }
     if (result.compared > 0) {
         result.mean = sum / double(result.compared);
+        result.mean_rms = rms_sum / double(result.compared);
     }
     return result;
 }

@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "tempo/core/error.hpp"
@@ -33,6 +34,9 @@ struct group_out_row {
     std::size_t baseline_index = 0;
     std::size_t plan_incomparable = 0;
     std::size_t baseline_incomparable = 0;
+    /// The same means of the per-endpoint RMS distance (mean_distance_result::mean_rms).
+    double plan_mean_rms = std::numeric_limits<double>::quiet_NaN();
+    double baseline_mean_rms = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// "Closer" is strict; the mean ratio is over the groups where both means are finite and the
@@ -43,6 +47,8 @@ struct group_out_summary {
     double plan_closer_share = std::numeric_limits<double>::quiet_NaN();
     double mean_ratio = std::numeric_limits<double>::quiet_NaN();
     std::size_t ratio_groups = 0;
+    /// Groups where the plan's mean per-endpoint RMS distance is below the baseline's.
+    std::size_t plan_closer_rms = 0;
 };
 
 struct group_out_result {
@@ -50,6 +56,40 @@ struct group_out_result {
     std::vector<group_out_row> rows;
     group_out_summary summary;
 };
+
+namespace detail {
+
+/// The rows of a leave-one-group-out experiment as they come, and the sum of their ratios.
+struct group_tally {
+    group_out_result result;
+    double ratio_sum = 0.0;
+};
+
+/// Adds one held-out group's row to the rows and the summary's counts.
+inline void record_group(group_tally& tally, group_out_row row) {
+    group_out_summary& summary = tally.result.summary;
+    ++summary.groups;
+    summary.plan_closer += row.plan_mean_distance < row.baseline_mean_distance ? 1 : 0;
+    summary.plan_closer_rms += row.plan_mean_rms < row.baseline_mean_rms ? 1 : 0;
+    if (std::isfinite(row.plan_mean_distance) && std::isfinite(row.baseline_mean_distance) &&
+        row.baseline_mean_distance > 0.0) {
+        ++summary.ratio_groups;
+        tally.ratio_sum += row.plan_mean_distance / row.baseline_mean_distance;
+    }
+    tally.result.rows.push_back(std::move(row));
+}
+
+/// The result with its shares and mean ratio (at least one group recorded).
+[[nodiscard]] inline group_out_result finish_groups(group_tally tally) {
+    group_out_summary& summary = tally.result.summary;
+    summary.plan_closer_share = double(summary.plan_closer) / double(summary.groups);
+    if (summary.ratio_groups > 0) {
+        summary.mean_ratio = tally.ratio_sum / double(summary.ratio_groups);
+    }
+    return std::move(tally.result);
+}
+
+} // namespace detail
 
 /// Leave-one-group-out: for each group (e.g. the subject of each demonstration), plan from the
 /// demonstrations of all other groups (in index order) and compare with the held-out ones.
@@ -79,9 +119,7 @@ template <class Planner>
                           names.front() + "\": holding it out leaves nothing to train on");
     }
     const auto& call = std::as_const(planner);
-    group_out_result result;
-    group_out_summary& summary = result.summary;
-    double ratio_sum = 0.0;
+    detail::group_tally tally;
     for (std::size_t g = 0; g < names.size(); ++g) {
         std::vector<std::size_t> training;
         std::vector<std::size_t> tested;
@@ -96,22 +134,12 @@ template <class Planner>
         const std::size_t baseline = most_characteristic(demonstrations, training);
         const mean_distance_result to_baseline =
             detail::mean_distance_unchecked(demonstrations[baseline], demonstrations, tested);
-        result.rows.push_back({names[g], training.size(), tested.size(), to_plan.mean,
-                               to_baseline.mean, baseline, to_plan.incomparable,
-                               to_baseline.incomparable});
-        ++summary.groups;
-        summary.plan_closer += to_plan.mean < to_baseline.mean ? 1 : 0;
-        if (std::isfinite(to_plan.mean) && std::isfinite(to_baseline.mean) &&
-            to_baseline.mean > 0.0) {
-            ++summary.ratio_groups;
-            ratio_sum += to_plan.mean / to_baseline.mean;
-        }
+        detail::record_group(tally,
+                             {names[g], training.size(), tested.size(), to_plan.mean,
+                              to_baseline.mean, baseline, to_plan.incomparable,
+                              to_baseline.incomparable, to_plan.mean_rms, to_baseline.mean_rms});
     }
-    summary.plan_closer_share = double(summary.plan_closer) / double(summary.groups);
-    if (summary.ratio_groups > 0) {
-        summary.mean_ratio = ratio_sum / double(summary.ratio_groups);
-    }
-    return result;
+    return detail::finish_groups(std::move(tally));
 }
 
 /// The "subject_<digits>" component of a demonstration name such as

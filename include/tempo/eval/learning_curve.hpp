@@ -57,6 +57,9 @@ struct learning_curve_row {
     std::size_t baseline_index = 0;
     std::size_t plan_incomparable = 0;
     std::size_t baseline_incomparable = 0;
+    /// The same means of the per-endpoint RMS distance (mean_distance_result::mean_rms).
+    double plan_mean_rms = std::numeric_limits<double>::quiet_NaN();
+    double baseline_mean_rms = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The distribution of one quantity over the repetitions of one k. Quartiles interpolate
@@ -78,6 +81,9 @@ struct learning_curve_point {
     std::size_t k = 0;
     distance_summary plan;
     distance_summary baseline;
+    /// Of the per-endpoint RMS distances.
+    distance_summary plan_rms;
+    distance_summary baseline_rms;
 };
 
 /// "Better" compares the means over repetitions of one k, strictly. The mean ratio is the mean
@@ -92,6 +98,9 @@ struct learning_curve_summary {
     double plan_better_share_from_3 = std::numeric_limits<double>::quiet_NaN();
     double mean_ratio = std::numeric_limits<double>::quiet_NaN();
     std::size_t ratio_points = 0;
+    /// Points with k ≥ 3 where the plan's mean per-endpoint RMS distance is below the
+    /// baseline's (of points_from_3).
+    std::size_t plan_better_rms_from_3 = 0;
 };
 
 struct learning_curve_result {
@@ -145,15 +154,17 @@ inline distance_summary summarise(const std::vector<double>& values) {
 struct demonstration_distances {
     std::size_t n = 0;
     std::vector<double> between;
+    std::vector<double> between_rms;
     std::vector<mean_distance_result> to_all;
 
     explicit demonstration_distances(const std::vector<timeline>& demonstrations)
-        : n(demonstrations.size()), between(n * n), to_all(n) {
+        : n(demonstrations.size()), between(n * n), between_rms(n * n), to_all(n) {
         for (std::size_t i = 0; i < n; ++i) {
             for (std::size_t j = i; j < n; ++j) {
                 const timeline_distance d =
                     distance_unchecked(demonstrations[i], demonstrations[j]);
                 between[i * n + j] = between[j * n + i] = d.distance;
+                between_rms[i * n + j] = between_rms[j * n + i] = d.rms();
             }
         }
         std::vector<std::size_t> everyone(n);
@@ -170,6 +181,7 @@ struct demonstration_distances {
                                                std::span<const std::size_t> among) const {
         mean_distance_result result;
         double sum = 0.0;
+        double rms_sum = 0.0;
         for (const std::size_t j : among) {
             const double d = (*this)(i, j);
             if (std::isnan(d)) {
@@ -177,10 +189,12 @@ struct demonstration_distances {
             } else {
                 ++result.compared;
                 sum += d;
+                rms_sum += between_rms[i * n + j];
             }
         }
         if (result.compared > 0) {
             result.mean = sum / double(result.compared);
+            result.mean_rms = rms_sum / double(result.compared);
         }
         return result;
     }
@@ -295,7 +309,9 @@ template <class Planner>
                     to_baseline.mean,
                     best.index,
                     to_plan.incomparable,
-                    to_baseline.incomparable};
+                    to_baseline.incomparable,
+                    to_plan.mean_rms,
+                    to_baseline.mean_rms};
             }
             result.orders[repetition] = std::move(order);
         });
@@ -305,20 +321,26 @@ template <class Planner>
     for (std::size_t size = 0; size < sizes; ++size) {
         std::vector<double> plan_values;
         std::vector<double> baseline_values;
+        std::vector<double> plan_rms;
+        std::vector<double> baseline_rms;
         for (std::size_t repetition = 0; repetition < options.repetitions; ++repetition) {
             const learning_curve_row& row = result.rows[repetition * sizes + size];
             plan_values.push_back(row.plan_mean_distance);
             baseline_values.push_back(row.baseline_mean_distance);
+            plan_rms.push_back(row.plan_mean_rms);
+            baseline_rms.push_back(row.baseline_mean_rms);
         }
         learning_curve_point point{options.min_demonstrations + size * step,
                                    detail::summarise(plan_values),
-                                   detail::summarise(baseline_values)};
+                                   detail::summarise(baseline_values), detail::summarise(plan_rms),
+                                   detail::summarise(baseline_rms)};
         const bool better = point.plan.mean < point.baseline.mean;
         ++summary.points;
         summary.plan_better += better ? 1 : 0;
         if (point.k >= 3) {
             ++summary.points_from_3;
             summary.plan_better_from_3 += better ? 1 : 0;
+            summary.plan_better_rms_from_3 += point.plan_rms.mean < point.baseline_rms.mean ? 1 : 0;
         }
         if (std::isfinite(point.plan.mean) && std::isfinite(point.baseline.mean) &&
             point.baseline.mean > 0.0) {

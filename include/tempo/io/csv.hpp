@@ -39,16 +39,19 @@ inline void append_summary_fields(std::string& line, const distance_summary& sum
 
 /// One row per (repetition, k), after the header
 /// repetition,k,plan_mean_distance,baseline_mean_distance,baseline_index,plan_incomparable,
-/// baseline_incomparable; numbers in shortest round-trip form ("nan" when undefined).
+/// baseline_incomparable,plan_mean_rms,baseline_mean_rms; numbers in shortest round-trip form
+/// ("nan" when undefined).
 [[nodiscard]] inline std::string to_csv(const learning_curve_result& result) {
     std::string text = "repetition,k,plan_mean_distance,baseline_mean_distance,baseline_index,"
-                       "plan_incomparable,baseline_incomparable\n";
+                       "plan_incomparable,baseline_incomparable,plan_mean_rms,baseline_mean_rms\n";
     for (const learning_curve_row& row : result.rows) {
         text += std::to_string(row.repetition) + ',' + std::to_string(row.k) + ',' +
                 format_number(row.plan_mean_distance) + ',' +
                 format_number(row.baseline_mean_distance) + ',' +
                 std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
-                ',' + std::to_string(row.baseline_incomparable) + '\n';
+                ',' + std::to_string(row.baseline_incomparable) + ',' +
+                format_number(row.plan_mean_rms) + ',' + format_number(row.baseline_mean_rms) +
+                '\n';
     }
     return text;
 }
@@ -74,17 +77,21 @@ inline void append_summary_fields(std::string& line, const distance_summary& sum
 }
 
 /// One row per group after the header group,training,tested,plan_mean_distance,
-/// baseline_mean_distance,baseline_index,plan_incomparable,baseline_incomparable (group names
+/// baseline_mean_distance,baseline_index,plan_incomparable,baseline_incomparable,plan_mean_rms,
+/// baseline_mean_rms (group names
 /// quoted as RFC 4180 asks when they hold commas, quotes or line breaks).
 [[nodiscard]] inline std::string to_csv(const group_out_result& result) {
     std::string text = "group,training,tested,plan_mean_distance,baseline_mean_distance,"
-                       "baseline_index,plan_incomparable,baseline_incomparable\n";
+                       "baseline_index,plan_incomparable,baseline_incomparable,plan_mean_rms,"
+                       "baseline_mean_rms\n";
     for (const group_out_row& row : result.rows) {
         text += detail::csv_field(row.group) + ',' + std::to_string(row.training) + ',' +
                 std::to_string(row.tested) + ',' + format_number(row.plan_mean_distance) + ',' +
                 format_number(row.baseline_mean_distance) + ',' +
                 std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
-                ',' + std::to_string(row.baseline_incomparable) + '\n';
+                ',' + std::to_string(row.baseline_incomparable) + ',' +
+                format_number(row.plan_mean_rms) + ',' + format_number(row.baseline_mean_rms) +
+                '\n';
     }
     return text;
 }

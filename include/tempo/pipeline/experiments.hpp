@@ -6,14 +6,20 @@
 // the pipeline and the evaluation; it must never change the model it evaluates.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <map>
+#include <numeric>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "tempo/eval/distance.hpp"
 #include "tempo/eval/group_out.hpp"
 #include "tempo/eval/learning_curve.hpp"
+#include "tempo/eval/medoid.hpp"
 #include "tempo/eval/timeline.hpp"
 #include "tempo/pipeline/pipeline.hpp"
 
@@ -58,21 +64,28 @@ template <action_identity Identity>
     return chosen;
 }
 
+/// `times` with only the actions of `members` present.
+[[nodiscard]] inline timeline only_members(timeline times,
+                                           const std::vector<std::size_t>& members) {
+    std::vector<bool> member(times.size(), false);
+    for (const std::size_t a : members) {
+        member.at(a) = true;
+    }
+    for (std::size_t a = 0; a < times.size(); ++a) {
+        if (!member[a]) {
+            times[a].reset();
+        }
+    }
+    return times;
+}
+
 /// Every demonstration's timeline over the model's actions, with only `members` present.
 template <action_identity Identity>
 [[nodiscard]] std::vector<timeline> timelines_of_members(const task_model<Identity>& model,
                                                          const std::vector<std::size_t>& members) {
-    std::vector<timeline> timelines = timelines_of(model.statistics.actions.occurrences());
-    std::vector<bool> member(model.actions(), false);
-    for (const std::size_t a : members) {
-        member.at(a) = true;
-    }
-    for (timeline& times : timelines) {
-        for (std::size_t a = 0; a < times.size(); ++a) {
-            if (!member[a]) {
-                times[a].reset();
-            }
-        }
+    std::vector<timeline> timelines;
+    for (timeline& times : timelines_of(model.statistics.actions.occurrences())) {
+        timelines.push_back(only_members(std::move(times), members));
     }
     return timelines;
 }
@@ -113,11 +126,7 @@ struct subtask_planner {
         for (std::size_t a = 0; a < in_part.size(); ++a) {
             all[in_part[a]] = part.times[a];
         }
-        timeline times(model.actions());
-        for (const std::size_t a : evaluated.members) {
-            times[a] = all[a];
-        }
-        return times;
+        return only_members(std::move(all), evaluated.members);
     }
 };
 
@@ -159,6 +168,115 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
     return leave_one_group_out(
         timelines_of_members(planned.model, evaluated.members), subjects,
         subtask_planner<Identity, Objective>{&planned, evaluated, options, objective});
+}
+
+/// A demonstration's timeline over a learned action set, its actions matched by label: the
+/// k-th time (from 0) a hand performs an action in time order matches the learned action
+/// labelled "hand: verb object #k" (no suffix for k = 0). Actions it performs that the set
+/// does not hold are left out. How a take nobody learned from is read against a model learned
+/// without it; an identity that aligns sequences may number a step differently, so such a
+/// step then counts as not performed.
+template <action_identity Identity>
+[[nodiscard]] timeline timeline_by_labels(const task_model<Identity>& model,
+                                          const demonstration& demo) {
+    std::map<std::string, std::size_t> index_of;
+    for (std::size_t a = 0; a < model.actions(); ++a) {
+        index_of.emplace(model.statistics.actions[a].label(), a);
+    }
+    timeline times(model.actions());
+    for (const hand h : both_hands) {
+        std::map<std::string, std::size_t> seen;
+        for (const timed_action& step : demo.of(h)) {
+            const std::string base = std::string(to_string(h)) + ": " + step.what.label();
+            const std::size_t occurrence = seen[base]++;
+            const auto found =
+                index_of.find(occurrence == 0 ? base : base + " #" + std::to_string(occurrence));
+            if (found != index_of.end()) {
+                times[found->second] = step.time;
+            }
+        }
+    }
+    return times;
+}
+
+/// Leave-one-subject-out with everything re-learned: for each subject (demonstrations named
+/// "subject_S/..."), run the whole pipeline on the other subjects' demonstrations (task mode,
+/// action set, subtasks, assignments, timing), and compare its plan and the most
+/// characteristic of the demonstrations it learned from with the held-out subject's
+/// demonstrations, read against the re-learned action set (timeline_by_labels), part by part
+/// of the search: a row's distances are the sums over the parts of the mean distances (its
+/// RMS the mean of the parts' mean RMS, its baseline index the first part's), each part with
+/// its own most characteristic demonstration. Subjects in
+/// the order they first appear. input_error when fewer than two subjects are named; a
+/// pipeline that fails without a subject passes its error on, naming the subject.
+template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
+          t_norm Norm = minimum_t_norm, assignment_score Score = degree_sum_score,
+          timing_objective Objective = consensus_objective>
+[[nodiscard]] group_out_result relearned_leave_one_subject_out(
+    const task_demonstrations& task, const pipeline_options& options = {},
+    const pipeline_policies<learning_policies<Identity, Assessor, Norm>, Score, Objective>&
+        policies = {}) {
+    std::vector<std::string> subjects;
+    std::vector<std::string> subject_of_demonstration;
+    for (const demonstration& demo : task.demonstrations) {
+        subject_of_demonstration.push_back(subject_of(demo.name));
+        if (std::find(subjects.begin(), subjects.end(), subject_of_demonstration.back()) ==
+            subjects.end()) {
+            subjects.push_back(subject_of_demonstration.back());
+        }
+    }
+    if (subjects.size() < 2) {
+        throw input_error("relearned_leave_one_subject_out: the demonstrations of task \"" +
+                          task.name + "\" name fewer than two subjects");
+    }
+    detail::group_tally tally;
+    for (const std::string& subject : subjects) {
+        task_demonstrations training{task.name, {}};
+        std::vector<const demonstration*> tested;
+        for (std::size_t d = 0; d < task.demonstrations.size(); ++d) {
+            if (subject_of_demonstration[d] == subject) {
+                tested.push_back(&task.demonstrations[d]);
+            } else {
+                training.demonstrations.push_back(task.demonstrations[d]);
+            }
+        }
+        pipeline_result<Identity> learned;
+        try {
+            learned = run_pipeline(training, options, policies);
+        } catch (const input_error& failure) {
+            throw input_error("relearned_leave_one_subject_out: without " + subject + ": " +
+                              failure.what());
+        }
+        // Part by part, each aligned on its own: how the parts lie to each other is the
+        // layout's gap (pipeline_options::subtask_gap), not something learned.
+        group_out_row row{
+            subject, training.demonstrations.size(), tested.size(), 0.0, 0.0, 0, 0, 0, 0.0, 0.0};
+        const std::size_t parts = learned.model.subtasks.subtasks.size();
+        for (std::size_t part = 0; part < parts; ++part) {
+            const std::vector<std::size_t>& members = learned.model.subtasks.subtasks[part].actions;
+            const std::vector<timeline> shown = timelines_of_members(learned.model, members);
+            std::vector<timeline> held_out;
+            for (const demonstration* demo : tested) {
+                held_out.push_back(only_members(timeline_by_labels(learned.model, *demo), members));
+            }
+            std::vector<std::size_t> everyone(shown.size());
+            std::iota(everyone.begin(), everyone.end(), std::size_t{0});
+            const std::size_t baseline = most_characteristic(shown, everyone);
+            const mean_distance_result to_plan =
+                mean_distance(only_members(timeline_of(learned.plan), members), held_out);
+            const mean_distance_result to_baseline = mean_distance(shown[baseline], held_out);
+            row.baseline_index = part == 0 ? baseline : row.baseline_index;
+            row.plan_mean_distance += to_plan.mean;
+            row.baseline_mean_distance += to_baseline.mean;
+            row.plan_mean_rms += to_plan.mean_rms / double(parts);
+            row.baseline_mean_rms += to_baseline.mean_rms / double(parts);
+            row.plan_incomparable = std::max(row.plan_incomparable, to_plan.incomparable);
+            row.baseline_incomparable =
+                std::max(row.baseline_incomparable, to_baseline.incomparable);
+        }
+        detail::record_group(tally, std::move(row));
+    }
+    return detail::finish_groups(std::move(tally));
 }
 
 /// Leave-one-subject-out of part `position`.
