@@ -79,18 +79,49 @@ TEST_CASE(
     check_plan_realises(result, options);
     CHECK(result.subtasks.size() >= 2);
     const tempo::plan& planned = result.plan;
-    // Subtask s + 1 starts subtask_gap after the end of subtask s.
+    // Part s + 1 starts the demonstrations' median gap after the end of part s (a brute-force
+    // median of the gaps, every take performing both), or subtask_gap when asked.
+    tempo::pipeline_options fixed = options;
+    fixed.gaps_from_demonstrations = false;
+    const tempo::plan fixed_plan =
+        tempo::assemble_plan(result.model, result.subtasks, planned.scores, fixed);
+    const tempo::occurrence_table& occurrences = result.model.statistics.actions.occurrences();
     for (std::size_t s = 0; s + 1 < result.subtasks.size(); ++s) {
-        double end = 0.0;
-        double next_start = 1e300;
-        for (const tempo::planned_action& step : planned.actions) {
-            if (step.subtask == s) {
-                end = std::max(end, step.time.end);
-            } else if (step.subtask == s + 1) {
-                next_start = std::min(next_start, step.time.start);
+        CAPTURE(s);
+        const auto gap_in = [&](const tempo::plan& laid_out) {
+            double end = 0.0;
+            double next_start = 1e300;
+            for (const tempo::planned_action& step : laid_out.actions) {
+                if (step.subtask == s) {
+                    end = std::max(end, step.time.end);
+                } else if (step.subtask == s + 1) {
+                    next_start = std::min(next_start, step.time.start);
+                }
             }
+            return next_start - end;
+        };
+        std::vector<double> gaps;
+        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+            double end = -1e300;
+            double next_start = 1e300;
+            for (const tempo::planned_action& step : planned.actions) {
+                if (const auto& at = occurrences(d, step.action)) {
+                    if (step.subtask == s) {
+                        end = std::max(end, at->time.end);
+                    } else if (step.subtask == s + 1) {
+                        next_start = std::min(next_start, at->time.start);
+                    }
+                }
+            }
+            gaps.push_back(next_start - end);
         }
-        CHECK(next_start - end == doctest::Approx(options.subtask_gap).epsilon(1e-9));
+        std::sort(gaps.begin(), gaps.end());
+        const double median = gaps.size() % 2 == 1
+                                  ? gaps[gaps.size() / 2]
+                                  : 0.5 * (gaps[gaps.size() / 2 - 1] + gaps[gaps.size() / 2]);
+        CHECK(median > 0.1); // the built-in task leaves 0.3 s between the bowl and the banana
+        CHECK(gap_in(planned) == doctest::Approx(median).epsilon(1e-9));
+        CHECK(gap_in(fixed_plan) == doctest::Approx(options.subtask_gap).epsilon(1e-9));
     }
     CHECK(planned.start() == 0.0);
     const tempo::plan again =

@@ -7379,9 +7379,12 @@ template <episode_boundary Boundary = episode_verbs>
             continue;
         }
         const auto [before, after] = spanning_beside[p];
+        if (before == none && after == none) {
+            continue;
+        }
         const bool precedes = after != none;
         const std::vector<std::size_t> covered = covered_by(precedes ? after : before);
-        if ((precedes || before != none) && !covered.empty()) {
+        if (!covered.empty()) {
             const auto by_start = [&](std::size_t a, std::size_t b) {
                 return piece_start(a) < piece_start(b);
             };
@@ -14375,8 +14378,14 @@ struct pipeline_options {
         return defaults;
     }();
     parametrization_options parametrization;
-    /// Seconds between the end of one subtask and the start of the next (positive).
+    /// Seconds between the end of one independent part of the search and the start of the
+    /// next (positive): where no demonstration performs actions of both, or always when
+    /// gaps_from_demonstrations is false.
     double subtask_gap = 1.0;
+    /// Lay each part after the previous one by the median gap the demonstrations leave
+    /// between them (demonstrated_gap), so that the plan's length is theirs. A fixed gap
+    /// made the built-in plan wait 1 s where people wait 0.3 s.
+    bool gaps_from_demonstrations = true;
 };
 
 /// The ranked assignments of one subtask, over its local action indices.
@@ -14822,6 +14831,7 @@ struct pair_models_objective {
 // assignment: a failed parametrization raises tempo::error naming the subtask.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -14908,7 +14918,50 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
     return planned;
 }
 
-/// Lays the subtasks' plans out in their order, options.subtask_gap apart.
+/// The smallest gap between two parts: the parametrization's margin for strict orders, and
+/// at least 10 ms, so that the parts' precedence reads back as `<` from the times.
+inline constexpr double minimum_part_gap = 0.01;
+
+/// The gap before part `later`: the median over the demonstrations that perform actions of
+/// both of the time from the last end of part later − 1 to the first start of part `later`,
+/// at least the margin and minimum_part_gap; options.subtask_gap where no demonstration
+/// performs both, or when options.gaps_from_demonstrations is false.
+template <action_identity Identity>
+[[nodiscard]] double demonstrated_gap(const task_model<Identity>& model, std::size_t later,
+                                      const pipeline_options& options = {}) {
+    if (!options.gaps_from_demonstrations || later == 0) {
+        return options.subtask_gap;
+    }
+    const occurrence_table& occurrences = model.statistics.actions.occurrences();
+    const std::vector<std::size_t>& before = model.subtasks.subtasks.at(later - 1).actions;
+    const std::vector<std::size_t>& after = model.subtasks.subtasks.at(later).actions;
+    std::vector<double> gaps;
+    for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+        double last_end = -std::numeric_limits<double>::infinity();
+        double first_start = std::numeric_limits<double>::infinity();
+        for (const std::size_t a : before) {
+            if (const auto& at = occurrences(d, a)) {
+                last_end = std::max(last_end, at->time.end);
+            }
+        }
+        for (const std::size_t a : after) {
+            if (const auto& at = occurrences(d, a)) {
+                first_start = std::min(first_start, at->time.start);
+            }
+        }
+        if (std::isfinite(last_end) && std::isfinite(first_start)) {
+            gaps.push_back(first_start - last_end);
+        }
+    }
+    if (gaps.empty()) {
+        return options.subtask_gap;
+    }
+    std::sort(gaps.begin(), gaps.end());
+    return std::max(
+        {quantile_of_sorted(gaps, 0.5), options.parametrization.margin, minimum_part_gap});
+}
+
+/// Lays the subtasks' plans out in their order, each demonstrated_gap after the previous.
 template <action_identity Identity>
 [[nodiscard]] plan assemble_plan(const task_model<Identity>& model,
                                  const std::vector<subtask_plan>& subtasks,
@@ -14921,6 +14974,9 @@ template <action_identity Identity>
     result.scores = scores;
     double clock = 0.0;
     for (std::size_t position = 0; position < subtasks.size(); ++position) {
+        if (position > 0) {
+            clock += demonstrated_gap(model, position, options);
+        }
         const std::vector<std::size_t>& members = order.subtasks.at(position).actions;
         double end = clock;
         for (std::size_t a = 0; a < members.size(); ++a) {
@@ -14943,7 +14999,7 @@ template <action_identity Identity>
                 }
             }
         }
-        clock = end + options.subtask_gap;
+        clock = end;
     }
     return result;
 }
@@ -15365,8 +15421,8 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
             throw input_error("relearned_leave_one_subject_out: without " + subject + ": " +
                               failure.what());
         }
-        // Part by part, each aligned on its own: how the parts lie to each other is the
-        // layout's gap (pipeline_options::subtask_gap), not something learned.
+        // Part by part, each aligned on its own: how the parts lie to each other is one
+        // median gap (demonstrated_gap), not the held-out subject's.
         group_out_row row{
             subject, training.demonstrations.size(), tested.size(), 0.0, 0.0, 0, 0, 0, 0.0, 0.0};
         const std::size_t parts = learned.model.subtasks.subtasks.size();

@@ -247,8 +247,8 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
             throw input_error("relearned_leave_one_subject_out: without " + subject + ": " +
                               failure.what());
         }
-        // Part by part, each aligned on its own: how the parts lie to each other is the
-        // layout's gap (pipeline_options::subtask_gap), not something learned.
+        // Part by part, each aligned on its own: how the parts lie to each other is one
+        // median gap (demonstrated_gap), not the held-out subject's.
         group_out_row row{
             subject, training.demonstrations.size(), tested.size(), 0.0, 0.0, 0, 0, 0, 0.0, 0.0};
         const std::size_t parts = learned.model.subtasks.subtasks.size();

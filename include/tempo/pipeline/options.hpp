@@ -60,8 +60,14 @@ struct pipeline_options {
         return defaults;
     }();
     parametrization_options parametrization;
-    /// Seconds between the end of one subtask and the start of the next (positive).
+    /// Seconds between the end of one independent part of the search and the start of the
+    /// next (positive): where no demonstration performs actions of both, or always when
+    /// gaps_from_demonstrations is false.
     double subtask_gap = 1.0;
+    /// Lay each part after the previous one by the median gap the demonstrations leave
+    /// between them (demonstrated_gap), so that the plan's length is theirs. A fixed gap
+    /// made the built-in plan wait 1 s where people wait 0.3 s.
+    bool gaps_from_demonstrations = true;
 };
 
 /// The ranked assignments of one subtask, over its local action indices.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -20,6 +21,7 @@
 #include "tempo/pipeline/timings.hpp"
 #include "tempo/plan/parametrizer.hpp"
 #include "tempo/plan/plan.hpp"
+#include "tempo/stats/quantile.hpp"
 #include "tempo/task/task_model.hpp"
 #include "tempo/timing/interval.hpp"
 
@@ -102,7 +104,50 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
     return planned;
 }
 
-/// Lays the subtasks' plans out in their order, options.subtask_gap apart.
+/// The smallest gap between two parts: the parametrization's margin for strict orders, and
+/// at least 10 ms, so that the parts' precedence reads back as `<` from the times.
+inline constexpr double minimum_part_gap = 0.01;
+
+/// The gap before part `later`: the median over the demonstrations that perform actions of
+/// both of the time from the last end of part later − 1 to the first start of part `later`,
+/// at least the margin and minimum_part_gap; options.subtask_gap where no demonstration
+/// performs both, or when options.gaps_from_demonstrations is false.
+template <action_identity Identity>
+[[nodiscard]] double demonstrated_gap(const task_model<Identity>& model, std::size_t later,
+                                      const pipeline_options& options = {}) {
+    if (!options.gaps_from_demonstrations || later == 0) {
+        return options.subtask_gap;
+    }
+    const occurrence_table& occurrences = model.statistics.actions.occurrences();
+    const std::vector<std::size_t>& before = model.subtasks.subtasks.at(later - 1).actions;
+    const std::vector<std::size_t>& after = model.subtasks.subtasks.at(later).actions;
+    std::vector<double> gaps;
+    for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
+        double last_end = -std::numeric_limits<double>::infinity();
+        double first_start = std::numeric_limits<double>::infinity();
+        for (const std::size_t a : before) {
+            if (const auto& at = occurrences(d, a)) {
+                last_end = std::max(last_end, at->time.end);
+            }
+        }
+        for (const std::size_t a : after) {
+            if (const auto& at = occurrences(d, a)) {
+                first_start = std::min(first_start, at->time.start);
+            }
+        }
+        if (std::isfinite(last_end) && std::isfinite(first_start)) {
+            gaps.push_back(first_start - last_end);
+        }
+    }
+    if (gaps.empty()) {
+        return options.subtask_gap;
+    }
+    std::sort(gaps.begin(), gaps.end());
+    return std::max(
+        {quantile_of_sorted(gaps, 0.5), options.parametrization.margin, minimum_part_gap});
+}
+
+/// Lays the subtasks' plans out in their order, each demonstrated_gap after the previous.
 template <action_identity Identity>
 [[nodiscard]] plan assemble_plan(const task_model<Identity>& model,
                                  const std::vector<subtask_plan>& subtasks,
@@ -115,6 +160,9 @@ template <action_identity Identity>
     result.scores = scores;
     double clock = 0.0;
     for (std::size_t position = 0; position < subtasks.size(); ++position) {
+        if (position > 0) {
+            clock += demonstrated_gap(model, position, options);
+        }
         const std::vector<std::size_t>& members = order.subtasks.at(position).actions;
         double end = clock;
         for (std::size_t a = 0; a < members.size(); ++a) {
@@ -137,7 +185,7 @@ template <action_identity Identity>
                 }
             }
         }
-        clock = end + options.subtask_gap;
+        clock = end;
     }
     return result;
 }

@@ -467,9 +467,12 @@ template <episode_boundary Boundary = episode_verbs>
             continue;
         }
         const auto [before, after] = spanning_beside[p];
+        if (before == none && after == none) {
+            continue;
+        }
         const bool precedes = after != none;
         const std::vector<std::size_t> covered = covered_by(precedes ? after : before);
-        if ((precedes || before != none) && !covered.empty()) {
+        if (!covered.empty()) {
             const auto by_start = [&](std::size_t a, std::size_t b) {
                 return piece_start(a) < piece_start(b);
             };
