@@ -5354,7 +5354,9 @@ concept timing_model =
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <numeric>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -5645,6 +5647,29 @@ private:
     std::size_t actions_ = 0;
     std::vector<std::optional<action_occurrence>> cells_;
 };
+
+/// The durations of `action` in the demonstrations of `among` that perform it, in the order
+/// of `among` (unchecked, as occurrence_table::operator()): the one place that gathers what
+/// the demonstrations show of an action's length.
+[[nodiscard]] inline std::vector<double> durations_of(const occurrence_table& occurrences,
+                                                      std::size_t action,
+                                                      std::span<const std::size_t> among) {
+    std::vector<double> durations;
+    for (const std::size_t d : among) {
+        if (const auto& seen = occurrences(d, action)) {
+            durations.push_back(seen->time.length());
+        }
+    }
+    return durations;
+}
+
+/// durations_of over every demonstration, in index order.
+[[nodiscard]] inline std::vector<double> durations_of(const occurrence_table& occurrences,
+                                                      std::size_t action) {
+    std::vector<std::size_t> everyone(occurrences.demonstrations());
+    std::iota(everyone.begin(), everyone.end(), std::size_t{0});
+    return durations_of(occurrences, action, everyone);
+}
 
 /// One identified action: its key and how it first appeared.
 template <class Key>
@@ -14100,12 +14125,7 @@ inline void check_realism_options(const realism_options& options) {
     shown.low_quantile = options.low;
     shown.high_quantile = options.high;
     for (std::size_t a = 0; a < planned.actions.size(); ++a) {
-        std::vector<double> durations;
-        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
-            if (const auto& seen = occurrences(d, a)) {
-                durations.push_back(seen->time.length());
-            }
-        }
+        std::vector<double> durations = durations_of(occurrences, a);
         if (durations.empty()) {
             throw input_error("shown_timing_of: action " + std::to_string(a) + " (" +
                               planned.actions[a].label + ") is performed by no demonstration");
@@ -14604,12 +14624,7 @@ inline void add_subtask_demonstration_targets(const occurrence_table& occurrence
     std::span<const std::size_t> learned_from, double low, double high) {
     std::vector<std::optional<duration_band>> bands(actions.size());
     for (std::size_t a = 0; a < actions.size(); ++a) {
-        std::vector<double> durations;
-        for (const std::size_t d : learned_from) {
-            if (const auto& seen = occurrences(d, actions[a])) {
-                durations.push_back(seen->time.length());
-            }
-        }
+        std::vector<double> durations = durations_of(occurrences, actions[a], learned_from);
         if (!durations.empty()) {
             std::sort(durations.begin(), durations.end());
             bands[a] = duration_band{quantile_of_sorted(durations, low),

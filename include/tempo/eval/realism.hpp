@@ -106,12 +106,7 @@ inline void check_realism_options(const realism_options& options) {
     shown.low_quantile = options.low;
     shown.high_quantile = options.high;
     for (std::size_t a = 0; a < planned.actions.size(); ++a) {
-        std::vector<double> durations;
-        for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
-            if (const auto& seen = occurrences(d, a)) {
-                durations.push_back(seen->time.length());
-            }
-        }
+        std::vector<double> durations = durations_of(occurrences, a);
         if (durations.empty()) {
             throw input_error("shown_timing_of: action " + std::to_string(a) + " (" +
                               planned.actions[a].label + ") is performed by no demonstration");

@@ -115,12 +115,7 @@ inline void add_subtask_demonstration_targets(const occurrence_table& occurrence
     std::span<const std::size_t> learned_from, double low, double high) {
     std::vector<std::optional<duration_band>> bands(actions.size());
     for (std::size_t a = 0; a < actions.size(); ++a) {
-        std::vector<double> durations;
-        for (const std::size_t d : learned_from) {
-            if (const auto& seen = occurrences(d, actions[a])) {
-                durations.push_back(seen->time.length());
-            }
-        }
+        std::vector<double> durations = durations_of(occurrences, actions[a], learned_from);
         if (!durations.empty()) {
             std::sort(durations.begin(), durations.end());
             bands[a] = duration_band{quantile_of_sorted(durations, low),

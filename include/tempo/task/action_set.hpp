@@ -14,7 +14,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <numeric>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -192,6 +194,29 @@ private:
     std::size_t actions_ = 0;
     std::vector<std::optional<action_occurrence>> cells_;
 };
+
+/// The durations of `action` in the demonstrations of `among` that perform it, in the order
+/// of `among` (unchecked, as occurrence_table::operator()): the one place that gathers what
+/// the demonstrations show of an action's length.
+[[nodiscard]] inline std::vector<double> durations_of(const occurrence_table& occurrences,
+                                                      std::size_t action,
+                                                      std::span<const std::size_t> among) {
+    std::vector<double> durations;
+    for (const std::size_t d : among) {
+        if (const auto& seen = occurrences(d, action)) {
+            durations.push_back(seen->time.length());
+        }
+    }
+    return durations;
+}
+
+/// durations_of over every demonstration, in index order.
+[[nodiscard]] inline std::vector<double> durations_of(const occurrence_table& occurrences,
+                                                      std::size_t action) {
+    std::vector<std::size_t> everyone(occurrences.demonstrations());
+    std::iota(everyone.begin(), everyone.end(), std::size_t{0});
+    return durations_of(occurrences, action, everyone);
+}
 
 /// One identified action: its key and how it first appeared.
 template <class Key>
