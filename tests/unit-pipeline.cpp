@@ -584,10 +584,10 @@ void check_kit_task_plans(int task, bool from_segments) {
 
 TEST_CASE("pipeline: the KIT plans keep the durations, lengths and relations people show") {
     // Tasks 1-6 from segments.csv, each planned from its largest mode with the aligned identity
-    // (the command line's defaults): at least 95 % of the planned durations inside their
-    // demonstrated p10-p90 (101 of 111 without the consensus objective's duration terms), every
-    // plan's length inside the demonstrations', and no action at the minimum length unless its
-    // demonstrations are that short.
+    // (the command line's defaults): every search proven, at least 95 % of the planned durations
+    // inside their demonstrated p10-p90 (101 of 111 without the consensus objective's duration
+    // terms), every plan's length inside the demonstrations', and no action at the minimum length
+    // unless its demonstrations are that short.
     const std::optional<std::filesystem::path> kit = tempo::testing::kit_data();
     if (!kit) {
         return;
@@ -602,6 +602,10 @@ TEST_CASE("pipeline: the KIT plans keep the durations, lengths and relations peo
         const tempo::pipeline_result<tempo::aligned_identity> result =
             tempo::run_pipeline(tempo::load_bimacs_segments(*kit / "segments.csv", task), options,
                                 tempo::pipeline_policies<aligned>{});
+        // Every search ends proven (well inside the minute the test allows).
+        for (const tempo::ranked_subtask& ranked : result.ranked) {
+            CHECK(ranked.report.complete());
+        }
         REQUIRE(result.plan.shown.has_value());
         CHECK(*result.plan.shown ==
               tempo::shown_timing_of(result.plan, result.model.statistics.actions.occurrences()));
