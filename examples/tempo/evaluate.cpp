@@ -29,13 +29,13 @@ struct arguments {
 };
 
 /// One experiment's report: the paper's curve, the demonstrations that drop out of its means,
-/// the held-out curve and, when asked, leave-one-subject-out; the curve's rows are appended to
-/// `all_rows` and its series to `chart`.
+/// the held-out curve and, when asked, leave-one-subject-out. Returns the paper's curve.
 template <class Result, class Policies>
-void report_experiment(const arguments& given, const tempo::pipeline_options& options,
-                       const Result& result, const Policies& policies,
-                       const tempo::evaluated_actions& evaluated, const std::string& name,
-                       std::string& all_rows, tempo::line_chart& chart) {
+tempo::learning_curve_result report_experiment(const arguments& given,
+                                               const tempo::pipeline_options& options,
+                                               const Result& result, const Policies& policies,
+                                               const tempo::evaluated_actions& evaluated,
+                                               const std::string& name) {
     tempo::learning_curve_options curve;
     curve.repetitions = given.repetitions;
     curve.seed = given.input.seed;
@@ -84,6 +84,12 @@ void report_experiment(const arguments& given, const tempo::pipeline_options& op
                   << std::setprecision(3) << out.summary.mean_ratio << "; by RMS "
                   << out.summary.plan_closer_rms << " of " << out.summary.groups << '\n';
     }
+    return measured;
+}
+
+/// Appends the curve's rows to `all_rows` (one header) and its two series to `chart`.
+void add_curve(const tempo::learning_curve_result& measured, const std::string& name,
+               std::string& all_rows, tempo::line_chart& chart) {
     std::string rows = tempo::to_csv(measured);
     if (!all_rows.empty()) {
         rows = rows.substr(rows.find('\n') + 1);
@@ -125,8 +131,10 @@ void evaluate(const arguments& given, const tempo::pipeline_options& options,
     chart.x_label = "demonstrations learned from";
     chart.y_label = "distance (s)";
     for (std::size_t s = 0; s < result.subtasks.size(); ++s) {
-        report_experiment(given, options, result, policies, tempo::part_actions(result.model, s),
-                          "Part " + std::to_string(s), all_rows, chart);
+        const std::string name = "Part " + std::to_string(s);
+        add_curve(report_experiment(given, options, result, policies,
+                                    tempo::part_actions(result.model, s), name),
+                  name, all_rows, chart);
     }
     if (given.by_subject) {
         const tempo::group_out_result relearned =
@@ -139,8 +147,6 @@ void evaluate(const arguments& given, const tempo::pipeline_options& options,
                   << relearned.summary.plan_closer_rms << " of " << relearned.summary.groups
                   << '\n';
     }
-    std::string ignored_rows;
-    tempo::line_chart ignored_chart;
     for (std::size_t s = 0; s < result.model.chains.subtasks.size(); ++s) {
         const tempo::evaluated_actions evaluated = tempo::chain_subtask_actions(result.model, s);
         if (evaluated.members.size() ==
@@ -148,8 +154,10 @@ void evaluate(const arguments& given, const tempo::pipeline_options& options,
             std::cout << "Subtask " << s << " is part " << evaluated.part << '\n';
             continue;
         }
-        report_experiment(given, options, result, policies, evaluated,
-                          "Subtask " + std::to_string(s), ignored_rows, ignored_chart);
+        // The rows and the chart hold the parts' curves only: a subtask's points measure the
+        // same plans on fewer actions.
+        static_cast<void>(report_experiment(given, options, result, policies, evaluated,
+                                            "Subtask " + std::to_string(s)));
     }
     if (!given.csv.empty()) {
         write_text(given.csv, all_rows);

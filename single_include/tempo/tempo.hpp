@@ -7240,9 +7240,9 @@ inline void repair_hand_order(const occurrence_table& occurrences,
 /// reorder what follows.
 [[nodiscard]] inline std::vector<double> typical_starts(const occurrence_table& occurrences) {
     std::vector<std::vector<double>> shares(occurrences.actions());
+    std::vector<std::size_t> everything(occurrences.actions());
+    std::iota(everything.begin(), everything.end(), std::size_t{0});
     for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
-        std::vector<std::size_t> everything(occurrences.actions());
-        std::iota(everything.begin(), everything.end(), std::size_t{0});
         const std::optional<interval> whole = span_in(occurrences, d, everything);
         if (!whole) {
             continue;
@@ -7466,12 +7466,8 @@ template <episode_boundary Boundary = episode_verbs>
             continue;
         }
         std::vector<std::size_t>& spanned = result.spans[action];
-        for (std::size_t p = 0; p < pieces.size(); ++p) {
-            if (pieces[p].performer != performers[action] &&
-                detail::overlaps_by(occurrences, {action}, pieces[p].actions, options.overlap,
-                                    share_of_second)) {
-                spanned.push_back(piece_subtask[p]);
-            }
+        for (const std::size_t p : covered_by(action)) {
+            spanned.push_back(piece_subtask[p]);
         }
         if (spanned.empty()) {
             // Every piece it covers belongs to chains that are spanning themselves: it goes
@@ -15376,10 +15372,12 @@ template <action_identity Identity>
     for (const hand h : both_hands) {
         std::map<std::string, std::size_t> seen;
         for (const timed_action& step : demo.of(h)) {
-            const std::string base = std::string(to_string(h)) + ": " + step.what.label();
-            const std::size_t occurrence = seen[base]++;
-            const auto found =
-                index_of.find(occurrence == 0 ? base : base + " #" + std::to_string(occurrence));
+            // identified_action::label() is the one home of the labels' format.
+            identified_action<std::size_t> as_learned;
+            as_learned.performer = h;
+            as_learned.what = step.what;
+            as_learned.occurrence = seen[step.what.label()]++;
+            const auto found = index_of.find(as_learned.label());
             if (found != index_of.end()) {
                 times[found->second] = step.time;
             }

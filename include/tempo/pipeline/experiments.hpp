@@ -187,10 +187,12 @@ template <action_identity Identity>
     for (const hand h : both_hands) {
         std::map<std::string, std::size_t> seen;
         for (const timed_action& step : demo.of(h)) {
-            const std::string base = std::string(to_string(h)) + ": " + step.what.label();
-            const std::size_t occurrence = seen[base]++;
-            const auto found =
-                index_of.find(occurrence == 0 ? base : base + " #" + std::to_string(occurrence));
+            // identified_action::label() is the one home of the labels' format.
+            identified_action<std::size_t> as_learned;
+            as_learned.performer = h;
+            as_learned.what = step.what;
+            as_learned.occurrence = seen[step.what.label()]++;
+            const auto found = index_of.find(as_learned.label());
             if (found != index_of.end()) {
                 times[found->second] = step.time;
             }

@@ -303,9 +303,9 @@ inline void repair_hand_order(const occurrence_table& occurrences,
 /// reorder what follows.
 [[nodiscard]] inline std::vector<double> typical_starts(const occurrence_table& occurrences) {
     std::vector<std::vector<double>> shares(occurrences.actions());
+    std::vector<std::size_t> everything(occurrences.actions());
+    std::iota(everything.begin(), everything.end(), std::size_t{0});
     for (std::size_t d = 0; d < occurrences.demonstrations(); ++d) {
-        std::vector<std::size_t> everything(occurrences.actions());
-        std::iota(everything.begin(), everything.end(), std::size_t{0});
         const std::optional<interval> whole = span_in(occurrences, d, everything);
         if (!whole) {
             continue;
@@ -529,12 +529,8 @@ template <episode_boundary Boundary = episode_verbs>
             continue;
         }
         std::vector<std::size_t>& spanned = result.spans[action];
-        for (std::size_t p = 0; p < pieces.size(); ++p) {
-            if (pieces[p].performer != performers[action] &&
-                detail::overlaps_by(occurrences, {action}, pieces[p].actions, options.overlap,
-                                    share_of_second)) {
-                spanned.push_back(piece_subtask[p]);
-            }
+        for (const std::size_t p : covered_by(action)) {
+            spanned.push_back(piece_subtask[p]);
         }
         if (spanned.empty()) {
             // Every piece it covers belongs to chains that are spanning themselves: it goes
