@@ -814,6 +814,10 @@ TEST_CASE("evaluation: leave-one-group-out on a toy set computed by hand") {
     CHECK(csv.starts_with("group,training,tested,plan_mean_distance,"));
     CHECK(contains(csv, "\n\"x, y\",2,2,"));
     CHECK(contains(csv, "\nb,2,2,"));
+    CHECK(contains(csv, ",baseline_mean_rms,mirrored,other_mode\n"));
+    // Nothing read against a learned mode here: no row mirrored or left out.
+    CHECK(contains(csv, ",0,0\n"));
+    CHECK(result.summary.compared_groups == 2);
 }
 
 TEST_CASE("evaluation: subject_of finds the subject component of a name") {

@@ -287,6 +287,37 @@ TEST_CASE("pipeline: leave-one-subject-out re-learns everything without the subj
     // All subjects perform one model: learned without any one of them, the plan is closer to
     // that subject's takes than the most characteristic of the others.
     CHECK(out.summary.plan_closer == 4);
+    CHECK(out.summary.compared_groups == 4);
+
+    // Subject 3 recorded with the hands swapped, and a fifth subject who does something else:
+    // the swapped takes are read mirrored, the others are of another mode and left out.
+    tempo::task_demonstrations messy = task;
+    for (std::size_t d = 30; d < 40; ++d) {
+        messy.demonstrations[d] = tempo::mirrored(messy.demonstrations[d]);
+    }
+    for (std::size_t d = 0; d < 10; ++d) {
+        tempo::demonstration other = task.demonstrations[d];
+        other.name = "subject_4/take_" + std::to_string(d);
+        for (const tempo::hand h : tempo::both_hands) {
+            for (tempo::timed_action& step : other.of(h)) {
+                step.what.verb = "wave";
+            }
+        }
+        messy.demonstrations.push_back(std::move(other));
+    }
+    const tempo::group_out_result read = tempo::relearned_leave_one_subject_out(messy);
+    REQUIRE(read.rows.size() == 5);
+    for (std::size_t s = 0; s < 4; ++s) {
+        CAPTURE(s);
+        CHECK(read.rows[s].mirrored == (s == 3 ? 10 : 0));
+        CHECK(read.rows[s].other_mode == 0);
+        CHECK(read.rows[s].plan_incomparable == 0);
+    }
+    CHECK(read.rows[4].other_mode == 10);
+    CHECK(std::isnan(read.rows[4].plan_mean_distance));
+    CHECK(read.summary.groups == 5);
+    CHECK(read.summary.compared_groups == 4);
+    CHECK(read.summary.plan_closer == 4);
     CHECK(tempo::testing::input_error_message([&] {
               tempo::task_demonstrations one_subject = task;
               for (tempo::demonstration& demo : one_subject.demonstrations) {

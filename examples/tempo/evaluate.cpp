@@ -139,13 +139,23 @@ void evaluate(const arguments& given, const tempo::pipeline_options& options,
     if (given.by_subject) {
         const tempo::group_out_result relearned =
             tempo::relearned_leave_one_subject_out(all, options, policies);
+        std::size_t mirrored = 0;
+        std::size_t other_mode = 0;
+        std::size_t tested = 0;
+        for (const tempo::group_out_row& row : relearned.rows) {
+            mirrored += row.mirrored;
+            other_mode += row.other_mode;
+            tested += row.tested;
+        }
+        const tempo::group_out_summary& summary = relearned.summary;
         std::cout << "Leave one subject out, everything re-learned from the other subjects (mode, "
                      "actions, subtasks, assignment, timing): plan closer for "
-                  << relearned.summary.plan_closer << " of " << relearned.summary.groups
-                  << " subjects; mean distance ratio " << std::setprecision(3)
-                  << relearned.summary.mean_ratio << "; by RMS "
-                  << relearned.summary.plan_closer_rms << " of " << relearned.summary.groups
-                  << '\n';
+                  << summary.plan_closer << " of " << summary.compared_groups
+                  << " subjects with takes of the learned mode (of " << summary.groups
+                  << "); mean distance ratio " << std::setprecision(3) << summary.mean_ratio
+                  << "; by RMS " << summary.plan_closer_rms << " of " << summary.compared_groups
+                  << "\n  held-out takes: " << tested << ", " << other_mode
+                  << " of other modes left out, " << mirrored << " read with the hands exchanged\n";
     }
     for (std::size_t s = 0; s < result.model.chains.subtasks.size(); ++s) {
         const tempo::evaluated_actions evaluated = tempo::chain_subtask_actions(result.model, s);

@@ -13531,6 +13531,11 @@ struct group_out_row {
     /// The same means of the per-endpoint RMS distance (mean_distance_result::mean_rms).
     double plan_mean_rms = std::numeric_limits<double>::quiet_NaN();
     double baseline_mean_rms = std::numeric_limits<double>::quiet_NaN();
+    /// Of the `tested` demonstrations, those read with the hands exchanged, and those left out
+    /// as another task mode's (both 0 unless the experiment reads held-out takes against a
+    /// learned mode, as relearned_leave_one_subject_out does).
+    std::size_t mirrored = 0;
+    std::size_t other_mode = 0;
 };
 
 /// "Closer" is strict; the mean ratio is over the groups where both means are finite and the
@@ -13543,6 +13548,9 @@ struct group_out_summary {
     std::size_t ratio_groups = 0;
     /// Groups where the plan's mean per-endpoint RMS distance is below the baseline's.
     std::size_t plan_closer_rms = 0;
+    /// Groups where both means are defined: a group none of whose demonstrations could be
+    /// compared (all of another mode, or sharing no action) can be closer for neither.
+    std::size_t compared_groups = 0;
 };
 
 struct group_out_result {
@@ -13565,6 +13573,8 @@ inline void record_group(group_tally& tally, group_out_row row) {
     ++summary.groups;
     summary.plan_closer += row.plan_mean_distance < row.baseline_mean_distance ? 1 : 0;
     summary.plan_closer_rms += row.plan_mean_rms < row.baseline_mean_rms ? 1 : 0;
+    summary.compared_groups +=
+        std::isfinite(row.plan_mean_distance) && std::isfinite(row.baseline_mean_distance) ? 1 : 0;
     if (std::isfinite(row.plan_mean_distance) && std::isfinite(row.baseline_mean_distance) &&
         row.baseline_mean_distance > 0.0) {
         ++summary.ratio_groups;
@@ -13628,10 +13638,10 @@ template <class Planner>
         const std::size_t baseline = most_characteristic(demonstrations, training);
         const mean_distance_result to_baseline =
             detail::mean_distance_unchecked(demonstrations[baseline], demonstrations, tested);
-        detail::record_group(tally,
-                             {names[g], training.size(), tested.size(), to_plan.mean,
-                              to_baseline.mean, baseline, to_plan.incomparable,
-                              to_baseline.incomparable, to_plan.mean_rms, to_baseline.mean_rms});
+        detail::record_group(tally, {names[g], training.size(), tested.size(), to_plan.mean,
+                                     to_baseline.mean, baseline, to_plan.incomparable,
+                                     to_baseline.incomparable, to_plan.mean_rms,
+                                     to_baseline.mean_rms, 0, 0});
     }
     return detail::finish_groups(std::move(tally));
 }
@@ -14291,6 +14301,7 @@ template <class Solver = dual_active_set_solver<double>>
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -15386,16 +15397,55 @@ template <action_identity Identity>
     return times;
 }
 
+/// A demonstration nobody learned from, as read against a learned model (read_held_out).
+struct held_out_reading {
+    timeline times;
+    /// Read with the hands exchanged, because it matches more of the model's actions that
+    /// way: a subject who performed the task the other way round, as find_modes orients the
+    /// demonstrations a model learns from.
+    bool mirrored = false;
+    /// matched / (its actions + the model's actions − matched), the Jaccard similarity of what
+    /// it performs and what the model holds, matched by label: at least one half is "more in
+    /// common than not", the rule of one task mode (task/modes.hpp).
+    double similarity = 0.0;
+};
+
+/// `demo` read against `model` by label (timeline_by_labels), as recorded or, with `mirror`,
+/// with its hands exchanged when that matches strictly more of the model's actions.
+template <action_identity Identity>
+[[nodiscard]] held_out_reading read_held_out(const task_model<Identity>& model,
+                                             const demonstration& demo, bool mirror) {
+    const auto read = [&](const demonstration& oriented, bool exchanged) {
+        held_out_reading reading{timeline_by_labels(model, oriented), exchanged, 0.0};
+        const auto matched = static_cast<std::size_t>(
+            std::count_if(reading.times.begin(), reading.times.end(),
+                          [](const std::optional<interval>& time) { return time.has_value(); }));
+        const std::size_t either = oriented.size() + model.actions() - matched;
+        reading.similarity = either == 0 ? 0.0 : double(matched) / double(either);
+        return reading;
+    };
+    held_out_reading as_recorded = read(demo, false);
+    if (!mirror) {
+        return as_recorded;
+    }
+    held_out_reading exchanged = read(mirrored(demo), true);
+    return exchanged.similarity > as_recorded.similarity ? exchanged : as_recorded;
+}
+
 /// Leave-one-subject-out with everything re-learned: for each subject (demonstrations named
 /// "subject_S/..."), run the whole pipeline on the other subjects' demonstrations (task mode,
 /// action set, subtasks, assignments, timing), and compare its plan and the most
 /// characteristic of the demonstrations it learned from with the held-out subject's
-/// demonstrations, read against the re-learned action set (timeline_by_labels), part by part
-/// of the search: a row's distances are the sums over the parts of the mean distances (its
-/// RMS the mean of the parts' mean RMS, its baseline index the first part's), each part with
-/// its own most characteristic demonstration. Subjects in
-/// the order they first appear. input_error when fewer than two subjects are named; a
-/// pipeline that fails without a subject passes its error on, naming the subject.
+/// demonstrations, read against the re-learned action set (read_held_out), part by part of the
+/// search. When a mode is learned (pipeline_options::modes), a held-out take is read with its
+/// hands exchanged where that matches the model better (as the learned ones were oriented), and
+/// one whose similarity to the model is below mode_options::merge_similarity is of another mode:
+/// counted in the row's other_mode and left out, as the takes of other modes are left out of the
+/// learning; a subject left with none has undefined means. A row's distances are the sums over the
+/// parts of the mean distances (its RMS the mean of the parts' mean RMS, its baseline index the
+/// first part's), each part with its own most characteristic demonstration. Subjects in the order
+/// they first appear. input_error when fewer than two subjects are named; a pipeline that fails
+/// without a subject passes its error on, naming the subject.
 template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
           t_norm Norm = minimum_t_norm, assignment_score Score = degree_sum_score,
           timing_objective Objective = consensus_objective>
@@ -15416,6 +15466,9 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
         throw input_error("relearned_leave_one_subject_out: the demonstrations of task \"" +
                           task.name + "\" name fewer than two subjects");
     }
+    const bool learns_mode = options.modes.mode.has_value();
+    const bool mirror = learns_mode && options.modes.finding.mirror;
+    const double same_mode = learns_mode ? options.modes.finding.merge_similarity : 0.0;
     detail::group_tally tally;
     for (const std::string& subject : subjects) {
         task_demonstrations training{task.name, {}};
@@ -15434,17 +15487,34 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
             throw input_error("relearned_leave_one_subject_out: without " + subject + ": " +
                               failure.what());
         }
+        group_out_row row{
+            subject, training.demonstrations.size(), tested.size(), 0.0, 0.0, 0, 0, 0, 0.0, 0.0, 0,
+            0};
+        std::vector<timeline> compared;
+        for (const demonstration* demo : tested) {
+            held_out_reading reading = read_held_out(learned.model, *demo, mirror);
+            if (reading.similarity < same_mode) {
+                ++row.other_mode;
+                continue;
+            }
+            row.mirrored += reading.mirrored ? 1 : 0;
+            compared.push_back(std::move(reading.times));
+        }
+        if (compared.empty()) {
+            row.plan_mean_distance = row.baseline_mean_distance = row.plan_mean_rms =
+                row.baseline_mean_rms = std::numeric_limits<double>::quiet_NaN();
+            detail::record_group(tally, std::move(row));
+            continue;
+        }
         // Part by part, each aligned on its own: how the parts lie to each other is one
         // median gap (demonstrated_gap), not the held-out subject's.
-        group_out_row row{
-            subject, training.demonstrations.size(), tested.size(), 0.0, 0.0, 0, 0, 0, 0.0, 0.0};
         const std::size_t parts = learned.model.subtasks.subtasks.size();
         for (std::size_t part = 0; part < parts; ++part) {
             const std::vector<std::size_t>& members = learned.model.subtasks.subtasks[part].actions;
             const std::vector<timeline> shown = timelines_of_members(learned.model, members);
             std::vector<timeline> held_out;
-            for (const demonstration* demo : tested) {
-                held_out.push_back(only_members(timeline_by_labels(learned.model, *demo), members));
+            for (const timeline& times : compared) {
+                held_out.push_back(only_members(times, members));
             }
             std::vector<std::size_t> everyone(shown.size());
             std::iota(everyone.begin(), everyone.end(), std::size_t{0});
@@ -16867,12 +16937,12 @@ inline void append_summary_fields(std::string& line, const distance_summary& sum
 
 /// One row per group after the header group,training,tested,plan_mean_distance,
 /// baseline_mean_distance,baseline_index,plan_incomparable,baseline_incomparable,plan_mean_rms,
-/// baseline_mean_rms (group names
-/// quoted as RFC 4180 asks when they hold commas, quotes or line breaks).
+/// baseline_mean_rms,mirrored,other_mode (group names quoted as RFC 4180 asks when they hold
+/// commas, quotes or line breaks).
 [[nodiscard]] inline std::string to_csv(const group_out_result& result) {
     std::string text = "group,training,tested,plan_mean_distance,baseline_mean_distance,"
                        "baseline_index,plan_incomparable,baseline_incomparable,plan_mean_rms,"
-                       "baseline_mean_rms\n";
+                       "baseline_mean_rms,mirrored,other_mode\n";
     for (const group_out_row& row : result.rows) {
         text += detail::csv_field(row.group) + ',' + std::to_string(row.training) + ',' +
                 std::to_string(row.tested) + ',' + format_number(row.plan_mean_distance) + ',' +
@@ -16880,7 +16950,7 @@ inline void append_summary_fields(std::string& line, const distance_summary& sum
                 std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
                 ',' + std::to_string(row.baseline_incomparable) + ',' +
                 format_number(row.plan_mean_rms) + ',' + format_number(row.baseline_mean_rms) +
-                '\n';
+                ',' + std::to_string(row.mirrored) + ',' + std::to_string(row.other_mode) + '\n';
     }
     return text;
 }

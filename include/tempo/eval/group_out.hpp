@@ -37,6 +37,11 @@ struct group_out_row {
     /// The same means of the per-endpoint RMS distance (mean_distance_result::mean_rms).
     double plan_mean_rms = std::numeric_limits<double>::quiet_NaN();
     double baseline_mean_rms = std::numeric_limits<double>::quiet_NaN();
+    /// Of the `tested` demonstrations, those read with the hands exchanged, and those left out
+    /// as another task mode's (both 0 unless the experiment reads held-out takes against a
+    /// learned mode, as relearned_leave_one_subject_out does).
+    std::size_t mirrored = 0;
+    std::size_t other_mode = 0;
 };
 
 /// "Closer" is strict; the mean ratio is over the groups where both means are finite and the
@@ -49,6 +54,9 @@ struct group_out_summary {
     std::size_t ratio_groups = 0;
     /// Groups where the plan's mean per-endpoint RMS distance is below the baseline's.
     std::size_t plan_closer_rms = 0;
+    /// Groups where both means are defined: a group none of whose demonstrations could be
+    /// compared (all of another mode, or sharing no action) can be closer for neither.
+    std::size_t compared_groups = 0;
 };
 
 struct group_out_result {
@@ -71,6 +79,8 @@ inline void record_group(group_tally& tally, group_out_row row) {
     ++summary.groups;
     summary.plan_closer += row.plan_mean_distance < row.baseline_mean_distance ? 1 : 0;
     summary.plan_closer_rms += row.plan_mean_rms < row.baseline_mean_rms ? 1 : 0;
+    summary.compared_groups +=
+        std::isfinite(row.plan_mean_distance) && std::isfinite(row.baseline_mean_distance) ? 1 : 0;
     if (std::isfinite(row.plan_mean_distance) && std::isfinite(row.baseline_mean_distance) &&
         row.baseline_mean_distance > 0.0) {
         ++summary.ratio_groups;
@@ -134,10 +144,10 @@ template <class Planner>
         const std::size_t baseline = most_characteristic(demonstrations, training);
         const mean_distance_result to_baseline =
             detail::mean_distance_unchecked(demonstrations[baseline], demonstrations, tested);
-        detail::record_group(tally,
-                             {names[g], training.size(), tested.size(), to_plan.mean,
-                              to_baseline.mean, baseline, to_plan.incomparable,
-                              to_baseline.incomparable, to_plan.mean_rms, to_baseline.mean_rms});
+        detail::record_group(tally, {names[g], training.size(), tested.size(), to_plan.mean,
+                                     to_baseline.mean, baseline, to_plan.incomparable,
+                                     to_baseline.incomparable, to_plan.mean_rms,
+                                     to_baseline.mean_rms, 0, 0});
     }
     return detail::finish_groups(std::move(tally));
 }

@@ -78,12 +78,12 @@ inline void append_summary_fields(std::string& line, const distance_summary& sum
 
 /// One row per group after the header group,training,tested,plan_mean_distance,
 /// baseline_mean_distance,baseline_index,plan_incomparable,baseline_incomparable,plan_mean_rms,
-/// baseline_mean_rms (group names
-/// quoted as RFC 4180 asks when they hold commas, quotes or line breaks).
+/// baseline_mean_rms,mirrored,other_mode (group names quoted as RFC 4180 asks when they hold
+/// commas, quotes or line breaks).
 [[nodiscard]] inline std::string to_csv(const group_out_result& result) {
     std::string text = "group,training,tested,plan_mean_distance,baseline_mean_distance,"
                        "baseline_index,plan_incomparable,baseline_incomparable,plan_mean_rms,"
-                       "baseline_mean_rms\n";
+                       "baseline_mean_rms,mirrored,other_mode\n";
     for (const group_out_row& row : result.rows) {
         text += detail::csv_field(row.group) + ',' + std::to_string(row.training) + ',' +
                 std::to_string(row.tested) + ',' + format_number(row.plan_mean_distance) + ',' +
@@ -91,7 +91,7 @@ inline void append_summary_fields(std::string& line, const distance_summary& sum
                 std::to_string(row.baseline_index) + ',' + std::to_string(row.plan_incomparable) +
                 ',' + std::to_string(row.baseline_incomparable) + ',' +
                 format_number(row.plan_mean_rms) + ',' + format_number(row.baseline_mean_rms) +
-                '\n';
+                ',' + std::to_string(row.mirrored) + ',' + std::to_string(row.other_mode) + '\n';
     }
     return text;
 }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -22,6 +23,7 @@
 #include "tempo/eval/medoid.hpp"
 #include "tempo/eval/timeline.hpp"
 #include "tempo/pipeline/pipeline.hpp"
+#include "tempo/task/correspondence.hpp"
 
 namespace tempo {
 
@@ -201,16 +203,55 @@ template <action_identity Identity>
     return times;
 }
 
+/// A demonstration nobody learned from, as read against a learned model (read_held_out).
+struct held_out_reading {
+    timeline times;
+    /// Read with the hands exchanged, because it matches more of the model's actions that
+    /// way: a subject who performed the task the other way round, as find_modes orients the
+    /// demonstrations a model learns from.
+    bool mirrored = false;
+    /// matched / (its actions + the model's actions − matched), the Jaccard similarity of what
+    /// it performs and what the model holds, matched by label: at least one half is "more in
+    /// common than not", the rule of one task mode (task/modes.hpp).
+    double similarity = 0.0;
+};
+
+/// `demo` read against `model` by label (timeline_by_labels), as recorded or, with `mirror`,
+/// with its hands exchanged when that matches strictly more of the model's actions.
+template <action_identity Identity>
+[[nodiscard]] held_out_reading read_held_out(const task_model<Identity>& model,
+                                             const demonstration& demo, bool mirror) {
+    const auto read = [&](const demonstration& oriented, bool exchanged) {
+        held_out_reading reading{timeline_by_labels(model, oriented), exchanged, 0.0};
+        const auto matched = static_cast<std::size_t>(
+            std::count_if(reading.times.begin(), reading.times.end(),
+                          [](const std::optional<interval>& time) { return time.has_value(); }));
+        const std::size_t either = oriented.size() + model.actions() - matched;
+        reading.similarity = either == 0 ? 0.0 : double(matched) / double(either);
+        return reading;
+    };
+    held_out_reading as_recorded = read(demo, false);
+    if (!mirror) {
+        return as_recorded;
+    }
+    held_out_reading exchanged = read(mirrored(demo), true);
+    return exchanged.similarity > as_recorded.similarity ? exchanged : as_recorded;
+}
+
 /// Leave-one-subject-out with everything re-learned: for each subject (demonstrations named
 /// "subject_S/..."), run the whole pipeline on the other subjects' demonstrations (task mode,
 /// action set, subtasks, assignments, timing), and compare its plan and the most
 /// characteristic of the demonstrations it learned from with the held-out subject's
-/// demonstrations, read against the re-learned action set (timeline_by_labels), part by part
-/// of the search: a row's distances are the sums over the parts of the mean distances (its
-/// RMS the mean of the parts' mean RMS, its baseline index the first part's), each part with
-/// its own most characteristic demonstration. Subjects in
-/// the order they first appear. input_error when fewer than two subjects are named; a
-/// pipeline that fails without a subject passes its error on, naming the subject.
+/// demonstrations, read against the re-learned action set (read_held_out), part by part of the
+/// search. When a mode is learned (pipeline_options::modes), a held-out take is read with its
+/// hands exchanged where that matches the model better (as the learned ones were oriented), and
+/// one whose similarity to the model is below mode_options::merge_similarity is of another mode:
+/// counted in the row's other_mode and left out, as the takes of other modes are left out of the
+/// learning; a subject left with none has undefined means. A row's distances are the sums over the
+/// parts of the mean distances (its RMS the mean of the parts' mean RMS, its baseline index the
+/// first part's), each part with its own most characteristic demonstration. Subjects in the order
+/// they first appear. input_error when fewer than two subjects are named; a pipeline that fails
+/// without a subject passes its error on, naming the subject.
 template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
           t_norm Norm = minimum_t_norm, assignment_score Score = degree_sum_score,
           timing_objective Objective = consensus_objective>
@@ -231,6 +272,9 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
         throw input_error("relearned_leave_one_subject_out: the demonstrations of task \"" +
                           task.name + "\" name fewer than two subjects");
     }
+    const bool learns_mode = options.modes.mode.has_value();
+    const bool mirror = learns_mode && options.modes.finding.mirror;
+    const double same_mode = learns_mode ? options.modes.finding.merge_similarity : 0.0;
     detail::group_tally tally;
     for (const std::string& subject : subjects) {
         task_demonstrations training{task.name, {}};
@@ -249,17 +293,34 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
             throw input_error("relearned_leave_one_subject_out: without " + subject + ": " +
                               failure.what());
         }
+        group_out_row row{
+            subject, training.demonstrations.size(), tested.size(), 0.0, 0.0, 0, 0, 0, 0.0, 0.0, 0,
+            0};
+        std::vector<timeline> compared;
+        for (const demonstration* demo : tested) {
+            held_out_reading reading = read_held_out(learned.model, *demo, mirror);
+            if (reading.similarity < same_mode) {
+                ++row.other_mode;
+                continue;
+            }
+            row.mirrored += reading.mirrored ? 1 : 0;
+            compared.push_back(std::move(reading.times));
+        }
+        if (compared.empty()) {
+            row.plan_mean_distance = row.baseline_mean_distance = row.plan_mean_rms =
+                row.baseline_mean_rms = std::numeric_limits<double>::quiet_NaN();
+            detail::record_group(tally, std::move(row));
+            continue;
+        }
         // Part by part, each aligned on its own: how the parts lie to each other is one
         // median gap (demonstrated_gap), not the held-out subject's.
-        group_out_row row{
-            subject, training.demonstrations.size(), tested.size(), 0.0, 0.0, 0, 0, 0, 0.0, 0.0};
         const std::size_t parts = learned.model.subtasks.subtasks.size();
         for (std::size_t part = 0; part < parts; ++part) {
             const std::vector<std::size_t>& members = learned.model.subtasks.subtasks[part].actions;
             const std::vector<timeline> shown = timelines_of_members(learned.model, members);
             std::vector<timeline> held_out;
-            for (const demonstration* demo : tested) {
-                held_out.push_back(only_members(timeline_by_labels(learned.model, *demo), members));
+            for (const timeline& times : compared) {
+                held_out.push_back(only_members(times, members));
             }
             std::vector<std::size_t> everyone(shown.size());
             std::iota(everyone.begin(), everyone.end(), std::size_t{0});
