@@ -39,7 +39,7 @@ file(GLOB tempo_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit-
 option(TEMPO_UNITY_TESTS "Compile the unit tests as a few unity translation units" ON)
 option(TEMPO_UNOPTIMISED_LIGHT_TESTS "Compile the light unit-test group without optimisation" OFF)
 set(tempo_unity_groups
-    "learning: unit-learning unit-task-model unit-subtasks unit-chains unit-synth unit-pipeline unit-evaluation"
+    "learning: unit-learning unit-task-model unit-subtasks unit-chains unit-synth unit-pipeline unit-evaluation unit-reproducibility"
     "numerics: unit-qp unit-stats unit-most-likely unit-plan"
     "search: unit-search"
     "light: unit-io unit-plan-json unit-svg unit-allen unit-timing unit-precision unit-core unit-cholesky unit-modes")

@@ -372,7 +372,9 @@ TEST_CASE("pipeline: the largest mode is planned by default, another on request,
         check_plan_realises(result, options);
         REQUIRE(result.plan.mode.has_value());
         CHECK(*result.plan.mode == tempo::plan_mode{m, found.modes[m].size(), 30});
-        const tempo::task_demonstrations members = found.demonstrations_of(m);
+        // In canonical order: the plan must not depend on the order of the input.
+        const tempo::task_demonstrations members =
+            tempo::in_canonical_order(found.demonstrations_of(m));
         REQUIRE(result.selection.learned_from.demonstrations.size() ==
                 members.demonstrations.size());
         for (std::size_t d = 0; d < members.demonstrations.size(); ++d) {
@@ -447,19 +449,13 @@ TEST_CASE("pipeline: plan_subtask names timings that do not fit the model") {
 TEST_CASE("pipeline: a search stopped before its first assignment says which limit to raise") {
     tempo::pipeline_options options;
     options.search.node_limit = 1;
-    std::string message = "no error";
-    try {
-        (void)tempo::run_pipeline(cereal_demonstrations(), options);
-    } catch (const tempo::input_error&) {
-        message = "input_error";
-    } catch (const tempo::error& failure) {
-        message = failure.what();
-    }
+    const std::string message = tempo::testing::failure_message(
+        [&] { static_cast<void>(tempo::run_pipeline(cereal_demonstrations(), options)); });
     CAPTURE(message);
     CHECK(message.find("subtask 0 {") == 0);
     CHECK(message.find(": no consistent assignment found (node limit after ") != std::string::npos);
     CHECK(message.find(" nodes); the search stopped before finding one: raise "
-                       "pipeline_options.search's limits (tempo --time-limit)") !=
+                       "pipeline_options.search.node_limit (tempo --node-limit)") !=
           std::string::npos);
 }
 

@@ -65,8 +65,16 @@ void add_input_options(CLI::App& command, input_options& input) {
         .add_option("--seed", input.seed, "seed of every random choice (generation, EM, shuffles)")
         ->capture_default_str();
     command
+        .add_option("--node-limit", input.node_limit,
+                    "decisions of assignment search per part; the best found by then is used "
+                    "and reported as not proven")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    command
         .add_option("--time-limit", input.time_limit,
-                    "seconds of assignment search per subtask; the best found by then is used")
+                    "a wall-clock safety cap per part in seconds, 0 for none: a search that "
+                    "reaches it is an error, since its result would depend on the machine's load")
+        ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     command
         .add_option(
@@ -150,6 +158,7 @@ tempo::pipeline_options pipeline_options_of(const input_options& input) {
     options.modes.mode = chosen_mode(input);
     options.model.learning.seed = input.seed;
     options.min_degree = input.min_degree;
+    options.search.node_limit = input.node_limit;
     options.search.time_limit = std::chrono::duration<double>(input.time_limit);
     if (stderr_is_terminal()) {
         options.search.progress = [](const tempo::search_progress& progress) {

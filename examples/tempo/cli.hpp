@@ -43,7 +43,10 @@ struct input_options {
     /// Which built-in task --synthetic generates: "cereal" or "either_hand".
     std::string builtin{"cereal"};
     std::uint64_t seed = 1;
-    double time_limit = 0.5;
+    /// The search's budget in decisions per part (results depend on it, never on the clock).
+    std::size_t node_limit = tempo::default_search_nodes;
+    /// A wall-clock safety cap per part in seconds (0: none); reaching it is an error.
+    double time_limit = 0.0;
     double min_degree = 0.05;
     std::string score{tempo::degree_sum_score::name};
     std::string objective{tempo::consensus_objective::name};

@@ -5369,6 +5369,7 @@ concept timing_model =
 // plain; validate() checks a demonstration and raises input_error naming the demonstration,
 // the hand, the action index and the values. Nothing here may read files or guess repairs.
 
+#include <algorithm>
 #include <compare>
 #include <cstddef>
 #include <cstdint>
@@ -5437,6 +5438,39 @@ struct task_demonstrations {
     std::string name;
     std::vector<demonstration> demonstrations;
 };
+
+/// The canonical order of demonstrations: by name, then by what each hand does (left, then
+/// right; steps by action, start, end). Demonstrations equal in all of it are interchangeable.
+[[nodiscard]] inline bool canonically_before(const demonstration& a, const demonstration& b) {
+    if (a.name != b.name) {
+        return a.name < b.name;
+    }
+    const auto step_before = [](const timed_action& x, const timed_action& y) {
+        if (x.what != y.what) {
+            return x.what < y.what;
+        }
+        return x.time.start != y.time.start ? x.time.start < y.time.start : x.time.end < y.time.end;
+    };
+    for (const hand h : both_hands) {
+        const std::vector<timed_action>& x = a.of(h);
+        const std::vector<timed_action>& y = b.of(h);
+        if (std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), step_before)) {
+            return true;
+        }
+        if (std::lexicographical_compare(y.begin(), y.end(), x.begin(), x.end(), step_before)) {
+            return false;
+        }
+    }
+    return false;
+}
+
+/// `task` with its demonstrations in canonical order (canonically_before): what is learned
+/// from it is summed and fitted in this order, so that it does not depend on the order the
+/// demonstrations were given in.
+[[nodiscard]] inline task_demonstrations in_canonical_order(task_demonstrations task) {
+    std::stable_sort(task.demonstrations.begin(), task.demonstrations.end(), canonically_before);
+    return task;
+}
 
 namespace detail {
 
@@ -14359,7 +14393,6 @@ template <class Solver = dual_active_set_solver<double>>
 // each step hands to the next (ranked assignments, a subtask's plan). The policies (identity,
 // assessor, score, timing objective) are types, passed beside these settings (pipeline.hpp).
 
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -14383,6 +14416,9 @@ struct mode_selection {
     std::size_t min_demonstrations = 2;
 };
 
+/// pipeline_options::search's default node_limit.
+inline constexpr std::size_t default_search_nodes = 1'000'000;
+
 struct pipeline_options {
     mode_selection modes;
     task_model_options model;
@@ -14396,12 +14432,16 @@ struct pipeline_options {
     /// Per subtask (in execution order), the rank of the assignment to plan with; missing
     /// entries mean 0, the best.
     std::vector<std::size_t> choice;
-    /// Budgets of each subtask's search. Large subtasks cannot always be searched to the end:
-    /// by default each gets half a second and the best assignments found by then are used
-    /// (ranked_subtask::report says whether the ranking is proven).
+    /// Budgets of each subtask's search. The budget that decides results counts decisions
+    /// (node_limit), so that a plan is the same on any machine under any load; where it is
+    /// reached, the best assignments found by then are used and ranked_subtask::report says
+    /// the ranking is not proven. A time_limit is only a safety cap: rank_subtask refuses a
+    /// search it stopped (an error naming the subtask), since its result would depend on the
+    /// machine's speed. The default is 36 times the most that KIT tasks 1-9 need under the
+    /// default score (27,861 nodes, ground truth of task 5; 1,238 for task 5's segments).
     search_options search = [] {
         search_options defaults;
-        defaults.time_limit = std::chrono::duration<double>(0.5);
+        defaults.node_limit = default_search_nodes;
         return defaults;
     }();
     parametrization_options parametrization;
@@ -15083,19 +15123,28 @@ template <action_identity Identity, assignment_score Score = degree_sum_score>
         ranked.assignments = std::move(best.assignments);
         ranked.report = best.report;
         ranked.widened = widen;
-        if (!ranked.assignments.empty() || options.min_degree == 0.0) {
+        if (ranked.report.stop == search_stop::time_limit) {
+            throw error(detail::subtask_name(model, position) +
+                        ": the search reached its wall-clock safety cap after " +
+                        std::to_string(ranked.report.nodes) +
+                        " nodes, so its result would depend on the machine's speed and load: "
+                        "raise pipeline_options.search.time_limit (tempo --time-limit) or lower "
+                        "its node_limit (tempo --node-limit)");
+        }
+        // Widened only where the narrowed domains are proven to hold no consistent
+        // assignment: a search its budget stopped has not shown that.
+        if (!ranked.assignments.empty() || options.min_degree == 0.0 || !ranked.report.complete()) {
             break;
         }
     }
     if (ranked.assignments.empty()) {
-        const bool budget = ranked.report.stop == search_stop::time_limit ||
-                            ranked.report.stop == search_stop::node_limit;
         throw error(detail::subtask_name(model, position) + ": no consistent assignment found (" +
                     std::string(to_string(ranked.report.stop)) + " after " +
                     std::to_string(ranked.report.nodes) + " nodes)" +
-                    (budget ? "; the search stopped before finding one: raise "
-                              "pipeline_options.search's limits (tempo --time-limit)"
-                            : ""));
+                    (ranked.report.stop == search_stop::node_limit
+                         ? "; the search stopped before finding one: raise "
+                           "pipeline_options.search.node_limit (tempo --node-limit)"
+                         : ""));
     }
     return ranked;
 }
@@ -15117,7 +15166,8 @@ namespace tempo {
 
 /// What select_demonstrations chose, and from what.
 struct selected_demonstrations {
-    /// What is learned from: the chosen mode's oriented demonstrations, or all as given.
+    /// What is learned from: the chosen mode's oriented demonstrations, or all as given, in
+    /// canonical order.
     task_demonstrations learned_from;
     /// The modes found, when a mode was chosen.
     std::optional<task_modes> modes;
@@ -15125,16 +15175,18 @@ struct selected_demonstrations {
     std::optional<plan_mode> mode;
 };
 
-/// The demonstrations of `task` that `selection` chooses; input_error naming the mode and its
-/// support when it does not exist or holds fewer than selection.min_demonstrations.
+/// The demonstrations of `task` that `selection` chooses, in canonical order
+/// (in_canonical_order: the plan must not depend on the order of the input; the modes do not,
+/// see task/modes.hpp); input_error naming the mode and its support when it does not exist or
+/// holds fewer than selection.min_demonstrations.
 [[nodiscard]] inline selected_demonstrations select_demonstrations(
     const task_demonstrations& task, const mode_selection& selection = {}) {
     if (!selection.mode) {
-        return {task, std::nullopt, std::nullopt};
+        return {in_canonical_order(task), std::nullopt, std::nullopt};
     }
     selected_demonstrations selected;
     selected.modes = find_modes(task, selection.finding);
-    selected.learned_from = selected.modes->demonstrations_of(*selection.mode);
+    selected.learned_from = in_canonical_order(selected.modes->demonstrations_of(*selection.mode));
     const demonstrated_mode& chosen = selected.modes->modes[*selection.mode];
     if (chosen.size() < selection.min_demonstrations) {
         throw input_error("mode " + std::to_string(*selection.mode) + " of task \"" + task.name +
@@ -15304,16 +15356,20 @@ struct subtask_planner {
     pipeline_options options;
     Objective objective{};
 
-    [[nodiscard]] timeline operator()(std::span<const std::size_t> training) const {
+    [[nodiscard]] timeline operator()(std::span<const std::size_t> given) const {
         const task_model<Identity>& model = planned->model;
         const std::size_t position = evaluated.part;
+        // Learned in index order: a plan depends on which demonstrations it learns from, never
+        // on the order a shuffle gave them (mixture fits and sums would).
+        std::vector<std::size_t> training(given.begin(), given.end());
+        std::sort(training.begin(), training.end());
         // An objective that reads the demonstrations only gets no mixtures: fitting them would
         // be most of the experiment's time.
         planning_timings timings;
         if constexpr (Objective::needs_timing_models) {
             timings = fit_timings(model, training, position);
         } else {
-            timings.demonstrations.assign(training.begin(), training.end());
+            timings.demonstrations = std::move(training);
         }
         const subtask_plan part = plan_subtask(
             model, position, planned->subtasks.at(position).relations, timings, options, objective);

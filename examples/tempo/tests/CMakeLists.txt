@@ -24,6 +24,8 @@ tempo_cli_test(inspect_bad_pair 2 "--pair 3 3: give two different actions below"
 tempo_cli_test(modes 0 "Mode 0: 20 demonstrations \\(100 %\\)" modes --synthetic 20)
 tempo_cli_test(plan_realism 0 "Realism: [0-9]+ of 12 durations inside their demonstrated p10–p90; length" plan --synthetic 20)
 tempo_cli_test(bad_duration_share 2 "--duration-share" plan --duration-share -1)
+tempo_cli_test(bad_node_limit 2 "--node-limit" plan --node-limit 0)
+tempo_cli_test(node_limit_stops_the_search 1 "no consistent assignment found \\(node limit after 2 nodes\\).*raise pipeline_options.search.node_limit \\(tempo --node-limit\\)" plan --synthetic 20 --node-limit 1)
 tempo_cli_test(plan_left_out 0 "Left out: 0 of 240 labelled segments" plan --synthetic 20)
 tempo_cli_test(modes_json 0 "wrote .*cli-modes.json" modes --synthetic 20
                --json ${CMAKE_CURRENT_BINARY_DIR}/cli-modes.json)

@@ -110,16 +110,20 @@ struct subtask_planner {
     pipeline_options options;
     Objective objective{};
 
-    [[nodiscard]] timeline operator()(std::span<const std::size_t> training) const {
+    [[nodiscard]] timeline operator()(std::span<const std::size_t> given) const {
         const task_model<Identity>& model = planned->model;
         const std::size_t position = evaluated.part;
+        // Learned in index order: a plan depends on which demonstrations it learns from, never
+        // on the order a shuffle gave them (mixture fits and sums would).
+        std::vector<std::size_t> training(given.begin(), given.end());
+        std::sort(training.begin(), training.end());
         // An objective that reads the demonstrations only gets no mixtures: fitting them would
         // be most of the experiment's time.
         planning_timings timings;
         if constexpr (Objective::needs_timing_models) {
             timings = fit_timings(model, training, position);
         } else {
-            timings.demonstrations.assign(training.begin(), training.end());
+            timings.demonstrations = std::move(training);
         }
         const subtask_plan part = plan_subtask(
             model, position, planned->subtasks.at(position).relations, timings, options, objective);

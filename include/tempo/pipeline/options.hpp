@@ -4,7 +4,6 @@
 // assessor, score, timing objective) are types, passed beside these settings (pipeline.hpp).
 #pragma once
 
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -38,6 +37,9 @@ struct mode_selection {
     std::size_t min_demonstrations = 2;
 };
 
+/// pipeline_options::search's default node_limit.
+inline constexpr std::size_t default_search_nodes = 1'000'000;
+
 struct pipeline_options {
     mode_selection modes;
     task_model_options model;
@@ -51,12 +53,16 @@ struct pipeline_options {
     /// Per subtask (in execution order), the rank of the assignment to plan with; missing
     /// entries mean 0, the best.
     std::vector<std::size_t> choice;
-    /// Budgets of each subtask's search. Large subtasks cannot always be searched to the end:
-    /// by default each gets half a second and the best assignments found by then are used
-    /// (ranked_subtask::report says whether the ranking is proven).
+    /// Budgets of each subtask's search. The budget that decides results counts decisions
+    /// (node_limit), so that a plan is the same on any machine under any load; where it is
+    /// reached, the best assignments found by then are used and ranked_subtask::report says
+    /// the ranking is not proven. A time_limit is only a safety cap: rank_subtask refuses a
+    /// search it stopped (an error naming the subtask), since its result would depend on the
+    /// machine's speed. The default is 36 times the most that KIT tasks 1-9 need under the
+    /// default score (27,861 nodes, ground truth of task 5; 1,238 for task 5's segments).
     search_options search = [] {
         search_options defaults;
-        defaults.time_limit = std::chrono::duration<double>(0.5);
+        defaults.node_limit = default_search_nodes;
         return defaults;
     }();
     parametrization_options parametrization;

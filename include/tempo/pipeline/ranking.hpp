@@ -61,19 +61,28 @@ template <action_identity Identity, assignment_score Score = degree_sum_score>
         ranked.assignments = std::move(best.assignments);
         ranked.report = best.report;
         ranked.widened = widen;
-        if (!ranked.assignments.empty() || options.min_degree == 0.0) {
+        if (ranked.report.stop == search_stop::time_limit) {
+            throw error(detail::subtask_name(model, position) +
+                        ": the search reached its wall-clock safety cap after " +
+                        std::to_string(ranked.report.nodes) +
+                        " nodes, so its result would depend on the machine's speed and load: "
+                        "raise pipeline_options.search.time_limit (tempo --time-limit) or lower "
+                        "its node_limit (tempo --node-limit)");
+        }
+        // Widened only where the narrowed domains are proven to hold no consistent
+        // assignment: a search its budget stopped has not shown that.
+        if (!ranked.assignments.empty() || options.min_degree == 0.0 || !ranked.report.complete()) {
             break;
         }
     }
     if (ranked.assignments.empty()) {
-        const bool budget = ranked.report.stop == search_stop::time_limit ||
-                            ranked.report.stop == search_stop::node_limit;
         throw error(detail::subtask_name(model, position) + ": no consistent assignment found (" +
                     std::string(to_string(ranked.report.stop)) + " after " +
                     std::to_string(ranked.report.nodes) + " nodes)" +
-                    (budget ? "; the search stopped before finding one: raise "
-                              "pipeline_options.search's limits (tempo --time-limit)"
-                            : ""));
+                    (ranked.report.stop == search_stop::node_limit
+                         ? "; the search stopped before finding one: raise "
+                           "pipeline_options.search.node_limit (tempo --node-limit)"
+                         : ""));
     }
     return ranked;
 }

@@ -19,7 +19,8 @@ namespace tempo {
 
 /// What select_demonstrations chose, and from what.
 struct selected_demonstrations {
-    /// What is learned from: the chosen mode's oriented demonstrations, or all as given.
+    /// What is learned from: the chosen mode's oriented demonstrations, or all as given, in
+    /// canonical order.
     task_demonstrations learned_from;
     /// The modes found, when a mode was chosen.
     std::optional<task_modes> modes;
@@ -27,16 +28,18 @@ struct selected_demonstrations {
     std::optional<plan_mode> mode;
 };
 
-/// The demonstrations of `task` that `selection` chooses; input_error naming the mode and its
-/// support when it does not exist or holds fewer than selection.min_demonstrations.
+/// The demonstrations of `task` that `selection` chooses, in canonical order
+/// (in_canonical_order: the plan must not depend on the order of the input; the modes do not,
+/// see task/modes.hpp); input_error naming the mode and its support when it does not exist or
+/// holds fewer than selection.min_demonstrations.
 [[nodiscard]] inline selected_demonstrations select_demonstrations(
     const task_demonstrations& task, const mode_selection& selection = {}) {
     if (!selection.mode) {
-        return {task, std::nullopt, std::nullopt};
+        return {in_canonical_order(task), std::nullopt, std::nullopt};
     }
     selected_demonstrations selected;
     selected.modes = find_modes(task, selection.finding);
-    selected.learned_from = selected.modes->demonstrations_of(*selection.mode);
+    selected.learned_from = in_canonical_order(selected.modes->demonstrations_of(*selection.mode));
     const demonstrated_mode& chosen = selected.modes->modes[*selection.mode];
     if (chosen.size() < selection.min_demonstrations) {
         throw input_error("mode " + std::to_string(*selection.mode) + " of task \"" + task.name +

@@ -4,6 +4,7 @@
 // the hand, the action index and the values. Nothing here may read files or guess repairs.
 #pragma once
 
+#include <algorithm>
 #include <compare>
 #include <cstddef>
 #include <cstdint>
@@ -75,6 +76,39 @@ struct task_demonstrations {
     std::string name;
     std::vector<demonstration> demonstrations;
 };
+
+/// The canonical order of demonstrations: by name, then by what each hand does (left, then
+/// right; steps by action, start, end). Demonstrations equal in all of it are interchangeable.
+[[nodiscard]] inline bool canonically_before(const demonstration& a, const demonstration& b) {
+    if (a.name != b.name) {
+        return a.name < b.name;
+    }
+    const auto step_before = [](const timed_action& x, const timed_action& y) {
+        if (x.what != y.what) {
+            return x.what < y.what;
+        }
+        return x.time.start != y.time.start ? x.time.start < y.time.start : x.time.end < y.time.end;
+    };
+    for (const hand h : both_hands) {
+        const std::vector<timed_action>& x = a.of(h);
+        const std::vector<timed_action>& y = b.of(h);
+        if (std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(), step_before)) {
+            return true;
+        }
+        if (std::lexicographical_compare(y.begin(), y.end(), x.begin(), x.end(), step_before)) {
+            return false;
+        }
+    }
+    return false;
+}
+
+/// `task` with its demonstrations in canonical order (canonically_before): what is learned
+/// from it is summed and fitted in this order, so that it does not depend on the order the
+/// demonstrations were given in.
+[[nodiscard]] inline task_demonstrations in_canonical_order(task_demonstrations task) {
+    std::stable_sort(task.demonstrations.begin(), task.demonstrations.end(), canonically_before);
+    return task;
+}
 
 namespace detail {
 
