@@ -48,7 +48,8 @@ tempo::task_demonstrations awkward_task() {
     task.name = "Müsli zubereiten — 準備";
     tempo::demonstration first;
     first.name = "take \"0\"\t\\ ünïcødé 🥣";
-    first.left = {act("hold", "bowl", 0.1 + 0.2, 4.0), act("place", "", 4.0, 1e300)};
+    first.left = {act("hold", "bowl", 0.1 + 0.2, 4.0),
+                  act("place", "", 4.0, tempo::max_demonstration_time)};
     first.right = {act("pour", "cereals", 1e-300, 5e-324 + 1.0),
                    act("schütten", "Milch", 1.5, 2.0 / 3.0 + 2.0)};
     tempo::demonstration second;
@@ -126,8 +127,12 @@ TEST_CASE("io json: format and version may be left out") {
         "bare.json");
     REQUIRE(task.demonstrations.size() == 1);
     CHECK(task.demonstrations[0].right == std::vector<tempo::timed_action>{act("v", "", 0, 1)});
-    CHECK(tempo::parse_demonstrations(R"({"task": "", "demonstrations": []})", "x")
-              .demonstrations.empty());
+    // No demonstration: said while the file is known, not later by the learning.
+    CHECK(input_error_message([] {
+              static_cast<void>(
+                  tempo::parse_demonstrations(R"({"task": "", "demonstrations": []})", "x.json"));
+          }) == "x.json: /demonstrations: the array is empty: a task needs at least one "
+                "demonstration to learn from");
 }
 
 TEST_CASE("io json: write then read returns equal demonstrations, awkward values included") {
@@ -233,6 +238,14 @@ TEST_CASE("io json: every malformed field is reported with source and JSON point
          "/demonstrations/0",
          "demonstration \"take 0\", right hand, action 1 (place) starts at 2 before the previous "
          "action of the same hand ends at 2.5"},
+        // Times far beyond any recording: a unit error, refused where read.
+        {example_with(R"("end": 4.0)", R"("end": 1e308)"), "/demonstrations/0/left/0/end",
+         "the time 1e+308 s is beyond 1e9 s (31 years)"},
+        // nlohmann would keep the last of two equal members.
+        {example_with(R"("task": "prepare cereals")", R"("task": "a", "task": "b")"), "/task",
+         "this member is given twice (each member may appear once)"},
+        {example_with(R"("verb": "hold")", R"("verb": "hold", "verb": "lift")"),
+         "/demonstrations/0/left/0/verb", "this member is given twice"},
     };
     for (const malformed_case& entry : cases) {
         CAPTURE(entry.text);
@@ -287,6 +300,15 @@ TEST_CASE("io json: syntax errors name the source and the byte") {
     });
     CHECK(overflow.starts_with("big.json: invalid JSON"));
     CHECK(contains(overflow, "1e400"));
+
+    // nlohmann's parser ends the text at a NUL: what follows it would be lost silently.
+    std::string with_nul(documented_example);
+    with_nul += '\0';
+    with_nul += R"(, {"name": "take 1", "left": [], "right": []})";
+    const std::string nul = input_error_message(
+        [&] { static_cast<void>(tempo::parse_demonstrations(with_nul, "nul.json")); });
+    CHECK(nul.starts_with("nul.json: invalid JSON at byte "));
+    CHECK(contains(nul, "a NUL character"));
 
     const std::string bad_utf8 = input_error_message(
         [] { static_cast<void>(tempo::parse_demonstrations("{\"task\": \"\xff\"}", "u.json")); });
@@ -758,6 +780,10 @@ TEST_CASE("io bimacs: bad segments.csv rows name file, line and column") {
     write_file(file, std::string(segments_header) + "\"1\"" + good_row.substr(1) + "\n");
     CHECK(input_error_message([&] { static_cast<void>(tempo::read_bimacs_segment_rows(file)); }) ==
           file.string() + ":2: quoted fields are not supported");
+    // A repeated column: which copy would be read is not the file's to decide.
+    write_file(file, "subject,task,subject,take\n1,1,1,0\n");
+    CHECK(input_error_message([&] { static_cast<void>(tempo::read_bimacs_segment_rows(file)); }) ==
+          file.string() + ":1: column \"subject\" appears twice in the header (columns 1 and 3)");
     write_file(file, "subject,task,take\n1,1,0\n");
     CHECK(input_error_message([&] { static_cast<void>(tempo::read_bimacs_segment_rows(file)); }) ==
           file.string() + ":1: missing column \"task_name\"");

@@ -877,6 +877,9 @@ TEST_CASE("learning: malformed model JSON names the source and the pointer") {
           "/pairs/0/mixture/weights: gaussian_mixture: weights");
     names(timing_error(edited(timings, "/durations/1/covariances/0/0/0", -1.0)),
           "/durations/1/covariances/0: gaussian: covariance");
+    // Subnormal: positive, factorisable, but its inverse is inf.
+    names(timing_error(edited(timings, "/durations/1/covariances/0/0/0", 1e-310)),
+          "/durations/1/covariances/0: gaussian: covariance [[1e-310]] is too close to singular");
     names(timing_error(edited(timings, "/pairs/0/mixture/means/0", nlohmann::json::array({1, 2}))),
           "/pairs/0/mixture/means/0: expected 3 entries, got 2");
     names(timing_error(edited(timings, "/pairs/1/second", 1)),

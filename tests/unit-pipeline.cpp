@@ -327,6 +327,51 @@ TEST_CASE("pipeline: leave-one-subject-out re-learns everything without the subj
           }).find("fewer than two subjects") != std::string::npos);
 }
 
+TEST_CASE("pipeline: demonstrations it cannot plan from are refused with the reason") {
+    // Times in nanoseconds: the plan's 0.1-s minimum length would be 1e8 times too long.
+    tempo::task_demonstrations nanoseconds = cereal_demonstrations();
+    for (tempo::demonstration& demo : nanoseconds.demonstrations) {
+        for (const tempo::hand h : tempo::both_hands) {
+            for (tempo::timed_action& step : demo.of(h)) {
+                step.time = {step.time.start * 1e-9, step.time.end * 1e-9};
+            }
+        }
+    }
+    const std::string scale = tempo::testing::input_error_message(
+        [&] { static_cast<void>(tempo::run_pipeline(nanoseconds)); });
+    CAPTURE(scale);
+    CHECK(scale.find("the median action of the 40 demonstrations learned from lasts ") !=
+          std::string::npos);
+    CHECK(scale.find("below a tenth of the plan's minimum action length 0.1 s") !=
+          std::string::npos);
+
+    // Three takes that share no action, and takes with empty hands: nothing to plan.
+    const auto take = [](std::string name, std::string object) {
+        return tempo::demonstration{
+            std::move(name), {tempo::timed_action{{"lift", std::move(object)}, {0.0, 1.0}}}, {}};
+    };
+    const tempo::task_demonstrations disjoint{
+        "disjoint", {take("a", "cup"), take("b", "bowl"), take("c", "spoon")}};
+    const tempo::task_demonstrations empty_hands{
+        "empty", {tempo::demonstration{"a", {}, {}}, tempo::demonstration{"b", {}, {}}}};
+    for (const tempo::task_demonstrations& task : {disjoint, empty_hands}) {
+        CAPTURE(task.name);
+        for (const bool by_mode : {true, false}) {
+            tempo::pipeline_options options;
+            if (!by_mode) {
+                options.modes.mode = std::nullopt;
+            }
+            const std::string message = tempo::testing::input_error_message(
+                [&] { static_cast<void>(tempo::run_pipeline(task, options)); });
+            CAPTURE(message);
+            CHECK(message.find("task \"" + task.name +
+                               "\": no action is performed in at least 50 % "
+                               "of the ") == 0);
+            CHECK(message.find("so there is nothing to plan") != std::string::npos);
+        }
+    }
+}
+
 TEST_CASE("pipeline: bad options are named") {
     tempo::pipeline_options options;
     options.min_degree = 2.0;

@@ -289,6 +289,15 @@ TEST_CASE("gaussian rejects non-finite, asymmetric and indefinite parameters wit
     CHECK(contains(
         input_error_message([] { (void)tempo::gaussian<1>(vector_t<1>(0), matrix_t<1>(0)); }),
         "not positive definite (Cholesky pivot 0 is 0)"));
+    // A subnormal variance factorises, but its inverse overflows to inf.
+    const std::string subnormal =
+        input_error_message([] { (void)tempo::gaussian<1>(vector_t<1>(0), matrix_t<1>(1e-310)); });
+    CHECK(contains(subnormal, "is too close to singular: its inverse overflows"));
+    matrix_t<3> tiny = matrix_t<3>::Identity();
+    tiny(2, 2) = 1e-310;
+    CHECK(
+        contains(input_error_message([&] { (void)tempo::gaussian<3>(vector_t<3>::Zero(), tiny); }),
+                 "too close to singular"));
     // Rounding-level asymmetry is accepted and removed.
     matrix_t<2> nearly = matrix_t<2>::Identity();
     nearly(0, 1) = 0.3;

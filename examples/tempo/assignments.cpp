@@ -79,10 +79,11 @@ subcommand add_assignments(CLI::App& app) {
         app.add_subcommand("assignments", "the ranked assignments of one subtask, with scores");
     add_input_options(*command, given->input);
     command->add_option("--subtask", given->subtask, "the subtask, in execution order")
+        ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     command->add_option("--top", given->top, "how many assignments")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(std::size_t{1}, max_ranked_assignments));
     command->add_option("--json", given->json,
                         "write the ranked assignments as JSON (tempo.assignments) to this file");
     return {command, [given] { return assignments_command::run(*given); }};

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <system_error>
 #include <utility>
@@ -49,11 +50,13 @@ void add_input_options(CLI::App& command, input_options& input) {
     command.add_option(
         "--bimacs", input.bimacs,
         "the KIT Bimanual Actions Dataset: a folder subject_S/<task>/take_K.json or segments.csv");
-    command.add_option("--task", input.task, "the KIT task number (1..9), with --bimacs");
+    command.add_option("--task", input.task, "the KIT task number (1..9), with --bimacs")
+        ->check(CLI::Range(1, 9));
     command
         .add_option(
             "--synthetic", input.synthetic,
             "without input: how many demonstrations of the built-in cereal task to generate")
+        ->check(CLI::Range(std::size_t{1}, max_synthetic_demonstrations))
         ->capture_default_str();
     command
         .add_option("--builtin", input.builtin,
@@ -68,7 +71,7 @@ void add_input_options(CLI::App& command, input_options& input) {
         .add_option("--node-limit", input.node_limit,
                     "decisions of assignment search per part; the best found by then is used "
                     "and reported as not proven")
-        ->check(CLI::PositiveNumber)
+        ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max() / 2))
         ->capture_default_str();
     command
         .add_option("--time-limit", input.time_limit,

@@ -27,6 +27,12 @@ class App;
 
 namespace tempo::cli {
 
+/// The ranges of the count options: large enough for any real use, small enough that a typo
+/// (or a negative number, which would wrap) is refused before it allocates without bound.
+inline constexpr std::size_t max_synthetic_demonstrations = 100'000;
+inline constexpr std::size_t max_ranked_assignments = 100'000;
+inline constexpr std::size_t max_repetitions = 100'000;
+
 /// A registered subcommand: main runs `run` when `command` is the one the user chose. `run`
 /// owns the values the options were bound to, so it must outlive the parse.
 struct subcommand {

@@ -125,6 +125,15 @@ void evaluate(const arguments& given, const tempo::pipeline_options& options,
     if (stderr_is_terminal()) {
         std::cerr << '\n';
     }
+    // The paper's criterion counts the points with k >= 3: with fewer demonstrations every
+    // share would be 0 of 0.
+    const std::size_t learned = result.selection.learned_from.demonstrations.size();
+    if (learned < 3) {
+        throw tempo::input_error("tempo evaluate: the learning curve needs at least 3 "
+                                 "demonstrations to learn from, and " +
+                                 std::string(result.plan.mode ? "the chosen mode" : "the input") +
+                                 " has " + std::to_string(learned));
+    }
     std::string all_rows;
     tempo::line_chart chart;
     chart.title = result.model.name + ": mean distance to all demonstrations";
@@ -199,7 +208,7 @@ subcommand add_evaluate(CLI::App& app) {
     add_input_options(*command, given->input);
     command->add_option("--repetitions", given->repetitions, "shuffles of the demonstrations")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(std::size_t{1}, max_repetitions));
     command->add_option("--csv", given->csv, "write every (repetition, k) row to this CSV file");
     command->add_option("--svg", given->svg, "write the learning curves to this SVG file");
     command->add_flag(

@@ -144,6 +144,7 @@ subcommand add_inspect(CLI::App& app) {
         ->add_option("--pair", given->pair_indices,
                      "I J: show this pair of actions (repeatable; default: the three "
                      "pairs whose demonstrations disagree most)")
+        ->check(CLI::NonNegativeNumber)
         ->expected(2);
     return {command, [given] { return inspect_command::run(*given); }};
 }

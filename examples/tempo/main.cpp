@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <exception>
 #include <iostream>
 #include <vector>
 
@@ -57,6 +58,13 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const tempo::error& failure) {
         std::cerr << "tempo: " << failure.what() << '\n';
+        return 1;
+    } catch (const std::exception& failure) {
+        // Nothing may escape main: an unexpected failure is a failed step with its message.
+        std::cerr << "tempo: unexpected failure: " << failure.what() << '\n';
+        return 1;
+    } catch (...) {
+        std::cerr << "tempo: unexpected failure of an unknown kind\n";
         return 1;
     }
 }

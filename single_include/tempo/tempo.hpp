@@ -3827,6 +3827,12 @@ public:
         // Σ⁻¹ = L⁻ᵀ L⁻¹, symmetric by construction.
         precision_ = inverse_factor_.transpose() * inverse_factor_;
         log_determinant_ = Scalar(2) * cholesky_.matrixLLT().diagonal().array().log().sum();
+        // A factorisable covariance can still be too small to invert (a subnormal variance):
+        // its precision would overflow, and every density, distance and QP built on it fail.
+        if (!precision_.allFinite() || !std::isfinite(log_determinant_)) {
+            throw input_error("gaussian: covariance " + detail::format_matrix(covariance) +
+                              " is too close to singular: its inverse overflows");
+        }
         log_normalizer_ =
             -(Scalar(D) * std::log(Scalar(2) * std::numbers::pi_v<Scalar>) + log_determinant_) /
             Scalar(2);
@@ -5370,6 +5376,7 @@ concept timing_model =
 // the hand, the action index and the values. Nothing here may read files or guess repairs.
 
 #include <algorithm>
+#include <cmath>
 #include <compare>
 #include <cstddef>
 #include <cstdint>
@@ -5481,8 +5488,14 @@ inline std::string action_location(const demonstration& demo, hand h, std::size_
 
 } // namespace detail
 
-/// Throws input_error unless every action has a verb and a valid interval and the actions of
-/// each hand are in time order without overlapping (end of one ≤ start of the next).
+/// The largest time (seconds, either sign) a demonstration may hold: 31 years, far beyond any
+/// recording, and small enough that squares and sums of times stay exact to well below a
+/// millisecond. A larger time is a unit or parsing error, refused where it is read.
+inline constexpr double max_demonstration_time = 1e9;
+
+/// Throws input_error unless every action has a verb and a valid interval within
+/// ±max_demonstration_time and the actions of each hand are in time order without overlapping
+/// (end of one ≤ start of the next).
 inline void validate(const demonstration& demo) {
     for (const hand h : both_hands) {
         const std::vector<timed_action>& actions = demo.of(h);
@@ -5492,6 +5505,14 @@ inline void validate(const demonstration& demo) {
                 throw input_error(where + ": the verb is empty");
             }
             check_interval(actions[index].time, where + " (" + actions[index].what.label() + ")");
+            if (std::abs(actions[index].time.start) > max_demonstration_time ||
+                std::abs(actions[index].time.end) > max_demonstration_time) {
+                throw input_error(where + " (" + actions[index].what.label() + ") = [" +
+                                  format_number(actions[index].time.start) + ", " +
+                                  format_number(actions[index].time.end) +
+                                  "] s lies beyond 1e9 s (31 years) of the recording's start: "
+                                  "times are seconds (tempo::max_demonstration_time)");
+            }
             if (index > 0 && actions[index].time.start < actions[index - 1].time.end) {
                 throw input_error(where + " (" + actions[index].what.label() + ") starts at " +
                                   format_number(actions[index].time.start) +
@@ -14352,6 +14373,7 @@ template <class Solver = dual_active_set_solver<double>>
 // replace any of them; run_pipeline chains them. A failed step raises tempo::error naming the
 // subtask and what failed.
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -15228,6 +15250,55 @@ struct pipeline_policies {
     Objective objective{};
 };
 
+namespace detail {
+
+/// input_error unless the demonstrations' actions last as long as a plan's may: a plan's
+/// actions last at least parametrization_options::min_length and keep its margin, both in
+/// seconds, so demonstrations whose typical action is ten times shorter (times in another
+/// unit) would give a plan of actions many times longer than any demonstrated one.
+inline void check_time_scale(const task_demonstrations& learned_from,
+                             const parametrization_options& shape) {
+    std::vector<double> durations;
+    for (const demonstration& demo : learned_from.demonstrations) {
+        for (const hand h : both_hands) {
+            for (const timed_action& step : demo.of(h)) {
+                durations.push_back(step.time.length());
+            }
+        }
+    }
+    if (durations.empty()) {
+        return;
+    }
+    const auto middle = durations.begin() + std::ptrdiff_t(durations.size() / 2);
+    std::nth_element(durations.begin(), middle, durations.end());
+    if (*middle < shape.min_length / 10.0) {
+        throw input_error("task \"" + learned_from.name + "\": the median action of the " +
+                          std::to_string(learned_from.demonstrations.size()) +
+                          " demonstrations learned from lasts " + format_number(*middle) +
+                          " s, below a tenth of the plan's minimum action length " +
+                          format_number(shape.min_length) +
+                          " s (parametrization_options::min_length): times must be seconds, "
+                          "or min_length and margin set to the data's scale");
+    }
+}
+
+/// input_error when learning kept no action: nothing could be planned.
+template <action_identity Identity>
+void check_something_to_plan(const task_model<Identity>& model,
+                             const task_demonstrations& learned_from, double kept_share) {
+    if (model.actions() == 0) {
+        throw input_error("task \"" + learned_from.name +
+                          "\": no action is performed in at least " +
+                          format_number(100.0 * kept_share) + " % of the " +
+                          std::to_string(learned_from.demonstrations.size()) +
+                          " demonstrations learned from (learning_options.kept_share), so there "
+                          "is nothing to plan: do they show one task, with its actions named "
+                          "alike?");
+    }
+}
+
+} // namespace detail
+
 /// Demonstrations to plan, every step with `options` and `policies`.
 template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
           t_norm Norm = minimum_t_norm, assignment_score Score = degree_sum_score,
@@ -15239,8 +15310,11 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
     detail::check_pipeline_options(options);
     pipeline_result<Identity> result;
     result.selection = select_demonstrations(demonstrations, options.modes);
+    detail::check_time_scale(result.selection.learned_from, options.parametrization);
     result.model =
         learn_task_model(result.selection.learned_from, options.model, policies.learning);
+    detail::check_something_to_plan(result.model, result.selection.learned_from,
+                                    options.model.learning.kept_share);
     const subtask_decomposition& order = result.model.ordered_subtasks();
     const planning_timings timings = timings_of(result.model);
     std::vector<double> scores;
@@ -15691,6 +15765,7 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15734,10 +15809,91 @@ inline std::string describe_json_value(const nlohmann::json& value) {
     return description;
 }
 
-/// Parses JSON text; a syntax error becomes an input_error naming the source and the byte.
+/// A member name as a JSON pointer token (RFC 6901: "~" as "~0", "/" as "~1").
+inline std::string pointer_token(std::string_view name) {
+    std::string token;
+    for (const char c : name) {
+        token += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+    }
+    return token;
+}
+
+/// Where the parser is, as nlohmann's parser callback reports it: one frame per open object
+/// or array, so that a duplicate member can be named by its JSON pointer.
+class json_position {
+public:
+    /// Follows one parser event; input_error naming `source` and the pointer when an object
+    /// names a member twice (nlohmann would keep the last silently).
+    void follow(nlohmann::json::parse_event_t event, const nlohmann::json& parsed,
+                std::string_view source) {
+        using event_kind = nlohmann::json::parse_event_t;
+        switch (event) {
+        case event_kind::object_start: frames_.push_back({true, {}, {}, 0}); break;
+        case event_kind::array_start: frames_.push_back({false, {}, {}, 0}); break;
+        case event_kind::key: {
+            frame& object = frames_.back();
+            object.key = parsed.get<std::string>();
+            if (std::find(object.keys.begin(), object.keys.end(), object.key) !=
+                object.keys.end()) {
+                throw_json_error(source, pointer(),
+                                 "this member is given twice (each member may appear once)");
+            }
+            object.keys.push_back(object.key);
+            break;
+        }
+        case event_kind::object_end:
+        case event_kind::array_end:
+            frames_.pop_back();
+            count_element();
+            break;
+        case event_kind::value: count_element(); break;
+        }
+    }
+
+private:
+    struct frame {
+        bool object = false;
+        std::vector<std::string> keys; ///< the members so far, in order (objects are small)
+        std::string key;               ///< the member being read
+        std::size_t elements = 0;      ///< the elements so far (arrays)
+    };
+
+    void count_element() {
+        if (!frames_.empty() && !frames_.back().object) {
+            ++frames_.back().elements;
+        }
+    }
+
+    [[nodiscard]] std::string pointer() const {
+        std::string text;
+        for (const frame& open : frames_) {
+            text += "/" + (open.object ? pointer_token(open.key) : std::to_string(open.elements));
+        }
+        return text;
+    }
+
+    std::vector<frame> frames_;
+};
+
+/// Parses JSON text; a syntax error becomes an input_error naming the source and the byte,
+/// and so do what nlohmann would take silently: a NUL character (its parser ends the text
+/// there, so that the rest of the document would be lost) and a member given twice (it keeps
+/// the last).
 inline nlohmann::json parse_json_text(std::string_view text, std::string_view source) {
+    if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+        throw input_error(source_prefix(source) + "invalid JSON at byte " +
+                          std::to_string(nul + 1) +
+                          ": a NUL character, which JSON text cannot hold (everything after it "
+                          "would be lost)");
+    }
+    json_position position;
     try {
-        return nlohmann::json::parse(text.begin(), text.end());
+        return nlohmann::json::parse(
+            text.begin(), text.end(),
+            [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+                position.follow(event, parsed, source);
+                return true;
+            });
     } catch (const nlohmann::json::parse_error& failure) {
         throw input_error(source_prefix(source) + "invalid JSON at byte " +
                           std::to_string(failure.byte) + ": " +
@@ -15942,6 +16098,9 @@ inline constexpr int demonstrations_format_version = 1;
 
 namespace detail {
 
+inline constexpr const char* empty_demonstrations_reason =
+    "the array is empty: a task needs at least one demonstration to learn from";
+
 /// Reads the fields of one JSON document, naming the source and pointer of every failure.
 class demonstration_json_reader : public json_reader {
 public:
@@ -15957,6 +16116,11 @@ public:
         }
         if (seconds < 0) {
             fail(pointer, "the time " + format_number(seconds) + " is negative (times are >= 0)");
+        }
+        if (seconds > max_demonstration_time) {
+            fail(pointer, "the time " + format_number(seconds) +
+                              " s is beyond 1e9 s (31 years): times are seconds of one recording "
+                              "(tempo::max_demonstration_time)");
         }
         return seconds;
     }
@@ -16012,6 +16176,9 @@ public:
 /// be read back.
 inline void check_writable(const task_demonstrations& task) {
     check_writable_string(task.name, "/task");
+    if (task.demonstrations.empty()) {
+        throw_json_error("", "/demonstrations", empty_demonstrations_reason);
+    }
     for (std::size_t index = 0; index < task.demonstrations.size(); ++index) {
         const demonstration& demo = task.demonstrations[index];
         const std::string pointer = "/demonstrations/" + std::to_string(index);
@@ -16098,6 +16265,9 @@ inline std::string action_line(const timed_action& action) {
     result.name = reader.text(reader.member(document, "", "task"), "/task");
     const nlohmann::json& entries =
         reader.array(reader.member(document, "", "demonstrations"), "/demonstrations");
+    if (entries.empty()) {
+        reader.fail("/demonstrations", detail::empty_demonstrations_reason);
+    }
     result.demonstrations.reserve(entries.size());
     for (std::size_t index = 0; index < entries.size(); ++index) {
         result.demonstrations.push_back(
@@ -16599,6 +16769,17 @@ public:
             throw input_error(source_ + ": the file is empty (expected a header line)");
         }
         header_size_ = header.size();
+        // A repeated name would make the column read depend on which copy is found first.
+        for (std::size_t column = 0; column < header.size(); ++column) {
+            const auto earlier =
+                std::find(header.begin(), header.begin() + std::ptrdiff_t(column), header[column]);
+            if (earlier != header.begin() + std::ptrdiff_t(column)) {
+                throw input_error(source_ + ":1: column \"" + std::string(header[column]) +
+                                  "\" appears twice in the header (columns " +
+                                  std::to_string(earlier - header.begin() + 1) + " and " +
+                                  std::to_string(column + 1) + ")");
+            }
+        }
         for (const std::string_view column : columns_) {
             const auto found = std::find(header.begin(), header.end(), column);
             if (found == header.end()) {

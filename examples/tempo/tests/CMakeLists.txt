@@ -44,6 +44,12 @@ tempo_cli_test(missing_file 2 "tempo: /nonexistent/demonstrations.json: the file
                plan /nonexistent/demonstrations.json)
 tempo_cli_test(malformed_json 2 "malformed.json: invalid JSON at byte"
                plan ${CMAKE_CURRENT_SOURCE_DIR}/malformed.json)
-tempo_cli_test(unknown_task 2 "unknown Bimacs task number 42" plan --bimacs /nonexistent --task 42)
+tempo_cli_test(unknown_task 2 "--task: Value 42 not in range 1 to 9" plan --bimacs /nonexistent --task 42)
+tempo_cli_test(negative_count 2 "--synthetic: Value -5 not in range 1 to 100000" plan --synthetic -5)
+tempo_cli_test(negative_top 2 "--top: Value -1 not in range" assignments --top -1)
+tempo_cli_test(evaluate_too_few 2 "tempo evaluate: the learning curve needs at least 3 demonstrations to learn from, and the chosen mode has 2"
+               evaluate --synthetic 2)
+tempo_cli_test(duplicate_member 2 "duplicate_member.json: /task: this member is given twice"
+               plan ${CMAKE_CURRENT_SOURCE_DIR}/duplicate_member.json)
 tempo_cli_test(unknown_option 2 "--bogus" plan --bogus)
 tempo_cli_test(no_subcommand 2 "subcommand" )

@@ -470,6 +470,17 @@ public:
             throw input_error(source_ + ": the file is empty (expected a header line)");
         }
         header_size_ = header.size();
+        // A repeated name would make the column read depend on which copy is found first.
+        for (std::size_t column = 0; column < header.size(); ++column) {
+            const auto earlier =
+                std::find(header.begin(), header.begin() + std::ptrdiff_t(column), header[column]);
+            if (earlier != header.begin() + std::ptrdiff_t(column)) {
+                throw input_error(source_ + ":1: column \"" + std::string(header[column]) +
+                                  "\" appears twice in the header (columns " +
+                                  std::to_string(earlier - header.begin() + 1) + " and " +
+                                  std::to_string(column + 1) + ")");
+            }
+        }
         for (const std::string_view column : columns_) {
             const auto found = std::find(header.begin(), header.end(), column);
             if (found == header.end()) {

@@ -53,6 +53,9 @@ inline constexpr int demonstrations_format_version = 1;
 
 namespace detail {
 
+inline constexpr const char* empty_demonstrations_reason =
+    "the array is empty: a task needs at least one demonstration to learn from";
+
 /// Reads the fields of one JSON document, naming the source and pointer of every failure.
 class demonstration_json_reader : public json_reader {
 public:
@@ -68,6 +71,11 @@ public:
         }
         if (seconds < 0) {
             fail(pointer, "the time " + format_number(seconds) + " is negative (times are >= 0)");
+        }
+        if (seconds > max_demonstration_time) {
+            fail(pointer, "the time " + format_number(seconds) +
+                              " s is beyond 1e9 s (31 years): times are seconds of one recording "
+                              "(tempo::max_demonstration_time)");
         }
         return seconds;
     }
@@ -123,6 +131,9 @@ public:
 /// be read back.
 inline void check_writable(const task_demonstrations& task) {
     check_writable_string(task.name, "/task");
+    if (task.demonstrations.empty()) {
+        throw_json_error("", "/demonstrations", empty_demonstrations_reason);
+    }
     for (std::size_t index = 0; index < task.demonstrations.size(); ++index) {
         const demonstration& demo = task.demonstrations[index];
         const std::string pointer = "/demonstrations/" + std::to_string(index);
@@ -209,6 +220,9 @@ inline std::string action_line(const timed_action& action) {
     result.name = reader.text(reader.member(document, "", "task"), "/task");
     const nlohmann::json& entries =
         reader.array(reader.member(document, "", "demonstrations"), "/demonstrations");
+    if (entries.empty()) {
+        reader.fail("/demonstrations", detail::empty_demonstrations_reason);
+    }
     result.demonstrations.reserve(entries.size());
     for (std::size_t index = 0; index < entries.size(); ++index) {
         result.demonstrations.push_back(

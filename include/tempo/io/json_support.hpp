@@ -15,6 +15,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -60,10 +61,91 @@ inline std::string describe_json_value(const nlohmann::json& value) {
     return description;
 }
 
-/// Parses JSON text; a syntax error becomes an input_error naming the source and the byte.
+/// A member name as a JSON pointer token (RFC 6901: "~" as "~0", "/" as "~1").
+inline std::string pointer_token(std::string_view name) {
+    std::string token;
+    for (const char c : name) {
+        token += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+    }
+    return token;
+}
+
+/// Where the parser is, as nlohmann's parser callback reports it: one frame per open object
+/// or array, so that a duplicate member can be named by its JSON pointer.
+class json_position {
+public:
+    /// Follows one parser event; input_error naming `source` and the pointer when an object
+    /// names a member twice (nlohmann would keep the last silently).
+    void follow(nlohmann::json::parse_event_t event, const nlohmann::json& parsed,
+                std::string_view source) {
+        using event_kind = nlohmann::json::parse_event_t;
+        switch (event) {
+        case event_kind::object_start: frames_.push_back({true, {}, {}, 0}); break;
+        case event_kind::array_start: frames_.push_back({false, {}, {}, 0}); break;
+        case event_kind::key: {
+            frame& object = frames_.back();
+            object.key = parsed.get<std::string>();
+            if (std::find(object.keys.begin(), object.keys.end(), object.key) !=
+                object.keys.end()) {
+                throw_json_error(source, pointer(),
+                                 "this member is given twice (each member may appear once)");
+            }
+            object.keys.push_back(object.key);
+            break;
+        }
+        case event_kind::object_end:
+        case event_kind::array_end:
+            frames_.pop_back();
+            count_element();
+            break;
+        case event_kind::value: count_element(); break;
+        }
+    }
+
+private:
+    struct frame {
+        bool object = false;
+        std::vector<std::string> keys; ///< the members so far, in order (objects are small)
+        std::string key;               ///< the member being read
+        std::size_t elements = 0;      ///< the elements so far (arrays)
+    };
+
+    void count_element() {
+        if (!frames_.empty() && !frames_.back().object) {
+            ++frames_.back().elements;
+        }
+    }
+
+    [[nodiscard]] std::string pointer() const {
+        std::string text;
+        for (const frame& open : frames_) {
+            text += "/" + (open.object ? pointer_token(open.key) : std::to_string(open.elements));
+        }
+        return text;
+    }
+
+    std::vector<frame> frames_;
+};
+
+/// Parses JSON text; a syntax error becomes an input_error naming the source and the byte,
+/// and so do what nlohmann would take silently: a NUL character (its parser ends the text
+/// there, so that the rest of the document would be lost) and a member given twice (it keeps
+/// the last).
 inline nlohmann::json parse_json_text(std::string_view text, std::string_view source) {
+    if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+        throw input_error(source_prefix(source) + "invalid JSON at byte " +
+                          std::to_string(nul + 1) +
+                          ": a NUL character, which JSON text cannot hold (everything after it "
+                          "would be lost)");
+    }
+    json_position position;
     try {
-        return nlohmann::json::parse(text.begin(), text.end());
+        return nlohmann::json::parse(
+            text.begin(), text.end(),
+            [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+                position.follow(event, parsed, source);
+                return true;
+            });
     } catch (const nlohmann::json::parse_error& failure) {
         throw input_error(source_prefix(source) + "invalid JSON at byte " +
                           std::to_string(failure.byte) + ": " +

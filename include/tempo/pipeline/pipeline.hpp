@@ -6,6 +6,7 @@
 // subtask and what failed.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -13,6 +14,7 @@
 
 #include "tempo/allen/interval_algebra.hpp"
 #include "tempo/core/error.hpp"
+#include "tempo/core/format.hpp"
 #include "tempo/eval/realism.hpp"
 #include "tempo/pipeline/objectives.hpp"
 #include "tempo/pipeline/options.hpp"
@@ -54,6 +56,55 @@ struct pipeline_policies {
     Objective objective{};
 };
 
+namespace detail {
+
+/// input_error unless the demonstrations' actions last as long as a plan's may: a plan's
+/// actions last at least parametrization_options::min_length and keep its margin, both in
+/// seconds, so demonstrations whose typical action is ten times shorter (times in another
+/// unit) would give a plan of actions many times longer than any demonstrated one.
+inline void check_time_scale(const task_demonstrations& learned_from,
+                             const parametrization_options& shape) {
+    std::vector<double> durations;
+    for (const demonstration& demo : learned_from.demonstrations) {
+        for (const hand h : both_hands) {
+            for (const timed_action& step : demo.of(h)) {
+                durations.push_back(step.time.length());
+            }
+        }
+    }
+    if (durations.empty()) {
+        return;
+    }
+    const auto middle = durations.begin() + std::ptrdiff_t(durations.size() / 2);
+    std::nth_element(durations.begin(), middle, durations.end());
+    if (*middle < shape.min_length / 10.0) {
+        throw input_error("task \"" + learned_from.name + "\": the median action of the " +
+                          std::to_string(learned_from.demonstrations.size()) +
+                          " demonstrations learned from lasts " + format_number(*middle) +
+                          " s, below a tenth of the plan's minimum action length " +
+                          format_number(shape.min_length) +
+                          " s (parametrization_options::min_length): times must be seconds, "
+                          "or min_length and margin set to the data's scale");
+    }
+}
+
+/// input_error when learning kept no action: nothing could be planned.
+template <action_identity Identity>
+void check_something_to_plan(const task_model<Identity>& model,
+                             const task_demonstrations& learned_from, double kept_share) {
+    if (model.actions() == 0) {
+        throw input_error("task \"" + learned_from.name +
+                          "\": no action is performed in at least " +
+                          format_number(100.0 * kept_share) + " % of the " +
+                          std::to_string(learned_from.demonstrations.size()) +
+                          " demonstrations learned from (learning_options.kept_share), so there "
+                          "is nothing to plan: do they show one task, with its actions named "
+                          "alike?");
+    }
+}
+
+} // namespace detail
+
 /// Demonstrations to plan, every step with `options` and `policies`.
 template <action_identity Identity = per_hand_identity, relation_assessor Assessor = fuzzy_assessor,
           t_norm Norm = minimum_t_norm, assignment_score Score = degree_sum_score,
@@ -65,8 +116,11 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
     detail::check_pipeline_options(options);
     pipeline_result<Identity> result;
     result.selection = select_demonstrations(demonstrations, options.modes);
+    detail::check_time_scale(result.selection.learned_from, options.parametrization);
     result.model =
         learn_task_model(result.selection.learned_from, options.model, policies.learning);
+    detail::check_something_to_plan(result.model, result.selection.learned_from,
+                                    options.model.learning.kept_share);
     const subtask_decomposition& order = result.model.ordered_subtasks();
     const planning_timings timings = timings_of(result.model);
     std::vector<double> scores;

@@ -71,6 +71,12 @@ public:
         // Σ⁻¹ = L⁻ᵀ L⁻¹, symmetric by construction.
         precision_ = inverse_factor_.transpose() * inverse_factor_;
         log_determinant_ = Scalar(2) * cholesky_.matrixLLT().diagonal().array().log().sum();
+        // A factorisable covariance can still be too small to invert (a subnormal variance):
+        // its precision would overflow, and every density, distance and QP built on it fail.
+        if (!precision_.allFinite() || !std::isfinite(log_determinant_)) {
+            throw input_error("gaussian: covariance " + detail::format_matrix(covariance) +
+                              " is too close to singular: its inverse overflows");
+        }
         log_normalizer_ =
             -(Scalar(D) * std::log(Scalar(2) * std::numbers::pi_v<Scalar>) + log_determinant_) /
             Scalar(2);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <compare>
 #include <cstddef>
 #include <cstdint>
@@ -119,8 +120,14 @@ inline std::string action_location(const demonstration& demo, hand h, std::size_
 
 } // namespace detail
 
-/// Throws input_error unless every action has a verb and a valid interval and the actions of
-/// each hand are in time order without overlapping (end of one ≤ start of the next).
+/// The largest time (seconds, either sign) a demonstration may hold: 31 years, far beyond any
+/// recording, and small enough that squares and sums of times stay exact to well below a
+/// millisecond. A larger time is a unit or parsing error, refused where it is read.
+inline constexpr double max_demonstration_time = 1e9;
+
+/// Throws input_error unless every action has a verb and a valid interval within
+/// ±max_demonstration_time and the actions of each hand are in time order without overlapping
+/// (end of one ≤ start of the next).
 inline void validate(const demonstration& demo) {
     for (const hand h : both_hands) {
         const std::vector<timed_action>& actions = demo.of(h);
@@ -130,6 +137,14 @@ inline void validate(const demonstration& demo) {
                 throw input_error(where + ": the verb is empty");
             }
             check_interval(actions[index].time, where + " (" + actions[index].what.label() + ")");
+            if (std::abs(actions[index].time.start) > max_demonstration_time ||
+                std::abs(actions[index].time.end) > max_demonstration_time) {
+                throw input_error(where + " (" + actions[index].what.label() + ") = [" +
+                                  format_number(actions[index].time.start) + ", " +
+                                  format_number(actions[index].time.end) +
+                                  "] s lies beyond 1e9 s (31 years) of the recording's start: "
+                                  "times are seconds (tempo::max_demonstration_time)");
+            }
             if (index > 0 && actions[index].time.start < actions[index - 1].time.end) {
                 throw input_error(where + " (" + actions[index].what.label() + ") starts at " +
                                   format_number(actions[index].time.start) +
