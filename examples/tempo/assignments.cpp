@@ -62,6 +62,7 @@ void rank(const arguments& given, const tempo::pipeline_options& options,
 }
 
 int run(const arguments& given) {
+    check_outputs(given.input, {{"--json", given.json}});
     tempo::pipeline_options options = pipeline_options_of(given.input);
     options.assignments = given.top;
     const tempo::task_demonstrations all = load_demonstrations(given.input);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,19 @@ template <class Choice>
 [[nodiscard]] std::vector<std::string> names_of() {
     return names_of<Choice>(std::make_index_sequence<std::variant_size_v<Choice>>{});
 }
+
+/// A number that is finite and at least 0: CLI::NonNegativeNumber lets nan and inf through.
+const CLI::Validator finite_non_negative(
+    [](const std::string& text) {
+        double value = 0.0;
+        const auto [end, failure] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (failure != std::errc{} || end != text.data() + text.size() || !std::isfinite(value) ||
+            value < 0.0) {
+            return "Value " + text + " is not a finite number at least 0";
+        }
+        return std::string();
+    },
+    "FINITE >= 0");
 
 } // namespace
 
@@ -77,13 +91,14 @@ void add_input_options(CLI::App& command, input_options& input) {
         .add_option("--time-limit", input.time_limit,
                     "a wall-clock safety cap per part in seconds, 0 for none: a search that "
                     "reaches it is an error, since its result would depend on the machine's load")
-        ->check(CLI::NonNegativeNumber)
+        ->check(finite_non_negative)
         ->capture_default_str();
     command
         .add_option(
             "--min-degree", input.min_degree,
             "per pair, search only relations seen in a demonstration or of at least this degree "
             "(0: every relation)")
+        ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
     command
         .add_option("--score", input.score,
@@ -103,7 +118,7 @@ void add_input_options(CLI::App& command, input_options& input) {
                     "consensus: how strongly each action's duration is kept in the interquartile "
                     "range of its demonstrated durations, as a share of all demonstrations' "
                     "weight (0: no duration terms)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(finite_non_negative)
         ->capture_default_str();
     command
         .add_option("--mode", input.mode,
@@ -171,6 +186,43 @@ tempo::pipeline_options pipeline_options_of(const input_options& input) {
         };
     }
     return options;
+}
+
+namespace {
+
+/// Whether two paths name one file: the same file where both exist, else the same path once
+/// made absolute and normal.
+bool same_file(const std::string& a, const std::string& b) {
+    std::error_code status;
+    if (std::filesystem::equivalent(a, b, status)) {
+        return true;
+    }
+    return std::filesystem::weakly_canonical(a, status) ==
+           std::filesystem::weakly_canonical(b, status);
+}
+
+} // namespace
+
+void check_outputs(const input_options& input, std::initializer_list<output_file> outputs) {
+    for (auto output = outputs.begin(); output != outputs.end(); ++output) {
+        if (output->path.empty()) {
+            continue;
+        }
+        for (const std::string& read : {input.demonstrations, input.bimacs}) {
+            if (!read.empty() && same_file(output->path, read)) {
+                throw tempo::input_error(std::string(output->option) + " " + output->path +
+                                         " is the input file: writing it would replace the "
+                                         "demonstrations");
+            }
+        }
+        for (auto other = outputs.begin(); other != output; ++other) {
+            if (!other->path.empty() && same_file(output->path, other->path)) {
+                throw tempo::input_error(std::string(other->option) + " and " +
+                                         std::string(output->option) + " name one file, " +
+                                         output->path + ": one output would replace the other");
+            }
+        }
+    }
 }
 
 void write_text(const std::string& path, const std::string& text) {

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -183,6 +184,16 @@ template <tempo::action_identity Identity>
 [[nodiscard]] bool stderr_is_terminal();
 
 void write_text(const std::string& path, const std::string& text);
+
+/// One output file of a subcommand: the option that names it and its path (empty: none).
+struct output_file {
+    std::string_view option;
+    const std::string& path;
+};
+
+/// input_error when an output would replace an input (the demonstrations file or a
+/// segments.csv) or two outputs name one file: checked before anything is learned or written.
+void check_outputs(const input_options& input, std::initializer_list<output_file> outputs);
 
 /// The assignment's relations other than < and > (precedence is the default between actions
 /// that do not interact), one "label  relation  label" line each.

@@ -189,6 +189,7 @@ void evaluate(const arguments& given, const tempo::pipeline_options& options,
 }
 
 int run(const arguments& given) {
+    check_outputs(given.input, {{"--csv", given.csv}, {"--svg", given.svg}});
     const tempo::pipeline_options options = pipeline_options_of(given.input);
     const tempo::task_demonstrations all = load_demonstrations(given.input);
     with_policies(given.input,

@@ -42,6 +42,18 @@ int main(int argc, char** argv) {
         tempo::cli::add_modes(app),
     };
 
+    // CLI11 would say only that a subcommand is required.
+    if (argc > 1 && argv[1][0] != '-' &&
+        std::ranges::none_of(subcommands, [&](const tempo::cli::subcommand& s) {
+            return s.command->get_name() == argv[1];
+        })) {
+        std::cerr << "tempo: unknown subcommand \"" << argv[1] << "\" (expected one of:";
+        for (const tempo::cli::subcommand& s : subcommands) {
+            std::cerr << ' ' << s.command->get_name();
+        }
+        std::cerr << ")\n";
+        return 2;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& failure) {

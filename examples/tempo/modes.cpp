@@ -53,6 +53,7 @@ void print_modes(const tempo::task_demonstrations& task, const tempo::task_modes
 }
 
 int run(const arguments& given) {
+    check_outputs(given.input, {{"--json", given.json}});
     const tempo::task_demonstrations task = load_demonstrations(given.input);
     const tempo::task_modes found = tempo::find_modes(task);
     print_modes(task, found);

@@ -157,6 +157,7 @@ void report(const arguments& given, const tempo::task_demonstrations& all,
 }
 
 int run(const arguments& given) {
+    check_outputs(given.input, {{"--json", given.json}, {"--svg", given.svg}});
     tempo::pipeline_options options = pipeline_options_of(given.input);
     options.choice = given.choice;
     const tempo::task_demonstrations all = load_demonstrations(given.input);

@@ -52,4 +52,13 @@ tempo_cli_test(evaluate_too_few 2 "tempo evaluate: the learning curve needs at l
 tempo_cli_test(duplicate_member 2 "duplicate_member.json: /task: this member is given twice"
                plan ${CMAKE_CURRENT_SOURCE_DIR}/duplicate_member.json)
 tempo_cli_test(unknown_option 2 "--bogus" plan --bogus)
+tempo_cli_test(unknown_subcommand 2 "tempo: unknown subcommand \"frobnicate\" \\(expected one of: plan assignments evaluate inspect modes\\)" frobnicate)
+tempo_cli_test(time_limit_nan 2 "--time-limit: Value nan is not a finite number at least 0" plan --time-limit nan)
+tempo_cli_test(time_limit_inf 2 "--time-limit: Value inf is not a finite number at least 0" plan --time-limit inf)
+tempo_cli_test(time_limit_negative 2 "--time-limit: Value -1 is not a finite number at least 0" plan --time-limit -1)
+tempo_cli_test(repetitions_zero 2 "--repetitions: Value 0 not in range 1 to 100000" evaluate --repetitions 0)
+tempo_cli_test(output_is_input 2 "--json .*duplicate_member.json is the input file: writing it would replace the demonstrations"
+               plan ${CMAKE_CURRENT_SOURCE_DIR}/duplicate_member.json --json ${CMAKE_CURRENT_SOURCE_DIR}/duplicate_member.json)
+tempo_cli_test(outputs_collide 2 "--json and --svg name one file, .*cli-collide.out: one output would replace the other"
+               plan --synthetic 5 --json ${CMAKE_CURRENT_BINARY_DIR}/cli-collide.out --svg ${CMAKE_CURRENT_BINARY_DIR}/cli-collide.out)
 tempo_cli_test(no_subcommand 2 "subcommand" )
