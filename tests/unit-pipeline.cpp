@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -369,6 +370,26 @@ TEST_CASE("pipeline: demonstrations it cannot plan from are refused with the rea
                                "of the ") == 0);
             CHECK(message.find("so there is nothing to plan") != std::string::npos);
         }
+    }
+}
+
+TEST_CASE("pipeline: a plan a robot could not execute is never returned") {
+    const tempo::pipeline_result<> result = tempo::run_pipeline(cereal_demonstrations());
+    const tempo::parametrization_options shape;
+    CHECK_NOTHROW(tempo::detail::check_plan_executable(result.plan, shape));
+    for (const tempo::interval bad :
+         {tempo::interval{2.0, 1.0}, tempo::interval{1.0, 1.05},
+          tempo::interval{0.0, std::numeric_limits<double>::infinity()},
+          tempo::interval{std::numeric_limits<double>::quiet_NaN(), 1.0}}) {
+        tempo::plan broken = result.plan;
+        broken.actions[1].time = bad;
+        const std::string message = tempo::testing::failure_message(
+            [&] { tempo::detail::check_plan_executable(broken, shape); });
+        CAPTURE(message);
+        CHECK(message.find("the plan's action 1 \"" + broken.actions[1].label +
+                           "\" is planned at [") == 0);
+        CHECK(message.find("which is not at least 0.1 s long between finite ends") !=
+              std::string::npos);
     }
 }
 

@@ -14374,6 +14374,7 @@ template <class Solver = dual_active_set_solver<double>>
 // subtask and what failed.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -15297,6 +15298,24 @@ void check_something_to_plan(const task_model<Identity>& model,
     }
 }
 
+/// tempo::error unless every action of `planned` lasts at least the minimum length (less a
+/// rounding allowance) between finite ends: run_pipeline never returns a plan a robot could
+/// not execute, whatever the QP solver reported.
+inline void check_plan_executable(const plan& planned, const parametrization_options& shape) {
+    const double allowance = 1e-6 * std::max(1.0, shape.min_length);
+    for (const planned_action& step : planned.actions) {
+        if (!std::isfinite(step.time.start) || !std::isfinite(step.time.end) ||
+            step.time.length() < shape.min_length - allowance) {
+            throw error("the plan's action " + std::to_string(step.action) + " \"" + step.label +
+                        "\" is planned at [" + format_number(step.time.start) + ", " +
+                        format_number(step.time.end) + "] s, which is not at least " +
+                        format_number(shape.min_length) +
+                        " s long between finite ends: the parametrization failed to hold its "
+                        "constraints");
+        }
+    }
+}
+
 } // namespace detail
 
 /// Demonstrations to plan, every step with `options` and `policies`.
@@ -15334,6 +15353,7 @@ template <action_identity Identity = per_hand_identity, relation_assessor Assess
         scores.push_back(chosen.score);
     }
     result.plan = assemble_plan(result.model, result.subtasks, scores, options);
+    detail::check_plan_executable(result.plan, options.parametrization);
     result.plan.mode = result.selection.mode;
     result.plan.shown = shown_timing_of(result.plan, result.model.statistics.actions.occurrences());
     chain_decomposition spanned = with_plan_spans(result.model.chains, result.plan.relations);
