@@ -4,7 +4,10 @@
 // data, agreement of the per-take JSON, segments.csv and manifest.csv).
 #include <doctest/doctest.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <csignal>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +24,7 @@
 
 #include "tempo/io/bimacs.hpp"
 #include "tempo/io/demonstration_json.hpp"
+#include "tempo/io/text_file.hpp"
 #include "tempo/task/demonstration.hpp"
 
 #include "support/errors.hpp"
@@ -392,6 +396,55 @@ TEST_CASE("io json: writing refuses what could not be read back and leaves no fi
     const fs::path unwritable = folder.path() / "no such folder" / "out.json";
     CHECK(input_error_message([&] { tempo::write_demonstrations(unwritable, awkward_task()); }) ==
           unwritable.string() + ": cannot be opened for writing");
+}
+
+TEST_CASE("io files: a write replaces a regular file or nothing, and never half of one") {
+    scratch_folder folder;
+    const fs::path file = folder.path() / "out.txt";
+    tempo::write_text_file(file, "old");
+    tempo::write_text_file(file, "new text");
+    CHECK(tempo::read_text_file(file) == "new text");
+    CHECK_FALSE(fs::exists(folder.path() / "out.txt.tmp"));
+
+    // What is not a regular file is refused and left as it is: renaming over a link would
+    // replace the link, and a device would become a regular file.
+    const fs::path target = folder.path() / "target.txt";
+    tempo::write_text_file(target, "target");
+    const fs::path link = folder.path() / "link.txt";
+    fs::create_symlink(target, link);
+    const fs::path directory = folder.path() / "folder";
+    fs::create_directory(directory);
+    struct refused_case {
+        fs::path path;
+        std::string kind;
+    };
+    for (const refused_case& entry :
+         {refused_case{link, "a symbolic link"}, refused_case{directory, "a directory"},
+          refused_case{"/dev/null", "a device"}}) {
+        CAPTURE(entry.path);
+        CHECK(input_error_message([&] { tempo::write_text_file(entry.path, "x"); }) ==
+              entry.path.string() + ": " + entry.kind +
+                  ", not a regular file: tempo writes regular files only and does not replace it");
+    }
+    CHECK(fs::is_symlink(link));
+    CHECK(tempo::read_text_file(target) == "target");
+    CHECK(fs::is_directory(directory));
+
+    // A full device, as a file-size limit makes one: the failure is reported and the old
+    // file is kept whole.
+    rlimit previous{};
+    REQUIRE(getrlimit(RLIMIT_FSIZE, &previous) == 0);
+    const auto previous_handler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit small = previous;
+    small.rlim_cur = 4096;
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &small) == 0);
+    const std::string full =
+        input_error_message([&] { tempo::write_text_file(file, std::string(100'000, 'x')); });
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &previous) == 0);
+    std::signal(SIGXFSZ, previous_handler);
+    CHECK(full == file.string() + ": could not be written completely");
+    CHECK(tempo::read_text_file(file) == "new text");
+    CHECK_FALSE(fs::exists(folder.path() / "out.txt.tmp"));
 }
 
 // ---- Bimacs -----------------------------------------------------------------------------

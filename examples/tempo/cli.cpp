@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -22,6 +21,7 @@
 #include "tempo/core/error.hpp"
 #include "tempo/io/bimacs.hpp"
 #include "tempo/io/demonstration_json.hpp"
+#include "tempo/io/text_file.hpp"
 #include "tempo/synth/cereal_task.hpp"
 #include "tempo/synth/either_hand_task.hpp"
 #include "tempo/synth/generator.hpp"
@@ -222,14 +222,6 @@ void check_outputs(const input_options& input, std::initializer_list<output_file
                                          output->path + ": one output would replace the other");
             }
         }
-    }
-}
-
-void write_text(const std::string& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    if (!out) {
-        throw tempo::input_error(path + ": cannot be written");
     }
 }
 

@@ -183,8 +183,6 @@ template <tempo::action_identity Identity>
 /// Whether progress lines (overwritten in place with \r) can be shown.
 [[nodiscard]] bool stderr_is_terminal();
 
-void write_text(const std::string& path, const std::string& text);
-
 /// One output file of a subcommand: the option that names it and its path (empty: none).
 struct output_file {
     std::string_view option;

@@ -14,6 +14,7 @@
 #include "tempo/eval/learning_curve.hpp"
 #include "tempo/io/csv.hpp"
 #include "tempo/io/svg.hpp"
+#include "tempo/io/text_file.hpp"
 #include "tempo/pipeline/experiments.hpp"
 #include "tempo/pipeline/pipeline.hpp"
 
@@ -179,11 +180,11 @@ void evaluate(const arguments& given, const tempo::pipeline_options& options,
                                             "Subtask " + std::to_string(s)));
     }
     if (!given.csv.empty()) {
-        write_text(given.csv, all_rows);
+        tempo::write_text_file(given.csv, all_rows);
         std::cout << "wrote " << given.csv << '\n';
     }
     if (!given.svg.empty()) {
-        write_text(given.svg, tempo::line_chart_svg(chart));
+        tempo::write_text_file(given.svg, tempo::line_chart_svg(chart));
         std::cout << "wrote " << given.svg << '\n';
     }
 }

@@ -17,6 +17,7 @@
 #include "tempo/eval/timeline.hpp"
 #include "tempo/io/plan_json.hpp"
 #include "tempo/io/svg.hpp"
+#include "tempo/io/text_file.hpp"
 #include "tempo/pipeline/pipeline.hpp"
 
 // A namespace per subcommand file: the target compiles its files as one unity translation unit.
@@ -151,7 +152,7 @@ void report(const arguments& given, const tempo::task_demonstrations& all,
         for (std::size_t s = 0; s < result.plan.chains->count; ++s) {
             picture.subtask_names.push_back("subtask " + std::to_string(s));
         }
-        write_text(given.svg, tempo::gantt_svg(result.plan, picture));
+        tempo::write_text_file(given.svg, tempo::gantt_svg(result.plan, picture));
         std::cout << "wrote " << given.svg << '\n';
     }
 }

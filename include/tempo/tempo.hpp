@@ -100,3 +100,4 @@
 #include "tempo/io/modes_json.hpp"
 #include "tempo/io/plan_json.hpp"
 #include "tempo/io/svg.hpp"
+#include "tempo/io/text_file.hpp"

@@ -15770,25 +15770,133 @@ template <action_identity Identity, timing_objective Objective = consensus_objec
 
 // begin file tempo/io/json_support.hpp
 // What every JSON format of tempo shares: messages "<source>: <JSON pointer>: <what is wrong>",
-// parsing text with syntax errors named by byte, reading a whole file, writing one without
-// ever leaving a partial file behind, and a checked reader of typed fields. It knows no format
+// parsing text with syntax errors named by byte (files are read and written by
+// io/text_file.hpp), and a checked reader of typed fields. It knows no format
 // of its own and must never repair a value or accept one it was not asked for.
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+// begin file tempo/io/text_file.hpp
+// Whole files of text, read and written the one way every format of tempo uses: reading names
+// the path of whatever keeps a file from being read; writing never leaves a partial file and
+// never replaces what is not a regular file.
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <system_error>
+
+
+namespace tempo {
+
+namespace detail {
+
+/// What a path that is not a regular file is, for messages.
+inline std::string file_kind(std::filesystem::file_type type) {
+    switch (type) {
+    case std::filesystem::file_type::directory: return "a directory";
+    case std::filesystem::file_type::symlink: return "a symbolic link";
+    case std::filesystem::file_type::block:
+    case std::filesystem::file_type::character: return "a device";
+    case std::filesystem::file_type::fifo: return "a pipe";
+    case std::filesystem::file_type::socket: return "a socket";
+    default: return "something";
+    }
+}
+
+} // namespace detail
+
+/// The whole content of a regular file; anything that keeps it from being read is an
+/// input_error naming the path.
+inline std::string read_text_file(const std::filesystem::path& file) {
+    std::error_code status;
+    const std::filesystem::file_status kind = std::filesystem::status(file, status);
+    if (kind.type() == std::filesystem::file_type::not_found) {
+        throw input_error(file.string() + ": the file does not exist");
+    }
+    if (status) {
+        throw input_error(file.string() + ": cannot be inspected: " + status.message());
+    }
+    if (kind.type() != std::filesystem::file_type::regular) {
+        throw input_error(file.string() + ": is not a regular file");
+    }
+    std::ifstream stream(file, std::ios::binary);
+    if (!stream) {
+        throw input_error(file.string() + ": cannot be opened for reading");
+    }
+    // One read of the announced size, then whatever a growing file still holds.
+    const std::uintmax_t announced = std::filesystem::file_size(file, status);
+    std::string text(status ? 0 : static_cast<std::size_t>(announced), '\0');
+    std::size_t filled = 0;
+    while (stream) {
+        if (filled == text.size()) {
+            text.resize(std::max<std::size_t>(4096, 2 * text.size()));
+        }
+        stream.read(text.data() + filled, static_cast<std::streamsize>(text.size() - filled));
+        filled += static_cast<std::size_t>(stream.gcount());
+    }
+    if (stream.bad()) {
+        throw input_error(file.string() + ": could not be read completely");
+    }
+    text.resize(filled);
+    return text;
+}
+
+/// Writes `text` to `file`, replacing a regular file of that name. The text goes to a
+/// temporary file beside it, is flushed and checked (a full device is a failure, never a
+/// truncated file), and is then renamed over `file`, so that a failure leaves the old file as
+/// it was. A path that exists and is not a regular file (a directory, a device, a symbolic
+/// link) is refused, never replaced: renaming over a link would replace the link, not write
+/// its target, and a device would become a regular file. Failures are input_error naming the
+/// path.
+inline void write_text_file(const std::filesystem::path& file, const std::string& text) {
+    std::error_code status;
+    const std::filesystem::file_status kind = std::filesystem::symlink_status(file, status);
+    if (!status && kind.type() != std::filesystem::file_type::not_found &&
+        kind.type() != std::filesystem::file_type::regular) {
+        throw input_error(file.string() + ": " + detail::file_kind(kind.type()) +
+                          ", not a regular file: tempo writes regular files only and does not "
+                          "replace it");
+    }
+    std::filesystem::path temporary = file;
+    temporary += ".tmp";
+    {
+        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+        if (!stream) {
+            throw input_error(file.string() + ": cannot be opened for writing");
+        }
+        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+        stream.flush();
+        stream.close();
+        if (!stream) {
+            std::error_code ignored;
+            std::filesystem::remove(temporary, ignored);
+            throw input_error(file.string() + ": could not be written completely");
+        }
+    }
+    std::filesystem::rename(temporary, file, status);
+    if (status) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw input_error(file.string() + ": cannot be replaced: " + status.message());
+    }
+}
+
+} // namespace tempo
+// end file tempo/io/text_file.hpp
 
 namespace tempo::detail {
 
@@ -15921,69 +16029,6 @@ inline nlohmann::json parse_json_text(std::string_view text, std::string_view so
     } catch (const nlohmann::json::exception& failure) {
         throw input_error(source_prefix(source) +
                           "invalid JSON: " + without_json_exception_tag(failure.what()));
-    }
-}
-
-/// The whole content of a regular file; anything that keeps it from being read is an
-/// input_error naming the path.
-inline std::string read_text_file(const std::filesystem::path& file) {
-    std::error_code status;
-    const std::filesystem::file_status kind = std::filesystem::status(file, status);
-    if (kind.type() == std::filesystem::file_type::not_found) {
-        throw input_error(file.string() + ": the file does not exist");
-    }
-    if (status) {
-        throw input_error(file.string() + ": cannot be inspected: " + status.message());
-    }
-    if (kind.type() != std::filesystem::file_type::regular) {
-        throw input_error(file.string() + ": is not a regular file");
-    }
-    std::ifstream stream(file, std::ios::binary);
-    if (!stream) {
-        throw input_error(file.string() + ": cannot be opened for reading");
-    }
-    // One read of the announced size, then whatever a growing file still holds.
-    const std::uintmax_t announced = std::filesystem::file_size(file, status);
-    std::string text(status ? 0 : static_cast<std::size_t>(announced), '\0');
-    std::size_t filled = 0;
-    while (stream) {
-        if (filled == text.size()) {
-            text.resize(std::max<std::size_t>(4096, 2 * text.size()));
-        }
-        stream.read(text.data() + filled, static_cast<std::streamsize>(text.size() - filled));
-        filled += static_cast<std::size_t>(stream.gcount());
-    }
-    if (stream.bad()) {
-        throw input_error(file.string() + ": could not be read completely");
-    }
-    text.resize(filled);
-    return text;
-}
-
-/// Writes `text` to `file` (replacing it). The text goes to a temporary file beside it that
-/// is then renamed, so a failure never leaves a partial file; failures name the path.
-inline void write_text_file(const std::filesystem::path& file, const std::string& text) {
-    std::filesystem::path temporary = file;
-    temporary += ".tmp";
-    {
-        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-        if (!stream) {
-            throw input_error(file.string() + ": cannot be opened for writing");
-        }
-        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-        stream.close();
-        if (!stream) {
-            std::error_code ignored;
-            std::filesystem::remove(temporary, ignored);
-            throw input_error(file.string() + ": could not be written completely");
-        }
-    }
-    std::error_code status;
-    std::filesystem::rename(temporary, file, status);
-    if (status) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw input_error(file.string() + ": cannot be replaced: " + status.message());
     }
 }
 
@@ -16330,7 +16375,7 @@ inline std::string action_line(const timed_action& action) {
 
 /// Reads a demonstrations file; every error names the path.
 [[nodiscard]] inline task_demonstrations read_demonstrations(const std::filesystem::path& file) {
-    return parse_demonstrations(detail::read_text_file(file), file.string());
+    return parse_demonstrations(read_text_file(file), file.string());
 }
 
 /// Writes `task` to `file` (replacing it). The text goes to a temporary file beside it that
@@ -16343,7 +16388,7 @@ inline void write_demonstrations(const std::filesystem::path& file,
     } catch (const input_error& failure) {
         throw input_error(file.string() + ": cannot write: " + failure.what());
     }
-    detail::write_text_file(file, text);
+    write_text_file(file, text);
 }
 
 } // namespace tempo
@@ -16688,7 +16733,7 @@ inline std::string bimacs_take_name(int subject, int task, int take) {
                                                     std::string_view name,
                                                     double frames_per_second = 30.0) {
     const std::string source = file.string();
-    const nlohmann::json document = detail::parse_json_text(detail::read_text_file(file), source);
+    const nlohmann::json document = detail::parse_json_text(read_text_file(file), source);
     return detail::bimacs_demonstration(bimacs_segments_of(document, source), std::string(name),
                                         source, frames_per_second);
 }
@@ -17674,7 +17719,7 @@ inline void write_modes(const std::filesystem::path& file, const task_demonstrat
     } catch (const input_error& failure) {
         throw input_error(file.string() + ": cannot write: " + failure.what());
     }
-    detail::write_text_file(file, text);
+    write_text_file(file, text);
 }
 
 } // namespace tempo
@@ -18384,7 +18429,7 @@ inline std::string range_text(const demonstrated_range& range) {
 /// Reads a plan file; every error names the path.
 [[nodiscard]] inline plan read_plan(const std::filesystem::path& file,
                                     std::string* task_name = nullptr) {
-    return parse_plan(detail::read_text_file(file), file.string(), task_name);
+    return parse_plan(read_text_file(file), file.string(), task_name);
 }
 
 /// Writes `shown` to `file` (replacing it) through a temporary file beside it, so a failure
@@ -18397,7 +18442,7 @@ inline void write_plan(const std::filesystem::path& file, const plan& shown,
     } catch (const input_error& failure) {
         throw input_error(file.string() + ": cannot write: " + failure.what());
     }
-    detail::write_text_file(file, text);
+    write_text_file(file, text);
 }
 
 /// The ranked assignments read from `document`; `action_labels`, when given, receives the
@@ -18516,7 +18561,7 @@ inline void write_plan(const std::filesystem::path& file, const plan& shown,
 /// Reads an assignments file; every error names the path.
 [[nodiscard]] inline std::vector<scored_assignment<interval_algebra>> read_assignments(
     const std::filesystem::path& file, std::vector<std::string>* action_labels = nullptr) {
-    return parse_assignments(detail::read_text_file(file), file.string(), action_labels);
+    return parse_assignments(read_text_file(file), file.string(), action_labels);
 }
 
 /// Writes the assignments to `file` (replacing it) through a temporary file beside it, so a
@@ -18530,7 +18575,7 @@ inline void write_assignments(const std::filesystem::path& file,
     } catch (const input_error& failure) {
         throw input_error(file.string() + ": cannot write: " + failure.what());
     }
-    detail::write_text_file(file, text);
+    write_text_file(file, text);
 }
 
 } // namespace tempo

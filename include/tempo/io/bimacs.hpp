@@ -369,7 +369,7 @@ inline std::string bimacs_take_name(int subject, int task, int take) {
                                                     std::string_view name,
                                                     double frames_per_second = 30.0) {
     const std::string source = file.string();
-    const nlohmann::json document = detail::parse_json_text(detail::read_text_file(file), source);
+    const nlohmann::json document = detail::parse_json_text(read_text_file(file), source);
     return detail::bimacs_demonstration(bimacs_segments_of(document, source), std::string(name),
                                         source, frames_per_second);
 }

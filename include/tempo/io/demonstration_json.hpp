@@ -265,7 +265,7 @@ inline std::string action_line(const timed_action& action) {
 
 /// Reads a demonstrations file; every error names the path.
 [[nodiscard]] inline task_demonstrations read_demonstrations(const std::filesystem::path& file) {
-    return parse_demonstrations(detail::read_text_file(file), file.string());
+    return parse_demonstrations(read_text_file(file), file.string());
 }
 
 /// Writes `task` to `file` (replacing it). The text goes to a temporary file beside it that
@@ -278,7 +278,7 @@ inline void write_demonstrations(const std::filesystem::path& file,
     } catch (const input_error& failure) {
         throw input_error(file.string() + ": cannot write: " + failure.what());
     }
-    detail::write_text_file(file, text);
+    write_text_file(file, text);
 }
 
 } // namespace tempo

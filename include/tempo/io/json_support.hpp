@@ -1,6 +1,6 @@
 // What every JSON format of tempo shares: messages "<source>: <JSON pointer>: <what is wrong>",
-// parsing text with syntax errors named by byte, reading a whole file, writing one without
-// ever leaving a partial file behind, and a checked reader of typed fields. It knows no format
+// parsing text with syntax errors named by byte (files are read and written by
+// io/text_file.hpp), and a checked reader of typed fields. It knows no format
 // of its own and must never repair a value or accept one it was not asked for.
 #pragma once
 
@@ -8,19 +8,17 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "tempo/core/error.hpp"
 #include "tempo/core/format.hpp"
+#include "tempo/io/text_file.hpp"
 
 namespace tempo::detail {
 
@@ -153,69 +151,6 @@ inline nlohmann::json parse_json_text(std::string_view text, std::string_view so
     } catch (const nlohmann::json::exception& failure) {
         throw input_error(source_prefix(source) +
                           "invalid JSON: " + without_json_exception_tag(failure.what()));
-    }
-}
-
-/// The whole content of a regular file; anything that keeps it from being read is an
-/// input_error naming the path.
-inline std::string read_text_file(const std::filesystem::path& file) {
-    std::error_code status;
-    const std::filesystem::file_status kind = std::filesystem::status(file, status);
-    if (kind.type() == std::filesystem::file_type::not_found) {
-        throw input_error(file.string() + ": the file does not exist");
-    }
-    if (status) {
-        throw input_error(file.string() + ": cannot be inspected: " + status.message());
-    }
-    if (kind.type() != std::filesystem::file_type::regular) {
-        throw input_error(file.string() + ": is not a regular file");
-    }
-    std::ifstream stream(file, std::ios::binary);
-    if (!stream) {
-        throw input_error(file.string() + ": cannot be opened for reading");
-    }
-    // One read of the announced size, then whatever a growing file still holds.
-    const std::uintmax_t announced = std::filesystem::file_size(file, status);
-    std::string text(status ? 0 : static_cast<std::size_t>(announced), '\0');
-    std::size_t filled = 0;
-    while (stream) {
-        if (filled == text.size()) {
-            text.resize(std::max<std::size_t>(4096, 2 * text.size()));
-        }
-        stream.read(text.data() + filled, static_cast<std::streamsize>(text.size() - filled));
-        filled += static_cast<std::size_t>(stream.gcount());
-    }
-    if (stream.bad()) {
-        throw input_error(file.string() + ": could not be read completely");
-    }
-    text.resize(filled);
-    return text;
-}
-
-/// Writes `text` to `file` (replacing it). The text goes to a temporary file beside it that
-/// is then renamed, so a failure never leaves a partial file; failures name the path.
-inline void write_text_file(const std::filesystem::path& file, const std::string& text) {
-    std::filesystem::path temporary = file;
-    temporary += ".tmp";
-    {
-        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-        if (!stream) {
-            throw input_error(file.string() + ": cannot be opened for writing");
-        }
-        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-        stream.close();
-        if (!stream) {
-            std::error_code ignored;
-            std::filesystem::remove(temporary, ignored);
-            throw input_error(file.string() + ": could not be written completely");
-        }
-    }
-    std::error_code status;
-    std::filesystem::rename(temporary, file, status);
-    if (status) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw input_error(file.string() + ": cannot be replaced: " + status.message());
     }
 }
 

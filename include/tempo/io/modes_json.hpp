@@ -116,7 +116,7 @@ inline void write_modes(const std::filesystem::path& file, const task_demonstrat
     } catch (const input_error& failure) {
         throw input_error(file.string() + ": cannot write: " + failure.what());
     }
-    detail::write_text_file(file, text);
+    write_text_file(file, text);
 }
 
 } // namespace tempo

@@ -714,7 +714,7 @@ inline std::string range_text(const demonstrated_range& range) {
 /// Reads a plan file; every error names the path.
 [[nodiscard]] inline plan read_plan(const std::filesystem::path& file,
                                     std::string* task_name = nullptr) {
-    return parse_plan(detail::read_text_file(file), file.string(), task_name);
+    return parse_plan(read_text_file(file), file.string(), task_name);
 }
 
 /// Writes `shown` to `file` (replacing it) through a temporary file beside it, so a failure
@@ -727,7 +727,7 @@ inline void write_plan(const std::filesystem::path& file, const plan& shown,
     } catch (const input_error& failure) {
         throw input_error(file.string() + ": cannot write: " + failure.what());
     }
-    detail::write_text_file(file, text);
+    write_text_file(file, text);
 }
 
 /// The ranked assignments read from `document`; `action_labels`, when given, receives the
@@ -846,7 +846,7 @@ inline void write_plan(const std::filesystem::path& file, const plan& shown,
 /// Reads an assignments file; every error names the path.
 [[nodiscard]] inline std::vector<scored_assignment<interval_algebra>> read_assignments(
     const std::filesystem::path& file, std::vector<std::string>* action_labels = nullptr) {
-    return parse_assignments(detail::read_text_file(file), file.string(), action_labels);
+    return parse_assignments(read_text_file(file), file.string(), action_labels);
 }
 
 /// Writes the assignments to `file` (replacing it) through a temporary file beside it, so a
@@ -860,7 +860,7 @@ inline void write_assignments(const std::filesystem::path& file,
     } catch (const input_error& failure) {
         throw input_error(file.string() + ": cannot write: " + failure.what());
     }
-    detail::write_text_file(file, text);
+    write_text_file(file, text);
 }
 
 } // namespace tempo
