@@ -39,7 +39,7 @@ file(GLOB tempo_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit-
 option(TEMPO_UNITY_TESTS "Compile the unit tests as a few unity translation units" ON)
 option(TEMPO_UNOPTIMISED_LIGHT_TESTS "Compile the light unit-test group without optimisation" OFF)
 set(tempo_unity_groups
-    "learning: unit-learning unit-task-model unit-subtasks unit-chains unit-synth unit-pipeline unit-evaluation unit-reproducibility"
+    "learning: unit-learning unit-task-model unit-subtasks unit-chains unit-synth unit-pipeline unit-evaluation unit-reproducibility unit-fuzz-corpus"
     "numerics: unit-qp unit-stats unit-most-likely unit-plan"
     "search: unit-search"
     "light: unit-io unit-plan-json unit-svg unit-allen unit-timing unit-precision unit-core unit-cholesky unit-modes")
@@ -76,10 +76,12 @@ foreach(source IN LISTS tempo_unit_sources)
 endforeach()
 
 add_executable(tempo_unit_tests main.cpp ${tempo_test_sources})
-target_include_directories(tempo_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# fuzz/: the harnesses, whose stored corpora unit-fuzz-corpus.cpp replays.
+target_include_directories(tempo_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fuzz)
 target_link_libraries(tempo_unit_tests PRIVATE ${tempo_under_test} doctest::doctest tempo_warnings tempo_bimacs_data)
 target_compile_definitions(tempo_unit_tests PRIVATE
-    TEMPO_TEST_REPETITION_DIVISOR=${TEMPO_TEST_REPETITION_DIVISOR})
+    TEMPO_TEST_REPETITION_DIVISOR=${TEMPO_TEST_REPETITION_DIVISOR}
+    TEMPO_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/fuzz/corpus")
 # One ctest test per test case, or per doctest suite (see unit_suites.cmake for when that is
 # the better choice).
 option(TEMPO_TESTS_PER_SUITE "Register one ctest test per doctest suite instead of per test case" OFF)
@@ -158,7 +160,8 @@ if(TEMPO_CLANG_FORMAT)
     file(GLOB_RECURSE tempo_formatted_sources CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
         ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/tests/*.cpp
         ${PROJECT_SOURCE_DIR}/tests/*.hpp ${PROJECT_SOURCE_DIR}/benchmarks/*.cpp
-        ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/examples/*.hpp)
+        ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/examples/*.hpp
+        ${PROJECT_SOURCE_DIR}/fuzz/*.cpp ${PROJECT_SOURCE_DIR}/fuzz/*.hpp)
     add_test(NAME format
         COMMAND ${TEMPO_CLANG_FORMAT} --dry-run --Werror ${tempo_formatted_sources}
         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

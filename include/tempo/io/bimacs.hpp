@@ -460,8 +460,9 @@ namespace detail {
 /// rather than misread). Columns are found by header name, so their order may differ.
 class bimacs_csv_table {
 public:
-    bimacs_csv_table(const std::filesystem::path& file, std::vector<std::string_view> columns)
-        : source_(file.string()), text_(read_text_file(file)), columns_(std::move(columns)) {
+    /// The table in `text`, read from `source` (what messages name).
+    bimacs_csv_table(std::string source, std::string text, std::vector<std::string_view> columns)
+        : source_(std::move(source)), text_(std::move(text)), columns_(std::move(columns)) {
         if (std::string_view(text_).starts_with("\xEF\xBB\xBF")) {
             position_ = 3;
         }
@@ -626,7 +627,7 @@ inline int bimacs_row_object_id(const bimacs_csv_table& table, std::size_t name_
 /// Calls `visit(row)` for every row of segments.csv, reusing one row object so that loading
 /// one task does not hold the rows of all tasks.
 template <class Visitor>
-void for_each_bimacs_segment_row(const std::filesystem::path& segments_csv, Visitor&& visit) {
+void for_each_bimacs_segment_row(std::string source_name, std::string text, Visitor&& visit) {
     enum column : std::size_t {
         subject,
         task,
@@ -643,10 +644,11 @@ void for_each_bimacs_segment_row(const std::filesystem::path& segments_csv, Visi
         object_curated_id,
         source
     };
-    bimacs_csv_table table(segments_csv, {"subject", "task", "take", "task_name", "hand",
-                                          "start_frame", "end_frame", "action_id", "action",
-                                          "object_heuristic", "object_heuristic_id",
-                                          "object_curated", "object_curated_id", "source"});
+    bimacs_csv_table table(std::move(source_name), std::move(text),
+                           {"subject", "task", "take", "task_name", "hand", "start_frame",
+                            "end_frame", "action_id", "action", "object_heuristic",
+                            "object_heuristic_id", "object_curated", "object_curated_id",
+                            "source"});
     constexpr int largest = std::numeric_limits<int>::max();
     bimacs_segment_row row;
     while (table.next_row()) {
@@ -689,16 +691,23 @@ void for_each_bimacs_segment_row(const std::filesystem::path& segments_csv, Visi
 
 } // namespace detail
 
-/// Every row of segments.csv (columns subject, task, take, task_name, hand, start_frame,
-/// end_frame, action_id, action, object_heuristic, object_heuristic_id, object_curated,
-/// object_curated_id, source), in file order. Bad rows raise input_error "file:line: column
-/// name: ...".
-[[nodiscard]] inline std::vector<bimacs_segment_row> read_bimacs_segment_rows(
-    const std::filesystem::path& segments_csv) {
+/// Every row of the segments.csv text `text` (columns subject, task, take, task_name, hand,
+/// start_frame, end_frame, action_id, action, object_heuristic, object_heuristic_id,
+/// object_curated, object_curated_id, source), in order. Bad rows raise input_error
+/// "source:line: column name: ...".
+[[nodiscard]] inline std::vector<bimacs_segment_row> parse_bimacs_segment_rows(
+    std::string_view text, std::string_view source) {
     std::vector<bimacs_segment_row> rows;
     detail::for_each_bimacs_segment_row(
-        segments_csv, [&rows](const bimacs_segment_row& row) { rows.push_back(row); });
+        std::string(source), std::string(text),
+        [&rows](const bimacs_segment_row& row) { rows.push_back(row); });
     return rows;
+}
+
+/// parse_bimacs_segment_rows of the file segments_csv; errors name the file.
+[[nodiscard]] inline std::vector<bimacs_segment_row> read_bimacs_segment_rows(
+    const std::filesystem::path& segments_csv) {
+    return parse_bimacs_segment_rows(read_text_file(segments_csv), segments_csv.string());
 }
 
 /// The demonstrations of `task` in segments.csv, ordered by subject then take and named
@@ -717,29 +726,31 @@ void for_each_bimacs_segment_row(const std::filesystem::path& segments_csv, Visi
         std::array<std::optional<int>, 2> last_end_frame; ///< per hand, of its latest row
     };
     std::map<std::pair<int, int>, take_in_progress> takes;
-    detail::for_each_bimacs_segment_row(segments_csv, [&](const bimacs_segment_row& row) {
-        if (row.task != task) {
-            return;
-        }
-        take_in_progress& take = takes[{row.subject, row.take}];
-        const std::size_t side = row.which == hand::left ? 0 : 1;
-        const std::optional<int> previous_end = take.last_end_frame[side];
-        if (previous_end && row.start_frame < *previous_end) {
-            throw input_error(source + ":" + std::to_string(row.line) + ": column start_frame: " +
-                              std::to_string(row.start_frame) + " is before the end frame " +
-                              std::to_string(*previous_end) + " of the previous " +
-                              std::string(to_string(row.which)) + "-hand segment of " +
-                              detail::bimacs_take_name(row.subject, row.task, row.take));
-        }
-        take.last_end_frame[side] = row.end_frame;
-        if (row.is_action()) {
-            take.demo.of(row.which).push_back(detail::bimacs_timed_action(
-                *row.action_id,
-                objects == bimacs_object_source::curated ? row.object_curated
-                                                         : row.object_heuristic,
-                row.start_frame, row.end_frame, frames_per_second));
-        }
-    });
+    detail::for_each_bimacs_segment_row(
+        source, read_text_file(segments_csv), [&](const bimacs_segment_row& row) {
+            if (row.task != task) {
+                return;
+            }
+            take_in_progress& take = takes[{row.subject, row.take}];
+            const std::size_t side = row.which == hand::left ? 0 : 1;
+            const std::optional<int> previous_end = take.last_end_frame[side];
+            if (previous_end && row.start_frame < *previous_end) {
+                throw input_error(source + ":" + std::to_string(row.line) +
+                                  ": column start_frame: " + std::to_string(row.start_frame) +
+                                  " is before the end frame " + std::to_string(*previous_end) +
+                                  " of the previous " + std::string(to_string(row.which)) +
+                                  "-hand segment of " +
+                                  detail::bimacs_take_name(row.subject, row.task, row.take));
+            }
+            take.last_end_frame[side] = row.end_frame;
+            if (row.is_action()) {
+                take.demo.of(row.which).push_back(detail::bimacs_timed_action(
+                    *row.action_id,
+                    objects == bimacs_object_source::curated ? row.object_curated
+                                                             : row.object_heuristic,
+                    row.start_frame, row.end_frame, frames_per_second));
+            }
+        });
     if (takes.empty()) {
         throw input_error(source + ": holds no segments of task " + std::to_string(task) + " (" +
                           std::string(task_name) + ")");
@@ -755,11 +766,11 @@ void for_each_bimacs_segment_row(const std::filesystem::path& segments_csv, Visi
     return result;
 }
 
-/// Every row of manifest.csv (columns subject, task, take, task_name, n_frames,
-/// right_segments, right_complete, left_segments_known, left_complete,
-/// left_known_until_frame), in file order; bad rows raise input_error "file:line: column ...".
-[[nodiscard]] inline std::vector<bimacs_manifest_row> read_bimacs_manifest(
-    const std::filesystem::path& manifest_csv) {
+/// Every row of the manifest.csv text `text` (columns subject, task, take, task_name,
+/// n_frames, right_segments, right_complete, left_segments_known, left_complete,
+/// left_known_until_frame), in order; bad rows raise input_error "source:line: column ...".
+[[nodiscard]] inline std::vector<bimacs_manifest_row> parse_bimacs_manifest(
+    std::string_view text, std::string_view source) {
     enum column : std::size_t {
         subject,
         task,
@@ -772,7 +783,7 @@ void for_each_bimacs_segment_row(const std::filesystem::path& segments_csv, Visi
         left_complete,
         left_known_until_frame
     };
-    detail::bimacs_csv_table table(manifest_csv,
+    detail::bimacs_csv_table table(std::string(source), std::string(text),
                                    {"subject", "task", "take", "task_name", "n_frames",
                                     "right_segments", "right_complete", "left_segments_known",
                                     "left_complete", "left_known_until_frame"});
@@ -794,6 +805,12 @@ void for_each_bimacs_segment_row(const std::filesystem::path& segments_csv, Visi
         rows.push_back(std::move(row));
     }
     return rows;
+}
+
+/// parse_bimacs_manifest of the file manifest_csv; errors name the file.
+[[nodiscard]] inline std::vector<bimacs_manifest_row> read_bimacs_manifest(
+    const std::filesystem::path& manifest_csv) {
+    return parse_bimacs_manifest(read_text_file(manifest_csv), manifest_csv.string());
 }
 
 } // namespace tempo
