@@ -1,9 +1,10 @@
-// The fuzz harnesses: one per entry point of tempo that reads bytes, and one that learns and
-// plans from what it read. Each takes arbitrary bytes and may only return or raise tempo's
-// own errors (input_error for bad input, error for a failed step); anything else (a crash, a
-// sanitizer report, another exception) is a finding. The same functions serve libFuzzer
-// (fuzz/fuzz_target.cpp, built by scripts/fuzz) and the replay of the stored corpora in the
-// test suite (tests/unit-fuzz-corpus.cpp), so that a fixed finding stays fixed.
+// The fuzz harnesses: one per entry point of tempo that reads bytes, one that learns and plans
+// from what it read, and one that reads bytes as a QP for the solver. Each takes arbitrary bytes
+// and may only return or raise tempo's own errors (input_error for bad input, error for a failed
+// step); anything else (a crash, a sanitizer report, another exception) is a finding. The same
+// functions serve libFuzzer (fuzz/fuzz_target.cpp, built by scripts/fuzz) and the replay of the
+// stored corpora in the test suite (tests/unit-fuzz-corpus.cpp), so that a fixed finding stays
+// fixed.
 #pragma once
 
 #include <array>
@@ -20,6 +21,8 @@
 #include "tempo/io/model_json.hpp"
 #include "tempo/io/plan_json.hpp"
 #include "tempo/pipeline/pipeline.hpp"
+#include "tempo/qp/dual_active_set.hpp"
+#include "tempo/qp/problem.hpp"
 
 namespace tempo::fuzz {
 
@@ -74,13 +77,80 @@ inline void pipeline_from_json(std::string_view bytes) {
     }
 }
 
+/// Bytes as a QP: the first three give the sizes (1-5 variables, up to 2 equalities and 7
+/// inequalities), each next pair of bytes one entry, a mantissa in [-1, 1) times a power of
+/// ten from 1e-8 to 1e8 (G = M M' from the first n x n entries, made symmetric so that the
+/// problem is well formed; it may be singular, which not_convex answers). Whatever the status,
+/// an `optimal` x must satisfy every constraint to 1e-8 of its scale.
+inline void qp_solver(std::string_view bytes) {
+    std::size_t at = 0;
+    const auto next_byte = [&]() -> unsigned {
+        return at < bytes.size() ? static_cast<unsigned char>(bytes[at++]) : 0u;
+    };
+    const auto next_value = [&] {
+        const double mantissa = (static_cast<double>(next_byte()) - 128.0) / 128.0;
+        const int exponent = static_cast<int>(next_byte() % 17) - 8;
+        return mantissa * std::pow(10.0, exponent);
+    };
+    const Eigen::Index n = 1 + next_byte() % 5;
+    const Eigen::Index equalities = next_byte() % 3;
+    const Eigen::Index inequalities = next_byte() % 8;
+    qp_problem<double> problem;
+    Eigen::MatrixXd factor(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        for (Eigen::Index j = 0; j < n; ++j) {
+            factor(i, j) = next_value();
+        }
+    }
+    problem.hessian = factor * factor.transpose();
+    problem.hessian = (problem.hessian + problem.hessian.transpose()) / 2.0;
+    problem.gradient.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        problem.gradient(i) = next_value();
+    }
+    const auto rows = [&](Eigen::Index count, Eigen::MatrixXd& matrix, Eigen::VectorXd& rhs) {
+        matrix.resize(count, n);
+        rhs.resize(count);
+        for (Eigen::Index row = 0; row < count; ++row) {
+            for (Eigen::Index j = 0; j < n; ++j) {
+                matrix(row, j) = next_value();
+            }
+            rhs(row) = next_value();
+        }
+    };
+    rows(equalities, problem.equality_matrix, problem.equality_rhs);
+    rows(inequalities, problem.inequality_matrix, problem.inequality_rhs);
+    dual_active_set_solver<double> solver;
+    const qp_result<double> answer = solver.solve(problem);
+    if (answer.status != qp_status::optimal) {
+        return;
+    }
+    const double x_scale = 1.0 + answer.x.lpNorm<Eigen::Infinity>();
+    const auto violated = [&](const Eigen::MatrixXd& matrix, const Eigen::VectorXd& rhs,
+                              Eigen::Index row, bool two_sided) {
+        const double residual = matrix.row(row).dot(answer.x) - rhs(row);
+        const double scale = matrix.row(row).norm() * x_scale + std::abs(rhs(row));
+        return (two_sided ? std::abs(residual) : residual) > 1e-8 * scale;
+    };
+    for (Eigen::Index row = 0; row < equalities; ++row) {
+        if (violated(problem.equality_matrix, problem.equality_rhs, row, true)) {
+            throw std::logic_error("qp_solver: optimal x violates an equality");
+        }
+    }
+    for (Eigen::Index row = 0; row < inequalities; ++row) {
+        if (violated(problem.inequality_matrix, problem.inequality_rhs, row, false)) {
+            throw std::logic_error("qp_solver: optimal x violates an inequality");
+        }
+    }
+}
+
 struct harness {
     std::string_view name;
     void (*run)(std::string_view bytes);
 };
 
 /// Every harness; its name is its corpus folder under fuzz/corpus/ and its libFuzzer target.
-inline constexpr std::array<harness, 9> harnesses{{
+inline constexpr std::array<harness, 10> harnesses{{
     {"demonstrations_json", demonstrations_json},
     {"timing_models_json", timing_models_json},
     {"degree_table_json", degree_table_json},
@@ -90,6 +160,7 @@ inline constexpr std::array<harness, 9> harnesses{{
     {"segments_csv", segments_csv},
     {"manifest_csv", manifest_csv},
     {"pipeline_from_json", pipeline_from_json},
+    {"qp_solver", qp_solver},
 }};
 
 /// Runs one harness on one input: tempo's errors are the expected answers to bad bytes and

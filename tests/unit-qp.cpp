@@ -27,6 +27,7 @@
 
 #include "support/errors.hpp"
 #include "support/planted_qp.hpp"
+#include "support/repetitions.hpp"
 
 namespace tempo_tests::qp {
 
@@ -968,11 +969,183 @@ TEST_CASE("qp: solver options out of range raise input_error") {
     CHECK(solver(settings).settings().feasibility_tolerance == settings.feasibility_tolerance);
 }
 
+namespace {
+
+/// 10^u for u uniform in [log10 low, log10 high].
+double log_uniform(std::mt19937_64& random, double low, double high) {
+    return std::pow(10.0, uniform(random, std::log10(low), std::log10(high)));
+}
+
+/// `count` random rows of `n` entries, each after the first possibly a duplicate, the
+/// opposite, a near-parallel copy (1e-9 apart) or a scaled copy (1e-6..1e6) of the one before.
+matrix awkward_rows(Eigen::Index count, Eigen::Index n, std::mt19937_64& random) {
+    matrix rows = gaussian_matrix(count, n, random);
+    for (Eigen::Index row = 1; row < count; ++row) {
+        switch (uniform_index(random, 0, 5)) {
+        case 0: rows.row(row) = rows.row(row - 1); break;
+        case 1: rows.row(row) = -rows.row(row - 1); break;
+        case 2: rows.row(row) = rows.row(row - 1) + 1e-9 * gaussian_matrix(1, n, random); break;
+        case 3: rows.row(row) *= log_uniform(random, 1e-6, 1e6); break;
+        default: break;
+        }
+    }
+    return rows;
+}
+
+/// The worst violation of x over the problem's constraints, in long double, as the solver's
+/// tolerance measures it: (a'x - b) / (||a|| (1 + ||x||_inf) + |b|).
+long double worst_violation(const problem& qp, const vector& x) {
+    const long double x_scale = 1.0L + static_cast<long double>(x.lpNorm<Eigen::Infinity>());
+    long double worst = 0.0L;
+    const auto residual = [&](const matrix& rows, const vector& rhs, Eigen::Index row) {
+        long double sum = -static_cast<long double>(rhs(row));
+        for (Eigen::Index j = 0; j < x.size(); ++j) {
+            sum += static_cast<long double>(rows(row, j)) * static_cast<long double>(x(j));
+        }
+        return sum / (static_cast<long double>(rows.row(row).norm()) * x_scale +
+                      std::abs(static_cast<long double>(rhs(row))));
+    };
+    for (Eigen::Index row = 0; row < qp.equality_rhs.rows(); ++row) {
+        worst = std::max(worst, std::abs(residual(qp.equality_matrix, qp.equality_rhs, row)));
+    }
+    for (Eigen::Index row = 0; row < qp.inequality_rhs.rows(); ++row) {
+        worst = std::max(worst, residual(qp.inequality_matrix, qp.inequality_rhs, row));
+    }
+    return worst;
+}
+
+} // namespace
+
+TEST_CASE("qp: on problems scaled far apart the solver never claims what it cannot stand behind") {
+    // The distribution: n 1-5, up to 2 equalities and 7 inequalities; G well conditioned,
+    // ill-conditioned (eigenvalues 1e-8..1), diagonal 1e-6..1e6, or scaled by 1e-8..1e8;
+    // gradients up to 1e8; rows duplicate, opposite, near-parallel or scaled; every problem
+    // feasible by construction (with the witness point that makes it so) or made infeasible
+    // by a row and its opposite a gap apart. What must hold: an `optimal` x violates no
+    // constraint by more than 1e-8 of its scale (the solver's tolerance is 1.5e-10) and is no
+    // worse than the witness by more than 1e-6 relative; a feasible problem is never called
+    // infeasible; where accuracy is lost the answer is numerical_failure, on a bounded share.
+    std::mt19937_64 random(2026);
+    solver qp_solver;
+    std::size_t optimal = 0;
+    std::size_t infeasible = 0;
+    std::size_t failures = 0;
+    std::size_t feasible_problems = 0;
+    const std::size_t trials = tempo::testing::repetitions(20'000, 100);
+    for (std::size_t trial = 0; trial < trials; ++trial) {
+        CAPTURE(trial);
+        const Eigen::Index n = uniform_index(random, 1, 5);
+        const Eigen::Index equalities = uniform_index(random, 0, 2);
+        const Eigen::Index inequalities = uniform_index(random, 0, 7);
+        const std::size_t kind = static_cast<std::size_t>(uniform_index(random, 0, 3));
+        matrix hessian;
+        if (kind == 0) {
+            hessian = random_spd(n, 10.0, random);
+        } else if (kind == 1) {
+            const matrix basis = random_orthonormal(n, random);
+            vector eigenvalues(n);
+            for (Eigen::Index i = 0; i < n; ++i) {
+                eigenvalues(i) = log_uniform(random, 1e-8, 1.0);
+            }
+            hessian = basis * eigenvalues.asDiagonal() * basis.transpose();
+        } else if (kind == 2) {
+            vector diagonal(n);
+            for (Eigen::Index i = 0; i < n; ++i) {
+                diagonal(i) = log_uniform(random, 1e-6, 1e6);
+            }
+            hessian = diagonal.asDiagonal();
+        } else {
+            hessian = random_spd(n, 10.0, random) * log_uniform(random, 1e-8, 1e8);
+        }
+        problem qp;
+        qp.hessian = (hessian + hessian.transpose()) / 2.0;
+        qp.gradient = gaussian_matrix(n, 1, random) * log_uniform(random, 1e-3, 1e8);
+        const vector witness = gaussian_matrix(n, 1, random) * log_uniform(random, 1e-2, 1e3);
+        qp.equality_matrix = awkward_rows(equalities, n, random);
+        qp.equality_rhs = qp.equality_matrix * witness;
+        qp.inequality_matrix = awkward_rows(inequalities, n, random);
+        qp.inequality_rhs = qp.inequality_matrix * witness;
+        for (Eigen::Index row = 0; row < inequalities; ++row) {
+            if (uniform_index(random, 0, 1) == 1) {
+                qp.inequality_rhs(row) +=
+                    uniform(random, 0.0, 1.0) * qp.inequality_matrix.row(row).norm();
+            }
+        }
+        const bool feasible = inequalities == 0 || uniform_index(random, 0, 3) != 0;
+        if (!feasible) {
+            // a'x <= b and -a'x <= -b - gap: no point satisfies both.
+            qp.inequality_matrix.conservativeResize(inequalities + 1, n);
+            qp.inequality_rhs.conservativeResize(inequalities + 1);
+            const double norm = qp.inequality_matrix.row(0).norm();
+            qp.inequality_matrix.row(inequalities) = -qp.inequality_matrix.row(0);
+            qp.inequality_rhs(inequalities) =
+                -qp.inequality_rhs(0) - (1e-3 + uniform(random, 0.0, 1.0)) * norm;
+        }
+        const result answer = qp_solver.solve(qp);
+        CAPTURE(tempo::to_string(answer.status));
+        CHECK((answer.status == qp_status::optimal || answer.status == qp_status::infeasible ||
+               answer.status == qp_status::numerical_failure));
+        feasible_problems += feasible ? 1 : 0;
+        if (answer.status == qp_status::optimal) {
+            ++optimal;
+            CHECK(worst_violation(qp, answer.x) <= 1e-8L);
+            if (feasible) {
+                const double at_witness = objective_at(qp, witness);
+                const double at_answer = objective_at(qp, answer.x);
+                CHECK(at_answer <=
+                      at_witness + 1e-6 * (1.0 + std::abs(at_witness) + std::abs(at_answer)));
+            }
+        } else if (answer.status == qp_status::infeasible) {
+            ++infeasible;
+            CHECK_FALSE(feasible);
+        } else {
+            ++failures;
+        }
+    }
+    // Most answers are answers: the honest status is for what doubles cannot resolve.
+    CHECK(optimal > feasible_problems / 2);
+    CHECK(infeasible > (trials - feasible_problems) / 2);
+    CHECK(failures < trials / 8);
+}
+
+TEST_CASE("qp: answers the issue found false are honest now") {
+    // min 1e-300 x^2 / 2 - 5.29 x s.t. -1e8 x = 0: residual and scale overflow to inf, and
+    // inf <= tolerance * inf passed the final check with the equality violated.
+    problem overflow;
+    overflow.hessian = matrix::Constant(1, 1, 1e-300);
+    overflow.gradient = vector::Constant(1, -5.29);
+    overflow.equality_matrix = matrix::Constant(1, 1, -1e8);
+    overflow.equality_rhs = vector::Zero(1);
+    overflow.inequality_matrix.resize(0, 1);
+    overflow.inequality_rhs.resize(0);
+    const result overflowed = solver().solve(overflow);
+    CHECK(overflowed.status != qp_status::optimal);
+    CHECK(overflowed.status != qp_status::infeasible);
+    // min 1e-6 x^2 / 2 + 1e8 x s.t. x >= 1: the start at -1e14 and the step back lose 1e-2 to
+    // rounding; refinement on the active set recovers x = 1 instead of calling it infeasible.
+    problem far_start;
+    far_start.hessian = matrix::Constant(1, 1, 1e-6);
+    far_start.gradient = vector::Constant(1, 1e8);
+    far_start.equality_matrix.resize(0, 1);
+    far_start.equality_rhs.resize(0);
+    far_start.inequality_matrix = matrix::Constant(1, 1, -1.0);
+    far_start.inequality_rhs = vector::Constant(1, -1.0);
+    const result refined = solver().solve(far_start);
+    REQUIRE(refined.status == qp_status::optimal);
+    CHECK(refined.x(0) == doctest::Approx(1.0).epsilon(1e-12));
+    // A subnormal curvature puts the unconstrained minimiser at infinity.
+    problem subnormal = far_start;
+    subnormal.hessian = matrix::Constant(1, 1, 1e-320);
+    subnormal.gradient = vector::Constant(1, 1.0);
+    CHECK(solver().solve(subnormal).status == qp_status::numerical_failure);
+}
+
 TEST_CASE("qp: statuses have names and print them") {
     CHECK(tempo::to_string(qp_status::optimal) == "optimal");
     CHECK(tempo::to_string(qp_status::infeasible) == "infeasible");
     CHECK(tempo::to_string(qp_status::iteration_limit) == "iteration_limit");
     CHECK(tempo::to_string(qp_status::not_convex) == "not_convex");
+    CHECK(tempo::to_string(qp_status::numerical_failure) == "numerical_failure");
     std::ostringstream out;
     out << qp_status::not_convex;
     CHECK(out.str() == "not_convex");

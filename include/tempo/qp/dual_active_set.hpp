@@ -97,11 +97,14 @@ public:
         start(problem.gradient);
         result.status = run(problem);
         write_result(problem, result);
+        if (result.status == qp_status::optimal && !kkt_holds(problem, result)) {
+            result.status = qp_status::numerical_failure;
+        }
         return result;
     }
 
 private:
-    enum class outcome { added, skipped, infeasible, iteration_limit };
+    enum class outcome { added, skipped, infeasible, iteration_limit, numerical_failure };
 
     /// Active constraints are identified by id: equality i is i, inequality j is m_e + j.
     [[nodiscard]] bool is_equality(Eigen::Index id) const noexcept { return id < equalities_; }
@@ -280,15 +283,13 @@ private:
         // of the active set.
         for (Eigen::Index id = 0; id < equalities_; ++id) {
             const outcome added = add(problem, id);
-            if (added == outcome::infeasible) {
-                return qp_status::infeasible;
-            }
-            if (added == outcome::iteration_limit) {
-                return qp_status::iteration_limit;
+            if (added != outcome::added && added != outcome::skipped) {
+                return status_of(added);
             }
         }
-        // Every pass adds a constraint or ends, and each addition counts against the
-        // iteration budget, so this loop is bounded.
+        // Every pass adds a constraint, refines once or ends, and each addition counts against
+        // the iteration budget, so this loop is bounded.
+        std::size_t refinements = 0;
         while (true) {
             Eigen::Index id = most_violated(problem);
             if (id < 0) {
@@ -298,19 +299,75 @@ private:
                     return qp_status::optimal;
                 }
                 if (id == breakdown) {
-                    // The active constraints themselves cannot be met to the tolerance in
-                    // floating point: as good as inconsistent.
-                    return qp_status::infeasible;
+                    // An active constraint is missed by more than the tolerance: the long way
+                    // from the unconstrained minimiser lost digits. Put x back on the active
+                    // constraints and look again; what refinement cannot mend is not known
+                    // to be infeasible either.
+                    if (refinements < max_refinements && refine(problem)) {
+                        ++refinements;
+                        continue;
+                    }
+                    return qp_status::numerical_failure;
                 }
             }
             const outcome added = add(problem, id);
-            if (added == outcome::infeasible) {
-                return qp_status::infeasible;
-            }
-            if (added == outcome::iteration_limit) {
-                return qp_status::iteration_limit;
+            if (added != outcome::added && added != outcome::skipped) {
+                return status_of(added);
             }
         }
+    }
+
+    [[nodiscard]] static qp_status status_of(outcome failed) noexcept {
+        switch (failed) {
+        case outcome::infeasible: return qp_status::infeasible;
+        case outcome::iteration_limit: return qp_status::iteration_limit;
+        default: return qp_status::numerical_failure;
+        }
+    }
+
+    /// Rounds of refinement before giving up: each gains the digits one solve loses, so a
+    /// second one that does not suffice means the problem is beyond the scalar's precision.
+    static constexpr std::size_t max_refinements = 2;
+
+    /// Active constraint `position` as n'x >= b0, its normal into `normal` and b0 returned, in
+    /// the orientation it was added with (an equality's sign as load chose it).
+    Scalar active_constraint(const problem_type& problem, Eigen::Index position,
+                             vector& normal) const {
+        const Eigen::Index id = active_[static_cast<std::size_t>(position)];
+        if (!is_equality(id)) {
+            normal.noalias() = -problem.inequality_matrix.row(id - equalities_).transpose();
+            return -problem.inequality_rhs(id - equalities_);
+        }
+        const Scalar sign = equality_sign_[static_cast<std::size_t>(id)];
+        normal.noalias() = -sign * problem.equality_matrix.row(id).transpose();
+        return -sign * problem.equality_rhs(id);
+    }
+
+    /// One step of iterative refinement on the active set: the least change of x in the
+    /// metric of G that meets every active constraint exactly, delta = J1 R^-T r for the
+    /// residuals r = b0 - N'x (N = J^-T [R; 0] gives N' delta = r), with the multipliers moved
+    /// by R^-1 R^-T r so that G x + g = N u still holds. False when it cannot help: nothing
+    /// active, or a correction that is not finite.
+    bool refine(const problem_type& problem) {
+        const Eigen::Index q = active_count_;
+        if (q == 0 || n_ == 0) {
+            return false;
+        }
+        Eigen::Ref<vector> residuals = dual_step_.head(q);
+        for (Eigen::Index position = 0; position < q; ++position) {
+            const Scalar rhs = active_constraint(problem, position, normal_);
+            residuals(position) = rhs - normal_.dot(x_);
+        }
+        const auto upper = triangle_.topLeftCorner(q, q).template triangularView<Eigen::Upper>();
+        upper.transpose().solveInPlace(residuals);
+        scratch_.noalias() = basis_.leftCols(q) * residuals;
+        upper.solveInPlace(residuals);
+        if (!scratch_.allFinite() || !residuals.allFinite()) {
+            return false;
+        }
+        x_ += scratch_;
+        multipliers_.head(q) += residuals;
+        return true;
     }
 
     /// The scale a constraint's residual is divided by (see options::feasibility_tolerance).
@@ -377,6 +434,11 @@ private:
         worst_violation worst{tolerance};
         bool failed = false;
         const auto check = [&](Scalar residual, Scalar denominator, Eigen::Index id, bool active) {
+            // An overflowed residual or scale would pass as inf <= tolerance * inf.
+            if (!std::isfinite(residual) || !std::isfinite(denominator)) {
+                failed = true;
+                return;
+            }
             if (residual <= tolerance * denominator) {
                 return;
             }
@@ -392,9 +454,12 @@ private:
                   equality_active(row));
         }
         for (Eigen::Index row = 0; row < inequalities_; ++row) {
-            check(slack_(row),
+            // An active inequality must hold with equality, as its multiplier says: one left
+            // slack by rounding is not where the optimum is (complementarity fails there).
+            const bool active = inequality_active_[static_cast<std::size_t>(row)] != 0;
+            check(active ? std::abs(slack_(row)) : slack_(row),
                   residual_scale(inequality_norms_(row), scale, problem.inequality_rhs(row)),
-                  equalities_ + row, inequality_active_[static_cast<std::size_t>(row)] != 0);
+                  equalities_ + row, active);
         }
         if (failed) {
             return breakdown;
@@ -494,9 +559,11 @@ private:
                     return outcome::skipped;
                 }
                 // No primal direction can satisfy it; only a dual step that frees an active
-                // constraint it depends on can. None: the constraints are inconsistent.
+                // constraint it depends on can. None: the constraints are inconsistent, if
+                // the Farkas combination this implies checks out on the data itself.
                 if (blocking < 0) {
-                    return outcome::infeasible;
+                    return certified_infeasible(problem, rhs, dual) ? outcome::infeasible
+                                                                    : outcome::numerical_failure;
                 }
                 if (iterations_ >= iteration_limit_) {
                     return outcome::iteration_limit;
@@ -515,6 +582,12 @@ private:
             reach = q;
             const Scalar component = projected_(q);
             const Scalar full = -violation / (component * component);
+            // A step that overflowed or vanished into NaN (G or the rows beyond the scalar's
+            // range) would move x to inf or, as NaN compares false, drop no constraint at all.
+            if (!std::isfinite(full) || !std::isfinite(component * component) ||
+                !std::isfinite(violation)) {
+                return outcome::numerical_failure;
+            }
             const Scalar length = std::min(full, partial);
             x_ += (length * component) * basis_.col(q);
             multipliers_.head(q).noalias() -= length * dual;
@@ -525,6 +598,33 @@ private:
             }
             drop(blocking);
         }
+    }
+
+    /// Whether the constraints are inconsistent by the certificate the dependent case implies:
+    /// the new normal n = N d with d = `dual` (its coefficients on the active normals), no
+    /// active inequality with d > 0, so y = (1, -d) combines the constraints n'x >= b0 into
+    /// 0 = y'(normals) x >= y'b = b0 - d'b_active. That is a contradiction when b0 - d'b_active
+    /// is positive beyond rounding, checked on the problem's own rows and right-hand sides,
+    /// and with the combination of normals vanishing to rounding. (normal_ holds n.)
+    bool certified_infeasible(const problem_type& problem, Scalar rhs,
+                              const Eigen::Ref<const vector>& dual) {
+        const Scalar epsilon = std::numeric_limits<Scalar>::epsilon();
+        scratch_ = normal_;
+        Scalar gap = rhs;
+        Scalar gap_scale = std::abs(rhs);
+        Scalar normal_scale = normal_.norm();
+        for (Eigen::Index position = 0; position < active_count_; ++position) {
+            const Scalar active_rhs = active_constraint(problem, position, projected_);
+            scratch_ -= dual(position) * projected_;
+            gap -= dual(position) * active_rhs;
+            gap_scale += std::abs(dual(position) * active_rhs);
+            normal_scale += std::abs(dual(position)) * projected_.norm();
+        }
+        // projected_ is overwritten: the constraint is not added, so J'n is not needed again.
+        const Scalar combination = scratch_.norm();
+        return std::isfinite(gap) && std::isfinite(normal_scale) &&
+               combination <= Scalar(1000) * epsilon * normal_scale &&
+               gap > options_.feasibility_tolerance * gap_scale + combination * x_scale();
     }
 
     /// Rotates columns q..reach of J, from the bottom up, so that J'n is zero below q. The
@@ -622,6 +722,44 @@ private:
         ++iterations_;
     }
 
+    /// The last check of an optimal answer, on what is reported: dual feasibility (no
+    /// inequality multiplier below 0 by more than sqrt(eps) of |G x| + |g|, per unit of its
+    /// row), stationarity, G x + g + A_e' u_e + A_i' u_i = 0 up to sqrt(eps) of |G x| + |g|, and
+    /// complementarity, the sum of u_i times the slack row i has left at x, which is the
+    /// objective's distance to the dual bound, up to sqrt(eps) of the objective's size. Rounding
+    /// can leave an iterate feasible while its multipliers no longer describe it, or give
+    /// nearly parallel rows multipliers of 1e13 that turn a rounding-level slack into a real
+    /// gap; that x is not known to be the minimiser. Reads the slacks final_check read.
+    bool kkt_holds(const problem_type& problem, const result_type& result) {
+        if (n_ == 0) {
+            return true;
+        }
+        const Scalar tolerance = std::sqrt(std::numeric_limits<Scalar>::epsilon());
+        scratch_.noalias() = problem.hessian.template selfadjointView<Eigen::Lower>() * result.x;
+        const Scalar size = scratch_.template lpNorm<Eigen::Infinity>() +
+                            problem.gradient.template lpNorm<Eigen::Infinity>();
+        normal_ = scratch_ + problem.gradient;
+        if (equalities_ > 0) {
+            normal_.noalias() += problem.equality_matrix.transpose() * result.equality_multipliers;
+        }
+        if (inequalities_ > 0) {
+            normal_.noalias() +=
+                problem.inequality_matrix.transpose() * result.inequality_multipliers;
+        }
+        const Scalar residual = normal_.template lpNorm<Eigen::Infinity>();
+        Scalar gap = 0;
+        Scalar most_negative = 0;
+        for (Eigen::Index row = 0; row < inequalities_; ++row) {
+            const Scalar multiplier = result.inequality_multipliers(row);
+            gap += std::max(multiplier, Scalar(0)) * std::abs(slack_(row));
+            most_negative = std::max(most_negative, -multiplier * inequality_norms_(row));
+        }
+        const Scalar objective_size =
+            Scalar(1) + std::abs(result.objective) + std::abs(problem.gradient.dot(result.x));
+        return std::isfinite(residual) && std::isfinite(gap) && residual <= tolerance * size &&
+               most_negative <= tolerance * size && gap <= tolerance * objective_size;
+    }
+
     void write_result(const problem_type& problem, result_type& result) {
         result.x = x_;
         result.active_set.reserve(static_cast<std::size_t>(active_count_));
@@ -632,9 +770,9 @@ private:
                 result.equality_multipliers(id) =
                     equality_sign_[static_cast<std::size_t>(id)] * multipliers_(position);
             } else {
-                // The ratio test keeps these >= 0 up to the rounding of the updates.
-                result.inequality_multipliers(id - equalities_) =
-                    std::max(multipliers_(position), Scalar(0));
+                // As computed, not clamped: the ratio test keeps them >= 0 up to the rounding
+                // of the updates, and kkt_holds and kkt_residuals must see when it did not.
+                result.inequality_multipliers(id - equalities_) = multipliers_(position);
                 result.active_set.push_back(id - equalities_);
             }
         }

@@ -151,6 +151,10 @@ enum class qp_status {
                 ///< inequalities)
     iteration_limit, ///< stopped after the solver's iteration budget; x is the last iterate
     not_convex,      ///< G is not (numerically) positive definite; nothing was solved
+    /// Rounding or overflow left the solver unable to tell: no point it could certify as
+    /// optimal, no certificate of infeasibility it could check (a problem scaled beyond what
+    /// the floating-point type resolves). Said instead of a status it cannot stand behind.
+    numerical_failure,
 };
 
 [[nodiscard]] constexpr std::string_view to_string(qp_status status) noexcept {
@@ -159,6 +163,7 @@ enum class qp_status {
     case qp_status::infeasible: return "infeasible";
     case qp_status::iteration_limit: return "iteration_limit";
     case qp_status::not_convex: return "not_convex";
+    case qp_status::numerical_failure: return "numerical_failure";
     }
     return "unknown";
 }
