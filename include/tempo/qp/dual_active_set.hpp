@@ -329,18 +329,30 @@ private:
     /// second one that does not suffice means the problem is beyond the scalar's precision.
     static constexpr std::size_t max_refinements = 2;
 
-    /// Active constraint `position` as n'x >= b0, its normal into `normal` and b0 returned, in
-    /// the orientation it was added with (an equality's sign as load chose it).
-    Scalar active_constraint(const problem_type& problem, Eigen::Index position,
-                             vector& normal) const {
-        const Eigen::Index id = active_[static_cast<std::size_t>(position)];
+    /// Constraint `id` as n'x >= b0, its normal into `normal` and b0 returned: an inequality
+    /// a'x <= b as -a'x >= -b, an equality in the orientation equality_sign_ holds for it.
+    Scalar oriented_constraint(const problem_type& problem, Eigen::Index id, vector& normal) const {
+        // Without variables a row has no entries, and Eigen would find it by offsetting the
+        // matrix's null data pointer: undefined behaviour (clang's UBSan reports it).
+        const bool has_variables = normal.size() > 0;
         if (!is_equality(id)) {
-            normal.noalias() = -problem.inequality_matrix.row(id - equalities_).transpose();
-            return -problem.inequality_rhs(id - equalities_);
+            const Eigen::Index row = id - equalities_;
+            if (has_variables) {
+                normal.noalias() = -problem.inequality_matrix.row(row).transpose();
+            }
+            return -problem.inequality_rhs(row);
         }
         const Scalar sign = equality_sign_[static_cast<std::size_t>(id)];
-        normal.noalias() = -sign * problem.equality_matrix.row(id).transpose();
+        if (has_variables) {
+            normal.noalias() = -sign * problem.equality_matrix.row(id).transpose();
+        }
         return -sign * problem.equality_rhs(id);
+    }
+
+    /// Active constraint `position` as oriented_constraint gives it.
+    Scalar active_constraint(const problem_type& problem, Eigen::Index position,
+                             vector& normal) const {
+        return oriented_constraint(problem, active_[static_cast<std::size_t>(position)], normal);
     }
 
     /// One step of iterative refinement on the active set: the least change of x in the
@@ -480,22 +492,12 @@ private:
     /// its own to choose; it is set so that the constraint starts violated or satisfied as an
     /// inequality would be, which lets one step rule serve both kinds.
     Scalar load(const problem_type& problem, Eigen::Index id) {
-        // Without variables a row has no entries, and Eigen would find it by offsetting the
-        // matrix's null data pointer: undefined behaviour (clang's UBSan reports it).
-        const bool has_variables = normal_.size() > 0;
         if (!is_equality(id)) {
-            const Eigen::Index row = id - equalities_;
-            if (has_variables) {
-                normal_.noalias() = -problem.inequality_matrix.row(row).transpose();
-            }
-            return -problem.inequality_rhs(row);
+            return oriented_constraint(problem, id, normal_);
         }
-        if (has_variables) {
-            normal_.noalias() = -problem.equality_matrix.row(id).transpose();
-        }
-        Scalar rhs = -problem.equality_rhs(id);
         Scalar& sign = equality_sign_[static_cast<std::size_t>(id)];
         sign = Scalar(1);
+        Scalar rhs = oriented_constraint(problem, id, normal_);
         if (normal_.dot(x_) - rhs > 0) {
             normal_ = -normal_;
             rhs = -rhs;
