@@ -1,13 +1,17 @@
 // Runtime tests of the dense QP part: the dual active-set solver against problems whose
-// optimum is known by construction or in closed form, against an exhaustive active-set
-// enumeration oracle on tiny problems, on infeasible and non-convex input, its iteration
-// limit and workspace reuse; kkt_residuals; the Givens helpers; and every validation path.
+// optimum is known by construction or in closed form, against an exhaustive long-double
+// active-set oracle (on small problems, and on 60,000 problems scaled far apart), on
+// infeasible and non-convex input, its iteration limit and workspace reuse; kkt_residuals;
+// the Givens helpers; and every validation path.
 #include <doctest/doctest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -17,6 +21,7 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "tempo/qp/dual_active_set.hpp"
@@ -37,6 +42,8 @@ namespace {
 
 using matrix = Eigen::MatrixXd;
 using vector = Eigen::VectorXd;
+using wide_matrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+using wide_vector = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
 using problem = tempo::qp_problem<>;
 using result = tempo::qp_result<>;
 using solver = tempo::dual_active_set_solver<>;
@@ -52,6 +59,7 @@ using tempo::testing::uniform;
 using tempo::testing::uniform_index;
 
 constexpr double kkt_tolerance = 1e-9;
+constexpr double objective_tolerance = 1e-6;
 
 double objective_at(const problem& qp, const vector& x) {
     return 0.5 * x.dot(qp.hessian * x) + qp.gradient.dot(x);
@@ -103,46 +111,52 @@ void check_planted(const planted_problem& planted, const result& answer) {
     CHECK(std::abs(answer.objective - expected) <= 1e-9 * (1.0 + std::abs(expected)));
 }
 
-/// The second qp_solver model: for tiny problems, every subset of the inequalities is tried
-/// as the active set; each whose rows (with a maximal independent set of the equalities) are
-/// linearly independent gives an equality-constrained problem solved through its KKT system,
-/// kept when its point satisfies every constraint and its multipliers are nonnegative. Some
-/// optimal active set always has independent rows (Caratheodory), so the best kept point is
-/// the optimum, and none kept means infeasible.
+/// The second qp_solver model, an independent oracle for small problems, computed in long
+/// double by the null-space method rather than the solver's dual active set. Every subset of
+/// at most n - rank(A_e) inequalities, together with all equalities, is tried as the active
+/// set: the point that minimises the objective on the affine set where those rows hold with
+/// equality is a candidate when it satisfies every constraint. Each candidate is feasible, so
+/// none is better than the optimum; the optimum is a candidate, since some optimal active set
+/// has independent rows (Caratheodory). So the best candidate is the optimum, and none means
+/// infeasible. Among candidates of the same objective (a degenerate vertex) the one whose
+/// multipliers are least negative is kept. The null-space method keeps nearly dependent rows
+/// apart where a KKT system would be too ill-conditioned to solve (its condition number is
+/// the square of the rows').
 class enumeration_oracle {
 public:
+    static constexpr Eigen::Index max_variables = 5;
+    static constexpr Eigen::Index max_inequalities = 10;
+    /// A candidate may violate a constraint by this much, measured as worst_violation does:
+    /// rounding of long double on the tester's scales, far below the solver's 1.5e-10, so
+    /// that every candidate is feasible for the problem as given.
+    static constexpr long double feasibility_tolerance = 1e-12L;
+
     result solve(const problem& qp) {
         tempo::validate(qp);
         const Eigen::Index n = qp.variables();
         const Eigen::Index equalities = qp.equality_rhs.rows();
         const Eigen::Index inequalities = qp.inequality_rhs.rows();
-        REQUIRE(n <= 4);
-        REQUIRE(inequalities <= 6);
+        REQUIRE(n <= max_variables);
+        REQUIRE(inequalities <= max_inequalities);
         result answer;
         answer.x = vector::Zero(n);
         answer.equality_multipliers = vector::Zero(equalities);
         answer.inequality_multipliers = vector::Zero(inequalities);
-        // Sylvester's criterion: every leading principal minor positive (relative to size).
-        const double size = n == 0 ? 0.0 : qp.hessian.cwiseAbs().maxCoeff();
-        for (Eigen::Index k = 1; k <= n; ++k) {
-            const double minor =
-                Eigen::FullPivLU<matrix>(qp.hessian.topLeftCorner(k, k)).determinant();
-            if (!(minor > 1e-12 * std::pow(size, static_cast<double>(k)))) {
-                answer.status = qp_status::not_convex;
-                return answer;
-            }
+        const wide_matrix hessian = qp.hessian.cast<long double>();
+        if (!positive_definite(hessian)) {
+            answer.status = qp_status::not_convex;
+            return answer;
         }
-        std::vector<Eigen::Index> equality_basis;
-        for (Eigen::Index row = 0; row < equalities; ++row) {
-            std::vector<Eigen::Index> trial = equality_basis;
-            trial.push_back(row);
-            if (independent(qp, trial, {})) {
-                equality_basis = trial;
-            }
-        }
+        const Eigen::Index free_dimensions =
+            n - (equalities == 0 ? 0 : decompose(qp.equality_matrix.cast<long double>()).rank());
         answer.status = qp_status::infeasible;
-        double best = std::numeric_limits<double>::infinity();
+        long double best = 0;
+        long double best_least_multiplier = 0;
         for (unsigned mask = 0; mask < (1u << inequalities); ++mask) {
+            const auto chosen_count = static_cast<Eigen::Index>(std::popcount(mask));
+            if (chosen_count > free_dimensions) {
+                continue;
+            }
             std::vector<Eigen::Index> chosen;
             for (Eigen::Index row = 0; row < inequalities; ++row) {
                 if ((mask >> row) & 1u) {
@@ -150,110 +164,120 @@ public:
                 }
             }
             ++answer.iterations;
-            if (!independent(qp, equality_basis, chosen)) {
+            wide_matrix rows(equalities + chosen_count, n);
+            wide_vector rhs(equalities + chosen_count);
+            for (Eigen::Index row = 0; row < equalities; ++row) {
+                rows.row(row) = qp.equality_matrix.row(row).cast<long double>();
+                rhs(row) = qp.equality_rhs(row);
+            }
+            for (Eigen::Index i = 0; i < chosen_count; ++i) {
+                const Eigen::Index row = chosen[static_cast<std::size_t>(i)];
+                rows.row(equalities + i) = qp.inequality_matrix.row(row).cast<long double>();
+                rhs(equalities + i) = qp.inequality_rhs(row);
+            }
+            const wide_vector gradient = qp.gradient.cast<long double>();
+            const wide_vector x = minimiser_on(hessian, gradient, rows, rhs);
+            if (!x.allFinite() || !(worst_violation(qp, x) <= feasibility_tolerance)) {
                 continue;
             }
-            const Eigen::Index k = static_cast<Eigen::Index>(equality_basis.size() + chosen.size());
-            const matrix rows = stacked(qp, equality_basis, chosen);
-            vector rhs(k);
-            for (std::size_t i = 0; i < equality_basis.size(); ++i) {
-                rhs(static_cast<Eigen::Index>(i)) = qp.equality_rhs(equality_basis[i]);
-            }
-            for (std::size_t i = 0; i < chosen.size(); ++i) {
-                rhs(static_cast<Eigen::Index>(equality_basis.size() + i)) =
-                    qp.inequality_rhs(chosen[i]);
-            }
-            matrix kkt = matrix::Zero(n + k, n + k);
-            kkt.topLeftCorner(n, n) = qp.hessian;
-            kkt.topRightCorner(n, k) = rows.transpose();
-            kkt.bottomLeftCorner(k, n) = rows;
-            vector right(n + k);
-            right << -qp.gradient, rhs;
-            const vector solution = Eigen::FullPivLU<matrix>(kkt).solve(right);
-            const vector x = solution.head(n);
-            const vector multipliers = solution.tail(k);
-            if (!feasible(qp, x)) {
-                continue;
-            }
-            const double scale = 1.0 + qp.gradient.lpNorm<Eigen::Infinity>() +
-                                 (qp.hessian * x).lpNorm<Eigen::Infinity>();
-            bool dual_feasible = true;
-            for (std::size_t i = 0; i < chosen.size(); ++i) {
-                dual_feasible = dual_feasible &&
-                                multipliers(static_cast<Eigen::Index>(equality_basis.size() + i)) >=
-                                    -1e-9 * scale;
-            }
-            if (!dual_feasible) {
-                continue;
-            }
-            const double value = objective_at(qp, x);
-            if (value < best) {
-                best = value;
-                answer.status = qp_status::optimal;
-                answer.x = x;
-                answer.objective = value;
-                answer.equality_multipliers.setZero();
-                answer.inequality_multipliers.setZero();
-                for (std::size_t i = 0; i < equality_basis.size(); ++i) {
-                    answer.equality_multipliers(equality_basis[i]) =
-                        multipliers(static_cast<Eigen::Index>(i));
+            // A_S' lambda = -(G x + g) in the least-squares sense: exact at a minimiser.
+            const wide_vector multipliers =
+                rows.rows() == 0 ? wide_vector()
+                                 : wide_vector(decompose(rows.transpose())
+                                                   .solve(wide_vector(-(hessian * x + gradient))));
+            const long double value = 0.5L * x.dot(hessian * x) + gradient.dot(x);
+            const long double least_multiplier =
+                chosen_count == 0 ? 0.0L : multipliers.tail(chosen_count).minCoeff();
+            if (answer.status == qp_status::optimal) {
+                const long double tie = 1e-15L * (1.0L + std::abs(value) + std::abs(best));
+                const bool better =
+                    value < best - tie ||
+                    (value <= best + tie && least_multiplier > best_least_multiplier);
+                if (!better) {
+                    continue;
                 }
-                for (std::size_t i = 0; i < chosen.size(); ++i) {
-                    answer.inequality_multipliers(chosen[i]) = std::max(
-                        0.0, multipliers(static_cast<Eigen::Index>(equality_basis.size() + i)));
-                }
-                answer.active_set = chosen;
             }
+            best = answer.status == qp_status::optimal ? std::min(best, value) : value;
+            best_least_multiplier = least_multiplier;
+            answer.status = qp_status::optimal;
+            answer.x = x.cast<double>();
+            answer.objective = static_cast<double>(value);
+            answer.equality_multipliers = multipliers.head(equalities).cast<double>();
+            answer.inequality_multipliers.setZero();
+            for (Eigen::Index i = 0; i < chosen_count; ++i) {
+                answer.inequality_multipliers(chosen[static_cast<std::size_t>(i)]) =
+                    std::max(0.0, static_cast<double>(multipliers(equalities + i)));
+            }
+            answer.active_set = chosen;
         }
         return answer;
     }
 
-private:
-    static matrix stacked(const problem& qp, const std::vector<Eigen::Index>& equality_rows,
-                          const std::vector<Eigen::Index>& inequality_rows) {
-        matrix rows(static_cast<Eigen::Index>(equality_rows.size() + inequality_rows.size()),
-                    qp.variables());
-        Eigen::Index at = 0;
-        for (const Eigen::Index row : equality_rows) {
-            rows.row(at++) = qp.equality_matrix.row(row);
-        }
-        for (const Eigen::Index row : inequality_rows) {
-            rows.row(at++) = qp.inequality_matrix.row(row);
-        }
-        return rows;
-    }
-
-    static bool independent(const problem& qp, const std::vector<Eigen::Index>& equality_rows,
-                            const std::vector<Eigen::Index>& inequality_rows) {
-        const matrix rows = stacked(qp, equality_rows, inequality_rows);
-        if (rows.rows() == 0) {
-            return true;
-        }
-        if (rows.rows() > qp.variables()) {
-            return false;
-        }
-        Eigen::FullPivLU<matrix> lu(rows);
-        lu.setThreshold(1e-10);
-        return lu.rank() == rows.rows();
-    }
-
-    static bool feasible(const problem& qp, const vector& x) {
-        const double x_scale = 1.0 + x.lpNorm<Eigen::Infinity>();
+    /// The worst violation of x over the problem's constraints, in long double, as the
+    /// solver's tolerance measures it: (a'x - b) / (||a|| (1 + ||x||_inf) + |b|).
+    static long double worst_violation(const problem& qp, const wide_vector& x) {
+        const long double x_scale = 1.0L + x.lpNorm<Eigen::Infinity>();
+        long double worst = 0.0L;
+        const auto residual = [&](const matrix& rows, const vector& rhs, Eigen::Index row) {
+            const wide_vector coefficients = rows.row(row).transpose().cast<long double>();
+            const long double b = rhs(row);
+            return (coefficients.dot(x) - b) / (coefficients.norm() * x_scale + std::abs(b));
+        };
         for (Eigen::Index row = 0; row < qp.equality_rhs.rows(); ++row) {
-            const double residual = qp.equality_matrix.row(row).dot(x) - qp.equality_rhs(row);
-            if (std::abs(residual) > 1e-9 * (qp.equality_matrix.row(row).norm() * x_scale +
-                                             std::abs(qp.equality_rhs(row)))) {
-                return false;
-            }
+            worst = std::max(worst, std::abs(residual(qp.equality_matrix, qp.equality_rhs, row)));
         }
         for (Eigen::Index row = 0; row < qp.inequality_rhs.rows(); ++row) {
-            const double residual = qp.inequality_matrix.row(row).dot(x) - qp.inequality_rhs(row);
-            if (residual > 1e-9 * (qp.inequality_matrix.row(row).norm() * x_scale +
-                                   std::abs(qp.inequality_rhs(row)))) {
-                return false;
-            }
+            worst = std::max(worst, residual(qp.inequality_matrix, qp.inequality_rhs, row));
         }
-        return true;
+        return worst;
+    }
+
+private:
+    using orthogonal_factor = Eigen::CompleteOrthogonalDecomposition<wide_matrix>;
+
+    /// Rows count as dependent only at rounding level, far below the 1e-9 that separates the
+    /// tester's near-parallel rows.
+    static orthogonal_factor decompose(const wide_matrix& rows) {
+        orthogonal_factor factor;
+        factor.setThreshold(1e-15L);
+        factor.compute(rows);
+        return factor;
+    }
+
+    /// The minimiser of x'Gx/2 + g'x on {x : rows x = rhs}: x = x0 + Z y with x0 the
+    /// least-norm solution of the rows and Z an orthonormal basis of their null space, and
+    /// (Z'GZ) y = -Z'(G x0 + g). Inconsistent rows give a point that violates one of them.
+    static wide_vector minimiser_on(const wide_matrix& hessian, const wide_vector& gradient,
+                                    const wide_matrix& rows, const wide_vector& rhs) {
+        const Eigen::Index n = hessian.rows();
+        if (rows.rows() == 0) {
+            return hessian.ldlt().solve(-gradient);
+        }
+        const wide_vector particular = decompose(rows).solve(rhs);
+        Eigen::ColPivHouseholderQR<wide_matrix> transposed(rows.transpose());
+        transposed.setThreshold(1e-15L);
+        const Eigen::Index rank = transposed.rank();
+        if (rank == n) {
+            return particular;
+        }
+        const wide_matrix basis = wide_matrix(transposed.householderQ()).rightCols(n - rank);
+        const wide_matrix reduced = basis.transpose() * hessian * basis;
+        const wide_vector step =
+            reduced.ldlt().solve(-(basis.transpose() * (hessian * particular + gradient)));
+        return particular + basis * step;
+    }
+
+    /// LDLT's pivots, all positive and none below rounding of the largest diagonal entry.
+    static bool positive_definite(const wide_matrix& hessian) {
+        if (hessian.rows() == 0) {
+            return true;
+        }
+        const Eigen::LDLT<wide_matrix> factor(hessian);
+        const long double floor = static_cast<long double>(hessian.rows()) *
+                                  std::numeric_limits<long double>::epsilon() *
+                                  hessian.diagonal().cwiseAbs().maxCoeff();
+        return factor.info() == Eigen::Success && factor.isPositive() &&
+               factor.vectorD().minCoeff() > floor;
     }
 };
 
@@ -271,8 +295,8 @@ struct solver_reach {
 };
 template <>
 struct solver_reach<enumeration_oracle> {
-    static constexpr Eigen::Index variables = 4;
-    static constexpr Eigen::Index inequalities = 6;
+    static constexpr Eigen::Index variables = enumeration_oracle::max_variables;
+    static constexpr Eigen::Index inequalities = enumeration_oracle::max_inequalities;
 };
 
 } // namespace
@@ -992,26 +1016,20 @@ matrix awkward_rows(Eigen::Index count, Eigen::Index n, std::mt19937_64& random)
     return rows;
 }
 
-/// The worst violation of x over the problem's constraints, in long double, as the solver's
-/// tolerance measures it: (a'x - b) / (||a|| (1 + ||x||_inf) + |b|).
-long double worst_violation(const problem& qp, const vector& x) {
-    const long double x_scale = 1.0L + static_cast<long double>(x.lpNorm<Eigen::Infinity>());
-    long double worst = 0.0L;
-    const auto residual = [&](const matrix& rows, const vector& rhs, Eigen::Index row) {
-        long double sum = -static_cast<long double>(rhs(row));
-        for (Eigen::Index j = 0; j < x.size(); ++j) {
-            sum += static_cast<long double>(rows(row, j)) * static_cast<long double>(x(j));
-        }
-        return sum / (static_cast<long double>(rows.row(row).norm()) * x_scale +
-                      std::abs(static_cast<long double>(rhs(row))));
+/// How much worse the objective at x is than at `reference`, in long double, relative to the
+/// size of the objective's two terms at the reference: 1 + |x'Gx / 2| + |g'x|. Negative where
+/// x is better.
+double relative_excess(const problem& qp, const vector& x, const vector& reference) {
+    const auto terms = [&](const vector& point) {
+        const wide_vector wide = point.cast<long double>();
+        return std::pair{0.5L * wide.dot(qp.hessian.cast<long double>() * wide),
+                         qp.gradient.cast<long double>().dot(wide)};
     };
-    for (Eigen::Index row = 0; row < qp.equality_rhs.rows(); ++row) {
-        worst = std::max(worst, std::abs(residual(qp.equality_matrix, qp.equality_rhs, row)));
-    }
-    for (Eigen::Index row = 0; row < qp.inequality_rhs.rows(); ++row) {
-        worst = std::max(worst, residual(qp.inequality_matrix, qp.inequality_rhs, row));
-    }
-    return worst;
+    const auto [quadratic, linear] = terms(x);
+    const auto [reference_quadratic, reference_linear] = terms(reference);
+    const long double scale = 1.0L + std::abs(reference_quadratic) + std::abs(reference_linear);
+    return static_cast<double>(((quadratic + linear) - (reference_quadratic + reference_linear)) /
+                               scale);
 }
 
 } // namespace
@@ -1021,17 +1039,22 @@ TEST_CASE("qp: on problems scaled far apart the solver never claims what it cann
     // ill-conditioned (eigenvalues 1e-8..1), diagonal 1e-6..1e6, or scaled by 1e-8..1e8;
     // gradients up to 1e8; rows duplicate, opposite, near-parallel or scaled; every problem
     // feasible by construction (with the witness point that makes it so) or made infeasible
-    // by a row and its opposite a gap apart. What must hold: an `optimal` x violates no
-    // constraint by more than 1e-8 of its scale (the solver's tolerance is 1.5e-10) and is no
-    // worse than the witness by more than 1e-6 relative; a feasible problem is never called
-    // infeasible; where accuracy is lost the answer is numerical_failure, on a bounded share.
+    // by a row and its opposite a gap apart. Each is also solved by the long-double oracle.
+    // What must hold: an `optimal` x violates no constraint by more than 1e-8 of its scale
+    // (the solver's tolerance is 1.5e-10), and on a feasible problem its objective is no
+    // worse than the oracle's optimum (or the witness's, where the oracle has no candidate)
+    // by more than objective_tolerance relative; a feasible problem is never called
+    // infeasible; where accuracy is lost the answer is numerical_failure, on a bounded share
+    // (most of them have rows 1e-9 from parallel, with multipliers of 1e9 and beyond).
     std::mt19937_64 random(2026);
     solver qp_solver;
+    enumeration_oracle oracle;
+    std::size_t oracle_undecided = 0;
     std::size_t optimal = 0;
     std::size_t infeasible = 0;
     std::size_t failures = 0;
     std::size_t feasible_problems = 0;
-    const std::size_t trials = tempo::testing::repetitions(20'000, 100);
+    const std::size_t trials = tempo::testing::repetitions(60'000, 100);
     for (std::size_t trial = 0; trial < trials; ++trial) {
         CAPTURE(trial);
         const Eigen::Index n = uniform_index(random, 1, 5);
@@ -1082,18 +1105,30 @@ TEST_CASE("qp: on problems scaled far apart the solver never claims what it cann
                 -qp.inequality_rhs(0) - (1e-3 + uniform(random, 0.0, 1.0)) * norm;
         }
         const result answer = qp_solver.solve(qp);
+        const result expected = oracle.solve(qp);
         CAPTURE(tempo::to_string(answer.status));
+        CAPTURE(tempo::to_string(expected.status));
+        // Where rows are nearly dependent (1e-9 apart), the exact solution of the data as
+        // rounded to double can miss every constraint by more than the oracle's tolerance
+        // while the witness holds them all to 1e-17: the oracle has no candidate then. It
+        // must have one on almost every feasible problem.
+        const bool oracle_decided = expected.status == qp_status::optimal;
+        oracle_undecided += feasible && !oracle_decided ? 1 : 0;
         CHECK((answer.status == qp_status::optimal || answer.status == qp_status::infeasible ||
                answer.status == qp_status::numerical_failure));
         feasible_problems += feasible ? 1 : 0;
         if (answer.status == qp_status::optimal) {
             ++optimal;
-            CHECK(worst_violation(qp, answer.x) <= 1e-8L);
+            CHECK(enumeration_oracle::worst_violation(qp, answer.x.cast<long double>()) <= 1e-8L);
             if (feasible) {
-                const double at_witness = objective_at(qp, witness);
-                const double at_answer = objective_at(qp, answer.x);
-                CHECK(at_answer <=
-                      at_witness + 1e-6 * (1.0 + std::abs(at_witness) + std::abs(at_answer)));
+                // No worse than the best exactly feasible point known: the oracle's optimum,
+                // or the witness where the oracle has none. It may be better by what its
+                // tolerance buys (along nearly dependent rows that can be far).
+                const bool oracle_better =
+                    oracle_decided && objective_at(qp, expected.x) <= objective_at(qp, witness);
+                const double excess =
+                    relative_excess(qp, answer.x, oracle_better ? expected.x : witness);
+                CHECK(excess <= objective_tolerance);
             }
         } else if (answer.status == qp_status::infeasible) {
             ++infeasible;
@@ -1106,6 +1141,7 @@ TEST_CASE("qp: on problems scaled far apart the solver never claims what it cann
     CHECK(optimal > feasible_problems / 2);
     CHECK(infeasible > (trials - feasible_problems) / 2);
     CHECK(failures < trials / 8);
+    CHECK(oracle_undecided < feasible_problems / 50);
 }
 
 TEST_CASE("qp: answers the issue found false are honest now") {

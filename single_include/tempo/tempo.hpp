@@ -3441,12 +3441,17 @@ private:
 
     /// The last check of an optimal answer, on what is reported: dual feasibility (no
     /// inequality multiplier below 0 by more than sqrt(eps) of |G x| + |g|, per unit of its
-    /// row), stationarity, G x + g + A_e' u_e + A_i' u_i = 0 up to sqrt(eps) of |G x| + |g|, and
-    /// complementarity, the sum of u_i times the slack row i has left at x, which is the
-    /// objective's distance to the dual bound, up to sqrt(eps) of the objective's size. Rounding
-    /// can leave an iterate feasible while its multipliers no longer describe it, or give
-    /// nearly parallel rows multipliers of 1e13 that turn a rounding-level slack into a real
-    /// gap; that x is not known to be the minimiser. Reads the slacks final_check read.
+    /// row), stationarity, r = G x + g + A_e' u_e + A_i' u_i = 0 up to sqrt(eps) of
+    /// |G x| + |g|, and a bound on the distance to the optimum up to sqrt(eps) of the
+    /// objective's size. Rounding can leave an iterate feasible while its multipliers no longer
+    /// describe it, or give nearly parallel rows multipliers of 1e13 that turn a rounding-level
+    /// slack into a real gap; that x is not known to be the minimiser.
+    ///
+    /// The bound is weak duality: with u_i >= 0 (the reported ones, clamped), the dual
+    /// function min_y L(y, u) = L(x, u) - r' G^-1 r / 2 is at most the optimum, so
+    ///     f(x) - f* <= sum_i u_i |slack_i| + sum_e |u_e| |A_e x - b_e| + |L^-1 r|^2 / 2,
+    /// L the Cholesky factor of G. A small residual r alone does not suffice: where G has a
+    /// small eigenvalue, r' G^-1 r can be large. Reads the slacks final_check read.
     bool kkt_holds(const problem_type& problem, const result_type& result) {
         if (n_ == 0) {
             return true;
@@ -3456,21 +3461,27 @@ private:
         const Scalar size = scratch_.template lpNorm<Eigen::Infinity>() +
                             problem.gradient.template lpNorm<Eigen::Infinity>();
         normal_ = scratch_ + problem.gradient;
+        Scalar gap = 0;
         if (equalities_ > 0) {
             normal_.noalias() += problem.equality_matrix.transpose() * result.equality_multipliers;
+            for (Eigen::Index row = 0; row < equalities_; ++row) {
+                gap += std::abs(result.equality_multipliers(row)) *
+                       std::abs(problem.equality_matrix.row(row).dot(result.x) -
+                                problem.equality_rhs(row));
+            }
         }
-        if (inequalities_ > 0) {
-            normal_.noalias() +=
-                problem.inequality_matrix.transpose() * result.inequality_multipliers;
-        }
-        const Scalar residual = normal_.template lpNorm<Eigen::Infinity>();
-        Scalar gap = 0;
         Scalar most_negative = 0;
         for (Eigen::Index row = 0; row < inequalities_; ++row) {
             const Scalar multiplier = result.inequality_multipliers(row);
-            gap += std::max(multiplier, Scalar(0)) * std::abs(slack_(row));
+            if (multiplier > 0) {
+                normal_.noalias() += multiplier * problem.inequality_matrix.row(row).transpose();
+                gap += multiplier * std::abs(slack_(row));
+            }
             most_negative = std::max(most_negative, -multiplier * inequality_norms_(row));
         }
+        const Scalar residual = normal_.template lpNorm<Eigen::Infinity>();
+        factor_.template triangularView<Eigen::Lower>().solveInPlace(normal_);
+        gap += Scalar(0.5) * normal_.squaredNorm();
         const Scalar objective_size =
             Scalar(1) + std::abs(result.objective) + std::abs(problem.gradient.dot(result.x));
         return std::isfinite(residual) && std::isfinite(gap) && residual <= tolerance * size &&
