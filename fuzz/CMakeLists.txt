@@ -7,7 +7,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 set(tempo_fuzz_harnesses
     demonstrations_json timing_models_json degree_table_json plan_json assignments_json
-    bimacs_take_json segments_csv manifest_csv pipeline_from_json qp_solver)
+    bimacs_take_json segments_csv manifest_csv pipeline_from_json qp_solver allen_network)
 foreach(name IN LISTS tempo_fuzz_harnesses)
     add_executable(fuzz_${name} fuzz_target.cpp)
     target_compile_definitions(fuzz_${name} PRIVATE TEMPO_FUZZ_HARNESS="${name}")

@@ -1,5 +1,6 @@
 // The fuzz harnesses: one per entry point of tempo that reads bytes, one that learns and plans
-// from what it read, and one that reads bytes as a QP for the solver. Each takes arbitrary bytes
+// from what it read, one that reads bytes as a QP for the solver, and one that decides the
+// qualitative networks it read. Each takes arbitrary bytes
 // and may only return or raise tempo's own errors (input_error for bad input, error for a failed
 // step); anything else (a crash, a sanitizer report, another exception) is a finding. The same
 // functions serve libFuzzer (fuzz/fuzz_target.cpp, built by scripts/fuzz) and the replay of the
@@ -14,15 +15,19 @@
 #include <string>
 #include <string_view>
 
+#include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/ord_horn.hpp"
 #include "tempo/core/error.hpp"
 #include "tempo/io/bimacs.hpp"
 #include "tempo/io/demonstration_json.hpp"
 #include "tempo/io/json_support.hpp"
 #include "tempo/io/model_json.hpp"
 #include "tempo/io/plan_json.hpp"
+#include "tempo/io/qualitative_network.hpp"
 #include "tempo/pipeline/pipeline.hpp"
 #include "tempo/qp/dual_active_set.hpp"
 #include "tempo/qp/problem.hpp"
+#include "tempo/search/consistency.hpp"
 
 namespace tempo::fuzz {
 
@@ -144,13 +149,48 @@ inline void qp_solver(std::string_view bytes) {
     }
 }
 
+/// Reads bytes as Allen networks (io/qualitative_network.hpp); each small one is decided with a
+/// budget, and a scenario it returns must satisfy every constraint and close every triangle.
+inline void allen_network(std::string_view bytes) {
+    constexpr std::size_t searched_variables = 16;
+    for (const auto& read : parse_qualitative_networks<interval_algebra>(bytes, fuzz_source)) {
+        const constraint_network<interval_algebra>& constraints = read.network;
+        if (constraints.size() > searched_variables) {
+            continue;
+        }
+        consistency_options budget;
+        budget.decision_limit = 1000;
+        const auto found =
+            find_scenario<interval_algebra, allen::ord_horn_splitting>(constraints, budget);
+        if (!found.scenario) {
+            continue;
+        }
+        const constraint_network<interval_algebra>& scenario = *found.scenario;
+        for (std::size_t i = 0; i < constraints.size(); ++i) {
+            for (std::size_t j = 0; j < constraints.size(); ++j) {
+                if (!scenario(i, j).is_singleton() ||
+                    !scenario(i, j).is_subset_of(constraints(i, j))) {
+                    throw std::logic_error("allen_network: the scenario leaves its constraints");
+                }
+                for (std::size_t k = 0; k < constraints.size(); ++k) {
+                    if (i != j && j != k && i != k &&
+                        !scenario(i, k).is_subset_of(
+                            allen::compose(scenario(i, j), scenario(j, k)))) {
+                        throw std::logic_error("allen_network: the scenario has an open triangle");
+                    }
+                }
+            }
+        }
+    }
+}
+
 struct harness {
     std::string_view name;
     void (*run)(std::string_view bytes);
 };
 
 /// Every harness; its name is its corpus folder under fuzz/corpus/ and its libFuzzer target.
-inline constexpr std::array<harness, 10> harnesses{{
+inline constexpr std::array<harness, 11> harnesses{{
     {"demonstrations_json", demonstrations_json},
     {"timing_models_json", timing_models_json},
     {"degree_table_json", degree_table_json},
@@ -161,6 +201,7 @@ inline constexpr std::array<harness, 10> harnesses{{
     {"manifest_csv", manifest_csv},
     {"pipeline_from_json", pipeline_from_json},
     {"qp_solver", qp_solver},
+    {"allen_network", allen_network},
 }};
 
 /// Runs one harness on one input: tempo's errors are the expected answers to bad bytes and

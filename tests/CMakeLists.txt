@@ -41,7 +41,7 @@ option(TEMPO_UNOPTIMISED_LIGHT_TESTS "Compile the light unit-test group without 
 set(tempo_unity_groups
     "learning: unit-learning unit-task-model unit-subtasks unit-chains unit-synth unit-pipeline unit-evaluation unit-reproducibility unit-fuzz-corpus"
     "numerics: unit-qp unit-stats unit-most-likely unit-plan"
-    "search: unit-search"
+    "search: unit-search unit-consistency"
     "light: unit-io unit-plan-json unit-svg unit-allen unit-timing unit-precision unit-core unit-cholesky unit-modes")
 set(tempo_grouped_sources)
 set(tempo_test_sources)

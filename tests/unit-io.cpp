@@ -9,6 +9,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -22,8 +23,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tempo/allen/interval_algebra.hpp"
+#include "tempo/allen/point_algebra.hpp"
+#include "tempo/allen/random_network.hpp"
 #include "tempo/io/bimacs.hpp"
 #include "tempo/io/demonstration_json.hpp"
+#include "tempo/io/qualitative_network.hpp"
 #include "tempo/io/text_file.hpp"
 #include "tempo/task/demonstration.hpp"
 
@@ -1012,6 +1017,78 @@ TEST_CASE(
     CHECK(message == (optitrack / "subject_0" / "task_1_k_cooking" / "take_5.json").string() +
                          ": /right_hand/4: key frame 96 is not greater than the previous key "
                          "frame 112");
+}
+
+TEST_CASE("qualitative networks: GQR/SparQ files are read, and written back the same") {
+    using tempo::interval_algebra;
+    using tempo::allen::relation;
+    using tempo::allen::relation_set;
+    const auto networks = tempo::parse_qualitative_networks<interval_algebra>(
+        "# a file of two networks\n"
+        "2 #first one  \r\n"
+        "0 1 (< m)\n"
+        "\n"
+        "1 0 ( mi oi )\n" // the converse orientation, intersected with the line above
+        "1 2 ( d )\n"
+        ".\n"
+        "1\n"
+        "0 1 ( )\n"
+        ".",
+        "two.csp");
+    REQUIRE(networks.size() == 2);
+    CHECK(networks[0].name == "first one");
+    CHECK(networks[0].network.size() == 3);
+    CHECK(networks[0].network(0, 1) == relation_set{relation::meets});
+    CHECK(networks[0].network(2, 1) == relation_set{relation::contains});
+    CHECK(networks[0].network(0, 2).is_universe());
+    CHECK(networks[1].name.empty());
+    CHECK(networks[1].network(0, 1).empty());
+    CHECK(tempo::format_qualitative_network(networks[0].network, "first one") ==
+          "2 #first one\n0 1 ( m )\n1 2 ( d )\n.\n");
+    for (std::uint64_t seed = 0; seed < 20; ++seed) {
+        const auto drawn = tempo::random_network<interval_algebra>({9, 4.0, 6.5}, seed);
+        const auto read = tempo::parse_qualitative_networks<interval_algebra>(
+            tempo::format_qualitative_network(drawn, "drawn"));
+        REQUIRE(read.size() == 1);
+        CHECK(read[0].network == drawn);
+    }
+    const auto points =
+        tempo::parse_qualitative_networks<tempo::point_algebra>("1\n0 1 ( < = )\n.\n");
+    CHECK(points[0].network(1, 0) == tempo::point::relation_set{tempo::point::relation::after,
+                                                                tempo::point::relation::equals});
+}
+
+TEST_CASE("qualitative networks: a bad file is refused with its line and what is wrong") {
+    const auto error_of = [](std::string_view text) {
+        return tempo::testing::input_error_message([&] {
+            (void)tempo::parse_qualitative_networks<tempo::interval_algebra>(text, "bad.csp");
+        });
+    };
+    CHECK(error_of("x #name\n.\n") ==
+          "bad.csp:1: expected a header with the largest variable index (0 to 9999) and an "
+          "optional #comment, got \"x #name\"");
+    CHECK(error_of("-1\n.\n").starts_with("bad.csp:1: expected a header"));
+    CHECK(error_of("10000\n.\n").starts_with("bad.csp:1: expected a header"));
+    CHECK(error_of("2\n0 3 ( < )\n.\n") ==
+          "bad.csp:2: the second variable \"3\" is not an index from 0 to 2 (the header on "
+          "line 1 declares 3 variables)");
+    CHECK(error_of("2\n\n1 1 ( = )\n.\n") ==
+          "bad.csp:3: the pair (1, 1) relates a variable to itself");
+    CHECK(error_of("2\n0 1 < m\n.\n") ==
+          "bad.csp:2: expected \"i j ( relation ... )\" or \".\", got \"0 1 < m\"");
+    CHECK(error_of("2\n0 1 ( < m\n.\n").starts_with("bad.csp:2: expected \"i j ( relation"));
+    CHECK(error_of("2\n0 1 ( < eq )\n.\n") ==
+          "bad.csp:2: unknown relation \"eq\" (expected < m o fi di si = s d f oi mi >)");
+    CHECK(error_of("2\n0 1 ( < )\n") ==
+          "bad.csp:2: the network that starts on line 1 has no closing \".\"");
+    CHECK(error_of(std::string_view("2\n0 1 ( <\0 )\n.\n", 15)) ==
+          "bad.csp:2: a NUL byte inside the line");
+    CHECK(tempo::parse_qualitative_networks<tempo::interval_algebra>("").empty());
+    CHECK(tempo::testing::input_error_message([] {
+              (void)tempo::format_qualitative_network(
+                  tempo::constraint_network<tempo::interval_algebra>(0));
+          }) == "format_qualitative_network: a network of no variables has no largest index to "
+                "write");
 }
 
 TEST_SUITE_END();

@@ -10,7 +10,8 @@ if(NOT CLI11_FOUND)
                         "libcli11-dev; scripts/setup does) or configure with -DTEMPO_BUILD_CLI=OFF")
 endif()
 
-add_executable(tempo_cli main.cpp cli.cpp plan.cpp assignments.cpp evaluate.cpp inspect.cpp modes.cpp)
+add_executable(tempo_cli main.cpp cli.cpp plan.cpp assignments.cpp evaluate.cpp inspect.cpp modes.cpp
+    networks.cpp)
 # The target `tempo` is the library. Every file parses CLI11, Eigen and most of the library, and
 # the subcommands instantiate the same pipeline: compiled one by one they took over 3 times the
 # CPU of the single file they were split from (350 s against 110 s, g++ -O2), as one unity

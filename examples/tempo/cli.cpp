@@ -188,10 +188,6 @@ tempo::pipeline_options pipeline_options_of(const input_options& input) {
     return options;
 }
 
-namespace {
-
-/// Whether two paths name one file: the same file where both exist, else the same path once
-/// made absolute and normal.
 bool same_file(const std::string& a, const std::string& b) {
     std::error_code status;
     if (std::filesystem::equivalent(a, b, status)) {
@@ -200,8 +196,6 @@ bool same_file(const std::string& a, const std::string& b) {
     return std::filesystem::weakly_canonical(a, status) ==
            std::filesystem::weakly_canonical(b, status);
 }
-
-} // namespace
 
 void check_outputs(const input_options& input, std::initializer_list<output_file> outputs) {
     for (auto output = outputs.begin(); output != outputs.end(); ++output) {

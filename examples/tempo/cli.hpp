@@ -189,6 +189,10 @@ struct output_file {
     const std::string& path;
 };
 
+/// Whether two paths name one file: the same file where both exist, else the same path once
+/// made absolute and normal.
+[[nodiscard]] bool same_file(const std::string& a, const std::string& b);
+
 /// input_error when an output would replace an input (the demonstrations file or a
 /// segments.csv) or two outputs name one file: checked before anything is learned or written.
 void check_outputs(const input_options& input, std::initializer_list<output_file> outputs);

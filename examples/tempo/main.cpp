@@ -5,6 +5,8 @@
 //   tempo evaluate     the learning curve and (KIT data) leave-one-subject-out, CSV + SVG
 //   tempo inspect      what is learned: kept and left-out actions, pre-assignments, subtasks,
 //                      and for chosen pairs (--pair I J) the degrees and timing components
+//   tempo consistency  decide Allen networks in the GQR/SparQ format; --scenario prints one
+//   tempo closure      their path-consistent closure
 //
 // Input: a demonstrations file in tempo's JSON format, or --bimacs DIR|segments.csv --task N
 // for the KIT Bimanual Actions Dataset; with neither, the built-in synthetic cereal task.
@@ -29,6 +31,8 @@ subcommand add_assignments(CLI::App& app);
 subcommand add_evaluate(CLI::App& app);
 subcommand add_inspect(CLI::App& app);
 subcommand add_modes(CLI::App& app);
+subcommand add_consistency(CLI::App& app);
+subcommand add_closure(CLI::App& app);
 } // namespace tempo::cli
 
 int main(int argc, char** argv) {
@@ -39,7 +43,8 @@ int main(int argc, char** argv) {
     const std::vector<tempo::cli::subcommand> subcommands{
         tempo::cli::add_plan(app),     tempo::cli::add_assignments(app),
         tempo::cli::add_evaluate(app), tempo::cli::add_inspect(app),
-        tempo::cli::add_modes(app),
+        tempo::cli::add_modes(app),    tempo::cli::add_consistency(app),
+        tempo::cli::add_closure(app),
     };
 
     // CLI11 would say only that a subcommand is required.

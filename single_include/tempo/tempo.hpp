@@ -777,15 +777,177 @@ private:
 // begin file tempo/allen/constraint_network.hpp
 // A qualitative constraint network over any qualitative_algebra: n variables and a relation
 // set for every ordered pair, kept converse-consistent, plus path consistency. The network
-// owns one dense n x n matrix; path consistency allocates only its queue.
+// owns one dense n x n matrix; path consistency (allen/path_consistency.hpp) allocates only
+// its queue.
 
 #include <cstddef>
-#include <optional>
 #include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
 
+// begin file tempo/allen/path_consistency.hpp
+// Path consistency over any network that reads a pair's relations and narrows them: the
+// constraint_network of this floor and the search's trailed network share this one
+// propagator. Pairs wait in a queue ordered by weight (van Beek & Manchak 1996; GQR, Gantner,
+// Westphal & Wölfl 2008): a pair with fewer relations narrows its neighbours most, so it is
+// revised first. The weight is the relation's size, so the queue is one bucket per size and
+// every operation takes constant time.
+
+#include <array>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+
+namespace tempo {
+
+/// A network path consistency can work on: `size()` variables, `network(i, j)` the relations
+/// of i to j, and `narrow(i, j, relations)`, which sets them to `relations` (a subset of
+/// what they were) and those of j to i to the converse.
+template <class Network, class Algebra>
+concept narrowable_network =
+    qualitative_algebra<Algebra> && requires(Network& network, const Network& view, std::size_t i,
+                                             typename Algebra::relation_set relations) {
+        { view.size() } -> std::convertible_to<std::size_t>;
+        { view(i, i) } -> std::same_as<typename Algebra::relation_set>;
+        network.narrow(i, i, relations);
+    };
+
+/// What path consistency found.
+struct path_consistency_result {
+    /// False when some pair was left with no possible relation.
+    bool consistent = true;
+    /// The first pair that became empty, when inconsistent.
+    std::optional<std::pair<std::size_t, std::size_t>> empty_pair;
+    /// How many times a pair's relation set was narrowed.
+    std::size_t revisions = 0;
+    /// How many set compositions were computed.
+    std::size_t compositions = 0;
+
+    explicit operator bool() const noexcept { return consistent; }
+};
+
+/// The pairs whose triangles must be revised, and the revision itself. Reused across calls
+/// (a search propagates after every decision): it allocates only when the network grows.
+template <qualitative_algebra Algebra>
+class path_consistency_queue {
+public:
+    using relation_set = typename Algebra::relation_set;
+
+    /// Empties the queue for a network of `variables` variables.
+    void reset(std::size_t variables) {
+        for (auto& bucket : buckets_) {
+            bucket.clear();
+        }
+        variables_ = variables;
+        queued_.assign(variables * variables, 0);
+        waiting_ = 0;
+    }
+
+    [[nodiscard]] bool empty() const noexcept { return waiting_ == 0; }
+
+    /// Queues pair (i, j), i != j, whose relations are now `relations`, unless it waits already.
+    void push(std::size_t i, std::size_t j, relation_set relations) {
+        const std::size_t low = i < j ? i : j;
+        const std::size_t high = i < j ? j : i;
+        unsigned char& flag = queued_[low * variables_ + high];
+        if (flag != 0) {
+            return;
+        }
+        flag = 1;
+        buckets_[relations.size()].emplace_back(static_cast<std::uint32_t>(low),
+                                                static_cast<std::uint32_t>(high));
+        ++waiting_;
+    }
+
+    /// Queues every pair that is not the universe: a universal pair narrows nothing, since
+    /// every relation composed with the universe is the universe in a jointly exhaustive
+    /// calculus.
+    template <narrowable_network<Algebra> Network>
+    void push_constrained(const Network& network) {
+        for (std::size_t i = 0; i < variables_; ++i) {
+            for (std::size_t j = i + 1; j < variables_; ++j) {
+                if (!network(i, j).is_universe()) {
+                    push(i, j, network(i, j));
+                }
+            }
+        }
+    }
+
+    /// Revises until no queued pair is left: R(i, k) ∩= R(i, j) ∘ R(j, k) and
+    /// R(k, j) ∩= R(k, i) ∘ R(i, j) for each popped (i, j) and every k, queuing what narrows.
+    /// Stops at the first pair left empty, which it narrows to the empty set (the queue is
+    /// then emptied, the network left partly narrowed); `result` accumulates the counts.
+    template <narrowable_network<Algebra> Network>
+    void propagate(Network& network, path_consistency_result& result) {
+        while (waiting_ != 0) {
+            const auto [i, j] = pop();
+            const relation_set middle = network(i, j);
+            for (std::size_t k = 0; k < variables_; ++k) {
+                if (k == i || k == j) {
+                    continue;
+                }
+                if (!revise(network, i, k, middle, network(j, k), false, result) ||
+                    !revise(network, k, j, network(k, i), middle, true, result)) {
+                    reset(variables_);
+                    return;
+                }
+            }
+        }
+    }
+
+private:
+    /// The lightest waiting pair; there is one.
+    [[nodiscard]] std::pair<std::size_t, std::size_t> pop() {
+        std::size_t weight = 0;
+        while (buckets_[weight].empty()) {
+            ++weight;
+        }
+        const auto [low, high] = buckets_[weight].back();
+        buckets_[weight].pop_back();
+        --waiting_;
+        queued_[low * variables_ + high] = 0;
+        return {low, high};
+    }
+
+    /// R(from, to) ∩= left ∘ right, skipped when the side that is not the popped pair is the
+    /// universe (`popped_is_right` says which side the popped pair is).
+    template <class Network>
+    bool revise(Network& network, std::size_t from, std::size_t to, relation_set left,
+                relation_set right, bool popped_is_right, path_consistency_result& result) {
+        if ((popped_is_right ? left : right).is_universe()) {
+            return true;
+        }
+        ++result.compositions;
+        const relation_set current = network(from, to);
+        const relation_set narrowed = current & Algebra::compose(left, right);
+        if (narrowed == current) {
+            return true;
+        }
+        ++result.revisions;
+        network.narrow(from, to, narrowed);
+        if (narrowed.empty()) {
+            result.consistent = false;
+            result.empty_pair = std::pair{from, to};
+            return false;
+        }
+        push(from, to, narrowed);
+        return true;
+    }
+
+    std::array<std::vector<std::pair<std::uint32_t, std::uint32_t>>, Algebra::relation_count + 1>
+        buckets_;
+    std::vector<unsigned char> queued_;
+    std::size_t variables_ = 0;
+    std::size_t waiting_ = 0;
+};
+
+} // namespace tempo
+// end file tempo/allen/path_consistency.hpp
 
 namespace tempo {
 
@@ -892,93 +1054,47 @@ private:
     std::vector<relation_set> relations_;
 };
 
-/// What path consistency found.
-struct path_consistency_result {
-    /// False when some pair was left with no possible relation.
-    bool consistent = true;
-    /// The first pair that became empty, when inconsistent.
-    std::optional<std::pair<std::size_t, std::size_t>> empty_pair;
-    /// How many times a pair's relation set was narrowed.
-    std::size_t revisions = 0;
-    /// How many set compositions were computed.
-    std::size_t compositions = 0;
-
-    explicit operator bool() const noexcept { return consistent; }
-};
-
+/// A constraint_network seen by path consistency: reads and narrows without index checks.
 template <qualitative_algebra Algebra>
 class path_consistency_access {
 public:
-    /// Narrows R(i, k) to R(i, k) ∩ R(i, j) ∘ R(j, k); reports whether it changed.
-    static bool revise(constraint_network<Algebra>& network, std::size_t i, std::size_t j,
-                       std::size_t k) noexcept {
-        const auto current = network(i, k);
-        const auto narrowed = current & Algebra::compose(network(i, j), network(j, k));
-        if (narrowed == current) {
-            return false;
-        }
-        network.assign(i, k, narrowed);
-        return true;
+    explicit path_consistency_access(constraint_network<Algebra>& network) noexcept
+        : network_(&network) {}
+
+    [[nodiscard]] std::size_t size() const noexcept { return network_->size(); }
+    [[nodiscard]] typename Algebra::relation_set operator()(std::size_t i,
+                                                            std::size_t j) const noexcept {
+        return (*network_)(i, j);
     }
+    void narrow(std::size_t i, std::size_t j, typename Algebra::relation_set relations) noexcept {
+        network_->assign(i, j, relations);
+    }
+
+private:
+    constraint_network<Algebra>* network_;
 };
 
 /// Enforces path consistency in place: afterwards R(i, k) ⊆ R(i, j) ∘ R(j, k) for all i, j, k,
 /// or the result says which pair became empty (the network is then left partly narrowed).
-/// Queue-based: a pair is revisited only through triangles on which one of its edges changed.
+/// Queue-based, lightest pair first (path_consistency_queue): a pair is revisited only
+/// through triangles on which one of its edges changed.
 template <qualitative_algebra Algebra>
 path_consistency_result enforce_path_consistency(constraint_network<Algebra>& network) {
-    using access = path_consistency_access<Algebra>;
-    const std::size_t size = network.size();
     path_consistency_result result;
-
-    std::vector<std::pair<std::size_t, std::size_t>> queue;
-    std::vector<unsigned char> queued(size * size, 0);
-    for (std::size_t i = 0; i < size; ++i) {
-        for (std::size_t j = i + 1; j < size; ++j) {
-            // A universal edge narrows nothing: every relation composed with the universe
-            // is the universe in a jointly exhaustive calculus.
-            if (!network(i, j).is_universe()) {
-                queue.emplace_back(i, j);
-                queued[i * size + j] = 1;
-            }
-        }
-    }
-    const auto enqueue = [&](std::size_t i, std::size_t j) {
-        const std::size_t low = i < j ? i : j;
-        const std::size_t high = i < j ? j : i;
-        if (queued[low * size + high] == 0) {
-            queued[low * size + high] = 1;
-            queue.emplace_back(low, high);
-        }
-    };
-    const auto narrow = [&](std::size_t i, std::size_t j, std::size_t k) {
-        ++result.compositions;
-        if (!access::revise(network, i, j, k)) {
-            return true;
-        }
-        ++result.revisions;
-        if (network(i, k).empty()) {
-            result.consistent = false;
-            result.empty_pair = std::pair{i, k};
-            return false;
-        }
-        enqueue(i, k);
-        return true;
-    };
-
-    while (!queue.empty()) {
-        const auto [i, j] = queue.back();
-        queue.pop_back();
-        queued[i * size + j] = 0;
-        for (std::size_t k = 0; k < size; ++k) {
-            if (k == i || k == j) {
-                continue;
-            }
-            if (!narrow(i, j, k) || !narrow(k, i, j)) {
+    for (std::size_t i = 0; i < network.size(); ++i) {
+        for (std::size_t j = i + 1; j < network.size(); ++j) {
+            if (network(i, j).empty()) {
+                result.consistent = false;
+                result.empty_pair = std::pair{i, j};
                 return result;
             }
         }
     }
+    path_consistency_access<Algebra> access(network);
+    path_consistency_queue<Algebra> queue;
+    queue.reset(network.size());
+    queue.push_constrained(access);
+    queue.propagate(access, result);
     return result;
 }
 
@@ -1925,6 +2041,221 @@ using class_dag = boost::adjacency_list<boost::vecS, boost::vecS, boost::directe
 
 } // namespace tempo
 // end file tempo/allen/endpoint_classes.hpp
+// begin file tempo/allen/ord_horn.hpp
+// The ORD-Horn subclass of Allen's algebra (Nebel & Bürckert 1995): the 868 relation sets
+// whose networks path consistency decides, the unique maximal tractable subclass that holds
+// every basic relation. Derived at compile time, not typed in, through Ligozat's geometric
+// characterisation (Ligozat 1996, "A new proof of tractability for ORD-Horn relations"): the
+// ORD-Horn relations are the pre-convex ones.
+//
+// Each basic relation of a to b is a point of the lattice {0..4}²: the positions of a⁻ and
+// of a⁺ among b's endpoints (0 before b⁻, 1 at b⁻, 2 between, 3 at b⁺, 4 after b⁺). Its
+// dimension is the number of coordinates not at an endpoint (before is 2, meets 1, equals 0).
+// A set is convex when it holds every basic relation of the lattice box its members span,
+// and pre-convex when that box adds only basic relations of lower dimension than the set's
+// own largest one. The test suite checks the count (868) and closure under converse,
+// intersection and composition at compile time.
+
+#include <boost/container/static_vector.hpp>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+
+namespace tempo::allen {
+
+namespace detail {
+
+/// A relation's two lattice coordinates, from its sign pattern: the position of an endpoint
+/// of a is the number of b's endpoints it has passed, an equal one counting a half (times 2).
+struct lattice_point {
+    std::size_t start = 0;
+    std::size_t end = 0;
+};
+
+[[nodiscard]] constexpr std::size_t position(sign versus_start, sign versus_end) noexcept {
+    return static_cast<std::size_t>(versus_start) + static_cast<std::size_t>(versus_end);
+}
+
+[[nodiscard]] constexpr lattice_point lattice_point_of(relation r) noexcept {
+    const sign_pattern signs = pattern_of(r);
+    return {position(signs[0], signs[1]), position(signs[2], signs[3])};
+}
+
+[[nodiscard]] constexpr std::size_t dimension(relation r) noexcept {
+    const lattice_point point = lattice_point_of(r);
+    return (point.start % 2 == 0 ? 1U : 0U) + (point.end % 2 == 0 ? 1U : 0U);
+}
+
+inline constexpr std::size_t set_count = std::size_t{1} << relation_count;
+
+/// Membership of every one of the 8192 sets in the two subclasses, one bit each.
+struct subclass_bits {
+    std::array<std::uint64_t, set_count / 64> ord_horn{};
+    std::array<std::uint64_t, set_count / 64> convex{};
+};
+
+/// Each set's lattice box and
+/// largest dimension come from the set without its lowest member's, grown by that member's;
+/// then a set is pre-convex when its box adds nothing, or only relations of lower dimension.
+/// On plain arrays: headers pay for this constant evaluation wherever
+/// they are included, and a constant evaluation pays for every call.
+inline constexpr subclass_bits subclasses = [] {
+    unsigned start[relation_count] = {};
+    unsigned end[relation_count] = {};
+    unsigned dimension_of[relation_count] = {};
+    for (std::size_t r = 0; r < relation_count; ++r) {
+        const lattice_point point = lattice_point_of(all_relations[r]);
+        start[r] = static_cast<unsigned>(point.start);
+        end[r] = static_cast<unsigned>(point.end);
+        dimension_of[r] = static_cast<unsigned>(dimension(all_relations[r]));
+    }
+    // The basic relations inside each box [low start, high start] x [low end, high end].
+    unsigned box_members[5][5][5][5] = {};
+    for (unsigned low_start = 0; low_start < 5; ++low_start) {
+        for (unsigned high_start = low_start; high_start < 5; ++high_start) {
+            for (unsigned low_end = 0; low_end < 5; ++low_end) {
+                for (unsigned high_end = low_end; high_end < 5; ++high_end) {
+                    unsigned inside = 0;
+                    for (std::size_t r = 0; r < relation_count; ++r) {
+                        if (low_start <= start[r] && start[r] <= high_start && low_end <= end[r] &&
+                            end[r] <= high_end) {
+                            inside |= 1U << r;
+                        }
+                    }
+                    box_members[low_start][high_start][low_end][high_end] = inside;
+                }
+            }
+        }
+    }
+    unsigned char low_start[set_count] = {};
+    unsigned char high_start[set_count] = {};
+    unsigned char low_end[set_count] = {};
+    unsigned char high_end[set_count] = {};
+    unsigned char largest_dimension[set_count] = {};
+    for (std::size_t set = 1; set < set_count; ++set) {
+        std::size_t lowest = 0;
+        while (((set >> lowest) & 1U) == 0) {
+            ++lowest;
+        }
+        const std::size_t rest = set & (set - 1);
+        const auto merge = [rest](const unsigned char* bound, unsigned value, bool take_min) {
+            if (rest == 0) {
+                return static_cast<unsigned char>(value);
+            }
+            const unsigned other = bound[rest];
+            return static_cast<unsigned char>(take_min ? (value < other ? value : other)
+                                                       : (value > other ? value : other));
+        };
+        low_start[set] = merge(low_start, start[lowest], true);
+        high_start[set] = merge(high_start, start[lowest], false);
+        low_end[set] = merge(low_end, end[lowest], true);
+        high_end[set] = merge(high_end, end[lowest], false);
+        largest_dimension[set] = merge(largest_dimension, dimension_of[lowest], false);
+    }
+    subclass_bits bits;
+    // The empty set: the subclasses are closed under intersection (before and after).
+    bits.ord_horn[0] = 1;
+    bits.convex[0] = 1;
+    for (std::size_t set = 1; set < set_count; ++set) {
+        const unsigned closure =
+            box_members[low_start[set]][high_start[set]][low_end[set]][high_end[set]];
+        const unsigned added = closure & ~static_cast<unsigned>(set);
+        const std::uint64_t bit = std::uint64_t{1} << (set % 64);
+        if (added == 0) {
+            bits.convex[set / 64] |= bit;
+        }
+        if (added == 0 || largest_dimension[added] < largest_dimension[set]) {
+            bits.ord_horn[set / 64] |= bit;
+        }
+    }
+    return bits;
+}();
+
+[[nodiscard]] constexpr bool member(const std::array<std::uint64_t, set_count / 64>& words,
+                                    relation_set set) noexcept {
+    const std::size_t bits = set.bits();
+    return ((words[bits / 64] >> (bits % 64)) & 1U) != 0;
+}
+
+} // namespace detail
+
+/// True when `set` is an ORD-Horn relation.
+[[nodiscard]] constexpr bool is_ord_horn(relation_set set) noexcept {
+    return detail::member(detail::subclasses.ord_horn, set);
+}
+
+/// True when `set` is convex: every basic relation between two of its members in the lattice
+/// is in it (the 82 non-empty convex relations, Ligozat 1994). Convex relations are ORD-Horn.
+[[nodiscard]] constexpr bool is_convex(relation_set set) noexcept {
+    return detail::member(detail::subclasses.convex, set);
+}
+
+/// The ORD-Horn relations, ordered by their bits.
+[[nodiscard]] constexpr std::array<relation_set, 868> ord_horn_relations() noexcept {
+    std::array<relation_set, 868> members{};
+    std::size_t next = 0;
+    for (std::size_t set = 0; set < detail::set_count && next < members.size(); ++set) {
+        const relation_set candidate =
+            relation_set::from_bits(static_cast<relation_set::bits_type>(set));
+        if (is_ord_horn(candidate)) {
+            members[next++] = candidate;
+        }
+    }
+    return members;
+}
+
+/// The parts a relation splits into: at most one per basic relation.
+using relation_parts = boost::container::static_vector<relation_set, relation_count>;
+
+/// Splits a relation into disjoint ORD-Horn relations whose union it is, few of them: the
+/// largest ORD-Horn subset of what is left, repeatedly (a singleton always is one, so this
+/// ends). A relation that is ORD-Horn is its own only part. The parts come largest first.
+[[nodiscard]] inline relation_parts split_into_ord_horn(relation_set set) noexcept {
+    relation_parts parts;
+    relation_set rest = set;
+    while (!rest.empty()) {
+        relation_set largest{rest.front()};
+        // Every subset of `rest`, by the bits of `rest`.
+        using bits_type = relation_set::bits_type;
+        const bits_type all = rest.bits();
+        for (bits_type subset = all; subset != 0;
+             subset = static_cast<bits_type>((subset - 1) & all)) {
+            const relation_set candidate = relation_set::from_bits(subset);
+            if (candidate.size() > largest.size() && is_ord_horn(candidate)) {
+                largest = candidate;
+            }
+        }
+        parts.push_back(largest);
+        rest -= largest;
+    }
+    return parts;
+}
+
+/// The splitting policy of a consistency search over Allen's algebra that branches on
+/// ORD-Horn relations rather than basic ones (Nebel 1997): path consistency decides a network
+/// of ORD-Horn relations, so the search stops splitting there, and each split has fewer parts.
+/// Every relation's parts are computed once, on first use.
+struct ord_horn_splitting {
+    [[nodiscard]] static bool tractable(relation_set set) noexcept { return is_ord_horn(set); }
+
+    [[nodiscard]] static const relation_parts& parts(relation_set set) {
+        static const std::vector<relation_parts> table = [] {
+            std::vector<relation_parts> parts(detail::set_count);
+            for (std::size_t bits = 0; bits < detail::set_count; ++bits) {
+                parts[bits] = split_into_ord_horn(
+                    relation_set::from_bits(static_cast<relation_set::bits_type>(bits)));
+            }
+            return parts;
+        }();
+        return table[set.bits()];
+    }
+};
+
+} // namespace tempo::allen
+// end file tempo/allen/ord_horn.hpp
 // begin file tempo/allen/point_algebra.hpp
 // The point algebra (<, =, >) on time points: the second model of qualitative_algebra, with
 // its composition table derived at compile time from the order of integers, as Allen's is.
@@ -2046,6 +2377,82 @@ using point_algebra = point::algebra;
 
 } // namespace tempo
 // end file tempo/allen/point_algebra.hpp
+// begin file tempo/allen/random_network.hpp
+// Random qualitative networks from the standard model of the literature, A(n, d, l) (Nebel
+// 1997, "Solving hard qualitative temporal reasoning problems"; Renz & Nebel 2001): n
+// variables, each pair constrained with probability d / (n - 1) so that a variable has d
+// constrained pairs on average, and each constrained pair labelled with a non-empty relation
+// that holds each basic relation with probability l / |B|. Hard instances sit at the phase
+// transition, d ≈ 9.5 for Allen with l = 6.5. Seeded through core/random.hpp: the same seed
+// gives the same network everywhere.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+
+namespace tempo {
+
+/// The parameters of A(n, d, l).
+struct random_network_model {
+    std::size_t variables = 0; ///< n
+    double degree = 0;         ///< d, in [0, n - 1]
+    double label_size = 0;     ///< l, in (0, |B|]
+};
+
+/// Accepts every label.
+struct any_label {
+    template <class RelationSet>
+    [[nodiscard]] constexpr bool operator()(RelationSet) const noexcept {
+        return true;
+    }
+};
+
+/// A network of A(n, d, l). A label is drawn again when it is empty or `accept` refuses it
+/// (the model restricted to a subclass, such as Nebel's H(n, d, l) with ORD-Horn labels);
+/// `accept` must take some non-empty relation, or this never ends.
+template <qualitative_algebra Algebra, class Accept = any_label>
+[[nodiscard]] constraint_network<Algebra> random_network(const random_network_model& model,
+                                                         std::uint64_t seed, Accept accept = {}) {
+    const double count = static_cast<double>(Algebra::relation_count);
+    const double largest_degree =
+        model.variables < 2 ? 0.0 : static_cast<double>(model.variables - 1);
+    if (!(model.degree >= 0.0 && model.degree <= largest_degree)) {
+        throw input_error("random_network: degree " + format_number(model.degree) +
+                          " is not in [0, " + format_number(largest_degree) + "] for " +
+                          std::to_string(model.variables) + " variables");
+    }
+    if (!(model.label_size > 0.0 && model.label_size <= count)) {
+        throw input_error("random_network: label size " + format_number(model.label_size) +
+                          " is not in (0, " + format_number(count) + "]");
+    }
+    using relation_set = typename Algebra::relation_set;
+    random_engine engine(seed);
+    const double constrained = model.variables < 2 ? 0.0 : model.degree / largest_degree;
+    const double member = model.label_size / count;
+    constraint_network<Algebra> network(model.variables);
+    for (std::size_t i = 0; i < model.variables; ++i) {
+        for (std::size_t j = i + 1; j < model.variables; ++j) {
+            if (!(uniform_unit(engine) < constrained)) {
+                continue;
+            }
+            relation_set label;
+            while (label.empty() || !accept(label)) {
+                label = relation_set{};
+                for (const auto r : Algebra::basic_relations()) {
+                    if (uniform_unit(engine) < member) {
+                        label.insert(r);
+                    }
+                }
+            }
+            network.set(i, j, label);
+        }
+    }
+    return network;
+}
+
+} // namespace tempo
+// end file tempo/allen/random_network.hpp
 
 // begin file tempo/timing/interval.hpp
 // A closed time interval [start, end] in seconds, the unit every other part of tempo builds
@@ -11049,6 +11456,416 @@ assignment_list<Algebra> rank_all_assignments(const assignment_problem<Algebra>&
 
 } // namespace tempo
 // end file tempo/search/assignment_list.hpp
+// begin file tempo/search/consistency.hpp
+// Deciding a qualitative network: is there a scenario (one basic relation per pair, every
+// triangle closed) within its relations, and which? Backtracking over a trailed network with
+// path consistency after every decision (Ladkin & Reinefeld 1992; Nebel 1997; the design of
+// GQR): choose the open pair with the fewest relations (the most constrained one on ties),
+// split its relation into the parts of a splitting policy, try the least restrictive part
+// first, undo through the trail on failure. With ORD-Horn splitting for Allen the search
+// stops where every pair is ORD-Horn, because path consistency decides such networks (Nebel &
+// Bürckert 1995); with basic splitting it stops at a path-consistent scenario, which for
+// Allen's and the point algebra is consistent.
+//
+// Memory is the network, its trail and one frame per decision on the current path: O(pairs).
+// The budget counts decisions, never time, so every answer is the same on any machine.
+
+#include <boost/container/static_vector.hpp>
+
+#include <algorithm>
+#include <array>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <ranges>
+#include <string_view>
+#include <vector>
+
+// begin file tempo/search/trailed_network.hpp
+// The network a backtracking search narrows and restores: a dense n x n matrix of relation
+// sets, kept converse-consistent, with a trail (undo log) of every narrowing. A search marks
+// the trail before a decision and undoes to the mark when the decision fails, so its memory
+// is the matrix and the trail, never a copy per depth. Along one path each pair narrows at
+// most |B| times (every narrowing removes a relation), so the trail holds at most |B| entries
+// per pair: memory proportional to the network (GQR, Gantner, Westphal & Wölfl 2008, splits
+// its search the same way into network, trail, propagator and heuristics).
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+
+namespace tempo {
+
+template <qualitative_algebra Algebra>
+class trailed_network {
+public:
+    using relation_set = typename Algebra::relation_set;
+
+    explicit trailed_network(const constraint_network<Algebra>& network)
+        : size_(network.size()), relations_(size_ * size_) {
+        for (std::size_t i = 0; i < size_; ++i) {
+            for (std::size_t j = 0; j < size_; ++j) {
+                relations_[i * size_ + j] = network(i, j);
+            }
+        }
+    }
+
+    [[nodiscard]] std::size_t size() const noexcept { return size_; }
+
+    /// The relations of i to j (unchecked indices).
+    [[nodiscard]] relation_set operator()(std::size_t i, std::size_t j) const noexcept {
+        return relations_[i * size_ + j];
+    }
+
+    /// Sets the relations of i to j to `relations` and of j to i to their converse, recording
+    /// what they were. Only ever narrows, which is what bounds the trail.
+    void narrow(std::size_t i, std::size_t j, relation_set relations) {
+        const std::size_t cell = i * size_ + j;
+        trail_.push_back(
+            {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), relations_[cell]});
+        relations_[cell] = relations;
+        relations_[j * size_ + i] = Algebra::converse(relations);
+    }
+
+    /// A point to undo to.
+    [[nodiscard]] std::size_t mark() const noexcept { return trail_.size(); }
+
+    /// Restores every pair narrowed since `mark`, latest first.
+    void undo_to(std::size_t mark) noexcept {
+        while (trail_.size() > mark) {
+            const entry& last = trail_.back();
+            relations_[last.first * size_ + last.second] = last.previous;
+            relations_[last.second * size_ + last.first] = Algebra::converse(last.previous);
+            trail_.pop_back();
+        }
+    }
+
+    /// The entries the trail holds now (for memory accounting and tests).
+    [[nodiscard]] std::size_t trail_size() const noexcept { return trail_.size(); }
+
+    /// The current relations as a constraint_network.
+    [[nodiscard]] constraint_network<Algebra> network() const {
+        constraint_network<Algebra> copy(size_);
+        for (std::size_t i = 0; i < size_; ++i) {
+            for (std::size_t j = i + 1; j < size_; ++j) {
+                copy.set(i, j, (*this)(i, j));
+            }
+        }
+        return copy;
+    }
+
+private:
+    struct entry {
+        std::uint32_t first;
+        std::uint32_t second;
+        relation_set previous;
+    };
+
+    std::size_t size_ = 0;
+    std::vector<relation_set> relations_;
+    std::vector<entry> trail_;
+};
+
+} // namespace tempo
+// end file tempo/search/trailed_network.hpp
+
+namespace tempo {
+
+/// How a consistency search branches: `tractable(r)` says that path consistency decides
+/// networks whose every relation is like r, so a pair with such a relation needs no split;
+/// `parts(r)` splits any other relation into disjoint relations whose union it is, each
+/// tractable, in the order to try them.
+template <class Policy, class Algebra>
+concept splitting_policy =
+    qualitative_algebra<Algebra> && requires(typename Algebra::relation_set relations) {
+        { Policy::tractable(relations) } -> std::same_as<bool>;
+        { Policy::parts(relations) } -> std::ranges::forward_range;
+        requires std::same_as<std::ranges::range_value_t<decltype(Policy::parts(relations))>,
+                              typename Algebra::relation_set>;
+    };
+
+/// Splits into basic relations: a scenario is the only network it leaves unsplit.
+template <qualitative_algebra Algebra>
+struct basic_splitting {
+    using relation_set = typename Algebra::relation_set;
+
+    [[nodiscard]] static bool tractable(relation_set relations) noexcept {
+        return relations.size() <= 1;
+    }
+    [[nodiscard]] static boost::container::static_vector<relation_set, Algebra::relation_count>
+    parts(relation_set relations) noexcept {
+        boost::container::static_vector<relation_set, Algebra::relation_count> singletons;
+        for (const auto r : relations) {
+            singletons.push_back(relation_set{r});
+        }
+        return singletons;
+    }
+};
+
+/// What a consistency search concluded.
+enum class consistency_verdict {
+    consistent,   ///< a scenario exists (and is returned when one was asked for)
+    inconsistent, ///< no scenario exists: the search explored every split
+    undecided,    ///< the decision budget ran out first
+};
+
+[[nodiscard]] constexpr std::string_view to_string(consistency_verdict verdict) noexcept {
+    switch (verdict) {
+    case consistency_verdict::consistent: return "consistent";
+    case consistency_verdict::inconsistent: return "inconsistent";
+    case consistency_verdict::undecided: return "undecided";
+    }
+    return "?";
+}
+inline std::ostream& operator<<(std::ostream& out, consistency_verdict verdict) {
+    return out << to_string(verdict);
+}
+
+struct consistency_options {
+    /// Decisions at most; 0 for no limit. Reaching it gives `undecided`.
+    std::size_t decision_limit = 0;
+};
+
+template <qualitative_algebra Algebra>
+struct consistency_result {
+    consistency_verdict verdict = consistency_verdict::undecided;
+    /// A scenario of the network, from find_scenario when it is consistent.
+    std::optional<constraint_network<Algebra>> scenario;
+    std::size_t decisions = 0;  ///< parts tried
+    std::size_t backtracks = 0; ///< pairs whose every part failed
+    /// Revisions and compositions of path consistency, summed over the whole search.
+    path_consistency_result propagation;
+    /// The most trail entries held at once: the search's memory beyond the network.
+    std::size_t peak_trail = 0;
+    /// The deepest path of decisions.
+    std::size_t peak_depth = 0;
+};
+
+namespace detail {
+
+template <qualitative_algebra Algebra, splitting_policy<Algebra> Split>
+class consistency_search {
+public:
+    using relation_set = typename Algebra::relation_set;
+
+    consistency_search(const constraint_network<Algebra>& network,
+                       const consistency_options& options)
+        : network_(network), options_(options) {
+        queue_.reset(network.size());
+    }
+
+    /// Runs the search; with `scenario`, goes on splitting into basic relations until every
+    /// pair holds one.
+    consistency_result<Algebra> run(bool scenario) {
+        consistency_result<Algebra> result;
+        result.verdict = solve(scenario, result);
+        if (result.verdict == consistency_verdict::consistent && scenario) {
+            result.scenario = network_.network();
+        }
+        return result;
+    }
+
+private:
+    using parts_type = boost::container::static_vector<relation_set, Algebra::relation_count>;
+
+    /// A decision on the current path: the pair, its parts, the next one to try, and the
+    /// trail's mark before the first was tried.
+    struct frame {
+        std::uint32_t first;
+        std::uint32_t second;
+        parts_type parts;
+        std::uint8_t next;
+        std::size_t mark;
+    };
+
+    consistency_verdict solve(bool scenario, consistency_result<Algebra>& result) {
+        for (std::size_t i = 0; i < network_.size(); ++i) {
+            for (std::size_t j = i + 1; j < network_.size(); ++j) {
+                if (network_(i, j).empty()) {
+                    return consistency_verdict::inconsistent;
+                }
+            }
+        }
+        queue_.push_constrained(network_);
+        if (!propagate(result)) {
+            return consistency_verdict::inconsistent;
+        }
+        std::vector<frame> path;
+        while (true) {
+            if (!open_frame(scenario, path)) {
+                return consistency_verdict::consistent;
+            }
+            result.peak_depth = path.size() > result.peak_depth ? path.size() : result.peak_depth;
+            // Try parts of the deepest frame until one propagates, backtracking through
+            // exhausted frames.
+            while (true) {
+                frame& top = path.back();
+                if (top.next == top.parts.size()) {
+                    network_.undo_to(top.mark);
+                    path.pop_back();
+                    ++result.backtracks;
+                    if (path.empty()) {
+                        return consistency_verdict::inconsistent;
+                    }
+                    continue;
+                }
+                if (options_.decision_limit != 0 && result.decisions == options_.decision_limit) {
+                    return consistency_verdict::undecided;
+                }
+                ++result.decisions;
+                network_.undo_to(top.mark);
+                const relation_set part = top.parts[top.next++];
+                if (part != network_(top.first, top.second)) {
+                    network_.narrow(top.first, top.second, part);
+                    queue_.push(top.first, top.second, part);
+                }
+                const bool consistent = propagate(result);
+                result.peak_trail = network_.trail_size() > result.peak_trail
+                                        ? network_.trail_size()
+                                        : result.peak_trail;
+                if (consistent) {
+                    break;
+                }
+            }
+        }
+    }
+
+    bool propagate(consistency_result<Algebra>& result) {
+        path_consistency_result step;
+        queue_.propagate(network_, step);
+        result.propagation.revisions += step.revisions;
+        result.propagation.compositions += step.compositions;
+        return step.consistent;
+    }
+
+    /// The open pair with the fewest relations, on ties the most constrained one (its two
+    /// variables have the most constrained pairs: van Beek & Manchak 1996), then the lowest
+    /// pair, so that the search is the same everywhere.
+    struct candidate {
+        std::size_t size = Algebra::relation_count + 1;
+        std::size_t degree = 0;
+        std::size_t first = 0;
+        std::size_t second = 0;
+
+        [[nodiscard]] bool found() const noexcept { return size <= Algebra::relation_count; }
+        void offer(std::size_t relations, std::size_t constrained, std::size_t i,
+                   std::size_t j) noexcept {
+            if (relations < size || (relations == size && constrained > degree)) {
+                *this = {relations, constrained, i, j};
+            }
+        }
+    };
+
+    /// Pushes a frame for the next pair to split; false when none is left. Pairs that Split
+    /// calls intractable come first, split by Split; then, with `scenario`, pairs of more
+    /// than one relation, split into basic relations.
+    bool open_frame(bool scenario, std::vector<frame>& path) {
+        candidate intractable;
+        candidate ambiguous;
+        // Each variable's constrained pairs, counted anew: they change with every decision.
+        degree_.assign(network_.size(), 0);
+        for (std::size_t i = 0; i < network_.size(); ++i) {
+            for (std::size_t j = i + 1; j < network_.size(); ++j) {
+                if (!network_(i, j).is_universe()) {
+                    ++degree_[i];
+                    ++degree_[j];
+                }
+            }
+        }
+        for (std::size_t i = 0; i < network_.size(); ++i) {
+            for (std::size_t j = i + 1; j < network_.size(); ++j) {
+                const relation_set relations = network_(i, j);
+                if (relations.size() <= 1) {
+                    continue;
+                }
+                if (!Split::tractable(relations)) {
+                    intractable.offer(relations.size(), degree_[i] + degree_[j], i, j);
+                } else if (scenario) {
+                    ambiguous.offer(relations.size(), degree_[i] + degree_[j], i, j);
+                }
+            }
+        }
+        const candidate& chosen = intractable.found() ? intractable : ambiguous;
+        if (!chosen.found()) {
+            return false;
+        }
+        frame opened{static_cast<std::uint32_t>(chosen.first),
+                     static_cast<std::uint32_t>(chosen.second),
+                     {},
+                     0,
+                     network_.mark()};
+        const relation_set relations = network_(chosen.first, chosen.second);
+        if (intractable.found()) {
+            const auto& parts = Split::parts(relations);
+            opened.parts.assign(parts.begin(), parts.end());
+        } else {
+            const auto parts = basic_splitting<Algebra>::parts(relations);
+            opened.parts.assign(parts.begin(), parts.end());
+        }
+        // The least restrictive part first (van Beek & Manchak 1996): the one whose
+        // compositions leave the most relations, so that it prunes the neighbours least.
+        std::stable_sort(opened.parts.begin(), opened.parts.end(),
+                         [](relation_set left, relation_set right) {
+                             return permissiveness(left) > permissiveness(right);
+                         });
+        path.push_back(opened);
+        return true;
+    }
+
+    std::vector<std::size_t> degree_;
+    /// The sum over a relation's members b of |b ∘ c| over every basic relation c.
+    [[nodiscard]] static std::size_t permissiveness(relation_set relations) noexcept {
+        static constexpr auto of_basic = [] {
+            std::array<std::size_t, Algebra::relation_count> sizes{};
+            std::size_t at = 0;
+            for (const auto b : Algebra::basic_relations()) {
+                for (const auto c : Algebra::basic_relations()) {
+                    sizes[at] += Algebra::compose(b, c).size();
+                }
+                ++at;
+            }
+            return sizes;
+        }();
+        std::size_t sum = 0;
+        for (const auto b : relations) {
+            sum += of_basic[static_cast<std::size_t>(b)];
+        }
+        return sum;
+    }
+
+    trailed_network<Algebra> network_;
+    path_consistency_queue<Algebra> queue_;
+    consistency_options options_;
+};
+
+} // namespace detail
+
+/// Decides whether `network` has a scenario. Split is the splitting policy (basic relations by
+/// default; allen::ord_horn_splitting for Allen's algebra is much faster on hard networks).
+template <qualitative_algebra Algebra, splitting_policy<Algebra> Split = basic_splitting<Algebra>>
+[[nodiscard]] consistency_result<Algebra> check_consistency(
+    const constraint_network<Algebra>& network, const consistency_options& options = {}) {
+    return detail::consistency_search<Algebra, Split>(network, options).run(false);
+}
+
+/// Like check_consistency, and when consistent returns a scenario of the network.
+template <qualitative_algebra Algebra, splitting_policy<Algebra> Split = basic_splitting<Algebra>>
+[[nodiscard]] consistency_result<Algebra> find_scenario(const constraint_network<Algebra>& network,
+                                                        const consistency_options& options = {}) {
+    return detail::consistency_search<Algebra, Split>(network, options).run(true);
+}
+
+/// True when `network` has a scenario; searches without a budget.
+template <qualitative_algebra Algebra, splitting_policy<Algebra> Split = basic_splitting<Algebra>>
+[[nodiscard]] bool is_consistent(const constraint_network<Algebra>& network) {
+    return check_consistency<Algebra, Split>(network).verdict == consistency_verdict::consistent;
+}
+
+} // namespace tempo
+// end file tempo/search/consistency.hpp
 // begin file tempo/search/ranked_assignments.hpp
 // Ranked enumeration: complete assignments one at a time, in exact descending score order
 // (ties by the smaller relation sequence in pair order), computed lazily by best-first
@@ -18753,6 +19570,240 @@ inline void write_assignments(const std::filesystem::path& file,
 
 } // namespace tempo
 // end file tempo/io/plan_json.hpp
+// begin file tempo/io/qualitative_network.hpp
+// Qualitative networks in the text format of the qualitative reasoners GQR and SparQ, so that
+// tempo reads their benchmark files and they read tempo's:
+//
+//     9 #a comment, kept as the network's name
+//     0 1 ( < m )
+//     0 2 ( d di )
+//     .
+//
+// The first line gives the largest variable index N (the network has N + 1 variables) and,
+// after '#', an optional comment. Each further line constrains one pair: the relation of
+// variable i to variable j is one of the basic relations listed in parentheses, by the short
+// names of the algebra (Allen: < m o fi di si = s d f oi mi >); a pair constrained twice gets
+// the intersection, "j i" the converse. A line with only "." ends the network; a file may hold
+// several. Blank lines and lines that start with '#' are skipped. Errors name the source and
+// the line.
+
+#include <cstddef>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+
+namespace tempo {
+
+/// The most variables a network file may declare: the network is a dense matrix, so a typo in
+/// the header must not allocate gigabytes (10,000 variables hold 200 MB).
+inline constexpr std::size_t max_network_variables = 10'000;
+
+template <qualitative_algebra Algebra>
+struct named_network {
+    std::string name; ///< the header's comment, trimmed
+    constraint_network<Algebra> network;
+};
+
+namespace detail {
+
+/// Splits a line into words, with '(' and ')' words of their own however they are spaced.
+[[nodiscard]] inline std::vector<std::string_view> network_words(std::string_view line) {
+    std::vector<std::string_view> words;
+    std::size_t at = 0;
+    while (at < line.size()) {
+        const char c = line[at];
+        if (c == ' ' || c == '\t' || c == '\r') {
+            ++at;
+        } else if (c == '(' || c == ')') {
+            words.push_back(line.substr(at, 1));
+            ++at;
+        } else {
+            const std::size_t start = at;
+            while (at < line.size() && line[at] != ' ' && line[at] != '\t' && line[at] != '\r' &&
+                   line[at] != '(' && line[at] != ')') {
+                ++at;
+            }
+            words.push_back(line.substr(start, at - start));
+        }
+    }
+    return words;
+}
+
+/// A variable index: decimal digits only, no sign, below `limit`.
+[[nodiscard]] inline std::optional<std::size_t> network_index(std::string_view word,
+                                                              std::size_t limit) {
+    if (word.empty() || word.size() > 9) {
+        return std::nullopt;
+    }
+    std::size_t value = 0;
+    for (const char c : word) {
+        if (c < '0' || c > '9') {
+            return std::nullopt;
+        }
+        value = value * 10 + static_cast<std::size_t>(c - '0');
+    }
+    if (value >= limit) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+[[nodiscard]] inline std::string_view trimmed(std::string_view text) {
+    while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) {
+        text.remove_prefix(1);
+    }
+    while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r')) {
+        text.remove_suffix(1);
+    }
+    return text;
+}
+
+template <qualitative_algebra Algebra>
+[[nodiscard]] std::optional<typename Algebra::relation> network_relation(std::string_view name) {
+    for (const auto r : Algebra::basic_relations()) {
+        if (name == short_name(r)) {
+            return r;
+        }
+    }
+    return std::nullopt;
+}
+
+template <qualitative_algebra Algebra>
+[[nodiscard]] std::string known_relation_names() {
+    std::string known;
+    for (const auto r : Algebra::basic_relations()) {
+        known += known.empty() ? "" : " ";
+        known += short_name(r);
+    }
+    return known;
+}
+
+} // namespace detail
+
+/// Every network of `text`, in order. `source` names the text in errors (a file name).
+template <qualitative_algebra Algebra>
+[[nodiscard]] std::vector<named_network<Algebra>> parse_qualitative_networks(
+    std::string_view text, std::string_view source = "network") {
+    std::vector<named_network<Algebra>> networks;
+    std::optional<named_network<Algebra>> current;
+    std::size_t header_line = 0;
+    std::size_t number = 0;
+    const auto fail = [&](const std::string& what) -> input_error {
+        return input_error(std::string(source) + ":" + std::to_string(number) + ": " + what);
+    };
+    std::size_t at = 0;
+    while (at < text.size()) {
+        const std::size_t end = text.find('\n', at);
+        const std::string_view raw =
+            text.substr(at, end == std::string_view::npos ? std::string_view::npos : end - at);
+        at = end == std::string_view::npos ? text.size() : end + 1;
+        ++number;
+        const std::string_view line = detail::trimmed(raw);
+        if (line.empty() || line.front() == '#') {
+            continue;
+        }
+        if (line.find('\0') != std::string_view::npos) {
+            throw fail("a NUL byte inside the line");
+        }
+        if (!current) {
+            const std::size_t hash = line.find('#');
+            const std::string_view count = detail::trimmed(line.substr(0, hash));
+            const std::optional<std::size_t> largest =
+                detail::network_index(count, max_network_variables);
+            if (!largest) {
+                throw fail("expected a header with the largest variable index (0 to " +
+                           std::to_string(max_network_variables - 1) +
+                           ") and an optional #comment, got \"" + std::string(line) + "\"");
+            }
+            current.emplace();
+            current->name = hash == std::string_view::npos
+                                ? std::string()
+                                : std::string(detail::trimmed(line.substr(hash + 1)));
+            current->network = constraint_network<Algebra>(*largest + 1);
+            header_line = number;
+            continue;
+        }
+        if (line == ".") {
+            networks.push_back(std::move(*current));
+            current.reset();
+            continue;
+        }
+        const std::vector<std::string_view> words = detail::network_words(line);
+        const std::size_t size = current->network.size();
+        const auto index = [&](std::string_view word, const char* which) {
+            const std::optional<std::size_t> found = detail::network_index(word, size);
+            if (!found) {
+                throw fail(std::string("the ") + which + " variable \"" + std::string(word) +
+                           "\" is not an index from 0 to " + std::to_string(size - 1) +
+                           " (the header on line " + std::to_string(header_line) + " declares " +
+                           std::to_string(size) + " variables)");
+            }
+            return *found;
+        };
+        if (words.size() < 4 || words[2] != "(" || words.back() != ")") {
+            throw fail("expected \"i j ( relation ... )\" or \".\", got \"" + std::string(line) +
+                       "\"");
+        }
+        const std::size_t i = index(words[0], "first");
+        const std::size_t j = index(words[1], "second");
+        if (i == j) {
+            throw fail("the pair (" + std::to_string(i) + ", " + std::to_string(j) +
+                       ") relates a variable to itself");
+        }
+        typename Algebra::relation_set relations;
+        for (std::size_t w = 3; w + 1 < words.size(); ++w) {
+            const auto r = detail::network_relation<Algebra>(words[w]);
+            if (!r) {
+                throw fail("unknown relation \"" + std::string(words[w]) + "\" (expected " +
+                           detail::known_relation_names<Algebra>() + ")");
+            }
+            relations.insert(*r);
+        }
+        current->network.constrain(i, j, relations);
+    }
+    if (current) {
+        throw fail("the network that starts on line " + std::to_string(header_line) +
+                   " has no closing \".\"");
+    }
+    return networks;
+}
+
+/// `network` in the format above, with `name` as the header's comment: every pair that is not
+/// the universe, lower variable first, then ".".
+template <qualitative_algebra Algebra>
+[[nodiscard]] std::string format_qualitative_network(const constraint_network<Algebra>& network,
+                                                     std::string_view name = {}) {
+    if (network.size() == 0) {
+        throw input_error("format_qualitative_network: a network of no variables has no "
+                          "largest index to write");
+    }
+    std::ostringstream out;
+    out << network.size() - 1;
+    if (!name.empty()) {
+        out << " #" << name;
+    }
+    out << '\n';
+    for (std::size_t i = 0; i < network.size(); ++i) {
+        for (std::size_t j = i + 1; j < network.size(); ++j) {
+            if (network(i, j).is_universe()) {
+                continue;
+            }
+            out << i << ' ' << j << " (";
+            for (const auto r : network(i, j)) {
+                out << ' ' << short_name(r);
+            }
+            out << " )\n";
+        }
+    }
+    out << ".\n";
+    return out.str();
+}
+
+} // namespace tempo
+// end file tempo/io/qualitative_network.hpp
 // begin file tempo/io/svg.hpp
 // Pictures as standalone SVG text: a Gantt chart of a plan (one lane per hand, optionally the
 // demonstrations beneath it) and a line chart with spread bands (learning curves). The output

@@ -52,7 +52,7 @@ tempo_cli_test(evaluate_too_few 2 "tempo evaluate: the learning curve needs at l
 tempo_cli_test(duplicate_member 2 "duplicate_member.json: /task: this member is given twice"
                plan ${CMAKE_CURRENT_SOURCE_DIR}/duplicate_member.json)
 tempo_cli_test(unknown_option 2 "--bogus" plan --bogus)
-tempo_cli_test(unknown_subcommand 2 "tempo: unknown subcommand \"frobnicate\" \\(expected one of: plan assignments evaluate inspect modes\\)" frobnicate)
+tempo_cli_test(unknown_subcommand 2 "tempo: unknown subcommand \"frobnicate\" \\(expected one of: plan assignments evaluate inspect modes consistency closure\\)" frobnicate)
 tempo_cli_test(time_limit_nan 2 "--time-limit: Value nan is not a finite number at least 0" plan --time-limit nan)
 tempo_cli_test(time_limit_inf 2 "--time-limit: Value inf is not a finite number at least 0" plan --time-limit inf)
 tempo_cli_test(time_limit_negative 2 "--time-limit: Value -1 is not a finite number at least 0" plan --time-limit -1)
@@ -62,3 +62,15 @@ tempo_cli_test(output_is_input 2 "--json .*duplicate_member.json is the input fi
 tempo_cli_test(outputs_collide 2 "--json and --svg name one file, .*cli-collide.out: one output would replace the other"
                plan --synthetic 5 --json ${CMAKE_CURRENT_BINARY_DIR}/cli-collide.out --svg ${CMAKE_CURRENT_BINARY_DIR}/cli-collide.out)
 tempo_cli_test(no_subcommand 2 "subcommand" )
+tempo_cli_test(consistency 0 "chain: consistent \\(3 variables.*cycle: inconsistent"
+               consistency ${CMAKE_CURRENT_SOURCE_DIR}/networks.csp)
+tempo_cli_test(consistency_scenario 0 "chain, a scenario\n0 1 \\( < \\)\n0 2 \\( < \\)\n1 2 \\( < \\)\n\\."
+               consistency ${CMAKE_CURRENT_SOURCE_DIR}/networks.csp --scenario --split basic)
+tempo_cli_test(closure 0 "2 #chain\n0 1 \\( < m \\)\n0 2 \\( < \\)\n1 2 \\( < \\)\n\\..*cycle: inconsistent"
+               closure ${CMAKE_CURRENT_SOURCE_DIR}/networks.csp)
+tempo_cli_test(bad_network 2 "bad_network.csp:3: unknown relation \"before\" \\(expected < m o fi di si = s d f oi mi >\\)"
+               consistency ${CMAKE_CURRENT_SOURCE_DIR}/bad_network.csp)
+tempo_cli_test(closure_output_is_input 2 "--output .*networks.csp is the input file"
+               closure ${CMAKE_CURRENT_SOURCE_DIR}/networks.csp --output ${CMAKE_CURRENT_SOURCE_DIR}/networks.csp)
+tempo_cli_test(closure_output 0 "cycle: inconsistent.*wrote .*cli-closure.csp"
+               closure ${CMAKE_CURRENT_SOURCE_DIR}/networks.csp --output ${CMAKE_CURRENT_BINARY_DIR}/cli-closure.csp)

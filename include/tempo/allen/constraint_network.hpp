@@ -1,16 +1,17 @@
 // A qualitative constraint network over any qualitative_algebra: n variables and a relation
 // set for every ordered pair, kept converse-consistent, plus path consistency. The network
-// owns one dense n x n matrix; path consistency allocates only its queue.
+// owns one dense n x n matrix; path consistency (allen/path_consistency.hpp) allocates only
+// its queue.
 #pragma once
 
 #include <cstddef>
-#include <optional>
 #include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "tempo/allen/algebra_concepts.hpp"
+#include "tempo/allen/path_consistency.hpp"
 #include "tempo/core/error.hpp"
 
 namespace tempo {
@@ -118,93 +119,47 @@ private:
     std::vector<relation_set> relations_;
 };
 
-/// What path consistency found.
-struct path_consistency_result {
-    /// False when some pair was left with no possible relation.
-    bool consistent = true;
-    /// The first pair that became empty, when inconsistent.
-    std::optional<std::pair<std::size_t, std::size_t>> empty_pair;
-    /// How many times a pair's relation set was narrowed.
-    std::size_t revisions = 0;
-    /// How many set compositions were computed.
-    std::size_t compositions = 0;
-
-    explicit operator bool() const noexcept { return consistent; }
-};
-
+/// A constraint_network seen by path consistency: reads and narrows without index checks.
 template <qualitative_algebra Algebra>
 class path_consistency_access {
 public:
-    /// Narrows R(i, k) to R(i, k) ∩ R(i, j) ∘ R(j, k); reports whether it changed.
-    static bool revise(constraint_network<Algebra>& network, std::size_t i, std::size_t j,
-                       std::size_t k) noexcept {
-        const auto current = network(i, k);
-        const auto narrowed = current & Algebra::compose(network(i, j), network(j, k));
-        if (narrowed == current) {
-            return false;
-        }
-        network.assign(i, k, narrowed);
-        return true;
+    explicit path_consistency_access(constraint_network<Algebra>& network) noexcept
+        : network_(&network) {}
+
+    [[nodiscard]] std::size_t size() const noexcept { return network_->size(); }
+    [[nodiscard]] typename Algebra::relation_set operator()(std::size_t i,
+                                                            std::size_t j) const noexcept {
+        return (*network_)(i, j);
     }
+    void narrow(std::size_t i, std::size_t j, typename Algebra::relation_set relations) noexcept {
+        network_->assign(i, j, relations);
+    }
+
+private:
+    constraint_network<Algebra>* network_;
 };
 
 /// Enforces path consistency in place: afterwards R(i, k) ⊆ R(i, j) ∘ R(j, k) for all i, j, k,
 /// or the result says which pair became empty (the network is then left partly narrowed).
-/// Queue-based: a pair is revisited only through triangles on which one of its edges changed.
+/// Queue-based, lightest pair first (path_consistency_queue): a pair is revisited only
+/// through triangles on which one of its edges changed.
 template <qualitative_algebra Algebra>
 path_consistency_result enforce_path_consistency(constraint_network<Algebra>& network) {
-    using access = path_consistency_access<Algebra>;
-    const std::size_t size = network.size();
     path_consistency_result result;
-
-    std::vector<std::pair<std::size_t, std::size_t>> queue;
-    std::vector<unsigned char> queued(size * size, 0);
-    for (std::size_t i = 0; i < size; ++i) {
-        for (std::size_t j = i + 1; j < size; ++j) {
-            // A universal edge narrows nothing: every relation composed with the universe
-            // is the universe in a jointly exhaustive calculus.
-            if (!network(i, j).is_universe()) {
-                queue.emplace_back(i, j);
-                queued[i * size + j] = 1;
-            }
-        }
-    }
-    const auto enqueue = [&](std::size_t i, std::size_t j) {
-        const std::size_t low = i < j ? i : j;
-        const std::size_t high = i < j ? j : i;
-        if (queued[low * size + high] == 0) {
-            queued[low * size + high] = 1;
-            queue.emplace_back(low, high);
-        }
-    };
-    const auto narrow = [&](std::size_t i, std::size_t j, std::size_t k) {
-        ++result.compositions;
-        if (!access::revise(network, i, j, k)) {
-            return true;
-        }
-        ++result.revisions;
-        if (network(i, k).empty()) {
-            result.consistent = false;
-            result.empty_pair = std::pair{i, k};
-            return false;
-        }
-        enqueue(i, k);
-        return true;
-    };
-
-    while (!queue.empty()) {
-        const auto [i, j] = queue.back();
-        queue.pop_back();
-        queued[i * size + j] = 0;
-        for (std::size_t k = 0; k < size; ++k) {
-            if (k == i || k == j) {
-                continue;
-            }
-            if (!narrow(i, j, k) || !narrow(k, i, j)) {
+    for (std::size_t i = 0; i < network.size(); ++i) {
+        for (std::size_t j = i + 1; j < network.size(); ++j) {
+            if (network(i, j).empty()) {
+                result.consistent = false;
+                result.empty_pair = std::pair{i, j};
                 return result;
             }
         }
     }
+    path_consistency_access<Algebra> access(network);
+    path_consistency_queue<Algebra> queue;
+    queue.reset(network.size());
+    queue.push_constrained(access);
+    queue.propagate(access, result);
     return result;
 }
 

@@ -1,0 +1,325 @@
+// Deciding a qualitative network: is there a scenario (one basic relation per pair, every
+// triangle closed) within its relations, and which? Backtracking over a trailed network with
+// path consistency after every decision (Ladkin & Reinefeld 1992; Nebel 1997; the design of
+// GQR): choose the open pair with the fewest relations (the most constrained one on ties),
+// split its relation into the parts of a splitting policy, try the least restrictive part
+// first, undo through the trail on failure. With ORD-Horn splitting for Allen the search
+// stops where every pair is ORD-Horn, because path consistency decides such networks (Nebel &
+// Bürckert 1995); with basic splitting it stops at a path-consistent scenario, which for
+// Allen's and the point algebra is consistent.
+//
+// Memory is the network, its trail and one frame per decision on the current path: O(pairs).
+// The budget counts decisions, never time, so every answer is the same on any machine.
+#pragma once
+
+#include <boost/container/static_vector.hpp>
+
+#include <algorithm>
+#include <array>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <ranges>
+#include <string_view>
+#include <vector>
+
+#include "tempo/allen/algebra_concepts.hpp"
+#include "tempo/allen/constraint_network.hpp"
+#include "tempo/allen/path_consistency.hpp"
+#include "tempo/search/trailed_network.hpp"
+
+namespace tempo {
+
+/// How a consistency search branches: `tractable(r)` says that path consistency decides
+/// networks whose every relation is like r, so a pair with such a relation needs no split;
+/// `parts(r)` splits any other relation into disjoint relations whose union it is, each
+/// tractable, in the order to try them.
+template <class Policy, class Algebra>
+concept splitting_policy =
+    qualitative_algebra<Algebra> && requires(typename Algebra::relation_set relations) {
+        { Policy::tractable(relations) } -> std::same_as<bool>;
+        { Policy::parts(relations) } -> std::ranges::forward_range;
+        requires std::same_as<std::ranges::range_value_t<decltype(Policy::parts(relations))>,
+                              typename Algebra::relation_set>;
+    };
+
+/// Splits into basic relations: a scenario is the only network it leaves unsplit.
+template <qualitative_algebra Algebra>
+struct basic_splitting {
+    using relation_set = typename Algebra::relation_set;
+
+    [[nodiscard]] static bool tractable(relation_set relations) noexcept {
+        return relations.size() <= 1;
+    }
+    [[nodiscard]] static boost::container::static_vector<relation_set, Algebra::relation_count>
+    parts(relation_set relations) noexcept {
+        boost::container::static_vector<relation_set, Algebra::relation_count> singletons;
+        for (const auto r : relations) {
+            singletons.push_back(relation_set{r});
+        }
+        return singletons;
+    }
+};
+
+/// What a consistency search concluded.
+enum class consistency_verdict {
+    consistent,   ///< a scenario exists (and is returned when one was asked for)
+    inconsistent, ///< no scenario exists: the search explored every split
+    undecided,    ///< the decision budget ran out first
+};
+
+[[nodiscard]] constexpr std::string_view to_string(consistency_verdict verdict) noexcept {
+    switch (verdict) {
+    case consistency_verdict::consistent: return "consistent";
+    case consistency_verdict::inconsistent: return "inconsistent";
+    case consistency_verdict::undecided: return "undecided";
+    }
+    return "?";
+}
+inline std::ostream& operator<<(std::ostream& out, consistency_verdict verdict) {
+    return out << to_string(verdict);
+}
+
+struct consistency_options {
+    /// Decisions at most; 0 for no limit. Reaching it gives `undecided`.
+    std::size_t decision_limit = 0;
+};
+
+template <qualitative_algebra Algebra>
+struct consistency_result {
+    consistency_verdict verdict = consistency_verdict::undecided;
+    /// A scenario of the network, from find_scenario when it is consistent.
+    std::optional<constraint_network<Algebra>> scenario;
+    std::size_t decisions = 0;  ///< parts tried
+    std::size_t backtracks = 0; ///< pairs whose every part failed
+    /// Revisions and compositions of path consistency, summed over the whole search.
+    path_consistency_result propagation;
+    /// The most trail entries held at once: the search's memory beyond the network.
+    std::size_t peak_trail = 0;
+    /// The deepest path of decisions.
+    std::size_t peak_depth = 0;
+};
+
+namespace detail {
+
+template <qualitative_algebra Algebra, splitting_policy<Algebra> Split>
+class consistency_search {
+public:
+    using relation_set = typename Algebra::relation_set;
+
+    consistency_search(const constraint_network<Algebra>& network,
+                       const consistency_options& options)
+        : network_(network), options_(options) {
+        queue_.reset(network.size());
+    }
+
+    /// Runs the search; with `scenario`, goes on splitting into basic relations until every
+    /// pair holds one.
+    consistency_result<Algebra> run(bool scenario) {
+        consistency_result<Algebra> result;
+        result.verdict = solve(scenario, result);
+        if (result.verdict == consistency_verdict::consistent && scenario) {
+            result.scenario = network_.network();
+        }
+        return result;
+    }
+
+private:
+    using parts_type = boost::container::static_vector<relation_set, Algebra::relation_count>;
+
+    /// A decision on the current path: the pair, its parts, the next one to try, and the
+    /// trail's mark before the first was tried.
+    struct frame {
+        std::uint32_t first;
+        std::uint32_t second;
+        parts_type parts;
+        std::uint8_t next;
+        std::size_t mark;
+    };
+
+    consistency_verdict solve(bool scenario, consistency_result<Algebra>& result) {
+        for (std::size_t i = 0; i < network_.size(); ++i) {
+            for (std::size_t j = i + 1; j < network_.size(); ++j) {
+                if (network_(i, j).empty()) {
+                    return consistency_verdict::inconsistent;
+                }
+            }
+        }
+        queue_.push_constrained(network_);
+        if (!propagate(result)) {
+            return consistency_verdict::inconsistent;
+        }
+        std::vector<frame> path;
+        while (true) {
+            if (!open_frame(scenario, path)) {
+                return consistency_verdict::consistent;
+            }
+            result.peak_depth = path.size() > result.peak_depth ? path.size() : result.peak_depth;
+            // Try parts of the deepest frame until one propagates, backtracking through
+            // exhausted frames.
+            while (true) {
+                frame& top = path.back();
+                if (top.next == top.parts.size()) {
+                    network_.undo_to(top.mark);
+                    path.pop_back();
+                    ++result.backtracks;
+                    if (path.empty()) {
+                        return consistency_verdict::inconsistent;
+                    }
+                    continue;
+                }
+                if (options_.decision_limit != 0 && result.decisions == options_.decision_limit) {
+                    return consistency_verdict::undecided;
+                }
+                ++result.decisions;
+                network_.undo_to(top.mark);
+                const relation_set part = top.parts[top.next++];
+                if (part != network_(top.first, top.second)) {
+                    network_.narrow(top.first, top.second, part);
+                    queue_.push(top.first, top.second, part);
+                }
+                const bool consistent = propagate(result);
+                result.peak_trail = network_.trail_size() > result.peak_trail
+                                        ? network_.trail_size()
+                                        : result.peak_trail;
+                if (consistent) {
+                    break;
+                }
+            }
+        }
+    }
+
+    bool propagate(consistency_result<Algebra>& result) {
+        path_consistency_result step;
+        queue_.propagate(network_, step);
+        result.propagation.revisions += step.revisions;
+        result.propagation.compositions += step.compositions;
+        return step.consistent;
+    }
+
+    /// The open pair with the fewest relations, on ties the most constrained one (its two
+    /// variables have the most constrained pairs: van Beek & Manchak 1996), then the lowest
+    /// pair, so that the search is the same everywhere.
+    struct candidate {
+        std::size_t size = Algebra::relation_count + 1;
+        std::size_t degree = 0;
+        std::size_t first = 0;
+        std::size_t second = 0;
+
+        [[nodiscard]] bool found() const noexcept { return size <= Algebra::relation_count; }
+        void offer(std::size_t relations, std::size_t constrained, std::size_t i,
+                   std::size_t j) noexcept {
+            if (relations < size || (relations == size && constrained > degree)) {
+                *this = {relations, constrained, i, j};
+            }
+        }
+    };
+
+    /// Pushes a frame for the next pair to split; false when none is left. Pairs that Split
+    /// calls intractable come first, split by Split; then, with `scenario`, pairs of more
+    /// than one relation, split into basic relations.
+    bool open_frame(bool scenario, std::vector<frame>& path) {
+        candidate intractable;
+        candidate ambiguous;
+        // Each variable's constrained pairs, counted anew: they change with every decision.
+        degree_.assign(network_.size(), 0);
+        for (std::size_t i = 0; i < network_.size(); ++i) {
+            for (std::size_t j = i + 1; j < network_.size(); ++j) {
+                if (!network_(i, j).is_universe()) {
+                    ++degree_[i];
+                    ++degree_[j];
+                }
+            }
+        }
+        for (std::size_t i = 0; i < network_.size(); ++i) {
+            for (std::size_t j = i + 1; j < network_.size(); ++j) {
+                const relation_set relations = network_(i, j);
+                if (relations.size() <= 1) {
+                    continue;
+                }
+                if (!Split::tractable(relations)) {
+                    intractable.offer(relations.size(), degree_[i] + degree_[j], i, j);
+                } else if (scenario) {
+                    ambiguous.offer(relations.size(), degree_[i] + degree_[j], i, j);
+                }
+            }
+        }
+        const candidate& chosen = intractable.found() ? intractable : ambiguous;
+        if (!chosen.found()) {
+            return false;
+        }
+        frame opened{static_cast<std::uint32_t>(chosen.first),
+                     static_cast<std::uint32_t>(chosen.second),
+                     {},
+                     0,
+                     network_.mark()};
+        const relation_set relations = network_(chosen.first, chosen.second);
+        if (intractable.found()) {
+            const auto& parts = Split::parts(relations);
+            opened.parts.assign(parts.begin(), parts.end());
+        } else {
+            const auto parts = basic_splitting<Algebra>::parts(relations);
+            opened.parts.assign(parts.begin(), parts.end());
+        }
+        // The least restrictive part first (van Beek & Manchak 1996): the one whose
+        // compositions leave the most relations, so that it prunes the neighbours least.
+        std::stable_sort(opened.parts.begin(), opened.parts.end(),
+                         [](relation_set left, relation_set right) {
+                             return permissiveness(left) > permissiveness(right);
+                         });
+        path.push_back(opened);
+        return true;
+    }
+
+    std::vector<std::size_t> degree_;
+    /// The sum over a relation's members b of |b ∘ c| over every basic relation c.
+    [[nodiscard]] static std::size_t permissiveness(relation_set relations) noexcept {
+        static constexpr auto of_basic = [] {
+            std::array<std::size_t, Algebra::relation_count> sizes{};
+            std::size_t at = 0;
+            for (const auto b : Algebra::basic_relations()) {
+                for (const auto c : Algebra::basic_relations()) {
+                    sizes[at] += Algebra::compose(b, c).size();
+                }
+                ++at;
+            }
+            return sizes;
+        }();
+        std::size_t sum = 0;
+        for (const auto b : relations) {
+            sum += of_basic[static_cast<std::size_t>(b)];
+        }
+        return sum;
+    }
+
+    trailed_network<Algebra> network_;
+    path_consistency_queue<Algebra> queue_;
+    consistency_options options_;
+};
+
+} // namespace detail
+
+/// Decides whether `network` has a scenario. Split is the splitting policy (basic relations by
+/// default; allen::ord_horn_splitting for Allen's algebra is much faster on hard networks).
+template <qualitative_algebra Algebra, splitting_policy<Algebra> Split = basic_splitting<Algebra>>
+[[nodiscard]] consistency_result<Algebra> check_consistency(
+    const constraint_network<Algebra>& network, const consistency_options& options = {}) {
+    return detail::consistency_search<Algebra, Split>(network, options).run(false);
+}
+
+/// Like check_consistency, and when consistent returns a scenario of the network.
+template <qualitative_algebra Algebra, splitting_policy<Algebra> Split = basic_splitting<Algebra>>
+[[nodiscard]] consistency_result<Algebra> find_scenario(const constraint_network<Algebra>& network,
+                                                        const consistency_options& options = {}) {
+    return detail::consistency_search<Algebra, Split>(network, options).run(true);
+}
+
+/// True when `network` has a scenario; searches without a budget.
+template <qualitative_algebra Algebra, splitting_policy<Algebra> Split = basic_splitting<Algebra>>
+[[nodiscard]] bool is_consistent(const constraint_network<Algebra>& network) {
+    return check_consistency<Algebra, Split>(network).verdict == consistency_verdict::consistent;
+}
+
+} // namespace tempo
