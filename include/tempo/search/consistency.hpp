@@ -2,19 +2,19 @@
 // triangle closed) within its relations, and which? Backtracking over a trailed network with
 // path consistency after every decision (Ladkin & Reinefeld 1992; Nebel 1997; the design of
 // GQR): choose the open pair with the fewest relations (the most constrained one on ties),
-// split its relation into the parts of a splitting policy, try the least restrictive part
-// first, undo through the trail on failure. With ORD-Horn splitting for Allen the search
-// stops where every pair is ORD-Horn, because path consistency decides such networks (Nebel &
+// try its least restrictive part under a splitting policy, and when that fails the rest of
+// its relation; undo through the trail. With ORD-Horn splitting for Allen the search stops
+// where every pair is ORD-Horn, because path consistency decides such networks (Nebel &
 // Bürckert 1995); with basic splitting it stops at a path-consistent scenario, which for
 // Allen's and the point algebra is consistent.
 //
-// Memory is the network, its trail and one frame per decision on the current path: O(pairs).
-// The budget counts decisions, never time, so every answer is the same on any machine.
+// Memory is the network, its trail and one small frame per decision on the current path:
+// O(pairs). The budget counts decisions, never time, so every answer is the same on any
+// machine.
 #pragma once
 
 #include <boost/container/static_vector.hpp>
 
-#include <algorithm>
 #include <array>
 #include <concepts>
 #include <cstddef>
@@ -127,16 +127,16 @@ public:
     }
 
 private:
-    using parts_type = boost::container::static_vector<relation_set, Algebra::relation_count>;
-
-    /// A decision on the current path: the pair, its parts, the next one to try, and the
-    /// trail's mark before the first was tried.
+    /// A decision on the current path, branching two ways (as CSP solvers do): first the pair
+    /// takes one part of its relation; when that fails, the rest of the relation, and the
+    /// search chooses anew below it. The refutation of a part thus propagates, and a pair
+    /// whose rest is still open competes with every other pair for the next decision.
     struct frame {
         std::uint32_t first;
         std::uint32_t second;
-        parts_type parts;
-        std::uint8_t next;
-        std::size_t mark;
+        relation_set rest;
+        bool on_rest;
+        std::size_t mark; ///< the trail before the part was tried
     };
 
     consistency_verdict solve(bool scenario, consistency_result<Algebra>& result) {
@@ -153,42 +153,58 @@ private:
         }
         std::vector<frame> path;
         while (true) {
-            if (!open_frame(scenario, path)) {
+            const std::optional<relation_set> part = open_frame(scenario, path);
+            if (!part) {
                 return consistency_verdict::consistent;
             }
             result.peak_depth = path.size() > result.peak_depth ? path.size() : result.peak_depth;
-            // Try parts of the deepest frame until one propagates, backtracking through
-            // exhausted frames.
+            if (!spend_decision(result)) {
+                return consistency_verdict::undecided;
+            }
+            if (decide(path.back(), *part, result)) {
+                continue;
+            }
+            // The part failed: take the rest of the deepest frame that has one left, undoing
+            // every frame whose both branches failed.
             while (true) {
+                if (path.empty()) {
+                    return consistency_verdict::inconsistent;
+                }
                 frame& top = path.back();
-                if (top.next == top.parts.size()) {
-                    network_.undo_to(top.mark);
+                network_.undo_to(top.mark);
+                if (top.on_rest) {
                     path.pop_back();
                     ++result.backtracks;
-                    if (path.empty()) {
-                        return consistency_verdict::inconsistent;
-                    }
                     continue;
                 }
-                if (options_.decision_limit != 0 && result.decisions == options_.decision_limit) {
+                top.on_rest = true;
+                if (!spend_decision(result)) {
                     return consistency_verdict::undecided;
                 }
-                ++result.decisions;
-                network_.undo_to(top.mark);
-                const relation_set part = top.parts[top.next++];
-                if (part != network_(top.first, top.second)) {
-                    network_.narrow(top.first, top.second, part);
-                    queue_.push(top.first, top.second, part);
-                }
-                const bool consistent = propagate(result);
-                result.peak_trail = network_.trail_size() > result.peak_trail
-                                        ? network_.trail_size()
-                                        : result.peak_trail;
-                if (consistent) {
+                if (decide(top, top.rest, result)) {
                     break;
                 }
             }
         }
+    }
+
+    /// Counts a decision; false when the budget is spent.
+    bool spend_decision(consistency_result<Algebra>& result) const noexcept {
+        if (options_.decision_limit != 0 && result.decisions == options_.decision_limit) {
+            return false;
+        }
+        ++result.decisions;
+        return true;
+    }
+
+    /// Narrows the frame's pair to `relations` and propagates; true when that is consistent.
+    bool decide(const frame& at, relation_set relations, consistency_result<Algebra>& result) {
+        network_.narrow(at.first, at.second, relations);
+        queue_.push(at.first, at.second, relations);
+        const bool consistent = propagate(result);
+        result.peak_trail =
+            network_.trail_size() > result.peak_trail ? network_.trail_size() : result.peak_trail;
+        return consistent;
     }
 
     bool propagate(consistency_result<Algebra>& result) {
@@ -217,10 +233,13 @@ private:
         }
     };
 
-    /// Pushes a frame for the next pair to split; false when none is left. Pairs that Split
-    /// calls intractable come first, split by Split; then, with `scenario`, pairs of more
-    /// than one relation, split into basic relations.
-    bool open_frame(bool scenario, std::vector<frame>& path) {
+    /// Pushes a frame for the next pair to split and returns the part to try first; nothing
+    /// when no pair is left to split. Pairs that Split calls intractable come first, split by
+    /// Split; then, with `scenario`, pairs of more than one relation, split into basic
+    /// relations. The part tried first is the least restrictive (van Beek & Manchak 1996):
+    /// the one whose compositions leave the most relations, so that it prunes the neighbours
+    /// least.
+    std::optional<relation_set> open_frame(bool scenario, std::vector<frame>& path) {
         candidate intractable;
         candidate ambiguous;
         // Each variable's constrained pairs, counted anew: they change with every decision.
@@ -248,32 +267,30 @@ private:
         }
         const candidate& chosen = intractable.found() ? intractable : ambiguous;
         if (!chosen.found()) {
-            return false;
+            return std::nullopt;
         }
-        frame opened{static_cast<std::uint32_t>(chosen.first),
-                     static_cast<std::uint32_t>(chosen.second),
-                     {},
-                     0,
-                     network_.mark()};
         const relation_set relations = network_(chosen.first, chosen.second);
+        relation_set first;
+        const auto consider = [&first](relation_set part) {
+            if (first.empty() || permissiveness(part) > permissiveness(first)) {
+                first = part;
+            }
+        };
         if (intractable.found()) {
-            const auto& parts = Split::parts(relations);
-            opened.parts.assign(parts.begin(), parts.end());
+            for (const relation_set part : Split::parts(relations)) {
+                consider(part);
+            }
         } else {
-            const auto parts = basic_splitting<Algebra>::parts(relations);
-            opened.parts.assign(parts.begin(), parts.end());
+            for (const relation_set part : basic_splitting<Algebra>::parts(relations)) {
+                consider(part);
+            }
         }
-        // The least restrictive part first (van Beek & Manchak 1996): the one whose
-        // compositions leave the most relations, so that it prunes the neighbours least.
-        std::stable_sort(opened.parts.begin(), opened.parts.end(),
-                         [](relation_set left, relation_set right) {
-                             return permissiveness(left) > permissiveness(right);
-                         });
-        path.push_back(opened);
-        return true;
+        path.push_back({static_cast<std::uint32_t>(chosen.first),
+                        static_cast<std::uint32_t>(chosen.second), relations - first, false,
+                        network_.mark()});
+        return first;
     }
 
-    std::vector<std::size_t> degree_;
     /// The sum over a relation's members b of |b ∘ c| over every basic relation c.
     [[nodiscard]] static std::size_t permissiveness(relation_set relations) noexcept {
         static constexpr auto of_basic = [] {
@@ -294,6 +311,7 @@ private:
         return sum;
     }
 
+    std::vector<std::size_t> degree_;
     trailed_network<Algebra> network_;
     path_consistency_queue<Algebra> queue_;
     consistency_options options_;
