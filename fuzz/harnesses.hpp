@@ -153,7 +153,10 @@ inline void qp_solver(std::string_view bytes) {
 /// budget, and a scenario it returns must satisfy every constraint and close every triangle.
 inline void allen_network(std::string_view bytes) {
     constexpr std::size_t searched_variables = 16;
-    for (const auto& read : parse_qualitative_networks<interval_algebra>(bytes, fuzz_source)) {
+    // A larger cap would only slow the fuzzer: the parser's limits are tested in unit-io.
+    constexpr std::size_t read_variables = 64;
+    for (const auto& read :
+         parse_qualitative_networks<interval_algebra>(bytes, fuzz_source, read_variables)) {
         const constraint_network<interval_algebra>& constraints = read.network;
         if (constraints.size() > searched_variables) {
             continue;

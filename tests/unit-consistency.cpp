@@ -6,9 +6,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <optional>
-#include <string>
-#include <utility>
 #include <vector>
 
 #include "tempo/allen/constraint_network.hpp"
@@ -109,11 +106,13 @@ TEST_CASE("ORD-Horn splitting: disjoint ORD-Horn parts whose union is the relati
             relation_set::from_bits(static_cast<relation_set::bits_type>(bits));
         const allen::relation_parts parts = allen::split_into_ord_horn(set);
         relation_set covered;
-        for (const relation_set part : parts) {
-            CHECK(allen::is_ord_horn(part));
-            CHECK_FALSE(part.empty());
-            CHECK((covered & part).empty());
-            covered |= part;
+        for (std::size_t at = 0; at < parts.size(); ++at) {
+            CHECK(allen::is_ord_horn(parts[at]));
+            CHECK_FALSE(parts[at].empty());
+            CHECK((covered & parts[at]).empty());
+            // Largest first: each part is the largest ORD-Horn subset of what is left.
+            CHECK((at == 0 || parts[at].size() <= parts[at - 1].size()));
+            covered |= parts[at];
         }
         CHECK(covered == set);
         CHECK((parts.size() == 1) == (!set.empty() && allen::is_ord_horn(set)));
@@ -121,8 +120,9 @@ TEST_CASE("ORD-Horn splitting: disjoint ORD-Horn parts whose union is the relati
         CHECK(allen::ord_horn_splitting::parts(set).size() == parts.size());
         largest_split = parts.size() > largest_split ? parts.size() : largest_split;
     }
-    // Fewer branches than basic splitting, which needs up to 13.
-    CHECK(largest_split < 13);
+    // Fewer branches than basic splitting, which needs up to 13: the greedy split needs 5 at
+    // most (and a relation of 5 parts exists, so this bound is the greedy's exact maximum).
+    CHECK(largest_split == 5);
     CHECK(allen::split_into_ord_horn(relation_set{relation::before, relation::after}).size() == 2);
 }
 
@@ -165,7 +165,7 @@ TEST_CASE_TEMPLATE("consistency search agrees with the brute-force oracle on A(n
         // n 3-8 and degrees around the phase transition of such small networks, so that both
         // answers are common.
         const std::size_t n = 3 + seed % 6;
-        const double degree = static_cast<double>(n - 1) * (seed % 2 == 0 ? 0.6 : 1.0);
+        const double degree = static_cast<double>(n - 1) * ((seed / 6) % 2 == 0 ? 0.6 : 1.0);
         const network constraints = tempo::random_network<interval_algebra>(
             {n, degree, 3.0 + static_cast<double>(seed % 5)}, seed);
         CAPTURE(seed);
@@ -208,6 +208,8 @@ TEST_CASE("path consistency decides networks of ORD-Horn relations") {
         const auto decided =
             tempo::check_consistency<interval_algebra, allen::ord_horn_splitting>(constraints);
         CHECK(decided.decisions == 0);
+        // The root's path consistency is on the trail too.
+        CHECK((decided.peak_trail > 0) == (closed != constraints));
         CHECK(decided.verdict == found.verdict);
         (path_consistent ? consistent : inconsistent) += 1;
     }
@@ -223,18 +225,17 @@ TEST_CASE("a consistency search is the same every time, stops at its decision bu
     REQUIRE(first.verdict != consistency_verdict::undecided);
     CHECK(again.verdict == first.verdict);
     CHECK(again.decisions == first.decisions);
-    CHECK(again.propagation.compositions == first.propagation.compositions);
+    CHECK(again.compositions == first.compositions);
     const std::size_t pairs = hard.size() * (hard.size() - 1) / 2;
     CHECK(first.peak_trail <= interval_algebra::relation_count * pairs);
-    if (first.decisions > 1) {
-        tempo::consistency_options budget;
-        budget.decision_limit = first.decisions - 1;
-        const auto stopped =
-            tempo::check_consistency<interval_algebra, allen::ord_horn_splitting>(hard, budget);
-        CHECK(stopped.verdict == consistency_verdict::undecided);
-        CHECK(stopped.decisions == budget.decision_limit);
-        CHECK_FALSE(stopped.scenario.has_value());
-    }
+    REQUIRE(first.decisions > 1);
+    tempo::consistency_options budget;
+    budget.decision_limit = first.decisions - 1;
+    const auto stopped =
+        tempo::check_consistency<interval_algebra, allen::ord_horn_splitting>(hard, budget);
+    CHECK(stopped.verdict == consistency_verdict::undecided);
+    CHECK(stopped.decisions == budget.decision_limit);
+    CHECK_FALSE(stopped.scenario.has_value());
     CHECK(tempo::to_string(consistency_verdict::undecided) == "undecided");
 }
 

@@ -1019,7 +1019,7 @@ TEST_CASE(
                          "frame 112");
 }
 
-TEST_CASE("qualitative networks: GQR/SparQ files are read, and written back the same") {
+TEST_CASE("qualitative networks: GQR files are read, and written back the same") {
     using tempo::interval_algebra;
     using tempo::allen::relation;
     using tempo::allen::relation_set;
@@ -1084,6 +1084,29 @@ TEST_CASE("qualitative networks: a bad file is refused with its line and what is
     CHECK(error_of(std::string_view("2\n0 1 ( <\0 )\n.\n", 15)) ==
           "bad.csp:2: a NUL byte inside the line");
     CHECK(tempo::parse_qualitative_networks<tempo::interval_algebra>("").empty());
+    // Many small headers must not add up to gigabytes: the file's pairs are capped as well.
+    std::string many;
+    for (int copy = 0; copy < 5; ++copy) {
+        many += "4\n.\n";
+    }
+    CHECK(tempo::parse_qualitative_networks<tempo::interval_algebra>(many, "many.csp", 12).size() ==
+          5);
+    many += "4\n.\n";
+    CHECK(tempo::testing::input_error_message([&] {
+              (void)tempo::parse_qualitative_networks<tempo::interval_algebra>(many, "many.csp",
+                                                                               12);
+          }) == "many.csp:11: the networks up to this one hold more pairs than one network of 12 "
+                "variables, the most a file may");
+    CHECK(tempo::testing::input_error_message([] {
+              (void)tempo::parse_qualitative_networks<tempo::interval_algebra>("12\n.\n", "big",
+                                                                               12);
+          }) == "big:1: expected a header with the largest variable index (0 to 11) and an "
+                "optional #comment, got \"12\"");
+    CHECK(tempo::testing::input_error_message([] {
+              (void)tempo::format_qualitative_network(
+                  tempo::constraint_network<tempo::interval_algebra>(2), "two\nlines");
+          }) == "format_qualitative_network: the name \"two\nlines\" has a line break, which "
+                "would end the header");
     CHECK(tempo::testing::input_error_message([] {
               (void)tempo::format_qualitative_network(
                   tempo::constraint_network<tempo::interval_algebra>(0));

@@ -5,7 +5,7 @@
 //   tempo evaluate     the learning curve and (KIT data) leave-one-subject-out, CSV + SVG
 //   tempo inspect      what is learned: kept and left-out actions, pre-assignments, subtasks,
 //                      and for chosen pairs (--pair I J) the degrees and timing components
-//   tempo consistency  decide Allen networks in the GQR/SparQ format; --scenario prints one
+//   tempo consistency  decide Allen networks in the GQR format; --scenario prints one
 //   tempo closure      their path-consistent closure
 //
 // Input: a demonstrations file in tempo's JSON format, or --bimacs DIR|segments.csv --task N

@@ -1,5 +1,5 @@
 // tempo consistency and tempo closure: qualitative networks of Allen's algebra in the format of
-// GQR and SparQ (io/qualitative_network.hpp), decided by the consistency search
+// GQR (io/qualitative_network.hpp), decided by the consistency search
 // (search/consistency.hpp) or closed under path consistency. A file may hold several networks;
 // each gets its own answer.
 #include <CLI/CLI.hpp>
@@ -113,8 +113,8 @@ namespace tempo::cli {
 subcommand add_consistency(CLI::App& app) {
     const auto given = std::make_shared<networks_command::consistency_arguments>();
     CLI::App* command = app.add_subcommand(
-        "consistency", "decide Allen networks (GQR/SparQ format): is there a scenario?");
-    command->add_option("file", given->file, "the networks, in GQR/SparQ format")
+        "consistency", "decide Allen networks (GQR format): is there a scenario?");
+    command->add_option("file", given->file, "the networks, in GQR format")
         ->required()
         ->check(CLI::ExistingFile);
     command
@@ -135,9 +135,9 @@ subcommand add_consistency(CLI::App& app) {
 
 subcommand add_closure(CLI::App& app) {
     const auto given = std::make_shared<networks_command::closure_arguments>();
-    CLI::App* command = app.add_subcommand(
-        "closure", "the path-consistent closure of Allen networks (GQR/SparQ format)");
-    command->add_option("file", given->file, "the networks, in GQR/SparQ format")
+    CLI::App* command =
+        app.add_subcommand("closure", "the path-consistent closure of Allen networks (GQR format)");
+    command->add_option("file", given->file, "the networks, in GQR format")
         ->required()
         ->check(CLI::ExistingFile);
     command->add_option("--output", given->output,

@@ -791,8 +791,9 @@ private:
 // constraint_network of this floor and the search's trailed network share this one
 // propagator. Pairs wait in a queue ordered by weight (van Beek & Manchak 1996; GQR, Gantner,
 // Westphal & Wölfl 2008): a pair with fewer relations narrows its neighbours most, so it is
-// revised first. The weight is the relation's size, so the queue is one bucket per size and
-// every operation takes constant time.
+// revised first. The weight is the relation's size when the pair was queued (a pair that
+// narrows while it waits keeps its place), so the queue is one bucket per size and every
+// operation takes constant time.
 
 #include <array>
 #include <concepts>
@@ -893,7 +894,7 @@ public:
                 }
                 if (!revise(network, i, k, middle, network(j, k), false, result) ||
                     !revise(network, k, j, network(k, i), middle, true, result)) {
-                    reset(variables_);
+                    drop_waiting();
                     return;
                 }
             }
@@ -901,6 +902,18 @@ public:
     }
 
 private:
+    /// Empties the queue after a failure, clearing only the flags of the pairs that waited: a
+    /// search fails far more often than it grows, and the flags are n² bytes.
+    void drop_waiting() noexcept {
+        for (auto& bucket : buckets_) {
+            for (const auto& [low, high] : bucket) {
+                queued_[low * variables_ + high] = 0;
+            }
+            bucket.clear();
+        }
+        waiting_ = 0;
+    }
+
     /// The lightest waiting pair; there is one.
     [[nodiscard]] std::pair<std::size_t, std::size_t> pop() {
         std::size_t weight = 0;
@@ -2097,11 +2110,11 @@ struct subclass_bits {
     std::array<std::uint64_t, set_count / 64> convex{};
 };
 
-/// Each set's lattice box and
-/// largest dimension come from the set without its lowest member's, grown by that member's;
-/// then a set is pre-convex when its box adds nothing, or only relations of lower dimension.
-/// On plain arrays: headers pay for this constant evaluation wherever
-/// they are included, and a constant evaluation pays for every call.
+/// Each set's lattice box and largest dimension come from the set without its lowest
+/// member's, grown by that member's; then a set is convex when its box adds nothing, and
+/// pre-convex when it adds only relations of lower dimension. On plain arrays: headers pay
+/// for this constant evaluation wherever they are included, and a constant evaluation pays
+/// for every call.
 inline constexpr subclass_bits subclasses = [] {
     unsigned start[relation_count] = {};
     unsigned end[relation_count] = {};
@@ -2187,8 +2200,8 @@ inline constexpr subclass_bits subclasses = [] {
     return detail::member(detail::subclasses.ord_horn, set);
 }
 
-/// True when `set` is convex: every basic relation between two of its members in the lattice
-/// is in it (the 82 non-empty convex relations, Ligozat 1994). Convex relations are ORD-Horn.
+/// True when `set` is convex: every basic relation in the lattice box its members span is in
+/// it (the 82 non-empty convex relations, Ligozat 1994). Convex relations are ORD-Horn.
 [[nodiscard]] constexpr bool is_convex(relation_set set) noexcept {
     return detail::member(detail::subclasses.convex, set);
 }
@@ -3848,11 +3861,11 @@ private:
 
     /// The last check of an optimal answer, on what is reported: dual feasibility (no
     /// inequality multiplier below 0 by more than sqrt(eps) of |G x| + |g|, per unit of its
-    /// row), stationarity, r = G x + g + A_e' u_e + A_i' u_i = 0 up to sqrt(eps) of
-    /// |G x| + |g|, and a bound on the distance to the optimum up to sqrt(eps) of the
-    /// objective's size. Rounding can leave an iterate feasible while its multipliers no longer
-    /// describe it, or give nearly parallel rows multipliers of 1e13 that turn a rounding-level
-    /// slack into a real gap; that x is not known to be the minimiser.
+    /// row), stationarity, r = G x + g + A_e' u_e + A_i' u_i = 0 with u_i clamped to >= 0, up
+    /// to sqrt(eps) of |G x| + |g|, and a bound on the distance to the optimum up to sqrt(eps)
+    /// of the objective's size. Rounding can leave an iterate feasible while its multipliers no
+    /// longer describe it, or give nearly parallel rows multipliers of 1e13 that turn a
+    /// rounding-level slack into a real gap; that x is not known to be the minimiser.
     ///
     /// The bound is weak duality: with u_i >= 0 (the reported ones, clamped), the dual
     /// function min_y L(y, u) = L(x, u) - r' G^-1 r / 2 is at most the optimum, so
@@ -11576,8 +11589,8 @@ namespace tempo {
 
 /// How a consistency search branches: `tractable(r)` says that path consistency decides
 /// networks whose every relation is like r, so a pair with such a relation needs no split;
-/// `parts(r)` splits any other relation into disjoint relations whose union it is, each
-/// tractable, in the order to try them.
+/// `parts(r)` splits any other relation into disjoint tractable relations whose union it is.
+/// The search tries the least restrictive part, then the rest of the relation.
 template <class Policy, class Algebra>
 concept splitting_policy =
     qualitative_algebra<Algebra> && requires(typename Algebra::relation_set relations) {
@@ -11634,10 +11647,12 @@ struct consistency_result {
     consistency_verdict verdict = consistency_verdict::undecided;
     /// A scenario of the network, from find_scenario when it is consistent.
     std::optional<constraint_network<Algebra>> scenario;
-    std::size_t decisions = 0;  ///< parts tried
-    std::size_t backtracks = 0; ///< pairs whose every part failed
-    /// Revisions and compositions of path consistency, summed over the whole search.
-    path_consistency_result propagation;
+    std::size_t decisions = 0;  ///< branches tried (a part, or the rest of a relation)
+    std::size_t backtracks = 0; ///< decisions whose both branches failed
+    /// Path consistency's revisions, summed over the whole search.
+    std::size_t revisions = 0;
+    /// Path consistency's set compositions, summed over the whole search.
+    std::size_t compositions = 0;
     /// The most trail entries held at once: the search's memory beyond the network.
     std::size_t peak_trail = 0;
     /// The deepest path of decisions.
@@ -11690,7 +11705,9 @@ private:
             }
         }
         queue_.push_constrained(network_);
-        if (!propagate(result)) {
+        const bool consistent = propagate(result);
+        result.peak_trail = network_.trail_size();
+        if (!consistent) {
             return consistency_verdict::inconsistent;
         }
         std::vector<frame> path;
@@ -11752,8 +11769,8 @@ private:
     bool propagate(consistency_result<Algebra>& result) {
         path_consistency_result step;
         queue_.propagate(network_, step);
-        result.propagation.revisions += step.revisions;
-        result.propagation.compositions += step.compositions;
+        result.revisions += step.revisions;
+        result.compositions += step.compositions;
         return step.consistent;
     }
 
@@ -11833,7 +11850,8 @@ private:
         return first;
     }
 
-    /// The sum over a relation's members b of |b ∘ c| over every basic relation c.
+    /// The sum over a relation's members b of |b ∘ c| over every basic relation c. Relations
+    /// are numbered in the order of basic_relations(), as relation sets number their bits.
     [[nodiscard]] static std::size_t permissiveness(relation_set relations) noexcept {
         static constexpr auto of_basic = [] {
             std::array<std::size_t, Algebra::relation_count> sizes{};
@@ -19589,8 +19607,8 @@ inline void write_assignments(const std::filesystem::path& file,
 } // namespace tempo
 // end file tempo/io/plan_json.hpp
 // begin file tempo/io/qualitative_network.hpp
-// Qualitative networks in the text format of the qualitative reasoners GQR and SparQ, so that
-// tempo reads their benchmark files and they read tempo's:
+// Qualitative networks in the text format of the qualitative reasoner GQR (Gantner, Westphal &
+// Wölfl 2008), so that tempo reads its benchmark files and it reads tempo's:
 //
 //     9 #a comment, kept as the network's name
 //     0 1 ( < m )
@@ -19603,20 +19621,22 @@ inline void write_assignments(const std::filesystem::path& file,
 // names of the algebra (Allen: < m o fi di si = s d f oi mi >); a pair constrained twice gets
 // the intersection, "j i" the converse. A line with only "." ends the network; a file may hold
 // several. Blank lines and lines that start with '#' are skipped. Errors name the source and
-// the line.
+// the line. A file may declare at most `max_variables` variables per network, and as many
+// pairs in all as one network of that size holds: each network is a dense matrix, so a typo or
+// a hostile file must not allocate gigabytes.
 
 #include <cstddef>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 
 namespace tempo {
 
-/// The most variables a network file may declare: the network is a dense matrix, so a typo in
-/// the header must not allocate gigabytes (10,000 variables hold 200 MB).
+/// The most variables a network may declare by default (10,000 variables hold 200 MB).
 inline constexpr std::size_t max_network_variables = 10'000;
 
 template <qualitative_algebra Algebra>
@@ -19704,8 +19724,10 @@ template <qualitative_algebra Algebra>
 /// Every network of `text`, in order. `source` names the text in errors (a file name).
 template <qualitative_algebra Algebra>
 [[nodiscard]] std::vector<named_network<Algebra>> parse_qualitative_networks(
-    std::string_view text, std::string_view source = "network") {
+    std::string_view text, std::string_view source = "network",
+    std::size_t max_variables = max_network_variables) {
     std::vector<named_network<Algebra>> networks;
+    std::size_t cells = 0;
     std::optional<named_network<Algebra>> current;
     std::size_t header_line = 0;
     std::size_t number = 0;
@@ -19729,12 +19751,16 @@ template <qualitative_algebra Algebra>
         if (!current) {
             const std::size_t hash = line.find('#');
             const std::string_view count = detail::trimmed(line.substr(0, hash));
-            const std::optional<std::size_t> largest =
-                detail::network_index(count, max_network_variables);
+            const std::optional<std::size_t> largest = detail::network_index(count, max_variables);
             if (!largest) {
                 throw fail("expected a header with the largest variable index (0 to " +
-                           std::to_string(max_network_variables - 1) +
+                           std::to_string(max_variables - 1) +
                            ") and an optional #comment, got \"" + std::string(line) + "\"");
+            }
+            cells += (*largest + 1) * (*largest + 1);
+            if (cells > max_variables * max_variables) {
+                throw fail("the networks up to this one hold more pairs than one network of " +
+                           std::to_string(max_variables) + " variables, the most a file may");
             }
             current.emplace();
             current->name = hash == std::string_view::npos
@@ -19797,6 +19823,10 @@ template <qualitative_algebra Algebra>
     if (network.size() == 0) {
         throw input_error("format_qualitative_network: a network of no variables has no "
                           "largest index to write");
+    }
+    if (name.find_first_of("\r\n") != std::string_view::npos) {
+        throw input_error("format_qualitative_network: the name \"" + std::string(name) +
+                          "\" has a line break, which would end the header");
     }
     std::ostringstream out;
     out << network.size() - 1;

@@ -57,11 +57,11 @@ struct subclass_bits {
     std::array<std::uint64_t, set_count / 64> convex{};
 };
 
-/// Each set's lattice box and
-/// largest dimension come from the set without its lowest member's, grown by that member's;
-/// then a set is pre-convex when its box adds nothing, or only relations of lower dimension.
-/// On plain arrays: headers pay for this constant evaluation wherever
-/// they are included, and a constant evaluation pays for every call.
+/// Each set's lattice box and largest dimension come from the set without its lowest
+/// member's, grown by that member's; then a set is convex when its box adds nothing, and
+/// pre-convex when it adds only relations of lower dimension. On plain arrays: headers pay
+/// for this constant evaluation wherever they are included, and a constant evaluation pays
+/// for every call.
 inline constexpr subclass_bits subclasses = [] {
     unsigned start[relation_count] = {};
     unsigned end[relation_count] = {};
@@ -147,8 +147,8 @@ inline constexpr subclass_bits subclasses = [] {
     return detail::member(detail::subclasses.ord_horn, set);
 }
 
-/// True when `set` is convex: every basic relation between two of its members in the lattice
-/// is in it (the 82 non-empty convex relations, Ligozat 1994). Convex relations are ORD-Horn.
+/// True when `set` is convex: every basic relation in the lattice box its members span is in
+/// it (the 82 non-empty convex relations, Ligozat 1994). Convex relations are ORD-Horn.
 [[nodiscard]] constexpr bool is_convex(relation_set set) noexcept {
     return detail::member(detail::subclasses.convex, set);
 }

@@ -2,8 +2,9 @@
 // constraint_network of this floor and the search's trailed network share this one
 // propagator. Pairs wait in a queue ordered by weight (van Beek & Manchak 1996; GQR, Gantner,
 // Westphal & Wölfl 2008): a pair with fewer relations narrows its neighbours most, so it is
-// revised first. The weight is the relation's size, so the queue is one bucket per size and
-// every operation takes constant time.
+// revised first. The weight is the relation's size when the pair was queued (a pair that
+// narrows while it waits keeps its place), so the queue is one bucket per size and every
+// operation takes constant time.
 #pragma once
 
 #include <array>
@@ -106,7 +107,7 @@ public:
                 }
                 if (!revise(network, i, k, middle, network(j, k), false, result) ||
                     !revise(network, k, j, network(k, i), middle, true, result)) {
-                    reset(variables_);
+                    drop_waiting();
                     return;
                 }
             }
@@ -114,6 +115,18 @@ public:
     }
 
 private:
+    /// Empties the queue after a failure, clearing only the flags of the pairs that waited: a
+    /// search fails far more often than it grows, and the flags are n² bytes.
+    void drop_waiting() noexcept {
+        for (auto& bucket : buckets_) {
+            for (const auto& [low, high] : bucket) {
+                queued_[low * variables_ + high] = 0;
+            }
+            bucket.clear();
+        }
+        waiting_ = 0;
+    }
+
     /// The lightest waiting pair; there is one.
     [[nodiscard]] std::pair<std::size_t, std::size_t> pop() {
         std::size_t weight = 0;

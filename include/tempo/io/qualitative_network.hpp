@@ -1,5 +1,5 @@
-// Qualitative networks in the text format of the qualitative reasoners GQR and SparQ, so that
-// tempo reads their benchmark files and they read tempo's:
+// Qualitative networks in the text format of the qualitative reasoner GQR (Gantner, Westphal &
+// Wölfl 2008), so that tempo reads its benchmark files and it reads tempo's:
 //
 //     9 #a comment, kept as the network's name
 //     0 1 ( < m )
@@ -12,7 +12,9 @@
 // names of the algebra (Allen: < m o fi di si = s d f oi mi >); a pair constrained twice gets
 // the intersection, "j i" the converse. A line with only "." ends the network; a file may hold
 // several. Blank lines and lines that start with '#' are skipped. Errors name the source and
-// the line.
+// the line. A file may declare at most `max_variables` variables per network, and as many
+// pairs in all as one network of that size holds: each network is a dense matrix, so a typo or
+// a hostile file must not allocate gigabytes.
 #pragma once
 
 #include <cstddef>
@@ -20,6 +22,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "tempo/allen/algebra_concepts.hpp"
@@ -28,8 +31,7 @@
 
 namespace tempo {
 
-/// The most variables a network file may declare: the network is a dense matrix, so a typo in
-/// the header must not allocate gigabytes (10,000 variables hold 200 MB).
+/// The most variables a network may declare by default (10,000 variables hold 200 MB).
 inline constexpr std::size_t max_network_variables = 10'000;
 
 template <qualitative_algebra Algebra>
@@ -117,8 +119,10 @@ template <qualitative_algebra Algebra>
 /// Every network of `text`, in order. `source` names the text in errors (a file name).
 template <qualitative_algebra Algebra>
 [[nodiscard]] std::vector<named_network<Algebra>> parse_qualitative_networks(
-    std::string_view text, std::string_view source = "network") {
+    std::string_view text, std::string_view source = "network",
+    std::size_t max_variables = max_network_variables) {
     std::vector<named_network<Algebra>> networks;
+    std::size_t cells = 0;
     std::optional<named_network<Algebra>> current;
     std::size_t header_line = 0;
     std::size_t number = 0;
@@ -142,12 +146,16 @@ template <qualitative_algebra Algebra>
         if (!current) {
             const std::size_t hash = line.find('#');
             const std::string_view count = detail::trimmed(line.substr(0, hash));
-            const std::optional<std::size_t> largest =
-                detail::network_index(count, max_network_variables);
+            const std::optional<std::size_t> largest = detail::network_index(count, max_variables);
             if (!largest) {
                 throw fail("expected a header with the largest variable index (0 to " +
-                           std::to_string(max_network_variables - 1) +
+                           std::to_string(max_variables - 1) +
                            ") and an optional #comment, got \"" + std::string(line) + "\"");
+            }
+            cells += (*largest + 1) * (*largest + 1);
+            if (cells > max_variables * max_variables) {
+                throw fail("the networks up to this one hold more pairs than one network of " +
+                           std::to_string(max_variables) + " variables, the most a file may");
             }
             current.emplace();
             current->name = hash == std::string_view::npos
@@ -210,6 +218,10 @@ template <qualitative_algebra Algebra>
     if (network.size() == 0) {
         throw input_error("format_qualitative_network: a network of no variables has no "
                           "largest index to write");
+    }
+    if (name.find_first_of("\r\n") != std::string_view::npos) {
+        throw input_error("format_qualitative_network: the name \"" + std::string(name) +
+                          "\" has a line break, which would end the header");
     }
     std::ostringstream out;
     out << network.size() - 1;

@@ -726,11 +726,11 @@ private:
 
     /// The last check of an optimal answer, on what is reported: dual feasibility (no
     /// inequality multiplier below 0 by more than sqrt(eps) of |G x| + |g|, per unit of its
-    /// row), stationarity, r = G x + g + A_e' u_e + A_i' u_i = 0 up to sqrt(eps) of
-    /// |G x| + |g|, and a bound on the distance to the optimum up to sqrt(eps) of the
-    /// objective's size. Rounding can leave an iterate feasible while its multipliers no longer
-    /// describe it, or give nearly parallel rows multipliers of 1e13 that turn a rounding-level
-    /// slack into a real gap; that x is not known to be the minimiser.
+    /// row), stationarity, r = G x + g + A_e' u_e + A_i' u_i = 0 with u_i clamped to >= 0, up
+    /// to sqrt(eps) of |G x| + |g|, and a bound on the distance to the optimum up to sqrt(eps)
+    /// of the objective's size. Rounding can leave an iterate feasible while its multipliers no
+    /// longer describe it, or give nearly parallel rows multipliers of 1e13 that turn a
+    /// rounding-level slack into a real gap; that x is not known to be the minimiser.
     ///
     /// The bound is weak duality: with u_i >= 0 (the reported ones, clamped), the dual
     /// function min_y L(y, u) = L(x, u) - r' G^-1 r / 2 is at most the optimum, so

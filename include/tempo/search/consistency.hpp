@@ -34,8 +34,8 @@ namespace tempo {
 
 /// How a consistency search branches: `tractable(r)` says that path consistency decides
 /// networks whose every relation is like r, so a pair with such a relation needs no split;
-/// `parts(r)` splits any other relation into disjoint relations whose union it is, each
-/// tractable, in the order to try them.
+/// `parts(r)` splits any other relation into disjoint tractable relations whose union it is.
+/// The search tries the least restrictive part, then the rest of the relation.
 template <class Policy, class Algebra>
 concept splitting_policy =
     qualitative_algebra<Algebra> && requires(typename Algebra::relation_set relations) {
@@ -92,10 +92,12 @@ struct consistency_result {
     consistency_verdict verdict = consistency_verdict::undecided;
     /// A scenario of the network, from find_scenario when it is consistent.
     std::optional<constraint_network<Algebra>> scenario;
-    std::size_t decisions = 0;  ///< parts tried
-    std::size_t backtracks = 0; ///< pairs whose every part failed
-    /// Revisions and compositions of path consistency, summed over the whole search.
-    path_consistency_result propagation;
+    std::size_t decisions = 0;  ///< branches tried (a part, or the rest of a relation)
+    std::size_t backtracks = 0; ///< decisions whose both branches failed
+    /// Path consistency's revisions, summed over the whole search.
+    std::size_t revisions = 0;
+    /// Path consistency's set compositions, summed over the whole search.
+    std::size_t compositions = 0;
     /// The most trail entries held at once: the search's memory beyond the network.
     std::size_t peak_trail = 0;
     /// The deepest path of decisions.
@@ -148,7 +150,9 @@ private:
             }
         }
         queue_.push_constrained(network_);
-        if (!propagate(result)) {
+        const bool consistent = propagate(result);
+        result.peak_trail = network_.trail_size();
+        if (!consistent) {
             return consistency_verdict::inconsistent;
         }
         std::vector<frame> path;
@@ -210,8 +214,8 @@ private:
     bool propagate(consistency_result<Algebra>& result) {
         path_consistency_result step;
         queue_.propagate(network_, step);
-        result.propagation.revisions += step.revisions;
-        result.propagation.compositions += step.compositions;
+        result.revisions += step.revisions;
+        result.compositions += step.compositions;
         return step.consistent;
     }
 
@@ -291,7 +295,8 @@ private:
         return first;
     }
 
-    /// The sum over a relation's members b of |b ∘ c| over every basic relation c.
+    /// The sum over a relation's members b of |b ∘ c| over every basic relation c. Relations
+    /// are numbered in the order of basic_relations(), as relation sets number their bits.
     [[nodiscard]] static std::size_t permissiveness(relation_set relations) noexcept {
         static constexpr auto of_basic = [] {
             std::array<std::size_t, Algebra::relation_count> sizes{};
