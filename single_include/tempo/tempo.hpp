@@ -10008,20 +10008,21 @@ private:
 // to each pair of variables, found by depth-first search with bitset propagation (after the
 // paper's DPLL, Dreher et al. 2026, §IV). Three front ends share one engine: enumerate all
 // (with a visitor, or counting only), and the k best by branch and bound (bounded by the
-// triangle bound of triangle_bound.hpp). The engine's memory is one frame of pair domains
-// per depth, plus for best k one table of triangle values per depth: it grows with the
-// number of pairs and triangles, never with the number of solutions.
+// triangle bound of triangle_bound.hpp). The engine keeps one set of pair domains and a
+// trail (undo log) of every narrowing: a decision marks the trail, and trying the next
+// relation undoes to the mark. Along one path every narrowing removes a relation, so the
+// trail holds at most |B| + 1 entries per pair: the state is O(pairs). Beside it are the
+// triangles of every pair, n - 2 each (generating them on the fly was 8-20 % slower at six
+// variables), and for best k one table of triangle values per depth; nothing grows with the
+// solutions.
 
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <functional>
 #include <limits>
 #include <span>
-#include <type_traits>
 #include <vector>
 
 // begin file tempo/search/backward_checking.hpp
@@ -10695,15 +10696,18 @@ public:
     }
 
     /// The bound at frame `depth` (the parent frame depth - 1 must be evaluated already);
-    /// `infeasible` when some triangle has no consistent triple left. May remove relations
-    /// from `domains` that cannot reach `threshold`; these are not yet reflected in the
-    /// bound returned.
-    double evaluate(std::size_t depth, relation_set* domains, double threshold) {
+    /// `infeasible` when some triangle has no consistent triple left. Relations that cannot
+    /// reach `threshold` are removed through `narrow(pair, narrowed)`, which must set the
+    /// pair's domain in `domains` to `narrowed` (the search trails it); these are not yet
+    /// reflected in the bound returned.
+    template <class Narrow>
+    double evaluate(std::size_t depth, const relation_set* domains, double threshold,
+                    Narrow&& narrow) {
         losses_depth_ = no_losses;
         const std::size_t count = triangles_.size();
         if (depth == 0) {
             diffuse(weights_.data(), domains, root_rounds);
-            return evaluate_all(0, domains, threshold);
+            return evaluate_all(0, domains, threshold, narrow);
         }
         // The parent's weights first: when they already prune, diffusing is not needed.
         const double inherited = evaluate_changed(depth, domains);
@@ -10712,7 +10716,7 @@ public:
         }
         std::copy_n(&weights_[(depth - 1) * count], count, &weights_[depth * count]);
         diffuse(&weights_[depth * count], domains, frame_rounds);
-        return evaluate_all(depth, domains, threshold);
+        return evaluate_all(depth, domains, threshold, narrow);
     }
 
 private:
@@ -10747,7 +10751,9 @@ private:
     /// Every triangle from scratch, with each relation's loss: how far below the triangle's
     /// best its best triple through that relation is. A relation whose losses over its
     /// triangles exceed the slack cannot be in a completion that reaches the threshold.
-    double evaluate_all(std::size_t depth, relation_set* domains, double threshold) {
+    template <class Narrow>
+    double evaluate_all(std::size_t depth, const relation_set* domains, double threshold,
+                        Narrow& narrow) {
         const std::size_t count = triangles_.size();
         const weight_table* weights = weights_at(depth);
         double* values = &values_[depth * count];
@@ -10777,13 +10783,16 @@ private:
         }
         const double slack = total - threshold;
         for (std::size_t pair = 0; pair < pairs_; ++pair) {
-            relation_set& domain = domains[pair];
-            for (const relation r : domain) {
+            relation_set kept = domains[pair];
+            for (const relation r : domains[pair]) {
                 if (drops_[pair][index_of(r)] > slack) {
-                    domain.erase(r);
+                    kept.erase(r);
                 }
             }
-            if (domain.empty()) {
+            if (kept != domains[pair]) {
+                narrow(pair, kept);
+            }
+            if (kept.empty()) {
                 return infeasible;
             }
         }
@@ -11083,11 +11092,13 @@ public:
     using relation_set = typename Algebra::relation_set;
 
     explicit search_engine(const assignment_problem<Algebra>& problem)
-        : problem_(&problem), pairs_(problem.pairs().size()),
-          stride_((pairs_ + sets_per_word - 1) / sets_per_word * sets_per_word),
-          words_((pairs_ + 63) / 64), triangles_(triangles_of(problem.pairs())) {
-        domains_.assign((pairs_ + 1) * stride_, relation_set{});
-        open_.assign((pairs_ + 1) * words_, 0);
+        : problem_(&problem), pairs_(problem.pairs().size()), words_((pairs_ + 63) / 64),
+          triangles_(triangles_of(problem.pairs())) {
+        domains_.assign(pairs_, relation_set{});
+        open_.assign(words_, 0);
+        // The most a path holds: every pair decided once and narrowed strictly, one relation
+        // at a time, down to nothing. Sized once, so pushing needs no capacity check.
+        trail_.resize(pairs_ * (Algebra::relation_count + 1));
         frames_.resize(pairs_ + 1);
         relations_.resize(pairs_);
     }
@@ -11108,6 +11119,8 @@ public:
         }
         std::copy(problem_->pair_domains().begin(), problem_->pair_domains().end(),
                   domains_.begin());
+        trail_top_ = 0;
+        closed_at_ = 0;
         for (std::size_t pair = 0; pair < pairs_; ++pair) {
             open_[pair / 64] |= std::uint64_t{1} << (pair % 64);
             if (problem_->pair_domains()[pair].empty()) {
@@ -11116,8 +11129,7 @@ public:
                 return finish(report, budget);
             }
         }
-        if (options.propagation == propagation_level::path_consistency &&
-            !enforce_path_consistency_at(0)) {
+        if (options.propagation == propagation_level::path_consistency && !close_root()) {
             ++report.conflicts;
             return finish(report, budget);
         }
@@ -11126,11 +11138,12 @@ public:
             return finish(report, budget);
         }
         flat_depth_ = no_flat_subtree;
-        frames_[0] = make_frame(0, select<Mode>(mode, 0), 0.0);
+        frames_[0] = make_frame(0, select<Mode>(mode, 0), 0.0, closed_at_);
         std::size_t depth = 0;
         while (true) {
             frame& current = frames_[depth];
-            const relation_set domain = domains_[depth * stride_ + current.pair];
+            undo_to(current.mark);
+            const relation_set domain = domains_[current.pair];
             const bool by_index = !Mode::scored || depth >= flat_depth_;
             const std::size_t position =
                 by_index ? next_member(current, domain) : next_candidate(current, domain);
@@ -11160,7 +11173,7 @@ public:
             }
             visitor.decide(current.pair, choice, state_at(depth));
             relations_[current.pair] = choice;
-            if (!descend(depth, current.pair, choice, visitor, options)) {
+            if (!descend(depth, current, choice, visitor, options)) {
                 ++report.conflicts;
                 continue;
             }
@@ -11186,14 +11199,14 @@ public:
             }
             if constexpr (Mode::count_only) {
                 if (child + 2 == pairs_) {
-                    const std::size_t count = count_last_two(child);
+                    const std::size_t count = count_last_two();
                     report.solutions += count;
                     mode.add_solutions(count);
                     continue;
                 }
             }
             const std::size_t next_pair = select<Mode>(mode, child);
-            frames_[child] = make_frame(child, next_pair, score);
+            frames_[child] = make_frame(child, next_pair, score, closed_at_);
             depth = child;
         }
         return finish(report, budget);
@@ -11204,16 +11217,29 @@ private:
         std::size_t pair = 0;
         std::size_t next = 0;
         double score = 0.0;
+        /// The trail's size when the frame was made: undoing to it restores its domains.
+        std::size_t mark = 0;
+        /// The trail's size when path consistency last closed the domains on this path;
+        /// what the trail holds beyond it must be propagated again (path consistency only).
+        std::size_t closed_at = 0;
         /// The order in which the pair's relations are tried when scoring.
         std::array<relation, Algebra::relation_count> order{};
+    };
+
+    /// A narrowing the trail can undo: the pair, whether it was open, what it held.
+    struct trail_entry {
+        std::uint32_t pair;
+        bool was_open;
+        relation_set previous;
     };
 
     /// A new frame for `pair` at `depth`: relations in descending contribution, or, where the
     /// triangle bound has just measured each relation's loss (frames that re-diffused), least loss
     /// first: the relation with the best bound is the likeliest to lead to a good
     /// assignment, and finding good ones early raises the threshold early.
-    frame make_frame(std::size_t depth, std::size_t pair, double score) const {
-        frame made{pair, 0, score, {}};
+    frame make_frame(std::size_t depth, std::size_t pair, double score,
+                     std::size_t closed_at) const {
+        frame made{pair, 0, score, trail_top_, closed_at, {}};
         const relation* order = &order_[pair * Algebra::relation_count];
         std::copy_n(order, Algebra::relation_count, made.order.begin());
         if (bound_.has_losses(depth)) {
@@ -11225,16 +11251,27 @@ private:
         return made;
     }
 
-    // Frames are padded to whole 8-byte words and copied word by word: a frame is a few
-    // dozen bytes, for which a library memcpy call costs more than the copy.
-    static constexpr std::size_t sets_per_word = 8 / sizeof(relation_set);
-    static_assert(8 % sizeof(relation_set) == 0 && std::is_trivially_copyable_v<relation_set>);
+    /// Sets `pair`'s domain to `narrowed`, a strict subset of it, recording what it held.
+    void narrow(std::size_t pair, relation_set narrowed) {
+        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), false, domains_[pair]};
+        domains_[pair] = narrowed;
+    }
 
-    void copy_frame(const relation_set* from, relation_set* to) const noexcept {
-        for (std::size_t at = 0; at < stride_; at += sets_per_word) {
-            std::uint64_t word;
-            std::memcpy(&word, from + at, sizeof word);
-            std::memcpy(static_cast<void*>(to + at), &word, sizeof word);
+    /// Decides `pair`: its domain becomes `choice` and it is no longer open.
+    void close(std::size_t pair, relation choice) {
+        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), true, domains_[pair]};
+        domains_[pair] = relation_set{choice};
+        open_[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
+    }
+
+    /// Restores every domain narrowed since `mark`, latest first.
+    void undo_to(std::size_t mark) noexcept {
+        while (trail_top_ > mark) {
+            const trail_entry& last = trail_[--trail_top_];
+            domains_[last.pair] = last.previous;
+            if (last.was_open) {
+                open_[last.pair / 64] |= std::uint64_t{1} << (last.pair % 64);
+            }
         }
     }
 
@@ -11295,8 +11332,9 @@ private:
                     problem_->pairs(),
                     [&](std::size_t pair, relation r) { return mode.contribution(pair, r); },
                     pairs_ + 1);
-                return !bound_.active() || bound_.evaluate(0, domains_.data(), mode.threshold()) !=
-                                               triangle_bound<Algebra>::infeasible;
+                return !bound_.active() ||
+                       bound_.evaluate(0, domains_.data(), mode.threshold(), narrower()) !=
+                           triangle_bound<Algebra>::infeasible;
             }
         }
         return true;
@@ -11311,7 +11349,7 @@ private:
     template <class Mode>
     [[nodiscard]] bool within_bound(std::size_t depth, double score, double threshold) {
         if (bound_.active()) {
-            const double bound = bound_.evaluate(depth, &domains_[depth * stride_], threshold);
+            const double bound = bound_.evaluate(depth, domains_.data(), threshold, narrower());
             if (bound == triangle_bound<Algebra>::infeasible || bound < threshold) {
                 return false;
             }
@@ -11319,17 +11357,15 @@ private:
         if (threshold == -std::numeric_limits<double>::infinity()) {
             return true;
         }
-        const double slack = score + remaining_bound(depth) - threshold;
+        const double slack = score + remaining_bound() - threshold;
         if (slack < 0.0) {
             return false;
         }
-        relation_set* domains = &domains_[depth * stride_];
-        const std::uint64_t* open = &open_[depth * words_];
         for (std::size_t word = 0; word < words_; ++word) {
-            for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
+            for (std::uint64_t bits = open_[word]; bits != 0; bits &= bits - 1) {
                 const std::size_t pair =
                     word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-                relation_set& domain = domains[pair];
+                relation_set domain = domains_[pair];
                 const double* best = &best_[pair * Algebra::relation_count];
                 const relation* order = &order_[pair * Algebra::relation_count];
                 std::size_t first = 0;
@@ -11342,20 +11378,22 @@ private:
                     }
                     domain.erase(order[at]);
                 }
+                if (domain != domains_[pair]) {
+                    narrow(pair, domain);
+                }
             }
         }
         return true;
     }
 
-    /// The most the open pairs of a frame can still add: each its best remaining relation.
-    [[nodiscard]] double remaining_bound(std::size_t depth) const {
+    /// The most the open pairs can still add: each its best remaining relation.
+    [[nodiscard]] double remaining_bound() const {
         double bound = 0.0;
-        const std::uint64_t* open = &open_[depth * words_];
         for (std::size_t word = 0; word < words_; ++word) {
-            for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
+            for (std::uint64_t bits = open_[word]; bits != 0; bits &= bits - 1) {
                 const std::size_t pair =
                     word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-                const relation_set domain = domains_[depth * stride_ + pair];
+                const relation_set domain = domains_[pair];
                 for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
                     if (domain.contains(order_[pair * Algebra::relation_count + at])) {
                         bound += best_[pair * Algebra::relation_count + at];
@@ -11375,7 +11413,7 @@ private:
     [[nodiscard]] std::size_t select(const Mode& mode, std::size_t depth) noexcept {
         if constexpr (Mode::scored) {
             if (mode.tie_limit() != 0 && depth < flat_depth_) {
-                const std::size_t chosen = smallest_domain(depth, true);
+                const std::size_t chosen = smallest_domain(true);
                 if (chosen != pairs_) {
                     return chosen;
                 }
@@ -11383,18 +11421,18 @@ private:
                 flat_solutions_ = 0;
             }
             if (depth >= flat_depth_) {
-                return lowest_open(depth);
+                return lowest_open();
             }
         }
-        return smallest_domain(depth, false);
+        return smallest_domain(false);
     }
 
     /// The open pair with the smallest domain (lowest index among equals), optionally only
     /// among pairs whose remaining relations differ in contribution, but a pair with one
     /// relation left always first (deciding it propagates for free); pairs_ when none.
-    [[nodiscard]] std::size_t smallest_domain(std::size_t depth, bool scoring_only) const noexcept {
-        const std::uint64_t* open = &open_[depth * words_];
-        const relation_set* domains = &domains_[depth * stride_];
+    [[nodiscard]] std::size_t smallest_domain(bool scoring_only) const noexcept {
+        const std::uint64_t* open = open_.data();
+        const relation_set* domains = domains_.data();
         std::size_t best = pairs_;
         std::size_t best_size = Algebra::relation_count + 1;
         for (std::size_t word = 0; word < words_; ++word) {
@@ -11414,11 +11452,10 @@ private:
         return best;
     }
 
-    [[nodiscard]] std::size_t lowest_open(std::size_t depth) const noexcept {
-        const std::uint64_t* open = &open_[depth * words_];
+    [[nodiscard]] std::size_t lowest_open() const noexcept {
         for (std::size_t word = 0; word < words_; ++word) {
-            if (open[word] != 0) {
-                return word * 64 + static_cast<std::size_t>(std::countr_zero(open[word]));
+            if (open_[word] != 0) {
+                return word * 64 + static_cast<std::size_t>(std::countr_zero(open_[word]));
             }
         }
         return pairs_;
@@ -11439,47 +11476,52 @@ private:
         return best[first] == best[last];
     }
 
-    /// What visitors see at `depth`: that frame's domains.
+    /// What visitors see at `depth`: the domains now, which are that frame's (the trail
+    /// keeps only the current state, and an event is only ever raised at the current depth).
     [[nodiscard]] search_state_view<Algebra> state_at(std::size_t depth) const noexcept {
         return {problem_->pairs(), depth, this, &read_domain};
     }
-    static relation_set read_domain(const void* engine, std::size_t depth,
-                                    std::size_t pair) noexcept {
-        const auto& self = *static_cast<const search_engine*>(engine);
-        return self.domains_[depth * self.stride_ + pair];
+    static relation_set read_domain(const void* engine, std::size_t, std::size_t pair) noexcept {
+        return static_cast<const search_engine*>(engine)->domains_[pair];
     }
 
-    /// Copies frame `depth` into the next, fixes `pair` to `choice` there and propagates.
-    /// False on a conflict.
+    /// What the triangle bound narrows through: the trail.
+    [[nodiscard]] auto narrower() noexcept {
+        return [this](std::size_t pair, relation_set narrowed) { narrow(pair, narrowed); };
+    }
+
+    /// Decides the frame's pair as `choice` and propagates, on the trail (the loop undoes to
+    /// the frame's mark before its next relation). False on a conflict.
     template <class Visitor>
-    bool descend(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor,
+    bool descend(std::size_t depth, const frame& current, relation choice, Visitor& visitor,
                  const search_options& options) {
-        relation_set* domains = &domains_[(depth + 1) * stride_];
-        copy_frame(&domains_[depth * stride_], domains);
-        std::uint64_t* open = &open_[(depth + 1) * words_];
-        std::copy_n(&open_[depth * words_], words_, open);
-        open[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
-        domains[pair] = relation_set{choice};
+        close(current.pair, choice);
         const relation reverse = Algebra::converse(choice);
-        for (const triangle& t : triangles_[pair]) {
-            relation_set& first = domains[t.first];
-            relation_set& second = domains[t.second];
-            const relation_set old_first = first;
-            const relation_set old_second = second;
+        for (const triangle& t : triangles_[current.pair]) {
+            relation_set first = domains_[t.first];
+            relation_set second = domains_[t.second];
             narrow_triangle<Algebra>(t, choice, reverse, first, second);
+            const bool first_changed = first != domains_[t.first];
+            const bool second_changed = second != domains_[t.second];
+            if (first_changed) {
+                narrow(t.first, first);
+            }
+            if (second_changed) {
+                narrow(t.second, second);
+            }
             if (first.empty() || second.empty()) {
                 visitor.conflict(first.empty() ? t.first : t.second, state_at(depth + 1));
                 return false;
             }
-            if (first != old_first && is_open(open, t.first)) {
+            if (first_changed && is_open(t.first)) {
                 visitor.propagate(t.first, first, state_at(depth + 1));
             }
-            if (second != old_second && is_open(open, t.second)) {
+            if (second_changed && is_open(t.second)) {
                 visitor.propagate(t.second, second, state_at(depth + 1));
             }
         }
         if (options.propagation == propagation_level::path_consistency) {
-            return enforce_path_consistency_at(depth + 1);
+            return close_since(current.closed_at);
         }
         return true;
     }
@@ -11488,13 +11530,12 @@ private:
     /// triangle through p but not q is fully decided apart from p, so forward checking has
     /// already removed from p's domain what it forbids; likewise for q. Only the triangle
     /// through both (if they share a variable) couples them.
-    [[nodiscard]] std::size_t count_last_two(std::size_t depth) const noexcept {
-        const std::uint64_t* open = &open_[depth * words_];
-        const relation_set* domains = &domains_[depth * stride_];
+    [[nodiscard]] std::size_t count_last_two() const noexcept {
+        const relation_set* domains = domains_.data();
         std::size_t found[2] = {0, 0};
         std::size_t seen = 0;
         for (std::size_t word = 0; word < words_ && seen < 2; ++word) {
-            for (std::uint64_t bits = open[word]; bits != 0 && seen < 2; bits &= bits - 1) {
+            for (std::uint64_t bits = open_[word]; bits != 0 && seen < 2; bits &= bits - 1) {
                 found[seen++] = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
             }
         }
@@ -11518,26 +11559,57 @@ private:
         return domains[p].size() * domains[q].size();
     }
 
-    [[nodiscard]] static bool is_open(const std::uint64_t* open, std::size_t pair) noexcept {
-        return (open[pair / 64] >> (pair % 64)) & 1U;
+    [[nodiscard]] bool is_open(std::size_t pair) const noexcept {
+        return (open_[pair / 64] >> (pair % 64)) & 1U;
     }
 
-    bool enforce_path_consistency_at(std::size_t depth) {
+    /// The engine's domains as a network that path consistency narrows in place, through
+    /// the trail, instead of a network built per node.
+    class domain_network {
+    public:
+        explicit domain_network(search_engine& engine) noexcept : engine_(&engine) {}
+        [[nodiscard]] std::size_t size() const noexcept {
+            return engine_->problem_->pairs().variables();
+        }
+        [[nodiscard]] relation_set operator()(std::size_t i, std::size_t j) const noexcept {
+            const relation_set held = engine_->domains_[engine_->problem_->pairs()(i, j)];
+            return i < j ? held : Algebra::converse(held);
+        }
+        void narrow(std::size_t i, std::size_t j, relation_set relations) {
+            engine_->narrow(engine_->problem_->pairs()(i, j),
+                            i < j ? relations : Algebra::converse(relations));
+        }
+
+    private:
+        search_engine* engine_;
+    };
+
+    /// Path consistency over every pair at the root; false when it empties one.
+    bool close_root() {
+        domain_network network(*this);
+        path_consistency_result result;
+        queue_.reset(network.size());
+        queue_.push_constrained(network);
+        queue_.propagate(network, result);
+        closed_at_ = trail_top_;
+        return result.consistent;
+    }
+
+    /// Path consistency again after the narrowings the trail holds from `from` on, where the
+    /// domains were last closed: only their triangles can narrow anything. The closure is
+    /// unique, so it equals path consistency from scratch.
+    bool close_since(std::size_t from) {
+        domain_network network(*this);
         const pair_index& index = problem_->pairs();
-        constraint_network<Algebra> network(index.variables());
-        relation_set* domains = &domains_[depth * stride_];
-        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+        for (std::size_t at = from; at < trail_top_; ++at) {
+            const std::size_t pair = trail_[at].pair;
             const auto [i, j] = index.endpoints(pair);
-            network.set(i, j, domains[pair]);
+            queue_.push(i, j, domains_[pair]);
         }
-        if (!enforce_path_consistency(network).consistent) {
-            return false;
-        }
-        for (std::size_t pair = 0; pair < pairs_; ++pair) {
-            const auto [i, j] = index.endpoints(pair);
-            domains[pair] = network(i, j);
-        }
-        return true;
+        path_consistency_result result;
+        queue_.propagate(network, result);
+        closed_at_ = trail_top_;
+        return result.consistent;
     }
 
     template <class Mode, class Visitor>
@@ -11558,11 +11630,14 @@ private:
 
     const assignment_problem<Algebra>* problem_;
     std::size_t pairs_;
-    std::size_t stride_;
     std::size_t words_;
     std::vector<std::vector<triangle>> triangles_;
-    std::vector<relation_set> domains_;
-    std::vector<std::uint64_t> open_;
+    std::vector<relation_set> domains_;     ///< per pair, on the current path
+    std::vector<std::uint64_t> open_;       ///< a bit per pair not yet decided
+    std::vector<trail_entry> trail_;        ///< every narrowing on the current path: the
+    std::size_t trail_top_ = 0;             ///< first trail_top_ entries
+    path_consistency_queue<Algebra> queue_; ///< path consistency level only
+    std::size_t closed_at_ = 0;             ///< see frame::closed_at
     std::vector<frame> frames_;
     std::vector<relation> relations_;
     std::vector<relation> order_;

@@ -113,15 +113,18 @@ public:
     }
 
     /// The bound at frame `depth` (the parent frame depth - 1 must be evaluated already);
-    /// `infeasible` when some triangle has no consistent triple left. May remove relations
-    /// from `domains` that cannot reach `threshold`; these are not yet reflected in the
-    /// bound returned.
-    double evaluate(std::size_t depth, relation_set* domains, double threshold) {
+    /// `infeasible` when some triangle has no consistent triple left. Relations that cannot
+    /// reach `threshold` are removed through `narrow(pair, narrowed)`, which must set the
+    /// pair's domain in `domains` to `narrowed` (the search trails it); these are not yet
+    /// reflected in the bound returned.
+    template <class Narrow>
+    double evaluate(std::size_t depth, const relation_set* domains, double threshold,
+                    Narrow&& narrow) {
         losses_depth_ = no_losses;
         const std::size_t count = triangles_.size();
         if (depth == 0) {
             diffuse(weights_.data(), domains, root_rounds);
-            return evaluate_all(0, domains, threshold);
+            return evaluate_all(0, domains, threshold, narrow);
         }
         // The parent's weights first: when they already prune, diffusing is not needed.
         const double inherited = evaluate_changed(depth, domains);
@@ -130,7 +133,7 @@ public:
         }
         std::copy_n(&weights_[(depth - 1) * count], count, &weights_[depth * count]);
         diffuse(&weights_[depth * count], domains, frame_rounds);
-        return evaluate_all(depth, domains, threshold);
+        return evaluate_all(depth, domains, threshold, narrow);
     }
 
 private:
@@ -165,7 +168,9 @@ private:
     /// Every triangle from scratch, with each relation's loss: how far below the triangle's
     /// best its best triple through that relation is. A relation whose losses over its
     /// triangles exceed the slack cannot be in a completion that reaches the threshold.
-    double evaluate_all(std::size_t depth, relation_set* domains, double threshold) {
+    template <class Narrow>
+    double evaluate_all(std::size_t depth, const relation_set* domains, double threshold,
+                        Narrow& narrow) {
         const std::size_t count = triangles_.size();
         const weight_table* weights = weights_at(depth);
         double* values = &values_[depth * count];
@@ -195,13 +200,16 @@ private:
         }
         const double slack = total - threshold;
         for (std::size_t pair = 0; pair < pairs_; ++pair) {
-            relation_set& domain = domains[pair];
-            for (const relation r : domain) {
+            relation_set kept = domains[pair];
+            for (const relation r : domains[pair]) {
                 if (drops_[pair][index_of(r)] > slack) {
-                    domain.erase(r);
+                    kept.erase(r);
                 }
             }
-            if (domain.empty()) {
+            if (kept != domains[pair]) {
+                narrow(pair, kept);
+            }
+            if (kept.empty()) {
                 return infeasible;
             }
         }
