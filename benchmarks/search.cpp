@@ -38,25 +38,27 @@ void report_scenarios(benchmark::State& state, std::uint64_t solutions) {
         benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
 }
 
-/// Counts every scenario; the second argument is the propagation level (see search_options).
+/// Counts every scenario with the propagation `Propagation`; the argument is the actions.
+template <class Propagation>
 void count_scenarios(benchmark::State& state) {
     const problem task(static_cast<std::size_t>(state.range(0)));
-    tempo::search_options options;
-    options.propagation = static_cast<tempo::propagation_level>(state.range(1));
-    state.SetLabel(std::string(tempo::to_string(options.propagation)));
+    state.SetLabel(std::string(Propagation::name));
     std::size_t solutions = 0;
     for (auto _ : state) {
-        solutions = tempo::count_assignments(task, options).solutions;
+        solutions = tempo::count_assignments<Propagation>(task).solutions;
         benchmark::DoNotOptimize(solutions);
     }
     report_scenarios(state, solutions);
 }
-BENCHMARK(count_scenarios)
-    ->ArgNames({"actions", "propagation"})
-    ->Args({5, static_cast<int>(tempo::propagation_level::forward_checking)})
-    ->Args({5, static_cast<int>(tempo::propagation_level::backward_checking)})
-    ->Args({6, static_cast<int>(tempo::propagation_level::forward_checking)})
-    ->Args({6, static_cast<int>(tempo::propagation_level::backward_checking)})
+BENCHMARK(count_scenarios<tempo::propagation::forward_checking>)
+    ->ArgName("actions")
+    ->Arg(5)
+    ->Arg(6)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(count_scenarios<tempo::propagation::backward_checking>)
+    ->ArgName("actions")
+    ->Arg(5)
+    ->Arg(6)
     ->Unit(benchmark::kMillisecond);
 
 /// The peer of count_scenarios: the lean enumeration of the search issue's notes, written
@@ -142,12 +144,10 @@ void paper_benchmark_fast(benchmark::State& state) {
     const problem task = paper_subtask();
     const degrees table = random_degrees(5, 3);
     const tempo::paper_scorer<interval_algebra> scorer(table);
-    tempo::search_options options;
-    options.propagation = tempo::propagation_level::backward_checking;
     std::size_t found = 0;
     for (auto _ : state) {
         const tempo::assignment_list<interval_algebra> all =
-            tempo::rank_all_assignments(task, scorer, options);
+            tempo::rank_all_assignments<tempo::propagation::backward_checking>(task, scorer);
         found = all.size();
         benchmark::DoNotOptimize(all[0].score());
     }

@@ -14,13 +14,12 @@ int main() {
     using tempo::allen::relation;
 
     // Without look-ahead each node costs a few table reads: the fastest way to count.
-    tempo::search_options counting;
-    counting.propagation = tempo::propagation_level::backward_checking;
+    using counting = tempo::propagation::backward_checking;
     std::cout << "Consistent scenarios of n intervals (all 13 relations on every pair):\n";
     for (std::size_t n = 1; n <= 6; ++n) {
         const auto start = std::chrono::steady_clock::now();
         const tempo::search_report report =
-            tempo::count_assignments(tempo::assignment_problem<interval_algebra>(n), counting);
+            tempo::count_assignments<counting>(tempo::assignment_problem<interval_algebra>(n));
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::cout << "  n = " << n << ": " << std::setw(10) << report.solutions << "  in "

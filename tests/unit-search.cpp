@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <random>
 #include <stop_token>
@@ -107,14 +108,22 @@ tempo::assignment_problem<Algebra> random_problem(std::mt19937_64& random, std::
     return result;
 }
 
-constexpr tempo::propagation_level every_level[] = {tempo::propagation_level::forward_checking,
-                                                    tempo::propagation_level::path_consistency,
-                                                    tempo::propagation_level::backward_checking};
+using forward_checking = tempo::propagation::forward_checking;
+using path_consistency = tempo::propagation::path_consistency;
+using backward_checking = tempo::propagation::backward_checking;
 
-tempo::search_options with(tempo::propagation_level level) {
-    tempo::search_options options;
-    options.propagation = level;
-    return options;
+/// Runs check.template operator()<P>() for each propagation policy P, named in the context.
+template <class... Propagations, class Check>
+void for_each_propagation(Check&& check) {
+    (..., [&] {
+        INFO(Propagations::name);
+        check.template operator()<Propagations>();
+    }());
+}
+
+template <class Check>
+void for_every_propagation(Check&& check) {
+    for_each_propagation<forward_checking, path_consistency, backward_checking>(check);
 }
 
 template <class Algebra>
@@ -167,19 +176,18 @@ TEST_CASE_TEMPLATE("search conformance: counting unconstrained networks gives th
                    "scenario counts, at every propagation level",
                    Algebra, interval_algebra, tempo::point_algebra) {
     using counts = published_counts<Algebra>;
-    for (const tempo::propagation_level level : every_level) {
-        CAPTURE(level);
-        const std::size_t largest = level == tempo::propagation_level::path_consistency
+    for_every_propagation([&]<class Propagation>() {
+        const std::size_t largest = std::same_as<Propagation, path_consistency>
                                         ? counts::path_consistency_largest
                                         : counts::scenarios.size();
         for (std::size_t n = 1; n <= largest; ++n) {
             CAPTURE(n);
             const tempo::search_report report =
-                tempo::count_assignments(tempo::assignment_problem<Algebra>(n), with(level));
+                tempo::count_assignments<Propagation>(tempo::assignment_problem<Algebra>(n));
             CHECK(report.complete());
             CHECK(report.solutions == counts::scenarios[n - 1]);
         }
-    }
+    });
 }
 
 TEST_CASE("backward checking reports decisions, conflicts and backtracks, and only consistent "
@@ -191,8 +199,8 @@ TEST_CASE("backward checking reports decisions, conflicts and backtracks, and on
     degrees table(4);
     const tempo::paper_scorer<interval_algebra> scorer(table);
     collecting_visitor<> visitor;
-    const tempo::search_report report = tempo::enumerate_assignments(
-        task, scorer, visitor, with(tempo::propagation_level::backward_checking));
+    const tempo::search_report report =
+        tempo::enumerate_assignments<backward_checking>(task, scorer, visitor);
     CHECK(report.solutions == tempo::count_assignments(task).solutions);
     CHECK(visitor.found.size() == report.solutions);
     CHECK(visitor.decisions == report.nodes);
@@ -210,17 +218,16 @@ TEST_CASE_TEMPLATE("search conformance: every enumerated assignment is consisten
     const std::size_t n = 4;
     const tempo::degree_table<Algebra> table(n);
     const tempo::paper_scorer<Algebra> scorer(table);
-    for (const tempo::propagation_level level : every_level) {
-        CAPTURE(level);
+    for_every_propagation([&]<class Propagation>() {
         collecting_visitor<Algebra> visitor;
-        const tempo::search_report report = tempo::enumerate_assignments(
-            tempo::assignment_problem<Algebra>(n), scorer, visitor, with(level));
+        const tempo::search_report report = tempo::enumerate_assignments<Propagation>(
+            tempo::assignment_problem<Algebra>(n), scorer, visitor);
         CHECK(report.complete());
         CHECK(visitor.found.size() == published_counts<Algebra>::scenarios[n - 1]);
         CHECK(report.solutions == visitor.found.size());
         CHECK(visitor.decisions == report.nodes);
         CHECK(visitor.backtracks > 0);
-        if (level != tempo::propagation_level::backward_checking) {
+        if constexpr (!std::same_as<Propagation, backward_checking>) {
             CHECK(visitor.propagations > 0);
         }
         for (const auto& found : visitor.found) {
@@ -243,7 +250,7 @@ TEST_CASE_TEMPLATE("search conformance: every enumerated assignment is consisten
         };
         std::sort(networks.begin(), networks.end(), by_cells);
         CHECK(std::adjacent_find(networks.begin(), networks.end()) == networks.end());
-    }
+    });
 }
 
 TEST_CASE_TEMPLATE("search conformance: counting equals enumerating on random problems, at every "
@@ -259,15 +266,14 @@ TEST_CASE_TEMPLATE("search conformance: counting equals enumerating on random pr
         const tempo::assignment_problem<Algebra> task = random_problem(random, n, table);
         const tempo::paper_scorer<Algebra> scorer(table);
         CAPTURE(trial);
-        for (const tempo::propagation_level level : every_level) {
-            CAPTURE(level);
+        for_every_propagation([&]<class Propagation>() {
             collecting_visitor<Algebra> visitor;
             const tempo::search_report enumerated =
-                tempo::enumerate_assignments(task, scorer, visitor, with(level));
-            const tempo::search_report counted = tempo::count_assignments(task, with(level));
+                tempo::enumerate_assignments<Propagation>(task, scorer, visitor);
+            const tempo::search_report counted = tempo::count_assignments<Propagation>(task);
             CHECK(counted.solutions == enumerated.solutions);
             CHECK(counted.solutions == visitor.found.size());
-        }
+        });
     }
 }
 
@@ -309,15 +315,14 @@ TEST_CASE_TEMPLATE("search conformance: visitors see the search state at every e
         const tempo::assignment_problem<Algebra> task = random_problem(random, n, table);
         const tempo::paper_scorer<Algebra> scorer(table);
         CAPTURE(trial);
-        for (const tempo::propagation_level level : every_level) {
-            CAPTURE(level);
+        for_every_propagation([&]<class Propagation>() {
             state_checking_visitor<Algebra> visitor;
             const tempo::search_report report =
-                tempo::enumerate_assignments(task, scorer, visitor, with(level));
+                tempo::enumerate_assignments<Propagation>(task, scorer, visitor);
             CHECK(visitor.agrees);
             CHECK(visitor.decisions == report.nodes);
             propagations += visitor.propagations;
-        }
+        });
     }
     CHECK(propagations > 0); // the propagation events were checked too
 }
@@ -336,23 +341,22 @@ TEST_CASE_TEMPLATE("search conformance: the fast search and the paper's algorith
         const tempo::assignment_problem<Algebra> task = random_problem(random, n, table);
         const tempo::paper_scorer<Algebra> scorer(table);
         const auto expected = tempo::reference::find_assignments(task, scorer);
-        for (const tempo::propagation_level level : every_level) {
-            CAPTURE(level);
+        for_every_propagation([&]<class Propagation>() {
             collecting_visitor<Algebra> visitor;
-            CHECK(tempo::enumerate_assignments(task, scorer, visitor, with(level)).complete());
+            CHECK(tempo::enumerate_assignments<Propagation>(task, scorer, visitor).complete());
             std::sort(visitor.found.begin(), visitor.found.end(), ranks_before<Algebra>);
             REQUIRE(visitor.found.size() == expected.size());
             for (std::size_t at = 0; at < expected.size(); ++at) {
                 CHECK(visitor.found[at] == expected[at]);
             }
             const tempo::assignment_list<Algebra> ranked =
-                tempo::rank_all_assignments(task, scorer, with(level));
+                tempo::rank_all_assignments<Propagation>(task, scorer);
             CHECK(ranked.report().complete());
             REQUIRE(ranked.size() == expected.size());
             for (std::size_t at = 0; at < expected.size(); ++at) {
                 CHECK(ranked[at].to_result() == expected[at]);
             }
-        }
+        });
         with_solutions += expected.empty() ? 0 : 1;
     }
     CHECK(with_solutions > trials / 3);
@@ -369,17 +373,16 @@ TEST_CASE_TEMPLATE("search conformance: best k is the first k of the sorted enum
         const tempo::assignment_problem<Algebra> task = random_problem(random, n, table);
         const tempo::degree_sum_scorer<Algebra> scorer(table);
         const auto expected = tempo::reference::find_assignments(task, scorer);
-        for (const tempo::propagation_level level : every_level) {
-            CAPTURE(level);
+        for_every_propagation([&]<class Propagation>() {
             for (const std::size_t k : {std::size_t{1}, std::size_t{5}, std::size_t{40}}) {
-                const auto best = tempo::best_assignments(task, scorer, k, with(level));
+                const auto best = tempo::best_assignments<Propagation>(task, scorer, k);
                 CHECK(best.report.complete());
                 REQUIRE(best.assignments.size() == std::min(k, expected.size()));
                 for (std::size_t at = 0; at < best.assignments.size(); ++at) {
                     CHECK(best.assignments[at] == expected[at]);
                 }
             }
-        }
+        });
         // Ranked enumeration is for the best few: its batches double, so the whole of a
         // problem with 600,000 assignments would take batches of a million. Up to 5,000 it
         // is the whole; beyond, the first 5,000.
@@ -474,34 +477,32 @@ TEST_CASE_TEMPLATE("search conformance: inconsistent problems have no assignment
     const tempo::degree_table<Algebra> empty_degrees(4);
     const tempo::paper_scorer<Algebra> cycle_scorer(cycle_degrees);
     const tempo::paper_scorer<Algebra> empty_scorer(empty_degrees);
-    for (const tempo::propagation_level level : every_level) {
-        CAPTURE(level);
-        const tempo::search_report report = tempo::count_assignments(cycle, with(level));
+    for_every_propagation([&]<class Propagation>() {
+        const tempo::search_report report = tempo::count_assignments<Propagation>(cycle);
         CHECK(report.complete());
         CHECK(report.solutions == 0);
         CHECK(report.conflicts > 0);
-        CHECK(tempo::count_assignments(empty, with(level)).solutions == 0);
-        CHECK(tempo::best_assignments(cycle, cycle_scorer, 3, with(level)).assignments.empty());
-        CHECK(tempo::rank_all_assignments(empty, empty_scorer, with(level)).size() == 0);
-    }
+        CHECK(tempo::count_assignments<Propagation>(empty).solutions == 0);
+        CHECK(tempo::best_assignments<Propagation>(cycle, cycle_scorer, 3).assignments.empty());
+        CHECK(tempo::rank_all_assignments<Propagation>(empty, empty_scorer).size() == 0);
+    });
     CHECK(tempo::reference::find_assignments(cycle, cycle_scorer).empty());
     tempo::ranked_assignments<Algebra, tempo::paper_scorer<Algebra>> ranked(empty, empty_scorer);
     CHECK_FALSE(ranked.next().has_value());
 }
 
 TEST_CASE("budgets stop the search and mark the result partial") {
-    for (const tempo::propagation_level level : {tempo::propagation_level::forward_checking,
-                                                 tempo::propagation_level::backward_checking}) {
-        CAPTURE(level);
-        tempo::search_options limited = with(level);
+    for_each_propagation<forward_checking, backward_checking>([&]<class Propagation>() {
+        tempo::search_options limited;
         limited.node_limit = 1000;
-        const tempo::search_report by_nodes = tempo::count_assignments(problem(6), limited);
+        const tempo::search_report by_nodes =
+            tempo::count_assignments<Propagation>(problem(6), limited);
         CHECK(by_nodes.stop == tempo::search_stop::node_limit);
         CHECK_FALSE(by_nodes.complete());
         CHECK(by_nodes.solutions < 308682013);
 
         std::stop_source source;
-        tempo::search_options stoppable = with(level);
+        tempo::search_options stoppable;
         stoppable.stop = source.get_token();
         std::size_t reports = 0;
         stoppable.progress_interval = std::chrono::duration<double>(0.0);
@@ -512,23 +513,25 @@ TEST_CASE("budgets stop the search and mark the result partial") {
                 source.request_stop();
             }
         };
-        const tempo::search_report by_request = tempo::count_assignments(problem(6), stoppable);
+        const tempo::search_report by_request =
+            tempo::count_assignments<Propagation>(problem(6), stoppable);
         CHECK(by_request.stop == tempo::search_stop::stop_request);
         CHECK(reports == 3);
 
-        tempo::search_options timed = with(level);
+        tempo::search_options timed;
         timed.time_limit = std::chrono::duration<double>(1e-4);
-        CHECK(tempo::count_assignments(problem(6), timed).stop == tempo::search_stop::time_limit);
+        CHECK(tempo::count_assignments<Propagation>(problem(6), timed).stop ==
+              tempo::search_stop::time_limit);
 
         // Fewer nodes than pairs: not even one assignment can be completed.
-        tempo::search_options tiny = with(level);
+        tempo::search_options tiny;
         tiny.node_limit = 10;
         degrees table(6);
         const tempo::paper_scorer<interval_algebra> scorer(table);
-        const auto best = tempo::best_assignments(problem(6), scorer, 5, tiny);
+        const auto best = tempo::best_assignments<Propagation>(problem(6), scorer, 5, tiny);
         CHECK_FALSE(best.report.complete());
         CHECK(best.assignments.empty());
-    }
+    });
 }
 
 TEST_CASE("scorers: the paper's ignores before and after, the plain sum does not") {
@@ -627,8 +630,6 @@ problem bimanual_like_problem(std::mt19937_64& random, std::size_t n, double nar
 TEST_CASE(
     "search: best k is the head of the full ranking on bimanual-like problems of 6 and 7 actions") {
     std::mt19937_64 random(73);
-    tempo::search_options enumerate;
-    enumerate.propagation = tempo::propagation_level::backward_checking;
     std::size_t compared = 0;
     // Sizes 6 and 7, coarse and fine degrees: four kinds of problem in turn.
     const std::size_t trials = tempo::testing::repetitions(24, 8);
@@ -639,20 +640,19 @@ TEST_CASE(
         const problem task = bimanual_like_problem(random, n, 0.5, trial % 4 < 2, table);
         const tempo::paper_scorer<interval_algebra> scorer(table);
         const tempo::assignment_list<interval_algebra> all =
-            tempo::rank_all_assignments(task, scorer, enumerate);
+            tempo::rank_all_assignments<backward_checking>(task, scorer);
         REQUIRE(all.report().complete());
-        for (const tempo::propagation_level level : {tempo::propagation_level::forward_checking,
-                                                     tempo::propagation_level::path_consistency}) {
+        for_each_propagation<forward_checking, path_consistency>([&]<class Propagation>() {
             for (const std::size_t k : {std::size_t{1}, std::size_t{4}, std::size_t{25}}) {
                 CAPTURE(k);
-                const auto best = tempo::best_assignments(task, scorer, k, with(level));
+                const auto best = tempo::best_assignments<Propagation>(task, scorer, k);
                 CHECK(best.report.complete());
                 REQUIRE(best.assignments.size() == std::min(k, all.size()));
                 for (std::size_t at = 0; at < best.assignments.size(); ++at) {
                     CHECK(best.assignments[at] == all[at].to_result());
                 }
             }
-        }
+        });
         compared += all.size() > 25 ? 1 : 0;
     }
     CHECK(compared > trials / 2);

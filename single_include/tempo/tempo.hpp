@@ -10004,146 +10004,36 @@ private:
 #include <vector>
 
 // begin file tempo/search/assignment_search.hpp
-// The assignment search: every complete, contradiction-free assignment of one basic relation
-// to each pair of variables, found by depth-first search with bitset propagation (after the
-// paper's DPLL, Dreher et al. 2026, §IV). Three front ends share one engine: enumerate all
-// (with a visitor, or counting only), and the k best by branch and bound (bounded by the
-// triangle bound of triangle_bound.hpp). The engine keeps one set of pair domains and a
-// trail (undo log) of every narrowing: a decision marks the trail, and trying the next
-// relation undoes to the mark. Along one path every narrowing removes a relation, so the
-// trail holds at most |B| + 1 entries per pair: the state is O(pairs). Beside it are the
-// triangles of every pair, n - 2 each (generating them on the fly was 8-20 % slower at six
-// variables), and for best k one table of triangle values per depth; nothing grows with the
-// solutions.
+// The front ends of the assignment search: every complete, contradiction-free assignment of
+// one basic relation to each pair of variables, enumerated (with a visitor, or counting
+// only) or the k best by branch and bound, each a mode of the one engine
+// (search_engine.hpp), with the propagation a policy type:
+// count_assignments<propagation::backward_checking>(problem).
 
 #include <algorithm>
-#include <array>
-#include <bit>
+#include <cmath>
+#include <concepts>
 #include <cstddef>
-#include <cstdint>
 #include <limits>
 #include <span>
+#include <string_view>
 #include <vector>
 
 // begin file tempo/search/backward_checking.hpp
-// The search engine behind propagation_level::backward_checking: chronological backtracking
-// without look-ahead. Variables join one at a time, so pairs are decided in the fixed order
-// (0,1), (0,2), (1,2), (0,3), (1,3), (2,3), ...; when pair (i, j) is reached, every pair
-// (k, i) and (k, j) with k < i is decided, and its domain is the initial domain narrowed by
-// one composition per such k. Every triangle {a < b < c} is checked exactly once, when (b, c)
-// is decided, so a complete assignment is path-consistent, which for atomic networks of the
-// algebras here is global consistency. Nothing is copied per node: the state is one relation
-// per pair and the untried members of each depth's domain. It must never allocate while
+// The propagator without look-ahead: backward checking. Variables join one at a time, so
+// pairs are decided in the fixed order (0,1), (0,2), (1,2), (0,3), (1,3), (2,3), ...; when
+// pair (i, j) is reached, every pair (k, i) and (k, j) with k < i is decided, and its domain is
+// the initial domain narrowed by one composition per such k. Every triangle {a < b < c} is
+// checked exactly once, when (b, c) is decided, so a complete assignment is path-consistent,
+// which for atomic networks of the algebras here is global consistency. Nothing is copied or
+// undone per node: the state is one relation per decided pair. It must never allocate while
 // searching.
 
-#include <algorithm>
-#include <bit>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
-#include <span>
+#include <string_view>
 #include <vector>
 
-// begin file tempo/search/search_concepts.hpp
-// The two customisation points of the assignment search: how an assignment is scored (an
-// additive relation_scorer, so branch and bound can bound what open pairs may still add) and
-// what a caller sees of the search (a search_visitor with named events, after the visitors
-// of Boost.Graph).
-
-#include <concepts>
-#include <cstddef>
-
-// begin file tempo/search/search_state.hpp
-// What a visitor of the assignment search may read at an event, as Boost.Graph's events
-// receive the graph: the pairs, the depth of the search, and each pair's domain there. A
-// view: it holds no domains of its own, is valid only during the event it is passed to, and
-// gives no way to change the search. One concrete type for every engine (each reads its own
-// state through one function), so that a visitor need not be a template.
-
-#include <cstddef>
-
-
-namespace tempo {
-
-template <qualitative_algebra Algebra>
-class search_state_view {
-public:
-    using relation_set = typename Algebra::relation_set;
-    /// Reads the domain of `pair` at `depth` from the engine `state` points to.
-    using domain_reader = relation_set (*)(const void* state, std::size_t depth,
-                                           std::size_t pair) noexcept;
-
-    search_state_view(const pair_index& pairs, std::size_t depth, const void* state,
-                      domain_reader read) noexcept
-        : pairs_(&pairs), depth_(depth), state_(state), read_(read) {}
-
-    [[nodiscard]] const pair_index& pairs() const noexcept { return *pairs_; }
-
-    /// The number of decisions above the event: 0 at the root.
-    [[nodiscard]] std::size_t depth() const noexcept { return depth_; }
-
-    /// The relations `pair` may still take at this depth; a decided pair's is its relation.
-    /// What is known depends on the propagation: backward checking looks no further than
-    /// the decided pairs, so an open pair's domain is its initial one.
-    [[nodiscard]] relation_set domain(std::size_t pair) const noexcept {
-        return read_(state_, depth_, pair);
-    }
-
-private:
-    const pair_index* pairs_;
-    std::size_t depth_;
-    const void* state_;
-    domain_reader read_;
-};
-
-} // namespace tempo
-// end file tempo/search/search_state.hpp
-
-namespace tempo {
-
-template <qualitative_algebra Algebra>
-class assignment_view;
-
-/// Scores an assignment as the sum over its pairs of contribution(pair, relation), with the
-/// relation in the pair's own orientation (lower to higher variable).
-template <class Scorer, class Algebra>
-concept relation_scorer =
-    qualitative_algebra<Algebra> &&
-    requires(const Scorer& scorer, std::size_t pair, typename Algebra::relation r) {
-        { scorer.contribution(pair, r) } -> std::convertible_to<double>;
-    };
-
-/// Receives the search's events, each with a read-only view of the search state: a decision
-/// (pair := relation; the state is the one the decision is taken in), a propagation (an open
-/// pair's domain narrowed), a conflict (a pair left without relations), a backtrack (a pair's
-/// alternatives exhausted) and each complete assignment found.
-template <class Visitor, class Algebra>
-concept search_visitor =
-    qualitative_algebra<Algebra> &&
-    requires(Visitor& visitor, std::size_t pair, typename Algebra::relation r,
-             typename Algebra::relation_set domain, const search_state_view<Algebra>& state,
-             const assignment_view<Algebra>& solution) {
-        visitor.decide(pair, r, state);
-        visitor.propagate(pair, domain, state);
-        visitor.conflict(pair, state);
-        visitor.backtrack(pair, state);
-        visitor.solution(solution);
-    };
-
-/// A visitor that ignores every event; derive from it and hide the events you want.
-template <qualitative_algebra Algebra>
-struct null_search_visitor {
-    void decide(std::size_t, typename Algebra::relation,
-                const search_state_view<Algebra>&) noexcept {}
-    void propagate(std::size_t, typename Algebra::relation_set,
-                   const search_state_view<Algebra>&) noexcept {}
-    void conflict(std::size_t, const search_state_view<Algebra>&) noexcept {}
-    void backtrack(std::size_t, const search_state_view<Algebra>&) noexcept {}
-    void solution(const assignment_view<Algebra>&) noexcept {}
-};
-
-} // namespace tempo
-// end file tempo/search/search_concepts.hpp
 // begin file tempo/search/search_options.hpp
 // Budgets, progress and the report every search returns. A search stops at a node limit, a
 // time limit or a stop request, and then says so: its results are partial, never silently
@@ -10158,33 +10048,6 @@ struct null_search_visitor {
 #include <string_view>
 
 namespace tempo {
-
-/// How much the search infers after each decision.
-enum class propagation_level {
-    /// Narrow every pair that shares a variable with the decided pair by composition with
-    /// it (forward checking, plus narrowing of open pairs through open pairs).
-    forward_checking,
-    /// Forward checking, then path consistency over all open pairs.
-    path_consistency,
-    /// No look-ahead: variables join one at a time (pairs (0,1), (0,2), (1,2), (0,3), ...)
-    /// and a pair's domain is computed only when it is decided, from the triangles whose
-    /// other two pairs are decided. Each node costs a few table reads instead of a frame
-    /// copy and a sweep over the neighbours, which makes it the fastest way to count or
-    /// enumerate dense problems; on tightly restricted problems look-ahead prunes more.
-    backward_checking,
-};
-
-[[nodiscard]] constexpr std::string_view to_string(propagation_level level) noexcept {
-    switch (level) {
-    case propagation_level::forward_checking: return "forward checking";
-    case propagation_level::path_consistency: return "path consistency";
-    case propagation_level::backward_checking: return "backward checking";
-    }
-    return "?";
-}
-inline std::ostream& operator<<(std::ostream& out, propagation_level level) {
-    return out << to_string(level);
-}
 
 /// Why a search ended.
 enum class search_stop {
@@ -10221,7 +10084,6 @@ struct search_progress {
 };
 
 struct search_options {
-    propagation_level propagation = propagation_level::forward_checking;
     /// Decisions at most; 0 for no limit.
     std::size_t node_limit = 0;
     /// Wall-clock time at most; zero for no limit.
@@ -10317,16 +10179,66 @@ private:
 
 } // namespace tempo
 // end file tempo/search/search_options.hpp
+// begin file tempo/search/search_state.hpp
+// What a visitor of the assignment search may read at an event, as Boost.Graph's events
+// receive the graph: the pairs, the depth of the search, and each pair's domain there. A
+// view: it holds no domains of its own, is valid only during the event it is passed to, and
+// gives no way to change the search. One concrete type for every engine (each reads its own
+// state through one function), so that a visitor need not be a template.
 
-namespace tempo::detail {
+#include <cstddef>
+
+
+namespace tempo {
 
 template <qualitative_algebra Algebra>
-class backward_checking_engine {
+class search_state_view {
+public:
+    using relation_set = typename Algebra::relation_set;
+    /// Reads the domain of `pair` at `depth` from the engine `state` points to.
+    using domain_reader = relation_set (*)(const void* state, std::size_t depth,
+                                           std::size_t pair) noexcept;
+
+    search_state_view(const pair_index& pairs, std::size_t depth, const void* state,
+                      domain_reader read) noexcept
+        : pairs_(&pairs), depth_(depth), state_(state), read_(read) {}
+
+    [[nodiscard]] const pair_index& pairs() const noexcept { return *pairs_; }
+
+    /// The number of decisions above the event: 0 at the root.
+    [[nodiscard]] std::size_t depth() const noexcept { return depth_; }
+
+    /// The relations `pair` may still take at this depth; a decided pair's is its relation.
+    /// What is known depends on the propagation: backward checking looks no further than
+    /// the decided pairs, so an open pair's domain is its initial one.
+    [[nodiscard]] relation_set domain(std::size_t pair) const noexcept {
+        return read_(state_, depth_, pair);
+    }
+
+private:
+    const pair_index* pairs_;
+    std::size_t depth_;
+    const void* state_;
+    domain_reader read_;
+};
+
+} // namespace tempo
+// end file tempo/search/search_state.hpp
+
+namespace tempo {
+
+namespace detail {
+
+template <qualitative_algebra Algebra>
+class backward_checking_propagator {
 public:
     using relation = typename Algebra::relation;
     using relation_set = typename Algebra::relation_set;
 
-    explicit backward_checking_engine(const assignment_problem<Algebra>& problem)
+    /// Knows only the decided pairs: the engine follows the fixed order and bounds by it.
+    static constexpr bool looks_ahead = false;
+
+    explicit backward_checking_propagator(const assignment_problem<Algebra>& problem)
         : problem_(&problem), pairs_(problem.pairs().size()),
           variables_(problem.pairs().variables()) {
         const pair_index& index = problem.pairs();
@@ -10341,92 +10253,75 @@ public:
         for (std::size_t depth = 0; depth < pairs_; ++depth) {
             depth_of_pair_[steps_[depth].pair] = depth;
         }
-        untried_.resize(pairs_ + 1);
-        next_.resize(pairs_ + 1);
-        scores_.resize(pairs_ + 1);
         decided_.resize(variables_ * variables_);
-        relations_.resize(pairs_);
     }
 
-    template <class Mode, search_visitor<Algebra> Visitor>
-    search_report run(Mode& mode, Visitor& visitor, const search_options& options) {
-        search_report report;
-        search_budget budget(options);
-        if constexpr (Mode::scored) {
-            prepare_scores(mode);
-        }
-        if (pairs_ == 0) {
-            report.solutions = 1;
-            report_solution(mode, visitor);
-            return finish(report, budget);
-        }
-        std::size_t depth = 0;
-        untried_[0] = domain_at(0);
-        next_[0] = 0;
-        scores_[0] = 0.0;
-        if (untried_[0].empty()) {
-            visitor.conflict(steps_[0].pair, state_at(0));
+    /// Nothing to check before the first pair: its domain is checked when it is chosen.
+    template <class Visitor>
+    static bool start(Visitor&) noexcept {
+        return true;
+    }
+
+    /// Nothing is undone: a decision overwrites its pair's relation.
+    static std::size_t mark() noexcept { return 0; }
+    static void undo_to(std::size_t) noexcept {}
+
+    /// The pair decided at `depth`.
+    [[nodiscard]] std::size_t pair_at(std::size_t depth) const noexcept {
+        return steps_[depth].pair;
+    }
+
+    /// The domain of the pair decided at `depth`: its initial domain narrowed through every
+    /// k < i by the decided pairs (k, i) and (k, j), column i and column j of the decided
+    /// matrix.
+    [[nodiscard]] relation_set domain_at(std::size_t depth) const noexcept {
+        return narrowed_below(depth, steps_[depth].i);
+    }
+
+    /// Records the decision; whether it fits is checked when the next pair's domain is.
+    template <class Visitor>
+    bool decide(std::size_t depth, std::size_t, relation choice, Visitor&) noexcept {
+        decided_[steps_[depth].i * variables_ + steps_[depth].j] = choice;
+        return true;
+    }
+
+    /// The completions of the last two pairs, (n - 3, n - 1) at `depth` and (n - 2, n - 1),
+    /// counted without deciding them: the last pair's domain is narrowed through every
+    /// k < n - 3 once, and through k = n - 3, the only term that involves the pair before it,
+    /// once per relation of that pair (one basic composition). Counting is most of its time
+    /// at the last two levels, where this takes one composition instead of n - 2 per node.
+    /// A relation that leaves a pair nothing is a conflict, as when deciding it; the state
+    /// visitors see is the one above the last two pairs.
+    template <class Visitor>
+    [[nodiscard]] std::size_t count_last_two(std::size_t depth, search_report& report,
+                                             Visitor& visitor) const {
+        const relation_set domain = domain_at(depth);
+        if (domain.empty()) {
+            visitor.conflict(steps_[depth].pair, state(depth));
             ++report.conflicts;
-            return finish(report, budget);
+            return 0;
         }
-        while (true) {
-            const std::size_t pair = steps_[depth].pair;
-            relation choice{};
-            if (!take_next<Mode::scored>(depth, choice)) {
-                visitor.backtrack(pair, state_at(depth));
-                if (depth == 0) {
-                    break;
-                }
-                --depth;
-                continue;
-            }
-            const double score =
-                scores_[depth] + (Mode::scored ? mode.contribution(pair, choice) : 0.0);
-            if constexpr (Mode::scored) {
-                // Candidates come in descending contribution: once one cannot reach the
-                // threshold, none of its successors can.
-                if (score + bound_after_[depth + 1] < mode.threshold()) {
-                    untried_[depth] = relation_set{};
-                    continue;
-                }
-            }
-            search_stop why{};
-            if (budget.exhausted(why, [&] {
-                    return search_progress{0, report.solutions, mode.best_score(), depth + 1, 0.0};
-                })) {
-                report.stop = why;
-                break;
-            }
-            visitor.decide(pair, choice, state_at(depth));
-            decided_[steps_[depth].i * variables_ + steps_[depth].j] = choice;
-            const std::size_t child = depth + 1;
-            if (child == pairs_) {
-                ++report.solutions;
-                report_solution(mode, visitor);
-                continue;
-            }
-            const relation_set domain = domain_at(child);
-            if (domain.empty()) {
-                visitor.conflict(steps_[child].pair, state_at(child));
+        const step& last = steps_[pairs_ - 1];
+        const std::size_t before = last.i - 1; // the lower variable of the pair before it
+        const relation_set shared = narrowed_below(pairs_ - 1, before);
+        const relation from_before = Algebra::converse(decided_[before * variables_ + last.i]);
+        std::size_t count = 0;
+        for (const relation r : domain) {
+            const std::size_t completions = (shared & Algebra::compose(from_before, r)).size();
+            if (completions == 0) {
+                visitor.conflict(last.pair, state(depth));
                 ++report.conflicts;
-                continue;
             }
-            if constexpr (Mode::count_only) {
-                if (child + 2 == pairs_) {
-                    const std::size_t count = count_last_two(domain, report, visitor);
-                    report.solutions += count;
-                    mode.add_solutions(count);
-                    continue;
-                }
-            }
-            untried_[child] = domain;
-            if constexpr (Mode::scored) {
-                next_[child] = 0;
-                scores_[child] = score;
-            }
-            depth = child;
+            count += completions;
         }
-        return finish(report, budget);
+        return count;
+    }
+
+    /// What visitors see at `depth`: the pairs decided above it hold their relation (those
+    /// of the decided matrix, which the search overwrites only when it decides again at
+    /// their depth), every other pair its initial domain, since nothing looks ahead.
+    [[nodiscard]] search_state_view<Algebra> state(std::size_t depth) const noexcept {
+        return {problem_->pairs(), depth, this, &read_domain};
     }
 
 private:
@@ -10436,27 +10331,15 @@ private:
         std::uint32_t j; ///< the pair's higher variable
     };
 
-    /// What visitors see at `depth`: the pairs decided above it hold their relation (those
-    /// of the decided matrix, which the search overwrites only when it decides again at
-    /// their depth), every other pair its initial domain, since nothing looks ahead.
-    [[nodiscard]] search_state_view<Algebra> state_at(std::size_t depth) const noexcept {
-        return {problem_->pairs(), depth, this, &read_domain};
-    }
-    static relation_set read_domain(const void* engine, std::size_t depth,
+    static relation_set read_domain(const void* propagator, std::size_t depth,
                                     std::size_t pair) noexcept {
-        const auto& self = *static_cast<const backward_checking_engine*>(engine);
+        const auto& self = *static_cast<const backward_checking_propagator*>(propagator);
         const std::size_t at = self.depth_of_pair_[pair];
         if (at < depth) {
             const step& decided = self.steps_[at];
             return relation_set{self.decided_[decided.i * self.variables_ + decided.j]};
         }
         return self.initial_[at];
-    }
-
-    /// The initial domain of the pair at `depth`, narrowed through every k < i by the
-    /// decided pairs (k, i) and (k, j): column i and column j of the decided matrix.
-    [[nodiscard]] relation_set domain_at(std::size_t depth) const noexcept {
-        return narrowed_below(depth, steps_[depth].i);
     }
 
     /// The initial domain of the pair at `depth` narrowed through every k < `below` (at
@@ -10472,117 +10355,459 @@ private:
         return domain;
     }
 
-    /// The completions of the last two pairs, (n - 3, n - 1) with `domain` and (n - 2, n - 1),
-    /// counted without deciding them: the last pair's domain is narrowed through every
-    /// k < n - 3 once, and through k = n - 3, the only term that involves the pair before it,
-    /// once per relation of that pair (one basic composition). Counting is most of its time
-    /// at the last two levels, where this takes one composition instead of n - 2 per node.
-    /// A relation that leaves the last pair nothing is a conflict, as when deciding it; the
-    /// state visitors see is the one above the last two pairs.
-    template <class Visitor>
-    [[nodiscard]] std::size_t count_last_two(relation_set domain, search_report& report,
-                                             Visitor& visitor) const {
-        const step& last = steps_[pairs_ - 1];
-        const std::size_t before = last.i - 1; // the lower variable of the pair before it
-        const relation_set shared = narrowed_below(pairs_ - 1, before);
-        const relation from_before = Algebra::converse(decided_[before * variables_ + last.i]);
-        std::size_t count = 0;
-        for (const relation r : domain) {
-            const std::size_t completions = (shared & Algebra::compose(from_before, r)).size();
-            if (completions == 0) {
-                visitor.conflict(last.pair, state_at(pairs_ - 2));
-                ++report.conflicts;
-            }
-            count += completions;
-        }
-        return count;
-    }
-
-    /// Removes the next relation to try at `depth` from its untried set: the one of highest
-    /// contribution when scoring, else the lowest index. False when none is left.
-    template <bool Scored>
-    bool take_next(std::size_t depth, relation& choice) noexcept {
-        relation_set& untried = untried_[depth];
-        if (untried.empty()) {
-            return false;
-        }
-        if constexpr (Scored) {
-            const relation* order = &ranked_[steps_[depth].pair * Algebra::relation_count];
-            std::size_t& next = next_[depth];
-            while (!untried.contains(order[next])) {
-                ++next;
-            }
-            choice = order[next];
-        } else {
-            choice =
-                static_cast<relation>(std::countr_zero(static_cast<std::uint64_t>(untried.bits())));
-        }
-        untried.erase(choice);
-        return true;
-    }
-
-    template <class Mode>
-    void prepare_scores(Mode& mode) {
-        ranked_.resize(pairs_ * Algebra::relation_count);
-        bound_after_.assign(pairs_ + 1, 0.0);
-        for (std::size_t pair = 0; pair < pairs_; ++pair) {
-            relation* first = &ranked_[pair * Algebra::relation_count];
-            std::copy(Algebra::basic_relations().begin(), Algebra::basic_relations().end(), first);
-            std::stable_sort(
-                first, first + Algebra::relation_count, [&](relation left, relation right) {
-                    return mode.contribution(pair, left) > mode.contribution(pair, right);
-                });
-        }
-        for (std::size_t depth = pairs_; depth-- > 0;) {
-            const std::size_t pair = steps_[depth].pair;
-            double best = -std::numeric_limits<double>::infinity();
-            for (const relation r : problem_->pair_domain(pair)) {
-                best = std::max(best, static_cast<double>(mode.contribution(pair, r)));
-            }
-            bound_after_[depth] = bound_after_[depth + 1] + best;
-        }
-    }
-
-    template <class Mode, class Visitor>
-    void report_solution(Mode& mode, Visitor& visitor) {
-        for (const step& at : steps_) {
-            relations_[at.pair] = decided_[at.i * variables_ + at.j];
-        }
-        // Summed in pair order, like search_engine, so both engines report equal scores.
-        double score = 0.0;
-        if constexpr (Mode::scored) {
-            for (std::size_t pair = 0; pair < pairs_; ++pair) {
-                score += mode.contribution(pair, relations_[pair]);
-            }
-        }
-        mode.solution(std::span<const relation>(relations_), score);
-        if constexpr (!Mode::count_only) {
-            visitor.solution(assignment_view<Algebra>(problem_->pairs(), relations_, score));
-        }
-    }
-
-    static search_report finish(search_report report, const search_budget& budget) {
-        report.nodes = budget.nodes();
-        return report;
-    }
-
     const assignment_problem<Algebra>* problem_;
     std::size_t pairs_;
     std::size_t variables_;
     std::vector<step> steps_;                ///< the pair decided at each depth
     std::vector<std::size_t> depth_of_pair_; ///< per pair: the depth that decides it
     std::vector<relation_set> initial_;      ///< per depth: its pair's initial domain
-    std::vector<relation_set> untried_;      ///< per depth
-    std::vector<std::size_t> next_;          ///< per depth: position in ranked_ (scored)
-    std::vector<double> scores_;             ///< per depth: score of the decided pairs
     std::vector<relation> decided_;          ///< (i, j), i < j, at i * variables + j
-    std::vector<relation> relations_;        ///< per pair, gathered for each solution
-    std::vector<relation> ranked_;           ///< per pair: relations by contribution
-    std::vector<double> bound_after_;        ///< per depth: most the pairs from it on add
 };
 
-} // namespace tempo::detail
+} // namespace detail
+
+namespace propagation {
+
+/// No look-ahead: variables join one at a time and a pair's domain is computed only when it
+/// is decided, from the triangles whose other two pairs are decided. Each node costs a few
+/// table reads instead of a sweep over the neighbours, which makes it the fastest way to
+/// count or enumerate dense problems; on tightly restricted problems look-ahead prunes more.
+struct backward_checking {
+    static constexpr std::string_view name = "backward checking";
+    template <qualitative_algebra Algebra>
+    using propagator = detail::backward_checking_propagator<Algebra>;
+};
+
+} // namespace propagation
+
+} // namespace tempo
 // end file tempo/search/backward_checking.hpp
+// begin file tempo/search/forward_checking.hpp
+// The look-ahead propagators of the assignment search: forward checking, and forward checking
+// followed by path consistency. Both keep every pair's domain on the current path, narrowed
+// in place, and a trail (undo log) of every narrowing: the engine marks the trail before a
+// decision and undoes to the mark before the next. Along one path every narrowing removes a
+// relation, so the trail holds at most |B| + 1 entries per pair (a decision and |B|
+// narrowings): the state is O(pairs). Beside it are the triangles of every pair, n - 2 each
+// (generating them on the fly was 8-20 % slower at six variables).
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+
+namespace tempo {
+
+namespace detail {
+
+/// The other two pairs of a triangle through pair (i, j), i < j, with its third variable k,
+/// and where k lies: before i, between i and j, or after j (this fixes their orientation).
+struct triangle {
+    std::uint32_t first;  ///< the pair of i and k
+    std::uint32_t second; ///< the pair of j and k
+    enum class third : std::uint8_t { before, between, after } where;
+};
+
+/// For every pair, the triangles through it.
+inline std::vector<std::vector<triangle>> triangles_of(const pair_index& index) {
+    std::vector<std::vector<triangle>> triangles(index.size());
+    for (std::size_t pair = 0; pair < index.size(); ++pair) {
+        const auto [i, j] = index.endpoints(pair);
+        for (std::size_t k = 0; k < index.variables(); ++k) {
+            if (k == i || k == j) {
+                continue;
+            }
+            const auto where = k < i   ? triangle::third::before
+                               : k < j ? triangle::third::between
+                                       : triangle::third::after;
+            triangles[pair].push_back({static_cast<std::uint32_t>(index(i, k)),
+                                       static_cast<std::uint32_t>(index(j, k)), where});
+        }
+    }
+    return triangles;
+}
+
+/// Narrows the two other pairs of triangle t by the decision pair := choice, each by
+/// composing through the decided pair (orientations fixed by where k lies).
+template <qualitative_algebra Algebra>
+void narrow_triangle(const triangle& t, typename Algebra::relation choice,
+                     typename Algebra::relation reverse, typename Algebra::relation_set& first,
+                     typename Algebra::relation_set& second) noexcept {
+    switch (t.where) {
+    case triangle::third::after: // first: i→k, second: j→k
+        first &= Algebra::compose(choice, second);
+        second &= Algebra::compose(reverse, first);
+        break;
+    case triangle::third::before: // first: k→i, second: k→j
+        first &= Algebra::compose(second, reverse);
+        second &= Algebra::compose(first, choice);
+        break;
+    case triangle::third::between: // first: i→k, second: k→j
+        first &= Algebra::compose(choice, Algebra::converse(second));
+        second &= Algebra::compose(Algebra::converse(first), choice);
+        break;
+    }
+}
+
+/// Forward checking: a decision narrows every pair that shares a variable with it by one
+/// composition through it. With `ClosePaths`, path consistency then closes every pair,
+/// revising only the triangles of what narrowed since the domains were last closed (the
+/// closure is unique, so this equals path consistency from scratch).
+template <qualitative_algebra Algebra, bool ClosePaths>
+class forward_checking_propagator {
+public:
+    using relation = typename Algebra::relation;
+    using relation_set = typename Algebra::relation_set;
+
+    /// Keeps every open pair's domain, so the engine chooses pairs by it and bounds with it.
+    static constexpr bool looks_ahead = true;
+
+    explicit forward_checking_propagator(const assignment_problem<Algebra>& problem)
+        : problem_(&problem), pairs_(problem.pairs().size()), words_((pairs_ + 63) / 64),
+          triangles_(triangles_of(problem.pairs())), domains_(pairs_), open_(words_),
+          // The most a path holds: every pair decided once and narrowed strictly, one
+          // relation at a time, down to nothing. Sized once: pushing needs no check.
+          trail_(pairs_ * (Algebra::relation_count + 1)), closed_at_(pairs_ + 1) {}
+
+    /// The root: every pair open with its initial domain. False, after a conflict event,
+    /// when a pair has none; with ClosePaths, false when path consistency empties one.
+    template <class Visitor>
+    bool start(Visitor& visitor) {
+        std::copy(problem_->pair_domains().begin(), problem_->pair_domains().end(),
+                  domains_.begin());
+        std::fill(open_.begin(), open_.end(), 0);
+        trail_top_ = 0;
+        for (std::size_t pair = 0; pair < pairs_; ++pair) {
+            open_[pair / 64] |= std::uint64_t{1} << (pair % 64);
+            if (domains_[pair].empty()) {
+                visitor.conflict(pair, state(0));
+                return false;
+            }
+        }
+        if constexpr (ClosePaths) {
+            domain_network network(*this);
+            path_consistency_result result;
+            queue_.reset(network.size());
+            queue_.push_constrained(network);
+            queue_.propagate(network, result);
+            closed_at_[0] = trail_top_;
+            return result.consistent;
+        }
+        return true;
+    }
+
+    [[nodiscard]] std::size_t mark() const noexcept { return trail_top_; }
+
+    /// Restores every domain narrowed since `mark`, latest first.
+    void undo_to(std::size_t mark) noexcept {
+        while (trail_top_ > mark) {
+            const trail_entry& last = trail_[--trail_top_];
+            domains_[last.pair] = last.previous;
+            if (last.was_open) {
+                open_[last.pair / 64] |= std::uint64_t{1} << (last.pair % 64);
+            }
+        }
+    }
+
+    /// Decides `pair` as `choice` at `depth` and propagates; false on a conflict (a conflict
+    /// event names the pair forward checking emptied; path consistency's are not reported).
+    template <class Visitor>
+    bool decide(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor) {
+        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), true, domains_[pair]};
+        domains_[pair] = relation_set{choice};
+        open_[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
+        const relation reverse = Algebra::converse(choice);
+        for (const triangle& t : triangles_[pair]) {
+            relation_set first = domains_[t.first];
+            relation_set second = domains_[t.second];
+            narrow_triangle<Algebra>(t, choice, reverse, first, second);
+            const bool first_changed = first != domains_[t.first];
+            const bool second_changed = second != domains_[t.second];
+            if (first_changed) {
+                narrow(t.first, first);
+            }
+            if (second_changed) {
+                narrow(t.second, second);
+            }
+            if (first.empty() || second.empty()) {
+                visitor.conflict(first.empty() ? t.first : t.second, state(depth + 1));
+                return false;
+            }
+            if (first_changed && is_open(t.first)) {
+                visitor.propagate(t.first, first, state(depth + 1));
+            }
+            if (second_changed && is_open(t.second)) {
+                visitor.propagate(t.second, second, state(depth + 1));
+            }
+        }
+        if constexpr (ClosePaths) {
+            return close_since(closed_at_[depth], depth + 1);
+        }
+        return true;
+    }
+
+    /// Sets `pair`'s domain to `narrowed`, a strict subset of it, on the trail.
+    void narrow(std::size_t pair, relation_set narrowed) noexcept {
+        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), false, domains_[pair]};
+        domains_[pair] = narrowed;
+    }
+
+    [[nodiscard]] relation_set domain(std::size_t pair) const noexcept { return domains_[pair]; }
+    [[nodiscard]] const relation_set* domains() const noexcept { return domains_.data(); }
+    [[nodiscard]] bool is_open(std::size_t pair) const noexcept {
+        return (open_[pair / 64] >> (pair % 64)) & 1U;
+    }
+
+    /// Calls visit(pair) for every open pair, in pair order.
+    template <class Visit>
+    void for_each_open(Visit&& visit) const {
+        for (std::size_t word = 0; word < words_; ++word) {
+            for (std::uint64_t bits = open_[word]; bits != 0; bits &= bits - 1) {
+                visit(word * 64 + static_cast<std::size_t>(std::countr_zero(bits)));
+            }
+        }
+    }
+
+    /// The open pair with the smallest domain (lowest index among equals) among those that
+    /// `eligible(pair, domain)` accepts, but a pair with one relation left always first
+    /// (deciding it propagates for free); pairs_ when none.
+    template <class Eligible>
+    [[nodiscard]] std::size_t smallest_domain(Eligible&& eligible) const {
+        std::size_t best = pairs_;
+        std::size_t best_size = Algebra::relation_count + 1;
+        for (std::size_t word = 0; word < words_; ++word) {
+            for (std::uint64_t bits = open_[word]; bits != 0; bits &= bits - 1) {
+                const std::size_t pair =
+                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                const std::size_t size = domains_[pair].size();
+                if (size <= 1) {
+                    return pair;
+                }
+                if (size < best_size && eligible(pair, domains_[pair])) {
+                    best = pair;
+                    best_size = size;
+                }
+            }
+        }
+        return best;
+    }
+
+    [[nodiscard]] std::size_t lowest_open() const noexcept {
+        for (std::size_t word = 0; word < words_; ++word) {
+            if (open_[word] != 0) {
+                return word * 64 + static_cast<std::size_t>(std::countr_zero(open_[word]));
+            }
+        }
+        return pairs_;
+    }
+
+    /// The completions of the state at `depth`, in which exactly two pairs p and q are open
+    /// (conflicts, if any, are counted in `report`; forward checking has none left to find
+    /// here). Every triangle
+    /// through p but not q is fully decided apart from p, so forward checking has already
+    /// removed from p's domain what it forbids; likewise for q. Only the triangle through
+    /// both (if they share a variable) couples them.
+    template <class Visitor>
+    [[nodiscard]] std::size_t count_last_two(std::size_t, search_report&, Visitor&) const {
+        std::size_t found[2] = {0, 0};
+        std::size_t seen = 0;
+        for (std::size_t word = 0; word < words_ && seen < 2; ++word) {
+            for (std::uint64_t bits = open_[word]; bits != 0 && seen < 2; bits &= bits - 1) {
+                found[seen++] = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+            }
+        }
+        const std::size_t p = found[0];
+        const std::size_t q = found[1];
+        for (const triangle& t : triangles_[p]) {
+            if (t.first != q && t.second != q) {
+                continue;
+            }
+            std::size_t count = 0;
+            for (const relation choice : domains_[p]) {
+                relation_set first = domains_[t.first];
+                relation_set second = domains_[t.second];
+                narrow_triangle<Algebra>(t, choice, Algebra::converse(choice), first, second);
+                if (!first.empty() && !second.empty()) {
+                    count += (t.first == q ? first : second).size();
+                }
+            }
+            return count;
+        }
+        return domains_[p].size() * domains_[q].size();
+    }
+
+    /// What visitors see at `depth`: the domains now, which are that depth's (the trail keeps
+    /// only the current state, and an event is only ever raised at the current depth).
+    [[nodiscard]] search_state_view<Algebra> state(std::size_t depth) const noexcept {
+        return {problem_->pairs(), depth, this, &read_domain};
+    }
+
+private:
+    /// A narrowing the trail can undo: the pair, whether it was open, what it held.
+    struct trail_entry {
+        std::uint32_t pair;
+        bool was_open;
+        relation_set previous;
+    };
+
+    static relation_set read_domain(const void* self, std::size_t, std::size_t pair) noexcept {
+        return static_cast<const forward_checking_propagator*>(self)->domains_[pair];
+    }
+
+    /// The domains as a network that path consistency narrows in place, through the trail,
+    /// instead of a network built per node.
+    class domain_network {
+    public:
+        explicit domain_network(forward_checking_propagator& owner) noexcept : owner_(&owner) {}
+        [[nodiscard]] std::size_t size() const noexcept {
+            return owner_->problem_->pairs().variables();
+        }
+        [[nodiscard]] relation_set operator()(std::size_t i, std::size_t j) const noexcept {
+            const relation_set held = owner_->domains_[owner_->problem_->pairs()(i, j)];
+            return i < j ? held : Algebra::converse(held);
+        }
+        void narrow(std::size_t i, std::size_t j, relation_set relations) noexcept {
+            owner_->narrow(owner_->problem_->pairs()(i, j),
+                           i < j ? relations : Algebra::converse(relations));
+        }
+
+    private:
+        forward_checking_propagator* owner_;
+    };
+
+    /// Path consistency after the narrowings the trail holds from `from` on: only their
+    /// triangles can narrow anything. Records where the domains at `depth` were closed.
+    bool close_since(std::size_t from, std::size_t depth) {
+        domain_network network(*this);
+        const pair_index& index = problem_->pairs();
+        for (std::size_t at = from; at < trail_top_; ++at) {
+            const std::size_t pair = trail_[at].pair;
+            const auto [i, j] = index.endpoints(pair);
+            queue_.push(i, j, domains_[pair]);
+        }
+        path_consistency_result result;
+        queue_.propagate(network, result);
+        closed_at_[depth] = trail_top_;
+        return result.consistent;
+    }
+
+    const assignment_problem<Algebra>* problem_;
+    std::size_t pairs_;
+    std::size_t words_;
+    std::vector<std::vector<triangle>> triangles_;
+    std::vector<relation_set> domains_; ///< per pair, on the current path
+    std::vector<std::uint64_t> open_;   ///< a bit per pair not yet decided
+    std::vector<trail_entry> trail_;    ///< every narrowing on the current path: the
+    std::size_t trail_top_ = 0;         ///< first trail_top_ entries
+    /// Per depth: the trail's size when path consistency last closed the domains on the
+    /// path to it; what the trail holds beyond it must be revised again (ClosePaths only).
+    std::vector<std::size_t> closed_at_;
+    path_consistency_queue<Algebra> queue_;
+};
+
+} // namespace detail
+
+/// The propagation policies of the assignment search, passed as a type:
+/// count_assignments<propagation::backward_checking>(problem).
+namespace propagation {
+
+/// Narrow every pair that shares a variable with the decided pair by composition with it.
+struct forward_checking {
+    static constexpr std::string_view name = "forward checking";
+    template <qualitative_algebra Algebra>
+    using propagator = detail::forward_checking_propagator<Algebra, false>;
+};
+
+/// Forward checking, then path consistency over every pair.
+struct path_consistency {
+    static constexpr std::string_view name = "path consistency";
+    template <qualitative_algebra Algebra>
+    using propagator = detail::forward_checking_propagator<Algebra, true>;
+};
+
+} // namespace propagation
+
+} // namespace tempo
+// end file tempo/search/forward_checking.hpp
+// begin file tempo/search/search_concepts.hpp
+// The two customisation points of the assignment search: how an assignment is scored (an
+// additive relation_scorer, so branch and bound can bound what open pairs may still add) and
+// what a caller sees of the search (a search_visitor with named events, after the visitors
+// of Boost.Graph).
+
+#include <concepts>
+#include <cstddef>
+
+
+namespace tempo {
+
+template <qualitative_algebra Algebra>
+class assignment_view;
+
+/// Scores an assignment as the sum over its pairs of contribution(pair, relation), with the
+/// relation in the pair's own orientation (lower to higher variable).
+template <class Scorer, class Algebra>
+concept relation_scorer =
+    qualitative_algebra<Algebra> &&
+    requires(const Scorer& scorer, std::size_t pair, typename Algebra::relation r) {
+        { scorer.contribution(pair, r) } -> std::convertible_to<double>;
+    };
+
+/// Receives the search's events, each with a read-only view of the search state: a decision
+/// (pair := relation; the state is the one the decision is taken in), a propagation (an open
+/// pair's domain narrowed), a conflict (a pair left without relations), a backtrack (a pair's
+/// alternatives exhausted) and each complete assignment found.
+template <class Visitor, class Algebra>
+concept search_visitor =
+    qualitative_algebra<Algebra> &&
+    requires(Visitor& visitor, std::size_t pair, typename Algebra::relation r,
+             typename Algebra::relation_set domain, const search_state_view<Algebra>& state,
+             const assignment_view<Algebra>& solution) {
+        visitor.decide(pair, r, state);
+        visitor.propagate(pair, domain, state);
+        visitor.conflict(pair, state);
+        visitor.backtrack(pair, state);
+        visitor.solution(solution);
+    };
+
+/// A visitor that ignores every event; derive from it and hide the events you want.
+template <qualitative_algebra Algebra>
+struct null_search_visitor {
+    void decide(std::size_t, typename Algebra::relation,
+                const search_state_view<Algebra>&) noexcept {}
+    void propagate(std::size_t, typename Algebra::relation_set,
+                   const search_state_view<Algebra>&) noexcept {}
+    void conflict(std::size_t, const search_state_view<Algebra>&) noexcept {}
+    void backtrack(std::size_t, const search_state_view<Algebra>&) noexcept {}
+    void solution(const assignment_view<Algebra>&) noexcept {}
+};
+
+} // namespace tempo
+// end file tempo/search/search_concepts.hpp
+// begin file tempo/search/search_engine.hpp
+// The one engine of the assignment search: depth-first search over pairs, deciding one basic
+// relation per pair (after the paper's DPLL, Dreher et al. 2026, §IV), with the propagation a
+// policy type (forward_checking.hpp, backward_checking.hpp) and the front end a mode (count,
+// visit every assignment, keep the k best). The engine owns what every propagation shares:
+// the frames of the current path, the value order, the budget, branch and bound, and the
+// report of solutions. A propagator that looks ahead keeps every open pair's domain, so the
+// engine chooses the most constrained pair and bounds with the triangle bound
+// (triangle_bound.hpp); one that does not fixes the order and bounds by it. Memory is one
+// small frame per depth, the propagator's O(pairs) state, and for best k with look-ahead
+// one table of triangle values per depth; nothing grows with the solutions.
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
 // begin file tempo/search/triangle_bound.hpp
 // The triangle bound of best-k branch and bound (see triangle_bound below): an upper bound
 // on the score of any completion of a partial assignment, from the best consistent choice in
@@ -11012,67 +11237,7 @@ namespace tempo {
 
 namespace detail {
 
-/// The other two pairs of a triangle through pair (i, j), i < j, with its third variable k,
-/// and where k lies: before i, between i and j, or after j (this fixes their orientation).
-struct triangle {
-    std::uint32_t first;  ///< the pair of i and k
-    std::uint32_t second; ///< the pair of j and k
-    enum class third : std::uint8_t { before, between, after } where;
-};
-
-/// For every pair, the triangles through it.
-inline std::vector<std::vector<triangle>> triangles_of(const pair_index& index) {
-    std::vector<std::vector<triangle>> triangles(index.size());
-    for (std::size_t pair = 0; pair < index.size(); ++pair) {
-        const auto [i, j] = index.endpoints(pair);
-        for (std::size_t k = 0; k < index.variables(); ++k) {
-            if (k == i || k == j) {
-                continue;
-            }
-            const auto where = k < i   ? triangle::third::before
-                               : k < j ? triangle::third::between
-                                       : triangle::third::after;
-            triangles[pair].push_back({static_cast<std::uint32_t>(index(i, k)),
-                                       static_cast<std::uint32_t>(index(j, k)), where});
-        }
-    }
-    return triangles;
-}
-
-/// Narrows the two other pairs of triangle t by the decision pair := choice, each by
-/// composing through the decided pair (orientations fixed by where k lies).
-template <qualitative_algebra Algebra>
-void narrow_triangle(const triangle& t, typename Algebra::relation choice,
-                     typename Algebra::relation reverse, typename Algebra::relation_set& first,
-                     typename Algebra::relation_set& second) noexcept {
-    switch (t.where) {
-    case triangle::third::after: // first: i→k, second: j→k
-        first &= Algebra::compose(choice, second);
-        second &= Algebra::compose(reverse, first);
-        break;
-    case triangle::third::before: // first: k→i, second: k→j
-        first &= Algebra::compose(second, reverse);
-        second &= Algebra::compose(first, choice);
-        break;
-    case triangle::third::between: // first: i→k, second: k→j
-        first &= Algebra::compose(choice, Algebra::converse(second));
-        second &= Algebra::compose(Algebra::converse(first), choice);
-        break;
-    }
-}
-
-/// Ties between equal scores are broken by the lexicographically smaller relation sequence
-/// (in pair order), so every front end reports the same order.
-template <class Relation>
-[[nodiscard]] bool ranks_before(double left_score, std::span<const Relation> left,
-                                double right_score, std::span<const Relation> right) noexcept {
-    if (left_score != right_score) {
-        return left_score > right_score;
-    }
-    return std::lexicographical_compare(left.begin(), left.end(), right.begin(), right.end());
-}
-
-/// What the engine needs from a front end; see the three modes below.
+/// What the engine needs from a front end; see the modes of assignment_search.hpp.
 template <class Mode, class Algebra>
 concept search_mode = requires(Mode& mode, std::size_t pair, typename Algebra::relation r,
                                std::span<const typename Algebra::relation> relations) {
@@ -11081,27 +11246,65 @@ concept search_mode = requires(Mode& mode, std::size_t pair, typename Algebra::r
     { mode.contribution(pair, r) } -> std::convertible_to<double>;
     { mode.threshold() } -> std::convertible_to<double>;
     { mode.tie_limit() } -> std::convertible_to<std::size_t>;
+    { mode.best_score() } -> std::convertible_to<double>;
     mode.add_solutions(std::size_t{});
     mode.solution(relations, 0.0);
 };
 
-template <qualitative_algebra Algebra>
+/// What the engine needs from a propagator, whichever way it looks: start at the root, decide
+/// a pair, undo to a mark, count the last two pairs, and show its state to visitors.
+template <class Propagator, class Algebra>
+concept search_propagator = qualitative_algebra<Algebra> &&
+                            requires(Propagator& propagator, const Propagator& view, std::size_t n,
+                                     typename Algebra::relation r, search_report& report,
+                                     null_search_visitor<Algebra>& visitor) {
+                                { Propagator::looks_ahead } -> std::convertible_to<bool>;
+                                { propagator.start(visitor) } -> std::same_as<bool>;
+                                { view.mark() } -> std::same_as<std::size_t>;
+                                propagator.undo_to(n);
+                                { propagator.decide(n, n, r, visitor) } -> std::same_as<bool>;
+                                {
+                                    view.count_last_two(n, report, visitor)
+                                } -> std::same_as<std::size_t>;
+                                { view.state(n) } -> std::same_as<search_state_view<Algebra>>;
+                            };
+
+/// A propagator that keeps every open pair's domain: the engine reads and narrows them.
+template <class Propagator, class Algebra>
+concept look_ahead_propagator = search_propagator<Propagator, Algebra> && Propagator::looks_ahead &&
+                                requires(Propagator& propagator, const Propagator& view,
+                                         std::size_t pair, typename Algebra::relation_set domain) {
+                                    {
+                                        view.domain(pair)
+                                    } -> std::same_as<typename Algebra::relation_set>;
+                                    {
+                                        view.domains()
+                                    } -> std::same_as<const typename Algebra::relation_set*>;
+                                    { view.is_open(pair) } -> std::same_as<bool>;
+                                    { view.lowest_open() } -> std::same_as<std::size_t>;
+                                    propagator.narrow(pair, domain);
+                                };
+
+/// A propagator that fixes the order of the pairs and computes each domain when it is due.
+template <class Propagator, class Algebra>
+concept fixed_order_propagator =
+    search_propagator<Propagator, Algebra> && !Propagator::looks_ahead &&
+    requires(const Propagator& view, std::size_t depth) {
+        { view.pair_at(depth) } -> std::same_as<std::size_t>;
+        { view.domain_at(depth) } -> std::same_as<typename Algebra::relation_set>;
+    };
+
+template <qualitative_algebra Algebra, search_propagator<Algebra> Propagator>
+    requires look_ahead_propagator<Propagator, Algebra> ||
+             fixed_order_propagator<Propagator, Algebra>
 class search_engine {
 public:
     using relation = typename Algebra::relation;
     using relation_set = typename Algebra::relation_set;
 
     explicit search_engine(const assignment_problem<Algebra>& problem)
-        : problem_(&problem), pairs_(problem.pairs().size()), words_((pairs_ + 63) / 64),
-          triangles_(triangles_of(problem.pairs())) {
-        domains_.assign(pairs_, relation_set{});
-        open_.assign(words_, 0);
-        // The most a path holds: every pair decided once and narrowed strictly, one relation
-        // at a time, down to nothing. Sized once, so pushing needs no capacity check.
-        trail_.resize(pairs_ * (Algebra::relation_count + 1));
-        frames_.resize(pairs_ + 1);
-        relations_.resize(pairs_);
-    }
+        : problem_(&problem), pairs_(problem.pairs().size()), propagator_(problem),
+          frames_(pairs_ + 1), relations_(pairs_) {}
 
     template <search_mode<Algebra> Mode, search_visitor<Algebra> Visitor>
     search_report run(Mode& mode, Visitor& visitor, const search_options& options) {
@@ -11110,45 +11313,26 @@ public:
         order_relations(mode);
         if (pairs_ == 0) {
             report.solutions = 1;
-            const assignment_view<Algebra> view(problem_->pairs(), relations_, 0.0);
-            mode.solution(std::span<const relation>(relations_), 0.0);
-            if constexpr (!Mode::count_only) {
-                visitor.solution(view);
-            }
-            return report;
-        }
-        std::copy(problem_->pair_domains().begin(), problem_->pair_domains().end(),
-                  domains_.begin());
-        trail_top_ = 0;
-        closed_at_ = 0;
-        for (std::size_t pair = 0; pair < pairs_; ++pair) {
-            open_[pair / 64] |= std::uint64_t{1} << (pair % 64);
-            if (problem_->pair_domains()[pair].empty()) {
-                visitor.conflict(pair, state_at(0));
-                ++report.conflicts;
-                return finish(report, budget);
-            }
-        }
-        if (options.propagation == propagation_level::path_consistency && !close_root()) {
-            ++report.conflicts;
+            report_solution(mode, visitor);
             return finish(report, budget);
         }
-        if (!prepare_bound(mode)) {
+        if (!propagator_.start(visitor) || !prepare_bound(mode)) {
             ++report.conflicts;
             return finish(report, budget);
         }
         flat_depth_ = no_flat_subtree;
-        frames_[0] = make_frame(0, select<Mode>(mode, 0), 0.0, closed_at_);
+        if (!enter(0, 0.0, mode, visitor)) {
+            ++report.conflicts;
+            return finish(report, budget);
+        }
         std::size_t depth = 0;
         while (true) {
             frame& current = frames_[depth];
-            undo_to(current.mark);
-            const relation_set domain = domains_[current.pair];
+            propagator_.undo_to(current.mark);
             const bool by_index = !Mode::scored || depth >= flat_depth_;
-            const std::size_t position =
-                by_index ? next_member(current, domain) : next_candidate(current, domain);
-            if (position == Algebra::relation_count) {
-                visitor.backtrack(current.pair, state_at(depth));
+            relation choice{};
+            if (!take_next(current, by_index, choice)) {
+                visitor.backtrack(current.pair, propagator_.state(depth));
                 if (depth == flat_depth_) {
                     flat_depth_ = no_flat_subtree;
                 }
@@ -11158,12 +11342,16 @@ public:
                 --depth;
                 continue;
             }
-            current.next = position + 1;
-            const relation choice =
-                by_index ? static_cast<relation>(position) : current.order[position];
             const double score =
                 current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
-
+            if constexpr (Mode::scored && !Propagator::looks_ahead) {
+                // Candidates come in descending contribution: once one cannot reach the
+                // threshold, none of its successors can.
+                if (score + bound_after_[depth + 1] < mode.threshold()) {
+                    current.untried = relation_set{};
+                    continue;
+                }
+            }
             search_stop why{};
             if (budget.exhausted(why, [&] {
                     return search_progress{0, report.solutions, mode.best_score(), depth + 1, 0.0};
@@ -11171,9 +11359,9 @@ public:
                 report.stop = why;
                 break;
             }
-            visitor.decide(current.pair, choice, state_at(depth));
+            visitor.decide(current.pair, choice, propagator_.state(depth));
             relations_[current.pair] = choice;
-            if (!descend(depth, current, choice, visitor, options)) {
+            if (!propagator_.decide(depth, current.pair, choice, visitor)) {
                 ++report.conflicts;
                 continue;
             }
@@ -11192,21 +11380,23 @@ public:
                 }
                 continue;
             }
-            if constexpr (Mode::scored) {
-                if (!within_bound<Mode>(child, score, mode.threshold())) {
+            if constexpr (Mode::scored && Propagator::looks_ahead) {
+                if (!within_bound(child, score, mode.threshold())) {
                     continue;
                 }
             }
             if constexpr (Mode::count_only) {
                 if (child + 2 == pairs_) {
-                    const std::size_t count = count_last_two();
+                    const std::size_t count = propagator_.count_last_two(child, report, visitor);
                     report.solutions += count;
                     mode.add_solutions(count);
                     continue;
                 }
             }
-            const std::size_t next_pair = select<Mode>(mode, child);
-            frames_[child] = make_frame(child, next_pair, score, closed_at_);
+            if (!enter(child, score, mode, visitor)) {
+                ++report.conflicts;
+                continue;
+            }
             depth = child;
         }
         return finish(report, budget);
@@ -11215,84 +11405,76 @@ public:
 private:
     struct frame {
         std::size_t pair = 0;
+        /// The relations of the pair not tried yet.
+        relation_set untried;
+        /// The position in `order` from which to look for the next relation (scored).
         std::size_t next = 0;
         double score = 0.0;
-        /// The trail's size when the frame was made: undoing to it restores its domains.
+        /// The propagator's mark when the frame was made: undoing to it restores its state.
         std::size_t mark = 0;
-        /// The trail's size when path consistency last closed the domains on this path;
-        /// what the trail holds beyond it must be propagated again (path consistency only).
-        std::size_t closed_at = 0;
         /// The order in which the pair's relations are tried when scoring.
         std::array<relation, Algebra::relation_count> order{};
     };
 
-    /// A narrowing the trail can undo: the pair, whether it was open, what it held.
-    struct trail_entry {
-        std::uint32_t pair;
-        bool was_open;
-        relation_set previous;
-    };
+    /// Makes the frame at `depth`, with the score of the pairs decided above it. Its pair is
+    /// the propagator's next in a fixed order, else chosen by select. False, after a conflict
+    /// event, when the pair has no relation left (a fixed order finds that only here).
+    template <class Mode, class Visitor>
+    bool enter(std::size_t depth, double score, const Mode& mode, Visitor& visitor) {
+        frame& made = frames_[depth];
+        if constexpr (Propagator::looks_ahead) {
+            made.pair = select(mode, depth);
+            made.untried = propagator_.domain(made.pair);
+        } else {
+            made.pair = propagator_.pair_at(depth);
+            made.untried = propagator_.domain_at(depth);
+            if (made.untried.empty()) {
+                visitor.conflict(made.pair, propagator_.state(depth));
+                return false;
+            }
+        }
+        made.next = 0;
+        made.score = score;
+        made.mark = propagator_.mark();
+        if constexpr (Mode::scored) {
+            order_frame(made, depth);
+        }
+        return true;
+    }
 
-    /// A new frame for `pair` at `depth`: relations in descending contribution, or, where the
-    /// triangle bound has just measured each relation's loss (frames that re-diffused), least loss
-    /// first: the relation with the best bound is the likeliest to lead to a good
-    /// assignment, and finding good ones early raises the threshold early.
-    frame make_frame(std::size_t depth, std::size_t pair, double score,
-                     std::size_t closed_at) const {
-        frame made{pair, 0, score, trail_top_, closed_at, {}};
-        const relation* order = &order_[pair * Algebra::relation_count];
-        std::copy_n(order, Algebra::relation_count, made.order.begin());
+    /// The frame's order: relations in descending contribution, or, where the triangle bound
+    /// has just measured each relation's loss (frames that re-diffused), least loss first:
+    /// the relation with the best bound is the likeliest to lead to a good assignment, and
+    /// finding good ones early raises the threshold early.
+    void order_frame(frame& made, std::size_t depth) const {
+        const std::size_t pair = made.pair;
+        std::copy_n(&order_[pair * Algebra::relation_count], Algebra::relation_count,
+                    made.order.begin());
         if (bound_.has_losses(depth)) {
             std::stable_sort(made.order.begin(), made.order.end(),
                              [&](relation left, relation right) {
                                  return bound_.loss(pair, left) < bound_.loss(pair, right);
                              });
         }
-        return made;
     }
 
-    /// Sets `pair`'s domain to `narrowed`, a strict subset of it, recording what it held.
-    void narrow(std::size_t pair, relation_set narrowed) {
-        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), false, domains_[pair]};
-        domains_[pair] = narrowed;
-    }
-
-    /// Decides `pair`: its domain becomes `choice` and it is no longer open.
-    void close(std::size_t pair, relation choice) {
-        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), true, domains_[pair]};
-        domains_[pair] = relation_set{choice};
-        open_[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
-    }
-
-    /// Restores every domain narrowed since `mark`, latest first.
-    void undo_to(std::size_t mark) noexcept {
-        while (trail_top_ > mark) {
-            const trail_entry& last = trail_[--trail_top_];
-            domains_[last.pair] = last.previous;
-            if (last.was_open) {
-                open_[last.pair / 64] |= std::uint64_t{1} << (last.pair % 64);
+    /// Takes the next relation to try from the frame: the lowest index `by_index`, else the
+    /// next in the frame's order. False when none is left.
+    static bool take_next(frame& current, bool by_index, relation& choice) noexcept {
+        if (current.untried.empty()) {
+            return false;
+        }
+        if (by_index) {
+            choice = static_cast<relation>(
+                std::countr_zero(static_cast<std::uint64_t>(current.untried.bits())));
+        } else {
+            while (!current.untried.contains(current.order[current.next])) {
+                ++current.next;
             }
+            choice = current.order[current.next];
         }
-    }
-
-    /// The position in order_ of the next relation to try in descending contribution;
-    /// relation_count when none is left.
-    [[nodiscard]] std::size_t next_candidate(const frame& current,
-                                             relation_set domain) const noexcept {
-        std::size_t position = current.next;
-        while (position < Algebra::relation_count && !domain.contains(current.order[position])) {
-            ++position;
-        }
-        return position;
-    }
-
-    /// The index of the next member of `domain` to try; relation_count when none is left.
-    [[nodiscard]] static std::size_t next_member(const frame& current,
-                                                 relation_set domain) noexcept {
-        const std::uint64_t remaining =
-            static_cast<std::uint64_t>(domain.bits()) >> current.next << current.next;
-        return remaining == 0 ? Algebra::relation_count
-                              : static_cast<std::size_t>(std::countr_zero(remaining));
+        current.untried.erase(choice);
+        return true;
     }
 
     search_report finish(search_report report, const search_budget& budget) const {
@@ -11302,42 +11484,60 @@ private:
 
     template <class Mode>
     void order_relations(Mode& mode) {
-        order_.resize(pairs_ * Algebra::relation_count);
-        best_.assign(pairs_ * Algebra::relation_count, 0.0);
-        for (std::size_t pair = 0; pair < pairs_; ++pair) {
-            auto first =
-                order_.begin() + static_cast<std::ptrdiff_t>(pair * Algebra::relation_count);
-            std::copy(Algebra::basic_relations().begin(), Algebra::basic_relations().end(), first);
-            if constexpr (Mode::scored) {
+        if constexpr (Mode::scored) {
+            order_.resize(pairs_ * Algebra::relation_count);
+            best_.assign(pairs_ * Algebra::relation_count, 0.0);
+            for (std::size_t pair = 0; pair < pairs_; ++pair) {
+                relation* first = &order_[pair * Algebra::relation_count];
+                std::copy(Algebra::basic_relations().begin(), Algebra::basic_relations().end(),
+                          first);
                 std::stable_sort(
                     first, first + Algebra::relation_count, [&](relation left, relation right) {
                         return mode.contribution(pair, left) > mode.contribution(pair, right);
                     });
                 for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
-                    best_[pair * Algebra::relation_count + at] =
-                        mode.contribution(pair, *(first + static_cast<std::ptrdiff_t>(at)));
+                    best_[pair * Algebra::relation_count + at] = mode.contribution(pair, first[at]);
+                }
+            }
+            if constexpr (!Propagator::looks_ahead) {
+                // The most the pairs from each depth on can add, each its best relation.
+                bound_after_.assign(pairs_ + 1, 0.0);
+                for (std::size_t depth = pairs_; depth-- > 0;) {
+                    const std::size_t pair = propagator_.pair_at(depth);
+                    double best = -std::numeric_limits<double>::infinity();
+                    for (const relation r : problem_->pair_domain(pair)) {
+                        best = std::max(best, static_cast<double>(mode.contribution(pair, r)));
+                    }
+                    bound_after_[depth] = bound_after_[depth + 1] + best;
                 }
             }
         }
     }
 
-    /// Only best k has a threshold to prune with, so only it pays for the triangle bound.
-    /// False when the root frame already has a triangle without a consistent triple.
+    /// Only best k with look-ahead has a threshold to prune with and the domains the triangle
+    /// bound needs, so only it pays for the bound. False when the root already has a
+    /// triangle without a consistent triple.
     template <class Mode>
     [[nodiscard]] bool prepare_bound(const Mode& mode) {
-        bound_ = triangle_bound<Algebra>{};
-        if constexpr (Mode::scored) {
+        if constexpr (Mode::scored && Propagator::looks_ahead) {
+            bound_ = triangle_bound<Algebra>{};
             if (mode.tie_limit() != 0) {
                 bound_.prepare(
                     problem_->pairs(),
                     [&](std::size_t pair, relation r) { return mode.contribution(pair, r); },
                     pairs_ + 1);
                 return !bound_.active() ||
-                       bound_.evaluate(0, domains_.data(), mode.threshold(), narrower()) !=
+                       bound_.evaluate(0, propagator_.domains(), mode.threshold(), narrower()) !=
                            triangle_bound<Algebra>::infeasible;
             }
         }
         return true;
+    }
+
+    /// What the triangle bound narrows through: the propagator, which trails it.
+    [[nodiscard]] auto narrower() noexcept {
+        return
+            [this](std::size_t pair, relation_set narrowed) { propagator_.narrow(pair, narrowed); };
     }
 
     /// Branch and bound at a frame: false when even the best completion stays below the
@@ -11346,10 +11546,10 @@ private:
     /// filtering), which sharpens the next selection too. The triangle bound is kept up to
     /// date at every frame, also before there is a threshold, because each frame's is
     /// derived from its parent's.
-    template <class Mode>
     [[nodiscard]] bool within_bound(std::size_t depth, double score, double threshold) {
         if (bound_.active()) {
-            const double bound = bound_.evaluate(depth, domains_.data(), threshold, narrower());
+            const double bound =
+                bound_.evaluate(depth, propagator_.domains(), threshold, narrower());
             if (bound == triangle_bound<Algebra>::infeasible || bound < threshold) {
                 return false;
             }
@@ -11361,47 +11561,39 @@ private:
         if (slack < 0.0) {
             return false;
         }
-        for (std::size_t word = 0; word < words_; ++word) {
-            for (std::uint64_t bits = open_[word]; bits != 0; bits &= bits - 1) {
-                const std::size_t pair =
-                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-                relation_set domain = domains_[pair];
-                const double* best = &best_[pair * Algebra::relation_count];
-                const relation* order = &order_[pair * Algebra::relation_count];
-                std::size_t first = 0;
-                while (!domain.contains(order[first])) {
-                    ++first;
-                }
-                for (std::size_t at = Algebra::relation_count; at-- > first + 1;) {
-                    if (best[first] - best[at] <= slack) {
-                        break;
-                    }
-                    domain.erase(order[at]);
-                }
-                if (domain != domains_[pair]) {
-                    narrow(pair, domain);
-                }
+        propagator_.for_each_open([&](std::size_t pair) {
+            relation_set domain = propagator_.domain(pair);
+            const double* best = &best_[pair * Algebra::relation_count];
+            const relation* order = &order_[pair * Algebra::relation_count];
+            std::size_t first = 0;
+            while (!domain.contains(order[first])) {
+                ++first;
             }
-        }
+            for (std::size_t at = Algebra::relation_count; at-- > first + 1;) {
+                if (best[first] - best[at] <= slack) {
+                    break;
+                }
+                domain.erase(order[at]);
+            }
+            if (domain != propagator_.domain(pair)) {
+                propagator_.narrow(pair, domain);
+            }
+        });
         return true;
     }
 
     /// The most the open pairs can still add: each its best remaining relation.
     [[nodiscard]] double remaining_bound() const {
         double bound = 0.0;
-        for (std::size_t word = 0; word < words_; ++word) {
-            for (std::uint64_t bits = open_[word]; bits != 0; bits &= bits - 1) {
-                const std::size_t pair =
-                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-                const relation_set domain = domains_[pair];
-                for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
-                    if (domain.contains(order_[pair * Algebra::relation_count + at])) {
-                        bound += best_[pair * Algebra::relation_count + at];
-                        break;
-                    }
+        propagator_.for_each_open([&](std::size_t pair) {
+            const relation_set domain = propagator_.domain(pair);
+            for (std::size_t at = 0; at < Algebra::relation_count; ++at) {
+                if (domain.contains(order_[pair * Algebra::relation_count + at])) {
+                    bound += best_[pair * Algebra::relation_count + at];
+                    break;
                 }
             }
-        }
+        });
         return bound;
     }
 
@@ -11410,10 +11602,11 @@ private:
     /// all contribute the same cannot change the score and wait until no other pair is
     /// open; then the frame is the root of a flat subtree, searched in ranking order.
     template <class Mode>
-    [[nodiscard]] std::size_t select(const Mode& mode, std::size_t depth) noexcept {
+    [[nodiscard]] std::size_t select(const Mode& mode, std::size_t depth) {
         if constexpr (Mode::scored) {
             if (mode.tie_limit() != 0 && depth < flat_depth_) {
-                const std::size_t chosen = smallest_domain(true);
+                const std::size_t chosen = propagator_.smallest_domain(
+                    [&](std::size_t pair, relation_set domain) { return !is_flat(pair, domain); });
                 if (chosen != pairs_) {
                     return chosen;
                 }
@@ -11421,44 +11614,10 @@ private:
                 flat_solutions_ = 0;
             }
             if (depth >= flat_depth_) {
-                return lowest_open();
+                return propagator_.lowest_open();
             }
         }
-        return smallest_domain(false);
-    }
-
-    /// The open pair with the smallest domain (lowest index among equals), optionally only
-    /// among pairs whose remaining relations differ in contribution, but a pair with one
-    /// relation left always first (deciding it propagates for free); pairs_ when none.
-    [[nodiscard]] std::size_t smallest_domain(bool scoring_only) const noexcept {
-        const std::uint64_t* open = open_.data();
-        const relation_set* domains = domains_.data();
-        std::size_t best = pairs_;
-        std::size_t best_size = Algebra::relation_count + 1;
-        for (std::size_t word = 0; word < words_; ++word) {
-            for (std::uint64_t bits = open[word]; bits != 0; bits &= bits - 1) {
-                const std::size_t pair =
-                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-                const std::size_t size = domains[pair].size();
-                if (size <= 1) {
-                    return pair;
-                }
-                if (size < best_size && (!scoring_only || !is_flat(pair, domains[pair]))) {
-                    best = pair;
-                    best_size = size;
-                }
-            }
-        }
-        return best;
-    }
-
-    [[nodiscard]] std::size_t lowest_open() const noexcept {
-        for (std::size_t word = 0; word < words_; ++word) {
-            if (open_[word] != 0) {
-                return word * 64 + static_cast<std::size_t>(std::countr_zero(open_[word]));
-            }
-        }
-        return pairs_;
+        return propagator_.smallest_domain([](std::size_t, relation_set) { return true; });
     }
 
     /// True when every relation left in `domain` contributes the same to the score.
@@ -11474,142 +11633,6 @@ private:
             --last;
         }
         return best[first] == best[last];
-    }
-
-    /// What visitors see at `depth`: the domains now, which are that frame's (the trail
-    /// keeps only the current state, and an event is only ever raised at the current depth).
-    [[nodiscard]] search_state_view<Algebra> state_at(std::size_t depth) const noexcept {
-        return {problem_->pairs(), depth, this, &read_domain};
-    }
-    static relation_set read_domain(const void* engine, std::size_t, std::size_t pair) noexcept {
-        return static_cast<const search_engine*>(engine)->domains_[pair];
-    }
-
-    /// What the triangle bound narrows through: the trail.
-    [[nodiscard]] auto narrower() noexcept {
-        return [this](std::size_t pair, relation_set narrowed) { narrow(pair, narrowed); };
-    }
-
-    /// Decides the frame's pair as `choice` and propagates, on the trail (the loop undoes to
-    /// the frame's mark before its next relation). False on a conflict.
-    template <class Visitor>
-    bool descend(std::size_t depth, const frame& current, relation choice, Visitor& visitor,
-                 const search_options& options) {
-        close(current.pair, choice);
-        const relation reverse = Algebra::converse(choice);
-        for (const triangle& t : triangles_[current.pair]) {
-            relation_set first = domains_[t.first];
-            relation_set second = domains_[t.second];
-            narrow_triangle<Algebra>(t, choice, reverse, first, second);
-            const bool first_changed = first != domains_[t.first];
-            const bool second_changed = second != domains_[t.second];
-            if (first_changed) {
-                narrow(t.first, first);
-            }
-            if (second_changed) {
-                narrow(t.second, second);
-            }
-            if (first.empty() || second.empty()) {
-                visitor.conflict(first.empty() ? t.first : t.second, state_at(depth + 1));
-                return false;
-            }
-            if (first_changed && is_open(t.first)) {
-                visitor.propagate(t.first, first, state_at(depth + 1));
-            }
-            if (second_changed && is_open(t.second)) {
-                visitor.propagate(t.second, second, state_at(depth + 1));
-            }
-        }
-        if (options.propagation == propagation_level::path_consistency) {
-            return close_since(current.closed_at);
-        }
-        return true;
-    }
-
-    /// The number of completions of a frame with exactly two open pairs p and q. Every
-    /// triangle through p but not q is fully decided apart from p, so forward checking has
-    /// already removed from p's domain what it forbids; likewise for q. Only the triangle
-    /// through both (if they share a variable) couples them.
-    [[nodiscard]] std::size_t count_last_two() const noexcept {
-        const relation_set* domains = domains_.data();
-        std::size_t found[2] = {0, 0};
-        std::size_t seen = 0;
-        for (std::size_t word = 0; word < words_ && seen < 2; ++word) {
-            for (std::uint64_t bits = open_[word]; bits != 0 && seen < 2; bits &= bits - 1) {
-                found[seen++] = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-            }
-        }
-        const std::size_t p = found[0];
-        const std::size_t q = found[1];
-        for (const triangle& t : triangles_[p]) {
-            if (t.first != q && t.second != q) {
-                continue;
-            }
-            std::size_t count = 0;
-            for (const relation choice : domains[p]) {
-                relation_set first = domains[t.first];
-                relation_set second = domains[t.second];
-                narrow_triangle<Algebra>(t, choice, Algebra::converse(choice), first, second);
-                if (!first.empty() && !second.empty()) {
-                    count += (t.first == q ? first : second).size();
-                }
-            }
-            return count;
-        }
-        return domains[p].size() * domains[q].size();
-    }
-
-    [[nodiscard]] bool is_open(std::size_t pair) const noexcept {
-        return (open_[pair / 64] >> (pair % 64)) & 1U;
-    }
-
-    /// The engine's domains as a network that path consistency narrows in place, through
-    /// the trail, instead of a network built per node.
-    class domain_network {
-    public:
-        explicit domain_network(search_engine& engine) noexcept : engine_(&engine) {}
-        [[nodiscard]] std::size_t size() const noexcept {
-            return engine_->problem_->pairs().variables();
-        }
-        [[nodiscard]] relation_set operator()(std::size_t i, std::size_t j) const noexcept {
-            const relation_set held = engine_->domains_[engine_->problem_->pairs()(i, j)];
-            return i < j ? held : Algebra::converse(held);
-        }
-        void narrow(std::size_t i, std::size_t j, relation_set relations) {
-            engine_->narrow(engine_->problem_->pairs()(i, j),
-                            i < j ? relations : Algebra::converse(relations));
-        }
-
-    private:
-        search_engine* engine_;
-    };
-
-    /// Path consistency over every pair at the root; false when it empties one.
-    bool close_root() {
-        domain_network network(*this);
-        path_consistency_result result;
-        queue_.reset(network.size());
-        queue_.push_constrained(network);
-        queue_.propagate(network, result);
-        closed_at_ = trail_top_;
-        return result.consistent;
-    }
-
-    /// Path consistency again after the narrowings the trail holds from `from` on, where the
-    /// domains were last closed: only their triangles can narrow anything. The closure is
-    /// unique, so it equals path consistency from scratch.
-    bool close_since(std::size_t from) {
-        domain_network network(*this);
-        const pair_index& index = problem_->pairs();
-        for (std::size_t at = from; at < trail_top_; ++at) {
-            const std::size_t pair = trail_[at].pair;
-            const auto [i, j] = index.endpoints(pair);
-            queue_.push(i, j, domains_[pair]);
-        }
-        path_consistency_result result;
-        queue_.propagate(network, result);
-        closed_at_ = trail_top_;
-        return result.consistent;
     }
 
     template <class Mode, class Visitor>
@@ -11630,18 +11653,12 @@ private:
 
     const assignment_problem<Algebra>* problem_;
     std::size_t pairs_;
-    std::size_t words_;
-    std::vector<std::vector<triangle>> triangles_;
-    std::vector<relation_set> domains_;     ///< per pair, on the current path
-    std::vector<std::uint64_t> open_;       ///< a bit per pair not yet decided
-    std::vector<trail_entry> trail_;        ///< every narrowing on the current path: the
-    std::size_t trail_top_ = 0;             ///< first trail_top_ entries
-    path_consistency_queue<Algebra> queue_; ///< path consistency level only
-    std::size_t closed_at_ = 0;             ///< see frame::closed_at
-    std::vector<frame> frames_;
-    std::vector<relation> relations_;
-    std::vector<relation> order_;
-    std::vector<double> best_;
+    Propagator propagator_;
+    std::vector<frame> frames_;       ///< per depth, on the current path
+    std::vector<relation> relations_; ///< per pair: the relation decided on the path
+    std::vector<relation> order_;     ///< per pair: relations by descending contribution
+    std::vector<double> best_;        ///< per pair: the contributions in that order
+    std::vector<double> bound_after_; ///< per depth: the most the pairs from it on add
     /// The depth of the flat subtree being searched, or no_flat_subtree; and how many
     /// solutions it has yielded.
     static constexpr std::size_t no_flat_subtree = std::numeric_limits<std::size_t>::max();
@@ -11649,6 +11666,36 @@ private:
     std::size_t flat_solutions_ = 0;
     triangle_bound<Algebra> bound_;
 };
+
+} // namespace detail
+
+} // namespace tempo
+// end file tempo/search/search_engine.hpp
+
+namespace tempo {
+
+/// A propagation policy: a type naming, for each algebra, a propagator of the one engine.
+template <class Propagation, class Algebra>
+concept propagation_policy =
+    qualitative_algebra<Algebra> &&
+    requires { typename Propagation::template propagator<Algebra>; } &&
+    detail::search_propagator<typename Propagation::template propagator<Algebra>, Algebra> &&
+    requires {
+        { Propagation::name } -> std::convertible_to<std::string_view>;
+    };
+
+namespace detail {
+
+/// Ties between equal scores are broken by the lexicographically smaller relation sequence
+/// (in pair order), so every front end reports the same order.
+template <class Relation>
+[[nodiscard]] bool ranks_before(double left_score, std::span<const Relation> left,
+                                double right_score, std::span<const Relation> right) noexcept {
+    if (left_score != right_score) {
+        return left_score > right_score;
+    }
+    return std::lexicographical_compare(left.begin(), left.end(), right.begin(), right.end());
+}
 
 struct counting_mode {
     static constexpr bool scored = false;
@@ -11690,37 +11737,36 @@ struct visiting_mode {
     }
 };
 
-/// Runs `mode` on the engine that options.propagation asks for.
-template <qualitative_algebra Algebra, search_mode<Algebra> Mode, search_visitor<Algebra> Visitor>
+/// Runs `mode` on the engine with the propagation `Propagation`.
+template <class Propagation, qualitative_algebra Algebra, search_mode<Algebra> Mode,
+          search_visitor<Algebra> Visitor>
 search_report run_search(const assignment_problem<Algebra>& problem, Mode& mode, Visitor& visitor,
                          const search_options& options) {
-    if (options.propagation == propagation_level::backward_checking) {
-        backward_checking_engine<Algebra> engine(problem);
-        return engine.run(mode, visitor, options);
-    }
-    search_engine<Algebra> engine(problem);
+    search_engine<Algebra, typename Propagation::template propagator<Algebra>> engine(problem);
     return engine.run(mode, visitor, options);
 }
 
 } // namespace detail
 
 /// Every complete assignment of `problem`, each passed to `visitor.solution` with its score.
-template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer,
-          search_visitor<Algebra> Visitor>
+template <class Propagation = propagation::forward_checking, qualitative_algebra Algebra,
+          relation_scorer<Algebra> Scorer, search_visitor<Algebra> Visitor>
+    requires propagation_policy<Propagation, Algebra>
 search_report enumerate_assignments(const assignment_problem<Algebra>& problem,
                                     const Scorer& scorer, Visitor& visitor,
                                     const search_options& options = {}) {
     detail::visiting_mode<Scorer> mode{&scorer};
-    return detail::run_search(problem, mode, visitor, options);
+    return detail::run_search<Propagation>(problem, mode, visitor, options);
 }
 
 /// The number of complete assignments (report.solutions), without materialising any.
-template <qualitative_algebra Algebra>
+template <class Propagation = propagation::forward_checking, qualitative_algebra Algebra>
+    requires propagation_policy<Propagation, Algebra>
 search_report count_assignments(const assignment_problem<Algebra>& problem,
                                 const search_options& options = {}) {
     detail::counting_mode mode;
     null_search_visitor<Algebra> visitor;
-    return detail::run_search(problem, mode, visitor, options);
+    return detail::run_search<Propagation>(problem, mode, visitor, options);
 }
 
 /// The k best assignments by branch and bound, best first, ties broken by the smaller
@@ -11797,14 +11843,16 @@ private:
 
 } // namespace detail
 
-template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+template <class Propagation = propagation::forward_checking, qualitative_algebra Algebra,
+          relation_scorer<Algebra> Scorer>
+    requires propagation_policy<Propagation, Algebra>
 best_assignments_result<Algebra> best_assignments(const assignment_problem<Algebra>& problem,
                                                   const Scorer& scorer, std::size_t k,
                                                   const search_options& options = {}) {
     detail::best_k_mode<Algebra, Scorer> mode{&scorer, k, {}};
     null_search_visitor<Algebra> visitor;
     best_assignments_result<Algebra> result;
-    result.report = detail::run_search(problem, mode, visitor, options);
+    result.report = detail::run_search<Propagation>(problem, mode, visitor, options);
     for (const auto& entry : mode.sorted()) {
         result.assignments.push_back(
             assignment_view<Algebra>(problem.pairs(), entry.relations, entry.score).to_result());
@@ -11865,9 +11913,11 @@ private:
 };
 
 /// Every complete assignment of `problem`, best first (ties by the smaller relation
-/// sequence in pair order, as every front end orders them). The enumeration uses
-/// options.propagation; backward checking is usually fastest for this.
-template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+/// sequence in pair order, as every front end orders them). Backward checking is usually
+/// the fastest propagation for this.
+template <class Propagation = propagation::forward_checking, qualitative_algebra Algebra,
+          relation_scorer<Algebra> Scorer>
+    requires propagation_policy<Propagation, Algebra>
 assignment_list<Algebra> rank_all_assignments(const assignment_problem<Algebra>& problem,
                                               const Scorer& scorer,
                                               const search_options& options = {}) {
@@ -11879,7 +11929,8 @@ assignment_list<Algebra> rank_all_assignments(const assignment_problem<Algebra>&
             scores.push_back(view.score());
         }
     } found;
-    const search_report report = enumerate_assignments(problem, scorer, found, options);
+    const search_report report =
+        enumerate_assignments<Propagation>(problem, scorer, found, options);
     return {problem.pairs(), std::move(found.relations), std::move(found.scores), report};
 }
 
@@ -12424,8 +12475,8 @@ template <qualitative_algebra Algebra, splitting_policy<Algebra> Split = basic_s
 namespace tempo {
 
 struct ranked_options {
-    /// Each batch's search: propagation and budget (a batch that stops early ends the
-    /// enumeration: what it found would not be exact).
+    /// Each batch's budget (a batch that stops early ends the enumeration: what it found
+    /// would not be exact).
     search_options search;
     /// The size of the first batch.
     std::size_t first_batch = 16;
@@ -12434,7 +12485,8 @@ struct ranked_options {
     std::size_t max_batch = 1'000'000;
 };
 
-template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer,
+          propagation_policy<Algebra> Propagation = propagation::forward_checking>
 class ranked_assignments {
 public:
     ranked_assignments(const assignment_problem<Algebra>& problem, const Scorer& scorer,
@@ -12466,7 +12518,7 @@ private:
             return;
         }
         best_assignments_result<Algebra> best =
-            best_assignments(*problem_, *scorer_, size, options_.search);
+            best_assignments<Propagation>(*problem_, *scorer_, size, options_.search);
         report_.nodes += best.report.nodes;
         report_.conflicts += best.report.conflicts;
         if (!best.report.complete()) {

@@ -37,6 +37,7 @@
 #include "tempo/qp/dual_active_set.hpp"
 #include "tempo/qp/problem.hpp"
 #include "tempo/qp/qp_concepts.hpp"
+#include "tempo/search/assignment_search.hpp"
 #include "tempo/search/consistency.hpp"
 #include "tempo/search/scorers.hpp"
 #include "tempo/search/search_concepts.hpp"
@@ -624,6 +625,87 @@ static_assert(!tempo::search_visitor<visitor_editing_solutions, minimal_algebra>
 static_assert(
     !tempo::search_visitor<minimal_visitor, algebra_of<minimal_relation, minimal_relation_set,
                                                        algebra_flaw::no_relation_converse>>);
+
+// --- propagation_policy<Propagation, Algebra> (search/assignment_search.hpp) -----------------
+// A policy names itself and, for each algebra, a propagator of the one engine: start at the
+// root, mark and undo, decide a pair, count the last two pairs, show its state; and either
+// look ahead (keep every open pair's domain) or follow a fixed order (pair_at, domain_at).
+using ia = tempo::interval_algebra;
+struct minimal_propagator {
+    static constexpr bool looks_ahead = false;
+    template <class Visitor>
+    bool start(Visitor& visitor);
+    [[nodiscard]] std::size_t mark() const;
+    void undo_to(std::size_t mark);
+    template <class Visitor>
+    bool decide(std::size_t depth, std::size_t pair, ia::relation choice, Visitor& visitor);
+    template <class Visitor>
+    [[nodiscard]] std::size_t count_last_two(std::size_t depth, tempo::search_report& report,
+                                             Visitor& visitor) const;
+    [[nodiscard]] tempo::search_state_view<ia> state(std::size_t depth) const;
+    [[nodiscard]] std::size_t pair_at(std::size_t depth) const;
+    [[nodiscard]] ia::relation_set domain_at(std::size_t depth) const;
+};
+template <class Propagator>
+struct policy_of {
+    static constexpr std::string_view name = "minimal";
+    template <class Algebra>
+    using propagator = Propagator;
+};
+static_assert(tempo::propagation_policy<policy_of<minimal_propagator>, ia>);
+static_assert(tempo::detail::fixed_order_propagator<minimal_propagator, ia>);
+static_assert(!tempo::detail::look_ahead_propagator<minimal_propagator, ia>);
+
+static_assert(tempo::propagation_policy<tempo::propagation::forward_checking, ia>);
+static_assert(tempo::propagation_policy<tempo::propagation::path_consistency, ia>);
+static_assert(tempo::propagation_policy<tempo::propagation::backward_checking, ia>);
+static_assert(
+    tempo::propagation_policy<tempo::propagation::forward_checking, tempo::point_algebra>);
+static_assert(
+    tempo::propagation_policy<tempo::propagation::backward_checking, tempo::point_algebra>);
+static_assert(
+    tempo::detail::look_ahead_propagator<tempo::propagation::path_consistency::propagator<ia>, ia>);
+static_assert(tempo::detail::fixed_order_propagator<
+              tempo::propagation::backward_checking::propagator<ia>, ia>);
+
+// Near-misses: each lacks one part of the archetype.
+struct propagator_without_decide : minimal_propagator {
+    template <class Visitor>
+    bool decide(std::size_t depth, std::size_t pair, ia::relation choice,
+                Visitor& visitor) = delete;
+};
+struct propagator_starting_without_verdict : minimal_propagator { // start must say if it holds
+    template <class Visitor>
+    void start(Visitor& visitor);
+};
+struct propagator_without_undo : minimal_propagator {
+    void undo_to(std::size_t mark) = delete;
+};
+struct propagator_without_state : minimal_propagator {
+    [[nodiscard]] tempo::search_state_view<ia> state(std::size_t depth) const = delete;
+};
+struct propagator_counting_by_mutation : minimal_propagator { // counting must not change it
+    template <class Visitor>
+    std::size_t count_last_two(std::size_t depth, tempo::search_report& report, Visitor& visitor);
+    template <class Visitor>
+    std::size_t count_last_two(std::size_t, tempo::search_report&, Visitor&) const = delete;
+};
+struct unnamed_policy {
+    template <class Algebra>
+    using propagator = minimal_propagator;
+};
+static_assert(!tempo::propagation_policy<policy_of<propagator_without_decide>, ia>);
+static_assert(!tempo::propagation_policy<policy_of<propagator_starting_without_verdict>, ia>);
+static_assert(!tempo::propagation_policy<policy_of<propagator_without_undo>, ia>);
+static_assert(!tempo::propagation_policy<policy_of<propagator_without_state>, ia>);
+static_assert(!tempo::propagation_policy<policy_of<propagator_counting_by_mutation>, ia>);
+static_assert(!tempo::propagation_policy<unnamed_policy, ia>);
+// A fixed order without its order is neither kind the engine accepts.
+struct propagator_without_order : minimal_propagator {
+    [[nodiscard]] std::size_t pair_at(std::size_t depth) const = delete;
+};
+static_assert(!tempo::detail::fixed_order_propagator<propagator_without_order, ia>);
+static_assert(!tempo::detail::look_ahead_propagator<propagator_without_order, ia>);
 
 // ============================================================================================
 // tempo/qp/qp_concepts.hpp

@@ -72,9 +72,11 @@ private:
 };
 
 /// Every complete assignment of `problem`, best first (ties by the smaller relation
-/// sequence in pair order, as every front end orders them). The enumeration uses
-/// options.propagation; backward checking is usually fastest for this.
-template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+/// sequence in pair order, as every front end orders them). Backward checking is usually
+/// the fastest propagation for this.
+template <class Propagation = propagation::forward_checking, qualitative_algebra Algebra,
+          relation_scorer<Algebra> Scorer>
+    requires propagation_policy<Propagation, Algebra>
 assignment_list<Algebra> rank_all_assignments(const assignment_problem<Algebra>& problem,
                                               const Scorer& scorer,
                                               const search_options& options = {}) {
@@ -86,7 +88,8 @@ assignment_list<Algebra> rank_all_assignments(const assignment_problem<Algebra>&
             scores.push_back(view.score());
         }
     } found;
-    const search_report report = enumerate_assignments(problem, scorer, found, options);
+    const search_report report =
+        enumerate_assignments<Propagation>(problem, scorer, found, options);
     return {problem.pairs(), std::move(found.relations), std::move(found.scores), report};
 }
 

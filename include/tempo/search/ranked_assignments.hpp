@@ -24,8 +24,8 @@
 namespace tempo {
 
 struct ranked_options {
-    /// Each batch's search: propagation and budget (a batch that stops early ends the
-    /// enumeration: what it found would not be exact).
+    /// Each batch's budget (a batch that stops early ends the enumeration: what it found
+    /// would not be exact).
     search_options search;
     /// The size of the first batch.
     std::size_t first_batch = 16;
@@ -34,7 +34,8 @@ struct ranked_options {
     std::size_t max_batch = 1'000'000;
 };
 
-template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer>
+template <qualitative_algebra Algebra, relation_scorer<Algebra> Scorer,
+          propagation_policy<Algebra> Propagation = propagation::forward_checking>
 class ranked_assignments {
 public:
     ranked_assignments(const assignment_problem<Algebra>& problem, const Scorer& scorer,
@@ -66,7 +67,7 @@ private:
             return;
         }
         best_assignments_result<Algebra> best =
-            best_assignments(*problem_, *scorer_, size, options_.search);
+            best_assignments<Propagation>(*problem_, *scorer_, size, options_.search);
         report_.nodes += best.report.nodes;
         report_.conflicts += best.report.conflicts;
         if (!best.report.complete()) {

@@ -13,33 +13,6 @@
 
 namespace tempo {
 
-/// How much the search infers after each decision.
-enum class propagation_level {
-    /// Narrow every pair that shares a variable with the decided pair by composition with
-    /// it (forward checking, plus narrowing of open pairs through open pairs).
-    forward_checking,
-    /// Forward checking, then path consistency over all open pairs.
-    path_consistency,
-    /// No look-ahead: variables join one at a time (pairs (0,1), (0,2), (1,2), (0,3), ...)
-    /// and a pair's domain is computed only when it is decided, from the triangles whose
-    /// other two pairs are decided. Each node costs a few table reads instead of a frame
-    /// copy and a sweep over the neighbours, which makes it the fastest way to count or
-    /// enumerate dense problems; on tightly restricted problems look-ahead prunes more.
-    backward_checking,
-};
-
-[[nodiscard]] constexpr std::string_view to_string(propagation_level level) noexcept {
-    switch (level) {
-    case propagation_level::forward_checking: return "forward checking";
-    case propagation_level::path_consistency: return "path consistency";
-    case propagation_level::backward_checking: return "backward checking";
-    }
-    return "?";
-}
-inline std::ostream& operator<<(std::ostream& out, propagation_level level) {
-    return out << to_string(level);
-}
-
 /// Why a search ended.
 enum class search_stop {
     completed,    ///< the whole space was explored: the results are exact and complete
@@ -75,7 +48,6 @@ struct search_progress {
 };
 
 struct search_options {
-    propagation_level propagation = propagation_level::forward_checking;
     /// Decisions at most; 0 for no limit.
     std::size_t node_limit = 0;
     /// Wall-clock time at most; zero for no limit.
