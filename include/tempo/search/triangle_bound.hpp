@@ -362,6 +362,12 @@ private:
     void diffuse(weight_table* weights, const relation_set* domains, int rounds) {
         for (int round = 0; round < rounds; ++round) {
             for (std::size_t pair = 0; pair < pairs_; ++pair) {
+                // Balancing a pair with one relation left moves a constant between its
+                // triangles (every triple of each has that relation on its side): the bound
+                // and every loss stay as they are, up to rounding, so it is skipped.
+                if (domains[pair].size() <= 1) {
+                    continue;
+                }
                 const std::vector<membership>& through = of_pair_[pair];
                 marginals_.resize(through.size());
                 for (std::size_t at = 0; at < through.size(); ++at) {
