@@ -149,10 +149,12 @@ private:
     // Triangle values of 2^22 doubles (32 MiB) at most.
     static constexpr std::size_t max_stored_values = std::size_t{1} << 22;
     // Diffusion rounds: many at the root, where the weights start from an even split; a
-    // couple at every other frame, which starts from its parent's weights (measured: one
-    // round prunes less, four cost more than they save).
+    // few at every other frame, which starts from its parent's weights. Measured on
+    // best_ten/16/bimanual/5 %: 1 round 6,726 nodes, 2 rounds 3,760, 3 rounds 3,167 (0.72 s
+    // beside 0.77 s), 4 rounds 2,956 at the same time as 3; 3 costs 2 ms more on the
+    // small problems of 10-12 actions and saves a third on 10-12 actions with 20 %.
     static constexpr int root_rounds = 30;
-    static constexpr int frame_rounds = 2;
+    static constexpr int frame_rounds = 3;
     // Weight tables of 2^21 doubles (16 MiB) at most: frames deeper than that many tables
     // keep the deepest table's weights (by then most pairs are decided).
     static constexpr std::size_t max_stored_weights = std::size_t{1} << 21;
