@@ -10279,8 +10279,9 @@ public:
     }
 
     /// Records the decision; whether it fits is checked when the next pair's domain is.
-    template <class Visitor>
-    bool decide(std::size_t depth, std::size_t, relation choice, Visitor&) noexcept {
+    /// Nothing is forced: no other pair's domain is known before its turn.
+    template <class Visitor, class Forced>
+    bool decide(std::size_t depth, std::size_t, relation choice, Visitor&, Forced&&) noexcept {
         decided_[steps_[depth].i * variables_ + steps_[depth].j] = choice;
         return true;
     }
@@ -10392,11 +10393,79 @@ struct backward_checking {
 // (generating them on the fly was 8-20 % slower at six variables).
 
 #include <bit>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
+// begin file tempo/search/search_concepts.hpp
+// The two customisation points of the assignment search: how an assignment is scored (an
+// additive relation_scorer, so branch and bound can bound what open pairs may still add) and
+// what a caller sees of the search (a search_visitor with named events, after the visitors
+// of Boost.Graph).
+
+#include <concepts>
+#include <cstddef>
+
+
+namespace tempo {
+
+template <qualitative_algebra Algebra>
+class assignment_view;
+
+/// Scores an assignment as the sum over its pairs of contribution(pair, relation), with the
+/// relation in the pair's own orientation (lower to higher variable).
+template <class Scorer, class Algebra>
+concept relation_scorer =
+    qualitative_algebra<Algebra> &&
+    requires(const Scorer& scorer, std::size_t pair, typename Algebra::relation r) {
+        { scorer.contribution(pair, r) } -> std::convertible_to<double>;
+    };
+
+/// Receives the search's events, each with a read-only view of the search state: a decision
+/// (pair := relation; the state is the one the decision is taken in), a propagation (an open
+/// pair's domain narrowed), a conflict (a pair left without relations), a backtrack (a pair's
+/// alternatives exhausted) and each complete assignment found.
+template <class Visitor, class Algebra>
+concept search_visitor =
+    qualitative_algebra<Algebra> &&
+    requires(Visitor& visitor, std::size_t pair, typename Algebra::relation r,
+             typename Algebra::relation_set domain, const search_state_view<Algebra>& state,
+             const assignment_view<Algebra>& solution) {
+        visitor.decide(pair, r, state);
+        visitor.propagate(pair, domain, state);
+        visitor.conflict(pair, state);
+        visitor.backtrack(pair, state);
+        visitor.solution(solution);
+    };
+
+/// A visitor that ignores every event; derive from it and hide the events you want.
+template <qualitative_algebra Algebra>
+struct null_search_visitor {
+    void decide(std::size_t, typename Algebra::relation,
+                const search_state_view<Algebra>&) noexcept {}
+    void propagate(std::size_t, typename Algebra::relation_set,
+                   const search_state_view<Algebra>&) noexcept {}
+    void conflict(std::size_t, const search_state_view<Algebra>&) noexcept {}
+    void backtrack(std::size_t, const search_state_view<Algebra>&) noexcept {}
+    void solution(const assignment_view<Algebra>&) noexcept {}
+};
+
+namespace detail {
+
+/// Passed as a decision's `forced` callback where nodes are cheap (counting, enumerating):
+/// the propagator then leaves pairs with one relation to be decided as nodes.
+struct no_forced_decisions {
+    template <class Relation>
+    void operator()(std::size_t, Relation) const noexcept {}
+};
+
+} // namespace detail
+
+} // namespace tempo
+// end file tempo/search/search_concepts.hpp
 
 namespace tempo {
 
@@ -10513,37 +10582,34 @@ public:
 
     /// Decides `pair` as `choice` at `depth` and propagates; false on a conflict (a conflict
     /// event names the pair forward checking emptied; path consistency's are not reported).
-    template <class Visitor>
-    bool decide(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor) {
-        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), true, domains_[pair]};
-        domains_[pair] = relation_set{choice};
-        open_[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
-        const relation reverse = Algebra::converse(choice);
-        for (const triangle& t : triangles_[pair]) {
-            relation_set first = domains_[t.first];
-            relation_set second = domains_[t.second];
-            narrow_triangle<Algebra>(t, choice, reverse, first, second);
-            const bool first_changed = first != domains_[t.first];
-            const bool second_changed = second != domains_[t.second];
-            if (first_changed) {
-                narrow(t.first, first);
-            }
-            if (second_changed) {
-                narrow(t.second, second);
-            }
-            if (first.empty() || second.empty()) {
-                visitor.conflict(first.empty() ? t.first : t.second, state(depth + 1));
-                return false;
-            }
-            if (first_changed && is_open(t.first)) {
-                visitor.propagate(t.first, first, state(depth + 1));
-            }
-            if (second_changed && is_open(t.second)) {
-                visitor.propagate(t.second, second, state(depth + 1));
-            }
+    /// An open pair that propagation leaves with one relation is decided with it at once
+    /// (unit propagation, as in DPLL), and passed to forced(pair, relation): it has no
+    /// alternative to branch on, so the engine need not make a node, nor bound, for it.
+    /// With no_forced_decisions, such pairs stay open.
+    template <class Visitor, class Forced>
+    bool decide(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor,
+                Forced&& forced) {
+        if (!close_and_check(depth, pair, choice, visitor)) {
+            return false;
         }
         if constexpr (ClosePaths) {
-            return close_since(closed_at_[depth], depth + 1);
+            if (!close_since(closed_at_[depth], depth + 1)) {
+                return false;
+            }
+        }
+        if constexpr (std::same_as<std::remove_cvref_t<Forced>, no_forced_decisions>) {
+            return true;
+        }
+        for (std::size_t unit = singleton_open(); unit != pairs_; unit = singleton_open()) {
+            const relation only = domains_[unit].front();
+            forced(unit, only);
+            // Path consistency has already closed every triangle through the pair.
+            if constexpr (ClosePaths) {
+                trail_[trail_top_++] = {static_cast<std::uint32_t>(unit), true, domains_[unit]};
+                open_[unit / 64] &= ~(std::uint64_t{1} << (unit % 64));
+            } else if (!close_and_check(depth, unit, only, visitor)) {
+                return false;
+            }
         }
         return true;
     }
@@ -10558,6 +10624,20 @@ public:
     [[nodiscard]] const relation_set* domains() const noexcept { return domains_.data(); }
     [[nodiscard]] bool is_open(std::size_t pair) const noexcept {
         return (open_[pair / 64] >> (pair % 64)) & 1U;
+    }
+
+    /// The lowest open pair with one relation left; pairs_ when none.
+    [[nodiscard]] std::size_t singleton_open() const noexcept {
+        for (std::size_t word = 0; word < words_; ++word) {
+            for (std::uint64_t bits = open_[word]; bits != 0; bits &= bits - 1) {
+                const std::size_t pair =
+                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                if (domains_[pair].size() == 1) {
+                    return pair;
+                }
+            }
+        }
+        return pairs_;
     }
 
     /// Calls visit(pair) for every open pair, in pair order.
@@ -10652,6 +10732,40 @@ private:
         relation_set previous;
     };
 
+    /// Decides `pair` as `choice` and narrows the other two pairs of each of its triangles
+    /// by composition through it (forward checking); false when one is left empty.
+    template <class Visitor>
+    bool close_and_check(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor) {
+        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), true, domains_[pair]};
+        domains_[pair] = relation_set{choice};
+        open_[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
+        const relation reverse = Algebra::converse(choice);
+        for (const triangle& t : triangles_[pair]) {
+            relation_set first = domains_[t.first];
+            relation_set second = domains_[t.second];
+            narrow_triangle<Algebra>(t, choice, reverse, first, second);
+            const bool first_changed = first != domains_[t.first];
+            const bool second_changed = second != domains_[t.second];
+            if (first_changed) {
+                narrow(t.first, first);
+            }
+            if (second_changed) {
+                narrow(t.second, second);
+            }
+            if (first.empty() || second.empty()) {
+                visitor.conflict(first.empty() ? t.first : t.second, state(depth + 1));
+                return false;
+            }
+            if (first_changed && is_open(t.first)) {
+                visitor.propagate(t.first, first, state(depth + 1));
+            }
+            if (second_changed && is_open(t.second)) {
+                visitor.propagate(t.second, second, state(depth + 1));
+            }
+        }
+        return true;
+    }
+
     static relation_set read_domain(const void* self, std::size_t, std::size_t pair) noexcept {
         return static_cast<const forward_checking_propagator*>(self)->domains_[pair];
     }
@@ -10731,61 +10845,6 @@ struct path_consistency {
 
 } // namespace tempo
 // end file tempo/search/forward_checking.hpp
-// begin file tempo/search/search_concepts.hpp
-// The two customisation points of the assignment search: how an assignment is scored (an
-// additive relation_scorer, so branch and bound can bound what open pairs may still add) and
-// what a caller sees of the search (a search_visitor with named events, after the visitors
-// of Boost.Graph).
-
-#include <concepts>
-#include <cstddef>
-
-
-namespace tempo {
-
-template <qualitative_algebra Algebra>
-class assignment_view;
-
-/// Scores an assignment as the sum over its pairs of contribution(pair, relation), with the
-/// relation in the pair's own orientation (lower to higher variable).
-template <class Scorer, class Algebra>
-concept relation_scorer =
-    qualitative_algebra<Algebra> &&
-    requires(const Scorer& scorer, std::size_t pair, typename Algebra::relation r) {
-        { scorer.contribution(pair, r) } -> std::convertible_to<double>;
-    };
-
-/// Receives the search's events, each with a read-only view of the search state: a decision
-/// (pair := relation; the state is the one the decision is taken in), a propagation (an open
-/// pair's domain narrowed), a conflict (a pair left without relations), a backtrack (a pair's
-/// alternatives exhausted) and each complete assignment found.
-template <class Visitor, class Algebra>
-concept search_visitor =
-    qualitative_algebra<Algebra> &&
-    requires(Visitor& visitor, std::size_t pair, typename Algebra::relation r,
-             typename Algebra::relation_set domain, const search_state_view<Algebra>& state,
-             const assignment_view<Algebra>& solution) {
-        visitor.decide(pair, r, state);
-        visitor.propagate(pair, domain, state);
-        visitor.conflict(pair, state);
-        visitor.backtrack(pair, state);
-        visitor.solution(solution);
-    };
-
-/// A visitor that ignores every event; derive from it and hide the events you want.
-template <qualitative_algebra Algebra>
-struct null_search_visitor {
-    void decide(std::size_t, typename Algebra::relation,
-                const search_state_view<Algebra>&) noexcept {}
-    void propagate(std::size_t, typename Algebra::relation_set,
-                   const search_state_view<Algebra>&) noexcept {}
-    void conflict(std::size_t, const search_state_view<Algebra>&) noexcept {}
-    void backtrack(std::size_t, const search_state_view<Algebra>&) noexcept {}
-    void solution(const assignment_view<Algebra>&) noexcept {}
-};
-
-} // namespace tempo
-// end file tempo/search/search_concepts.hpp
 // begin file tempo/search/search_engine.hpp
 // The one engine of the assignment search: depth-first search over pairs, deciding one basic
 // relation per pair (after the paper's DPLL, Dreher et al. 2026, §IV), with the propagation a
@@ -11251,6 +11310,7 @@ concept search_mode = requires(Mode& mode, std::size_t pair, typename Algebra::r
                                std::span<const typename Algebra::relation> relations) {
     { Mode::scored } -> std::convertible_to<bool>;
     { Mode::count_only } -> std::convertible_to<bool>;
+    { Mode::bounded } -> std::convertible_to<bool>;
     { mode.contribution(pair, r) } -> std::convertible_to<double>;
     { mode.threshold() } -> std::convertible_to<double>;
     { mode.tie_limit() } -> std::convertible_to<std::size_t>;
@@ -11259,23 +11319,27 @@ concept search_mode = requires(Mode& mode, std::size_t pair, typename Algebra::r
     mode.solution(relations, 0.0);
 };
 
+/// What a propagator reports a forced decision to: forced(pair, relation).
+template <class Algebra>
+using forced_decision = void (*)(std::size_t, typename Algebra::relation);
+
 /// What the engine needs from a propagator, whichever way it looks: start at the root, decide
-/// a pair, undo to a mark, count the last two pairs, and show its state to visitors.
+/// a pair (reporting every pair the decision forces), undo to a mark, count the last two
+/// pairs, and show its state to visitors.
 template <class Propagator, class Algebra>
-concept search_propagator = qualitative_algebra<Algebra> &&
-                            requires(Propagator& propagator, const Propagator& view, std::size_t n,
-                                     typename Algebra::relation r, search_report& report,
-                                     null_search_visitor<Algebra>& visitor) {
-                                { Propagator::looks_ahead } -> std::convertible_to<bool>;
-                                { propagator.start(visitor) } -> std::same_as<bool>;
-                                { view.mark() } -> std::same_as<std::size_t>;
-                                propagator.undo_to(n);
-                                { propagator.decide(n, n, r, visitor) } -> std::same_as<bool>;
-                                {
-                                    view.count_last_two(n, report, visitor)
-                                } -> std::same_as<std::size_t>;
-                                { view.state(n) } -> std::same_as<search_state_view<Algebra>>;
-                            };
+concept search_propagator =
+    qualitative_algebra<Algebra> &&
+    requires(Propagator& propagator, const Propagator& view, std::size_t n,
+             typename Algebra::relation r, search_report& report,
+             null_search_visitor<Algebra>& visitor, forced_decision<Algebra> forced) {
+        { Propagator::looks_ahead } -> std::convertible_to<bool>;
+        { propagator.start(visitor) } -> std::same_as<bool>;
+        { view.mark() } -> std::same_as<std::size_t>;
+        propagator.undo_to(n);
+        { propagator.decide(n, n, r, visitor, forced) } -> std::same_as<bool>;
+        { view.count_last_two(n, report, visitor) } -> std::same_as<std::size_t>;
+        { view.state(n) } -> std::same_as<search_state_view<Algebra>>;
+    };
 
 /// A propagator that keeps every open pair's domain: the engine reads and narrows them.
 template <class Propagator, class Algebra>
@@ -11329,7 +11393,7 @@ public:
             return finish(report, budget);
         }
         flat_depth_ = no_flat_subtree;
-        if (!enter(0, 0.0, mode, visitor)) {
+        if (!enter(0, 0, 0.0, mode, visitor)) {
             ++report.conflicts;
             return finish(report, budget);
         }
@@ -11350,7 +11414,7 @@ public:
                 --depth;
                 continue;
             }
-            const double score =
+            double score =
                 current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
             if constexpr (Mode::scored && !Propagator::looks_ahead) {
                 // Candidates come in descending contribution: once one cannot reach the
@@ -11369,12 +11433,29 @@ public:
             }
             visitor.decide(current.pair, choice, propagator_.state(depth));
             relations_[current.pair] = choice;
-            if (!propagator_.decide(depth, current.pair, choice, visitor)) {
+            std::size_t decided = current.decided + 1;
+            double forced_score = 0.0;
+            const auto forced = [&](std::size_t pair, relation only) {
+                relations_[pair] = only;
+                ++decided;
+                if constexpr (Mode::scored) {
+                    forced_score += mode.contribution(pair, only);
+                }
+            };
+            bool consistent = false;
+            if constexpr (Mode::bounded) {
+                consistent = propagator_.decide(depth, current.pair, choice, visitor, forced);
+            } else {
+                consistent =
+                    propagator_.decide(depth, current.pair, choice, visitor, no_forced_decisions{});
+            }
+            if (!consistent) {
                 ++report.conflicts;
                 continue;
             }
+            score += forced_score;
             const std::size_t child = depth + 1;
-            if (child == pairs_) {
+            if (decided == pairs_) {
                 ++report.solutions;
                 report_solution(mode, visitor);
                 if (depth >= flat_depth_ && ++flat_solutions_ == mode.tie_limit()) {
@@ -11394,14 +11475,14 @@ public:
                 }
             }
             if constexpr (Mode::count_only) {
-                if (child + 2 == pairs_) {
+                if (decided + 2 == pairs_) {
                     const std::size_t count = propagator_.count_last_two(child, report, visitor);
                     report.solutions += count;
                     mode.add_solutions(count);
                     continue;
                 }
             }
-            if (!enter(child, score, mode, visitor)) {
+            if (!enter(child, decided, score, mode, visitor)) {
                 ++report.conflicts;
                 continue;
             }
@@ -11418,17 +11499,20 @@ private:
         /// The position in `order` from which to look for the next relation (scored).
         std::size_t next = 0;
         double score = 0.0;
+        /// The pairs decided above the frame: one per frame, and those the decisions forced.
+        std::size_t decided = 0;
         /// The propagator's mark when the frame was made: undoing to it restores its state.
         std::size_t mark = 0;
         /// The order in which the pair's relations are tried when scoring.
         std::array<relation, Algebra::relation_count> order{};
     };
 
-    /// Makes the frame at `depth`, with the score of the pairs decided above it. Its pair is
+    /// Makes the frame at `depth`, with the `decided` pairs above it and their score. Its pair is
     /// the propagator's next in a fixed order, else chosen by select. False, after a conflict
     /// event, when the pair has no relation left (a fixed order finds that only here).
     template <class Mode, class Visitor>
-    bool enter(std::size_t depth, double score, const Mode& mode, Visitor& visitor) {
+    bool enter(std::size_t depth, std::size_t decided, double score, const Mode& mode,
+               Visitor& visitor) {
         frame& made = frames_[depth];
         if constexpr (Propagator::looks_ahead) {
             made.pair = select(mode, depth);
@@ -11443,6 +11527,7 @@ private:
         }
         made.next = 0;
         made.score = score;
+        made.decided = decided;
         made.mark = propagator_.mark();
         if constexpr (Mode::scored) {
             order_frame(made, depth);
@@ -11708,6 +11793,7 @@ template <class Relation>
 struct counting_mode {
     static constexpr bool scored = false;
     static constexpr bool count_only = true;
+    static constexpr bool bounded = false;
     std::size_t count = 0;
     [[nodiscard]] double contribution(std::size_t, auto) const noexcept { return 0.0; }
     [[nodiscard]] double threshold() const noexcept {
@@ -11728,6 +11814,7 @@ template <class Scorer>
 struct visiting_mode {
     static constexpr bool scored = true;
     static constexpr bool count_only = false;
+    static constexpr bool bounded = false;
     const Scorer* scorer;
     double best = -std::numeric_limits<double>::infinity();
     [[nodiscard]] double contribution(std::size_t pair, auto r) const {
@@ -11792,6 +11879,8 @@ struct best_k_mode {
     using relation = typename Algebra::relation;
     static constexpr bool scored = true;
     static constexpr bool count_only = false;
+    /// A node costs a bound evaluation: pairs a decision forces are decided without one.
+    static constexpr bool bounded = true;
 
     const Scorer* scorer;
     std::size_t k;

@@ -628,8 +628,9 @@ static_assert(
 
 // --- propagation_policy<Propagation, Algebra> (search/assignment_search.hpp) -----------------
 // A policy names itself and, for each algebra, a propagator of the one engine: start at the
-// root, mark and undo, decide a pair, count the last two pairs, show its state; and either
-// look ahead (keep every open pair's domain) or follow a fixed order (pair_at, domain_at).
+// root, mark and undo, decide a pair (reporting the pairs it forces), count the last two
+// pairs, show its state; and either look ahead (keep every open pair's domain) or follow a
+// fixed order (pair_at, domain_at).
 using ia = tempo::interval_algebra;
 struct minimal_propagator {
     static constexpr bool looks_ahead = false;
@@ -637,8 +638,9 @@ struct minimal_propagator {
     bool start(Visitor& visitor);
     [[nodiscard]] std::size_t mark() const;
     void undo_to(std::size_t mark);
-    template <class Visitor>
-    bool decide(std::size_t depth, std::size_t pair, ia::relation choice, Visitor& visitor);
+    template <class Visitor, class Forced>
+    bool decide(std::size_t depth, std::size_t pair, ia::relation choice, Visitor& visitor,
+                Forced&& forced);
     template <class Visitor>
     [[nodiscard]] std::size_t count_last_two(std::size_t depth, tempo::search_report& report,
                                              Visitor& visitor) const;
@@ -670,9 +672,16 @@ static_assert(tempo::detail::fixed_order_propagator<
 
 // Near-misses: each lacks one part of the archetype.
 struct propagator_without_decide : minimal_propagator {
+    template <class Visitor, class Forced>
+    bool decide(std::size_t depth, std::size_t pair, ia::relation choice, Visitor& visitor,
+                Forced&& forced) = delete;
+};
+struct propagator_deciding_unforced : minimal_propagator { // no way to report forced pairs
+    template <class Visitor, class Forced>
+    bool decide(std::size_t depth, std::size_t pair, ia::relation choice, Visitor& visitor,
+                Forced&& forced) = delete;
     template <class Visitor>
-    bool decide(std::size_t depth, std::size_t pair, ia::relation choice,
-                Visitor& visitor) = delete;
+    bool decide(std::size_t depth, std::size_t pair, ia::relation choice, Visitor& visitor);
 };
 struct propagator_starting_without_verdict : minimal_propagator { // start must say if it holds
     template <class Visitor>
@@ -695,6 +704,7 @@ struct unnamed_policy {
     using propagator = minimal_propagator;
 };
 static_assert(!tempo::propagation_policy<policy_of<propagator_without_decide>, ia>);
+static_assert(!tempo::propagation_policy<policy_of<propagator_deciding_unforced>, ia>);
 static_assert(!tempo::propagation_policy<policy_of<propagator_starting_without_verdict>, ia>);
 static_assert(!tempo::propagation_policy<policy_of<propagator_without_undo>, ia>);
 static_assert(!tempo::propagation_policy<policy_of<propagator_without_state>, ia>);

@@ -51,6 +51,7 @@ template <class Relation>
 struct counting_mode {
     static constexpr bool scored = false;
     static constexpr bool count_only = true;
+    static constexpr bool bounded = false;
     std::size_t count = 0;
     [[nodiscard]] double contribution(std::size_t, auto) const noexcept { return 0.0; }
     [[nodiscard]] double threshold() const noexcept {
@@ -71,6 +72,7 @@ template <class Scorer>
 struct visiting_mode {
     static constexpr bool scored = true;
     static constexpr bool count_only = false;
+    static constexpr bool bounded = false;
     const Scorer* scorer;
     double best = -std::numeric_limits<double>::infinity();
     [[nodiscard]] double contribution(std::size_t pair, auto r) const {
@@ -135,6 +137,8 @@ struct best_k_mode {
     using relation = typename Algebra::relation;
     static constexpr bool scored = true;
     static constexpr bool count_only = false;
+    /// A node costs a bound evaluation: pairs a decision forces are decided without one.
+    static constexpr bool bounded = true;
 
     const Scorer* scorer;
     std::size_t k;

@@ -72,8 +72,9 @@ public:
     }
 
     /// Records the decision; whether it fits is checked when the next pair's domain is.
-    template <class Visitor>
-    bool decide(std::size_t depth, std::size_t, relation choice, Visitor&) noexcept {
+    /// Nothing is forced: no other pair's domain is known before its turn.
+    template <class Visitor, class Forced>
+    bool decide(std::size_t depth, std::size_t, relation choice, Visitor&, Forced&&) noexcept {
         decided_[steps_[depth].i * variables_ + steps_[depth].j] = choice;
         return true;
     }

@@ -8,15 +8,18 @@
 #pragma once
 
 #include <bit>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "tempo/allen/algebra_concepts.hpp"
 #include "tempo/allen/assignment_problem.hpp"
 #include "tempo/allen/pair_index.hpp"
 #include "tempo/allen/path_consistency.hpp"
+#include "tempo/search/search_concepts.hpp"
 #include "tempo/search/search_options.hpp"
 #include "tempo/search/search_state.hpp"
 
@@ -135,37 +138,34 @@ public:
 
     /// Decides `pair` as `choice` at `depth` and propagates; false on a conflict (a conflict
     /// event names the pair forward checking emptied; path consistency's are not reported).
-    template <class Visitor>
-    bool decide(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor) {
-        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), true, domains_[pair]};
-        domains_[pair] = relation_set{choice};
-        open_[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
-        const relation reverse = Algebra::converse(choice);
-        for (const triangle& t : triangles_[pair]) {
-            relation_set first = domains_[t.first];
-            relation_set second = domains_[t.second];
-            narrow_triangle<Algebra>(t, choice, reverse, first, second);
-            const bool first_changed = first != domains_[t.first];
-            const bool second_changed = second != domains_[t.second];
-            if (first_changed) {
-                narrow(t.first, first);
-            }
-            if (second_changed) {
-                narrow(t.second, second);
-            }
-            if (first.empty() || second.empty()) {
-                visitor.conflict(first.empty() ? t.first : t.second, state(depth + 1));
-                return false;
-            }
-            if (first_changed && is_open(t.first)) {
-                visitor.propagate(t.first, first, state(depth + 1));
-            }
-            if (second_changed && is_open(t.second)) {
-                visitor.propagate(t.second, second, state(depth + 1));
-            }
+    /// An open pair that propagation leaves with one relation is decided with it at once
+    /// (unit propagation, as in DPLL), and passed to forced(pair, relation): it has no
+    /// alternative to branch on, so the engine need not make a node, nor bound, for it.
+    /// With no_forced_decisions, such pairs stay open.
+    template <class Visitor, class Forced>
+    bool decide(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor,
+                Forced&& forced) {
+        if (!close_and_check(depth, pair, choice, visitor)) {
+            return false;
         }
         if constexpr (ClosePaths) {
-            return close_since(closed_at_[depth], depth + 1);
+            if (!close_since(closed_at_[depth], depth + 1)) {
+                return false;
+            }
+        }
+        if constexpr (std::same_as<std::remove_cvref_t<Forced>, no_forced_decisions>) {
+            return true;
+        }
+        for (std::size_t unit = singleton_open(); unit != pairs_; unit = singleton_open()) {
+            const relation only = domains_[unit].front();
+            forced(unit, only);
+            // Path consistency has already closed every triangle through the pair.
+            if constexpr (ClosePaths) {
+                trail_[trail_top_++] = {static_cast<std::uint32_t>(unit), true, domains_[unit]};
+                open_[unit / 64] &= ~(std::uint64_t{1} << (unit % 64));
+            } else if (!close_and_check(depth, unit, only, visitor)) {
+                return false;
+            }
         }
         return true;
     }
@@ -180,6 +180,20 @@ public:
     [[nodiscard]] const relation_set* domains() const noexcept { return domains_.data(); }
     [[nodiscard]] bool is_open(std::size_t pair) const noexcept {
         return (open_[pair / 64] >> (pair % 64)) & 1U;
+    }
+
+    /// The lowest open pair with one relation left; pairs_ when none.
+    [[nodiscard]] std::size_t singleton_open() const noexcept {
+        for (std::size_t word = 0; word < words_; ++word) {
+            for (std::uint64_t bits = open_[word]; bits != 0; bits &= bits - 1) {
+                const std::size_t pair =
+                    word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                if (domains_[pair].size() == 1) {
+                    return pair;
+                }
+            }
+        }
+        return pairs_;
     }
 
     /// Calls visit(pair) for every open pair, in pair order.
@@ -273,6 +287,40 @@ private:
         bool was_open;
         relation_set previous;
     };
+
+    /// Decides `pair` as `choice` and narrows the other two pairs of each of its triangles
+    /// by composition through it (forward checking); false when one is left empty.
+    template <class Visitor>
+    bool close_and_check(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor) {
+        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), true, domains_[pair]};
+        domains_[pair] = relation_set{choice};
+        open_[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
+        const relation reverse = Algebra::converse(choice);
+        for (const triangle& t : triangles_[pair]) {
+            relation_set first = domains_[t.first];
+            relation_set second = domains_[t.second];
+            narrow_triangle<Algebra>(t, choice, reverse, first, second);
+            const bool first_changed = first != domains_[t.first];
+            const bool second_changed = second != domains_[t.second];
+            if (first_changed) {
+                narrow(t.first, first);
+            }
+            if (second_changed) {
+                narrow(t.second, second);
+            }
+            if (first.empty() || second.empty()) {
+                visitor.conflict(first.empty() ? t.first : t.second, state(depth + 1));
+                return false;
+            }
+            if (first_changed && is_open(t.first)) {
+                visitor.propagate(t.first, first, state(depth + 1));
+            }
+            if (second_changed && is_open(t.second)) {
+                visitor.propagate(t.second, second, state(depth + 1));
+            }
+        }
+        return true;
+    }
 
     static relation_set read_domain(const void* self, std::size_t, std::size_t pair) noexcept {
         return static_cast<const forward_checking_propagator*>(self)->domains_[pair];

@@ -53,4 +53,15 @@ struct null_search_visitor {
     void solution(const assignment_view<Algebra>&) noexcept {}
 };
 
+namespace detail {
+
+/// Passed as a decision's `forced` callback where nodes are cheap (counting, enumerating):
+/// the propagator then leaves pairs with one relation to be decided as nodes.
+struct no_forced_decisions {
+    template <class Relation>
+    void operator()(std::size_t, Relation) const noexcept {}
+};
+
+} // namespace detail
+
 } // namespace tempo

@@ -38,6 +38,7 @@ concept search_mode = requires(Mode& mode, std::size_t pair, typename Algebra::r
                                std::span<const typename Algebra::relation> relations) {
     { Mode::scored } -> std::convertible_to<bool>;
     { Mode::count_only } -> std::convertible_to<bool>;
+    { Mode::bounded } -> std::convertible_to<bool>;
     { mode.contribution(pair, r) } -> std::convertible_to<double>;
     { mode.threshold() } -> std::convertible_to<double>;
     { mode.tie_limit() } -> std::convertible_to<std::size_t>;
@@ -46,23 +47,27 @@ concept search_mode = requires(Mode& mode, std::size_t pair, typename Algebra::r
     mode.solution(relations, 0.0);
 };
 
+/// What a propagator reports a forced decision to: forced(pair, relation).
+template <class Algebra>
+using forced_decision = void (*)(std::size_t, typename Algebra::relation);
+
 /// What the engine needs from a propagator, whichever way it looks: start at the root, decide
-/// a pair, undo to a mark, count the last two pairs, and show its state to visitors.
+/// a pair (reporting every pair the decision forces), undo to a mark, count the last two
+/// pairs, and show its state to visitors.
 template <class Propagator, class Algebra>
-concept search_propagator = qualitative_algebra<Algebra> &&
-                            requires(Propagator& propagator, const Propagator& view, std::size_t n,
-                                     typename Algebra::relation r, search_report& report,
-                                     null_search_visitor<Algebra>& visitor) {
-                                { Propagator::looks_ahead } -> std::convertible_to<bool>;
-                                { propagator.start(visitor) } -> std::same_as<bool>;
-                                { view.mark() } -> std::same_as<std::size_t>;
-                                propagator.undo_to(n);
-                                { propagator.decide(n, n, r, visitor) } -> std::same_as<bool>;
-                                {
-                                    view.count_last_two(n, report, visitor)
-                                } -> std::same_as<std::size_t>;
-                                { view.state(n) } -> std::same_as<search_state_view<Algebra>>;
-                            };
+concept search_propagator =
+    qualitative_algebra<Algebra> &&
+    requires(Propagator& propagator, const Propagator& view, std::size_t n,
+             typename Algebra::relation r, search_report& report,
+             null_search_visitor<Algebra>& visitor, forced_decision<Algebra> forced) {
+        { Propagator::looks_ahead } -> std::convertible_to<bool>;
+        { propagator.start(visitor) } -> std::same_as<bool>;
+        { view.mark() } -> std::same_as<std::size_t>;
+        propagator.undo_to(n);
+        { propagator.decide(n, n, r, visitor, forced) } -> std::same_as<bool>;
+        { view.count_last_two(n, report, visitor) } -> std::same_as<std::size_t>;
+        { view.state(n) } -> std::same_as<search_state_view<Algebra>>;
+    };
 
 /// A propagator that keeps every open pair's domain: the engine reads and narrows them.
 template <class Propagator, class Algebra>
@@ -116,7 +121,7 @@ public:
             return finish(report, budget);
         }
         flat_depth_ = no_flat_subtree;
-        if (!enter(0, 0.0, mode, visitor)) {
+        if (!enter(0, 0, 0.0, mode, visitor)) {
             ++report.conflicts;
             return finish(report, budget);
         }
@@ -137,7 +142,7 @@ public:
                 --depth;
                 continue;
             }
-            const double score =
+            double score =
                 current.score + (Mode::scored ? mode.contribution(current.pair, choice) : 0.0);
             if constexpr (Mode::scored && !Propagator::looks_ahead) {
                 // Candidates come in descending contribution: once one cannot reach the
@@ -156,12 +161,29 @@ public:
             }
             visitor.decide(current.pair, choice, propagator_.state(depth));
             relations_[current.pair] = choice;
-            if (!propagator_.decide(depth, current.pair, choice, visitor)) {
+            std::size_t decided = current.decided + 1;
+            double forced_score = 0.0;
+            const auto forced = [&](std::size_t pair, relation only) {
+                relations_[pair] = only;
+                ++decided;
+                if constexpr (Mode::scored) {
+                    forced_score += mode.contribution(pair, only);
+                }
+            };
+            bool consistent = false;
+            if constexpr (Mode::bounded) {
+                consistent = propagator_.decide(depth, current.pair, choice, visitor, forced);
+            } else {
+                consistent =
+                    propagator_.decide(depth, current.pair, choice, visitor, no_forced_decisions{});
+            }
+            if (!consistent) {
                 ++report.conflicts;
                 continue;
             }
+            score += forced_score;
             const std::size_t child = depth + 1;
-            if (child == pairs_) {
+            if (decided == pairs_) {
                 ++report.solutions;
                 report_solution(mode, visitor);
                 if (depth >= flat_depth_ && ++flat_solutions_ == mode.tie_limit()) {
@@ -181,14 +203,14 @@ public:
                 }
             }
             if constexpr (Mode::count_only) {
-                if (child + 2 == pairs_) {
+                if (decided + 2 == pairs_) {
                     const std::size_t count = propagator_.count_last_two(child, report, visitor);
                     report.solutions += count;
                     mode.add_solutions(count);
                     continue;
                 }
             }
-            if (!enter(child, score, mode, visitor)) {
+            if (!enter(child, decided, score, mode, visitor)) {
                 ++report.conflicts;
                 continue;
             }
@@ -205,17 +227,20 @@ private:
         /// The position in `order` from which to look for the next relation (scored).
         std::size_t next = 0;
         double score = 0.0;
+        /// The pairs decided above the frame: one per frame, and those the decisions forced.
+        std::size_t decided = 0;
         /// The propagator's mark when the frame was made: undoing to it restores its state.
         std::size_t mark = 0;
         /// The order in which the pair's relations are tried when scoring.
         std::array<relation, Algebra::relation_count> order{};
     };
 
-    /// Makes the frame at `depth`, with the score of the pairs decided above it. Its pair is
+    /// Makes the frame at `depth`, with the `decided` pairs above it and their score. Its pair is
     /// the propagator's next in a fixed order, else chosen by select. False, after a conflict
     /// event, when the pair has no relation left (a fixed order finds that only here).
     template <class Mode, class Visitor>
-    bool enter(std::size_t depth, double score, const Mode& mode, Visitor& visitor) {
+    bool enter(std::size_t depth, std::size_t decided, double score, const Mode& mode,
+               Visitor& visitor) {
         frame& made = frames_[depth];
         if constexpr (Propagator::looks_ahead) {
             made.pair = select(mode, depth);
@@ -230,6 +255,7 @@ private:
         }
         made.next = 0;
         made.score = score;
+        made.decided = decided;
         made.mark = propagator_.mark();
         if constexpr (Mode::scored) {
             order_frame(made, depth);
