@@ -11016,11 +11016,15 @@ private:
     // Triangle values of 2^22 doubles (32 MiB) at most.
     static constexpr std::size_t max_stored_values = std::size_t{1} << 22;
     // Diffusion rounds: many at the root, where the weights start from an even split; a
-    // few at every other frame, which starts from its parent's weights. Measured on
+    // few at every other frame, which starts from its parent's weights. At the root, 100
+    // rounds beat 30 on every one of 12 bimanual problems of 12-16 actions (1.28 s in all
+    // beside 1.95 s, best_ten/16/bimanual/5 % 584 nodes beside 1,752); 150 is no better, and
+    // diffusing to convergence (a largest shift below 1e-4) is worse, 1.71 s: the weights
+    // that bound the root best are not the best start for its children. Measured on
     // best_ten/16/bimanual/5 %: 1 round 6,726 nodes, 2 rounds 3,760, 3 rounds 3,167 (0.72 s
     // beside 0.77 s), 4 rounds 2,956 at the same time as 3; 3 costs 2 ms more on the
     // small problems of 10-12 actions and saves a third on 10-12 actions with 20 %.
-    static constexpr int root_rounds = 30;
+    static constexpr int root_rounds = 100;
     static constexpr int frame_rounds = 3;
     // Weight tables of 2^21 doubles (16 MiB) at most: frames deeper than that many tables
     // keep the deepest table's weights (by then most pairs are decided).
