@@ -409,6 +409,18 @@ TEST_CASE_TEMPLATE("search conformance: best k is the first k of the sorted enum
     }
 }
 
+TEST_CASE("best 0 assignments is none, found without searching") {
+    // Review of 2026-12-24: best k read the k-th kept assignment with none kept when k = 0.
+    const degrees table(4);
+    const tempo::paper_scorer<interval_algebra> scorer(table);
+    for_every_propagation([&]<class Propagation>() {
+        const auto none = tempo::best_assignments<Propagation>(problem(4), scorer, 0);
+        CHECK(none.assignments.empty());
+        CHECK(none.report.complete());
+        CHECK(none.report.nodes == 0);
+    });
+}
+
 TEST_CASE("best k among assignments that all tie is the first k in ranking order, found at once") {
     const degrees table(5);
     const tempo::paper_scorer<interval_algebra> scorer(table);

@@ -154,7 +154,7 @@ struct best_k_mode {
     [[nodiscard]] double contribution(std::size_t pair, relation r) const {
         return scorer->contribution(pair, r);
     }
-    /// Subtrees whose bound is below the k-th score cannot enter; the slack keeps subtrees
+    /// Subtrees whose bound is below the k-th score cannot enter (k > 0); the slack keeps subtrees
     /// that tie with it up to rounding, so ties are decided by the exact order.
     [[nodiscard]] double threshold() const noexcept {
         if (kept.size() < k) {
@@ -168,9 +168,6 @@ struct best_k_mode {
     [[nodiscard]] double best_score() const noexcept { return best; }
     void add_solutions(std::size_t) noexcept {}
     void solution(std::span<const relation> relations, double score) {
-        if (k == 0) {
-            return;
-        }
         if (kept.size() == k) {
             const entry& last = kept.front();
             if (!ranks_before<relation>(score, relations, last.score, last.relations)) {
@@ -204,9 +201,13 @@ template <class Propagation = propagation::forward_checking, qualitative_algebra
 best_assignments_result<Algebra> best_assignments(const assignment_problem<Algebra>& problem,
                                                   const Scorer& scorer, std::size_t k,
                                                   const search_options& options = {}) {
+    best_assignments_result<Algebra> result;
+    // None asked for: nothing to search (the mode needs a k-th assignment to bound by).
+    if (k == 0) {
+        return result;
+    }
     detail::best_k_mode<Algebra, Scorer> mode{&scorer, k, {}};
     null_search_visitor<Algebra> visitor;
-    best_assignments_result<Algebra> result;
     result.report = detail::run_search<Propagation>(problem, mode, visitor, options);
     for (const auto& entry : mode.sorted()) {
         result.assignments.push_back(
