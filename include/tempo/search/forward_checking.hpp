@@ -153,18 +153,16 @@ public:
                 return false;
             }
         }
-        if constexpr (std::same_as<std::remove_cvref_t<Forced>, no_forced_decisions>) {
-            return true;
-        }
-        for (std::size_t unit = singleton_open(); unit != pairs_; unit = singleton_open()) {
-            const relation only = domains_[unit].front();
-            forced(unit, only);
-            // Path consistency has already closed every triangle through the pair.
-            if constexpr (ClosePaths) {
-                trail_[trail_top_++] = {static_cast<std::uint32_t>(unit), true, domains_[unit]};
-                open_[unit / 64] &= ~(std::uint64_t{1} << (unit % 64));
-            } else if (!close_and_check(depth, unit, only, visitor)) {
-                return false;
+        if constexpr (!std::same_as<std::remove_cvref_t<Forced>, no_forced_decisions>) {
+            for (std::size_t unit = singleton_open(); unit != pairs_; unit = singleton_open()) {
+                const relation only = domains_[unit].front();
+                forced(unit, only);
+                // Path consistency has already closed every triangle through the pair.
+                if constexpr (ClosePaths) {
+                    close(unit, only);
+                } else if (!close_and_check(depth, unit, only, visitor)) {
+                    return false;
+                }
             }
         }
         return true;
@@ -288,13 +286,19 @@ private:
         relation_set previous;
     };
 
+    /// Decides `pair` as `choice` on the trail: its domain becomes the choice, and it is no
+    /// longer open.
+    void close(std::size_t pair, relation choice) noexcept {
+        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), true, domains_[pair]};
+        domains_[pair] = relation_set{choice};
+        open_[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
+    }
+
     /// Decides `pair` as `choice` and narrows the other two pairs of each of its triangles
     /// by composition through it (forward checking); false when one is left empty.
     template <class Visitor>
     bool close_and_check(std::size_t depth, std::size_t pair, relation choice, Visitor& visitor) {
-        trail_[trail_top_++] = {static_cast<std::uint32_t>(pair), true, domains_[pair]};
-        domains_[pair] = relation_set{choice};
-        open_[pair / 64] &= ~(std::uint64_t{1} << (pair % 64));
+        close(pair, choice);
         const relation reverse = Algebra::converse(choice);
         for (const triangle& t : triangles_[pair]) {
             relation_set first = domains_[t.first];
